@@ -1,0 +1,66 @@
+/* model.h — one operating point -> everything a user reads: resultants
+ * (20), sprocket torques (21)-(22), the consistency gap (E5) and the
+ * numerical error of the integrals. */
+#ifndef TT_MODEL_H
+#define TT_MODEL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include "status.h"
+#include "scenario.h"
+#include "kinematics.h"
+#include "patch.h"
+
+typedef struct {
+    /* kinematics */
+    double belt_speed;      /* U, m/s */
+    double ground_speed;    /* V, m/s */
+    double slip;            /* slip (outer) / skid (inner) ratio used */
+    double normal_load;     /* W_j, N */
+    double pressure;        /* p = W_j/(b L), Pa */
+    double sinkage;         /* Z_0 used, m (given, or Bekker E2) */
+    /* paper's model */
+    double MT;              /* moment of lateral shear resistance (9), N*m, >= 0 */
+    double Fp;              /* bulldozing force per length (18), N/m */
+    double Md;              /* bulldozing moment (19), N*m */
+    double M;               /* resultant (20) M_T + M_d, N*m */
+    double T;               /* sprocket torque (21)/(22), N*m (magnitude) */
+    double Fx;              /* lateral shear force (9), N */
+    double Fy;              /* longitudinal shear force, N (+ thrust, - braking) */
+    /* extension E5: the shear thrust against the torque-implied force */
+    double force_from_torque; /* T/r, N */
+    double gap;             /* |Fy| - T/r, N */
+    double gap_relative;    /* gap / (T/r) (0 when T = 0) */
+    /* extension E1/E2 */
+    double motion_resistance; /* R_j, N (0 unless model.motion_resistance) */
+    /* numerics */
+    double err_MT, err_Fx, err_Fy; /* absolute error estimates, same units */
+    size_t evaluations;
+    tt_patch_result patch;  /* raw patch integrals */
+} tt_track_result;
+
+typedef struct {
+    tt_status status;        /* TT_OK, or TT_ERR_ACCURACY (values kept) */
+    bool straight;           /* no turning centre: turning_radius is 0 then */
+    double turning_radius;   /* R_s, m (16) */
+    double yaw_rate;         /* omega_s, rad/s (17), signed (+ left) */
+    double centre_speed;     /* V_c, m/s */
+    tt_track_result outer, inner;
+    double steering_power;   /* P = T_o*omega_o + T_i*omega_i (E1), W, signed */
+    double max_relative_error; /* worst estimated relative error of M_T, F_x, F_y */
+    /* extension E4 (model.kinematics = predicted) */
+    bool predicted;          /* slip/skid/offset below come from the equilibrium */
+    double offset_s0;        /* fore-aft offset of the turning centre, m */
+    double residual;         /* relative residual of the equilibrium */
+} tt_result;
+
+/* Evaluate one operating point. Validates first: an invalid scenario gives
+ * TT_ERR_INVALID and never reaches the integrals (use tt_scenario_validate
+ * for the list of problems). */
+tt_status tt_evaluate(const tt_scenario *s, tt_result *r);
+
+/* Same, reusing the patch integrals of `previous` (same scenario except the
+ * sinkage): M_T, F_x, F_y do not depend on Z_0 (spec, issue 2). */
+tt_status tt_evaluate_sinkage_only(const tt_scenario *s, const tt_result *previous, tt_result *r);
+
+#endif

@@ -1,0 +1,52 @@
+/* patch.h — integrals of the shear stress over one track's contact patch,
+ * equations (5)-(11) and the numerics of spec §6.
+ *
+ * Track-local coordinates: x lateral in [-b/2, b/2] (same direction as the
+ * ground X axis), y longitudinal in [-L/2, L/2]. The patch integrator only
+ * needs the belt speed U, the ground speed v of the track centre line, the
+ * yaw rate omega (omega*X = v + omega*x never needs X itself, so straight
+ * running is fine) and the fore-aft offset s0 of the turning centre
+ * (0 in the paper's model; extension E4 uses it). */
+#ifndef TT_PATCH_H
+#define TT_PATCH_H
+
+#include <stddef.h>
+#include "status.h"
+#include "scenario.h"
+
+typedef struct {
+    double length, width;   /* L, b (m) */
+    double belt_speed;      /* U, m/s signed */
+    double ground_speed;    /* v, m/s: ground speed of the track centre line */
+    double yaw_rate;        /* omega_s, rad/s signed */
+    double offset;          /* s0, m: turning centre at y = s0 (0 in the paper) */
+    int shear_law;          /* tt_shear_law */
+    double tau_max;         /* c + p tan(phi) (11) or p*mu (5), Pa; lateral for Kitano */
+    double tau_max_long;    /* longitudinal strength (Kitano-Jyozaki mu_y(i)*p), else = tau_max */
+    double shear_modulus;   /* K, m (ignored by the Coulomb-type laws) */
+    double tolerance;       /* relative accuracy goal */
+    size_t max_evaluations; /* 0 = default cap */
+} tt_patch_input;
+
+typedef struct {
+    double Fx;          /* lateral force on the track, N (9) */
+    double Fy;          /* longitudinal force, N: + thrust, - braking */
+    double MT;          /* moment of lateral shear resistance about the track centre, >= 0 (9) */
+    double Mlong;       /* moment of the longitudinal forces about the track centre line,
+                           signed like omega_s (E4 yaw balance) */
+    double err_Fx, err_Fy, err_MT, err_Mlong; /* absolute error estimates */
+    size_t evaluations; /* integrand evaluations used */
+} tt_patch_result;
+
+/* Fast adaptive path: Genz-Malik cubature on a partition that puts every
+ * non-smooth point at a cell corner (Duffy-mapped) and grades the shear
+ * build-up near the leading edge. TT_ERR_ACCURACY if the tolerance was not
+ * reached within the evaluation cap (the result and its error are still set). */
+tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out);
+
+/* One evaluation of the integrand at (x, y): out = {tau_x, tau_y, y*tau_x,
+ * x*tau_y} (force per area components and their moments). Exposed for the
+ * tests' independent reference and for the shear-field plot. */
+void tt_patch_stress(const tt_patch_input *in, double x, double y, double *tau_x, double *tau_y);
+
+#endif

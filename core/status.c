@@ -1,0 +1,22 @@
+/* status.c — descriptions of tt_status codes. */
+#include "status.h"
+
+const char *tt_strerror(tt_status status)
+{
+    switch (status) {
+    case TT_OK:              return "success";
+    case TT_ERR_INVALID:     return "invalid scenario";
+    case TT_ERR_RANGE:       return "value out of range";
+    case TT_ERR_PARSE:       return "not a number";
+    case TT_ERR_UNIT:        return "unknown or unsuitable unit";
+    case TT_ERR_UNKNOWN_KEY: return "unknown parameter";
+    case TT_ERR_ACCURACY:    return "requested accuracy not reached";
+    case TT_ERR_NO_MEMORY:   return "out of memory";
+    case TT_ERR_IO:          return "input/output error";
+    case TT_ERR_FORMAT:      return "malformed file";
+    case TT_ERR_UNSUPPORTED: return "not supported";
+    case TT_ERR_NO_SOLUTION: return "no solution";
+    case TT_STATUS_COUNT:    break;
+    }
+    return "unknown status";
+}

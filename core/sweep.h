@@ -1,0 +1,22 @@
+/* sweep.h — results of the model over a range of any numeric parameter,
+ * into a caller's array (the plots and batch --sweep use it). */
+#ifndef TT_SWEEP_H
+#define TT_SWEEP_H
+
+#include <stddef.h>
+#include "model.h"
+
+typedef struct {
+    double value;       /* the swept parameter's SI value at this point */
+    tt_status status;   /* TT_OK, TT_ERR_ACCURACY, or TT_ERR_INVALID for an invalid point */
+    tt_result result;   /* valid when status is TT_OK or TT_ERR_ACCURACY */
+} tt_sweep_point;
+
+/* n points evenly from `from` to `to` (inclusive; n = 1 gives `from`).
+ * Points outside the parameter's range are marked TT_ERR_INVALID, not
+ * computed. Returns TT_ERR_INVALID if p is not numeric, else TT_OK (the
+ * per-point status says which points are valid). */
+tt_status tt_sweep(const tt_scenario *base, const tt_param *p, double from, double to,
+                   size_t n, tt_sweep_point *out);
+
+#endif

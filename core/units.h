@@ -1,0 +1,55 @@
+/* units.h — parse and format "number unit" values per physical quantity.
+ *
+ * Everything inside the core is SI. Users type and read display units:
+ * "4.14 kPa", "13 deg", "2.5 cm", "3.4 t", "56 rpm". Numbers are always
+ * parsed and printed in the C locale (a '.' decimal point), whatever
+ * LC_NUMERIC says, so presets and CSV are portable. */
+#ifndef TT_UNITS_H
+#define TT_UNITS_H
+
+#include <stddef.h>
+#include "status.h"
+
+typedef enum {
+    TT_Q_RATIO,          /* dimensionless: slip, exponent, friction coefficient (accepts "%") */
+    TT_Q_LENGTH,         /* m   (mm, cm, m, km, in, ft) */
+    TT_Q_MASS,           /* kg  (g, kg, t) */
+    TT_Q_PRESSURE,       /* Pa  (Pa, kPa, MPa, bar, psi) */
+    TT_Q_ANGLE,          /* rad (rad, deg, °) */
+    TT_Q_ANGULAR_SPEED,  /* rad/s (rad/s, rpm, deg/s) */
+    TT_Q_SPEED,          /* m/s (m/s, km/h, mm/s) */
+    TT_Q_UNIT_WEIGHT,    /* N/m^3 (N/m3, kN/m3) */
+    TT_Q_FORCE,          /* N (N, kN) */
+    TT_Q_MOMENT,         /* N·m (N*m, Nm, kN*m, kNm) */
+    TT_Q_POWER,          /* W (W, kW) */
+    TT_Q_KC,             /* Bekker k_c: N/m^(n+1) (kN/m^(n+1) accepted as "kN") */
+    TT_Q_KPHI,           /* Bekker k_phi: N/m^(n+2) (kN/m^(n+2) accepted as "kN") */
+    TT_Q_CHOICE,         /* an enumerated word (not a number) */
+    TT_Q_COUNT
+} tt_quantity;
+
+/* The SI unit's printable name for a quantity ("m", "Pa", "rad/s", "" for ratio). */
+const char *tt_unit_si_name(tt_quantity q);
+
+/* Factor that turns one `unit` of quantity q into SI (e.g. "kPa" -> 1000).
+ * Returns TT_ERR_UNIT when the unit is not one of q's. Case-sensitive
+ * where SI needs it (mm vs Mm); whitespace is not allowed inside. */
+tt_status tt_unit_factor(tt_quantity q, const char *unit, double *factor);
+
+/* Parse "number [unit]" (leading/trailing blanks allowed, unit optional: then SI)
+ * into an SI value. Rejects trailing junk, NaN, infinity, empty text.
+ * On error, if err != NULL, writes a short reason ("unknown unit 'kpa' for
+ * a pressure; use Pa, kPa, MPa, bar or psi"). */
+tt_status tt_units_parse(tt_quantity q, const char *text, double *si_value,
+                         char *err, size_t errlen);
+
+/* Format an SI value in `unit` (NULL or "" = SI) with `digits` significant
+ * digits, e.g. "4.14 kPa". C locale. Returns the length written (like snprintf). */
+int tt_units_format(char *buf, size_t len, tt_quantity q, double si_value,
+                    const char *unit, int digits);
+
+/* Format an SI value so that parsing it back gives exactly the same double
+ * ("%.17g" shortest round-trip, SI unit appended). */
+int tt_units_format_exact(char *buf, size_t len, tt_quantity q, double si_value);
+
+#endif

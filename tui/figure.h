@@ -1,0 +1,49 @@
+/* figure.h — the curves of one plot, computed from the core, independent
+ * of how they are drawn (terminal canvas in plots.c, SVG in svg.c).
+ *
+ * The figures follow the paper: slip plot = M_o and M_i versus slip ratio
+ * at the current sinkage and two other depths (Figs. 8-9); sinkage plot =
+ * M versus Z_0; torque plot = T_o, T_i versus slip. Values are stored in
+ * display units (kN*m, cm, ...) so every renderer shows the same numbers. */
+#ifndef TT_FIGURE_H
+#define TT_FIGURE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include "scenario.h"
+
+typedef enum { FIGURE_SLIP, FIGURE_SINKAGE, FIGURE_TORQUE, FIGURE_KIND_COUNT } figure_kind;
+
+#define FIGURE_MAX_SERIES 8
+#define FIGURE_MAX_POINTS 101
+
+typedef struct {
+    char label[64];            /* legend text, e.g. "M_o, Z0 = 8 cm" */
+    int style;                 /* 0.. : colour/dash index, same index = same track */
+    size_t n;
+    double x[FIGURE_MAX_POINTS];
+    double y[FIGURE_MAX_POINTS];
+    bool valid[FIGURE_MAX_POINTS]; /* false where the scenario was invalid there */
+} figure_series;
+
+typedef struct {
+    figure_kind kind;
+    char title[96];
+    char x_label[64];          /* with unit: "slip ratio σ_o" */
+    char y_label[64];          /* with unit: "moment (kN·m)" */
+    const char *x_key;         /* the swept parameter key */
+    size_t nseries;
+    figure_series series[FIGURE_MAX_SERIES];
+    size_t nmarkers;           /* current operating point, one per track curve */
+    double marker_x[FIGURE_MAX_SERIES], marker_y[FIGURE_MAX_SERIES];
+    int marker_style[FIGURE_MAX_SERIES];
+    double x_min, x_max, y_min, y_max; /* data range incl. markers (y_min <= 0 <= y_max not forced) */
+} figure;
+
+const char *figure_kind_name(figure_kind kind);    /* "slip", "sinkage", "torque" */
+bool figure_kind_parse(const char *name, figure_kind *kind);
+
+/* Compute the curves for the scenario, npoints per curve (<= FIGURE_MAX_POINTS). */
+tt_status figure_build(figure_kind kind, const tt_scenario *s, size_t npoints, figure *out);
+
+#endif
