@@ -1,0 +1,15 @@
+/* fieldcheck_report.h — extension E6 front end: read measured runs from
+ * CSV, compare with the model, print per-run table, MAPE per track and
+ * the optional calibration. Used by batch --field-check FILE. */
+#ifndef TT_FIELDCHECK_REPORT_H
+#define TT_FIELDCHECK_REPORT_H
+
+#include <stdio.h>
+#include "scenario.h"
+
+/* format: "table", "csv" or "json". Returns a sysexits.h exit status and
+ * writes errors (file:line: message) to err_stream. */
+int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const char *format,
+                          FILE *out, FILE *err_stream);
+
+#endif

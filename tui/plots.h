@@ -1,0 +1,33 @@
+/* plots.h — draw a figure (figure.h) or the top view into an ncurses
+ * window: braille on UTF-8 terminals, ASCII otherwise; axes with ticks,
+ * units, legend and the current operating point. */
+#ifndef TT_PLOTS_H
+#define TT_PLOTS_H
+
+#include <stdbool.h>
+#include <curses.h>
+#include "figure.h"
+#include "model.h"
+
+typedef enum { PLOT_VIEW_SLIP, PLOT_VIEW_SINKAGE, PLOT_VIEW_TORQUE, PLOT_VIEW_TOPVIEW, PLOT_VIEW_COUNT } plot_view;
+
+typedef struct {
+    bool utf8;   /* braille and box drawing allowed */
+    bool color;  /* colour pairs may be used (false for NO_COLOR / monochrome) */
+} plots_style;
+
+const char *plot_view_name(plot_view view);        /* "slip", "sinkage", "torque", "top" */
+bool plot_view_parse(const char *name, plot_view *view);
+
+/* Call once after start_color() (if colour is used): sets up the colour pairs plots use,
+ * starting at pair number first_pair; returns the next free pair number. */
+short plots_init_colors(short first_pair);
+
+/* Draw a precomputed figure filling the whole window. */
+void plots_draw_figure(WINDOW *win, const figure *fig, const plots_style *style);
+
+/* Top view of both tracks and the turning centre with the lateral
+ * shear-stress field shaded over each contact patch. */
+void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, const plots_style *style);
+
+#endif

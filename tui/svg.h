@@ -1,0 +1,15 @@
+/* svg.h — export a figure as a stand-alone SVG file (axes, ticks, units,
+ * legend), and as PNG through gnuplot when it is installed. */
+#ifndef TT_SVG_H
+#define TT_SVG_H
+
+#include <stddef.h>
+#include "figure.h"
+#include "status.h"
+
+/* Write atomically (temp file + rename). On error fills err. */
+tt_status svg_write_figure(const char *path, const figure *fig, char *err, size_t errlen);
+/* PNG via gnuplot; TT_ERR_UNSUPPORTED when gnuplot is not installed. */
+tt_status svg_write_png(const char *path, const figure *fig, char *err, size_t errlen);
+
+#endif
