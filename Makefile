@@ -29,7 +29,7 @@ ALL_CFLAGS = -std=c17 -D_POSIX_C_SOURCE=200809L -D_XOPEN_SOURCE=700 -D_DEFAULT_S
 PKG_CORE = gsl inih
 PKG_TUI  = ncursesw readline
 PKG_TEST = cmocka vterm
-pkgcflags = $(shell pkg-config --cflags $(1) 2>/dev/null)
+pkgcflags = $(filter-out -D_XOPEN_SOURCE=%,$(shell pkg-config --cflags $(1) 2>/dev/null))
 pkglibs   = $(shell pkg-config --libs $(1) 2>/dev/null)
 
 # Debian package of each pkg-config module; tools the tests use.

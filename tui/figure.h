@@ -17,6 +17,15 @@ typedef enum { FIGURE_SLIP, FIGURE_SINKAGE, FIGURE_TORQUE, FIGURE_KIND_COUNT } f
 #define FIGURE_MAX_SERIES 8
 #define FIGURE_MAX_POINTS 101
 
+/* How figure.c fills figure_series.style: a track part (0 outer, 1 inner,
+ * 2 a third quantity such as M_d) and a variant part (0 = the current
+ * operating conditions, 1 and 2 = the other depths of the slip plot).
+ * Renderers colour by the track part and lighten/dash by the variant. */
+#define FIGURE_STYLE_TRACKS 3
+#define FIGURE_STYLE(track, variant) ((track) + FIGURE_STYLE_TRACKS * (variant))
+#define FIGURE_STYLE_TRACK(style) ((style) % FIGURE_STYLE_TRACKS)
+#define FIGURE_STYLE_VARIANT(style) ((style) / FIGURE_STYLE_TRACKS)
+
 typedef struct {
     char label[64];            /* legend text, e.g. "M_o, Z0 = 8 cm" */
     int style;                 /* 0.. : colour/dash index, same index = same track */
