@@ -1,0 +1,330 @@
+/* units.c — "number unit" parsing and formatting per physical quantity.
+ *
+ * Numbers are read and written in the C locale whatever LC_NUMERIC says:
+ * parsing uses strtod_l with a C locale object created for the call, and
+ * formatting switches the calling thread (uselocale) to it for the one
+ * snprintf. Nothing is global, so two threads cannot disturb each other. */
+#define _GNU_SOURCE /* strtod_l */
+#include "units.h"
+
+#include <errno.h>
+#include <locale.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    const char *name;
+    double factor; /* one of these in SI */
+} unit_def;
+
+#define DEG (3.14159265358979323846 / 180.0)
+
+/* The first entry of each list is the SI unit; the order is the order the
+ * error message suggests them in. Aliases follow the names users type. */
+static const unit_def RATIO_U[] = { { "", 1.0 }, { "%", 0.01 }, { NULL, 0 } };
+static const unit_def LENGTH_U[] = { { "m", 1.0 }, { "mm", 1e-3 }, { "cm", 1e-2 }, { "km", 1e3 },
+                                     { "in", 0.0254 }, { "ft", 0.3048 }, { NULL, 0 } };
+static const unit_def MASS_U[] = { { "kg", 1.0 }, { "g", 1e-3 }, { "t", 1e3 }, { NULL, 0 } };
+static const unit_def PRESSURE_U[] = { { "Pa", 1.0 }, { "kPa", 1e3 }, { "MPa", 1e6 },
+                                       { "bar", 1e5 }, { "psi", 6894.757293168361 }, { NULL, 0 } };
+static const unit_def ANGLE_U[] = { { "rad", 1.0 }, { "deg", DEG }, { "\xC2\xB0", DEG }, { NULL, 0 } };
+static const unit_def ANGULAR_SPEED_U[] = { { "rad/s", 1.0 }, { "rpm", 2.0 * 3.14159265358979323846 / 60.0 },
+                                            { "deg/s", DEG }, { NULL, 0 } };
+static const unit_def SPEED_U[] = { { "m/s", 1.0 }, { "km/h", 1.0 / 3.6 }, { "mm/s", 1e-3 }, { NULL, 0 } };
+static const unit_def UNIT_WEIGHT_U[] = { { "N/m3", 1.0 }, { "kN/m3", 1e3 }, { "N/m^3", 1.0 },
+                                          { "kN/m^3", 1e3 }, { NULL, 0 } };
+static const unit_def FORCE_U[] = { { "N", 1.0 }, { "kN", 1e3 }, { NULL, 0 } };
+static const unit_def MOMENT_U[] = { { "N*m", 1.0 }, { "Nm", 1.0 }, { "N\xC2\xB7m", 1.0 }, { "kN*m", 1e3 },
+                                     { "kNm", 1e3 }, { "kN\xC2\xB7m", 1e3 }, { NULL, 0 } };
+static const unit_def POWER_U[] = { { "W", 1.0 }, { "kW", 1e3 }, { NULL, 0 } };
+/* Bekker moduli: the exponent depends on n, so the unit is written out
+ * symbolically; plain "N"/"kN" are accepted as shorthands. */
+static const unit_def KC_U[] = { { "N/m^(n+1)", 1.0 }, { "kN/m^(n+1)", 1e3 }, { "N", 1.0 },
+                                 { "kN", 1e3 }, { NULL, 0 } };
+static const unit_def KPHI_U[] = { { "N/m^(n+2)", 1.0 }, { "kN/m^(n+2)", 1e3 }, { "N", 1.0 },
+                                   { "kN", 1e3 }, { NULL, 0 } };
+static const unit_def NO_U[] = { { NULL, 0 } };
+
+static const unit_def *units_of(tt_quantity q)
+{
+    switch (q) {
+    case TT_Q_RATIO:         return RATIO_U;
+    case TT_Q_LENGTH:        return LENGTH_U;
+    case TT_Q_MASS:          return MASS_U;
+    case TT_Q_PRESSURE:      return PRESSURE_U;
+    case TT_Q_ANGLE:         return ANGLE_U;
+    case TT_Q_ANGULAR_SPEED: return ANGULAR_SPEED_U;
+    case TT_Q_SPEED:         return SPEED_U;
+    case TT_Q_UNIT_WEIGHT:   return UNIT_WEIGHT_U;
+    case TT_Q_FORCE:         return FORCE_U;
+    case TT_Q_MOMENT:        return MOMENT_U;
+    case TT_Q_POWER:         return POWER_U;
+    case TT_Q_KC:            return KC_U;
+    case TT_Q_KPHI:          return KPHI_U;
+    case TT_Q_CHOICE:
+    case TT_Q_COUNT:         break;
+    }
+    return NO_U;
+}
+
+static const char *quantity_name(tt_quantity q)
+{
+    switch (q) {
+    case TT_Q_RATIO:         return "ratio";
+    case TT_Q_LENGTH:        return "length";
+    case TT_Q_MASS:          return "mass";
+    case TT_Q_PRESSURE:      return "pressure";
+    case TT_Q_ANGLE:         return "angle";
+    case TT_Q_ANGULAR_SPEED: return "angular speed";
+    case TT_Q_SPEED:         return "speed";
+    case TT_Q_UNIT_WEIGHT:   return "unit weight";
+    case TT_Q_FORCE:         return "force";
+    case TT_Q_MOMENT:        return "moment";
+    case TT_Q_POWER:         return "power";
+    case TT_Q_KC:            return "Bekker k_c";
+    case TT_Q_KPHI:          return "Bekker k_phi";
+    case TT_Q_CHOICE:
+    case TT_Q_COUNT:         break;
+    }
+    return "choice";
+}
+
+const char *tt_unit_si_name(tt_quantity q)
+{
+    const unit_def *u = units_of(q);
+    return u[0].name ? u[0].name : "";
+}
+
+tt_status tt_unit_factor(tt_quantity q, const char *unit, double *factor)
+{
+    if (!unit)
+        unit = "";
+    for (const unit_def *u = units_of(q); u->name; u++) {
+        if (strcmp(u->name, unit) == 0) {
+            if (factor)
+                *factor = u->factor;
+            return TT_OK;
+        }
+    }
+    return TT_ERR_UNIT;
+}
+
+/* "Pa, kPa, MPa, bar or psi" (the distinct names, without the SI "" of a ratio). */
+static void unit_list(tt_quantity q, char *buf, size_t len)
+{
+    const unit_def *u = units_of(q);
+    size_t n = 0;
+    while (u[n].name)
+        n++;
+    buf[0] = '\0';
+    size_t used = 0;
+    for (size_t i = 0; i < n && used < len; i++) {
+        const char *name = u[i].name[0] ? u[i].name : "no unit";
+        const char *sep = i == 0 ? "" : (i + 1 == n ? " or " : ", ");
+        int w = snprintf(buf + used, len - used, "%s%s", sep, name);
+        if (w < 0)
+            break;
+        used += (size_t)w;
+    }
+}
+
+__attribute__((format(printf, 3, 4)))
+static void set_err(char *err, size_t errlen, const char *fmt, ...)
+{
+    if (!err || !errlen)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, errlen, fmt, ap);
+    va_end(ap);
+}
+
+static int is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+static int is_digit(char c) { return c >= '0' && c <= '9'; }
+
+/* Length of a plain decimal number at s ([sign] digits [. digits] [e [sign] digits]);
+ * 0 when there is none. Checked by hand so that strtod's extras (hex
+ * floats, "inf", "nan", locale digits) never get in. */
+static size_t number_span(const char *s)
+{
+    size_t i = 0, digits = 0;
+    if (s[i] == '+' || s[i] == '-')
+        i++;
+    while (is_digit(s[i])) { i++; digits++; }
+    if (s[i] == '.') {
+        i++;
+        while (is_digit(s[i])) { i++; digits++; }
+    }
+    if (digits == 0)
+        return 0;
+    if (s[i] == 'e' || s[i] == 'E') {
+        size_t j = i + 1;
+        if (s[j] == '+' || s[j] == '-')
+            j++;
+        if (is_digit(s[j])) {
+            while (is_digit(s[j]))
+                j++;
+            i = j;
+        }
+    }
+    return i;
+}
+
+static int starts_with_nonfinite(const char *s)
+{
+    if (*s == '+' || *s == '-')
+        s++;
+    return strncasecmp(s, "nan", 3) == 0 || strncasecmp(s, "inf", 3) == 0;
+}
+
+tt_status tt_units_parse(tt_quantity q, const char *text, double *si_value, char *err, size_t errlen)
+{
+    char units[160];
+    if (err && errlen)
+        err[0] = '\0';
+    if (!text)
+        text = "";
+    while (is_blank(*text))
+        text++;
+    size_t end = strlen(text);
+    while (end > 0 && is_blank(text[end - 1]))
+        end--;
+    if (end == 0) {
+        unit_list(q, units, sizeof units);
+        set_err(err, errlen, "empty value; expected a number with an optional unit (%s)", units);
+        return TT_ERR_PARSE;
+    }
+    if (end >= 256) {
+        set_err(err, errlen, "value too long (at most 255 characters)");
+        return TT_ERR_PARSE;
+    }
+    char copy[256];
+    memcpy(copy, text, end);
+    copy[end] = '\0';
+
+    if (starts_with_nonfinite(copy)) {
+        set_err(err, errlen, "'%s' is not a finite number", copy);
+        return TT_ERR_PARSE;
+    }
+    size_t span = number_span(copy);
+    if (span == 0) {
+        set_err(err, errlen, "'%s' is not a number", copy);
+        return TT_ERR_PARSE;
+    }
+    char number[256];
+    memcpy(number, copy, span);
+    number[span] = '\0';
+
+    const char *unit = copy + span;
+    while (is_blank(*unit))
+        unit++;
+    double factor;
+    if (tt_unit_factor(q, unit, &factor) != TT_OK) {
+        unit_list(q, units, sizeof units);
+        char what[64];
+        snprintf(what, sizeof what, "%s", quantity_name(q));
+        if (err && errlen)
+            snprintf(err, errlen, "unknown unit '%s' for a %s; use %s", unit, what, units);
+        return TT_ERR_UNIT;
+    }
+
+    locale_t c_locale = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
+    if (c_locale == (locale_t)0) {
+        set_err(err, errlen, "out of memory while reading '%s'", copy);
+        return TT_ERR_NO_MEMORY;
+    }
+    errno = 0;
+    char *stop = NULL;
+    double v = strtod_l(number, &stop, c_locale);
+    int range_error = errno == ERANGE;
+    freelocale(c_locale);
+    if (stop != number + span) {
+        set_err(err, errlen, "'%s' is not a number", copy);
+        return TT_ERR_PARSE;
+    }
+    /* Underflow gives 0 or a subnormal, which is a fine value; overflow is not. */
+    if (!isfinite(v) || (range_error && fabs(v) > 1.0)) {
+        set_err(err, errlen, "'%s' is too large to be a number here", copy);
+        return TT_ERR_RANGE;
+    }
+    double si = v * factor;
+    if (!isfinite(si)) {
+        set_err(err, errlen, "'%s' is too large to be a number here", copy);
+        return TT_ERR_RANGE;
+    }
+    if (si_value)
+        *si_value = si;
+    return TT_OK;
+}
+
+/* snprintf("%.*g") with the calling thread temporarily in the C locale. */
+static int format_c(char *buf, size_t len, int digits, double v)
+{
+    locale_t c_locale = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
+    locale_t old = (locale_t)0;
+    if (c_locale != (locale_t)0)
+        old = uselocale(c_locale);
+    int n = snprintf(buf, len, "%.*g", digits, v);
+    if (c_locale != (locale_t)0) {
+        uselocale(old);
+        freelocale(c_locale);
+    }
+    return n;
+}
+
+static int append_unit(char *buf, size_t len, int n, const char *unit)
+{
+    if (n < 0 || !unit || !unit[0])
+        return n;
+    size_t used = (size_t)n < len ? (size_t)n : (len ? len - 1 : 0);
+    /* ISO 80000: a space before every unit ("45 %") except the degree sign. */
+    const char *sep = strcmp(unit, "\xC2\xB0") == 0 ? "" : " ";
+    int w = snprintf(len ? buf + used : NULL, len ? len - used : 0, "%s%s", sep, unit);
+    return w < 0 ? w : n + w;
+}
+
+int tt_units_format(char *buf, size_t len, tt_quantity q, double si_value, const char *unit, int digits)
+{
+    double factor = 1.0;
+    if (unit && unit[0] && tt_unit_factor(q, unit, &factor) != TT_OK)
+        unit = NULL, factor = 1.0;
+    if (!unit || !unit[0])
+        unit = tt_unit_si_name(q);
+    if (!isfinite(si_value))
+        return snprintf(buf, len, "n/a");
+    if (digits < 1)
+        digits = 1;
+    if (digits > 17)
+        digits = 17;
+    double v = si_value / factor;
+    if (v == 0.0)
+        v = 0.0; /* no "-0" */
+    int n = format_c(buf, len, digits, v);
+    return append_unit(buf, len, n, unit);
+}
+
+int tt_units_format_exact(char *buf, size_t len, tt_quantity q, double si_value)
+{
+    if (!isfinite(si_value))
+        return snprintf(buf, len, "n/a");
+    char tmp[64];
+    /* The shortest of 15, 16, 17 digits that reads back as the same double:
+     * "0.45", not "0.45000000000000001". */
+    for (int digits = 15; digits <= 17; digits++) {
+        format_c(tmp, sizeof tmp, digits, si_value);
+        locale_t c_locale = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
+        if (c_locale == (locale_t)0)
+            break;
+        double back = strtod_l(tmp, NULL, c_locale);
+        freelocale(c_locale);
+        if (back == si_value)
+            break;
+    }
+    if (strcmp(tmp, "-0") == 0)
+        snprintf(tmp, sizeof tmp, "0");
+    int n = snprintf(buf, len, "%s", tmp);
+    return append_unit(buf, len, n, tt_unit_si_name(q));
+}
