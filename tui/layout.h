@@ -1,0 +1,30 @@
+/* layout.h — where each panel goes for a given terminal size. Pure
+ * arithmetic (no curses) so it can be unit tested at every size.
+ *
+ *   row 0            title bar (preset, modified marker, mode)
+ *   rows 1..h-4      parameters | results over plot
+ *   row h-3          hint of the selected field
+ *   row h-2          status line / command line
+ *   row h-1          key bar
+ *
+ * Wide terminals get hints inside the parameter panel and a larger plot. */
+#ifndef TT_LAYOUT_H
+#define TT_LAYOUT_H
+
+#include <stdbool.h>
+
+#define LAYOUT_MIN_COLS 80
+#define LAYOUT_MIN_LINES 24
+
+typedef struct { int y, x, h, w; } layout_rect;
+
+typedef struct {
+    bool too_small;           /* below LAYOUT_MIN_COLS x LAYOUT_MIN_LINES */
+    int lines, cols;
+    layout_rect title, params, results, plot, hint, status, keybar;
+    bool inline_hints;        /* parameter rows have room for the short hint */
+} layout;
+
+void layout_compute(int lines, int cols, layout *out);
+
+#endif

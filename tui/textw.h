@@ -1,0 +1,25 @@
+/* textw.h — display text helpers: UTF-8 column counting and an ASCII
+ * fallback for terminals whose locale is not UTF-8.
+ *
+ * The core's labels, symbols and units contain a few non-ASCII glyphs
+ * (φ, γ_s, σ_o, ω, ·, ≤, °). On a UTF-8 terminal they are shown as is; on
+ * any other terminal they are transliterated ("phi", "<=") so nothing is
+ * shown as mojibake. Pure functions: no curses. */
+#ifndef TT_TEXTW_H
+#define TT_TEXTW_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+/* Number of terminal columns of a UTF-8 string (every code point is one
+ * column: the program's own texts contain no wide or combining glyphs). */
+int textw_width(const char *s);
+
+/* Byte length of the longest prefix of s that fits in `cols` columns. */
+size_t textw_prefix_bytes(const char *s, int cols);
+
+/* Copy s into out (size outlen), transliterated to ASCII unless utf8 is
+ * true. Always NUL-terminates. Returns out. */
+char *textw_render(const char *s, bool utf8, char *out, size_t outlen);
+
+#endif
