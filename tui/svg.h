@@ -4,12 +4,16 @@
 #define TT_SVG_H
 
 #include <stddef.h>
+#include <stdio.h>
 #include "figure.h"
 #include "status.h"
 
 /* Write atomically (temp file + rename). On error fills err. */
 tt_status svg_write_figure(const char *path, const figure *fig, char *err, size_t errlen);
-/* PNG via gnuplot; TT_ERR_UNSUPPORTED when gnuplot is not installed. */
+/* The SVG document itself, to any stream (svg_write_figure wraps it in
+ * an atomic file). TT_ERR_INVALID when the figure has nothing to draw. */
+tt_status svg_render_figure(FILE *out, const figure *fig, char *err, size_t errlen);
+/* PNG via gnuplot ($TRACKTURN_GNUPLOT, else gnuplot on PATH), also atomic; TT_ERR_UNSUPPORTED when gnuplot is not installed. */
 tt_status svg_write_png(const char *path, const figure *fig, char *err, size_t errlen);
 
 #endif
