@@ -1,0 +1,426 @@
+/* equilibrium.c — extension E4: Wong's full steady-state equilibrium of a
+ * skid-steered vehicle ("predicted" kinematics). Not the paper's model:
+ * the paper imposes measured slip and skid and puts the turning centre
+ * level with the vehicle centre (s0 = 0).
+ *
+ * Unknowns: the ground speeds V_o, V_i of the track centre lines and the
+ * fore-aft offset s0 of the turning centre (patch coordinate y = s0).
+ * Inputs: the sprocket speeds, hence the belt speeds U_o, U_i (14)-(15).
+ * Equations (derived in docs/extensions.md, all in a LEFT turn; a right
+ * turn is its mirror image and is solved as such):
+ *
+ *  (E4.1) lateral:      Fx_o + Fx_i + Fb_o + Fb_i + m w^2 R_s = 0
+ *  (E4.2) longitudinal: Fy_o + Fy_i - R_o sg(V_o) - R_i sg(V_i) - m w^2 s0 = 0
+ *  (E4.3) yaw about C:  B/2 (Fy_o - Fy_i) + Ml_o + Ml_i - Mx_o - Mx_i
+ *                       - Md_o - Md_i - B/2 R_o sg(V_o) + B/2 R_i sg(V_i) = 0
+ *
+ * with w = (V_o - V_i)/B (17), w R_s = (V_o + V_i)/2 (16), the shear
+ * integrals Fx, Fy, Mx = integral of y tau_x, Ml = integral of x tau_y of
+ * core/patch.c, the bulldozing reaction on the side faces (18) with the
+ * sliding direction changing at y = s0: Fb = -2 a F_p, Md = F_p (L^2/4 - a^2),
+ * a = s0 clipped to the patch, and the motion resistance R (E1/E2)
+ * opposing each track's travel. The centrifugal terms are present only when
+ * model.centrifugal is on.
+ *
+ * GSL's hybrid (Powell dog-leg) solver works on scaled unknowns
+ * (V/U_ref, s0/L) and scaled balances (forces / shear capacity tau b L,
+ * the moment / (capacity B/2)). The patch integrals are computed with a
+ * tight tolerance so that the finite-difference Jacobian is clean and the
+ * residual can be driven below 1e-9 relative. */
+#include "equilibrium.h"
+
+#include <math.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_multiroots.h>
+#include <gsl/gsl_roots.h>
+#include <gsl/gsl_vector.h>
+
+#include "bekker.h"
+#include "bulldoze.h"
+#include "patch.h"
+#include "shear.h"
+
+#define EQ_G 9.80665
+#define EQ_PATCH_TOL 1e-10        /* patch accuracy inside the solver */
+#define EQ_RESIDUAL_ACCEPT 1e-8   /* issue 6: residuals <= 1e-8 relative */
+#define EQ_MAX_ITER 80
+#define EQ_SIGN_EPS 1e-3          /* smoothing of sg(V), relative to U_ref */
+
+typedef struct {
+    const tt_scenario *s;
+    double U_o, U_i;        /* belt speeds (14)-(15), left-turn frame */
+    double U_ref;           /* |U_o|: speed scale */
+    double W_j, p;          /* normal load and pressure per track */
+    double cap;             /* shear capacity tau_max b L of one track: force scale */
+    double tol;             /* patch tolerance */
+    tt_status patch_status; /* worst patch status seen at the last evaluation */
+    size_t evaluations;
+} eq_ctx;
+
+/* The terms of the three balances at one trial point. */
+typedef struct {
+    double f[3];            /* residuals, N and N*m */
+    double mag[3];          /* sum of |terms| of each balance (relative residual) */
+    double slip_o, slip_i;
+    tt_status status;
+} eq_terms;
+
+/* smooth sign: a motion resistance opposes the track's travel; smoothed
+ * over EQ_SIGN_EPS*U_ref so the residual stays continuous when a track
+ * (the braked inner one) barely moves over ground. */
+static double smooth_sign(const eq_ctx *c, double v)
+{
+    const double e = EQ_SIGN_EPS * c->U_ref;
+    return v / sqrt(v * v + e * e);
+}
+
+/* Inner-track slip per (13) as the program reports it: 1 when locked,
+ * skid 1 - U/V when driven forward slower than it travels, slip 1 - V/U
+ * when driven in reverse. */
+static double inner_slip(int mode, double U_i, double V_i)
+{
+    if (mode == TT_MODE_BRAKE || U_i == 0.0)
+        return 1.0;
+    if (U_i < 0.0)
+        return 1.0 - V_i / U_i;
+    return V_i != 0.0 ? 1.0 - U_i / V_i : 1.0;
+}
+
+/* Slip magnitude for E3 and Kitano-Jyozaki, kept in [0, 1]. */
+static double slip_magnitude(double slip)
+{
+    double a = fabs(slip);
+    return (a <= 1.0) ? a : 1.0;
+}
+
+static tt_status track_terms(const eq_ctx *c, bool inner, double U, double V, double w,
+                             double s0, double slip, tt_patch_result *pr, double *Fp,
+                             double *R)
+{
+    const tt_scenario *s = c->s;
+    const double sl = slip_magnitude(slip);
+    double z0 = 0.0;
+    tt_status st = tt_track_sinkage(s, inner, sl, &z0);
+    if (st != TT_OK)
+        return st;
+    *Fp = tt_bulldoze_force(s->soil.unit_weight, s->soil.cohesion, s->soil.friction_angle, z0);
+    *R = 0.0;
+    if (s->model.motion_resistance)       /* E1: compaction (E2) + running gear */
+        *R = tt_bekker_compaction_resistance(&s->soil, s->vehicle.track_width, z0, sl)
+           + s->model.running_gear_coefficient * c->W_j;
+
+    tt_patch_input in = {0};
+    in.length = s->vehicle.track_length;
+    in.width = s->vehicle.track_width;
+    in.belt_speed = U;
+    in.ground_speed = V;
+    in.yaw_rate = w;
+    in.offset = s0;
+    in.shear_law = s->model.shear_law;
+    tt_shear_strength(s, c->p, sl, &in.tau_max, &in.tau_max_long);
+    in.shear_modulus = s->soil.shear_modulus;
+    in.tolerance = c->tol;
+    return tt_patch_integrate(&in, pr);
+}
+
+/* Evaluate the balances (E4.1)-(E4.3) at (V_o, V_i, s0). */
+static void balances(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
+{
+    const tt_scenario *s = c->s;
+    const double B = s->vehicle.tread, L = s->vehicle.track_length;
+    const double w = (V_o - V_i) / B;              /* (17) */
+    const double wRs = 0.5 * (V_o + V_i);          /* w R_s from (16), no division */
+    const double m = s->vehicle.mass;
+    tt_patch_result po, pi;
+    double Fp_o, Fp_i, R_o, R_i;
+
+    t->slip_o = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;   /* (12) */
+    t->slip_i = inner_slip(s->turn.mode, c->U_i, V_i);
+    t->status = track_terms(c, false, c->U_o, V_o, w, s0, t->slip_o, &po, &Fp_o, &R_o);
+    tt_status st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, &pi, &Fp_i, &R_i);
+    if (st != TT_OK && (t->status == TT_OK || t->status == TT_ERR_ACCURACY))
+        t->status = st;
+    c->evaluations += po.evaluations + pi.evaluations;
+
+    /* signed moment of the lateral forces about each track centre:
+     * patch.c reports M_T = sg(w) * integral(y tau_x) >= 0 */
+    const double sgw = (w < 0.0) ? -1.0 : 1.0;
+    const double Mx_o = sgw * po.MT, Mx_i = sgw * pi.MT;
+
+    /* bulldozing (18) with the sliding direction changing at y = s0 */
+    const double a = fmax(-0.5 * L, fmin(0.5 * L, s0));
+    const double Fb = -2.0 * a * (Fp_o + Fp_i) * sgw;
+    const double Md = (Fp_o + Fp_i) * (0.25 * L * L - a * a) * sgw;
+
+    const double cf = s->model.centrifugal ? 1.0 : 0.0;
+    const double Cx = cf * m * w * wRs;            /* m w^2 R_s, outwards */
+    const double Cy = -cf * m * w * w * s0;        /* longitudinal part of m w^2 (C - O) */
+    const double Ro = R_o * smooth_sign(c, V_o), Ri = R_i * smooth_sign(c, V_i);
+
+    t->f[0] = po.Fx + pi.Fx + Fb + Cx;                                        /* (E4.1) */
+    t->mag[0] = fabs(po.Fx) + fabs(pi.Fx) + fabs(Fb) + fabs(Cx);
+    t->f[1] = po.Fy + pi.Fy - Ro - Ri + Cy;                                   /* (E4.2) */
+    t->mag[1] = fabs(po.Fy) + fabs(pi.Fy) + fabs(Ro) + fabs(Ri) + fabs(Cy);
+    const double hB = 0.5 * B;
+    t->f[2] = hB * (po.Fy - pi.Fy) + po.Mlong + pi.Mlong - Mx_o - Mx_i - Md
+            - hB * Ro + hB * Ri;                                              /* (E4.3) */
+    t->mag[2] = hB * (fabs(po.Fy) + fabs(pi.Fy)) + fabs(po.Mlong) + fabs(pi.Mlong)
+              + fabs(Mx_o) + fabs(Mx_i) + fabs(Md) + hB * (fabs(Ro) + fabs(Ri));
+}
+
+/* Relative residual: each balance against the size of its own terms (with
+ * a floor of 1e-3 of the shear capacity, so a balance of near-zero forces,
+ * such as the lateral one of a pivot turn, is not divided by ~0). */
+static double relative_residual(const eq_ctx *c, const eq_terms *t)
+{
+    const double hB = 0.5 * c->s->vehicle.tread;
+    const double floor_[3] = {1e-3 * c->cap, 1e-3 * c->cap, 1e-3 * c->cap * hB};
+    double worst = 0.0;
+    for (int k = 0; k < 3; k++)
+        worst = fmax(worst, fabs(t->f[k]) / fmax(t->mag[k], floor_[k]));
+    return worst;
+}
+
+static int gsl_balances(const gsl_vector *x, void *params, gsl_vector *f)
+{
+    eq_ctx *c = params;
+    const double L = c->s->vehicle.track_length, hB = 0.5 * c->s->vehicle.tread;
+    eq_terms t;
+    balances(c, c->U_ref * gsl_vector_get(x, 0), c->U_ref * gsl_vector_get(x, 1),
+             L * gsl_vector_get(x, 2), &t);
+    if (t.status != TT_OK && t.status != TT_ERR_ACCURACY)
+        return GSL_EBADFUNC;
+    gsl_vector_set(f, 0, t.f[0] / c->cap);
+    gsl_vector_set(f, 1, t.f[1] / c->cap);
+    gsl_vector_set(f, 2, t.f[2] / (c->cap * hB));
+    for (int k = 0; k < 3; k++)
+        if (!isfinite(gsl_vector_get(f, (size_t)k)))
+            return GSL_EBADFUNC;
+    return GSL_SUCCESS;
+}
+
+/* One hybrid-solver run from (V_o, V_i, s0). Returns true on convergence. */
+static bool solve_from(eq_ctx *c, double V_o, double V_i, double s0, double out[3],
+                       unsigned *iterations)
+{
+    gsl_multiroot_function F = {.f = gsl_balances, .n = 3, .params = c};
+    gsl_vector *x = gsl_vector_alloc(3);
+    gsl_multiroot_fsolver *solver = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, 3);
+    bool ok = false;
+    if (!x || !solver)
+        goto done;
+    gsl_vector_set(x, 0, V_o / c->U_ref);
+    gsl_vector_set(x, 1, V_i / c->U_ref);
+    gsl_vector_set(x, 2, s0 / c->s->vehicle.track_length);
+    if (gsl_multiroot_fsolver_set(solver, &F, x) != GSL_SUCCESS)
+        goto done;
+    for (unsigned it = 1; it <= EQ_MAX_ITER; it++) {
+        int st = gsl_multiroot_fsolver_iterate(solver);
+        *iterations = it;
+        /* scaled residuals below ~1e-11 are below the relative goal for any
+         * balance whose terms are >= 1e-3 of the capacity */
+        if (gsl_multiroot_test_residual(solver->f, 1e-12) == GSL_SUCCESS) {
+            ok = true;
+            break;
+        }
+        if (st != GSL_SUCCESS)
+            break;
+    }
+    if (ok || gsl_multiroot_test_residual(solver->f, 1e-10) == GSL_SUCCESS) {
+        out[0] = c->U_ref * gsl_vector_get(solver->x, 0);
+        out[1] = c->U_ref * gsl_vector_get(solver->x, 1);
+        out[2] = c->s->vehicle.track_length * gsl_vector_get(solver->x, 2);
+        ok = true;
+    }
+done:
+    gsl_multiroot_fsolver_free(solver);
+    gsl_vector_free(x);
+    return ok;
+}
+
+/* ---- straight running: V_o = V_i = V, s0 = 0, one equation ---------------- */
+
+static double straight_balance(double V, void *params)
+{
+    eq_ctx *c = params;
+    eq_terms t;
+    balances(c, V, V, 0.0, &t);
+    return t.f[1] / c->cap;
+}
+
+static bool solve_straight(eq_ctx *c, double *V)
+{
+    /* thrust minus resistance is largest at full slip (V -> 0) and <= 0 at
+     * zero slip (V = U): bracket the root in (0, U] */
+    const double U = c->U_o;
+    double lo = 1e-9 * U, hi = U;
+    double flo = straight_balance(lo, c), fhi = straight_balance(hi, c);
+    if (!(flo > 0.0))
+        return false;
+    if (fhi >= 0.0) {           /* no resistance: no slip at all */
+        *V = hi;
+        return true;
+    }
+    gsl_function F = {.function = straight_balance, .params = c};
+    gsl_root_fsolver *r = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    if (!r)
+        return false;
+    gsl_root_fsolver_set(r, &F, lo, hi);
+    bool ok = false;
+    for (int it = 0; it < 200; it++) {
+        gsl_root_fsolver_iterate(r);
+        lo = gsl_root_fsolver_x_lower(r);
+        hi = gsl_root_fsolver_x_upper(r);
+        if (gsl_root_test_interval(lo, hi, 0.0, 1e-14) == GSL_SUCCESS) {
+            ok = true;
+            break;
+        }
+    }
+    *V = gsl_root_fsolver_root(r);
+    gsl_root_fsolver_free(r);
+    return ok;
+}
+
+/* ---- driver ------------------------------------------------------------------ */
+
+static tt_status no_solution(char *err, size_t errlen, const char *why)
+{
+    if (err && errlen)
+        snprintf(err, errlen, "the vehicle cannot turn here: %s", why);
+    return TT_ERR_NO_SOLUTION;
+}
+
+static void fill_state(const eq_ctx *c, double V_o, double V_i, tt_equilibrium *eq)
+{
+    const tt_scenario *s = c->s;
+    const double B = s->vehicle.tread;
+    const double sign = (s->turn.direction == TT_DIR_RIGHT) ? -1.0 : 1.0;
+    tt_kinematics_state *k = &eq->kin;
+    memset(k, 0, sizeof *k);
+    k->outer.belt_speed = c->U_o;
+    k->outer.ground_speed = V_o;
+    k->outer.slip = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;     /* (12) */
+    k->inner.belt_speed = c->U_i;
+    k->inner.ground_speed = V_i;
+    k->inner.slip = inner_slip(s->turn.mode, c->U_i, V_i);       /* (13) */
+    k->centre_speed = 0.5 * (V_o + V_i);
+    k->yaw_rate = sign * (V_o - V_i) / B;                         /* (17) */
+    k->straight = (V_o == V_i);
+    k->turning_radius = k->straight ? 0.0 : 0.5 * B * (V_o + V_i) / (V_o - V_i); /* (16) */
+}
+
+tt_status tt_equilibrium_solve(const tt_scenario *s, tt_equilibrium *eq, char *err, size_t errlen)
+{
+    if (!s || !eq)
+        return TT_ERR_INVALID;
+    memset(eq, 0, sizeof *eq);
+    if (err && errlen)
+        err[0] = '\0';
+
+    eq_ctx c = {.s = s};
+    const double r = s->vehicle.sprocket_radius;
+    const double om_o = s->turn.sprocket_speed_outer;
+    double om_i;
+    switch (s->turn.mode) {
+    case TT_MODE_BRAKE:    om_i = 0.0; break;           /* locked inner sprocket */
+    case TT_MODE_PIVOT:    om_i = -om_o; break;         /* counter-rotation */
+    case TT_MODE_STRAIGHT: om_i = om_o; break;
+    case TT_MODE_GENERAL:  om_i = s->turn.sprocket_speed_inner; break;
+    default:
+        if (err && errlen)
+            snprintf(err, errlen, "turn.mode: unknown turning mode");
+        return TT_ERR_INVALID;
+    }
+    c.U_o = r * om_o;                                   /* (14) */
+    c.U_i = r * om_i;                                   /* (15) */
+    c.U_ref = fabs(c.U_o);
+    if (!(c.U_o > 0.0)) {
+        if (err && errlen)
+            snprintf(err, errlen, "turn.sprocket_speed_outer must be > 0 to predict a turn");
+        return TT_ERR_INVALID;
+    }
+    if (!(c.U_o >= c.U_i))
+        return no_solution(err, errlen, "the inner sprocket turns faster than the outer one");
+    c.W_j = 0.5 * s->vehicle.mass * EQ_G;               /* no load transfer (paper) */
+    c.p = c.W_j / (s->vehicle.track_width * s->vehicle.track_length);
+    double tl, tlong;
+    tt_shear_strength(s, c.p, 1.0, &tl, &tlong);
+    c.cap = fmax(tl, tlong) * s->vehicle.track_width * s->vehicle.track_length;
+    c.tol = fmin(EQ_PATCH_TOL, s->model.tolerance > 0 ? s->model.tolerance : EQ_PATCH_TOL);
+    if (!(c.cap > 0.0))
+        return no_solution(err, errlen, "the soil has no shear strength");
+
+    eq_terms t;
+    if (s->turn.mode == TT_MODE_STRAIGHT || c.U_i == c.U_o) {
+        double V = 0.0;
+        if (!solve_straight(&c, &V))
+            return no_solution(err, errlen,
+                               "the soil cannot give the thrust that the motion resistance needs");
+        balances(&c, V, V, 0.0, &t);
+        fill_state(&c, V, V, eq);
+        eq->offset_s0 = 0.0;
+        eq->residual = relative_residual(&c, &t);
+        eq->iterations = 1;
+        return TT_OK;
+    }
+
+    /* Starting points: the paper-mode operating point of the inputs first
+     * (the user's slip/skid is usually near the truth, and it keeps sweeps
+     * on one branch), then a few generic slips. */
+    double starts[5][3];
+    int nstarts = 0;
+    tt_kinematics_state k0;
+    if (tt_kinematics_solve(s, &k0, NULL, 0) == TT_OK && k0.outer.ground_speed > k0.inner.ground_speed) {
+        starts[nstarts][0] = k0.outer.ground_speed;
+        starts[nstarts][1] = k0.inner.ground_speed;
+        starts[nstarts][2] = 0.0;
+        nstarts++;
+    }
+    const double generic[3] = {0.2, 0.45, 0.7};
+    for (int g = 0; g < 3; g++) {
+        double so = generic[g];
+        starts[nstarts][0] = c.U_o * (1.0 - so);
+        starts[nstarts][1] = (c.U_i < 0.0) ? c.U_i * (1.0 - so)
+                            : (c.U_i > 0.0 ? c.U_i / (1.0 - 0.5 * so) : 0.05 * c.U_o);
+        starts[nstarts][2] = 0.0;
+        nstarts++;
+    }
+
+    double x[3] = {0};
+    bool found = false;
+    unsigned iters = 0, total = 0;
+    for (int k = 0; k < nstarts && !found; k++) {
+        found = solve_from(&c, starts[k][0], starts[k][1], starts[k][2], x, &iters);
+        total += iters;
+    }
+    if (!found)
+        return no_solution(err, errlen,
+                           "no steady turn satisfies the force and moment balances "
+                           "(the soil cannot give the thrust this turn needs)");
+    balances(&c, x[0], x[1], x[2], &t);
+    eq->residual = relative_residual(&c, &t);
+    eq->iterations = total;
+    eq->offset_s0 = x[2];
+    fill_state(&c, x[0], x[1], eq);
+
+    const double L = s->vehicle.track_length;
+    if (!(x[0] > x[1]))
+        return no_solution(err, errlen, "the balances only close with the vehicle turning "
+                                        "away from the slower track");
+    if (!(x[0] > 0.0))
+        return no_solution(err, errlen, "the outer track would have to slip 100 % "
+                                        "(the soil cannot give the thrust this turn needs)");
+    if (!(fabs(x[2]) < 0.5 * L))
+        return no_solution(err, errlen, "the turning centre would lie beyond the track ends "
+                                        "(the vehicle slides out sideways)");
+    if (!(eq->residual <= EQ_RESIDUAL_ACCEPT)) {
+        if (err && errlen)
+            snprintf(err, errlen, "steady turn found only to a relative residual of %.2g", eq->residual);
+        return TT_ERR_ACCURACY;
+    }
+    return TT_OK;
+}
