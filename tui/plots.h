@@ -30,4 +30,10 @@ void plots_draw_figure(WINDOW *win, const figure *fig, const plots_style *style)
  * shear-stress field shaded over each contact patch. */
 void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, const plots_style *style);
 
+/* The same drawings onto a canvas (canvas.h) of any size, without curses:
+ * what the two functions above copy into the window; used by the tests. */
+#include "canvas.h"
+void plots_render_figure(canvas *cv, const figure *fig);
+void plots_render_topview(canvas *cv, const tt_scenario *s, const tt_result *r);
+
 #endif

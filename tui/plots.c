@@ -1,0 +1,532 @@
+/* plots.c — figures and the top view drawn into an ncurses window
+ * (plots.h). Everything is first drawn on a canvas (canvas.h: braille or
+ * ASCII, testable without a terminal), then copied cell by cell into the
+ * window with the colour pair of each cell. */
+#include "plots.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "canvas.h"
+#include "patch.h"
+
+/* ---- colours ------------------------------------------------------------ */
+
+/* Canvas colour indices. 0..8 are series styles (figure.h FIGURE_STYLE),
+ * the rest fixed roles. */
+enum {
+    COL_AXIS = 9,
+    COL_MARK = 10,     /* operating-point guide line */
+    COL_POS = 11,      /* top view: tau_x towards +X (away from O) */
+    COL_NEG = 12,      /* top view: tau_x towards -X (towards O) */
+    COL_TITLE = 13,
+    COL_COUNT = 14
+};
+
+/* Colour of each index: outer tracks warm, inner tracks cool, M_d yellow;
+ * the other depths of the slip plot get their own hue and a dash. */
+static const short col_fg[COL_COUNT] = {
+    COLOR_RED, COLOR_CYAN, COLOR_YELLOW,       /* current conditions */
+    COLOR_MAGENTA, COLOR_BLUE, COLOR_YELLOW,   /* variant 1 */
+    COLOR_RED, COLOR_CYAN, COLOR_YELLOW,       /* variant 2 (dotted) */
+    COLOR_WHITE, COLOR_WHITE, COLOR_RED, COLOR_BLUE, COLOR_WHITE
+};
+
+/* The only state of this module: where our colour pairs start (0 = none
+ * set up, draw without colour). It is set once at start-up. */
+static short pair_base;
+
+short plots_init_colors(short first_pair)
+{
+    if (first_pair <= 0 || !has_colors())
+        return first_pair;
+    short bg = use_default_colors() == OK ? -1 : COLOR_BLACK;
+    for (short i = 0; i < COL_COUNT; i++)
+        init_pair((short)(first_pair + i), col_fg[i], bg);
+    pair_base = first_pair;
+    return (short)(first_pair + COL_COUNT);
+}
+
+static const char *const view_names[PLOT_VIEW_COUNT] = { "slip", "sinkage", "torque", "top" };
+
+const char *plot_view_name(plot_view view)
+{
+    if ((int)view < 0 || view >= PLOT_VIEW_COUNT)
+        return "?";
+    return view_names[view];
+}
+
+bool plot_view_parse(const char *name, plot_view *view)
+{
+    if (!name)
+        return false;
+    for (int v = 0; v < PLOT_VIEW_COUNT; v++) {
+        if (strcmp(name, view_names[v]) == 0 || (v == PLOT_VIEW_TOPVIEW && strcmp(name, "topview") == 0)) {
+            if (view)
+                *view = (plot_view)v;
+            return true;
+        }
+    }
+    return false;
+}
+
+/* Copy the canvas into the window. */
+static void blit(WINDOW *win, const canvas *cv, const plots_style *st)
+{
+    bool color = st->color && pair_base > 0;
+    for (int row = 0; row < cv->h; row++) {
+        wmove(win, row, 0);
+        for (int col = 0; col < cv->w; col++) {
+            char cell[5];
+            int ci;
+            canvas_cell(cv, col, row, cell, &ci);
+            attr_t a = A_NORMAL;
+            if (ci == COL_TITLE || (ci >= 0 && ci < 3))
+                a |= A_BOLD;
+            if (color && ci >= 0 && ci < COL_COUNT)
+                a |= (attr_t)COLOR_PAIR(pair_base + ci);
+            if (ci == COL_MARK && !color)
+                a |= A_DIM;
+            wattrset(win, (int)a);
+            /* the last cell of the window: waddstr would wrap, which is harmless here */
+            waddstr(win, cell);
+        }
+    }
+    wattrset(win, A_NORMAL);
+}
+
+/* ---- axes --------------------------------------------------------------- */
+
+typedef struct {
+    double lo, hi, step;  /* axis range, a whole number of steps */
+    int decimals;         /* for the tick labels */
+} axis_scale;
+
+/* 1, 2 or 5 times a power of ten, near span/target. */
+static double nice_step(double span, int target)
+{
+    if (target < 1)
+        target = 1;
+    double raw = span / target;
+    double p = pow(10.0, floor(log10(raw)));
+    double m = raw / p;
+    double nice = m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10;
+    return nice * p;
+}
+
+static axis_scale make_scale(double lo, double hi, int target)
+{
+    axis_scale a;
+    if (!(hi > lo)) { lo -= 0.5; hi += 0.5; }
+    a.step = nice_step(hi - lo, target);
+    a.lo = floor(lo / a.step + 1e-9) * a.step;
+    a.hi = ceil(hi / a.step - 1e-9) * a.step;
+    if (a.hi <= a.lo)
+        a.hi = a.lo + a.step;
+    int d = (int)-floor(log10(a.step) + 1e-9);
+    a.decimals = d < 0 ? 0 : d > 6 ? 6 : d;
+    return a;
+}
+
+static void tick_text(char *buf, size_t len, const axis_scale *a, double v)
+{
+    if (fabs(v) < a->step * 1e-6)
+        v = 0.0;                 /* no "-0" */
+    snprintf(buf, len, "%.*f", a->decimals, v);
+}
+
+/* Sub-pixel of a value on an axis of n sub-pixels (flip: 0 at the top). */
+static int to_px(const axis_scale *a, double v, int n, bool flip)
+{
+    double t = (v - a->lo) / (a->hi - a->lo);
+    double p = t * (n - 1);
+    if (flip)
+        p = (n - 1) - p;
+    if (p < -1e4) p = -1e4;
+    if (p > 1e4) p = 1e4;
+    return (int)lround(p);
+}
+
+/* ---- legend ------------------------------------------------------------- */
+
+/* Lay the legend entries out in rows of width w; draw when draw is true.
+ * Returns the rows needed. */
+static int legend_layout(canvas *cv, const figure *fig, int row0, int w, bool draw, bool utf8)
+{
+    int row = 0, col = 0;
+    size_t n = fig->nseries + (fig->nmarkers ? 1 : 0);
+    for (size_t k = 0; k < n; k++) {
+        const char *label = k < fig->nseries ? fig->series[k].label : "operating point";
+        int style = k < fig->nseries ? fig->series[k].style : COL_AXIS;
+        int need = 2 + canvas_text_width(label);
+        if (col > 0 && col + 2 + need > w) {
+            row++;
+            col = 0;
+        } else if (col > 0) {
+            col += 2;
+        }
+        if (draw) {
+            uint32_t glyph = k < fig->nseries ? (utf8 ? 0x2501 : (uint32_t)"*o+x#%@&"[style % 8]) : 0x25CF;
+            canvas_put(cv, col, row0 + row, glyph, style);
+            canvas_text(cv, col + 2, row0 + row, label, -1);
+        }
+        col += need;
+    }
+    return n ? row + 1 : 0;
+}
+
+/* Draw a dash pattern: variant 0 solid, 1 dashed, 2 dotted (by point). */
+static bool dash_on(int variant, size_t i)
+{
+    switch (variant) {
+    case 0: return true;
+    case 1: return (i / 3) % 2 == 0;
+    default: return i % 3 == 0;
+    }
+}
+
+void plots_render_figure(canvas *cv, const figure *fig)
+{
+    const int W = cv->w, H = cv->h;
+    bool utf8 = cv->utf8;
+
+    /* Rows from the top: title, y label; from the bottom: legend, x label,
+     * x tick labels, x axis. What is left is the plot area. */
+    int legend_rows = legend_layout(cv, fig, 0, W, false, utf8);
+    int top = 2, bottom = 3 + legend_rows;
+    if (H - top - bottom < 4 && legend_rows > 1) { legend_rows = 1; bottom = 3 + 1; }
+    if (H - top - bottom < 4) { top = 1; }            /* the title goes */
+    if (H - top - bottom < 3) { legend_rows = 0; bottom = 3; }
+    int ph = H - top - bottom;
+    if (ph < 2 || W < 20) {
+        canvas_text(cv, 0, 0, "(enlarge for the plot)", COL_TITLE);
+        return;
+    }
+
+    if (top == 2)
+        canvas_text(cv, 0, 0, fig->title, COL_TITLE);
+    canvas_text(cv, 0, top - 1, fig->y_label, -1);
+
+    axis_scale ys = make_scale(fig->y_min, fig->y_max, ph / 2 > 1 ? ph / 2 : 2);
+    /* Margin: the widest y tick label. */
+    int ml = 1;
+    char buf[32];
+    for (double v = ys.lo; v <= ys.hi + ys.step * 0.5; v += ys.step) {
+        tick_text(buf, sizeof buf, &ys, v);
+        int lw = (int)strlen(buf);
+        if (lw > ml) ml = lw;
+    }
+    int pw = W - ml - 2;              /* plot cells right of the axis column */
+    if (pw < 8) {
+        canvas_text(cv, 0, top, "(enlarge for the plot)", COL_TITLE);
+        return;
+    }
+    axis_scale xs = make_scale(fig->x_min, fig->x_max, pw / 8 > 1 ? pw / 8 : 2);
+    int ax = ml;                      /* axis column */
+    int ay = top + ph;                /* axis row */
+    int ppc = canvas_px_per_col(cv), ppr = canvas_px_per_row(cv);
+    int PW = pw * ppc, PH = ph * ppr;
+    int px0 = (ax + 1) * ppc, py0 = top * ppr;
+
+    /* axes and ticks */
+    for (int r = top; r < ay; r++)
+        canvas_put(cv, ax, r, 0x2502, COL_AXIS);
+    canvas_put(cv, ax, ay, 0x2514, COL_AXIS);
+    for (int col = ax + 1; col < W; col++)
+        canvas_put(cv, col, ay, 0x2500, COL_AXIS);
+    int last_row = -10;
+    for (double v = ys.lo; v <= ys.hi + ys.step * 0.5; v += ys.step) {
+        int r = top + to_px(&ys, v, PH, true) / ppr;
+        if (r == last_row || r >= ay)
+            continue;
+        last_row = r;
+        tick_text(buf, sizeof buf, &ys, v);
+        canvas_text(cv, ml - (int)strlen(buf), r, buf, -1);
+        canvas_put(cv, ax, r, 0x2524, COL_AXIS);
+    }
+    int next_free = 0;
+    for (double v = xs.lo; v <= xs.hi + xs.step * 0.5; v += xs.step) {
+        int col = ax + 1 + to_px(&xs, v, PW, false) / ppc;
+        tick_text(buf, sizeof buf, &xs, v);
+        int lw = (int)strlen(buf);
+        int start = col - lw / 2;
+        if (start + lw > W) start = W - lw;
+        if (start < next_free)
+            continue;
+        canvas_put(cv, col, ay, 0x252C, COL_AXIS);
+        canvas_text(cv, start, ay + 1, buf, -1);
+        next_free = start + lw + 1;
+    }
+    int xl = canvas_text_width(fig->x_label);
+    canvas_text(cv, ax + 1 + (pw - xl > 0 ? (pw - xl) / 2 : 0), ay + 2, fig->x_label, -1);
+
+    /* operating point guide: a dotted vertical line under the markers */
+    if (fig->nmarkers) {
+        int gx = px0 + to_px(&xs, fig->marker_x[0], PW, false);
+        for (int y = 0; y < PH; y += 2)
+            canvas_dot(cv, gx, py0 + y, COL_MARK);
+    }
+
+    /* curves, current conditions last so they stay on top */
+    for (size_t pass = 0; pass < 2; pass++) {
+        for (size_t s = 0; s < fig->nseries; s++) {
+            const figure_series *ser = &fig->series[s];
+            int variant = FIGURE_STYLE_VARIANT(ser->style);
+            if ((variant == 0) != (pass == 1))
+                continue;
+            bool have = false;
+            int lx = 0, ly = 0;
+            for (size_t i = 0; i < ser->n; i++) {
+                if (!ser->valid[i] || !isfinite(ser->y[i])) {
+                    have = false;
+                    continue;
+                }
+                int x = px0 + to_px(&xs, ser->x[i], PW, false);
+                int y = py0 + to_px(&ys, ser->y[i], PH, true);
+                if (have && dash_on(variant, i))
+                    canvas_line(cv, lx, ly, x, y, ser->style);
+                else if (!have && dash_on(variant, i))
+                    canvas_dot(cv, x, y, ser->style);
+                lx = x; ly = y; have = true;
+            }
+        }
+    }
+
+    /* markers on top of everything in the plot area */
+    for (size_t m = 0; m < fig->nmarkers; m++) {
+        int col = (px0 + to_px(&xs, fig->marker_x[m], PW, false)) / ppc;
+        int row = (py0 + to_px(&ys, fig->marker_y[m], PH, true)) / ppr;
+        if (col > ax && col < W && row >= top && row < ay)
+            canvas_put(cv, col, row, 0x25CF, fig->marker_style[m]);
+    }
+
+    if (legend_rows > 0) {
+        canvas legend;
+        /* lay out in full, then copy only the rows that fit */
+        int need = legend_layout(cv, fig, 0, W, false, utf8);
+        if (canvas_init(&legend, W, need, utf8)) {
+            legend_layout(&legend, fig, 0, W, true, utf8);
+            for (int r = 0; r < legend_rows && r < need; r++)
+                for (int col = 0; col < W; col++) {
+                    size_t i = (size_t)r * (size_t)W + (size_t)col;
+                    if (legend.text[i])
+                        canvas_put(cv, col, ay + 3 + r, legend.text[i], legend.color[i]);
+                }
+            canvas_free(&legend);
+        }
+    }
+}
+
+void plots_draw_figure(WINDOW *win, const figure *fig, const plots_style *style)
+{
+    int H, W;
+    getmaxyx(win, H, W);
+    werase(win);
+    if (H < 1 || W < 1 || !fig)
+        return;
+    canvas cv;
+    if (!canvas_init(&cv, W, H, style->utf8))
+        return;
+    plots_render_figure(&cv, fig);
+    blit(win, &cv, style);
+    canvas_free(&cv);
+}
+
+/* ---- top view ----------------------------------------------------------- */
+
+/* The patch integrator's input for one track, built the way model.c does
+ * (core has no public builder yet; keep in step with spec (5), (11), (1)). */
+static void patch_input_for(const tt_scenario *s, const tt_result *r, const tt_track_result *t,
+                            tt_patch_input *in)
+{
+    memset(in, 0, sizeof *in);
+    in->length = s->vehicle.track_length;
+    in->width = s->vehicle.track_width;
+    in->belt_speed = t->belt_speed;
+    in->ground_speed = t->ground_speed;
+    in->yaw_rate = fabs(r->yaw_rate);      /* drawn in the left-turn frame, mirrored on screen */
+    in->offset = r->predicted ? r->offset_s0 : 0.0;
+    in->shear_law = s->model.shear_law;
+    double p = t->pressure;
+    switch (s->model.shear_law) {
+    case TT_LAW_WONG_MU:
+    case TT_LAW_COULOMB:
+        in->tau_max = in->tau_max_long = p * s->soil.friction_coefficient;
+        break;
+    case TT_LAW_KITANO_JYOZAKI:         /* (1): E1 = 0.44, E2 = 20 */
+        in->tau_max = 0.44 * p;
+        in->tau_max_long = 0.44 * (1.0 - exp(-20.0 * fabs(t->slip))) * p;
+        break;
+    default:
+        in->tau_max = in->tau_max_long = s->soil.cohesion + p * tan(s->soil.friction_angle);
+        break;
+    }
+    in->shear_modulus = s->soil.shear_modulus;
+    in->tolerance = s->model.tolerance;
+}
+
+typedef struct {
+    double x0, y1;      /* world X of the left cell edge, world Y of the top edge (m) */
+    double sx, sy;      /* metres per column and per row */
+    int col0, row0, w, h;
+    bool mirror;        /* right turn: O to the right of the vehicle */
+} view_map;
+
+static int map_col(const view_map *m, double X)
+{
+    double c = (X - m->x0) / m->sx;
+    if (c < -1e4) c = -1e4;
+    if (c > 1e4) c = 1e4;
+    int col = (int)floor(c);
+    return m->col0 + (m->mirror ? m->w - 1 - col : col);
+}
+
+static int map_row(const view_map *m, double Y)
+{
+    double r = (m->y1 - Y) / m->sy;
+    if (r < -1e4) r = -1e4;
+    if (r > 1e4) r = 1e4;
+    return m->row0 + (int)floor(r);
+}
+
+/* Shade one track's patch: each cell gets the mean lateral shear stress
+ * of 2x2 samples, as a fraction of the lateral strength. */
+static void shade_patch(canvas *cv, const view_map *m, const tt_patch_input *in, double Xc)
+{
+    static const uint32_t shades_utf8[4] = { 0x2591, 0x2592, 0x2593, 0x2588 };
+    static const char shades_ascii[4] = { '.', ':', '#', '@' };
+    double hb = in->width / 2, hl = in->length / 2;
+    for (int row = m->row0; row < m->row0 + m->h; row++) {
+        for (int k = 0; k < m->w; k++) {
+            int col = m->col0 + k;
+            int kk = m->mirror ? m->w - 1 - k : k;
+            double Xl = m->x0 + kk * m->sx, Yt = m->y1 - (row - m->row0) * m->sy;
+            double sum = 0;
+            int n = 0;
+            for (int a = 0; a < 2; a++)
+                for (int b = 0; b < 2; b++) {
+                    double x = Xl + (a + 0.5) * m->sx / 2 - Xc;
+                    double y = Yt - (b + 0.5) * m->sy / 2;
+                    if (fabs(x) > hb || fabs(y) > hl)
+                        continue;
+                    double tx, ty;
+                    tt_patch_stress(in, x, y, &tx, &ty);
+                    if (isfinite(tx)) {
+                        sum += tx;
+                        n++;
+                    }
+                }
+            if (n == 0)
+                continue;
+            double frac = in->tau_max > 0 ? fabs(sum / n) / in->tau_max : 0;
+            int lev = (int)floor(frac * 4);
+            lev = lev < 0 ? 0 : lev > 3 ? 3 : lev;
+            /* stress along +X pushes away from O; mirrored with the screen */
+            int colour = (sum >= 0) != m->mirror ? COL_POS : COL_NEG;
+            uint32_t g = cv->utf8 ? shades_utf8[lev] : (uint32_t)shades_ascii[lev];
+            canvas_put(cv, col, row, g, colour);
+        }
+    }
+}
+
+void plots_render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
+{
+    const int W = cv->w, H = cv->h;
+    char buf[160];
+    if (!r || !(r->status == TT_OK || r->status == TT_ERR_ACCURACY)) {
+        canvas_text(cv, 0, 0, "Top view: no valid operating point", COL_TITLE);
+        return;
+    }
+    bool right = s->turn.direction == TT_DIR_RIGHT;
+    double L = s->vehicle.track_length, b = s->vehicle.track_width, B = s->vehicle.tread;
+    double Rs = fabs(r->turning_radius);
+    bool straight = r->straight;
+    if (straight)
+        snprintf(buf, sizeof buf, "Top view, straight running: lateral shear stress");
+    else
+        snprintf(buf, sizeof buf, "Top view, %s turn, R_s = %.3g m: lateral shear stress τ_x",
+                 right ? "right" : "left", Rs);
+    canvas_text(cv, 0, 0, buf, COL_TITLE);
+    int legend_rows = H >= 12 ? 2 : 1;
+    int top = 1, h = H - top - legend_rows;
+    if (h < 4 || W < 24) {
+        canvas_text(cv, 0, 1, "(enlarge for the top view)", -1);
+        return;
+    }
+
+    /* World box: both patches, and O unless it is far away. */
+    double Xo = Rs + B / 2, Xi = Rs - B / 2;
+    double xa = Xi - b / 2, xb = Xo + b / 2;
+    bool o_visible = !straight && Rs <= 3.0 * B;
+    double s0 = r->predicted ? r->offset_s0 : 0.0;
+    if (o_visible) {
+        xa = fmin(xa, 0.0);
+        xb = fmax(xb, 0.0);
+    }
+    double pad = 0.15 * b;
+    xa -= pad; xb += pad;
+    double ya = -L / 2 - pad, yb = L / 2 + pad;
+    if (o_visible) { ya = fmin(ya, s0 - pad); yb = fmax(yb, s0 + pad); }
+    /* cells are about twice as tall as wide: one row = two columns */
+    double sx = fmax((xb - xa) / W, (yb - ya) / (2.0 * h));
+    view_map m = { .sx = sx, .sy = 2 * sx, .col0 = 0, .row0 = top, .w = W, .h = h, .mirror = right };
+    m.x0 = (xa + xb) / 2 - sx * W / 2;
+    m.y1 = (ya + yb) / 2 + m.sy * h / 2;
+
+    tt_patch_input in_o, in_i;
+    patch_input_for(s, r, &r->outer, &in_o);
+    patch_input_for(s, r, &r->inner, &in_i);
+    shade_patch(cv, &m, &in_o, Xo);
+    shade_patch(cv, &m, &in_i, Xi);
+
+    /* track names above the patches */
+    int rtop = map_row(&m, L / 2) - 1;
+    if (rtop < top) rtop = top;
+    const char *on = "outer", *inn = "inner";
+    canvas_text(cv, map_col(&m, Xo) - 2, rtop, on, COL_POS);
+    canvas_text(cv, map_col(&m, Xi) - 2, rtop, inn, COL_NEG);
+
+    /* vehicle centre and heading */
+    int cc = map_col(&m, Rs), cr = map_row(&m, 0.0);
+    canvas_put(cv, cc, cr, 'C', -1);
+    canvas_put(cv, cc, rtop, 0x2191, -1);
+    /* turning centre */
+    if (o_visible) {
+        int oc = map_col(&m, 0.0), orow = map_row(&m, s0);
+        canvas_put(cv, oc, orow, '+', COL_TITLE);
+        canvas_put(cv, oc + (right ? -1 : 1), orow, 'O', COL_TITLE);
+    } else if (!straight) {
+        snprintf(buf, sizeof buf, right ? "O %.3g m →" : "← O %.3g m", Rs);
+        int len = canvas_text_width(buf);
+        canvas_text(cv, right ? W - len : 0, cr, buf, COL_TITLE);
+    }
+
+    /* legend */
+    int lr = top + h;
+    const char *shade = cv->utf8 ? "░▒▓█" : ".:#@";
+    snprintf(buf, sizeof buf, "%s |τ_x|/τ_max 0..1", shade);
+    int used = canvas_text(cv, 0, lr, buf, -1);
+    if (legend_rows > 1 || used + 40 <= W) {
+        int col = legend_rows > 1 ? 0 : used + 2, row = legend_rows > 1 ? lr + 1 : lr;
+        col += canvas_text(cv, col, row, "red", COL_POS);
+        col += canvas_text(cv, col, row, ": away from O  ", -1);
+        col += canvas_text(cv, col, row, "blue", COL_NEG);
+        canvas_text(cv, col, row, ": towards O", -1);
+    }
+}
+
+void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, const plots_style *style)
+{
+    int H, W;
+    getmaxyx(win, H, W);
+    werase(win);
+    if (H < 1 || W < 1 || !s)
+        return;
+    canvas cv;
+    if (!canvas_init(&cv, W, H, style->utf8))
+        return;
+    plots_render_topview(&cv, s, r);
+    blit(win, &cv, style);
+    canvas_free(&cv);
+}
