@@ -1,0 +1,178 @@
+/* model.c — one operating point: kinematics -> patch integrals of both
+ * tracks -> bulldozing -> resultants (20) and torques (21)-(22), the
+ * consistency gap (E5), and the extensions when they are switched on. */
+#include "model.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "bekker.h"
+#include "bulldoze.h"
+#include "equilibrium.h"
+#include "shear.h"
+
+#define TT_G 9.80665   /* standard gravity, m/s^2 */
+
+/* The patch integrals of one track: everything that does not depend on
+ * the sinkage (M_T does not; spec issue 2). */
+static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics *tk,
+                                 double yaw_rate, double offset, tt_track_result *tr)
+{
+    const tt_vehicle *v = &s->vehicle;
+    tr->belt_speed = tk->belt_speed;
+    tr->ground_speed = tk->ground_speed;
+    tr->slip = tk->slip;
+    tr->normal_load = 0.5 * v->mass * TT_G;                         /* W/2: no load transfer */
+    tr->pressure = tr->normal_load / (v->track_width * v->track_length);   /* p = W_j/(bL) */
+
+    tt_patch_input in = {
+        .length = v->track_length, .width = v->track_width,
+        .belt_speed = tk->belt_speed, .ground_speed = tk->ground_speed,
+        .yaw_rate = yaw_rate, .offset = offset,
+        .shear_law = s->model.shear_law, .shear_modulus = s->soil.shear_modulus,
+        .tolerance = s->model.tolerance,
+    };
+    tt_shear_strength(s, tr->pressure, tk->slip, &in.tau_max, &in.tau_max_long);
+    const tt_status st = tt_patch_integrate(&in, &tr->patch);
+    tr->MT = tr->patch.MT;                  /* (9) */
+    tr->Fx = tr->patch.Fx;
+    tr->Fy = tr->patch.Fy;
+    tr->err_MT = tr->patch.err_MT;
+    tr->err_Fx = tr->patch.err_Fx;
+    tr->err_Fy = tr->patch.err_Fy;
+    tr->evaluations = tr->patch.evaluations;
+    return st;
+}
+
+/* Sinkage of one track: given (the paper) or Bekker's (E2/E3). */
+static tt_status track_sinkage(const tt_scenario *s, const tt_track_result *tr, bool inner,
+                               double *z)
+{
+    if (s->model.sinkage_source == TT_SINKAGE_BEKKER)
+        return tt_bekker_sinkage(&s->soil, tr->pressure, s->vehicle.track_width, tr->slip, z);
+    *z = (inner && s->turn.sinkage_inner_given) ? s->turn.sinkage_inner : s->turn.sinkage;
+    return TT_OK;
+}
+
+static double relative(double err, double value)
+{
+    const double mag = fabs(value);
+    return mag > 0 ? err / mag : (err > 0 ? 1.0 : 0.0);
+}
+
+/* Everything that follows from the patch integrals and the sinkage. */
+static tt_status finish(const tt_scenario *s, tt_result *r)
+{
+    const tt_vehicle *v = &s->vehicle;
+    tt_track_result *tracks[2] = {&r->outer, &r->inner};
+    for (int k = 0; k < 2; k++) {
+        tt_track_result *tr = tracks[k];
+        const tt_status st = track_sinkage(s, tr, k == 1, &tr->sinkage);
+        if (st != TT_OK)
+            return st;
+        tr->Fp = tt_bulldoze_force(s->soil.unit_weight, s->soil.cohesion,
+                                   s->soil.friction_angle, tr->sinkage);      /* (18) */
+        tr->Md = tt_bulldoze_moment(tr->Fp, v->track_length);                 /* (19) */
+        tr->M = tr->MT + tr->Md;                                              /* (20) */
+        tr->motion_resistance = 0.0;
+        if (s->model.motion_resistance)                                       /* E1 */
+            tr->motion_resistance =
+                tt_bekker_compaction_resistance(&s->soil, v->track_width, tr->sinkage, tr->slip) +
+                s->model.running_gear_coefficient * tr->normal_load;
+    }
+    /* (21)-(22): hull moment balance about O2 and O1, track forces T/r on
+     * the centre lines. E1 adds the longitudinal resistances. */
+    const double turning_force = (r->outer.M + r->inner.M) / v->tread;
+    const double R_o = r->outer.motion_resistance, R_i = r->inner.motion_resistance;
+    r->outer.force_from_torque = turning_force + R_o;
+    if (s->turn.mode == TT_MODE_BRAKE)
+        r->inner.force_from_torque = turning_force - R_i;     /* braking torque */
+    else
+        r->inner.force_from_torque = turning_force + R_i;     /* reverse drive (pivot) */
+    if (s->turn.mode == TT_MODE_STRAIGHT) {
+        /* no turning moment: each track only overcomes its own resistance */
+        r->outer.force_from_torque = R_o;
+        r->inner.force_from_torque = R_i;
+    }
+    r->max_relative_error = 0.0;
+    for (int k = 0; k < 2; k++) {
+        tt_track_result *tr = tracks[k];
+        tr->T = v->sprocket_radius * tr->force_from_torque;
+        /* E5: what the imposed slip makes the shear give, against what the
+         * moment balance needs */
+        tr->gap = fabs(tr->Fy) - tr->force_from_torque;
+        tr->gap_relative = tr->force_from_torque != 0.0 ? tr->gap / tr->force_from_torque : 0.0;
+        const double scale = fabs(tr->Fy) + fabs(tr->Fx) + 1e-300;
+        const double e = fmax(relative(tr->err_MT, tr->MT),
+                              fmax(tr->err_Fy / scale, tr->err_Fx / scale));
+        if (e > r->max_relative_error)
+            r->max_relative_error = e;
+    }
+    const double omega_i = v->sprocket_radius > 0 ? r->inner.belt_speed / v->sprocket_radius : 0;
+    const double omega_o = v->sprocket_radius > 0 ? r->outer.belt_speed / v->sprocket_radius : 0;
+    /* E1 steering power; the inner torque acts against the inner sprocket's
+     * rotation in a brake turn (it brakes) and with it in a pivot turn */
+    r->steering_power = r->outer.T * omega_o + r->inner.T * fabs(omega_i);
+    return TT_OK;
+}
+
+tt_status tt_evaluate(const tt_scenario *s, tt_result *r)
+{
+    memset(r, 0, sizeof *r);
+    if (tt_scenario_validate(s, NULL, 0) != 0) {
+        r->status = TT_ERR_INVALID;
+        return TT_ERR_INVALID;
+    }
+    tt_kinematics_state k;
+    double offset = 0.0;
+    if (s->model.kinematics == TT_KIN_PREDICTED) {          /* E4 */
+        tt_equilibrium eq;
+        const tt_status st = tt_equilibrium_solve(s, &eq, NULL, 0);
+        if (st != TT_OK) {
+            r->status = st;
+            return st;
+        }
+        k = eq.kin;
+        offset = eq.offset_s0;
+        r->predicted = true;
+        r->offset_s0 = eq.offset_s0;
+        r->residual = eq.residual;
+    } else if (tt_kinematics_solve(s, &k, NULL, 0) != TT_OK) {
+        r->status = TT_ERR_INVALID;
+        return TT_ERR_INVALID;
+    }
+    r->straight = k.straight;
+    r->turning_radius = k.turning_radius;
+    r->yaw_rate = k.yaw_rate;
+    r->centre_speed = k.centre_speed;
+
+    tt_status st = integrate_track(s, &k.outer, k.yaw_rate, offset, &r->outer);
+    const tt_status st_inner = integrate_track(s, &k.inner, k.yaw_rate, offset, &r->inner);
+    if (st == TT_OK)
+        st = st_inner;
+    if (st != TT_OK && st != TT_ERR_ACCURACY) {
+        r->status = st;
+        return st;
+    }
+    const tt_status fin = finish(s, r);
+    if (fin != TT_OK)
+        st = fin;
+    r->status = st;
+    return st;
+}
+
+tt_status tt_evaluate_sinkage_only(const tt_scenario *s, const tt_result *previous, tt_result *r)
+{
+    if (s->model.kinematics == TT_KIN_PREDICTED || s->model.sinkage_source == TT_SINKAGE_BEKKER)
+        return tt_evaluate(s, r);            /* the sinkage feeds back: no shortcut */
+    if (tt_scenario_validate(s, NULL, 0) != 0) {
+        memset(r, 0, sizeof *r);
+        r->status = TT_ERR_INVALID;
+        return TT_ERR_INVALID;
+    }
+    *r = *previous;
+    const tt_status fin = finish(s, r);
+    if (fin != TT_OK)
+        r->status = fin;
+    return r->status;
+}

@@ -1,0 +1,487 @@
+/* patch.c — integrals over one track's contact patch, (9)-(10), with the
+ * error control of spec §6.
+ *
+ * Why the partition matters. The integrand is smooth except
+ *   - at the point where the sliding velocity vanishes (V_s = 0: x = x*,
+ *     y = s0): the direction of the stress jumps there;
+ *   - at the point where the shear displacement returns to zero (j = 0)
+ *     away from the leading edge: |j| has a cone there. Solving
+ *     Rot(theta)(X, y - s0) = (X, y_e - s0) shows it lies on the line
+ *     y = 2 s0 - y_e (the trailing edge when s0 = 0) at
+ *     omega X0 = U phi / tan(phi), phi = omega (y_e - s0)/U;
+ *   - in the boundary layer behind the leading edge, where the shear
+ *     builds up over a length ~ K U/|V_s| (smooth but steep).
+ * We cut the patch at those coordinates, so each singular point is the
+ * corner of the cells around it; each such cell is split into two
+ * triangles and Duffy-mapped from a unit square, which turns the
+ * homogeneous singularities into smooth integrands. The leading edge gets
+ * a geometric grading. Every cell is then integrated with the adaptive
+ * Genz-Malik 7/5 rule (17 points per 2-D box, the degree-5 rule embedded
+ * as error estimate), always subdividing the box with the worst error
+ * until all four integrals meet the tolerance. */
+#include "patch.h"
+
+#include <math.h>
+#include <stdbool.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "shear.h"
+
+#define NCOMP 4            /* Fx, Fy, y*tau_x, x*tau_y */
+#define MAX_BREAKS 24
+#define NEAR 0.1         /* a singular point this close outside the patch (relative) still shapes it */
+#define DEFAULT_MAX_EVALS 4000000u
+
+/* ---- integrand ------------------------------------------------------------ */
+
+/* A track in canonical form: belt speed U >= 0 (a reverse-driven track is
+ * point-reflected, which leaves M_T and the moments unchanged and flips
+ * the forces). */
+typedef struct {
+    double U, v, omega, s0, L, b;
+    double tau_lat, tau_long, K;
+    bool gradual, locked;
+    double y_edge;                /* leading edge (L/2 when U > 0) */
+} canon;
+
+static void integrand(const canon *c, double x, double y, double f[NCOMP])
+{
+    const double wx = c->v + c->omega * x;          /* omega*X: ground speed of the belt line */
+    const double yr = y - c->s0;
+    const double vsx = -c->omega * yr;              /* sliding velocity (spec §2) */
+    const double vsy = wx - c->U;
+    const double vs2 = vsx * vsx + vsy * vsy;
+    if (vs2 == 0.0) {                               /* V_s = 0 contributes nothing */
+        f[0] = f[1] = f[2] = f[3] = 0.0;
+        return;
+    }
+    double mob = 1.0;                               /* rigid-plastic, or locked track */
+    if (c->gradual && !c->locked) {
+        const double j = tt_shear_displacement(c->U, c->omega, wx, yr, c->y_edge - c->s0);
+        mob = -expm1(-j / c->K);                    /* (5)/(11): 1 - e^(-j/K) */
+    }
+    const double inv = 1.0 / sqrt(vs2);
+    const double tx = c->tau_lat * mob * (-vsx) * inv;    /* tau cos(delta), (10) */
+    const double ty = c->tau_long * mob * (-vsy) * inv;   /* tau sin(delta) */
+    f[0] = tx;
+    f[1] = ty;
+    f[2] = y * tx;
+    f[3] = x * ty;
+}
+
+static void canonicalise(const tt_patch_input *in, canon *c, double *flip)
+{
+    const bool reverse = in->belt_speed < 0.0;
+    *flip = reverse ? -1.0 : 1.0;
+    c->U = fabs(in->belt_speed);
+    c->v = reverse ? -in->ground_speed : in->ground_speed;
+    c->s0 = reverse ? -in->offset : in->offset;
+    c->omega = in->yaw_rate;
+    c->L = in->length;
+    c->b = in->width;
+    c->tau_lat = in->tau_max;
+    c->tau_long = in->tau_max_long;
+    c->K = in->shear_modulus;
+    c->gradual = tt_shear_is_gradual(in->shear_law) && in->shear_modulus > 0.0;
+    c->locked = (c->U == 0.0);   /* theta -> infinity: fully mobilised (spec (6)-(7)) */
+    c->y_edge = 0.5 * in->length;
+}
+
+void tt_patch_stress(const tt_patch_input *in, double x, double y, double *tau_x, double *tau_y)
+{
+    canon c;
+    double flip, f[NCOMP];
+    canonicalise(in, &c, &flip);
+    integrand(&c, flip * x, flip * y, f);
+    *tau_x = flip * f[0];
+    *tau_y = flip * f[1];
+}
+
+/* ---- regions ---------------------------------------------------------------- */
+
+/* A cell of the partition: either a plain rectangle, or a triangle with
+ * its singular vertex P Duffy-mapped from the unit square:
+ *   (x, y) = P + u (A - P) + u s (B - A),  dA = u |det(A-P, B-A)| du ds. */
+typedef struct {
+    bool duffy;
+    double px, py, ax, ay, dx, dy, jac;
+} cell_map;
+
+typedef struct {
+    double c[2], h[2];            /* parameter-space box: centre, half widths */
+    int map;                      /* index into the cell maps */
+    int axis;                     /* axis to split next */
+    double val[NCOMP], err[NCOMP];
+    double key;                   /* weighted worst error (heap order) */
+} region;
+
+typedef struct {
+    const canon *c;
+    const cell_map *maps;
+    double scale[NCOMP];          /* natural magnitudes, to weigh errors */
+    size_t evals;
+} integrator;
+
+static void mapped(const integrator *it, const cell_map *m, double u, double s, double f[NCOMP])
+{
+    if (!m->duffy) {
+        integrand(it->c, u, s, f);
+        return;
+    }
+    const double x = m->px + u * (m->ax + s * m->dx);
+    const double y = m->py + u * (m->ay + s * m->dy);
+    integrand(it->c, x, y, f);
+    const double w = u * m->jac;
+    for (int k = 0; k < NCOMP; k++)
+        f[k] *= w;
+}
+
+/* Genz-Malik degree-7 rule with embedded degree-5 rule, 2-D (Genz & Malik
+ * 1980; the weights as in Johnson's hcubature). */
+static void genz_malik(integrator *it, region *r)
+{
+    static const double l2 = 0.35856858280031809199;  /* sqrt(9/70) */
+    static const double l4 = 0.94868329805051379960;  /* sqrt(9/10) */
+    static const double l5 = 0.68824720161168529772;  /* sqrt(9/19) */
+    static const double w1 = (12824.0 - 9120.0 * 2 + 400.0 * 4) / 19683.0;
+    static const double w2 = 980.0 / 6561.0;
+    static const double w3 = (1820.0 - 400.0 * 2) / 19683.0;
+    static const double w4 = 200.0 / 19683.0;
+    static const double w5 = 6859.0 / 19683.0 / 4.0;
+    static const double e1 = (729.0 - 950.0 * 2 + 50.0 * 4) / 729.0;
+    static const double e2 = 245.0 / 486.0;
+    static const double e3 = (265.0 - 100.0 * 2) / 1458.0;
+    static const double e4 = 25.0 / 729.0;
+    const cell_map *m = &it->maps[r->map];
+    const double cx = r->c[0], cy = r->c[1], hx = r->h[0], hy = r->h[1];
+    double f0[NCOMP], a[NCOMP], b[NCOMP], s2[2][NCOMP], s3[2][NCOMP];
+    double s4[NCOMP] = {0}, s5[NCOMP] = {0};
+
+    mapped(it, m, cx, cy, f0);
+    for (int ax = 0; ax < 2; ax++) {
+        const double dxl2 = ax == 0 ? hx * l2 : 0, dyl2 = ax == 1 ? hy * l2 : 0;
+        const double dxl4 = ax == 0 ? hx * l4 : 0, dyl4 = ax == 1 ? hy * l4 : 0;
+        mapped(it, m, cx + dxl2, cy + dyl2, a);
+        mapped(it, m, cx - dxl2, cy - dyl2, b);
+        for (int k = 0; k < NCOMP; k++) s2[ax][k] = a[k] + b[k];
+        mapped(it, m, cx + dxl4, cy + dyl4, a);
+        mapped(it, m, cx - dxl4, cy - dyl4, b);
+        for (int k = 0; k < NCOMP; k++) s3[ax][k] = a[k] + b[k];
+    }
+    for (int sx = -1; sx <= 1; sx += 2)
+        for (int sy = -1; sy <= 1; sy += 2) {
+            mapped(it, m, cx + sx * hx * l4, cy + sy * hy * l4, a);
+            mapped(it, m, cx + sx * hx * l5, cy + sy * hy * l5, b);
+            for (int k = 0; k < NCOMP; k++) {
+                s4[k] += a[k];
+                s5[k] += b[k];
+            }
+        }
+    it->evals += 17;
+
+    const double vol = 4.0 * hx * hy;
+    double worst = 0.0;
+    for (int k = 0; k < NCOMP; k++) {
+        const double t2 = s2[0][k] + s2[1][k], t3 = s3[0][k] + s3[1][k];
+        const double r7 = w1 * f0[k] + w2 * t2 + w3 * t3 + w4 * s4[k] + w5 * s5[k];
+        const double r5 = e1 * f0[k] + e2 * t2 + e3 * t3 + e4 * s4[k];
+        r->val[k] = vol * r7;
+        r->err[k] = vol * fabs(r7 - r5);
+        const double wk = r->err[k] / it->scale[k];
+        if (wk > worst) worst = wk;
+    }
+    r->key = worst;
+
+    /* Split where the fourth difference is largest (hcubature's choice),
+     * weighing the components by their scales. */
+    const double ratio = (l2 * l2) / (l4 * l4);
+    double d[2] = {0, 0};
+    for (int ax = 0; ax < 2; ax++)
+        for (int k = 0; k < NCOMP; k++)
+            d[ax] += fabs(s2[ax][k] - 2 * f0[k] - ratio * (s3[ax][k] - 2 * f0[k])) / it->scale[k];
+    r->axis = (d[1] > d[0]) ? 1 : 0;
+}
+
+/* ---- a max-heap of regions by key ------------------------------------------- */
+
+typedef struct {
+    region *r;
+    size_t n, cap;
+} heap;
+
+static bool heap_push(heap *h, const region *r)
+{
+    if (h->n == h->cap) {
+        const size_t cap = h->cap ? 2 * h->cap : 256;
+        region *p = realloc(h->r, cap * sizeof *p);
+        if (!p)
+            return false;
+        h->r = p;
+        h->cap = cap;
+    }
+    size_t i = h->n++;
+    while (i > 0) {
+        const size_t parent = (i - 1) / 2;
+        if (h->r[parent].key >= r->key)
+            break;
+        h->r[i] = h->r[parent];
+        i = parent;
+    }
+    h->r[i] = *r;
+    return true;
+}
+
+static region heap_pop(heap *h)
+{
+    region top = h->r[0];
+    const region last = h->r[--h->n];
+    size_t i = 0;
+    for (;;) {
+        size_t child = 2 * i + 1;
+        if (child >= h->n)
+            break;
+        if (child + 1 < h->n && h->r[child + 1].key > h->r[child].key)
+            child++;
+        if (last.key >= h->r[child].key)
+            break;
+        h->r[i] = h->r[child];
+        i = child;
+    }
+    if (h->n > 0)
+        h->r[i] = last;
+    return top;
+}
+
+/* ---- the partition ---------------------------------------------------------- */
+
+typedef struct {
+    double v[MAX_BREAKS];
+    bool singular[MAX_BREAKS];
+    int n;
+} breaks;
+
+/* Insert a break inside [lo, hi]; a value within `snap` of an existing one
+ * is moved onto it (returned), so singular points land exactly on a corner. */
+static double add_break(breaks *br, double value, double snap, bool singular)
+{
+    for (int i = 0; i < br->n; i++)
+        if (fabs(br->v[i] - value) <= snap) {
+            br->singular[i] = br->singular[i] || singular;
+            return br->v[i];
+        }
+    if (br->n < MAX_BREAKS) {
+        br->v[br->n] = value;
+        br->singular[br->n] = singular;
+        br->n++;
+    }
+    return value;
+}
+
+static void sort_breaks(breaks *br)
+{
+    /* sort values with their flags (tiny arrays: insertion sort) */
+    for (int i = 1; i < br->n; i++) {
+        const double v = br->v[i];
+        const bool s = br->singular[i];
+        int j = i - 1;
+        while (j >= 0 && br->v[j] > v) {
+            br->v[j + 1] = br->v[j];
+            br->singular[j + 1] = br->singular[j];
+            j--;
+        }
+        br->v[j + 1] = v;
+        br->singular[j + 1] = s;
+    }
+}
+
+typedef struct { double x, y; } point;
+
+/* ---- the driver ------------------------------------------------------------- */
+
+tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
+{
+    canon c;
+    double flip;
+    canonicalise(in, &c, &flip);
+    memset(out, 0, sizeof *out);
+
+    const double hb = 0.5 * c.b, hl = 0.5 * c.L;
+    breaks bx = {.n = 0}, by = {.n = 0};
+    add_break(&bx, -hb, 0, false);
+    add_break(&bx, hb, 0, false);
+    add_break(&by, -hl, 0, false);
+    add_break(&by, hl, 0, false);
+
+    point sing[2];
+    int nsing = 0;
+    if (c.omega != 0.0) {
+        /* V_s = 0 at x* = (U - v)/omega, y = s0 */
+        sing[nsing].x = (c.U - c.v) / c.omega;
+        sing[nsing].y = c.s0;
+        nsing++;
+        /* j = 0 again at y = 2 s0 - y_e, omega X0 = U phi/tan(phi) */
+        if (c.gradual && !c.locked) {
+            const double phi = c.omega * (c.y_edge - c.s0) / c.U;
+            const double tp = tan(phi);
+            if (fabs(tp) > 1e-300) {
+                const double phicot = fabs(phi) < 1e-6 ? 1.0 - phi * phi / 3.0 : phi / tp;
+                sing[nsing].x = (c.U * phicot - c.v) / c.omega;
+                sing[nsing].y = 2.0 * c.s0 - c.y_edge;
+                nsing++;
+            }
+        }
+    }
+    /* Keep the singular points that matter: inside the patch, or close
+     * outside it — then the nearest boundary point stands in for them, since
+     * the integrand varies steeply there. */
+    int nkeep = 0;
+    for (int q = 0; q < nsing; q++) {
+        const double px = fmin(fmax(sing[q].x, -hb), hb), py = fmin(fmax(sing[q].y, -hl), hl);
+        const double dx = (sing[q].x - px) / c.b, dy = (sing[q].y - py) / c.L;
+        if (!isfinite(sing[q].x) || !isfinite(sing[q].y) || dx * dx + dy * dy > NEAR * NEAR)
+            continue;
+        sing[nkeep].x = px;
+        sing[nkeep].y = py;
+        nkeep++;
+    }
+    nsing = nkeep;
+
+    /* Grade the shear build-up behind the leading edge: j ~ d |V_s|/U,
+     * so 1 - e^(-j/K) changes over d ~ K U/|V_s|. */
+    if (c.gradual && !c.locked) {
+        double vmax = 0.0;
+        for (int e = -1; e <= 1; e += 2) {
+            const double wx = c.v + c.omega * e * hb;
+            const double vsx = c.omega * (c.y_edge - c.s0), vsy = wx - c.U;
+            const double vsn = sqrt(vsx * vsx + vsy * vsy);
+            if (vsn > vmax) vmax = vsn;
+        }
+        if (vmax > 0.0) {
+            double w = c.K * c.U / vmax;
+            for (int k = 0; k < 12 && w < c.L; k++, w *= 3.0)
+                add_break(&by, c.y_edge - w, 0.02 * w, false);
+        }
+    }
+    /* Two singular points never share a cell: cut between them. */
+    if (nsing == 2) {
+        const double dx = fabs(sing[0].x - sing[1].x) / c.b, dy = fabs(sing[0].y - sing[1].y) / c.L;
+        if (dx > dy)
+            add_break(&bx, 0.5 * (sing[0].x + sing[1].x), 0.0, false);
+        else if (dy > 0)
+            add_break(&by, 0.5 * (sing[0].y + sing[1].y), 0.0, false);
+        else
+            nsing = 1;                      /* the same point */
+    }
+    sort_breaks(&bx);
+    sort_breaks(&by);
+
+    /* cells -> maps and initial regions */
+    const int ncx = bx.n - 1, ncy = by.n - 1;
+    cell_map maps[4 * (MAX_BREAKS) * (MAX_BREAKS)];
+    int nmaps = 0;
+    heap h = {0};
+    integrator it = {.c = &c, .maps = maps, .evals = 0};
+    {
+        const double tmax = fmax(fabs(c.tau_lat), fabs(c.tau_long));
+        const double F = (tmax > 0 ? tmax : 1.0) * c.b * c.L;
+        it.scale[0] = it.scale[1] = F;
+        it.scale[2] = F * c.L * 0.25;
+        it.scale[3] = F * c.L * 0.25;   /* it joins M_T in the yaw balance (E4) */
+    }
+    for (int i = 0; i < ncx; i++)
+        for (int j = 0; j < ncy; j++) {
+            const double x0 = bx.v[i], x1 = bx.v[i + 1], y0 = by.v[j], y1 = by.v[j + 1];
+            if (x1 <= x0 || y1 <= y0)
+                continue;
+            int inside = -1;
+            for (int q = 0; q < nsing; q++)
+                if (sing[q].x >= x0 && sing[q].x <= x1 && sing[q].y >= y0 && sing[q].y <= y1)
+                    inside = q;
+            if (inside < 0) {
+                maps[nmaps] = (cell_map){.duffy = false};
+                region r = {.c = {0.5 * (x0 + x1), 0.5 * (y0 + y1)},
+                            .h = {0.5 * (x1 - x0), 0.5 * (y1 - y0)}, .map = nmaps};
+                nmaps++;
+                genz_malik(&it, &r);
+                if (!heap_push(&h, &r)) goto nomem;
+                continue;
+            }
+            /* Star decomposition from the singular point P: triangles
+             * P-C_k-C_{k+1} over the cell's four sides, each Duffy-mapped,
+             * so the singularity sits at u = 0 of every triangle. */
+            const point P = sing[inside];
+            const point C[5] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}};
+            const double cell_area = (x1 - x0) * (y1 - y0);
+            for (int t = 0; t < 4; t++) {
+                cell_map m = {.duffy = true, .px = P.x, .py = P.y,
+                              .ax = C[t].x - P.x, .ay = C[t].y - P.y,
+                              .dx = C[t + 1].x - C[t].x, .dy = C[t + 1].y - C[t].y};
+                m.jac = fabs(m.ax * m.dy - m.ay * m.dx);
+                if (m.jac <= 1e-12 * cell_area)
+                    continue;                   /* P on this side: no triangle */
+                maps[nmaps] = m;
+                region r = {.c = {0.5, 0.5}, .h = {0.5, 0.5}, .map = nmaps};
+                nmaps++;
+                genz_malik(&it, &r);
+                if (!heap_push(&h, &r)) goto nomem;
+            }
+        }
+
+    const double tol = in->tolerance > 0 ? in->tolerance : 1e-6;
+    const size_t cap = in->max_evaluations ? in->max_evaluations : DEFAULT_MAX_EVALS;
+    /* M_T and F_y are the results users read: relative accuracy (with a
+     * tiny floor so that an exact zero, e.g. M_T when running straight,
+     * terminates). F_x and the longitudinal moment are side results, often
+     * near zero by symmetry: accurate to tol times their natural scale. */
+    static const double floor_fraction[NCOMP] = {1.0, 0.1, 1e-2, 1.0};
+    double val[NCOMP], err[NCOMP];
+    bool converged = false;
+    for (;;) {
+        /* totals (recomputed: summing incrementally loses the small errors) */
+        for (int k = 0; k < NCOMP; k++) val[k] = err[k] = 0.0;
+        for (size_t i = 0; i < h.n; i++)
+            for (int k = 0; k < NCOMP; k++) {
+                val[k] += h.r[i].val[k];
+                err[k] += h.r[i].err[k];
+            }
+        converged = true;
+        for (int k = 0; k < NCOMP; k++)
+            if (err[k] > tol * fmax(fabs(val[k]), floor_fraction[k] * it.scale[k]))
+                converged = false;
+        if (converged || it.evals + 34 > cap)
+            break;
+        /* refine the worst few regions before re-summing */
+        const size_t batch = h.n / 8 + 1;
+        for (size_t q = 0; q < batch && h.n > 0; q++) {
+            region r = heap_pop(&h);
+            region r2 = r;
+            const int a = r.axis;
+            r.h[a] *= 0.5;
+            r2.h[a] *= 0.5;
+            r.c[a] -= r.h[a];
+            r2.c[a] += r2.h[a];
+            genz_malik(&it, &r);
+            genz_malik(&it, &r2);
+            if (!heap_push(&h, &r) || !heap_push(&h, &r2)) goto nomem;
+        }
+    }
+    free(h.r);
+
+    out->Fx = flip * val[0];
+    out->Fy = flip * val[1];
+    /* resisting moment reported positive: sign of omega (spec §2) */
+    const double sgn = c.omega < 0 ? -1.0 : 1.0;
+    out->MT = sgn * val[2];
+    out->Mlong = val[3];
+    out->err_Fx = err[0];
+    out->err_Fy = err[1];
+    out->err_MT = err[2];
+    out->err_Mlong = err[3];
+    out->evaluations = it.evals;
+    return converged ? TT_OK : TT_ERR_ACCURACY;
+
+nomem:
+    free(h.r);
+    return TT_ERR_NO_MEMORY;
+}

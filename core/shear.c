@@ -1,0 +1,49 @@
+/* shear.c — shear laws (1), (5), (11) and shear displacement (6)-(8). */
+#include "shear.h"
+
+#include <math.h>
+
+void tt_shear_strength(const tt_scenario *s, double pressure, double slip,
+                       double *tau_lat, double *tau_long)
+{
+    switch (s->model.shear_law) {
+    case TT_LAW_WONG_MU:          /* (5) tau = p mu (1 - e^(-j/K)) */
+    case TT_LAW_COULOMB:          /* rigid-plastic: tau = p mu */
+        *tau_lat = *tau_long = pressure * s->soil.friction_coefficient;
+        break;
+    case TT_LAW_KITANO_JYOZAKI:
+        /* (1): mu_y = E1 (1 - e^(-E2 i_y)) along the track with i_y its
+         * slip; laterally the element slides fully, mu_x = E1. */
+        *tau_lat = pressure * TT_KITANO_E1;
+        *tau_long = pressure * TT_KITANO_E1 * (1.0 - exp(-TT_KITANO_E2 * slip));
+        break;
+    case TT_LAW_JANOSI_HANAMOTO:
+    default:                      /* (11) Mohr-Coulomb strength */
+        *tau_lat = *tau_long = s->soil.cohesion + pressure * tan(s->soil.friction_angle);
+        break;
+    }
+}
+
+bool tt_shear_is_gradual(int shear_law)
+{
+    return shear_law == TT_LAW_JANOSI_HANAMOTO || shear_law == TT_LAW_WONG_MU;
+}
+
+double tt_shear_displacement(double belt_speed, double omega, double wx,
+                             double yr, double yr_edge)
+{
+    /* (6)-(7): in contact for t = (y_e - y)/U, the hull turned theta = omega t.
+     *   j_x = X (cos theta - 1) - y sin theta
+     *   j_y = X sin theta + y cos theta - y_e
+     * With X = wx/omega, h = theta/2, S = sin h, C = cos h, sinc h = S/h:
+     *   X (cos theta - 1) = -2 wx t S^2/theta = -wx t S sinc(h)
+     *   X sin theta       = wx t sinc(h) C
+     *   y cos theta - y_e = -U t - 2 y S^2          (y - y_e = -U t)      */
+    const double t = (yr_edge - yr) / belt_speed;
+    const double h = 0.5 * omega * t;
+    const double S = sin(h), C = cos(h);
+    const double sinc = (fabs(h) < 1e-4) ? 1.0 - h * h / 6.0 : S / h;
+    const double jx = -wx * t * S * sinc - 2.0 * yr * S * C;
+    const double jy = t * (wx * sinc * C - belt_speed) - 2.0 * yr * S * S;
+    return sqrt(jx * jx + jy * jy);    /* (8) */
+}

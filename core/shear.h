@@ -1,0 +1,35 @@
+/* shear.h — shear laws and the shear displacement of a contact element,
+ * equations (1), (5)-(8), (11). */
+#ifndef TT_SHEAR_H
+#define TT_SHEAR_H
+
+#include <stdbool.h>
+#include "scenario.h"
+
+/* Kitano-Jyozaki constants of (1) [certain]. */
+#define TT_KITANO_E1 0.44
+#define TT_KITANO_E2 20.0
+
+/* Strength of the interface under normal pressure p for the scenario's law:
+ * tau_lat multiplies the lateral component, tau_long the longitudinal one
+ * (they differ only for the anisotropic Kitano-Jyozaki law (1), whose
+ * longitudinal coefficient depends on the track's slip). Janosi-Hanamoto
+ * (11): c + p tan(phi); Wong (5) and Coulomb: p mu. */
+void tt_shear_strength(const tt_scenario *s, double pressure, double slip,
+                       double *tau_lat, double *tau_long);
+
+/* True when the law mobilises shear gradually with displacement,
+ * 1 - e^(-j/K) ((5), (11)); false for the rigid-plastic laws (fully
+ * mobilised wherever the element slides). */
+bool tt_shear_is_gradual(int shear_law);
+
+/* (6)-(8): magnitude j of the shear displacement of the element that is now
+ * at longitudinal position yr (measured from the turning centre's fore-aft
+ * position) on a belt line whose ground speed is wx = omega*X, with belt
+ * speed U != 0 and leading edge at yr_edge (sign(U)*L/2 - s0).
+ * Written with sin/cos of half angles so that omega -> 0 (straight
+ * running, X -> infinity) stays exact: j -> |U - wx| t. */
+double tt_shear_displacement(double belt_speed, double omega, double wx,
+                             double yr, double yr_edge);
+
+#endif

@@ -1,0 +1,38 @@
+/* sweep.c — the model over a range of one parameter. */
+#include "sweep.h"
+
+#include <string.h>
+
+/* Does only the bulldozing depend on this parameter? (M_T, F_x, F_y do
+ * not depend on Z_0, so a sinkage sweep integrates the patches once.) */
+static bool sinkage_only(const tt_param *p)
+{
+    return strcmp(p->key, "turn.sinkage") == 0 || strcmp(p->key, "turn.sinkage_inner") == 0;
+}
+
+tt_status tt_sweep(const tt_scenario *base, const tt_param *p, double from, double to,
+                   size_t n, tt_sweep_point *out)
+{
+    if (!p || p->quantity == TT_Q_CHOICE || (p->flags & (TT_PARAM_BOOL | TT_PARAM_INT)))
+        return TT_ERR_INVALID;
+    tt_scenario s = *base;
+    const tt_result *patches = NULL;      /* a valid point whose integrals can be reused */
+    for (size_t i = 0; i < n; i++) {
+        tt_sweep_point *pt = &out[i];
+        pt->value = (n == 1) ? from : from + (to - from) * (double)i / (double)(n - 1);
+        memset(&pt->result, 0, sizeof pt->result);
+        if (tt_param_check(p, pt->value, NULL, 0) != TT_OK) {
+            pt->status = TT_ERR_INVALID;
+            pt->result.status = TT_ERR_INVALID;
+            continue;
+        }
+        tt_param_set(&s, p, pt->value);
+        if (patches && sinkage_only(p))
+            pt->status = tt_evaluate_sinkage_only(&s, patches, &pt->result);
+        else
+            pt->status = tt_evaluate(&s, &pt->result);
+        if ((pt->status == TT_OK || pt->status == TT_ERR_ACCURACY) && sinkage_only(p) && !patches)
+            patches = &pt->result;
+    }
+    return TT_OK;
+}
