@@ -12,7 +12,13 @@ static const uint8_t braille_bit[4][2] = {
 
 /* ASCII mode: the mark of a set cell, by colour index, so that series in
  * a monochrome ASCII plot still differ. */
-static const char ascii_marks[] = "*o+x#%@&";
+static const char ascii_marks[] = "*o+x#%@&=-:";
+
+char canvas_ascii_mark(int color)
+{
+    int k = color < 0 ? 0 : color % (int)(sizeof ascii_marks - 1);
+    return ascii_marks[k];
+}
 
 bool canvas_init(canvas *c, int w, int h, bool utf8)
 {
@@ -100,6 +106,8 @@ void canvas_put(canvas *c, int col, int row, uint32_t cp, int color)
 {
     if (col < 0 || row < 0 || col >= c->w || row >= c->h || cp == 0)
         return;
+    if (!c->utf8 && cp >= 0x80)
+        cp = (uint32_t)(unsigned char)canvas_ascii_fallback(cp);
     size_t i = (size_t)row * (size_t)c->w + (size_t)col;
     c->text[i] = cp;
     c->color[i] = clamp_color(color);
@@ -173,8 +181,6 @@ int canvas_text(canvas *c, int col, int row, const char *utf8, int color)
     int used = 0;
     while (utf8 && *utf8) {
         uint32_t cp = utf8_next(&utf8);
-        if (!c->utf8 && cp >= 0x80)
-            cp = (uint32_t)(unsigned char)canvas_ascii_fallback(cp);
         if (col + used >= c->w)
             break;
         /* a space in a label is a glyph too: it hides the graphics under it */
@@ -222,8 +228,7 @@ void canvas_cell(const canvas *c, int col, int row, char out[5], int *color)
         if (c->utf8) {
             utf8_encode(0x2800u + c->dots[i], out);
         } else {
-            int k = c->color[i] < 0 ? 0 : c->color[i] % (int)(sizeof ascii_marks - 1);
-            out[0] = ascii_marks[k];
+            out[0] = canvas_ascii_mark(c->color[i]);
         }
     }
 }

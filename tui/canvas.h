@@ -43,7 +43,8 @@ void canvas_dot(canvas *c, int x, int y, int color);
 /* Straight line between two sub-pixels, both ends included. */
 void canvas_line(canvas *c, int x0, int y0, int x1, int y1, int color);
 
-/* One glyph (a Unicode code point) into the text layer of a cell. */
+/* One glyph (a Unicode code point) into the text layer of a cell; in
+ * ASCII mode it is replaced by its ASCII stand-in (box drawing -> | - +). */
 void canvas_put(canvas *c, int col, int row, uint32_t cp, int color);
 /* UTF-8 text from (col, row) to the right, clipped at the edge. In ASCII
  * mode non-ASCII code points are shown as a close ASCII stand-in
@@ -59,6 +60,8 @@ void canvas_cell(const canvas *c, int col, int row, char out[5], int *color);
 /* A whole row as UTF-8 (for tests and plain-text output); returns bytes written. */
 size_t canvas_row(const canvas *c, int row, char *buf, size_t len);
 
+/* The mark a set sub-pixel of this colour index shows in ASCII mode. */
+char canvas_ascii_mark(int color);
 /* The ASCII stand-in for a code point (used for text in ASCII mode). */
 char canvas_ascii_fallback(uint32_t cp);
 

@@ -167,7 +167,7 @@ static int legend_layout(canvas *cv, const figure *fig, int row0, int w, bool dr
             col += 2;
         }
         if (draw) {
-            uint32_t glyph = k < fig->nseries ? (utf8 ? 0x2501 : (uint32_t)"*o+x#%@&"[style % 8]) : 0x25CF;
+            uint32_t glyph = k < fig->nseries ? (utf8 ? 0x2501 : (uint32_t)canvas_ascii_mark(style)) : 0x25CF;
             canvas_put(cv, col, row0 + row, glyph, style);
             canvas_text(cv, col + 2, row0 + row, label, -1);
         }
@@ -484,8 +484,8 @@ void plots_render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
     int rtop = map_row(&m, L / 2) - 1;
     if (rtop < top) rtop = top;
     const char *on = "outer", *inn = "inner";
-    canvas_text(cv, map_col(&m, Xo) - 2, rtop, on, COL_POS);
-    canvas_text(cv, map_col(&m, Xi) - 2, rtop, inn, COL_NEG);
+    canvas_text(cv, map_col(&m, Xo) - 2, rtop, on, -1);
+    canvas_text(cv, map_col(&m, Xi) - 2, rtop, inn, -1);
 
     /* vehicle centre and heading */
     int cc = map_col(&m, Rs), cr = map_row(&m, 0.0);

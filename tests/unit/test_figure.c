@@ -1,0 +1,296 @@
+/* test_figure.c — the plot curves (figure.c) against the core, and their
+ * rendering on a canvas (plots.c) without a terminal. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "bulldoze.h"
+#include "figure.h"
+#include "model.h"
+#include "plots.h"
+
+static void assert_close(double got, double want, double rel)
+{
+    double tol = rel * fmax(1.0, fabs(want));
+    if (!(fabs(got - want) <= tol)) {
+        fail_msg("got %.12g, want %.12g (tolerance %.3g)", got, want, tol);
+    }
+}
+
+static void test_kind_names(void **state)
+{
+    (void)state;
+    for (int k = 0; k < FIGURE_KIND_COUNT; k++) {
+        figure_kind back;
+        assert_true(figure_kind_parse(figure_kind_name((figure_kind)k), &back));
+        assert_int_equal(back, k);
+    }
+    assert_string_equal(figure_kind_name(FIGURE_SINKAGE), "sinkage");
+    assert_false(figure_kind_parse("slips", NULL));
+    assert_false(figure_kind_parse(NULL, NULL));
+    plot_view v;
+    assert_true(plot_view_parse("top", &v));
+    assert_int_equal(v, PLOT_VIEW_TOPVIEW);
+    assert_string_equal(plot_view_name(PLOT_VIEW_TORQUE), "torque");
+}
+
+/* 19 points from 0.05 to 0.95: index 8 is sigma_o = 0.45, the default. */
+static void test_slip_figure_default(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    figure f;
+    assert_int_equal(figure_build(FIGURE_SLIP, &s, 19, &f), TT_OK);
+    assert_int_equal(f.kind, FIGURE_SLIP);
+    assert_string_equal(f.x_key, "turn.slip_outer");
+    assert_int_equal(f.nseries, 6);            /* M_o, M_i at three depths */
+    assert_int_equal(f.series[0].n, 19);
+    assert_close(f.series[0].x[0], 0.05, 1e-12);
+    assert_close(f.series[0].x[18], 0.95, 1e-12);
+    assert_close(f.series[0].x[8], 0.45, 1e-12);
+    assert_non_null(strstr(f.series[0].label, "8 cm"));
+    assert_non_null(strstr(f.series[2].label, "4 cm"));
+    assert_non_null(strstr(f.series[4].label, "12 cm"));
+    assert_int_equal(FIGURE_STYLE_TRACK(f.series[1].style), 1);
+    assert_int_equal(FIGURE_STYLE_VARIANT(f.series[4].style), 2);
+
+    tt_result r;
+    assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+    /* markers: the operating point in kN*m */
+    assert_int_equal(f.nmarkers, 2);
+    assert_close(f.marker_x[0], 0.45, 1e-12);
+    assert_close(f.marker_y[0], r.outer.M / 1000, 1e-12);
+    assert_close(f.marker_y[1], r.inner.M / 1000, 1e-12);
+    /* the curve passes through the operating point */
+    assert_true(f.series[0].valid[8]);
+    assert_close(f.series[0].y[8], r.outer.M / 1000, 1e-6);
+    assert_close(f.series[1].y[8], r.inner.M / 1000, 1e-6);
+
+    /* Figs. 8-9 trends: M_i > M_o, M_o falls with slip, deeper is larger */
+    size_t nvalid = 0;
+    for (size_t i = 0; i < 19; i++) {
+        if (!f.series[0].valid[i])
+            continue;
+        nvalid++;
+        assert_true(f.series[1].y[i] > f.series[0].y[i]);
+        assert_true(f.series[4].y[i] > f.series[0].y[i]);
+        assert_true(f.series[0].y[i] > f.series[2].y[i]);
+        if (i > 0 && f.series[0].valid[i - 1])
+            assert_true(f.series[0].y[i] < f.series[0].y[i - 1]);
+    }
+    assert_true(nvalid >= 17);
+    /* the other depths differ by the bulldozing moment only (M_T does not depend on Z_0) */
+    double L = s.vehicle.track_length;
+    double md4 = tt_bulldoze_moment(tt_bulldoze_force(s.soil.unit_weight, s.soil.cohesion,
+                                                      s.soil.friction_angle, 0.04), L);
+    assert_close(f.series[2].y[8], (r.outer.MT + md4) / 1000, 1e-6);
+    assert_true(f.y_min <= f.series[2].y[18] || !f.series[2].valid[18]);
+    assert_true(f.y_max >= f.marker_y[1]);
+}
+
+static void test_pivot_symmetry(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    s.turn.mode = TT_MODE_PIVOT;
+    figure f;
+    assert_int_equal(figure_build(FIGURE_SLIP, &s, 10, &f), TT_OK);
+    assert_non_null(strstr(f.x_label, "σ_i"));
+    size_t nvalid = 0;
+    for (size_t d = 0; d < 3; d++)
+        for (size_t i = 0; i < 10; i++) {
+            if (!f.series[2 * d].valid[i])
+                continue;
+            nvalid++;
+            assert_close(f.series[2 * d].y[i], f.series[2 * d + 1].y[i], 1e-9);
+        }
+    assert_int_equal(nvalid, 30);
+}
+
+/* 17 points from 0 to 16 cm: index 8 is Z_0 = 8 cm, the default. */
+static void test_sinkage_figure(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    figure f;
+    assert_int_equal(figure_build(FIGURE_SINKAGE, &s, 17, &f), TT_OK);
+    assert_string_equal(f.x_key, "turn.sinkage");
+    assert_int_equal(f.nseries, 3);
+    assert_close(f.series[0].x[8], 8.0, 1e-9);          /* cm */
+    assert_close(f.series[0].x[16], 16.0, 1e-9);
+    tt_result r;
+    assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+    assert_close(f.series[0].y[8], r.outer.M / 1000, 1e-6);
+    assert_close(f.series[1].y[8], r.inner.M / 1000, 1e-6);
+    assert_close(f.series[2].y[8], r.outer.Md / 1000, 1e-6);
+    /* no sinkage, no bulldozing: M = M_T */
+    assert_true(f.series[2].valid[0]);
+    assert_close(f.series[2].y[0], 0.0, 1e-12);
+    assert_close(f.series[0].y[0], r.outer.MT / 1000, 1e-6);
+    /* M grows with Z_0 (Figs. 8-9) */
+    for (size_t i = 1; i < 17; i++)
+        assert_true(f.series[0].y[i] > f.series[0].y[i - 1]);
+    double md12 = tt_bulldoze_moment(tt_bulldoze_force(s.soil.unit_weight, s.soil.cohesion,
+                                                       s.soil.friction_angle, 0.12),
+                                     s.vehicle.track_length);
+    assert_close(f.series[2].y[12], md12 / 1000, 1e-9);
+    assert_int_equal(f.nmarkers, 3);
+    assert_close(f.marker_x[0], 8.0, 1e-9);
+}
+
+static void test_torque_figure(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    figure f;
+    assert_int_equal(figure_build(FIGURE_TORQUE, &s, 19, &f), TT_OK);
+    assert_int_equal(f.nseries, 2);
+    tt_result r;
+    assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+    /* (21)-(22): T = r (M_o + M_i) / B, the same for both tracks */
+    double T = s.vehicle.sprocket_radius * (r.outer.M + r.inner.M) / s.vehicle.tread;
+    assert_close(f.series[0].y[8], T / 1000, 1e-6);
+    assert_close(f.series[1].y[8], T / 1000, 1e-6);
+    assert_close(f.marker_y[0], fabs(r.outer.T) / 1000, 1e-12);
+}
+
+static void test_points_clamped_and_invalid(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    figure f;
+    assert_int_equal(figure_build(FIGURE_TORQUE, &s, 5000, &f), TT_OK);
+    assert_int_equal(f.series[0].n, FIGURE_MAX_POINTS);
+    assert_int_equal(figure_build(FIGURE_SINKAGE, &s, 0, &f), TT_OK);
+    assert_int_equal(f.series[0].n, 2);
+
+    s.vehicle.track_width = 2.0;       /* wider than the tread: invalid everywhere */
+    assert_int_equal(figure_build(FIGURE_SLIP, &s, 11, &f), TT_ERR_INVALID);
+    assert_int_equal(f.nmarkers, 0);
+    for (size_t i = 0; i < 11; i++)
+        assert_false(f.series[0].valid[i]);
+    assert_true(f.x_max > f.x_min);    /* a usable range even so */
+    assert_true(f.y_max > f.y_min);
+    assert_int_equal(figure_build(FIGURE_SLIP, NULL, 11, &f), TT_ERR_INVALID);
+}
+
+static bool canvas_contains(const canvas *c, const char *needle)
+{
+    char row[2048];
+    for (int r = 0; r < c->h; r++) {
+        canvas_row(c, r, row, sizeof row);
+        if (strstr(row, needle))
+            return true;
+    }
+    return false;
+}
+
+static bool canvas_all_ascii(const canvas *c)
+{
+    char row[2048];
+    for (int r = 0; r < c->h; r++) {
+        canvas_row(c, r, row, sizeof row);
+        for (const unsigned char *p = (const unsigned char *)row; *p; p++)
+            if (*p >= 0x80)
+                return false;
+    }
+    return true;
+}
+
+static void test_render_figure(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    figure f;
+    assert_int_equal(figure_build(FIGURE_SLIP, &s, 101, &f), TT_OK);
+    canvas c;
+    assert_true(canvas_init(&c, 60, 18, true));
+    plots_render_figure(&c, &f);
+    assert_true(canvas_contains(&c, "Moment of turning resistance"));
+    assert_true(canvas_contains(&c, "kN·m"));
+    assert_true(canvas_contains(&c, "slip ratio σ_o"));
+    assert_true(canvas_contains(&c, "●"));             /* operating point */
+    assert_true(canvas_contains(&c, "└"));             /* axes */
+    assert_true(canvas_contains(&c, "M_o, Z0 = 8 cm")); /* legend */
+    assert_true(canvas_contains(&c, "0.5"));           /* a nice x tick */
+    /* some braille dots were drawn */
+    int braille = 0;
+    for (size_t i = 0; i < (size_t)(c.w * c.h); i++)
+        braille += c.dots[i] != 0 && c.text[i] == 0;
+    assert_true(braille > 40);
+    canvas_free(&c);
+
+    assert_true(canvas_init(&c, 60, 18, false));
+    plots_render_figure(&c, &f);
+    assert_true(canvas_all_ascii(&c));
+    assert_true(canvas_contains(&c, "slip ratio s_o"));
+    assert_true(canvas_contains(&c, "kN*m"));
+    canvas_free(&c);
+
+    /* too small: a notice, no crash */
+    assert_true(canvas_init(&c, 12, 3, true));
+    plots_render_figure(&c, &f);
+    assert_true(canvas_contains(&c, "(enlarge"));
+    canvas_free(&c);
+}
+
+static void test_render_topview(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    tt_result r;
+    assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+    canvas c;
+    assert_true(canvas_init(&c, 60, 18, true));
+    plots_render_topview(&c, &s, &r);
+    assert_true(canvas_contains(&c, "Top view, left turn"));
+    assert_true(canvas_contains(&c, "inner"));
+    assert_true(canvas_contains(&c, "outer"));
+    assert_true(canvas_contains(&c, "+O"));            /* turning centre, on screen at R_s = 0.8 m */
+    /* the locked inner track is fully mobilised over most of its patch */
+    assert_true(canvas_contains(&c, "█████"));
+    canvas_free(&c);
+
+    /* a right turn is the mirror image: O right of the vehicle */
+    s.turn.direction = TT_DIR_RIGHT;
+    assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+    assert_true(canvas_init(&c, 60, 18, false));
+    plots_render_topview(&c, &s, &r);
+    assert_true(canvas_all_ascii(&c));
+    assert_true(canvas_contains(&c, "O+"));
+    assert_true(canvas_contains(&c, "right turn"));
+    canvas_free(&c);
+
+    r.status = TT_ERR_INVALID;
+    assert_true(canvas_init(&c, 60, 18, true));
+    plots_render_topview(&c, &s, &r);
+    assert_true(canvas_contains(&c, "no valid operating point"));
+    canvas_free(&c);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_kind_names),
+        cmocka_unit_test(test_slip_figure_default),
+        cmocka_unit_test(test_pivot_symmetry),
+        cmocka_unit_test(test_sinkage_figure),
+        cmocka_unit_test(test_torque_figure),
+        cmocka_unit_test(test_points_clamped_and_invalid),
+        cmocka_unit_test(test_render_figure),
+        cmocka_unit_test(test_render_topview),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
