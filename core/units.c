@@ -112,9 +112,11 @@ tt_status tt_unit_factor(tt_quantity q, const char *unit, double *factor)
     return TT_ERR_UNIT;
 }
 
-/* "Pa, kPa, MPa, bar or psi" (the distinct names, without the SI "" of a ratio). */
+/* "Pa, kPa, MPa, bar or psi" ("no unit" for the SI "" of a ratio). */
 static void unit_list(tt_quantity q, char *buf, size_t len)
 {
+    if (!len)
+        return;
     const unit_def *u = units_of(q);
     size_t n = 0;
     while (u[n].name)
@@ -327,4 +329,25 @@ int tt_units_format_exact(char *buf, size_t len, tt_quantity q, double si_value)
         snprintf(tmp, sizeof tmp, "0");
     int n = snprintf(buf, len, "%s", tmp);
     return append_unit(buf, len, n, tt_unit_si_name(q));
+}
+
+int tt_units_list(tt_quantity q, char *buf, size_t len)
+{
+    char tmp[256];
+    unit_list(q, tmp, sizeof tmp);
+    return snprintf(buf, len, "%s", tmp);
+}
+
+int tt_units_format_roundtrip(char *buf, size_t len, tt_quantity q, double v, const char *unit)
+{
+    if (!unit || !unit[0] || !isfinite(v))
+        return tt_units_format_exact(buf, len, q, v);
+    for (int digits = 15; digits <= 17; digits++) {
+        char tmp[96];
+        tt_units_format(tmp, sizeof tmp, q, v, unit, digits);
+        double back;
+        if (tt_units_parse(q, tmp, &back, NULL, 0) == TT_OK && back == v)
+            return snprintf(buf, len, "%s", tmp);
+    }
+    return tt_units_format_exact(buf, len, q, v);
 }

@@ -52,4 +52,14 @@ int tt_units_format(char *buf, size_t len, tt_quantity q, double si_value,
  * ("%.17g" shortest round-trip, SI unit appended). */
 int tt_units_format_exact(char *buf, size_t len, tt_quantity q, double si_value);
 
+/* The accepted unit names of q for messages and docs: "Pa, kPa, MPa, bar or psi"
+ * ("no unit or %" for a ratio). Returns the length written (like snprintf). */
+int tt_units_list(tt_quantity q, char *buf, size_t len);
+
+/* Format v (SI) in `unit` with the fewest significant digits (15..17) that
+ * parse back to exactly v; falls back to tt_units_format_exact (SI) when the
+ * display unit cannot represent v exactly. For files that must round-trip
+ * but stay readable ("4.14 kPa" rather than "4140 Pa"). */
+int tt_units_format_roundtrip(char *buf, size_t len, tt_quantity q, double v, const char *unit);
+
 #endif

@@ -1,0 +1,105 @@
+/* preset.h — scenario preset files: INI text (read with inih) in, INI text
+ * out, atomic saving, and name -> path resolution over explicit folders.
+ *
+ * Format (docs/presets.md):
+ *
+ *   [scenario]            name, description, source, format = 1
+ *   [vehicle] [soil] [turn] [model]
+ *   mass = 3400 kg        section + key = the parameter key "vehicle.mass"
+ *
+ * Loading never half-applies: the result is written only when the whole
+ * file is valid. The core does not read the environment: callers (tui/paths)
+ * find the user's and the shipped preset folders. */
+#ifndef TT_PRESET_H
+#define TT_PRESET_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include "status.h"
+#include "scenario.h"
+
+#define TT_PRESET_FORMAT     1
+#define TT_PRESET_MAX_BYTES  (64 * 1024) /* larger files are refused */
+#define TT_PRESET_MAX_LINE   196         /* bytes per line, without the line end (inih's buffer) */
+#define TT_PRESET_META_MAX   160         /* bytes of name / description / source */
+#define TT_PRESET_MAX_KEYS   64          /* >= rows of the key table */
+#define TT_PRESET_MAX_ERRORS 8           /* messages kept; count goes on */
+#define TT_PRESET_MESSAGE    400
+
+typedef struct {
+    char name[TT_PRESET_META_MAX + 1];
+    char description[TT_PRESET_META_MAX + 1];
+    char source[TT_PRESET_META_MAX + 1];
+} tt_preset_meta;
+
+typedef struct {
+    tt_scenario scenario;
+    tt_preset_meta meta;
+    bool given[TT_PRESET_MAX_KEYS]; /* per key-table row: set by the file */
+    int line[TT_PRESET_MAX_KEYS];   /* its line number (0 = not in the file) */
+} tt_preset;
+
+typedef struct {
+    size_t count;                    /* errors found (may exceed those kept) */
+    char message[TT_PRESET_MAX_ERRORS][TT_PRESET_MESSAGE]; /* "file:line: message" */
+} tt_preset_errors;
+
+/* Parse preset text of `len` bytes (need not be NUL-terminated; NUL bytes
+ * are an error). `origin` names it in messages ("presets/x.ini"). Omitted
+ * keys take the built-in default. On success fills *out; on any error
+ * leaves *out untouched, fills *errors and returns TT_ERR_FORMAT (or
+ * TT_ERR_NO_MEMORY). errors may be NULL. */
+tt_status tt_preset_parse(const char *data, size_t len, const char *origin, tt_preset *out,
+                          tt_preset_errors *errors);
+
+/* Read and parse a file (at most TT_PRESET_MAX_BYTES). TT_ERR_IO when it
+ * cannot be read ("path: No such file or directory" in errors). */
+tt_status tt_preset_load(const char *path, tt_preset *out, tt_preset_errors *errors);
+
+/* Keys that the file did not set and so took the built-in default (the
+ * optional turn.sinkage_inner is never listed). Writes up to max rows into
+ * keys (may be NULL) and returns how many there are. */
+size_t tt_preset_defaulted(const tt_preset *p, const tt_param **keys, size_t max);
+/* The same as text: "vehicle.mass, soil.k_c" ("" when none). */
+int tt_preset_defaulted_text(const tt_preset *p, char *buf, size_t len);
+
+/* Whether two scenarios agree exactly in every key (and sinkage_inner_given). */
+bool tt_preset_same_scenario(const tt_scenario *a, const tt_scenario *b);
+
+/* A canonical preset text: every key, each with a comment (meaning, unit,
+ * accepted units, range, where the built-in default comes from), values
+ * that read back exactly. *text is malloc'ed; free() it. meta may be NULL. */
+tt_status tt_preset_format_canonical(const tt_scenario *s, const tt_preset_meta *meta, char **text,
+                                     size_t *len);
+
+/* Patch existing preset text: only values that differ from s (or meta) are
+ * rewritten, missing keys that differ from the default are added at the end
+ * of their section; comments, order and spacing stay. *text is malloc'ed. */
+tt_status tt_preset_patch_text(const char *old, size_t oldlen, const tt_scenario *s,
+                               const tt_preset_meta *meta, char **text, size_t *len);
+
+/* Write bytes to path atomically: a temporary file in the same folder,
+ * fsync, rename over path, fsync of the folder. On failure the old file is
+ * untouched, the temporary removed, and err says what failed. */
+tt_status tt_preset_write_atomic(const char *path, const char *data, size_t len, char *err, size_t errlen);
+
+/* Save as: a canonical file at path (atomic). */
+tt_status tt_preset_save_as(const char *path, const tt_scenario *s, const tt_preset_meta *meta, char *err,
+                            size_t errlen);
+
+/* Save: when path exists and is a preset, patch it (comments and layout
+ * kept), else write a canonical file. *patched (may be NULL) says which. */
+tt_status tt_preset_save(const char *path, const tt_scenario *s, const tt_preset_meta *meta, bool *patched,
+                         char *err, size_t errlen);
+
+/* A preset reference is a path when it contains '/' or ends in ".ini";
+ * otherwise it is a name looked up in the folders. */
+bool tt_preset_is_path(const char *ref);
+
+/* Resolve a name (or path) to a readable file: user_dir/NAME.ini first,
+ * then shipped_dir/NAME.ini (either dir may be NULL). A path is used as it
+ * is. TT_ERR_IO with a message naming the places looked in. */
+tt_status tt_preset_resolve(const char *ref, const char *user_dir, const char *shipped_dir, char *path,
+                            size_t pathlen, char *err, size_t errlen);
+
+#endif
