@@ -1,0 +1,210 @@
+/* test_patch.c — the patch integrals against closed forms (spec §7 a-c, e),
+ * and against the slow independent reference over a randomised box. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <stdio.h>
+#include <cmocka.h>
+
+#include "reference.h"
+#include "patch.h"
+
+static tt_patch_input spinning(double tau, double b, double L)
+{
+    /* locked track (U = 0) with its centre line still (v = 0): it spins
+     * about its own centre with the shear fully mobilised */
+    tt_patch_input in = {.length = L, .width = b, .belt_speed = 0.0, .ground_speed = 0.0,
+                         .yaw_rate = 0.4, .shear_law = TT_LAW_JANOSI_HANAMOTO,
+                         .tau_max = tau, .tau_max_long = tau, .shear_modulus = 0.025,
+                         .tolerance = 1e-6};
+    return in;
+}
+
+static double finite_spin_moment(double tau, double b, double L)
+{
+    /* spec §7 (b) */
+    const double a = 0.5 * b, c = 0.5 * L, d = sqrt(a * a + c * c);
+    return tau * ((2.0 / 3.0) * a * c * d + (4.0 / 3.0) * c * c * c * log((a + d) / c) -
+                  (2.0 / 3.0) * a * a * a * asinh(c / a));
+}
+
+static void check_a_narrow_track(void **state)
+{
+    (void)state;
+    tt_patch_input in = spinning(10e3, 0.005, 1.5);
+    tt_patch_result r;
+    assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+    /* b -> 0: M_T = tau b L^2/4 = 28.125 N m; b = 5 mm is within 0.01 % */
+    assert_true(fabs(r.MT - 28.125) / 28.125 < 1e-4);
+    /* and the finite-width closed form to the tolerance */
+    const double exact = finite_spin_moment(10e3, 0.005, 1.5);
+    assert_true(fabs(r.MT - exact) / exact < 1e-6);
+    assert_true(r.MT < 28.125);  /* finite width lowers the arm */
+}
+
+static void check_b_finite_width(void **state)
+{
+    (void)state;
+    tt_patch_input in = spinning(10e3, 0.45, 1.5);
+    tt_patch_result r;
+    assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+    const double exact = finite_spin_moment(10e3, 0.45, 1.5);
+    assert_true(fabs(exact - 2398.35) < 0.005);
+    assert_true(fabs(r.MT - exact) / exact < 1e-6);
+    assert_true(fabs(r.MT - exact) <= r.err_MT);   /* the estimate bounds the error */
+    /* spinning about its centre: no net force */
+    assert_true(fabs(r.Fx) < 1e-6 * 10e3 * 0.45 * 1.5);
+    assert_true(fabs(r.Fy) < 1e-6 * 10e3 * 0.45 * 1.5);
+}
+
+static void check_c_straight_thrust(void **state)
+{
+    (void)state;
+    const double tau = 10e3, b = 0.45, L = 1.5, K = 0.025, i = 0.2;
+    tt_patch_input in = {.length = L, .width = b, .belt_speed = 1.0, .ground_speed = 1.0 - i,
+                         .yaw_rate = 0.0, .shear_law = TT_LAW_JANOSI_HANAMOTO, .tau_max = tau,
+                         .tau_max_long = tau, .shear_modulus = K, .tolerance = 1e-6};
+    tt_patch_result r;
+    assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+    const double F = b * L * tau * (1.0 - (K / (i * L)) * (1.0 - exp(-i * L / K)));
+    assert_true(fabs(F - 6187.50) < 0.005);
+    assert_true(fabs(r.Fy - F) / F < 1e-6);
+    assert_true(r.MT == 0.0 && r.Fx == 0.0);
+    /* the straight limit is continuous: a barely turning track gives the same thrust */
+    in.yaw_rate = 1e-9;
+    assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+    assert_true(fabs(r.Fy - F) / F < 1e-6);
+    assert_true(r.MT >= 0.0 && r.MT < 1e-3);
+}
+
+static void check_e_coulomb_spin(void **state)
+{
+    (void)state;
+    /* Chinese crawler combine: mu = 0.7, W = 27 440 N, L = 1.35 m. A narrow
+     * track spinning about its own centre under Coulomb friction gives
+     * mu W_j L/4; both tracks together mu W L/4 = 6482.7 N m. */
+    const double mu = 0.7, W = 27440.0, L = 1.35, b = 0.001;
+    const double p = 0.5 * W / (b * L);
+    tt_patch_input in = spinning(p * mu, b, L);
+    in.shear_law = TT_LAW_COULOMB;
+    tt_patch_result r;
+    assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+    assert_true(fabs(2.0 * r.MT - 6482.7) / 6482.7 < 1e-5);
+}
+
+static void check_reverse_track_is_point_reflection(void **state)
+{
+    (void)state;
+    /* the inner track of a pivot turn is the outer one seen from O rotated by 180 deg */
+    tt_patch_input o = {.length = 1.5, .width = 0.45, .belt_speed = 1.0, .ground_speed = 0.55,
+                        .yaw_rate = 0.8148, .shear_law = TT_LAW_JANOSI_HANAMOTO, .tau_max = 9800,
+                        .tau_max_long = 9800, .shear_modulus = 0.025, .tolerance = 1e-6};
+    tt_patch_input i = o;
+    i.belt_speed = -o.belt_speed;
+    i.ground_speed = -o.ground_speed;
+    tt_patch_result ro, ri;
+    assert_int_equal(tt_patch_integrate(&o, &ro), TT_OK);
+    assert_int_equal(tt_patch_integrate(&i, &ri), TT_OK);
+    assert_true(ro.MT == ri.MT);
+    assert_true(ro.Fy == -ri.Fy && ro.Fx == -ri.Fx);
+}
+
+/* deterministic xorshift: the same box every run */
+static uint64_t rng_state = 0x9E3779B97F4A7C15ull;
+static double uniform(double lo, double hi)
+{
+    rng_state ^= rng_state << 13;
+    rng_state ^= rng_state >> 7;
+    rng_state ^= rng_state << 17;
+    return lo + (hi - lo) * (double)(rng_state >> 11) / 9007199254740992.0;
+}
+
+static void fast_path_matches_reference(void **state)
+{
+    (void)state;
+    const int cases = 240;
+    double worst[3] = {0, 0, 0};
+    int worst_case[3] = {0, 0, 0};
+    size_t evals = 0;
+    for (int n = 0; n < cases; n++) {
+        const double L = uniform(0.6, 3.0), b = uniform(0.1, 0.8), B = b + uniform(0.3, 2.0);
+        const double tau = uniform(2e3, 40e3), K = uniform(0.005, 0.06);
+        const double Uo = uniform(0.3, 3.0), so = uniform(0.05, 0.9);
+        const double Vo = Uo * (1 - so);
+        double U, V, Vi;
+        const int kind = n % 4;
+        if (kind == 0) {            /* brake turn, locked inner track */
+            Vi = uniform(0.0, 0.4) * Vo; U = 0.0; V = Vi;
+        } else if (kind == 1) {     /* pivot: reverse-driven inner track */
+            Vi = -Vo; U = -Uo; V = Vi;
+        } else if (kind == 2) {     /* general: skidding inner track */
+            const double si = uniform(0.02, 0.8);
+            U = uniform(0.05, 0.8) * Vo * (1 - si); V = U / (1 - si); Vi = V;
+        } else {                    /* the outer track of any of those */
+            Vi = uniform(-1.0, 0.5) * Vo; U = Uo; V = Vo;
+        }
+        const double w = (Vo - Vi) / B;
+        tt_patch_input in = {.length = L, .width = b, .belt_speed = U, .ground_speed = V,
+                             .yaw_rate = (n % 8 < 4) ? w : -w,
+                             .shear_law = (n % 5 == 0) ? TT_LAW_COULOMB : TT_LAW_JANOSI_HANAMOTO,
+                             .tau_max = tau, .tau_max_long = tau, .shear_modulus = K,
+                             .tolerance = 1e-6};
+        tt_patch_result r;
+        const tt_status st = tt_patch_integrate(&in, &r);
+        assert_int_equal(st, TT_OK);
+        evals += r.evaluations;
+        double ref[3];
+        reference_patch(&in, ref);
+        const double got[3] = {r.Fx, r.Fy, r.MT};
+        /* the documented accuracy: relative for M_T and F_y (floors of 1 %
+         * and 10 % of the natural scale for integrals that vanish by
+         * symmetry), F_x to tol times tau b L */
+        const double F = tau * b * L;
+        const double floor_of[3] = {F, 0.1 * F, 0.01 * F * L / 4};
+        for (int k = 0; k < 3; k++) {
+            assert_true(isfinite(got[k]));
+            const double e = fabs(got[k] - ref[k]) / fmax(fabs(ref[k]), floor_of[k]);
+            if (e > worst[k]) { worst[k] = e; worst_case[k] = n; }
+        }
+        assert_true(r.MT >= 0.0);
+    }
+    printf("patch vs reference over %d cases: worst relative error Fx %.2e (case %d), "
+           "Fy %.2e (case %d), M_T %.2e (case %d); mean %zu evaluations\n",
+           cases, worst[0], worst_case[0], worst[1], worst_case[1], worst[2], worst_case[2],
+           evals / (size_t)cases);
+    for (int k = 0; k < 3; k++)
+        assert_true(worst[k] <= 1e-6);
+}
+
+static void tighter_tolerance_is_honoured(void **state)
+{
+    (void)state;
+    tt_patch_input in = {.length = 1.5, .width = 0.45, .belt_speed = 1.0, .ground_speed = 0.55,
+                         .yaw_rate = 0.37, .shear_law = TT_LAW_JANOSI_HANAMOTO, .tau_max = 9800,
+                         .tau_max_long = 9800, .shear_modulus = 0.025, .tolerance = 1e-9};
+    tt_patch_result r;
+    double ref[3];
+    assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+    reference_patch(&in, ref);
+    assert_true(fabs(r.MT - ref[2]) / ref[2] < 1e-9);
+    assert_true(fabs(r.Fy - ref[1]) / ref[1] < 1e-9);
+    /* and a cap too small to reach the tolerance says so, keeping the estimate */
+    in.max_evaluations = 100;
+    assert_int_equal(tt_patch_integrate(&in, &r), TT_ERR_ACCURACY);
+    assert_true(r.err_MT > 0.0 && isfinite(r.MT));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(check_a_narrow_track),
+        cmocka_unit_test(check_b_finite_width),
+        cmocka_unit_test(check_c_straight_thrust),
+        cmocka_unit_test(check_e_coulomb_spin),
+        cmocka_unit_test(check_reverse_track_is_point_reflection),
+        cmocka_unit_test(tighter_tolerance_is_honoured),
+        cmocka_unit_test(fast_path_matches_reference),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
