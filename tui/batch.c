@@ -1,0 +1,297 @@
+/* batch.c — batch mode: --set, --sweep, point evaluation and the run
+ * loop. The formats themselves are in batch_write.c. */
+#include "batch.h"
+
+#include <errno.h>
+#include <locale.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sysexits.h>
+
+#include "batch_write.h"
+#include "equilibrium.h"
+
+/* ---- --set --------------------------------------------------------------- */
+
+/* Row of p in the key table (for job->set_by_user). */
+static size_t param_row(const tt_param *p)
+{
+    size_t n;
+    const tt_param *table = tt_param_table(&n);
+    return (size_t)(p - table);
+}
+
+/* Split "KEY=VALUE" into key (copied into buf) and value. */
+static bool split_assignment(const char *text, char *key, size_t keylen, const char **value)
+{
+    const char *eq = strchr(text, '=');
+    if (!eq || eq == text || (size_t)(eq - text) >= keylen)
+        return false;
+    memcpy(key, text, (size_t)(eq - text));
+    key[eq - text] = '\0';
+    *value = eq + 1;
+    return true;
+}
+
+int batch_apply_set(batch_job *job, const char *assignment, char *err, size_t errlen)
+{
+    char key[96];
+    const char *value;
+    if (!split_assignment(assignment, key, sizeof key, &value)) {
+        snprintf(err, errlen, "--set '%s': expected KEY=VALUE, e.g. --set soil.cohesion=4.14kPa", assignment);
+        return EX_USAGE;
+    }
+    const tt_param *p = tt_param_find(key);
+    if (!p) {
+        snprintf(err, errlen, "--set %s: unknown key '%s' (trackturn(1) lists the keys, e.g. soil.cohesion)",
+                 assignment, key);
+        return EX_USAGE;
+    }
+    char why[320];
+    if (tt_param_assign(&job->base, p, value, why, sizeof why) != TT_OK) {
+        snprintf(err, errlen, "--set %s: %s", assignment, why);
+        return EX_DATAERR;
+    }
+    size_t row = param_row(p);
+    if (row < BATCH_MAX_KEYS)
+        job->set_by_user[row] = true;
+    return 0;
+}
+
+/* ---- --sweep ------------------------------------------------------------- */
+
+static double round15(double v)
+{
+    char buf[40];
+    snprintf(buf, sizeof buf, "%.15g", v);
+    return strtod(buf, NULL);
+}
+
+double batch_sweep_value(const batch_sweep *sw, size_t i)
+{
+    if (sw->count > 1 && i == sw->count - 1 && fabs(sw->start + (double)i * sw->step - sw->stop) <= 1e-9 * fabs(sw->step))
+        return sw->stop;   /* the end the user typed, not a rounding of it */
+    double v = round15(sw->start + (double)i * sw->step);
+    /* 0.1 - 2*0.05 is 1e-17, not 0 */
+    if (fabs(v) < 1e-12 * fmax(fabs(sw->start), fabs(sw->stop)))
+        v = 0.0;
+    return v;
+}
+
+int batch_sweep_parse(const char *spec, batch_sweep *sw, char *err, size_t errlen)
+{
+    static const char form[] = "expected KEY=START:STOP:STEP, e.g. --sweep turn.slip_outer=0.05:0.95:0.05";
+    memset(sw, 0, sizeof *sw);
+    char key[96];
+    const char *range;
+    if (!split_assignment(spec, key, sizeof key, &range)) {
+        snprintf(err, errlen, "--sweep '%s': %s", spec, form);
+        return EX_USAGE;
+    }
+    const tt_param *p = tt_param_find(key);
+    if (!p) {
+        snprintf(err, errlen, "--sweep %s: unknown key '%s' (trackturn(1) lists the keys)", spec, key);
+        return EX_USAGE;
+    }
+    if (p->quantity == TT_Q_CHOICE) {
+        char allowed[200];
+        tt_param_range_text(p, allowed, sizeof allowed);
+        snprintf(err, errlen, "--sweep %s: %s is a choice (%s), not a number; run once per choice with --set",
+                 spec, key, allowed);
+        return EX_USAGE;
+    }
+    /* Three fields separated by ':' */
+    char parts[3][64];
+    const char *at = range;
+    for (int k = 0; k < 3; k++) {
+        size_t n = strcspn(at, ":");
+        if (n == 0 || n >= sizeof parts[k] || (k < 2 && at[n] != ':') || (k == 2 && at[n] != '\0')) {
+            snprintf(err, errlen, "--sweep '%s': %s", spec, form);
+            return EX_USAGE;
+        }
+        memcpy(parts[k], at, n);
+        parts[k][n] = '\0';
+        at += n + 1;
+    }
+    static const char *const names[3] = { "START", "STOP", "STEP" };
+    double v[3];
+    for (int k = 0; k < 3; k++) {
+        char why[256];
+        if (tt_units_parse(p->quantity, parts[k], &v[k], why, sizeof why) != TT_OK) {
+            snprintf(err, errlen, "--sweep %s: %s '%s' of %s: %s", spec, names[k], parts[k], key, why);
+            return EX_DATAERR;
+        }
+    }
+    sw->param = p;
+    sw->start = v[0];
+    sw->stop = v[1];
+    sw->step = v[2];
+    double span = v[1] - v[0];
+    if (span == 0.0) {
+        sw->count = 1;
+        return 0;
+    }
+    if (v[2] == 0.0 || (span > 0) != (v[2] > 0)) {
+        snprintf(err, errlen, "--sweep %s: STEP '%s' must be non-zero and go from START '%s' towards STOP '%s'",
+                 spec, parts[2], parts[0], parts[1]);
+        return EX_USAGE;
+    }
+    /* The tolerance lets 0.05:0.95:0.05 end on 0.95 despite rounding. */
+    double n = floor(span / v[2] + 1e-9) + 1.0;
+    if (!(n <= (double)BATCH_MAX_POINTS)) {
+        snprintf(err, errlen, "--sweep %s: %.0f points; at most %d", spec, n, BATCH_MAX_POINTS);
+        return EX_USAGE;
+    }
+    sw->count = (size_t)n;
+    return 0;
+}
+
+/* ---- points -------------------------------------------------------------- */
+
+/* idx[k] is the index into sweep k. */
+static void eval_point(const batch_job *job, const size_t *idx, batch_point *pt)
+{
+    pt->scenario = job->base;
+    pt->kind = BATCH_POINT_OK;
+    pt->nissues = 0;
+    pt->message[0] = '\0';
+    for (size_t k = 0; k < job->nsweeps; k++) {
+        const batch_sweep *sw = &job->sweeps[k];
+        double v = batch_sweep_value(sw, idx[k]);
+        pt->swept[k] = v;
+        char why[256];
+        if (tt_param_check(sw->param, v, why, sizeof why) != TT_OK) {
+            if (pt->nissues < BATCH_MAX_ISSUES) {
+                tt_issue *is = &pt->issues[pt->nissues];
+                is->param = sw->param;
+                is->value = v;
+                snprintf(is->message, sizeof is->message, "%s", why);
+            }
+            pt->nissues++;
+            continue;
+        }
+        tt_param_set(&pt->scenario, sw->param, v);
+    }
+    if (pt->nissues == 0)
+        pt->nissues = tt_scenario_validate(&pt->scenario, pt->issues, BATCH_MAX_ISSUES);
+    if (pt->nissues > 0) {
+        pt->kind = BATCH_POINT_INVALID;
+        pt->status = TT_ERR_INVALID;
+        return;
+    }
+    pt->status = tt_evaluate(&pt->scenario, &pt->result);
+    if (pt->status == TT_OK || pt->status == TT_ERR_ACCURACY)
+        return;
+    if (pt->status == TT_ERR_NO_SOLUTION) {
+        /* Ask the solver itself for the plain-words reason. */
+        tt_equilibrium eq;
+        char why[200] = "";
+        (void)tt_equilibrium_solve(&pt->scenario, &eq, why, sizeof why);
+        pt->kind = BATCH_POINT_NO_TURN;
+        snprintf(pt->message, sizeof pt->message, "no steady turn: %s",
+                 *why ? why : "the vehicle cannot turn there");
+        return;
+    }
+    pt->kind = BATCH_POINT_FAILED;
+    snprintf(pt->message, sizeof pt->message, "the model failed: %s", tt_strerror(pt->status));
+}
+
+/* "point 3 (turn.slip_outer = 0.15, turn.sinkage = 8 cm)" */
+static void describe_point(const batch_job *job, const batch_point *pt, char *buf, size_t len)
+{
+    int used = snprintf(buf, len, "point %zu", pt->index + 1);
+    for (size_t k = 0; k < job->nsweeps && used >= 0 && (size_t)used < len; k++) {
+        const tt_param *p = job->sweeps[k].param;
+        char num[64];
+        tt_param_format_number(p, pt->swept[k], num, sizeof num);
+        used += snprintf(buf + used, len - (size_t)used, "%s%s = %s%s%s", k ? ", " : " (", p->key, num,
+                         p->unit && *p->unit ? " " : "", p->unit ? p->unit : "");
+    }
+    if (job->nsweeps > 0 && used >= 0 && (size_t)used < len)
+        snprintf(buf + used, len - (size_t)used, ")");
+}
+
+static void report_point(const batch_job *job, const batch_point *pt, FILE *err)
+{
+    char where[320];
+    describe_point(job, pt, where, sizeof where);
+    if (pt->kind == BATCH_POINT_INVALID) {
+        size_t kept = pt->nissues < BATCH_MAX_ISSUES ? pt->nissues : BATCH_MAX_ISSUES;
+        for (size_t i = 0; i < kept; i++)
+            fprintf(err, "trackturn: %s: invalid: %s\n", where, pt->issues[i].message);
+        if (pt->nissues > kept)
+            fprintf(err, "trackturn: %s: and %zu more problems\n", where, pt->nissues - kept);
+    } else if (pt->kind == BATCH_POINT_NO_TURN || pt->kind == BATCH_POINT_FAILED) {
+        fprintf(err, "trackturn: %s: %s\n", where, pt->message);
+    } else if (pt->status == TT_ERR_ACCURACY) {
+        fprintf(err, "trackturn: %s: warning: the integrals reached only %.2g relative error "
+                "(model.tolerance = %g)\n", where, pt->result.max_relative_error, pt->scenario.model.tolerance);
+    }
+}
+
+/* ---- the run ------------------------------------------------------------- */
+
+int batch_run(const batch_job *job, FILE *out, FILE *err)
+{
+    /* A base scenario that is invalid with no sweep to change it is one
+     * error with every problem listed, not a row of blanks. */
+    if (job->nsweeps == 0) {
+        tt_issue issues[16];
+        size_t n = tt_scenario_validate(&job->base, issues, 16);
+        if (n > 0) {
+            for (size_t i = 0; i < n && i < 16; i++)
+                fprintf(err, "trackturn: invalid scenario: %s\n", issues[i].message);
+            if (n > 16)
+                fprintf(err, "trackturn: and %zu more problems\n", n - 16);
+            return EX_DATAERR;
+        }
+    }
+    size_t total = 1;
+    for (size_t k = 0; k < job->nsweeps; k++) {
+        if (job->sweeps[k].count == 0 || total > BATCH_MAX_POINTS / job->sweeps[k].count) {
+            fprintf(err, "trackturn: the sweeps make more than %d points\n", BATCH_MAX_POINTS);
+            return EX_USAGE;
+        }
+        total *= job->sweeps[k].count;
+    }
+
+    locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
+    locale_t previous = c_locale ? uselocale(c_locale) : (locale_t)0;
+
+    batch_writer w = { .out = out, .job = job,
+                       .predicted = job->base.model.kinematics == TT_KIN_PREDICTED };
+    batch_write_begin(&w);
+    batch_point *pt = malloc(sizeof *pt);
+    int rc = 0;
+    if (!pt) {
+        fprintf(err, "trackturn: out of memory\n");
+        rc = EX_OSERR;
+    }
+    size_t idx[CLI_MAX_SWEEPS] = { 0 };
+    for (size_t i = 0; pt && i < total; i++) {
+        /* row-major: the last sweep varies fastest, the first is outermost */
+        size_t rest = i;
+        for (size_t k = job->nsweeps; k-- > 0;) {
+            idx[k] = rest % job->sweeps[k].count;
+            rest /= job->sweeps[k].count;
+        }
+        memset(pt, 0, sizeof *pt);
+        pt->index = i;
+        eval_point(job, idx, pt);
+        report_point(job, pt, err);
+        if (pt->kind == BATCH_POINT_INVALID && rc == 0)
+            rc = EX_DATAERR;
+        if (pt->kind == BATCH_POINT_FAILED)
+            rc = EX_SOFTWARE;
+        batch_write_point(&w, pt);
+    }
+    free(pt);
+    batch_write_end(&w);
+
+    if (c_locale) {
+        uselocale(previous);
+        freelocale(c_locale);
+    }
+    return rc;
+}

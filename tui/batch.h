@@ -1,0 +1,60 @@
+/* batch.h — batch mode: a scenario (or a sweep or grid of them) in,
+ * results out as a table for people, CSV for spreadsheets or JSON for
+ * scripts.
+ *
+ * Every point is validated before it is evaluated; an invalid point is
+ * reported (which point, why) on the error stream and in the output, never
+ * silently dropped. Output is deterministic: the same job gives the same
+ * bytes, in the C locale whatever LC_NUMERIC says. */
+#ifndef TT_BATCH_H
+#define TT_BATCH_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+#include "cli.h"
+#include "model.h"
+#include "scenario.h"
+
+#define BATCH_MAX_POINTS 100000   /* a grid larger than this is refused */
+#define BATCH_MAX_KEYS   64       /* >= rows of the key table */
+
+/* One --sweep KEY=START:STOP:STEP, in SI. */
+typedef struct {
+    const tt_param *param;
+    double start, stop, step;
+    size_t count;             /* points, both ends included when on the step */
+} batch_sweep;
+
+/* Parse "KEY=START:STOP:STEP" (values with units, "turn.sinkage=4cm:12cm:2cm").
+ * Returns 0, EX_USAGE for bad syntax, an unknown or non-numeric key, a zero
+ * step or one pointing away from STOP, or too many points; EX_DATAERR when a
+ * value does not parse (bad number or unit). err names key, value and unit. */
+int batch_sweep_parse(const char *spec, batch_sweep *sw, char *err, size_t errlen);
+
+/* The i-th value: START + i*STEP rounded to 15 significant digits, so that
+ * 0.05:0.95:0.05 gives 0.15, not 0.15000000000000002. */
+double batch_sweep_value(const batch_sweep *sw, size_t i);
+
+/* What to run. */
+typedef struct {
+    tt_scenario base;              /* preset or default, with every --set applied */
+    const char *scenario_name;     /* "built-in default" or the preset's name */
+    const char *scenario_origin;   /* the preset file, or NULL */
+    const char *scenario_source;   /* the preset's source note, or NULL */
+    bool set_by_user[BATCH_MAX_KEYS]; /* per key-table row: given with --set */
+    batch_sweep sweeps[CLI_MAX_SWEEPS];
+    size_t nsweeps;
+    cli_format format;
+} batch_job;
+
+/* Apply one "KEY=VALUE" to job->base. 0, EX_USAGE (no '=', unknown key) or
+ * EX_DATAERR (bad value, unit or range) with the message in err. */
+int batch_apply_set(batch_job *job, const char *assignment, char *err, size_t errlen);
+
+/* Evaluate every point and write the results to out. Returns 0; EX_DATAERR
+ * when the base scenario or any sweep point is invalid (each reported on
+ * err); EX_SOFTWARE when the core fails unexpectedly. */
+int batch_run(const batch_job *job, FILE *out, FILE *err);
+
+#endif

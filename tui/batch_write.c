@@ -1,0 +1,632 @@
+/* batch_write.c — table, CSV and JSON output of batch mode.
+ *
+ * Which results are the paper's and which are extensions is stated in
+ * every format: table headings, the JSON "fields" list, and for CSV in
+ * the man page. CSV and JSON are SI with every digit needed to read the
+ * double back exactly; the table is rounded, in display units. */
+#include "batch_write.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- numbers and text ------------------------------------------------------ */
+
+int batch_format_number(char *buf, size_t len, double v)
+{
+    if (!isfinite(v))
+        return snprintf(buf, len, "%s", "");
+    if (v == 0.0)
+        v = 0.0;   /* no "-0" in files */
+    for (int prec = 15; prec < 17; prec++) {
+        int n = snprintf(buf, len, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v)
+            return n;
+    }
+    return snprintf(buf, len, "%.17g", v);
+}
+
+static void put_number(FILE *f, double v)
+{
+    char buf[40];
+    batch_format_number(buf, sizeof buf, v);
+    fputs(buf, f);
+}
+
+static void json_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; s && *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        switch (c) {
+        case '"':  fputs("\\\"", f); break;
+        case '\\': fputs("\\\\", f); break;
+        case '\n': fputs("\\n", f); break;
+        case '\t': fputs("\\t", f); break;
+        case '\r': fputs("\\r", f); break;
+        default:
+            if (c < 0x20) fprintf(f, "\\u%04x", c);
+            else          fputc(c, f);
+        }
+    }
+    fputc('"', f);
+}
+
+static void json_number(FILE *f, double v)
+{
+    if (isfinite(v)) put_number(f, v);
+    else             fputs("null", f);
+}
+
+/* Characters on screen of UTF-8 text (continuation bytes do not count). */
+static int text_width(const char *s)
+{
+    int w = 0;
+    for (; *s; s++)
+        if (((unsigned char)*s & 0xC0) != 0x80)
+            w++;
+    return w;
+}
+
+/* s padded with blanks to width columns, left or right aligned. */
+static void put_padded(FILE *f, const char *s, int width, bool right)
+{
+    int pad = width - text_width(s);
+    if (right)
+        for (int i = 0; i < pad; i++) fputc(' ', f);
+    fputs(s, f);
+    if (!right)
+        for (int i = 0; i < pad; i++) fputc(' ', f);
+}
+
+/* A number for people: 4 significant digits in a display unit. */
+static void human(char *buf, size_t len, double si, double per_unit)
+{
+    double v = si / per_unit;
+    if (!isfinite(v)) { snprintf(buf, len, "-"); return; }
+    if (fabs(v) < 5e-13) v = 0.0;
+    snprintf(buf, len, "%.4g", v);
+}
+
+static const char *point_status_word(const batch_point *pt)
+{
+    switch (pt->kind) {
+    case BATCH_POINT_OK:      return pt->status == TT_ERR_ACCURACY ? "accuracy" : "ok";
+    case BATCH_POINT_INVALID: return "invalid";
+    case BATCH_POINT_NO_TURN: return "no_turn";
+    default:                  return "failed";
+    }
+}
+
+/* ---- where each result comes from ---------------------------------------------- */
+
+typedef struct {
+    const char *name;     /* JSON member and CSV column stem */
+    size_t offset;        /* in tt_track_result */
+    const char *unit;     /* SI */
+    const char *source;   /* "paper (9)" / "extension E5" / "numerics" */
+} track_field;
+
+#define TF(n, u, s) { #n, offsetof(tt_track_result, n), u, s }
+static const track_field track_fields[] = {
+    TF(belt_speed,        "m/s", "paper (14)-(15)"),
+    TF(ground_speed,      "m/s", "paper (12)-(13)"),
+    TF(slip,              "",    "paper input (12)-(13)"),
+    TF(normal_load,       "N",   "paper (W/2 per track)"),
+    TF(pressure,          "Pa",  "paper (11)"),
+    TF(sinkage,           "m",   "paper input Z_0"),
+    TF(MT,                "N*m", "paper (9)"),
+    TF(Fp,                "N/m", "paper (18)"),
+    TF(Md,                "N*m", "paper (19)"),
+    TF(M,                 "N*m", "paper (20)"),
+    TF(T,                 "N*m", "paper (21)-(22)"),
+    TF(Fx,                "N",   "paper (9)"),
+    TF(Fy,                "N",   "extension: longitudinal companion of (9)"),
+    TF(force_from_torque, "N",   "extension E5"),
+    TF(gap,               "N",   "extension E5"),
+    TF(gap_relative,      "",    "extension E5"),
+    TF(motion_resistance, "N",   "extension E1"),
+    TF(err_MT,            "N*m", "numerics"),
+    TF(err_Fx,            "N",   "numerics"),
+    TF(err_Fy,            "N",   "numerics"),
+};
+#define NTRACK_FIELDS (sizeof track_fields / sizeof track_fields[0])
+
+static double track_value(const tt_track_result *t, const track_field *f)
+{
+    double v;
+    memcpy(&v, (const char *)t + f->offset, sizeof v);
+    return v;
+}
+
+/* The source of a track field in this job: options that bring in an
+ * extension change where slip, sinkage and torque come from. */
+static const char *track_source(const batch_job *job, const track_field *f)
+{
+    const tt_model_options *m = &job->base.model;
+    if (m->kinematics == TT_KIN_PREDICTED &&
+        (!strcmp(f->name, "slip") || !strcmp(f->name, "ground_speed")))
+        return "extension E4 (predicted from the equilibrium)";
+    if (m->sinkage_source == TT_SINKAGE_BEKKER && !strcmp(f->name, "sinkage"))
+        return "extension E2 (Bekker sinkage)";
+    if (m->motion_resistance && !strcmp(f->name, "T"))
+        return "extension E1 (paper (21)-(22) plus motion resistance)";
+    return f->source;
+}
+
+static const char *kinematics_source(const batch_job *job, const char *paper)
+{
+    return job->base.model.kinematics == TT_KIN_PREDICTED ? "extension E4 (predicted from the equilibrium)" : paper;
+}
+
+/* ---- CSV ------------------------------------------------------------------------ */
+
+static const char *const csv_columns[] = {
+    "turning_radius", "yaw_rate", "MT_outer", "MT_inner", "Md_outer", "Md_inner",
+    "M_outer", "M_inner", "T_outer", "T_inner", "Fx_outer", "Fx_inner", "Fy_outer", "Fy_inner",
+    "gap_outer", "gap_inner", "rel_error",
+};
+#define NCSV_COLUMNS (sizeof csv_columns / sizeof csv_columns[0])
+
+static void csv_begin(batch_writer *w)
+{
+    for (size_t k = 0; k < w->job->nsweeps; k++)
+        fprintf(w->out, "%s,", w->job->sweeps[k].param->key);
+    for (size_t c = 0; c < NCSV_COLUMNS; c++)
+        fprintf(w->out, "%s%s", c ? "," : "", csv_columns[c]);
+    if (w->predicted)
+        fputs(",slip_outer,skid_inner,offset_s0", w->out);
+    fputs(",status\n", w->out);
+}
+
+static void csv_point(batch_writer *w, const batch_point *pt)
+{
+    FILE *f = w->out;
+    for (size_t k = 0; k < w->job->nsweeps; k++) {
+        put_number(f, pt->swept[k]);
+        fputc(',', f);
+    }
+    if (pt->kind == BATCH_POINT_OK) {
+        const tt_result *r = &pt->result;
+        /* Straight running has no turning centre: the field stays empty. */
+        double v[NCSV_COLUMNS] = {
+            r->straight ? NAN : r->turning_radius, r->yaw_rate,
+            r->outer.MT, r->inner.MT, r->outer.Md, r->inner.Md, r->outer.M, r->inner.M,
+            r->outer.T, r->inner.T, r->outer.Fx, r->inner.Fx, r->outer.Fy, r->inner.Fy,
+            r->outer.gap, r->inner.gap, r->max_relative_error,
+        };
+        for (size_t c = 0; c < NCSV_COLUMNS; c++) {
+            if (c) fputc(',', f);
+            put_number(f, v[c]);
+        }
+        if (w->predicted) {
+            fputc(',', f); put_number(f, r->outer.slip);
+            fputc(',', f); put_number(f, r->inner.slip);
+            fputc(',', f); put_number(f, r->offset_s0);
+        }
+    } else {
+        for (size_t c = 1; c < NCSV_COLUMNS + (w->predicted ? 3 : 0); c++)
+            fputc(',', f);
+    }
+    fprintf(f, ",%s\n", point_status_word(pt));
+}
+
+/* ---- JSON ----------------------------------------------------------------------- */
+
+static void json_inputs(batch_writer *w)
+{
+    FILE *f = w->out;
+    const tt_scenario *s = &w->job->base;
+    size_t n;
+    const tt_param *table = tt_param_table(&n);
+    fputs("  \"inputs\": [\n", f);
+    for (size_t i = 0; i < n; i++) {
+        const tt_param *p = &table[i];
+        char shown[128];
+        tt_param_format(p, s, shown, sizeof shown);
+        fputs("    {\"key\": ", f);
+        json_string(f, p->key);
+        fputs(", \"value\": ", f);
+        if (p->quantity == TT_Q_CHOICE) {
+            char word[64];
+            tt_param_format_number(p, tt_param_get(s, p), word, sizeof word);
+            json_string(f, word);
+        } else {
+            json_number(f, tt_param_get(s, p));
+        }
+        fputs(", \"unit\": ", f);
+        json_string(f, p->quantity == TT_Q_CHOICE ? "" : tt_unit_si_name(p->quantity));
+        fputs(", \"display\": ", f);
+        json_string(f, shown);
+        fprintf(f, ", \"set\": %s, \"active\": %s, \"extension\": %s}%s\n",
+                i < BATCH_MAX_KEYS && w->job->set_by_user[i] ? "true" : "false",
+                tt_param_is_active(s, p) ? "true" : "false",
+                (p->flags & TT_PARAM_EXTENSION) ? "true" : "false", i + 1 < n ? "," : "");
+    }
+    fputs("  ],\n", f);
+}
+
+static void json_field(FILE *f, const char *name, const char *unit, const char *source, bool last)
+{
+    fputs("    {\"name\": ", f);
+    json_string(f, name);
+    fputs(", \"unit\": ", f);
+    json_string(f, unit);
+    fputs(", \"model\": ", f);
+    json_string(f, !strncmp(source, "paper", 5) ? "paper" : !strncmp(source, "numerics", 8) ? "numerics" : "extension");
+    fputs(", \"source\": ", f);
+    json_string(f, source);
+    fprintf(f, "}%s\n", last ? "" : ",");
+}
+
+static void json_fields(batch_writer *w)
+{
+    FILE *f = w->out;
+    const batch_job *job = w->job;
+    fputs("  \"fields\": [\n", f);
+    json_field(f, "turning_radius", "m", kinematics_source(job, "paper (16)"), false);
+    json_field(f, "yaw_rate", "rad/s", kinematics_source(job, "paper (17)"), false);
+    json_field(f, "centre_speed", "m/s", kinematics_source(job, "paper (16)-(17)"), false);
+    json_field(f, "steering_power", "W", "extension E1", false);
+    json_field(f, "max_relative_error", "", "numerics", false);
+    if (w->predicted) {
+        json_field(f, "offset_s0", "m", "extension E4", false);
+        json_field(f, "residual", "", "extension E4 (numerics)", false);
+    }
+    for (int side = 0; side < 2; side++) {
+        for (size_t i = 0; i < NTRACK_FIELDS; i++) {
+            char name[64];
+            snprintf(name, sizeof name, "%s.%s", side ? "inner" : "outer", track_fields[i].name);
+            json_field(f, name, track_fields[i].unit, track_source(job, &track_fields[i]),
+                       side == 1 && i + 1 == NTRACK_FIELDS);
+        }
+    }
+    fputs("  ],\n", f);
+}
+
+static void json_begin(batch_writer *w)
+{
+    FILE *f = w->out;
+    const batch_job *job = w->job;
+    fputs("{\n  \"program\": \"trackturn\",\n  \"version\": ", f);
+    json_string(f, TT_VERSION);
+    fputs(",\n  \"scenario\": {\"name\": ", f);
+    json_string(f, job->scenario_name ? job->scenario_name : "built-in default");
+    fputs(", \"file\": ", f);
+    if (job->scenario_origin) json_string(f, job->scenario_origin); else fputs("null", f);
+    fputs(", \"source\": ", f);
+    if (job->scenario_source && *job->scenario_source) json_string(f, job->scenario_source); else fputs("null", f);
+    fputs("},\n", f);
+    json_inputs(w);
+    fputs("  \"sweeps\": [", f);
+    for (size_t k = 0; k < job->nsweeps; k++) {
+        const batch_sweep *sw = &job->sweeps[k];
+        fputs(k ? ",\n    {\"key\": " : "\n    {\"key\": ", f);
+        json_string(f, sw->param->key);
+        fputs(", \"start\": ", f); json_number(f, sw->start);
+        fputs(", \"stop\": ", f);  json_number(f, sw->stop);
+        fputs(", \"step\": ", f);  json_number(f, sw->step);
+        fputs(", \"unit\": ", f);  json_string(f, tt_unit_si_name(sw->param->quantity));
+        fprintf(f, ", \"points\": %zu}", sw->count);
+    }
+    fputs(job->nsweeps ? "\n  ],\n" : "],\n", f);
+    json_fields(w);
+    fputs("  \"points\": [", f);
+}
+
+static void json_track(FILE *f, const tt_track_result *t)
+{
+    fputc('{', f);
+    for (size_t i = 0; i < NTRACK_FIELDS; i++) {
+        fprintf(f, "%s\"%s\": ", i ? ", " : "", track_fields[i].name);
+        json_number(f, track_value(t, &track_fields[i]));
+    }
+    fputc('}', f);
+}
+
+static void json_point(batch_writer *w, const batch_point *pt)
+{
+    FILE *f = w->out;
+    fprintf(f, "%s\n    {\"index\": %zu, \"swept\": {", w->written ? "," : "", pt->index + 1);
+    for (size_t k = 0; k < w->job->nsweeps; k++) {
+        fputs(k ? ", " : "", f);
+        json_string(f, w->job->sweeps[k].param->key);
+        fputs(": ", f);
+        json_number(f, pt->swept[k]);
+    }
+    fputs("}, \"status\": ", f);
+    json_string(f, point_status_word(pt));
+    if (pt->kind == BATCH_POINT_INVALID) {
+        fputs(", \"errors\": [", f);
+        size_t kept = pt->nissues < BATCH_MAX_ISSUES ? pt->nissues : BATCH_MAX_ISSUES;
+        for (size_t i = 0; i < kept; i++) {
+            fputs(i ? ", " : "", f);
+            json_string(f, pt->issues[i].message);
+        }
+        fputs("]}", f);
+        return;
+    }
+    if (pt->kind != BATCH_POINT_OK) {
+        fputs(", \"errors\": [", f);
+        json_string(f, pt->message);
+        fputs("]}", f);
+        return;
+    }
+    const tt_result *r = &pt->result;
+    fprintf(f, ",\n     \"results\": {\"straight\": %s, \"turning_radius\": ", r->straight ? "true" : "false");
+    if (r->straight) fputs("null", f); else json_number(f, r->turning_radius);
+    fputs(", \"yaw_rate\": ", f);        json_number(f, r->yaw_rate);
+    fputs(", \"centre_speed\": ", f);    json_number(f, r->centre_speed);
+    fputs(", \"steering_power\": ", f);  json_number(f, r->steering_power);
+    if (w->predicted) {
+        fputs(", \"offset_s0\": ", f);   json_number(f, r->offset_s0);
+        fputs(", \"residual\": ", f);    json_number(f, r->residual);
+    }
+    fputs(",\n      \"outer\": ", f);
+    json_track(f, &r->outer);
+    fputs(",\n      \"inner\": ", f);
+    json_track(f, &r->inner);
+    fputs("},\n     \"accuracy\": {\"max_relative_error\": ", f);
+    json_number(f, r->max_relative_error);
+    fputs(", \"tolerance\": ", f);
+    json_number(f, pt->scenario.model.tolerance);
+    fprintf(f, ", \"reached\": %s}}", pt->status == TT_OK ? "true" : "false");
+}
+
+static void json_end(batch_writer *w)
+{
+    fputs(w->written ? "\n  ]\n}\n" : "]\n}\n", w->out);
+}
+
+/* ---- table: one point ---------------------------------------------------------- */
+
+#define KNM 1e3   /* N*m per kN*m */
+#define KN  1e3
+
+static void table_header(batch_writer *w)
+{
+    const batch_job *job = w->job;
+    fprintf(w->out, "trackturn %s: %s%s%s%s\n", TT_VERSION,
+            job->scenario_name ? job->scenario_name : "built-in default scenario",
+            job->scenario_origin ? " (" : "", job->scenario_origin ? job->scenario_origin : "",
+            job->scenario_origin ? ")" : "");
+    if (job->scenario_source && *job->scenario_source)
+        fprintf(w->out, "source: %s\n", job->scenario_source);
+}
+
+static void table_inputs(batch_writer *w)
+{
+    FILE *f = w->out;
+    const tt_scenario *s = &w->job->base;
+    size_t n, hidden = 0;
+    const tt_param *table = tt_param_table(&n);
+    fputs("\nInputs (* = set with --set; [ext] = used only by an extension)\n", f);
+    for (size_t i = 0; i < n; i++) {
+        const tt_param *p = &table[i];
+        if (!tt_param_is_active(s, p)) {
+            hidden++;
+            continue;
+        }
+        char shown[128];
+        tt_param_format(p, s, shown, sizeof shown);
+        bool set = i < BATCH_MAX_KEYS && w->job->set_by_user[i];
+        fprintf(f, "  %c ", set ? '*' : ' ');
+        put_padded(f, p->key, 32, false);
+        put_padded(f, p->symbol ? p->symbol : "", 6, false);
+        fputs(shown, f);
+        fputs((p->flags & TT_PARAM_EXTENSION) ? "  [ext]\n" : "\n", f);
+    }
+    if (hidden)
+        fprintf(f, "  (%zu parameters that do not act in this scenario are not shown)\n", hidden);
+}
+
+static void table_row2(FILE *f, const char *sym, const char *what, const char *unit, double o, double i, double per)
+{
+    char a[32], b[32];
+    human(a, sizeof a, o, per);
+    human(b, sizeof b, i, per);
+    fputs("  ", f);
+    put_padded(f, sym, 5, false);
+    put_padded(f, what, 34, false);
+    put_padded(f, unit, 7, false);
+    put_padded(f, a, 12, true);
+    put_padded(f, b, 12, true);
+    fputc('\n', f);
+}
+
+static void table_row1(FILE *f, const char *sym, const char *what, const char *unit, const char *value)
+{
+    fputs("  ", f);
+    put_padded(f, sym, 5, false);
+    put_padded(f, what, 34, false);
+    put_padded(f, unit, 7, false);
+    put_padded(f, value, 12, true);
+    fputc('\n', f);
+}
+
+static void table_single(batch_writer *w, const batch_point *pt)
+{
+    FILE *f = w->out;
+    const tt_result *r = &pt->result;
+    const tt_model_options *m = &pt->scenario.model;
+    char v[64];
+    bool pred = m->kinematics == TT_KIN_PREDICTED;
+
+    fprintf(f, "\nResults: paper's model%s", pred ? " on predicted kinematics (extension E4)" : "");
+    fputs("\n", f);
+    fputs("                                                      outer       inner\n", f);
+    table_row2(f, "M_T", "lateral shear moment (9)", "kN·m", r->outer.MT, r->inner.MT, KNM);
+    table_row2(f, "M_d", "bulldozing moment (19)", "kN·m", r->outer.Md, r->inner.Md, KNM);
+    table_row2(f, "M", "turning resistance M_T+M_d (20)", "kN·m", r->outer.M, r->inner.M, KNM);
+    table_row2(f, "T", m->motion_resistance ? "sprocket torque (21)-(22) + E1" : "sprocket torque (21)-(22)",
+               "kN·m", r->outer.T, r->inner.T, KNM);
+    table_row2(f, "F_x", "lateral shear force (9)", "kN", r->outer.Fx, r->inner.Fx, KN);
+    table_row2(f, "σ", pred ? "slip / skid (E4, predicted)" : "slip / skid (input)", "", r->outer.slip,
+               r->inner.slip, 1.0);
+    table_row2(f, "Z_0", m->sinkage_source == TT_SINKAGE_BEKKER ? "sinkage (E2, Bekker)" : "sinkage (input)",
+               "cm", r->outer.sinkage, r->inner.sinkage, 0.01);
+    if (r->straight)
+        snprintf(v, sizeof v, "straight");
+    else
+        human(v, sizeof v, r->turning_radius, 1.0);
+    table_row1(f, "R_s", "turning radius (16)", r->straight ? "" : "m", v);
+    human(v, sizeof v, r->yaw_rate, 1.0);
+    table_row1(f, "ω_s", "yaw rate (17)", "rad/s", v);
+    if (pred) {
+        human(v, sizeof v, r->offset_s0, 0.01);
+        table_row1(f, "s_0", "turning-centre offset (E4)", "cm", v);
+    }
+
+    fputs("\nExtensions (not in the paper)                         outer       inner\n", f);
+    table_row2(f, "F_y", "longitudinal shear force", "kN", r->outer.Fy, r->inner.Fy, KN);
+    table_row2(f, "T/r", "force the torque implies", "kN", r->outer.force_from_torque,
+               r->inner.force_from_torque, KN);
+    table_row2(f, "gap", "|F_y| - T/r, consistency (E5)", "kN", r->outer.gap, r->inner.gap, KN);
+    if (m->motion_resistance) {
+        table_row2(f, "R", "motion resistance (E1)", "kN", r->outer.motion_resistance,
+                   r->inner.motion_resistance, KN);
+        human(v, sizeof v, r->steering_power, 1e3);
+        table_row1(f, "P", "steering power (E1)", "kW", v);
+    }
+
+    fprintf(f, "\nAccuracy: worst estimated relative error of the integrals %.2g (model.tolerance %g)%s\n",
+            r->max_relative_error, m->tolerance, pt->status == TT_ERR_ACCURACY ? ": NOT REACHED" : "");
+}
+
+/* ---- table: a sweep ------------------------------------------------------------ */
+
+typedef struct {
+    const char *head, *unit;
+    double per;
+} sweep_col;
+
+static size_t sweep_columns(const batch_writer *w, sweep_col *c)
+{
+    size_t n = 0;
+    c[n++] = (sweep_col){ "R_s", "m", 1.0 };
+    c[n++] = (sweep_col){ "M_o", "kN·m", KNM };
+    c[n++] = (sweep_col){ "M_i", "kN·m", KNM };
+    c[n++] = (sweep_col){ "T_o", "kN·m", KNM };
+    c[n++] = (sweep_col){ "T_i", "kN·m", KNM };
+    c[n++] = (sweep_col){ "gap_o", "kN", KN };
+    if (w->predicted) {
+        c[n++] = (sweep_col){ "σ_o", "", 1.0 };
+        c[n++] = (sweep_col){ "σ_i", "", 1.0 };
+    }
+    return n;
+}
+
+#define SWEEP_W 12
+
+static void table_sweep_begin(batch_writer *w)
+{
+    FILE *f = w->out;
+    sweep_col c[8];
+    size_t nc = sweep_columns(w, c);
+    fputc('\n', f);
+    for (int line = 0; line < 2; line++) {
+        for (size_t k = 0; k < w->job->nsweeps; k++) {
+            const tt_param *p = w->job->sweeps[k].param;
+            const char *t = line == 0 ? p->key : (p->unit ? p->unit : "");
+            put_padded(f, t, text_width(p->key) > SWEEP_W ? text_width(p->key) + 2 : SWEEP_W, false);
+        }
+        for (size_t i = 0; i < nc; i++)
+            put_padded(f, line == 0 ? c[i].head : c[i].unit, SWEEP_W, true);
+        fputc('\n', f);
+    }
+}
+
+static void table_sweep_point(batch_writer *w, const batch_point *pt)
+{
+    FILE *f = w->out;
+    for (size_t k = 0; k < w->job->nsweeps; k++) {
+        const tt_param *p = w->job->sweeps[k].param;
+        char num[48];
+        tt_param_format_number(p, pt->swept[k], num, sizeof num);
+        put_padded(f, num, text_width(p->key) > SWEEP_W ? text_width(p->key) + 2 : SWEEP_W, false);
+    }
+    if (pt->kind != BATCH_POINT_OK) {
+        fprintf(f, "   %s: %s\n", point_status_word(pt),
+                pt->kind == BATCH_POINT_INVALID && pt->nissues ? pt->issues[0].message : pt->message);
+        return;
+    }
+    const tt_result *r = &pt->result;
+    sweep_col c[8];
+    size_t nc = sweep_columns(w, c);
+    double v[8] = { r->turning_radius, r->outer.M, r->inner.M, r->outer.T, r->inner.T, r->outer.gap,
+                    r->outer.slip, r->inner.slip };
+    for (size_t i = 0; i < nc; i++) {
+        char num[32];
+        if (i == 0 && r->straight)
+            snprintf(num, sizeof num, "straight");
+        else
+            human(num, sizeof num, v[i], c[i].per);
+        put_padded(f, num, SWEEP_W, true);
+    }
+    fputs(pt->status == TT_ERR_ACCURACY ? "  (accuracy not reached)\n" : "\n", f);
+}
+
+static void table_sweep_end(batch_writer *w)
+{
+    fputs("\nR_s (16), M = M_T + M_d (20), T (21)-(22): the paper's model", w->out);
+    if (w->job->base.model.motion_resistance)
+        fputs(" (T with motion resistance, E1)", w->out);
+    fputs(";\ngap_o = |F_y| - T/r of the outer track: extension E5", w->out);
+    if (w->predicted)
+        fputs(";\nσ_o, σ_i predicted from the equilibrium: extension E4", w->out);
+    fputs(".\n", w->out);
+}
+
+/* ---- dispatch -------------------------------------------------------------------- */
+
+void batch_write_begin(batch_writer *w)
+{
+    switch (w->job->format) {
+    case CLI_FORMAT_CSV:
+        csv_begin(w);
+        break;
+    case CLI_FORMAT_JSON:
+        json_begin(w);
+        break;
+    default:
+        table_header(w);
+        table_inputs(w);
+        if (w->job->nsweeps > 0)
+            table_sweep_begin(w);
+    }
+}
+
+void batch_write_point(batch_writer *w, const batch_point *pt)
+{
+    switch (w->job->format) {
+    case CLI_FORMAT_CSV:
+        csv_point(w, pt);
+        break;
+    case CLI_FORMAT_JSON:
+        json_point(w, pt);
+        break;
+    default:
+        if (w->job->nsweeps > 0)
+            table_sweep_point(w, pt);
+        else if (pt->kind == BATCH_POINT_OK)
+            table_single(w, pt);
+        else
+            fprintf(w->out, "\n%s: %s\n", point_status_word(pt), pt->message);
+    }
+    w->written++;
+}
+
+void batch_write_end(batch_writer *w)
+{
+    switch (w->job->format) {
+    case CLI_FORMAT_CSV:
+        break;
+    case CLI_FORMAT_JSON:
+        json_end(w);
+        break;
+    default:
+        if (w->job->nsweeps > 0)
+            table_sweep_end(w);
+    }
+}

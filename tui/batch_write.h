@@ -1,0 +1,47 @@
+/* batch_write.h — the three batch output formats (table, csv, json),
+ * written point by point so a large grid never has to sit in memory. */
+#ifndef TT_BATCH_WRITE_H
+#define TT_BATCH_WRITE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+#include "batch.h"
+
+#define BATCH_MAX_ISSUES 8
+
+typedef enum {
+    BATCH_POINT_OK,        /* evaluated (result valid; status may be TT_ERR_ACCURACY) */
+    BATCH_POINT_INVALID,   /* failed validation: issues say why */
+    BATCH_POINT_NO_TURN,   /* predicted kinematics: no steady turn exists (message) */
+    BATCH_POINT_FAILED     /* the core failed (message) */
+} batch_point_kind;
+
+typedef struct {
+    size_t index;                      /* 0-based, row-major over the sweeps */
+    double swept[CLI_MAX_SWEEPS];      /* the swept values, SI */
+    tt_scenario scenario;
+    batch_point_kind kind;
+    tt_status status;
+    tt_result result;
+    size_t nissues;                    /* total; at most BATCH_MAX_ISSUES kept */
+    tt_issue issues[BATCH_MAX_ISSUES];
+    char message[256];
+} batch_point;
+
+typedef struct {
+    FILE *out;
+    const batch_job *job;
+    bool predicted;     /* add the E4 columns slip_outer, skid_inner, offset_s0 */
+    size_t written;     /* points written so far */
+} batch_writer;
+
+void batch_write_begin(batch_writer *w);
+void batch_write_point(batch_writer *w, const batch_point *pt);
+void batch_write_end(batch_writer *w);
+
+/* Shortest "%.{15,16,17}g" text that reads back as exactly v, C locale.
+ * Non-finite values give "" (the core never returns them; belt and braces). */
+int batch_format_number(char *buf, size_t len, double v);
+
+#endif

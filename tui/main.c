@@ -1,0 +1,264 @@
+/* main.c — trackturn's entry point: the interactive calculator on a
+ * terminal, batch mode otherwise (see cli.c for the options, batch.c for
+ * the run, svg.c for figures). Exit statuses follow sysexits.h. */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <sysexits.h>
+#include <unistd.h>
+
+#include "app.h"
+#include "batch.h"
+#include "cli.h"
+#include "fieldcheck_report.h"
+#include "figure.h"
+#include "outfile.h"
+#include "preset.h"
+#include "scenario.h"
+#include "svg.h"
+
+#ifndef TT_VERSION
+#define TT_VERSION "unknown"
+#endif
+#ifndef TT_DATADIR
+#define TT_DATADIR "/usr/local/share/trackturn"
+#endif
+
+/* Points per curve of an exported figure: the figure module's maximum,
+ * so a slide shows smooth curves. */
+#define EXPORT_POINTS FIGURE_MAX_POINTS
+
+static void say(const char *msg)
+{
+    fprintf(stderr, "trackturn: %s\n", msg);
+}
+
+/* ---- presets ---------------------------------------------------------------- */
+
+static bool is_dir(const char *path)
+{
+    struct stat sb;
+    return stat(path, &sb) == 0 && S_ISDIR(sb.st_mode);
+}
+
+/* The user's preset folder: $XDG_DATA_HOME/trackturn/presets, or
+ * ~/.local/share/trackturn/presets. */
+static void user_preset_dir(char *buf, size_t len)
+{
+    const char *xdg = getenv("XDG_DATA_HOME");
+    const char *home = getenv("HOME");
+    if (xdg && xdg[0] == '/')
+        snprintf(buf, len, "%s/trackturn/presets", xdg);
+    else if (home && *home)
+        snprintf(buf, len, "%s/.local/share/trackturn/presets", home);
+    else
+        buf[0] = '\0';
+}
+
+/* The shipped presets: installed ones, else the source tree's presets/
+ * (so that build/trackturn works before `make install`). */
+static const char *shipped_preset_dir(void)
+{
+    static const char installed[] = TT_DATADIR "/presets";
+    if (is_dir(installed))
+        return installed;
+    return is_dir("presets") ? "presets" : installed;
+}
+
+typedef struct {
+    tt_preset preset;
+    char path[4096];
+} loaded_preset;
+
+/* Load the preset named ref into lp. Returns 0, EX_NOINPUT (cannot be
+ * found or read) or EX_DATAERR (found but not valid). */
+static int load_preset(const char *ref, loaded_preset *lp)
+{
+    char user[4096], err[600];
+    user_preset_dir(user, sizeof user);
+    if (tt_preset_resolve(ref, user, shipped_preset_dir(), lp->path, sizeof lp->path, err, sizeof err) != TT_OK) {
+        say(err);
+        return EX_NOINPUT;
+    }
+    tt_preset_errors errors;
+    memset(&errors, 0, sizeof errors);
+    tt_status st = tt_preset_load(lp->path, &lp->preset, &errors);
+    if (st == TT_OK)
+        return 0;
+    size_t kept = errors.count < TT_PRESET_MAX_ERRORS ? errors.count : TT_PRESET_MAX_ERRORS;
+    for (size_t i = 0; i < kept; i++)
+        say(errors.message[i]);
+    if (errors.count > kept)
+        fprintf(stderr, "trackturn: %s: and %zu more errors\n", lp->path, errors.count - kept);
+    if (kept == 0)
+        fprintf(stderr, "trackturn: %s: %s\n", lp->path, tt_strerror(st));
+    return st == TT_ERR_IO ? EX_NOINPUT : st == TT_ERR_NO_MEMORY ? EX_OSERR : EX_DATAERR;
+}
+
+/* ---- batch ------------------------------------------------------------------ */
+
+static bool has_suffix(const char *s, const char *suffix)
+{
+    size_t n = strlen(s), m = strlen(suffix);
+    return n >= m && strcasecmp(s + n - m, suffix) == 0;
+}
+
+static int status_exit(tt_status st)
+{
+    switch (st) {
+    case TT_OK:              return 0;
+    case TT_ERR_IO:          return EX_CANTCREAT;
+    case TT_ERR_UNSUPPORTED: return EX_UNAVAILABLE;
+    case TT_ERR_NO_MEMORY:   return EX_OSERR;
+    case TT_ERR_INVALID:
+    case TT_ERR_RANGE:
+    case TT_ERR_NO_SOLUTION: return EX_DATAERR;
+    default:                 return EX_SOFTWARE;
+    }
+}
+
+static int run_plot(const cli_options *o, const batch_job *job)
+{
+    bool png = has_suffix(o->output, ".png");
+    if (!png && !has_suffix(o->output, ".svg")) {
+        fprintf(stderr, "trackturn: -o %s: a figure is written as .svg or .png; name the file so\n", o->output);
+        return EX_USAGE;
+    }
+    tt_issue issues[16];
+    size_t n = tt_scenario_validate(&job->base, issues, 16);
+    if (n > 0) {
+        for (size_t i = 0; i < n && i < 16; i++)
+            fprintf(stderr, "trackturn: invalid scenario: %s\n", issues[i].message);
+        return EX_DATAERR;
+    }
+    figure *fig = malloc(sizeof *fig);
+    if (!fig) {
+        say("out of memory");
+        return EX_OSERR;
+    }
+    tt_status st = figure_build(o->plot_kind, &job->base, EXPORT_POINTS, fig);
+    char err[600] = "";
+    if (st != TT_OK) {
+        fprintf(stderr, "trackturn: --plot %s: cannot compute the figure: %s\n",
+                figure_kind_name(o->plot_kind), tt_strerror(st));
+        free(fig);
+        return status_exit(st) == EX_CANTCREAT ? EX_SOFTWARE : status_exit(st);
+    }
+    st = png ? svg_write_png(o->output, fig, err, sizeof err) : svg_write_figure(o->output, fig, err, sizeof err);
+    free(fig);
+    if (st != TT_OK) {
+        say(err);
+        return status_exit(st);
+    }
+    return 0;
+}
+
+/* Run the results (or field check) into -o FILE or stdout. */
+static int run_results(const cli_options *o, const batch_job *job)
+{
+    outfile of = { 0 };
+    FILE *out = stdout;
+    char err[600];
+    if (o->output) {
+        if (!outfile_open(&of, o->output, err, sizeof err)) {
+            say(err);
+            return EX_CANTCREAT;
+        }
+        out = of.fp;
+    }
+    int rc;
+    if (o->field_check)
+        rc = fieldcheck_report_run(o->field_check, &job->base, cli_format_name(o->format), out, stderr);
+    else
+        rc = batch_run(job, out, stderr);
+
+    if (o->output) {
+        /* Keep a file with reported invalid points (they are marked in it);
+         * throw it away only when nothing useful was produced. */
+        if (rc == 0 || rc == EX_DATAERR) {
+            if (!outfile_commit(&of, err, sizeof err)) {
+                say(err);
+                return EX_CANTCREAT;
+            }
+        } else {
+            outfile_abort(&of);
+        }
+    } else if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "trackturn: writing standard output: %s\n", strerror(errno));
+        return EX_IOERR;
+    }
+    return rc;
+}
+
+static int run_batch(const cli_options *o)
+{
+    static batch_job job;          /* large; one per process */
+    static loaded_preset lp;
+    memset(&job, 0, sizeof job);
+    job.format = o->format;
+    char err[600];
+
+    if (o->preset) {
+        int rc = load_preset(o->preset, &lp);
+        if (rc != 0)
+            return rc;
+        job.base = lp.preset.scenario;
+        job.scenario_name = lp.preset.meta.name[0] ? lp.preset.meta.name : o->preset;
+        job.scenario_origin = lp.path;
+        job.scenario_source = lp.preset.meta.source;
+    } else {
+        tt_scenario_default(&job.base);
+        job.scenario_name = "built-in default scenario (4LZ-4.0-class combine, brake turn, wet paddy clay loam)";
+    }
+    for (size_t i = 0; i < o->nsets; i++) {
+        int rc = batch_apply_set(&job, o->sets[i], err, sizeof err);
+        if (rc != 0) {
+            say(err);
+            return rc;
+        }
+    }
+    for (size_t k = 0; k < o->nsweeps; k++) {
+        int rc = batch_sweep_parse(o->sweeps[k], &job.sweeps[k], err, sizeof err);
+        if (rc != 0) {
+            say(err);
+            return rc;
+        }
+        for (size_t j = 0; j < k; j++) {
+            if (job.sweeps[j].param == job.sweeps[k].param) {
+                fprintf(stderr, "trackturn: --sweep %s: %s is already swept\n", o->sweeps[k],
+                        job.sweeps[k].param->key);
+                return EX_USAGE;
+            }
+        }
+        job.nsweeps++;
+    }
+    if (o->plot)
+        return run_plot(o, &job);
+    return run_results(o, &job);
+}
+
+int main(int argc, char **argv)
+{
+    cli_options o;
+    char err[400];
+    if (cli_parse(argc, argv, &o, err, sizeof err) != 0) {
+        fprintf(stderr, "trackturn: %s\ntry 'trackturn --help'\n", err);
+        return EX_USAGE;
+    }
+    if (o.help) {
+        cli_print_usage(stdout);
+        return fflush(stdout) == 0 ? 0 : EX_IOERR;
+    }
+    if (o.version) {
+        printf("trackturn %s\n", TT_VERSION);
+        return fflush(stdout) == 0 ? 0 : EX_IOERR;
+    }
+    /* The calculator needs a terminal; anything else (a pipe, a file) is
+     * batch mode, so `trackturn > out.txt` does what it says. */
+    if (!o.batch && isatty(STDOUT_FILENO))
+        return tui_app_run(o.preset);
+    return run_batch(&o);
+}
