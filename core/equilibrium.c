@@ -35,6 +35,7 @@
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_matrix.h>
 #include <gsl/gsl_multiroots.h>
 #include <gsl/gsl_roots.h>
 #include <gsl/gsl_vector.h>
@@ -45,9 +46,15 @@
 #include "shear.h"
 
 #define EQ_G 9.80665
-#define EQ_PATCH_TOL 1e-10        /* patch accuracy inside the solver */
+#define EQ_PATCH_TOL 1e-10        /* patch accuracy inside the solver (final stage) */
+#define EQ_PATCH_TOL_COARSE 1e-8  /* patch accuracy while searching */
+#define EQ_FD_STEP 1e-5           /* finite-difference step, scaled unknowns */
+#define EQ_GOAL_COARSE 1e-8       /* search until sum |scaled residual| < this */
+#define EQ_GOAL_TIGHT 1e-12       /* polish until below this (< 1e-9 relative for
+                                     balances whose terms reach 1e-3 of the capacity) */
 #define EQ_RESIDUAL_ACCEPT 1e-8   /* issue 6: residuals <= 1e-8 relative */
 #define EQ_MAX_ITER 80
+#define EQ_POLISH_ITER 4          /* chord-Newton steps of the polish */
 #define EQ_SIGN_EPS 1e-3          /* smoothing of sg(V), relative to U_ref */
 
 typedef struct {
@@ -59,6 +66,7 @@ typedef struct {
     double tol;             /* patch tolerance */
     tt_status patch_status; /* worst patch status seen at the last evaluation */
     size_t evaluations;
+    gsl_matrix *frozen;     /* Jacobian kept from the search for the polish */
 } eq_ctx;
 
 /* The terms of the three balances at one trial point. */
@@ -83,6 +91,8 @@ static double smooth_sign(const eq_ctx *c, double v)
  * when driven in reverse. */
 static double inner_slip(int mode, double U_i, double V_i)
 {
+    if (mode == TT_MODE_STRAIGHT)
+        return U_i != 0.0 ? 1.0 - V_i / U_i : 0.0;   /* like the outer track (12) */
     if (mode == TT_MODE_BRAKE || U_i == 0.0)
         return 1.0;
     if (U_i < 0.0)
@@ -151,10 +161,13 @@ static void balances(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
     const double sgw = (w < 0.0) ? -1.0 : 1.0;
     const double Mx_o = sgw * po.MT, Mx_i = sgw * pi.MT;
 
-    /* bulldozing (18) with the sliding direction changing at y = s0 */
+    /* bulldozing (18) with the sliding direction changing at y = s0; the
+     * passive pressure is rigid-plastic, so it acts in full against any
+     * yaw and not at all in straight running */
+    const double sgb = (w > 0.0) ? 1.0 : (w < 0.0 ? -1.0 : 0.0);
     const double a = fmax(-0.5 * L, fmin(0.5 * L, s0));
-    const double Fb = -2.0 * a * (Fp_o + Fp_i) * sgw;
-    const double Md = (Fp_o + Fp_i) * (0.25 * L * L - a * a) * sgw;
+    const double Fb = -2.0 * a * (Fp_o + Fp_i) * sgb;
+    const double Md = (Fp_o + Fp_i) * (0.25 * L * L - a * a) * sgb;
 
     const double cf = s->model.centrifugal ? 1.0 : 0.0;
     const double Cx = cf * m * w * wRs;            /* m w^2 R_s, outwards */
@@ -203,41 +216,76 @@ static int gsl_balances(const gsl_vector *x, void *params, gsl_vector *f)
     return GSL_SUCCESS;
 }
 
-/* One hybrid-solver run from (V_o, V_i, s0). Returns true on convergence. */
-static bool solve_from(eq_ctx *c, double V_o, double V_i, double s0, double out[3],
-                       unsigned *iterations)
+/* The Jacobian: forward differences of the scaled balances with an
+ * absolute step (the scaled unknowns are O(1), s0/L is often ~0, where a
+ * relative step as in gsl_multiroot_fdjacobian would drown in the
+ * integrals' noise), or, in the polishing stage, the Jacobian frozen at
+ * the end of the search (a chord Newton: each step costs one tight
+ * evaluation and gains several digits). */
+static int gsl_jacobian(const gsl_vector *x, void *params, gsl_matrix *J)
 {
-    gsl_multiroot_function F = {.f = gsl_balances, .n = 3, .params = c};
+    eq_ctx *c = params;
+    if (c->frozen) {
+        gsl_matrix_memcpy(J, c->frozen);
+        return GSL_SUCCESS;
+    }
+    double f0buf[3], f1buf[3], xbuf[3];
+    gsl_vector_view f0 = gsl_vector_view_array(f0buf, 3), f1 = gsl_vector_view_array(f1buf, 3);
+    gsl_vector_view xh = gsl_vector_view_array(xbuf, 3);
+    int st = gsl_balances(x, c, &f0.vector);
+    for (size_t j = 0; j < 3 && st == GSL_SUCCESS; j++) {
+        gsl_vector_memcpy(&xh.vector, x);
+        xbuf[j] += EQ_FD_STEP;
+        st = gsl_balances(&xh.vector, c, &f1.vector);
+        for (size_t i = 0; i < 3 && st == GSL_SUCCESS; i++)
+            gsl_matrix_set(J, i, j, (f1buf[i] - f0buf[i]) / EQ_FD_STEP);
+    }
+    return st;
+}
+
+static int gsl_balances_jacobian(const gsl_vector *x, void *params, gsl_vector *f, gsl_matrix *J)
+{
+    int st = gsl_balances(x, params, f);
+    return st == GSL_SUCCESS ? gsl_jacobian(x, params, J) : st;
+}
+
+/* One solver run from (V_o, V_i, s0) until the sum of the scaled residuals
+ * is below `goal`: GSL's hybridsj (Powell's dog-leg, robust from far) or
+ * newton (for the polish with the frozen Jacobian). Returns true on
+ * convergence and writes the root. */
+static bool solve_from(eq_ctx *c, const gsl_multiroot_fdfsolver_type *type, double V_o,
+                       double V_i, double s0, double out[3], unsigned *iterations, double goal,
+                       unsigned max_iter)
+{
+    gsl_multiroot_function_fdf F = {.f = gsl_balances, .df = gsl_jacobian,
+                                    .fdf = gsl_balances_jacobian, .n = 3, .params = c};
     gsl_vector *x = gsl_vector_alloc(3);
-    gsl_multiroot_fsolver *solver = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, 3);
+    gsl_multiroot_fdfsolver *solver = gsl_multiroot_fdfsolver_alloc(type, 3);
     bool ok = false;
+    *iterations = 0;
     if (!x || !solver)
         goto done;
     gsl_vector_set(x, 0, V_o / c->U_ref);
     gsl_vector_set(x, 1, V_i / c->U_ref);
     gsl_vector_set(x, 2, s0 / c->s->vehicle.track_length);
-    if (gsl_multiroot_fsolver_set(solver, &F, x) != GSL_SUCCESS)
+    if (gsl_multiroot_fdfsolver_set(solver, &F, x) != GSL_SUCCESS)
         goto done;
-    for (unsigned it = 1; it <= EQ_MAX_ITER; it++) {
-        int st = gsl_multiroot_fsolver_iterate(solver);
+    ok = gsl_multiroot_test_residual(solver->f, goal) == GSL_SUCCESS;
+    for (unsigned it = 1; it <= max_iter && !ok; it++) {
+        int st = gsl_multiroot_fdfsolver_iterate(solver);
         *iterations = it;
-        /* scaled residuals below ~1e-11 are below the relative goal for any
-         * balance whose terms are >= 1e-3 of the capacity */
-        if (gsl_multiroot_test_residual(solver->f, 1e-12) == GSL_SUCCESS) {
+        if (gsl_multiroot_test_residual(solver->f, goal) == GSL_SUCCESS)
             ok = true;
-            break;
-        }
-        if (st != GSL_SUCCESS)
+        else if (st != GSL_SUCCESS)
             break;
     }
-    if (ok || gsl_multiroot_test_residual(solver->f, 1e-10) == GSL_SUCCESS) {
-        out[0] = c->U_ref * gsl_vector_get(solver->x, 0);
-        out[1] = c->U_ref * gsl_vector_get(solver->x, 1);
-        out[2] = c->s->vehicle.track_length * gsl_vector_get(solver->x, 2);
-        ok = true;
-    }
+    /* the last iterate, also when the goal was missed (the polish then
+     * judges it by its relative residual) */
+    out[0] = c->U_ref * gsl_vector_get(solver->x, 0);
+    out[1] = c->U_ref * gsl_vector_get(solver->x, 1);
+    out[2] = c->s->vehicle.track_length * gsl_vector_get(solver->x, 2);
 done:
-    gsl_multiroot_fsolver_free(solver);
+    gsl_multiroot_fdfsolver_free(solver);
     gsl_vector_free(x);
     return ok;
 }
@@ -261,7 +309,7 @@ static bool solve_straight(eq_ctx *c, double *V)
     double flo = straight_balance(lo, c), fhi = straight_balance(hi, c);
     if (!(flo > 0.0))
         return false;
-    if (fhi >= 0.0) {           /* no resistance: no slip at all */
+    if (fhi >= -1e-12) {        /* no resistance: no slip at all */
         *V = hi;
         return true;
     }
@@ -350,7 +398,8 @@ tt_status tt_equilibrium_solve(const tt_scenario *s, tt_equilibrium *eq, char *e
     double tl, tlong;
     tt_shear_strength(s, c.p, 1.0, &tl, &tlong);
     c.cap = fmax(tl, tlong) * s->vehicle.track_width * s->vehicle.track_length;
-    c.tol = fmin(EQ_PATCH_TOL, s->model.tolerance > 0 ? s->model.tolerance : EQ_PATCH_TOL);
+    const double tight_tol = fmin(EQ_PATCH_TOL, s->model.tolerance > 0 ? s->model.tolerance : EQ_PATCH_TOL);
+    c.tol = tight_tol;
     if (!(c.cap > 0.0))
         return no_solution(err, errlen, "the soil has no shear strength");
 
@@ -390,13 +439,47 @@ tt_status tt_equilibrium_solve(const tt_scenario *s, tt_equilibrium *eq, char *e
         nstarts++;
     }
 
+    /* Two stages: find the root with cheap integrals (1e-7), then polish it
+     * with the tight ones; the polish starts within the noise of stage one
+     * and takes a few iterations. */
     double x[3] = {0};
     bool found = false;
     unsigned iters = 0, total = 0;
+    c.tol = fmax(c.tol, EQ_PATCH_TOL_COARSE);
     for (int k = 0; k < nstarts && !found; k++) {
-        found = solve_from(&c, starts[k][0], starts[k][1], starts[k][2], x, &iters);
+        found = solve_from(&c, gsl_multiroot_fdfsolver_hybridsj, starts[k][0], starts[k][1],
+                           starts[k][2], x, &iters, EQ_GOAL_COARSE, EQ_MAX_ITER);
         total += iters;
     }
+    if (found) {
+        /* the Jacobian at the coarse root, for the chord-Newton polish */
+        gsl_vector_view xv = gsl_vector_view_array((double[3]){x[0] / c.U_ref, x[1] / c.U_ref,
+                                                               x[2] / s->vehicle.track_length}, 3);
+        gsl_matrix *J = gsl_matrix_alloc(3, 3);   /* c.frozen is NULL here: a fresh FD Jacobian */
+        if (J && gsl_jacobian(&xv.vector, &c, J) == GSL_SUCCESS)
+            c.frozen = J;
+        else
+            gsl_matrix_free(J);
+    }
+    c.tol = tight_tol;
+    if (found && c.frozen) {
+        double y[3];
+        solve_from(&c, gsl_multiroot_fdfsolver_newton, x[0], x[1], x[2], y, &iters,
+                   EQ_GOAL_TIGHT, EQ_POLISH_ITER);
+        total += iters;
+        balances(&c, y[0], y[1], y[2], &t);
+        if (relative_residual(&c, &t) <= EQ_RESIDUAL_ACCEPT)
+            memcpy(x, y, sizeof x);
+        else {                 /* the chord steps stalled: search again, tightly */
+            gsl_matrix_free(c.frozen);
+            c.frozen = NULL;
+            solve_from(&c, gsl_multiroot_fdfsolver_hybridsj, x[0], x[1], x[2], x, &iters,
+                       EQ_GOAL_TIGHT, EQ_MAX_ITER);
+            total += iters;
+        }
+    }
+    gsl_matrix_free(c.frozen);
+    c.frozen = NULL;
     if (!found)
         return no_solution(err, errlen,
                            "no steady turn satisfies the force and moment balances "
