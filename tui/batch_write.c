@@ -424,6 +424,11 @@ static void table_inputs(batch_writer *w)
 static void table_row2(FILE *f, const char *sym, const char *what, const char *unit, double o, double i, double per)
 {
     char a[32], b[32];
+    /* Integration noise (F_x of a locked track: 1e-11 kN beside 0.1 kN)
+     * reads as a real number; below the integrals' accuracy it is zero. */
+    double big = fmax(fabs(o), fabs(i));
+    if (fabs(o) < 1e-7 * big) o = 0.0;
+    if (fabs(i) < 1e-7 * big) i = 0.0;
     human(a, sizeof a, o, per);
     human(b, sizeof b, i, per);
     fputs("  ", f);

@@ -286,10 +286,10 @@ tt_status svg_render_figure(FILE *f, const figure *fig, char *err, size_t errlen
             SVG_W / 2, 34.0);
     put_text(f, fig->title);
     fputs("</text>\n", f);
-    fprintf(f, "<clipPath id=\"plot\"><rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\"/></clipPath>\n",
-            PLOT_LEFT, PLOT_TOP, PLOT_RIGHT - PLOT_LEFT, PLOT_BOTTOM - PLOT_TOP);
     render_axes(f, fig, &ax, &ay);
-    fputs("<g clip-path=\"url(#plot)\">\n", f);
+    /* No clip path: the axes always span the data, and simple renderers
+     * (ImageMagick, some slide programs) drop clipped groups entirely. */
+    fputs("<g>\n", f);
     for (size_t s = 0; s < fig->nseries && s < FIGURE_MAX_SERIES; s++)
         render_series(f, &fig->series[s], &ax, &ay);
     for (size_t m = 0; m < fig->nmarkers && m < FIGURE_MAX_SERIES; m++) {
@@ -414,11 +414,13 @@ static bool write_gp_script(const char *path, const char *data, const char *png,
     }
     for (size_t m = 0; m < fig->nmarkers; m++) {
         put_gp_string(f, data);
-        fprintf(f, " index %zu using 1:2 with points pt 6 ps 2 lw 2 lc rgb '%s' %s, \\\n     ",
-                fig->nseries + m, colour_of(fig->marker_style[m]),
-                m == 0 ? "title 'operating point'" : "notitle");
+        fprintf(f, " index %zu using 1:2 with points pt 6 ps 2 lw 2 lc rgb '%s' notitle, \\\n     ",
+                fig->nseries + m, colour_of(fig->marker_style[m]));
     }
-    fputs("NaN notitle\n", f);   /* ends the list after the trailing comma */
+    /* The legend entry of the markers, in a neutral colour; it also ends
+     * the list after the trailing comma. */
+    fprintf(f, "NaN with points pt 6 ps 2 lw 2 lc rgb '#222222' %s\n",
+            fig->nmarkers ? "title 'operating point'" : "notitle");
     return fclose(f) == 0;
 }
 
