@@ -54,12 +54,6 @@ static tt_status track_sinkage(const tt_scenario *s, const tt_track_result *tr, 
     return TT_OK;
 }
 
-static double relative(double err, double value)
-{
-    const double mag = fabs(value);
-    return mag > 0 ? err / mag : (err > 0 ? 1.0 : 0.0);
-}
-
 /* Everything that follows from the patch integrals and the sinkage. */
 static tt_status finish(const tt_scenario *s, tt_result *r)
 {
@@ -102,11 +96,8 @@ static tt_status finish(const tt_scenario *s, tt_result *r)
          * moment balance needs */
         tr->gap = fabs(tr->Fy) - tr->force_from_torque;
         tr->gap_relative = tr->force_from_torque != 0.0 ? tr->gap / tr->force_from_torque : 0.0;
-        const double scale = fabs(tr->Fy) + fabs(tr->Fx) + 1e-300;
-        const double e = fmax(relative(tr->err_MT, tr->MT),
-                              fmax(tr->err_Fy / scale, tr->err_Fx / scale));
-        if (e > r->max_relative_error)
-            r->max_relative_error = e;
+        if (tr->patch.rel_error > r->max_relative_error)
+            r->max_relative_error = tr->patch.rel_error;
     }
     const double omega_i = v->sprocket_radius > 0 ? r->inner.belt_speed / v->sprocket_radius : 0;
     const double omega_o = v->sprocket_radius > 0 ? r->outer.belt_speed / v->sprocket_radius : 0;

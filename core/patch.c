@@ -434,8 +434,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
      * tiny floor so that an exact zero, e.g. M_T when running straight,
      * terminates). F_x and the longitudinal moment are side results, often
      * near zero by symmetry: accurate to tol times their natural scale. */
-    static const double floor_fraction[NCOMP] = {1.0, 0.1, 1e-2, 1.0};
-    double val[NCOMP], err[NCOMP];
+    static const double floor_fraction[NCOMP] = {1.0, 0.1, 1e-2, 1.0};  /* see patch.h */
+    double val[NCOMP], err[NCOMP], rel_error = 0.0;
     bool converged = false;
     for (;;) {
         /* totals (recomputed: summing incrementally loses the small errors) */
@@ -445,10 +445,10 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
                 val[k] += h.r[i].val[k];
                 err[k] += h.r[i].err[k];
             }
-        converged = true;
+        rel_error = 0.0;
         for (int k = 0; k < NCOMP; k++)
-            if (err[k] > tol * fmax(fabs(val[k]), floor_fraction[k] * it.scale[k]))
-                converged = false;
+            rel_error = fmax(rel_error, err[k] / fmax(fabs(val[k]), floor_fraction[k] * it.scale[k]));
+        converged = rel_error <= tol;
         if (converged || it.evals + 34 > cap)
             break;
         /* refine the worst few regions before re-summing */
@@ -478,6 +478,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     out->err_Fy = err[1];
     out->err_MT = err[2];
     out->err_Mlong = err[3];
+    out->rel_error = rel_error;
     out->evaluations = it.evals;
     return converged ? TT_OK : TT_ERR_ACCURACY;
 

@@ -35,6 +35,9 @@ typedef struct {
     double Mlong;       /* moment of the longitudinal forces about the track centre line,
                            signed like omega_s (E4 yaw balance) */
     double err_Fx, err_Fy, err_MT, err_Mlong; /* absolute error estimates */
+    double rel_error;   /* worst of err/max(|value|, floor) over the four integrals: the
+                           measure the tolerance is met in (floors: 1 % of tau b L^2/4 for
+                           M_T, 10 % of tau b L for F_y, 100 % for F_x and Mlong) */
     size_t evaluations; /* integrand evaluations used */
 } tt_patch_result;
 

@@ -1,0 +1,364 @@
+/* test_model.c — one operating point end to end: the default scenario's
+ * numbers against hand formulas, spec §7 (d), the trends of the paper's
+ * Figs. 8-9, invariants (continuity, straight limit, mirror symmetry),
+ * finiteness over a randomised box, thread independence and sweeps. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <stdio.h>
+#include <string.h>
+#include <math.h>
+#include <pthread.h>
+#include <cmocka.h>
+
+#include "model.h"
+#include "sweep.h"
+#include "bulldoze.h"
+
+#define DEG (M_PI / 180.0)
+
+static double rel(double a, double b) { return fabs(a - b) / fmax(fabs(b), 1e-300); }
+
+static void default_scenario_numbers(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    tt_result r;
+    assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+    /* (12)-(17): U_o = 0.17*5.882, V_o = U_o(1-0.45), V_i = 0.05 */
+    const double Uo = 0.17 * 5.882, Vo = Uo * 0.55, Vi = 0.05;
+    assert_true(rel(r.yaw_rate, (Vo - Vi) / 1.35) < 1e-14);
+    assert_true(rel(r.turning_radius, 0.675 * (Vo + Vi) / (Vo - Vi)) < 1e-14);
+    assert_true(r.inner.belt_speed == 0.0 && r.inner.slip == 1.0);
+    /* (18)-(19) by hand: N_phi = tan^2(45 + 6.5 deg) */
+    const double gamma = 1300.0 * 1.389 * 9.80665, Z = 0.08;
+    const double Nphi = pow(tan((45.0 + 6.5) * DEG), 2);
+    const double Fp = 0.5 * gamma * Z * Z * Nphi + 2.0 * 4140.0 * Z * sqrt(Nphi);
+    assert_true(rel(r.outer.Fp, Fp) < 1e-12);
+    assert_true(rel(r.outer.Md, Fp * 1.5 * 1.5 / 4.0) < 1e-12);
+    /* (20)-(22) */
+    assert_true(rel(r.outer.M, r.outer.MT + r.outer.Md) < 1e-15);
+    const double T = 0.17 * (r.outer.M + r.inner.M) / 1.35;
+    assert_true(rel(r.outer.T, T) < 1e-14 && rel(r.inner.T, T) < 1e-14);
+    /* brake turn: the locked inner track resists more than the slipping outer one */
+    assert_true(r.inner.MT > r.outer.MT);
+    assert_true(r.outer.Fy > 0.0 && r.inner.Fy < 0.0);   /* thrust outside, braking inside */
+    assert_true(r.max_relative_error < 1e-6);
+    /* E5 gap is the shear thrust minus the torque-implied force */
+    assert_true(rel(r.outer.gap, fabs(r.outer.Fy) - T / 0.17) < 1e-12);
+    printf("default: R_s %.4f m, M_T o/i %.2f/%.2f N m, M_d %.2f N m, T %.2f N m, err %.1e, evals %zu+%zu\n",
+           r.turning_radius, r.outer.MT, r.inner.MT, r.outer.Md, r.outer.T, r.max_relative_error,
+           r.outer.evaluations, r.inner.evaluations);
+}
+
+static void pivot_is_symmetric(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    s.turn.mode = TT_MODE_PIVOT;
+    for (double slip = 0.1; slip < 0.95; slip += 0.2) {
+        s.turn.slip_outer = slip;
+        tt_result r;
+        assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+        assert_true(r.turning_radius == 0.0);
+        assert_true(r.outer.MT == r.inner.MT);                  /* §7 (d), to round-off */
+        assert_true(r.outer.M == r.inner.M);
+        assert_true(rel(-r.inner.Fy, r.outer.Fy) < 1e-15);
+    }
+}
+
+static void sweep_slip(tt_scenario *s, size_t n, tt_sweep_point *pts)
+{
+    assert_int_equal(tt_sweep(s, tt_param_find("turn.slip_outer"), 0.05, 0.9, n, pts), TT_OK);
+    for (size_t i = 0; i < n; i++)
+        assert_int_equal(pts[i].status, TT_OK);
+}
+
+static void brake_turn_trends_fig8(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    /* the paper's range of slip (its mean slips 0.36 and 0.45); beyond
+     * about 0.7 the fixed V_i = 0.05 m/s approaches V_o and R_s blows up */
+    enum { N = 13 };
+    tt_sweep_point pts[N];
+    assert_int_equal(tt_sweep(&s, tt_param_find("turn.slip_outer"), 0.05, 0.65, N, pts), TT_OK);
+    for (size_t i = 1; i < N; i++) {
+        const tt_result *a = &pts[i - 1].result, *b = &pts[i].result;
+        assert_true(b->outer.M < a->outer.M);                   /* M_o falls with sigma_o */
+        assert_true(b->inner.M <= a->inner.M);                  /* M_i: slight fall (R_s grows) */
+        assert_true(b->turning_radius > a->turning_radius);
+        assert_true(b->inner.M > b->outer.M);                   /* M_i > M_o ... */
+        assert_true(b->inner.M - b->outer.M > a->inner.M - a->outer.M); /* ... and the gap widens */
+    }
+    /* "almost constant": M_i changes far less than M_o over the sweep */
+    const double dMi = pts[0].result.inner.M - pts[N - 1].result.inner.M;
+    const double dMo = pts[0].result.outer.M - pts[N - 1].result.outer.M;
+    assert_true(dMi < 0.25 * dMo);
+    /* deeper sinkage, larger moment */
+    tt_result shallow, deep;
+    s.turn.sinkage = 0.04;
+    assert_int_equal(tt_evaluate(&s, &shallow), TT_OK);
+    s.turn.sinkage = 0.12;
+    assert_int_equal(tt_evaluate(&s, &deep), TT_OK);
+    assert_true(deep.outer.M > shallow.outer.M && deep.inner.M > shallow.inner.M);
+}
+
+static void pivot_turn_trends_fig9(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    s.turn.mode = TT_MODE_PIVOT;
+    enum { N = 12 };
+    tt_sweep_point pts[N];
+    sweep_slip(&s, N, pts);
+    for (size_t i = 0; i < N; i++) {
+        assert_true(pts[i].result.outer.M == pts[i].result.inner.M);
+        if (i > 0)
+            assert_true(pts[i].result.outer.M < pts[i - 1].result.outer.M);
+    }
+}
+
+static void brake_turn_continuous_as_inner_speed_vanishes(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    tt_result r0, r1;
+    s.turn.inner_ground_speed = 0.0;
+    assert_int_equal(tt_evaluate(&s, &r0), TT_OK);
+    assert_true(rel(r0.turning_radius, 0.675) < 1e-15);        /* R_s = B/2 whatever sigma_o */
+    s.turn.inner_ground_speed = 1e-7;
+    assert_int_equal(tt_evaluate(&s, &r1), TT_OK);
+    assert_true(rel(r1.inner.MT, r0.inner.MT) < 1e-5);
+    assert_true(rel(r1.outer.MT, r0.outer.MT) < 1e-5);
+    /* spinning about its own centre line the locked track gives no net
+     * longitudinal force: compare on the scale of the track's strength */
+    assert_true(fabs(r1.inner.Fy - r0.inner.Fy) < 1e-5 * fabs(r0.outer.Fy));
+}
+
+static void straight_running_limit(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    s.turn.mode = TT_MODE_STRAIGHT;
+    s.turn.slip_outer = 0.2;
+    tt_result st;
+    assert_int_equal(tt_evaluate(&s, &st), TT_OK);
+    assert_true(st.straight && st.yaw_rate == 0.0);
+    assert_true(st.outer.MT == 0.0 && st.inner.MT == 0.0);
+    /* Janosi-Hanamoto thrust of a straight track, spec §7 (c) form */
+    const double b = 0.45, L = 1.5, K = 0.025, i = 0.2;
+    const double p = 0.5 * 3400 * 9.80665 / (b * L);
+    const double tau = 4140.0 + p * tan(13.0 * DEG);
+    const double F = b * L * tau * (1.0 - (K / (i * L)) * (1.0 - exp(-i * L / K)));
+    assert_true(rel(st.outer.Fy, F) < 1e-6 && rel(st.inner.Fy, F) < 1e-6);
+    /* a general turn whose inner track approaches the outer one tends to it */
+    s.turn.mode = TT_MODE_GENERAL;
+    s.turn.skid_inner = 0.0;
+    const double Vo = 0.17 * 5.882 * 0.8;
+    double prev = INFINITY;
+    for (double eps = 1e-2; eps >= 1e-6; eps *= 0.1) {
+        s.turn.sprocket_speed_inner = Vo * (1.0 - eps) / 0.17;
+        tt_result g;
+        assert_int_equal(tt_evaluate(&s, &g), TT_OK);
+        const double d = rel(g.outer.Fy, F);
+        assert_true(d < prev);
+        prev = d;
+        assert_true(g.outer.MT < 5e3 * eps);     /* the turning moment vanishes linearly */
+    }
+    assert_true(prev < 1e-5);
+}
+
+static void right_turn_mirrors_left(void **state)
+{
+    (void)state;
+    const int modes[3] = {TT_MODE_BRAKE, TT_MODE_PIVOT, TT_MODE_GENERAL};
+    for (int m = 0; m < 3; m++) {
+        tt_scenario s;
+        tt_scenario_default(&s);
+        s.turn.mode = modes[m];
+        tt_result left, right;
+        assert_int_equal(tt_evaluate(&s, &left), TT_OK);
+        s.turn.direction = TT_DIR_RIGHT;
+        assert_int_equal(tt_evaluate(&s, &right), TT_OK);
+        assert_true(right.yaw_rate == -left.yaw_rate);
+        assert_true(rel(right.outer.MT, left.outer.MT) < 1e-12);
+        assert_true(rel(right.inner.MT, left.inner.MT) < 1e-12);
+        assert_true(rel(right.outer.Fy, left.outer.Fy) < 1e-12);
+        assert_true(rel(right.outer.Fx, -left.outer.Fx) < 1e-9);
+        assert_true(rel(right.outer.T, left.outer.T) < 1e-12);
+    }
+}
+
+static uint64_t rng = 0x2545F4914F6CDD1Dull;
+static double uniform(double lo, double hi)
+{
+    rng ^= rng << 13;
+    rng ^= rng >> 7;
+    rng ^= rng << 17;
+    return lo + (hi - lo) * (double)(rng >> 11) / 9007199254740992.0;
+}
+
+static void finite_over_randomised_box(void **state)
+{
+    (void)state;
+    int valid = 0;
+    for (int n = 0; n < 300; n++) {
+        tt_scenario s;
+        tt_scenario_default(&s);
+        s.vehicle.mass = uniform(100, 40000);
+        s.vehicle.track_length = uniform(0.3, 4);
+        s.vehicle.track_width = uniform(0.05, 0.9);
+        s.vehicle.tread = s.vehicle.track_width + uniform(0.05, 3);
+        s.vehicle.sprocket_radius = uniform(0.05, 0.5);
+        s.soil.cohesion = uniform(0, 70e3);
+        s.soil.friction_angle = uniform(0, 45) * DEG;
+        s.soil.shear_modulus = uniform(0.002, 0.08);
+        s.soil.unit_weight = uniform(5e3, 22e3);
+        s.turn.mode = n % 3;
+        s.turn.sprocket_speed_outer = uniform(0.5, 20);
+        s.turn.sprocket_speed_inner = uniform(-20, 20);
+        s.turn.slip_outer = uniform(0, 0.95);
+        s.turn.skid_inner = uniform(0, 0.95);
+        s.turn.inner_ground_speed = uniform(0, 1);
+        s.turn.sinkage = uniform(0, 0.3);
+        s.model.shear_law = n % 7 == 0 ? TT_LAW_COULOMB : n % 7 == 1 ? TT_LAW_WONG_MU
+                          : n % 7 == 2 ? TT_LAW_KITANO_JYOZAKI : TT_LAW_JANOSI_HANAMOTO;
+        tt_result r;
+        const tt_status st = tt_evaluate(&s, &r);
+        if (tt_scenario_validate(&s, NULL, 0) != 0) {
+            assert_int_equal(st, TT_ERR_INVALID);
+            assert_true(r.outer.evaluations == 0);   /* never reached the integrals */
+            continue;
+        }
+        valid++;
+        assert_int_equal(st, TT_OK);
+        const double v[] = {r.turning_radius, r.yaw_rate, r.outer.MT, r.inner.MT, r.outer.M,
+                            r.inner.M, r.outer.T, r.inner.T, r.outer.Fx, r.inner.Fx, r.outer.Fy,
+                            r.inner.Fy, r.outer.gap, r.inner.gap, r.outer.gap_relative,
+                            r.max_relative_error, r.steering_power};
+        for (size_t k = 0; k < sizeof v / sizeof v[0]; k++)
+            assert_true(isfinite(v[k]));
+        assert_true(r.outer.MT >= 0.0 && r.inner.MT >= 0.0);
+        assert_true(r.max_relative_error <= 1e-6);
+    }
+    printf("randomised box: %d valid scenarios of 300, all finite\n", valid);
+    assert_true(valid > 150);
+}
+
+typedef struct { tt_scenario s; tt_result r[20]; } job;
+static void *run_job(void *p)
+{
+    job *j = p;
+    for (int k = 0; k < 20; k++) {
+        j->s.turn.slip_outer = 0.1 + 0.04 * k;
+        tt_evaluate(&j->s, &j->r[k]);
+    }
+    return NULL;
+}
+
+static void two_threads_do_not_interfere(void **state)
+{
+    (void)state;
+    static job a, b, a_seq, b_seq;
+    tt_scenario_default(&a.s);
+    tt_scenario_default(&b.s);
+    b.s.turn.mode = TT_MODE_PIVOT;
+    b.s.soil.cohesion = 12e3;
+    a_seq = a;
+    b_seq = b;
+    run_job(&a_seq);
+    run_job(&b_seq);
+    pthread_t ta, tb;
+    assert_int_equal(pthread_create(&ta, NULL, run_job, &a), 0);
+    assert_int_equal(pthread_create(&tb, NULL, run_job, &b), 0);
+    pthread_join(ta, NULL);
+    pthread_join(tb, NULL);
+    for (int k = 0; k < 20; k++) {
+        assert_true(a.r[k].outer.M == a_seq.r[k].outer.M && a.r[k].inner.T == a_seq.r[k].inner.T);
+        assert_true(b.r[k].outer.M == b_seq.r[k].outer.M && b.r[k].inner.T == b_seq.r[k].inner.T);
+    }
+}
+
+static void sinkage_sweep_reuses_patches_exactly(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    enum { N = 5 };
+    tt_sweep_point pts[N];
+    assert_int_equal(tt_sweep(&s, tt_param_find("turn.sinkage"), 0.0, 0.2, N, pts), TT_OK);
+    for (size_t i = 0; i < N; i++) {
+        s.turn.sinkage = pts[i].value;
+        tt_result full;
+        assert_int_equal(tt_evaluate(&s, &full), TT_OK);
+        assert_true(rel(pts[i].result.outer.M, full.outer.M) < 1e-15 || pts[i].result.outer.M == full.outer.M);
+        assert_true(pts[i].result.inner.T == full.inner.T);
+    }
+    assert_true(pts[0].result.outer.Md == 0.0);     /* no sinkage, no bulldozing */
+    /* out-of-range points are flagged, not computed */
+    assert_int_equal(tt_sweep(&s, tt_param_find("turn.slip_outer"), 0.5, 1.5, N, pts), TT_OK);
+    assert_int_equal(pts[0].status, TT_OK);
+    assert_int_equal(pts[N - 1].status, TT_ERR_INVALID);
+    assert_int_equal(tt_sweep(&s, tt_param_find("turn.mode"), 0, 1, 2, pts), TT_ERR_INVALID);
+}
+
+static void other_laws_and_crosheck(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    tt_result jh, coulomb;
+    assert_int_equal(tt_evaluate(&s, &jh), TT_OK);
+    s.model.shear_law = TT_LAW_COULOMB;
+    s.soil.friction_coefficient = (4140.0 + jh.outer.pressure * tan(13 * DEG)) / jh.outer.pressure;
+    assert_int_equal(tt_evaluate(&s, &coulomb), TT_OK);
+    /* rigid-plastic is the K -> 0 limit: fully mobilised, so at least as large */
+    assert_true(coulomb.outer.MT > jh.outer.MT);
+    assert_true(rel(coulomb.inner.MT, jh.inner.MT) < 1e-6);  /* locked: already fully mobilised */
+    s.model.shear_law = TT_LAW_JANOSI_HANAMOTO;
+    s.soil.shear_modulus = 1e-5;
+    tt_result small_k;
+    assert_int_equal(tt_evaluate(&s, &small_k), TT_OK);
+    assert_true(rel(small_k.outer.MT, coulomb.outer.MT) < 2e-3);
+    s.model.shear_law = TT_LAW_CROSHECK;
+    tt_result r;
+    assert_int_equal(tt_evaluate(&s, &r), TT_ERR_INVALID);
+}
+
+static void status_strings(void **state)
+{
+    (void)state;
+    for (int k = 0; k < TT_STATUS_COUNT; k++) {
+        assert_non_null(tt_strerror((tt_status)k));
+        assert_true(strlen(tt_strerror((tt_status)k)) > 3);
+        for (int m = 0; m < k; m++)
+            assert_string_not_equal(tt_strerror((tt_status)k), tt_strerror((tt_status)m));
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(default_scenario_numbers),
+        cmocka_unit_test(pivot_is_symmetric),
+        cmocka_unit_test(brake_turn_trends_fig8),
+        cmocka_unit_test(pivot_turn_trends_fig9),
+        cmocka_unit_test(brake_turn_continuous_as_inner_speed_vanishes),
+        cmocka_unit_test(straight_running_limit),
+        cmocka_unit_test(right_turn_mirrors_left),
+        cmocka_unit_test(finite_over_randomised_box),
+        cmocka_unit_test(two_threads_do_not_interfere),
+        cmocka_unit_test(sinkage_sweep_reuses_patches_exactly),
+        cmocka_unit_test(other_laws_and_crosheck),
+        cmocka_unit_test(status_strings),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
