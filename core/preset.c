@@ -542,7 +542,8 @@ size_t tt_preset_defaulted(const tt_preset *p, const tt_param **keys, size_t max
     size_t n, count = 0;
     const tt_param *t = tt_param_table(&n);
     for (size_t i = 0; i < n && i < TT_PRESET_MAX_KEYS; i++) {
-        if (p->given[i] || is_optional(&t[i]))
+        /* keys that do not matter here (e.g. V_i in a pivot turn) are not news */
+        if (p->given[i] || is_optional(&t[i]) || !tt_param_is_active(&p->scenario, &t[i]))
             continue;
         if (keys && count < max)
             keys[count] = &t[i];

@@ -56,8 +56,9 @@ tt_status tt_preset_parse(const char *data, size_t len, const char *origin, tt_p
  * cannot be read ("path: No such file or directory" in errors). */
 tt_status tt_preset_load(const char *path, tt_preset *out, tt_preset_errors *errors);
 
-/* Keys that the file did not set and so took the built-in default (the
- * optional turn.sinkage_inner is never listed). Writes up to max rows into
+/* Keys that matter in the loaded scenario (tt_param_is_active) but that
+ * the file did not set, so they took the built-in default (the optional
+ * turn.sinkage_inner is never listed). Writes up to max rows into
  * keys (may be NULL) and returns how many there are. */
 size_t tt_preset_defaulted(const tt_preset *p, const tt_param **keys, size_t max);
 /* The same as text: "vehicle.mass, soil.k_c" ("" when none). */
