@@ -1,0 +1,522 @@
+/* screen_tests.c — the interactive calculator driven on a pseudo-terminal
+ * (issue 3 item 9). Usage: screen-test ./build/trackturn
+ *
+ * Each test starts the real binary at 80x24 with a throwaway home, types
+ * keys and waits (with a timeout) for what a user would see. Expected
+ * numbers come from the core itself (tt_evaluate, the key table's own
+ * formatting), so a test fails when the screen disagrees with the model.
+ * Prints "screen: N passed, N failed" last; exits 1 on any failure. */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "harness.h"
+#include "model.h"
+#include "scenario.h"
+
+static const char *binary;
+static int n_passed, n_failed;
+static bool cur_failed;
+static scr_session *cur_session;
+
+/* ---- reporting ---------------------------------------------------------- */
+
+static void failf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static void failf(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    printf("    FAIL: ");
+    vprintf(fmt, ap);
+    printf("\n");
+    va_end(ap);
+    if (!cur_failed && cur_session) {
+        static char dump[64 * 1024];
+        scr_dump(cur_session, dump, sizeof dump);
+        printf("    screen (%dx%d):\n%s", scr_cols(cur_session), scr_rows(cur_session), dump);
+    }
+    cur_failed = true;
+}
+
+#define CHECK(cond, ...) do { if (!(cond)) { failf(__VA_ARGS__); return; } } while (0)
+#define WAIT(s, text) CHECK(scr_wait_text((s), (text), SCR_TIMEOUT_MS), "timed out waiting for \"%s\"", (text))
+#define WAIT_GONE(s, text) CHECK(scr_wait_gone((s), (text), SCR_TIMEOUT_MS), "\"%s\" did not go away", (text))
+
+/* ---- helpers ------------------------------------------------------------ */
+
+static scr_session *start(int rows, int cols, const char *home)
+{
+    scr_session *s = scr_open(binary, NULL, rows, cols, NULL, home);
+    cur_session = s;
+    return s;
+}
+
+/* The hint line shows the selected field's key first ("soil.cohesion c: ...").
+ * Which key is it now? */
+static const tt_param *selected_param(scr_session *s)
+{
+    size_t n;
+    const tt_param *t = tt_param_table(&n);
+    const tt_param *best = NULL;
+    for (size_t i = 0; i < n; i++) {
+        char probe[96];
+        snprintf(probe, sizeof probe, "%s ", t[i].key);
+        int r = scr_find_row(s, probe);
+        /* the hint is near the bottom; prefer the lowest match */
+        if (r >= scr_rows(s) - 4 && (!best || strlen(t[i].key) > strlen(best->key)))
+            best = &t[i];
+    }
+    return best;
+}
+
+/* Move the selection (Down key) until the hint shows key. */
+static bool goto_field(scr_session *s, const char *key)
+{
+    char want[96];
+    snprintf(want, sizeof want, "%s ", key);
+    for (int i = 0; i < 80; i++) {
+        const tt_param *p = selected_param(s);
+        if (p && strcmp(p->key, key) == 0)
+            return true;
+        scr_send(s, KEY_S_DOWN);
+        if (p) {
+            char old[96];
+            snprintf(old, sizeof old, "%s ", p->key);
+            /* wait for the hint to move on (or for ours to show) */
+            double end = scr_now_ms() + SCR_TIMEOUT_MS;
+            while (scr_now_ms() < end && scr_has_text(s, old) && !scr_has_text(s, want))
+                scr_pump(s, 30);
+        } else {
+            scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
+        }
+    }
+    const tt_param *p = selected_param(s);
+    return p && strcmp(p->key, key) == 0;
+}
+
+/* The results panel's number format (ui_results.c): 3 significant-ish
+ * decimals by magnitude. */
+static void result_text(char *b, size_t n, double v)
+{
+    double av = fabs(v);
+    if (av != 0.0 && (av < 1e-3 || av >= 1e6)) { snprintf(b, n, "%.3e", v); return; }
+    int dec = av >= 1000 ? 0 : av >= 100 ? 1 : av >= 10 ? 2 : 3;
+    snprintf(b, n, "%.*f", dec, v);
+}
+
+/* The row labelled `label` (e.g. "M_T ") shows the outer and inner values (kN·m). */
+static bool result_row_shows(scr_session *s, const char *label, double outer, double inner)
+{
+    char vo[32], vi[32], row[4096];
+    result_text(vo, sizeof vo, outer);
+    result_text(vi, sizeof vi, inner);
+    for (int r = 0; r < scr_rows(s); r++) {
+        scr_row(s, r, row, sizeof row);
+        char *at = strstr(row, label);
+        if (!at)
+            continue;
+        char *o = strstr(at, vo);
+        if (o && strstr(o + strlen(vo), vi))
+            return true;
+    }
+    return false;
+}
+
+static bool wait_result_row(scr_session *s, const char *label, double outer, double inner)
+{
+    double end = scr_now_ms() + SCR_TIMEOUT_MS;
+    while (scr_now_ms() < end) {
+        if (result_row_shows(s, label, outer, inner))
+            return true;
+        scr_pump(s, 30);
+    }
+    return result_row_shows(s, label, outer, inner);
+}
+
+/* The value the parameter panel shows for p in scenario sc ("4.14"). */
+static void field_text(const tt_param *p, const tt_scenario *sc, char *buf, size_t len)
+{
+    tt_param_format_number(p, tt_param_get(sc, p), buf, len);
+}
+
+static bool file_exists(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0;
+}
+
+static void quit_without_saving(scr_session *s)
+{
+    scr_send(s, "q");
+    if (scr_wait_text(s, "(y/n/c)", 2000))
+        scr_send(s, "n");
+    scr_wait_exit(s, SCR_TIMEOUT_MS, NULL);
+}
+
+/* ---- the tests ---------------------------------------------------------- */
+
+static void save_and_reload_in(const char *home);
+
+static void test_startup(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start %s", binary);
+    WAIT(s, "trackturn");
+    WAIT(s, "preset: default");
+    WAIT(s, "F1Help F2Save F3Load F4Plot F5Mode F10Quit");
+    WAIT(s, "brake turn");
+    tt_scenario sc;
+    tt_scenario_default(&sc);
+    tt_result r;
+    CHECK(tt_evaluate(&sc, &r) == TT_OK, "default scenario does not evaluate");
+    CHECK(wait_result_row(s, "M_T ", r.outer.MT / 1e3, r.inner.MT / 1e3), "M_T row does not show the core's values");
+    CHECK(result_row_shows(s, "M_d ", r.outer.Md / 1e3, r.inner.Md / 1e3), "M_d row wrong");
+    CHECK(result_row_shows(s, "M ", r.outer.M / 1e3, r.inner.M / 1e3), "M row wrong");
+    CHECK(result_row_shows(s, "T ", r.outer.T / 1e3, r.inner.T / 1e3), "T row wrong");
+    CHECK(scr_has_text(s, "F_y"), "no F_y row");
+    char rs[32], want[64];
+    result_text(rs, sizeof rs, r.turning_radius);
+    snprintf(want, sizeof want, "R_s %s m", rs);
+    CHECK(scr_has_text(s, want), "turning radius \"%s\" not shown", want);
+    CHECK(!scr_has_text(s, "[modified]"), "fresh start marked modified");
+    quit_without_saving(s);
+    int st = -1;
+    CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st) && st == 0, "q on an unmodified scenario: exit status %d", st);
+    scr_close(s);
+}
+
+/* Enter on a field, replace the pre-filled value, see the results follow. */
+static void test_edit_changes_results(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    CHECK(goto_field(s, "vehicle.mass"), "cannot select vehicle.mass");
+    scr_send(s, KEY_S_ENTER);
+    WAIT(s, "3400");                        /* readline pre-filled with the value */
+    scr_send(s, "\001\013");                /* C-a C-k: clear the line */
+    scr_send(s, "4.2 t" KEY_S_ENTER);
+    tt_scenario sc;
+    tt_scenario_default(&sc);
+    char err[256];
+    CHECK(tt_param_assign(&sc, tt_param_find("vehicle.mass"), "4.2 t", err, sizeof err) == TT_OK, "%s", err);
+    tt_result r;
+    CHECK(tt_evaluate(&sc, &r) == TT_OK, "edited scenario does not evaluate");
+    CHECK(wait_result_row(s, "M_T ", r.outer.MT / 1e3, r.inner.MT / 1e3),
+          "M_T does not show the core's values after mass = 4.2 t");
+    CHECK(result_row_shows(s, "M ", r.outer.M / 1e3, r.inner.M / 1e3), "M row wrong after the edit");
+    CHECK(result_row_shows(s, "T ", r.outer.T / 1e3, r.inner.T / 1e3), "T row wrong after the edit");
+    WAIT(s, "4200");
+    WAIT(s, "[modified]");
+    /* Esc cancels an edit: the value stays */
+    scr_send(s, KEY_S_ENTER);
+    WAIT(s, "4200");
+    scr_send(s, "\001\0139999");
+    scr_send(s, KEY_S_ESC);
+    scr_wait_quiet(s, 200, SCR_TIMEOUT_MS);
+    CHECK(!scr_has_text(s, "9999"), "Esc did not cancel the edit");
+    CHECK(result_row_shows(s, "M_T ", r.outer.MT / 1e3, r.inner.MT / 1e3), "results changed by a cancelled edit");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+static void test_invalid_value_refused(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    CHECK(goto_field(s, "soil.cohesion"), "cannot select soil.cohesion");
+    scr_send(s, KEY_S_ENTER);
+    WAIT(s, "4.14");
+    scr_send(s, "\001\013-5 kPa" KEY_S_ENTER);
+    /* the message the key table gives for this value */
+    tt_scenario sc;
+    tt_scenario_default(&sc);
+    char err[256];
+    CHECK(tt_param_assign(&sc, tt_param_find("soil.cohesion"), "-5 kPa", err, sizeof err) != TT_OK,
+          "core accepted a negative cohesion");
+    char head[48];
+    snprintf(head, sizeof head, "%.40s", err);   /* ASCII start: "soil.cohesion = -5 kPa: out of range" */
+    WAIT(s, head);
+    WAIT(s, "allowed");
+    /* the old value stays and nothing is marked modified */
+    CHECK(!scr_has_text(s, "[modified]"), "refused value marked the scenario modified");
+    const tt_param *p = tt_param_find("soil.cohesion");
+    char v[32];
+    field_text(p, &sc, v, sizeof v);
+    CHECK(scr_has_text(s, v), "old cohesion %s not shown", v);
+    /* a unit of the wrong kind is refused too */
+    scr_send(s, KEY_S_ENTER);
+    WAIT(s, "4.14");
+    scr_send(s, "\001\0133 m" KEY_S_ENTER);
+    WAIT(s, "unit");
+    CHECK(!scr_has_text(s, "[modified]"), "wrong unit marked the scenario modified");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+static void test_step_keys(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    const tt_param *p = tt_param_find("turn.slip_outer");
+    CHECK(p, "no turn.slip_outer");
+    CHECK(goto_field(s, p->key), "cannot select %s", p->key);
+    tt_scenario sc;
+    tt_scenario_default(&sc);
+    char before[32], after[32], coarse[32];
+    field_text(p, &sc, before, sizeof before);
+    tt_scenario up = sc;
+    tt_param_set(&up, p, tt_param_get(&sc, p) + p->step);
+    field_text(p, &up, after, sizeof after);
+    tt_scenario cu = sc;
+    tt_param_set(&cu, p, tt_param_get(&sc, p) + p->coarse_step);
+    field_text(p, &cu, coarse, sizeof coarse);
+    CHECK(strcmp(before, after) != 0, "step too small to show (%s)", before);
+
+    tt_result r;
+    CHECK(tt_evaluate(&up, &r) == TT_OK, "stepped scenario invalid");
+    scr_send(s, "+");
+    CHECK(wait_result_row(s, "M_T ", r.outer.MT / 1e3, r.inner.MT / 1e3), "'+' did not give the core's M_T");
+    WAIT(s, after);
+    WAIT(s, "[modified]");
+    scr_send(s, "-");
+    tt_result r0;
+    tt_evaluate(&sc, &r0);
+    CHECK(wait_result_row(s, "M_T ", r0.outer.MT / 1e3, r0.inner.MT / 1e3), "'-' did not restore M_T");
+    WAIT_GONE(s, "[modified]");
+    scr_send(s, ">");
+    WAIT(s, coarse);
+    scr_send(s, "<");
+    WAIT_GONE(s, "[modified]");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+static void test_plot_cycle(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    /* the four views in order; the first one is shown at start-up */
+    const char *titles[] = { "vs slip", "vs sinkage", "Sprocket torque", "Top view" };
+    int first = -1;
+    double end = scr_now_ms() + SCR_TIMEOUT_MS;
+    while (first < 0 && scr_now_ms() < end) {
+        for (int i = 0; i < 4; i++)
+            if (scr_has_text(s, titles[i]) && !(i == 0 && scr_has_text(s, "Sprocket torque")))
+                first = i;
+        if (first < 0)
+            scr_pump(s, 50);
+    }
+    CHECK(first >= 0, "no plot title on the start-up screen");
+    for (int k = 1; k <= 4; k++) {
+        scr_send(s, "p");
+        WAIT(s, titles[(first + k) % 4]);
+    }
+    scr_send(s, "P");
+    WAIT(s, titles[(first + 3) % 4]);
+    /* the operating point is marked on the figures */
+    scr_send(s, "p");
+    WAIT(s, titles[first % 4]);
+    if (first != 3)
+        CHECK(scr_wait_text(s, "●", SCR_TIMEOUT_MS), "no operating-point marker");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* :saveas a name, change a value, :load the name: the saved value is back;
+ * a new run started with the name opens it too. */
+static void test_save_and_reload(void)
+{
+    char home[256];
+    CHECK(scr_home_new(home, sizeof home), "cannot make a throwaway home");
+    save_and_reload_in(home);
+    scr_home_remove(home);
+}
+
+static void save_and_reload_in(const char *home)
+{
+    scr_session *s = start(24, 80, home);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":set soil.cohesion=12kPa" KEY_S_ENTER);
+    WAIT(s, "[modified]");
+    scr_send(s, ":saveas screentest" KEY_S_ENTER);
+    WAIT(s, "preset: screentest");
+    WAIT_GONE(s, "[modified]");
+    char path[512];
+    snprintf(path, sizeof path, "%s/.local/share/trackturn/presets/screentest.ini", home);
+    CHECK(file_exists(path), "%s was not written", path);
+    scr_send(s, ":set soil.cohesion=20kPa" KEY_S_ENTER);
+    WAIT(s, "[modified]");
+    scr_send(s, ":load screentest" KEY_S_ENTER);
+    scr_wait_quiet(s, 150, SCR_TIMEOUT_MS);
+    if (scr_has_text(s, "(y/n"))             /* a question about the unsaved change */
+        scr_send(s, "n");
+    WAIT_GONE(s, "[modified]");
+    WAIT(s, "preset: screentest");
+    /* the results are those of c = 12 kPa */
+    tt_scenario sc;
+    tt_scenario_default(&sc);
+    char err[256];
+    tt_param_assign(&sc, tt_param_find("soil.cohesion"), "12kPa", err, sizeof err);
+    tt_result r;
+    CHECK(tt_evaluate(&sc, &r) == TT_OK, "c = 12 kPa does not evaluate");
+    CHECK(wait_result_row(s, "M_T ", r.outer.MT / 1e3, r.inner.MT / 1e3), "reloaded preset gives other results");
+    quit_without_saving(s);
+    scr_close(s);
+
+    /* a new run opens the saved preset by name */
+    const char *args[] = { "screentest", NULL };
+    s = scr_open(binary, args, 24, 80, NULL, home);
+    cur_session = s;
+    CHECK(s, "cannot start with a preset name");
+    WAIT(s, "preset: screentest");
+    CHECK(wait_result_row(s, "M_T ", r.outer.MT / 1e3, r.inner.MT / 1e3), "preset opened by name gives other results");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+static void test_resize_too_small(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_resize(s, 20, 60);
+    WAIT(s, "Terminal too small");
+    WAIT(s, "80x24");
+    CHECK(!scr_has_text(s, "F1Help"), "panels drawn on a too-small terminal");
+    scr_resize(s, 24, 80);
+    WAIT_GONE(s, "Terminal too small");
+    WAIT(s, "F1Help F2Save F3Load F4Plot F5Mode F10Quit");
+    WAIT(s, "M_T");
+    /* and larger: still complete */
+    scr_resize(s, 40, 120);
+    WAIT(s, "F1Help");
+    WAIT(s, "M_T");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+static void test_quit_question(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    CHECK(goto_field(s, "turn.slip_outer"), "cannot select turn.slip_outer");
+    scr_send(s, "+");
+    WAIT(s, "[modified]");
+    scr_send(s, "q");
+    WAIT(s, "Unsaved changes. Save before quitting? (y/n/c)");
+    scr_send(s, "c");                       /* cancel: back to work */
+    WAIT_GONE(s, "Save before quitting?");
+    CHECK(scr_has_text(s, "[modified]"), "cancel lost the change");
+    scr_send(s, KEY_S_F10);
+    WAIT(s, "Save before quitting?");
+    scr_send(s, "n");
+    int st = -1;
+    CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st), "did not exit after 'n'");
+    CHECK(st == 0, "exit status %d after 'n'", st);
+    scr_close(s);
+}
+
+static void test_command_completion(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":se");
+    WAIT(s, ":se");
+    scr_send(s, KEY_S_TAB);
+    WAIT(s, ":set ");
+    scr_send(s, "soil.coh");
+    WAIT(s, ":set soil.coh");
+    scr_send(s, KEY_S_TAB);
+    WAIT(s, ":set soil.cohesion");
+    scr_send(s, "=6.5kPa" KEY_S_ENTER);
+    tt_scenario sc;
+    tt_scenario_default(&sc);
+    char err[256];
+    tt_param_assign(&sc, tt_param_find("soil.cohesion"), "6.5kPa", err, sizeof err);
+    tt_result r;
+    CHECK(tt_evaluate(&sc, &r) == TT_OK, "c = 6.5 kPa does not evaluate");
+    CHECK(wait_result_row(s, "M_T ", r.outer.MT / 1e3, r.inner.MT / 1e3), ":set did not give the core's M_T");
+    WAIT(s, "6.5");
+    /* :mode and :plot */
+    scr_send(s, ":mode pivot" KEY_S_ENTER);
+    WAIT(s, "pivot turn");
+    scr_send(s, ":plot top" KEY_S_ENTER);
+    WAIT(s, "Top view");
+    /* an unknown command is refused with a message */
+    scr_send(s, ":frobnicate" KEY_S_ENTER);
+    WAIT(s, "frobnicate");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+static void test_help(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, KEY_S_F1);
+    WAIT(s, "previous field");              /* from the key table */
+    scr_send(s, "q");
+    WAIT(s, "F1Help");
+    CHECK(!scr_has_text(s, "previous field"), "help did not close");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* ---- main --------------------------------------------------------------- */
+
+typedef struct {
+    const char *name;
+    void (*fn)(void);
+} screen_test;
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fprintf(stderr, "usage: %s TRACKTURN-BINARY [TEST-NAME...]\n", argv[0]);
+        return 2;
+    }
+    binary = argv[1];
+    setvbuf(stdout, NULL, _IOLBF, 0);
+    const screen_test tests[] = {
+        { "startup", test_startup },
+        { "edit_changes_results", test_edit_changes_results },
+        { "invalid_value_refused", test_invalid_value_refused },
+        { "step_keys", test_step_keys },
+        { "plot_cycle", test_plot_cycle },
+        { "save_and_reload", test_save_and_reload },
+        { "resize_too_small", test_resize_too_small },
+        { "quit_question", test_quit_question },
+        { "command_completion", test_command_completion },
+        { "help", test_help },
+    };
+    for (size_t i = 0; i < sizeof tests / sizeof tests[0]; i++) {
+        bool wanted = argc == 2;
+        for (int a = 2; a < argc; a++)
+            wanted |= strcmp(argv[a], tests[i].name) == 0;
+        if (!wanted)
+            continue;
+        cur_failed = false;
+        cur_session = NULL;
+        double t0 = scr_now_ms();
+        tests[i].fn();
+        if (cur_failed && cur_session)
+            scr_close(cur_session);   /* a failed test returns early without closing */
+        cur_session = NULL;
+        printf("%s %s (%.0f ms)\n", cur_failed ? "FAIL" : "ok  ", tests[i].name, scr_now_ms() - t0);
+        if (cur_failed) n_failed++;
+        else n_passed++;
+    }
+    printf("screen: %d passed, %d failed\n", n_passed, n_failed);
+    return n_failed ? 1 : 0;
+}
