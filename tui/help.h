@@ -1,0 +1,21 @@
+/* help.h — the text of the help screen: every key (generated from the
+ * key table in keys.c), the ':' commands (from commands.c's table) and a
+ * one-page summary of the model, saying what is the paper's and what is
+ * an extension. Pure text, no curses. */
+#ifndef TT_HELP_H
+#define TT_HELP_H
+
+#include <stddef.h>
+
+#define HELP_MAX_LINES 160
+#define HELP_LINE_LEN 160
+
+typedef struct {
+    char line[HELP_MAX_LINES][HELP_LINE_LEN];
+    unsigned char heading[HELP_MAX_LINES];   /* 1 = a heading line */
+    size_t n;
+} help_text;
+
+void help_build(help_text *h);
+
+#endif

@@ -1,0 +1,278 @@
+/* ui.c — panel windows, attributes, and the paint of one frame. */
+#include "ui.h"
+
+#include <string.h>
+
+#include "cmdline.h"
+#include "keys.h"
+#include "textw.h"
+#include "ui_parts.h"
+
+enum { PAIR_BAR = 1, PAIR_BARKEY, PAIR_HEADING, PAIR_MODIFIED, PAIR_ERROR, PAIR_EXT, PAIR_PLOTS };
+
+static attr_t ui_attrs[UI_ATTR_COUNT];
+static WINDOW *w_title, *w_params, *w_results, *w_plot, *w_hint, *w_status, *w_keybar, *w_full;
+/* Keys are read from a pad: wgetch on a window would refresh it first and
+ * paint it over the panels. */
+static WINDOW *w_input;
+
+void ui_init(const term_caps *caps)
+{
+    if (caps->color) {
+        init_pair(PAIR_BAR, COLOR_BLACK, COLOR_CYAN);
+        init_pair(PAIR_BARKEY, COLOR_WHITE, -1);
+        init_pair(PAIR_HEADING, COLOR_CYAN, -1);
+        init_pair(PAIR_MODIFIED, COLOR_YELLOW, -1);
+        init_pair(PAIR_ERROR, COLOR_RED, -1);
+        init_pair(PAIR_EXT, COLOR_MAGENTA, -1);
+        plots_init_colors(PAIR_PLOTS);
+        ui_attrs[UI_ATTR_BAR] = COLOR_PAIR(PAIR_BAR);
+        ui_attrs[UI_ATTR_BARKEY] = COLOR_PAIR(PAIR_BARKEY) | A_BOLD;
+        ui_attrs[UI_ATTR_HEADING] = COLOR_PAIR(PAIR_HEADING) | A_BOLD;
+        ui_attrs[UI_ATTR_MODIFIED] = COLOR_PAIR(PAIR_MODIFIED) | A_BOLD;
+        ui_attrs[UI_ATTR_ERROR] = COLOR_PAIR(PAIR_ERROR) | A_BOLD;
+        ui_attrs[UI_ATTR_EXT] = COLOR_PAIR(PAIR_EXT);
+    } else {
+        /* monochrome / NO_COLOR: attributes only */
+        ui_attrs[UI_ATTR_BAR] = A_REVERSE;
+        ui_attrs[UI_ATTR_BARKEY] = A_BOLD;
+        ui_attrs[UI_ATTR_HEADING] = A_BOLD | A_UNDERLINE;
+        ui_attrs[UI_ATTR_MODIFIED] = A_BOLD;
+        ui_attrs[UI_ATTR_ERROR] = A_BOLD;
+        ui_attrs[UI_ATTR_EXT] = A_NORMAL;
+    }
+    ui_attrs[UI_ATTR_SELECTED] = A_REVERSE;
+    ui_attrs[UI_ATTR_INACTIVE] = A_DIM;
+    ui_attrs[UI_ATTR_VALUE] = A_BOLD;
+}
+
+attr_t ui_attr(ui_attr_kind k) { return ui_attrs[k]; }
+
+void ui_set(WINDOW *w, attr_t attr)
+{
+    wattr_set(w, attr & ~A_COLOR, (short)PAIR_NUMBER(attr), NULL);
+}
+
+int ui_put(WINDOW *w, int y, int x, const char *s, int maxw, bool utf8)
+{
+    if (maxw <= 0) return 0;
+    char buf[1024];
+    textw_render(s, utf8, buf, sizeof buf);
+    size_t n = textw_prefix_bytes(buf, maxw);
+    mvwaddnstr(w, y, x, buf, (int)n);
+    char cut = buf[n];
+    buf[n] = '\0';
+    int cols = textw_width(buf);
+    buf[n] = cut;
+    return cols;
+}
+
+void ui_fill_row(WINDOW *w, int y, int x, int width)
+{
+    for (int i = 0; i < width; i++) mvwaddch(w, y, x + i, ' ');
+}
+
+static void del(WINDOW **w)
+{
+    if (*w) delwin(*w);
+    *w = NULL;
+}
+
+void ui_destroy(void)
+{
+    del(&w_title); del(&w_params); del(&w_results); del(&w_plot);
+    del(&w_hint); del(&w_status); del(&w_keybar); del(&w_full);
+}
+
+static WINDOW *mk(layout_rect r)
+{
+    if (r.h <= 0 || r.w <= 0) return NULL;
+    WINDOW *w = newwin(r.h, r.w, r.y, r.x);
+    if (w) leaveok(w, TRUE);
+    return w;
+}
+
+void ui_rebuild(app_state *a)
+{
+    ui_destroy();
+    layout_compute(LINES, COLS, &a->lay);
+    w_full = newwin(LINES, COLS, 0, 0);
+    if (w_full) leaveok(w_full, TRUE);
+    if (a->lay.too_small) return;
+    w_title = mk(a->lay.title);
+    w_params = mk(a->lay.params);
+    w_results = mk(a->lay.results);
+    w_plot = mk(a->lay.plot);
+    w_hint = mk(a->lay.hint);
+    w_status = mk(a->lay.status);
+    w_keybar = mk(a->lay.keybar);
+    if (w_status) leaveok(w_status, FALSE);   /* the command line shows the cursor */
+}
+
+WINDOW *ui_input_window(void)
+{
+    if (!w_input) {
+        w_input = newpad(1, 1);
+        if (w_input) keypad(w_input, TRUE);
+    }
+    return w_input ? w_input : stdscr;
+}
+
+static void out(WINDOW *w)
+{
+    if (w) wnoutrefresh(w);
+}
+
+void ui_paint(app_state *a)
+{
+    bool editing = a->mode == APP_MODE_EDIT || a->mode == APP_MODE_COMMAND || a->mode == APP_MODE_SAVEAS;
+    if (a->lay.too_small || !w_params) {
+        curs_set(0);
+        if (w_full) { ui_paint_too_small(w_full, a); out(w_full); }
+        doupdate();
+        return;
+    }
+    if (a->mode == APP_MODE_HELP || a->mode == APP_MODE_LOAD) {
+        curs_set(0);
+        if (a->mode == APP_MODE_HELP) ui_paint_help(w_full, a);
+        else ui_paint_presets(w_full, a);
+        out(w_full);
+        doupdate();
+        return;
+    }
+    ui_paint_title(w_title, a);
+    ui_paint_params(w_params, a);
+    ui_paint_results(w_results, a);
+    ui_paint_plot(w_plot, a);
+    ui_paint_hint(w_hint, a);
+    ui_paint_keybar(w_keybar, a);
+    ui_paint_status(w_status, a);   /* last: it holds the cursor while editing */
+    /* w_full may have been the last painted window (help, too small): its
+     * stale content must not hide the panels */
+    touchwin(w_title);
+    out(w_title); out(w_params); out(w_results); out(w_plot); out(w_hint); out(w_keybar);
+    out(w_status);
+    curs_set(editing ? 1 : 0);
+    doupdate();
+}
+
+void ui_paint_too_small(WINDOW *w, const app_state *a)
+{
+    werase(w);
+    int h = getmaxy(w), wd = getmaxx(w);
+    char l1[128], l2[128], l3[128];
+    snprintf(l1, sizeof l1, "Terminal too small");
+    snprintf(l2, sizeof l2, "need %dx%d, have %dx%d", LAYOUT_MIN_COLS, LAYOUT_MIN_LINES, a->lay.cols, a->lay.lines);
+    snprintf(l3, sizeof l3, "enlarge the window; q quits");
+    const char *ls[3] = { l1, l2, l3 };
+    for (int i = 0; i < 3; i++) {
+        int len = (int)strlen(ls[i]);
+        int x = (wd - len) / 2;
+        if (x < 0) x = 0;
+        int y = h / 2 - 1 + i;
+        if (y < 0 || y >= h) continue;
+        if (i == 0) wattron(w, A_BOLD);
+        ui_put(w, y, x, ls[i], wd - x, a->caps.utf8);
+        if (i == 0) wattroff(w, A_BOLD);
+    }
+}
+
+/* ---- bars ----------------------------------------------------------------- */
+
+static const char *mode_word(const app_state *a)
+{
+    const tt_param *p = tt_param_find("turn.mode");
+    if (!p) return "";
+    int m = (int)tt_param_get(&a->cur, p);
+    return m >= 0 && p->choices[m] ? p->choices[m] : "";
+}
+
+void ui_paint_title(WINDOW *w, const app_state *a)
+{
+    int wd = getmaxx(w);
+    ui_set(w, ui_attr(UI_ATTR_BAR));
+    ui_fill_row(w, 0, 0, wd);
+    char t[512];
+    const tt_param *dir = tt_param_find("turn.direction");
+    int d = dir ? (int)tt_param_get(&a->cur, dir) : 0;
+    snprintf(t, sizeof t, " trackturn %s — preset: %s%s — %s turn%s%s", TT_VERSION, a->preset_name,
+             app_modified(a) ? " [modified]" : "", mode_word(a),
+             dir && a->cur.turn.mode != TT_MODE_STRAIGHT ? ", " : "",
+             dir && a->cur.turn.mode != TT_MODE_STRAIGHT ? dir->choices[d] : "");
+    ui_put(w, 0, 0, t, wd, a->caps.utf8);
+    const char *kin = a->cur.model.kinematics == TT_KIN_PREDICTED ? "predicted slips [ext E4] "
+                                                                  : "paper's model ";
+    int kw = textw_width(kin);
+    if (textw_width(t) + kw + 2 < wd) ui_put(w, 0, wd - kw, kin, kw, a->caps.utf8);
+    ui_set(w, A_NORMAL);
+}
+
+void ui_paint_hint(WINDOW *w, const app_state *a)
+{
+    int wd = getmaxx(w);
+    werase(w);
+    char t[1024];
+    const char *matches = cmdline_matches_text();
+    if ((a->mode == APP_MODE_COMMAND || a->mode == APP_MODE_EDIT || a->mode == APP_MODE_SAVEAS) && matches[0]) {
+        snprintf(t, sizeof t, "Tab: %s", matches);
+        ui_put(w, 0, 0, t, wd, a->caps.utf8);
+        return;
+    }
+    const tt_param *p = a->mode == APP_MODE_EDIT && a->editing ? a->editing : fields_selected(&a->form);
+    if (!p) return;
+    char range[160];
+    tt_param_range_text(p, range, sizeof range);
+    snprintf(t, sizeof t, "%s%s%s: %s; %s; default: %s%s", p->key, p->symbol[0] ? " " : "", p->symbol, p->hint,
+             range, p->default_note, (p->flags & TT_PARAM_EXTENSION) ? " [extension]" : "");
+    ui_set(w, A_DIM);
+    ui_put(w, 0, 0, t, wd, a->caps.utf8);
+    ui_set(w, A_NORMAL);
+}
+
+void ui_paint_status(WINDOW *w, const app_state *a)
+{
+    int wd = getmaxx(w);
+    if (a->mode == APP_MODE_EDIT || a->mode == APP_MODE_COMMAND || a->mode == APP_MODE_SAVEAS) {
+        cmdline_draw(w, a->caps.utf8);
+        return;
+    }
+    werase(w);
+    if (a->mode == APP_MODE_QUIT_ASK) {
+        ui_set(w, ui_attr(UI_ATTR_ERROR));
+        ui_put(w, 0, 0, "Unsaved changes. Save before quitting? (y/n/c)", wd, a->caps.utf8);
+        ui_set(w, A_NORMAL);
+        return;
+    }
+    if (a->status_error) ui_set(w, ui_attr(UI_ATTR_ERROR));
+    ui_put(w, 0, 0, a->status, wd, a->caps.utf8);
+    ui_set(w, A_NORMAL);
+}
+
+/* htop-style: key name plain, its label on the bar colour, from keys.c's table */
+void ui_paint_keybar(WINDOW *w, const app_state *a)
+{
+    int wd = getmaxx(w);
+    werase(w);
+    size_t n = 0;
+    const key_binding *t = keys_table(&n);
+    int x = 0;
+    for (int f = 1; f <= 12; f++) {
+        for (size_t i = 0; i < n; i++) {
+            if (t[i].key != KEY_F(f) || !t[i].bar) continue;
+            int need = (int)(strlen(t[i].name) + strlen(t[i].bar)) + 1;
+            if (x + need > wd) break;
+            ui_set(w, ui_attr(UI_ATTR_BARKEY));
+            x += ui_put(w, 0, x, t[i].name, wd - x, a->caps.utf8);
+            ui_set(w, ui_attr(UI_ATTR_BAR));
+            x += ui_put(w, 0, x, t[i].bar, wd - x, a->caps.utf8);
+            ui_set(w, A_NORMAL);
+            x += ui_put(w, 0, x, " ", wd - x, a->caps.utf8);
+        }
+    }
+    const char *more = " Enter edit  +/- step  p plot  : command  ? help";
+    if (x + textw_width(more) < wd) {
+        ui_set(w, A_DIM);
+        ui_put(w, 0, x, more, wd - x, a->caps.utf8);
+        ui_set(w, A_NORMAL);
+    }
+}

@@ -1,0 +1,20 @@
+/* ui.h — painting the calculator's screen from the app state. The
+ * painters only read the state; app.c owns every change. One window per
+ * panel (layout.h), painted with wnoutrefresh and flushed with a single
+ * doupdate so a keystroke costs one terminal write. */
+#ifndef TT_UI_H
+#define TT_UI_H
+
+#include "appstate.h"
+
+/* Colour pairs and attributes (monochrome: attributes only). */
+void ui_init(const term_caps *caps);
+/* (Re)create the panel windows for a->lay (after start and KEY_RESIZE). */
+void ui_rebuild(app_state *a);
+void ui_destroy(void);
+/* Paint everything and doupdate. */
+void ui_paint(app_state *a);
+/* The window keys are read from (keypad on). */
+WINDOW *ui_input_window(void);
+
+#endif

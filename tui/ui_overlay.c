@@ -1,0 +1,90 @@
+/* ui_overlay.c — the plot panel and the two full-screen views: help and
+ * the preset list. */
+#include <stdio.h>
+#include <string.h>
+
+#include "help.h"
+#include "textw.h"
+#include "ui_parts.h"
+
+void ui_paint_plot(WINDOW *w, app_state *a)
+{
+    if (!w) return;
+    werase(w);
+    int h = getmaxy(w), wd = getmaxx(w);
+    if (h < 3) return;
+    plots_style st = { a->caps.utf8, a->caps.color };
+    if (!a->result_ok && a->view == PLOT_VIEW_TOPVIEW) {
+        ui_put(w, h / 2, 1, "top view: no valid operating point", wd - 2, a->caps.utf8);
+        return;
+    }
+    if (a->view == PLOT_VIEW_TOPVIEW) {
+        plots_draw_topview(w, &a->cur, &a->result, &st);
+        return;
+    }
+    if (!a->fig_ok) {
+        ui_put(w, h / 2, 1, "plot unavailable for this scenario", wd - 2, a->caps.utf8);
+        return;
+    }
+    plots_draw_figure(w, &a->fig, &st);
+}
+
+void ui_paint_help(WINDOW *w, app_state *a)
+{
+    static help_text text;   /* large; built once per open */
+    static bool built;
+    if (!built) { help_build(&text); built = true; }
+    werase(w);
+    int h = getmaxy(w), wd = getmaxx(w);
+    int maxtop = (int)text.n - (h - 1);
+    if (maxtop < 0) maxtop = 0;
+    if (a->help_top > maxtop) a->help_top = maxtop;
+    if (a->help_top < 0) a->help_top = 0;
+    for (int row = 0; row < h - 1; row++) {
+        size_t i = (size_t)(a->help_top + row);
+        if (i >= text.n) break;
+        ui_set(w, text.heading[i] ? ui_attr(UI_ATTR_HEADING) : A_NORMAL);
+        ui_put(w, row, 1, text.line[i], wd - 2, a->caps.utf8);
+    }
+    ui_set(w, ui_attr(UI_ATTR_BAR));
+    ui_fill_row(w, h - 1, 0, wd);
+    char t[128];
+    snprintf(t, sizeof t, " Help %d/%d — j/k/PgUp/PgDn scroll, Esc/q/F1 close", a->help_top + 1, maxtop + 1);
+    ui_put(w, h - 1, 0, t, wd, a->caps.utf8);
+    ui_set(w, A_NORMAL);
+}
+
+void ui_paint_presets(WINDOW *w, app_state *a)
+{
+    werase(w);
+    int h = getmaxy(w), wd = getmaxx(w);
+    ui_set(w, ui_attr(UI_ATTR_HEADING));
+    ui_put(w, 0, 1, "Load a preset — Enter loads, Esc cancels (your presets first, then the shipped ones)",
+           wd - 2, a->caps.utf8);
+    ui_set(w, A_NORMAL);
+    int rows = h - 3;
+    if (a->npresets == 0) {
+        char dir[PATH_MAX + 64];
+        ui_put(w, 2, 2, "No presets found. Save one with F2 or :saveas NAME.", wd - 4, a->caps.utf8);
+        snprintf(dir, sizeof dir, "(looked in your preset folder and the shipped one)");
+        ui_put(w, 3, 2, dir, wd - 4, a->caps.utf8);
+        return;
+    }
+    if (a->preset_sel < a->preset_top) a->preset_top = a->preset_sel;
+    if (rows > 0 && a->preset_sel >= a->preset_top + (size_t)rows) a->preset_top = a->preset_sel - (size_t)rows + 1;
+    for (int row = 0; row < rows; row++) {
+        size_t i = a->preset_top + (size_t)row;
+        if (i >= a->npresets) break;
+        const app_preset_entry *e = &a->presets[i];
+        char t[PATH_MAX + 200];
+        snprintf(t, sizeof t, " %-32s %-8s %s", e->name, e->shipped ? "shipped" : "yours", e->path);
+        ui_set(w, i == a->preset_sel ? ui_attr(UI_ATTR_SELECTED) : A_NORMAL);
+        ui_fill_row(w, row + 2, 1, wd - 2);
+        ui_put(w, row + 2, 1, t, wd - 2, a->caps.utf8);
+        ui_set(w, A_NORMAL);
+    }
+    ui_set(w, ui_attr(UI_ATTR_BAR));
+    ui_fill_row(w, h - 1, 0, wd);
+    ui_put(w, h - 1, 0, " j/k move  Enter load  Esc cancel", wd, a->caps.utf8);
+    ui_set(w, A_NORMAL);
+}
