@@ -67,6 +67,7 @@ typedef struct {
     tt_status patch_status; /* worst patch status seen at the last evaluation */
     size_t evaluations;
     gsl_matrix *frozen;     /* Jacobian kept from the search for the polish */
+    bool straight;          /* equal belt speeds: straight running */
 } eq_ctx;
 
 /* The terms of the three balances at one trial point. */
@@ -77,11 +78,16 @@ typedef struct {
     tt_status status;
 } eq_terms;
 
-/* smooth sign: a motion resistance opposes the track's travel; smoothed
- * over EQ_SIGN_EPS*U_ref so the residual stays continuous when a track
- * (the braked inner one) barely moves over ground. */
-static double smooth_sign(const eq_ctx *c, double v)
+/* Direction factor of a motion resistance, which opposes the track's
+ * travel. The outer track (and both in straight running) must travel
+ * forwards for a solution to count, so it gets the full resistance; the
+ * inner track of a brake turn may barely move over ground, where the
+ * resistance is static and anything between -R and R: there the sign is
+ * smoothed over EQ_SIGN_EPS*U_ref so the residual stays continuous. */
+static double resistance_sign(const eq_ctx *c, bool inner, double v)
 {
+    if (!inner || c->straight)
+        return v < 0.0 ? -1.0 : 1.0;
     const double e = EQ_SIGN_EPS * c->U_ref;
     return v / sqrt(v * v + e * e);
 }
@@ -172,7 +178,7 @@ static void balances(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
     const double cf = s->model.centrifugal ? 1.0 : 0.0;
     const double Cx = cf * m * w * wRs;            /* m w^2 R_s, outwards */
     const double Cy = -cf * m * w * w * s0;        /* longitudinal part of m w^2 (C - O) */
-    const double Ro = R_o * smooth_sign(c, V_o), Ri = R_i * smooth_sign(c, V_i);
+    const double Ro = R_o * resistance_sign(c, false, V_o), Ri = R_i * resistance_sign(c, true, V_i);
 
     t->f[0] = po.Fx + pi.Fx + Fb + Cx;                                        /* (E4.1) */
     t->mag[0] = fabs(po.Fx) + fabs(pi.Fx) + fabs(Fb) + fabs(Cx);
@@ -404,7 +410,8 @@ tt_status tt_equilibrium_solve(const tt_scenario *s, tt_equilibrium *eq, char *e
         return no_solution(err, errlen, "the soil has no shear strength");
 
     eq_terms t;
-    if (s->turn.mode == TT_MODE_STRAIGHT || c.U_i == c.U_o) {
+    c.straight = (s->turn.mode == TT_MODE_STRAIGHT || c.U_i == c.U_o);
+    if (c.straight) {
         double V = 0.0;
         if (!solve_straight(&c, &V))
             return no_solution(err, errlen,

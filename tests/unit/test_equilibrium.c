@@ -1,0 +1,293 @@
+/* test_equilibrium.c — extension E4 (predicted slip from the full steady
+ * equilibrium): residuals recomputed independently from the patch
+ * integrals, pivot symmetry, the narrow-track limit against the paper's
+ * torque, mirror symmetry, continuity along sweeps, straight running
+ * against the Janosi-Hanamoto closed form, and the "cannot turn" case. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "bekker.h"
+#include "bulldoze.h"
+#include "equilibrium.h"
+#include "patch.h"
+#include "shear.h"
+
+static tt_scenario predicted(int mode)
+{
+    tt_scenario s;
+    tt_scenario_default(&s);
+    s.model.kinematics = TT_KIN_PREDICTED;
+    s.turn.mode = mode;
+    if (mode == TT_MODE_GENERAL) {
+        s.turn.sprocket_speed_inner = 2.0;
+        s.turn.skid_inner = 0.2;
+    }
+    return s;
+}
+
+static double pressure(const tt_scenario *s)
+{
+    return 0.5 * s->vehicle.mass * TT_BEKKER_G / (s->vehicle.track_width * s->vehicle.track_length);
+}
+
+static void patch_at(const tt_scenario *s, const tt_track_kinematics *k, double w, double s0,
+                     double slip, tt_patch_result *r)
+{
+    tt_patch_input in = {0};
+    in.length = s->vehicle.track_length;
+    in.width = s->vehicle.track_width;
+    in.belt_speed = k->belt_speed;
+    in.ground_speed = k->ground_speed;
+    in.yaw_rate = w;
+    in.offset = s0;
+    in.shear_law = s->model.shear_law;
+    tt_shear_strength(s, pressure(s), slip, &in.tau_max, &in.tau_max_long);
+    in.shear_modulus = s->soil.shear_modulus;
+    in.tolerance = 1e-11;
+    tt_status st = tt_patch_integrate(&in, r);
+    assert_true(st == TT_OK || st == TT_ERR_ACCURACY);
+}
+
+/* The three balances of docs/extensions.md (E4.1)-(E4.3) for a left turn
+ * with given sinkage and no motion resistance, written out again here
+ * from the patch integrals at the solver's answer: relative residuals. */
+static void independent_residuals(const tt_scenario *s, const tt_equilibrium *eq, double res[3])
+{
+    const double w = eq->kin.yaw_rate, s0 = eq->offset_s0;
+    const double B = s->vehicle.tread, L = s->vehicle.track_length, m = s->vehicle.mass;
+    tt_patch_result o, i;
+    patch_at(s, &eq->kin.outer, w, s0, eq->kin.outer.slip, &o);
+    patch_at(s, &eq->kin.inner, w, s0, 1.0, &i);
+    const double Fp = 2.0 * tt_bulldoze_force(s->soil.unit_weight, s->soil.cohesion,
+                                              s->soil.friction_angle, s->turn.sinkage);
+    const double cf = s->model.centrifugal ? 1.0 : 0.0;
+    const double Vc = eq->kin.centre_speed;
+    double f[3], mag[3];
+    f[0] = o.Fx + i.Fx - 2.0 * s0 * Fp + cf * m * w * Vc;
+    mag[0] = fabs(o.Fx) + fabs(i.Fx) + fabs(2.0 * s0 * Fp) + cf * m * w * Vc;
+    f[1] = o.Fy + i.Fy - cf * m * w * w * s0;
+    mag[1] = fabs(o.Fy) + fabs(i.Fy) + cf * m * w * w * fabs(s0);
+    f[2] = 0.5 * B * (o.Fy - i.Fy) + o.Mlong + i.Mlong - o.MT - i.MT - Fp * (0.25 * L * L - s0 * s0);
+    mag[2] = 0.5 * B * (fabs(o.Fy) + fabs(i.Fy)) + fabs(o.Mlong) + fabs(i.Mlong) + o.MT + i.MT
+           + Fp * 0.25 * L * L;
+    const double cap = (s->soil.cohesion + pressure(s) * tan(s->soil.friction_angle))
+                     * s->vehicle.track_width * L;
+    const double floor_[3] = {1e-3 * cap, 1e-3 * cap, 1e-3 * cap * 0.5 * B};
+    for (int k = 0; k < 3; k++)
+        res[k] = fabs(f[k]) / fmax(mag[k], floor_[k]);
+}
+
+static void check_residuals(int mode, bool centrifugal)
+{
+    tt_scenario s = predicted(mode);
+    s.model.centrifugal = centrifugal;
+    tt_equilibrium eq;
+    char err[256];
+    assert_int_equal(tt_equilibrium_solve(&s, &eq, err, sizeof err), TT_OK);
+    double res[3];
+    independent_residuals(&s, &eq, res);
+    printf("    E4 mode %d centrifugal %d: slip_o %.6f slip_i %.6f R_s %.6f m s0 %.3e m; "
+           "solver residual %.2e, recomputed %.2e %.2e %.2e\n",
+           mode, centrifugal, eq.kin.outer.slip, eq.kin.inner.slip, eq.kin.turning_radius,
+           eq.offset_s0, eq.residual, res[0], res[1], res[2]);
+    assert_true(eq.residual <= 1e-8);
+    for (int k = 0; k < 3; k++)
+        assert_true(res[k] <= 1e-8);
+    /* a real turn: outer faster over ground, slip in (0, 1), centre within the tracks' length */
+    assert_true(eq.kin.outer.ground_speed > eq.kin.inner.ground_speed);
+    assert_true(eq.kin.outer.slip > 0.0 && eq.kin.outer.slip < 1.0);
+    assert_true(fabs(eq.offset_s0) < 0.5 * s.vehicle.track_length);
+    /* (16)-(17) hold for the reported state */
+    const double B = s.vehicle.tread;
+    const double Vo = eq.kin.outer.ground_speed, Vi = eq.kin.inner.ground_speed;
+    assert_true(fabs(eq.kin.yaw_rate - (Vo - Vi) / B) <= 1e-15 * fabs(eq.kin.yaw_rate) + 1e-300);
+    assert_true(fabs(eq.kin.turning_radius - 0.5 * B * (Vo + Vi) / (Vo - Vi)) <= 1e-12 * B);
+}
+
+static void test_brake_residuals(void **state)
+{
+    (void)state;
+    check_residuals(TT_MODE_BRAKE, false);
+    check_residuals(TT_MODE_BRAKE, true);
+}
+
+static void test_general_residuals(void **state)
+{
+    (void)state;
+    check_residuals(TT_MODE_GENERAL, true);
+}
+
+/* Centred load, counter-rotating sprockets: the solution is symmetric,
+ * V_i = -V_o, R_s = 0 and s0 = 0, with or without the centrifugal term
+ * (m w^2 R_s vanishes at R_s = 0). */
+static void test_pivot_symmetric(void **state)
+{
+    (void)state;
+    for (int cf = 0; cf < 2; cf++) {
+        tt_scenario s = predicted(TT_MODE_PIVOT);
+        s.model.centrifugal = cf;
+        tt_equilibrium eq;
+        assert_int_equal(tt_equilibrium_solve(&s, &eq, NULL, 0), TT_OK);
+        const double Vo = eq.kin.outer.ground_speed, Vi = eq.kin.inner.ground_speed;
+        printf("    pivot: V_o %.9f V_i %.9f s0 %.2e residual %.2e\n", Vo, Vi, eq.offset_s0,
+               eq.residual);
+        assert_true(eq.residual <= 1e-8);
+        assert_true(fabs(Vo + Vi) <= 1e-9 * Vo);
+        assert_true(fabs(eq.offset_s0) <= 1e-9 * s.vehicle.track_length);
+        assert_true(fabs(eq.kin.outer.slip - eq.kin.inner.slip) <= 1e-9);
+        assert_true(fabs(eq.kin.turning_radius) <= 1e-9);
+    }
+}
+
+/* With the centrifugal term off and narrow tracks the moment of the
+ * longitudinal forces about each track's centre line vanishes (~ b^2), and
+ * the equilibrium thrust r F_y of the outer track tends to the paper's
+ * torque (21) r (M_o + M_i)/B evaluated at the predicted kinematics. */
+static void test_narrow_track_limit(void **state)
+{
+    (void)state;
+    const double widths[3] = {0.45, 0.1, 0.02};
+    double gap[3];
+    for (int k = 0; k < 3; k++) {
+        tt_scenario s = predicted(TT_MODE_PIVOT);
+        s.model.centrifugal = false;
+        s.vehicle.track_width = widths[k];
+        tt_equilibrium eq;
+        assert_int_equal(tt_equilibrium_solve(&s, &eq, NULL, 0), TT_OK);
+        const double w = eq.kin.yaw_rate, r = s.vehicle.sprocket_radius, L = s.vehicle.track_length;
+        tt_patch_result o, i, o0, i0;
+        patch_at(&s, &eq.kin.outer, w, eq.offset_s0, 0.0, &o);
+        patch_at(&s, &eq.kin.outer, w, 0.0, 0.0, &o0);   /* the paper's s0 = 0 */
+        patch_at(&s, &eq.kin.inner, w, 0.0, 0.0, &i0);
+        (void)i;
+        const double Md = tt_bulldoze_moment(tt_bulldoze_force(s.soil.unit_weight, s.soil.cohesion,
+                                                               s.soil.friction_angle, s.turn.sinkage), L);
+        const double paper = r * (o0.MT + Md + i0.MT + Md) / s.vehicle.tread;
+        gap[k] = fabs(r * o.Fy - paper) / paper;
+        printf("    b = %.2f m: r F_y = %.6g N m, paper (21) = %.6g N m, gap %.2e\n", widths[k],
+               r * o.Fy, paper, gap[k]);
+    }
+    assert_true(gap[0] > gap[1] && gap[1] > gap[2]);
+    assert_true(gap[2] < 2e-4);
+}
+
+/* A right turn is the mirror image of the left one. */
+static void test_right_turn_mirrors_left(void **state)
+{
+    (void)state;
+    tt_scenario s = predicted(TT_MODE_GENERAL);
+    tt_equilibrium left, right;
+    assert_int_equal(tt_equilibrium_solve(&s, &left, NULL, 0), TT_OK);
+    s.turn.direction = TT_DIR_RIGHT;
+    assert_int_equal(tt_equilibrium_solve(&s, &right, NULL, 0), TT_OK);
+    assert_true(fabs(right.kin.yaw_rate + left.kin.yaw_rate) <= 1e-12 * fabs(left.kin.yaw_rate));
+    assert_true(right.kin.outer.slip == left.kin.outer.slip);
+    assert_true(right.offset_s0 == left.offset_s0);
+}
+
+/* Continuity: along a sweep of the sprocket speed (centrifugal on, so the
+ * answer depends on speed) and of the mass, every interior solution lies
+ * near the mean of its neighbours (a smooth branch: second differences
+ * small against first differences), and slip changes monotonically. */
+static void sweep_is_smooth(int which)
+{
+    enum { N = 5 };
+    double slip[N], s0[N];
+    for (int k = 0; k < N; k++) {
+        tt_scenario s = predicted(TT_MODE_BRAKE);
+        s.model.centrifugal = true;
+        if (which == 0)
+            s.turn.sprocket_speed_outer *= 1.0 + 0.25 * k;
+        else
+            s.vehicle.mass *= 0.8 + 0.1 * k;
+        tt_equilibrium eq;
+        assert_int_equal(tt_equilibrium_solve(&s, &eq, NULL, 0), TT_OK);
+        slip[k] = eq.kin.outer.slip;
+        s0[k] = eq.offset_s0;
+    }
+    printf("    sweep %s: slip_o", which == 0 ? "omega_o" : "mass");
+    for (int k = 0; k < N; k++)
+        printf(" %.6f", slip[k]);
+    printf("; s0");
+    for (int k = 0; k < N; k++)
+        printf(" %.5f", s0[k]);
+    printf("\n");
+    for (int k = 1; k + 1 < N; k++) {
+        const double d1s = fabs(slip[k + 1] - slip[k - 1]), d2s = fabs(slip[k + 1] - 2 * slip[k] + slip[k - 1]);
+        const double d1o = fabs(s0[k + 1] - s0[k - 1]), d2o = fabs(s0[k + 1] - 2 * s0[k] + s0[k - 1]);
+        assert_true(d2s <= 0.5 * d1s + 1e-9);
+        assert_true(d2o <= 0.5 * d1o + 1e-9);
+        assert_true((slip[k + 1] - slip[k]) * (slip[k] - slip[k - 1]) >= 0.0);
+    }
+}
+
+static void test_continuity_sweeps(void **state)
+{
+    (void)state;
+    sweep_is_smooth(0);
+    sweep_is_smooth(1);
+}
+
+/* Straight running with a motion resistance R per track: the predicted
+ * slip i must give the Janosi-Hanamoto thrust of spec §7 (c),
+ * F = b L tau [1 - K/(iL) (1 - e^(-iL/K))], equal to R. */
+static void test_straight_against_closed_form(void **state)
+{
+    (void)state;
+    tt_scenario s = predicted(TT_MODE_STRAIGHT);
+    s.model.motion_resistance = true;
+    s.model.running_gear_coefficient = 0.05;
+    s.model.centrifugal = false;
+    s.turn.sinkage = 0.03;
+    tt_equilibrium eq;
+    assert_int_equal(tt_equilibrium_solve(&s, &eq, NULL, 0), TT_OK);
+    const double b = s.vehicle.track_width, L = s.vehicle.track_length, K = s.soil.shear_modulus;
+    const double W = 0.5 * s.vehicle.mass * TT_BEKKER_G;
+    const double R = tt_bekker_compaction_resistance(&s.soil, b, s.turn.sinkage, 0.0) + 0.05 * W;
+    const double tau = s.soil.cohesion + pressure(&s) * tan(s.soil.friction_angle);
+    const double i = eq.kin.outer.slip;
+    const double F = b * L * tau * (1.0 - K / (i * L) * (1.0 - exp(-i * L / K)));
+    printf("    straight: slip %.8f, thrust %.6f N, resistance %.6f N\n", i, F, R);
+    assert_true(fabs(F - R) <= 1e-7 * R);
+    assert_true(eq.kin.yaw_rate == 0.0 && eq.offset_s0 == 0.0);
+    assert_true(eq.kin.inner.slip == eq.kin.outer.slip);
+}
+
+/* Motion resistance beyond what the soil can give: no steady turn, and
+ * the message says so in plain words. */
+static void test_cannot_turn(void **state)
+{
+    (void)state;
+    tt_scenario s = predicted(TT_MODE_BRAKE);
+    s.model.motion_resistance = true;
+    s.model.running_gear_coefficient = 0.8;   /* 0.8 W per track >> c b L + W tan(phi) */
+    tt_equilibrium eq;
+    char err[256] = "";
+    assert_int_equal(tt_equilibrium_solve(&s, &eq, err, sizeof err), TT_ERR_NO_SOLUTION);
+    printf("    %s\n", err);
+    assert_non_null(strstr(err, "the vehicle cannot turn here"));
+    s.turn.mode = TT_MODE_STRAIGHT;
+    assert_int_equal(tt_equilibrium_solve(&s, &eq, err, sizeof err), TT_ERR_NO_SOLUTION);
+    assert_non_null(strstr(err, "thrust"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_brake_residuals),
+        cmocka_unit_test(test_general_residuals),
+        cmocka_unit_test(test_pivot_symmetric),
+        cmocka_unit_test(test_narrow_track_limit),
+        cmocka_unit_test(test_right_turn_mirrors_left),
+        cmocka_unit_test(test_continuity_sweeps),
+        cmocka_unit_test(test_straight_against_closed_form),
+        cmocka_unit_test(test_cannot_turn),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
