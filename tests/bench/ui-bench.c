@@ -1,0 +1,146 @@
+/* ui-bench.c — keystroke-to-redraw time of the interactive calculator
+ * (issue 3 item 8). Usage: ui-bench TRACKTURN-BINARY [KEYS]
+ *
+ * Drives the real binary on a pseudo-terminal (the screen-test harness) at
+ * 80x24 and at 200x60. On the slip field it sends KEYS (default 50)
+ * keystrokes, alternating '+' and '-' (every one changes a value, so the
+ * results and the visible plot are recomputed), each time waiting until
+ * the new value is on the screen. It reports two figures per size:
+ *   app:  the program's own key_ms lines (TRACKTURN_TIMING file): from
+ *         reading the key to the end of doupdate();
+ *   seen: from writing the key to the pty until the screen shows the new
+ *         value (adds pty and terminal-emulator latency).
+ * Target: app median and max <= 16 ms. Exit 0 always unless it cannot run
+ * (a bench reports, it does not fail the build). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "harness.h"
+#include "scenario.h"
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+static void stats(double *v, size_t n, double *median, double *max)
+{
+    qsort(v, n, sizeof *v, cmp_double);
+    *median = n ? (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2])) : NAN;
+    *max = n ? v[n - 1] : NAN;
+}
+
+/* Move down until the hint line shows key (it starts with the key). */
+static bool select_field(scr_session *s, const char *key)
+{
+    char want[96];
+    snprintf(want, sizeof want, "%s ", key);
+    for (int i = 0; i < 80 && !scr_has_text(s, want); i++) {
+        scr_send(s, KEY_S_DOWN);
+        scr_wait_quiet(s, 40, SCR_TIMEOUT_MS);
+    }
+    return scr_has_text(s, want);
+}
+
+static size_t read_timing(const char *path, double *out, size_t max)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return 0;
+    char line[256];
+    size_t n = 0;
+    while (n < max && fgets(line, sizeof line, f)) {
+        const char *k = strstr(line, "key_ms=");
+        if (k)
+            out[n++] = strtod(k + 7, NULL);
+    }
+    fclose(f);
+    return n;
+}
+
+static int bench_size(const char *binary, int rows, int cols, int keys)
+{
+    char home[256];
+    if (!scr_home_new(home, sizeof home))
+        return 1;
+    char timing[320], env_timing[400];
+    snprintf(timing, sizeof timing, "%s/timing.log", home);
+    snprintf(env_timing, sizeof env_timing, "TRACKTURN_TIMING=%s", timing);
+    const char *env[] = { env_timing, NULL };
+    scr_session *s = scr_open(binary, NULL, rows, cols, env, home);
+    if (!s || !scr_wait_text(s, "F1Help", SCR_TIMEOUT_MS)) {
+        fprintf(stderr, "ui-bench: %s did not start at %dx%d\n", binary, cols, rows);
+        scr_close(s);
+        scr_home_remove(home);
+        return 1;
+    }
+    const tt_param *p = tt_param_find("turn.slip_outer");
+    if (!p || !select_field(s, p->key)) {
+        fprintf(stderr, "ui-bench: cannot select %s\n", p ? p->key : "turn.slip_outer");
+        scr_close(s);
+        scr_home_remove(home);
+        return 1;
+    }
+    scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
+    /* skip what start-up and navigation logged */
+    double skip_buf[4096];
+    size_t skip = read_timing(timing, skip_buf, 4096);
+
+    tt_scenario sc;
+    tt_scenario_default(&sc);
+    double v0 = tt_param_get(&sc, p);
+    double *seen = calloc((size_t)keys, sizeof *seen);
+    size_t nseen = 0;
+    for (int k = 0; k < keys; k++) {
+        bool up = k % 2 == 0;
+        tt_param_set(&sc, p, up ? v0 + p->step : v0);
+        char want[48], label_want[64];
+        tt_param_format_number(p, tt_param_get(&sc, p), want, sizeof want);
+        /* the value right-aligned before its (empty) unit column: " 0.46 " */
+        snprintf(label_want, sizeof label_want, " %s ", want);
+        double t0 = scr_now_ms();
+        scr_send(s, up ? "+" : "-");
+        /* wait until the selected row shows it, then until output settles */
+        if (scr_wait_text(s, label_want, SCR_TIMEOUT_MS))
+            seen[nseen++] = scr_now_ms() - t0;
+        scr_wait_quiet(s, 20, SCR_TIMEOUT_MS);
+    }
+    scr_send(s, "q");
+    if (scr_wait_text(s, "(y/n/c)", 3000))
+        scr_send(s, "n");
+    scr_wait_exit(s, SCR_TIMEOUT_MS, NULL);
+    scr_close(s);
+
+    double app[8192];
+    size_t napp = read_timing(timing, app, 8192);
+    double *mine = app + (skip < napp ? skip : napp);
+    size_t nmine = napp > skip ? napp - skip : 0;
+    double amed, amax, smed, smax;
+    stats(mine, nmine, &amed, &amax);
+    stats(seen, nseen, &smed, &smax);
+    printf("ui-bench %3dx%-3d %d keys: app key_ms median %.2f max %.2f (%zu lines)   "
+           "seen median %.2f max %.2f ms (%zu)  %s\n",
+           cols, rows, keys, amed, amax, nmine, smed, smax, nseen,
+           nmine == 0 ? "NO TIMING LINES" : amax <= 16.0 ? "<= 16 ms: ok" : "over 16 ms");
+    free(seen);
+    scr_home_remove(home);
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fprintf(stderr, "usage: %s TRACKTURN-BINARY [KEYS]\n", argv[0]);
+        return 2;
+    }
+    setvbuf(stdout, NULL, _IOLBF, 0);
+    int keys = argc > 2 ? atoi(argv[2]) : 50;
+    if (keys < 2 || keys > 1000)
+        keys = 50;
+    int rc = bench_size(argv[1], 24, 80, keys);
+    rc |= bench_size(argv[1], 60, 200, keys);
+    return rc ? 1 : 0;
+}
