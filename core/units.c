@@ -223,8 +223,8 @@ tt_status tt_units_parse(tt_quantity q, const char *text, double *si_value, char
     const char *unit = copy + span;
     while (is_blank(*unit))
         unit++;
-    double factor;
-    if (tt_unit_factor(q, unit, &factor) != TT_OK) {
+    double factor = 1.0; /* no unit: the value is in SI */
+    if (unit[0] && tt_unit_factor(q, unit, &factor) != TT_OK) {
         unit_list(q, units, sizeof units);
         char what[64];
         snprintf(what, sizeof what, "%s", quantity_name(q));
