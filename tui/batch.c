@@ -49,8 +49,13 @@ int batch_apply_set(batch_job *job, const char *assignment, char *err, size_t er
         return EX_USAGE;
     }
     char why[320];
-    if (tt_param_assign(&job->base, p, value, why, sizeof why) != TT_OK) {
-        snprintf(err, errlen, "--set %s: %s", assignment, why);
+    tt_status st = tt_param_assign(&job->base, p, value, why, sizeof why);
+    if (st != TT_OK) {
+        /* Range messages name the range already; parse errors get it added. */
+        char range[160] = "";
+        if (st != TT_ERR_RANGE)
+            tt_param_range_text(p, range, sizeof range);
+        snprintf(err, errlen, "--set %s: %s%s%s", assignment, why, *range ? "; allowed " : "", range);
         return EX_DATAERR;
     }
     size_t row = param_row(p);
@@ -119,7 +124,10 @@ int batch_sweep_parse(const char *spec, batch_sweep *sw, char *err, size_t errle
     for (int k = 0; k < 3; k++) {
         char why[256];
         if (tt_units_parse(p->quantity, parts[k], &v[k], why, sizeof why) != TT_OK) {
-            snprintf(err, errlen, "--sweep %s: %s '%s' of %s: %s", spec, names[k], parts[k], key, why);
+            char allowed[160];
+            tt_param_range_text(p, allowed, sizeof allowed);
+            snprintf(err, errlen, "--sweep %s: %s '%s' of %s: %s; allowed %s", spec, names[k], parts[k], key, why,
+                     allowed);
             return EX_DATAERR;
         }
     }
@@ -232,7 +240,18 @@ static void report_point(const batch_job *job, const batch_point *pt, FILE *err)
 
 /* ---- the run ------------------------------------------------------------- */
 
-int batch_run(const batch_job *job, FILE *out, FILE *err)
+static size_t total_points(const batch_job *job)
+{
+    size_t total = 1;
+    for (size_t k = 0; k < job->nsweeps; k++) {
+        if (job->sweeps[k].count == 0 || total > BATCH_MAX_POINTS / job->sweeps[k].count)
+            return 0;
+        total *= job->sweeps[k].count;
+    }
+    return total;
+}
+
+int batch_check(const batch_job *job, FILE *err)
 {
     /* A base scenario that is invalid with no sweep to change it is one
      * error with every problem listed, not a row of blanks. */
@@ -247,14 +266,19 @@ int batch_run(const batch_job *job, FILE *out, FILE *err)
             return EX_DATAERR;
         }
     }
-    size_t total = 1;
-    for (size_t k = 0; k < job->nsweeps; k++) {
-        if (job->sweeps[k].count == 0 || total > BATCH_MAX_POINTS / job->sweeps[k].count) {
-            fprintf(err, "trackturn: the sweeps make more than %d points\n", BATCH_MAX_POINTS);
-            return EX_USAGE;
-        }
-        total *= job->sweeps[k].count;
+    if (total_points(job) == 0) {
+        fprintf(err, "trackturn: the sweeps make more than %d points\n", BATCH_MAX_POINTS);
+        return EX_USAGE;
     }
+    return 0;
+}
+
+int batch_run(const batch_job *job, FILE *out, FILE *err)
+{
+    int checked = batch_check(job, err);
+    if (checked != 0)
+        return checked;
+    size_t total = total_points(job);
 
     locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
     locale_t previous = c_locale ? uselocale(c_locale) : (locale_t)0;

@@ -52,6 +52,12 @@ typedef struct {
  * EX_DATAERR (bad value, unit or range) with the message in err. */
 int batch_apply_set(batch_job *job, const char *assignment, char *err, size_t errlen);
 
+/* The checks that need no evaluation: the base scenario is valid when no
+ * sweep changes it, and the grid is not too large. 0, EX_DATAERR or
+ * EX_USAGE with every problem reported on err. Call it before creating an
+ * output file, so that a run that cannot start leaves no file behind. */
+int batch_check(const batch_job *job, FILE *err);
+
 /* Evaluate every point and write the results to out. Returns 0; EX_DATAERR
  * when the base scenario or any sweep point is invalid (each reported on
  * err); EX_SOFTWARE when the core fails unexpectedly. */

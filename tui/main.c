@@ -162,6 +162,11 @@ static int run_results(const cli_options *o, const batch_job *job)
     outfile of = { 0 };
     FILE *out = stdout;
     char err[600];
+    if (!o->field_check) {
+        int rc = batch_check(job, stderr);
+        if (rc != 0)
+            return rc;
+    }
     if (o->output) {
         if (!outfile_open(&of, o->output, err, sizeof err)) {
             say(err);
@@ -176,9 +181,9 @@ static int run_results(const cli_options *o, const batch_job *job)
         rc = batch_run(job, out, stderr);
 
     if (o->output) {
-        /* Keep a file with reported invalid points (they are marked in it);
-         * throw it away only when nothing useful was produced. */
-        if (rc == 0 || rc == EX_DATAERR) {
+        /* Keep a file whose invalid sweep points were reported (they are
+         * marked in it); throw it away when nothing useful was produced. */
+        if (rc == 0 || (rc == EX_DATAERR && !o->field_check)) {
             if (!outfile_commit(&of, err, sizeof err)) {
                 say(err);
                 return EX_CANTCREAT;

@@ -1,0 +1,82 @@
+#!/bin/sh
+# tests/golden/run.sh [--update] BINARY — golden tests of batch mode.
+#
+# Runs every case of tests/golden/cases and compares stdout, stderr and the
+# exit status with the checked-in NAME.out and NAME.err; then checks figure
+# export (SVG well-formed under xmllint, PNG through gnuplot or the
+# "not installed" error) and that output files are written atomically.
+# With --update it rewrites the .out/.err files instead of comparing
+# (review the diff before committing!). Prints "golden: N passed, N failed".
+set -u
+update=0
+if [ "${1:-}" = "--update" ]; then update=1; shift; fi
+bin=${1:?usage: tests/golden/run.sh [--update] BINARY}
+case $bin in /*) ;; *) bin=$(pwd)/$bin ;; esac
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+cd "$root" || exit 1
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/trackturn-golden.XXXXXX") || exit 1
+trap 'rm -rf "$tmp"' EXIT INT TERM
+# A pinned, clean environment: no user presets, C.UTF-8, no gnuplot override.
+export LC_ALL=C.UTF-8 HOME="$tmp/home" XDG_DATA_HOME="$tmp/data" XDG_STATE_HOME="$tmp/state"
+unset TRACKTURN_GNUPLOT LANG LC_NUMERIC
+mkdir -p "$HOME"
+
+passed=0; failed=0
+pass() { passed=$((passed + 1)); }
+fail() { failed=$((failed + 1)); echo "golden: FAIL $1"; }
+
+while IFS='|' read -r name want args; do
+    case $name in ''|'#'*) continue ;; esac
+    work="$tmp/case"; rm -rf "$work"; mkdir -p "$work"
+    : > "$work/file"
+    args=$(printf '%s' "$args" | sed "s|@TMP@|$work|g")
+    # shellcheck disable=SC2086  # the arguments are meant to be split
+    "$bin" $args > "$tmp/out" 2> "$tmp/err" < /dev/null
+    rc=$?
+    sed -i "s|$work|@TMP@|g" "$tmp/out" "$tmp/err"
+    if [ $update = 1 ]; then
+        cp "$tmp/out" "$here/$name.out"; cp "$tmp/err" "$here/$name.err"
+        [ "$rc" = "$want" ] || echo "golden: note: $name exits $rc, cases says $want"
+        continue
+    fi
+    if [ "$rc" != "$want" ]; then fail "$name: exit status $rc, expected $want"; sed 's/^/    /' "$tmp/err" | head -5; continue; fi
+    if ! cmp -s "$tmp/out" "$here/$name.out"; then fail "$name: stdout differs"; diff -u "$here/$name.out" "$tmp/out" | head -20; continue; fi
+    if ! cmp -s "$tmp/err" "$here/$name.err"; then fail "$name: stderr differs"; diff -u "$here/$name.err" "$tmp/err" | head -20; continue; fi
+    pass
+done < "$here/cases"
+[ $update = 1 ] && { echo "golden: updated the .out/.err files in $here"; exit 0; }
+
+# -o FILE writes the same bytes as stdout.
+"$bin" --batch --format csv --sweep turn.slip_outer=0.05:0.9:0.05 -o "$tmp/sweep.csv" > "$tmp/o.out" 2>&1
+if [ $? = 0 ] && [ ! -s "$tmp/o.out" ] && cmp -s "$tmp/sweep.csv" "$here/csv-slip-sweep.out"; then pass; else fail "-o FILE differs from stdout"; fi
+
+# A run that fails leaves an existing file alone and no temporary behind.
+echo old > "$tmp/keep.csv"
+"$bin" --batch --format csv --set soil.cohesion=-1kPa -o "$tmp/keep.csv" 2> /dev/null
+if [ $? = 65 ] && [ "$(cat "$tmp/keep.csv")" = old ] && [ -z "$(ls "$tmp" | grep 'keep.csv.tmp')" ]; then pass; else fail "failed run touched -o FILE"; fi
+
+# Figures: well-formed SVG with axes, legend and the operating point.
+for kind in slip sinkage torque; do
+    svg="$tmp/$kind.svg"
+    if ! "$bin" --batch --plot $kind -o "$svg" 2> "$tmp/err"; then fail "--plot $kind: exit status"; cat "$tmp/err"; continue; fi
+    if ! xmllint --noout "$svg" 2> "$tmp/err"; then fail "--plot $kind: SVG not well-formed"; head -5 "$tmp/err"; continue; fi
+    if grep -q '<path' "$svg" && grep -q 'operating point' "$svg" && grep -q 'kN·m' "$svg"; then pass
+    else fail "--plot $kind: SVG lacks curves, legend or units"; fi
+done
+# The preset's figure, in a general turn, too.
+if "$bin" --batch tests/golden/teaching.ini --plot slip -o "$tmp/t.svg" && xmllint --noout "$tmp/t.svg"; then pass; else fail "--plot slip of a preset"; fi
+
+# PNG: through gnuplot when installed; a clear error when not.
+TRACKTURN_GNUPLOT=/nonexistent/gnuplot "$bin" --batch --plot slip -o "$tmp/x.png" 2> "$tmp/err"
+if [ $? = 69 ] && grep -q 'needs gnuplot' "$tmp/err" && [ ! -e "$tmp/x.png" ]; then pass; else fail "PNG without gnuplot"; cat "$tmp/err"; fi
+if command -v gnuplot > /dev/null 2>&1; then
+    if "$bin" --batch --plot torque -o "$tmp/fig.png" 2> "$tmp/err" && [ "$(head -c 4 "$tmp/fig.png" | tail -c 3)" = PNG ]; then pass
+    else fail "PNG through gnuplot"; cat "$tmp/err"; fi
+else
+    echo "golden: gnuplot not installed, PNG export not exercised"
+fi
+
+echo "golden: $passed passed, $failed failed"
+[ $failed = 0 ]
