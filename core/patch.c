@@ -365,7 +365,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     }
     /* Two singular points never share a cell: cut between them. */
     if (nsing == 2) {
-        const double dx = fabs(sing[0].x - sing[1].x) / c.b, dy = fabs(sing[0].y - sing[1].y) / c.L;
+        /* cut across the larger separation, which keeps both cells squarer */
+        const double dx = fabs(sing[0].x - sing[1].x), dy = fabs(sing[0].y - sing[1].y);
         if (dx > dy)
             add_break(&bx, 0.5 * (sing[0].x + sing[1].x), 0.0, false);
         else if (dy > 0)

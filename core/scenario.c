@@ -356,10 +356,25 @@ static void put_err(char *err, size_t errlen, const char *fmt, ...)
     va_end(ap);
 }
 
+/* The bare range test of tt_param_check, without any message. */
+static bool tt_param_value_ok(const tt_param *p, double value)
+{
+    if (!isfinite(value))
+        return false;
+    if (is_choice(p))
+        return value == round(value) && value >= 0 && value < (double)choice_count(p);
+    const bool below = p->min_open ? value <= p->min : value < p->min;
+    const bool above = p->max_open ? value >= p->max : value > p->max;
+    return !below && !above;
+}
+
 tt_status tt_param_check(const tt_param *p, double value, char *err, size_t errlen)
 {
-    char range[160];
-    tt_param_range_text(p, range, sizeof range);
+    /* The range text is only formatted on failure: validation runs on
+     * every evaluation (the redraw path), so the passing case must be cheap. */
+    char range[160] = "";
+    if (err && errlen && !tt_param_value_ok(p, value))
+        tt_param_range_text(p, range, sizeof range);
     if (!isfinite(value)) {
         put_err(err, errlen, "%s: not a finite number; allowed %s", p->key, range);
         return TT_ERR_RANGE;
@@ -543,7 +558,7 @@ size_t tt_scenario_validate(const tt_scenario *s, tt_issue *issues, size_t max_i
             continue;
         char msg[256];
         double v = tt_param_get(s, p);
-        if (tt_param_check(p, v, msg, sizeof msg) != TT_OK) {
+        if (!tt_param_value_ok(p, v) && tt_param_check(p, v, msg, sizeof msg) != TT_OK) {
             add_issue(&l, p, v, "%s", msg);
             fields_ok = false;
         }

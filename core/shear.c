@@ -1,4 +1,5 @@
 /* shear.c — shear laws (1), (5), (11) and shear displacement (6)-(8). */
+#define _GNU_SOURCE 1   /* sincos(): one call for both, on the hot path */
 #include "shear.h"
 
 #include <math.h>
@@ -41,7 +42,8 @@ double tt_shear_displacement(double belt_speed, double omega, double wx,
      *   y cos theta - y_e = -U t - 2 y S^2          (y - y_e = -U t)      */
     const double t = (yr_edge - yr) / belt_speed;
     const double h = 0.5 * omega * t;
-    const double S = sin(h), C = cos(h);
+    double S, C;
+    sincos(h, &S, &C);
     const double sinc = (fabs(h) < 1e-4) ? 1.0 - h * h / 6.0 : S / h;
     const double jx = -wx * t * S * sinc - 2.0 * yr * S * C;
     const double jy = t * (wx * sinc * C - belt_speed) - 2.0 * yr * S * S;
