@@ -560,8 +560,8 @@ int tui_app_run(const char *preset)
     }
     app_recompute(a);
     if (note[0]) app_message(a, false, "%s", note);
-    else app_message(a, false, "%s — Enter edits, +/- steps, p cycles plots, F1 help",
-                     preset ? a->preset_name : "built-in default scenario (assumed values: see hints)");
+    else app_message(a, false, "%s: Enter edits, +/- steps, p plots, F1 help",
+                     preset ? a->preset_name : "built-in default scenario");
 
     int rc = term_start(&a->caps);
     if (rc != 0) { free(a); return rc; }

@@ -25,17 +25,17 @@ static void cmd_quit(app_state *a, char *args);
 static void cmd_quit_force(app_state *a, char *args);
 
 static const commands_entry commands_list[] = {
-    { "set",    "set KEY=VALUE",       "set a parameter, e.g. :set soil.cohesion=12kPa (no unit = SI)" },
-    { "load",   "load NAME|PATH",      "load a preset (yours first, then the shipped one)" },
-    { "save",   "save",                "save to the current preset file (asks for a name first time)" },
-    { "saveas", "saveas NAME|PATH",    "save as a new preset in your preset directory or at PATH" },
-    { "mode",   "mode brake|pivot|...", "set the turning mode (no argument: next mode)" },
-    { "plot",   "plot slip|sinkage|torque|top", "show a plot (no argument: next plot)" },
-    { "export", "export FILE.svg|.png", "write the current plot as SVG (PNG needs gnuplot)" },
-    { "reset",  "reset [KEY]",         "back to the loaded preset's values (all, or one key)" },
-    { "help",   "help",                "keys, commands and the model summary" },
-    { "quit",   "quit",                "quit (asks when there are unsaved changes)" },
-    { "quit!",  "quit!",               "quit without saving" },
+    { "set",    "set KEY=VALUE",   "e.g. :set soil.cohesion=12kPa (no unit: SI)" },
+    { "load",   "load [NAME|PATH]", "load a preset, yours first (no name: the list)" },
+    { "save",   "save",            "save to the preset file (asks for a name if none)" },
+    { "saveas", "saveas NAME|PATH", "save as a new preset (your folder, or PATH)" },
+    { "mode",   "mode [MODE]",     "brake, pivot, general, straight (none: next)" },
+    { "plot",   "plot [KIND]",     "slip, sinkage, torque, top (none: next)" },
+    { "export", "export FILE",     "write the plot as FILE.svg (.png needs gnuplot)" },
+    { "reset",  "reset [KEY]",     "back to the preset's values (all, or one key)" },
+    { "help",   "help",            "this help" },
+    { "quit",   "quit",            "quit (asks when there are unsaved changes)" },
+    { "quit!",  "quit!",           "quit without saving" },
 };
 static const commands_fn commands_fns[] = {
     cmd_set, cmd_load, cmd_save, cmd_saveas, cmd_mode, cmd_plot, cmd_export, cmd_reset,

@@ -16,7 +16,7 @@ void layout_compute(int lines, int cols, layout *out)
         out->too_small = true;
         return;
     }
-    int body_y = 1, body_h = lines - 4;
+    int body_y = 1, body_h = lines - 5;
     /* The parameter panel needs ~42 columns for label, value and unit;
      * from 130 columns it also shows each field's short hint. */
     int pw = 42;
@@ -34,7 +34,7 @@ void layout_compute(int lines, int cols, layout *out)
     out->params = rect(body_y, 0, body_h, pw);
     out->results = rect(body_y, pw, rh, rw);
     out->plot = rect(body_y + rh, pw, body_h - rh, rw);
-    out->hint = rect(lines - 3, 0, 1, cols);
+    out->hint = rect(lines - 4, 0, 2, cols);
     out->status = rect(lines - 2, 0, 1, cols);
     out->keybar = rect(lines - 1, 0, 1, cols);
 }

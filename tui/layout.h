@@ -2,8 +2,8 @@
  * arithmetic (no curses) so it can be unit tested at every size.
  *
  *   row 0            title bar (preset, modified marker, mode)
- *   rows 1..h-4      parameters | results over plot
- *   row h-3          hint of the selected field
+ *   rows 1..h-5      parameters | results over plot
+ *   rows h-4, h-3    hint of the selected field (meaning; range, default)
  *   row h-2          status line / command line
  *   row h-1          key bar
  *

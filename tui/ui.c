@@ -222,10 +222,12 @@ void ui_paint_hint(WINDOW *w, const app_state *a)
     if (!p) return;
     char range[160];
     tt_param_range_text(p, range, sizeof range);
-    snprintf(t, sizeof t, "%s%s%s: %s; %s; default: %s%s", p->key, p->symbol[0] ? " " : "", p->symbol, p->hint,
-             range, p->default_note, (p->flags & TT_PARAM_EXTENSION) ? " [extension]" : "");
-    ui_set(w, A_DIM);
+    snprintf(t, sizeof t, "%s%s%s: %s%s", p->label, p->symbol[0] ? " " : "", p->symbol, p->hint,
+             (p->flags & TT_PARAM_EXTENSION) ? " [extension, not in the paper]" : "");
     ui_put(w, 0, 0, t, wd, a->caps.utf8);
+    snprintf(t, sizeof t, "%s · default: %s · %s", range, p->default_note, p->key);
+    ui_set(w, A_DIM);
+    ui_put(w, 1, 0, t, wd, a->caps.utf8);
     ui_set(w, A_NORMAL);
 }
 

@@ -13,7 +13,7 @@ void ui_paint_params(WINDOW *w, const app_state *a)
     fields_form *form = (fields_form *)&a->form;   /* scrolling is view state */
     fields_scroll(form, h);
     const int valw = 10, unitw = 10;
-    int labw = wd - 2 - valw - 1 - unitw;
+    int labw = wd - 2 - valw - 1 - unitw - 1;   /* one blank column before the next panel */
     if (a->lay.inline_hints) labw = 26;
     for (int row = 0; row < h; row++) {
         size_t i = form->top + (size_t)row;
