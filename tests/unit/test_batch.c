@@ -1,0 +1,376 @@
+/* test_batch.c — batch mode: command line, --set and --sweep parsing,
+ * number formatting, and the CSV/JSON/table writers checked against the
+ * core's own numbers. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sysexits.h>
+#include <cmocka.h>
+
+#include "batch.h"
+#include "batch_write.h"
+#include "cli.h"
+#include "model.h"
+
+/* ---- helpers -------------------------------------------------------------- */
+
+static void default_job(batch_job *job, cli_format format)
+{
+    memset(job, 0, sizeof *job);
+    tt_scenario_default(&job->base);
+    job->format = format;
+}
+
+/* Run a job into a malloc'ed string; *rc gets batch_run's status. */
+static char *run_to_string(const batch_job *job, int *rc)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *out = open_memstream(&buf, &len);
+    FILE *err = fopen("/dev/null", "w");
+    assert_non_null(out);
+    assert_non_null(err);
+    *rc = batch_run(job, out, err);
+    fclose(out);
+    fclose(err);
+    return buf;
+}
+
+/* Field `col` (0-based) of a CSV line, copied into buf. */
+static const char *csv_field(const char *line, int col, char *buf, size_t len)
+{
+    for (int i = 0; i < col; i++) {
+        line = strchr(line, ',');
+        assert_non_null(line);
+        line++;
+    }
+    size_t n = strcspn(line, ",\n");
+    assert_true(n < len);
+    memcpy(buf, line, n);
+    buf[n] = '\0';
+    return buf;
+}
+
+static int parse(cli_options *o, int argc, const char **argv)
+{
+    char err[256];
+    return cli_parse(argc, (char **)argv, o, err, sizeof err);
+}
+
+/* ---- command line ---------------------------------------------------------- */
+
+static void test_cli_batch_options(void **state)
+{
+    (void)state;
+    cli_options o;
+    const char *argv[] = { "trackturn", "paddy", "--set", "soil.cohesion=4kPa", "--sweep",
+                           "turn.slip_outer=0.1:0.5:0.1", "-f", "csv", "-o", "x.csv", NULL };
+    assert_int_equal(parse(&o, 10, argv), 0);
+    assert_true(o.batch);             /* implied by the batch-only options */
+    assert_false(o.batch_explicit);
+    assert_string_equal(o.preset, "paddy");
+    assert_int_equal(o.nsets, 1);
+    assert_string_equal(o.sets[0], "soil.cohesion=4kPa");
+    assert_int_equal(o.nsweeps, 1);
+    assert_int_equal(o.format, CLI_FORMAT_CSV);
+    assert_string_equal(o.output, "x.csv");
+}
+
+static void test_cli_plain_preset_is_not_batch(void **state)
+{
+    (void)state;
+    cli_options o;
+    const char *argv[] = { "trackturn", "paddy-38-brake", NULL };
+    assert_int_equal(parse(&o, 2, argv), 0);
+    assert_false(o.batch);
+    assert_string_equal(o.preset, "paddy-38-brake");
+}
+
+static void test_cli_errors(void **state)
+{
+    (void)state;
+    cli_options o;
+    const char *a1[] = { "trackturn", "--format", "xml", NULL };
+    assert_int_equal(parse(&o, 3, a1), EX_USAGE);
+    const char *a2[] = { "trackturn", "--plot", "slip", NULL };            /* no -o */
+    assert_int_equal(parse(&o, 3, a2), EX_USAGE);
+    const char *a3[] = { "trackturn", "a", "b", NULL };                    /* two presets */
+    assert_int_equal(parse(&o, 3, a3), EX_USAGE);
+    const char *a4[] = { "trackturn", "--set", "nokey", NULL };
+    assert_int_equal(parse(&o, 3, a4), EX_USAGE);
+    const char *a5[] = { "trackturn", "--sweep", "a=1:2:1", "--sweep", "b=1:2:1", "--sweep", "c=1:2:1", NULL };
+    assert_int_equal(parse(&o, 7, a5), EX_USAGE);
+    const char *a6[] = { "trackturn", "--set", NULL };                     /* missing value */
+    assert_int_equal(parse(&o, 2, a6), EX_USAGE);
+}
+
+/* ---- --set and --sweep -------------------------------------------------------- */
+
+static void test_set_with_units(void **state)
+{
+    (void)state;
+    batch_job job;
+    char err[512];
+    default_job(&job, CLI_FORMAT_TABLE);
+    assert_int_equal(batch_apply_set(&job, "soil.cohesion=12kPa", err, sizeof err), 0);
+    assert_true(job.base.soil.cohesion == 12000.0);
+    assert_int_equal(batch_apply_set(&job, "turn.sprocket_speed_outer=60rpm", err, sizeof err), 0);
+    assert_true(fabs(job.base.turn.sprocket_speed_outer - 2.0 * M_PI) < 1e-12);
+    size_t n;
+    const tt_param *table = tt_param_table(&n);
+    const tt_param *c = tt_param_find("soil.cohesion");
+    assert_true(job.set_by_user[c - table]);
+    assert_false(job.set_by_user[tt_param_find("vehicle.mass") - table]);
+}
+
+static void test_set_errors(void **state)
+{
+    (void)state;
+    batch_job job;
+    char err[512];
+    default_job(&job, CLI_FORMAT_TABLE);
+    double before = job.base.soil.cohesion;
+    assert_int_equal(batch_apply_set(&job, "soil.cohesionx=1kPa", err, sizeof err), EX_USAGE);
+    assert_non_null(strstr(err, "unknown key 'soil.cohesionx'"));
+    assert_int_equal(batch_apply_set(&job, "soil.cohesion=1kpa", err, sizeof err), EX_DATAERR);
+    assert_non_null(strstr(err, "kpa"));
+    assert_non_null(strstr(err, "allowed"));        /* the range is named */
+    assert_int_equal(batch_apply_set(&job, "soil.cohesion=-1kPa", err, sizeof err), EX_DATAERR);
+    assert_non_null(strstr(err, "-1 kPa"));
+    assert_non_null(strstr(err, "1000 kPa"));
+    assert_true(job.base.soil.cohesion == before);  /* nothing half-applied */
+}
+
+static void test_sweep_values_are_clean_decimals(void **state)
+{
+    (void)state;
+    batch_sweep sw;
+    char err[512];
+    assert_int_equal(batch_sweep_parse("turn.slip_outer=0.05:0.95:0.05", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 19);
+    assert_true(batch_sweep_value(&sw, 0) == 0.05);
+    assert_true(batch_sweep_value(&sw, 2) == 0.15);     /* not 0.15000000000000002 */
+    assert_true(batch_sweep_value(&sw, 18) == 0.95);
+    assert_int_equal(batch_sweep_parse("turn.sinkage=4cm:12cm:2cm", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 5);
+    assert_true(batch_sweep_value(&sw, 0) == 0.04);
+    assert_true(batch_sweep_value(&sw, 1) == 0.06);
+    assert_true(batch_sweep_value(&sw, 4) == 0.12);
+    /* a step that does not land on STOP stops before it */
+    assert_int_equal(batch_sweep_parse("soil.cohesion=1kPa:2kPa:0.3kPa", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 4);
+    assert_true(batch_sweep_value(&sw, 3) == 1900.0);
+    /* downwards, and a single point */
+    assert_int_equal(batch_sweep_parse("turn.slip_outer=0.3:0.1:-0.1", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 3);
+    assert_true(batch_sweep_value(&sw, 2) == 0.1);
+    assert_int_equal(batch_sweep_parse("turn.slip_outer=0.3:0.3:0.1", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 1);
+}
+
+static void test_sweep_errors(void **state)
+{
+    (void)state;
+    batch_sweep sw;
+    char err[512];
+    assert_int_equal(batch_sweep_parse("turn.slip_outer=0.1:0.5", &sw, err, sizeof err), EX_USAGE);
+    assert_int_equal(batch_sweep_parse("turn.slip_outer=0.1:0.5:0.1:3", &sw, err, sizeof err), EX_USAGE);
+    assert_int_equal(batch_sweep_parse("turn.slip_outer", &sw, err, sizeof err), EX_USAGE);
+    assert_int_equal(batch_sweep_parse("turn.slip=0.1:0.5:0.1", &sw, err, sizeof err), EX_USAGE);
+    assert_int_equal(batch_sweep_parse("turn.mode=0:2:1", &sw, err, sizeof err), EX_USAGE);
+    assert_int_equal(batch_sweep_parse("turn.slip_outer=0.1:0.5:0", &sw, err, sizeof err), EX_USAGE);
+    assert_int_equal(batch_sweep_parse("turn.slip_outer=0.5:0.1:0.1", &sw, err, sizeof err), EX_USAGE);
+    assert_int_equal(batch_sweep_parse("turn.slip_outer=0:0.9:1e-9", &sw, err, sizeof err), EX_USAGE);
+    assert_int_equal(batch_sweep_parse("turn.sinkage=4cm:12furlong:2cm", &sw, err, sizeof err), EX_DATAERR);
+    assert_non_null(strstr(err, "furlong"));
+    assert_non_null(strstr(err, "200 cm"));     /* the allowed range */
+}
+
+/* ---- numbers ------------------------------------------------------------------ */
+
+static void test_number_round_trip(void **state)
+{
+    (void)state;
+    char buf[40];
+    batch_format_number(buf, sizeof buf, 0.1);
+    assert_string_equal(buf, "0.1");
+    batch_format_number(buf, sizeof buf, -0.0);
+    assert_string_equal(buf, "0");
+    batch_format_number(buf, sizeof buf, NAN);
+    assert_string_equal(buf, "");
+    const double hard[] = { 1.0 / 3.0, 0.15000000000000002, 2.0 * M_PI, 5e-324, 1.7976931348623157e308 };
+    for (size_t i = 0; i < sizeof hard / sizeof hard[0]; i++) {
+        batch_format_number(buf, sizeof buf, hard[i]);
+        assert_true(strtod(buf, NULL) == hard[i]);
+    }
+}
+
+/* ---- writers ------------------------------------------------------------------ */
+
+static void test_csv_single_point_matches_core(void **state)
+{
+    (void)state;
+    batch_job job;
+    default_job(&job, CLI_FORMAT_CSV);
+    int rc;
+    char *text = run_to_string(&job, &rc);
+    assert_int_equal(rc, 0);
+    const char *header = "turning_radius,yaw_rate,MT_outer,MT_inner,Md_outer,Md_inner,M_outer,M_inner,"
+                         "T_outer,T_inner,Fx_outer,Fx_inner,Fy_outer,Fy_inner,gap_outer,gap_inner,rel_error,status\n";
+    assert_memory_equal(text, header, strlen(header));
+    const char *row = text + strlen(header);
+    tt_result r;
+    assert_true(tt_evaluate(&job.base, &r) == TT_OK);
+    char f[64];
+    /* exact: the CSV reads back to the very same doubles */
+    assert_true(strtod(csv_field(row, 0, f, sizeof f), NULL) == r.turning_radius);
+    assert_true(strtod(csv_field(row, 2, f, sizeof f), NULL) == r.outer.MT);
+    assert_true(strtod(csv_field(row, 7, f, sizeof f), NULL) == r.inner.M);
+    assert_true(strtod(csv_field(row, 8, f, sizeof f), NULL) == r.outer.T);
+    assert_string_equal(csv_field(row, 17, f, sizeof f), "ok");
+    /* sanity of the physics behind it: brake turn, M_i > M_o (Fig. 8) */
+    assert_true(r.inner.M > r.outer.M);
+    /* one header and one row, nothing else */
+    const char *end = strchr(row, '\n');
+    assert_non_null(end);
+    assert_int_equal(end[1], '\0');
+    free(text);
+}
+
+static void test_csv_grid_row_major_and_invalid_points(void **state)
+{
+    (void)state;
+    batch_job job;
+    char err[512];
+    default_job(&job, CLI_FORMAT_CSV);
+    assert_int_equal(batch_sweep_parse("turn.slip_outer=0.8:1:0.1", &job.sweeps[0], err, sizeof err), 0);
+    assert_int_equal(batch_sweep_parse("turn.sinkage=4cm:8cm:4cm", &job.sweeps[1], err, sizeof err), 0);
+    job.nsweeps = 2;
+    int rc;
+    char *text = run_to_string(&job, &rc);
+    assert_int_equal(rc, EX_DATAERR);           /* slip 1 is out of range */
+    char f[64];
+    const char *line = strchr(text, '\n') + 1;  /* after the header */
+    assert_string_equal(csv_field(text, 0, f, sizeof f), "turn.slip_outer");
+    assert_string_equal(csv_field(text, 1, f, sizeof f), "turn.sinkage");
+    const char *want[6][2] = { { "0.8", "0.04" }, { "0.8", "0.08" }, { "0.9", "0.04" },
+                               { "0.9", "0.08" }, { "1", "0.04" }, { "1", "0.08" } };
+    for (int i = 0; i < 6; i++) {
+        assert_string_equal(csv_field(line, 0, f, sizeof f), want[i][0]);
+        assert_string_equal(csv_field(line, 1, f, sizeof f), want[i][1]);
+        /* status is the last of 2 + 17 + 1 columns */
+        assert_string_equal(csv_field(line, 19, f, sizeof f), i < 4 ? "ok" : "invalid");
+        if (i >= 4)
+            assert_string_equal(csv_field(line, 2, f, sizeof f), "");
+        line = strchr(line, '\n') + 1;
+    }
+    assert_int_equal(*line, '\0');
+    free(text);
+}
+
+static void test_straight_has_empty_radius(void **state)
+{
+    (void)state;
+    batch_job job;
+    char err[512];
+    default_job(&job, CLI_FORMAT_CSV);
+    assert_int_equal(batch_apply_set(&job, "turn.mode=straight", err, sizeof err), 0);
+    int rc;
+    char *text = run_to_string(&job, &rc);
+    assert_int_equal(rc, 0);
+    const char *row = strchr(text, '\n') + 1;
+    char f[64];
+    assert_string_equal(csv_field(row, 0, f, sizeof f), "");
+    assert_string_equal(csv_field(row, 1, f, sizeof f), "0");
+    free(text);
+    job.format = CLI_FORMAT_JSON;
+    text = run_to_string(&job, &rc);
+    assert_non_null(strstr(text, "\"straight\": true, \"turning_radius\": null"));
+    free(text);
+}
+
+static void test_json_labels_paper_and_extensions(void **state)
+{
+    (void)state;
+    batch_job job;
+    default_job(&job, CLI_FORMAT_JSON);
+    int rc;
+    char *text = run_to_string(&job, &rc);
+    assert_int_equal(rc, 0);
+    assert_non_null(strstr(text, "{\"name\": \"outer.MT\", \"unit\": \"N*m\", \"model\": \"paper\", \"source\": \"paper (9)\"}"));
+    assert_non_null(strstr(text, "{\"name\": \"outer.gap\", \"unit\": \"N\", \"model\": \"extension\""));
+    assert_non_null(strstr(text, "{\"key\": \"soil.cohesion\", \"value\": 4140, \"unit\": \"Pa\", \"display\": \"4.14 kPa\""));
+    assert_non_null(strstr(text, "\"accuracy\": {\"max_relative_error\": "));
+    /* balanced braces and brackets: a cheap well-formedness check */
+    int braces = 0, brackets = 0;
+    bool in_string = false;
+    for (const char *p = text; *p; p++) {
+        if (*p == '"' && p[-1] != '\\') in_string = !in_string;
+        if (in_string) continue;
+        braces += (*p == '{') - (*p == '}');
+        brackets += (*p == '[') - (*p == ']');
+        assert_true(braces >= 0 && brackets >= 0);
+    }
+    assert_int_equal(braces, 0);
+    assert_int_equal(brackets, 0);
+    free(text);
+}
+
+static void test_invalid_base_is_refused_before_output(void **state)
+{
+    (void)state;
+    batch_job job;
+    default_job(&job, CLI_FORMAT_CSV);
+    job.base.vehicle.track_width = 2.0;     /* wider than the tread */
+    int rc;
+    char *text = run_to_string(&job, &rc);
+    assert_int_equal(rc, EX_DATAERR);
+    assert_string_equal(text, "");           /* nothing written */
+    free(text);
+}
+
+static void test_output_deterministic(void **state)
+{
+    (void)state;
+    batch_job job;
+    char err[512];
+    default_job(&job, CLI_FORMAT_TABLE);
+    assert_int_equal(batch_sweep_parse("turn.slip_outer=0.1:0.5:0.2", &job.sweeps[0], err, sizeof err), 0);
+    job.nsweeps = 1;
+    int rc1, rc2;
+    char *a = run_to_string(&job, &rc1);
+    char *b = run_to_string(&job, &rc2);
+    assert_int_equal(rc1, 0);
+    assert_string_equal(a, b);
+    assert_non_null(strstr(a, "kN·m"));
+    assert_non_null(strstr(a, "paper's model"));
+    assert_non_null(strstr(a, "extension E5"));
+    free(a);
+    free(b);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_cli_batch_options),
+        cmocka_unit_test(test_cli_plain_preset_is_not_batch),
+        cmocka_unit_test(test_cli_errors),
+        cmocka_unit_test(test_set_with_units),
+        cmocka_unit_test(test_set_errors),
+        cmocka_unit_test(test_sweep_values_are_clean_decimals),
+        cmocka_unit_test(test_sweep_errors),
+        cmocka_unit_test(test_number_round_trip),
+        cmocka_unit_test(test_csv_single_point_matches_core),
+        cmocka_unit_test(test_csv_grid_row_major_and_invalid_points),
+        cmocka_unit_test(test_straight_has_empty_radius),
+        cmocka_unit_test(test_json_labels_paper_and_extensions),
+        cmocka_unit_test(test_invalid_base_is_refused_before_output),
+        cmocka_unit_test(test_output_deterministic),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
