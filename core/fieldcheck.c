@@ -1,0 +1,666 @@
+/* fieldcheck.c — extension E6: measured runs (CSV) against the paper's
+ * model, the mean absolute percentage error per track (as the paper
+ * reports: inner 15.3 %, outer 9.5 % in its brake turns), and a
+ * least-squares calibration of K (optionally c and phi) to the measured
+ * torques with GSL's nonlinear least squares. */
+#include "fieldcheck.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_blas.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_matrix.h>
+#include <gsl/gsl_multifit_nlinear.h>
+#include <gsl/gsl_vector.h>
+
+#include "units.h"
+
+/* ---- CSV parsing ---------------------------------------------------------- */
+
+enum { COL_RUN = -1, COL_T_OUTER = -2, COL_T_INNER = -3 };
+
+typedef struct {
+    int kind[TT_FC_MAX_COLUMNS * 2];   /* parameter index >= 0, or COL_* */
+    size_t n;
+} header_map;
+
+__attribute__((format(printf, 5, 6)))
+static tt_status fail(char *err, size_t errlen, tt_status st, int line, const char *fmt, ...)
+{
+    if (err && errlen) {
+        char msg[384];
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(msg, sizeof msg, fmt, ap);
+        va_end(ap);
+        if (line > 0)
+            snprintf(err, errlen, "line %d: %s", line, msg);
+        else
+            snprintf(err, errlen, "%s", msg);
+    }
+    return st;
+}
+
+static char *trim(char *s)
+{
+    while (*s == ' ' || *s == '\t')
+        s++;
+    size_t n = strlen(s);
+    while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\t' || s[n - 1] == '\r'))
+        s[--n] = '\0';
+    return s;
+}
+
+/* Split one line in place into fields; double quotes protect commas
+ * ("" inside quotes is a literal quote). Returns the number of fields,
+ * or -1 when there are too many. */
+static int split_fields(char *line, char **fields, int maxf)
+{
+    int n = 0;
+    char *p = line;
+    for (;;) {
+        if (n == maxf)
+            return -1;
+        while (*p == ' ' || *p == '\t')
+            p++;
+        char *out = p, *start = p;
+        if (*p == '"') {
+            p++;
+            for (; *p; p++) {
+                if (*p == '"' && p[1] == '"') {
+                    *out++ = '"';
+                    p++;
+                } else if (*p == '"') {
+                    p++;
+                    break;
+                } else {
+                    *out++ = *p;
+                }
+            }
+            while (*p && *p != ',')
+                p++;
+        } else {
+            while (*p && *p != ',')
+                *out++ = *p++;
+        }
+        const bool more = (*p == ',');
+        if (more)
+            p++;
+        *out = '\0';
+        fields[n++] = trim(start);
+        if (!more)
+            return n;
+    }
+}
+
+static bool name_is(const char *a, const char *b)
+{
+    for (; *a && *b; a++, b++)
+        if (tolower((unsigned char)*a) != tolower((unsigned char)*b))
+            return false;
+    return *a == *b;
+}
+
+/* Column name -> parameter: a full key "section.name", or a turn key
+ * without its section (the documented short names). */
+static const tt_param *column_param(const char *name)
+{
+    char key[96];
+    size_t n = strlen(name);
+    if (n == 0 || n >= sizeof key - 6)
+        return NULL;
+    for (size_t i = 0; i <= n; i++)
+        key[i] = (char)tolower((unsigned char)name[i]);
+    if (strchr(key, '.'))
+        return tt_param_find(key);
+    char full[112];
+    snprintf(full, sizeof full, "turn.%s", key);
+    return tt_param_find(full);
+}
+
+static tt_status parse_header(char *line, int lineno, tt_fc_data *d, header_map *h, char *err,
+                              size_t errlen)
+{
+    char *fields[TT_FC_MAX_COLUMNS * 2];
+    int nf = split_fields(line, fields, TT_FC_MAX_COLUMNS * 2);
+    if (nf < 0)
+        return fail(err, errlen, TT_ERR_FORMAT, lineno, "too many columns");
+    bool have_mode = false, have_slip = false, have_sinkage = false, have_T = false;
+    h->n = (size_t)nf;
+    for (int i = 0; i < nf; i++) {
+        const char *name = fields[i];
+        for (int j = 0; j < i; j++)
+            if (name_is(fields[j], name))
+                return fail(err, errlen, TT_ERR_FORMAT, lineno, "column '%s' appears twice", name);
+        if (name_is(name, "run")) {
+            h->kind[i] = COL_RUN;
+            continue;
+        }
+        if (name_is(name, "T_outer") || name_is(name, "T_inner")) {
+            h->kind[i] = name_is(name, "T_outer") ? COL_T_OUTER : COL_T_INNER;
+            have_T = true;
+            continue;
+        }
+        const tt_param *p = column_param(name);
+        if (!p)
+            return fail(err, errlen, TT_ERR_UNKNOWN_KEY, lineno,
+                        "unknown column '%s' (expected run, mode, slip_outer, skid_inner, "
+                        "inner_ground_speed, sinkage, T_outer, T_inner or a key such as soil.cohesion)",
+                        name);
+        if (d->ncolumns == TT_FC_MAX_COLUMNS)
+            return fail(err, errlen, TT_ERR_FORMAT, lineno, "too many parameter columns");
+        have_mode |= strcmp(p->key, "turn.mode") == 0;
+        have_slip |= strcmp(p->key, "turn.slip_outer") == 0;
+        have_sinkage |= strcmp(p->key, "turn.sinkage") == 0;
+        h->kind[i] = (int)d->ncolumns;
+        d->param[d->ncolumns++] = p;
+    }
+    const char *missing = !have_mode ? "mode" : !have_slip ? "slip_outer"
+                        : !have_sinkage ? "sinkage" : !have_T ? "T_outer or T_inner" : NULL;
+    if (missing)
+        return fail(err, errlen, TT_ERR_FORMAT, lineno, "the header has no column %s", missing);
+    return TT_OK;
+}
+
+static tt_status parse_run(char *line, int lineno, tt_fc_data *d, const header_map *h, char *err,
+                           size_t errlen)
+{
+    char *fields[TT_FC_MAX_COLUMNS * 2];
+    int nf = split_fields(line, fields, TT_FC_MAX_COLUMNS * 2);
+    if (nf < 0 || (size_t)nf != h->n) {
+        char a[32], b[32];
+        snprintf(a, sizeof a, "%d", nf < 0 ? (int)(TT_FC_MAX_COLUMNS * 2) : nf);
+        snprintf(b, sizeof b, "%zu", h->n);
+        return fail(err, errlen, TT_ERR_FORMAT, lineno, "%s fields where the header has %s", a, b);
+    }
+    if (d->nruns == TT_FC_MAX_RUNS)
+        return fail(err, errlen, TT_ERR_FORMAT, lineno, "too many runs");
+    if (d->nruns == d->cap) {
+        size_t cap = d->cap ? 2 * d->cap : 16;
+        tt_fc_run *r = realloc(d->runs, cap * sizeof *r);
+        if (!r)
+            return fail(err, errlen, TT_ERR_NO_MEMORY, lineno, "out of memory");
+        d->runs = r;
+        d->cap = cap;
+    }
+    tt_fc_run *run = &d->runs[d->nruns];
+    memset(run, 0, sizeof *run);
+    run->line = lineno;
+    snprintf(run->label, sizeof run->label, "line %d", lineno);
+    for (int i = 0; i < nf; i++) {
+        const char *f = fields[i];
+        if (h->kind[i] == COL_RUN) {
+            if (*f)
+                snprintf(run->label, sizeof run->label, "%s", f);
+            continue;
+        }
+        if (*f == '\0')
+            continue;                      /* not measured / not given */
+        char why[256] = "";
+        if (h->kind[i] == COL_T_OUTER || h->kind[i] == COL_T_INNER) {
+            double T = 0.0;
+            tt_status st = tt_units_parse(TT_Q_MOMENT, f, &T, why, sizeof why);
+            if (st != TT_OK)
+                return fail(err, errlen, st, lineno, "%s: %s",
+                            h->kind[i] == COL_T_OUTER ? "T_outer" : "T_inner", why);
+            if (!(fabs(T) > 0.0))
+                return fail(err, errlen, TT_ERR_RANGE, lineno,
+                            "%s: a measured torque must not be 0 (percentage errors need it)",
+                            h->kind[i] == COL_T_OUTER ? "T_outer" : "T_inner");
+            if (h->kind[i] == COL_T_OUTER) {
+                run->T_outer = fabs(T);
+                run->has_T_outer = true;
+            } else {
+                run->T_inner = fabs(T);
+                run->has_T_inner = true;
+            }
+            continue;
+        }
+        const size_t c = (size_t)h->kind[i];
+        const tt_param *p = d->param[c];
+        double v = 0.0;
+        tt_status st = tt_param_parse(p, f, &v, why, sizeof why);
+        if (st == TT_OK)
+            st = tt_param_check(p, v, why, sizeof why);
+        if (st != TT_OK)
+            return fail(err, errlen, st, lineno, "%s", why);
+        run->value[c] = v;
+        run->given[c] = true;
+    }
+    if (!run->has_T_outer && !run->has_T_inner)
+        return fail(err, errlen, TT_ERR_FORMAT, lineno, "no measured torque (T_outer or T_inner)");
+    for (size_t c = 0; c < d->ncolumns; c++) {
+        const char *k = d->param[c]->key;
+        if (!run->given[c] && (!strcmp(k, "turn.mode") || !strcmp(k, "turn.slip_outer")
+                               || !strcmp(k, "turn.sinkage")))
+            return fail(err, errlen, TT_ERR_FORMAT, lineno, "%s is empty", k + 5);
+    }
+    d->nruns++;
+    return TT_OK;
+}
+
+void tt_fc_free(tt_fc_data *d)
+{
+    if (!d)
+        return;
+    free(d->runs);
+    memset(d, 0, sizeof *d);
+}
+
+tt_status tt_fc_parse(const char *text, size_t len, tt_fc_data *d, char *err, size_t errlen)
+{
+    memset(d, 0, sizeof *d);
+    if (err && errlen)
+        err[0] = '\0';
+    if (len > TT_FC_MAX_FILE)
+        return fail(err, errlen, TT_ERR_FORMAT, 0, "file too large (limit 4 MiB)");
+    if (len >= 3 && (unsigned char)text[0] == 0xEF && (unsigned char)text[1] == 0xBB
+        && (unsigned char)text[2] == 0xBF) {
+        text += 3;                          /* UTF-8 byte-order mark */
+        len -= 3;
+    }
+    header_map h = {.n = 0};
+    bool have_header = false;
+    int lineno = 0;
+    char line[TT_FC_MAX_LINE + 2];
+    size_t pos = 0;
+    tt_status st = TT_OK;
+    while (pos < len && st == TT_OK) {
+        lineno++;
+        size_t end = pos;
+        while (end < len && text[end] != '\n')
+            end++;
+        size_t n = end - pos;
+        if (n > TT_FC_MAX_LINE) {
+            st = fail(err, errlen, TT_ERR_FORMAT, lineno, "line longer than 4096 bytes");
+            break;
+        }
+        memcpy(line, text + pos, n);
+        line[n] = '\0';
+        pos = end + 1;
+        if (memchr(line, '\0', n)) {
+            st = fail(err, errlen, TT_ERR_FORMAT, lineno, "NUL byte in the text");
+            break;
+        }
+        char *l = trim(line);
+        if (*l == '\0' || *l == '#')
+            continue;
+        if (!have_header) {
+            st = parse_header(l, lineno, d, &h, err, errlen);
+            have_header = true;
+        } else {
+            st = parse_run(l, lineno, d, &h, err, errlen);
+        }
+    }
+    if (st == TT_OK && d->nruns == 0)
+        st = fail(err, errlen, TT_ERR_FORMAT, 0, have_header ? "no runs after the header"
+                                                             : "empty file: no header line");
+    if (st != TT_OK)
+        tt_fc_free(d);
+    return st;
+}
+
+tt_status tt_fc_load(const char *path, tt_fc_data *d, char *err, size_t errlen)
+{
+    memset(d, 0, sizeof *d);
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        if (err && errlen)
+            snprintf(err, errlen, "%s: %s", path, strerror(errno));
+        return TT_ERR_IO;
+    }
+    char *buf = malloc(TT_FC_MAX_FILE + 1);
+    if (!buf) {
+        fclose(f);
+        return TT_ERR_NO_MEMORY;
+    }
+    size_t n = fread(buf, 1, TT_FC_MAX_FILE + 1, f);
+    const bool bad = ferror(f) != 0;
+    fclose(f);
+    if (bad) {
+        free(buf);
+        if (err && errlen)
+            snprintf(err, errlen, "%s: read error", path);
+        return TT_ERR_IO;
+    }
+    char inner[384];
+    tt_status st = tt_fc_parse(buf, n, d, inner, sizeof inner);
+    free(buf);
+    if (st != TT_OK && err && errlen)
+        snprintf(err, errlen, "%s:%s%s", path, strncmp(inner, "line ", 5) == 0 ? "" : " ",
+                 strncmp(inner, "line ", 5) == 0 ? inner + 5 : inner);
+    return st;
+}
+
+/* ---- prediction --------------------------------------------------------------- */
+
+tt_status tt_fc_run_scenario(const tt_fc_data *d, size_t run, const tt_scenario *base,
+                             tt_scenario *out, char *err, size_t errlen)
+{
+    *out = *base;
+    /* the run gives the measured slips: the paper's imposed kinematics */
+    out->model.kinematics = TT_KIN_IMPOSED;
+    const tt_fc_run *r = &d->runs[run];
+    for (size_t c = 0; c < d->ncolumns; c++) {
+        if (!r->given[c])
+            continue;
+        tt_param_set(out, d->param[c], r->value[c]);
+        if (!strcmp(d->param[c]->key, "turn.inner_ground_speed"))
+            out->turn.brake_by = TT_BRAKE_BY_SPEED;
+        if (!strcmp(d->param[c]->key, "turn.sinkage_inner"))
+            out->turn.sinkage_inner_given = true;
+    }
+    tt_issue issue;
+    if (tt_scenario_validate(out, &issue, 1) != 0) {
+        if (err && errlen)
+            snprintf(err, errlen, "line %d: %s", r->line, issue.message);
+        return TT_ERR_INVALID;
+    }
+    return TT_OK;
+}
+
+static tt_status predict_one(const tt_fc_data *d, size_t i, const tt_scenario *base,
+                             tt_fc_prediction *p)
+{
+    memset(p, 0, sizeof *p);
+    tt_scenario s;
+    p->status = tt_fc_run_scenario(d, i, base, &s, p->message, sizeof p->message);
+    if (p->status != TT_OK)
+        return p->status;
+    tt_result r;
+    p->status = tt_evaluate(&s, &r);
+    if (p->status != TT_OK && p->status != TT_ERR_ACCURACY) {
+        snprintf(p->message, sizeof p->message, "line %d: %s", d->runs[i].line,
+                 tt_strerror(p->status));
+        return p->status;
+    }
+    const tt_fc_run *run = &d->runs[i];
+    p->T_outer = fabs(r.outer.T);
+    p->T_inner = fabs(r.inner.T);
+    p->M_outer = r.outer.M;
+    p->M_inner = r.inner.M;
+    p->turning_radius = r.turning_radius;
+    p->rel_outer = run->has_T_outer ? (p->T_outer - run->T_outer) / run->T_outer : 0.0;
+    p->rel_inner = run->has_T_inner ? (p->T_inner - run->T_inner) / run->T_inner : 0.0;
+    return p->status;
+}
+
+void tt_fc_predict(const tt_fc_data *d, const tt_scenario *base, tt_fc_prediction *pred,
+                   tt_fc_summary *sum)
+{
+    memset(sum, 0, sizeof *sum);
+    double so = 0.0, si = 0.0, sq = 0.0;
+    size_t nq = 0;
+    for (size_t i = 0; i < d->nruns; i++) {
+        tt_status st = predict_one(d, i, base, &pred[i]);
+        if (st != TT_OK && st != TT_ERR_ACCURACY) {
+            sum->failed++;
+            continue;
+        }
+        const tt_fc_run *run = &d->runs[i];
+        if (run->has_T_outer) {
+            so += fabs(pred[i].rel_outer);
+            sum->n_outer++;
+            sq += (pred[i].T_outer - run->T_outer) * (pred[i].T_outer - run->T_outer);
+            nq++;
+        }
+        if (run->has_T_inner) {
+            si += fabs(pred[i].rel_inner);
+            sum->n_inner++;
+            sq += (pred[i].T_inner - run->T_inner) * (pred[i].T_inner - run->T_inner);
+            nq++;
+        }
+    }
+    sum->mape_outer = sum->n_outer ? 100.0 * so / (double)sum->n_outer : 0.0;
+    sum->mape_inner = sum->n_inner ? 100.0 * si / (double)sum->n_inner : 0.0;
+    sum->rms = nq ? sqrt(sq / (double)nq) : 0.0;
+}
+
+/* ---- calibration -------------------------------------------------------------- */
+
+/* The fit works on unbounded parameters theta that map onto the allowed
+ * ranges: K = e^theta, c = e^theta (c > 0), phi = PHI_MAX / (1 + e^-theta),
+ * so no trial step leaves the physical domain. */
+#define PHI_MAX (60.0 * M_PI / 180.0)
+#define FIT_TOLERANCE 1e-9      /* integrals during the fit: clean FD Jacobian */
+#define FIT_FD_STEP 1e-4        /* FD step in theta */
+
+typedef struct {
+    const tt_fc_data *d;
+    const tt_scenario *base;
+    unsigned params;
+    int index[3];               /* theta slot -> 0 K, 1 c, 2 phi */
+    size_t np, nres;
+    double scale;               /* mean measured |T| */
+    tt_status failure;
+    char failure_msg[256];
+} fit_ctx;
+
+static double clamp_to(const char *key, double v)
+{
+    const tt_param *p = tt_param_find(key);
+    if (!p)
+        return v;
+    const double span = p->max - p->min;
+    const double lo = p->min + 1e-9 * span, hi = p->max - 1e-9 * span;
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
+static void apply_theta(const fit_ctx *c, const gsl_vector *theta, tt_scenario *s, double phys[3])
+{
+    phys[0] = s->soil.shear_modulus;
+    phys[1] = s->soil.cohesion;
+    phys[2] = s->soil.friction_angle;
+    for (size_t k = 0; k < c->np; k++) {
+        const double t = gsl_vector_get(theta, k);
+        switch (c->index[k]) {
+        case 0: phys[0] = clamp_to("soil.shear_modulus", exp(t)); break;
+        case 1: phys[1] = clamp_to("soil.cohesion", exp(t)); break;
+        default: phys[2] = PHI_MAX / (1.0 + exp(-t)); break;
+        }
+    }
+    s->soil.shear_modulus = phys[0];
+    s->soil.cohesion = phys[1];
+    s->soil.friction_angle = phys[2];
+}
+
+static int fit_residuals(const gsl_vector *theta, void *params, gsl_vector *f)
+{
+    fit_ctx *c = params;
+    tt_scenario base = *c->base;
+    double phys[3];
+    apply_theta(c, theta, &base, phys);
+    base.model.tolerance = FIT_TOLERANCE;
+    size_t k = 0;
+    for (size_t i = 0; i < c->d->nruns; i++) {
+        tt_fc_prediction p;
+        tt_status st = predict_one(c->d, i, &base, &p);
+        if (st != TT_OK && st != TT_ERR_ACCURACY) {
+            c->failure = st;
+            snprintf(c->failure_msg, sizeof c->failure_msg, "%s", p.message);
+            return GSL_EDOM;
+        }
+        const tt_fc_run *run = &c->d->runs[i];
+        if (run->has_T_outer)
+            gsl_vector_set(f, k++, (p.T_outer - run->T_outer) / c->scale);
+        if (run->has_T_inner)
+            gsl_vector_set(f, k++, (p.T_inner - run->T_inner) / c->scale);
+    }
+    return GSL_SUCCESS;
+}
+
+static double theta_of(int which, double v)
+{
+    switch (which) {
+    case 0: return log(v);
+    case 1: return log(fmax(v, 100.0));          /* start a zero cohesion at 0.1 kPa */
+    default: {
+        double u = fmin(fmax(v / PHI_MAX, 1e-3), 1.0 - 1e-3);
+        return log(u / (1.0 - u));
+    }
+    }
+}
+
+/* d(physical)/d(theta) for the standard errors (delta method) */
+static double dphys_dtheta(int which, double theta)
+{
+    if (which < 2)
+        return exp(theta);
+    const double sg = 1.0 / (1.0 + exp(-theta));
+    return PHI_MAX * sg * (1.0 - sg);
+}
+
+static const char *const FIT_NAMES[3] = {"K", "c", "phi"};
+
+static void judge(tt_fc_calibration *cal, const fit_ctx *c, const gsl_matrix *cov)
+{
+    char *w = cal->warning;
+    const size_t wl = sizeof cal->warning;
+    size_t used = 0;
+    cal->determined = true;
+    w[0] = '\0';
+#define ADD(...) do { if (used < wl) used += (size_t)snprintf(w + used, wl - used, __VA_ARGS__); } while (0)
+    if (cal->nresiduals <= cal->nparams) {
+        cal->determined = false;
+        ADD("only %zu measured torques for %zu parameters: the fit has no redundancy and its "
+            "errors are unknown. ", cal->nresiduals, cal->nparams);
+    }
+    if (!(cal->rcond > 1e-7)) {
+        cal->determined = false;
+        ADD("the Jacobian is nearly singular (reciprocal condition %.1e): these runs barely "
+            "depend on some fitted parameter. ", cal->rcond);
+    }
+    for (size_t k = 0; k < c->np; k++) {
+        const int which = c->index[k];
+        const double v = cal->value[which], se = cal->std_error[which];
+        if (!(se <= 0.5 * fabs(v))) {
+            cal->determined = false;
+            ADD("%s is not determined (standard error %.0f %% of the value). ", FIT_NAMES[which],
+                isfinite(se) ? 100.0 * se / fabs(v) : INFINITY);
+        }
+    }
+    if ((cal->params & TT_FC_FIT_C) && (cal->params & TT_FC_FIT_PHI) && cov) {
+        if (fabs(cal->correlation_c_phi) > 0.98) {
+            cal->determined = false;
+            ADD("c and phi are almost interchangeable here (correlation %.3f): at one load only "
+                "c + p tan(phi) is seen; fit one of them or add runs at other loads. ",
+                cal->correlation_c_phi);
+        }
+    }
+#undef ADD
+    /* drop the trailing blank */
+    size_t n = strlen(w);
+    if (n && w[n - 1] == ' ')
+        w[n - 1] = '\0';
+}
+
+tt_status tt_fc_calibrate(const tt_fc_data *d, const tt_scenario *base, unsigned params,
+                          tt_fc_calibration *cal, tt_scenario *fitted, char *err, size_t errlen)
+{
+    memset(cal, 0, sizeof *cal);
+    fit_ctx c = {.d = d, .base = base, .params = params};
+    if (params & TT_FC_FIT_K) c.index[c.np++] = 0;
+    if (params & TT_FC_FIT_C) c.index[c.np++] = 1;
+    if (params & TT_FC_FIT_PHI) c.index[c.np++] = 2;
+    double sumT = 0.0;
+    for (size_t i = 0; i < d->nruns; i++) {
+        if (d->runs[i].has_T_outer) { c.nres++; sumT += d->runs[i].T_outer; }
+        if (d->runs[i].has_T_inner) { c.nres++; sumT += d->runs[i].T_inner; }
+    }
+    cal->params = params;
+    cal->nparams = c.np;
+    cal->nresiduals = c.nres;
+    if (c.np == 0)
+        return fail(err, errlen, TT_ERR_INVALID, 0, "nothing to fit: choose K, c or phi");
+    if (c.nres < c.np)
+        return fail(err, errlen, TT_ERR_INVALID, 0,
+                    "fewer measured torques than parameters to fit: the data cannot determine them");
+    c.scale = sumT / (double)c.nres;
+    cal->initial[0] = base->soil.shear_modulus;
+    cal->initial[1] = base->soil.cohesion;
+    cal->initial[2] = base->soil.friction_angle;
+    memcpy(cal->value, cal->initial, sizeof cal->value);
+
+    /* every run must be computable at the start */
+    for (size_t i = 0; i < d->nruns; i++) {
+        tt_scenario s;
+        char why[256];
+        if (tt_fc_run_scenario(d, i, base, &s, why, sizeof why) != TT_OK)
+            return fail(err, errlen, TT_ERR_INVALID, 0, "%s", why);
+    }
+
+    gsl_multifit_nlinear_parameters fp = gsl_multifit_nlinear_default_parameters();
+    fp.h_df = FIT_FD_STEP;
+    gsl_multifit_nlinear_fdf fdf = {.f = fit_residuals, .df = NULL, .fvv = NULL,
+                                    .n = c.nres, .p = c.np, .params = &c};
+    gsl_multifit_nlinear_workspace *w =
+        gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &fp, c.nres, c.np);
+    gsl_vector *theta = gsl_vector_alloc(c.np);
+    gsl_matrix *cov = gsl_matrix_alloc(c.np, c.np);
+    tt_status result = TT_OK;
+    if (!w || !theta || !cov) {
+        result = fail(err, errlen, TT_ERR_NO_MEMORY, 0, "out of memory");
+        goto done;
+    }
+    for (size_t k = 0; k < c.np; k++)
+        gsl_vector_set(theta, k, theta_of(c.index[k], cal->initial[c.index[k]]));
+
+    if (gsl_multifit_nlinear_init(theta, &fdf, w) != GSL_SUCCESS) {
+        result = fail(err, errlen, TT_ERR_NO_SOLUTION, 0, "the model fails at the start: %s",
+                      c.failure_msg);
+        goto done;
+    }
+    double chisq0;
+    gsl_blas_ddot(gsl_multifit_nlinear_residual(w), gsl_multifit_nlinear_residual(w), &chisq0);
+    cal->rms_before = c.scale * sqrt(chisq0 / (double)c.nres);
+    int info = 0;
+    int st = gsl_multifit_nlinear_driver(100, 1e-8, 1e-8, 1e-10, NULL, NULL, &info, w);
+    cal->iterations = gsl_multifit_nlinear_niter(w);
+    if (st != GSL_SUCCESS && st != GSL_EMAXITER && st != GSL_ENOPROG) {
+        result = fail(err, errlen, TT_ERR_NO_SOLUTION, 0, "the fit failed: %s %s", gsl_strerror(st),
+                      c.failure_msg);
+        goto done;
+    }
+    const gsl_vector *th = gsl_multifit_nlinear_position(w);
+    const gsl_vector *res = gsl_multifit_nlinear_residual(w);
+    double chisq;
+    gsl_blas_ddot(res, res, &chisq);
+    cal->rms_after = c.scale * sqrt(chisq / (double)c.nres);
+    gsl_multifit_nlinear_rcond(&cal->rcond, w);
+    gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, cov);
+    /* covariance of theta scaled by the residual variance (n - p dof) */
+    const double dof = (double)c.nres - (double)c.np;
+    const double s2 = dof > 0 ? chisq / dof : NAN;
+    tt_scenario out = *base;
+    double phys[3];
+    apply_theta(&c, th, &out, phys);
+    memcpy(cal->value, phys, sizeof phys);
+    for (size_t k = 0; k < c.np; k++) {
+        const int which = c.index[k];
+        const double var = gsl_matrix_get(cov, k, k) * s2;
+        cal->std_error[which] = fabs(dphys_dtheta(which, gsl_vector_get(th, k))) * sqrt(var);
+    }
+    if ((params & TT_FC_FIT_C) && (params & TT_FC_FIT_PHI)) {
+        size_t kc = 0, kp = 0;
+        for (size_t k = 0; k < c.np; k++) {
+            if (c.index[k] == 1) kc = k;
+            if (c.index[k] == 2) kp = k;
+        }
+        const double den = sqrt(gsl_matrix_get(cov, kc, kc) * gsl_matrix_get(cov, kp, kp));
+        cal->correlation_c_phi = den > 0 ? gsl_matrix_get(cov, kc, kp) / den : 1.0;
+    }
+    judge(cal, &c, cov);
+    if (fitted)
+        *fitted = out;
+done:
+    gsl_matrix_free(cov);
+    gsl_vector_free(theta);
+    gsl_multifit_nlinear_free(w);
+    return result;
+}

@@ -1,0 +1,109 @@
+/* fieldcheck.h — extension E6: measured runs against the model, and
+ * calibration of the shear parameters to measured torques.
+ *
+ * CSV format (docs/extensions.md, example in docs/field-example.csv):
+ * a header line naming the columns, then one run per line; '#' starts a
+ * comment line; blank lines are skipped; CRLF and a UTF-8 BOM accepted;
+ * fields may be double-quoted. Columns (any order, names case-insensitive):
+ *   run                   optional label
+ *   mode                  brake | pivot | general   (required)
+ *   slip_outer            sigma_o                   (required)
+ *   skid_inner            sigma_i                   (general mode)
+ *   inner_ground_speed    V_i                       (brake mode; else the base value)
+ *   sinkage               Z_0                       (required)
+ *   T_outer, T_inner      measured sprocket torques, N*m (at least one per run;
+ *                         an empty cell means "not measured")
+ * and, optionally, any parameter key "section.name" (e.g. sinkage_inner,
+ * sprocket_speed_outer, vehicle.mass, soil.cohesion) to set it for that run.
+ * Values are "number [unit]" exactly as in presets ("8 cm", "1.2 kN*m");
+ * without a unit they are SI. The comparison uses torque magnitudes. */
+#ifndef TT_FIELDCHECK_H
+#define TT_FIELDCHECK_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include "status.h"
+#include "scenario.h"
+#include "model.h"
+
+#define TT_FC_MAX_COLUMNS 24
+#define TT_FC_MAX_RUNS 10000
+#define TT_FC_MAX_LINE 4096
+#define TT_FC_MAX_FILE (4u << 20)   /* bytes */
+
+typedef struct {
+    char label[48];          /* the "run" column, or "line N" */
+    int line;                /* line number in the file */
+    double value[TT_FC_MAX_COLUMNS]; /* SI, per parameter column */
+    bool given[TT_FC_MAX_COLUMNS];
+    double T_outer, T_inner; /* measured, N*m (magnitudes used) */
+    bool has_T_outer, has_T_inner;
+} tt_fc_run;
+
+typedef struct {
+    size_t ncolumns;                        /* parameter columns */
+    const tt_param *param[TT_FC_MAX_COLUMNS];
+    tt_fc_run *runs;
+    size_t nruns, cap;
+} tt_fc_data;
+
+/* Parse CSV text. On error: TT_ERR_FORMAT / TT_ERR_PARSE / TT_ERR_UNIT /
+ * TT_ERR_RANGE / TT_ERR_UNKNOWN_KEY with "line N: message" in err, and
+ * *d left empty. */
+tt_status tt_fc_parse(const char *text, size_t len, tt_fc_data *d, char *err, size_t errlen);
+/* Read and parse a file (TT_ERR_IO with the system's reason when it cannot be read). */
+tt_status tt_fc_load(const char *path, tt_fc_data *d, char *err, size_t errlen);
+void tt_fc_free(tt_fc_data *d);
+
+/* The scenario of one run: base with the run's columns applied, the
+ * paper's imposed kinematics (the run gives the measured slips). Validates:
+ * TT_ERR_INVALID with the first problem in err. */
+tt_status tt_fc_run_scenario(const tt_fc_data *d, size_t run, const tt_scenario *base,
+                             tt_scenario *out, char *err, size_t errlen);
+
+typedef struct {
+    tt_status status;        /* TT_OK (or TT_ERR_ACCURACY, values kept), else not computed */
+    char message[256];       /* why it was not computed */
+    double T_outer, T_inner; /* predicted |T|, N*m */
+    double rel_outer, rel_inner; /* (pred - meas)/meas, when measured */
+    double M_outer, M_inner; /* resultant moments (20), N*m */
+    double turning_radius;   /* R_s (16), m */
+} tt_fc_prediction;
+
+typedef struct {
+    double mape_outer, mape_inner;   /* mean |pred - meas|/meas * 100, % */
+    size_t n_outer, n_inner;         /* runs that entered each mean */
+    double rms;                      /* root mean square of pred - meas over all torques, N*m */
+    size_t failed;                   /* runs that could not be computed */
+} tt_fc_summary;
+
+/* Predict every run (pred has d->nruns entries) and summarise. */
+void tt_fc_predict(const tt_fc_data *d, const tt_scenario *base, tt_fc_prediction *pred,
+                   tt_fc_summary *sum);
+
+/* ---- calibration -------------------------------------------------------- */
+
+enum { TT_FC_FIT_K = 1u << 0, TT_FC_FIT_C = 1u << 1, TT_FC_FIT_PHI = 1u << 2 };
+
+typedef struct {
+    unsigned params;          /* TT_FC_FIT_* that were fitted */
+    size_t nparams, nresiduals;
+    /* index 0 = K (m), 1 = c (Pa), 2 = phi (rad); only fitted ones meaningful */
+    double initial[3], value[3], std_error[3];
+    double rms_before, rms_after;    /* N*m */
+    double rcond;             /* reciprocal condition number of the Jacobian at the fit */
+    double correlation_c_phi; /* when both fitted */
+    size_t iterations;
+    bool determined;          /* false: see warning */
+    char warning[320];        /* why the data cannot determine the parameters */
+} tt_fc_calibration;
+
+/* Least-squares fit (gsl_multifit_nlinear, trust region) of the chosen
+ * parameters to the measured torques: residuals (T_pred - T_meas)/T_scale
+ * with T_scale the mean measured |T|. `fitted` (may be NULL) receives base
+ * with the fitted values. TT_ERR_INVALID when there are fewer torques than
+ * parameters or a run is invalid; TT_ERR_NO_SOLUTION if the fit fails. */
+tt_status tt_fc_calibrate(const tt_fc_data *d, const tt_scenario *base, unsigned params,
+                          tt_fc_calibration *cal, tt_scenario *fitted, char *err, size_t errlen);
+
+#endif
