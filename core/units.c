@@ -182,7 +182,7 @@ static int starts_with_nonfinite(const char *s)
     return strncasecmp(s, "nan", 3) == 0 || strncasecmp(s, "inf", 3) == 0;
 }
 
-tt_status tt_units_parse(tt_quantity q, const char *text, double *si_value, char *err, size_t errlen)
+tt_status tt_units_parse(tt_quantity q, const char *text, double *value_si, char *err, size_t errlen)
 {
     char units[160];
     if (err && errlen)
@@ -257,8 +257,8 @@ tt_status tt_units_parse(tt_quantity q, const char *text, double *si_value, char
         set_err(err, errlen, "'%s' is too large to be a number here", copy);
         return TT_ERR_RANGE;
     }
-    if (si_value)
-        *si_value = si;
+    if (value_si)
+        *value_si = si;
     return TT_OK;
 }
 
@@ -288,41 +288,41 @@ static int append_unit(char *buf, size_t len, int n, const char *unit)
     return w < 0 ? w : n + w;
 }
 
-int tt_units_format(char *buf, size_t len, tt_quantity q, double si_value, const char *unit, int digits)
+int tt_units_format(char *buf, size_t len, tt_quantity q, double value_si, const char *unit, int digits)
 {
     double factor = 1.0;
     if (unit && unit[0] && tt_unit_factor(q, unit, &factor) != TT_OK)
         unit = NULL, factor = 1.0;
     if (!unit || !unit[0])
         unit = tt_unit_si_name(q);
-    if (!isfinite(si_value))
+    if (!isfinite(value_si))
         return snprintf(buf, len, "n/a");
     if (digits < 1)
         digits = 1;
     if (digits > 17)
         digits = 17;
-    double v = si_value / factor;
+    double v = value_si / factor;
     if (v == 0.0)
         v = 0.0; /* no "-0" */
     int n = format_c(buf, len, digits, v);
     return append_unit(buf, len, n, unit);
 }
 
-int tt_units_format_exact(char *buf, size_t len, tt_quantity q, double si_value)
+int tt_units_format_exact(char *buf, size_t len, tt_quantity q, double value_si)
 {
-    if (!isfinite(si_value))
+    if (!isfinite(value_si))
         return snprintf(buf, len, "n/a");
     char tmp[64];
     /* The shortest of 15, 16, 17 digits that reads back as the same double:
      * "0.45", not "0.45000000000000001". */
     for (int digits = 15; digits <= 17; digits++) {
-        format_c(tmp, sizeof tmp, digits, si_value);
+        format_c(tmp, sizeof tmp, digits, value_si);
         locale_t c_locale = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
         if (c_locale == (locale_t)0)
             break;
         double back = strtod_l(tmp, NULL, c_locale);
         freelocale(c_locale);
-        if (back == si_value)
+        if (back == value_si)
             break;
     }
     if (strcmp(tmp, "-0") == 0)

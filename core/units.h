@@ -36,21 +36,22 @@ const char *tt_unit_si_name(tt_quantity q);
  * where SI needs it (mm vs Mm); whitespace is not allowed inside. */
 tt_status tt_unit_factor(tt_quantity q, const char *unit, double *factor);
 
-/* Parse "number [unit]" (leading/trailing blanks allowed, unit optional: then SI)
+/* (Parameters are not called si_value: <signal.h> defines that as a macro.)
+ * Parse "number [unit]" (leading/trailing blanks allowed, unit optional: then SI)
  * into an SI value. Rejects trailing junk, NaN, infinity, empty text.
  * On error, if err != NULL, writes a short reason ("unknown unit 'kpa' for
  * a pressure; use Pa, kPa, MPa, bar or psi"). */
-tt_status tt_units_parse(tt_quantity q, const char *text, double *si_value,
+tt_status tt_units_parse(tt_quantity q, const char *text, double *value_si,
                          char *err, size_t errlen);
 
 /* Format an SI value in `unit` (NULL or "" = SI) with `digits` significant
  * digits, e.g. "4.14 kPa". C locale. Returns the length written (like snprintf). */
-int tt_units_format(char *buf, size_t len, tt_quantity q, double si_value,
+int tt_units_format(char *buf, size_t len, tt_quantity q, double value_si,
                     const char *unit, int digits);
 
 /* Format an SI value so that parsing it back gives exactly the same double
  * ("%.17g" shortest round-trip, SI unit appended). */
-int tt_units_format_exact(char *buf, size_t len, tt_quantity q, double si_value);
+int tt_units_format_exact(char *buf, size_t len, tt_quantity q, double value_si);
 
 /* The accepted unit names of q for messages and docs: "Pa, kPa, MPa, bar or psi"
  * ("no unit or %" for a ratio). Returns the length written (like snprintf). */
