@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include <sys/stat.h>
 #include <sysexits.h>
 #include <unistd.h>
 
@@ -16,15 +15,13 @@
 #include "fieldcheck_report.h"
 #include "figure.h"
 #include "outfile.h"
+#include "paths.h"
 #include "preset.h"
 #include "scenario.h"
 #include "svg.h"
 
 #ifndef TT_VERSION
 #define TT_VERSION "unknown"
-#endif
-#ifndef TT_DATADIR
-#define TT_DATADIR "/usr/local/share/trackturn"
 #endif
 
 /* Points per curve of an exported figure: the figure module's maximum,
@@ -38,36 +35,6 @@ static void say(const char *msg)
 
 /* ---- presets ---------------------------------------------------------------- */
 
-static bool is_dir(const char *path)
-{
-    struct stat sb;
-    return stat(path, &sb) == 0 && S_ISDIR(sb.st_mode);
-}
-
-/* The user's preset folder: $XDG_DATA_HOME/trackturn/presets, or
- * ~/.local/share/trackturn/presets. */
-static void user_preset_dir(char *buf, size_t len)
-{
-    const char *xdg = getenv("XDG_DATA_HOME");
-    const char *home = getenv("HOME");
-    if (xdg && xdg[0] == '/')
-        snprintf(buf, len, "%s/trackturn/presets", xdg);
-    else if (home && *home)
-        snprintf(buf, len, "%s/.local/share/trackturn/presets", home);
-    else
-        buf[0] = '\0';
-}
-
-/* The shipped presets: installed ones, else the source tree's presets/
- * (so that build/trackturn works before `make install`). */
-static const char *shipped_preset_dir(void)
-{
-    static const char installed[] = TT_DATADIR "/presets";
-    if (is_dir(installed))
-        return installed;
-    return is_dir("presets") ? "presets" : installed;
-}
-
 typedef struct {
     tt_preset preset;
     char path[4096];
@@ -77,9 +44,8 @@ typedef struct {
  * found or read) or EX_DATAERR (found but not valid). */
 static int load_preset(const char *ref, loaded_preset *lp)
 {
-    char user[4096], err[600];
-    user_preset_dir(user, sizeof user);
-    if (tt_preset_resolve(ref, user, shipped_preset_dir(), lp->path, sizeof lp->path, err, sizeof err) != TT_OK) {
+    char err[600];
+    if (tt_paths_resolve_preset(ref, lp->path, sizeof lp->path, err, sizeof err) != TT_OK) {
         say(err);
         return EX_NOINPUT;
     }
