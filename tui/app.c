@@ -4,6 +4,8 @@
  * One key in, one state change, one paint: the figure is recomputed only
  * when the scenario (generation), the plot or the plot size changed, so a
  * keystroke that only moves the selection costs a repaint, not a sweep.
+ * After a change the plot is first drawn from a coarse sweep and refined
+ * to one point per column as soon as no key is waiting.
  *
  * TRACKTURN_TIMING=FILE: for benchmarks (tests/bench), append one line
  * "key_ms=<ms>" per handled key to FILE, measured from the moment the key
@@ -27,6 +29,7 @@
 #include "uipresets.h"
 
 #define CTRL_KEY(c) ((c) & 0x1f)
+#define APP_COARSE_POINTS 25
 
 /* ---- messages and changes --------------------------------------------------- */
 
@@ -304,20 +307,40 @@ void app_request_quit(app_state *a)
 
 /* ---- the figure cache ---------------------------------------------------------- */
 
-static void app_update_figure(app_state *a)
+/* Points for the plot's width: one per column is as fine as the eye can
+ * follow a braille curve. */
+static size_t app_full_points(const app_state *a)
 {
-    if (a->view == PLOT_VIEW_TOPVIEW || a->lay.too_small) return;
-    /* two braille dots per column: more points than that are invisible */
     size_t np = (size_t)(a->lay.plot.w > 0 ? a->lay.plot.w : 40);
     if (np > FIGURE_MAX_POINTS) np = FIGURE_MAX_POINTS;
-    if (np < 21) np = 21;
-    if (a->fig_generation == a->generation && a->fig_view == (int)a->view && a->fig_points == np) return;
+    if (np < APP_COARSE_POINTS) np = APP_COARSE_POINTS;
+    return np;
+}
+
+/* Rebuild the cached figure if the scenario, the plot or its size changed.
+ * coarse: after a keystroke, build a quick 25-point figure so the redraw
+ * stays within one frame even where the integrals are slow (pivot turns);
+ * the main loop refines it to full resolution when no key is waiting. */
+static void app_update_figure(app_state *a, bool coarse)
+{
+    if (a->view == PLOT_VIEW_TOPVIEW || a->lay.too_small) return;
+    size_t full = app_full_points(a);
+    bool same = a->fig_generation == a->generation && a->fig_view == (int)a->view;
+    if (same && a->fig_points == full) return;
+    if (same && coarse) return;          /* already have at least the coarse one */
+    size_t np = coarse ? APP_COARSE_POINTS : full;
     figure_kind k = a->view == PLOT_VIEW_SLIP ? FIGURE_SLIP
                   : a->view == PLOT_VIEW_SINKAGE ? FIGURE_SINKAGE : FIGURE_TORQUE;
     a->fig_ok = a->result_ok && figure_build(k, &a->cur, np, &a->fig) == TT_OK;
     a->fig_generation = a->generation;
     a->fig_view = (int)a->view;
     a->fig_points = np;
+}
+
+static bool app_figure_needs_refine(const app_state *a)
+{
+    return a->view != PLOT_VIEW_TOPVIEW && !a->lay.too_small && a->fig_view == (int)a->view &&
+           a->fig_generation == a->generation && a->fig_points != app_full_points(a);
 }
 
 /* ---- keys per mode ------------------------------------------------------------- */
@@ -576,22 +599,29 @@ int tui_app_run(const char *preset)
     if (tpath && tpath[0]) timing = fopen(tpath, "a");
 
     ui_rebuild(a);
-    app_update_figure(a);
+    app_update_figure(a, false);
     ui_paint(a);
     int exit_code = 0;
     while (!a->quit) {
         WINDOW *in = ui_input_window();
-        wtimeout(in, 250);   /* wake up to notice signals */
+        bool refine = app_figure_needs_refine(a);
+        wtimeout(in, refine ? 0 : 250);   /* wake up to notice signals */
         int ch = wgetch(in);
         struct timespec t0;
         clock_gettime(CLOCK_MONOTONIC, &t0);
         int sig = term_take_terminate();
         if (sig) { exit_code = 128 + sig; break; }
         if (term_take_interrupt()) ch = CTRL_KEY('c');   /* kill -INT: a quit request too */
-        if (ch == ERR) continue;
+        if (ch == ERR) {
+            if (refine) {   /* idle: bring the plot to full resolution */
+                app_update_figure(a, false);
+                ui_paint(a);
+            }
+            continue;
+        }
         app_handle_key(a, ch);
         if (a->quit) break;
-        app_update_figure(a);
+        app_update_figure(a, true);
         ui_paint(a);
         if (timing) {
             fprintf(timing, "key_ms=%.3f\n", elapsed_ms(&t0));

@@ -225,7 +225,8 @@ void ui_paint_hint(WINDOW *w, const app_state *a)
     snprintf(t, sizeof t, "%s%s%s: %s%s", p->label, p->symbol[0] ? " " : "", p->symbol, p->hint,
              (p->flags & TT_PARAM_EXTENSION) ? " [extension, not in the paper]" : "");
     ui_put(w, 0, 0, t, wd, a->caps.utf8);
-    snprintf(t, sizeof t, "%s · default: %s · %s", range, p->default_note, p->key);
+    const char *sep = a->caps.utf8 ? " · " : " | ";
+    snprintf(t, sizeof t, "%s%sdefault: %s%s%s", range, sep, p->default_note, sep, p->key);
     ui_set(w, A_DIM);
     ui_put(w, 1, 0, t, wd, a->caps.utf8);
     ui_set(w, A_NORMAL);
