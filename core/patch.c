@@ -203,6 +203,35 @@ static void genz_malik(integrator *it, region *r)
     r->axis = (d[1] > d[0]) ? 1 : 0;
 }
 
+/* The embedded estimate |R7 - R5| is the error of the degree-5 rule, far
+ * above that of the degree-7 result we keep. After a split, the change
+ * |R7(parent) - R7(children)| measures the parent's degree-7 error, which
+ * bounds the children's once the rule converges. Use it when it is
+ * smaller (shared in proportion to the children's own estimates), but
+ * never claim more than SHARPEN_LIMIT times better than the embedded rule.
+ * The randomised comparison with the independent reference (tests) checks
+ * that the estimate stays above the true error. */
+#define SHARPEN_LIMIT 4.0
+
+static void sharpen_error(const integrator *it, const region *parent, region *a, region *b)
+{
+    double worst_a = 0.0, worst_b = 0.0;
+    for (int k = 0; k < NCOMP; k++) {
+        const double change = fabs(parent->val[k] - (a->val[k] + b->val[k]));
+        const double sum = a->err[k] + b->err[k];
+        if (sum > 0.0 && change < sum) {
+            const double ea = fmax(change * a->err[k] / sum, a->err[k] / SHARPEN_LIMIT);
+            const double eb = fmax(change * b->err[k] / sum, b->err[k] / SHARPEN_LIMIT);
+            a->err[k] = ea;
+            b->err[k] = eb;
+        }
+        worst_a = fmax(worst_a, a->err[k] / it->scale[k]);
+        worst_b = fmax(worst_b, b->err[k] / it->scale[k]);
+    }
+    a->key = worst_a;
+    b->key = worst_b;
+}
+
 /* ---- a max-heap of regions by key ------------------------------------------- */
 
 typedef struct {
@@ -455,8 +484,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         /* refine the worst few regions before re-summing */
         const size_t batch = h.n / 8 + 1;
         for (size_t q = 0; q < batch && h.n > 0; q++) {
-            region r = heap_pop(&h);
-            region r2 = r;
+            const region parent = heap_pop(&h);
+            region r = parent, r2 = parent;
             const int a = r.axis;
             r.h[a] *= 0.5;
             r2.h[a] *= 0.5;
@@ -464,6 +493,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
             r2.c[a] += r2.h[a];
             genz_malik(&it, &r);
             genz_malik(&it, &r2);
+            sharpen_error(&it, &parent, &r, &r2);
             if (!heap_push(&h, &r) || !heap_push(&h, &r2)) goto nomem;
         }
     }
