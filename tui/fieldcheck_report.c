@@ -1,0 +1,422 @@
+/* fieldcheck_report.c — batch front end of extension E6: read measured
+ * runs, compare them with the paper's model at the measured slips, print
+ * the per-run table, the mean absolute percentage error per track, a
+ * predicted-versus-measured plot with the 1:1 line, and three
+ * calibrations (K; c; K, c and phi together) with their warnings.
+ * Formats: table (people), csv (one row per run), json. */
+#include "fieldcheck_report.h"
+
+#include <math.h>
+#include <stdbool.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sysexits.h>
+
+#include "fieldcheck.h"
+#include "units.h"
+
+#define PAPER_NOTE "the paper reports MAPE 9.5 % (outer) and 15.3 % (inner) for its brake turns"
+#define MODEL_NOTE "predictions: the paper's model at the measured slips (imposed kinematics); " \
+                   "the field check and the calibration are extension E6"
+
+typedef struct {
+    unsigned params;
+    const char *name;
+    tt_status status;
+    char err[320];
+    tt_fc_calibration cal;
+    tt_fc_summary after;
+} fit_report;
+
+static const char *mode_name(int mode)
+{
+    static const char *const names[] = {"brake", "pivot", "general", "straight"};
+    return (mode >= 0 && mode < TT_MODE_COUNT) ? names[mode] : "?";
+}
+
+/* The run's value of a column (or the base's when the run leaves it out). */
+static double run_value(const tt_fc_data *d, size_t i, const tt_scenario *base, const char *key)
+{
+    tt_scenario s;
+    if (tt_fc_run_scenario(d, i, base, &s, NULL, 0) != TT_OK) {
+        /* still show what the file says */
+        s = *base;
+        for (size_t c = 0; c < d->ncolumns; c++)
+            if (d->runs[i].given[c])
+                tt_param_set(&s, d->param[c], d->runs[i].value[c]);
+    }
+    const tt_param *p = tt_param_find(key);
+    return p ? tt_param_get(&s, p) : NAN;
+}
+
+/* ---- text plot: predicted against measured, 1:1 line ------------------- */
+
+#define PLOT_W 50
+#define PLOT_H 16
+
+static void text_plot(FILE *out, const tt_fc_data *d, const tt_fc_prediction *pred)
+{
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t i = 0; i < d->nruns; i++) {
+        if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY)
+            continue;
+        const tt_fc_run *r = &d->runs[i];
+        if (r->has_T_outer) {
+            lo = fmin(lo, fmin(r->T_outer, pred[i].T_outer));
+            hi = fmax(hi, fmax(r->T_outer, pred[i].T_outer));
+        }
+        if (r->has_T_inner) {
+            lo = fmin(lo, fmin(r->T_inner, pred[i].T_inner));
+            hi = fmax(hi, fmax(r->T_inner, pred[i].T_inner));
+        }
+    }
+    if (!(hi > lo))
+        return;
+    const double pad = 0.05 * (hi - lo);
+    lo -= pad;
+    hi += pad;
+    char grid[PLOT_H][PLOT_W + 1];
+    for (int y = 0; y < PLOT_H; y++) {
+        memset(grid[y], ' ', PLOT_W);
+        grid[y][PLOT_W] = '\0';
+    }
+    /* the 1:1 line first, so points are drawn over it */
+    for (int x = 0; x < PLOT_W; x++) {
+        const double v = lo + (hi - lo) * (x + 0.5) / PLOT_W;
+        const int y = (int)((v - lo) / (hi - lo) * PLOT_H);
+        if (y >= 0 && y < PLOT_H)
+            grid[PLOT_H - 1 - y][x] = '.';
+    }
+    for (size_t i = 0; i < d->nruns; i++) {
+        if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY)
+            continue;
+        const tt_fc_run *r = &d->runs[i];
+        for (int t = 0; t < 2; t++) {
+            const bool has = t == 0 ? r->has_T_outer : r->has_T_inner;
+            if (!has)
+                continue;
+            const double m = t == 0 ? r->T_outer : r->T_inner;
+            const double p = t == 0 ? pred[i].T_outer : pred[i].T_inner;
+            int x = (int)((m - lo) / (hi - lo) * PLOT_W);
+            int y = (int)((p - lo) / (hi - lo) * PLOT_H);
+            if (x >= PLOT_W) x = PLOT_W - 1;
+            if (y >= PLOT_H) y = PLOT_H - 1;
+            char *cell = &grid[PLOT_H - 1 - y][x];
+            const char mark = t == 0 ? 'o' : 'i';
+            *cell = (*cell == ' ' || *cell == '.' || *cell == mark) ? mark : '*';
+        }
+    }
+    fprintf(out, "\nPredicted against measured torque (N*m): o outer, i inner, * both, . the 1:1 line\n");
+    for (int y = 0; y < PLOT_H; y++) {
+        const double v = hi - (hi - lo) * (y + 0.5) / PLOT_H;
+        if (y == 0 || y == PLOT_H - 1 || y == PLOT_H / 2)
+            fprintf(out, "%9.4g |%s\n", v, grid[y]);
+        else
+            fprintf(out, "          |%s\n", grid[y]);
+    }
+    fprintf(out, "          +");
+    for (int x = 0; x < PLOT_W; x++)
+        fputc(x == 0 || x == PLOT_W - 1 || x == PLOT_W / 2 ? '+' : '-', out);
+    fprintf(out, "\n          %-*.4g%*.4g%*.4g   measured\n", PLOT_W / 2, lo + 0.5 * (hi - lo) / PLOT_W,
+            1, lo + (hi - lo) * (PLOT_W / 2 + 0.5) / PLOT_W, PLOT_W / 2 - 1,
+            lo + (hi - lo) * (PLOT_W - 0.5) / PLOT_W);
+}
+
+/* ---- table -------------------------------------------------------------- */
+
+static void print_pct(FILE *out, bool has, double rel)
+{
+    if (has)
+        fprintf(out, " %+7.1f", 100.0 * rel);
+    else
+        fprintf(out, " %7s", "-");
+}
+
+static void print_T(FILE *out, bool has, double T)
+{
+    if (has)
+        fprintf(out, " %9.1f", T);
+    else
+        fprintf(out, " %9s", "-");
+}
+
+static void table_calibration(FILE *out, const fit_report *f)
+{
+    static const char *const names[3] = {"K", "c", "phi"};
+    static const char *const units[3] = {"cm", "kPa", "deg"};
+    static const double scale[3] = {100.0, 1e-3, 180.0 / M_PI};
+    fprintf(out, "\nCalibration of %s (least squares on the measured torques):\n", f->name);
+    if (f->status != TT_OK) {
+        fprintf(out, "  not possible: %s\n", f->err);
+        return;
+    }
+    for (int k = 0; k < 3; k++) {
+        if (!(f->params & (1u << k)))
+            continue;
+        fprintf(out, "  %-3s = %.4g %s ± %.2g %s   (start %.4g %s)\n", names[k],
+                f->cal.value[k] * scale[k], units[k], f->cal.std_error[k] * scale[k], units[k],
+                f->cal.initial[k] * scale[k], units[k]);
+    }
+    fprintf(out, "  rms torque residual %.4g N*m -> %.4g N*m; MAPE outer %.2f %%, inner %.2f %% after the fit\n",
+            f->cal.rms_before, f->cal.rms_after, f->after.mape_outer, f->after.mape_inner);
+    fprintf(out, "  %zu torques, %zu parameters, %zu iterations, reciprocal condition %.2g\n",
+            f->cal.nresiduals, f->cal.nparams, f->cal.iterations, f->cal.rcond);
+    if (!f->cal.determined)
+        fprintf(out, "  WARNING: the data cannot determine this fit: %s\n", f->cal.warning);
+}
+
+static void write_table(FILE *out, const char *path, const tt_fc_data *d, const tt_scenario *base,
+                        const tt_fc_prediction *pred, const tt_fc_summary *sum,
+                        const fit_report *fits, size_t nfits)
+{
+    fprintf(out, "Field check (extension E6): %s, %zu runs\n%s.\n\n", path, d->nruns, MODEL_NOTE);
+    fprintf(out, "%-10s %-7s %6s %9s %7s %9s %9s %7s %9s %9s %7s\n", "run", "mode", "sigma_o",
+            "V_i|s_i", "Z_0", "T_o meas", "T_o pred", "err %", "T_i meas", "T_i pred", "err %");
+    fprintf(out, "%-10s %-7s %6s %9s %7s %9s %9s %7s %9s %9s %7s\n", "", "", "", "m/s|-", "cm",
+            "N*m", "N*m", "", "N*m", "N*m", "");
+    for (size_t i = 0; i < d->nruns; i++) {
+        const tt_fc_run *r = &d->runs[i];
+        const int mode = (int)run_value(d, i, base, "turn.mode");
+        const double second = mode == TT_MODE_GENERAL ? run_value(d, i, base, "turn.skid_inner")
+                            : mode == TT_MODE_PIVOT ? run_value(d, i, base, "turn.slip_outer")
+                            : run_value(d, i, base, "turn.inner_ground_speed");
+        fprintf(out, "%-10.10s %-7s %6.3f %9.3f %7.2f", r->label, mode_name(mode),
+                run_value(d, i, base, "turn.slip_outer"), second,
+                100.0 * run_value(d, i, base, "turn.sinkage"));
+        const bool ok = pred[i].status == TT_OK || pred[i].status == TT_ERR_ACCURACY;
+        if (!ok) {
+            fprintf(out, "  not computed: %s\n", pred[i].message);
+            continue;
+        }
+        print_T(out, r->has_T_outer, r->T_outer);
+        fprintf(out, " %9.1f", pred[i].T_outer);
+        print_pct(out, r->has_T_outer, pred[i].rel_outer);
+        print_T(out, r->has_T_inner, r->T_inner);
+        fprintf(out, " %9.1f", pred[i].T_inner);
+        print_pct(out, r->has_T_inner, pred[i].rel_inner);
+        fputc('\n', out);
+    }
+    fprintf(out, "\nMean absolute percentage error: outer %.2f %% (%zu runs), inner %.2f %% (%zu runs); "
+                 "rms %.4g N*m\n(%s)\n",
+            sum->mape_outer, sum->n_outer, sum->mape_inner, sum->n_inner, sum->rms, PAPER_NOTE);
+    if (sum->failed)
+        fprintf(out, "%zu runs could not be computed (see above).\n", sum->failed);
+    text_plot(out, d, pred);
+    for (size_t k = 0; k < nfits; k++)
+        table_calibration(out, &fits[k]);
+}
+
+/* ---- csv ---------------------------------------------------------------- */
+
+static void csv_text(FILE *out, const char *s)
+{
+    if (strpbrk(s, ",\"\n")) {
+        fputc('"', out);
+        for (; *s; s++) {
+            if (*s == '"')
+                fputc('"', out);
+            fputc(*s, out);
+        }
+        fputc('"', out);
+    } else {
+        fputs(s, out);
+    }
+}
+
+static void csv_num(FILE *out, bool has, double v)
+{
+    if (has)
+        fprintf(out, ",%.17g", v);
+    else
+        fputs(",", out);
+}
+
+static void write_csv(FILE *out, const tt_fc_data *d, const tt_scenario *base,
+                      const tt_fc_prediction *pred)
+{
+    fputs("run,line,mode,slip_outer,skid_inner,inner_ground_speed,sinkage,"
+          "T_outer_measured,T_outer_predicted,T_outer_error,"
+          "T_inner_measured,T_inner_predicted,T_inner_error,M_outer,M_inner,turning_radius,status\n", out);
+    for (size_t i = 0; i < d->nruns; i++) {
+        const tt_fc_run *r = &d->runs[i];
+        const bool ok = pred[i].status == TT_OK || pred[i].status == TT_ERR_ACCURACY;
+        csv_text(out, r->label);
+        fprintf(out, ",%d,%s", r->line, mode_name((int)run_value(d, i, base, "turn.mode")));
+        csv_num(out, true, run_value(d, i, base, "turn.slip_outer"));
+        csv_num(out, true, run_value(d, i, base, "turn.skid_inner"));
+        csv_num(out, true, run_value(d, i, base, "turn.inner_ground_speed"));
+        csv_num(out, true, run_value(d, i, base, "turn.sinkage"));
+        csv_num(out, r->has_T_outer, r->T_outer);
+        csv_num(out, ok, pred[i].T_outer);
+        csv_num(out, ok && r->has_T_outer, pred[i].rel_outer);
+        csv_num(out, r->has_T_inner, r->T_inner);
+        csv_num(out, ok, pred[i].T_inner);
+        csv_num(out, ok && r->has_T_inner, pred[i].rel_inner);
+        csv_num(out, ok, pred[i].M_outer);
+        csv_num(out, ok, pred[i].M_inner);
+        csv_num(out, ok, pred[i].turning_radius);
+        fputc(',', out);
+        csv_text(out, ok ? "ok" : pred[i].message);
+        fputc('\n', out);
+    }
+}
+
+/* ---- json --------------------------------------------------------------- */
+
+static void json_str(FILE *out, const char *s)
+{
+    fputc('"', out);
+    for (; *s; s++) {
+        const unsigned char ch = (unsigned char)*s;
+        if (ch == '"' || ch == '\\')
+            fprintf(out, "\\%c", ch);
+        else if (ch < 0x20)
+            fprintf(out, "\\u%04x", ch);
+        else
+            fputc(ch, out);
+    }
+    fputc('"', out);
+}
+
+static void json_num(FILE *out, bool has, double v)
+{
+    if (has && isfinite(v))
+        fprintf(out, "%.17g", v);
+    else
+        fputs("null", out);
+}
+
+static void write_json(FILE *out, const char *path, const tt_fc_data *d, const tt_scenario *base,
+                       const tt_fc_prediction *pred, const tt_fc_summary *sum,
+                       const fit_report *fits, size_t nfits)
+{
+    fputs("{\n  \"field_check\": {\n    \"file\": ", out);
+    json_str(out, path);
+    fputs(",\n    \"model\": ", out);
+    json_str(out, MODEL_NOTE);
+    fputs(",\n    \"extension\": \"E6\",\n    \"units\": {\"torque\": \"N*m\", \"sinkage\": \"m\", "
+          "\"inner_ground_speed\": \"m/s\", \"error\": \"fraction\", \"mape\": \"%\"},\n"
+          "    \"runs\": [\n", out);
+    for (size_t i = 0; i < d->nruns; i++) {
+        const tt_fc_run *r = &d->runs[i];
+        const bool ok = pred[i].status == TT_OK || pred[i].status == TT_ERR_ACCURACY;
+        fputs("      {\"run\": ", out);
+        json_str(out, r->label);
+        fprintf(out, ", \"line\": %d, \"mode\": \"%s\", \"slip_outer\": ", r->line,
+                mode_name((int)run_value(d, i, base, "turn.mode")));
+        json_num(out, true, run_value(d, i, base, "turn.slip_outer"));
+        fputs(", \"sinkage\": ", out);
+        json_num(out, true, run_value(d, i, base, "turn.sinkage"));
+        fputs(", \"T_outer_measured\": ", out);
+        json_num(out, r->has_T_outer, r->T_outer);
+        fputs(", \"T_outer_predicted\": ", out);
+        json_num(out, ok, pred[i].T_outer);
+        fputs(", \"T_outer_error\": ", out);
+        json_num(out, ok && r->has_T_outer, pred[i].rel_outer);
+        fputs(", \"T_inner_measured\": ", out);
+        json_num(out, r->has_T_inner, r->T_inner);
+        fputs(", \"T_inner_predicted\": ", out);
+        json_num(out, ok, pred[i].T_inner);
+        fputs(", \"T_inner_error\": ", out);
+        json_num(out, ok && r->has_T_inner, pred[i].rel_inner);
+        fputs(", \"status\": ", out);
+        json_str(out, ok ? "ok" : pred[i].message);
+        fprintf(out, "}%s\n", i + 1 < d->nruns ? "," : "");
+    }
+    fprintf(out, "    ],\n    \"mape_outer\": %.17g,\n    \"mape_inner\": %.17g,\n"
+                 "    \"runs_outer\": %zu,\n    \"runs_inner\": %zu,\n    \"rms\": %.17g,\n"
+                 "    \"failed\": %zu,\n    \"calibrations\": [\n",
+            sum->mape_outer, sum->mape_inner, sum->n_outer, sum->n_inner, sum->rms, sum->failed);
+    static const char *const names[3] = {"K", "c", "phi"};
+    static const char *const units[3] = {"m", "Pa", "rad"};
+    for (size_t k = 0; k < nfits; k++) {
+        const fit_report *f = &fits[k];
+        fputs("      {\"parameters\": ", out);
+        json_str(out, f->name);
+        if (f->status != TT_OK) {
+            fputs(", \"error\": ", out);
+            json_str(out, f->err);
+        } else {
+            fputs(", \"values\": {", out);
+            bool first = true;
+            for (int j = 0; j < 3; j++) {
+                if (!(f->params & (1u << j)))
+                    continue;
+                fprintf(out, "%s\"%s\": {\"value\": %.17g, \"std_error\": ", first ? "" : ", ",
+                        names[j], f->cal.value[j]);
+                json_num(out, true, f->cal.std_error[j]);
+                fprintf(out, ", \"initial\": %.17g, \"unit\": \"%s\"}", f->cal.initial[j], units[j]);
+                first = false;
+            }
+            fprintf(out, "}, \"rms_before\": %.17g, \"rms_after\": %.17g, \"mape_outer_after\": %.17g, "
+                         "\"mape_inner_after\": %.17g, \"rcond\": %.17g, \"determined\": %s, \"warning\": ",
+                    f->cal.rms_before, f->cal.rms_after, f->after.mape_outer, f->after.mape_inner,
+                    f->cal.rcond, f->cal.determined ? "true" : "false");
+            json_str(out, f->cal.warning);
+        }
+        fprintf(out, "}%s\n", k + 1 < nfits ? "," : "");
+    }
+    fputs("    ]\n  }\n}\n", out);
+}
+
+/* ---- driver ------------------------------------------------------------- */
+
+int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const char *format,
+                          FILE *out, FILE *err_stream)
+{
+    const char *fmt = format ? format : "table";
+    if (strcmp(fmt, "table") && strcmp(fmt, "csv") && strcmp(fmt, "json")) {
+        fprintf(err_stream, "trackturn: --format %s: use table, csv or json\n", fmt);
+        return EX_USAGE;
+    }
+    tt_fc_data d;
+    char err[512];
+    tt_status st = tt_fc_load(csv_path, &d, err, sizeof err);
+    if (st != TT_OK) {
+        fprintf(err_stream, "trackturn: %s\n", err);
+        return st == TT_ERR_IO ? EX_NOINPUT : (st == TT_ERR_NO_MEMORY ? EX_SOFTWARE : EX_DATAERR);
+    }
+    tt_fc_prediction *pred = calloc(d.nruns, sizeof *pred);
+    if (!pred) {
+        tt_fc_free(&d);
+        fprintf(err_stream, "trackturn: out of memory\n");
+        return EX_SOFTWARE;
+    }
+    tt_fc_summary sum;
+    tt_fc_predict(&d, base, pred, &sum);
+    int rc = EX_OK;
+    for (size_t i = 0; i < d.nruns; i++)
+        if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY) {
+            fprintf(err_stream, "%s:%s\n", csv_path,
+                    strncmp(pred[i].message, "line ", 5) == 0 ? pred[i].message + 5 : pred[i].message);
+            rc = EX_DATAERR;
+        }
+
+    fit_report fits[3] = {
+        {.params = TT_FC_FIT_K, .name = "K"},
+        {.params = TT_FC_FIT_C, .name = "c"},
+        {.params = TT_FC_FIT_K | TT_FC_FIT_C | TT_FC_FIT_PHI, .name = "K, c, phi"},
+    };
+    const size_t nfits = rc == EX_OK ? 3 : 0;   /* a fit needs every run computable */
+    for (size_t k = 0; k < nfits; k++) {
+        tt_scenario fitted;
+        fits[k].status = tt_fc_calibrate(&d, base, fits[k].params, &fits[k].cal, &fitted,
+                                         fits[k].err, sizeof fits[k].err);
+        if (fits[k].status == TT_OK) {
+            tt_fc_prediction *after = calloc(d.nruns, sizeof *after);
+            if (after) {
+                tt_fc_predict(&d, &fitted, after, &fits[k].after);
+                free(after);
+            }
+        }
+    }
+    if (!strcmp(fmt, "csv"))
+        write_csv(out, &d, base, pred);
+    else if (!strcmp(fmt, "json"))
+        write_json(out, csv_path, &d, base, pred, &sum, fits, nfits);
+    else
+        write_table(out, csv_path, &d, base, pred, &sum, fits, nfits);
+    free(pred);
+    tt_fc_free(&d);
+    return rc;
+}
