@@ -206,6 +206,20 @@ bool app_load(app_state *a, const char *ref)
     return true;
 }
 
+void app_request_load(app_state *a, const char *ref)
+{
+    if (!app_modified(a)) { app_load(a, ref); return; }
+    snprintf(a->pending_load, sizeof a->pending_load, "%s", ref);
+    a->mode = APP_MODE_LOAD_ASK;
+}
+
+static void app_key_load_ask(app_state *a, int ch)
+{
+    a->mode = APP_MODE_NORMAL;
+    if (ch == 'y' || ch == 'Y') app_load(a, a->pending_load);
+    else app_message(a, false, "load cancelled; your changes are still here");
+}
+
 static void app_begin_saveas(app_state *a)
 {
     a->mode = APP_MODE_SAVEAS;
@@ -456,11 +470,9 @@ static void app_key_load(app_state *a, int ch)
     case '\r': case '\n': case KEY_ENTER:
         a->mode = APP_MODE_NORMAL;
         if (a->preset_sel < a->npresets) {
-            if (app_modified(a))   /* loading replaces the edits: say so, they can be re-made or saved */
-                app_message(a, false, "unsaved changes were replaced");
             char path[PATH_MAX];
             snprintf(path, sizeof path, "%s", a->presets[a->preset_sel].path);
-            app_load(a, path);
+            app_request_load(a, path);
         }
         break;
     case 27: case 'q': case KEY_F(3): case KEY_F(10): case CTRL_KEY('c'):
@@ -550,6 +562,7 @@ static void app_handle_key(app_state *a, int ch)
     case APP_MODE_HELP: app_key_help(a, ch); break;
     case APP_MODE_LOAD: app_key_load(a, ch); break;
     case APP_MODE_QUIT_ASK: app_key_quit_ask(a, ch); break;
+    case APP_MODE_LOAD_ASK: app_key_load_ask(a, ch); break;
     case APP_MODE_NORMAL: app_key_normal(a, ch); break;
     }
 }

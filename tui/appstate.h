@@ -28,7 +28,8 @@ typedef enum {
     APP_MODE_SAVEAS,    /* readline line asking for a preset name */
     APP_MODE_HELP,      /* full-screen help */
     APP_MODE_LOAD,      /* preset list */
-    APP_MODE_QUIT_ASK   /* "Unsaved changes. Save before quitting? (y/n/c)" */
+    APP_MODE_QUIT_ASK,  /* "Unsaved changes. Save before quitting? (y/n/c)" */
+    APP_MODE_LOAD_ASK   /* "Unsaved changes will be lost. Load NAME anyway? (y/n)" */
 } app_mode;
 
 #define APP_MAX_PRESETS 128
@@ -75,6 +76,7 @@ typedef struct {
     app_preset_entry presets[APP_MAX_PRESETS];
     size_t npresets, preset_sel, preset_top;
 
+    char pending_load[PATH_MAX]; /* preset waiting for APP_MODE_LOAD_ASK's answer */
     bool quit_after_save;       /* a save started from the quit question */
     bool quit;
 } app_state;
@@ -94,6 +96,8 @@ bool app_set_value(app_state *a, const tt_param *p, double value);
 void app_recompute(app_state *a);
 /* Load a preset by name or path; on error nothing changes. */
 bool app_load(app_state *a, const char *name_or_path);
+/* The same, but asks first when there are unsaved changes. */
+void app_request_load(app_state *a, const char *name_or_path);
 /* Save to the current file, or ask for a name when there is none. */
 void app_save(app_state *a);
 /* Save under a name (user preset dir) or a path. */

@@ -111,7 +111,7 @@ static void cmd_set(app_state *a, char *args)
 static void cmd_load(app_state *a, char *args)
 {
     if (args[0] == '\0') { app_open_load_list(a); return; }
-    app_load(a, args);
+    app_request_load(a, args);
 }
 
 static void cmd_save(app_state *a, char *args)

@@ -215,7 +215,17 @@ void ui_paint_hint(WINDOW *w, const app_state *a)
     const char *matches = cmdline_matches_text();
     if ((a->mode == APP_MODE_COMMAND || a->mode == APP_MODE_EDIT || a->mode == APP_MODE_SAVEAS) && matches[0]) {
         snprintf(t, sizeof t, "Tab: %s", matches);
-        ui_put(w, 0, 0, t, wd, a->caps.utf8);
+        /* the candidates may fill both hint rows; cut the first at a blank */
+        size_t n = textw_prefix_bytes(t, wd);
+        if (t[n]) {
+            size_t sp = n;
+            while (sp > 0 && t[sp] != ' ') sp--;
+            if (sp > 0) n = sp;
+        }
+        char first[1024];
+        snprintf(first, sizeof first, "%.*s", (int)n, t);
+        ui_put(w, 0, 0, first, wd, a->caps.utf8);
+        ui_put(w, 1, 5, t + n + (t[n] == ' '), wd - 5, a->caps.utf8);
         return;
     }
     const tt_param *p = a->mode == APP_MODE_EDIT && a->editing ? a->editing : fields_selected(&a->form);
@@ -243,6 +253,15 @@ void ui_paint_status(WINDOW *w, const app_state *a)
     if (a->mode == APP_MODE_QUIT_ASK) {
         ui_set(w, ui_attr(UI_ATTR_ERROR));
         ui_put(w, 0, 0, "Unsaved changes. Save before quitting? (y/n/c)", wd, a->caps.utf8);
+        ui_set(w, A_NORMAL);
+        return;
+    }
+    if (a->mode == APP_MODE_LOAD_ASK) {
+        char q[PATH_MAX + 80];
+        const char *base = strrchr(a->pending_load, '/');
+        snprintf(q, sizeof q, "Unsaved changes will be lost. Load %s anyway? (y/n)", base ? base + 1 : a->pending_load);
+        ui_set(w, ui_attr(UI_ATTR_ERROR));
+        ui_put(w, 0, 0, q, wd, a->caps.utf8);
         ui_set(w, A_NORMAL);
         return;
     }
