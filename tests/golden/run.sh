@@ -78,5 +78,19 @@ else
     echo "golden: gnuplot not installed, PNG export not exercised"
 fi
 
+# JSON outputs parse (python3's json module is a strict parser).
+if command -v python3 > /dev/null 2>&1; then
+    for j in "$here"/*json*.out; do
+        [ -s "$j" ] || continue
+        if python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$j" 2> "$tmp/err"; then pass
+        else fail "$(basename "$j"): not valid JSON"; head -3 "$tmp/err"; fi
+    done
+fi
+
+# The man page is clean under mandoc -Tlint.
+if command -v mandoc > /dev/null 2>&1; then
+    if mandoc -Tlint docs/trackturn.1 > "$tmp/err" 2>&1; then pass; else fail "mandoc -Tlint docs/trackturn.1"; cat "$tmp/err"; fi
+fi
+
 echo "golden: $passed passed, $failed failed"
 [ $failed = 0 ]
