@@ -44,6 +44,14 @@ static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics
     return st;
 }
 
+static bool is_point_reflection(const tt_track_kinematics *o, const tt_track_kinematics *i,
+                                double offset)
+{
+    /* same slip too: the Kitano-Jyozaki strength depends on it */
+    return offset == 0.0 && i->belt_speed == -o->belt_speed && i->ground_speed == -o->ground_speed &&
+           i->slip == o->slip;
+}
+
 /* Sinkage of one track: given (the paper) or Bekker's (E2/E3). */
 static tt_status track_sinkage(const tt_scenario *s, const tt_track_result *tr, bool inner,
                                double *z)
@@ -138,7 +146,23 @@ tt_status tt_evaluate(const tt_scenario *s, tt_result *r)
     r->centre_speed = k.centre_speed;
 
     tt_status st = integrate_track(s, &k.outer, k.yaw_rate, offset, &r->outer);
-    const tt_status st_inner = integrate_track(s, &k.inner, k.yaw_rate, offset, &r->inner);
+    tt_status st_inner;
+    if (is_point_reflection(&k.outer, &k.inner, offset)) {
+        /* pivot turn: the inner patch is the outer one turned 180 deg about
+         * O, so its integrals are the same with the forces reversed (spec
+         * §7 (d)); the patch integrator gives bit-identical values anyway */
+        st_inner = st;
+        r->inner = r->outer;
+        r->inner.belt_speed = k.inner.belt_speed;
+        r->inner.ground_speed = k.inner.ground_speed;
+        r->inner.slip = k.inner.slip;
+        r->inner.patch.Fx = -r->outer.patch.Fx;
+        r->inner.patch.Fy = -r->outer.patch.Fy;
+        r->inner.Fx = -r->outer.Fx;
+        r->inner.Fy = -r->outer.Fy;
+    } else {
+        st_inner = integrate_track(s, &k.inner, k.yaw_rate, offset, &r->inner);
+    }
     if (st == TT_OK)
         st = st_inner;
     if (st != TT_OK && st != TT_ERR_ACCURACY) {

@@ -30,7 +30,7 @@
 
 #define NCOMP 4            /* Fx, Fy, y*tau_x, x*tau_y */
 #define MAX_BREAKS 24
-#define NEAR 0.1         /* a singular point this close outside the patch (relative) still shapes it */
+#define NEAR 0.25        /* a singular point this close outside the patch (relative) still shapes it */
 #define DEFAULT_MAX_EVALS 4000000u
 
 /* ---- integrand ------------------------------------------------------------ */
@@ -45,7 +45,9 @@ typedef struct {
     double y_edge;                /* leading edge (L/2 when U > 0) */
 } canon;
 
-static void integrand(const canon *c, double x, double y, double f[NCOMP])
+/* The integrand at (x, y) for a prepared line y = const (see shear.h). */
+static void integrand_on_line(const canon *c, const tt_shear_line *line, double x, double y,
+                              double f[NCOMP])
 {
     const double wx = c->v + c->omega * x;          /* omega*X: ground speed of the belt line */
     const double yr = y - c->s0;
@@ -57,8 +59,8 @@ static void integrand(const canon *c, double x, double y, double f[NCOMP])
         return;
     }
     double mob = 1.0;                               /* rigid-plastic, or locked track */
-    if (c->gradual && !c->locked) {
-        const double j = tt_shear_displacement(c->U, c->omega, wx, yr, c->y_edge - c->s0);
+    if (line) {
+        const double j = tt_shear_line_displacement(line, wx);
         mob = -expm1(-j / c->K);                    /* (5)/(11): 1 - e^(-j/K) */
     }
     const double inv = 1.0 / sqrt(vs2);
@@ -68,6 +70,21 @@ static void integrand(const canon *c, double x, double y, double f[NCOMP])
     f[1] = ty;
     f[2] = y * tx;
     f[3] = x * ty;
+}
+
+/* NULL when the shear is fully mobilised everywhere (no displacement needed). */
+static const tt_shear_line *prepare_line(const canon *c, double y, tt_shear_line *line)
+{
+    if (!c->gradual || c->locked)
+        return NULL;
+    tt_shear_line_init(line, c->U, c->omega, y - c->s0, c->y_edge - c->s0);
+    return line;
+}
+
+static void integrand(const canon *c, double x, double y, double f[NCOMP])
+{
+    tt_shear_line line;
+    integrand_on_line(c, prepare_line(c, y, &line), x, y, f);
 }
 
 static void canonicalise(const tt_patch_input *in, canon *c, double *flip)
@@ -158,26 +175,61 @@ static void genz_malik(integrator *it, region *r)
     double f0[NCOMP], a[NCOMP], b[NCOMP], s2[2][NCOMP], s3[2][NCOMP];
     double s4[NCOMP] = {0}, s5[NCOMP] = {0};
 
-    mapped(it, m, cx, cy, f0);
-    for (int ax = 0; ax < 2; ax++) {
-        const double dxl2 = ax == 0 ? hx * l2 : 0, dyl2 = ax == 1 ? hy * l2 : 0;
-        const double dxl4 = ax == 0 ? hx * l4 : 0, dyl4 = ax == 1 ? hy * l4 : 0;
-        mapped(it, m, cx + dxl2, cy + dyl2, a);
-        mapped(it, m, cx - dxl2, cy - dyl2, b);
-        for (int k = 0; k < NCOMP; k++) s2[ax][k] = a[k] + b[k];
-        mapped(it, m, cx + dxl4, cy + dyl4, a);
-        mapped(it, m, cx - dxl4, cy - dyl4, b);
-        for (int k = 0; k < NCOMP; k++) s3[ax][k] = a[k] + b[k];
-    }
-    for (int sx = -1; sx <= 1; sx += 2)
-        for (int sy = -1; sy <= 1; sy += 2) {
-            mapped(it, m, cx + sx * hx * l4, cy + sy * hy * l4, a);
-            mapped(it, m, cx + sx * hx * l5, cy + sy * hy * l5, b);
-            for (int k = 0; k < NCOMP; k++) {
-                s4[k] += a[k];
-                s5[k] += b[k];
-            }
+    if (m->duffy) {
+        mapped(it, m, cx, cy, f0);
+        for (int ax = 0; ax < 2; ax++) {
+            const double dxl2 = ax == 0 ? hx * l2 : 0, dyl2 = ax == 1 ? hy * l2 : 0;
+            const double dxl4 = ax == 0 ? hx * l4 : 0, dyl4 = ax == 1 ? hy * l4 : 0;
+            mapped(it, m, cx + dxl2, cy + dyl2, a);
+            mapped(it, m, cx - dxl2, cy - dyl2, b);
+            for (int k = 0; k < NCOMP; k++) s2[ax][k] = a[k] + b[k];
+            mapped(it, m, cx + dxl4, cy + dyl4, a);
+            mapped(it, m, cx - dxl4, cy - dyl4, b);
+            for (int k = 0; k < NCOMP; k++) s3[ax][k] = a[k] + b[k];
         }
+        for (int sx = -1; sx <= 1; sx += 2)
+            for (int sy = -1; sy <= 1; sy += 2) {
+                mapped(it, m, cx + sx * hx * l4, cy + sy * hy * l4, a);
+                mapped(it, m, cx + sx * hx * l5, cy + sy * hy * l5, b);
+                for (int k = 0; k < NCOMP; k++) {
+                    s4[k] += a[k];
+                    s5[k] += b[k];
+                }
+            }
+    } else {
+        /* A plain box: its 17 points lie on 7 lines y = const; prepare
+         * each line's shear geometry once (same values as point by point). */
+        const canon *c = it->c;
+        tt_shear_line ln[7];
+        const double ys[7] = {cy, cy + hy * l2, cy - hy * l2, cy + hy * l4, cy - hy * l4,
+                              cy + hy * l5, cy - hy * l5};
+        const tt_shear_line *L[7];
+        for (int q = 0; q < 7; q++)
+            L[q] = prepare_line(c, ys[q], &ln[q]);
+        integrand_on_line(c, L[0], cx, cy, f0);
+        integrand_on_line(c, L[0], cx + hx * l2, cy, a);
+        integrand_on_line(c, L[0], cx - hx * l2, cy, b);
+        for (int k = 0; k < NCOMP; k++) s2[0][k] = a[k] + b[k];
+        integrand_on_line(c, L[0], cx + hx * l4, cy, a);
+        integrand_on_line(c, L[0], cx - hx * l4, cy, b);
+        for (int k = 0; k < NCOMP; k++) s3[0][k] = a[k] + b[k];
+        integrand_on_line(c, L[1], cx, ys[1], a);
+        integrand_on_line(c, L[2], cx, ys[2], b);
+        for (int k = 0; k < NCOMP; k++) s2[1][k] = a[k] + b[k];
+        integrand_on_line(c, L[3], cx, ys[3], a);
+        integrand_on_line(c, L[4], cx, ys[4], b);
+        for (int k = 0; k < NCOMP; k++) s3[1][k] = a[k] + b[k];
+        for (int sx = -1; sx <= 1; sx += 2)
+            for (int sy = -1; sy <= 1; sy += 2) {
+                const int q4 = sy > 0 ? 3 : 4, q5 = sy > 0 ? 5 : 6;
+                integrand_on_line(c, L[q4], cx + sx * hx * l4, ys[q4], a);
+                integrand_on_line(c, L[q5], cx + sx * hx * l5, ys[q5], b);
+                for (int k = 0; k < NCOMP; k++) {
+                    s4[k] += a[k];
+                    s5[k] += b[k];
+                }
+            }
+    }
     it->evals += 17;
 
     const double vol = 4.0 * hx * hy;
@@ -389,7 +441,16 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         if (vmax > 0.0) {
             double w = c.K * c.U / vmax;
             for (int k = 0; k < 12 && w < c.L; k++, w *= 3.0)
-                add_break(&by, c.y_edge - w, 0.02 * w, false);
+            {
+                /* a grading line close to a singular point would make the
+                 * star cell around it thin and its neighbour nearly singular */
+                const double yb = c.y_edge - w;
+                bool near_singular = false;
+                for (int q = 0; q < nsing; q++)
+                    near_singular = near_singular || fabs(yb - sing[q].y) < 0.75 * c.b;
+                if (!near_singular)
+                    add_break(&by, yb, 0.02 * w, false);
+            }
         }
     }
     /* Two singular points never share a cell: cut between them. */

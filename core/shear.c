@@ -30,22 +30,36 @@ bool tt_shear_is_gradual(int shear_law)
     return shear_law == TT_LAW_JANOSI_HANAMOTO || shear_law == TT_LAW_WONG_MU;
 }
 
-double tt_shear_displacement(double belt_speed, double omega, double wx,
-                             double yr, double yr_edge)
+void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
+                        double yr, double yr_edge)
 {
-    /* (6)-(7): in contact for t = (y_e - y)/U, the hull turned theta = omega t.
-     *   j_x = X (cos theta - 1) - y sin theta
+    /* (6)-(7): in contact for t = (y_e - y)/U, the hull turned theta = omega t. */
+    const double t = (yr_edge - yr) / belt_speed;
+    const double h = 0.5 * omega * t;
+    sincos(h, &line->S, &line->C);
+    line->sinc = (fabs(h) < 1e-4) ? 1.0 - h * h / 6.0 : line->S / h;
+    line->t = t;
+    line->yr = yr;
+    line->belt_speed = belt_speed;
+}
+
+double tt_shear_line_displacement(const tt_shear_line *l, double wx)
+{
+    /*   j_x = X (cos theta - 1) - y sin theta
      *   j_y = X sin theta + y cos theta - y_e
      * With X = wx/omega, h = theta/2, S = sin h, C = cos h, sinc h = S/h:
      *   X (cos theta - 1) = -2 wx t S^2/theta = -wx t S sinc(h)
      *   X sin theta       = wx t sinc(h) C
      *   y cos theta - y_e = -U t - 2 y S^2          (y - y_e = -U t)      */
-    const double t = (yr_edge - yr) / belt_speed;
-    const double h = 0.5 * omega * t;
-    double S, C;
-    sincos(h, &S, &C);
-    const double sinc = (fabs(h) < 1e-4) ? 1.0 - h * h / 6.0 : S / h;
-    const double jx = -wx * t * S * sinc - 2.0 * yr * S * C;
-    const double jy = t * (wx * sinc * C - belt_speed) - 2.0 * yr * S * S;
+    const double jx = -wx * l->t * l->S * l->sinc - 2.0 * l->yr * l->S * l->C;
+    const double jy = l->t * (wx * l->sinc * l->C - l->belt_speed) - 2.0 * l->yr * l->S * l->S;
     return sqrt(jx * jx + jy * jy);    /* (8) */
+}
+
+double tt_shear_displacement(double belt_speed, double omega, double wx,
+                             double yr, double yr_edge)
+{
+    tt_shear_line line;
+    tt_shear_line_init(&line, belt_speed, omega, yr, yr_edge);
+    return tt_shear_line_displacement(&line, wx);
 }

@@ -32,4 +32,16 @@ bool tt_shear_is_gradual(int shear_law);
 double tt_shear_displacement(double belt_speed, double omega, double wx,
                              double yr, double yr_edge);
 
+/* The same in two steps: everything that depends only on the element's
+ * longitudinal position (contact time, hull rotation), then the lateral
+ * part. Cubature rules put many points on one line y = const, so the
+ * patch integrator prepares each line once. */
+typedef struct {
+    double t, S, C, sinc, yr, belt_speed;
+} tt_shear_line;
+
+void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
+                        double yr, double yr_edge);
+double tt_shear_line_displacement(const tt_shear_line *line, double wx);
+
 #endif
