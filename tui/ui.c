@@ -195,8 +195,9 @@ void ui_paint_title(WINDOW *w, const app_state *a)
     char t[512];
     const tt_param *dir = tt_param_find("turn.direction");
     int d = dir ? (int)tt_param_get(&a->cur, dir) : 0;
-    snprintf(t, sizeof t, " trackturn %s — preset: %s%s — %s turn%s%s", TT_VERSION, a->preset_name,
-             app_modified(a) ? " [modified]" : "", mode_word(a),
+    bool straight = a->cur.turn.mode == TT_MODE_STRAIGHT;
+    snprintf(t, sizeof t, " trackturn %s — preset: %s%s — %s%s%s%s", TT_VERSION, a->preset_name,
+             app_modified(a) ? " [modified]" : "", mode_word(a), straight ? " running" : " turn",
              dir && a->cur.turn.mode != TT_MODE_STRAIGHT ? ", " : "",
              dir && a->cur.turn.mode != TT_MODE_STRAIGHT ? dir->choices[d] : "");
     ui_put(w, 0, 0, t, wd, a->caps.utf8);
