@@ -1,0 +1,298 @@
+/* test_fieldcheck.c — extension E6: CSV parsing and its errors, MAPE
+ * against exactly known perturbations, calibration recovering a known K
+ * from model-made data, the warning when c and phi cannot be told apart,
+ * and the batch report's exit codes. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sysexits.h>
+#include <cmocka.h>
+
+#include "fieldcheck.h"
+#include "fieldcheck_report.h"
+
+#ifndef TT_SOURCE_DIR
+#define TT_SOURCE_DIR "."
+#endif
+#define EXAMPLE TT_SOURCE_DIR "/tests/data/field-example.csv"
+
+static tt_status parse(const char *text, tt_fc_data *d, char *err, size_t len)
+{
+    return tt_fc_parse(text, strlen(text), d, err, len);
+}
+
+static void test_example_file(void **state)
+{
+    (void)state;
+    tt_fc_data d;
+    char err[512];
+    assert_int_equal(tt_fc_load(EXAMPLE, &d, err, sizeof err), TT_OK);
+    assert_int_equal(d.nruns, 10);
+    assert_string_equal(d.runs[0].label, "R01");
+    assert_true(d.runs[0].has_T_outer && d.runs[0].has_T_inner);
+    assert_true(d.runs[0].T_outer == 572.5);
+    tt_scenario base, s;
+    tt_scenario_default(&base);
+    assert_int_equal(tt_fc_run_scenario(&d, 0, &base, &s, err, sizeof err), TT_OK);
+    assert_true(fabs(s.turn.sinkage - 0.06) < 1e-15);        /* "6 cm" */
+    assert_true(s.turn.slip_outer == 0.25);
+    assert_true(s.turn.inner_ground_speed == 0.03);
+    assert_int_equal(s.turn.mode, TT_MODE_BRAKE);
+    assert_int_equal(tt_fc_run_scenario(&d, 6, &base, &s, err, sizeof err), TT_OK);
+    assert_int_equal(s.turn.mode, TT_MODE_PIVOT);
+    assert_true(s.turn.inner_ground_speed == base.turn.inner_ground_speed); /* empty cell: base */
+    tt_fc_free(&d);
+}
+
+static void expect_error(const char *text, tt_status want, const char *needle)
+{
+    tt_fc_data d;
+    char err[512] = "";
+    tt_status st = parse(text, &d, err, sizeof err);
+    if (st != want || !strstr(err, needle))
+        fprintf(stderr, "    got %d '%s', wanted %d '%s'\n", st, err, want, needle);
+    assert_int_equal(st, want);
+    assert_non_null(strstr(err, needle));
+    assert_int_equal(d.nruns, 0);
+    assert_null(d.runs);
+}
+
+static void test_parse_errors(void **state)
+{
+    (void)state;
+    expect_error("", TT_ERR_FORMAT, "no header");
+    expect_error("# only a comment\n", TT_ERR_FORMAT, "no header");
+    expect_error("mode,slip_outer,sinkage,T_outer\n", TT_ERR_FORMAT, "no runs");
+    expect_error("mode,slip_outr,sinkage,T_outer\nbrake,0.3,0.08,500\n", TT_ERR_UNKNOWN_KEY,
+                 "line 1: unknown column 'slip_outr'");
+    expect_error("mode,sinkage,T_outer\nbrake,0.08,500\n", TT_ERR_FORMAT, "line 1: the header has no column slip_outer");
+    expect_error("mode,slip_outer,sinkage\nbrake,0.3,0.08\n", TT_ERR_FORMAT, "no column T_outer or T_inner");
+    expect_error("mode,slip_outer,sinkage,T_outer,T_outer\n", TT_ERR_FORMAT, "appears twice");
+    expect_error("mode,slip_outer,sinkage,T_outer\n\nbrake,0.3,8 furlong,500\n", TT_ERR_UNIT, "line 3:");
+    expect_error("mode,slip_outer,sinkage,T_outer\nbrake,1.3,0.08,500\n", TT_ERR_RANGE,
+                 "line 2: turn.slip_outer = 1.3");
+    expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08\n", TT_ERR_FORMAT,
+                 "line 2: 3 fields where the header has 4");
+    expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,abc\n", TT_ERR_PARSE, "line 2: T_outer");
+    expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,0\n", TT_ERR_RANGE, "must not be 0");
+    expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,\n", TT_ERR_FORMAT, "no measured torque");
+    expect_error("mode,slip_outer,sinkage,T_outer\n,0.3,0.08,500\n", TT_ERR_FORMAT, "mode is empty");
+    expect_error("mode,slip_outer,sinkage,T_outer\nsideways,0.3,0.08,500\n", TT_ERR_PARSE, "line 2:");
+}
+
+static void test_parse_tolerant(void **state)
+{
+    (void)state;
+    /* BOM, CRLF, comments, blanks, quotes, units, case-insensitive names,
+     * a full key column, torque units and a negative (braking) torque */
+    const char *text = "\xEF\xBB\xBF# measured 2026\r\n"
+                       "Run,MODE,slip_outer,skid_inner,sprocket_speed_inner,sinkage,soil.cohesion,T_outer,T_inner\r\n"
+                       "\r\n"
+                       "\"a, b\",general,0.2,0.1,30 rpm,8 cm,5 kPa,1.2 kN*m,-900\r\n";
+    tt_fc_data d;
+    char err[512] = "";
+    assert_int_equal(parse(text, &d, err, sizeof err), TT_OK);
+    assert_int_equal(d.nruns, 1);
+    assert_string_equal(d.runs[0].label, "a, b");
+    assert_int_equal(d.runs[0].line, 4);
+    assert_true(d.runs[0].T_outer == 1200.0);
+    assert_true(d.runs[0].T_inner == 900.0);
+    tt_scenario base, s;
+    tt_scenario_default(&base);
+    assert_int_equal(tt_fc_run_scenario(&d, 0, &base, &s, err, sizeof err), TT_OK);
+    assert_int_equal(s.turn.mode, TT_MODE_GENERAL);
+    assert_true(fabs(s.turn.sprocket_speed_inner - M_PI) < 1e-12);    /* 30 rpm */
+    assert_true(s.soil.cohesion == 5000.0);
+    assert_true(s.model.kinematics == TT_KIN_IMPOSED);
+    tt_fc_free(&d);
+}
+
+/* Model-made measurements: T_meas = factor * T_model, so the percentage
+ * error of every run is exactly 1/factor - 1. */
+static char *synthetic_csv(const tt_scenario *truth, double factor_o, double factor_i)
+{
+    static const double slips[6] = {0.2, 0.3, 0.4, 0.5, 0.35, 0.45};
+    static const double sink[6] = {0.05, 0.06, 0.08, 0.10, 0.07, 0.09};
+    static const int modes[6] = {TT_MODE_BRAKE, TT_MODE_BRAKE, TT_MODE_BRAKE, TT_MODE_BRAKE,
+                                 TT_MODE_PIVOT, TT_MODE_PIVOT};
+    size_t cap = 4096, n = 0;
+    char *buf = malloc(cap);
+    assert_non_null(buf);
+    n += (size_t)snprintf(buf + n, cap - n, "run,mode,slip_outer,sinkage,T_outer,T_inner\n");
+    for (int k = 0; k < 6; k++) {
+        tt_scenario s = *truth;
+        s.turn.mode = modes[k];
+        s.turn.slip_outer = slips[k];
+        s.turn.sinkage = sink[k];
+        s.model.tolerance = 1e-10;
+        tt_result r;
+        assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+        n += (size_t)snprintf(buf + n, cap - n, "S%d,%s,%.17g,%.17g,%.17g,%.17g\n", k,
+                              modes[k] == TT_MODE_BRAKE ? "brake" : "pivot", slips[k], sink[k],
+                              factor_o * fabs(r.outer.T), factor_i * fabs(r.inner.T));
+    }
+    return buf;
+}
+
+static void test_mape_exact(void **state)
+{
+    (void)state;
+    tt_scenario base;
+    tt_scenario_default(&base);
+    char *csv = synthetic_csv(&base, 1.1, 0.8);
+    tt_fc_data d;
+    char err[256];
+    assert_int_equal(parse(csv, &d, err, sizeof err), TT_OK);
+    tt_fc_prediction pred[6];
+    tt_fc_summary sum;
+    tt_fc_predict(&d, &base, pred, &sum);
+    assert_int_equal(sum.failed, 0);
+    assert_int_equal(sum.n_outer, 6);
+    /* |1/1.1 - 1| = 9.0909 %, |1/0.8 - 1| = 25 % (to the integrals' 1e-6) */
+    printf("    MAPE outer %.6f %% (exact 9.090909), inner %.6f %% (exact 25)\n", sum.mape_outer,
+           sum.mape_inner);
+    assert_true(fabs(sum.mape_outer - 100.0 / 11.0) < 1e-3);
+    assert_true(fabs(sum.mape_inner - 25.0) < 1e-3);
+    for (int k = 0; k < 6; k++)
+        assert_true(fabs(pred[k].rel_outer - (1.0 / 1.1 - 1.0)) < 1e-5);
+    tt_fc_free(&d);
+    free(csv);
+}
+
+/* Exact data made with K = 1.2 cm and c = 3 kPa: fitting from the defaults
+ * (2.5 cm, 4.14 kPa) recovers them, with small standard errors. */
+static void test_calibration_recovers_truth(void **state)
+{
+    (void)state;
+    tt_scenario truth, base;
+    tt_scenario_default(&truth);
+    tt_scenario_default(&base);
+    truth.soil.shear_modulus = 0.012;
+    char *csv = synthetic_csv(&truth, 1.0, 1.0);
+    tt_fc_data d;
+    char err[256];
+    assert_int_equal(parse(csv, &d, err, sizeof err), TT_OK);
+    tt_fc_calibration cal;
+    tt_scenario fitted;
+    assert_int_equal(tt_fc_calibrate(&d, &base, TT_FC_FIT_K, &cal, &fitted, err, sizeof err), TT_OK);
+    printf("    K fit: %.8g m (truth 0.012), rms %.3g -> %.3g N*m, %zu iterations, rcond %.2g\n",
+           cal.value[0], cal.rms_before, cal.rms_after, cal.iterations, cal.rcond);
+    assert_true(fabs(cal.value[0] - 0.012) < 1e-4 * 0.012);
+    assert_true(fitted.soil.shear_modulus == cal.value[0]);
+    assert_true(cal.rms_after < 1e-3 * cal.rms_before);
+    assert_true(cal.determined);
+    assert_string_equal(cal.warning, "");
+
+    truth.soil.cohesion = 3000.0;
+    free(csv);
+    tt_fc_free(&d);
+    csv = synthetic_csv(&truth, 1.0, 1.0);
+    assert_int_equal(parse(csv, &d, err, sizeof err), TT_OK);
+    assert_int_equal(tt_fc_calibrate(&d, &base, TT_FC_FIT_K | TT_FC_FIT_C, &cal, NULL, err, sizeof err),
+                     TT_OK);
+    printf("    K, c fit: K %.8g m (0.012), c %.8g Pa (3000)\n", cal.value[0], cal.value[1]);
+    assert_true(fabs(cal.value[0] - 0.012) < 1e-3 * 0.012);
+    assert_true(fabs(cal.value[1] - 3000.0) < 1e-4 * 3000.0);
+    free(csv);
+    tt_fc_free(&d);
+}
+
+/* All runs at one load: c and phi enter almost only through c + p tan(phi),
+ * so fitting both must come with the warning. */
+static void test_calibration_warns_when_undetermined(void **state)
+{
+    (void)state;
+    tt_fc_data d;
+    char err[512];
+    assert_int_equal(tt_fc_load(EXAMPLE, &d, err, sizeof err), TT_OK);
+    tt_scenario base;
+    tt_scenario_default(&base);
+    tt_fc_calibration cal;
+    assert_int_equal(tt_fc_calibrate(&d, &base, TT_FC_FIT_K | TT_FC_FIT_C | TT_FC_FIT_PHI, &cal,
+                                     NULL, err, sizeof err), TT_OK);
+    printf("    c-phi correlation %.4f, rcond %.2g\n    warning: %s\n", cal.correlation_c_phi,
+           cal.rcond, cal.warning);
+    assert_false(cal.determined);
+    assert_true(fabs(cal.correlation_c_phi) > 0.98);
+    assert_non_null(strstr(cal.warning, "c and phi are almost interchangeable"));
+    /* the noisy example cannot pin K down either: its torques change by ~1 %
+     * over the plausible K range */
+    assert_int_equal(tt_fc_calibrate(&d, &base, TT_FC_FIT_K | TT_FC_FIT_C, &cal, NULL, err, sizeof err),
+                     TT_OK);
+    assert_false(cal.determined);
+    assert_non_null(strstr(cal.warning, "K is not determined"));
+    /* but c alone comes back near the 3.5 kPa the example was made with */
+    assert_int_equal(tt_fc_calibrate(&d, &base, TT_FC_FIT_C, &cal, NULL, err, sizeof err), TT_OK);
+    assert_true(cal.determined);
+    assert_true(fabs(cal.value[1] - 3500.0) < 3.0 * cal.std_error[1] + 100.0);
+    tt_fc_free(&d);
+
+    /* one torque, two parameters: refused */
+    assert_int_equal(parse("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,500\n", &d, err, sizeof err),
+                     TT_OK);
+    assert_int_equal(tt_fc_calibrate(&d, &base, TT_FC_FIT_K | TT_FC_FIT_C, &cal, NULL, err, sizeof err),
+                     TT_ERR_INVALID);
+    assert_non_null(strstr(err, "cannot determine"));
+    tt_fc_free(&d);
+}
+
+static int report(const char *path, const char *format, char *out, size_t outlen, char *errs,
+                  size_t errlen)
+{
+    FILE *o = fmemopen(out, outlen, "w"), *e = fmemopen(errs, errlen, "w");
+    assert_non_null(o);
+    assert_non_null(e);
+    tt_scenario base;
+    tt_scenario_default(&base);
+    int rc = fieldcheck_report_run(path, &base, format, o, e);
+    fclose(o);
+    fclose(e);
+    return rc;
+}
+
+static void test_report_exit_codes(void **state)
+{
+    (void)state;
+    static char out[65536], errs[4096];
+    assert_int_equal(report(EXAMPLE, "table", out, sizeof out, errs, sizeof errs), EX_OK);
+    assert_non_null(strstr(out, "Mean absolute percentage error: outer"));
+    assert_non_null(strstr(out, "1:1 line"));
+    assert_non_null(strstr(out, "WARNING: the data cannot determine"));
+    assert_int_equal(report(EXAMPLE, "json", out, sizeof out, errs, sizeof errs), EX_OK);
+    assert_non_null(strstr(out, "\"mape_inner\""));
+    assert_int_equal(report(EXAMPLE, "csv", out, sizeof out, errs, sizeof errs), EX_OK);
+    assert_true(strncmp(out, "run,line,mode,", 14) == 0);
+    assert_int_equal(report("/nonexistent/runs.csv", "table", out, sizeof out, errs, sizeof errs),
+                     EX_NOINPUT);
+    assert_non_null(strstr(errs, "/nonexistent/runs.csv"));
+    assert_int_equal(report(EXAMPLE, "xml", out, sizeof out, errs, sizeof errs), EX_USAGE);
+
+    char path[] = "/tmp/tt-fc-XXXXXX";
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    FILE *f = fdopen(fd, "w");
+    fputs("mode,slip_outer,sinkage,T_outer\nbrake,0.3,8 cm,500\nbrake,0.3,8 km,500\n", f);
+    fclose(f);
+    assert_int_equal(report(path, "table", out, sizeof out, errs, sizeof errs), EX_DATAERR);
+    assert_non_null(strstr(errs, ":3: turn.sinkage"));
+    remove(path);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_example_file),
+        cmocka_unit_test(test_parse_errors),
+        cmocka_unit_test(test_parse_tolerant),
+        cmocka_unit_test(test_mape_exact),
+        cmocka_unit_test(test_calibration_recovers_truth),
+        cmocka_unit_test(test_calibration_warns_when_undetermined),
+        cmocka_unit_test(test_report_exit_codes),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
