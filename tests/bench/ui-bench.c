@@ -39,7 +39,7 @@ static bool select_field(scr_session *s, const char *key)
     char want[96];
     snprintf(want, sizeof want, "%s ", key);
     for (int i = 0; i < 80 && !scr_has_text(s, want); i++) {
-        scr_send(s, KEY_S_DOWN);
+        scr_cursor(s, SCR_KEY_DOWN);
         scr_wait_quiet(s, 40, SCR_TIMEOUT_MS);
     }
     return scr_has_text(s, want);

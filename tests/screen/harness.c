@@ -224,6 +224,13 @@ void scr_send(scr_session *s, const char *bytes)
     }
 }
 
+void scr_cursor(scr_session *s, scr_cursor_key k)
+{
+    static const VTermKey map[] = { VTERM_KEY_UP, VTERM_KEY_DOWN, VTERM_KEY_LEFT, VTERM_KEY_RIGHT };
+    /* vterm writes the sequence through vterm_out, i.e. to the program */
+    vterm_keyboard_key(s->vt, map[k], VTERM_MOD_NONE);
+}
+
 /* Returns true if any output arrived. */
 static bool pump_once(scr_session *s, int ms)
 {

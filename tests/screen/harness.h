@@ -36,11 +36,12 @@ const char *scr_home(const scr_session *s);
 
 /* Send raw bytes to the program (keys as the terminal would send them). */
 void scr_send(scr_session *s, const char *bytes);
-/* Convenience key sequences (xterm). */
-#define KEY_S_UP     "\033[A"
-#define KEY_S_DOWN   "\033[B"
-#define KEY_S_RIGHT  "\033[C"
-#define KEY_S_LEFT   "\033[D"
+/* Cursor keys as the terminal sends them in its current mode (normal
+ * "ESC [ B" or, after the program's keypad_xmit, application "ESC O B"):
+ * libvterm encodes them from the mode the program selected. */
+typedef enum { SCR_KEY_UP, SCR_KEY_DOWN, SCR_KEY_LEFT, SCR_KEY_RIGHT } scr_cursor_key;
+void scr_cursor(scr_session *s, scr_cursor_key k);
+/* Key sequences that do not depend on the mode (xterm). */
 #define KEY_S_ESC    "\033"
 #define KEY_S_ENTER  "\r"
 #define KEY_S_TAB    "\t"

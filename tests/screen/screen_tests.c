@@ -77,16 +77,17 @@ static bool goto_field(scr_session *s, const char *key)
 {
     char want[96];
     snprintf(want, sizeof want, "%s ", key);
-    for (int i = 0; i < 80; i++) {
+    double give_up = scr_now_ms() + 3 * SCR_TIMEOUT_MS;
+    for (int i = 0; i < 80 && scr_now_ms() < give_up; i++) {
         const tt_param *p = selected_param(s);
         if (p && strcmp(p->key, key) == 0)
             return true;
-        scr_send(s, KEY_S_DOWN);
+        scr_cursor(s, SCR_KEY_DOWN);
         if (p) {
             char old[96];
             snprintf(old, sizeof old, "%s ", p->key);
             /* wait for the hint to move on (or for ours to show) */
-            double end = scr_now_ms() + SCR_TIMEOUT_MS;
+            double end = scr_now_ms() + 2000;
             while (scr_now_ms() < end && scr_has_text(s, old) && !scr_has_text(s, want))
                 scr_pump(s, 30);
         } else {
