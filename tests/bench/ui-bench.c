@@ -8,8 +8,9 @@
  * the new value is on the screen. It reports two figures per size:
  *   app:  the program's own key_ms lines (TRACKTURN_TIMING file): from
  *         reading the key to the end of doupdate();
- *   seen: from writing the key to the pty until the screen shows the new
- *         value (adds pty and terminal-emulator latency).
+ *   seen: from writing the key to the pty until the last byte of the
+ *         redraw arrived (output then quiet for 30 ms; adds the pty and
+ *         the idle-time refinement of the plot to full resolution).
  * Target: app median and max <= 16 ms. Exit 0 always unless it cannot run
  * (a bench reports, it does not fail the build). */
 #include <math.h>
@@ -97,17 +98,18 @@ static int bench_size(const char *binary, int rows, int cols, int keys)
     for (int k = 0; k < keys; k++) {
         bool up = k % 2 == 0;
         tt_param_set(&sc, p, up ? v0 + p->step : v0);
-        char want[48], label_want[64];
-        tt_param_format_number(p, tt_param_get(&sc, p), want, sizeof want);
-        /* the value right-aligned before its (empty) unit column: " 0.46 " */
-        snprintf(label_want, sizeof label_want, " %s ", want);
         double t0 = scr_now_ms();
         scr_send(s, up ? "+" : "-");
-        /* wait until the selected row shows it, then until output settles */
-        if (scr_wait_text(s, label_want, SCR_TIMEOUT_MS))
-            seen[nseen++] = scr_now_ms() - t0;
-        scr_wait_quiet(s, 20, SCR_TIMEOUT_MS);
+        /* the redraw is over when the output pauses for 30 ms */
+        double last = scr_wait_redraw(s, 30, SCR_TIMEOUT_MS);
+        if (last >= 0)
+            seen[nseen++] = last - t0;
     }
+    /* the last value must be on screen: the keys really changed it */
+    char want[48];
+    tt_param_format_number(p, tt_param_get(&sc, p), want, sizeof want);
+    if (!scr_wait_text(s, want, SCR_TIMEOUT_MS))
+        fprintf(stderr, "ui-bench: %s never showed %s\n", p->key, want);
     scr_send(s, "q");
     if (scr_wait_text(s, "(y/n/c)", 3000))
         scr_send(s, "n");

@@ -385,6 +385,17 @@ void scr_wait_quiet(scr_session *s, int quiet_ms, int timeout_ms)
             return;
 }
 
+double scr_wait_redraw(scr_session *s, int quiet_ms, int timeout_ms)
+{
+    double end = scr_now_ms() + timeout_ms, last = -1;
+    while (last < 0 && scr_now_ms() < end && s->fd >= 0)
+        if (pump_once(s, 20))
+            last = scr_now_ms();
+    while (last >= 0 && scr_now_ms() < end && s->fd >= 0 && pump_once(s, quiet_ms))
+        last = scr_now_ms();
+    return last;
+}
+
 void scr_resize(scr_session *s, int rows, int cols)
 {
     struct winsize ws = { .ws_row = (unsigned short)rows, .ws_col = (unsigned short)cols };

@@ -60,6 +60,10 @@ bool scr_wait_text(scr_session *s, const char *text, int timeout_ms);
 bool scr_wait_gone(scr_session *s, const char *text, int timeout_ms);
 /* Wait until the output has been quiet for quiet_ms (a redraw finished). */
 void scr_wait_quiet(scr_session *s, int quiet_ms, int timeout_ms);
+/* Wait for output to start and then to pause for quiet_ms; returns the
+ * time (scr_now_ms) of the last byte received, or -1 if nothing came
+ * within timeout_ms. Used to time a redraw from the outside. */
+double scr_wait_redraw(scr_session *s, int quiet_ms, int timeout_ms);
 /* Whether the current screen contains text. */
 bool scr_has_text(scr_session *s, const char *text);
 
