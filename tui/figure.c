@@ -212,7 +212,7 @@ static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, size_t 
     char zb[32];
     fmt_depth(zb, sizeof zb, z0);
     if (kind == FIGURE_TORQUE) {
-        snprintf(f->title, sizeof f->title, "Sprocket torque vs slip (%s, Z0 = %s)", mode_phrase(s), zb);
+        snprintf(f->title, sizeof f->title, "Sprocket torque T vs slip (%s, Z0 = %s)", mode_phrase(s), zb);
         snprintf(f->x_label, sizeof f->x_label, "%s", slip_label(s));
         snprintf(f->y_label, sizeof f->y_label, "torque (kN·m)");
         figure_series *so = &f->series[0], *si = &f->series[1];
@@ -235,7 +235,7 @@ static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, size_t 
         return TT_OK;
     }
 
-    snprintf(f->title, sizeof f->title, "Moment of turning resistance vs slip (%s)", mode_phrase(s));
+    snprintf(f->title, sizeof f->title, "Turning resistance M vs slip (%s)", mode_phrase(s));
     snprintf(f->x_label, sizeof f->x_label, "%s", slip_label(s));
     snprintf(f->y_label, sizeof f->y_label, "moment (kN·m)");
     double depth[3];
@@ -294,7 +294,7 @@ static tt_status build_sinkage(const tt_scenario *s, size_t n, figure *f)
     double from = clampd(0.0, lo, hi);
     double to = clampd(fmax(2.0 * z0, 0.05), lo, hi);
 
-    snprintf(f->title, sizeof f->title, "Turning resistance vs sinkage (%s, σ_o = %.3g)",
+    snprintf(f->title, sizeof f->title, "Turning resistance M vs sinkage (%s, σ_o = %.3g)",
              mode_phrase(s), s->turn.slip_outer);
     snprintf(f->x_label, sizeof f->x_label, "sinkage Z0 (cm)");
     snprintf(f->y_label, sizeof f->y_label, "moment (kN·m)");

@@ -115,15 +115,23 @@ static double nice_step(double span, int target)
     return nice * p;
 }
 
-static axis_scale make_scale(double lo, double hi, int target)
+/* Axis over [lo, hi] with about `target` ticks and never more than
+ * max_ticks (so that every tick gets its own row or label slot). */
+static axis_scale make_scale(double lo, double hi, int target, int max_ticks)
 {
     axis_scale a;
     if (!(hi > lo)) { lo -= 0.5; hi += 0.5; }
+    if (max_ticks < 2) max_ticks = 2;
     a.step = nice_step(hi - lo, target);
-    a.lo = floor(lo / a.step + 1e-9) * a.step;
-    a.hi = ceil(hi / a.step - 1e-9) * a.step;
-    if (a.hi <= a.lo)
-        a.hi = a.lo + a.step;
+    for (int guard = 0; guard < 8; guard++) {
+        a.lo = floor(lo / a.step + 1e-9) * a.step;
+        a.hi = ceil(hi / a.step - 1e-9) * a.step;
+        if (a.hi <= a.lo)
+            a.hi = a.lo + a.step;
+        if ((a.hi - a.lo) / a.step + 1 <= max_ticks + 1e-9)
+            break;
+        a.step = nice_step(a.step * 1.5, 1);   /* the next coarser 1-2-5 step */
+    }
     int d = (int)-floor(log10(a.step) + 1e-9);
     a.decimals = d < 0 ? 0 : d > 6 ? 6 : d;
     return a;
@@ -150,30 +158,116 @@ static int to_px(const axis_scale *a, double v, int n, bool flip)
 
 /* ---- legend ------------------------------------------------------------- */
 
-/* Lay the legend entries out in rows of width w; draw when draw is true.
- * Returns the rows needed. */
-static int legend_layout(canvas *cv, const figure *fig, int row0, int w, bool draw, bool utf8)
+typedef struct {
+    uint32_t glyph;     /* 0 = text only */
+    int color;
+    char text[64];
+} legend_item;
+
+#define LEGEND_MAX (FIGURE_MAX_SERIES + 4)
+
+static uint32_t series_glyph(int style, bool utf8)
+{
+    return utf8 ? 0x2501 : (uint32_t)canvas_ascii_mark(style);
+}
+
+/* The text of a label before ", " (compact: "M_o, Z0 = 8 cm" -> "M_o"). */
+static void label_head(const char *label, char *out, size_t len)
+{
+    const char *comma = strstr(label, ", ");
+    size_t n = comma ? (size_t)(comma - label) : strlen(label);
+    snprintf(out, len, "%.*s", (int)n, label);
+}
+
+/* Full legend: one item per series. Compact legend (small plots): the
+ * current conditions' series by their quantity only, then the condition
+ * and each other variant once ("━M_o ━M_i Z0 = 8 cm ━4 cm ━12 cm"). */
+static size_t legend_items(const figure *fig, bool compact, bool utf8, legend_item *it)
+{
+    size_t n = 0;
+    if (!compact) {
+        for (size_t k = 0; k < fig->nseries && n < LEGEND_MAX; k++, n++) {
+            it[n].glyph = series_glyph(fig->series[k].style, utf8);
+            it[n].color = fig->series[k].style;
+            snprintf(it[n].text, sizeof it[n].text, "%s", fig->series[k].label);
+        }
+    } else {
+        const char *cond = NULL;
+        for (size_t k = 0; k < fig->nseries && n < LEGEND_MAX; k++) {
+            const figure_series *ser = &fig->series[k];
+            if (FIGURE_STYLE_VARIANT(ser->style) != 0)
+                continue;
+            it[n].glyph = series_glyph(ser->style, utf8);
+            it[n].color = ser->style;
+            label_head(ser->label, it[n].text, sizeof it[n].text);
+            const char *comma = strstr(ser->label, ", ");
+            if (comma && !cond)
+                cond = comma + 2;
+            n++;
+        }
+        if (cond && n < LEGEND_MAX) {
+            it[n].glyph = 0;
+            it[n].color = -1;
+            snprintf(it[n].text, sizeof it[n].text, "%s", cond);
+            n++;
+        }
+        for (int v = 1; v < 3; v++) {
+            for (size_t k = 0; k < fig->nseries && n < LEGEND_MAX; k++) {
+                const figure_series *ser = &fig->series[k];
+                if (FIGURE_STYLE_VARIANT(ser->style) != v)
+                    continue;
+                const char *eq = strstr(ser->label, "= ");
+                it[n].glyph = series_glyph(ser->style, utf8);
+                it[n].color = ser->style;
+                snprintf(it[n].text, sizeof it[n].text, "%s", eq ? eq + 2 : ser->label);
+                n++;
+                break;
+            }
+        }
+    }
+    if (fig->nmarkers && n < LEGEND_MAX) {
+        it[n].glyph = 0x25CF;
+        it[n].color = COL_AXIS;
+        snprintf(it[n].text, sizeof it[n].text, "%s", compact ? "now" : "operating point");
+        n++;
+    }
+    return n;
+}
+
+/* Lay the items out in rows of width w from row0; draw only rows below
+ * max_rows (when cv != NULL). Returns the rows needed. */
+static int legend_layout(canvas *cv, const legend_item *it, size_t n, int row0, int w, int max_rows)
 {
     int row = 0, col = 0;
-    size_t n = fig->nseries + (fig->nmarkers ? 1 : 0);
     for (size_t k = 0; k < n; k++) {
-        const char *label = k < fig->nseries ? fig->series[k].label : "operating point";
-        int style = k < fig->nseries ? fig->series[k].style : COL_AXIS;
-        int need = 2 + canvas_text_width(label);
-        if (col > 0 && col + 2 + need > w) {
+        int need = (it[k].glyph ? 1 : 0) + canvas_text_width(it[k].text);
+        if (col > 0 && col + 1 + need > w) {
             row++;
             col = 0;
         } else if (col > 0) {
-            col += 2;
+            col += 1;
         }
-        if (draw) {
-            uint32_t glyph = k < fig->nseries ? (utf8 ? 0x2501 : (uint32_t)canvas_ascii_mark(style)) : 0x25CF;
-            canvas_put(cv, col, row0 + row, glyph, style);
-            canvas_text(cv, col + 2, row0 + row, label, -1);
+        if (cv && row < max_rows) {
+            int c = col;
+            if (it[k].glyph)
+                canvas_put(cv, c++, row0 + row, it[k].glyph, it[k].color);
+            canvas_text(cv, c, row0 + row, it[k].text, -1);
         }
         col += need;
     }
     return n ? row + 1 : 0;
+}
+
+/* The unit inside the last "( )" of an axis label: "moment (kN·m)" -> "kN·m". */
+static void label_unit(const char *label, char *out, size_t len)
+{
+    const char *open = strrchr(label, '(');
+    const char *close = open ? strchr(open, ')') : NULL;
+    if (!open || !close) {
+        out[0] = '\0';
+        return;
+    }
+    snprintf(out, len, "%.*s", (int)(close - open - 1), open + 1);
 }
 
 /* Draw a dash pattern: variant 0 solid, 1 dashed, 2 dotted (by point). */
@@ -191,24 +285,44 @@ void plots_render_figure(canvas *cv, const figure *fig)
     const int W = cv->w, H = cv->h;
     bool utf8 = cv->utf8;
 
-    /* Rows from the top: title, y label; from the bottom: legend, x label,
-     * x tick labels, x axis. What is left is the plot area. */
-    int legend_rows = legend_layout(cv, fig, 0, W, false, utf8);
-    int top = 2, bottom = 3 + legend_rows;
-    if (H - top - bottom < 4 && legend_rows > 1) { legend_rows = 1; bottom = 3 + 1; }
-    if (H - top - bottom < 4) { top = 1; }            /* the title goes */
-    if (H - top - bottom < 3) { legend_rows = 0; bottom = 3; }
-    int ph = H - top - bottom;
+    /* Rows from the top: title, y label (one combined row on small
+     * plots); from the bottom: legend, x label, x tick labels, x axis.
+     * What is left is the plot area, at least 4 rows when possible. */
+    bool small = H < 16;
+    int top = small ? 1 : 2;
+    legend_item items[LEGEND_MAX];
+    size_t nitems = legend_items(fig, false, utf8, items);
+    int legend_rows = legend_layout(NULL, items, nitems, 0, W, 0);
+    if (small || H - top - 3 - legend_rows < 4) {
+        nitems = legend_items(fig, true, utf8, items);
+        legend_rows = legend_layout(NULL, items, nitems, 0, W, 0);
+    }
+    while (legend_rows > 0 && H - top - 3 - legend_rows < 4)
+        legend_rows--;
+    int ph = H - top - 3 - legend_rows;
     if (ph < 2 || W < 20) {
         canvas_text(cv, 0, 0, "(enlarge for the plot)", COL_TITLE);
         return;
     }
 
-    if (top == 2)
+    if (!small) {
         canvas_text(cv, 0, 0, fig->title, COL_TITLE);
-    canvas_text(cv, 0, top - 1, fig->y_label, -1);
+        canvas_text(cv, 0, 1, fig->y_label, -1);
+    } else {
+        /* "Turning resistance M vs slip (kN·m)": the title without its
+         * parenthesis, then the y unit if there is room */
+        char head[128], unit[32], line[192];
+        const char *paren = strstr(fig->title, " (");
+        snprintf(head, sizeof head, "%.*s", paren ? (int)(paren - fig->title) : (int)strlen(fig->title),
+                 fig->title);
+        label_unit(fig->y_label, unit, sizeof unit);
+        snprintf(line, sizeof line, "%s (%s)", head, unit);
+        if (!unit[0] || canvas_text_width(line) > W)
+            snprintf(line, sizeof line, "%s", head);
+        canvas_text(cv, 0, 0, line, COL_TITLE);
+    }
 
-    axis_scale ys = make_scale(fig->y_min, fig->y_max, ph / 2 > 1 ? ph / 2 : 2);
+    axis_scale ys = make_scale(fig->y_min, fig->y_max, ph / 2 > 1 ? ph / 2 : 2, ph);
     /* Margin: the widest y tick label. */
     int ml = 1;
     char buf[32];
@@ -222,7 +336,7 @@ void plots_render_figure(canvas *cv, const figure *fig)
         canvas_text(cv, 0, top, "(enlarge for the plot)", COL_TITLE);
         return;
     }
-    axis_scale xs = make_scale(fig->x_min, fig->x_max, pw / 8 > 1 ? pw / 8 : 2);
+    axis_scale xs = make_scale(fig->x_min, fig->x_max, pw / 8 > 1 ? pw / 8 : 2, pw / 4);
     int ax = ml;                      /* axis column */
     int ay = top + ph;                /* axis row */
     int ppc = canvas_px_per_col(cv), ppr = canvas_px_per_row(cv);
@@ -301,21 +415,8 @@ void plots_render_figure(canvas *cv, const figure *fig)
             canvas_put(cv, col, row, 0x25CF, fig->marker_style[m]);
     }
 
-    if (legend_rows > 0) {
-        canvas legend;
-        /* lay out in full, then copy only the rows that fit */
-        int need = legend_layout(cv, fig, 0, W, false, utf8);
-        if (canvas_init(&legend, W, need, utf8)) {
-            legend_layout(&legend, fig, 0, W, true, utf8);
-            for (int r = 0; r < legend_rows && r < need; r++)
-                for (int col = 0; col < W; col++) {
-                    size_t i = (size_t)r * (size_t)W + (size_t)col;
-                    if (legend.text[i])
-                        canvas_put(cv, col, ay + 3 + r, legend.text[i], legend.color[i]);
-                }
-            canvas_free(&legend);
-        }
-    }
+    if (legend_rows > 0)
+        legend_layout(cv, items, nitems, ay + 3, W, legend_rows);
 }
 
 void plots_draw_figure(WINDOW *win, const figure *fig, const plots_style *style)

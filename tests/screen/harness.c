@@ -317,6 +317,13 @@ size_t scr_row(scr_session *s, int row, char *buf, size_t len)
     return used;
 }
 
+bool scr_cell_reverse(scr_session *s, int row, int col)
+{
+    VTermScreenCell cell;
+    VTermPos pos = { .row = row, .col = col };
+    return vterm_screen_get_cell(s->screen, pos, &cell) && cell.attrs.reverse;
+}
+
 int scr_find_row(scr_session *s, const char *text)
 {
     char row[4096];

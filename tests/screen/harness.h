@@ -69,6 +69,8 @@ bool scr_has_text(scr_session *s, const char *text);
 
 /* One row as UTF-8 (trailing blanks kept); returns bytes written. */
 size_t scr_row(scr_session *s, int row, char *buf, size_t len);
+/* Whether the cell is drawn in reverse video (how the UI marks the selected field). */
+bool scr_cell_reverse(scr_session *s, int row, int col);
 /* The row on which text appears first, or -1. */
 int scr_find_row(scr_session *s, const char *text);
 /* The whole screen, rows separated by '\n' (for failure messages). */

@@ -54,45 +54,55 @@ static scr_session *start(int rows, int cols, const char *home)
     return s;
 }
 
-/* The hint line shows the selected field's key first ("soil.cohesion c: ...").
- * Which key is it now? */
+/* The selected field: the parameter row drawn in reverse video (left
+ * panel); its label (perhaps cut with an ellipsis) names the parameter. */
 static const tt_param *selected_param(scr_session *s)
 {
-    size_t n;
-    const tt_param *t = tt_param_table(&n);
-    const tt_param *best = NULL;
-    for (size_t i = 0; i < n; i++) {
-        char probe[96];
-        snprintf(probe, sizeof probe, "%s ", t[i].key);
-        int r = scr_find_row(s, probe);
-        /* the hint is near the bottom; prefer the lowest match */
-        if (r >= scr_rows(s) - 4 && (!best || strlen(t[i].key) > strlen(best->key)))
-            best = &t[i];
+    char row[4096];
+    for (int r = 1; r < scr_rows(s) - 3; r++) {
+        if (!scr_cell_reverse(s, r, 2) || !scr_cell_reverse(s, r, 8))
+            continue;
+        scr_row(s, r, row, sizeof row);
+        /* the label starts at column 1 and ends at "…" or two blanks */
+        char *label = row + 1;
+        char *end = strstr(label, "…");
+        char *gap = strstr(label, "  ");
+        if (!end || (gap && gap < end))
+            end = gap;
+        if (end)
+            *end = '\0';
+        size_t len = strlen(label);
+        while (len > 0 && label[len - 1] == ' ')
+            label[--len] = '\0';
+        if (len == 0)
+            continue;
+        size_t n;
+        const tt_param *t = tt_param_table(&n);
+        const tt_param *prefix = NULL;
+        for (size_t i = 0; i < n; i++) {
+            if (strcmp(t[i].label, label) == 0)
+                return &t[i];
+            if (!prefix && strncmp(t[i].label, label, len) == 0)
+                prefix = &t[i];
+        }
+        return prefix;
     }
-    return best;
+    return NULL;
 }
 
-/* Move the selection (Down key) until the hint shows key. */
+/* Move the selection (Down key) until the parameter `key` is selected. */
 static bool goto_field(scr_session *s, const char *key)
 {
-    char want[96];
-    snprintf(want, sizeof want, "%s ", key);
     double give_up = scr_now_ms() + 3 * SCR_TIMEOUT_MS;
     for (int i = 0; i < 80 && scr_now_ms() < give_up; i++) {
         const tt_param *p = selected_param(s);
         if (p && strcmp(p->key, key) == 0)
             return true;
         scr_cursor(s, SCR_KEY_DOWN);
-        if (p) {
-            char old[96];
-            snprintf(old, sizeof old, "%s ", p->key);
-            /* wait for the hint to move on (or for ours to show) */
-            double end = scr_now_ms() + 2000;
-            while (scr_now_ms() < end && scr_has_text(s, old) && !scr_has_text(s, want))
-                scr_pump(s, 30);
-        } else {
-            scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
-        }
+        /* wait for the selection to move on */
+        double end = scr_now_ms() + 2000;
+        while (scr_now_ms() < end && selected_param(s) == p)
+            scr_pump(s, 20);
     }
     const tt_param *p = selected_param(s);
     return p && strcmp(p->key, key) == 0;
@@ -356,9 +366,9 @@ static void save_and_reload_in(const char *home)
     scr_send(s, ":set soil.cohesion=20kPa" KEY_S_ENTER);
     WAIT(s, "[modified]");
     scr_send(s, ":load screentest" KEY_S_ENTER);
-    scr_wait_quiet(s, 150, SCR_TIMEOUT_MS);
-    if (scr_has_text(s, "(y/n"))             /* a question about the unsaved change */
-        scr_send(s, "n");
+    /* loading over unsaved changes asks first; 'y' loads */
+    WAIT(s, "anyway? (y/n)");
+    scr_send(s, "y");
     WAIT_GONE(s, "[modified]");
     WAIT(s, "preset: screentest");
     /* the results are those of c = 12 kPa */

@@ -217,7 +217,7 @@ static void test_render_figure(void **state)
     canvas c;
     assert_true(canvas_init(&c, 60, 18, true));
     plots_render_figure(&c, &f);
-    assert_true(canvas_contains(&c, "Moment of turning resistance"));
+    assert_true(canvas_contains(&c, "Turning resistance M vs slip (brake turn)"));
     assert_true(canvas_contains(&c, "kN·m"));
     assert_true(canvas_contains(&c, "slip ratio σ_o"));
     assert_true(canvas_contains(&c, "●"));             /* operating point */
@@ -236,6 +236,17 @@ static void test_render_figure(void **state)
     assert_true(canvas_all_ascii(&c));
     assert_true(canvas_contains(&c, "slip ratio s_o"));
     assert_true(canvas_contains(&c, "kN*m"));
+    canvas_free(&c);
+
+    /* a small plot (the 80x24 layout): title and unit on one row, compact legend */
+    assert_true(canvas_init(&c, 38, 9, true));
+    plots_render_figure(&c, &f);
+    assert_true(canvas_contains(&c, "Turning resistance M vs slip (kN·m)"));
+    assert_true(canvas_contains(&c, "━M_o ━M_i Z0 = 8 cm ━4 cm ━12 cm"));
+    /* y ticks never share a row: 0, 2, 4 on a 4-row plot */
+    assert_true(canvas_contains(&c, "4┤"));
+    assert_true(canvas_contains(&c, "2┤"));
+    assert_false(canvas_contains(&c, "3┤"));
     canvas_free(&c);
 
     /* too small: a notice, no crash */
