@@ -18,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fieldnav.h"
 #include "harness.h"
 #include "scenario.h"
 
@@ -32,18 +33,6 @@ static void stats(double *v, size_t n, double *median, double *max)
     qsort(v, n, sizeof *v, cmp_double);
     *median = n ? (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2])) : NAN;
     *max = n ? v[n - 1] : NAN;
-}
-
-/* Move down until the hint line shows key (it starts with the key). */
-static bool select_field(scr_session *s, const char *key)
-{
-    char want[96];
-    snprintf(want, sizeof want, "%s ", key);
-    for (int i = 0; i < 80 && !scr_has_text(s, want); i++) {
-        scr_cursor(s, SCR_KEY_DOWN);
-        scr_wait_quiet(s, 40, SCR_TIMEOUT_MS);
-    }
-    return scr_has_text(s, want);
 }
 
 static size_t read_timing(const char *path, double *out, size_t max)
@@ -79,7 +68,7 @@ static int bench_size(const char *binary, int rows, int cols, int keys)
         return 1;
     }
     const tt_param *p = tt_param_find("turn.slip_outer");
-    if (!p || !select_field(s, p->key)) {
+    if (!p || !scr_goto_field(s, p->key)) {
         fprintf(stderr, "ui-bench: cannot select %s\n", p ? p->key : "turn.slip_outer");
         scr_close(s);
         scr_home_remove(home);

@@ -13,6 +13,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "fieldnav.h"
 #include "harness.h"
 #include "model.h"
 #include "scenario.h"
@@ -52,60 +53,6 @@ static scr_session *start(int rows, int cols, const char *home)
     scr_session *s = scr_open(binary, NULL, rows, cols, NULL, home);
     cur_session = s;
     return s;
-}
-
-/* The selected field: the parameter row drawn in reverse video (left
- * panel); its label (perhaps cut with an ellipsis) names the parameter. */
-static const tt_param *selected_param(scr_session *s)
-{
-    char row[4096];
-    for (int r = 1; r < scr_rows(s) - 3; r++) {
-        if (!scr_cell_reverse(s, r, 2) || !scr_cell_reverse(s, r, 8))
-            continue;
-        scr_row(s, r, row, sizeof row);
-        /* the label starts at column 1 and ends at "…" or two blanks */
-        char *label = row + 1;
-        char *end = strstr(label, "…");
-        char *gap = strstr(label, "  ");
-        if (!end || (gap && gap < end))
-            end = gap;
-        if (end)
-            *end = '\0';
-        size_t len = strlen(label);
-        while (len > 0 && label[len - 1] == ' ')
-            label[--len] = '\0';
-        if (len == 0)
-            continue;
-        size_t n;
-        const tt_param *t = tt_param_table(&n);
-        const tt_param *prefix = NULL;
-        for (size_t i = 0; i < n; i++) {
-            if (strcmp(t[i].label, label) == 0)
-                return &t[i];
-            if (!prefix && strncmp(t[i].label, label, len) == 0)
-                prefix = &t[i];
-        }
-        return prefix;
-    }
-    return NULL;
-}
-
-/* Move the selection (Down key) until the parameter `key` is selected. */
-static bool goto_field(scr_session *s, const char *key)
-{
-    double give_up = scr_now_ms() + 3 * SCR_TIMEOUT_MS;
-    for (int i = 0; i < 80 && scr_now_ms() < give_up; i++) {
-        const tt_param *p = selected_param(s);
-        if (p && strcmp(p->key, key) == 0)
-            return true;
-        scr_cursor(s, SCR_KEY_DOWN);
-        /* wait for the selection to move on */
-        double end = scr_now_ms() + 2000;
-        while (scr_now_ms() < end && selected_param(s) == p)
-            scr_pump(s, 20);
-    }
-    const tt_param *p = selected_param(s);
-    return p && strcmp(p->key, key) == 0;
 }
 
 /* The results panel's number format (ui_results.c): 3 significant-ish
@@ -205,7 +152,7 @@ static void test_edit_changes_results(void)
     scr_session *s = start(24, 80, NULL);
     CHECK(s, "cannot start");
     WAIT(s, "F1Help");
-    CHECK(goto_field(s, "vehicle.mass"), "cannot select vehicle.mass");
+    CHECK(scr_goto_field(s, "vehicle.mass"), "cannot select vehicle.mass");
     scr_send(s, KEY_S_ENTER);
     WAIT(s, "3400");                        /* readline pre-filled with the value */
     scr_send(s, "\001\013");                /* C-a C-k: clear the line */
@@ -239,7 +186,7 @@ static void test_invalid_value_refused(void)
     scr_session *s = start(24, 80, NULL);
     CHECK(s, "cannot start");
     WAIT(s, "F1Help");
-    CHECK(goto_field(s, "soil.cohesion"), "cannot select soil.cohesion");
+    CHECK(scr_goto_field(s, "soil.cohesion"), "cannot select soil.cohesion");
     scr_send(s, KEY_S_ENTER);
     WAIT(s, "4.14");
     scr_send(s, "\001\013-5 kPa" KEY_S_ENTER);
@@ -276,7 +223,7 @@ static void test_step_keys(void)
     WAIT(s, "F1Help");
     const tt_param *p = tt_param_find("turn.slip_outer");
     CHECK(p, "no turn.slip_outer");
-    CHECK(goto_field(s, p->key), "cannot select %s", p->key);
+    CHECK(scr_goto_field(s, p->key), "cannot select %s", p->key);
     tt_scenario sc;
     tt_scenario_default(&sc);
     char before[32], after[32], coarse[32];
@@ -419,7 +366,7 @@ static void test_quit_question(void)
     scr_session *s = start(24, 80, NULL);
     CHECK(s, "cannot start");
     WAIT(s, "F1Help");
-    CHECK(goto_field(s, "turn.slip_outer"), "cannot select turn.slip_outer");
+    CHECK(scr_goto_field(s, "turn.slip_outer"), "cannot select turn.slip_outer");
     scr_send(s, "+");
     WAIT(s, "[modified]");
     scr_send(s, "q");
