@@ -543,12 +543,21 @@ void plots_render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
     double L = s->vehicle.track_length, b = s->vehicle.track_width, B = s->vehicle.tread;
     double Rs = fabs(r->turning_radius);
     bool straight = r->straight;
-    if (straight)
-        snprintf(buf, sizeof buf, "Top view, straight running: lateral shear stress");
-    else
-        snprintf(buf, sizeof buf, "Top view, %s turn, R_s = %.3g m: lateral shear stress τ_x",
+    /* the longest title that fits */
+    char titles[3][160];
+    if (straight) {
+        snprintf(titles[0], sizeof titles[0], "Top view, straight running: lateral shear stress τ_x");
+        snprintf(titles[1], sizeof titles[1], "Top view, straight running");
+    } else {
+        snprintf(titles[0], sizeof titles[0], "Top view, %s turn, R_s = %.3g m: lateral shear stress τ_x",
                  right ? "right" : "left", Rs);
-    canvas_text(cv, 0, 0, buf, COL_TITLE);
+        snprintf(titles[1], sizeof titles[1], "Top view, %s turn, R_s = %.3g m", right ? "right" : "left", Rs);
+    }
+    snprintf(titles[2], sizeof titles[2], "Top view");
+    int ti = 0;
+    while (ti < 2 && canvas_text_width(titles[ti]) > W)
+        ti++;
+    canvas_text(cv, 0, 0, titles[ti], COL_TITLE);
     int legend_rows = H >= 12 ? 2 : 1;
     int top = 1, h = H - top - legend_rows;
     if (h < 4 || W < 24) {
@@ -603,17 +612,23 @@ void plots_render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
         canvas_text(cv, right ? W - len : 0, cr, buf, COL_TITLE);
     }
 
-    /* legend */
+    /* legend: shades, then what the colours mean (own row when there is one) */
     int lr = top + h;
     const char *shade = cv->utf8 ? "░▒▓█" : ".:#@";
-    snprintf(buf, sizeof buf, "%s |τ_x|/τ_max 0..1", shade);
+    snprintf(buf, sizeof buf, legend_rows > 1 ? "%s |τ_x|/τ_max 0..1" : "%s |τ_x|/τ_max", shade);
     int used = canvas_text(cv, 0, lr, buf, -1);
-    if (legend_rows > 1 || used + 40 <= W) {
-        int col = legend_rows > 1 ? 0 : used + 2, row = legend_rows > 1 ? lr + 1 : lr;
+    static const char *const away[] = { ": away from O  ", ": away from O, ", " out, " };
+    static const char *const to[] = { ": towards O", ": to O", " in" };
+    int col = legend_rows > 1 ? 0 : used + 2, row = legend_rows > 1 ? lr + 1 : lr;
+    for (int k = 0; k < 3; k++) {
+        int need = 3 + canvas_text_width(away[k]) + 4 + canvas_text_width(to[k]);
+        if (col + need > W)
+            continue;
         col += canvas_text(cv, col, row, "red", COL_POS);
-        col += canvas_text(cv, col, row, ": away from O  ", -1);
+        col += canvas_text(cv, col, row, away[k], -1);
         col += canvas_text(cv, col, row, "blue", COL_NEG);
-        canvas_text(cv, col, row, ": towards O", -1);
+        canvas_text(cv, col, row, to[k], -1);
+        break;
     }
 }
 
