@@ -104,6 +104,7 @@ static tt_status finish(const tt_scenario *s, tt_result *r)
          * moment balance needs */
         tr->gap = fabs(tr->Fy) - tr->force_from_torque;
         tr->gap_relative = tr->force_from_torque != 0.0 ? tr->gap / tr->force_from_torque : 0.0;
+        tr->torque_from_shear = v->sprocket_radius * fabs(tr->Fy);
         if (tr->patch.rel_error > r->max_relative_error)
             r->max_relative_error = tr->patch.rel_error;
     }

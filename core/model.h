@@ -31,6 +31,8 @@ typedef struct {
     double force_from_torque; /* T/r, N */
     double gap;             /* |Fy| - T/r, N */
     double gap_relative;    /* gap / (T/r) (0 when T = 0) */
+    double torque_from_shear; /* r |F_y|, N*m: the torque the shear force itself gives; with
+                                 predicted kinematics (E4) this is the equilibrium torque */
     /* extension E1/E2 */
     double motion_resistance; /* R_j, N (0 unless model.motion_resistance) */
     /* numerics */

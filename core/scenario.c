@@ -234,6 +234,10 @@ double tt_param_get(const tt_scenario *s, const tt_param *p)
         memcpy(&i, base, sizeof i);
         return (double)i;
     }
+    /* Until it is given, the inner track sinks like the outer one: show
+     * the value the model really uses. */
+    if (is_sinkage_inner(p) && !s->turn.sinkage_inner_given)
+        return s->turn.sinkage;
     double d;
     memcpy(&d, base, sizeof d);
     return d;
@@ -509,7 +513,9 @@ bool tt_param_is_active(const tt_scenario *s, const tt_param *p)
     if (o == OFF(soil.sinkage_exponent) || o == OFF(soil.k_c) || o == OFF(soil.k_phi) ||
         o == OFF(soil.sinkage_exponent_slip))
         return uses_bekker(s);
-    if (o == OFF(turn.sinkage) || o == OFF(turn.sinkage_inner))
+    if (o == OFF(turn.sinkage_inner))
+        return s->model.sinkage_source != TT_SINKAGE_BEKKER && t->sinkage_inner_given;
+    if (o == OFF(turn.sinkage))
         return s->model.sinkage_source != TT_SINKAGE_BEKKER;
     if (o == OFF(model.running_gear_coefficient))
         return s->model.motion_resistance;
