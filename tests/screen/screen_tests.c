@@ -131,14 +131,14 @@ static void test_startup(void)
     tt_result r;
     CHECK(tt_evaluate(&sc, &r) == TT_OK, "default scenario does not evaluate");
     CHECK(wait_result_row(s, "M_T ", r.outer.MT / 1e3, r.inner.MT / 1e3), "M_T row does not show the core's values");
-    CHECK(result_row_shows(s, "M_d ", r.outer.Md / 1e3, r.inner.Md / 1e3), "M_d row wrong");
-    CHECK(result_row_shows(s, "M ", r.outer.M / 1e3, r.inner.M / 1e3), "M row wrong");
-    CHECK(result_row_shows(s, "T ", r.outer.T / 1e3, r.inner.T / 1e3), "T row wrong");
-    CHECK(scr_has_text(s, "F_y"), "no F_y row");
+    CHECK(wait_result_row(s, "M_d ", r.outer.Md / 1e3, r.inner.Md / 1e3), "M_d row wrong");
+    CHECK(wait_result_row(s, "M ", r.outer.M / 1e3, r.inner.M / 1e3), "M row wrong");
+    CHECK(wait_result_row(s, "T ", r.outer.T / 1e3, r.inner.T / 1e3), "T row wrong");
+    WAIT(s, "F_y");
     char rs[32], want[64];
     result_text(rs, sizeof rs, r.turning_radius);
     snprintf(want, sizeof want, "R_s %s m", rs);
-    CHECK(scr_has_text(s, want), "turning radius \"%s\" not shown", want);
+    WAIT(s, want);
     CHECK(!scr_has_text(s, "[modified]"), "fresh start marked modified");
     quit_without_saving(s);
     int st = -1;
@@ -165,8 +165,8 @@ static void test_edit_changes_results(void)
     CHECK(tt_evaluate(&sc, &r) == TT_OK, "edited scenario does not evaluate");
     CHECK(wait_result_row(s, "M_T ", r.outer.MT / 1e3, r.inner.MT / 1e3),
           "M_T does not show the core's values after mass = 4.2 t");
-    CHECK(result_row_shows(s, "M ", r.outer.M / 1e3, r.inner.M / 1e3), "M row wrong after the edit");
-    CHECK(result_row_shows(s, "T ", r.outer.T / 1e3, r.inner.T / 1e3), "T row wrong after the edit");
+    CHECK(wait_result_row(s, "M ", r.outer.M / 1e3, r.inner.M / 1e3), "M row wrong after the edit");
+    CHECK(wait_result_row(s, "T ", r.outer.T / 1e3, r.inner.T / 1e3), "T row wrong after the edit");
     WAIT(s, "4200");
     WAIT(s, "[modified]");
     /* Esc cancels an edit: the value stays */
@@ -176,7 +176,7 @@ static void test_edit_changes_results(void)
     scr_send(s, KEY_S_ESC);
     scr_wait_quiet(s, 200, SCR_TIMEOUT_MS);
     CHECK(!scr_has_text(s, "9999"), "Esc did not cancel the edit");
-    CHECK(result_row_shows(s, "M_T ", r.outer.MT / 1e3, r.inner.MT / 1e3), "results changed by a cancelled edit");
+    CHECK(wait_result_row(s, "M_T ", r.outer.MT / 1e3, r.inner.MT / 1e3), "results changed by a cancelled edit");
     quit_without_saving(s);
     scr_close(s);
 }
@@ -205,7 +205,7 @@ static void test_invalid_value_refused(void)
     const tt_param *p = tt_param_find("soil.cohesion");
     char v[32];
     field_text(p, &sc, v, sizeof v);
-    CHECK(scr_has_text(s, v), "old cohesion %s not shown", v);
+    WAIT(s, v);
     /* a unit of the wrong kind is refused too */
     scr_send(s, KEY_S_ENTER);
     WAIT(s, "4.14");
@@ -261,12 +261,12 @@ static void test_plot_cycle(void)
     CHECK(s, "cannot start");
     WAIT(s, "F1Help");
     /* the four views in order; the first one is shown at start-up */
-    const char *titles[] = { "vs slip", "vs sinkage", "Sprocket torque", "Top view" };
+    const char *titles[] = { "resistance M vs slip", "vs sinkage", "Sprocket torque", "Top view" };
     int first = -1;
     double end = scr_now_ms() + SCR_TIMEOUT_MS;
     while (first < 0 && scr_now_ms() < end) {
         for (int i = 0; i < 4; i++)
-            if (scr_has_text(s, titles[i]) && !(i == 0 && scr_has_text(s, "Sprocket torque")))
+            if (scr_has_text(s, titles[i]))
                 first = i;
         if (first < 0)
             scr_pump(s, 50);
@@ -278,11 +278,23 @@ static void test_plot_cycle(void)
     }
     scr_send(s, "P");
     WAIT(s, titles[(first + 3) % 4]);
-    /* the operating point is marked on the figures */
+    /* the top view: both patches shaded, the turning centre O marked
+     * (the default's R_s = 0.81 m puts O inside the locked inner track) */
+    for (int i = 0; i < 4 && !scr_has_text(s, "Top view"); i++) {
+        scr_send(s, "p");
+        scr_wait_text(s, "Top view", 2000);
+    }
+    CHECK(scr_has_text(s, "Top view"), "no top view in the cycle");
+    WAIT(s, "inner");
+    WAIT(s, "outer");
+    WAIT(s, "+O");
+    WAIT(s, "████");                        /* the locked inner track: fully mobilised */
+    WAIT(s, "τ_x");
+    /* next after the top view is the slip plot, with the operating point marked */
     scr_send(s, "p");
-    WAIT(s, titles[first % 4]);
-    if (first != 3)
-        CHECK(scr_wait_text(s, "●", SCR_TIMEOUT_MS), "no operating-point marker");
+    WAIT(s, titles[0]);
+    CHECK(scr_wait_text(s, "●", SCR_TIMEOUT_MS), "no operating-point marker");
+    WAIT(s, "M_o");                         /* the legend; the redraw may still be arriving */
     quit_without_saving(s);
     scr_close(s);
 }
@@ -373,7 +385,7 @@ static void test_quit_question(void)
     WAIT(s, "Unsaved changes. Save before quitting? (y/n/c)");
     scr_send(s, "c");                       /* cancel: back to work */
     WAIT_GONE(s, "Save before quitting?");
-    CHECK(scr_has_text(s, "[modified]"), "cancel lost the change");
+    WAIT(s, "[modified]");                  /* cancel keeps the change */
     scr_send(s, KEY_S_F10);
     WAIT(s, "Save before quitting?");
     scr_send(s, "n");
@@ -413,6 +425,41 @@ static void test_command_completion(void)
     /* an unknown command is refused with a message */
     scr_send(s, ":frobnicate" KEY_S_ENTER);
     WAIT(s, "frobnicate");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+static bool screen_has_braille(scr_session *s)
+{
+    char row[4096];
+    for (int r = 0; r < scr_rows(s); r++) {
+        scr_row(s, r, row, sizeof row);
+        /* U+2800..U+28FF is E2 A0..A3 xx in UTF-8 */
+        for (const unsigned char *p = (const unsigned char *)row; p[0] && p[1]; p++)
+            if (p[0] == 0xE2 && p[1] >= 0xA0 && p[1] <= 0xA3)
+                return true;
+    }
+    return false;
+}
+
+/* Plots in braille on UTF-8; in the C locale ASCII stand-ins. */
+static void test_ascii_fallback(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    WAIT(s, "slip ratio σ_o");
+    CHECK(screen_has_braille(s), "no braille plot on a UTF-8 terminal");
+    quit_without_saving(s);
+    scr_close(s);
+
+    const char *env[] = { "LC_ALL=C", "LANG=C", NULL };
+    s = scr_open(binary, NULL, 24, 80, env, NULL);
+    cur_session = s;
+    CHECK(s, "cannot start in the C locale");
+    WAIT(s, "F1Help");
+    WAIT(s, "slip ratio s_o");
+    CHECK(!screen_has_braille(s), "braille on an ASCII terminal");
     quit_without_saving(s);
     scr_close(s);
 }
@@ -457,6 +504,7 @@ int main(int argc, char **argv)
         { "quit_question", test_quit_question },
         { "command_completion", test_command_completion },
         { "help", test_help },
+        { "ascii_fallback", test_ascii_fallback },
     };
     for (size_t i = 0; i < sizeof tests / sizeof tests[0]; i++) {
         bool wanted = argc == 2;
