@@ -57,7 +57,7 @@ ASAN_CORE_OBJ = $(CORE_SRC:%.c=$(A)/%.o)
 ASAN_TUI_OBJ  = $(TUI_SRC:%.c=$(A)/%.o)
 ASAN_UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(A)/tests/%)
 
-.PHONY: all run test unit-test asan-test golden-test screen-test bench fuzz install clean deps test-deps
+.PHONY: all run test unit-test asan-test valgrind-test golden-test screen-test bench fuzz install clean deps test-deps
 .DELETE_ON_ERROR:
 
 all: $(B)/trackturn
@@ -136,6 +136,9 @@ unit-test: $(UNIT_BIN)
 asan-test: $(ASAN_UNIT_BIN)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  sh tests/run-unit.sh asan $(ASAN_UNIT_BIN)
+
+valgrind-test: $(B)/trackturn $(UNIT_BIN)
+	@sh tests/run-valgrind.sh $(B)
 
 golden-test: $(B)/trackturn
 	@if [ -x tests/golden/run.sh ]; then tests/golden/run.sh $(B)/trackturn; else echo "golden: 0 passed, 0 failed"; fi
