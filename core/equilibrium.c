@@ -28,6 +28,7 @@
  * tight tolerance so that the finite-difference Jacobian is clean and the
  * residual can be driven below 1e-9 relative. */
 #include "equilibrium.h"
+#include "model.h"
 
 #include <math.h>
 #include <stdbool.h>
@@ -129,16 +130,8 @@ static tt_status track_terms(const eq_ctx *c, bool inner, double U, double V, do
         *R = tt_bekker_compaction_resistance(&s->soil, s->vehicle.track_width, z0, sl)
            + s->model.running_gear_coefficient * c->W_j;
 
-    tt_patch_input in = {0};
-    in.length = s->vehicle.track_length;
-    in.width = s->vehicle.track_width;
-    in.belt_speed = U;
-    in.ground_speed = V;
-    in.yaw_rate = w;
-    in.offset = s0;
-    in.shear_law = s->model.shear_law;
-    tt_shear_strength(s, c->p, sl, &in.tau_max, &in.tau_max_long);
-    in.shear_modulus = s->soil.shear_modulus;
+    tt_patch_input in;
+    tt_model_patch_input(s, U, V, sl, w, s0, &in);
     in.tolerance = c->tol;
     return tt_patch_integrate(&in, pr);
 }

@@ -13,6 +13,26 @@
 
 #define TT_G 9.80665   /* standard gravity, m/s^2 */
 
+double tt_model_track_load(const tt_scenario *s)
+{
+    return 0.5 * s->vehicle.mass * TT_G;                            /* W/2: no load transfer */
+}
+
+void tt_model_patch_input(const tt_scenario *s, double belt_speed, double ground_speed,
+                          double slip, double yaw_rate, double offset, tt_patch_input *in)
+{
+    const tt_vehicle *v = &s->vehicle;
+    const double pressure = tt_model_track_load(s) / (v->track_width * v->track_length);
+    *in = (tt_patch_input){
+        .length = v->track_length, .width = v->track_width,
+        .belt_speed = belt_speed, .ground_speed = ground_speed,
+        .yaw_rate = yaw_rate, .offset = offset,
+        .shear_law = s->model.shear_law, .shear_modulus = s->soil.shear_modulus,
+        .tolerance = s->model.tolerance,
+    };
+    tt_shear_strength(s, pressure, slip, &in->tau_max, &in->tau_max_long);
+}
+
 /* The patch integrals of one track: everything that does not depend on
  * the sinkage (M_T does not; spec issue 2). */
 static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics *tk,
@@ -22,17 +42,11 @@ static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics
     tr->belt_speed = tk->belt_speed;
     tr->ground_speed = tk->ground_speed;
     tr->slip = tk->slip;
-    tr->normal_load = 0.5 * v->mass * TT_G;                         /* W/2: no load transfer */
+    tr->normal_load = tt_model_track_load(s);
     tr->pressure = tr->normal_load / (v->track_width * v->track_length);   /* p = W_j/(bL) */
 
-    tt_patch_input in = {
-        .length = v->track_length, .width = v->track_width,
-        .belt_speed = tk->belt_speed, .ground_speed = tk->ground_speed,
-        .yaw_rate = yaw_rate, .offset = offset,
-        .shear_law = s->model.shear_law, .shear_modulus = s->soil.shear_modulus,
-        .tolerance = s->model.tolerance,
-    };
-    tt_shear_strength(s, tr->pressure, tk->slip, &in.tau_max, &in.tau_max_long);
+    tt_patch_input in;
+    tt_model_patch_input(s, tk->belt_speed, tk->ground_speed, tk->slip, yaw_rate, offset, &in);
     const tt_status st = tt_patch_integrate(&in, &tr->patch);
     tr->MT = tr->patch.MT;                  /* (9) */
     tr->Fx = tr->patch.Fx;
@@ -52,16 +66,6 @@ static bool is_point_reflection(const tt_track_kinematics *o, const tt_track_kin
            i->slip == o->slip;
 }
 
-/* Sinkage of one track: given (the paper) or Bekker's (E2/E3). */
-static tt_status track_sinkage(const tt_scenario *s, const tt_track_result *tr, bool inner,
-                               double *z)
-{
-    if (s->model.sinkage_source == TT_SINKAGE_BEKKER)
-        return tt_bekker_sinkage(&s->soil, tr->pressure, s->vehicle.track_width, tr->slip, z);
-    *z = (inner && s->turn.sinkage_inner_given) ? s->turn.sinkage_inner : s->turn.sinkage;
-    return TT_OK;
-}
-
 /* Everything that follows from the patch integrals and the sinkage. */
 static tt_status finish(const tt_scenario *s, tt_result *r)
 {
@@ -69,7 +73,7 @@ static tt_status finish(const tt_scenario *s, tt_result *r)
     tt_track_result *tracks[2] = {&r->outer, &r->inner};
     for (int k = 0; k < 2; k++) {
         tt_track_result *tr = tracks[k];
-        const tt_status st = track_sinkage(s, tr, k == 1, &tr->sinkage);
+        const tt_status st = tt_track_sinkage(s, k == 1, tr->slip, &tr->sinkage);  /* given or E2/E3 */
         if (st != TT_OK)
             return st;
         tr->Fp = tt_bulldoze_force(s->soil.unit_weight, s->soil.cohesion,

@@ -436,35 +436,13 @@ void plots_draw_figure(WINDOW *win, const figure *fig, const plots_style *style)
 
 /* ---- top view ----------------------------------------------------------- */
 
-/* The patch integrator's input for one track, built the way model.c does
- * (core has no public builder yet; keep in step with spec (5), (11), (1)). */
+/* The patch integrator's input for one track, as the model built it. */
 static void patch_input_for(const tt_scenario *s, const tt_result *r, const tt_track_result *t,
                             tt_patch_input *in)
 {
-    memset(in, 0, sizeof *in);
-    in->length = s->vehicle.track_length;
-    in->width = s->vehicle.track_width;
-    in->belt_speed = t->belt_speed;
-    in->ground_speed = t->ground_speed;
-    in->yaw_rate = fabs(r->yaw_rate);      /* drawn in the left-turn frame, mirrored on screen */
-    in->offset = r->predicted ? r->offset_s0 : 0.0;
-    in->shear_law = s->model.shear_law;
-    double p = t->pressure;
-    switch (s->model.shear_law) {
-    case TT_LAW_WONG_MU:
-    case TT_LAW_COULOMB:
-        in->tau_max = in->tau_max_long = p * s->soil.friction_coefficient;
-        break;
-    case TT_LAW_KITANO_JYOZAKI:         /* (1): E1 = 0.44, E2 = 20 */
-        in->tau_max = 0.44 * p;
-        in->tau_max_long = 0.44 * (1.0 - exp(-20.0 * fabs(t->slip))) * p;
-        break;
-    default:
-        in->tau_max = in->tau_max_long = s->soil.cohesion + p * tan(s->soil.friction_angle);
-        break;
-    }
-    in->shear_modulus = s->soil.shear_modulus;
-    in->tolerance = s->model.tolerance;
+    /* drawn in the left-turn frame, mirrored on screen */
+    tt_model_patch_input(s, t->belt_speed, t->ground_speed, t->slip, fabs(r->yaw_rate),
+                         r->predicted ? r->offset_s0 : 0.0, in);
 }
 
 typedef struct {
