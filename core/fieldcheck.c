@@ -4,6 +4,7 @@
  * least-squares calibration of K (optionally c and phi) to the measured
  * torques with GSL's nonlinear least squares. */
 #include "fieldcheck.h"
+#include "textfile.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -309,26 +310,11 @@ tt_status tt_fc_parse(const char *text, size_t len, tt_fc_data *d, char *err, si
 tt_status tt_fc_load(const char *path, tt_fc_data *d, char *err, size_t errlen)
 {
     memset(d, 0, sizeof *d);
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        if (err && errlen)
-            snprintf(err, errlen, "%s: %s", path, strerror(errno));
-        return TT_ERR_IO;
-    }
-    char *buf = malloc(TT_FC_MAX_FILE + 1);
-    if (!buf) {
-        fclose(f);
-        return TT_ERR_NO_MEMORY;
-    }
-    size_t n = fread(buf, 1, TT_FC_MAX_FILE + 1, f);
-    const bool bad = ferror(f) != 0;
-    fclose(f);
-    if (bad) {
-        free(buf);
-        if (err && errlen)
-            snprintf(err, errlen, "%s: read error", path);
-        return TT_ERR_IO;
-    }
+    char *buf = NULL;
+    size_t n = 0;
+    const tt_status rd = tt_read_text_file(path, TT_FC_MAX_FILE, &buf, &n, err, errlen);
+    if (rd != TT_OK)
+        return rd;
     char inner[384];
     tt_status st = tt_fc_parse(buf, n, d, inner, sizeof inner);
     free(buf);

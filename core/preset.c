@@ -11,6 +11,7 @@
  * existing file scans its lines with the same rules and rewrites only the
  * value spans that changed, so comments and layout survive. */
 #include "preset.h"
+#include "textfile.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -485,49 +486,11 @@ static void single_error(tt_preset_errors *errors, const char *message)
     snprintf(errors->message[0], TT_PRESET_MESSAGE, "%s", message);
 }
 
-/* Read a whole file of at most max bytes into a malloc'ed buffer. */
-static tt_status read_file(const char *path, size_t max, char **data, size_t *len, char *err, size_t errlen)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err, errlen, "%s: %s", path, strerror(errno));
-        return TT_ERR_IO;
-    }
-    struct stat sb;
-    if (fstat(fileno(f), &sb) == 0 && !S_ISREG(sb.st_mode)) {
-        fclose(f);
-        snprintf(err, errlen, "%s: not a regular file", path);
-        return TT_ERR_IO;
-    }
-    char *buf = malloc(max + 1);
-    if (!buf) {
-        fclose(f);
-        return TT_ERR_NO_MEMORY;
-    }
-    size_t n = fread(buf, 1, max + 1, f);
-    bool bad = ferror(f) != 0;
-    fclose(f);
-    if (bad) {
-        free(buf);
-        snprintf(err, errlen, "%s: read error", path);
-        return TT_ERR_IO;
-    }
-    if (n > max) {
-        free(buf);
-        snprintf(err, errlen, "%s: file too large (more than %zu bytes)", path, max);
-        return TT_ERR_FORMAT;
-    }
-    buf[n] = '\0';
-    *data = buf;
-    *len = n;
-    return TT_OK;
-}
-
 tt_status tt_preset_load(const char *path, tt_preset *out, tt_preset_errors *errors)
 {
     char *data = NULL, err[TT_PRESET_MESSAGE];
     size_t len = 0;
-    tt_status st = read_file(path, TT_PRESET_MAX_BYTES, &data, &len, err, sizeof err);
+    tt_status st = tt_read_text_file(path, TT_PRESET_MAX_BYTES, &data, &len, err, sizeof err);
     if (st != TT_OK) {
         single_error(errors, err);
         return st;
@@ -988,7 +951,7 @@ tt_status tt_preset_save(const char *path, const tt_scenario *s, const tt_preset
         *patched = false;
     char *old = NULL, why[TT_PRESET_MESSAGE];
     size_t oldlen = 0;
-    tt_status st = read_file(path, TT_PRESET_MAX_BYTES, &old, &oldlen, why, sizeof why);
+    tt_status st = tt_read_text_file(path, TT_PRESET_MAX_BYTES, &old, &oldlen, why, sizeof why);
     if (st != TT_OK) {
         if (access(path, F_OK) != 0 && errno == ENOENT)
             return tt_preset_save_as(path, s, meta, err, errlen);

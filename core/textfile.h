@@ -1,0 +1,16 @@
+/* textfile.h — read a whole (small) text file, bounded, for the parsers
+ * of preset files and field-check CSV. */
+#ifndef TT_TEXTFILE_H
+#define TT_TEXTFILE_H
+
+#include <stddef.h>
+#include "status.h"
+
+/* Reads the regular file at path (at most max bytes) into a malloc'ed,
+ * NUL-terminated buffer; *len excludes the NUL. Errors: TT_ERR_IO (cannot
+ * open, not a regular file, read error), TT_ERR_FORMAT (larger than max),
+ * TT_ERR_NO_MEMORY; err then says "path: why". */
+tt_status tt_read_text_file(const char *path, size_t max, char **data, size_t *len,
+                            char *err, size_t errlen);
+
+#endif
