@@ -23,7 +23,7 @@
 #define SLIP_FROM 0.05
 #define SLIP_TO   0.95
 
-static const char *const kind_names[FIGURE_KIND_COUNT] = { "slip", "sinkage", "torque" };
+static const char *const kind_names[FIGURE_KIND_COUNT] = { "slip", "sinkage", "torque", "field" };
 
 const char *figure_kind_name(figure_kind kind)
 {
@@ -334,7 +334,7 @@ static tt_status build_sinkage(const tt_scenario *s, size_t n, figure *f)
 
 tt_status figure_build(figure_kind kind, const tt_scenario *s, size_t npoints, figure *out)
 {
-    if (!s || !out || (int)kind < 0 || kind >= FIGURE_KIND_COUNT)
+    if (!s || !out || (int)kind < 0 || kind >= FIGURE_KIND_COUNT || kind == FIGURE_FIELD)
         return TT_ERR_INVALID;
     memset(out, 0, sizeof *out);
     out->kind = kind;
@@ -346,4 +346,71 @@ tt_status figure_build(figure_kind kind, const tt_scenario *s, size_t npoints, f
     if (st != TT_OK)
         return st;
     return any_valid(out) ? TT_OK : TT_ERR_INVALID;
+}
+
+/* FIGURE_FIELD: predicted against measured torque, one point per run and
+ * track, and the 1:1 line over the common range. */
+tt_status figure_build_fieldcheck(const tt_fc_data *d, const tt_fc_prediction *pred,
+                                  const tt_fc_summary *sum, figure *out)
+{
+    if (!out)
+        return TT_ERR_INVALID;
+    memset(out, 0, sizeof *out);
+    out->kind = FIGURE_FIELD;
+    if (!d || !pred) {
+        compute_range(out);
+        return TT_ERR_INVALID;
+    }
+    size_t n = d->nruns < FIGURE_MAX_POINTS ? d->nruns : FIGURE_MAX_POINTS;
+    snprintf(out->title, sizeof out->title, "Predicted vs measured torque (%zu run%s)",
+             d->nruns, d->nruns == 1 ? "" : "s");
+    snprintf(out->x_label, sizeof out->x_label, "measured |T| (kN·m)");
+    snprintf(out->y_label, sizeof out->y_label, "predicted |T| (kN·m)");
+    if (n < d->nruns)
+        snprintf(out->note, sizeof out->note, "first %zu of %zu runs shown", n, d->nruns);
+    out->x_key = NULL;
+
+    char lo_lab[64], li_lab[64];
+    if (sum && sum->n_outer > 0)
+        snprintf(lo_lab, sizeof lo_lab, "T_o outer (MAPE %.1f %%)", sum->mape_outer);
+    else
+        snprintf(lo_lab, sizeof lo_lab, "T_o outer");
+    if (sum && sum->n_inner > 0)
+        snprintf(li_lab, sizeof li_lab, "T_i inner (MAPE %.1f %%)", sum->mape_inner);
+    else
+        snprintf(li_lab, sizeof li_lab, "T_i inner");
+    figure_series *so = &out->series[0], *si = &out->series[1], *one = &out->series[2];
+    series_init(so, lo_lab, FIGURE_STYLE(0, 0), n);
+    series_init(si, li_lab, FIGURE_STYLE(1, 0), n);
+    so->points_only = si->points_only = true;
+
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t i = 0; i < n; i++) {
+        const tt_fc_run *run = &d->runs[i];
+        bool ok = point_ok(pred[i].status);
+        so->x[i] = run->has_T_outer ? fabs(run->T_outer) * KNM : 0.0;
+        si->x[i] = run->has_T_inner ? fabs(run->T_inner) * KNM : 0.0;
+        if (ok && run->has_T_outer && isfinite(pred[i].T_outer) && isfinite(so->x[i])) {
+            so->y[i] = fabs(pred[i].T_outer) * KNM;
+            so->valid[i] = true;
+            lo = fmin(lo, fmin(so->x[i], so->y[i]));
+            hi = fmax(hi, fmax(so->x[i], so->y[i]));
+        }
+        if (ok && run->has_T_inner && isfinite(pred[i].T_inner) && isfinite(si->x[i])) {
+            si->y[i] = fabs(pred[i].T_inner) * KNM;
+            si->valid[i] = true;
+            lo = fmin(lo, fmin(si->x[i], si->y[i]));
+            hi = fmax(hi, fmax(si->x[i], si->y[i]));
+        }
+    }
+    bool any = lo <= hi;
+    if (!any) { lo = 0.0; hi = 1.0; }
+    lo = fmin(lo, 0.0);            /* the 1:1 line from the origin */
+    series_init(one, "1:1", FIGURE_STYLE(2, 0), 2);
+    one->x[0] = one->y[0] = lo;
+    one->x[1] = one->y[1] = hi;
+    one->valid[0] = one->valid[1] = any;
+    out->nseries = 3;
+    compute_range(out);
+    return any ? TT_OK : TT_ERR_INVALID;
 }
