@@ -165,6 +165,7 @@ tt_status tt_evaluate(const tt_scenario *s, tt_result *r)
         r->inner.patch.Fy = -r->outer.patch.Fy;
         r->inner.Fx = -r->outer.Fx;
         r->inner.Fy = -r->outer.Fy;
+        r->inner.evaluations = r->inner.patch.evaluations = 0;   /* none were needed */
     } else {
         st_inner = integrate_track(s, &k.inner, k.yaw_rate, offset, &r->inner);
     }
