@@ -406,7 +406,7 @@ tt_status figure_build_fieldcheck(const tt_fc_data *d, const tt_fc_prediction *p
     bool any = lo <= hi;
     if (!any) { lo = 0.0; hi = 1.0; }
     lo = fmin(lo, 0.0);            /* the 1:1 line from the origin */
-    series_init(one, "1:1", FIGURE_STYLE(2, 0), 2);
+    series_init(one, "1:1", FIGURE_STYLE(2, 1), 2);
     one->x[0] = one->y[0] = lo;
     one->x[1] = one->y[1] = hi;
     one->valid[0] = one->valid[1] = any;

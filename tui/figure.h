@@ -59,6 +59,7 @@ typedef struct {
     size_t nmarkers;           /* current operating point, one per track curve */
     double marker_x[FIGURE_MAX_SERIES], marker_y[FIGURE_MAX_SERIES];
     int marker_style[FIGURE_MAX_SERIES];
+    char marker_label[32];     /* legend text of the markers; "" = "operating point" */
     double x_min, x_max, y_min, y_max; /* data range incl. markers (y_min <= 0 <= y_max not forced) */
 } figure;
 

@@ -161,7 +161,7 @@ static int to_px(const axis_scale *a, double v, int n, bool flip)
 typedef struct {
     uint32_t glyph;     /* 0 = text only */
     int color;
-    char text[64];
+    char text[96];
 } legend_item;
 
 #define LEGEND_MAX (FIGURE_MAX_SERIES + 4)
@@ -169,6 +169,21 @@ typedef struct {
 static uint32_t series_glyph(int style, bool utf8)
 {
     return utf8 ? 0x2501 : (uint32_t)canvas_ascii_mark(style);
+}
+
+/* The glyph of a scatter (points_only) series: a disc for the outer
+ * track, a triangle for the inner one (o and x in ASCII). */
+static uint32_t scatter_glyph(int style, bool utf8)
+{
+    int t = FIGURE_STYLE_TRACK(style);
+    if (utf8)
+        return t == 0 ? 0x25CF : t == 1 ? 0x25B2 : 0x25C6;
+    return t == 0 ? 'o' : t == 1 ? 'x' : '+';
+}
+
+static uint32_t legend_glyph(const figure_series *ser, bool utf8)
+{
+    return ser->points_only ? scatter_glyph(ser->style, utf8) : series_glyph(ser->style, utf8);
 }
 
 /* The text of a label before ", " (compact: "M_o, Z0 = 8 cm" -> "M_o"). */
@@ -187,7 +202,7 @@ static size_t legend_items(const figure *fig, bool compact, bool utf8, legend_it
     size_t n = 0;
     if (!compact) {
         for (size_t k = 0; k < fig->nseries && n < LEGEND_MAX; k++, n++) {
-            it[n].glyph = series_glyph(fig->series[k].style, utf8);
+            it[n].glyph = legend_glyph(&fig->series[k], utf8);
             it[n].color = fig->series[k].style;
             snprintf(it[n].text, sizeof it[n].text, "%s", fig->series[k].label);
         }
@@ -197,7 +212,7 @@ static size_t legend_items(const figure *fig, bool compact, bool utf8, legend_it
             const figure_series *ser = &fig->series[k];
             if (FIGURE_STYLE_VARIANT(ser->style) != 0)
                 continue;
-            it[n].glyph = series_glyph(ser->style, utf8);
+            it[n].glyph = legend_glyph(ser, utf8);
             it[n].color = ser->style;
             label_head(ser->label, it[n].text, sizeof it[n].text);
             const char *comma = strstr(ser->label, ", ");
@@ -217,7 +232,7 @@ static size_t legend_items(const figure *fig, bool compact, bool utf8, legend_it
                 if (FIGURE_STYLE_VARIANT(ser->style) != v)
                     continue;
                 const char *eq = strstr(ser->label, "= ");
-                it[n].glyph = series_glyph(ser->style, utf8);
+                it[n].glyph = legend_glyph(ser, utf8);
                 it[n].color = ser->style;
                 snprintf(it[n].text, sizeof it[n].text, "%s", eq ? eq + 2 : ser->label);
                 n++;
@@ -228,7 +243,14 @@ static size_t legend_items(const figure *fig, bool compact, bool utf8, legend_it
     if (fig->nmarkers && n < LEGEND_MAX) {
         it[n].glyph = 0x25CF;
         it[n].color = COL_AXIS;
-        snprintf(it[n].text, sizeof it[n].text, "%s", compact ? "now" : "operating point");
+        snprintf(it[n].text, sizeof it[n].text, "%s",
+                 fig->marker_label[0] ? fig->marker_label : compact ? "now" : "operating point");
+        n++;
+    }
+    if (fig->note[0] && n < LEGEND_MAX) {
+        it[n].glyph = 0;
+        it[n].color = -1;
+        snprintf(it[n].text, sizeof it[n].text, "%s", fig->note);
         n++;
     }
     return n;
@@ -389,6 +411,18 @@ void plots_render_figure(canvas *cv, const figure *fig)
             int variant = FIGURE_STYLE_VARIANT(ser->style);
             if ((variant == 0) != (pass == 1))
                 continue;
+            if (ser->points_only) {
+                uint32_t g = scatter_glyph(ser->style, utf8);
+                for (size_t i = 0; i < ser->n; i++) {
+                    if (!ser->valid[i] || !isfinite(ser->x[i]) || !isfinite(ser->y[i]))
+                        continue;
+                    int col = (px0 + to_px(&xs, ser->x[i], PW, false)) / ppc;
+                    int row = (py0 + to_px(&ys, ser->y[i], PH, true)) / ppr;
+                    if (col > ax && col < W && row >= top && row < ay)
+                        canvas_put(cv, col, row, g, ser->style);
+                }
+                continue;
+            }
             bool have = false;
             int lx = 0, ly = 0;
             for (size_t i = 0; i < ser->n; i++) {

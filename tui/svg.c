@@ -219,8 +219,36 @@ static void render_axes(FILE *f, const figure *fig, const svg_axis *ax, const sv
     fputs("</text>\n</g>\n", f);
 }
 
+/* One scatter mark centred at (x, y): a filled disc for the outer track,
+ * a filled triangle for the inner one, a diamond otherwise. */
+static void render_mark(FILE *f, int style, double x, double y)
+{
+    const char *c = colour_of(style);
+    switch (FIGURE_STYLE_TRACK(style)) {
+    case 0:
+        fprintf(f, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"5\" fill=\"%s\" fill-opacity=\"0.85\"/>\n", x, y, c);
+        break;
+    case 1:
+        fprintf(f, "<path d=\"M%.2f %.2f L%.2f %.2f L%.2f %.2f Z\" fill=\"%s\" fill-opacity=\"0.85\"/>\n",
+                x, y - 6.0, x + 5.5, y + 4.0, x - 5.5, y + 4.0, c);
+        break;
+    default:
+        fprintf(f, "<path d=\"M%.2f %.2f L%.2f %.2f L%.2f %.2f L%.2f %.2f Z\" fill=\"%s\"/>\n",
+                x, y - 6.0, x + 6.0, y, x, y + 6.0, x - 6.0, y, c);
+    }
+}
+
 static void render_series(FILE *f, const figure_series *ser, const svg_axis *ax, const svg_axis *ay)
 {
+    if (ser->points_only) {
+        fputs("<g class=\"points\">\n", f);
+        for (size_t i = 0; i < ser->n && i < FIGURE_MAX_POINTS; i++)
+            if (ser->valid[i] && isfinite(ser->x[i]) && isfinite(ser->y[i]))
+                render_mark(f, ser->style, map(ax, ser->x[i], PLOT_LEFT, PLOT_RIGHT),
+                            map(ay, ser->y[i], PLOT_BOTTOM, PLOT_TOP));
+        fputs("</g>\n", f);
+        return;
+    }
     const char *dash = dash_of(ser->style);
     fprintf(f, "<path fill=\"none\" stroke=\"%s\" stroke-width=\"2.5\" stroke-linejoin=\"round\"%s%s%s d=\"",
             colour_of(ser->style), *dash ? " stroke-dasharray=\"" : "", dash, *dash ? "\"" : "");
@@ -244,9 +272,12 @@ static void render_legend(FILE *f, const figure *fig)
     for (size_t s = 0; s < fig->nseries && s < FIGURE_MAX_SERIES; s++) {
         const figure_series *ser = &fig->series[s];
         const char *dash = dash_of(ser->style);
-        fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"%s\" stroke-width=\"2.5\"%s%s%s/>\n",
-                LEGEND_X, y, LEGEND_X + 36, y, colour_of(ser->style),
-                *dash ? " stroke-dasharray=\"" : "", dash, *dash ? "\"" : "");
+        if (ser->points_only)
+            render_mark(f, ser->style, LEGEND_X + 18, y);
+        else
+            fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"%s\" stroke-width=\"2.5\"%s%s%s/>\n",
+                    LEGEND_X, y, LEGEND_X + 36, y, colour_of(ser->style),
+                    *dash ? " stroke-dasharray=\"" : "", dash, *dash ? "\"" : "");
         fprintf(f, "<text x=\"%.2f\" y=\"%.2f\">", LEGEND_X + 44, y + 5);
         put_text(f, ser->label);
         fputs("</text>\n", f);
@@ -255,7 +286,9 @@ static void render_legend(FILE *f, const figure *fig)
     if (fig->nmarkers > 0) {
         fprintf(f, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"6\" fill=\"#fff\" stroke=\"#222\" stroke-width=\"2\"/>\n",
                 LEGEND_X + 18, y);
-        fprintf(f, "<text x=\"%.2f\" y=\"%.2f\">operating point</text>\n", LEGEND_X + 44, y + 5);
+        fprintf(f, "<text x=\"%.2f\" y=\"%.2f\">", LEGEND_X + 44, y + 5);
+        put_text(f, fig->marker_label[0] ? fig->marker_label : "operating point");
+        fputs("</text>\n", f);
     }
     fputs("</g>\n", f);
 }
@@ -286,6 +319,12 @@ tt_status svg_render_figure(FILE *f, const figure *fig, char *err, size_t errlen
             SVG_W / 2, 34.0);
     put_text(f, fig->title);
     fputs("</text>\n", f);
+    if (fig->note[0]) {
+        fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\" font-size=\"14\" fill=\"#444\">",
+                SVG_W / 2, 52.0);
+        put_text(f, fig->note);
+        fputs("</text>\n", f);
+    }
     render_axes(f, fig, &ax, &ay);
     /* No clip path: the axes always span the data, and simple renderers
      * (ImageMagick, some slide programs) drop clipped groups entirely. */
@@ -396,7 +435,12 @@ static bool write_gp_script(const char *path, const char *data, const char *png,
           "  set terminal png size 1350,840 noenhanced\n"
           "}\n", f);
     fputs("set output ", f);  put_gp_string(f, png);         fputc('\n', f);
-    fputs("set title ", f);   put_gp_string(f, fig->title);  fputc('\n', f);
+    char title[200];
+    if (fig->note[0])
+        snprintf(title, sizeof title, "%s; %s", fig->title, fig->note);
+    else
+        snprintf(title, sizeof title, "%s", fig->title);
+    fputs("set title ", f);   put_gp_string(f, title);       fputc('\n', f);
     fputs("set xlabel ", f);  put_gp_string(f, fig->x_label); fputc('\n', f);
     fputs("set ylabel ", f);  put_gp_string(f, fig->y_label); fputc('\n', f);
     fprintf(f, "set xrange [%.17g:%.17g]\nset yrange [%.17g:%.17g]\n", ax->lo, ax->hi, ay->lo, ay->hi);
@@ -407,8 +451,12 @@ static bool write_gp_script(const char *path, const char *data, const char *png,
         const figure_series *ser = &fig->series[s];
         int v = FIGURE_STYLE_VARIANT(ser->style);
         put_gp_string(f, data);
-        fprintf(f, " index %zu using 1:2 with lines lw 2.5 dt %d lc rgb '%s' title ",
-                s, (v >= 0 ? v : 0) % 3 + 1, colour_of(ser->style));
+        if (ser->points_only)
+            fprintf(f, " index %zu using 1:2 with points pt %d ps 1.6 lc rgb '%s' title ",
+                    s, FIGURE_STYLE_TRACK(ser->style) == 1 ? 9 : 7, colour_of(ser->style));
+        else
+            fprintf(f, " index %zu using 1:2 with lines lw 2.5 dt %d lc rgb '%s' title ",
+                    s, (v >= 0 ? v : 0) % 3 + 1, colour_of(ser->style));
         put_gp_string(f, ser->label);
         fputs(", \\\n     ", f);
     }
@@ -419,8 +467,14 @@ static bool write_gp_script(const char *path, const char *data, const char *png,
     }
     /* The legend entry of the markers, in a neutral colour; it also ends
      * the list after the trailing comma. */
-    fprintf(f, "NaN with points pt 6 ps 2 lw 2 lc rgb '#222222' %s\n",
-            fig->nmarkers ? "title 'operating point'" : "notitle");
+    fputs("NaN with points pt 6 ps 2 lw 2 lc rgb '#222222' ", f);
+    if (fig->nmarkers) {
+        fputs("title ", f);
+        put_gp_string(f, fig->marker_label[0] ? fig->marker_label : "operating point");
+        fputc('\n', f);
+    } else {
+        fputs("notitle\n", f);
+    }
     return fclose(f) == 0;
 }
 
