@@ -147,7 +147,7 @@ screen-test: $(B)/trackturn $(if $(SCREEN_SRC),$(B)/screen-test)
 	@if [ -n "$(SCREEN_SRC)" ]; then ./$(B)/screen-test ./$(B)/trackturn; else echo "screen: 0 passed, 0 failed"; fi
 
 test: $(B)/.deps
-	@{ $(MAKE) --no-print-directory -k unit-test asan-test golden-test screen-test; \
+	@{ $(MAKE) --no-print-directory -k unit-test asan-test valgrind-test golden-test screen-test; \
 	   echo $$? > $(B)/test-rc; } 2>&1 | tee $(B)/test-log; \
 	  sh tests/summarise.sh $(B)/test-log "$$(cat $(B)/test-rc)"
 
