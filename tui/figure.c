@@ -184,8 +184,55 @@ static void fmt_depth(char *buf, size_t len, double z)
     snprintf(buf, len, "%.3g cm", z * CM);
 }
 
-/* FIGURE_SLIP and FIGURE_TORQUE share the sweep over the outer slip. */
-static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, size_t n, figure *f)
+/* value pulled into a parameter's allowed interval */
+static double clamp_param(const char *key, double v)
+{
+    const tt_param *p = tt_param_find(key);
+    if (!p)
+        return v;
+    double lo, hi;
+    param_interval(p, &lo, &hi);
+    return clampd(v, lo, hi);
+}
+
+/* The scenario s with the paper's imposed kinematics through the
+ * predicted operating point r (E4): the predicted slip, and the inner
+ * ground speed (brake) or skid (general) of the solution, so that the
+ * curves pass through it. The offset s0 of the turning centre is not an
+ * input of the paper's model (0 there). With r == NULL (no steady turn)
+ * the scenario's own slip inputs are kept. */
+static void imposed_through(const tt_scenario *s, const tt_result *r, tt_scenario *out)
+{
+    *out = *s;
+    out->model.kinematics = TT_KIN_IMPOSED;
+    if (!r)
+        return;
+    out->turn.slip_outer = clamp_param("turn.slip_outer", r->outer.slip);
+    switch (s->turn.mode) {
+    case TT_MODE_BRAKE:
+        out->turn.brake_by = TT_BRAKE_BY_SPEED;
+        out->turn.inner_ground_speed = clamp_param("turn.inner_ground_speed", r->inner.ground_speed);
+        break;
+    case TT_MODE_GENERAL:
+        out->turn.skid_inner = clamp_param("turn.skid_inner", r->inner.slip);
+        break;
+    default:
+        break;
+    }
+}
+
+/* The operating point the markers show: the scenario's own result (in
+ * predicted mode the equilibrium's), and the slip it sits at. */
+typedef struct {
+    bool ok;
+    tt_result r;
+    double slip;       /* marker x of the slip and torque plots */
+} op_point;
+
+/* FIGURE_SLIP and FIGURE_TORQUE share the sweep over the outer slip.
+ * s is the scenario the curves are computed for (imposed kinematics). */
+static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, const op_point *op,
+                                 size_t n, figure *f)
 {
     const tt_param *ps = tt_param_find("turn.slip_outer");
     const tt_param *pz = tt_param_find("turn.sinkage");
@@ -193,8 +240,8 @@ static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, size_t 
         return TT_ERR_UNKNOWN_KEY;
     f->x_key = ps->key;
 
-    tt_result cur;
-    bool cur_ok = point_ok(tt_evaluate(s, &cur));
+    const tt_result cur = op->r;
+    const bool cur_ok = op->ok;
     /* The depth actually used (Bekker scenarios compute their own). */
     double z0 = cur_ok ? cur.outer.sinkage : s->turn.sinkage;
 
@@ -228,8 +275,8 @@ static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, size_t 
             }
         }
         if (cur_ok) {
-            add_marker(f, s->turn.slip_outer, fabs(cur.outer.T) * KNM, FIGURE_STYLE(0, 0));
-            add_marker(f, s->turn.slip_outer, fabs(cur.inner.T) * KNM, FIGURE_STYLE(1, 0));
+            add_marker(f, op->slip, fabs(cur.outer.T) * KNM, FIGURE_STYLE(0, 0));
+            add_marker(f, op->slip, fabs(cur.inner.T) * KNM, FIGURE_STYLE(1, 0));
         }
         free(pts);
         return TT_OK;
@@ -269,8 +316,8 @@ static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, size_t 
     }
     f->nseries = 2 * nd;
     if (cur_ok) {
-        add_marker(f, s->turn.slip_outer, cur.outer.M * KNM, FIGURE_STYLE(0, 0));
-        add_marker(f, s->turn.slip_outer, cur.inner.M * KNM, FIGURE_STYLE(1, 0));
+        add_marker(f, op->slip, cur.outer.M * KNM, FIGURE_STYLE(0, 0));
+        add_marker(f, op->slip, cur.inner.M * KNM, FIGURE_STYLE(1, 0));
     }
     free(pts);
     return TT_OK;
@@ -278,15 +325,15 @@ static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, size_t 
 
 /* FIGURE_SINKAGE: M_o, M_i and M_d versus Z_0 from 0 to twice the current
  * depth. One full evaluation; every other depth reuses its integrals. */
-static tt_status build_sinkage(const tt_scenario *s, size_t n, figure *f)
+static tt_status build_sinkage(const tt_scenario *s, const op_point *op, size_t n, figure *f)
 {
     const tt_param *pz = tt_param_find("turn.sinkage");
     if (!pz)
         return TT_ERR_UNKNOWN_KEY;
     f->x_key = pz->key;
 
-    tt_result cur;
-    bool cur_ok = point_ok(tt_evaluate(s, &cur));
+    const tt_result cur = op->r;
+    const bool cur_ok = op->ok;
     double z0 = cur_ok ? cur.outer.sinkage : s->turn.sinkage;
 
     double lo, hi;
@@ -295,7 +342,7 @@ static tt_status build_sinkage(const tt_scenario *s, size_t n, figure *f)
     double to = clampd(fmax(2.0 * z0, 0.05), lo, hi);
 
     snprintf(f->title, sizeof f->title, "Turning resistance M vs sinkage (%s, σ_o = %.3g)",
-             mode_phrase(s), s->turn.slip_outer);
+             mode_phrase(s), op->slip);
     snprintf(f->x_label, sizeof f->x_label, "sinkage Z0 (cm)");
     snprintf(f->y_label, sizeof f->y_label, "moment (kN·m)");
     figure_series *so = &f->series[0], *si = &f->series[1], *sd = &f->series[2];
@@ -335,16 +382,54 @@ static tt_status build_sinkage(const tt_scenario *s, size_t n, figure *f)
 tt_status figure_build(figure_kind kind, const tt_scenario *s, size_t npoints, figure *out)
 {
     if (!s || !out || (int)kind < 0 || kind >= FIGURE_KIND_COUNT || kind == FIGURE_FIELD)
+        return figure_build_with(kind, s, NULL, npoints, out);
+    tt_result cur;
+    tt_evaluate(s, &cur);
+    return figure_build_with(kind, s, &cur, npoints, out);
+}
+
+tt_status figure_build_with(figure_kind kind, const tt_scenario *s, const tt_result *cur,
+                            size_t npoints, figure *out)
+{
+    if (!out)
         return TT_ERR_INVALID;
     memset(out, 0, sizeof *out);
+    if (!s || !cur || (int)kind < 0 || kind >= FIGURE_KIND_COUNT || kind == FIGURE_FIELD)
+        return TT_ERR_INVALID;
     out->kind = kind;
     size_t n = npoints < 2 ? 2 : npoints > FIGURE_MAX_POINTS ? FIGURE_MAX_POINTS : npoints;
 
-    tt_status st = kind == FIGURE_SINKAGE ? build_sinkage(s, n, out)
-                                          : build_slip_like(kind, s, n, out);
+    op_point op;
+    op.r = *cur;
+    tt_status pst = cur->status;
+    op.ok = point_ok(pst);
+    op.slip = op.ok && op.r.predicted ? op.r.outer.slip : s->turn.slip_outer;
+
+    /* Predicted kinematics (E4): one equilibrium above; the curves are the
+     * paper's model at imposed kinematics through the predicted point. */
+    const tt_scenario *curves = s;
+    tt_scenario imposed;
+    bool predicted = s->model.kinematics == TT_KIN_PREDICTED;
+    if (predicted) {
+        imposed_through(s, op.ok ? &op.r : NULL, &imposed);
+        curves = &imposed;
+    }
+
+    tt_status st = kind == FIGURE_SINKAGE ? build_sinkage(curves, &op, n, out)
+                                          : build_slip_like(kind, curves, &op, n, out);
+    if (predicted) {
+        if (op.ok) {
+            snprintf(out->note, sizeof out->note, "curves: paper's model at imposed slip; ● predicted");
+            snprintf(out->marker_label, sizeof out->marker_label, "predicted (E4)");
+        } else {
+            snprintf(out->note, sizeof out->note, "no steady turn (E4): paper's model at the given slip");
+        }
+    }
     compute_range(out);
     if (st != TT_OK)
         return st;
+    if (predicted && !op.ok && pst == TT_ERR_NO_SOLUTION)
+        return pst;
     return any_valid(out) ? TT_OK : TT_ERR_INVALID;
 }
 

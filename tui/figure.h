@@ -69,6 +69,14 @@ bool figure_kind_parse(const char *name, figure_kind *kind);
 /* Compute the curves for the scenario, npoints per curve (<= FIGURE_MAX_POINTS). */
 tt_status figure_build(figure_kind kind, const tt_scenario *s, size_t npoints, figure *out);
 
+/* The same with the scenario's own result already computed (cur =
+ * tt_evaluate(s), its status in cur->status): figure_build without its
+ * one evaluation of the operating point -- in predicted mode that is the
+ * equilibrium solve (25-50 ms), so a caller holding the result (the UI)
+ * gets the figure at the cost of imposed mode. */
+tt_status figure_build_with(figure_kind kind, const tt_scenario *s, const tt_result *cur,
+                            size_t npoints, figure *out);
+
 /* FIGURE_FIELD (extension E6) from tt_fc_predict's results: x = measured
  * |T|, y = predicted |T| (kN*m), one point per run.
  *   series[0] "T_o outer" and series[1] "T_i inner": points_only, n = the

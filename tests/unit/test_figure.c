@@ -6,10 +6,13 @@
 #include <stdint.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <cmocka.h>
+#include <time.h>
 
 #include "bulldoze.h"
+#include "fieldcheck.h"
 #include "figure.h"
 #include "model.h"
 #include "plots.h"
@@ -291,6 +294,176 @@ static void test_render_topview(void **state)
     canvas_free(&c);
 }
 
+static double now_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
+}
+
+static bool series_finite(const figure *f)
+{
+    size_t valid = 0;
+    for (size_t k = 0; k < f->nseries; k++)
+        for (size_t i = 0; i < f->series[k].n; i++)
+            if (f->series[k].valid[i]) {
+                if (!isfinite(f->series[k].x[i]) || !isfinite(f->series[k].y[i]))
+                    return false;
+                valid++;
+            }
+    return valid > 0;
+}
+
+/* Predicted kinematics (E4): the markers are the predicted result, the
+ * curves finite and computed at imposed kinematics (so the figure costs
+ * about what it costs in imposed mode), and the note says so. */
+static void test_predicted_figures(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    const int modes[3] = { TT_MODE_BRAKE, TT_MODE_PIVOT, TT_MODE_GENERAL };
+    for (int m = 0; m < 3; m++) {
+        tt_scenario_default(&s);
+        s.turn.mode = modes[m];
+        if (modes[m] == TT_MODE_GENERAL) {
+            s.turn.sprocket_speed_inner = 0.3 * s.turn.sprocket_speed_outer;
+            s.turn.skid_inner = 0.3;
+        }
+        s.model.kinematics = TT_KIN_PREDICTED;
+        tt_result r;
+        tt_status st = tt_evaluate(&s, &r);
+        if (st != TT_OK && st != TT_ERR_ACCURACY) {
+            print_message("mode %d: no predicted solution (%s), skipped\n", m, tt_strerror(st));
+            continue;
+        }
+        assert_true(r.predicted);
+        for (int k = 0; k < 3; k++) {
+            figure f;
+            assert_int_equal(figure_build((figure_kind)k, &s, 41, &f), TT_OK);
+            assert_true(series_finite(&f));
+            assert_non_null(strstr(f.note, "paper's model at imposed slip"));
+            assert_non_null(strstr(f.note, "predicted"));
+            assert_string_equal(f.marker_label, "predicted (E4)");
+            assert_true(f.nmarkers >= 2);
+            if (k == FIGURE_SINKAGE) {
+                assert_close(f.marker_x[0], r.outer.sinkage * 1e2, 1e-12);
+                assert_close(f.marker_y[0], r.outer.M * 1e-3, 1e-12);
+                assert_close(f.marker_y[1], r.inner.M * 1e-3, 1e-12);
+            } else {
+                assert_close(f.marker_x[0], r.outer.slip, 1e-12);
+                assert_close(f.marker_x[1], r.outer.slip, 1e-12);
+                double yo = k == FIGURE_TORQUE ? fabs(r.outer.T) : r.outer.M;
+                double yi = k == FIGURE_TORQUE ? fabs(r.inner.T) : r.inner.M;
+                assert_close(f.marker_y[0], yo * 1e-3, 1e-12);
+                assert_close(f.marker_y[1], yi * 1e-3, 1e-12);
+            }
+            /* the markers sit inside the curves' data range */
+            assert_true(f.marker_x[0] >= f.x_min && f.marker_x[0] <= f.x_max);
+        }
+    }
+
+    /* cost: predicted about what imposed costs (one equilibrium more) */
+    tt_scenario_default(&s);
+    figure f;
+    double t0 = now_ms();
+    for (int k = 0; k < 3; k++)
+        assert_int_equal(figure_build((figure_kind)k, &s, 101, &f), TT_OK);
+    double t_imp = now_ms() - t0;
+    s.model.kinematics = TT_KIN_PREDICTED;
+    t0 = now_ms();
+    for (int k = 0; k < 3; k++)
+        assert_int_equal(figure_build((figure_kind)k, &s, 101, &f), TT_OK);
+    double t_pred = now_ms() - t0;
+    tt_result cur;
+    tt_evaluate(&s, &cur);
+    t0 = now_ms();
+    for (int k = 0; k < 3; k++)
+        assert_int_equal(figure_build_with((figure_kind)k, &s, &cur, 101, &f), TT_OK);
+    double t_with = now_ms() - t0;
+    print_message("3 figures x 101 points: imposed %.1f ms, predicted %.1f ms "
+                  "(figure_build_with the predicted result: %.1f ms)\n", t_imp, t_pred, t_with);
+    assert_true(t_pred < t_imp + 3 * 200.0);   /* a sweep of equilibria would take seconds */
+    assert_true(t_with < 3.0 * t_imp + 30.0);
+    assert_int_equal(figure_build_with(FIGURE_SLIP, &s, NULL, 11, &f), TT_ERR_INVALID);
+
+    /* and it renders with the note in the legend */
+    assert_int_equal(figure_build(FIGURE_SLIP, &s, 101, &f), TT_OK);
+    canvas c;
+    assert_true(canvas_init(&c, 100, 24, true));
+    plots_render_figure(&c, &f);
+    assert_true(canvas_contains(&c, "paper's model at imposed slip"));
+    assert_true(canvas_contains(&c, "predicted (E4)"));
+    canvas_free(&c);
+}
+
+/* The field-check figure: one point per run and track, the 1:1 line. */
+static void test_fieldcheck_figure(void **state)
+{
+    (void)state;
+    tt_fc_data d;
+    char err[256];
+    const char *path = getenv("TT_FIELD_EXAMPLE");
+    if (!path)
+        path = "tests/data/field-example.csv";
+    assert_int_equal(tt_fc_load(path, &d, err, sizeof err), TT_OK);
+    assert_true(d.nruns > 0);
+    tt_scenario base;
+    tt_scenario_default(&base);
+    tt_fc_prediction pred[TT_FC_MAX_RUNS > 200 ? 200 : TT_FC_MAX_RUNS];
+    assert_true(d.nruns <= 200);
+    tt_fc_summary sum;
+    tt_fc_predict(&d, &base, pred, &sum);
+    figure f;
+    assert_int_equal(figure_build_fieldcheck(&d, pred, &sum, &f), TT_OK);
+    assert_int_equal(f.kind, FIGURE_FIELD);
+    assert_int_equal(f.nseries, 3);
+    assert_int_equal(f.series[0].n, d.nruns);
+    assert_int_equal(f.series[1].n, d.nruns);
+    assert_true(f.series[0].points_only && f.series[1].points_only);
+    assert_false(f.series[2].points_only);
+    size_t no = 0, ni = 0;
+    for (size_t i = 0; i < d.nruns; i++) {
+        if (f.series[0].valid[i]) {
+            no++;
+            assert_close(f.series[0].x[i], fabs(d.runs[i].T_outer) * 1e-3, 1e-12);
+            assert_close(f.series[0].y[i], pred[i].T_outer * 1e-3, 1e-12);
+        }
+        if (f.series[1].valid[i]) {
+            ni++;
+            assert_close(f.series[1].y[i], pred[i].T_inner * 1e-3, 1e-12);
+        }
+    }
+    assert_int_equal(no, sum.n_outer);
+    assert_int_equal(ni, sum.n_inner);
+    assert_non_null(strstr(f.series[0].label, "MAPE"));
+    /* the 1:1 line covers every point */
+    assert_close(f.series[2].x[0], f.series[2].y[0], 0);
+    assert_close(f.series[2].x[1], f.series[2].y[1], 0);
+    for (size_t k = 0; k < 2; k++)
+        for (size_t i = 0; i < d.nruns; i++)
+            if (f.series[k].valid[i]) {
+                assert_true(f.series[k].x[i] <= f.series[2].x[1] && f.series[k].y[i] <= f.series[2].x[1]);
+                assert_true(f.series[k].x[i] >= f.series[2].x[0] && f.series[k].y[i] >= f.series[2].x[0]);
+            }
+
+    canvas c;
+    assert_true(canvas_init(&c, 80, 24, true));
+    plots_render_figure(&c, &f);
+    assert_true(canvas_contains(&c, "Predicted vs measured torque"));
+    assert_true(canvas_contains(&c, "1:1"));
+    assert_true(canvas_contains(&c, "▲"));
+    canvas_free(&c);
+    assert_true(canvas_init(&c, 80, 24, false));
+    plots_render_figure(&c, &f);
+    assert_true(canvas_all_ascii(&c));
+    canvas_free(&c);
+
+    assert_int_equal(figure_build_fieldcheck(NULL, pred, &sum, &f), TT_ERR_INVALID);
+    assert_int_equal(figure_build(FIGURE_FIELD, &base, 11, &f), TT_ERR_INVALID);
+    tt_fc_free(&d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -302,6 +475,8 @@ int main(void)
         cmocka_unit_test(test_points_clamped_and_invalid),
         cmocka_unit_test(test_render_figure),
         cmocka_unit_test(test_render_topview),
+        cmocka_unit_test(test_predicted_figures),
+        cmocka_unit_test(test_fieldcheck_figure),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
