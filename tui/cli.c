@@ -94,7 +94,8 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
             break;
         case 'p':
             if (!figure_kind_parse(optarg, &o->plot_kind))
-                return usage_error(err, errlen, "--plot '%s': allowed plots are slip, sinkage and torque", optarg);
+                return usage_error(err, errlen, "--plot '%s': allowed plots are slip, sinkage, torque "
+                                   "and field (with --field-check)", optarg);
             o->plot = true;
             batch_only = true;
             break;
@@ -133,8 +134,11 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
         return usage_error(err, errlen, "--plot needs -o FILE (a .svg or .png file name)");
     if (o->plot && (o->nsweeps > 0 || format_given))
         return usage_error(err, errlen, "--plot draws its own sweep: leave out --sweep and --format");
-    if (o->field_check && (o->nsweeps > 0 || o->plot))
-        return usage_error(err, errlen, "--field-check '%s' runs on its own: leave out --sweep and --plot", o->field_check);
+    if (o->plot && o->plot_kind == FIGURE_FIELD && !o->field_check)
+        return usage_error(err, errlen, "--plot field needs the measured runs: --field-check FILE");
+    if (o->field_check && (o->nsweeps > 0 || (o->plot && o->plot_kind != FIGURE_FIELD)))
+        return usage_error(err, errlen, "--field-check '%s' runs on its own: leave out --sweep, "
+                           "and plot it with --plot field", o->field_check);
     return 0;
 }
 
@@ -146,6 +150,7 @@ void cli_print_usage(FILE *out)
 "                 [--format table|csv|json] [-o FILE]\n"
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... --plot slip|sinkage|torque -o FILE.svg|FILE.png\n"
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... --field-check RUNS.csv [--format ...]\n"
+"       trackturn --batch [PRESET] [--set KEY=VALUE]... --field-check RUNS.csv --plot field -o FILE.svg\n"
 "       trackturn --help | --version\n"
 "\n"
 "Turning resistance of a skid-steered tracked vehicle on soft terrain\n"
@@ -163,7 +168,8 @@ void cli_print_usage(FILE *out)
 "  -f, --format FORMAT       table (default, for people), csv or json (SI units)\n"
 "  -o, --output FILE         write to FILE (atomically) instead of standard output\n"
 "  -p, --plot KIND           export the slip, sinkage or torque figure to -o FILE;\n"
-"                            .svg is written directly, .png needs gnuplot\n"
+"                            .svg is written directly, .png needs gnuplot; with\n"
+"                            --field-check, 'field': predicted vs measured torque\n"
 "      --field-check FILE    compare measured runs (CSV) with the model\n"
 "  -h, --help                this text\n"
 "  -V, --version             the version\n"

@@ -12,8 +12,11 @@
 #include "app.h"
 #include "batch.h"
 #include "cli.h"
+#include "equilibrium.h"
+#include "fieldcheck.h"
 #include "fieldcheck_report.h"
 #include "figure.h"
+#include "model.h"
 #include "outfile.h"
 #include "paths.h"
 #include "preset.h"
@@ -86,6 +89,40 @@ static int status_exit(tt_status st)
     }
 }
 
+/* The field-check figure (E6): the runs of FILE predicted with the base
+ * scenario, against their measured torques, with the 1:1 line. */
+static tt_status build_field_figure(const char *csv, const tt_scenario *base, figure *fig, int *rc)
+{
+    tt_fc_data d;
+    char err[600];
+    tt_status st = tt_fc_load(csv, &d, err, sizeof err);
+    if (st != TT_OK) {
+        say(err);
+        *rc = st == TT_ERR_IO ? EX_NOINPUT : st == TT_ERR_NO_MEMORY ? EX_OSERR : EX_DATAERR;
+        return st;
+    }
+    tt_fc_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
+    if (!pred) {
+        tt_fc_free(&d);
+        say("out of memory");
+        *rc = EX_OSERR;
+        return TT_ERR_NO_MEMORY;
+    }
+    tt_fc_summary sum;
+    tt_fc_predict(&d, base, pred, &sum);
+    for (size_t i = 0; i < d.nruns; i++)   /* the plot leaves such runs out; say so */
+        if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY)
+            fprintf(stderr, "trackturn: %s: %s: not plotted: %s\n", csv, d.runs[i].label, pred[i].message);
+    st = figure_build_fieldcheck(&d, pred, &sum, fig);
+    if (st != TT_OK) {
+        fprintf(stderr, "trackturn: --plot field: no run of %s has a measured torque that could be predicted\n", csv);
+        *rc = EX_DATAERR;
+    }
+    free(pred);
+    tt_fc_free(&d);
+    return st;
+}
+
 static int run_plot(const cli_options *o, const batch_job *job)
 {
     bool png = has_suffix(o->output, ".png");
@@ -105,8 +142,29 @@ static int run_plot(const cli_options *o, const batch_job *job)
         say("out of memory");
         return EX_OSERR;
     }
-    tt_status st = figure_build(o->plot_kind, &job->base, EXPORT_POINTS, fig);
     char err[600] = "";
+    tt_status st;
+    if (o->plot_kind == FIGURE_FIELD) {
+        int rc = 0;
+        st = build_field_figure(o->field_check, &job->base, fig, &rc);
+        if (st != TT_OK) {
+            free(fig);
+            return rc;
+        }
+    } else {
+        tt_result cur;
+        tt_status est = tt_evaluate(&job->base, &cur);
+        if (est == TT_ERR_NO_SOLUTION) {
+            char why[400] = "";
+            tt_equilibrium eq;
+            tt_equilibrium_solve(&job->base, &eq, why, sizeof why);
+            fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n",
+                    why[0] ? why : "no steady turn exists (the soil cannot give the thrust the turn needs)");
+            free(fig);
+            return EX_DATAERR;
+        }
+        st = figure_build_with(o->plot_kind, &job->base, &cur, EXPORT_POINTS, fig);
+    }
     if (st != TT_OK) {
         fprintf(stderr, "trackturn: --plot %s: cannot compute the figure: %s\n",
                 figure_kind_name(o->plot_kind), tt_strerror(st));

@@ -139,6 +139,10 @@ static void put_text(FILE *f, const char *s)
                 break;
             fputs("<tspan dy=\"-0.3em\">", f);
             open++;
+            if (*s == ' ') {           /* a space at the start of a tspan is dropped by renderers */
+                fputs("&#160;", f);
+                continue;
+            }
         }
         put_escaped_char(f, *s);
     }
