@@ -23,6 +23,7 @@
 #include "appstate.h"
 #include "cmdline.h"
 #include "commands.h"
+#include "equilibrium.h"
 #include "keys.h"
 #include "term.h"
 #include "ui.h"
@@ -47,6 +48,7 @@ bool app_modified(const app_state *a) { return !tt_preset_same_scenario(&a->cur,
 void app_recompute(app_state *a)
 {
     a->generation++;
+    a->no_turn = false;
     tt_issue issues[4];
     size_t n = tt_scenario_validate(&a->cur, issues, 4);
     if (n > 0) {
@@ -55,15 +57,29 @@ void app_recompute(app_state *a)
                  n > 1 ? " (and more: fix this first)" : "");
         return;
     }
+    a->paper_ok = false;
+    if (a->cur.model.kinematics == TT_KIN_PREDICTED) {
+        /* beside the prediction (E4): the paper's model at the slips the
+         * form gives (about 30 µs, against 25-50 ms for the equilibrium) */
+        tt_scenario imposed = a->cur;
+        imposed.model.kinematics = TT_KIN_IMPOSED;
+        tt_status ps = tt_evaluate(&imposed, &a->paper);
+        a->paper_ok = ps == TT_OK || ps == TT_ERR_ACCURACY;
+    }
     tt_status st = tt_evaluate(&a->cur, &a->result);
     if (st == TT_OK || st == TT_ERR_ACCURACY) {
         a->result_ok = true;
         a->result_error[0] = '\0';
     } else if (st == TT_ERR_NO_SOLUTION) {
+        /* the solver's own words say why (the model does not pass them on) */
         a->result_ok = false;
-        snprintf(a->result_error, sizeof a->result_error,
-                 "no steady turn exists here: the soil cannot give the thrust this turn needs, so "
-                 "the vehicle cannot turn like this (predicted kinematics, E4)");
+        a->no_turn = true;
+        char why[400] = "";
+        tt_equilibrium eq;
+        if (tt_equilibrium_solve(&a->cur, &eq, why, sizeof why) == TT_OK || !why[0])
+            snprintf(why, sizeof why, "no steady turn exists: the soil cannot give the thrust this "
+                     "turn needs");
+        snprintf(a->result_error, sizeof a->result_error, "%s", why);
     } else {
         a->result_ok = false;
         snprintf(a->result_error, sizeof a->result_error, "the model could not be evaluated: %s",
@@ -458,6 +474,36 @@ static void app_key_help(app_state *a, int ch)
     }
 }
 
+/* the field-check report (E6): like the help screen, plus sideways scrolling */
+static void app_key_report(app_state *a, int ch)
+{
+    switch (ch) {
+    case 'j': case KEY_DOWN: case '\r': a->report_top++; break;
+    case 'k': case KEY_UP: a->report_top--; break;
+    case ' ': case KEY_NPAGE: a->report_top += LINES - 2; break;
+    case 'b': case KEY_PPAGE: a->report_top -= LINES - 2; break;
+    case 'g': case KEY_HOME: a->report_top = 0; a->report_left = 0; break;
+    case 'G': case KEY_END: a->report_top = 1 << 20; break;
+    case 'l': case KEY_RIGHT: a->report_left += 8; break;
+    case 'h': case KEY_LEFT: a->report_left = a->report_left > 8 ? a->report_left - 8 : 0; break;
+    case 27: case 'q': case KEY_F(10): case CTRL_KEY('c'):
+        a->mode = APP_MODE_NORMAL;
+        app_message(a, false, "field check closed; :fieldcheck shows it again");
+        break;
+    default: break;
+    }
+}
+
+void app_show_report(app_state *a, const char *title, char *text, size_t len)
+{
+    free(a->report);
+    a->report = text;
+    a->report_len = len;
+    snprintf(a->report_title, sizeof a->report_title, "%s", title);
+    a->report_top = a->report_left = 0;
+    a->mode = APP_MODE_REPORT;
+}
+
 static void app_key_load(app_state *a, int ch)
 {
     switch (ch) {
@@ -563,6 +609,7 @@ static void app_handle_key(app_state *a, int ch)
     case APP_MODE_LOAD: app_key_load(a, ch); break;
     case APP_MODE_QUIT_ASK: app_key_quit_ask(a, ch); break;
     case APP_MODE_LOAD_ASK: app_key_load_ask(a, ch); break;
+    case APP_MODE_REPORT: app_key_report(a, ch); break;
     case APP_MODE_NORMAL: app_key_normal(a, ch); break;
     }
 }
@@ -645,6 +692,8 @@ int tui_app_run(const char *preset)
     cmdline_shutdown();
     ui_destroy();
     term_stop();
+    uimeasure_clear(&a->measured);
+    free(a->report);
     free(a);
     return exit_code;
 }

@@ -16,6 +16,7 @@
 #include "preset.h"
 #include "scenario.h"
 #include "term.h"
+#include "uimeasure.h"
 
 #ifndef PATH_MAX
 #define PATH_MAX 4096
@@ -29,7 +30,8 @@ typedef enum {
     APP_MODE_HELP,      /* full-screen help */
     APP_MODE_LOAD,      /* preset list */
     APP_MODE_QUIT_ASK,  /* "Unsaved changes. Save before quitting? (y/n/c)" */
-    APP_MODE_LOAD_ASK   /* "Unsaved changes will be lost. Load NAME anyway? (y/n)" */
+    APP_MODE_LOAD_ASK,  /* "Unsaved changes will be lost. Load NAME anyway? (y/n)" */
+    APP_MODE_REPORT     /* full-screen text report (field check, E6), scrollable */
 } app_mode;
 
 #define APP_MAX_PRESETS 128
@@ -76,6 +78,18 @@ typedef struct {
     app_preset_entry presets[APP_MAX_PRESETS];
     size_t npresets, preset_sel, preset_top;
 
+    /* extension E4: why no steady turn exists (from tt_equilibrium_solve) */
+    bool no_turn;               /* TT_ERR_NO_SOLUTION: "The vehicle cannot turn here" */
+    tt_result paper;            /* predicted mode: the paper's model at the form's slips */
+    bool paper_ok;
+
+    /* extension E6: runs entered with :measure, and the last report */
+    uimeasure_list measured;
+    char *report;               /* malloc'ed text, lines separated by '\n' */
+    size_t report_len;
+    char report_title[160];
+    int report_top, report_left;
+
     char pending_load[PATH_MAX]; /* preset waiting for APP_MODE_LOAD_ASK's answer */
     bool quit_after_save;       /* a save started from the quit question */
     bool quit;
@@ -107,5 +121,7 @@ void app_request_quit(app_state *a);
 /* Open the preset list. */
 void app_open_load_list(app_state *a);
 bool app_modified(const app_state *a);
+/* Show a text report full screen (takes text, malloc'ed; lines end in '\n'). */
+void app_show_report(app_state *a, const char *title, char *text, size_t len);
 
 #endif

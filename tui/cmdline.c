@@ -22,6 +22,10 @@ static char cl_prompt[160];
 static const char *cl_prefill_text;
 static char cl_matches[512];
 static FILE *cl_null;                 /* readline's output goes nowhere */
+/* Completion of ":set KEY" appends '=' (no blank): a '=' typed right after
+ * it steps over it instead of doubling it, as editors do with an
+ * auto-closed bracket. The position just after the appended '=', or -1. */
+static int cl_auto_eq = -1;
 
 static int cl_getc(FILE *f)
 {
@@ -114,6 +118,7 @@ void cmdline_begin(const char *prompt, const char *prefill, bool history,
     cl_history = history;
     cl_state = CMDLINE_EDITING;
     cl_matches[0] = '\0';
+    cl_auto_eq = -1;
     free(cl_line);
     cl_line = NULL;
     rl_attempted_completion_function = complete;
@@ -151,7 +156,19 @@ cmdline_state cmdline_feed(WINDOW *input, int key)
 {
     if (!cl_active) return cl_state;
     if (key != '\t') cl_matches[0] = '\0';
+    int auto_eq = cl_auto_eq;
+    cl_auto_eq = -1;
+    if (key == '=' && auto_eq >= 0 && auto_eq == rl_point && rl_point > 0 &&
+        rl_point <= rl_end && rl_line_buffer[rl_point - 1] == '=')
+        return CMDLINE_EDITING;   /* step over the '=' the completion appended */
     switch (key) {
+    case '\t': {
+        int before = rl_point;
+        cl_send('\t');
+        if (cl_active && rl_point > before && rl_line_buffer[rl_point - 1] == '=')
+            cl_auto_eq = rl_point;   /* the '=' came with the completion */
+        break;
+    }
     case 27: {
         /* A lone Esc cancels at once; Esc followed at once by another key
          * is a Meta/Alt combination and goes to readline (M-b, M-f...). */

@@ -7,8 +7,11 @@
 #include <string.h>
 #include <readline/readline.h>
 
+#include "fieldcheck.h"
+#include "fieldcheck_report.h"
 #include "figure.h"
 #include "svg.h"
+#include "uimeasure.h"
 
 typedef void (*commands_fn)(app_state *a, char *args);
 
@@ -23,9 +26,11 @@ static void cmd_reset(app_state *a, char *args);
 static void cmd_help(app_state *a, char *args);
 static void cmd_quit(app_state *a, char *args);
 static void cmd_quit_force(app_state *a, char *args);
+static void cmd_measure(app_state *a, char *args);
+static void cmd_fieldcheck(app_state *a, char *args);
 
 static const commands_entry commands_list[] = {
-    { "set",    "set KEY=VALUE",   "e.g. :set soil.cohesion=12kPa (no unit: SI)" },
+    { "set",    "set KEY=VALUE",   "e.g. :set soil.cohesion=12kPa (no unit: SI, not the shown unit)" },
     { "load",   "load [NAME|PATH]", "load a preset, yours first (no name: the list)" },
     { "save",   "save",            "save to the preset file (asks for a name if none)" },
     { "saveas", "saveas NAME|PATH", "save as a new preset (your folder, or PATH)" },
@@ -33,15 +38,20 @@ static const commands_entry commands_list[] = {
     { "plot",   "plot [KIND]",     "slip, sinkage, torque, top (none: next)" },
     { "export", "export FILE",     "write the plot as FILE.svg (.png needs gnuplot)" },
     { "reset",  "reset [KEY]",     "back to the preset's values (all, or one key)" },
+    { "measure", "measure T_o=T T_i=T", "[E6] add a measured run at the current point (no unit: N·m)" },
+    { "measure", "measure list|clear", "[E6] show / forget the runs entered" },
+    { "measure", "measure save FILE", "[E6] write the entered runs as field-check CSV" },
+    { "fieldcheck", "fieldcheck [FILE]", "[E6] predicted vs measured, MAPE, calibration (no FILE: entered runs)" },
     { "help",   "help",            "this help" },
     { "quit",   "quit",            "quit (asks when there are unsaved changes)" },
     { "quit!",  "quit!",           "quit without saving" },
 };
 static const commands_fn commands_fns[] = {
     cmd_set, cmd_load, cmd_save, cmd_saveas, cmd_mode, cmd_plot, cmd_export, cmd_reset,
-    cmd_help, cmd_quit, cmd_quit_force,
+    cmd_measure, cmd_measure, cmd_measure, cmd_fieldcheck, cmd_help, cmd_quit, cmd_quit_force,
 };
 #define COMMANDS_N (sizeof commands_list / sizeof commands_list[0])
+_Static_assert(sizeof commands_fns / sizeof commands_fns[0] == COMMANDS_N, "one function per table row");
 
 const commands_entry *commands_table(size_t *count)
 {
@@ -75,12 +85,19 @@ void commands_execute(app_state *a, const char *line)
     else if (strcmp(s, "e") == 0) s = (char *)"load";
     size_t match = COMMANDS_N, nmatch = 0;
     for (size_t i = 0; i < COMMANDS_N; i++) {
+        if (i > 0 && strcmp(commands_list[i].name, commands_list[i - 1].name) == 0) continue;
         if (strcmp(commands_list[i].name, s) == 0) { match = i; nmatch = 1; break; }
         if (strncmp(commands_list[i].name, s, strlen(s)) == 0) { match = i; nmatch++; }
     }
     if (nmatch != 1) {
-        app_message(a, true, "%s command ':%s'; commands: set load save saveas mode plot export "
-                    "reset help quit (Tab completes)", nmatch ? "ambiguous" : "unknown", s);
+        char names[256] = "";
+        for (size_t i = 0; i < COMMANDS_N; i++) {
+            if (i > 0 && strcmp(commands_list[i].name, commands_list[i - 1].name) == 0) continue;
+            size_t used = strlen(names);
+            snprintf(names + used, sizeof names - used, "%s%s", used ? " " : "", commands_list[i].name);
+        }
+        app_message(a, true, "%s command ':%s'; commands: %s (Tab completes)",
+                    nmatch ? "ambiguous" : "unknown", s, names);
         return;
     }
     commands_fns[match](a, args);
@@ -104,8 +121,57 @@ static void cmd_set(app_state *a, char *args)
         char shown[96];
         tt_param_format(p, &a->cur, shown, sizeof shown);
         fields_select(&a->form, p);
-        app_message(a, false, "%s = %s", p->key, shown);
+        char note[256];
+        if (commands_bare_number_note(p, value, note, sizeof note))
+            app_message(a, false, "%s = %s", p->key, note);
+        else
+            app_message(a, false, "%s = %s", p->key, shown);
     }
+}
+
+/* Long names of the display units, for the bare-number note. */
+static const char *unit_long_name(const char *unit)
+{
+    static const struct { const char *u, *name; } names[] = {
+        { "kPa", "kilopascal" }, { "MPa", "megapascal" }, { "cm", "centimetres" },
+        { "mm", "millimetres" }, { "deg", "degrees" }, { "t", "tonnes" }, { "rpm", "rpm" },
+        { "kN/m3", "kilonewton per cubic metre" }, { "km/h", "km/h" }, { "kN", "kilonewton" },
+        { "kN/m^(n+1)", "kN/m^(n+1)" }, { "kN/m^(n+2)", "kN/m^(n+2)" },
+    };
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (strcmp(names[i].u, unit) == 0) return names[i].name;
+    return unit;
+}
+
+bool commands_bare_number_note(const tt_param *p, const char *value, char *buf, size_t len)
+{
+    if (p->quantity == TT_Q_CHOICE || !p->unit || !p->unit[0]) return false;
+    const char *si = tt_unit_si_name(p->quantity);
+    double f = 0;
+    if (strcmp(p->unit, si) == 0 || (tt_unit_factor(p->quantity, p->unit, &f) == TT_OK && f == 1.0))
+        return false;   /* the shown unit is SI: nothing to explain */
+    char *end;
+    while (isspace((unsigned char)*value)) value++;
+    double v = strtod(value, &end);
+    if (end == value) return false;
+    while (isspace((unsigned char)*end)) end++;
+    if (*end) return false;   /* a unit was given */
+    /* the unit to type: the shown one if the parser takes it, else its short form */
+    char typed[32];
+    snprintf(typed, sizeof typed, "%s", p->unit);
+    if (tt_unit_factor(p->quantity, typed, &f) != TT_OK) {
+        char *slash = strchr(typed, '/');
+        if (slash) *slash = '\0';
+    }
+    char num[48];
+    snprintf(num, sizeof num, "%.*s", (int)(end - value), value);
+    size_t nn = strlen(num);
+    while (nn > 0 && isspace((unsigned char)num[nn - 1])) num[--nn] = '\0';
+    char si_text[64];
+    tt_units_format(si_text, sizeof si_text, p->quantity, v, NULL, 6);
+    snprintf(buf, len, "%s (no unit given: read as SI; type %s%s for %s)", si_text, num, typed,
+             unit_long_name(p->unit));
+    return true;
 }
 
 static void cmd_load(app_state *a, char *args)
@@ -201,6 +267,145 @@ static void cmd_help(app_state *a, char *args)
 static void cmd_quit(app_state *a, char *args) { (void)args; app_request_quit(a); }
 static void cmd_quit_force(app_state *a, char *args) { (void)args; a->quit = true; }
 
+/* ---- extension E6: measured runs and the field check ------------------- */
+
+static void measure_describe(const uimeasure_run *r, char *buf, size_t len)
+{
+    static const char *const modes[] = { "brake", "pivot", "general" };
+    char z[32], extra[64] = "";
+    snprintf(z, sizeof z, "%.3g cm", 100 * r->sinkage);
+    if (r->mode == TT_MODE_BRAKE) snprintf(extra, sizeof extra, ", V_i %.3g m/s", r->inner_ground_speed);
+    else if (r->mode == TT_MODE_GENERAL) snprintf(extra, sizeof extra, ", σ_i %.3g", r->skid_inner);
+    char to[32] = "-", ti[32] = "-";
+    if (r->has_T_outer) snprintf(to, sizeof to, "%.4g", r->T_outer);
+    if (r->has_T_inner) snprintf(ti, sizeof ti, "%.4g", r->T_inner);
+    snprintf(buf, len, "%s, σ_o %.3g%s, Z_0 %s, measured T_o %s T_i %s N·m",
+             r->mode >= 0 && r->mode < 3 ? modes[r->mode] : "?", r->slip_outer, extra, z, to, ti);
+}
+
+static void cmd_measure(app_state *a, char *args)
+{
+    if (strcmp(args, "clear") == 0) {
+        size_t n = a->measured.n;
+        uimeasure_clear(&a->measured);
+        app_message(a, false, ":measure: %zu entered run%s forgotten", n, n == 1 ? "" : "s");
+        return;
+    }
+    if (strncmp(args, "save", 4) == 0 && (args[4] == '\0' || isspace((unsigned char)args[4]))) {
+        char *file = trim(args + 4);
+        if (!file[0]) {
+            app_message(a, true, ":measure save needs a file name, e.g. :measure save runs.csv");
+            return;
+        }
+        if (a->measured.n == 0) {
+            app_message(a, true, ":measure save: no runs entered yet; add one with :measure T_o=... T_i=...");
+            return;
+        }
+        char err[512];
+        if (uimeasure_save(&a->measured, file, err, sizeof err) != TT_OK)
+            app_message(a, true, ":measure save: %s", err);
+        else
+            app_message(a, false, "wrote %zu run%s to %s (field-check CSV; :fieldcheck %s checks them)",
+                        a->measured.n, a->measured.n == 1 ? "" : "s", file, file);
+        return;
+    }
+    if (strcmp(args, "list") == 0 || args[0] == '\0') {
+        if (a->measured.n == 0) {
+            app_message(a, args[0] != '\0', ":measure T_o=TORQUE T_i=TORQUE adds a measured run at the "
+                        "current operating point (E6); none entered yet");
+            return;
+        }
+        size_t len = 0;
+        char *csv = uimeasure_csv(&a->measured, &len);
+        if (!csv) { app_message(a, true, ":measure: out of memory"); return; }
+        char title[160];
+        snprintf(title, sizeof title, "Measured runs entered (extension E6): %zu — as :measure save "
+                 "writes them", a->measured.n);
+        app_show_report(a, title, csv, len);
+        return;
+    }
+    uimeasure_run r;
+    char err[512];
+    if (!a->result_ok) {
+        app_message(a, true, ":measure: the current scenario has no results (%s)", a->result_error);
+        return;
+    }
+    if (uimeasure_parse_torques(args, &r, err, sizeof err) != TT_OK) {
+        app_message(a, true, ":measure: %s", err);
+        return;
+    }
+    if (uimeasure_point(&a->cur, &a->result, &r, err, sizeof err) != TT_OK) {
+        app_message(a, true, ":measure: %s", err);
+        return;
+    }
+    if (!uimeasure_add(&a->measured, &r)) { app_message(a, true, ":measure: out of memory"); return; }
+    char d[256];
+    measure_describe(&r, d, sizeof d);
+    app_message(a, false, "run %zu added: %s%s%s", a->measured.n, d,
+                r.bare_number ? " (no unit: N·m)" : "",
+                a->result.predicted ? "; slips are the predicted ones (E4)" : "");
+}
+
+static void cmd_fieldcheck(app_state *a, char *args)
+{
+    tt_fc_data d;
+    char err[512];
+    const char *label = args;
+    char own[64];
+    tt_status st;
+    if (args[0]) {
+        st = tt_fc_load(args, &d, err, sizeof err);
+    } else {
+        if (a->measured.n == 0) {
+            app_message(a, true, ":fieldcheck needs a CSV file (docs/extensions.md), or runs entered "
+                        "with :measure T_o=... T_i=...");
+            return;
+        }
+        size_t len = 0;
+        char *csv = uimeasure_csv(&a->measured, &len);
+        if (!csv) { app_message(a, true, ":fieldcheck: out of memory"); return; }
+        st = tt_fc_parse(csv, len, &d, err, sizeof err);
+        free(csv);
+        snprintf(own, sizeof own, "%zu run%s entered with :measure", a->measured.n,
+                 a->measured.n == 1 ? "" : "s");
+        label = own;
+    }
+    if (st != TT_OK) {
+        app_message(a, true, ":fieldcheck: %s", err);
+        return;
+    }
+    char *text = NULL, *errs = NULL;
+    size_t len = 0, elen = 0;
+    FILE *out = open_memstream(&text, &len);
+    FILE *es = open_memstream(&errs, &elen);
+    if (!out || !es) {
+        if (out) fclose(out);
+        if (es) fclose(es);
+        free(text); free(errs);
+        tt_fc_free(&d);
+        app_message(a, true, ":fieldcheck: out of memory");
+        return;
+    }
+    tt_scenario base = a->cur;
+    int rc = fieldcheck_report_data(&d, label, &base, "table", out, es);
+    fclose(out);
+    fclose(es);
+    size_t nruns = d.nruns;
+    tt_fc_free(&d);
+    char title[256];
+    snprintf(title, sizeof title, "Field check (extension E6) against %s%s — %s", a->preset_name,
+             app_modified(a) ? " as edited" : "", label);
+    app_show_report(a, title, text, len);
+    if (rc != 0 && errs && errs[0]) {
+        char *nl = strchr(errs, '\n');
+        if (nl) *nl = '\0';
+        app_message(a, true, "field check: some runs could not be computed: %s", errs);
+    } else {
+        app_message(a, false, "field check of %zu run%s (E6)", nruns, nruns == 1 ? "" : "s");
+    }
+    free(errs);
+}
+
 /* ---- completion ---------------------------------------------------------- */
 
 static app_state *commands_app;
@@ -212,6 +417,103 @@ static const char *compl_buf[COMPL_MAX + 1];
 
 void commands_set_app(app_state *a) { commands_app = a; }
 void commands_set_edit_param(const tt_param *p) { commands_edit_param = p; }
+
+static const char *const measure_words[] = { "T_o=", "T_i=", "clear", "save", "list" };
+
+static size_t add_word(const char **out, size_t n, size_t max, const char *w)
+{
+    if (n < max) out[n++] = w;
+    return n;
+}
+
+/* The key of "set KEY [=] ..." and whether the word at `start` comes
+ * after its '=' (blanks around '=' allowed). */
+static bool set_value_position(const char *line, size_t after_cmd, int start, char *key, size_t keylen)
+{
+    size_t i = after_cmd;
+    while (line[i] == ' ' || line[i] == '\t') i++;
+    size_t k0 = i;
+    while (line[i] && line[i] != ' ' && line[i] != '\t' && line[i] != '=') i++;
+    size_t kl = i - k0 < keylen ? i - k0 : keylen - 1;
+    memcpy(key, line + k0, kl);
+    key[kl] = '\0';
+    while (line[i] == ' ' || line[i] == '\t') i++;
+    return line[i] == '=' && (int)i < start;
+}
+
+commands_completion commands_candidates(const char *line, int start, const char **out, size_t max,
+                                        size_t *count, int *append)
+{
+    size_t n = 0;
+    *append = ' ';
+    size_t i = 0;
+    while (line[i] == ' ' || line[i] == '\t') i++;
+    if (line[i] == ':') i++;
+    if ((int)i >= start) {
+        for (size_t k = 0; k < COMMANDS_N; k++)
+            if (k == 0 || strcmp(commands_list[k].name, commands_list[k - 1].name) != 0)
+                n = add_word(out, n, max, commands_list[k].name);
+        *count = n;
+        return COMPL_WORDS;
+    }
+    char cmd[32];
+    size_t c = 0;
+    while (line[i] && line[i] != ' ' && line[i] != '\t' && c + 1 < sizeof cmd) cmd[c++] = line[i++];
+    cmd[c] = '\0';
+    if (strcmp(cmd, "set") == 0 || strcmp(cmd, "reset") == 0) {
+        char key[96];
+        if (strcmp(cmd, "set") == 0 && set_value_position(line, i, start, key, sizeof key)) {
+            const tt_param *p = tt_param_find(key);
+            if (p && p->choices)
+                for (size_t k = 0; p->choices[k]; k++) n = add_word(out, n, max, p->choices[k]);
+            *count = n;
+            return COMPL_WORDS;
+        }
+        size_t np = 0;
+        const tt_param *t = tt_param_table(&np);
+        for (size_t k = 0; k < np; k++) n = add_word(out, n, max, t[k].key);
+        *append = strcmp(cmd, "set") == 0 ? '=' : ' ';
+        *count = n;
+        return COMPL_WORDS;
+    }
+    if (strcmp(cmd, "mode") == 0) {
+        const tt_param *p = tt_param_find("turn.mode");
+        for (size_t k = 0; p && p->choices[k]; k++) n = add_word(out, n, max, p->choices[k]);
+        *count = n;
+        return COMPL_WORDS;
+    }
+    if (strcmp(cmd, "plot") == 0) {
+        for (int v = 0; v < PLOT_VIEW_COUNT; v++) n = add_word(out, n, max, plot_view_name((plot_view)v));
+        *count = n;
+        return COMPL_WORDS;
+    }
+    if (strcmp(cmd, "measure") == 0) {
+        /* first argument: a sub-command or a torque; "save FILE": files */
+        size_t j = i;
+        while (line[j] == ' ' || line[j] == '\t') j++;
+        size_t w0 = j;
+        while (line[j] && line[j] != ' ' && line[j] != '\t') j++;
+        bool first = (int)w0 >= start;
+        if (!first && j - w0 == 4 && strncmp(line + w0, "save", 4) == 0) { *count = 0; return COMPL_FILES; }
+        bool torques = strchr(line + i, '=') != NULL;
+        for (size_t k = 0; k < sizeof measure_words / sizeof measure_words[0]; k++) {
+            bool is_torque = measure_words[k][0] == 'T';
+            if (first || (torques && is_torque)) n = add_word(out, n, max, measure_words[k]);
+        }
+        *append = COMPL_APPEND_SMART;   /* "T_o=" takes its value at once, "clear" a blank */
+        *count = n;
+        return COMPL_WORDS;
+    }
+    if (strcmp(cmd, "load") == 0 && commands_app && strchr(line + start, '/') == NULL) {
+        for (size_t k = 0; k < commands_app->npresets; k++)
+            n = add_word(out, n, max, commands_app->presets[k].name);
+        *count = n;
+        return COMPL_WORDS_OR_FILES;
+    }
+    /* save, saveas, export, fieldcheck, load PATH: file names */
+    *count = 0;
+    return COMPL_FILES;
+}
 
 static char *compl_generator(const char *text, int state)
 {
@@ -233,67 +535,25 @@ static char **compl_run(const char *text, const char *const *words, size_t n, in
     return rl_completion_matches(text, compl_generator);
 }
 
-static void compl_add(size_t *n, const char *w)
-{
-    if (*n < COMPL_MAX) compl_buf[(*n)++] = w;
-    compl_buf[*n] = NULL;
-}
-
 char **commands_complete(const char *text, int start, int end)
 {
     (void)end;
-    /* which word is being completed: the command, or its argument */
-    const char *line = rl_line_buffer;
-    size_t i = 0;
-    while (line[i] == ' ') i++;
-    if ((int)i >= start) {
-        size_t n = 0;
-        for (size_t k = 0; k < COMMANDS_N; k++) compl_add(&n, commands_list[k].name);
-        return compl_run(text, compl_buf, n, ' ');
-    }
-    char cmd[32];
-    size_t c = 0;
-    while (line[i] && line[i] != ' ' && c + 1 < sizeof cmd) cmd[c++] = line[i++];
-    cmd[c] = '\0';
     size_t n = 0;
-    if (strcmp(cmd, "set") == 0 || strcmp(cmd, "reset") == 0) {
-        /* after "KEY=" complete the key's choice words, else keys */
-        const char *eq = NULL;
-        for (int k = start - 1; k >= 0 && line[k] != ' '; k--)
-            if (line[k] == '=') { eq = line + k; break; }
-        if (eq && strcmp(cmd, "set") == 0) {
-            char key[64];
-            const char *ks = eq;
-            while (ks > line && ks[-1] != ' ') ks--;
-            size_t kl = (size_t)(eq - ks) < sizeof key ? (size_t)(eq - ks) : sizeof key - 1;
-            memcpy(key, ks, kl);
-            key[kl] = '\0';
-            const tt_param *p = tt_param_find(key);
-            if (p && p->choices)
-                for (size_t k = 0; p->choices[k]; k++) compl_add(&n, p->choices[k]);
-            return compl_run(text, compl_buf, n, ' ');
+    int append = ' ';
+    commands_completion k = commands_candidates(rl_line_buffer, start, compl_buf, COMPL_MAX, &n, &append);
+    compl_buf[n] = NULL;
+    if (k != COMPL_FILES) {
+        if (append == COMPL_APPEND_SMART) {
+            size_t len = strlen(text), hits = 0;
+            const char *last = NULL;
+            for (size_t k2 = 0; k2 < n; k2++)
+                if (strncmp(compl_buf[k2], text, len) == 0) { hits++; last = compl_buf[k2]; }
+            append = hits == 1 && last[strlen(last) - 1] != '=' ? ' ' : '\0';
         }
-        size_t np = 0;
-        const tt_param *t = tt_param_table(&np);
-        for (size_t k = 0; k < np; k++) compl_add(&n, t[k].key);
-        return compl_run(text, compl_buf, n, strcmp(cmd, "set") == 0 ? '=' : ' ');
+        char **m = compl_run(text, compl_buf, n, append);
+        if (m || k == COMPL_WORDS) return m;
     }
-    if (strcmp(cmd, "mode") == 0) {
-        const tt_param *p = tt_param_find("turn.mode");
-        for (size_t k = 0; p && p->choices[k]; k++) compl_add(&n, p->choices[k]);
-        return compl_run(text, compl_buf, n, ' ');
-    }
-    if (strcmp(cmd, "plot") == 0) {
-        for (int v = 0; v < PLOT_VIEW_COUNT; v++) compl_add(&n, plot_view_name((plot_view)v));
-        return compl_run(text, compl_buf, n, ' ');
-    }
-    if (strcmp(cmd, "load") == 0 && commands_app && strchr(text, '/') == NULL) {
-        for (size_t k = 0; k < commands_app->npresets; k++)
-            compl_add(&n, commands_app->presets[k].name);
-        char **m = compl_run(text, compl_buf, n, ' ');
-        if (m) return m;
-    }
-    /* save, saveas, export, load PATH: file names (readline's own completer) */
+    /* readline's own file-name completer */
     rl_attempted_completion_over = 0;
     rl_completion_append_character = ' ';
     return NULL;
@@ -305,6 +565,7 @@ char **commands_complete_value(const char *text, int start, int end)
     size_t n = 0;
     const tt_param *p = commands_edit_param;
     if (p && p->choices)
-        for (size_t k = 0; p->choices[k]; k++) compl_add(&n, p->choices[k]);
+        for (size_t k = 0; p->choices[k] && n < COMPL_MAX; k++) compl_buf[n++] = p->choices[k];
+    compl_buf[n] = NULL;
     return compl_run(text, compl_buf, n, '\0');
 }

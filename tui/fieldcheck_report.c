@@ -457,9 +457,18 @@ int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const c
         fprintf(err_stream, "trackturn: %s\n", err);
         return st == TT_ERR_IO ? EX_NOINPUT : (st == TT_ERR_NO_MEMORY ? EX_SOFTWARE : EX_DATAERR);
     }
-    tt_fc_prediction *pred = calloc(d.nruns, sizeof *pred);
+    int rc = fieldcheck_report_data(&d, csv_path, base, fmt, out, err_stream);
+    tt_fc_free(&d);
+    return rc;
+}
+
+int fieldcheck_report_data(const tt_fc_data *dp, const char *csv_path, const tt_scenario *base,
+                           const char *format, FILE *out, FILE *err_stream)
+{
+    const char *fmt = format ? format : "table";
+    const tt_fc_data d = *dp;
+    tt_fc_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
     if (!pred) {
-        tt_fc_free(&d);
         fprintf(err_stream, "trackturn: out of memory\n");
         return EX_SOFTWARE;
     }
@@ -501,6 +510,5 @@ int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const c
     else
         write_table(out, csv_path, &d, base, pred, &sum, fits, nfits);
     free(pred);
-    tt_fc_free(&d);
     return rc;
 }

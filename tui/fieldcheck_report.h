@@ -5,6 +5,7 @@
 #define TT_FIELDCHECK_REPORT_H
 
 #include <stdio.h>
+#include "fieldcheck.h"
 #include "scenario.h"
 
 /* format: "table", "csv" or "json" (or "svg": the predicted-against-
@@ -12,5 +13,12 @@
  * writes errors (file:line: message) to err_stream. */
 int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const char *format,
                           FILE *out, FILE *err_stream);
+
+/* The same report for runs already parsed (from a file, or entered in the
+ * UI with :measure); csv_path names them in the output. d stays the
+ * caller's. The interactive field check (tui :fieldcheck) prints the
+ * "table" format into a memory stream and shows it. */
+int fieldcheck_report_data(const tt_fc_data *d, const char *csv_path, const tt_scenario *base,
+                           const char *format, FILE *out, FILE *err_stream);
 
 #endif

@@ -132,9 +132,10 @@ void ui_paint(app_state *a)
         doupdate();
         return;
     }
-    if (a->mode == APP_MODE_HELP || a->mode == APP_MODE_LOAD) {
+    if (a->mode == APP_MODE_HELP || a->mode == APP_MODE_LOAD || a->mode == APP_MODE_REPORT) {
         curs_set(0);
         if (a->mode == APP_MODE_HELP) ui_paint_help(w_full, a);
+        else if (a->mode == APP_MODE_REPORT) ui_paint_report(w_full, a);
         else ui_paint_presets(w_full, a);
         out(w_full);
         doupdate();

@@ -88,3 +88,48 @@ void ui_paint_presets(WINDOW *w, app_state *a)
     ui_put(w, h - 1, 0, " j/k move  Enter load  Esc cancel", wd, a->caps.utf8);
     ui_set(w, A_NORMAL);
 }
+
+/* A text report (the field check, E6) full screen: scrolls both ways, so
+ * its wide table stays readable at 80 columns. */
+void ui_paint_report(WINDOW *w, app_state *a)
+{
+    werase(w);
+    int h = getmaxy(w), wd = getmaxx(w);
+    const char *text = a->report ? a->report : "";
+    size_t nlines = 0;
+    for (const char *p = text; *p; p++) if (*p == '\n') nlines++;
+    if (a->report_len && text[a->report_len - 1] != '\n') nlines++;
+    int rows = h - 2;
+    int maxtop = (int)nlines - rows;
+    if (maxtop < 0) maxtop = 0;
+    if (a->report_top > maxtop) a->report_top = maxtop;
+    if (a->report_top < 0) a->report_top = 0;
+    ui_set(w, ui_attr(UI_ATTR_HEADING));
+    ui_put(w, 0, 1, a->report_title, wd - 2, a->caps.utf8);
+    ui_set(w, A_NORMAL);
+    const char *p = text;
+    for (int i = 0; *p && i < a->report_top + rows; i++) {
+        const char *e = strchr(p, '\n');
+        size_t n = e ? (size_t)(e - p) : strlen(p);
+        if (i >= a->report_top) {
+            char buf[1024];
+            snprintf(buf, sizeof buf, "%.*s", (int)(n < sizeof buf ? n : sizeof buf - 1), p);
+            const char *from = buf + textw_prefix_bytes(buf, a->report_left);
+            bool warn = strstr(buf, "WARNING") != NULL || strstr(buf, "not computed") != NULL;
+            bool head = buf[0] && buf[0] != ' ' && strchr(buf, ':') && !warn &&
+                        (strncmp(buf, "Calibration", 11) == 0 || strncmp(buf, "Mean", 4) == 0 ||
+                         strncmp(buf, "Field check", 11) == 0 || strncmp(buf, "Predicted", 9) == 0);
+            ui_set(w, warn ? ui_attr(UI_ATTR_ERROR) : head ? ui_attr(UI_ATTR_HEADING) : A_NORMAL);
+            ui_put(w, 1 + i - a->report_top, 1, from, wd - 2, a->caps.utf8);
+            ui_set(w, A_NORMAL);
+        }
+        p = e ? e + 1 : p + n;
+    }
+    ui_set(w, ui_attr(UI_ATTR_BAR));
+    ui_fill_row(w, h - 1, 0, wd);
+    char t[160];
+    snprintf(t, sizeof t, " %d/%d — j/k PgUp/PgDn scroll, h/l sideways, Esc/q close", a->report_top + 1,
+             maxtop + 1);
+    ui_put(w, h - 1, 0, t, wd, a->caps.utf8);
+    ui_set(w, A_NORMAL);
+}

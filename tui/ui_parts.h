@@ -37,6 +37,7 @@ void ui_paint_status(WINDOW *w, const app_state *a);
 void ui_paint_keybar(WINDOW *w, const app_state *a);
 void ui_paint_help(WINDOW *w, app_state *a);
 void ui_paint_presets(WINDOW *w, app_state *a);
+void ui_paint_report(WINDOW *w, app_state *a);
 void ui_paint_too_small(WINDOW *w, const app_state *a);
 
 #endif

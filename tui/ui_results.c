@@ -1,7 +1,11 @@
-/* ui_results.c — the results panel: R_s, ω_s and per track M_T, M_d, M,
- * T (the paper's model), then F_y and the E5 consistency gap (extensions),
- * plus kinematics and E1/E4 rows when the panel is tall. Every value is
- * finite here: without a valid result the panel shows why instead. */
+/* ui_results.c — the results panel. Every row says whose it is: the
+ * paper's model (9)-(22) plain, extensions in the extension colour with
+ * their tag (E1 motion resistance, E2/E3 Bekker and slip sinkage, E4
+ * predicted kinematics, E5 the consistency gap) — in a description column
+ * when the panel is wide, in a short tag column when it is narrow, so the
+ * distinction survives monochrome terminals. Rows come in order of
+ * importance and are painted while there is room. Every value is finite
+ * here: without a valid result the panel shows why instead. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -21,117 +25,215 @@ static void fmt(char *b, size_t n, double v)
 typedef struct {
     WINDOW *w;
     const app_state *a;
-    int width;
+    int width, height;
+    int y;           /* next free row */
     bool wide;       /* room for a description column */
 } res_ctx;
 
-/* label, unit, outer, inner, description */
-static void row2(const res_ctx *c, int y, const char *label, const char *unit, double o, double i,
-                 const char *desc, bool ext)
+static bool room(const res_ctx *c) { return c->y < c->height; }
+
+/* label, unit, outer, inner, description; tag = "E4" etc. for an
+ * extension, NULL for the paper's model */
+static void row2(res_ctx *c, const char *label, const char *unit, double o, double i,
+                 const char *desc, const char *tag)
 {
+    if (!room(c)) return;
+    int y = c->y++;
     char vo[32], vi[32];
     fmt(vo, sizeof vo, o);
     fmt(vi, sizeof vi, i);
     bool u = c->a->caps.utf8;
-    if (ext) ui_set(c->w, ui_attr(UI_ATTR_EXT));
+    if (tag) ui_set(c->w, ui_attr(UI_ATTR_EXT));
     ui_put(c->w, y, 1, label, 5, u);
     ui_set(c->w, A_DIM);
     ui_put(c->w, y, 6, unit, 6, u);
     ui_set(c->w, ui_attr(UI_ATTR_VALUE));
     ui_put(c->w, y, 12 + 10 - textw_width(vo), vo, 10, u);
     ui_put(c->w, y, 23 + 10 - textw_width(vi), vi, 10, u);
-    ui_set(c->w, A_DIM);
-    if (c->wide) ui_put(c->w, y, 35, desc, c->width - 35, u);
+    if (c->wide) {
+        char d[256];
+        snprintf(d, sizeof d, "%s%s%s%s", desc, tag ? " [" : "", tag ? tag : "", tag ? "]" : "");
+        ui_set(c->w, tag ? ui_attr(UI_ATTR_EXT) : A_DIM);
+        ui_put(c->w, y, 35, d, c->width - 35, u);
+    } else if (tag) {
+        ui_set(c->w, ui_attr(UI_ATTR_EXT));
+        ui_put(c->w, y, 34, tag, c->width - 34, u);
+    }
     ui_set(c->w, A_NORMAL);
 }
 
-static void wrap(const res_ctx *c, int y, int h, const char *text)
+static void line(res_ctx *c, attr_t attr, const char *text)
 {
-    /* word wrap into rows y..h-1 */
+    if (!room(c)) return;
+    ui_set(c->w, attr);
+    ui_put(c->w, c->y++, 1, text, c->width - 2, c->a->caps.utf8);
+    ui_set(c->w, A_NORMAL);
+}
+
+static void wrap(res_ctx *c, attr_t attr, const char *text)
+{
     const char *p = text;
     int wd = c->width - 2;
-    while (*p && y < h) {
+    while (*p && room(c)) {
         size_t n = textw_prefix_bytes(p, wd);
         if (p[n]) {
             size_t sp = n;
             while (sp > 0 && p[sp] != ' ') sp--;
             if (sp > 0) n = sp;
         }
-        char line[512];
-        snprintf(line, sizeof line, "%.*s", (int)n, p);
-        ui_put(c->w, y++, 1, line, wd, c->a->caps.utf8);
+        char buf[512];
+        snprintf(buf, sizeof buf, "%.*s", (int)n, p);
+        line(c, attr, buf);
         p += n;
         while (*p == ' ') p++;
     }
+}
+
+static void radius_text(const tt_result *r, char *b, size_t n)
+{
+    if (r->straight) { snprintf(b, n, "∞ (straight)"); return; }
+    fmt(b, n, r->turning_radius);
+    strncat(b, " m", n - strlen(b) - 1);
+}
+
+static void column_header(res_ctx *c)
+{
+    if (!room(c)) return;
+    ui_set(c->w, A_DIM);
+    ui_put(c->w, c->y, 12 + 5, "outer", 5, c->a->caps.utf8);
+    ui_put(c->w, c->y, 23 + 5, "inner", 5, c->a->caps.utf8);
+    ui_set(c->w, A_NORMAL);
+    c->y++;
+}
+
+/* Z_0 in use when it is not simply the given one (E2 Bekker, E3 slip-sinkage) */
+static void sinkage_row(res_ctx *c)
+{
+    const tt_scenario *s = &c->a->cur;
+    if (s->model.sinkage_source != TT_SINKAGE_BEKKER) return;
+    const tt_result *r = &c->a->result;
+    bool e3 = s->soil.sinkage_exponent_slip != 0.0;
+    row2(c, "Z_0", "cm", 100 * r->outer.sinkage, 100 * r->inner.sinkage,
+         e3 ? "sinkage from Bekker with slip-sinkage" : "sinkage from Bekker's n, k_c, k_φ",
+         e3 ? "E2+3" : "E2");
+}
+
+static void paper_rows(res_ctx *c, const tt_result *r)
+{
+    const char *knm = c->a->caps.utf8 ? "kN·m" : "kN*m";
+    row2(c, "M_T", knm, r->outer.MT / 1e3, r->inner.MT / 1e3, "moment of lateral shear resistance (9)", NULL);
+    row2(c, "M_d", knm, r->outer.Md / 1e3, r->inner.Md / 1e3, "bulldozing moment (18)-(19)", NULL);
+    row2(c, "M", knm, r->outer.M / 1e3, r->inner.M / 1e3, "resultant M_T + M_d (20)", NULL);
+    bool e1 = c->a->cur.model.motion_resistance;
+    row2(c, "T", knm, r->outer.T / 1e3, r->inner.T / 1e3,
+         e1 ? "sprocket torque (21)-(22) with motion resistance" : "sprocket torque (21)-(22)",
+         e1 ? "E1" : NULL);
+}
+
+static void tail_rows(res_ctx *c)
+{
+    const app_state *a = c->a;
+    const tt_result *r = &a->result;
+    bool pred = r->predicted;
+    if (a->cur.model.motion_resistance)
+        row2(c, "R", "kN", r->outer.motion_resistance / 1e3, r->inner.motion_resistance / 1e3,
+             "motion resistance", "E1");
+    row2(c, "V", "m/s", r->outer.ground_speed, r->inner.ground_speed,
+         pred ? "track ground speeds, predicted" : "track ground speeds (12)-(15)", pred ? "E4" : NULL);
+    if (!pred)
+        row2(c, "σ", "", r->outer.slip, r->inner.slip, "slip / skid used (inputs)", NULL);
+    if (room(c)) {
+        char t[256];
+        snprintf(t, sizeof t, "accuracy: est. rel. error %.1e (tol %.0e)%s", r->max_relative_error,
+                 a->cur.model.tolerance, r->status == TT_ERR_ACCURACY ? " NOT REACHED" : "");
+        line(c, r->status == TT_ERR_ACCURACY ? ui_attr(UI_ATTR_ERROR) : A_DIM, t);
+    }
+}
+
+static void paint_imposed(res_ctx *c)
+{
+    const tt_result *r = &c->a->result;
+    char t[256], v1[48], v2[32];
+    radius_text(r, v1, sizeof v1);
+    fmt(v2, sizeof v2, r->yaw_rate);
+    snprintf(t, sizeof t, "R_s %s   ω_s %s rad/s", v1, v2);
+    line(c, A_NORMAL, t);
+    column_header(c);
+    paper_rows(c, r);
+    sinkage_row(c);
+    line(c, ui_attr(UI_ATTR_EXT), c->wide ? "Extensions — not in the paper:" : "Extensions (not in paper):");
+    row2(c, "F_y", "kN", r->outer.Fy / 1e3, r->inner.Fy / 1e3, "shear thrust (+) / braking (-)", "E5");
+    row2(c, "gap", "%", 100 * r->outer.gap_relative, 100 * r->inner.gap_relative,
+         "|F_y| against T/r, relative", "E5");
+    tail_rows(c);
+}
+
+static void paint_predicted(res_ctx *c)
+{
+    const app_state *a = c->a;
+    const tt_result *r = &a->result;
+    char t[256], v1[48], v2[32], v3[32];
+    radius_text(r, v1, sizeof v1);
+    fmt(v2, sizeof v2, r->yaw_rate);
+    fmt(v3, sizeof v3, r->offset_s0);
+    if (c->wide)
+        snprintf(t, sizeof t, "R_s %s   ω_s %s rad/s   s_0 %s m   [E4 predicted]", v1, v2, v3);
+    else
+        snprintf(t, sizeof t, "R_s %s  s_0 %s m  [E4]", v1, v3);
+    line(c, ui_attr(UI_ATTR_EXT), t);
+    column_header(c);
+    row2(c, "σ", "", r->outer.slip, r->inner.slip, "slip σ_o / skid σ_i, predicted", "E4");
+    const char *knm = a->caps.utf8 ? "kN·m" : "kN*m";
+    row2(c, "T_eq", knm, r->outer.torque_from_shear / 1e3, r->inner.torque_from_shear / 1e3,
+         "equilibrium torque r·|F_y|", "E4");
+    /* the paper's formulas at the predicted slips */
+    paper_rows(c, r);
+    if (room(c)) {
+        if (a->paper_ok) {
+            char to[32], ti[32], rs[48];
+            fmt(to, sizeof to, a->paper.outer.T / 1e3);
+            fmt(ti, sizeof ti, a->paper.inner.T / 1e3);
+            radius_text(&a->paper, rs, sizeof rs);
+            if (c->wide)
+                snprintf(t, sizeof t, "paper's model at the form's σ: T_o %s, T_i %s %s, R_s %s", to, ti, knm, rs);
+            else
+                snprintf(t, sizeof t, "paper, form σ: T %s/%s", to, ti);
+            line(c, A_DIM, t);
+        } else {
+            line(c, A_DIM, "paper's model: the form's slips give no valid turn");
+        }
+    }
+    sinkage_row(c);
+    if (room(c)) {
+        snprintf(t, sizeof t, "equilibrium residual %.1e  [E4]", r->residual);
+        line(c, ui_attr(UI_ATTR_EXT), t);
+    }
+    row2(c, "F_y", "kN", r->outer.Fy / 1e3, r->inner.Fy / 1e3, "shear thrust (+) / braking (-)", "E4");
+    tail_rows(c);
 }
 
 void ui_paint_results(WINDOW *w, const app_state *a)
 {
     int h = getmaxy(w), wd = getmaxx(w);
     werase(w);
-    res_ctx c = { w, a, wd, wd >= 60 };
-    bool u = a->caps.utf8;
-    const tt_result *r = &a->result;
-    ui_set(w, ui_attr(UI_ATTR_HEADING));
-    ui_put(w, 0, 1, "Results — paper's model (9)–(22)", wd - 2, u);
-    ui_set(w, A_NORMAL);
+    res_ctx c = { w, a, wd, h, 0, wd >= 60 };
+    bool pred = a->cur.model.kinematics == TT_KIN_PREDICTED;
+    const char *title = pred ? (c.wide ? "Results — predicted kinematics (E4) with the paper's (9)–(22)"
+                                       : "Results — predicted slips [E4]")
+                             : "Results — paper's model (9)–(22)";
+    line(&c, ui_attr(UI_ATTR_HEADING), title);
     if (!a->result_ok) {
-        ui_set(w, ui_attr(UI_ATTR_ERROR));
-        ui_put(w, 1, 1, "No results:", wd - 2, u);
-        ui_set(w, A_NORMAL);
-        wrap(&c, 2, h, a->result_error);
+        if (a->no_turn) {
+            line(&c, ui_attr(UI_ATTR_ERROR), "The vehicle cannot turn here:");
+            wrap(&c, A_NORMAL, a->result_error);
+            wrap(&c, A_DIM, "(predicted kinematics, extension E4; model.kinematics = imposed gives "
+                            "the paper's model at the form's slips)");
+        } else {
+            line(&c, ui_attr(UI_ATTR_ERROR), "No results:");
+            wrap(&c, A_NORMAL, a->result_error);
+        }
         return;
     }
-    char t[256], v1[32], v2[32];
-    bool pred = r->predicted;
-    if (r->straight) snprintf(v1, sizeof v1, "∞ (straight)");
-    else { fmt(v1, sizeof v1, r->turning_radius); strcat(v1, " m"); }
-    fmt(v2, sizeof v2, r->yaw_rate);
-    snprintf(t, sizeof t, "R_s %s   ω_s %s rad/s%s", v1, v2, pred ? " [E4]" : "");
-    if (pred) ui_set(w, ui_attr(UI_ATTR_EXT));
-    ui_put(w, 1, 1, t, wd - 2, u);
-    ui_set(w, A_NORMAL);
-    ui_set(w, A_DIM);
-    ui_put(w, 2, 12 + 5, "outer", 5, u);
-    ui_put(w, 2, 23 + 5, "inner", 5, u);
-    ui_set(w, A_NORMAL);
-    const tt_track_result *o = &r->outer, *in = &r->inner;
-    const char *knm = u ? "kN·m" : "kN*m";
-    row2(&c, 3, "M_T", knm, o->MT / 1e3, in->MT / 1e3, "moment of lateral shear resistance (9)", false);
-    row2(&c, 4, "M_d", knm, o->Md / 1e3, in->Md / 1e3, "bulldozing moment (18)-(19)", false);
-    row2(&c, 5, "M", knm, o->M / 1e3, in->M / 1e3, "resultant M_T + M_d (20)", false);
-    bool e1 = a->cur.model.motion_resistance;
-    row2(&c, 6, "T", knm, o->T / 1e3, in->T / 1e3,
-         e1 ? "sprocket torque, with motion resistance [E1]" : "sprocket torque (21)-(22)", e1);
-    int y = 7;
-    if (y < h) {
-        ui_set(w, ui_attr(UI_ATTR_EXT));
-        ui_put(w, y++, 1, "Extensions [ext] — not in the paper:", wd - 2, u);
-        ui_set(w, A_NORMAL);
-    }
-    if (y < h) row2(&c, y++, "F_y", "kN", o->Fy / 1e3, in->Fy / 1e3, "shear thrust (+) / braking (-)", true);
-    if (y < h) row2(&c, y++, "gap", "%", 100 * o->gap_relative, 100 * in->gap_relative,
-                    "E5: |F_y| against T/r, relative", true);
-    /* tall panel: kinematics and the other extensions */
-    if (y < h) row2(&c, y++, "V", "m/s", o->ground_speed, in->ground_speed, "track ground speeds", false);
-    if (y < h) row2(&c, y++, "σ", "", o->slip, in->slip, pred ? "slip / skid predicted [E4]" : "slip / skid used",
-                    pred);
-    if (y < h && e1)
-        row2(&c, y++, "R", "kN", o->motion_resistance / 1e3, in->motion_resistance / 1e3,
-             "motion resistance [E1]", true);
-    if (y < h && pred) {
-        char s0[32];
-        fmt(s0, sizeof s0, r->offset_s0);
-        snprintf(t, sizeof t, "s_0 %s m   residual %.1e  [E4]", s0, r->residual);
-        ui_set(w, ui_attr(UI_ATTR_EXT));
-        ui_put(w, y++, 1, t, wd - 2, u);
-        ui_set(w, A_NORMAL);
-    }
-    if (y < h) {
-        snprintf(t, sizeof t, "accuracy: est. rel. error %.1e (tol %.0e)%s", r->max_relative_error,
-                 a->cur.model.tolerance, r->status == TT_ERR_ACCURACY ? " NOT REACHED" : "");
-        ui_set(w, r->status == TT_ERR_ACCURACY ? ui_attr(UI_ATTR_ERROR) : A_DIM);
-        ui_put(w, y++, 1, t, wd - 2, u);
-        ui_set(w, A_NORMAL);
-    }
+    if (a->result.predicted) paint_predicted(&c);
+    else paint_imposed(&c);
 }

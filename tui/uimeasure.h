@@ -1,0 +1,54 @@
+/* uimeasure.h — measured runs entered in the UI (extension E6): the
+ * ":measure T_o=... T_i=..." arguments, the operating point they belong
+ * to, the in-memory list and its CSV text in the field-check format of
+ * core/fieldcheck.h (docs/extensions.md). No curses, no readline. */
+#ifndef TT_UIMEASURE_H
+#define TT_UIMEASURE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include "model.h"
+#include "scenario.h"
+#include "status.h"
+
+typedef struct {
+    int mode;                    /* TT_MODE_BRAKE, _PIVOT or _GENERAL */
+    double slip_outer;           /* sigma_o in use */
+    double skid_inner;           /* sigma_i (general) */
+    double inner_ground_speed;   /* V_i (brake), m/s */
+    double sinkage;              /* Z_0 in use (outer), m */
+    double sinkage_inner;        /* m, when it differs from the outer one */
+    bool sinkage_inner_given;
+    double T_outer, T_inner;     /* measured magnitudes, N*m */
+    bool has_T_outer, has_T_inner;
+    bool bare_number;            /* a torque was typed without a unit (read as N*m) */
+} uimeasure_run;
+
+typedef struct {
+    uimeasure_run *run;
+    size_t n, cap;
+} uimeasure_list;
+
+/* Parse the measured torques: "T_o=1.2kN*m T_i=480", blanks allowed
+ * around '=' and before the unit ("T_o = 1.2 kN*m"); names T_o, T_outer,
+ * T_i, T_inner (any case); a bare number is N*m (SI, as in the CSV). At
+ * least one torque. TT_ERR_PARSE / TT_ERR_UNIT / TT_ERR_RANGE with err. */
+tt_status uimeasure_parse_torques(const char *args, uimeasure_run *r, char *err, size_t errlen);
+
+/* The operating point of the result r of scenario s: mode, slips in use
+ * (the predicted ones when s predicts them, E4), sinkage in use. A
+ * straight run cannot be a field-check run: TT_ERR_INVALID with err. */
+tt_status uimeasure_point(const tt_scenario *s, const tt_result *r, uimeasure_run *out,
+                          char *err, size_t errlen);
+
+bool uimeasure_add(uimeasure_list *l, const uimeasure_run *r);   /* false: out of memory */
+void uimeasure_clear(uimeasure_list *l);                          /* also frees */
+
+/* The list as field-check CSV (malloc'ed, NUL-terminated; NULL when out
+ * of memory). Full precision, SI units, a comment header. */
+char *uimeasure_csv(const uimeasure_list *l, size_t *len);
+
+/* Write the CSV atomically (temp file, fsync, rename). */
+tt_status uimeasure_save(const uimeasure_list *l, const char *path, char *err, size_t errlen);
+
+#endif
