@@ -334,6 +334,17 @@ static region heap_pop(heap *h)
     return top;
 }
 
+static void sum_regions(const heap *h, double val[NCOMP], double err[NCOMP])
+{
+    for (int k = 0; k < NCOMP; k++)
+        val[k] = err[k] = 0.0;
+    for (size_t i = 0; i < h->n; i++)
+        for (int k = 0; k < NCOMP; k++) {
+            val[k] += h->r[i].val[k];
+            err[k] += h->r[i].err[k];
+        }
+}
+
 /* ---- the partition ---------------------------------------------------------- */
 
 typedef struct {
@@ -528,35 +539,39 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     static const double floor_fraction[NCOMP] = {1.0, 0.1, 1e-2, 1.0};  /* see patch.h */
     double val[NCOMP], err[NCOMP], rel_error = 0.0;
     bool converged = false;
+    /* Refine the worst box, one at a time, keeping running totals; when
+     * they say the tolerance is met, sum afresh (the running error total
+     * drifts by cancellation) and decide on that. */
+    sum_regions(&h, val, err);
+    bool fresh = true;
     for (;;) {
-        /* totals (recomputed: summing incrementally loses the small errors) */
-        for (int k = 0; k < NCOMP; k++) val[k] = err[k] = 0.0;
-        for (size_t i = 0; i < h.n; i++)
-            for (int k = 0; k < NCOMP; k++) {
-                val[k] += h.r[i].val[k];
-                err[k] += h.r[i].err[k];
-            }
         rel_error = 0.0;
         for (int k = 0; k < NCOMP; k++)
             rel_error = fmax(rel_error, err[k] / fmax(fabs(val[k]), floor_fraction[k] * it.scale[k]));
         converged = rel_error <= tol;
-        if (converged || it.evals + 34 > cap)
-            break;
-        /* refine the worst few regions before re-summing */
-        const size_t batch = h.n / 8 + 1;
-        for (size_t q = 0; q < batch && h.n > 0; q++) {
-            const region parent = heap_pop(&h);
-            region r = parent, r2 = parent;
-            const int a = r.axis;
-            r.h[a] *= 0.5;
-            r2.h[a] *= 0.5;
-            r.c[a] -= r.h[a];
-            r2.c[a] += r2.h[a];
-            genz_malik(&it, &r);
-            genz_malik(&it, &r2);
-            sharpen_error(&it, &parent, &r, &r2);
-            if (!heap_push(&h, &r) || !heap_push(&h, &r2)) goto nomem;
+        if (converged || it.evals + 34 > cap || h.n == 0) {
+            if (fresh)
+                break;
+            sum_regions(&h, val, err);              /* confirm on exact totals */
+            fresh = true;
+            continue;
         }
+        const region parent = heap_pop(&h);
+        region r = parent, r2 = parent;
+        const int a = r.axis;
+        r.h[a] *= 0.5;
+        r2.h[a] *= 0.5;
+        r.c[a] -= r.h[a];
+        r2.c[a] += r2.h[a];
+        genz_malik(&it, &r);
+        genz_malik(&it, &r2);
+        sharpen_error(&it, &parent, &r, &r2);
+        if (!heap_push(&h, &r) || !heap_push(&h, &r2)) goto nomem;
+        for (int k = 0; k < NCOMP; k++) {
+            val[k] += r.val[k] + r2.val[k] - parent.val[k];
+            err[k] += r.err[k] + r2.err[k] - parent.err[k];
+        }
+        fresh = false;
     }
     free(h.r);
 

@@ -58,7 +58,7 @@ tt_status tt_paths_shipped_presets(char *buf, size_t len)
         char *slash = strrchr(exe, '/');
         if (slash) {
             *slash = '\0';
-            char candidate[TT_PATH_MAX + 16];
+            char candidate[TT_PATH_MAX + 32];
             snprintf(candidate, sizeof candidate, "%s/../presets", exe);
             /* only a source tree: the binary sits in build/ (or build/tests/) */
             char marker[TT_PATH_MAX + 32];
@@ -66,6 +66,13 @@ tt_status tt_paths_shipped_presets(char *buf, size_t len)
             if (!is_dir(candidate) || access(marker, F_OK) != 0) {
                 snprintf(candidate, sizeof candidate, "%s/../../presets", exe);
                 snprintf(marker, sizeof marker, "%s/../../core/preset.h", exe);
+            }
+            if (!(is_dir(candidate) && access(marker, F_OK) == 0)) {
+                /* an installed binary: PREFIX/bin/trackturn beside
+                 * PREFIX/share/trackturn/presets, whatever PREFIX it was
+                 * built for (so a relocated or DESTDIR-staged install works) */
+                snprintf(candidate, sizeof candidate, "%s/../share/trackturn/presets", exe);
+                snprintf(marker, sizeof marker, "%s", candidate);
             }
             if (is_dir(candidate) && access(marker, F_OK) == 0) {
                 char *real = realpath(candidate, NULL);
