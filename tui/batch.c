@@ -197,7 +197,8 @@ static void eval_point(const batch_job *job, const size_t *idx, batch_point *pt)
         char why[200] = "";
         (void)tt_equilibrium_solve(&pt->scenario, &eq, why, sizeof why);
         pt->kind = BATCH_POINT_NO_TURN;
-        snprintf(pt->message, sizeof pt->message, "no steady turn: %s",
+        snprintf(pt->message, sizeof pt->message, "%s%s",
+                 strncmp(why, "the vehicle cannot turn", 23) == 0 ? "" : "no steady turn: ",
                  *why ? why : "the vehicle cannot turn there");
         return;
     }
@@ -303,7 +304,17 @@ int batch_run(const batch_job *job, FILE *out, FILE *err)
         memset(pt, 0, sizeof *pt);
         pt->index = i;
         eval_point(job, idx, pt);
-        report_point(job, pt, err);
+        if (pt->kind == BATCH_POINT_NO_TURN && job->nsweeps == 0) {
+            /* one operating point and no steady turn: say it plainly */
+            static const char lead[] = "the vehicle cannot turn here: ";
+            const char *why = strncmp(pt->message, "no steady turn: ", 16) == 0 ? pt->message + 16 : pt->message;
+            if (strncmp(why, lead, sizeof lead - 1) == 0)
+                why += sizeof lead - 1;
+            fprintf(err, "trackturn: the vehicle cannot turn here: %s\n", why);
+            rc = EX_DATAERR;
+        } else {
+            report_point(job, pt, err);
+        }
         if (pt->kind == BATCH_POINT_INVALID && rc == 0)
             rc = EX_DATAERR;
         if (pt->kind == BATCH_POINT_FAILED)

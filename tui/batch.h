@@ -60,7 +60,9 @@ int batch_check(const batch_job *job, FILE *err);
 
 /* Evaluate every point and write the results to out. Returns 0; EX_DATAERR
  * when the base scenario or any sweep point is invalid (each reported on
- * err); EX_SOFTWARE when the core fails unexpectedly. */
+ * err), or when a run without sweeps has no steady turn (predicted
+ * kinematics: "the vehicle cannot turn here: ..." on err); EX_SOFTWARE
+ * when the core fails unexpectedly. */
 int batch_run(const batch_job *job, FILE *out, FILE *err);
 
 #endif

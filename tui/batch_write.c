@@ -126,6 +126,7 @@ static const track_field track_fields[] = {
     TF(force_from_torque, "N",   "extension E5"),
     TF(gap,               "N",   "extension E5"),
     TF(gap_relative,      "",    "extension E5"),
+    TF(torque_from_shear, "N*m", "extension E5 (r*|F_y|)"),
     TF(motion_resistance, "N",   "extension E1"),
     TF(err_MT,            "N*m", "numerics"),
     TF(err_Fx,            "N",   "numerics"),
@@ -150,6 +151,8 @@ static const char *track_source(const batch_job *job, const track_field *f)
         return "extension E4 (predicted from the equilibrium)";
     if (m->sinkage_source == TT_SINKAGE_BEKKER && !strcmp(f->name, "sinkage"))
         return "extension E2 (Bekker sinkage)";
+    if (m->kinematics == TT_KIN_PREDICTED && !strcmp(f->name, "torque_from_shear"))
+        return "extension E4 (equilibrium torque r*|F_y|)";
     if (m->motion_resistance && !strcmp(f->name, "T"))
         return "extension E1 (paper (21)-(22) plus motion resistance)";
     return f->source;
@@ -176,7 +179,7 @@ static void csv_begin(batch_writer *w)
     for (size_t c = 0; c < NCSV_COLUMNS; c++)
         fprintf(w->out, "%s%s", c ? "," : "", csv_columns[c]);
     if (w->predicted)
-        fputs(",slip_outer,skid_inner,offset_s0", w->out);
+        fputs(",slip_outer,skid_inner,offset_s0,T_eq_outer,T_eq_inner", w->out);
     fputs(",status\n", w->out);
 }
 
@@ -204,9 +207,11 @@ static void csv_point(batch_writer *w, const batch_point *pt)
             fputc(',', f); put_number(f, r->outer.slip);
             fputc(',', f); put_number(f, r->inner.slip);
             fputc(',', f); put_number(f, r->offset_s0);
+            fputc(',', f); put_number(f, r->outer.torque_from_shear);
+            fputc(',', f); put_number(f, r->inner.torque_from_shear);
         }
     } else {
-        for (size_t c = 1; c < NCSV_COLUMNS + (w->predicted ? 3 : 0); c++)
+        for (size_t c = 1; c < NCSV_COLUMNS + (w->predicted ? 5 : 0); c++)
             fputc(',', f);
     }
     fprintf(f, ",%s\n", point_status_word(pt));
@@ -466,6 +471,9 @@ static void table_single(batch_writer *w, const batch_point *pt)
     table_row2(f, "M", "turning resistance M_T+M_d (20)", "kN·m", r->outer.M, r->inner.M, KNM);
     table_row2(f, "T", m->motion_resistance ? "sprocket torque (21)-(22) + E1" : "sprocket torque (21)-(22)",
                "kN·m", r->outer.T, r->inner.T, KNM);
+    if (pred)
+        table_row2(f, "T_eq", "equilibrium torque r·|F_y| (E4)", "kN·m", r->outer.torque_from_shear,
+                   r->inner.torque_from_shear, KNM);
     table_row2(f, "F_x", "lateral shear force (9)", "kN", r->outer.Fx, r->inner.Fx, KN);
     table_row2(f, "σ", pred ? "slip / skid (E4, predicted)" : "slip / skid (input)", "", r->outer.slip,
                r->inner.slip, 1.0);
@@ -518,6 +526,8 @@ static size_t sweep_columns(const batch_writer *w, sweep_col *c)
     if (w->predicted) {
         c[n++] = (sweep_col){ "σ_o", "", 1.0 };
         c[n++] = (sweep_col){ "σ_i", "", 1.0 };
+        c[n++] = (sweep_col){ "T_eq_o", "kN·m", KNM };
+        c[n++] = (sweep_col){ "T_eq_i", "kN·m", KNM };
     }
     return n;
 }
@@ -527,7 +537,7 @@ static size_t sweep_columns(const batch_writer *w, sweep_col *c)
 static void table_sweep_begin(batch_writer *w)
 {
     FILE *f = w->out;
-    sweep_col c[8];
+    sweep_col c[10];
     size_t nc = sweep_columns(w, c);
     fputc('\n', f);
     for (int line = 0; line < 2; line++) {
@@ -557,10 +567,10 @@ static void table_sweep_point(batch_writer *w, const batch_point *pt)
         return;
     }
     const tt_result *r = &pt->result;
-    sweep_col c[8];
+    sweep_col c[10];
     size_t nc = sweep_columns(w, c);
-    double v[8] = { r->turning_radius, r->outer.M, r->inner.M, r->outer.T, r->inner.T, r->outer.gap,
-                    r->outer.slip, r->inner.slip };
+    double v[10] = { r->turning_radius, r->outer.M, r->inner.M, r->outer.T, r->inner.T, r->outer.gap,
+                     r->outer.slip, r->inner.slip, r->outer.torque_from_shear, r->inner.torque_from_shear };
     for (size_t i = 0; i < nc; i++) {
         char num[32];
         if (i == 0 && r->straight)
@@ -579,7 +589,8 @@ static void table_sweep_end(batch_writer *w)
         fputs(" (T with motion resistance, E1)", w->out);
     fputs(";\ngap_o = |F_y| - T/r of the outer track: extension E5", w->out);
     if (w->predicted)
-        fputs(";\nσ_o, σ_i predicted from the equilibrium: extension E4", w->out);
+        fputs(";\nσ_o, σ_i predicted from the equilibrium, T_eq = r·|F_y| the equilibrium torques:\n"
+              "extension E4", w->out);
     fputs(".\n", w->out);
 }
 

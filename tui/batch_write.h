@@ -32,7 +32,7 @@ typedef struct {
 typedef struct {
     FILE *out;
     const batch_job *job;
-    bool predicted;     /* add the E4 columns slip_outer, skid_inner, offset_s0 */
+    bool predicted;     /* add the E4 columns slip_outer, skid_inner, offset_s0, T_eq_outer, T_eq_inner */
     size_t written;     /* points written so far */
 } batch_writer;
 

@@ -158,8 +158,10 @@ static int run_plot(const cli_options *o, const batch_job *job)
             char why[400] = "";
             tt_equilibrium eq;
             tt_equilibrium_solve(&job->base, &eq, why, sizeof why);
+            static const char lead[] = "the vehicle cannot turn here: ";
+            const char *w = strncmp(why, lead, sizeof lead - 1) == 0 ? why + sizeof lead - 1 : why;
             fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n",
-                    why[0] ? why : "no steady turn exists (the soil cannot give the thrust the turn needs)");
+                    w[0] ? w : "no steady turn exists (the soil cannot give the thrust the turn needs)");
             free(fig);
             return EX_DATAERR;
         }

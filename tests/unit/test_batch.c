@@ -107,6 +107,13 @@ static void test_cli_errors(void **state)
     assert_int_equal(parse(&o, 7, a5), EX_USAGE);
     const char *a6[] = { "trackturn", "--set", NULL };                     /* missing value */
     assert_int_equal(parse(&o, 2, a6), EX_USAGE);
+    const char *a7[] = { "trackturn", "--plot", "field", "-o", "f.svg", NULL };   /* no --field-check */
+    assert_int_equal(parse(&o, 5, a7), EX_USAGE);
+    const char *a8[] = { "trackturn", "--field-check", "r.csv", "--plot", "slip", "-o", "f.svg", NULL };
+    assert_int_equal(parse(&o, 7, a8), EX_USAGE);
+    const char *a9[] = { "trackturn", "--field-check", "r.csv", "--plot", "field", "-o", "f.svg", NULL };
+    assert_int_equal(parse(&o, 7, a9), 0);
+    assert_int_equal(o.plot_kind, FIGURE_FIELD);
 }
 
 /* ---- --set and --sweep -------------------------------------------------------- */
@@ -354,6 +361,79 @@ static void test_output_deterministic(void **state)
     free(b);
 }
 
+/* Predicted kinematics (E4): the CSV keeps the usual columns, then
+ * slip_outer, skid_inner, offset_s0 and the equilibrium torques; the
+ * table and JSON label them E4. */
+static void test_predicted_outputs(void **state)
+{
+    (void)state;
+    batch_job job;
+    default_job(&job, CLI_FORMAT_CSV);
+    job.base.model.kinematics = TT_KIN_PREDICTED;
+    int rc;
+    char *text = run_to_string(&job, &rc);
+    assert_int_equal(rc, 0);
+    const char *header = "turning_radius,yaw_rate,MT_outer,MT_inner,Md_outer,Md_inner,M_outer,M_inner,"
+                         "T_outer,T_inner,Fx_outer,Fx_inner,Fy_outer,Fy_inner,gap_outer,gap_inner,rel_error,"
+                         "slip_outer,skid_inner,offset_s0,T_eq_outer,T_eq_inner,status\n";
+    assert_memory_equal(text, header, strlen(header));
+    const char *row = text + strlen(header);
+    tt_result r;
+    assert_true(tt_evaluate(&job.base, &r) == TT_OK);
+    assert_true(r.predicted);
+    char f[64];
+    assert_true(strtod(csv_field(row, 17, f, sizeof f), NULL) == r.outer.slip);
+    assert_true(strtod(csv_field(row, 18, f, sizeof f), NULL) == r.inner.slip);
+    assert_true(strtod(csv_field(row, 19, f, sizeof f), NULL) == r.offset_s0);
+    assert_true(strtod(csv_field(row, 20, f, sizeof f), NULL) == r.outer.torque_from_shear);
+    assert_true(strtod(csv_field(row, 21, f, sizeof f), NULL) == r.inner.torque_from_shear);
+    assert_string_equal(csv_field(row, 22, f, sizeof f), "ok");
+    assert_true(fabs(r.outer.torque_from_shear - job.base.vehicle.sprocket_radius * fabs(r.outer.Fy)) <=
+                1e-12 * r.outer.torque_from_shear);
+    free(text);
+
+    job.format = CLI_FORMAT_TABLE;
+    text = run_to_string(&job, &rc);
+    assert_int_equal(rc, 0);
+    assert_non_null(strstr(text, "slip / skid (E4, predicted)"));
+    assert_non_null(strstr(text, "turning-centre offset (E4)"));
+    assert_non_null(strstr(text, "equilibrium torque r·|F_y| (E4)"));
+    assert_non_null(strstr(text, "sprocket torque (21)-(22)"));
+    free(text);
+
+    job.format = CLI_FORMAT_JSON;
+    text = run_to_string(&job, &rc);
+    assert_int_equal(rc, 0);
+    assert_non_null(strstr(text, "\"torque_from_shear\": "));
+    assert_non_null(strstr(text, "extension E4 (equilibrium torque r*|F_y|)"));
+    assert_non_null(strstr(text, "\"offset_s0\": "));
+    free(text);
+}
+
+/* No steady turn, no sweep: a plain message and EX_DATAERR. */
+static void test_no_turn_is_said_plainly(void **state)
+{
+    (void)state;
+    batch_job job;
+    default_job(&job, CLI_FORMAT_TABLE);
+    job.base.model.kinematics = TT_KIN_PREDICTED;
+    job.base.model.motion_resistance = true;
+    job.base.model.running_gear_coefficient = 0.9;
+    tt_result r;
+    assert_int_equal(tt_evaluate(&job.base, &r), TT_ERR_NO_SOLUTION);
+    char *out = NULL, *err = NULL;
+    size_t lo = 0, le = 0;
+    FILE *fo = open_memstream(&out, &lo), *fe = open_memstream(&err, &le);
+    assert_int_equal(batch_run(&job, fo, fe), EX_DATAERR);
+    fclose(fo);
+    fclose(fe);
+    assert_non_null(strstr(err, "trackturn: the vehicle cannot turn here: "));
+    assert_null(strstr(err, "here: the vehicle cannot turn"));   /* said once */
+    assert_non_null(strstr(out, "no_turn"));
+    free(out);
+    free(err);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -371,6 +451,8 @@ int main(void)
         cmocka_unit_test(test_json_labels_paper_and_extensions),
         cmocka_unit_test(test_invalid_base_is_refused_before_output),
         cmocka_unit_test(test_output_deterministic),
+        cmocka_unit_test(test_predicted_outputs),
+        cmocka_unit_test(test_no_turn_is_said_plainly),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
