@@ -45,9 +45,37 @@ void app_message(app_state *a, bool error, const char *fmt, ...)
 
 bool app_modified(const app_state *a) { return !tt_preset_same_scenario(&a->cur, &a->ref); }
 
+/* time spent in the model and in the figure during the current key (TRACKTURN_TIMING) */
+static double app_eval_ms, app_fig_ms;
+static void app_recompute_now(app_state *a);
+static double elapsed_ms(const struct timespec *t0);
+
+/* Set by the main loop while it handles a key: then a predicted-mode (E4)
+ * evaluation, 25-50 ms of equilibrium solve, waits until the keys typed
+ * ahead are handled (holding '+' solves once, not once per repeat). */
+static bool app_defer;
+
 void app_recompute(app_state *a)
 {
     a->generation++;
+    if (app_defer && a->cur.model.kinematics == TT_KIN_PREDICTED) {
+        a->eval_pending = true;
+        return;
+    }
+    app_result_now(a);
+}
+
+void app_result_now(app_state *a)
+{
+    struct timespec t0;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    a->eval_pending = false;
+    app_recompute_now(a);
+    app_eval_ms += elapsed_ms(&t0);
+}
+
+static void app_recompute_now(app_state *a)
+{
     a->no_turn = false;
     tt_issue issues[4];
     size_t n = tt_scenario_validate(&a->cur, issues, 4);
@@ -353,6 +381,7 @@ static size_t app_full_points(const app_state *a)
  * the main loop refines it to full resolution when no key is waiting. */
 static void app_update_figure(app_state *a, bool coarse)
 {
+    if (a->eval_pending) app_result_now(a);
     if (a->view == PLOT_VIEW_TOPVIEW || a->lay.too_small) return;
     size_t full = app_full_points(a);
     bool same = a->fig_generation == a->generation && a->fig_view == (int)a->view;
@@ -361,7 +390,12 @@ static void app_update_figure(app_state *a, bool coarse)
     size_t np = coarse ? APP_COARSE_POINTS : full;
     figure_kind k = a->view == PLOT_VIEW_SLIP ? FIGURE_SLIP
                   : a->view == PLOT_VIEW_SINKAGE ? FIGURE_SINKAGE : FIGURE_TORQUE;
-    a->fig_ok = a->result_ok && figure_build(k, &a->cur, np, &a->fig) == TT_OK;
+    /* with the result in hand: in predicted mode (E4) this skips the
+     * equilibrium solve, so a figure costs what it costs in imposed mode */
+    struct timespec t0;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    a->fig_ok = a->result_ok && figure_build_with(k, &a->cur, &a->result, np, &a->fig) == TT_OK;
+    app_fig_ms += elapsed_ms(&t0);
     a->fig_generation = a->generation;
     a->fig_view = (int)a->view;
     a->fig_points = np;
@@ -679,12 +713,23 @@ int tui_app_run(const char *preset)
             }
             continue;
         }
+        app_eval_ms = app_fig_ms = 0;
+        app_defer = true;
         app_handle_key(a, ch);
+        app_defer = false;
         if (a->quit) break;
+        if (a->eval_pending) {
+            /* keys typed ahead first: one solve for all of them */
+            wtimeout(in, 0);
+            int next = wgetch(in);
+            if (next != ERR) { ungetch(next); continue; }
+            app_result_now(a);
+        }
         app_update_figure(a, true);
         ui_paint(a);
         if (timing) {
-            fprintf(timing, "key_ms=%.3f\n", elapsed_ms(&t0));
+            fprintf(timing, "key_ms=%.3f eval_ms=%.3f fig_ms=%.3f\n", elapsed_ms(&t0), app_eval_ms,
+                    app_fig_ms);
             fflush(timing);
         }
     }

@@ -52,6 +52,7 @@ typedef struct {
 
     tt_result result;           /* of cur, valid when result_ok */
     bool result_ok;
+    bool eval_pending;          /* cur changed, result not yet recomputed (see app_result_now) */
     char result_error[512];     /* why there are no numbers (validation, no solution) */
     unsigned generation;        /* bumped on every accepted change of cur */
 
@@ -106,8 +107,12 @@ void app_message(app_state *a, bool error, const char *fmt, ...)
 bool app_assign(app_state *a, const tt_param *p, const char *text);
 /* Set a numeric value already in SI (used by the step keys). */
 bool app_set_value(app_state *a, const tt_param *p, double value);
-/* Recompute the results after cur changed. */
+/* Recompute the results after cur changed (in predicted mode, while a
+ * key is handled, this may be deferred: eval_pending). */
 void app_recompute(app_state *a);
+/* Bring result up to date now if it is pending; anything reading result
+ * during a key calls this first. */
+void app_result_now(app_state *a);
 /* Load a preset by name or path; on error nothing changes. */
 bool app_load(app_state *a, const char *name_or_path);
 /* The same, but asks first when there are unsaved changes. */

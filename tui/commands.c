@@ -326,6 +326,7 @@ static void cmd_measure(app_state *a, char *args)
     }
     uimeasure_run r;
     char err[512];
+    app_result_now(a);
     if (!a->result_ok) {
         app_message(a, true, ":measure: the current scenario has no results (%s)", a->result_error);
         return;
@@ -348,6 +349,7 @@ static void cmd_measure(app_state *a, char *args)
 
 static void cmd_fieldcheck(app_state *a, char *args)
 {
+    app_result_now(a);
     tt_fc_data d;
     char err[512];
     const char *label = args;
