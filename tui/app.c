@@ -519,6 +519,9 @@ static void app_key_report(app_state *a, int ch)
     case 'g': case KEY_HOME: a->report_top = 0; a->report_left = 0; break;
     case 'G': case KEY_END: a->report_top = 1 << 20; break;
     case 'l': case KEY_RIGHT: a->report_left += 8; break;
+    case 'p': case KEY_F(4):
+        if (a->fc_fig_ok) a->report_plot = !a->report_plot;
+        break;
     case 'h': case KEY_LEFT: a->report_left = a->report_left > 8 ? a->report_left - 8 : 0; break;
     case 27: case 'q': case KEY_F(10): case CTRL_KEY('c'):
         a->mode = APP_MODE_NORMAL;
@@ -535,6 +538,7 @@ void app_show_report(app_state *a, const char *title, char *text, size_t len)
     a->report_len = len;
     snprintf(a->report_title, sizeof a->report_title, "%s", title);
     a->report_top = a->report_left = 0;
+    a->report_plot = false;
     a->mode = APP_MODE_REPORT;
 }
 

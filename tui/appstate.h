@@ -90,6 +90,8 @@ typedef struct {
     size_t report_len;
     char report_title[160];
     int report_top, report_left;
+    figure fc_fig;              /* predicted against measured with the 1:1 line (E6) */
+    bool fc_fig_ok, report_plot; /* report_plot: the report shows fc_fig ('p' toggles) */
 
     char pending_load[PATH_MAX]; /* preset waiting for APP_MODE_LOAD_ASK's answer */
     bool quit_after_save;       /* a save started from the quit question */

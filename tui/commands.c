@@ -11,6 +11,7 @@
 #include "fieldcheck_report.h"
 #include "figure.h"
 #include "svg.h"
+#include "textw.h"
 #include "uimeasure.h"
 
 typedef void (*commands_fn)(app_state *a, char *args);
@@ -274,12 +275,12 @@ static void measure_describe(const uimeasure_run *r, char *buf, size_t len)
     static const char *const modes[] = { "brake", "pivot", "general" };
     char z[32], extra[64] = "";
     snprintf(z, sizeof z, "%.3g cm", 100 * r->sinkage);
-    if (r->mode == TT_MODE_BRAKE) snprintf(extra, sizeof extra, ", V_i %.3g m/s", r->inner_ground_speed);
-    else if (r->mode == TT_MODE_GENERAL) snprintf(extra, sizeof extra, ", σ_i %.3g", r->skid_inner);
+    if (r->mode == TT_MODE_BRAKE) snprintf(extra, sizeof extra, " V_i %.3g m/s", r->inner_ground_speed);
+    else if (r->mode == TT_MODE_GENERAL) snprintf(extra, sizeof extra, " σ_i %.3g", r->skid_inner);
     char to[32] = "-", ti[32] = "-";
     if (r->has_T_outer) snprintf(to, sizeof to, "%.4g", r->T_outer);
     if (r->has_T_inner) snprintf(ti, sizeof ti, "%.4g", r->T_inner);
-    snprintf(buf, len, "%s, σ_o %.3g%s, Z_0 %s, measured T_o %s T_i %s N·m",
+    snprintf(buf, len, "%s σ_o %.3g%s Z_0 %s; measured T_o %s, T_i %s N·m",
              r->mode >= 0 && r->mode < 3 ? modes[r->mode] : "?", r->slip_outer, extra, z, to, ti);
 }
 
@@ -342,9 +343,64 @@ static void cmd_measure(app_state *a, char *args)
     if (!uimeasure_add(&a->measured, &r)) { app_message(a, true, ":measure: out of memory"); return; }
     char d[256];
     measure_describe(&r, d, sizeof d);
-    app_message(a, false, "run %zu added: %s%s%s", a->measured.n, d,
+    app_message(a, false, "run %zu: %s%s%s", a->measured.n, d,
                 r.bare_number ? " (no unit: N·m)" : "",
                 a->result.predicted ? "; slips are the predicted ones (E4)" : "");
+}
+
+/* Prose lines of a report (no column gaps after the indent) wrapped at
+ * `width` columns with the indent kept plus two; table rows stay whole
+ * (the report view scrolls sideways for them). Returns a malloc'ed copy,
+ * or NULL when out of memory. */
+char *commands_wrap_prose(const char *text, int width, size_t *len)
+{
+    size_t cap = strlen(text) * 2 + 64, n = 0;
+    char *out = malloc(cap);
+    if (!out) return NULL;
+    const char *p = text;
+    while (*p) {
+        const char *e = strchr(p, '\n');
+        size_t ln = e ? (size_t)(e - p) : strlen(p);
+        size_t ind = 0;
+        while (ind < ln && p[ind] == ' ') ind++;
+        bool table = false;
+        for (size_t k = ind; k + 1 < ln; k++)
+            if (p[k] == ' ' && p[k + 1] == ' ') { table = true; break; }
+        const char *q = p;
+        size_t rest = ln;
+        bool first = true;
+        while (rest > 0) {
+            size_t pad = first ? 0 : ind + 2;
+            size_t room_cols = (size_t)width > pad + 20 ? (size_t)width - pad : 20;
+            size_t take = rest;
+            if (!table && textw_width_n(q, rest) > (int)room_cols) {
+                take = textw_prefix_bytes(q, (int)room_cols);
+                size_t sp = take;
+                while (sp > 0 && q[sp] != ' ') sp--;
+                if (sp > ind) take = sp;
+            }
+            if (n + pad + take + 2 >= cap) {
+                cap = (cap + pad + take + 2) * 2;
+                char *nb = realloc(out, cap);
+                if (!nb) { free(out); return NULL; }
+                out = nb;
+            }
+            memset(out + n, ' ', pad);
+            n += pad;
+            memcpy(out + n, q, take);
+            n += take;
+            out[n++] = '\n';
+            q += take;
+            rest -= take;
+            while (rest > 0 && *q == ' ') { q++; rest--; }
+            first = false;
+        }
+        if (ln == 0) out[n++] = '\n';
+        p = e ? e + 1 : p + ln;
+    }
+    out[n] = '\0';
+    if (len) *len = n;
+    return out;
 }
 
 static void cmd_fieldcheck(app_state *a, char *args)
@@ -390,6 +446,15 @@ static void cmd_fieldcheck(app_state *a, char *args)
     }
     tt_scenario base = a->cur;
     int rc = fieldcheck_report_data(&d, label, &base, "table", out, es);
+    /* the predicted-against-measured figure with the 1:1 line ('p' in the report) */
+    tt_fc_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
+    bool fig_ok = false;
+    if (pred) {
+        tt_fc_summary sum;
+        tt_fc_predict(&d, &base, pred, &sum);
+        fig_ok = figure_build_fieldcheck(&d, pred, &sum, &a->fc_fig) == TT_OK;
+        free(pred);
+    }
     fclose(out);
     fclose(es);
     size_t nruns = d.nruns;
@@ -397,13 +462,18 @@ static void cmd_fieldcheck(app_state *a, char *args)
     char title[256];
     snprintf(title, sizeof title, "Field check (extension E6) against %s%s — %s", a->preset_name,
              app_modified(a) ? " as edited" : "", label);
+    size_t wlen = 0;
+    char *wrapped = text ? commands_wrap_prose(text, a->lay.cols > 63 ? a->lay.cols - 3 : 60, &wlen) : NULL;
+    if (wrapped) { free(text); text = wrapped; len = wlen; }
     app_show_report(a, title, text, len);
+    a->fc_fig_ok = fig_ok;
     if (rc != 0 && errs && errs[0]) {
         char *nl = strchr(errs, '\n');
         if (nl) *nl = '\0';
         app_message(a, true, "field check: some runs could not be computed: %s", errs);
     } else {
-        app_message(a, false, "field check of %zu run%s (E6)", nruns, nruns == 1 ? "" : "s");
+        app_message(a, false, "field check of %zu run%s (E6)%s", nruns, nruns == 1 ? "" : "s",
+                    fig_ok ? "; p in the report plots predicted against measured" : "");
     }
     free(errs);
 }

@@ -37,6 +37,9 @@ commands_completion commands_candidates(const char *line, int start, const char 
  * unit: the note for the status line ("4.14 Pa (no unit given: read as
  * SI; type 4.14kPa for kilopascal)"). False when no note is needed. */
 bool commands_bare_number_note(const tt_param *p, const char *value, char *buf, size_t len);
+/* Wrap the prose lines of a report at width columns (table rows, with
+ * runs of blanks inside, stay whole). malloc'ed; NULL when out of memory. */
+char *commands_wrap_prose(const char *text, int width, size_t *len);
 /* readline completer for editing one field: its choice words. */
 void commands_set_edit_param(const tt_param *p);
 char **commands_complete_value(const char *text, int start, int end);

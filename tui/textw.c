@@ -13,6 +13,14 @@ int textw_width(const char *s)
     return w;
 }
 
+int textw_width_n(const char *s, size_t n)
+{
+    int w = 0;
+    for (size_t i = 0; i < n && s[i]; i++)
+        if (!is_cont((unsigned char)s[i])) w++;
+    return w;
+}
+
 size_t textw_prefix_bytes(const char *s, int cols)
 {
     size_t i = 0;

@@ -14,6 +14,8 @@
 /* Number of terminal columns of a UTF-8 string (every code point is one
  * column: the program's own texts contain no wide or combining glyphs). */
 int textw_width(const char *s);
+/* Columns of the first n bytes of s. */
+int textw_width_n(const char *s, size_t n);
 
 /* Byte length of the longest prefix of s that fits in `cols` columns. */
 size_t textw_prefix_bytes(const char *s, int cols);

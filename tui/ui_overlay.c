@@ -107,7 +107,22 @@ void ui_paint_report(WINDOW *w, app_state *a)
     ui_set(w, ui_attr(UI_ATTR_HEADING));
     ui_put(w, 0, 1, a->report_title, wd - 2, a->caps.utf8);
     ui_set(w, A_NORMAL);
+    if (a->report_plot && a->fc_fig_ok && h > 6) {
+        WINDOW *sub = derwin(w, h - 2, wd, 1, 0);
+        if (sub) {
+            plots_style st = { a->caps.utf8, a->caps.color };
+            plots_draw_figure(sub, &a->fc_fig, &st);
+            delwin(sub);
+        }
+        ui_set(w, ui_attr(UI_ATTR_BAR));
+        ui_fill_row(w, h - 1, 0, wd);
+        ui_put(w, h - 1, 0, " predicted against measured, 1:1 line (E6) — p table, Esc/q close", wd,
+               a->caps.utf8);
+        ui_set(w, A_NORMAL);
+        return;
+    }
     const char *p = text;
+    bool in_warn = false;
     for (int i = 0; *p && i < a->report_top + rows; i++) {
         const char *e = strchr(p, '\n');
         size_t n = e ? (size_t)(e - p) : strlen(p);
@@ -115,7 +130,9 @@ void ui_paint_report(WINDOW *w, app_state *a)
             char buf[1024];
             snprintf(buf, sizeof buf, "%.*s", (int)(n < sizeof buf ? n : sizeof buf - 1), p);
             const char *from = buf + textw_prefix_bytes(buf, a->report_left);
-            bool warn = strstr(buf, "WARNING") != NULL || strstr(buf, "not computed") != NULL;
+            bool cont = strncmp(buf, "     ", 5) == 0 && buf[5] != ' ';
+            bool warn = strstr(buf, "WARNING") != NULL || strstr(buf, "not computed") != NULL ||
+                        (in_warn && cont);
             bool head = buf[0] && buf[0] != ' ' && strchr(buf, ':') && !warn &&
                         (strncmp(buf, "Calibration", 11) == 0 || strncmp(buf, "Mean", 4) == 0 ||
                          strncmp(buf, "Field check", 11) == 0 || strncmp(buf, "Predicted", 9) == 0);
@@ -123,13 +140,19 @@ void ui_paint_report(WINDOW *w, app_state *a)
             ui_put(w, 1 + i - a->report_top, 1, from, wd - 2, a->caps.utf8);
             ui_set(w, A_NORMAL);
         }
+        {
+            bool cont = n > 5 && strncmp(p, "     ", 5) == 0 && p[5] != ' ';
+            bool w_here = false;
+            for (size_t k = 0; k + 7 <= n && !w_here; k++) w_here = strncmp(p + k, "WARNING", 7) == 0;
+            in_warn = w_here || (in_warn && cont);
+        }
         p = e ? e + 1 : p + n;
     }
     ui_set(w, ui_attr(UI_ATTR_BAR));
     ui_fill_row(w, h - 1, 0, wd);
     char t[160];
-    snprintf(t, sizeof t, " %d/%d — j/k PgUp/PgDn scroll, h/l sideways, Esc/q close", a->report_top + 1,
-             maxtop + 1);
+    snprintf(t, sizeof t, " %d/%d — j/k PgUp/PgDn scroll, h/l sideways,%s Esc/q close", a->report_top + 1,
+             maxtop + 1, a->fc_fig_ok ? " p plot," : "");
     ui_put(w, h - 1, 0, t, wd, a->caps.utf8);
     ui_set(w, A_NORMAL);
 }
