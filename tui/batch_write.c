@@ -445,6 +445,17 @@ static void table_row2(FILE *f, const char *sym, const char *what, const char *u
     fputc('\n', f);
 }
 
+/* A row of integrals with their absolute error estimates: a value no
+ * larger than its own error (F_x of a locked track, 1e-5 N of noise beside
+ * 100 N) is shown as zero. */
+static void table_row2e(FILE *f, const char *sym, const char *what, const char *unit, double o, double i,
+                        double per, double err_o, double err_i)
+{
+    if (fabs(o) <= err_o) o = 0.0;
+    if (fabs(i) <= err_i) i = 0.0;
+    table_row2(f, sym, what, unit, o, i, per);
+}
+
 static void table_row1(FILE *f, const char *sym, const char *what, const char *unit, const char *value)
 {
     fputs("  ", f);
@@ -474,7 +485,8 @@ static void table_single(batch_writer *w, const batch_point *pt)
     if (pred)
         table_row2(f, "T_eq", "equilibrium torque r·|F_y| (E4)", "kN·m", r->outer.torque_from_shear,
                    r->inner.torque_from_shear, KNM);
-    table_row2(f, "F_x", "lateral shear force (9)", "kN", r->outer.Fx, r->inner.Fx, KN);
+    table_row2e(f, "F_x", "lateral shear force (9)", "kN", r->outer.Fx, r->inner.Fx, KN,
+                r->outer.err_Fx, r->inner.err_Fx);
     table_row2(f, "σ", pred ? "slip / skid (E4, predicted)" : "slip / skid (input)", "", r->outer.slip,
                r->inner.slip, 1.0);
     table_row2(f, "Z_0", m->sinkage_source == TT_SINKAGE_BEKKER ? "sinkage (E2, Bekker)" : "sinkage (input)",
@@ -492,7 +504,8 @@ static void table_single(batch_writer *w, const batch_point *pt)
     }
 
     fputs("\nExtensions (not in the paper)                         outer       inner\n", f);
-    table_row2(f, "F_y", "longitudinal shear force", "kN", r->outer.Fy, r->inner.Fy, KN);
+    table_row2e(f, "F_y", "longitudinal shear force", "kN", r->outer.Fy, r->inner.Fy, KN,
+                r->outer.err_Fy, r->inner.err_Fy);
     table_row2(f, "T/r", "force the torque implies", "kN", r->outer.force_from_torque,
                r->inner.force_from_torque, KN);
     table_row2(f, "gap", "|F_y| - T/r, consistency (E5)", "kN", r->outer.gap, r->inner.gap, KN);

@@ -68,12 +68,32 @@ done
 # The preset's figure, in a general turn, too.
 if "$bin" --batch tests/golden/teaching.ini --plot slip -o "$tmp/t.svg" && xmllint --noout "$tmp/t.svg"; then pass; else fail "--plot slip of a preset"; fi
 
+# Predicted kinematics (E4): the figure marks the predicted point and says
+# the curves are the paper's model at imposed slip.
+if "$bin" --batch --set model.kinematics=predicted --plot slip -o "$tmp/p.svg" 2> "$tmp/err" &&
+   xmllint --noout "$tmp/p.svg" && grep -q 'predicted (E4)' "$tmp/p.svg" &&
+   grep -q "paper&apos;s model at imposed slip" "$tmp/p.svg"; then pass
+else fail "--plot slip in predicted mode"; cat "$tmp/err"; fi
+
+# The field-check figure (E6): well-formed, one mark per run and track
+# (discs for T_o, triangles for T_i; the legend adds one of each), the 1:1 line.
+runs=$(grep -v '^#' tests/data/field-example.csv | grep -c .); runs=$((runs - 1))
+if "$bin" --batch --field-check tests/data/field-example.csv --plot field -o "$tmp/f.svg" 2> "$tmp/err" &&
+   xmllint --noout "$tmp/f.svg" 2>> "$tmp/err"; then
+    discs=$(grep -c '<circle' "$tmp/f.svg"); tris=$(grep -c '<path d="M[^"]* Z" fill=' "$tmp/f.svg")
+    if [ "$discs" = $((runs + 1)) ] && [ "$tris" = $((runs + 1)) ] && grep -q '>1:1<' "$tmp/f.svg"; then pass
+    else fail "--plot field: $discs discs and $tris triangles for $runs runs"; fi
+else fail "--plot field: exit status or SVG"; cat "$tmp/err"; fi
+
 # PNG: through gnuplot when installed; a clear error when not.
 TRACKTURN_GNUPLOT=/nonexistent/gnuplot "$bin" --batch --plot slip -o "$tmp/x.png" 2> "$tmp/err"
 if [ $? = 69 ] && grep -q 'needs gnuplot' "$tmp/err" && [ ! -e "$tmp/x.png" ]; then pass; else fail "PNG without gnuplot"; cat "$tmp/err"; fi
 if command -v gnuplot > /dev/null 2>&1; then
     if "$bin" --batch --plot torque -o "$tmp/fig.png" 2> "$tmp/err" && [ "$(head -c 4 "$tmp/fig.png" | tail -c 3)" = PNG ]; then pass
     else fail "PNG through gnuplot"; cat "$tmp/err"; fi
+    if "$bin" --batch --field-check tests/data/field-example.csv --plot field -o "$tmp/field.png" 2> "$tmp/err" &&
+       [ "$(head -c 4 "$tmp/field.png" | tail -c 3)" = PNG ]; then pass
+    else fail "field PNG through gnuplot"; cat "$tmp/err"; fi
 else
     echo "golden: gnuplot not installed, PNG export not exercised"
 fi
