@@ -429,6 +429,56 @@ static void test_command_completion(void)
     scr_close(s);
 }
 
+/* Predicted kinematics (E4) from the command line: the results panel shows
+ * the predicted slip from the core's equilibrium and says it is E4, and
+ * the plot says its curves are the paper's model through that point. */
+static void test_predicted_mode(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":set model.kinematics=predicted" KEY_S_ENTER);
+    tt_scenario sc;
+    tt_scenario_default(&sc);
+    sc.model.kinematics = TT_KIN_PREDICTED;
+    tt_result r;
+    CHECK(tt_evaluate(&sc, &r) == TT_OK && r.predicted, "the default scenario has no predicted turn");
+    WAIT(s, "E4");
+    char slip[32];
+    result_text(slip, sizeof slip, r.outer.slip);
+    CHECK(scr_wait_text(s, slip, SCR_TIMEOUT_MS), "predicted slip %s (core) not shown", slip);
+    CHECK(wait_result_row(s, "M ", r.outer.M / 1e3, r.inner.M / 1e3), "M row is not the predicted result");
+    WAIT(s, "predicted");
+    /* back to the paper's kinematics: the input slip again */
+    scr_send(s, ":set model.kinematics=imposed" KEY_S_ENTER);
+    tt_scenario_default(&sc);
+    CHECK(tt_evaluate(&sc, &r) == TT_OK, "default does not evaluate");
+    CHECK(wait_result_row(s, "M ", r.outer.M / 1e3, r.inner.M / 1e3), "imposed M row not back");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* :fieldcheck FILE (E6): the report overlay with the MAPE per track. */
+static void test_fieldcheck_overlay(void)
+{
+    char path[4096];
+    if (!realpath("tests/data/field-example.csv", path)) {
+        failf("tests/data/field-example.csv not found (run from the repository root)");
+        return;
+    }
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    char cmd[4200];
+    snprintf(cmd, sizeof cmd, ":fieldcheck %s" KEY_S_ENTER, path);
+    scr_send(s, cmd);
+    WAIT(s, "MAPE");
+    scr_send(s, KEY_S_ESC);
+    WAIT_GONE(s, "MAPE");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
 static bool screen_has_braille(scr_session *s)
 {
     char row[4096];
@@ -505,6 +555,8 @@ int main(int argc, char **argv)
         { "command_completion", test_command_completion },
         { "help", test_help },
         { "ascii_fallback", test_ascii_fallback },
+        { "predicted_mode", test_predicted_mode },
+        { "fieldcheck_overlay", test_fieldcheck_overlay },
     };
     for (size_t i = 0; i < sizeof tests / sizeof tests[0]; i++) {
         bool wanted = argc == 2;
