@@ -170,8 +170,10 @@ bool commands_bare_number_note(const tt_param *p, const char *value, char *buf, 
     while (nn > 0 && isspace((unsigned char)num[nn - 1])) num[--nn] = '\0';
     char si_text[64];
     tt_units_format(si_text, sizeof si_text, p->quantity, v, NULL, 6);
-    snprintf(buf, len, "%s (no unit given: read as SI; type %s%s for %s)", si_text, num, typed,
-             unit_long_name(p->unit));
+    const char *longname = unit_long_name(p->unit);
+    bool same = strcmp(longname, p->unit) == 0;
+    snprintf(buf, len, "%s (no unit given: read as SI; type %s%s%s%s)", si_text, num, typed,
+             same ? "" : " for ", same ? "" : longname);
     return true;
 }
 

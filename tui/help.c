@@ -40,13 +40,20 @@ static const char *const help_model[] = {
     "(s_0 = 0), uniform pressure, Rankine passive pressure on the sides, steady turn.",
     "Brake turn: inner sprocket locked, so V_i (or R_s) is an extra input.",
     "Pivot: ω_i = −ω_o, σ_i = σ_o, R_s = 0.  Straight: ω_s = 0 (no division by it).",
-    "#Extensions (not in the paper; labelled [ext] on screen)",
-    "  F_y = ∫∫ τ sin δ — the shear thrust (companion of (9)), and the E5 gap:",
+    "#Extensions (not in the paper; tagged E1-E6 on screen, in the extension colour)",
+    "  E1 motion resistance R_j (compaction + running gear) added to the torques",
+    "       (model.motion_resistance); rows R and T then carry the tag E1.",
+    "  E2 Bekker sinkage Z_0 from n, k_c, k_φ (model.sinkage_source = bekker);",
+    "  E3 slip-sinkage n = n + n_1 σ; the Z_0 row in the results is tagged E2/E2+3.",
+    "  E4 predicted kinematics (model.kinematics = predicted): slip σ_o, skid σ_i,",
+    "       offset s_0 and R_s from the force and yaw-moment balance; T_eq = r·|F_y|",
+    "       the equilibrium torque; the paper's (9)-(22) are shown at the predicted",
+    "       slips, and its torque at the form's slips beside them. When no steady",
+    "       turn exists the panel says: The vehicle cannot turn here, and why.",
+    "  E5 F_y = ∫∫ τ sin δ (the shear thrust, companion of (9)) and the gap:",
     "       |F_y| against T/r — how consistent the imposed slips are.",
-    "  E1 motion resistance R_j in the torques;  E2 Bekker sinkage from n, k_c, k_φ;",
-    "  E3 slip-sinkage n = n + n_1 σ;  E4 predicted slips from full equilibrium",
-    "       (model.kinematics = predicted), with turning-centre offset s_0;",
-    "  E6 field check of measured torques (batch --field-check).",
+    "  E6 field check of measured torques: :measure, :fieldcheck (above), batch",
+    "       --field-check FILE.",
     "Numerics: adaptive cubature split where the integrand is not smooth; every",
     "integral to model.tolerance (1e-6 relative); the error estimate is shown.",
     "See docs/model.md for the derivation and the accuracy measured.",
@@ -74,9 +81,24 @@ void help_build(help_text *h)
         help_add(h, 0, "  :%-17s %s", cmds[i].usage, cmds[i].help);
     help_add(h, 0, "%s", "");
     help_add(h, 0, "Values accept units: 4.14 kPa, 13 deg, 2.5 cm, 3.4 t, 56 rpm. In a field,");
-    help_add(h, 0, "a bare number is in the unit shown; in :set, as in preset files, it is SI.");
+    help_add(h, 0, "a bare number is in the unit shown; in :set, as in preset files and batch");
+    help_add(h, 0, "--set, it is SI: :set soil.cohesion=4.14 gives 4.14 Pa, and the status line");
+    help_add(h, 0, "says so (\"no unit given: read as SI; type 4.14kPa for kilopascal\").");
+    help_add(h, 0, ":set accepts blanks around '=' (:set soil.cohesion = 6.5 kPa); Tab after a");
+    help_add(h, 0, "key adds the '=' (typing '=' then steps over it).");
     help_add(h, 0, "Fields marked * differ from the loaded preset; dimmed fields do not");
     help_add(h, 0, "matter in the current mode. History: $XDG_STATE_HOME/trackturn/history.");
+    help_add(h, 0, "%s", "");
+    help_add(h, 1, "Field check (extension E6)");
+    help_add(h, 0, "  :measure T_o=560 T_i=0.55kN*m  records the current operating point (mode,");
+    help_add(h, 0, "  slips in use, sinkage) with the measured torques (bare numbers: N·m).");
+    help_add(h, 0, "  :measure list / clear / save FILE (field-check CSV, written atomically).");
+    help_add(h, 0, "  :fieldcheck FILE (CSV, columns in docs/extensions.md) or :fieldcheck alone");
+    help_add(h, 0, "  for the entered runs: predicted vs measured T_o, T_i and %% error per run,");
+    help_add(h, 0, "  MAPE per track, calibrations of K, c and K+c+φ with residuals and a warning");
+    help_add(h, 0, "  when the data cannot determine them; p there plots predicted against");
+    help_add(h, 0, "  measured with the 1:1 line. Predictions use the paper's model at the");
+    help_add(h, 0, "  measured slips; the other parameters are the current scenario's.");
     help_add(h, 0, "%s", "");
     for (size_t i = 0; i < sizeof help_model / sizeof help_model[0]; i++) {
         const char *s = help_model[i];

@@ -7,7 +7,7 @@
 
 #include <stddef.h>
 
-#define HELP_MAX_LINES 160
+#define HELP_MAX_LINES 200
 #define HELP_LINE_LEN 160
 
 typedef struct {
