@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sysexits.h>
 #include <time.h>
 
@@ -107,7 +108,14 @@ static void app_recompute_now(app_state *a)
         if (tt_equilibrium_solve(&a->cur, &eq, why, sizeof why) == TT_OK || !why[0])
             snprintf(why, sizeof why, "no steady turn exists: the soil cannot give the thrust this "
                      "turn needs");
-        snprintf(a->result_error, sizeof a->result_error, "%s", why);
+        /* the panel's heading already says "The vehicle cannot turn here:" */
+        const char *lead = "the vehicle cannot turn here";
+        const char *w = why;
+        if (strncasecmp(w, lead, strlen(lead)) == 0) {
+            w += strlen(lead);
+            while (*w == ':' || *w == ' ' || *w == ',') w++;
+        }
+        snprintf(a->result_error, sizeof a->result_error, "%s", w);
     } else {
         a->result_ok = false;
         snprintf(a->result_error, sizeof a->result_error, "the model could not be evaluated: %s",

@@ -23,7 +23,8 @@ void ui_paint_plot(WINDOW *w, app_state *a)
         return;
     }
     if (!a->fig_ok) {
-        ui_put(w, h / 2, 1, "plot unavailable for this scenario", wd - 2, a->caps.utf8);
+        ui_put(w, h / 2, 1, a->no_turn ? "no plot: the vehicle cannot turn here (E4)"
+                                       : "plot unavailable for this scenario", wd - 2, a->caps.utf8);
         return;
     }
     plots_draw_figure(w, &a->fig, &st);
