@@ -196,6 +196,30 @@ static void test_png_without_gnuplot(void **state)
     unsetenv("TRACKTURN_GNUPLOT");
 }
 
+/* Scatter series (the field-check figure): one mark per valid point, none
+ * for an invalid one, no polyline; the note and the marker label shown. */
+static void test_scatter_note_and_marker_label(void **state)
+{
+    (void)state;
+    figure fig;
+    two_curves(&fig);
+    fig.series[0].points_only = true;     /* 10 discs */
+    fig.series[1].points_only = true;     /* 9 triangles: point 5 invalid */
+    snprintf(fig.note, sizeof fig.note, "curves: paper's model at imposed slip; ● predicted");
+    snprintf(fig.marker_label, sizeof fig.marker_label, "predicted (E4)");
+    tt_status st;
+    char *svg = render(&fig, &st);
+    assert_int_equal(st, TT_OK);
+    /* discs: 10 points + 1 legend, plus the operating point and its legend circle */
+    assert_int_equal(count(svg, "<circle cx="), 10 + 1 + 2);
+    assert_int_equal(count(svg, " Z\" fill="), 9 + 1);
+    assert_int_equal(count(svg, "stroke-linejoin"), 0);     /* no curve drawn */
+    assert_non_null(strstr(svg, "paper&apos;s model at imposed slip; ● predicted"));
+    assert_non_null(strstr(svg, ">predicted (E4)</text>"));
+    assert_null(strstr(svg, "operating point"));
+    free(svg);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -205,6 +229,7 @@ int main(void)
         cmocka_unit_test(test_empty_figure_refused),
         cmocka_unit_test(test_atomic_write),
         cmocka_unit_test(test_png_without_gnuplot),
+        cmocka_unit_test(test_scatter_note_and_marker_label),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
