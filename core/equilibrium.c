@@ -362,6 +362,12 @@ static void fill_state(const eq_ctx *c, double V_o, double V_i, tt_equilibrium *
 
 tt_status tt_equilibrium_solve(const tt_scenario *s, tt_equilibrium *eq, char *err, size_t errlen)
 {
+    return tt_equilibrium_solve_near(s, NULL, eq, err, errlen);
+}
+
+tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *guess,
+                                    tt_equilibrium *eq, char *err, size_t errlen)
+{
     if (!s || !eq)
         return TT_ERR_INVALID;
     memset(eq, 0, sizeof *eq);
@@ -420,8 +426,16 @@ tt_status tt_equilibrium_solve(const tt_scenario *s, tt_equilibrium *eq, char *e
     /* Starting points: the paper-mode operating point of the inputs first
      * (the user's slip/skid is usually near the truth, and it keeps sweeps
      * on one branch), then a few generic slips. */
-    double starts[5][3];
+    double starts[6][3];
     int nstarts = 0;
+    if (guess && guess->kin.outer.ground_speed > guess->kin.inner.ground_speed &&
+        fabs(guess->offset_s0) < 0.5 * s->vehicle.track_length) {
+        starts[nstarts][0] = guess->kin.outer.ground_speed;   /* a nearby solution first */
+        starts[nstarts][1] = guess->kin.inner.ground_speed;
+        starts[nstarts][2] = guess->offset_s0;
+        nstarts++;
+    }
+
     tt_kinematics_state k0;
     if (tt_kinematics_solve(s, &k0, NULL, 0) == TT_OK && k0.outer.ground_speed > k0.inner.ground_speed) {
         starts[nstarts][0] = k0.outer.ground_speed;

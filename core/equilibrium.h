@@ -20,4 +20,10 @@ typedef struct {
  * the thrust this turn needs") when no steady turn exists. */
 tt_status tt_equilibrium_solve(const tt_scenario *s, tt_equilibrium *eq, char *err, size_t errlen);
 
+/* The same, trying first from a nearby solution (the previous point of a
+ * sweep, or the previous keystroke's scenario): a few Newton steps instead
+ * of a search, and it keeps a sweep on one branch. guess may be NULL. */
+tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *guess,
+                                    tt_equilibrium *eq, char *err, size_t errlen);
+
 #endif

@@ -122,6 +122,20 @@ static tt_status finish(const tt_scenario *s, tt_result *r)
 
 tt_status tt_evaluate(const tt_scenario *s, tt_result *r)
 {
+    return tt_evaluate_near(s, NULL, r);
+}
+
+tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_result *r)
+{
+    /* the guess is read before r is cleared: previous may be r itself */
+    tt_equilibrium guess;
+    const bool have_guess = previous && previous->predicted && previous->status == TT_OK;
+    if (have_guess) {
+        memset(&guess, 0, sizeof guess);
+        guess.kin.outer.ground_speed = previous->outer.ground_speed;
+        guess.kin.inner.ground_speed = previous->inner.ground_speed;
+        guess.offset_s0 = previous->offset_s0;
+    }
     memset(r, 0, sizeof *r);
     if (tt_scenario_validate(s, NULL, 0) != 0) {
         r->status = TT_ERR_INVALID;
@@ -131,7 +145,7 @@ tt_status tt_evaluate(const tt_scenario *s, tt_result *r)
     double offset = 0.0;
     if (s->model.kinematics == TT_KIN_PREDICTED) {          /* E4 */
         tt_equilibrium eq;
-        const tt_status st = tt_equilibrium_solve(s, &eq, NULL, 0);
+        const tt_status st = tt_equilibrium_solve_near(s, have_guess ? &guess : NULL, &eq, NULL, 0);
         if (st != TT_OK) {
             r->status = st;
             return st;

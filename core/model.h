@@ -73,6 +73,13 @@ double tt_model_track_load(const tt_scenario *s);
  * for the list of problems). */
 tt_status tt_evaluate(const tt_scenario *s, tt_result *r);
 
+/* Same, with a nearby result to start from: with predicted kinematics
+ * (E4) the equilibrium is solved from previous's speeds and offset (much
+ * faster, and a sweep stays on one branch). previous may be NULL or any
+ * earlier result; the answer does not depend on it beyond the solver's
+ * tolerance. */
+tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_result *r);
+
 /* Same, reusing the patch integrals of `previous` (same scenario except the
  * sinkage): M_T, F_x, F_y do not depend on Z_0 (spec, issue 2). */
 tt_status tt_evaluate_sinkage_only(const tt_scenario *s, const tt_result *previous, tt_result *r);

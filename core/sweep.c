@@ -17,6 +17,7 @@ tt_status tt_sweep(const tt_scenario *base, const tt_param *p, double from, doub
         return TT_ERR_INVALID;
     tt_scenario s = *base;
     const tt_result *patches = NULL;      /* a valid point whose integrals can be reused */
+    const tt_result *previous = NULL;     /* the last valid point */
     for (size_t i = 0; i < n; i++) {
         tt_sweep_point *pt = &out[i];
         pt->value = (n == 1) ? from : from + (to - from) * (double)i / (double)(n - 1);
@@ -29,8 +30,10 @@ tt_status tt_sweep(const tt_scenario *base, const tt_param *p, double from, doub
         tt_param_set(&s, p, pt->value);
         if (patches && sinkage_only(p))
             pt->status = tt_evaluate_sinkage_only(&s, patches, &pt->result);
-        else
-            pt->status = tt_evaluate(&s, &pt->result);
+        else        /* the previous point starts the equilibrium (E4) of this one */
+            pt->status = tt_evaluate_near(&s, previous, &pt->result);
+        if (pt->status == TT_OK)
+            previous = &pt->result;
         if ((pt->status == TT_OK || pt->status == TT_ERR_ACCURACY) && sinkage_only(p) && !patches)
             patches = &pt->result;
     }

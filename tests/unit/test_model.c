@@ -333,6 +333,30 @@ static void other_laws_and_crosheck(void **state)
     assert_int_equal(tt_evaluate(&s, &r), TT_ERR_INVALID);
 }
 
+static void nearby_start_gives_the_same_equilibrium(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    s.model.kinematics = TT_KIN_PREDICTED;
+    tt_result first, near, cold;
+    assert_int_equal(tt_evaluate(&s, &first), TT_OK);
+    s.soil.cohesion *= 1.05;            /* the next keystroke */
+    assert_int_equal(tt_evaluate_near(&s, &first, &near), TT_OK);
+    assert_int_equal(tt_evaluate(&s, &cold), TT_OK);
+    assert_true(near.predicted && cold.predicted);
+    assert_true(rel(near.outer.slip, cold.outer.slip) < 1e-8);
+    assert_true(fabs(near.offset_s0 - cold.offset_s0) < 1e-8 * s.vehicle.track_length);
+    assert_true(near.residual <= 1e-8 && cold.residual <= 1e-8);
+    assert_true(rel(near.outer.slip, first.outer.slip) > 1e-6);   /* it did move */
+    /* an imposed-kinematics "previous" is simply ignored */
+    s.model.kinematics = TT_KIN_IMPOSED;
+    tt_result imposed, again;
+    assert_int_equal(tt_evaluate(&s, &imposed), TT_OK);
+    assert_int_equal(tt_evaluate_near(&s, &near, &again), TT_OK);
+    assert_true(again.outer.M == imposed.outer.M);
+}
+
 static void status_strings(void **state)
 {
     (void)state;
@@ -358,6 +382,7 @@ int main(void)
         cmocka_unit_test(two_threads_do_not_interfere),
         cmocka_unit_test(sinkage_sweep_reuses_patches_exactly),
         cmocka_unit_test(other_laws_and_crosheck),
+        cmocka_unit_test(nearby_start_gives_the_same_equilibrium),
         cmocka_unit_test(status_strings),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
