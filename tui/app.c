@@ -95,7 +95,8 @@ static void app_recompute_now(app_state *a)
         tt_status ps = tt_evaluate(&imposed, &a->paper);
         a->paper_ok = ps == TT_OK || ps == TT_ERR_ACCURACY;
     }
-    tt_status st = tt_evaluate(&a->cur, &a->result);
+    /* the last result starts the equilibrium (E4): one branch as the user edits */
+    tt_status st = tt_evaluate_near(&a->cur, a->result_ok ? &a->result : NULL, &a->result);
     if (st == TT_OK || st == TT_ERR_ACCURACY) {
         a->result_ok = true;
         a->result_error[0] = '\0';
