@@ -18,9 +18,11 @@ void layout_compute(int lines, int cols, layout *out)
     }
     int body_y = 1, body_h = lines - 5;
     /* The parameter panel needs ~42 columns for label, value and unit;
-     * from 130 columns it also shows each field's short hint. */
+     * from 170 columns it also shows each field's short hint (narrower, a
+     * hint would be cut to a few letters: better give the room to the
+     * results and the plot). */
     int pw = 42;
-    if (cols >= 130) {
+    if (cols >= 170) {
         pw = cols * 45 / 100;
         if (pw > 96) pw = 96;
         out->inline_hints = true;
