@@ -5,6 +5,7 @@
  * the man page. CSV and JSON are SI with every digit needed to read the
  * double back exactly; the table is rounded, in display units. */
 #include "batch_write.h"
+#include "bekker.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -514,6 +515,14 @@ static void table_single(batch_writer *w, const batch_point *pt)
                    r->inner.motion_resistance, KN);
         human(v, sizeof v, r->steering_power, 1e3);
         table_row1(f, "P", "steering power (E1)", "kW", v);
+    }
+
+    if (m->sinkage_source == TT_SINKAGE_BEKKER) {
+        /* E2: say so rather than hide it when the textbook values give millimetres */
+        char note[400];
+        const double z = fmin(r->outer.sinkage, r->inner.sinkage);
+        if (tt_bekker_sinkage_note(z, note, sizeof note) > 0)
+            fprintf(f, "\nNote (E2): %s.\n", note);
     }
 
     fprintf(f, "\nAccuracy: worst estimated relative error of the integrals %.2g (model.tolerance %g)%s\n",

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "bekker.h"
 #include "textw.h"
 #include "ui_parts.h"
 
@@ -116,6 +117,13 @@ static void sinkage_row(res_ctx *c)
     row2(c, "Z_0", "cm", 100 * r->outer.sinkage, 100 * r->inner.sinkage,
          e3 ? "sinkage from Bekker with slip-sinkage" : "sinkage from Bekker's n, k_c, k_φ",
          e3 ? "E2+3" : "E2");
+    /* E2: textbook values give millimetres under a harvester; say so */
+    const double z = fmin(r->outer.sinkage, r->inner.sinkage);
+    if (room(c) && tt_bekker_sinkage_note(z, NULL, 0) > 0) {
+        char note[96];       /* the short form; batch prints tt_bekker_sinkage_note in full */
+        snprintf(note, sizeof note, "E2: Z_0 %.2g mm is implausibly small: measure Z_0", 1e3 * z);
+        line(c, ui_attr(UI_ATTR_ERROR), note);
+    }
 }
 
 static void paper_rows(res_ctx *c, const tt_result *r)
