@@ -11,11 +11,11 @@
  *     omega X0 = U phi / tan(phi), phi = omega (y_e - s0)/U;
  *   - in the boundary layer behind the leading edge, where the shear
  *     builds up over a length ~ K U/|V_s| (smooth but steep).
- * We cut the patch at those coordinates, so each singular point is the
- * corner of the cells around it; each such cell is split into two
- * triangles and Duffy-mapped from a unit square, which turns the
- * homogeneous singularities into smooth integrands. The leading edge gets
- * a geometric grading. Every cell is then integrated with the adaptive
+ * The patch is cut into cells (a cut between two singular points, a
+ * geometric grading behind the leading edge). The cell holding a singular
+ * point P is covered by a star of triangles with apex P, each Duffy-mapped
+ * from the unit square, which turns the homogeneous singularities into
+ * smooth integrands. Every cell is then integrated with the adaptive
  * Genz-Malik 7/5 rule (17 points per 2-D box, the degree-5 rule embedded
  * as error estimate), always subdividing the box with the worst error
  * until all four integrals meet the tolerance. */
@@ -349,41 +349,29 @@ static void sum_regions(const heap *h, double val[NCOMP], double err[NCOMP])
 
 typedef struct {
     double v[MAX_BREAKS];
-    bool singular[MAX_BREAKS];
     int n;
 } breaks;
 
-/* Insert a break inside [lo, hi]; a value within `snap` of an existing one
- * is moved onto it (returned), so singular points land exactly on a corner. */
-static double add_break(breaks *br, double value, double snap, bool singular)
+/* Add a cut; a value within `snap` of an existing one is not added again. */
+static void add_break(breaks *br, double value, double snap)
 {
     for (int i = 0; i < br->n; i++)
-        if (fabs(br->v[i] - value) <= snap) {
-            br->singular[i] = br->singular[i] || singular;
-            return br->v[i];
-        }
-    if (br->n < MAX_BREAKS) {
-        br->v[br->n] = value;
-        br->singular[br->n] = singular;
-        br->n++;
-    }
-    return value;
+        if (fabs(br->v[i] - value) <= snap)
+            return;
+    if (br->n < MAX_BREAKS)
+        br->v[br->n++] = value;
 }
 
 static void sort_breaks(breaks *br)
 {
-    /* sort values with their flags (tiny arrays: insertion sort) */
-    for (int i = 1; i < br->n; i++) {
+    for (int i = 1; i < br->n; i++) {       /* tiny arrays: insertion sort */
         const double v = br->v[i];
-        const bool s = br->singular[i];
         int j = i - 1;
         while (j >= 0 && br->v[j] > v) {
             br->v[j + 1] = br->v[j];
-            br->singular[j + 1] = br->singular[j];
             j--;
         }
         br->v[j + 1] = v;
-        br->singular[j + 1] = s;
     }
 }
 
@@ -400,10 +388,10 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
 
     const double hb = 0.5 * c.b, hl = 0.5 * c.L;
     breaks bx = {.n = 0}, by = {.n = 0};
-    add_break(&bx, -hb, 0, false);
-    add_break(&bx, hb, 0, false);
-    add_break(&by, -hl, 0, false);
-    add_break(&by, hl, 0, false);
+    add_break(&bx, -hb, 0);
+    add_break(&bx, hb, 0);
+    add_break(&by, -hl, 0);
+    add_break(&by, hl, 0);
 
     point sing[2];
     int nsing = 0;
@@ -460,7 +448,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
                 for (int q = 0; q < nsing; q++)
                     near_singular = near_singular || fabs(yb - sing[q].y) < 0.75 * c.b;
                 if (!near_singular)
-                    add_break(&by, yb, 0.02 * w, false);
+                    add_break(&by, yb, 0.02 * w);
             }
         }
     }
@@ -469,9 +457,9 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         /* cut across the larger separation, which keeps both cells squarer */
         const double dx = fabs(sing[0].x - sing[1].x), dy = fabs(sing[0].y - sing[1].y);
         if (dx > dy)
-            add_break(&bx, 0.5 * (sing[0].x + sing[1].x), 0.0, false);
+            add_break(&bx, 0.5 * (sing[0].x + sing[1].x), 0.0);
         else if (dy > 0)
-            add_break(&by, 0.5 * (sing[0].y + sing[1].y), 0.0, false);
+            add_break(&by, 0.5 * (sing[0].y + sing[1].y), 0.0);
         else
             nsing = 1;                      /* the same point */
     }
@@ -480,9 +468,12 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
 
     /* cells -> maps and initial regions */
     const int ncx = bx.n - 1, ncy = by.n - 1;
-    cell_map maps[4 * (MAX_BREAKS) * (MAX_BREAKS)];
+    /* at most four triangles per cell (a star), one map for a plain cell */
+    cell_map *maps = malloc(sizeof *maps * (size_t)(4 * (ncx > 0 ? ncx : 1) * (ncy > 0 ? ncy : 1)));
     int nmaps = 0;
     heap h = {0};
+    if (!maps)
+        return TT_ERR_NO_MEMORY;
     integrator it = {.c = &c, .maps = maps, .evals = 0};
     {
         const double tmax = fmax(fabs(c.tau_lat), fabs(c.tau_long));
@@ -574,6 +565,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         fresh = false;
     }
     free(h.r);
+    free(maps);
 
     out->Fx = flip * val[0];
     out->Fy = flip * val[1];
@@ -591,5 +583,6 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
 
 nomem:
     free(h.r);
+    free(maps);
     return TT_ERR_NO_MEMORY;
 }
