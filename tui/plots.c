@@ -197,7 +197,8 @@ static void label_head(const char *label, char *out, size_t len)
 /* Full legend: one item per series. Compact legend (small plots): the
  * current conditions' series by their quantity only, then the condition
  * and each other variant once ("━M_o ━M_i Z0 = 8 cm ━4 cm ━12 cm"). */
-static size_t legend_items(const figure *fig, bool compact, bool utf8, legend_item *it)
+static size_t legend_items(const figure *fig, bool compact, bool current_only, bool utf8,
+                           legend_item *it)
 {
     size_t n = 0;
     if (!compact) {
@@ -226,7 +227,7 @@ static size_t legend_items(const figure *fig, bool compact, bool utf8, legend_it
             snprintf(it[n].text, sizeof it[n].text, "%s", cond);
             n++;
         }
-        for (int v = 1; v < 3; v++) {
+        for (int v = 1; v < 3 && !current_only; v++) {
             for (size_t k = 0; k < fig->nseries && n < LEGEND_MAX; k++) {
                 const figure_series *ser = &fig->series[k];
                 if (FIGURE_STYLE_VARIANT(ser->style) != v)
@@ -311,12 +312,15 @@ void plots_render_figure(canvas *cv, const figure *fig)
      * plots); from the bottom: legend, x label, x tick labels, x axis.
      * What is left is the plot area, at least 4 rows when possible. */
     bool small = H < 16;
+    /* In a very small plot (the 80x24 layout) six braille curves merge
+     * into one smear: draw the current conditions only. */
+    const bool current_only = H < 12;
     int top = small ? 1 : 2;
     legend_item items[LEGEND_MAX];
-    size_t nitems = legend_items(fig, false, utf8, items);
+    size_t nitems = legend_items(fig, false, false, utf8, items);
     int legend_rows = legend_layout(NULL, items, nitems, 0, W, 0);
     if (small || H - top - 3 - legend_rows < 4) {
-        nitems = legend_items(fig, true, utf8, items);
+        nitems = legend_items(fig, true, current_only, utf8, items);
         legend_rows = legend_layout(NULL, items, nitems, 0, W, 0);
     }
     while (legend_rows > 0 && H - top - 3 - legend_rows < 4)
@@ -409,7 +413,7 @@ void plots_render_figure(canvas *cv, const figure *fig)
         for (size_t s = 0; s < fig->nseries; s++) {
             const figure_series *ser = &fig->series[s];
             int variant = FIGURE_STYLE_VARIANT(ser->style);
-            if ((variant == 0) != (pass == 1))
+            if ((variant == 0) != (pass == 1) || (current_only && variant != 0))
                 continue;
             if (ser->points_only) {
                 uint32_t g = scatter_glyph(ser->style, utf8);

@@ -241,11 +241,21 @@ static void test_render_figure(void **state)
     assert_true(canvas_contains(&c, "kN*m"));
     canvas_free(&c);
 
-    /* a small plot (the 80x24 layout): title and unit on one row, compact legend */
-    assert_true(canvas_init(&c, 38, 9, true));
+    /* a small plot: title and unit on one row, compact legend with the
+     * other depths */
+    assert_true(canvas_init(&c, 38, 13, true));
     plots_render_figure(&c, &f);
     assert_true(canvas_contains(&c, "Turning resistance M vs slip (kN·m)"));
     assert_true(canvas_contains(&c, "━M_o ━M_i Z0 = 8 cm ━4 cm ━12 cm"));
+    canvas_free(&c);
+
+    /* a very small plot (the 80x24 layout): the current depth only, in the
+     * curves and in the legend */
+    assert_true(canvas_init(&c, 38, 9, true));
+    plots_render_figure(&c, &f);
+    assert_true(canvas_contains(&c, "Turning resistance M vs slip (kN·m)"));
+    assert_true(canvas_contains(&c, "━M_o ━M_i Z0 = 8 cm"));
+    assert_false(canvas_contains(&c, "12 cm"));
     /* y ticks never share a row: 0, 2, 4 on a 4-row plot */
     assert_true(canvas_contains(&c, "4┤"));
     assert_true(canvas_contains(&c, "2┤"));
