@@ -61,6 +61,14 @@
 #define EQ_POLISH_ITER 4          /* chord-Newton steps of the polish */
 #define EQ_SIGN_EPS 1e-3          /* smoothing of sg(V), relative to U_ref */
 
+/* The terms of the three balances at one trial point. */
+typedef struct {
+    double f[3];            /* residuals, N and N*m */
+    double mag[3];          /* sum of |terms| of each balance (relative residual) */
+    double slip_o, slip_i;
+    tt_status status;
+} eq_terms;
+
 typedef struct {
     const tt_scenario *s;
     double U_o, U_i;        /* belt speeds (14)-(15), left-turn frame */
@@ -71,26 +79,29 @@ typedef struct {
     tt_status patch_status; /* worst patch status seen at the last evaluation */
     size_t evaluations;
     gsl_matrix *frozen;     /* Jacobian kept from the search for the polish */
+    double fd_step;         /* finite-difference step of gsl_jacobian, scaled unknowns */
     bool straight;          /* equal belt speeds: straight running */
+    bool pivot;             /* pivot turn: the inner track is driven in reverse at -U_o */
+    /* the last evaluation: GSL asks for f at a point whose Jacobian it then
+     * wants (gsl_jacobian starts there again), and the polish re-checks its
+     * last iterate, so each point would otherwise be integrated twice */
+    struct { bool valid; double V_o, V_i, s0, tol; eq_terms t; } last;
 } eq_ctx;
 
-/* The terms of the three balances at one trial point. */
-typedef struct {
-    double f[3];            /* residuals, N and N*m */
-    double mag[3];          /* sum of |terms| of each balance (relative residual) */
-    double slip_o, slip_i;
-    tt_status status;
-} eq_terms;
 
 /* Direction factor of a motion resistance, which opposes the track's
  * travel. The outer track (and both in straight running) must travel
  * forwards for a solution to count, so it gets the full resistance; the
  * inner track of a brake turn may barely move over ground, where the
  * resistance is static and anything between -R and R: there the sign is
- * smoothed over EQ_SIGN_EPS*U_ref so the residual stays continuous. */
+ * smoothed over EQ_SIGN_EPS*U_ref so the residual stays continuous. The
+ * inner track of a pivot turn is driven in reverse as fast as the outer one
+ * forwards, so it travels backwards whenever the outer track travels
+ * forwards: the full resistance, which also keeps the pivot balances
+ * exactly point-symmetric (V_i = -V_o, s0 = 0 is then an exact root). */
 static double resistance_sign(const eq_ctx *c, bool inner, double v)
 {
-    if (!inner || c->straight)
+    if (!inner || c->straight || c->pivot)
         return v < 0.0 ? -1.0 : 1.0;
     const double e = EQ_SIGN_EPS * c->U_ref;
     return v / sqrt(v * v + e * e);
@@ -133,14 +144,28 @@ static tt_status track_terms(const eq_ctx *c, bool inner, double U, double V, do
         *R = tt_bekker_compaction_resistance(&s->soil, s->vehicle.track_width, z0, sl)
            + s->model.running_gear_coefficient * c->W_j;
 
+    if (!pr)                          /* the caller has the patch integrals already */
+        return TT_OK;
     tt_patch_input in;
     tt_model_patch_input(s, U, V, sl, w, s0, &in);
     in.tolerance = c->tol;
     return tt_patch_integrate(&in, pr);
 }
 
-/* Evaluate the balances (E4.1)-(E4.3) at (V_o, V_i, s0). */
-static void balances(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
+/* The inner patch is the outer one turned 180 degrees about O when the
+ * inner track runs exactly backwards (U_i = -U_o, V_i = -V_o, the same
+ * slip) about a turning centre level with the track centres (s0 = 0): its
+ * integrals are the outer ones with the forces reversed (the moments keep
+ * their sign). model.c uses the same identity in the paper's mode. */
+static bool inner_is_reflection(const eq_ctx *c, double V_o, double V_i, double s0,
+                                const eq_terms *t)
+{
+    return s0 == 0.0 && c->U_i == -c->U_o && V_i == -V_o && t->slip_i == t->slip_o;
+}
+
+/* Evaluate the balances (E4.1)-(E4.3) at (V_o, V_i, s0) with the patch
+ * integrals at tolerance c->tol. */
+static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
 {
     const tt_scenario *s = c->s;
     const double B = s->vehicle.tread, L = s->vehicle.track_length;
@@ -153,7 +178,16 @@ static void balances(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
     t->slip_o = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;   /* (12) */
     t->slip_i = inner_slip(s->turn.mode, c->U_i, V_i);
     t->status = track_terms(c, false, c->U_o, V_o, w, s0, t->slip_o, &po, &Fp_o, &R_o);
-    tt_status st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, &pi, &Fp_i, &R_i);
+    tt_status st;
+    if (inner_is_reflection(c, V_o, V_i, s0, t)) {
+        st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, NULL, &Fp_i, &R_i);
+        pi = po;                     /* half the cost of a symmetric pivot point */
+        pi.Fx = -po.Fx;
+        pi.Fy = -po.Fy;
+        pi.evaluations = 0;
+    } else {
+        st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, &pi, &Fp_i, &R_i);
+    }
     if (st != TT_OK && (t->status == TT_OK || t->status == TT_ERR_ACCURACY))
         t->status = st;
     c->evaluations += po.evaluations + pi.evaluations;
@@ -185,6 +219,24 @@ static void balances(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
             - hB * Ro + hB * Ri;                                              /* (E4.3) */
     t->mag[2] = hB * (fabs(po.Fy) + fabs(pi.Fy)) + fabs(po.Mlong) + fabs(pi.Mlong)
               + fabs(Mx_o) + fabs(Mx_i) + fabs(Md) + hB * (fabs(Ro) + fabs(Ri));
+}
+
+/* balances_at, remembering the last point: the same point at the same
+ * tolerance gives the same integrals, so it is not integrated again. */
+static void balances(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
+{
+    if (c->last.valid && c->last.V_o == V_o && c->last.V_i == V_i && c->last.s0 == s0 &&
+        c->last.tol == c->tol) {
+        *t = c->last.t;
+        return;
+    }
+    balances_at(c, V_o, V_i, s0, t);
+    c->last.valid = true;
+    c->last.V_o = V_o;
+    c->last.V_i = V_i;
+    c->last.s0 = s0;
+    c->last.tol = c->tol;
+    c->last.t = *t;
 }
 
 /* Relative residual: each balance against the size of its own terms (with
@@ -237,10 +289,10 @@ static int gsl_jacobian(const gsl_vector *x, void *params, gsl_matrix *J)
     int st = gsl_balances(x, c, &f0.vector);
     for (size_t j = 0; j < 3 && st == GSL_SUCCESS; j++) {
         gsl_vector_memcpy(&xh.vector, x);
-        xbuf[j] += EQ_FD_STEP;
+        xbuf[j] += c->fd_step;
         st = gsl_balances(&xh.vector, c, &f1.vector);
         for (size_t i = 0; i < 3 && st == GSL_SUCCESS; i++)
-            gsl_matrix_set(J, i, j, (f1buf[i] - f0buf[i]) / EQ_FD_STEP);
+            gsl_matrix_set(J, i, j, (f1buf[i] - f0buf[i]) / c->fd_step);
     }
     return st;
 }
@@ -377,7 +429,7 @@ tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *
     if (err && errlen)
         err[0] = '\0';
 
-    eq_ctx c = {.s = s};
+    eq_ctx c = {.s = s, .fd_step = EQ_FD_STEP};
     const double r = s->vehicle.sprocket_radius;
     const double om_o = s->turn.sprocket_speed_outer;
     double om_i;
@@ -394,6 +446,7 @@ tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *
     c.U_o = r * om_o;                                   /* (14) */
     c.U_i = r * om_i;                                   /* (15) */
     c.U_ref = fabs(c.U_o);
+    c.pivot = (s->turn.mode == TT_MODE_PIVOT);
     if (!(c.U_o > 0.0)) {
         if (err && errlen)
             snprintf(err, errlen, "turn.sprocket_speed_outer must be > 0 to predict a turn");
