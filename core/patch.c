@@ -140,18 +140,54 @@ typedef struct {
     size_t evals;
 } integrator;
 
-static void mapped(const integrator *it, const cell_map *m, double u, double s, double f[NCOMP])
+/* The 17 Genz-Malik points of a box in its parameter space (u, s), in the
+ * order the rule combines them: centre, the two axes at +-l2 and +-l4,
+ * the four corners at l4, the four corners at l5. */
+enum { GM_POINTS = 17 };
+
+/* Which of the 7 distinct values of u (resp. s) each point has, in the
+ * point order above: 0 centre, 1-2 at +-l2, 3-4 at +-l4, 5-6 at +-l5. */
+static const int u_line[GM_POINTS] = {0, 1, 2, 3, 4, 0, 0, 0, 0, 4, 4, 3, 3, 6, 6, 5, 5};
+static const int s_line[GM_POINTS] = {0, 0, 0, 0, 0, 1, 2, 3, 4, 4, 3, 4, 3, 6, 5, 6, 5};
+
+/* Evaluate the integrand at the 17 points of one box. Points on one line
+ * y = const share its shear geometry (contact time, hull rotation: a
+ * sincos and a division, about a third of the cost of a point). In a plain
+ * box the 17 points lie on 7 lines s = const, and so they do in a Duffy
+ * triangle over a horizontal side (B - A along x, so y = P_y + u A_y
+ * depends on u alone: 7 lines u = const); a triangle over a vertical side
+ * has 17 distinct lines. The values are the same as point by point. */
+static void eval_points(integrator *it, const cell_map *m, const double u[GM_POINTS],
+                        const double s[GM_POINTS], double f[GM_POINTS][NCOMP])
 {
-    if (!m->duffy) {
-        integrand(it->c, u, s, f);
-        return;
+    const canon *c = it->c;
+    const int *shared = !m->duffy ? s_line : (m->dy == 0.0 ? u_line : NULL);
+    tt_shear_line ln[7];
+    const tt_shear_line *lp[7] = {NULL};
+    bool ready[7] = {false};
+    for (int q = 0; q < GM_POINTS; q++) {
+        double x = u[q], y = s[q];
+        if (m->duffy) {
+            /* (x, y) = P + u (A - P) + u s (B - A) */
+            x = m->px + u[q] * (m->ax + s[q] * m->dx);
+            y = m->py + u[q] * (m->ay + s[q] * m->dy);
+        }
+        if (shared) {
+            const int l = shared[q];
+            if (!ready[l]) {
+                lp[l] = prepare_line(c, y, &ln[l]);
+                ready[l] = true;
+            }
+            integrand_on_line(c, lp[l], x, y, f[q]);
+        } else {
+            integrand(c, x, y, f[q]);
+        }
+        if (m->duffy) {
+            const double w = u[q] * m->jac;        /* dA = u |det| du ds */
+            for (int k = 0; k < NCOMP; k++)
+                f[q][k] *= w;
+        }
     }
-    const double x = m->px + u * (m->ax + s * m->dx);
-    const double y = m->py + u * (m->ay + s * m->dy);
-    integrand(it->c, x, y, f);
-    const double w = u * m->jac;
-    for (int k = 0; k < NCOMP; k++)
-        f[k] *= w;
 }
 
 /* Genz-Malik degree-7 rule with embedded degree-5 rule, 2-D (Genz & Malik
@@ -172,63 +208,29 @@ static void genz_malik(integrator *it, region *r)
     static const double e4 = 25.0 / 729.0;
     const cell_map *m = &it->maps[r->map];
     const double cx = r->c[0], cy = r->c[1], hx = r->h[0], hy = r->h[1];
-    double f0[NCOMP], a[NCOMP], b[NCOMP], s2[2][NCOMP], s3[2][NCOMP];
-    double s4[NCOMP] = {0}, s5[NCOMP] = {0};
-
-    if (m->duffy) {
-        mapped(it, m, cx, cy, f0);
-        for (int ax = 0; ax < 2; ax++) {
-            const double dxl2 = ax == 0 ? hx * l2 : 0, dyl2 = ax == 1 ? hy * l2 : 0;
-            const double dxl4 = ax == 0 ? hx * l4 : 0, dyl4 = ax == 1 ? hy * l4 : 0;
-            mapped(it, m, cx + dxl2, cy + dyl2, a);
-            mapped(it, m, cx - dxl2, cy - dyl2, b);
-            for (int k = 0; k < NCOMP; k++) s2[ax][k] = a[k] + b[k];
-            mapped(it, m, cx + dxl4, cy + dyl4, a);
-            mapped(it, m, cx - dxl4, cy - dyl4, b);
-            for (int k = 0; k < NCOMP; k++) s3[ax][k] = a[k] + b[k];
-        }
-        for (int sx = -1; sx <= 1; sx += 2)
-            for (int sy = -1; sy <= 1; sy += 2) {
-                mapped(it, m, cx + sx * hx * l4, cy + sy * hy * l4, a);
-                mapped(it, m, cx + sx * hx * l5, cy + sy * hy * l5, b);
-                for (int k = 0; k < NCOMP; k++) {
-                    s4[k] += a[k];
-                    s5[k] += b[k];
-                }
-            }
-    } else {
-        /* A plain box: its 17 points lie on 7 lines y = const; prepare
-         * each line's shear geometry once (same values as point by point). */
-        const canon *c = it->c;
-        tt_shear_line ln[7];
-        const double ys[7] = {cy, cy + hy * l2, cy - hy * l2, cy + hy * l4, cy - hy * l4,
-                              cy + hy * l5, cy - hy * l5};
-        const tt_shear_line *L[7];
-        for (int q = 0; q < 7; q++)
-            L[q] = prepare_line(c, ys[q], &ln[q]);
-        integrand_on_line(c, L[0], cx, cy, f0);
-        integrand_on_line(c, L[0], cx + hx * l2, cy, a);
-        integrand_on_line(c, L[0], cx - hx * l2, cy, b);
-        for (int k = 0; k < NCOMP; k++) s2[0][k] = a[k] + b[k];
-        integrand_on_line(c, L[0], cx + hx * l4, cy, a);
-        integrand_on_line(c, L[0], cx - hx * l4, cy, b);
-        for (int k = 0; k < NCOMP; k++) s3[0][k] = a[k] + b[k];
-        integrand_on_line(c, L[1], cx, ys[1], a);
-        integrand_on_line(c, L[2], cx, ys[2], b);
-        for (int k = 0; k < NCOMP; k++) s2[1][k] = a[k] + b[k];
-        integrand_on_line(c, L[3], cx, ys[3], a);
-        integrand_on_line(c, L[4], cx, ys[4], b);
-        for (int k = 0; k < NCOMP; k++) s3[1][k] = a[k] + b[k];
-        for (int sx = -1; sx <= 1; sx += 2)
-            for (int sy = -1; sy <= 1; sy += 2) {
-                const int q4 = sy > 0 ? 3 : 4, q5 = sy > 0 ? 5 : 6;
-                integrand_on_line(c, L[q4], cx + sx * hx * l4, ys[q4], a);
-                integrand_on_line(c, L[q5], cx + sx * hx * l5, ys[q5], b);
-                for (int k = 0; k < NCOMP; k++) {
-                    s4[k] += a[k];
-                    s5[k] += b[k];
-                }
-            }
+    const double u[GM_POINTS] = {
+        cx,
+        cx + hx * l2, cx - hx * l2, cx + hx * l4, cx - hx * l4,      /* axis 0 */
+        cx, cx, cx, cx,                                              /* axis 1 */
+        cx - hx * l4, cx - hx * l4, cx + hx * l4, cx + hx * l4,      /* corners l4 */
+        cx - hx * l5, cx - hx * l5, cx + hx * l5, cx + hx * l5};     /* corners l5 */
+    const double s[GM_POINTS] = {
+        cy,
+        cy, cy, cy, cy,
+        cy + hy * l2, cy - hy * l2, cy + hy * l4, cy - hy * l4,
+        cy - hy * l4, cy + hy * l4, cy - hy * l4, cy + hy * l4,
+        cy - hy * l5, cy + hy * l5, cy - hy * l5, cy + hy * l5};
+    double f[GM_POINTS][NCOMP];
+    eval_points(it, m, u, s, f);
+    double f0[NCOMP], s2[2][NCOMP], s3[2][NCOMP], s4[NCOMP], s5[NCOMP];
+    for (int k = 0; k < NCOMP; k++) {
+        f0[k] = f[0][k];
+        s2[0][k] = f[1][k] + f[2][k];
+        s3[0][k] = f[3][k] + f[4][k];
+        s2[1][k] = f[5][k] + f[6][k];
+        s3[1][k] = f[7][k] + f[8][k];
+        s4[k] = (f[9][k] + f[10][k]) + (f[11][k] + f[12][k]);
+        s5[k] = (f[13][k] + f[14][k]) + (f[15][k] + f[16][k]);
     }
     it->evals += 17;
 
