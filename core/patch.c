@@ -60,8 +60,11 @@ static void integrand_on_line(const canon *c, const tt_shear_line *line, double 
     }
     double mob = 1.0;                               /* rigid-plastic, or locked track */
     if (line) {
-        const double j = tt_shear_line_displacement(line, wx);
-        mob = -expm1(-j / c->K);                    /* (5)/(11): 1 - e^(-j/K) */
+        /* (5)/(11): 1 - e^(-j/K); expm1 only where the difference would
+         * cancel (j < K/2: 1 - e^(-1/2) loses under one bit), since exp is
+         * about half the cost and most of the patch is well mobilised */
+        const double jk = tt_shear_line_displacement(line, wx) / c->K;
+        mob = jk < 0.5 ? -expm1(-jk) : 1.0 - exp(-jk);
     }
     const double inv = 1.0 / sqrt(vs2);
     const double tx = c->tau_lat * mob * (-vsx) * inv;    /* tau cos(delta), (10) */
