@@ -127,6 +127,7 @@ static void fast_path_matches_reference(void **state)
     double worst[3] = {0, 0, 0};
     int worst_case[3] = {0, 0, 0};
     size_t evals = 0;
+    double worst_ratio = 0.0;      /* true error / estimated error */
     for (int n = 0; n < cases; n++) {
         const double L = uniform(0.6, 3.0), b = uniform(0.1, 0.8), B = b + uniform(0.3, 2.0);
         const double tau = uniform(2e3, 40e3), K = uniform(0.005, 0.06);
@@ -168,13 +169,22 @@ static void fast_path_matches_reference(void **state)
             if (e > worst[k]) { worst[k] = e; worst_case[k] = n; }
         }
         assert_true(r.MT >= 0.0);
+        /* the estimate is what the tolerance is checked against: it must
+         * bound the true error of every integral, not just on average */
+        const double est[3] = {r.err_Fx, r.err_Fy, r.err_MT};
+        for (int k = 0; k < 3; k++) {
+            const double q = fabs(got[k] - ref[k]) / est[k];
+            if (q > worst_ratio) worst_ratio = q;
+        }
     }
     printf("patch vs reference over %d cases: worst relative error Fx %.2e (case %d), "
            "Fy %.2e (case %d), M_T %.2e (case %d); mean %zu evaluations\n",
            cases, worst[0], worst_case[0], worst[1], worst_case[1], worst[2], worst_case[2],
            evals / (size_t)cases);
+    printf("worst true/estimated error ratio %.3f\n", worst_ratio);
     for (int k = 0; k < 3; k++)
         assert_true(worst[k] <= 1e-6);
+    assert_true(worst_ratio <= 1.0);
 }
 
 static void tighter_tolerance_is_honoured(void **state)
