@@ -22,11 +22,19 @@
  * opposing each track's travel. The centrifugal terms are present only when
  * model.centrifugal is on.
  *
- * GSL's hybrid (Powell dog-leg) solver works on scaled unknowns
- * (V/U_ref, s0/L) and scaled balances (forces / shear capacity tau b L,
- * the moment / (capacity B/2)). The patch integrals are computed with a
- * tight tolerance so that the finite-difference Jacobian is clean and the
- * residual can be driven below 1e-9 relative. */
+ * Scaled unknowns (V/U_ref, s0/L) and scaled balances (forces / shear
+ * capacity tau b L, the moment / (capacity B/2)). The patch integrals are
+ * the whole cost, and it roughly doubles per digit of their tolerance, so:
+ *  - fast path: Newton from a nearby solution (tt_equilibrium_solve_near),
+ *    or from a dog-leg search on cheap (1e-5) integrals started at the
+ *    paper-mode operating point; the Jacobian by one-sided differences on
+ *    1e-5 integrals (good to ~1e-4: nearby points share the integrator's
+ *    cell partition), Broyden-updated, each step's residual integrated only
+ *    as accurately as that step can use, the tight (1e-8) integrals for the
+ *    last steps, stopping at a relative residual of 1e-10; a pivot turn is
+ *    first solved in its point-symmetric form (one unknown, one patch);
+ *  - fallback, when the fast path fails: GSL's hybrid (Powell dog-leg)
+ *    solver from several starts at 1e-7, then a chord-Newton polish. */
 #include "equilibrium.h"
 #include "model.h"
 
@@ -49,9 +57,10 @@
 #define EQ_G 9.80665
 /* Accuracies, chosen on the measured cost (tests/unit/test_equilibrium.c
  * checks the residuals independently): the search only has to get near the
- * root, the polish makes the residual ~1e-11, far inside issue 6's 1e-8;
- * tighter integrals (1e-10 / 1e-12) doubled the time for nothing visible. */
-#define EQ_PATCH_TOL 1e-9         /* patch accuracy inside the solver (final stage) */
+ * root; the final integrals at 1e-8 are in error by ~5e-11 of F_y (1e-9:
+ * ~2e-12, at twice the cost), so residuals come out ~1e-10, inside issue
+ * 6's 1e-8 with a margin of 100. */
+#define EQ_PATCH_TOL 1e-8         /* patch accuracy inside the solver (final stage) */
 #define EQ_PATCH_TOL_COARSE 1e-7  /* patch accuracy while searching (FD Jacobian ~1 %) */
 #define EQ_FD_STEP 1e-5           /* finite-difference step, scaled unknowns */
 #define EQ_GOAL_COARSE 1e-7       /* search until sum |scaled residual| < this */
@@ -387,6 +396,311 @@ static bool solve_straight(eq_ctx *c, double *V)
     return ok;
 }
 
+/* ---- fast path: Newton with a cheap Jacobian and tightening integrals ------- */
+
+/* The cost of a patch integral roughly doubles per digit of tolerance
+ * (default brake turn, outer patch: 0.07 ms at 1e-5, 0.24 ms at 1e-7,
+ * 0.50 ms at 1e-8, 1.1 ms at 1e-9), and its true error is ~0.1 of the
+ * tolerance. So: the Jacobian by one-sided differences on cheap integrals
+ * (nearby points share the integrator's cell partition, so the differences
+ * are smooth far below the tolerance), each Newton step's residual only
+ * as accurate as that step can use, and the tight integrals only for the
+ * last step and the check. */
+#define EQ_TOL_JACOBIAN 1e-5      /* integrals of the finite-difference Jacobian */
+#define EQ_FD_STEP_FAST 1e-5      /* its step, scaled unknowns */
+#define EQ_TOL_SEARCH 1e-5        /* integrals of the dog-leg search from a cold start */
+#define EQ_GOAL_SEARCH 1e-4       /* sum |scaled residual| that hands over to Newton */
+#define EQ_GOAL_FAST 1e-10        /* relative residual at which Newton stops */
+#define EQ_NEWTON_MAX 12
+#define EQ_CONTRACTION 1e-3       /* expected residual reduction of one Newton step */
+#define EQ_TOL_LOOSEST 1e-5      /* loosest integrals of a Newton step's residual */
+#define EQ_GOAL_STALL 1e-9        /* accepted where the integrals' noise stops Newton */
+#define EQ_SLOW_GAIN 0.1          /* a step that gains less than a digit: fresh Jacobian */
+#define EQ_MAX_REFRESH 4
+#define EQ_BROYDEN_MIN_STEP 30   /* update the Jacobian on steps > this times the tolerance */
+
+/* The unknowns of the fast path: n = 3, the scaled (V_o, V_i, s0); n = 1,
+ * a pivot turn reduced by its point symmetry to V_o/U_o, with V_i = -V_o
+ * and s0 = 0 (the lateral and longitudinal balances then hold exactly and
+ * only the yaw balance is left, at one patch integral per evaluation). */
+static void unpack(const eq_ctx *c, int n, const double *z, double *V_o, double *V_i, double *s0)
+{
+    *V_o = c->U_ref * z[0];
+    *V_i = (n == 1) ? -*V_o : c->U_ref * z[1];
+    *s0 = (n == 1) ? 0.0 : c->s->vehicle.track_length * z[2];
+}
+
+/* The n scaled balances at z with the integrals at tol; false if the point
+ * cannot be evaluated (or, for n = 1, the turn is not symmetric after all,
+ * e.g. unequal given sinkages with motion resistance). */
+static bool fast_eval(eq_ctx *c, int n, const double *z, double tol, double *F, eq_terms *t)
+{
+    double V_o, V_i, s0;
+    unpack(c, n, z, &V_o, &V_i, &s0);
+    c->tol = tol;
+    balances(c, V_o, V_i, s0, t);
+    if (t->status != TT_OK && t->status != TT_ERR_ACCURACY)
+        return false;
+    const double hB = 0.5 * c->s->vehicle.tread;
+    if (n == 1) {
+        if (fabs(t->f[0]) > 1e-14 * t->mag[0] || fabs(t->f[1]) > 1e-14 * t->mag[1])
+            return false;
+        F[0] = t->f[2] / (c->cap * hB);
+    } else {
+        F[0] = t->f[0] / c->cap;
+        F[1] = t->f[1] / c->cap;
+        F[2] = t->f[2] / (c->cap * hB);
+    }
+    for (int k = 0; k < n; k++)
+        if (!isfinite(F[k]))
+            return false;
+    return true;
+}
+
+static double max_abs(int n, const double *v)
+{
+    double m = 0.0;
+    for (int k = 0; k < n; k++)
+        m = fmax(m, fabs(v[k]));
+    return m;
+}
+
+/* Solve A x = b (n <= 3) by Gaussian elimination with partial pivoting;
+ * A and b are overwritten. False if A is singular. */
+static bool solve_linear(int n, double A[3][3], double b[3], double x[3])
+{
+    for (int k = 0; k < n; k++) {
+        int p = k;
+        for (int i = k + 1; i < n; i++)
+            if (fabs(A[i][k]) > fabs(A[p][k]))
+                p = i;
+        if (!(fabs(A[p][k]) > 0.0))
+            return false;
+        if (p != k) {
+            for (int j = 0; j < n; j++) {
+                const double tmp = A[k][j];
+                A[k][j] = A[p][j];
+                A[p][j] = tmp;
+            }
+            const double tmp = b[k];
+            b[k] = b[p];
+            b[p] = tmp;
+        }
+        for (int i = k + 1; i < n; i++) {
+            const double f = A[i][k] / A[k][k];
+            for (int j = k; j < n; j++)
+                A[i][j] -= f * A[k][j];
+            b[i] -= f * b[k];
+        }
+    }
+    for (int k = n - 1; k >= 0; k--) {
+        double sum = b[k];
+        for (int j = k + 1; j < n; j++)
+            sum -= A[k][j] * x[j];
+        x[k] = sum / A[k][k];
+    }
+    for (int k = 0; k < n; k++)
+        if (!isfinite(x[k]))
+            return false;
+    return true;
+}
+
+/* The Jacobian at z by one-sided differences, all at the tolerance tol
+ * (the base point too: the differences are only smooth between integrals
+ * on the same footing). F and t get the base point's balances. */
+static bool fd_jacobian(eq_ctx *c, int n, const double z[3], double tol, double F[3],
+                        eq_terms *t, double J[3][3])
+{
+    double zh[3], Fh[3];
+    eq_terms th;
+    if (!fast_eval(c, n, z, tol, F, t))
+        return false;
+    for (int j = 0; j < n; j++) {
+        memcpy(zh, z, sizeof zh);
+        zh[j] += EQ_FD_STEP_FAST;
+        if (!fast_eval(c, n, zh, tol, Fh, &th))
+            return false;
+        for (int i = 0; i < n; i++)
+            J[i][j] = (Fh[i] - F[i]) / EQ_FD_STEP_FAST;
+    }
+    return true;
+}
+
+/* Newton from z (n unknowns, see unpack) with a finite-difference Jacobian
+ * on cheap integrals, updated by Broyden's formula after each step and
+ * recomputed when a step gains less than a digit (a start 5-15 % off the
+ * root moves the Jacobian enough for that). Steps that make the residual
+ * grow are halved. Returns true with z at a point whose relative residual,
+ * at the tight integrals, is <= EQ_GOAL_FAST (or <= EQ_GOAL_STALL where the
+ * integrals' noise stops the progress); false if Newton does not get
+ * there, and the caller searches. */
+static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned *iterations)
+{
+    double F[3], J[3][3];
+    eq_terms t;
+    double tol = fmax(tight, EQ_TOL_JACOBIAN);
+    if (!fd_jacobian(c, n, z, tol, F, &t, J))
+        return false;
+    double fnorm = max_abs(n, F);
+    unsigned refreshes = 0;
+    for (unsigned it = 0; it < EQ_NEWTON_MAX; it++) {
+        if (tol <= tight && relative_residual(c, &t) <= EQ_GOAL_FAST)
+            return true;
+        double A[3][3], b[3], dz[3];
+        memcpy(A, J, sizeof A);
+        for (int i = 0; i < n; i++)
+            b[i] = -F[i];
+        if (!solve_linear(n, A, b, dz))
+            return false;
+        /* the next residual should be ~EQ_CONTRACTION of this one: the
+         * integrals need to resolve that, and no more */
+        const double next_tol = fmin(fmax(EQ_CONTRACTION * fnorm, tight), EQ_TOL_LOOSEST);
+        double zn[3], Fn[3];
+        eq_terms tn;
+        bool better = false;
+        for (double lambda = 1.0; lambda > 0.1 && !better; lambda *= 0.5) {
+            for (int k = 0; k < n; k++)
+                zn[k] = z[k] + lambda * dz[k];
+            better = fast_eval(c, n, zn, next_tol, Fn, &tn) && max_abs(n, Fn) < fnorm;
+        }
+        *iterations += 1;
+        if (!better)    /* no progress: at the integrals' noise, or lost */
+            return tol <= tight && relative_residual(c, &t) <= EQ_GOAL_STALL;
+        const double gain = max_abs(n, Fn) / fnorm;
+        if (gain > EQ_SLOW_GAIN && refreshes < EQ_MAX_REFRESH) {
+            /* slow: a fresh Jacobian at the new point (its base point is
+             * integrated at the Jacobian's tolerance; the step goes on
+             * from zn's own residual) */
+            double Fj[3];
+            eq_terms tj;
+            refreshes++;
+            if (!fd_jacobian(c, n, zn, fmax(tight, EQ_TOL_JACOBIAN), Fj, &tj, J))
+                return false;
+        } else {
+            /* Broyden's update with the secant of this step, only for
+             * steps well above the integrals' noise, which would otherwise
+             * be divided by a tiny step */
+            double step = 0.0, dd = 0.0;
+            for (int k = 0; k < n; k++) {
+                const double d = zn[k] - z[k];
+                step = fmax(step, fabs(d));
+                dd += d * d;
+            }
+            if (step > EQ_BROYDEN_MIN_STEP * fmax(tol, next_tol)) {
+                for (int i = 0; i < n; i++) {
+                    double r = Fn[i] - F[i];
+                    for (int k = 0; k < n; k++)
+                        r -= J[i][k] * (zn[k] - z[k]);
+                    for (int k = 0; k < n; k++)
+                        J[i][k] += r * (zn[k] - z[k]) / dd;
+                }
+            }
+        }
+        memcpy(z, zn, sizeof zn);
+        memcpy(F, Fn, sizeof Fn);
+        t = tn;
+        tol = next_tol;
+        fnorm = max_abs(n, F);
+    }
+    return tol <= tight && relative_residual(c, &t) <= EQ_GOAL_STALL;
+}
+
+/* The full search, when the fast path fails (no nearby solution, a far or
+ * awkward start, or no steady turn at all): from each start, the dog-leg
+ * with integrals at 1e-7, then a chord-Newton polish with the tight ones;
+ * the polish starts within the noise of the search and takes a few
+ * iterations. */
+static bool full_search(eq_ctx *c, const double starts[][3], int nstarts, double tight_tol,
+                        double x[3], unsigned *total)
+{
+    bool found = false;
+    unsigned iters = 0;
+    eq_terms t;
+    c->tol = fmax(tight_tol, EQ_PATCH_TOL_COARSE);
+    for (int k = 0; k < nstarts && !found; k++) {
+        found = solve_from(c, gsl_multiroot_fdfsolver_hybridsj, starts[k][0], starts[k][1],
+                           starts[k][2], x, &iters, EQ_GOAL_COARSE, EQ_MAX_ITER);
+        *total += iters;
+    }
+    if (found) {
+        /* the Jacobian at the coarse root, for the chord-Newton polish */
+        gsl_vector_view xv = gsl_vector_view_array((double[3]){x[0] / c->U_ref, x[1] / c->U_ref,
+                                                               x[2] / c->s->vehicle.track_length}, 3);
+        gsl_matrix *J = gsl_matrix_alloc(3, 3);   /* c->frozen is NULL here: a fresh FD Jacobian */
+        if (J && gsl_jacobian(&xv.vector, c, J) == GSL_SUCCESS)
+            c->frozen = J;
+        else
+            gsl_matrix_free(J);
+    }
+    c->tol = tight_tol;
+    if (found && c->frozen) {
+        double y[3];
+        solve_from(c, gsl_multiroot_fdfsolver_newton, x[0], x[1], x[2], y, &iters,
+                   EQ_GOAL_TIGHT, EQ_POLISH_ITER);
+        *total += iters;
+        balances(c, y[0], y[1], y[2], &t);
+        if (relative_residual(c, &t) <= EQ_RESIDUAL_ACCEPT)
+            memcpy(x, y, 3 * sizeof *x);
+        else {                 /* the chord steps stalled: search again, tightly */
+            gsl_matrix_free(c->frozen);
+            c->frozen = NULL;
+            solve_from(c, gsl_multiroot_fdfsolver_hybridsj, x[0], x[1], x[2], x, &iters,
+                       EQ_GOAL_TIGHT, EQ_MAX_ITER);
+            *total += iters;
+        }
+    }
+    gsl_matrix_free(c->frozen);
+    c->frozen = NULL;
+    return found;
+}
+
+/* The fast path: Newton from a nearby solution; else the dog-leg on cheap
+ * integrals from the paper-mode operating point, then Newton. A pivot turn
+ * tries its symmetric one-unknown form first. */
+static bool fast_solve(eq_ctx *c, const double *near, const double *paper, double tight,
+                       double x[3], unsigned *iterations)
+{
+    const double L = c->s->vehicle.track_length;
+    double z[3];
+    const double *from = near ? near : paper;
+    if (c->pivot && from && from[0] > 0.0) {
+        z[0] = from[0] / c->U_ref;
+        if (newton_refine(c, 1, z, tight, iterations)) {
+            unpack(c, 1, z, &x[0], &x[1], &x[2]);
+            return true;
+        }
+    }
+    if (near) {
+        z[0] = near[0] / c->U_ref;
+        z[1] = near[1] / c->U_ref;
+        z[2] = near[2] / L;
+        if (newton_refine(c, 3, z, tight, iterations)) {
+            unpack(c, 3, z, &x[0], &x[1], &x[2]);
+            return true;
+        }
+    }
+    if (paper) {
+        double y[3];
+        unsigned it = 0;
+        c->tol = fmax(tight, EQ_TOL_SEARCH);
+        c->fd_step = EQ_FD_STEP_FAST;   /* the search's integrals are noisier */
+        const bool ok = solve_from(c, gsl_multiroot_fdfsolver_hybridsj, paper[0], paper[1],
+                                   paper[2], y, &it, EQ_GOAL_SEARCH, EQ_MAX_ITER);
+        c->fd_step = EQ_FD_STEP;
+        *iterations += it;
+        if (ok) {
+            z[0] = y[0] / c->U_ref;
+            z[1] = y[1] / c->U_ref;
+            z[2] = y[2] / L;
+            if (newton_refine(c, 3, z, tight, iterations)) {
+                unpack(c, 3, z, &x[0], &x[1], &x[2]);
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
 /* ---- driver ------------------------------------------------------------------ */
 
 static tt_status no_solution(char *err, size_t errlen, const char *why)
@@ -484,8 +798,10 @@ tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *
      * on one branch), then a few generic slips. */
     double starts[6][3];
     int nstarts = 0;
+    const double *near = NULL, *paper = NULL;
     if (guess && guess->kin.outer.ground_speed > guess->kin.inner.ground_speed &&
         fabs(guess->offset_s0) < 0.5 * s->vehicle.track_length) {
+        near = starts[nstarts];
         starts[nstarts][0] = guess->kin.outer.ground_speed;   /* a nearby solution first */
         starts[nstarts][1] = guess->kin.inner.ground_speed;
         starts[nstarts][2] = guess->offset_s0;
@@ -494,6 +810,7 @@ tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *
 
     tt_kinematics_state k0;
     if (tt_kinematics_solve(s, &k0, NULL, 0) == TT_OK && k0.outer.ground_speed > k0.inner.ground_speed) {
+        paper = starts[nstarts];
         starts[nstarts][0] = k0.outer.ground_speed;
         starts[nstarts][1] = k0.inner.ground_speed;
         starts[nstarts][2] = 0.0;
@@ -509,47 +826,12 @@ tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *
         nstarts++;
     }
 
-    /* Two stages: find the root with cheap integrals (1e-7), then polish it
-     * with the tight ones; the polish starts within the noise of stage one
-     * and takes a few iterations. */
     double x[3] = {0};
-    bool found = false;
-    unsigned iters = 0, total = 0;
-    c.tol = fmax(c.tol, EQ_PATCH_TOL_COARSE);
-    for (int k = 0; k < nstarts && !found; k++) {
-        found = solve_from(&c, gsl_multiroot_fdfsolver_hybridsj, starts[k][0], starts[k][1],
-                           starts[k][2], x, &iters, EQ_GOAL_COARSE, EQ_MAX_ITER);
-        total += iters;
-    }
-    if (found) {
-        /* the Jacobian at the coarse root, for the chord-Newton polish */
-        gsl_vector_view xv = gsl_vector_view_array((double[3]){x[0] / c.U_ref, x[1] / c.U_ref,
-                                                               x[2] / s->vehicle.track_length}, 3);
-        gsl_matrix *J = gsl_matrix_alloc(3, 3);   /* c.frozen is NULL here: a fresh FD Jacobian */
-        if (J && gsl_jacobian(&xv.vector, &c, J) == GSL_SUCCESS)
-            c.frozen = J;
-        else
-            gsl_matrix_free(J);
-    }
-    c.tol = tight_tol;
-    if (found && c.frozen) {
-        double y[3];
-        solve_from(&c, gsl_multiroot_fdfsolver_newton, x[0], x[1], x[2], y, &iters,
-                   EQ_GOAL_TIGHT, EQ_POLISH_ITER);
-        total += iters;
-        balances(&c, y[0], y[1], y[2], &t);
-        if (relative_residual(&c, &t) <= EQ_RESIDUAL_ACCEPT)
-            memcpy(x, y, sizeof x);
-        else {                 /* the chord steps stalled: search again, tightly */
-            gsl_matrix_free(c.frozen);
-            c.frozen = NULL;
-            solve_from(&c, gsl_multiroot_fdfsolver_hybridsj, x[0], x[1], x[2], x, &iters,
-                       EQ_GOAL_TIGHT, EQ_MAX_ITER);
-            total += iters;
-        }
-    }
-    gsl_matrix_free(c.frozen);
-    c.frozen = NULL;
+    unsigned total = 0;
+    bool found = fast_solve(&c, near, paper, tight_tol, x, &total);
+    if (!found)
+        found = full_search(&c, starts, nstarts, tight_tol, x, &total);
+    c.tol = tight_tol;      /* the reported residual: the tight integrals */
     if (!found)
         return no_solution(err, errlen,
                            "no steady turn satisfies the force and moment balances "

@@ -277,6 +277,78 @@ static void test_cannot_turn(void **state)
     assert_non_null(strstr(err, "thrust"));
 }
 
+/* The UI's keystroke case: a small parameter change, solved from the
+ * previous solution, lands on the same root as a cold solve, with the
+ * residuals recomputed independently inside 1e-8 (the fast Newton path
+ * stops on the solver's own residual). */
+static void test_near_matches_cold(void **state)
+{
+    (void)state;
+    const int modes[3] = {TT_MODE_BRAKE, TT_MODE_PIVOT, TT_MODE_GENERAL};
+    for (int m = 0; m < 3; m++) {
+        for (int change = 0; change < 3; change++) {
+            tt_scenario s = predicted(modes[m]);
+            s.model.centrifugal = true;
+            tt_equilibrium prev, near, cold;
+            assert_int_equal(tt_equilibrium_solve(&s, &prev, NULL, 0), TT_OK);
+            if (change == 0)
+                s.soil.cohesion *= 1.03;
+            else if (change == 1)
+                s.vehicle.mass *= 0.96;
+            else
+                s.turn.sprocket_speed_outer *= 1.05;
+            assert_int_equal(tt_equilibrium_solve_near(&s, &prev, &near, NULL, 0), TT_OK);
+            assert_int_equal(tt_equilibrium_solve(&s, &cold, NULL, 0), TT_OK);
+            const double Vo = cold.kin.outer.ground_speed;
+            assert_true(fabs(near.kin.outer.ground_speed - Vo) <= 1e-8 * Vo);
+            assert_true(fabs(near.kin.inner.ground_speed - cold.kin.inner.ground_speed) <= 1e-8 * Vo);
+            assert_true(fabs(near.offset_s0 - cold.offset_s0) <= 1e-8 * s.vehicle.track_length);
+            assert_true(near.residual <= 1e-8);
+            if (modes[m] != TT_MODE_PIVOT) {   /* independent_residuals: inner track locked/skidding */
+                double res[3];
+                independent_residuals(&s, &near, res);
+                for (int k = 0; k < 3; k++)
+                    assert_true(res[k] <= 1e-8);
+            }
+        }
+    }
+}
+
+/* With motion resistance on, the pivot turn is still exactly symmetric
+ * (the reversed inner track gets the full resistance, as the outer one). */
+static void test_pivot_symmetric_with_resistance(void **state)
+{
+    (void)state;
+    tt_scenario s = predicted(TT_MODE_PIVOT);
+    s.model.motion_resistance = true;
+    s.model.running_gear_coefficient = 0.05;
+    s.turn.sinkage = 0.03;
+    tt_equilibrium eq;
+    assert_int_equal(tt_equilibrium_solve(&s, &eq, NULL, 0), TT_OK);
+    const double Vo = eq.kin.outer.ground_speed, Vi = eq.kin.inner.ground_speed;
+    printf("    pivot with resistance: V_o %.9f V_i %.9f s0 %.2e residual %.2e\n", Vo, Vi,
+           eq.offset_s0, eq.residual);
+    assert_true(eq.residual <= 1e-8);
+    assert_true(fabs(Vo + Vi) <= 1e-9 * Vo);
+    assert_true(fabs(eq.offset_s0) <= 1e-9 * s.vehicle.track_length);
+}
+
+/* A nearby guess does not hide that no steady turn exists. */
+static void test_cannot_turn_near(void **state)
+{
+    (void)state;
+    tt_scenario s = predicted(TT_MODE_BRAKE);
+    s.model.motion_resistance = true;
+    s.model.running_gear_coefficient = 0.05;
+    s.turn.sinkage = 0.03;
+    tt_equilibrium prev, eq;
+    assert_int_equal(tt_equilibrium_solve(&s, &prev, NULL, 0), TT_OK);
+    s.model.running_gear_coefficient = 0.8;
+    char err[256] = "";
+    assert_int_equal(tt_equilibrium_solve_near(&s, &prev, &eq, err, sizeof err), TT_ERR_NO_SOLUTION);
+    assert_non_null(strstr(err, "the vehicle cannot turn here"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -288,6 +360,9 @@ int main(void)
         cmocka_unit_test(test_continuity_sweeps),
         cmocka_unit_test(test_straight_against_closed_form),
         cmocka_unit_test(test_cannot_turn),
+        cmocka_unit_test(test_near_matches_cold),
+        cmocka_unit_test(test_pivot_symmetric_with_resistance),
+        cmocka_unit_test(test_cannot_turn_near),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
