@@ -52,7 +52,7 @@ static void app_recompute_now(app_state *a);
 static double elapsed_ms(const struct timespec *t0);
 
 /* Set by the main loop while it handles a key: then a predicted-mode (E4)
- * evaluation, 25-50 ms of equilibrium solve, waits until the keys typed
+ * evaluation, a few ms of equilibrium solve, waits until the keys typed
  * ahead are handled (holding '+' solves once, not once per repeat). */
 static bool app_defer;
 
@@ -89,7 +89,7 @@ static void app_recompute_now(app_state *a)
     a->paper_ok = false;
     if (a->cur.model.kinematics == TT_KIN_PREDICTED) {
         /* beside the prediction (E4): the paper's model at the slips the
-         * form gives (about 30 µs, against 25-50 ms for the equilibrium) */
+         * form gives (about 20 µs, against 1-5 ms for the equilibrium) */
         tt_scenario imposed = a->cur;
         imposed.model.kinematics = TT_KIN_IMPOSED;
         tt_status ps = tt_evaluate(&imposed, &a->paper);
