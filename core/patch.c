@@ -80,7 +80,7 @@ static const tt_shear_line *prepare_line(const canon *c, double y, tt_shear_line
 {
     if (!c->gradual || c->locked)
         return NULL;
-    tt_shear_line_init_fast(line, c->U, c->omega, y - c->s0, c->y_edge - c->s0);
+    tt_shear_line_init(line, c->U, c->omega, y - c->s0, c->y_edge - c->s0);
     return line;
 }
 

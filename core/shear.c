@@ -30,19 +30,6 @@ bool tt_shear_is_gradual(int shear_law)
     return shear_law == TT_LAW_JANOSI_HANAMOTO || shear_law == TT_LAW_WONG_MU;
 }
 
-void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
-                        double yr, double yr_edge)
-{
-    /* (6)-(7): in contact for t = (y_e - y)/U, the hull turned theta = omega t. */
-    const double t = (yr_edge - yr) / belt_speed;
-    const double h = 0.5 * omega * t;
-    sincos(h, &line->S, &line->C);
-    line->sinc = (fabs(h) < 1e-4) ? 1.0 - h * h / 6.0 : line->S / h;
-    line->t = t;
-    line->yr = yr;
-    line->belt_speed = belt_speed;
-}
-
 /* sinc h = sin(h)/h and cos h by their Taylor series, for |h| <= 1: the
  * first omitted terms, h^18/19! and h^20/20!, are below 1e-17, and the
  * Horner sums in h^2 (all terms of one sign pattern, falling by at least
@@ -74,17 +61,19 @@ static void sinc_cos_small(double h, double *sinc, double *cosine)
     *cosine = 1.0 - z * cs;
 }
 
-void tt_shear_line_init_fast(tt_shear_line *line, double belt_speed, double omega,
-                             double yr, double yr_edge)
+void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
+                        double yr, double yr_edge)
 {
+    /* (6)-(7): in contact for t = (y_e - y)/U, the hull turned theta = omega t. */
     const double t = (yr_edge - yr) / belt_speed;
     const double h = 0.5 * omega * t;
-    if (!(fabs(h) <= 1.0)) {
-        tt_shear_line_init(line, belt_speed, omega, yr, yr_edge);
-        return;
+    if (fabs(h) <= 1.0) {               /* the usual case, and the hot path */
+        sinc_cos_small(h, &line->sinc, &line->C);
+        line->S = h * line->sinc;
+    } else {
+        sincos(h, &line->S, &line->C);
+        line->sinc = line->S / h;
     }
-    sinc_cos_small(h, &line->sinc, &line->C);
-    line->S = h * line->sinc;
     line->t = t;
     line->yr = yr;
     line->belt_speed = belt_speed;

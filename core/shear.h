@@ -44,10 +44,5 @@ void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
                         double yr, double yr_edge);
 double tt_shear_line_displacement(const tt_shear_line *line, double wx);
 
-/* tt_shear_line_init to within round-off (a few units in the last place),
- * cheaper where |omega t/2| <= 1 (polynomial sin/cos, no division for
- * sinc); elsewhere the same call. For the patch integrator's hot path. */
-void tt_shear_line_init_fast(tt_shear_line *line, double belt_speed, double omega,
-                             double yr, double yr_edge);
 
 #endif
