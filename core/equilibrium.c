@@ -724,8 +724,8 @@ static void fill_state(const eq_ctx *c, double V_o, double V_i, tt_equilibrium *
     k->inner.ground_speed = V_i;
     k->inner.slip = inner_slip(s->turn.mode, c->U_i, V_i);       /* (13) */
     k->centre_speed = 0.5 * (V_o + V_i);
-    k->yaw_rate = sign * (V_o - V_i) / B;                         /* (17) */
     k->straight = (V_o == V_i);
+    k->yaw_rate = k->straight ? 0.0 : sign * (V_o - V_i) / B;     /* (17); +0 when straight */
     k->turning_radius = k->straight ? 0.0 : 0.5 * B * (V_o + V_i) / (V_o - V_i); /* (16) */
 }
 
@@ -793,9 +793,11 @@ tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *
         return TT_OK;
     }
 
-    /* Starting points: the paper-mode operating point of the inputs first
-     * (the user's slip/skid is usually near the truth, and it keeps sweeps
-     * on one branch), then a few generic slips. */
+    /* Starting points: a nearby solution first (it keeps sweeps on one
+     * branch), then a few generic slips, the first of them (0.45, the
+     * paper's mean slip) for the fast path. The imposed slips are NOT a
+     * start: with predicted kinematics they do not act, so the answer must
+     * not depend on them. */
     double starts[6][3];
     int nstarts = 0;
     const double *near = NULL, *paper = NULL;
@@ -807,22 +809,15 @@ tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *
         starts[nstarts][2] = guess->offset_s0;
         nstarts++;
     }
-
-    tt_kinematics_state k0;
-    if (tt_kinematics_solve(s, &k0, NULL, 0) == TT_OK && k0.outer.ground_speed > k0.inner.ground_speed) {
-        paper = starts[nstarts];
-        starts[nstarts][0] = k0.outer.ground_speed;
-        starts[nstarts][1] = k0.inner.ground_speed;
-        starts[nstarts][2] = 0.0;
-        nstarts++;
-    }
-    const double generic[3] = {0.2, 0.45, 0.7};
+    const double generic[3] = {0.45, 0.2, 0.7};
     for (int g = 0; g < 3; g++) {
         double so = generic[g];
         starts[nstarts][0] = c.U_o * (1.0 - so);
         starts[nstarts][1] = (c.U_i < 0.0) ? c.U_i * (1.0 - so)
                             : (c.U_i > 0.0 ? c.U_i / (1.0 - 0.5 * so) : 0.05 * c.U_o);
         starts[nstarts][2] = 0.0;
+        if (g == 0)
+            paper = starts[nstarts];
         nstarts++;
     }
 

@@ -84,8 +84,8 @@ tt_status tt_kinematics_solve(const tt_scenario *s, tt_kinematics_state *k,
     k->inner.ground_speed = V_i;
     k->inner.slip = sigma_i;
     k->centre_speed = 0.5 * (V_o + V_i);
-    k->yaw_rate = sign * (V_o - V_i) / B;        /* (17) */
     k->straight = (V_o == V_i);
+    k->yaw_rate = k->straight ? 0.0 : sign * (V_o - V_i) / B;   /* (17); +0 when straight */
     /* (16) R_s = (B/2)(V_o + V_i)/(V_o - V_i); only when turning */
     k->turning_radius = k->straight ? 0.0 : 0.5 * B * (V_o + V_i) / (V_o - V_i);
     return TT_OK;

@@ -482,46 +482,96 @@ tt_status tt_param_assign(tt_scenario *s, const tt_param *p, const char *text, c
 
 /* ---- which parameters matter --------------------------------------------------------- */
 
+/* Whether a track can have any sinkage: bulldozing (18) and compaction
+ * resistance (E1/E2) vanish without one. */
+static bool any_sinkage(const tt_scenario *s)
+{
+    const tt_turn *t = &s->turn;
+    return s->model.sinkage_source == TT_SINKAGE_BEKKER || t->sinkage != 0.0 ||
+           (t->sinkage_inner_given && t->sinkage_inner != 0.0);
+}
+
+/* Whether motion resistance (E1) can be nonzero: compaction needs a
+ * sinkage, running-gear resistance a coefficient. */
+static bool resistance_acts(const tt_scenario *s)
+{
+    return any_sinkage(s) || s->model.running_gear_coefficient != 0.0;
+}
+
 static bool uses_bekker(const tt_scenario *s)
 {
-    return s->model.sinkage_source == TT_SINKAGE_BEKKER || s->model.motion_resistance;
+    return s->model.sinkage_source == TT_SINKAGE_BEKKER || (s->model.motion_resistance && any_sinkage(s));
+}
+
+const char *tt_param_inactive_reason(const tt_scenario *s, const tt_param *p)
+{
+    const tt_turn *t = &s->turn;
+    const bool predicted = s->model.kinematics == TT_KIN_PREDICTED;
+    const bool straight = t->mode == TT_MODE_STRAIGHT;
+    const int law = s->model.shear_law;
+    const bool bekker_z = s->model.sinkage_source == TT_SINKAGE_BEKKER;
+    const size_t o = p->offset;
+    /* The imposed kinematics' inputs: with predicted kinematics (E4) the
+     * equilibrium gives the slips and the inner ground speed itself. */
+    if (predicted && (o == OFF(turn.slip_outer) || o == OFF(turn.skid_inner) || o == OFF(turn.brake_by) ||
+                      o == OFF(turn.inner_ground_speed) || o == OFF(turn.radius)))
+        return "the slips come from the equilibrium with predicted kinematics (model.kinematics = predicted, "
+               "E4)";
+    if (o == OFF(turn.skid_inner) && t->mode != TT_MODE_GENERAL)
+        return "only a general turn has an inner skid of its own (brake: locked, 1; pivot: = outer slip; "
+               "straight: none)";
+    if (o == OFF(turn.sprocket_speed_inner) && t->mode != TT_MODE_GENERAL)
+        return "only a general turn has an inner sprocket speed of its own (brake: 0; pivot: -omega_o; "
+               "straight: omega_o)";
+    if (o == OFF(turn.brake_by) && t->mode != TT_MODE_BRAKE)
+        return "only a brake turn needs it (turn.mode is not brake)";
+    if (o == OFF(turn.inner_ground_speed) && (t->mode != TT_MODE_BRAKE || t->brake_by != TT_BRAKE_BY_SPEED))
+        return t->mode != TT_MODE_BRAKE ? "only a brake turn needs it (turn.mode is not brake)"
+                                        : "the turning radius fixes the brake turn (turn.brake_by = radius)";
+    if (o == OFF(turn.radius) && (t->mode != TT_MODE_BRAKE || t->brake_by != TT_BRAKE_BY_RADIUS))
+        return t->mode != TT_MODE_BRAKE ? "only a brake turn takes its radius as an input (turn.mode is not "
+                                          "brake)"
+                                        : "the inner ground speed fixes the brake turn (turn.brake_by = speed)";
+    if ((o == OFF(turn.direction) || o == OFF(vehicle.tread)) && straight)
+        return "straight running does not turn (turn.mode = straight): each track runs on its own";
+    if (o == OFF(model.centrifugal)) {
+        if (!predicted)
+            return "only the equilibrium of predicted kinematics has the centrifugal force (model.kinematics = "
+                   "imposed)";
+        if (straight || t->mode == TT_MODE_PIVOT)
+            return "the vehicle centre does not move on a circle here (R_s = 0 or no turn): no centrifugal "
+                   "force";
+    }
+    if (o == OFF(soil.friction_coefficient) && law != TT_LAW_WONG_MU && law != TT_LAW_COULOMB)
+        return "only the wong and coulomb shear laws use mu (model.shear_law)";
+    if (o == OFF(soil.shear_modulus) && law != TT_LAW_JANOSI_HANAMOTO && law != TT_LAW_WONG_MU)
+        return "the coulomb and kitano-jyozaki laws have no shear deformation modulus (model.shear_law)";
+    if ((o == OFF(soil.sinkage_exponent) || o == OFF(soil.k_c) || o == OFF(soil.k_phi) ||
+         o == OFF(soil.sinkage_exponent_slip)) && !uses_bekker(s))
+        return "only Bekker sinkage (model.sinkage_source = bekker, E2) and the compaction resistance of a "
+               "sinking track (model.motion_resistance, E1) use it";
+    if ((o == OFF(turn.sinkage) || o == OFF(turn.sinkage_inner)) && bekker_z)
+        return "the sinkage comes from Bekker's equation (model.sinkage_source = bekker, E2)";
+    if (o == OFF(turn.sinkage_inner) && !t->sinkage_inner_given)
+        return "the inner track sinks like the outer one until an inner sinkage is given";
+    if (o == OFF(model.running_gear_coefficient) && !s->model.motion_resistance)
+        return "motion resistance is off (model.motion_resistance = off, E1)";
+    if (o == OFF(model.motion_resistance) && !resistance_acts(s))
+        return "with no sinkage and no running-gear coefficient there is no motion resistance (E1)";
+    /* Bulldozing (18) is the only use of the unit weight, and of c and phi
+     * outside the Janosi-Hanamoto law: with no sinkage nothing is pushed. */
+    if (!any_sinkage(s)) {
+        if (o == OFF(soil.unit_weight))
+            return "the unit weight only enters the bulldozing force (18), and the sinkage is 0";
+        if ((o == OFF(soil.cohesion) || o == OFF(soil.friction_angle)) && law != TT_LAW_JANOSI_HANAMOTO)
+            return "with this shear law c and phi only enter the bulldozing force (18), and the sinkage is 0";
+    }
+    return NULL;
 }
 
 bool tt_param_is_active(const tt_scenario *s, const tt_param *p)
 {
-    const tt_turn *t = &s->turn;
-    bool predicted = s->model.kinematics == TT_KIN_PREDICTED;
-    size_t o = p->offset;
-    if (o == OFF(turn.skid_inner))
-        return t->mode == TT_MODE_GENERAL && !predicted;
-    if (o == OFF(turn.sprocket_speed_inner))
-        return t->mode == TT_MODE_GENERAL;
-    if (o == OFF(turn.slip_outer))
-        return !predicted;
-    if (o == OFF(turn.brake_by))
-        return t->mode == TT_MODE_BRAKE && !predicted;
-    if (o == OFF(turn.inner_ground_speed))
-        return t->mode == TT_MODE_BRAKE && t->brake_by == TT_BRAKE_BY_SPEED && !predicted;
-    if (o == OFF(turn.radius))
-        return t->mode == TT_MODE_BRAKE && t->brake_by == TT_BRAKE_BY_RADIUS && !predicted;
-    if (o == OFF(turn.direction))
-        return t->mode != TT_MODE_STRAIGHT;
-    if (o == OFF(soil.friction_coefficient))
-        return s->model.shear_law == TT_LAW_WONG_MU || s->model.shear_law == TT_LAW_COULOMB;
-    if (o == OFF(soil.shear_modulus))
-        return s->model.shear_law == TT_LAW_JANOSI_HANAMOTO || s->model.shear_law == TT_LAW_WONG_MU;
-    if (o == OFF(soil.sinkage_exponent) || o == OFF(soil.k_c) || o == OFF(soil.k_phi) ||
-        o == OFF(soil.sinkage_exponent_slip))
-        return uses_bekker(s);
-    if (o == OFF(turn.sinkage_inner))
-        return s->model.sinkage_source != TT_SINKAGE_BEKKER && t->sinkage_inner_given;
-    if (o == OFF(turn.sinkage))
-        return s->model.sinkage_source != TT_SINKAGE_BEKKER;
-    if (o == OFF(model.running_gear_coefficient))
-        return s->model.motion_resistance;
-    if (o == OFF(model.centrifugal))
-        return predicted;
-    return true;
+    return tt_param_inactive_reason(s, p) == NULL;
 }
 
 /* ---- validation ------------------------------------------------------------------------ */
@@ -571,7 +621,7 @@ size_t tt_scenario_validate(const tt_scenario *s, tt_issue *issues, size_t max_i
     }
 
     const tt_param *pb = tt_param_find("vehicle.track_width");
-    if (s->vehicle.track_width >= s->vehicle.tread) {
+    if (s->vehicle.track_width >= s->vehicle.tread && s->turn.mode != TT_MODE_STRAIGHT) {
         char b[64], B[64];
         shown_value(pb, s->vehicle.track_width, b, sizeof b);
         shown_value(tt_param_find("vehicle.tread"), s->vehicle.tread, B, sizeof B);
@@ -614,7 +664,9 @@ size_t tt_scenario_validate(const tt_scenario *s, tt_issue *issues, size_t max_i
 
     /* Only a scenario whose fields are each sensible can be asked whether
      * its turn exists; otherwise the kinematics message would be noise. */
-    if (fields_ok) {
+    if (fields_ok && s->model.kinematics == TT_KIN_IMPOSED) {
+        /* With predicted kinematics (E4) the imposed slips do not act: the
+         * equilibrium finds the speeds, or says there is no steady turn. */
         tt_kinematics_state k;
         char why[200];
         if (tt_kinematics_solve(s, &k, why, sizeof why) != TT_OK) {

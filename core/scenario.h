@@ -137,8 +137,13 @@ int tt_param_format(const tt_param *p, const tt_scenario *s, char *buf, size_t l
 int tt_param_format_number(const tt_param *p, double value, char *buf, size_t len);
 /* Allowed range in display units: "0 ≤ c ≤ 1000 kPa" style text. */
 int tt_param_range_text(const tt_param *p, char *buf, size_t len);
-/* Whether the parameter influences the result in this scenario (e.g.
- * turn.skid_inner only matters in a general turn). */
+/* Why the parameter does not act in this scenario, as a phrase that
+ * follows "KEY does not act here: " ("only a general turn has an inner
+ * skid of its own ..."); NULL when it acts. A parameter that does not act
+ * leaves every result bit-identical whatever its value, and never makes
+ * the scenario invalid (tests/unit/test_scenario.c checks both). */
+const char *tt_param_inactive_reason(const tt_scenario *s, const tt_param *p);
+/* tt_param_inactive_reason(s, p) == NULL. */
 bool tt_param_is_active(const tt_scenario *s, const tt_param *p);
 
 /* ---- validation --------------------------------------------------------- */
