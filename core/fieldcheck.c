@@ -289,6 +289,14 @@ tt_status tt_fc_parse(const char *text, size_t len, tt_fc_data *d, char *err, si
             st = fail(err, errlen, TT_ERR_FORMAT, lineno, "NUL byte in the text");
             break;
         }
+        const size_t keep = n > 0 && line[n - 1] == '\r' ? n - 1 : n;   /* CRLF files */
+        const char *why;
+        const size_t bad = tt_text_check(line, keep, &why);
+        if (bad < keep) {   /* run labels reach the terminal, JSON and SVG */
+            st = fail(err, errlen, TT_ERR_FORMAT, lineno, "%s (byte 0x%02X at column %zu); the file must be UTF-8 text",
+                      why, (unsigned)(unsigned char)line[bad], bad + 1);
+            break;
+        }
         char *l = trim(line);
         if (*l == '\0' || *l == '#')
             continue;

@@ -258,6 +258,14 @@ static char *read_line(char *str, int num, void *stream)
         add_error(c, c->lineno, "NUL byte in the line; a preset is a text file");
         return str;
     }
+    const char *why;
+    const size_t bad = tt_text_check(s, n, &why);
+    if (bad < n) {
+        /* what JSON, the terminal and the next editor would choke on */
+        add_error(c, c->lineno, "%s (byte 0x%02X at column %zu); a preset is UTF-8 text", why,
+                  (unsigned)(unsigned char)s[bad], bad + 1);
+        return str;
+    }
     if (n > TT_PRESET_MAX_LINE || n + 2 > (size_t)num) {
         add_error(c, c->lineno, "line too long (%zu bytes; at most %d)", n, TT_PRESET_MAX_LINE);
         return str;

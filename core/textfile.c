@@ -66,3 +66,56 @@ tt_status tt_read_text_file(const char *path, size_t max, char **data, size_t *l
     *len = n;
     return TT_OK;
 }
+
+/* Length of the UTF-8 sequence at s (at most n bytes) and its code point;
+ * 0 when it is not a valid, shortest-form sequence. */
+static size_t utf8_decode(const unsigned char *s, size_t n, unsigned long *cp)
+{
+    const unsigned char b = s[0];
+    size_t len;
+    unsigned long c, min;
+    if (b < 0x80) {
+        *cp = b;
+        return 1;
+    } else if ((b & 0xE0) == 0xC0) {
+        len = 2, c = b & 0x1Fu, min = 0x80;
+    } else if ((b & 0xF0) == 0xE0) {
+        len = 3, c = b & 0x0Fu, min = 0x800;
+    } else if ((b & 0xF8) == 0xF0) {
+        len = 4, c = b & 0x07u, min = 0x10000;
+    } else {
+        return 0;
+    }
+    if (len > n)
+        return 0;
+    for (size_t i = 1; i < len; i++) {
+        if ((s[i] & 0xC0) != 0x80)
+            return 0;
+        c = (c << 6) | (s[i] & 0x3Fu);
+    }
+    if (c < min || c > 0x10FFFF || (c >= 0xD800 && c <= 0xDFFF))
+        return 0;
+    *cp = c;
+    return len;
+}
+
+size_t tt_text_check(const char *s, size_t n, const char **why)
+{
+    const unsigned char *u = (const unsigned char *)s;
+    for (size_t i = 0; i < n;) {
+        unsigned long cp;
+        const size_t len = utf8_decode(u + i, n - i, &cp);
+        if (len == 0) {
+            if (why)
+                *why = "invalid UTF-8";
+            return i;
+        }
+        if ((cp < 0x20 && cp != '\t') || cp == 0x7F || (cp >= 0x80 && cp < 0xA0)) {
+            if (why)
+                *why = "control character";
+            return i;
+        }
+        i += len;
+    }
+    return n;
+}

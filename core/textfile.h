@@ -13,4 +13,11 @@
 tt_status tt_read_text_file(const char *path, size_t max, char **data, size_t *len,
                             char *err, size_t errlen);
 
+/* Whether s[0..n) is text a file of ours may hold: valid UTF-8 (no
+ * overlong forms, surrogates or code points past U+10FFFF) and no control
+ * character but the tab (C0, DEL and C1 would reach a terminal as escape
+ * sequences). Returns n when it is, else the offset of the first bad byte,
+ * with *why (may be NULL) "invalid UTF-8" or "control character". */
+size_t tt_text_check(const char *s, size_t n, const char **why);
+
 #endif

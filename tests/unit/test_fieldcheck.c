@@ -66,6 +66,10 @@ static void test_parse_errors(void **state)
 {
     (void)state;
     expect_error("", TT_ERR_FORMAT, "no header");
+    expect_error("run,mode,slip_outer,sinkage,T_outer\n\x1b]0;x\x07a,brake,0.4,0.08,500\n", TT_ERR_FORMAT,
+                 "line 2: control character (byte 0x1B at column 1); the file must be UTF-8 text");
+    expect_error("run,mode,slip_outer,sinkage,T_outer\nn\xf6rdlich,brake,0.4,0.08,500\n", TT_ERR_FORMAT,
+                 "line 2: invalid UTF-8 (byte 0xF6 at column 2); the file must be UTF-8 text");
     expect_error("# only a comment\n", TT_ERR_FORMAT, "no header");
     expect_error("mode,slip_outer,sinkage,T_outer\n", TT_ERR_FORMAT, "no runs");
     expect_error("mode,slip_outr,sinkage,T_outer\nbrake,0.3,0.08,500\n", TT_ERR_UNKNOWN_KEY,

@@ -195,6 +195,14 @@ static void test_error_classes(void **state)
     const char nul[] = "[vehicle]\nmass = 3\0 t\n";
     assert_int_equal(tt_preset_parse(nul, sizeof nul - 1, "n.ini", &p, &e), TT_ERR_FORMAT);
     assert_string_equal(e.message[0], "n.ini:2: NUL byte in the line; a preset is a text file");
+    /* terminal escapes and bytes that are not UTF-8 never get in (they would
+     * retitle the terminal in the batch table and break the JSON) */
+    assert_int_equal(parse("[scenario]\nname = \x1b]0;owned\x07\n", &p, &e), TT_ERR_FORMAT);
+    assert_string_equal(e.message[0], "t.ini:2: control character (byte 0x1B at column 8); a preset is UTF-8 text");
+    assert_int_equal(parse("[scenario]\ndescription = caf\xe9 au lait\n", &p, &e), TT_ERR_FORMAT);
+    assert_string_equal(e.message[0], "t.ini:2: invalid UTF-8 (byte 0xE9 at column 18); a preset is UTF-8 text");
+    assert_int_equal(parse("[scenario]\nname = Caf\xc3\xa9\t\xe2\x80\x94 \xf0\x9f\x9a\x9c\n", &p, &e), TT_OK);
+    assert_string_equal(p.meta.name, "Caf\xc3\xa9\t\xe2\x80\x94 \xf0\x9f\x9a\x9c");
 
     /* several errors: all found, in line order, nothing applied */
     assert_int_equal(parse("[vehicle]\nmass = -1 kg\ntread = x\n[soil]\nk_c = 1 kPa\n", &p, &e), TT_ERR_FORMAT);

@@ -88,12 +88,38 @@ static void test_symlink_followed_and_size_bounded(void **state)
     assert_non_null(strstr(err, "file too large (more than 10 bytes)"));
 }
 
+static void test_text_check(void **state)
+{
+    (void)state;
+    const char *why = NULL;
+    static const struct { const char *s; size_t bad; const char *why; } cases[] = {
+        { "plain ascii\twith a tab", 22, NULL },
+        { "\xcf\x86 \xe2\x89\xa4 \xf0\x9f\x9a\x9c", 10, NULL },   /* phi, <=, a tractor */
+        { "ab\x1b[2J", 2, "control character" },
+        { "x\x7f", 1, "control character" },
+        { "x\xc2\x9b", 1, "control character" },            /* C1 CSI */
+        { "caf\xe9", 3, "invalid UTF-8" },
+        { "\xc0\xaf", 0, "invalid UTF-8" },                  /* overlong '/' */
+        { "\xed\xa0\x80", 0, "invalid UTF-8" },              /* a surrogate */
+        { "\xf4\x90\x80\x80", 0, "invalid UTF-8" },          /* past U+10FFFF */
+        { "ok\xe2\x89", 2, "invalid UTF-8" },                 /* cut short */
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        why = NULL;
+        const size_t n = strlen(cases[i].s);
+        assert_int_equal(tt_text_check(cases[i].s, n, &why), cases[i].why ? cases[i].bad : n);
+        if (cases[i].why)
+            assert_string_equal(why, cases[i].why);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fifo_refused_without_blocking),
         cmocka_unit_test(test_directory_refused),
         cmocka_unit_test(test_symlink_followed_and_size_bounded),
+        cmocka_unit_test(test_text_check),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
