@@ -22,7 +22,7 @@ OPT     ?= -O2
 CFLAGS  ?= $(OPT) -g
 ALL_CFLAGS = -std=c17 -D_POSIX_C_SOURCE=200809L -D_XOPEN_SOURCE=700 -D_DEFAULT_SOURCE \
              -DTT_VERSION='"$(VERSION)"' -DTT_DATADIR='"$(DATADIR)"' \
-             $(WARN) $(CFLAGS) -Icore -Itui
+             $(WARN) $(CFLAGS)
 
 # Libraries, found with pkg-config once the packages are there (these are
 # expanded when a recipe runs, i.e. after build/.deps has installed them).
@@ -41,21 +41,53 @@ DEB_cmocka   = libcmocka-dev
 DEB_vterm    = libvterm-dev
 TEST_TOOLS   = xmllint:libxml2-utils mandoc:mandoc
 
-CORE_SRC = $(sort $(wildcard core/*.c))
-TUI_SRC  = $(filter-out tui/main.c,$(sort $(wildcard tui/*.c)))
+# ---- layers (docs/architecture.md) -----------------------------------------
+# core < tui/fig < tui/batch < tui/app, each a static library. A layer's files
+# are compiled seeing only its own headers and those of the layers below, and
+# only tui/app (and tui/main.c) is compiled and linked with curses and
+# readline: a curses or readline call below it breaks the link of the figure
+# and batch tests, which link their own layer and the ones below, nothing more.
+LAYERS    = core fig batch app
+SRC_core  = $(sort $(wildcard core/*.c))
+SRC_fig   = $(sort $(wildcard tui/fig/*.c))
+SRC_batch = $(sort $(wildcard tui/batch/*.c))
+SRC_app   = $(sort $(wildcard tui/app/*.c))
+INC_core  = -Icore
+INC_fig   = $(INC_core) -Itui/fig
+INC_batch = $(INC_fig) -Itui/batch
+INC_app   = $(INC_batch) -Itui/app
+PKG_core  = $(PKG_CORE)
+PKG_fig   = $(PKG_CORE)
+PKG_batch = $(PKG_CORE)
+PKG_app   = $(PKG_TUI) $(PKG_CORE)
+# the libraries a program of a layer links, in link order
+LIBS_core  = libtrackturn.a
+LIBS_fig   = libtrackturn-fig.a $(LIBS_core)
+LIBS_batch = libtrackturn-batch.a $(LIBS_fig)
+LIBS_app   = libtrackturn-app.a $(LIBS_batch)
+# the layer of a unit test (default core): it links that layer's libraries
+TESTS_fig   = test_canvas test_svg
+TESTS_batch = test_batch test_fieldcheck
+TESTS_app   = test_figure test_tui_commands test_tui_form
+test_layer  = $(or $(firstword $(foreach l,fig batch app,$(if $(filter $(1),$(TESTS_$(l))),$(l)))),core)
+
+CORE_SRC = $(SRC_core)
 UNIT_SRC = $(sort $(wildcard tests/unit/test_*.c))
 SCREEN_SRC = $(sort $(wildcard tests/screen/*.c))
 
 B = build
-CORE_OBJ = $(CORE_SRC:%.c=$(B)/%.o)
-TUI_OBJ  = $(TUI_SRC:%.c=$(B)/%.o)
+OBJ      = $(foreach l,$(LAYERS),$(SRC_$(l):%.c=$(B)/%.o)) $(B)/tui/main.o
 UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 
 A = build/asan
 SAN = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
-ASAN_CORE_OBJ = $(CORE_SRC:%.c=$(A)/%.o)
-ASAN_TUI_OBJ  = $(TUI_SRC:%.c=$(A)/%.o)
+ASAN_OBJ      = $(foreach l,$(LAYERS),$(SRC_$(l):%.c=$(A)/%.o))
 ASAN_UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(A)/tests/%)
+
+$(B)/core/%.o $(A)/core/%.o: LAYER = core
+$(B)/tui/fig/%.o $(A)/tui/fig/%.o: LAYER = fig
+$(B)/tui/batch/%.o $(A)/tui/batch/%.o: LAYER = batch
+$(B)/tui/app/%.o $(A)/tui/app/%.o $(B)/tui/main.o: LAYER = app
 
 .PHONY: all run test unit-test asan-test valgrind-test golden-test screen-test bench fuzz install clean deps test-deps
 .DELETE_ON_ERROR:
@@ -87,47 +119,43 @@ deps: $(B)/.deps
 # ---- the program -----------------------------------------------------------
 $(B)/%.o: %.c | $(B)/.deps
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(call pkgcflags,$(PKG_CORE) $(PKG_TUI)) -MMD -MP -c $< -o $@
+	$(CC) $(ALL_CFLAGS) $(INC_$(LAYER)) $(call pkgcflags,$(PKG_$(LAYER))) -MMD -MP -c $< -o $@
 
-$(B)/libtrackturn.a: $(CORE_OBJ)
-	$(AR) rcs $@ $^
+# one library per layer: build/libtrackturn.a (core), build/libtrackturn-fig.a, ...
+define layer_lib
+$(1)/$(firstword $(LIBS_$(2))): $(SRC_$(2):%.c=$(1)/%.o)
+	@mkdir -p $(1)
+	$$(AR) rcs $$@ $$^
+endef
+$(foreach l,$(LAYERS),$(eval $(call layer_lib,$(B),$(l)))$(eval $(call layer_lib,$(A),$(l))))
 
-$(B)/libtrackturn-tui.a: $(TUI_OBJ)
-	@mkdir -p $(B)
-	$(AR) rcs $@ $^
-
-$(B)/trackturn: $(B)/tui/main.o $(B)/libtrackturn-tui.a $(B)/libtrackturn.a
-	$(CC) $(ALL_CFLAGS) $^ -o $@ $(call pkglibs,$(PKG_TUI) $(PKG_CORE)) -lm
+$(B)/trackturn: $(B)/tui/main.o $(addprefix $(B)/,$(LIBS_app))
+	$(CC) $(ALL_CFLAGS) $^ -o $@ $(call pkglibs,$(PKG_app)) -lm
 
 run: $(B)/trackturn
 	./$(B)/trackturn
 
 # ---- tests -----------------------------------------------------------------
-$(B)/tests/%: tests/unit/%.c $(B)/libtrackturn-tui.a $(B)/libtrackturn.a
+# A unit test links the libraries of its layer (test_layer) and no more.
+.SECONDEXPANSION:
+$(B)/tests/%: tests/unit/%.c $$(addprefix $(B)/,$$(LIBS_$$(call test_layer,$$*)))
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(call pkgcflags,cmocka) -DTT_SHARED_DIR='"$(abspath ../shared)"' \
-	  -DTT_SOURCE_DIR='"$(CURDIR)"' $< $(B)/libtrackturn-tui.a $(B)/libtrackturn.a -o $@ \
-	  $(call pkglibs,cmocka $(PKG_TUI) $(PKG_CORE)) -lm
+	$(CC) $(ALL_CFLAGS) $(INC_$(call test_layer,$*)) $(call pkgcflags,cmocka) \
+	  -DTT_SOURCE_DIR='"$(CURDIR)"' $< $(addprefix $(B)/,$(LIBS_$(call test_layer,$*))) -o $@ \
+	  $(call pkglibs,cmocka $(PKG_$(call test_layer,$*))) -lm
 
 $(A)/%.o: %.c | $(B)/.deps
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(SAN) $(call pkgcflags,$(PKG_CORE) $(PKG_TUI)) -MMD -MP -c $< -o $@
+	$(CC) $(ALL_CFLAGS) $(SAN) $(INC_$(LAYER)) $(call pkgcflags,$(PKG_$(LAYER))) -MMD -MP -c $< -o $@
 
-$(A)/libtrackturn.a: $(ASAN_CORE_OBJ)
-	$(AR) rcs $@ $^
-
-$(A)/libtrackturn-tui.a: $(ASAN_TUI_OBJ)
-	@mkdir -p $(A)
-	$(AR) rcs $@ $^
-
-$(A)/tests/%: tests/unit/%.c $(A)/libtrackturn-tui.a $(A)/libtrackturn.a
+$(A)/tests/%: tests/unit/%.c $$(addprefix $(A)/,$$(LIBS_$$(call test_layer,$$*)))
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(SAN) $(call pkgcflags,cmocka) -DTT_SHARED_DIR='"$(abspath ../shared)"' \
-	  -DTT_SOURCE_DIR='"$(CURDIR)"' $< $(A)/libtrackturn-tui.a $(A)/libtrackturn.a -o $@ \
-	  $(call pkglibs,cmocka $(PKG_TUI) $(PKG_CORE)) -lm
+	$(CC) $(ALL_CFLAGS) $(SAN) $(INC_$(call test_layer,$*)) $(call pkgcflags,cmocka) \
+	  -DTT_SOURCE_DIR='"$(CURDIR)"' $< $(addprefix $(A)/,$(LIBS_$(call test_layer,$*))) -o $@ \
+	  $(call pkglibs,cmocka $(PKG_$(call test_layer,$*))) -lm
 
 $(B)/screen-test: $(SCREEN_SRC) $(B)/libtrackturn.a | $(B)/trackturn
-	$(CC) $(ALL_CFLAGS) $(call pkgcflags,vterm) $(SCREEN_SRC) $(B)/libtrackturn.a -o $@ \
+	$(CC) $(ALL_CFLAGS) $(INC_core) $(call pkgcflags,vterm) $(SCREEN_SRC) $(B)/libtrackturn.a -o $@ \
 	  $(call pkglibs,vterm $(PKG_CORE)) -lutil -lm
 
 unit-test: $(UNIT_BIN)
@@ -154,7 +182,7 @@ test: $(B)/.deps
 # ---- benchmark -------------------------------------------------------------
 $(B)/bench: tests/bench/bench.c $(B)/libtrackturn.a
 	@mkdir -p $(B)
-	$(CC) $(ALL_CFLAGS) $< $(B)/libtrackturn.a -o $@ $(call pkglibs,$(PKG_CORE)) -lm
+	$(CC) $(ALL_CFLAGS) $(INC_core) $< $(B)/libtrackturn.a -o $@ $(call pkglibs,$(PKG_CORE)) -lm
 
 bench: $(B)/bench $(B)/trackturn
 	./$(B)/bench
@@ -182,4 +210,4 @@ install: $(B)/trackturn
 clean:
 	rm -rf $(B)
 
--include $(CORE_OBJ:.o=.d) $(TUI_OBJ:.o=.d) $(B)/tui/main.d $(ASAN_CORE_OBJ:.o=.d) $(ASAN_TUI_OBJ:.o=.d)
+-include $(OBJ:.o=.d) $(ASAN_OBJ:.o=.d)

@@ -2,7 +2,7 @@
  * user's preset folder ($XDG_DATA_HOME/trackturn/presets), the shipped one
  * (TT_DATADIR/presets, or ./presets when run from the source tree), the
  * history file ($XDG_STATE_HOME/trackturn/history), and the list shown by
- * F3. The folders come from tui/paths.h. */
+ * F3. The folders come from tui/batch/paths.h. */
 #ifndef TT_UIPRESETS_H
 #define TT_UIPRESETS_H
 

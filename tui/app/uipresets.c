@@ -1,4 +1,4 @@
-/* uipresets.c — preset folders and history path (from tui/paths.h), and
+/* uipresets.c — preset folders and history path (from tui/batch/paths.h), and
  * the preset list with full paths for the F3 dialog. */
 #include "uipresets.h"
 
