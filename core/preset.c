@@ -1019,12 +1019,19 @@ tt_status tt_preset_resolve(const char *ref, const char *user_dir, const char *s
         snprintf(path, pathlen, "%s", ref);
         return TT_OK;
     }
-    const char *dirs[2] = { user_dir, shipped_dir };
+    const size_t np = sizeof TT_PRESET_SHIPPED_PREFIX - 1;
+    const bool shipped_only = strncmp(ref, TT_PRESET_SHIPPED_PREFIX, np) == 0;
+    const char *name = shipped_only ? ref + np : ref;
+    if (!name[0] || tt_preset_is_path(name)) {
+        snprintf(err, errlen, "%s: give a preset name after '%s'", ref, TT_PRESET_SHIPPED_PREFIX);
+        return TT_ERR_IO;
+    }
+    const char *dirs[2] = { shipped_only ? NULL : user_dir, shipped_dir };
     for (int i = 0; i < 2; i++) {
         if (!dirs[i] || !dirs[i][0])
             continue;
         char candidate[4096];
-        int w = snprintf(candidate, sizeof candidate, "%s/%s.ini", dirs[i], ref);
+        int w = snprintf(candidate, sizeof candidate, "%s/%s.ini", dirs[i], name);
         if (w < 0 || (size_t)w >= sizeof candidate || (size_t)w >= pathlen)
             continue;
         if (is_readable_file(candidate)) {
@@ -1032,8 +1039,24 @@ tt_status tt_preset_resolve(const char *ref, const char *user_dir, const char *s
             return TT_OK;
         }
     }
-    snprintf(err, errlen, "preset '%s' not found (looked in %s and %s)", ref,
-             user_dir && user_dir[0] ? user_dir : "(no user folder)",
-             shipped_dir && shipped_dir[0] ? shipped_dir : "(no shipped folder)");
+    if (shipped_only)
+        snprintf(err, errlen, "no shipped preset '%s' (looked in %s)", name,
+                 shipped_dir && shipped_dir[0] ? shipped_dir : "(no shipped folder)");
+    else
+        snprintf(err, errlen, "preset '%s' not found (looked in %s and %s)", ref,
+                 user_dir && user_dir[0] ? user_dir : "(no user folder)",
+                 shipped_dir && shipped_dir[0] ? shipped_dir : "(no shipped folder)");
     return TT_ERR_IO;
+}
+
+bool tt_preset_shadows(const char *ref, const char *user_dir, const char *shipped_dir)
+{
+    if (!ref || !ref[0] || !user_dir || !user_dir[0] || !shipped_dir || !shipped_dir[0] ||
+        tt_preset_is_path(ref) || strncmp(ref, TT_PRESET_SHIPPED_PREFIX, sizeof TT_PRESET_SHIPPED_PREFIX - 1) == 0)
+        return false;
+    char u[4096], sh[4096];
+    const int a = snprintf(u, sizeof u, "%s/%s.ini", user_dir, ref);
+    const int b = snprintf(sh, sizeof sh, "%s/%s.ini", shipped_dir, ref);
+    return a > 0 && (size_t)a < sizeof u && b > 0 && (size_t)b < sizeof sh && is_readable_file(u) &&
+           is_readable_file(sh);
 }

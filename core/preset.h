@@ -97,10 +97,20 @@ tt_status tt_preset_save(const char *path, const tt_scenario *s, const tt_preset
  * otherwise it is a name looked up in the folders. */
 bool tt_preset_is_path(const char *ref);
 
+/* "shipped:NAME" names the shipped preset NAME even when a user preset of
+ * the same name shadows it. */
+#define TT_PRESET_SHIPPED_PREFIX "shipped:"
+
 /* Resolve a name (or path) to a readable file: user_dir/NAME.ini first,
- * then shipped_dir/NAME.ini (either dir may be NULL). A path is used as it
- * is. TT_ERR_IO with a message naming the places looked in. */
+ * then shipped_dir/NAME.ini (either dir may be NULL); "shipped:NAME" looks
+ * in shipped_dir only. A path is used as it is. TT_ERR_IO with a message
+ * naming the places looked in. */
 tt_status tt_preset_resolve(const char *ref, const char *user_dir, const char *shipped_dir, char *path,
                             size_t pathlen, char *err, size_t errlen);
+
+/* Whether the name ref resolves to a user preset that shadows a shipped
+ * one of the same name (then "shipped:NAME" still reaches the shipped one,
+ * and front ends say so). false for paths and "shipped:" references. */
+bool tt_preset_shadows(const char *ref, const char *user_dir, const char *shipped_dir);
 
 #endif

@@ -353,7 +353,23 @@ static void test_resolve(void **state)
     write_text(p1, "[vehicle]\nmass = 3 t\n");
     assert_int_equal(tt_preset_resolve("paddy-38-brake", user, shipped, path, sizeof path, err, sizeof err), TT_OK);
     assert_string_equal(path, p1);
+    assert_true(tt_preset_shadows("paddy-38-brake", user, shipped));
+    assert_false(tt_preset_shadows("paddy-38-pivot", user, shipped));
+    assert_false(tt_preset_shadows("shipped:paddy-38-brake", user, shipped));
+    assert_false(tt_preset_shadows(p1, user, shipped));
+    /* the shipped one stays reachable under its own spelling */
+    char want_shipped[700];
+    snprintf(want_shipped, sizeof want_shipped, "%s/paddy-38-brake.ini", shipped);
+    assert_int_equal(tt_preset_resolve("shipped:paddy-38-brake", user, shipped, path, sizeof path, err, sizeof err),
+                     TT_OK);
+    assert_string_equal(path, want_shipped);
+    assert_int_equal(tt_preset_resolve("shipped:nope", user, shipped, path, sizeof path, err, sizeof err), TT_ERR_IO);
+    snprintf(want_shipped, sizeof want_shipped, "no shipped preset 'nope' (looked in %s)", shipped);
+    assert_string_equal(err, want_shipped);
+    assert_int_equal(tt_preset_resolve("shipped:", user, shipped, path, sizeof path, err, sizeof err), TT_ERR_IO);
+    assert_string_equal(err, "shipped:: give a preset name after 'shipped:'");
     unlink(p1);
+    assert_false(tt_preset_shadows("paddy-38-brake", user, shipped));
     assert_int_equal(tt_preset_resolve("paddy-38-brake", user, shipped, path, sizeof path, err, sizeof err), TT_OK);
     snprintf(p1, sizeof p1, "%s/paddy-38-brake.ini", shipped);
     assert_string_equal(path, p1);
