@@ -1,5 +1,5 @@
 /* test_figure.c — the plot curves (figure.c) against the core, and their
- * rendering on a canvas (plots.c) without a terminal. */
+ * rendering on a canvas (render.c) without a terminal. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -15,7 +15,7 @@
 #include "fieldcheck.h"
 #include "figure.h"
 #include "model.h"
-#include "plots.h"
+#include "render.h"
 
 static void assert_close(double got, double want, double rel)
 {
@@ -36,10 +36,6 @@ static void test_kind_names(void **state)
     assert_string_equal(figure_kind_name(FIGURE_SINKAGE), "sinkage");
     assert_false(figure_kind_parse("slips", NULL));
     assert_false(figure_kind_parse(NULL, NULL));
-    plot_view v;
-    assert_true(plot_view_parse("top", &v));
-    assert_int_equal(v, PLOT_VIEW_TOPVIEW);
-    assert_string_equal(plot_view_name(PLOT_VIEW_TORQUE), "torque");
 }
 
 /* 19 points from 0.05 to 0.95: index 8 is sigma_o = 0.45, the default. */
@@ -219,7 +215,7 @@ static void test_render_figure(void **state)
     assert_int_equal(figure_build(FIGURE_SLIP, &s, 101, &f), TT_OK);
     canvas c;
     assert_true(canvas_init(&c, 60, 18, true));
-    plots_render_figure(&c, &f);
+    render_figure(&c, &f);
     assert_true(canvas_contains(&c, "Turning resistance M vs slip (brake turn)"));
     assert_true(canvas_contains(&c, "kN·m"));
     assert_true(canvas_contains(&c, "slip ratio σ_o"));
@@ -235,7 +231,7 @@ static void test_render_figure(void **state)
     canvas_free(&c);
 
     assert_true(canvas_init(&c, 60, 18, false));
-    plots_render_figure(&c, &f);
+    render_figure(&c, &f);
     assert_true(canvas_all_ascii(&c));
     assert_true(canvas_contains(&c, "slip ratio s_o"));
     assert_true(canvas_contains(&c, "kN*m"));
@@ -244,7 +240,7 @@ static void test_render_figure(void **state)
     /* a small plot: title and unit on one row, compact legend with the
      * other depths */
     assert_true(canvas_init(&c, 38, 13, true));
-    plots_render_figure(&c, &f);
+    render_figure(&c, &f);
     assert_true(canvas_contains(&c, "Turning resistance M vs slip (kN·m)"));
     assert_true(canvas_contains(&c, "━M_o ━M_i Z0 = 8 cm ━4 cm ━12 cm"));
     canvas_free(&c);
@@ -252,7 +248,7 @@ static void test_render_figure(void **state)
     /* a very small plot (the 80x24 layout): the current depth only, in the
      * curves and in the legend */
     assert_true(canvas_init(&c, 38, 9, true));
-    plots_render_figure(&c, &f);
+    render_figure(&c, &f);
     assert_true(canvas_contains(&c, "Turning resistance M vs slip (kN·m)"));
     assert_true(canvas_contains(&c, "━M_o ━M_i Z0 = 8 cm"));
     assert_false(canvas_contains(&c, "12 cm"));
@@ -264,7 +260,7 @@ static void test_render_figure(void **state)
 
     /* too small: a notice, no crash */
     assert_true(canvas_init(&c, 12, 3, true));
-    plots_render_figure(&c, &f);
+    render_figure(&c, &f);
     assert_true(canvas_contains(&c, "(enlarge"));
     canvas_free(&c);
 }
@@ -278,7 +274,7 @@ static void test_render_topview(void **state)
     assert_int_equal(tt_evaluate(&s, &r), TT_OK);
     canvas c;
     assert_true(canvas_init(&c, 60, 18, true));
-    plots_render_topview(&c, &s, &r);
+    render_topview(&c, &s, &r);
     assert_true(canvas_contains(&c, "Top view, left turn"));
     assert_true(canvas_contains(&c, "inner"));
     assert_true(canvas_contains(&c, "outer"));
@@ -291,7 +287,7 @@ static void test_render_topview(void **state)
     s.turn.direction = TT_DIR_RIGHT;
     assert_int_equal(tt_evaluate(&s, &r), TT_OK);
     assert_true(canvas_init(&c, 60, 18, false));
-    plots_render_topview(&c, &s, &r);
+    render_topview(&c, &s, &r);
     assert_true(canvas_all_ascii(&c));
     assert_true(canvas_contains(&c, "O+"));
     assert_true(canvas_contains(&c, "right turn"));
@@ -299,7 +295,7 @@ static void test_render_topview(void **state)
 
     r.status = TT_ERR_INVALID;
     assert_true(canvas_init(&c, 60, 18, true));
-    plots_render_topview(&c, &s, &r);
+    render_topview(&c, &s, &r);
     assert_true(canvas_contains(&c, "no valid operating point"));
     canvas_free(&c);
 }
@@ -401,7 +397,7 @@ static void test_predicted_figures(void **state)
     assert_int_equal(figure_build(FIGURE_SLIP, &s, 101, &f), TT_OK);
     canvas c;
     assert_true(canvas_init(&c, 100, 24, true));
-    plots_render_figure(&c, &f);
+    render_figure(&c, &f);
     assert_true(canvas_contains(&c, "paper's model at imposed slip"));
     assert_true(canvas_contains(&c, "predicted (E4)"));
     canvas_free(&c);
@@ -459,13 +455,13 @@ static void test_fieldcheck_figure(void **state)
 
     canvas c;
     assert_true(canvas_init(&c, 80, 24, true));
-    plots_render_figure(&c, &f);
+    render_figure(&c, &f);
     assert_true(canvas_contains(&c, "Predicted vs measured torque"));
     assert_true(canvas_contains(&c, "1:1"));
     assert_true(canvas_contains(&c, "▲"));
     canvas_free(&c);
     assert_true(canvas_init(&c, 80, 24, false));
-    plots_render_figure(&c, &f);
+    render_figure(&c, &f);
     assert_true(canvas_all_ascii(&c));
     canvas_free(&c);
 

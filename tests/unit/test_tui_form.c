@@ -14,6 +14,7 @@
 #include "help.h"
 #include "keys.h"
 #include "layout.h"
+#include "plots.h"
 #include "textw.h"
 
 static bool inside(layout_rect r, int lines, int cols)
@@ -205,6 +206,18 @@ static void test_textw(void **state)
     assert_string_equal(out, "?x");
 }
 
+static void test_plot_view_names(void **state)
+{
+    (void)state;
+    plot_view v;
+    assert_true(plot_view_parse("top", &v));
+    assert_int_equal(v, PLOT_VIEW_TOPVIEW);
+    assert_true(plot_view_parse("topview", &v));
+    assert_int_equal(v, PLOT_VIEW_TOPVIEW);
+    assert_string_equal(plot_view_name(PLOT_VIEW_TORQUE), "torque");
+    assert_false(plot_view_parse("field", &v));
+}
+
 static void test_help_lists_every_key(void **state)
 {
     (void)state;
@@ -239,6 +252,7 @@ int main(void)
         cmocka_unit_test(test_keys_required_bindings),
         cmocka_unit_test(test_keys_table_consistent),
         cmocka_unit_test(test_textw),
+        cmocka_unit_test(test_plot_view_names),
         cmocka_unit_test(test_help_lists_every_key),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

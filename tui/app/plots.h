@@ -1,6 +1,6 @@
-/* plots.h — draw a figure (figure.h) or the top view into an ncurses
- * window: braille on UTF-8 terminals, ASCII otherwise; axes with ticks,
- * units, legend and the current operating point. */
+/* plots.h — the plot panel's views, and a figure or the top view drawn
+ * into an ncurses window: rendered on a canvas (tui/fig/render.h), then
+ * copied cell by cell with the colour pair of each cell. */
 #ifndef TT_PLOTS_H
 #define TT_PLOTS_H
 
@@ -29,11 +29,5 @@ void plots_draw_figure(WINDOW *win, const figure *fig, const plots_style *style)
 /* Top view of both tracks and the turning centre with the lateral
  * shear-stress field shaded over each contact patch. */
 void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, const plots_style *style);
-
-/* The same drawings onto a canvas (canvas.h) of any size, without curses:
- * what the two functions above copy into the window; used by the tests. */
-#include "canvas.h"
-void plots_render_figure(canvas *cv, const figure *fig);
-void plots_render_topview(canvas *cv, const tt_scenario *s, const tt_result *r);
 
 #endif

@@ -9,7 +9,7 @@
  * drawing in a cell sets it.
  *
  * Nothing here needs curses, so the canvas is unit-tested directly and the
- * plots module only copies finished cells into a WINDOW. */
+ * interactive UI (tui/app/plots.c) only copies finished cells into a WINDOW. */
 #ifndef TT_CANVAS_H
 #define TT_CANVAS_H
 

@@ -1,5 +1,5 @@
 /* figure.h — the curves of one plot, computed from the core, independent
- * of how they are drawn (terminal canvas in plots.c, SVG in svg.c).
+ * of how they are drawn (terminal canvas in render.c, SVG in svg.c).
  *
  * The figures follow the paper: slip plot = M_o and M_i versus slip ratio
  * at the current sinkage and two other depths (Figs. 8-9); sinkage plot =
