@@ -52,20 +52,6 @@ double tt_bekker_compaction_resistance(const tt_soil *soil, double width, double
     return width * k * pow(sinkage, n + 1.0) / (n + 1.0);
 }
 
-tt_status tt_track_sinkage(const tt_scenario *s, bool inner, double slip, double *sinkage)
-{
-    if (!s || !sinkage)
-        return TT_ERR_INVALID;
-    if (s->model.sinkage_source != TT_SINKAGE_BEKKER) {
-        *sinkage = (inner && s->turn.sinkage_inner_given) ? s->turn.sinkage_inner : s->turn.sinkage;
-        return TT_OK;
-    }
-    const tt_vehicle *v = &s->vehicle;
-    /* no load transfer (paper): W_j = m g / 2, p = W_j / (b L) */
-    double pressure = 0.5 * v->mass * TT_BEKKER_G / (v->track_width * v->track_length);
-    return tt_bekker_sinkage(&s->soil, pressure, v->track_width, slip, sinkage);
-}
-
 int tt_bekker_sinkage_note(double sinkage, char *buf, size_t len)
 {
     if (!(sinkage < TT_BEKKER_SMALL_SINKAGE)) {

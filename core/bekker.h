@@ -3,6 +3,7 @@
 #ifndef TT_BEKKER_H
 #define TT_BEKKER_H
 
+#include <stddef.h>
 #include "status.h"
 #include "scenario.h"
 
@@ -13,18 +14,7 @@ tt_status tt_bekker_sinkage(const tt_soil *soil, double pressure, double width, 
 /* E2: compaction resistance R_c = b (k_c/b + k_phi) z0^(n+1) / (n+1), N. */
 double tt_bekker_compaction_resistance(const tt_soil *soil, double width, double sinkage, double slip);
 
-/* ---- additions (developer E) --------------------------------------------- */
-#include <stdbool.h>
-#include <stddef.h>
-
-#define TT_BEKKER_G 9.80665              /* standard gravity, m/s^2 */
 #define TT_BEKKER_SMALL_SINKAGE 0.005    /* m: below this a Bekker sinkage gets a note */
-
-/* Sinkage Z_0 of one track as the model uses it: the given turn.sinkage
- * (turn.sinkage_inner for the inner track when given) in the paper's mode,
- * or E2/E3 from n, k_c, k_phi at p = W_j/(b L), W_j = m g/2, when
- * model.sinkage_source is bekker. `slip` is that track's slip/skid (E3). */
-tt_status tt_track_sinkage(const tt_scenario *s, bool inner, double slip, double *sinkage);
 
 /* E2 plausibility: when a Bekker sinkage is below TT_BEKKER_SMALL_SINKAGE,
  * writes a one-line warning into buf and returns its length; else 0. */

@@ -36,7 +36,6 @@
  *  - fallback, when the fast path fails: GSL's hybrid (Powell dog-leg)
  *    solver from several starts at 1e-7, then a chord-Newton polish. */
 #include "equilibrium.h"
-#include "model.h"
 
 #include <math.h>
 #include <stdbool.h>
@@ -53,8 +52,8 @@
 #include "bulldoze.h"
 #include "patch.h"
 #include "shear.h"
+#include "track.h"
 
-#define EQ_G 9.80665
 /* Accuracies, chosen on the measured cost (tests/unit/test_equilibrium.c
  * checks the residuals independently): the search only has to get near the
  * root; the final integrals at 1e-8 are in error by ~5e-11 of F_y (1e-9:
@@ -156,7 +155,7 @@ static tt_status track_terms(const eq_ctx *c, bool inner, double U, double V, do
     if (!pr)                          /* the caller has the patch integrals already */
         return TT_OK;
     tt_patch_input in;
-    tt_model_patch_input(s, U, V, sl, w, s0, &in);
+    tt_track_patch_input(s, U, V, sl, w, s0, &in);
     in.tolerance = c->tol;
     return tt_patch_integrate(&in, pr);
 }
@@ -768,8 +767,8 @@ tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *
     }
     if (!(c.U_o >= c.U_i))
         return no_solution(err, errlen, "the inner sprocket turns faster than the outer one");
-    c.W_j = 0.5 * s->vehicle.mass * EQ_G;               /* no load transfer (paper) */
-    c.p = c.W_j / (s->vehicle.track_width * s->vehicle.track_length);
+    c.W_j = tt_track_load(s);                           /* no load transfer (paper) */
+    c.p = tt_track_pressure(s);
     double tl, tlong;
     tt_shear_strength(s, c.p, 1.0, &tl, &tlong);
     c.cap = fmax(tl, tlong) * s->vehicle.track_width * s->vehicle.track_length;

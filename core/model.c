@@ -9,44 +9,21 @@
 #include "bekker.h"
 #include "bulldoze.h"
 #include "equilibrium.h"
-#include "shear.h"
-
-#define TT_G 9.80665   /* standard gravity, m/s^2 */
-
-double tt_model_track_load(const tt_scenario *s)
-{
-    return 0.5 * s->vehicle.mass * TT_G;                            /* W/2: no load transfer */
-}
-
-void tt_model_patch_input(const tt_scenario *s, double belt_speed, double ground_speed,
-                          double slip, double yaw_rate, double offset, tt_patch_input *in)
-{
-    const tt_vehicle *v = &s->vehicle;
-    const double pressure = tt_model_track_load(s) / (v->track_width * v->track_length);
-    *in = (tt_patch_input){
-        .length = v->track_length, .width = v->track_width,
-        .belt_speed = belt_speed, .ground_speed = ground_speed,
-        .yaw_rate = yaw_rate, .offset = offset,
-        .shear_law = s->model.shear_law, .shear_modulus = s->soil.shear_modulus,
-        .tolerance = s->model.tolerance,
-    };
-    tt_shear_strength(s, pressure, slip, &in->tau_max, &in->tau_max_long);
-}
+#include "track.h"
 
 /* The patch integrals of one track: everything that does not depend on
  * the sinkage (M_T does not; spec issue 2). */
 static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics *tk,
                                  double yaw_rate, double offset, tt_track_result *tr)
 {
-    const tt_vehicle *v = &s->vehicle;
     tr->belt_speed = tk->belt_speed;
     tr->ground_speed = tk->ground_speed;
     tr->slip = tk->slip;
-    tr->normal_load = tt_model_track_load(s);
-    tr->pressure = tr->normal_load / (v->track_width * v->track_length);   /* p = W_j/(bL) */
+    tr->normal_load = tt_track_load(s);
+    tr->pressure = tt_track_pressure(s);   /* p = W_j/(bL) */
 
     tt_patch_input in;
-    tt_model_patch_input(s, tk->belt_speed, tk->ground_speed, tk->slip, yaw_rate, offset, &in);
+    tt_track_patch_input(s, tk->belt_speed, tk->ground_speed, tk->slip, yaw_rate, offset, &in);
     const tt_status st = tt_patch_integrate(&in, &tr->patch);
     tr->MT = tr->patch.MT;                  /* (9) */
     tr->Fx = tr->patch.Fx;

@@ -56,18 +56,6 @@ typedef struct {
     double residual;         /* relative residual of the equilibrium */
 } tt_result;
 
-/* The patch integrator's input for one track of scenario s: geometry,
- * shear law and its strength ((1), (5), (11)) at the pressure W_j/(b L)
- * of half the weight, for the given belt speed, ground speed, slip (used
- * by the Kitano-Jyozaki law), yaw rate and fore-aft offset of the centre.
- * One builder, so the model, the equilibrium (E4) and the shear-field
- * plot integrate the same thing. */
-void tt_model_patch_input(const tt_scenario *s, double belt_speed, double ground_speed,
-                          double slip, double yaw_rate, double offset, tt_patch_input *in);
-
-/* Normal load on one track, N: W/2 (the paper: no load transfer). */
-double tt_model_track_load(const tt_scenario *s);
-
 /* Evaluate one operating point. Validates first: an invalid scenario gives
  * TT_ERR_INVALID and never reaches the integrals (use tt_scenario_validate
  * for the list of problems). */

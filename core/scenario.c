@@ -15,7 +15,6 @@
 
 #include "kinematics.h"
 
-#define G0 9.80665
 #define DEG (3.14159265358979323846 / 180.0)
 
 /* ---- the built-in default (issue 2) ---------------------------------------- */
@@ -33,7 +32,7 @@ void tt_scenario_default(tt_scenario *s)
     s->soil.friction_angle = 13.0 * DEG;
     s->soil.shear_modulus = 0.025;
     /* wet unit weight from dry density and water content: rho_d (1 + w) g */
-    s->soil.unit_weight = 1300.0 * (1.0 + 0.389) * G0;
+    s->soil.unit_weight = 1300.0 * (1.0 + 0.389) * TT_GRAVITY;
     s->soil.friction_coefficient = 0.5;
     s->soil.sinkage_exponent = 0.5;
     s->soil.k_c = 13190.0;

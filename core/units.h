@@ -10,6 +10,10 @@
 #include <stddef.h>
 #include "status.h"
 
+/* Standard gravity, m/s^2 (CGPM 1901): weight = mass * TT_GRAVITY. The one
+ * definition the model and its defaults use. */
+#define TT_GRAVITY 9.80665
+
 typedef enum {
     TT_Q_RATIO,          /* dimensionless: slip, exponent, friction coefficient (accepts "%") */
     TT_Q_LENGTH,         /* m   (mm, cm, m, km, in, ft) */

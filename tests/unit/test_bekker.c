@@ -10,6 +10,7 @@
 #include <cmocka.h>
 
 #include "bekker.h"
+#include "track.h"
 
 static double rel(double a, double b) { return fabs(a - b) / fabs(b); }
 
@@ -30,7 +31,7 @@ static void test_sinkage_closed_form_thai_clay(void **state)
 {
     (void)state;
     tt_soil s = thai_clay();
-    double p = 3400.0 * TT_BEKKER_G / 2.0 / (0.45 * 1.5);   /* 24.70 kPa */
+    double p = 3400.0 * TT_GRAVITY / 2.0 / (0.45 * 1.5);   /* 24.70 kPa */
     double z = 0.0;
     assert_int_equal(tt_bekker_sinkage(&s, p, 0.45, 0.0, &z), TT_OK);
     /* n = 0.5: z0 = (p/(k_c/b + k_phi))^2, worked by hand: 1.1718 mm */

@@ -33,7 +33,7 @@ static tt_scenario predicted(int mode)
 
 static double pressure(const tt_scenario *s)
 {
-    return 0.5 * s->vehicle.mass * TT_BEKKER_G / (s->vehicle.track_width * s->vehicle.track_length);
+    return 0.5 * s->vehicle.mass * TT_GRAVITY / (s->vehicle.track_width * s->vehicle.track_length);
 }
 
 static void patch_at(const tt_scenario *s, const tt_track_kinematics *k, double w, double s0,
@@ -248,7 +248,7 @@ static void test_straight_against_closed_form(void **state)
     tt_equilibrium eq;
     assert_int_equal(tt_equilibrium_solve(&s, &eq, NULL, 0), TT_OK);
     const double b = s.vehicle.track_width, L = s.vehicle.track_length, K = s.soil.shear_modulus;
-    const double W = 0.5 * s.vehicle.mass * TT_BEKKER_G;
+    const double W = 0.5 * s.vehicle.mass * TT_GRAVITY;
     const double R = tt_bekker_compaction_resistance(&s.soil, b, s.turn.sinkage, 0.0) + 0.05 * W;
     const double tau = s.soil.cohesion + pressure(&s) * tan(s.soil.friction_angle);
     const double i = eq.kin.outer.slip;
