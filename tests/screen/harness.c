@@ -13,6 +13,7 @@
 #include <sys/ioctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <termios.h>
 #include <time.h>
 #include <unistd.h>
 #include <vterm.h>
@@ -27,7 +28,21 @@ struct scr_session {
     int rows, cols;
     char home[256];
     bool own_home;
+    bool altscreen;              /* the program switched to the alternate screen */
+    bool have_final_tty;         /* final_tty holds the terminal as the program left it */
+    struct termios final_tty;
 };
+
+/* libvterm reports the program's terminal-mode changes here. */
+static int vterm_settermprop(VTermProp prop, VTermValue *val, void *user)
+{
+    scr_session *s = user;
+    if (prop == VTERM_PROP_ALTSCREEN)
+        s->altscreen = val->boolean != 0;
+    return 1;
+}
+
+static const VTermScreenCallbacks screen_callbacks = { .settermprop = vterm_settermprop };
 
 double scr_now_ms(void)
 {
@@ -140,6 +155,8 @@ scr_session *scr_open(const char *binary, const char *const *args, int rows, int
     vterm_set_utf8(s->vt, 1);
     vterm_output_set_callback(s->vt, vterm_out, s);
     s->screen = vterm_obtain_screen(s->vt);
+    vterm_screen_enable_altscreen(s->screen, 1);
+    vterm_screen_set_callbacks(s->screen, &screen_callbacks, s);
     vterm_screen_reset(s->screen, 1);
     return s;
 }
@@ -202,6 +219,13 @@ void scr_close(scr_session *s)
 }
 
 const char *scr_home(const scr_session *s) { return s->home; }
+pid_t scr_pid(const scr_session *s) { return s->pid; }
+bool scr_altscreen(const scr_session *s) { return s->altscreen; }
+
+bool scr_tty_restored(const scr_session *s)
+{
+    return s->have_final_tty && (s->final_tty.c_lflag & (ICANON | ECHO)) == (ICANON | ECHO);
+}
 int scr_rows(const scr_session *s) { return s->rows; }
 int scr_cols(const scr_session *s) { return s->cols; }
 
@@ -255,7 +279,8 @@ static bool pump_once(scr_session *s, int ms)
             continue;
         if (n < 0 && errno == EAGAIN)
             break;
-        /* EOF or EIO: the child closed the terminal */
+        /* EOF or EIO: the child closed the terminal; keep its last modes */
+        s->have_final_tty = tcgetattr(s->fd, &s->final_tty) == 0;
         close(s->fd);
         s->fd = -1;
         reap(s, false);

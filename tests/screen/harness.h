@@ -33,6 +33,13 @@ void scr_close(scr_session *s);
 
 /* The throwaway home directory of the session. */
 const char *scr_home(const scr_session *s);
+/* The program's process id (for signals). */
+pid_t scr_pid(const scr_session *s);
+/* Whether the program has the terminal on the alternate screen now. */
+bool scr_altscreen(const scr_session *s);
+/* After the program closed the terminal: whether it left it in line
+ * mode with echo (ICANON and ECHO), as a shell needs it. */
+bool scr_tty_restored(const scr_session *s);
 
 /* Send raw bytes to the program (keys as the terminal would send them). */
 void scr_send(scr_session *s, const char *bytes);

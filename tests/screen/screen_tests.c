@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
 #include <sys/stat.h>
 
 #include "fieldnav.h"
@@ -535,6 +536,36 @@ typedef struct {
     void (*fn)(void);
 } screen_test;
 
+/* Every signal whose default action ends the process leaves the terminal
+ * as the shell needs it: line mode with echo, the normal screen. */
+static void test_signals_restore_terminal(void)
+{
+    static const int sigs[] = { SIGHUP, SIGTERM, SIGQUIT, SIGABRT, SIGUSR1, SIGUSR2, SIGALRM, SIGPIPE, SIGXCPU,
+                                SIGXFSZ, SIGVTALRM, SIGPROF, SIGTRAP, SIGSYS, SIGSEGV,
+#ifdef SIGSTKFLT
+                                SIGSTKFLT,
+#endif
+#ifdef SIGPWR
+                                SIGPWR,
+#endif
+    };
+    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
+        scr_session *s = start(24, 80, NULL);
+        CHECK(s, "cannot start %s", binary);
+        WAIT(s, "F1Help");
+        CHECK(scr_altscreen(s), "the calculator does not use the alternate screen");
+        kill(scr_pid(s), sigs[i]);
+        int st = -1;
+        CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st), "signal %d: the program did not end", sigs[i]);
+        scr_pump(s, 50);
+        CHECK(!scr_altscreen(s), "signal %d (%s): the alternate screen stays", sigs[i], strsignal(sigs[i]));
+        CHECK(scr_tty_restored(s), "signal %d (%s): the terminal is left without line mode and echo", sigs[i],
+              strsignal(sigs[i]));
+        scr_close(s);
+        cur_session = NULL;
+    }
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -557,6 +588,7 @@ int main(int argc, char **argv)
         { "ascii_fallback", test_ascii_fallback },
         { "predicted_mode", test_predicted_mode },
         { "fieldcheck_overlay", test_fieldcheck_overlay },
+        { "signals_restore_terminal", test_signals_restore_terminal },
     };
     for (size_t i = 0; i < sizeof tests / sizeof tests[0]; i++) {
         bool wanted = argc == 2;

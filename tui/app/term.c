@@ -9,7 +9,16 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sysexits.h>
-#include <term.h>
+/* terminfo's <term.h>, not ours: -Itui/app puts this folder first */
+#if defined __has_include
+#if __has_include(<ncursesw/term.h>)
+#include <ncursesw/term.h>
+#else
+#include <ncurses/term.h>
+#endif
+#else
+#include <ncursesw/term.h>
+#endif
 #include <termios.h>
 #include <unistd.h>
 
@@ -66,8 +75,27 @@ static void term_install_signals(void)
     sigaction(SIGHUP, &sa, NULL);
     sa.sa_handler = term_on_fatal_signal;
     sa.sa_flags = (int)SA_RESETHAND;
-    static const int fatal[] = { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGQUIT };
-    for (size_t i = 0; i < sizeof fatal / sizeof fatal[0]; i++) sigaction(fatal[i], &sa, NULL);
+    /* Every other signal whose default action ends the process (signal(7):
+     * Term and Core). Left alone: SIGKILL/SIGSTOP (cannot be caught),
+     * SIGTSTP/SIGTTIN/SIGTTOU/SIGCONT (stop and resume: ncurses handles
+     * them), SIGCHLD/SIGURG/SIGWINCH (ignored by default). A signal the
+     * user set to SIG_IGN before starting us stays ignored (nohup). */
+    static const int fatal[] = {
+        SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGQUIT, SIGTRAP, SIGSYS, SIGXCPU, SIGXFSZ,
+        SIGUSR1, SIGUSR2, SIGALRM, SIGVTALRM, SIGPROF, SIGPIPE, SIGPOLL,
+#ifdef SIGSTKFLT
+        SIGSTKFLT,
+#endif
+#ifdef SIGPWR
+        SIGPWR,
+#endif
+    };
+    for (size_t i = 0; i < sizeof fatal / sizeof fatal[0]; i++) {
+        struct sigaction old;
+        if (sigaction(fatal[i], NULL, &old) == 0 && old.sa_handler == SIG_IGN)
+            continue;
+        sigaction(fatal[i], &sa, NULL);
+    }
 }
 
 static void term_atexit(void) { term_stop(); }
@@ -89,6 +117,21 @@ int term_start(term_caps *caps)
         fprintf(stderr, "trackturn: TERM is not set, so the terminal type is unknown; set TERM "
                         "(e.g. TERM=xterm-256color) or use `trackturn --batch`\n");
         return EX_UNAVAILABLE;
+    }
+    /* A terminal that cannot address the cursor (TERM=dumb, a printing
+     * terminal) cannot show a full-screen form: refuse it like an unknown
+     * one, asking terminfo before curses writes anything. */
+    int terr = 0;
+    if (setupterm(tname, STDOUT_FILENO, &terr) == OK) {
+        const char *cup = tigetstr("cup");
+        const bool addressable = cup != NULL && cup != (char *)-1;
+        del_curterm(cur_term);
+        if (!addressable) {
+            fprintf(stderr, "trackturn: terminal type '%s' cannot move the cursor, so it cannot show "
+                            "the calculator; set TERM to a full-screen type or use `trackturn --batch`\n",
+                    tname);
+            return EX_UNAVAILABLE;
+        }
     }
     if (tcgetattr(STDIN_FILENO, &term_saved_tios) == 0) term_have_tios = true;
 
