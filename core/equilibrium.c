@@ -705,7 +705,7 @@ static bool fast_solve(eq_ctx *c, const double *near, const double *paper, doubl
 static tt_status no_solution(char *err, size_t errlen, const char *why)
 {
     if (err && errlen)
-        snprintf(err, errlen, "the vehicle cannot turn here: %s", why);
+        snprintf(err, errlen, "%s", why);
     return TT_ERR_NO_SOLUTION;
 }
 

@@ -16,8 +16,10 @@ typedef struct {
     unsigned iterations;
 } tt_equilibrium;
 
-/* TT_ERR_NO_SOLUTION (err says why in plain words: "the soil cannot give
- * the thrust this turn needs") when no steady turn exists. */
+/* TT_ERR_NO_SOLUTION when no steady turn exists: err (may be NULL) says
+ * why in plain words ("the inner sprocket turns faster than the outer
+ * one", "... the soil cannot give the thrust this turn needs"), for a
+ * front end to put after its own "the vehicle cannot turn here: ". */
 tt_status tt_equilibrium_solve(const tt_scenario *s, tt_equilibrium *eq, char *err, size_t errlen);
 
 /* The same, trying first from a nearby solution (the previous point of a

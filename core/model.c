@@ -4,6 +4,7 @@
 #include "model.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "bekker.h"
@@ -122,8 +123,14 @@ tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_r
     double offset = 0.0;
     if (s->model.kinematics == TT_KIN_PREDICTED) {          /* E4 */
         tt_equilibrium eq;
-        const tt_status st = tt_equilibrium_solve_near(s, have_guess ? &guess : NULL, &eq, NULL, 0);
+        char why[TT_RESULT_REASON];
+        const tt_status st = tt_equilibrium_solve_near(s, have_guess ? &guess : NULL, &eq, why,
+                                                       sizeof why);
         if (st != TT_OK) {
+            if (st == TT_ERR_NO_SOLUTION)    /* the one solve says why: no second one needed */
+                snprintf(r->reason, sizeof r->reason, "%s",
+                         why[0] ? why : "no steady turn exists (the soil cannot give the thrust "
+                                        "the turn needs)");
             r->status = st;
             return st;
         }

@@ -41,8 +41,11 @@ typedef struct {
     tt_patch_result patch;  /* raw patch integrals */
 } tt_track_result;
 
+#define TT_RESULT_REASON 200     /* bytes of tt_result.reason */
+
 typedef struct {
-    tt_status status;        /* TT_OK, or TT_ERR_ACCURACY (values kept) */
+    tt_status status;        /* TT_OK, or TT_ERR_ACCURACY (values kept); TT_ERR_NO_SOLUTION
+                                with the reason below */
     bool straight;           /* no turning centre: turning_radius is 0 then */
     double turning_radius;   /* R_s, m (16) */
     double yaw_rate;         /* omega_s, rad/s (17), signed (+ left) */
@@ -54,6 +57,8 @@ typedef struct {
     bool predicted;          /* slip/skid/offset below come from the equilibrium */
     double offset_s0;        /* fore-aft offset of the turning centre, m */
     double residual;         /* relative residual of the equilibrium */
+    char reason[TT_RESULT_REASON]; /* status TT_ERR_NO_SOLUTION (E4): why no steady turn
+                                      exists, in plain words; "" otherwise */
 } tt_result;
 
 /* Evaluate one operating point. Validates first: an invalid scenario gives

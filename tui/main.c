@@ -12,7 +12,6 @@
 #include "app.h"
 #include "batch.h"
 #include "cli.h"
-#include "equilibrium.h"
 #include "fieldcheck.h"
 #include "fieldcheck_report.h"
 #include "figure.h"
@@ -161,13 +160,7 @@ static int run_plot(const cli_options *o, const batch_job *job)
         tt_result cur;
         tt_status est = tt_evaluate(&job->base, &cur);
         if (est == TT_ERR_NO_SOLUTION) {
-            char why[400] = "";
-            tt_equilibrium eq;
-            tt_equilibrium_solve(&job->base, &eq, why, sizeof why);
-            static const char lead[] = "the vehicle cannot turn here: ";
-            const char *w = strncmp(why, lead, sizeof lead - 1) == 0 ? why + sizeof lead - 1 : why;
-            fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n",
-                    w[0] ? w : "no steady turn exists (the soil cannot give the thrust the turn needs)");
+            fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n", cur.reason);
             free(fig);
             return EX_DATAERR;
         }

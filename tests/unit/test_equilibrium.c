@@ -15,6 +15,7 @@
 #include "bekker.h"
 #include "bulldoze.h"
 #include "equilibrium.h"
+#include "model.h"
 #include "patch.h"
 #include "shear.h"
 
@@ -271,7 +272,14 @@ static void test_cannot_turn(void **state)
     char err[256] = "";
     assert_int_equal(tt_equilibrium_solve(&s, &eq, err, sizeof err), TT_ERR_NO_SOLUTION);
     printf("    %s\n", err);
-    assert_non_null(strstr(err, "the vehicle cannot turn here"));
+    assert_non_null(strstr(err, "thrust"));
+    /* the reason alone: the front end says "the vehicle cannot turn here" */
+    assert_null(strstr(err, "cannot turn here"));
+    /* and tt_evaluate carries the same words in the result, from its one solve */
+    tt_result r;
+    assert_int_equal(tt_evaluate(&s, &r), TT_ERR_NO_SOLUTION);
+    assert_int_equal(r.status, TT_ERR_NO_SOLUTION);
+    assert_string_equal(r.reason, err);
     s.turn.mode = TT_MODE_STRAIGHT;
     assert_int_equal(tt_equilibrium_solve(&s, &eq, err, sizeof err), TT_ERR_NO_SOLUTION);
     assert_non_null(strstr(err, "thrust"));
@@ -346,7 +354,7 @@ static void test_cannot_turn_near(void **state)
     s.model.running_gear_coefficient = 0.8;
     char err[256] = "";
     assert_int_equal(tt_equilibrium_solve_near(&s, &prev, &eq, err, sizeof err), TT_ERR_NO_SOLUTION);
-    assert_non_null(strstr(err, "the vehicle cannot turn here"));
+    assert_non_null(strstr(err, "thrust"));
 }
 
 int main(void)

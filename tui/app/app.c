@@ -24,7 +24,6 @@
 #include "appstate.h"
 #include "cmdline.h"
 #include "commands.h"
-#include "equilibrium.h"
 #include "keys.h"
 #include "term.h"
 #include "ui.h"
@@ -101,22 +100,10 @@ static void app_recompute_now(app_state *a)
         a->result_ok = true;
         a->result_error[0] = '\0';
     } else if (st == TT_ERR_NO_SOLUTION) {
-        /* the solver's own words say why (the model does not pass them on) */
+        /* the panel's heading already says "The vehicle cannot turn here:" */
         a->result_ok = false;
         a->no_turn = true;
-        char why[400] = "";
-        tt_equilibrium eq;
-        if (tt_equilibrium_solve(&a->cur, &eq, why, sizeof why) == TT_OK || !why[0])
-            snprintf(why, sizeof why, "no steady turn exists: the soil cannot give the thrust this "
-                     "turn needs");
-        /* the panel's heading already says "The vehicle cannot turn here:" */
-        const char *lead = "the vehicle cannot turn here";
-        const char *w = why;
-        if (strncasecmp(w, lead, strlen(lead)) == 0) {
-            w += strlen(lead);
-            while (*w == ':' || *w == ' ' || *w == ',') w++;
-        }
-        snprintf(a->result_error, sizeof a->result_error, "%s", w);
+        snprintf(a->result_error, sizeof a->result_error, "%s", a->result.reason);
     } else {
         a->result_ok = false;
         snprintf(a->result_error, sizeof a->result_error, "the model could not be evaluated: %s",

@@ -10,7 +10,6 @@
 #include <sysexits.h>
 
 #include "batch_write.h"
-#include "equilibrium.h"
 
 /* ---- --set --------------------------------------------------------------- */
 
@@ -191,15 +190,9 @@ static void eval_point(const batch_job *job, const size_t *idx, batch_point *pt)
     pt->status = tt_evaluate(&pt->scenario, &pt->result);
     if (pt->status == TT_OK || pt->status == TT_ERR_ACCURACY)
         return;
-    if (pt->status == TT_ERR_NO_SOLUTION) {
-        /* Ask the solver itself for the plain-words reason. */
-        tt_equilibrium eq;
-        char why[200] = "";
-        (void)tt_equilibrium_solve(&pt->scenario, &eq, why, sizeof why);
+    if (pt->status == TT_ERR_NO_SOLUTION) {   /* the result says why (E4) */
         pt->kind = BATCH_POINT_NO_TURN;
-        snprintf(pt->message, sizeof pt->message, "%s%s",
-                 strncmp(why, "the vehicle cannot turn", 23) == 0 ? "" : "no steady turn: ",
-                 *why ? why : "the vehicle cannot turn there");
+        snprintf(pt->message, sizeof pt->message, "the vehicle cannot turn here: %s", pt->result.reason);
         return;
     }
     pt->kind = BATCH_POINT_FAILED;
@@ -306,11 +299,7 @@ int batch_run(const batch_job *job, FILE *out, FILE *err)
         eval_point(job, idx, pt);
         if (pt->kind == BATCH_POINT_NO_TURN && job->nsweeps == 0) {
             /* one operating point and no steady turn: say it plainly */
-            static const char lead[] = "the vehicle cannot turn here: ";
-            const char *why = strncmp(pt->message, "no steady turn: ", 16) == 0 ? pt->message + 16 : pt->message;
-            if (strncmp(why, lead, sizeof lead - 1) == 0)
-                why += sizeof lead - 1;
-            fprintf(err, "trackturn: the vehicle cannot turn here: %s\n", why);
+            fprintf(err, "trackturn: %s\n", pt->message);
             rc = EX_DATAERR;
         } else {
             report_point(job, pt, err);
