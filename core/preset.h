@@ -22,6 +22,8 @@
 #define TT_PRESET_MAX_BYTES  (64 * 1024) /* larger files are refused */
 #define TT_PRESET_MAX_LINE   196         /* bytes per line, without the line end (inih's buffer) */
 #define TT_PRESET_META_MAX   160         /* bytes of name / description / source */
+#define TT_PRESET_NAME_MAX   256         /* bytes of a preset's name (its file name without
+                                            .ini) with the NUL: a file name has at most 255 */
 #define TT_PRESET_MAX_KEYS   64          /* >= rows of the key table */
 #define TT_PRESET_MAX_ERRORS 8           /* messages kept; count goes on */
 #define TT_PRESET_MESSAGE    400

@@ -289,6 +289,6 @@ int main(int argc, char **argv)
     /* The calculator needs a terminal; anything else (a pipe, a file) is
      * batch mode, so `trackturn > out.txt` does what it says. */
     if (!o.batch && isatty(STDOUT_FILENO))
-        return tui_app_run(o.preset);
+        return app_run(o.preset);
     return run_batch(&o);
 }

@@ -9,6 +9,7 @@
 #include <cmocka.h>
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -16,6 +17,7 @@
 #include "commands.h"
 #include "fieldcheck.h"
 #include "model.h"
+#include "textw.h"
 #include "uimeasure.h"
 
 static bool has(const char **w, size_t n, const char *word)
@@ -32,11 +34,11 @@ static void test_complete_set_key_appends_eq(void **state)
     size_t n = 0;
     int append = 0;
     const char *line = "set soil.coh";
-    assert_int_equal(commands_candidates(line, 4, w, 300, &n, &append), COMPL_WORDS);
+    assert_int_equal(commands_candidates(NULL, line, 4, w, 300, &n, &append), COMPLETE_WORDS);
     assert_int_equal(append, '=');
     assert_true(has(w, n, "soil.cohesion"));
     /* reset takes a key and a blank */
-    assert_int_equal(commands_candidates("reset soil.c", 6, w, 300, &n, &append), COMPL_WORDS);
+    assert_int_equal(commands_candidates(NULL, "reset soil.c", 6, w, 300, &n, &append), COMPLETE_WORDS);
     assert_int_equal(append, ' ');
 }
 
@@ -48,18 +50,18 @@ static void test_complete_set_value_with_blanks(void **state)
     int append = 0;
     /* after "KEY=" and after "KEY = ": the key's choice words */
     const char *l1 = "set turn.mode=";
-    commands_candidates(l1, (int)strlen(l1), w, 300, &n, &append);
+    commands_candidates(NULL, l1, (int)strlen(l1), w, 300, &n, &append);
     assert_true(has(w, n, "pivot"));
     assert_false(has(w, n, "soil.cohesion"));
     const char *l2 = "set turn.mode = ";
-    commands_candidates(l2, (int)strlen(l2), w, 300, &n, &append);
+    commands_candidates(NULL, l2, (int)strlen(l2), w, 300, &n, &append);
     assert_true(has(w, n, "brake"));
     const char *l3 = ":set model.kinematics =pre";
-    commands_candidates(l3, (int)strlen(l3) - 3, w, 300, &n, &append);
+    commands_candidates(NULL, l3, (int)strlen(l3) - 3, w, 300, &n, &append);
     assert_true(has(w, n, "predicted"));
     /* a numeric key has no words after '=' */
     const char *l4 = "set soil.cohesion = ";
-    commands_candidates(l4, (int)strlen(l4), w, 300, &n, &append);
+    commands_candidates(NULL, l4, (int)strlen(l4), w, 300, &n, &append);
     assert_int_equal(n, 0);
 }
 
@@ -69,23 +71,23 @@ static void test_complete_commands_and_measure(void **state)
     const char *w[300];
     size_t n = 0;
     int append = 0;
-    assert_int_equal(commands_candidates("", 0, w, 300, &n, &append), COMPL_WORDS);
+    assert_int_equal(commands_candidates(NULL, "", 0, w, 300, &n, &append), COMPLETE_WORDS);
     assert_true(has(w, n, "measure"));
     assert_true(has(w, n, "fieldcheck"));
     size_t measure = 0;
     for (size_t i = 0; i < n; i++) measure += strcmp(w[i], "measure") == 0;
     assert_int_equal(measure, 1);   /* three help rows, one command */
-    commands_candidates("measure ", 8, w, 300, &n, &append);
+    commands_candidates(NULL, "measure ", 8, w, 300, &n, &append);
     assert_true(has(w, n, "T_o="));
     assert_true(has(w, n, "clear"));
     assert_true(has(w, n, "save"));
-    assert_int_equal(append, COMPL_APPEND_SMART);
+    assert_int_equal(append, COMPLETE_APPEND_SMART);
     const char *l = "measure T_o=500 ";
-    commands_candidates(l, (int)strlen(l), w, 300, &n, &append);
+    commands_candidates(NULL, l, (int)strlen(l), w, 300, &n, &append);
     assert_true(has(w, n, "T_i="));
     assert_false(has(w, n, "clear"));
-    assert_int_equal(commands_candidates("measure save ru", 13, w, 300, &n, &append), COMPL_FILES);
-    assert_int_equal(commands_candidates("fieldcheck do", 11, w, 300, &n, &append), COMPL_FILES);
+    assert_int_equal(commands_candidates(NULL, "measure save ru", 13, w, 300, &n, &append), COMPLETE_FILES);
+    assert_int_equal(commands_candidates(NULL, "fieldcheck do", 11, w, 300, &n, &append), COMPLETE_FILES);
 }
 
 static void test_bare_number_note(void **state)
@@ -208,7 +210,7 @@ static void test_wrap_prose(void **state)
     const char *text = "run   mode   sigma_o   a table row that is longer than the width and stays whole\n"
                        "  WARNING: the data cannot determine this fit: K is not determined here\n\nend\n";
     size_t len = 0;
-    char *w = commands_wrap_prose(text, 30, &len);
+    char *w = textw_wrap_prose(text, 30, &len);
     assert_non_null(w);
     assert_int_equal(strlen(w), len);
     assert_non_null(strstr(w, "a table row that is longer than the width and stays whole\n"));

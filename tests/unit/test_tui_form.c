@@ -14,7 +14,7 @@
 #include "help.h"
 #include "keys.h"
 #include "layout.h"
-#include "plots.h"
+#include "state.h"
 #include "textw.h"
 
 static bool inside(layout_rect r, int lines, int cols)
@@ -140,51 +140,51 @@ static void test_keys_required_bindings(void **state)
 {
     (void)state;
     /* the bindings the brief and the screen tests rely on */
-    assert_int_equal(keys_lookup(KEY_UP), KEY_ACT_PREV_FIELD);
-    assert_int_equal(keys_lookup('k'), KEY_ACT_PREV_FIELD);
-    assert_int_equal(keys_lookup(KEY_BTAB), KEY_ACT_PREV_FIELD);
-    assert_int_equal(keys_lookup(KEY_DOWN), KEY_ACT_NEXT_FIELD);
-    assert_int_equal(keys_lookup('j'), KEY_ACT_NEXT_FIELD);
-    assert_int_equal(keys_lookup('\t'), KEY_ACT_NEXT_FIELD);
-    assert_int_equal(keys_lookup('+'), KEY_ACT_STEP_UP);
-    assert_int_equal(keys_lookup('-'), KEY_ACT_STEP_DOWN);
-    assert_int_equal(keys_lookup('>'), KEY_ACT_COARSE_UP);
-    assert_int_equal(keys_lookup('<'), KEY_ACT_COARSE_DOWN);
-    assert_int_equal(keys_lookup('\r'), KEY_ACT_EDIT);
-    assert_int_equal(keys_lookup('p'), KEY_ACT_PLOT_NEXT);
-    assert_int_equal(keys_lookup('P'), KEY_ACT_PLOT_PREV);
-    assert_int_equal(keys_lookup(':'), KEY_ACT_COMMAND);
-    assert_int_equal(keys_lookup(KEY_F(1)), KEY_ACT_HELP);
-    assert_int_equal(keys_lookup('?'), KEY_ACT_HELP);
-    assert_int_equal(keys_lookup(KEY_F(2)), KEY_ACT_SAVE);
-    assert_int_equal(keys_lookup(0x13), KEY_ACT_SAVE);
-    assert_int_equal(keys_lookup(KEY_F(3)), KEY_ACT_LOAD);
-    assert_int_equal(keys_lookup(KEY_F(5)), KEY_ACT_MODE);
-    assert_int_equal(keys_lookup('m'), KEY_ACT_MODE);
-    assert_int_equal(keys_lookup(KEY_F(10)), KEY_ACT_QUIT);
-    assert_int_equal(keys_lookup('q'), KEY_ACT_QUIT);
-    assert_int_equal(keys_lookup(0x03), KEY_ACT_INTERRUPT);
-    assert_int_equal(keys_lookup('Z'), KEY_ACT_NONE);
+    assert_int_equal(keys_lookup(KEY_UP), KEYS_ACT_PREV_FIELD);
+    assert_int_equal(keys_lookup('k'), KEYS_ACT_PREV_FIELD);
+    assert_int_equal(keys_lookup(KEY_BTAB), KEYS_ACT_PREV_FIELD);
+    assert_int_equal(keys_lookup(KEY_DOWN), KEYS_ACT_NEXT_FIELD);
+    assert_int_equal(keys_lookup('j'), KEYS_ACT_NEXT_FIELD);
+    assert_int_equal(keys_lookup('\t'), KEYS_ACT_NEXT_FIELD);
+    assert_int_equal(keys_lookup('+'), KEYS_ACT_STEP_UP);
+    assert_int_equal(keys_lookup('-'), KEYS_ACT_STEP_DOWN);
+    assert_int_equal(keys_lookup('>'), KEYS_ACT_COARSE_UP);
+    assert_int_equal(keys_lookup('<'), KEYS_ACT_COARSE_DOWN);
+    assert_int_equal(keys_lookup('\r'), KEYS_ACT_EDIT);
+    assert_int_equal(keys_lookup('p'), KEYS_ACT_PLOT_NEXT);
+    assert_int_equal(keys_lookup('P'), KEYS_ACT_PLOT_PREV);
+    assert_int_equal(keys_lookup(':'), KEYS_ACT_COMMAND);
+    assert_int_equal(keys_lookup(KEY_F(1)), KEYS_ACT_HELP);
+    assert_int_equal(keys_lookup('?'), KEYS_ACT_HELP);
+    assert_int_equal(keys_lookup(KEY_F(2)), KEYS_ACT_SAVE);
+    assert_int_equal(keys_lookup(0x13), KEYS_ACT_SAVE);
+    assert_int_equal(keys_lookup(KEY_F(3)), KEYS_ACT_LOAD);
+    assert_int_equal(keys_lookup(KEY_F(5)), KEYS_ACT_MODE);
+    assert_int_equal(keys_lookup('m'), KEYS_ACT_MODE);
+    assert_int_equal(keys_lookup(KEY_F(10)), KEYS_ACT_QUIT);
+    assert_int_equal(keys_lookup('q'), KEYS_ACT_QUIT);
+    assert_int_equal(keys_lookup(0x03), KEYS_ACT_INTERRUPT);
+    assert_int_equal(keys_lookup('Z'), KEYS_ACT_NONE);
 }
 
 static void test_keys_table_consistent(void **state)
 {
     (void)state;
     size_t n = 0;
-    const key_binding *t = keys_table(&n);
+    const keys_binding *t = keys_table(&n);
     assert_true(n > 0);
     for (size_t i = 0; i < n; i++) {
         for (size_t j = i + 1; j < n; j++) assert_int_not_equal(t[i].key, t[j].key);
-        assert_true(t[i].action > KEY_ACT_NONE && t[i].action < KEY_ACT_COUNT);
+        assert_true(t[i].action > KEYS_ACT_NONE && t[i].action < KEYS_ACT_COUNT);
     }
-    for (int a = 1; a < KEY_ACT_COUNT; a++) {
+    for (int a = 1; a < KEYS_ACT_COUNT; a++) {
         char names[128];
-        keys_names_for((key_action)a, names, sizeof names);
+        keys_names_for((keys_action)a, names, sizeof names);
         assert_true(names[0] != '\0');
-        assert_true(keys_action_help((key_action)a)[0] != '\0');
+        assert_true(keys_action_help((keys_action)a)[0] != '\0');
     }
     char names[128];
-    keys_names_for(KEY_ACT_EDIT, names, sizeof names);
+    keys_names_for(KEYS_ACT_EDIT, names, sizeof names);
     assert_string_equal(names, "Enter, e");   /* CR, LF and KEY_ENTER named once */
 }
 
@@ -209,23 +209,31 @@ static void test_textw(void **state)
 static void test_plot_view_names(void **state)
 {
     (void)state;
-    plot_view v;
-    assert_true(plot_view_parse("top", &v));
-    assert_int_equal(v, PLOT_VIEW_TOPVIEW);
-    assert_true(plot_view_parse("topview", &v));
-    assert_int_equal(v, PLOT_VIEW_TOPVIEW);
-    assert_string_equal(plot_view_name(PLOT_VIEW_TORQUE), "torque");
-    assert_false(plot_view_parse("field", &v));
+    app_view v;
+    assert_true(state_view_parse("top", &v));
+    assert_int_equal(v, APP_VIEW_TOPVIEW);
+    assert_true(state_view_parse("topview", &v));
+    assert_int_equal(v, APP_VIEW_TOPVIEW);
+    assert_string_equal(state_view_name(APP_VIEW_TORQUE), "torque");
+    assert_false(state_view_parse("field", &v));
 }
 
 static void test_help_lists_every_key(void **state)
 {
     (void)state;
     static help_text h;
-    help_build(&h);
+    size_t nc = 0;
+    const commands_entry *cmds = commands_table(&nc);
+    help_build(&h, cmds, nc);
     assert_true(h.n > 30 && h.n < HELP_MAX_LINES);
+    /* every row of the command table it was given */
+    for (size_t c = 0; c < nc; c++) {
+        bool found = false;
+        for (size_t l = 0; l < h.n && !found; l++) found = strstr(h.line[l], cmds[c].usage) != NULL;
+        assert_true(found);
+    }
     size_t n = 0;
-    const key_binding *t = keys_table(&n);
+    const keys_binding *t = keys_table(&n);
     for (size_t i = 0; i < n; i++) {
         bool found = false;
         for (size_t l = 0; l < h.n && !found; l++) found = strstr(h.line[l], t[i].name) != NULL;

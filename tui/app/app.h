@@ -6,6 +6,6 @@
  * scenario, else a preset name or path. Returns a process exit status
  * (0, or a sysexits.h code when it cannot start, with a message on stderr
  * pointing to batch mode). */
-int tui_app_run(const char *preset);
+int app_run(const char *preset);
 
 #endif

@@ -26,6 +26,11 @@ static FILE *cl_null;                 /* readline's output goes nowhere */
  * it steps over it instead of doubling it, as editors do with an
  * auto-closed bracket. The position just after the appended '=', or -1. */
 static int cl_auto_eq = -1;
+static complete_fn cl_complete_fn;    /* the words of the current line's completion */
+static const void *cl_complete_ctx;
+#define CL_COMPLETE_MAX 256
+static const char *cl_words[CL_COMPLETE_MAX + 1];
+static size_t cl_nwords;
 
 static int cl_getc(FILE *f)
 {
@@ -75,6 +80,51 @@ static int cl_startup_prefill(void)
     return 0;
 }
 
+/* ---- completion: complete.h's words through readline ---------------------- */
+
+static char *cl_generator(const char *text, int state)
+{
+    static size_t idx, len;
+    if (state == 0) { idx = 0; len = strlen(text); }
+    while (idx < cl_nwords) {
+        const char *w = cl_words[idx++];
+        if (strncmp(w, text, len) == 0) return strdup(w);
+    }
+    return NULL;
+}
+
+/* rl_attempted_completion_function: the words, else (COMPLETE_FILES, or
+ * no word matches with COMPLETE_WORDS_OR_FILES) readline's own file names. */
+static char **cl_complete(const char *text, int start, int end)
+{
+    (void)end;
+    size_t n = 0;
+    int append = ' ';
+    complete_kind k = cl_complete_fn(cl_complete_ctx, rl_line_buffer, start, cl_words, CL_COMPLETE_MAX,
+                                     &n, &append);
+    cl_words[n] = NULL;
+    cl_nwords = n;
+    if (k != COMPLETE_FILES) {
+        if (append == COMPLETE_APPEND_SMART) {
+            size_t len = strlen(text), hits = 0;
+            const char *last = NULL;
+            for (size_t i = 0; i < n; i++)
+                if (strncmp(cl_words[i], text, len) == 0) { hits++; last = cl_words[i]; }
+            append = hits == 1 && last[strlen(last) - 1] != '=' ? ' ' : '\0';
+        }
+        rl_completion_append_character = append;
+        rl_attempted_completion_over = 1;     /* no file-name fallback */
+        char **m = rl_completion_matches(text, cl_generator);
+        if (m || k == COMPLETE_WORDS) return m;
+    }
+    /* readline's own file-name completer */
+    rl_attempted_completion_over = 0;
+    rl_completion_append_character = ' ';
+    return NULL;
+}
+
+/* ---- the line ------------------------------------------------------------------ */
+
 void cmdline_init(const char *history_path)
 {
     rl_readline_name = "trackturn";
@@ -111,7 +161,7 @@ void cmdline_shutdown(void)
 }
 
 void cmdline_begin(const char *prompt, const char *prefill, bool history,
-                   cmdline_complete_fn complete)
+                   complete_fn complete, const void *ctx)
 {
     if (cl_active) rl_callback_handler_remove();
     snprintf(cl_prompt, sizeof cl_prompt, "%s", prompt);
@@ -121,7 +171,9 @@ void cmdline_begin(const char *prompt, const char *prefill, bool history,
     cl_auto_eq = -1;
     free(cl_line);
     cl_line = NULL;
-    rl_attempted_completion_function = complete;
+    cl_complete_fn = complete;
+    cl_complete_ctx = ctx;
+    rl_attempted_completion_function = complete ? cl_complete : NULL;
     /* no file-name fallback when a custom completer finds nothing */
     rl_completion_entry_function = NULL;
     cl_prefill_text = prefill;
@@ -132,8 +184,6 @@ void cmdline_begin(const char *prompt, const char *prefill, bool history,
     if (cl_prefill_text) cl_startup_prefill();   /* some readline versions skip the hook here */
     cl_active = true;
 }
-
-bool cmdline_active(void) { return cl_active; }
 
 const char *cmdline_result(void) { return cl_line ? cl_line : ""; }
 

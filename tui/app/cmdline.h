@@ -11,9 +11,7 @@
 
 #include <stdbool.h>
 #include <curses.h>
-
-/* Completion: like rl_attempted_completion_function. NULL = file names. */
-typedef char **(*cmdline_complete_fn)(const char *text, int start, int end);
+#include "complete.h"
 
 typedef enum { CMDLINE_EDITING, CMDLINE_ACCEPTED, CMDLINE_CANCELLED } cmdline_state;
 
@@ -23,10 +21,10 @@ void cmdline_init(const char *history_path);
 void cmdline_shutdown(void);
 
 /* Start editing: prompt, pre-filled text (may be NULL), whether accepted
- * lines go to the history, the completer. */
+ * lines go to the history, the completion words (complete.h) with their
+ * context; complete NULL: file names. */
 void cmdline_begin(const char *prompt, const char *prefill, bool history,
-                   cmdline_complete_fn complete);
-bool cmdline_active(void);
+                   complete_fn complete, const void *ctx);
 /* Feed one key from getch. Returns the state after it; when ACCEPTED the
  * line is in cmdline_result() until the next cmdline_begin. */
 cmdline_state cmdline_feed(WINDOW *input, int key);

@@ -1,12 +1,12 @@
-/* commands.c — ':' commands and their completion. */
+/* commands.c — ':' commands and their completion words (commands.h). */
 #include "commands.h"
 
 #include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <readline/readline.h>
 
+#include "actions.h"
 #include "fieldcheck.h"
 #include "fieldcheck_report.h"
 #include "figure.h"
@@ -14,45 +14,38 @@
 #include "textw.h"
 #include "uimeasure.h"
 
-typedef void (*commands_fn)(app_state *a, char *args);
-
-static void cmd_set(app_state *a, char *args);
-static void cmd_load(app_state *a, char *args);
-static void cmd_save(app_state *a, char *args);
-static void cmd_saveas(app_state *a, char *args);
-static void cmd_mode(app_state *a, char *args);
-static void cmd_plot(app_state *a, char *args);
-static void cmd_export(app_state *a, char *args);
-static void cmd_reset(app_state *a, char *args);
-static void cmd_help(app_state *a, char *args);
-static void cmd_quit(app_state *a, char *args);
-static void cmd_quit_force(app_state *a, char *args);
-static void cmd_measure(app_state *a, char *args);
-static void cmd_fieldcheck(app_state *a, char *args);
+static app_reaction cmd_set(app_state *a, char *args);
+static app_reaction cmd_load(app_state *a, char *args);
+static app_reaction cmd_save(app_state *a, char *args);
+static app_reaction cmd_saveas(app_state *a, char *args);
+static app_reaction cmd_mode(app_state *a, char *args);
+static app_reaction cmd_plot(app_state *a, char *args);
+static app_reaction cmd_export(app_state *a, char *args);
+static app_reaction cmd_reset(app_state *a, char *args);
+static app_reaction cmd_help(app_state *a, char *args);
+static app_reaction cmd_quit(app_state *a, char *args);
+static app_reaction cmd_quit_force(app_state *a, char *args);
+static app_reaction cmd_measure(app_state *a, char *args);
+static app_reaction cmd_fieldcheck(app_state *a, char *args);
 
 static const commands_entry commands_list[] = {
-    { "set",    "set KEY=VALUE",   "e.g. :set soil.cohesion=12kPa (no unit: SI, not the shown unit)" },
-    { "load",   "load [NAME|PATH]", "load a preset, yours first (no name: the list)" },
-    { "save",   "save",            "save to the preset file (asks for a name if none)" },
-    { "saveas", "saveas NAME|PATH", "save as a new preset (your folder, or PATH)" },
-    { "mode",   "mode [MODE]",     "brake, pivot, general, straight (none: next)" },
-    { "plot",   "plot [KIND]",     "slip, sinkage, torque, top (none: next)" },
-    { "export", "export FILE",     "write the plot as FILE.svg (.png needs gnuplot)" },
-    { "reset",  "reset [KEY]",     "back to the preset's values (all, or one key)" },
-    { "measure", "measure T_o=T T_i=T", "[E6] add a measured run at the current point (no unit: N·m)" },
-    { "measure", "measure list|clear", "[E6] show / forget the runs entered" },
-    { "measure", "measure save FILE", "[E6] write the entered runs as field-check CSV" },
-    { "fieldcheck", "fieldcheck [FILE]", "[E6] predicted vs measured, MAPE, calibration (no FILE: entered runs)" },
-    { "help",   "help",            "this help" },
-    { "quit",   "quit",            "quit (asks when there are unsaved changes)" },
-    { "quit!",  "quit!",           "quit without saving" },
-};
-static const commands_fn commands_fns[] = {
-    cmd_set, cmd_load, cmd_save, cmd_saveas, cmd_mode, cmd_plot, cmd_export, cmd_reset,
-    cmd_measure, cmd_measure, cmd_measure, cmd_fieldcheck, cmd_help, cmd_quit, cmd_quit_force,
+    { "set",    "set KEY=VALUE",   "e.g. :set soil.cohesion=12kPa (no unit: SI, not the shown unit)", cmd_set },
+    { "load",   "load [NAME|PATH]", "load a preset, yours first (no name: the list)", cmd_load },
+    { "save",   "save",            "save to the preset file (asks for a name if none)", cmd_save },
+    { "saveas", "saveas NAME|PATH", "save as a new preset (your folder, or PATH)", cmd_saveas },
+    { "mode",   "mode [MODE]",     "brake, pivot, general, straight (none: next)", cmd_mode },
+    { "plot",   "plot [KIND]",     "slip, sinkage, torque, top (none: next)", cmd_plot },
+    { "export", "export FILE",     "write the plot as FILE.svg (.png needs gnuplot)", cmd_export },
+    { "reset",  "reset [KEY]",     "back to the preset's values (all, or one key)", cmd_reset },
+    { "measure", "measure T_o=T T_i=T", "[E6] add a measured run at the current point (no unit: N·m)", cmd_measure },
+    { "measure", "measure list|clear", "[E6] show / forget the runs entered", cmd_measure },
+    { "measure", "measure save FILE", "[E6] write the entered runs as field-check CSV", cmd_measure },
+    { "fieldcheck", "fieldcheck [FILE]", "[E6] predicted vs measured, MAPE, calibration (no FILE: entered runs)", cmd_fieldcheck },
+    { "help",   "help",            "this help", cmd_help },
+    { "quit",   "quit",            "quit (asks when there are unsaved changes)", cmd_quit },
+    { "quit!",  "quit!",           "quit without saving", cmd_quit_force },
 };
 #define COMMANDS_N (sizeof commands_list / sizeof commands_list[0])
-_Static_assert(sizeof commands_fns / sizeof commands_fns[0] == COMMANDS_N, "one function per table row");
 
 const commands_entry *commands_table(size_t *count)
 {
@@ -68,13 +61,13 @@ static char *trim(char *s)
     return s;
 }
 
-void commands_execute(app_state *a, const char *line)
+app_reaction commands_execute(app_state *a, const char *line)
 {
     char buf[1024];
     snprintf(buf, sizeof buf, "%s", line);
     char *s = trim(buf);
     if (s[0] == ':') s = trim(s + 1);
-    if (s[0] == '\0') return;
+    if (s[0] == '\0') return APP_REACT_NONE;
     char *args = s;
     while (*args && !isspace((unsigned char)*args)) args++;
     if (*args) *args++ = '\0';
@@ -97,37 +90,39 @@ void commands_execute(app_state *a, const char *line)
             size_t used = strlen(names);
             snprintf(names + used, sizeof names - used, "%s%s", used ? " " : "", commands_list[i].name);
         }
-        app_message(a, true, "%s command ':%s'; commands: %s (Tab completes)",
-                    nmatch ? "ambiguous" : "unknown", s, names);
-        return;
+        state_message(a, true, "%s command ':%s'; commands: %s (Tab completes)",
+                      nmatch ? "ambiguous" : "unknown", s, names);
+        return APP_REACT_NONE;
     }
-    commands_fns[match](a, args);
+    return commands_list[match].exec(a, args);
 }
 
-static void cmd_set(app_state *a, char *args)
+static app_reaction cmd_set(app_state *a, char *args)
 {
     char *eq = strchr(args, '=');
     if (eq == NULL) {
-        app_message(a, true, ":set needs KEY=VALUE, e.g. :set soil.cohesion=12kPa");
-        return;
+        state_message(a, true, ":set needs KEY=VALUE, e.g. :set soil.cohesion=12kPa");
+        return APP_REACT_NONE;
     }
     *eq = '\0';
     char *key = trim(args), *value = trim(eq + 1);
     const tt_param *p = tt_param_find(key);
     if (p == NULL) {
-        app_message(a, true, ":set: unknown parameter '%s' (Tab completes the keys)", key);
-        return;
+        state_message(a, true, ":set: unknown parameter '%s' (Tab completes the keys)", key);
+        return APP_REACT_NONE;
     }
-    if (app_assign(a, p, value)) {
+    app_reaction r = actions_assign(a, p, value);
+    if (r & APP_REACT_RECOMPUTE) {
         char shown[96];
         tt_param_format(p, &a->cur, shown, sizeof shown);
         fields_select(&a->form, p);
         char note[256];
         if (commands_bare_number_note(p, value, note, sizeof note))
-            app_message(a, false, "%s = %s", p->key, note);
+            state_message(a, false, "%s = %s", p->key, note);
         else
-            app_message(a, false, "%s = %s", p->key, shown);
+            state_message(a, false, "%s = %s", p->key, shown);
     }
+    return r;
 }
 
 /* Long names of the display units, for the bare-number note. */
@@ -177,98 +172,98 @@ bool commands_bare_number_note(const tt_param *p, const char *value, char *buf, 
     return true;
 }
 
-static void cmd_load(app_state *a, char *args)
+static app_reaction cmd_load(app_state *a, char *args)
 {
-    if (args[0] == '\0') { app_open_load_list(a); return; }
-    app_request_load(a, args);
+    if (args[0] == '\0') return actions_open_load_list(a);
+    return actions_request_load(a, args);
 }
 
-static void cmd_save(app_state *a, char *args)
+static app_reaction cmd_save(app_state *a, char *args)
 {
-    if (args[0] != '\0') { app_save_as(a, args); return; }
-    app_save(a);
+    if (args[0] != '\0') return actions_save_as(a, args);
+    return actions_save(a);
 }
 
-static void cmd_saveas(app_state *a, char *args)
+static app_reaction cmd_saveas(app_state *a, char *args)
 {
     if (args[0] == '\0') {
-        app_message(a, true, ":saveas needs a preset name or a path, e.g. :saveas my-field-run");
-        return;
+        state_message(a, true, ":saveas needs a preset name or a path, e.g. :saveas my-field-run");
+        return APP_REACT_NONE;
     }
-    app_save_as(a, args);
+    return actions_save_as(a, args);
 }
 
-static void cmd_mode(app_state *a, char *args)
+static app_reaction cmd_mode(app_state *a, char *args)
 {
     const tt_param *p = tt_param_find("turn.mode");
-    if (p == NULL) return;
     if (args[0] == '\0') {
         int n = 0;
         while (p->choices[n]) n++;
         int next = ((int)tt_param_get(&a->cur, p) + 1) % n;
         args = (char *)p->choices[next];
     }
-    if (app_assign(a, p, args)) app_message(a, false, "turning mode: %s", args);
+    app_reaction r = actions_assign(a, p, args);
+    if (r & APP_REACT_RECOMPUTE) state_message(a, false, "turning mode: %s", args);
+    return r;
 }
 
-static void cmd_plot(app_state *a, char *args)
+static app_reaction cmd_plot(app_state *a, char *args)
 {
-    plot_view v;
-    if (args[0] == '\0') v = (plot_view)(((int)a->view + 1) % PLOT_VIEW_COUNT);
-    else if (!plot_view_parse(args, &v)) {
-        app_message(a, true, ":plot '%s': unknown plot; allowed slip, sinkage, torque, top", args);
-        return;
+    if (args[0] == '\0') return actions_plot_step(a, 1);
+    app_view v;
+    if (!state_view_parse(args, &v)) {
+        state_message(a, true, ":plot '%s': unknown plot; allowed slip, sinkage, torque, top", args);
+        return APP_REACT_NONE;
     }
-    a->view = v;
-    app_message(a, false, "plot: %s", plot_view_name(v));
+    return actions_plot_show(a, v);
 }
 
-static void cmd_export(app_state *a, char *args)
+static app_reaction cmd_export(app_state *a, char *args)
 {
     if (args[0] == '\0') {
-        app_message(a, true, ":export needs a file name ending in .svg or .png, e.g. :export fig8.svg");
-        return;
+        state_message(a, true, ":export needs a file name ending in .svg or .png, e.g. :export fig8.svg");
+        return APP_REACT_NONE;
     }
-    if (a->view == PLOT_VIEW_TOPVIEW) {
-        app_message(a, true, ":export: the top view cannot be exported; switch to slip, sinkage "
-                    "or torque (p)");
-        return;
+    if (a->view == APP_VIEW_TOPVIEW) {
+        state_message(a, true, ":export: the top view cannot be exported; switch to slip, sinkage "
+                      "or torque (p)");
+        return APP_REACT_NONE;
     }
     if (!a->fig_ok) {
-        app_message(a, true, ":export: no plot to export (%s)", a->result_error);
-        return;
+        state_message(a, true, ":export: no plot to export (%s)", a->result_error);
+        return APP_REACT_NONE;
     }
     size_t n = strlen(args);
     bool png = n > 4 && strcmp(args + n - 4, ".png") == 0;
     char err[512] = "";
     tt_status st = png ? svg_write_png(args, &a->fig, err, sizeof err)
                        : svg_write_figure(args, &a->fig, err, sizeof err);
-    if (st != TT_OK) app_message(a, true, ":export %s: %s", args, err[0] ? err : tt_strerror(st));
-    else app_message(a, false, "exported the %s plot to %s", plot_view_name(a->view), args);
+    if (st != TT_OK) state_message(a, true, ":export %s: %s", args, err[0] ? err : tt_strerror(st));
+    else state_message(a, false, "exported the %s plot to %s", state_view_name(a->view), args);
+    return APP_REACT_NONE;
 }
 
-static void cmd_reset(app_state *a, char *args)
+static app_reaction cmd_reset(app_state *a, char *args)
 {
-    if (args[0] == '\0') {
-        a->cur = a->ref;
-        app_recompute(a);
-        app_message(a, false, "all values back to the preset '%s'", a->preset_name);
-        return;
-    }
+    if (args[0] == '\0') return actions_reset_all(a);
     const tt_param *p = tt_param_find(args);
-    if (p == NULL) { app_message(a, true, ":reset: unknown parameter '%s'", args); return; }
-    app_set_value(a, p, tt_param_get(&a->ref, p));
+    if (p == NULL) {
+        state_message(a, true, ":reset: unknown parameter '%s'", args);
+        return APP_REACT_NONE;
+    }
+    return actions_set_value(a, p, tt_param_get(&a->ref, p));
 }
 
-static void cmd_help(app_state *a, char *args)
+static app_reaction cmd_help(app_state *a, char *args)
 {
     (void)args;
     a->mode = APP_MODE_HELP;
     a->help_top = 0;
+    return APP_REACT_NONE;
 }
 
-static void cmd_quit(app_state *a, char *args) { (void)args; app_request_quit(a); }
-static void cmd_quit_force(app_state *a, char *args) { (void)args; a->quit = true; }
+static app_reaction cmd_quit(app_state *a, char *args) { (void)args; return actions_request_quit(a); }
+static app_reaction cmd_quit_force(app_state *a, char *args) { (void)args; (void)a; return APP_REACT_QUIT; }
 
 /* ---- extension E6: measured runs and the field check ------------------- */
 
@@ -286,128 +281,74 @@ static void measure_describe(const uimeasure_run *r, char *buf, size_t len)
              r->mode >= 0 && r->mode < 3 ? modes[r->mode] : "?", r->slip_outer, extra, z, to, ti);
 }
 
-static void cmd_measure(app_state *a, char *args)
+static app_reaction cmd_measure(app_state *a, char *args)
 {
     if (strcmp(args, "clear") == 0) {
         size_t n = a->measured.n;
         uimeasure_clear(&a->measured);
-        app_message(a, false, ":measure: %zu entered run%s forgotten", n, n == 1 ? "" : "s");
-        return;
+        state_message(a, false, ":measure: %zu entered run%s forgotten", n, n == 1 ? "" : "s");
+        return APP_REACT_NONE;
     }
     if (strncmp(args, "save", 4) == 0 && (args[4] == '\0' || isspace((unsigned char)args[4]))) {
         char *file = trim(args + 4);
         if (!file[0]) {
-            app_message(a, true, ":measure save needs a file name, e.g. :measure save runs.csv");
-            return;
+            state_message(a, true, ":measure save needs a file name, e.g. :measure save runs.csv");
+            return APP_REACT_NONE;
         }
         if (a->measured.n == 0) {
-            app_message(a, true, ":measure save: no runs entered yet; add one with :measure T_o=... T_i=...");
-            return;
+            state_message(a, true, ":measure save: no runs entered yet; add one with :measure T_o=... T_i=...");
+            return APP_REACT_NONE;
         }
         char err[512];
         if (uimeasure_save(&a->measured, file, err, sizeof err) != TT_OK)
-            app_message(a, true, ":measure save: %s", err);
+            state_message(a, true, ":measure save: %s", err);
         else
-            app_message(a, false, "wrote %zu run%s to %s (field-check CSV; :fieldcheck %s checks them)",
+            state_message(a, false, "wrote %zu run%s to %s (field-check CSV; :fieldcheck %s checks them)",
                         a->measured.n, a->measured.n == 1 ? "" : "s", file, file);
-        return;
+        return APP_REACT_NONE;
     }
     if (strcmp(args, "list") == 0 || args[0] == '\0') {
         if (a->measured.n == 0) {
-            app_message(a, args[0] != '\0', ":measure T_o=TORQUE T_i=TORQUE adds a measured run at the "
+            state_message(a, args[0] != '\0', ":measure T_o=TORQUE T_i=TORQUE adds a measured run at the "
                         "current operating point (E6); none entered yet");
-            return;
+            return APP_REACT_NONE;
         }
         size_t len = 0;
         char *csv = uimeasure_csv(&a->measured, &len);
-        if (!csv) { app_message(a, true, ":measure: out of memory"); return; }
+        if (!csv) { state_message(a, true, ":measure: out of memory"); return APP_REACT_NONE; }
         char title[160];
         snprintf(title, sizeof title, "Measured runs entered (extension E6): %zu — as :measure save "
                  "writes them", a->measured.n);
-        app_show_report(a, title, csv, len);
-        return;
+        state_show_report(a, title, csv, len);
+        return APP_REACT_NONE;
     }
     uimeasure_run r;
     char err[512];
-    app_result_now(a);
+    state_evaluate(a);
     if (!a->result_ok) {
-        app_message(a, true, ":measure: the current scenario has no results (%s)", a->result_error);
-        return;
+        state_message(a, true, ":measure: the current scenario has no results (%s)", a->result_error);
+        return APP_REACT_NONE;
     }
     if (uimeasure_parse_torques(args, &r, err, sizeof err) != TT_OK) {
-        app_message(a, true, ":measure: %s", err);
-        return;
+        state_message(a, true, ":measure: %s", err);
+        return APP_REACT_NONE;
     }
     if (uimeasure_point(&a->cur, &a->result, &r, err, sizeof err) != TT_OK) {
-        app_message(a, true, ":measure: %s", err);
-        return;
+        state_message(a, true, ":measure: %s", err);
+        return APP_REACT_NONE;
     }
-    if (!uimeasure_add(&a->measured, &r)) { app_message(a, true, ":measure: out of memory"); return; }
+    if (!uimeasure_add(&a->measured, &r)) { state_message(a, true, ":measure: out of memory"); return APP_REACT_NONE; }
     char d[256];
     measure_describe(&r, d, sizeof d);
-    app_message(a, false, "run %zu: %s%s%s", a->measured.n, d,
+    state_message(a, false, "run %zu: %s%s%s", a->measured.n, d,
                 r.bare_number ? " (no unit: N·m)" : "",
                 a->result.predicted ? "; slips are the predicted ones (E4)" : "");
+    return APP_REACT_NONE;
 }
 
-/* Prose lines of a report (no column gaps after the indent) wrapped at
- * `width` columns with the indent kept plus two; table rows stay whole
- * (the report view scrolls sideways for them). Returns a malloc'ed copy,
- * or NULL when out of memory. */
-char *commands_wrap_prose(const char *text, int width, size_t *len)
+static app_reaction cmd_fieldcheck(app_state *a, char *args)
 {
-    size_t cap = strlen(text) * 2 + 64, n = 0;
-    char *out = malloc(cap);
-    if (!out) return NULL;
-    const char *p = text;
-    while (*p) {
-        const char *e = strchr(p, '\n');
-        size_t ln = e ? (size_t)(e - p) : strlen(p);
-        size_t ind = 0;
-        while (ind < ln && p[ind] == ' ') ind++;
-        bool table = false;
-        for (size_t k = ind; k + 1 < ln; k++)
-            if (p[k] == ' ' && p[k + 1] == ' ') { table = true; break; }
-        const char *q = p;
-        size_t rest = ln;
-        bool first = true;
-        while (rest > 0) {
-            size_t pad = first ? 0 : ind + 2;
-            size_t room_cols = (size_t)width > pad + 20 ? (size_t)width - pad : 20;
-            size_t take = rest;
-            if (!table && textw_width_n(q, rest) > (int)room_cols) {
-                take = textw_prefix_bytes(q, (int)room_cols);
-                size_t sp = take;
-                while (sp > 0 && q[sp] != ' ') sp--;
-                if (sp > ind) take = sp;
-            }
-            if (n + pad + take + 2 >= cap) {
-                cap = (cap + pad + take + 2) * 2;
-                char *nb = realloc(out, cap);
-                if (!nb) { free(out); return NULL; }
-                out = nb;
-            }
-            memset(out + n, ' ', pad);
-            n += pad;
-            memcpy(out + n, q, take);
-            n += take;
-            out[n++] = '\n';
-            q += take;
-            rest -= take;
-            while (rest > 0 && *q == ' ') { q++; rest--; }
-            first = false;
-        }
-        if (ln == 0) out[n++] = '\n';
-        p = e ? e + 1 : p + ln;
-    }
-    out[n] = '\0';
-    if (len) *len = n;
-    return out;
-}
-
-static void cmd_fieldcheck(app_state *a, char *args)
-{
-    app_result_now(a);
+    state_evaluate(a);
     tt_fc_data d;
     char err[512];
     const char *label = args;
@@ -417,13 +358,13 @@ static void cmd_fieldcheck(app_state *a, char *args)
         st = tt_fc_load(args, &d, err, sizeof err);
     } else {
         if (a->measured.n == 0) {
-            app_message(a, true, ":fieldcheck needs a CSV file (docs/extensions.md), or runs entered "
+            state_message(a, true, ":fieldcheck needs a CSV file (docs/extensions.md), or runs entered "
                         "with :measure T_o=... T_i=...");
-            return;
+            return APP_REACT_NONE;
         }
         size_t len = 0;
         char *csv = uimeasure_csv(&a->measured, &len);
-        if (!csv) { app_message(a, true, ":fieldcheck: out of memory"); return; }
+        if (!csv) { state_message(a, true, ":fieldcheck: out of memory"); return APP_REACT_NONE; }
         st = tt_fc_parse(csv, len, &d, err, sizeof err);
         free(csv);
         snprintf(own, sizeof own, "%zu run%s entered with :measure", a->measured.n,
@@ -431,8 +372,8 @@ static void cmd_fieldcheck(app_state *a, char *args)
         label = own;
     }
     if (st != TT_OK) {
-        app_message(a, true, ":fieldcheck: %s", err);
-        return;
+        state_message(a, true, ":fieldcheck: %s", err);
+        return APP_REACT_NONE;
     }
     char *text = NULL, *errs = NULL;
     size_t len = 0, elen = 0;
@@ -443,8 +384,8 @@ static void cmd_fieldcheck(app_state *a, char *args)
         if (es) fclose(es);
         free(text); free(errs);
         tt_fc_free(&d);
-        app_message(a, true, ":fieldcheck: out of memory");
-        return;
+        state_message(a, true, ":fieldcheck: out of memory");
+        return APP_REACT_NONE;
     }
     tt_scenario base = a->cur;
     int rc = fieldcheck_report_data(&d, label, &base, "table", out, es);
@@ -461,36 +402,27 @@ static void cmd_fieldcheck(app_state *a, char *args)
     fclose(es);
     size_t nruns = d.nruns;
     tt_fc_free(&d);
-    char title[256];
+    char title[512];
     snprintf(title, sizeof title, "Field check (extension E6) against %s%s — %s", a->preset_name,
-             app_modified(a) ? " as edited" : "", label);
+             state_modified(a) ? " as edited" : "", label);
     size_t wlen = 0;
-    char *wrapped = text ? commands_wrap_prose(text, a->lay.cols > 63 ? a->lay.cols - 3 : 60, &wlen) : NULL;
+    char *wrapped = text ? textw_wrap_prose(text, a->lay.cols > 63 ? a->lay.cols - 3 : 60, &wlen) : NULL;
     if (wrapped) { free(text); text = wrapped; len = wlen; }
-    app_show_report(a, title, text, len);
+    state_show_report(a, title, text, len);
     a->fc_fig_ok = fig_ok;
     if (rc != 0 && errs && errs[0]) {
         char *nl = strchr(errs, '\n');
         if (nl) *nl = '\0';
-        app_message(a, true, "field check: some runs could not be computed: %s", errs);
+        state_message(a, true, "field check: some runs could not be computed: %s", errs);
     } else {
-        app_message(a, false, "field check of %zu run%s (E6)%s", nruns, nruns == 1 ? "" : "s",
+        state_message(a, false, "field check of %zu run%s (E6)%s", nruns, nruns == 1 ? "" : "s",
                     fig_ok ? "; p in the report plots predicted against measured" : "");
     }
     free(errs);
+    return APP_REACT_NONE;
 }
 
 /* ---- completion ---------------------------------------------------------- */
-
-static app_state *commands_app;
-static const tt_param *commands_edit_param;
-static const char *const *compl_words;   /* NULL-terminated candidate list */
-static size_t compl_nwords;
-#define COMPL_MAX 256
-static const char *compl_buf[COMPL_MAX + 1];
-
-void commands_set_app(app_state *a) { commands_app = a; }
-void commands_set_edit_param(const tt_param *p) { commands_edit_param = p; }
 
 static const char *const measure_words[] = { "T_o=", "T_i=", "clear", "save", "list" };
 
@@ -515,9 +447,10 @@ static bool set_value_position(const char *line, size_t after_cmd, int start, ch
     return line[i] == '=' && (int)i < start;
 }
 
-commands_completion commands_candidates(const char *line, int start, const char **out, size_t max,
-                                        size_t *count, int *append)
+complete_kind commands_candidates(const void *ctx, const char *line, int start, const char **out,
+                                  size_t max, size_t *count, int *append)
 {
+    const app_state *a = ctx;
     size_t n = 0;
     *append = ' ';
     size_t i = 0;
@@ -528,7 +461,7 @@ commands_completion commands_candidates(const char *line, int start, const char 
             if (k == 0 || strcmp(commands_list[k].name, commands_list[k - 1].name) != 0)
                 n = add_word(out, n, max, commands_list[k].name);
         *count = n;
-        return COMPL_WORDS;
+        return COMPLETE_WORDS;
     }
     char cmd[32];
     size_t c = 0;
@@ -541,25 +474,25 @@ commands_completion commands_candidates(const char *line, int start, const char 
             if (p && p->choices)
                 for (size_t k = 0; p->choices[k]; k++) n = add_word(out, n, max, p->choices[k]);
             *count = n;
-            return COMPL_WORDS;
+            return COMPLETE_WORDS;
         }
         size_t np = 0;
         const tt_param *t = tt_param_table(&np);
         for (size_t k = 0; k < np; k++) n = add_word(out, n, max, t[k].key);
         *append = strcmp(cmd, "set") == 0 ? '=' : ' ';
         *count = n;
-        return COMPL_WORDS;
+        return COMPLETE_WORDS;
     }
     if (strcmp(cmd, "mode") == 0) {
         const tt_param *p = tt_param_find("turn.mode");
         for (size_t k = 0; p && p->choices[k]; k++) n = add_word(out, n, max, p->choices[k]);
         *count = n;
-        return COMPL_WORDS;
+        return COMPLETE_WORDS;
     }
     if (strcmp(cmd, "plot") == 0) {
-        for (int v = 0; v < PLOT_VIEW_COUNT; v++) n = add_word(out, n, max, plot_view_name((plot_view)v));
+        for (int v = 0; v < APP_VIEW_COUNT; v++) n = add_word(out, n, max, state_view_name((app_view)v));
         *count = n;
-        return COMPL_WORDS;
+        return COMPLETE_WORDS;
     }
     if (strcmp(cmd, "measure") == 0) {
         /* first argument: a sub-command or a torque; "save FILE": files */
@@ -568,78 +501,36 @@ commands_completion commands_candidates(const char *line, int start, const char 
         size_t w0 = j;
         while (line[j] && line[j] != ' ' && line[j] != '\t') j++;
         bool first = (int)w0 >= start;
-        if (!first && j - w0 == 4 && strncmp(line + w0, "save", 4) == 0) { *count = 0; return COMPL_FILES; }
+        if (!first && j - w0 == 4 && strncmp(line + w0, "save", 4) == 0) { *count = 0; return COMPLETE_FILES; }
         bool torques = strchr(line + i, '=') != NULL;
         for (size_t k = 0; k < sizeof measure_words / sizeof measure_words[0]; k++) {
             bool is_torque = measure_words[k][0] == 'T';
             if (first || (torques && is_torque)) n = add_word(out, n, max, measure_words[k]);
         }
-        *append = COMPL_APPEND_SMART;   /* "T_o=" takes its value at once, "clear" a blank */
+        *append = COMPLETE_APPEND_SMART;   /* "T_o=" takes its value at once, "clear" a blank */
         *count = n;
-        return COMPL_WORDS;
+        return COMPLETE_WORDS;
     }
-    if (strcmp(cmd, "load") == 0 && commands_app && strchr(line + start, '/') == NULL) {
-        for (size_t k = 0; k < commands_app->npresets; k++)
-            n = add_word(out, n, max, commands_app->presets[k].name);
+    if (strcmp(cmd, "load") == 0 && a && strchr(line + start, '/') == NULL) {
+        for (size_t k = 0; k < a->npresets; k++)
+            n = add_word(out, n, max, a->presets[k].name);
         *count = n;
-        return COMPL_WORDS_OR_FILES;
+        return COMPLETE_WORDS_OR_FILES;
     }
     /* save, saveas, export, fieldcheck, load PATH: file names */
     *count = 0;
-    return COMPL_FILES;
+    return COMPLETE_FILES;
 }
 
-static char *compl_generator(const char *text, int state)
+complete_kind commands_value_candidates(const void *ctx, const char *line, int start, const char **out,
+                                        size_t max, size_t *count, int *append)
 {
-    static size_t idx, len;
-    if (state == 0) { idx = 0; len = strlen(text); }
-    while (idx < compl_nwords) {
-        const char *w = compl_words[idx++];
-        if (strncmp(w, text, len) == 0) return strdup(w);
-    }
-    return NULL;
-}
-
-static char **compl_run(const char *text, const char *const *words, size_t n, int append)
-{
-    compl_words = words;
-    compl_nwords = n;
-    rl_completion_append_character = append;
-    rl_attempted_completion_over = 1;     /* no file-name fallback */
-    return rl_completion_matches(text, compl_generator);
-}
-
-char **commands_complete(const char *text, int start, int end)
-{
-    (void)end;
+    (void)line; (void)start;
+    const tt_param *p = ctx;
     size_t n = 0;
-    int append = ' ';
-    commands_completion k = commands_candidates(rl_line_buffer, start, compl_buf, COMPL_MAX, &n, &append);
-    compl_buf[n] = NULL;
-    if (k != COMPL_FILES) {
-        if (append == COMPL_APPEND_SMART) {
-            size_t len = strlen(text), hits = 0;
-            const char *last = NULL;
-            for (size_t k2 = 0; k2 < n; k2++)
-                if (strncmp(compl_buf[k2], text, len) == 0) { hits++; last = compl_buf[k2]; }
-            append = hits == 1 && last[strlen(last) - 1] != '=' ? ' ' : '\0';
-        }
-        char **m = compl_run(text, compl_buf, n, append);
-        if (m || k == COMPL_WORDS) return m;
-    }
-    /* readline's own file-name completer */
-    rl_attempted_completion_over = 0;
-    rl_completion_append_character = ' ';
-    return NULL;
-}
-
-char **commands_complete_value(const char *text, int start, int end)
-{
-    (void)start; (void)end;
-    size_t n = 0;
-    const tt_param *p = commands_edit_param;
     if (p && p->choices)
-        for (size_t k = 0; p->choices[k] && n < COMPL_MAX; k++) compl_buf[n++] = p->choices[k];
-    compl_buf[n] = NULL;
-    return compl_run(text, compl_buf, n, '\0');
+        for (size_t k = 0; p->choices[k] && n < max; k++) out[n++] = p->choices[k];
+    *count = n;
+    *append = '\0';
+    return COMPLETE_WORDS;
 }

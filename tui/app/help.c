@@ -5,7 +5,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "commands.h"
 #include "keys.h"
 
 __attribute__((format(printf, 3, 4)))
@@ -59,25 +58,23 @@ static const char *const help_model[] = {
     "See docs/model.md for the derivation and the accuracy measured.",
 };
 
-void help_build(help_text *h)
+void help_build(help_text *h, const commands_entry *cmds, size_t ncmds)
 {
     h->n = 0;
     help_add(h, 1, "trackturn help — Esc, q or F1 closes; j/k, PgUp/PgDn scroll");
     help_add(h, 0, "%s", "");
     help_add(h, 1, "Keys");
-    for (int a = 1; a < KEY_ACT_COUNT; a++) {
+    for (int a = 1; a < KEYS_ACT_COUNT; a++) {
         char names[96];
-        keys_names_for((key_action)a, names, sizeof names);
+        keys_names_for((keys_action)a, names, sizeof names);
         if (names[0] == '\0') continue;
-        help_add(h, 0, "  %-18s %s", names, keys_action_help((key_action)a));
+        help_add(h, 0, "  %-18s %s", names, keys_action_help((keys_action)a));
     }
     help_add(h, 0, "  %-18s %s", "Esc (editing)", "cancel the edit; the old value stays");
     help_add(h, 0, "  %-18s %s", "Tab (editing)", "complete choices, keys, presets, files");
     help_add(h, 0, "%s", "");
     help_add(h, 1, "Commands (type : first)");
-    size_t nc = 0;
-    const commands_entry *cmds = commands_table(&nc);
-    for (size_t i = 0; i < nc; i++)
+    for (size_t i = 0; i < ncmds; i++)
         help_add(h, 0, "  :%-17s %s", cmds[i].usage, cmds[i].help);
     help_add(h, 0, "%s", "");
     help_add(h, 0, "Values accept units: 4.14 kPa, 13 deg, 2.5 cm, 3.4 t, 56 rpm. In a field,");

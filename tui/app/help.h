@@ -1,11 +1,12 @@
 /* help.h — the text of the help screen: every key (generated from the
- * key table in keys.c), the ':' commands (from commands.c's table) and a
- * one-page summary of the model, saying what is the paper's and what is
- * an extension. Pure text, no curses. */
+ * key table in keys.c), the ':' commands (from the command table it is
+ * given) and a one-page summary of the model, saying what is the paper's
+ * and what is an extension. Pure text, no curses. */
 #ifndef TT_HELP_H
 #define TT_HELP_H
 
 #include <stddef.h>
+#include "commands.h"
 
 #define HELP_MAX_LINES 200
 #define HELP_LINE_LEN 160
@@ -16,6 +17,7 @@ typedef struct {
     size_t n;
 } help_text;
 
-void help_build(help_text *h);
+/* Build the text; cmds: the command table (commands_table). */
+void help_build(help_text *h, const commands_entry *cmds, size_t ncmds);
 
 #endif

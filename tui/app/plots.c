@@ -4,8 +4,6 @@
  * cell. */
 #include "plots.h"
 
-#include <string.h>
-
 #include "canvas.h"
 #include "render.h"
 
@@ -33,29 +31,6 @@ short plots_init_colors(short first_pair)
         init_pair((short)(first_pair + i), col_fg[i], bg);
     pair_base = first_pair;
     return (short)(first_pair + RENDER_COL_COUNT);
-}
-
-static const char *const view_names[PLOT_VIEW_COUNT] = { "slip", "sinkage", "torque", "top" };
-
-const char *plot_view_name(plot_view view)
-{
-    if ((int)view < 0 || view >= PLOT_VIEW_COUNT)
-        return "?";
-    return view_names[view];
-}
-
-bool plot_view_parse(const char *name, plot_view *view)
-{
-    if (!name)
-        return false;
-    for (int v = 0; v < PLOT_VIEW_COUNT; v++) {
-        if (strcmp(name, view_names[v]) == 0 || (v == PLOT_VIEW_TOPVIEW && strcmp(name, "topview") == 0)) {
-            if (view)
-                *view = (plot_view)v;
-            return true;
-        }
-    }
-    return false;
 }
 
 /* Copy the canvas into the window. */

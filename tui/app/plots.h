@@ -1,6 +1,6 @@
-/* plots.h — the plot panel's views, and a figure or the top view drawn
- * into an ncurses window: rendered on a canvas (tui/fig/render.h), then
- * copied cell by cell with the colour pair of each cell. */
+/* plots.h — a figure or the top view drawn into an ncurses window:
+ * rendered on a canvas (tui/fig/render.h), then copied cell by cell with
+ * the colour pair of each cell. */
 #ifndef TT_PLOTS_H
 #define TT_PLOTS_H
 
@@ -9,15 +9,10 @@
 #include "figure.h"
 #include "model.h"
 
-typedef enum { PLOT_VIEW_SLIP, PLOT_VIEW_SINKAGE, PLOT_VIEW_TORQUE, PLOT_VIEW_TOPVIEW, PLOT_VIEW_COUNT } plot_view;
-
 typedef struct {
     bool utf8;   /* braille and box drawing allowed */
     bool color;  /* colour pairs may be used (false for NO_COLOR / monochrome) */
 } plots_style;
-
-const char *plot_view_name(plot_view view);        /* "slip", "sinkage", "torque", "top" */
-bool plot_view_parse(const char *name, plot_view *view);
 
 /* Call once after start_color() (if colour is used): sets up the colour pairs plots use,
  * starting at pair number first_pair; returns the next free pair number. */

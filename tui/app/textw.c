@@ -1,6 +1,7 @@
 /* textw.c — UTF-8 column counting and ASCII transliteration. */
 #include "textw.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 static bool is_cont(unsigned char c) { return (c & 0xC0u) == 0x80u; }
@@ -83,5 +84,60 @@ char *textw_render(const char *s, bool utf8, char *out, size_t outlen)
         p += skip;
     }
     out[o] = '\0';
+    return out;
+}
+
+/* Prose lines of a report (no column gaps after the indent) wrapped at
+ * `width` columns with the indent kept plus two; table rows stay whole
+ * (the report view scrolls sideways for them). Returns a malloc'ed copy,
+ * or NULL when out of memory. */
+char *textw_wrap_prose(const char *text, int width, size_t *len)
+{
+    size_t cap = strlen(text) * 2 + 64, n = 0;
+    char *out = malloc(cap);
+    if (!out) return NULL;
+    const char *p = text;
+    while (*p) {
+        const char *e = strchr(p, '\n');
+        size_t ln = e ? (size_t)(e - p) : strlen(p);
+        size_t ind = 0;
+        while (ind < ln && p[ind] == ' ') ind++;
+        bool table = false;
+        for (size_t k = ind; k + 1 < ln; k++)
+            if (p[k] == ' ' && p[k + 1] == ' ') { table = true; break; }
+        const char *q = p;
+        size_t rest = ln;
+        bool first = true;
+        while (rest > 0) {
+            size_t pad = first ? 0 : ind + 2;
+            size_t room_cols = (size_t)width > pad + 20 ? (size_t)width - pad : 20;
+            size_t take = rest;
+            if (!table && textw_width_n(q, rest) > (int)room_cols) {
+                take = textw_prefix_bytes(q, (int)room_cols);
+                size_t sp = take;
+                while (sp > 0 && q[sp] != ' ') sp--;
+                if (sp > ind) take = sp;
+            }
+            if (n + pad + take + 2 >= cap) {
+                cap = (cap + pad + take + 2) * 2;
+                char *nb = realloc(out, cap);
+                if (!nb) { free(out); return NULL; }
+                out = nb;
+            }
+            memset(out + n, ' ', pad);
+            n += pad;
+            memcpy(out + n, q, take);
+            n += take;
+            out[n++] = '\n';
+            q += take;
+            rest -= take;
+            while (rest > 0 && *q == ' ') { q++; rest--; }
+            first = false;
+        }
+        if (ln == 0) out[n++] = '\n';
+        p = e ? e + 1 : p + ln;
+    }
+    out[n] = '\0';
+    if (len) *len = n;
     return out;
 }

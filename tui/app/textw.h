@@ -24,4 +24,9 @@ size_t textw_prefix_bytes(const char *s, int cols);
  * true. Always NUL-terminates. Returns out. */
 char *textw_render(const char *s, bool utf8, char *out, size_t outlen);
 
+/* Wrap the prose lines of a report at width columns, the indent kept plus
+ * two (table rows, with runs of blanks inside, stay whole). malloc'ed;
+ * NULL when out of memory. */
+char *textw_wrap_prose(const char *text, int width, size_t *len);
+
 #endif

@@ -1,4 +1,7 @@
-/* ui.c — panel windows, attributes, and the paint of one frame. */
+/* ui.c — the panel windows, the paint of one frame, the title, hint,
+ * status and key bars, and reading keys: with the panels (ui_*.c) and
+ * plots.c the only code that calls curses (term.c starts and stops it,
+ * cmdline.c draws the line editor). */
 #include "ui.h"
 
 #include <string.h>
@@ -8,69 +11,10 @@
 #include "textw.h"
 #include "ui_parts.h"
 
-enum { PAIR_BAR = 1, PAIR_BARKEY, PAIR_HEADING, PAIR_MODIFIED, PAIR_ERROR, PAIR_EXT, PAIR_PLOTS };
-
-static attr_t ui_attrs[UI_ATTR_COUNT];
 static WINDOW *w_title, *w_params, *w_results, *w_plot, *w_hint, *w_status, *w_keybar, *w_full;
 /* Keys are read from a pad: wgetch on a window would refresh it first and
  * paint it over the panels. */
 static WINDOW *w_input;
-
-void ui_init(const term_caps *caps)
-{
-    if (caps->color) {
-        init_pair(PAIR_BAR, COLOR_BLACK, COLOR_CYAN);
-        init_pair(PAIR_BARKEY, COLOR_WHITE, -1);
-        init_pair(PAIR_HEADING, COLOR_CYAN, -1);
-        init_pair(PAIR_MODIFIED, COLOR_YELLOW, -1);
-        init_pair(PAIR_ERROR, COLOR_RED, -1);
-        init_pair(PAIR_EXT, COLOR_MAGENTA, -1);
-        plots_init_colors(PAIR_PLOTS);
-        ui_attrs[UI_ATTR_BAR] = COLOR_PAIR(PAIR_BAR);
-        ui_attrs[UI_ATTR_BARKEY] = COLOR_PAIR(PAIR_BARKEY) | A_BOLD;
-        ui_attrs[UI_ATTR_HEADING] = COLOR_PAIR(PAIR_HEADING) | A_BOLD;
-        ui_attrs[UI_ATTR_MODIFIED] = COLOR_PAIR(PAIR_MODIFIED) | A_BOLD;
-        ui_attrs[UI_ATTR_ERROR] = COLOR_PAIR(PAIR_ERROR) | A_BOLD;
-        ui_attrs[UI_ATTR_EXT] = COLOR_PAIR(PAIR_EXT);
-    } else {
-        /* monochrome / NO_COLOR: attributes only */
-        ui_attrs[UI_ATTR_BAR] = A_REVERSE;
-        ui_attrs[UI_ATTR_BARKEY] = A_BOLD;
-        ui_attrs[UI_ATTR_HEADING] = A_BOLD | A_UNDERLINE;
-        ui_attrs[UI_ATTR_MODIFIED] = A_BOLD;
-        ui_attrs[UI_ATTR_ERROR] = A_BOLD;
-        ui_attrs[UI_ATTR_EXT] = A_NORMAL;
-    }
-    ui_attrs[UI_ATTR_SELECTED] = A_REVERSE;
-    ui_attrs[UI_ATTR_INACTIVE] = A_DIM;
-    ui_attrs[UI_ATTR_VALUE] = A_BOLD;
-}
-
-attr_t ui_attr(ui_attr_kind k) { return ui_attrs[k]; }
-
-void ui_set(WINDOW *w, attr_t attr)
-{
-    wattr_set(w, attr & ~A_COLOR, (short)PAIR_NUMBER(attr), NULL);
-}
-
-int ui_put(WINDOW *w, int y, int x, const char *s, int maxw, bool utf8)
-{
-    if (maxw <= 0) return 0;
-    char buf[1024];
-    textw_render(s, utf8, buf, sizeof buf);
-    size_t n = textw_prefix_bytes(buf, maxw);
-    mvwaddnstr(w, y, x, buf, (int)n);
-    char cut = buf[n];
-    buf[n] = '\0';
-    int cols = textw_width(buf);
-    buf[n] = cut;
-    return cols;
-}
-
-void ui_fill_row(WINDOW *w, int y, int x, int width)
-{
-    for (int i = 0; i < width; i++) mvwaddch(w, y, x + i, ' ');
-}
 
 static void del(WINDOW **w)
 {
@@ -117,6 +61,25 @@ WINDOW *ui_input_window(void)
     }
     return w_input ? w_input : stdscr;
 }
+
+int ui_read_key(int timeout_ms)
+{
+    WINDOW *in = ui_input_window();
+    wtimeout(in, timeout_ms);
+    return wgetch(in);
+}
+
+bool ui_key_waiting(void)
+{
+    WINDOW *in = ui_input_window();
+    wtimeout(in, 0);
+    int next = wgetch(in);
+    if (next == ERR) return false;
+    ungetch(next);
+    return true;
+}
+
+void ui_redraw_all(void) { clearok(curscr, TRUE); }
 
 static void out(WINDOW *w)
 {
@@ -198,7 +161,7 @@ void ui_paint_title(WINDOW *w, const app_state *a)
     int d = dir ? (int)tt_param_get(&a->cur, dir) : 0;
     bool straight = a->cur.turn.mode == TT_MODE_STRAIGHT;
     snprintf(t, sizeof t, " trackturn %s — preset: %s%s — %s%s%s%s", TT_VERSION, a->preset_name,
-             app_modified(a) ? " [modified]" : "", mode_word(a), straight ? " running" : " turn",
+             state_modified(a) ? " [modified]" : "", mode_word(a), straight ? " running" : " turn",
              dir && a->cur.turn.mode != TT_MODE_STRAIGHT ? ", " : "",
              dir && a->cur.turn.mode != TT_MODE_STRAIGHT ? dir->choices[d] : "");
     ui_put(w, 0, 0, t, wd, a->caps.utf8);
@@ -278,7 +241,7 @@ void ui_paint_keybar(WINDOW *w, const app_state *a)
     int wd = getmaxx(w);
     werase(w);
     size_t n = 0;
-    const key_binding *t = keys_table(&n);
+    const keys_binding *t = keys_table(&n);
     int x = 0;
     for (int f = 1; f <= 12; f++) {
         for (size_t i = 0; i < n; i++) {

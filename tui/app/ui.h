@@ -5,7 +5,9 @@
 #ifndef TT_UI_H
 #define TT_UI_H
 
-#include "appstate.h"
+#include <stdbool.h>
+#include <curses.h>
+#include "state.h"
 
 /* Colour pairs and attributes (monochrome: attributes only). */
 void ui_init(const term_caps *caps);
@@ -16,5 +18,11 @@ void ui_destroy(void);
 void ui_paint(app_state *a);
 /* The window keys are read from (keypad on). */
 WINDOW *ui_input_window(void);
+/* The next key, waiting at most timeout_ms (ERR when none came). */
+int ui_read_key(int timeout_ms);
+/* Whether a key is already waiting (typed ahead); it stays waiting. */
+bool ui_key_waiting(void);
+/* Repaint every cell at the next paint (Ctrl-L). */
+void ui_redraw_all(void);
 
 #endif

@@ -3,7 +3,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "commands.h"
 #include "help.h"
+#include "plots.h"
 #include "textw.h"
 #include "ui_parts.h"
 
@@ -14,11 +16,11 @@ void ui_paint_plot(WINDOW *w, app_state *a)
     int h = getmaxy(w), wd = getmaxx(w);
     if (h < 3) return;
     plots_style st = { a->caps.utf8, a->caps.color };
-    if (!a->result_ok && a->view == PLOT_VIEW_TOPVIEW) {
+    if (!a->result_ok && a->view == APP_VIEW_TOPVIEW) {
         ui_put(w, h / 2, 1, "top view: no valid operating point", wd - 2, a->caps.utf8);
         return;
     }
-    if (a->view == PLOT_VIEW_TOPVIEW) {
+    if (a->view == APP_VIEW_TOPVIEW) {
         plots_draw_topview(w, &a->cur, &a->result, &st);
         return;
     }
@@ -34,7 +36,12 @@ void ui_paint_help(WINDOW *w, app_state *a)
 {
     static help_text text;   /* large; built once per open */
     static bool built;
-    if (!built) { help_build(&text); built = true; }
+    if (!built) {
+        size_t n = 0;
+        const commands_entry *cmds = commands_table(&n);
+        help_build(&text, cmds, n);
+        built = true;
+    }
     werase(w);
     int h = getmaxy(w), wd = getmaxx(w);
     int maxtop = (int)text.n - (h - 1);

@@ -1,10 +1,11 @@
-/* ui_parts.h — internal to the ui_*.c painters: attributes and the
- * per-panel painting functions. */
+/* ui_parts.h — internal to the ui_*.c painters: attributes and drawing
+ * primitives (ui_draw.c) and the per-panel painting functions (ui.c,
+ * ui_params.c, ui_results.c, ui_overlay.c). */
 #ifndef TT_UI_PARTS_H
 #define TT_UI_PARTS_H
 
 #include <curses.h>
-#include "appstate.h"
+#include "state.h"
 
 typedef enum {
     UI_ATTR_BAR,        /* title bar, key bar labels */

@@ -8,7 +8,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
-#include "appstate.h"
+#include "state.h"
 
 /* Folder paths; "" when unknown (no HOME). Not created. */
 void uipresets_user_dir(char *buf, size_t len);

@@ -1,0 +1,57 @@
+/* actions.h — what a key or a ':' command does to the calculator's
+ * state: set a value, step it, load, save, ask before quitting, open the
+ * line editor. Each returns what changed (state.h app_reaction) and leaves
+ * recomputing and painting to the main loop; messages go to the status
+ * line. No curses, no readline. */
+#ifndef TT_ACTIONS_H
+#define TT_ACTIONS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include "state.h"
+
+/* Set a parameter from text (units allowed). Refuses an invalid value or
+ * one that makes the scenario invalid (keeps the old one, says why);
+ * APP_REACT_RECOMPUTE when accepted. */
+app_reaction actions_assign(app_state *a, const tt_param *p, const char *text);
+/* Set a numeric value already in SI (the step keys, reset) and say so. */
+app_reaction actions_set_value(app_state *a, const tt_param *p, double value);
+/* +/- and </>: the selected number steps (clamped to a closed bound),
+ * a choice cycles. */
+app_reaction actions_step(app_state *a, int dir, bool coarse);
+/* The selected field back to the loaded preset's value. */
+app_reaction actions_reset_field(app_state *a);
+/* Every value back to the loaded preset's. */
+app_reaction actions_reset_all(app_state *a);
+/* The next (dir 1) or previous (-1) plot view, or a given one. */
+app_reaction actions_plot_step(app_state *a, int dir);
+app_reaction actions_plot_show(app_state *a, app_view view);
+
+/* Load a preset by name or path into the state, without a message or a
+ * recompute (also before the screen starts). false with err when it
+ * cannot; nothing changes then. err may hold a note on success (the keys
+ * that took the built-in default), else "". */
+bool actions_load_into(app_state *a, const char *name_or_path, char *err, size_t errlen);
+/* Load and say so; on error nothing changes. */
+app_reaction actions_load(app_state *a, const char *name_or_path);
+/* The same, but asks first when there are unsaved changes. */
+app_reaction actions_request_load(app_state *a, const char *name_or_path);
+/* The answer to that question. */
+app_reaction actions_answer_load(app_state *a, bool yes);
+/* Open the preset list. */
+app_reaction actions_open_load_list(app_state *a);
+/* Save to the current file, or ask for a name when there is none. */
+app_reaction actions_save(app_state *a);
+/* Save under a name (user preset folder) or a path. */
+app_reaction actions_save_as(app_state *a, const char *name_or_path);
+/* Quit, asking first when there are unsaved changes. */
+app_reaction actions_request_quit(app_state *a);
+
+/* Start editing the selected field (APP_REACT_LINE). */
+app_reaction actions_begin_edit(app_state *a);
+/* The edited text was accepted: assign it (a bare number is in the unit shown). */
+app_reaction actions_finish_edit(app_state *a, const char *line);
+/* The ':' command line (APP_REACT_LINE). */
+app_reaction actions_begin_command(app_state *a);
+
+#endif

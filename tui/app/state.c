@@ -1,0 +1,179 @@
+/* state.c — the calculator's state and what follows from it: the results
+ * of the scenario and the figure of the plot view (state.h).
+ *
+ * The figure is recomputed only when the scenario (generation), the view
+ * or the plot size changed, so a keystroke that only moves the selection
+ * costs a repaint, not a sweep. */
+#include "state.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define STATE_COARSE_POINTS 25
+
+void state_init(app_state *a)
+{
+    memset(a, 0, sizeof *a);
+    tt_scenario_default(&a->cur);
+    a->ref = a->cur;
+    snprintf(a->preset_name, sizeof a->preset_name, "default");
+    snprintf(a->meta.name, sizeof a->meta.name, "default");
+    a->fig_view = -1;
+    a->view = APP_VIEW_SLIP;
+    fields_init(&a->form);
+    a->eval_pending = true;
+}
+
+void state_free(app_state *a)
+{
+    uimeasure_clear(&a->measured);
+    free(a->report);
+    a->report = NULL;
+}
+
+void state_message(app_state *a, bool error, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(a->status, sizeof a->status, fmt, ap);
+    va_end(ap);
+    a->status_error = error;
+}
+
+bool state_modified(const app_state *a) { return !tt_preset_same_scenario(&a->cur, &a->ref); }
+
+void state_set_scenario(app_state *a, const tt_scenario *s)
+{
+    a->cur = *s;
+    a->generation++;
+    a->eval_pending = true;
+}
+
+static double elapsed_ms(const struct timespec *t0)
+{
+    struct timespec t1;
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    return (double)(t1.tv_sec - t0->tv_sec) * 1e3 + (double)(t1.tv_nsec - t0->tv_nsec) / 1e6;
+}
+
+static void evaluate(app_state *a)
+{
+    a->no_turn = false;
+    tt_issue issues[4];
+    size_t n = tt_scenario_validate(&a->cur, issues, 4);
+    if (n > 0) {
+        a->result_ok = false;
+        snprintf(a->result_error, sizeof a->result_error, "%s%s", issues[0].message,
+                 n > 1 ? " (and more: fix this first)" : "");
+        return;
+    }
+    a->paper_ok = false;
+    if (a->cur.model.kinematics == TT_KIN_PREDICTED) {
+        /* beside the prediction (E4): the paper's model at the slips the
+         * form gives (about 20 µs, against 1-5 ms for the equilibrium) */
+        tt_scenario imposed = a->cur;
+        imposed.model.kinematics = TT_KIN_IMPOSED;
+        tt_status ps = tt_evaluate(&imposed, &a->paper);
+        a->paper_ok = ps == TT_OK || ps == TT_ERR_ACCURACY;
+    }
+    /* the last result starts the equilibrium (E4): one branch as the user edits */
+    tt_status st = tt_evaluate_near(&a->cur, a->result_ok ? &a->result : NULL, &a->result);
+    if (st == TT_OK || st == TT_ERR_ACCURACY) {
+        a->result_ok = true;
+        a->result_error[0] = '\0';
+    } else if (st == TT_ERR_NO_SOLUTION) {
+        /* the panel's heading already says "The vehicle cannot turn here:" */
+        a->result_ok = false;
+        a->no_turn = true;
+        snprintf(a->result_error, sizeof a->result_error, "%s", a->result.reason);
+    } else {
+        a->result_ok = false;
+        snprintf(a->result_error, sizeof a->result_error, "the model could not be evaluated: %s",
+                 tt_strerror(st));
+    }
+}
+
+void state_evaluate(app_state *a)
+{
+    if (!a->eval_pending) return;
+    struct timespec t0;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    a->eval_pending = false;
+    evaluate(a);
+    a->eval_ms += elapsed_ms(&t0);
+}
+
+/* Points for the plot's width: one per column is as fine as the eye can
+ * follow a braille curve. */
+static size_t full_points(const app_state *a)
+{
+    size_t np = (size_t)(a->lay.plot.w > 0 ? a->lay.plot.w : 40);
+    if (np > FIGURE_MAX_POINTS) np = FIGURE_MAX_POINTS;
+    if (np < STATE_COARSE_POINTS) np = STATE_COARSE_POINTS;
+    return np;
+}
+
+void state_update_figure(app_state *a, bool coarse)
+{
+    state_evaluate(a);
+    if (a->view == APP_VIEW_TOPVIEW || a->lay.too_small) return;
+    size_t full = full_points(a);
+    bool same = a->fig_generation == a->generation && a->fig_view == (int)a->view;
+    if (same && a->fig_points == full) return;
+    if (same && coarse) return;          /* already have at least the coarse one */
+    size_t np = coarse ? STATE_COARSE_POINTS : full;
+    figure_kind k = a->view == APP_VIEW_SLIP ? FIGURE_SLIP
+                  : a->view == APP_VIEW_SINKAGE ? FIGURE_SINKAGE : FIGURE_TORQUE;
+    /* with the result in hand: in predicted mode (E4) this skips the
+     * equilibrium solve, so a figure costs what it costs in imposed mode */
+    struct timespec t0;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    a->fig_ok = a->result_ok && figure_build_with(k, &a->cur, &a->result, np, &a->fig) == TT_OK;
+    a->fig_ms += elapsed_ms(&t0);
+    a->fig_generation = a->generation;
+    a->fig_view = (int)a->view;
+    a->fig_points = np;
+}
+
+bool state_figure_needs_refine(const app_state *a)
+{
+    return a->view != APP_VIEW_TOPVIEW && !a->lay.too_small && a->fig_view == (int)a->view &&
+           a->fig_generation == a->generation && a->fig_points != full_points(a);
+}
+
+void state_show_report(app_state *a, const char *title, char *text, size_t len)
+{
+    free(a->report);
+    a->report = text;
+    a->report_len = len;
+    snprintf(a->report_title, sizeof a->report_title, "%s", title);
+    a->report_top = a->report_left = 0;
+    a->report_plot = false;
+    a->mode = APP_MODE_REPORT;
+}
+
+static const char *const view_names[APP_VIEW_COUNT] = { "slip", "sinkage", "torque", "top" };
+
+const char *state_view_name(app_view view)
+{
+    if ((int)view < 0 || view >= APP_VIEW_COUNT)
+        return "?";
+    return view_names[view];
+}
+
+bool state_view_parse(const char *name, app_view *view)
+{
+    if (!name)
+        return false;
+    for (int v = 0; v < APP_VIEW_COUNT; v++) {
+        if (strcmp(name, view_names[v]) == 0 || (v == APP_VIEW_TOPVIEW && strcmp(name, "topview") == 0)) {
+            if (view)
+                *view = (app_view)v;
+            return true;
+        }
+    }
+    return false;
+}

@@ -1,0 +1,159 @@
+/* state.h — the state of the interactive calculator and what it shows:
+ * the scenario being edited, its results and figure, the mode of the
+ * screen. Changed by the actions (actions.c) and the ':' commands
+ * (commands.c), read by the painters (ui*.c), owned by the main loop
+ * (app.c). No curses, no readline.
+ *
+ * An action returns an app_reaction mask saying what it changed, and the
+ * main loop decides what to recompute and repaint, as htop's actions
+ * return an Htop_Reaction: actions never call the loop or the painters. */
+#ifndef TT_STATE_H
+#define TT_STATE_H
+
+#include <limits.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include "fields.h"
+#include "figure.h"
+#include "layout.h"
+#include "model.h"
+#include "preset.h"
+#include "scenario.h"
+#include "term.h"
+#include "uimeasure.h"
+
+typedef enum {
+    APP_MODE_NORMAL,    /* moving between fields */
+    APP_MODE_EDIT,      /* readline line editing the selected field */
+    APP_MODE_COMMAND,   /* ':' command line */
+    APP_MODE_SAVEAS,    /* readline line asking for a preset name */
+    APP_MODE_HELP,      /* full-screen help */
+    APP_MODE_LOAD,      /* preset list */
+    APP_MODE_QUIT_ASK,  /* "Unsaved changes. Save before quitting? (y/n/c)" */
+    APP_MODE_LOAD_ASK,  /* "Unsaved changes will be lost. Load NAME anyway? (y/n)" */
+    APP_MODE_REPORT     /* full-screen text report (field check, E6), scrollable */
+} app_mode;
+
+/* What the plot panel shows. */
+typedef enum { APP_VIEW_SLIP, APP_VIEW_SINKAGE, APP_VIEW_TORQUE, APP_VIEW_TOPVIEW, APP_VIEW_COUNT } app_view;
+
+/* What an action changed (a mask; 0: only the state the screen shows, so
+ * a repaint does). */
+typedef enum {
+    APP_REACT_NONE = 0,
+    APP_REACT_RECOMPUTE = 1 << 0,   /* the scenario changed: results and figure are stale */
+    APP_REACT_LINE = 1 << 1,        /* start the line editor that a->line describes */
+    APP_REACT_REDRAW_ALL = 1 << 2,  /* repaint every cell of the terminal (Ctrl-L) */
+    APP_REACT_QUIT = 1 << 3         /* leave the main loop */
+} app_reaction;
+
+/* The line editor an action asks for (APP_REACT_LINE). */
+typedef enum {
+    APP_COMPLETE_FILES,     /* file names (readline's own) */
+    APP_COMPLETE_COMMAND,   /* ':' commands and their arguments */
+    APP_COMPLETE_VALUE      /* the choice words of the field being edited */
+} app_completion;
+
+typedef struct {
+    char prompt[160];
+    char prefill[TT_PRESET_NAME_MAX]; /* a value, or a preset name to save as */
+    bool history;           /* accepted lines go to the history */
+    app_completion complete;
+} app_line;
+
+#define APP_MAX_PRESETS 128
+
+typedef struct {
+    char name[TT_PRESET_NAME_MAX];
+    char path[PATH_MAX];
+    bool shipped;       /* from the installed/shipped directory */
+} app_preset_entry;
+
+typedef struct {
+    tt_scenario cur;            /* what the user sees and edits */
+    tt_scenario ref;            /* the loaded (or last saved) preset: '*' marks differences */
+    char preset_name[TT_PRESET_NAME_MAX]; /* "default" for the built-in scenario */
+    char preset_path[PATH_MAX]; /* "" when not from/to a file */
+    bool preset_shipped;        /* a shipped file: saving asks for a name */
+    tt_preset_meta meta;        /* name, description, source written on save */
+
+    tt_result result;           /* of cur, valid when result_ok */
+    bool result_ok;
+    bool eval_pending;          /* cur changed, result not yet recomputed (state_evaluate) */
+    char result_error[512];     /* why there are no numbers (validation, no solution) */
+    unsigned generation;        /* bumped on every accepted change of cur */
+    double eval_ms, fig_ms;     /* time spent in the model and the figure (TRACKTURN_TIMING) */
+
+    app_view view;
+    figure fig;                 /* cached: rebuilt only when generation or view changes */
+    unsigned fig_generation;
+    int fig_view;               /* -1 = none */
+    size_t fig_points;
+    bool fig_ok;
+
+    fields_form form;
+    layout lay;
+    term_caps caps;
+    app_mode mode;
+    const tt_param *editing;    /* field of APP_MODE_EDIT */
+    app_line line;              /* the line editor asked for (APP_REACT_LINE) */
+
+    char status[512];           /* last message */
+    bool status_error;
+
+    /* help screen */
+    int help_top;
+    /* preset list */
+    app_preset_entry presets[APP_MAX_PRESETS];
+    size_t npresets, preset_sel, preset_top;
+
+    /* extension E4: why no steady turn exists (tt_result.reason) */
+    bool no_turn;               /* TT_ERR_NO_SOLUTION: "The vehicle cannot turn here" */
+    tt_result paper;            /* predicted mode: the paper's model at the form's slips */
+    bool paper_ok;
+
+    /* extension E6: runs entered with :measure, and the last report */
+    uimeasure_list measured;
+    char *report;               /* malloc'ed text, lines separated by '\n' */
+    size_t report_len;
+    char report_title[160];
+    int report_top, report_left;
+    figure fc_fig;              /* predicted against measured with the 1:1 line (E6) */
+    bool fc_fig_ok, report_plot; /* report_plot: the report shows fc_fig ('p' toggles) */
+
+    char pending_load[PATH_MAX]; /* preset waiting for APP_MODE_LOAD_ASK's answer */
+    bool quit_after_save;       /* a save started from the quit question */
+} app_state;
+
+/* The built-in default scenario, nothing computed yet. */
+void state_init(app_state *a);
+/* Free what the state owns (entered runs, the report). */
+void state_free(app_state *a);
+
+/* A message in the status line (error = shown as an error). */
+void state_message(app_state *a, bool error, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+/* Whether cur differs from the loaded preset (unsaved changes). */
+bool state_modified(const app_state *a);
+
+/* Make s the scenario: the results are stale until state_evaluate. */
+void state_set_scenario(app_state *a, const tt_scenario *s);
+/* Bring the results up to date now if they are stale; anything reading
+ * a->result after a change calls this first. */
+void state_evaluate(app_state *a);
+
+/* Rebuild the cached figure of the plot view if the scenario, the view
+ * or the plot's size changed. coarse: a quick 25-point figure, so the
+ * repaint after a keystroke stays within a frame even where the integrals
+ * are slow (pivot turns); state_figure_needs_refine then says that a full
+ * one is due. */
+void state_update_figure(app_state *a, bool coarse);
+bool state_figure_needs_refine(const app_state *a);
+
+/* Show a text report full screen (takes text, malloc'ed; lines end in '\n'). */
+void state_show_report(app_state *a, const char *title, char *text, size_t len);
+
+const char *state_view_name(app_view view);        /* "slip", "sinkage", "torque", "top" */
+bool state_view_parse(const char *name, app_view *view);
+
+#endif
