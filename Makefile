@@ -125,6 +125,7 @@ $(B)/%.o: %.c | $(B)/.deps
 define layer_lib
 $(1)/$(firstword $(LIBS_$(2))): $(SRC_$(2):%.c=$(1)/%.o)
 	@mkdir -p $(1)
+	@rm -f $$@
 	$$(AR) rcs $$@ $$^
 endef
 $(foreach l,$(LAYERS),$(eval $(call layer_lib,$(B),$(l)))$(eval $(call layer_lib,$(A),$(l))))

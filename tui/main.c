@@ -2,6 +2,7 @@
  * terminal, batch mode otherwise (see cli.c for the options, batch.c for
  * the run, svg.c for figures). Exit statuses follow sysexits.h. */
 #include <errno.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,7 +40,7 @@ static void say(const char *msg)
 
 typedef struct {
     tt_preset preset;
-    char path[4096];
+    char path[PATH_MAX];
 } loaded_preset;
 
 /* Load the preset named ref into lp. Returns 0, EX_NOINPUT (cannot be
@@ -47,7 +48,7 @@ typedef struct {
 static int load_preset(const char *ref, loaded_preset *lp)
 {
     char err[600];
-    if (tt_paths_resolve_preset(ref, lp->path, sizeof lp->path, err, sizeof err) != TT_OK) {
+    if (paths_resolve_preset(ref, lp->path, sizeof lp->path, err, sizeof err) != TT_OK) {
         say(err);
         return EX_NOINPUT;
     }

@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "uipresets.h"
 
 /* ---- values ------------------------------------------------------------------- */
 
@@ -121,11 +120,11 @@ static void set_name_from_path(app_state *a, const char *path)
 
 bool actions_load_into(app_state *a, const char *ref, char *err, size_t errlen)
 {
-    char user[PATH_MAX], shipped[PATH_MAX], path[PATH_MAX];
-    uipresets_user_dir(user, sizeof user);
-    uipresets_shipped_dir(shipped, sizeof shipped);
-    if (tt_preset_resolve(ref, user[0] ? user : NULL, shipped, path, sizeof path, err, errlen) != TT_OK)
+    char shipped[PATH_MAX], path[PATH_MAX];
+    if (paths_resolve_preset(ref, path, sizeof path, err, errlen) != TT_OK)
         return false;
+    if (paths_shipped_presets(shipped, sizeof shipped) != TT_OK)
+        shipped[0] = '\0';
     tt_preset *pr = malloc(sizeof *pr);
     tt_preset_errors *errs = malloc(sizeof *errs);
     if (!pr || !errs) {
@@ -187,7 +186,7 @@ app_reaction actions_answer_load(app_state *a, bool yes)
 
 app_reaction actions_open_load_list(app_state *a)
 {
-    uipresets_scan(a);
+    a->npresets = paths_list_presets(a->presets, APP_MAX_PRESETS);
     a->preset_sel = 0;
     a->preset_top = 0;
     for (size_t i = 0; i < a->npresets; i++)
@@ -255,13 +254,12 @@ app_reaction actions_save_as(app_state *a, const char *ref)
             a->quit_after_save = false;
             return APP_REACT_NONE;
         }
-        if (!uipresets_make_user_dir(err, sizeof err)) {
+        char dir[PATH_MAX];
+        if (paths_make_user_presets(dir, sizeof dir, err, sizeof err) != TT_OK) {
             state_message(a, true, "save as %s: %s", ref, err);
             a->quit_after_save = false;
             return APP_REACT_NONE;
         }
-        char dir[PATH_MAX];
-        uipresets_user_dir(dir, sizeof dir);
         if (strlen(dir) + strlen(ref) + 6 > sizeof path) {
             state_message(a, true, "save as: the path is too long");
             return APP_REACT_NONE;
@@ -286,7 +284,7 @@ app_reaction actions_save_as(app_state *a, const char *ref)
     snprintf(a->preset_path, sizeof a->preset_path, "%s", path);
     a->preset_shipped = false;
     set_name_from_path(a, path);
-    uipresets_scan(a);
+    a->npresets = paths_list_presets(a->presets, APP_MAX_PRESETS);
     state_message(a, false, "saved %s", path);
     return saved(a);
 }

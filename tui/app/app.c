@@ -24,7 +24,6 @@
 #include "state.h"
 #include "term.h"
 #include "ui.h"
-#include "uipresets.h"
 
 #define CTRL_KEY(c) ((c) & 0x1f)
 
@@ -241,8 +240,8 @@ int app_run(const char *preset)
     if (rc != 0) { state_free(a); free(a); return rc; }
     ui_init(&a->caps);
     char hist[PATH_MAX];
-    cmdline_init(uipresets_history_path(hist, sizeof hist) ? hist : NULL);
-    uipresets_scan(a);
+    cmdline_init(paths_history_file(hist, sizeof hist) == TT_OK ? hist : NULL);
+    a->npresets = paths_list_presets(a->presets, APP_MAX_PRESETS);
 
     FILE *timing = NULL;
     const char *tpath = getenv("TRACKTURN_TIMING");

@@ -17,6 +17,7 @@
 #include "figure.h"
 #include "layout.h"
 #include "model.h"
+#include "paths.h"
 #include "preset.h"
 #include "scenario.h"
 #include "term.h"
@@ -64,12 +65,6 @@ typedef struct {
 #define APP_MAX_PRESETS 128
 
 typedef struct {
-    char name[TT_PRESET_NAME_MAX];
-    char path[PATH_MAX];
-    bool shipped;       /* from the installed/shipped directory */
-} app_preset_entry;
-
-typedef struct {
     tt_scenario cur;            /* what the user sees and edits */
     tt_scenario ref;            /* the loaded (or last saved) preset: '*' marks differences */
     char preset_name[TT_PRESET_NAME_MAX]; /* "default" for the built-in scenario */
@@ -104,7 +99,7 @@ typedef struct {
     /* help screen */
     int help_top;
     /* preset list */
-    app_preset_entry presets[APP_MAX_PRESETS];
+    paths_preset presets[APP_MAX_PRESETS];   /* paths_list_presets */
     size_t npresets, preset_sel, preset_top;
 
     /* extension E4: why no steady turn exists (tt_result.reason) */

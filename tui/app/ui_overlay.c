@@ -83,7 +83,7 @@ void ui_paint_presets(WINDOW *w, app_state *a)
     for (int row = 0; row < rows; row++) {
         size_t i = a->preset_top + (size_t)row;
         if (i >= a->npresets) break;
-        const app_preset_entry *e = &a->presets[i];
+        const paths_preset *e = &a->presets[i];
         char t[PATH_MAX + 200];
         snprintf(t, sizeof t, " %-32s %-8s %s", e->name, e->shipped ? "shipped" : "yours", e->path);
         ui_set(w, i == a->preset_sel ? ui_attr(UI_ATTR_SELECTED) : A_NORMAL);

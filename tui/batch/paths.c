@@ -1,8 +1,9 @@
-/* paths.c — XDG folders, the shipped presets folder, preset listing. */
+/* paths.c — XDG folders, the shipped presets folder, the preset list (paths.h). */
 #include "paths.h"
 
 #include <dirent.h>
 #include <errno.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -37,19 +38,27 @@ static tt_status xdg_base(const char *var, const char *fallback, const char *tai
     return (w < 0 || (size_t)w >= len) ? TT_ERR_IO : TT_OK;
 }
 
-tt_status tt_paths_user_presets(char *buf, size_t len)
+tt_status paths_user_presets(char *buf, size_t len)
 {
     return xdg_base("XDG_DATA_HOME", ".local/share", "/presets", buf, len);
 }
 
-tt_status tt_paths_history_file(char *buf, size_t len)
+tt_status paths_history_file(char *buf, size_t len)
 {
-    return xdg_base("XDG_STATE_HOME", ".local/state", "/history", buf, len);
+    tt_status st = xdg_base("XDG_STATE_HOME", ".local/state", "/history", buf, len);
+    if (st != TT_OK)
+        return st;
+    char dir[PATH_MAX], err[256];
+    snprintf(dir, sizeof dir, "%s", buf);
+    char *slash = strrchr(dir, '/');
+    if (slash)
+        *slash = '\0';
+    return paths_make_dirs(dir, err, sizeof err);
 }
 
-tt_status tt_paths_shipped_presets(char *buf, size_t len)
+tt_status paths_shipped_presets(char *buf, size_t len)
 {
-    char exe[TT_PATH_MAX];
+    char exe[PATH_MAX];
     /* Prefer the tree the running binary came from: a build run from the
      * source tree must see its own presets, not an older installed set. */
     ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
@@ -58,10 +67,10 @@ tt_status tt_paths_shipped_presets(char *buf, size_t len)
         char *slash = strrchr(exe, '/');
         if (slash) {
             *slash = '\0';
-            char candidate[TT_PATH_MAX + 32];
+            char candidate[PATH_MAX + 32];
             snprintf(candidate, sizeof candidate, "%s/../presets", exe);
             /* only a source tree: the binary sits in build/ (or build/tests/) */
-            char marker[TT_PATH_MAX + 32];
+            char marker[PATH_MAX + 32];
             snprintf(marker, sizeof marker, "%s/../core/preset.h", exe);
             if (!is_dir(candidate) || access(marker, F_OK) != 0) {
                 snprintf(candidate, sizeof candidate, "%s/../../presets", exe);
@@ -93,9 +102,9 @@ tt_status tt_paths_shipped_presets(char *buf, size_t len)
     return TT_ERR_IO;
 }
 
-tt_status tt_paths_make_dirs(const char *dir, char *err, size_t errlen)
+tt_status paths_make_dirs(const char *dir, char *err, size_t errlen)
 {
-    char tmp[TT_PATH_MAX];
+    char tmp[PATH_MAX];
     int w = snprintf(tmp, sizeof tmp, "%s", dir);
     if (w < 0 || (size_t)w >= sizeof tmp) {
         snprintf(err, errlen, "folder name too long");
@@ -121,94 +130,75 @@ tt_status tt_paths_make_dirs(const char *dir, char *err, size_t errlen)
     return TT_OK;
 }
 
-tt_status tt_paths_resolve_preset(const char *ref, char *path, size_t len, char *err, size_t errlen)
+tt_status paths_resolve_preset(const char *ref, char *path, size_t len, char *err, size_t errlen)
 {
-    char user[TT_PATH_MAX], shipped[TT_PATH_MAX];
-    bool have_user = tt_paths_user_presets(user, sizeof user) == TT_OK;
-    bool have_shipped = tt_paths_shipped_presets(shipped, sizeof shipped) == TT_OK;
+    char user[PATH_MAX], shipped[PATH_MAX];
+    bool have_user = paths_user_presets(user, sizeof user) == TT_OK;
+    bool have_shipped = paths_shipped_presets(shipped, sizeof shipped) == TT_OK;
     return tt_preset_resolve(ref, have_user ? user : NULL, have_shipped ? shipped : NULL, path, len, err, errlen);
 }
 
-tt_status tt_paths_user_preset_target(const char *ref, char *path, size_t len, char *err, size_t errlen)
+tt_status paths_make_user_presets(char *dir, size_t len, char *err, size_t errlen)
 {
-    if (!ref || !ref[0]) {
-        snprintf(err, errlen, "empty preset name");
+    if (paths_user_presets(dir, len) != TT_OK) {
+        snprintf(err, errlen, "no user preset folder (neither XDG_DATA_HOME nor HOME is set)");
         return TT_ERR_IO;
     }
-    if (tt_preset_is_path(ref)) {
-        int w = snprintf(path, len, "%s", ref);
-        return (w < 0 || (size_t)w >= len) ? TT_ERR_IO : TT_OK;
-    }
-    char user[TT_PATH_MAX];
-    if (tt_paths_user_presets(user, sizeof user) != TT_OK) {
-        snprintf(err, errlen, "no user preset folder: set HOME or XDG_DATA_HOME");
-        return TT_ERR_IO;
-    }
-    tt_status st = tt_paths_make_dirs(user, err, errlen);
-    if (st != TT_OK)
-        return st;
-    int w = snprintf(path, len, "%s/%s.ini", user, ref);
-    if (w < 0 || (size_t)w >= len) {
-        snprintf(err, errlen, "preset path too long");
-        return TT_ERR_IO;
-    }
-    return TT_OK;
+    return paths_make_dirs(dir, err, errlen);
 }
 
-static int by_name(const void *a, const void *b)
+/* ---- the preset list ---------------------------------------------------------- */
+
+/* a + b into buf; "" when it does not fit (a cut path would be wrong) */
+static void join(char *buf, size_t len, const char *a, const char *b)
 {
-    return strcmp(((const tt_preset_entry *)a)->name, ((const tt_preset_entry *)b)->name);
+    size_t na = strlen(a), nb = strlen(b);
+    if (na + nb + 1 > len) { if (len) buf[0] = '\0'; return; }
+    memcpy(buf, a, na);
+    memcpy(buf + na, b, nb + 1);
 }
 
-/* Append dir's *.ini names (not already listed) to list; returns the new count. */
-static size_t scan_dir(const char *dir, bool user, tt_preset_entry **list, size_t count, size_t *cap)
+static int entry_cmp(const void *pa, const void *pb)
+{
+    const paths_preset *a = pa, *b = pb;
+    if (a->shipped != b->shipped) return a->shipped ? 1 : -1;
+    return strcmp(a->name, b->name);
+}
+
+/* Append dir's *.ini files not shadowed by one already listed. */
+static size_t scan_dir(const char *dir, bool shipped, paths_preset *out, size_t n, size_t max)
 {
     DIR *d = opendir(dir);
-    if (!d)
-        return count;
-    size_t first = count;
+    if (!d) return n;
     struct dirent *e;
-    while ((e = readdir(d)) != NULL) {
-        size_t n = strlen(e->d_name);
-        if (n <= 4 || n - 4 >= sizeof(*list)[0].name || strcmp(e->d_name + n - 4, ".ini") != 0 ||
-            e->d_name[0] == '.')
-            continue;
-        char name[256];
-        memcpy(name, e->d_name, n - 4);
-        name[n - 4] = '\0';
-        bool seen = false;
-        for (size_t i = 0; i < first && !seen; i++)
-            seen = strcmp((*list)[i].name, name) == 0;
-        if (seen)
-            continue;
-        if (count == *cap) {
-            size_t ncap = *cap ? *cap * 2 : 32;
-            tt_preset_entry *bigger = realloc(*list, ncap * sizeof **list);
-            if (!bigger)
-                break;
-            *list = bigger;
-            *cap = ncap;
-        }
-        snprintf((*list)[count].name, sizeof (*list)[count].name, "%s", name);
-        (*list)[count].user = user;
-        count++;
+    while ((e = readdir(d)) != NULL && n < max) {
+        size_t len = strlen(e->d_name);
+        if (len <= 4 || strcmp(e->d_name + len - 4, ".ini") != 0 || e->d_name[0] == '.') continue;
+        char name[TT_PRESET_NAME_MAX];
+        snprintf(name, sizeof name, "%.*s", (int)(len - 4), e->d_name);
+        bool shadowed = false;
+        for (size_t i = 0; i < n; i++)
+            if (strcmp(out[i].name, name) == 0) shadowed = true;
+        if (shadowed) continue;   /* a name resolves to the user's file first */
+        paths_preset *p = &out[n++];
+        snprintf(p->name, sizeof p->name, "%s", name);
+        char sub[PATH_MAX];
+        join(sub, sizeof sub, "/", e->d_name);
+        join(p->path, sizeof p->path, dir, sub);
+        p->shipped = shipped;
     }
     closedir(d);
-    qsort(*list + first, count - first, sizeof **list, by_name);
-    return count;
+    return n;
 }
 
-size_t tt_paths_list_presets(tt_preset_entry *out, size_t max)
+size_t paths_list_presets(paths_preset *out, size_t max)
 {
-    tt_preset_entry *list = NULL;
-    size_t count = 0, cap = 0;
-    char dir[TT_PATH_MAX];
-    if (tt_paths_user_presets(dir, sizeof dir) == TT_OK)
-        count = scan_dir(dir, true, &list, count, &cap);
-    if (tt_paths_shipped_presets(dir, sizeof dir) == TT_OK)
-        count = scan_dir(dir, false, &list, count, &cap);
-    for (size_t i = 0; i < count && i < max && out; i++)
-        out[i] = list[i];
-    free(list);
-    return count;
+    char dir[PATH_MAX];
+    size_t n = 0;
+    if (paths_user_presets(dir, sizeof dir) == TT_OK)
+        n = scan_dir(dir, false, out, n, max);
+    if (paths_shipped_presets(dir, sizeof dir) == TT_OK)
+        n = scan_dir(dir, true, out, n, max);
+    qsort(out, n, sizeof out[0], entry_cmp);
+    return n;
 }
