@@ -11,6 +11,7 @@
  * existing file scans its lines with the same rules and rewrites only the
  * value spans that changed, so comments and layout survive. */
 #include "preset.h"
+#include "outfile.h"
 #include "textfile.h"
 
 #include <errno.h>
@@ -862,73 +863,6 @@ done:
     return st;
 }
 
-/* ---- atomic writing --------------------------------------------------------------- */
-
-tt_status tt_preset_write_atomic(const char *path, const char *data, size_t len, char *err, size_t errlen)
-{
-    char tmp[4096], dir[4096];
-    if (!path || !path[0] || strlen(path) + 16 > sizeof tmp) {
-        snprintf(err, errlen, "cannot save: bad file name");
-        return TT_ERR_IO;
-    }
-    const char *slash = strrchr(path, '/');
-    if (slash)
-        snprintf(dir, sizeof dir, "%.*s", slash == path ? 1 : (int)(slash - path), path);
-    else
-        snprintf(dir, sizeof dir, ".");
-    snprintf(tmp, sizeof tmp, "%s.tmp-XXXXXX", path);
-
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        snprintf(err, errlen, "cannot save '%s': cannot create a file in '%s': %s", path, dir, strerror(errno));
-        return TT_ERR_IO;
-    }
-    struct stat sb;
-    mode_t mode = (stat(path, &sb) == 0) ? (sb.st_mode & 07777) : 0644;
-    const char *step = "write";
-    int e = 0;
-    if (fchmod(fd, mode) != 0) {
-        e = errno;
-        step = "set permissions of";
-    }
-    size_t done = 0;
-    while (!e && done < len) {
-        ssize_t w = write(fd, data + done, len - done);
-        if (w < 0) {
-            if (errno == EINTR)
-                continue;
-            e = errno;
-        } else {
-            done += (size_t)w;
-        }
-    }
-    if (!e && fsync(fd) != 0) {
-        e = errno;
-        step = "flush";
-    }
-    if (close(fd) != 0 && !e) {
-        e = errno;
-        step = "close";
-    }
-    if (!e && rename(tmp, path) != 0) {
-        e = errno;
-        step = "replace";
-    }
-    if (e) {
-        unlink(tmp);
-        snprintf(err, errlen, "cannot save '%s' (could not %s it): %s; the old file is unchanged", path, step,
-                 strerror(e));
-        return TT_ERR_IO;
-    }
-    /* make the rename itself durable */
-    int dfd = open(dir, O_RDONLY | O_DIRECTORY);
-    if (dfd >= 0) {
-        (void)fsync(dfd);
-        close(dfd);
-    }
-    return TT_OK;
-}
-
 tt_status tt_preset_save_as(const char *path, const tt_scenario *s, const tt_preset_meta *meta, char *err,
                             size_t errlen)
 {
@@ -939,7 +873,7 @@ tt_status tt_preset_save_as(const char *path, const tt_scenario *s, const tt_pre
         snprintf(err, errlen, "cannot save '%s': %s", path, tt_strerror(st));
         return st;
     }
-    st = tt_preset_write_atomic(path, text, len, err, errlen);
+    st = tt_outfile_write(path, text, len, err, errlen);
     free(text);
     return st;
 }
@@ -969,7 +903,7 @@ tt_status tt_preset_save(const char *path, const tt_scenario *s, const tt_preset
                     tt_preset_same_scenario(&check->scenario, s);
         free(check);
         if (good) {
-            st = tt_preset_write_atomic(path, text, len, err, errlen);
+            st = tt_outfile_write(path, text, len, err, errlen);
             free(text);
             if (st == TT_OK && patched)
                 *patched = true;

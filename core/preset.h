@@ -1,5 +1,6 @@
 /* preset.h — scenario preset files: INI text (read with inih) in, INI text
- * out, atomic saving, and name -> path resolution over explicit folders.
+ * out, atomic saving (outfile.h), and name -> path resolution over explicit
+ * folders.
  *
  * Format (docs/presets.md):
  *
@@ -81,12 +82,7 @@ tt_status tt_preset_format_canonical(const tt_scenario *s, const tt_preset_meta 
 tt_status tt_preset_patch_text(const char *old, size_t oldlen, const tt_scenario *s,
                                const tt_preset_meta *meta, char **text, size_t *len);
 
-/* Write bytes to path atomically: a temporary file in the same folder,
- * fsync, rename over path, fsync of the folder. On failure the old file is
- * untouched, the temporary removed, and err says what failed. */
-tt_status tt_preset_write_atomic(const char *path, const char *data, size_t len, char *err, size_t errlen);
-
-/* Save as: a canonical file at path (atomic). */
+/* Save as: a canonical file at path, written atomically (outfile.h). */
 tt_status tt_preset_save_as(const char *path, const tt_scenario *s, const tt_preset_meta *meta, char *err,
                             size_t errlen);
 

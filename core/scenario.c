@@ -348,17 +348,6 @@ int tt_param_range_text(const tt_param *p, char *buf, size_t len)
 
 /* ---- checking and parsing ----------------------------------------------------------- */
 
-__attribute__((format(printf, 3, 4)))
-static void put_err(char *err, size_t errlen, const char *fmt, ...)
-{
-    if (!err || !errlen)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
-
 /* The bare range test of tt_param_check, without any message. */
 static bool tt_param_value_ok(const tt_param *p, double value)
 {
@@ -379,12 +368,12 @@ tt_status tt_param_check(const tt_param *p, double value, char *err, size_t errl
     if (err && errlen && !tt_param_value_ok(p, value))
         tt_param_range_text(p, range, sizeof range);
     if (!isfinite(value)) {
-        put_err(err, errlen, "%s: not a finite number; allowed %s", p->key, range);
+        tt_errorf(err, errlen, "%s: not a finite number; allowed %s", p->key, range);
         return TT_ERR_RANGE;
     }
     if (is_choice(p)) {
         if (value != round(value) || value < 0 || value >= (double)choice_count(p)) {
-            put_err(err, errlen, "%s = %g: not a valid choice; allowed %s", p->key, value, range);
+            tt_errorf(err, errlen, "%s = %g: not a valid choice; allowed %s", p->key, value, range);
             return TT_ERR_RANGE;
         }
         return TT_OK;
@@ -395,7 +384,7 @@ tt_status tt_param_check(const tt_param *p, double value, char *err, size_t errl
         char num[48], shown[96];
         message_number(p, value, num, sizeof num);
         with_unit(shown, sizeof shown, num, display_unit(p));
-        put_err(err, errlen, "%s = %s: out of range; allowed %s", p->key, shown, range);
+        tt_errorf(err, errlen, "%s = %s: out of range; allowed %s", p->key, shown, range);
         return TT_ERR_RANGE;
     }
     return TT_OK;
@@ -423,7 +412,7 @@ tt_status tt_param_parse(const tt_param *p, const char *text, double *value, cha
         double v;
         tt_status st = tt_units_parse(p->quantity, text, &v, why, sizeof why);
         if (st != TT_OK) {
-            put_err(err, errlen, "%s: %s", p->key, why);
+            tt_errorf(err, errlen, "%s: %s", p->key, why);
             return st;
         }
         if (value)
@@ -440,7 +429,7 @@ tt_status tt_param_parse(const tt_param *p, const char *text, double *value, cha
     char range[160];
     tt_param_range_text(p, range, sizeof range);
     if (n == 0 || n >= sizeof word) {
-        put_err(err, errlen, "%s: %s; allowed %s", p->key, n == 0 ? "empty value" : "value too long", range);
+        tt_errorf(err, errlen, "%s: %s; allowed %s", p->key, n == 0 ? "empty value" : "value too long", range);
         return TT_ERR_PARSE;
     }
     memcpy(word, text, n);
@@ -451,7 +440,7 @@ tt_status tt_param_parse(const tt_param *p, const char *text, double *value, cha
                 *value = word_in(word, TRUE_WORDS) ? 1.0 : 0.0;
             return TT_OK;
         }
-        put_err(err, errlen, "%s = %s: not a choice; allowed on, off (also yes/no, true/false)", p->key, word);
+        tt_errorf(err, errlen, "%s = %s: not a choice; allowed on, off (also yes/no, true/false)", p->key, word);
         return TT_ERR_PARSE;
     }
     size_t count = choice_count(p);
@@ -462,7 +451,7 @@ tt_status tt_param_parse(const tt_param *p, const char *text, double *value, cha
             return TT_OK;
         }
     }
-    put_err(err, errlen, "%s = %s: not a choice; allowed %s", p->key, word, range);
+    tt_errorf(err, errlen, "%s = %s: not a choice; allowed %s", p->key, word, range);
     return TT_ERR_PARSE;
 }
 

@@ -1,5 +1,18 @@
-/* status.c — descriptions of tt_status codes. */
+/* status.c — descriptions of tt_status codes and their messages. */
 #include "status.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+
+void tt_errorf(char *err, size_t errlen, const char *fmt, ...)
+{
+    if (!err || !errlen)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, errlen, fmt, ap);
+    va_end(ap);
+}
 
 const char *tt_strerror(tt_status status)
 {

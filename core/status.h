@@ -5,6 +5,8 @@
 #ifndef TT_STATUS_H
 #define TT_STATUS_H
 
+#include <stddef.h>
+
 typedef enum {
     TT_OK = 0,
     TT_ERR_INVALID,       /* scenario or argument fails validation */
@@ -23,5 +25,10 @@ typedef enum {
 
 /* A static English description of a status code; never NULL. */
 const char *tt_strerror(tt_status status);
+
+/* The message that goes with a status: printf into err (errlen bytes,
+ * always terminated); nothing when err is NULL or errlen 0. The one
+ * helper every fallible function writes its err with. */
+void tt_errorf(char *err, size_t errlen, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 
 #endif

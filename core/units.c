@@ -10,7 +10,6 @@
 #include <errno.h>
 #include <locale.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -133,17 +132,6 @@ static void unit_list(tt_quantity q, char *buf, size_t len)
     }
 }
 
-__attribute__((format(printf, 3, 4)))
-static void set_err(char *err, size_t errlen, const char *fmt, ...)
-{
-    if (!err || !errlen)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
-
 static int is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 static int is_digit(char c) { return c >= '0' && c <= '9'; }
 
@@ -196,11 +184,11 @@ tt_status tt_units_parse(tt_quantity q, const char *text, double *value_si, char
         end--;
     if (end == 0) {
         unit_list(q, units, sizeof units);
-        set_err(err, errlen, "empty value; expected a number with an optional unit (%s)", units);
+        tt_errorf(err, errlen, "empty value; expected a number with an optional unit (%s)", units);
         return TT_ERR_PARSE;
     }
     if (end >= 256) {
-        set_err(err, errlen, "value too long (at most 255 characters)");
+        tt_errorf(err, errlen, "value too long (at most 255 characters)");
         return TT_ERR_PARSE;
     }
     char copy[256];
@@ -208,12 +196,12 @@ tt_status tt_units_parse(tt_quantity q, const char *text, double *value_si, char
     copy[end] = '\0';
 
     if (starts_with_nonfinite(copy)) {
-        set_err(err, errlen, "'%s' is not a finite number", copy);
+        tt_errorf(err, errlen, "'%s' is not a finite number", copy);
         return TT_ERR_PARSE;
     }
     size_t span = number_span(copy);
     if (span == 0) {
-        set_err(err, errlen, "'%s' is not a number", copy);
+        tt_errorf(err, errlen, "'%s' is not a number", copy);
         return TT_ERR_PARSE;
     }
     char number[256];
@@ -235,7 +223,7 @@ tt_status tt_units_parse(tt_quantity q, const char *text, double *value_si, char
 
     locale_t c_locale = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
     if (c_locale == (locale_t)0) {
-        set_err(err, errlen, "out of memory while reading '%s'", copy);
+        tt_errorf(err, errlen, "out of memory while reading '%s'", copy);
         return TT_ERR_NO_MEMORY;
     }
     errno = 0;
@@ -244,17 +232,17 @@ tt_status tt_units_parse(tt_quantity q, const char *text, double *value_si, char
     int range_error = errno == ERANGE;
     freelocale(c_locale);
     if (stop != number + span) {
-        set_err(err, errlen, "'%s' is not a number", copy);
+        tt_errorf(err, errlen, "'%s' is not a number", copy);
         return TT_ERR_PARSE;
     }
     /* Underflow gives 0 or a subnormal, which is a fine value; overflow is not. */
     if (!isfinite(v) || (range_error && fabs(v) > 1.0)) {
-        set_err(err, errlen, "'%s' is too large to be a number here", copy);
+        tt_errorf(err, errlen, "'%s' is too large to be a number here", copy);
         return TT_ERR_RANGE;
     }
     double si = v * factor;
     if (!isfinite(si)) {
-        set_err(err, errlen, "'%s' is too large to be a number here", copy);
+        tt_errorf(err, errlen, "'%s' is too large to be a number here", copy);
         return TT_ERR_RANGE;
     }
     if (value_si)

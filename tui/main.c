@@ -185,7 +185,7 @@ static int run_plot(const cli_options *o, const batch_job *job)
 /* Run the results (or field check) into -o FILE or stdout. */
 static int run_results(const cli_options *o, const batch_job *job)
 {
-    outfile of = { 0 };
+    tt_outfile of = { 0 };
     FILE *out = stdout;
     char err[600];
     if (!o->field_check) {
@@ -194,7 +194,7 @@ static int run_results(const cli_options *o, const batch_job *job)
             return rc;
     }
     if (o->output) {
-        if (!outfile_open(&of, o->output, err, sizeof err)) {
+        if (tt_outfile_open(&of, o->output, err, sizeof err) != TT_OK) {
             say(err);
             return EX_CANTCREAT;
         }
@@ -210,12 +210,12 @@ static int run_results(const cli_options *o, const batch_job *job)
         /* Keep a file whose invalid sweep points were reported (they are
          * marked in it); throw it away when nothing useful was produced. */
         if (rc == 0 || (rc == EX_DATAERR && !o->field_check)) {
-            if (!outfile_commit(&of, err, sizeof err)) {
+            if (tt_outfile_commit(&of, err, sizeof err) != TT_OK) {
                 say(err);
                 return EX_CANTCREAT;
             }
         } else {
-            outfile_abort(&of);
+            tt_outfile_abort(&of);
         }
     } else if (fflush(stdout) != 0 || ferror(stdout)) {
         fprintf(stderr, "trackturn: writing standard output: %s\n", strerror(errno));

@@ -309,8 +309,7 @@ static void test_atomic_save_failures(void **state)
 
     /* a folder that does not exist (root ignores chmod, so no read-only dir) */
     assert_int_equal(tt_preset_save_as("/nonexistent-dir/x.ini", &s, NULL, err, sizeof err), TT_ERR_IO);
-    assert_string_equal(err, "cannot save '/nonexistent-dir/x.ini': cannot create a file in '/nonexistent-dir': "
-                             "No such file or directory");
+    assert_string_equal(err, "cannot create /nonexistent-dir/x.ini: No such file or directory");
 
     /* a full disk: a file size limit smaller than the canonical text */
     struct rlimit old_limit, small = { 1024, 1024 };
@@ -323,7 +322,7 @@ static void test_atomic_save_failures(void **state)
     signal(SIGXFSZ, old_handler);
     assert_int_equal(st, TT_ERR_IO);
     char want[600];
-    snprintf(want, sizeof want, "cannot save '%s' (could not write it): File too large; the old file is unchanged", path);
+    snprintf(want, sizeof want, "cannot write %s (could not write it): File too large; the old file is unchanged", path);
     assert_string_equal(err, want);
     assert_string_equal(read_text(path), old);
     /* and no temporary file is left behind */

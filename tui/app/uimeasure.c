@@ -9,7 +9,7 @@
 #include <string.h>
 #include <strings.h>
 
-#include "preset.h"
+#include "outfile.h"
 #include "units.h"
 
 static const char *skip_blanks(const char *s)
@@ -199,7 +199,7 @@ tt_status uimeasure_save(const uimeasure_list *l, const char *path, char *err, s
     size_t len = 0;
     char *text = uimeasure_csv(l, &len);
     if (!text) { snprintf(err, errlen, "out of memory"); return TT_ERR_NO_MEMORY; }
-    tt_status st = tt_preset_write_atomic(path, text, len, err, errlen);
+    tt_status st = tt_outfile_write(path, text, len, err, errlen);
     free(text);
     return st;
 }

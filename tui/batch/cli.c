@@ -3,7 +3,6 @@
 #include "cli.h"
 
 #include <getopt.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 #include <sysexits.h>
@@ -41,16 +40,6 @@ static const struct option long_options[] = {
     { NULL, 0, NULL, 0 }
 };
 
-__attribute__((format(printf, 3, 4)))
-static int usage_error(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-    return EX_USAGE;
-}
-
 int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
 {
     memset(o, 0, sizeof *o);
@@ -67,35 +56,47 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
             o->batch_explicit = true;
             break;
         case 's':
-            if (o->nsets == CLI_MAX_SETS)
-                return usage_error(err, errlen, "too many --set options (at most 128)");
-            if (!strchr(optarg, '='))
-                return usage_error(err, errlen, "--set '%s': expected KEY=VALUE, e.g. --set soil.cohesion=4.14kPa", optarg);
+            if (o->nsets == CLI_MAX_SETS) {
+                tt_errorf(err, errlen, "too many --set options (at most 128)");
+                return EX_USAGE;
+            }
+            if (!strchr(optarg, '=')) {
+                tt_errorf(err, errlen, "--set '%s': expected KEY=VALUE, e.g. --set soil.cohesion=4.14kPa", optarg);
+                return EX_USAGE;
+            }
             o->sets[o->nsets++] = optarg;
             batch_only = true;
             break;
         case 'S':
-            if (o->nsweeps == CLI_MAX_SWEEPS)
-                return usage_error(err, errlen, "--sweep '%s': at most two sweeps (two make a grid)", optarg);
+            if (o->nsweeps == CLI_MAX_SWEEPS) {
+                tt_errorf(err, errlen, "--sweep '%s': at most two sweeps (two make a grid)", optarg);
+                return EX_USAGE;
+            }
             o->sweeps[o->nsweeps++] = optarg;
             batch_only = true;
             break;
         case 'f':
-            if (!cli_format_parse(optarg, &o->format))
-                return usage_error(err, errlen, "--format '%s': allowed formats are table, csv and json", optarg);
+            if (!cli_format_parse(optarg, &o->format)) {
+                tt_errorf(err, errlen, "--format '%s': allowed formats are table, csv and json", optarg);
+                return EX_USAGE;
+            }
             format_given = true;
             batch_only = true;
             break;
         case 'o':
-            if (o->output)
-                return usage_error(err, errlen, "-o '%s': only one output file may be given", optarg);
+            if (o->output) {
+                tt_errorf(err, errlen, "-o '%s': only one output file may be given", optarg);
+                return EX_USAGE;
+            }
             o->output = optarg;
             batch_only = true;
             break;
         case 'p':
-            if (!figure_kind_parse(optarg, &o->plot_kind))
-                return usage_error(err, errlen, "--plot '%s': allowed plots are slip, sinkage, torque "
-                                   "and field (with --field-check)", optarg);
+            if (!figure_kind_parse(optarg, &o->plot_kind)) {
+                tt_errorf(err, errlen, "--plot '%s': allowed plots are slip, sinkage, torque "
+                          "and field (with --field-check)", optarg);
+                return EX_USAGE;
+            }
             o->plot = true;
             batch_only = true;
             break;
@@ -113,32 +114,45 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
             char name[64];
             if (optopt) snprintf(name, sizeof name, "-%c", optopt);
             else        snprintf(name, sizeof name, "%s", argv[optind - 1]);
-            return usage_error(err, errlen, "%s needs a value", name);
+            tt_errorf(err, errlen, "%s needs a value", name);
+            return EX_USAGE;
         }
         default:
             if (optopt) {
                 char name[3] = { '-', (char)optopt, '\0' };
-                return usage_error(err, errlen, "unknown option '%s'", name);
+                tt_errorf(err, errlen, "unknown option '%s'", name);
+                return EX_USAGE;
             }
-            return usage_error(err, errlen, "unknown option '%s'", argv[optind - 1]);
+            tt_errorf(err, errlen, "unknown option '%s'", argv[optind - 1]);
+            return EX_USAGE;
         }
     }
     for (int i = optind; i < argc; i++) {
-        if (o->preset)
-            return usage_error(err, errlen, "'%s': only one PRESET may be given", argv[i]);
+        if (o->preset) {
+            tt_errorf(err, errlen, "'%s': only one PRESET may be given", argv[i]);
+            return EX_USAGE;
+        }
         o->preset = argv[i];
     }
 
     o->batch = o->batch_explicit || batch_only;
-    if (o->plot && !o->output)
-        return usage_error(err, errlen, "--plot needs -o FILE (a .svg or .png file name)");
-    if (o->plot && (o->nsweeps > 0 || format_given))
-        return usage_error(err, errlen, "--plot draws its own sweep: leave out --sweep and --format");
-    if (o->plot && o->plot_kind == FIGURE_FIELD && !o->field_check)
-        return usage_error(err, errlen, "--plot field needs the measured runs: --field-check FILE");
-    if (o->field_check && (o->nsweeps > 0 || (o->plot && o->plot_kind != FIGURE_FIELD)))
-        return usage_error(err, errlen, "--field-check '%s' runs on its own: leave out --sweep, "
-                           "and plot it with --plot field", o->field_check);
+    if (o->plot && !o->output) {
+        tt_errorf(err, errlen, "--plot needs -o FILE (a .svg or .png file name)");
+        return EX_USAGE;
+    }
+    if (o->plot && (o->nsweeps > 0 || format_given)) {
+        tt_errorf(err, errlen, "--plot draws its own sweep: leave out --sweep and --format");
+        return EX_USAGE;
+    }
+    if (o->plot && o->plot_kind == FIGURE_FIELD && !o->field_check) {
+        tt_errorf(err, errlen, "--plot field needs the measured runs: --field-check FILE");
+        return EX_USAGE;
+    }
+    if (o->field_check && (o->nsweeps > 0 || (o->plot && o->plot_kind != FIGURE_FIELD))) {
+        tt_errorf(err, errlen, "--field-check '%s' runs on its own: leave out --sweep, "
+                  "and plot it with --plot field", o->field_check);
+        return EX_USAGE;
+    }
     return 0;
 }
 

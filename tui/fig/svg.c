@@ -355,15 +355,15 @@ tt_status svg_render_figure(FILE *f, const figure *fig, char *err, size_t errlen
 
 tt_status svg_write_figure(const char *path, const figure *fig, char *err, size_t errlen)
 {
-    outfile of;
-    if (!outfile_open(&of, path, err, errlen))
+    tt_outfile of;
+    if (tt_outfile_open(&of, path, err, errlen) != TT_OK)
         return TT_ERR_IO;
     tt_status st = svg_render_figure(of.fp, fig, err, errlen);
     if (st != TT_OK) {
-        outfile_abort(&of);
+        tt_outfile_abort(&of);
         return st;
     }
-    return outfile_commit(&of, err, errlen) ? TT_OK : TT_ERR_IO;
+    return tt_outfile_commit(&of, err, errlen);
 }
 
 /* ---- PNG through gnuplot ----------------------------------------------- */
@@ -555,23 +555,23 @@ tt_status svg_write_png(const char *path, const figure *fig, char *err, size_t e
     locale_t previous = c_locale ? uselocale(c_locale) : (locale_t)0;
 
     tt_status st = TT_OK;
-    outfile of;   /* gnuplot writes into our temporary file, which is then renamed */
-    if (!outfile_open(&of, path, err, errlen)) {
+    tt_outfile of;   /* gnuplot writes into our temporary file, which is then renamed */
+    if (tt_outfile_open(&of, path, err, errlen) != TT_OK) {
         st = TT_ERR_IO;
     } else if (!write_gp_data(data, fig) || !write_gp_script(script, data, of.temp_path, fig, &ax, &ay)) {
         snprintf(err, errlen, "cannot write gnuplot input in %s: %s", dir, strerror(errno));
-        outfile_abort(&of);
+        tt_outfile_abort(&of);
         st = TT_ERR_IO;
     } else if (!run_gnuplot(gnuplot, script, log, err, errlen)) {
-        outfile_abort(&of);
+        tt_outfile_abort(&of);
         st = TT_ERR_IO;
     } else {
         struct stat sb;
         if (stat(of.temp_path, &sb) != 0 || sb.st_size == 0) {
             snprintf(err, errlen, "gnuplot wrote no PNG (no png terminal?)");
-            outfile_abort(&of);
+            tt_outfile_abort(&of);
             st = TT_ERR_IO;
-        } else if (!outfile_commit(&of, err, errlen)) {
+        } else if (tt_outfile_commit(&of, err, errlen) != TT_OK) {
             st = TT_ERR_IO;
         }
     }
