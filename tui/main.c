@@ -21,6 +21,7 @@
 #include "paths.h"
 #include "preset.h"
 #include "scenario.h"
+#include "png.h"
 #include "svg.h"
 
 #ifndef TT_VERSION
@@ -173,7 +174,7 @@ static int run_plot(const cli_options *o, const batch_job *job)
         free(fig);
         return status_exit(st) == EX_CANTCREAT ? EX_SOFTWARE : status_exit(st);
     }
-    st = png ? svg_write_png(o->output, fig, err, sizeof err) : svg_write_figure(o->output, fig, err, sizeof err);
+    st = png ? png_write_figure(o->output, fig, err, sizeof err) : svg_write_figure(o->output, fig, err, sizeof err);
     free(fig);
     if (st != TT_OK) {
         say(err);

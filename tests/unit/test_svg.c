@@ -15,6 +15,7 @@
 #include <cmocka.h>
 
 #include "figure.h"
+#include "png.h"
 #include "svg.h"
 
 static size_t count(const char *hay, const char *needle)
@@ -190,7 +191,7 @@ static void test_png_without_gnuplot(void **state)
     figure fig;
     two_curves(&fig);
     char err[512];
-    assert_int_equal(svg_write_png("/tmp/tt-never-written.png", &fig, err, sizeof err), TT_ERR_UNSUPPORTED);
+    assert_int_equal(png_write_figure("/tmp/tt-never-written.png", &fig, err, sizeof err), TT_ERR_UNSUPPORTED);
     assert_non_null(strstr(err, "gnuplot"));
     assert_int_equal(access("/tmp/tt-never-written.png", F_OK), -1);
     unsetenv("TRACKTURN_GNUPLOT");

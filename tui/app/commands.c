@@ -10,6 +10,7 @@
 #include "fieldcheck.h"
 #include "fieldcheck_report.h"
 #include "figure.h"
+#include "png.h"
 #include "svg.h"
 #include "textw.h"
 #include "uimeasure.h"
@@ -236,7 +237,7 @@ static app_reaction cmd_export(app_state *a, char *args)
     size_t n = strlen(args);
     bool png = n > 4 && strcmp(args + n - 4, ".png") == 0;
     char err[512] = "";
-    tt_status st = png ? svg_write_png(args, &a->fig, err, sizeof err)
+    tt_status st = png ? png_write_figure(args, &a->fig, err, sizeof err)
                        : svg_write_figure(args, &a->fig, err, sizeof err);
     if (st != TT_OK) state_message(a, true, ":export %s: %s", args, err[0] ? err : tt_strerror(st));
     else state_message(a, false, "exported the %s plot to %s", state_view_name(a->view), args);

@@ -8,27 +8,11 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "axis.h"
 #include "patch.h"
 #include "track.h"
 
 /* ---- axes --------------------------------------------------------------- */
-
-typedef struct {
-    double lo, hi, step;  /* axis range, a whole number of steps */
-    int decimals;         /* for the tick labels */
-} axis_scale;
-
-/* 1, 2 or 5 times a power of ten, near span/target. */
-static double nice_step(double span, int target)
-{
-    if (target < 1)
-        target = 1;
-    double raw = span / target;
-    double p = pow(10.0, floor(log10(raw)));
-    double m = raw / p;
-    double nice = m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10;
-    return nice * p;
-}
 
 /* Axis over [lo, hi] with about `target` ticks and never more than
  * max_ticks (so that every tick gets its own row or label slot). */
@@ -37,7 +21,7 @@ static axis_scale make_scale(double lo, double hi, int target, int max_ticks)
     axis_scale a;
     if (!(hi > lo)) { lo -= 0.5; hi += 0.5; }
     if (max_ticks < 2) max_ticks = 2;
-    a.step = nice_step(hi - lo, target);
+    a.step = axis_nice_step(hi - lo, target);
     for (int guard = 0; guard < 8; guard++) {
         a.lo = floor(lo / a.step + 1e-9) * a.step;
         a.hi = ceil(hi / a.step - 1e-9) * a.step;
@@ -45,7 +29,7 @@ static axis_scale make_scale(double lo, double hi, int target, int max_ticks)
             a.hi = a.lo + a.step;
         if ((a.hi - a.lo) / a.step + 1 <= max_ticks + 1e-9)
             break;
-        a.step = nice_step(a.step * 1.5, 1);   /* the next coarser 1-2-5 step */
+        a.step = axis_nice_step(a.step * 1.5, 1);   /* the next coarser 1-2-5 step */
     }
     int d = (int)-floor(log10(a.step) + 1e-9);
     a.decimals = d < 0 ? 0 : d > 6 ? 6 : d;
