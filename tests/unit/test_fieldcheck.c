@@ -270,15 +270,9 @@ static void test_report_exit_codes(void **state)
     assert_int_equal(report("/nonexistent/runs.csv", "table", out, sizeof out, errs, sizeof errs),
                      EX_NOINPUT);
     assert_non_null(strstr(errs, "/nonexistent/runs.csv"));
-    assert_int_equal(report(EXAMPLE, "svg", out, sizeof out, errs, sizeof errs), EX_OK);
-    assert_true(strncmp(out, "<?xml", 5) == 0);
-    assert_non_null(strstr(out, "1:1 line"));
-    assert_non_null(strstr(out, "</svg>"));
-    /* 10 runs, both torques: 10 circles (outer) + 10 squares (inner) */
-    size_t circles = 0;
-    for (const char *q = out; (q = strstr(q, "<circle")) != NULL; q++)
-        circles++;
-    assert_int_equal(circles, 10 + 1);                 /* + the legend's */
+    /* the figure is figure_build_fieldcheck's (test_figure), not a format */
+    assert_int_equal(report(EXAMPLE, "svg", out, sizeof out, errs, sizeof errs), EX_USAGE);
+    assert_non_null(strstr(errs, "use table, csv or json"));
     assert_int_equal(report(EXAMPLE, "xml", out, sizeof out, errs, sizeof errs), EX_USAGE);
 
     char path[] = "/tmp/tt-fc-XXXXXX";

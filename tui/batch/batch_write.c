@@ -6,6 +6,7 @@
  * double back exactly; the table is rounded, in display units. */
 #include "batch_write.h"
 #include "bekker.h"
+#include "json.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -33,25 +34,6 @@ static void put_number(FILE *f, double v)
     char buf[40];
     batch_format_number(buf, sizeof buf, v);
     fputs(buf, f);
-}
-
-static void json_string(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; s && *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        switch (c) {
-        case '"':  fputs("\\\"", f); break;
-        case '\\': fputs("\\\\", f); break;
-        case '\n': fputs("\\n", f); break;
-        case '\t': fputs("\\t", f); break;
-        case '\r': fputs("\\r", f); break;
-        default:
-            if (c < 0x20) fprintf(f, "\\u%04x", c);
-            else          fputc(c, f);
-        }
-    }
-    fputc('"', f);
 }
 
 static void json_number(FILE *f, double v)

@@ -1,10 +1,10 @@
 /* fieldcheck_report.c — batch front end of extension E6: read measured
  * runs, compare them with the paper's model at the measured slips, print
- * the per-run table, the mean absolute percentage error per track, a
- * predicted-versus-measured plot with the 1:1 line, and three
- * calibrations (K; c; K, c and phi together) with their warnings.
- * Formats: table (people), csv (one row per run), json, and svg (the
- * predicted-against-measured figure with the 1:1 line, for a slide). */
+ * the per-run table, the mean absolute percentage error per track, and
+ * three calibrations (K; c; K, c and phi together) with their warnings.
+ * Formats: table (people), csv (one row per run), json. The figure of
+ * predicted against measured torques with the 1:1 line is
+ * figure_build_fieldcheck's (tui/fig), drawn like every other figure. */
 #include "fieldcheck_report.h"
 
 #include <math.h>
@@ -14,6 +14,7 @@
 #include <sysexits.h>
 
 #include "fieldcheck.h"
+#include "json.h"
 #include "units.h"
 
 #define PAPER_NOTE "the paper reports MAPE 9.5 % (outer) and 15.3 % (inner) for its brake turns"
@@ -264,21 +265,6 @@ static void write_csv(FILE *out, const tt_fc_data *d, const tt_scenario *base,
 
 /* ---- json --------------------------------------------------------------- */
 
-static void json_str(FILE *out, const char *s)
-{
-    fputc('"', out);
-    for (; *s; s++) {
-        const unsigned char ch = (unsigned char)*s;
-        if (ch == '"' || ch == '\\')
-            fprintf(out, "\\%c", ch);
-        else if (ch < 0x20)
-            fprintf(out, "\\u%04x", ch);
-        else
-            fputc(ch, out);
-    }
-    fputc('"', out);
-}
-
 static void json_num(FILE *out, bool has, double v)
 {
     if (has && isfinite(v))
@@ -292,9 +278,9 @@ static void write_json(FILE *out, const char *path, const tt_fc_data *d, const t
                        const fit_report *fits, size_t nfits)
 {
     fputs("{\n  \"field_check\": {\n    \"file\": ", out);
-    json_str(out, path);
+    json_string(out, path);
     fputs(",\n    \"model\": ", out);
-    json_str(out, MODEL_NOTE);
+    json_string(out, MODEL_NOTE);
     fputs(",\n    \"extension\": \"E6\",\n    \"units\": {\"torque\": \"N*m\", \"sinkage\": \"m\", "
           "\"inner_ground_speed\": \"m/s\", \"error\": \"fraction\", \"mape\": \"%\"},\n"
           "    \"runs\": [\n", out);
@@ -302,7 +288,7 @@ static void write_json(FILE *out, const char *path, const tt_fc_data *d, const t
         const tt_fc_run *r = &d->runs[i];
         const bool ok = pred[i].status == TT_OK || pred[i].status == TT_ERR_ACCURACY;
         fputs("      {\"run\": ", out);
-        json_str(out, r->label);
+        json_string(out, r->label);
         fprintf(out, ", \"line\": %d, \"mode\": \"%s\", \"slip_outer\": ", r->line,
                 mode_name((int)run_value(d, i, base, "turn.mode")));
         json_num(out, true, run_value(d, i, base, "turn.slip_outer"));
@@ -321,7 +307,7 @@ static void write_json(FILE *out, const char *path, const tt_fc_data *d, const t
         fputs(", \"T_inner_error\": ", out);
         json_num(out, ok && r->has_T_inner, pred[i].rel_inner);
         fputs(", \"status\": ", out);
-        json_str(out, ok ? "ok" : pred[i].message);
+        json_string(out, ok ? "ok" : pred[i].message);
         fprintf(out, "}%s\n", i + 1 < d->nruns ? "," : "");
     }
     fprintf(out, "    ],\n    \"mape_outer\": %.17g,\n    \"mape_inner\": %.17g,\n"
@@ -333,10 +319,10 @@ static void write_json(FILE *out, const char *path, const tt_fc_data *d, const t
     for (size_t k = 0; k < nfits; k++) {
         const fit_report *f = &fits[k];
         fputs("      {\"parameters\": ", out);
-        json_str(out, f->name);
+        json_string(out, f->name);
         if (f->status != TT_OK) {
             fputs(", \"error\": ", out);
-            json_str(out, f->err);
+            json_string(out, f->err);
         } else {
             fputs(", \"values\": {", out);
             bool first = true;
@@ -353,7 +339,7 @@ static void write_json(FILE *out, const char *path, const tt_fc_data *d, const t
                          "\"mape_inner_after\": %.17g, \"rcond\": %.17g, \"determined\": %s, \"warning\": ",
                     f->cal.rms_before, f->cal.rms_after, f->after.mape_outer, f->after.mape_inner,
                     f->cal.rcond, f->cal.determined ? "true" : "false");
-            json_str(out, f->cal.warning);
+            json_string(out, f->cal.warning);
         }
         fprintf(out, "}%s\n", k + 1 < nfits ? "," : "");
     }
@@ -361,93 +347,14 @@ static void write_json(FILE *out, const char *path, const tt_fc_data *d, const t
 }
 
 
-/* ---- SVG: predicted against measured, 1:1 line ------------------------- */
-
-static double nice_step(double span)
-{
-    const double raw = span / 5.0, mag = pow(10.0, floor(log10(raw)));
-    const double f = raw / mag;
-    return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * mag;
-}
-
-static void write_svg(FILE *out, const char *path, const tt_fc_data *d, const tt_fc_prediction *pred,
-                      const tt_fc_summary *sum)
-{
-    double lo = INFINITY, hi = -INFINITY;
-    for (size_t i = 0; i < d->nruns; i++) {
-        if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY)
-            continue;
-        const tt_fc_run *r = &d->runs[i];
-        if (r->has_T_outer) { lo = fmin(lo, fmin(r->T_outer, pred[i].T_outer)); hi = fmax(hi, fmax(r->T_outer, pred[i].T_outer)); }
-        if (r->has_T_inner) { lo = fmin(lo, fmin(r->T_inner, pred[i].T_inner)); hi = fmax(hi, fmax(r->T_inner, pred[i].T_inner)); }
-    }
-    if (!(hi > lo)) { lo = 0.0; hi = 1.0; }
-    const double step = nice_step(hi - lo);
-    lo = step * floor(lo / step);
-    hi = step * ceil(hi / step);
-    const double W = 640, H = 560, x0 = 80, y0 = 40, pw = 500, ph = 440;
-#define SX(v) (x0 + ((v) - lo) / (hi - lo) * pw)
-#define SY(v) (y0 + ph - ((v) - lo) / (hi - lo) * ph)
-    fprintf(out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-                 "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" "
-                 "viewBox=\"0 0 %g %g\" font-family=\"sans-serif\" font-size=\"13\">\n"
-                 "<title>Field check: predicted against measured sprocket torque</title>\n"
-                 "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n", W, H, W, H);
-    for (double v = lo; v <= hi + 0.5 * step; v += step) {
-        fprintf(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>\n",
-                SX(v), y0, SX(v), y0 + ph);
-        fprintf(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/>\n",
-                x0, SY(v), x0 + pw, SY(v));
-        fprintf(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%g</text>\n", SX(v), y0 + ph + 18, v);
-        fprintf(out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%g</text>\n", x0 - 6, SY(v) + 4, v);
-    }
-    fprintf(out, "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" stroke=\"black\"/>\n", x0, y0, pw, ph);
-    fprintf(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#555\" "
-                 "stroke-dasharray=\"6 4\"/>\n", SX(lo), SY(lo), SX(hi), SY(hi));
-    for (size_t i = 0; i < d->nruns; i++) {
-        if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY)
-            continue;
-        const tt_fc_run *r = &d->runs[i];
-        if (r->has_T_outer)
-            fprintf(out, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4.5\" fill=\"#1f77b4\"/>\n",
-                    SX(r->T_outer), SY(pred[i].T_outer));
-        if (r->has_T_inner)
-            fprintf(out, "<rect x=\"%.1f\" y=\"%.1f\" width=\"8\" height=\"8\" fill=\"#d62728\"/>\n",
-                    SX(r->T_inner) - 4, SY(pred[i].T_inner) - 4);
-    }
-#undef SX
-#undef SY
-    fprintf(out, "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">measured torque (N·m)</text>\n",
-            x0 + pw / 2, y0 + ph + 40);
-    fprintf(out, "<text transform=\"translate(22 %g) rotate(-90)\" text-anchor=\"middle\">"
-                 "predicted torque (N·m), paper's model</text>\n", y0 + ph / 2);
-    fprintf(out, "<text x=\"%g\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">Field check (E6): ", x0 + pw / 2);
-    for (const char *c = path; *c; c++) {
-        if (*c == '<') fputs("&lt;", out);
-        else if (*c == '>') fputs("&gt;", out);
-        else if (*c == '&') fputs("&amp;", out);
-        else fputc(*c, out);
-    }
-    fputs("</text>\n", out);
-    const double lx = x0 + 12, ly = y0 + 16;
-    fprintf(out, "<rect x=\"%g\" y=\"%g\" width=\"230\" height=\"62\" fill=\"white\" stroke=\"#999\"/>\n", lx - 6, ly - 12);
-    fprintf(out, "<circle cx=\"%g\" cy=\"%g\" r=\"4.5\" fill=\"#1f77b4\"/><text x=\"%g\" y=\"%g\">outer, MAPE %.1f %%</text>\n",
-            lx + 4, ly, lx + 16, ly + 4, sum->mape_outer);
-    fprintf(out, "<rect x=\"%g\" y=\"%g\" width=\"8\" height=\"8\" fill=\"#d62728\"/><text x=\"%g\" y=\"%g\">inner, MAPE %.1f %%</text>\n",
-            lx, ly + 14, lx + 16, ly + 22, sum->mape_inner);
-    fprintf(out, "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"#555\" stroke-dasharray=\"6 4\"/>"
-                 "<text x=\"%g\" y=\"%g\">1:1 line</text>\n", lx - 2, ly + 36, lx + 10, ly + 36, lx + 16, ly + 40);
-    fputs("</svg>\n", out);
-}
-
 /* ---- driver ------------------------------------------------------------- */
 
 int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const char *format,
                           FILE *out, FILE *err_stream)
 {
     const char *fmt = format ? format : "table";
-    if (strcmp(fmt, "table") && strcmp(fmt, "csv") && strcmp(fmt, "json") && strcmp(fmt, "svg")) {
-        fprintf(err_stream, "trackturn: --format %s: use table, csv, json or svg\n", fmt);
+    if (strcmp(fmt, "table") && strcmp(fmt, "csv") && strcmp(fmt, "json")) {
+        fprintf(err_stream, "trackturn: --format %s: use table, csv or json\n", fmt);
         return EX_USAGE;
     }
     tt_fc_data d;
@@ -487,8 +394,8 @@ int fieldcheck_report_data(const tt_fc_data *dp, const char *csv_path, const tt_
         {.params = TT_FC_FIT_C, .name = "c"},
         {.params = TT_FC_FIT_K | TT_FC_FIT_C | TT_FC_FIT_PHI, .name = "K, c, phi"},
     };
-    /* a fit needs every run computable; the plot needs none */
-    const size_t nfits = (rc == EX_OK && strcmp(fmt, "svg") != 0) ? 3 : 0;
+    /* a fit needs every run computable */
+    const size_t nfits = rc == EX_OK ? 3 : 0;
     for (size_t k = 0; k < nfits; k++) {
         tt_scenario fitted;
         fits[k].status = tt_fc_calibrate(&d, base, fits[k].params, &fits[k].cal, &fitted,
@@ -503,8 +410,6 @@ int fieldcheck_report_data(const tt_fc_data *dp, const char *csv_path, const tt_
     }
     if (!strcmp(fmt, "csv"))
         write_csv(out, &d, base, pred);
-    else if (!strcmp(fmt, "svg"))
-        write_svg(out, csv_path, &d, pred, &sum);
     else if (!strcmp(fmt, "json"))
         write_json(out, csv_path, &d, base, pred, &sum, fits, nfits);
     else

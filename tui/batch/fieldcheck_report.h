@@ -8,8 +8,7 @@
 #include "fieldcheck.h"
 #include "scenario.h"
 
-/* format: "table", "csv" or "json" (or "svg": the predicted-against-
- * measured figure with the 1:1 line, as a stand-alone SVG document). Returns a sysexits.h exit status and
+/* format: "table", "csv" or "json". Returns a sysexits.h exit status and
  * writes errors (file:line: message) to err_stream. */
 int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const char *format,
                           FILE *out, FILE *err_stream);
