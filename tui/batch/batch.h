@@ -65,4 +65,11 @@ int batch_check(const batch_job *job, FILE *err);
  * when the core fails unexpectedly. */
 int batch_run(const batch_job *job, FILE *out, FILE *err);
 
+/* The whole batch run the command line asks for (o from cli_parse, with
+ * o->batch set or no terminal): load the preset, apply --set and --sweep,
+ * then batch_run, the field check or the figure of --plot, into -o FILE
+ * or standard output; messages on stderr. Returns the process exit status
+ * (sysexits.h). */
+int batch_main(const cli_options *o);
+
 #endif

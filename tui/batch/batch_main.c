@@ -1,0 +1,269 @@
+/* batch_main.c — one batch run from the parsed command line
+ * (batch.h batch_main): the preset or the default scenario, every --set
+ * and --sweep, then a table, CSV, JSON, a field check or a figure, to -o
+ * FILE (written atomically) or standard output. Exit statuses follow
+ * sysexits.h. */
+#include "batch.h"
+
+#include <errno.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sysexits.h>
+
+#include "fieldcheck.h"
+#include "fieldcheck_report.h"
+#include "figure.h"
+#include "model.h"
+#include "outfile.h"
+#include "paths.h"
+#include "png.h"
+#include "preset.h"
+#include "scenario.h"
+#include "svg.h"
+
+/* Points per curve of an exported figure: the figure module's maximum,
+ * so a slide shows smooth curves. */
+#define EXPORT_POINTS FIGURE_MAX_POINTS
+
+static void say(const char *msg)
+{
+    fprintf(stderr, "trackturn: %s\n", msg);
+}
+
+/* ---- presets ---------------------------------------------------------------- */
+
+typedef struct {
+    tt_preset preset;
+    char path[PATH_MAX];
+} loaded_preset;
+
+/* Load the preset named ref into lp. Returns 0, EX_NOINPUT (cannot be
+ * found or read) or EX_DATAERR (found but not valid). */
+static int load_preset(const char *ref, loaded_preset *lp)
+{
+    char err[600];
+    if (paths_resolve_preset(ref, lp->path, sizeof lp->path, err, sizeof err) != TT_OK) {
+        say(err);
+        return EX_NOINPUT;
+    }
+    tt_preset_errors errors;
+    memset(&errors, 0, sizeof errors);
+    tt_status st = tt_preset_load(lp->path, &lp->preset, &errors);
+    if (st == TT_OK) {
+        /* issue 4: omitted keys take the built-in default, and we say which */
+        char defaulted[1024];
+        if (tt_preset_defaulted_text(&lp->preset, defaulted, sizeof defaulted) > 0 && defaulted[0])
+            fprintf(stderr, "trackturn: %s: not in the file, built-in default used for: %s\n",
+                    lp->path, defaulted);
+        return 0;
+    }
+    size_t kept = errors.count < TT_PRESET_MAX_ERRORS ? errors.count : TT_PRESET_MAX_ERRORS;
+    for (size_t i = 0; i < kept; i++)
+        say(errors.message[i]);
+    if (errors.count > kept)
+        fprintf(stderr, "trackturn: %s: and %zu more errors\n", lp->path, errors.count - kept);
+    if (kept == 0)
+        fprintf(stderr, "trackturn: %s: %s\n", lp->path, tt_strerror(st));
+    return st == TT_ERR_IO ? EX_NOINPUT : st == TT_ERR_NO_MEMORY ? EX_OSERR : EX_DATAERR;
+}
+
+/* ---- batch ------------------------------------------------------------------ */
+
+static bool has_suffix(const char *s, const char *suffix)
+{
+    size_t n = strlen(s), m = strlen(suffix);
+    return n >= m && strcasecmp(s + n - m, suffix) == 0;
+}
+
+static int status_exit(tt_status st)
+{
+    switch (st) {
+    case TT_OK:              return 0;
+    case TT_ERR_IO:          return EX_CANTCREAT;
+    case TT_ERR_UNSUPPORTED: return EX_UNAVAILABLE;
+    case TT_ERR_NO_MEMORY:   return EX_OSERR;
+    case TT_ERR_INVALID:
+    case TT_ERR_RANGE:
+    case TT_ERR_NO_SOLUTION: return EX_DATAERR;
+    default:                 return EX_SOFTWARE;
+    }
+}
+
+/* The field-check figure (E6): the runs of FILE predicted with the base
+ * scenario, against their measured torques, with the 1:1 line. */
+static tt_status build_field_figure(const char *csv, const tt_scenario *base, figure *fig, int *rc)
+{
+    tt_fc_data d;
+    char err[600];
+    tt_status st = tt_fc_load(csv, &d, err, sizeof err);
+    if (st != TT_OK) {
+        say(err);
+        *rc = st == TT_ERR_IO ? EX_NOINPUT : st == TT_ERR_NO_MEMORY ? EX_OSERR : EX_DATAERR;
+        return st;
+    }
+    tt_fc_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
+    if (!pred) {
+        tt_fc_free(&d);
+        say("out of memory");
+        *rc = EX_OSERR;
+        return TT_ERR_NO_MEMORY;
+    }
+    tt_fc_summary sum;
+    tt_fc_predict(&d, base, pred, &sum);
+    for (size_t i = 0; i < d.nruns; i++)   /* the plot leaves such runs out; say so */
+        if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY)
+            fprintf(stderr, "trackturn: %s: %s: not plotted: %s\n", csv, d.runs[i].label, pred[i].message);
+    st = figure_build_fieldcheck(&d, pred, &sum, fig);
+    if (st != TT_OK) {
+        fprintf(stderr, "trackturn: --plot field: no run of %s has a measured torque that could be predicted\n", csv);
+        *rc = EX_DATAERR;
+    }
+    free(pred);
+    tt_fc_free(&d);
+    return st;
+}
+
+static int run_plot(const cli_options *o, const batch_job *job)
+{
+    bool png = has_suffix(o->output, ".png");
+    if (!png && !has_suffix(o->output, ".svg")) {
+        fprintf(stderr, "trackturn: -o %s: a figure is written as .svg or .png; name the file so\n", o->output);
+        return EX_USAGE;
+    }
+    tt_issue issues[16];
+    size_t n = tt_scenario_validate(&job->base, issues, 16);
+    if (n > 0) {
+        for (size_t i = 0; i < n && i < 16; i++)
+            fprintf(stderr, "trackturn: invalid scenario: %s\n", issues[i].message);
+        return EX_DATAERR;
+    }
+    figure *fig = malloc(sizeof *fig);
+    if (!fig) {
+        say("out of memory");
+        return EX_OSERR;
+    }
+    char err[600] = "";
+    tt_status st;
+    if (o->plot_kind == FIGURE_FIELD) {
+        int rc = 0;
+        st = build_field_figure(o->field_check, &job->base, fig, &rc);
+        if (st != TT_OK) {
+            free(fig);
+            return rc;
+        }
+    } else {
+        tt_result cur;
+        tt_status est = tt_evaluate(&job->base, &cur);
+        if (est == TT_ERR_NO_SOLUTION) {
+            fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n", cur.reason);
+            free(fig);
+            return EX_DATAERR;
+        }
+        st = figure_build_with(o->plot_kind, &job->base, &cur, EXPORT_POINTS, fig);
+    }
+    if (st != TT_OK) {
+        fprintf(stderr, "trackturn: --plot %s: cannot compute the figure: %s\n",
+                figure_kind_name(o->plot_kind), tt_strerror(st));
+        free(fig);
+        return status_exit(st) == EX_CANTCREAT ? EX_SOFTWARE : status_exit(st);
+    }
+    st = png ? png_write_figure(o->output, fig, err, sizeof err) : svg_write_figure(o->output, fig, err, sizeof err);
+    free(fig);
+    if (st != TT_OK) {
+        say(err);
+        return status_exit(st);
+    }
+    return 0;
+}
+
+/* Run the results (or field check) into -o FILE or stdout. */
+static int run_results(const cli_options *o, const batch_job *job)
+{
+    tt_outfile of = { 0 };
+    FILE *out = stdout;
+    char err[600];
+    if (!o->field_check) {
+        int rc = batch_check(job, stderr);
+        if (rc != 0)
+            return rc;
+    }
+    if (o->output) {
+        if (tt_outfile_open(&of, o->output, err, sizeof err) != TT_OK) {
+            say(err);
+            return EX_CANTCREAT;
+        }
+        out = of.fp;
+    }
+    int rc;
+    if (o->field_check)
+        rc = fieldcheck_report_run(o->field_check, &job->base, cli_format_name(o->format), out, stderr);
+    else
+        rc = batch_run(job, out, stderr);
+
+    if (o->output) {
+        /* Keep a file whose invalid sweep points were reported (they are
+         * marked in it); throw it away when nothing useful was produced. */
+        if (rc == 0 || (rc == EX_DATAERR && !o->field_check)) {
+            if (tt_outfile_commit(&of, err, sizeof err) != TT_OK) {
+                say(err);
+                return EX_CANTCREAT;
+            }
+        } else {
+            tt_outfile_abort(&of);
+        }
+    } else if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "trackturn: writing standard output: %s\n", strerror(errno));
+        return EX_IOERR;
+    }
+    return rc;
+}
+
+int batch_main(const cli_options *o)
+{
+    static batch_job job;          /* large; one per process */
+    static loaded_preset lp;
+    memset(&job, 0, sizeof job);
+    job.format = o->format;
+    char err[600];
+
+    if (o->preset) {
+        int rc = load_preset(o->preset, &lp);
+        if (rc != 0)
+            return rc;
+        job.base = lp.preset.scenario;
+        job.scenario_name = lp.preset.meta.name[0] ? lp.preset.meta.name : o->preset;
+        job.scenario_origin = lp.path;
+        job.scenario_source = lp.preset.meta.source;
+    } else {
+        tt_scenario_default(&job.base);
+        job.scenario_name = "built-in default scenario (4LZ-4.0-class combine, brake turn, wet paddy clay loam)";
+    }
+    for (size_t i = 0; i < o->nsets; i++) {
+        int rc = batch_apply_set(&job, o->sets[i], err, sizeof err);
+        if (rc != 0) {
+            say(err);
+            return rc;
+        }
+    }
+    for (size_t k = 0; k < o->nsweeps; k++) {
+        int rc = batch_sweep_parse(o->sweeps[k], &job.sweeps[k], err, sizeof err);
+        if (rc != 0) {
+            say(err);
+            return rc;
+        }
+        for (size_t j = 0; j < k; j++) {
+            if (job.sweeps[j].param == job.sweeps[k].param) {
+                fprintf(stderr, "trackturn: --sweep %s: %s is already swept\n", o->sweeps[k],
+                        job.sweeps[k].param->key);
+                return EX_USAGE;
+            }
+        }
+        job.nsweeps++;
+    }
+    if (o->plot)
+        return run_plot(o, &job);
+    return run_results(o, &job);
+}
