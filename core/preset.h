@@ -1,5 +1,6 @@
 /* preset.h — scenario preset files: INI text (read with inih) in, INI text
- * out, atomic saving, and name -> path resolution over explicit folders.
+ * out, atomic saving (outfile.h), and name -> path resolution over explicit
+ * folders.
  *
  * Format (docs/presets.md):
  *
@@ -22,6 +23,8 @@
 #define TT_PRESET_MAX_BYTES  (64 * 1024) /* larger files are refused */
 #define TT_PRESET_MAX_LINE   196         /* bytes per line, without the line end (inih's buffer) */
 #define TT_PRESET_META_MAX   160         /* bytes of name / description / source */
+#define TT_PRESET_NAME_MAX   256         /* bytes of a preset's name (its file name without
+                                            .ini) with the NUL: a file name has at most 255 */
 #define TT_PRESET_MAX_KEYS   64          /* >= rows of the key table */
 #define TT_PRESET_MAX_ERRORS 8           /* messages kept; count goes on */
 #define TT_PRESET_MESSAGE    400
@@ -79,12 +82,7 @@ tt_status tt_preset_format_canonical(const tt_scenario *s, const tt_preset_meta 
 tt_status tt_preset_patch_text(const char *old, size_t oldlen, const tt_scenario *s,
                                const tt_preset_meta *meta, char **text, size_t *len);
 
-/* Write bytes to path atomically: a temporary file in the same folder,
- * fsync, rename over path, fsync of the folder. On failure the old file is
- * untouched, the temporary removed, and err says what failed. */
-tt_status tt_preset_write_atomic(const char *path, const char *data, size_t len, char *err, size_t errlen);
-
-/* Save as: a canonical file at path (atomic). */
+/* Save as: a canonical file at path, written atomically (outfile.h). */
 tt_status tt_preset_save_as(const char *path, const tt_scenario *s, const tt_preset_meta *meta, char *err,
                             size_t errlen);
 
