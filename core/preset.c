@@ -825,9 +825,26 @@ tt_status tt_preset_patch_text(const char *old, size_t oldlen, const tt_scenario
             tb_put(&b, "# ", 2);
             tb_put(&b, old + first, l->end - first + l->eol);
         } else if (replace[i]) {
+            size_t tail = l->end - l->value_end;
+            if (l->value_start - line_start + strlen(repl[i]) + tail > TT_PRESET_MAX_LINE) {
+                /* the new value would push the line past the limit: its
+                 * comment moves onto a line of its own above it */
+                size_t c = l->value_end, ind = line_start;
+                while (c < l->end && is_blank(old[c]))
+                    c++;
+                while (ind < l->name_start && is_blank(old[ind]))
+                    ind++;
+                if (c < l->end) {
+                    tb_put(&b, old + line_start, ind - line_start);
+                    tb_put(&b, old + c, l->end - c);
+                    tb_put(&b, eol, strlen(eol));
+                }
+                tail = 0;
+            }
             tb_put(&b, old + line_start, l->value_start - line_start);
             tb_put(&b, repl[i], strlen(repl[i]));
-            tb_put(&b, old + l->value_end, l->end - l->value_end + l->eol);
+            tb_put(&b, old + l->value_end, tail);
+            tb_put(&b, old + l->end, l->eol);
         } else {
             tb_put(&b, old + line_start, l->end - line_start + l->eol);
         }
@@ -871,8 +888,8 @@ done:
     return st;
 }
 
-tt_status tt_preset_save_as(const char *path, const tt_scenario *s, const tt_preset_meta *meta, char *err,
-                            size_t errlen)
+tt_status tt_preset_save_as(const char *path, const tt_scenario *s, const tt_preset_meta *meta,
+                            const tt_file_stamp *expect, char *err, size_t errlen)
 {
     char *text = NULL;
     size_t len = 0;
@@ -881,45 +898,64 @@ tt_status tt_preset_save_as(const char *path, const tt_scenario *s, const tt_pre
         snprintf(err, errlen, "cannot save '%s': %s", path, tt_strerror(st));
         return st;
     }
-    st = tt_outfile_write(path, text, len, err, errlen);
+    st = tt_outfile_write(path, text, len, expect, err, errlen);
     free(text);
     return st;
 }
 
-tt_status tt_preset_save(const char *path, const tt_scenario *s, const tt_preset_meta *meta, bool *patched,
-                         char *err, size_t errlen)
+tt_status tt_preset_save(const char *path, const tt_scenario *s, const tt_preset_meta *meta,
+                         const tt_file_stamp *expect, bool *patched, char *err, size_t errlen)
 {
     if (patched)
         *patched = false;
+    tt_file_stamp read_at;
+    tt_file_stamp_of(path, &read_at);
+    if (expect && !tt_file_stamp_same(expect, &read_at)) {
+        tt_errorf(err, errlen, "not saved: %s %s since it was loaded; nothing was changed", path,
+                  read_at.exists ? "changed on disk" : "was removed");
+        return TT_ERR_CONFLICT;
+    }
+    if (!read_at.exists)
+        return tt_preset_save_as(path, s, meta, &read_at, err, errlen);
     char *old = NULL, why[TT_PRESET_MESSAGE];
     size_t oldlen = 0;
     tt_status st = tt_read_text_file(path, TT_PRESET_MAX_BYTES, &old, &oldlen, why, sizeof why);
     if (st != TT_OK) {
-        if (access(path, F_OK) != 0 && errno == ENOENT)
-            return tt_preset_save_as(path, s, meta, err, errlen);
-        snprintf(err, errlen, "cannot save: %s", why);
+        tt_errorf(err, errlen, "cannot save: %s", why);
         return st;
     }
     char *text = NULL;
     size_t len = 0;
     st = tt_preset_patch_text(old, oldlen, s, meta, &text, &len);
     free(old);
-    if (st == TT_OK) {
-        /* keep the patch only if it reads back as exactly this scenario */
-        tt_preset *check = malloc(sizeof *check);
-        bool good = check && tt_preset_parse(text, len, path, check, NULL) == TT_OK &&
-                    tt_preset_same_scenario(&check->scenario, s);
-        free(check);
-        if (good) {
-            st = tt_outfile_write(path, text, len, err, errlen);
-            free(text);
-            if (st == TT_OK && patched)
-                *patched = true;
-            return st;
-        }
-        free(text);
+    if (st != TT_OK) {
+        tt_errorf(err, errlen, "cannot save %s: %s", path, tt_strerror(st));
+        return st;
     }
-    return tt_preset_save_as(path, s, meta, err, errlen);
+    /* keep the patch only if it reads back as exactly this scenario */
+    tt_preset *check = malloc(sizeof *check);
+    tt_preset_errors *why_not = malloc(sizeof *why_not);
+    bool good = check && why_not && tt_preset_parse(text, len, path, check, why_not) == TT_OK &&
+                tt_preset_same_scenario(&check->scenario, s);
+    if (!good) {
+        /* never fall back to a canonical file silently: that drops every
+         * comment; the caller asks first (tt_preset_save_as) */
+        tt_errorf(err, errlen, "not saved: the comments and layout of %s cannot be kept (%s)", path,
+                  !check || !why_not ? "out of memory"
+                  : why_not->count  ? why_not->message[0]
+                                    : "the patched file does not read back as this scenario");
+        free(check);
+        free(why_not);
+        free(text);
+        return TT_ERR_FORMAT;
+    }
+    free(check);
+    free(why_not);
+    st = tt_outfile_write(path, text, len, &read_at, err, errlen);
+    free(text);
+    if (st == TT_OK && patched)
+        *patched = true;
+    return st;
 }
 
 /* ---- where presets are ------------------------------------------------------------- */

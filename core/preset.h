@@ -16,6 +16,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include "outfile.h"
 #include "status.h"
 #include "scenario.h"
 
@@ -82,14 +83,23 @@ tt_status tt_preset_format_canonical(const tt_scenario *s, const tt_preset_meta 
 tt_status tt_preset_patch_text(const char *old, size_t oldlen, const tt_scenario *s,
                                const tt_preset_meta *meta, char **text, size_t *len);
 
-/* Save as: a canonical file at path, written atomically (outfile.h). */
-tt_status tt_preset_save_as(const char *path, const tt_scenario *s, const tt_preset_meta *meta, char *err,
-                            size_t errlen);
+/* Save as: a canonical file at path (outfile.h: atomic, links and devices
+ * kept). expect (may be NULL): the stamp of the file the caller agreed to
+ * replace, or one with exists = false for "only if there is none yet";
+ * TT_ERR_CONFLICT when the file is no longer that. */
+tt_status tt_preset_save_as(const char *path, const tt_scenario *s, const tt_preset_meta *meta,
+                            const tt_file_stamp *expect, char *err, size_t errlen);
 
-/* Save: when path exists and is a preset, patch it (comments and layout
- * kept), else write a canonical file. *patched (may be NULL) says which. */
-tt_status tt_preset_save(const char *path, const tt_scenario *s, const tt_preset_meta *meta, bool *patched,
-                         char *err, size_t errlen);
+/* Save over a preset: patch it (only changed values rewritten; comments,
+ * order and spacing stay), or write a canonical file when there is none.
+ * expect (may be NULL): the stamp at load; TT_ERR_CONFLICT when the file
+ * changed since (someone else's edit is never overwritten). TT_ERR_FORMAT
+ * when the comments and layout cannot be kept (err says why): nothing is
+ * written, and a caller that asked may then tt_preset_save_as. TT_ERR_IO
+ * when it is not a regular file. *patched (may be NULL): the file was
+ * patched rather than created. */
+tt_status tt_preset_save(const char *path, const tt_scenario *s, const tt_preset_meta *meta,
+                         const tt_file_stamp *expect, bool *patched, char *err, size_t errlen);
 
 /* A preset reference is a path when it contains '/' or ends in ".ini";
  * otherwise it is a name looked up in the folders. */

@@ -29,6 +29,7 @@ const char *tt_strerror(tt_status status)
     case TT_ERR_FORMAT:      return "malformed file";
     case TT_ERR_UNSUPPORTED: return "not supported";
     case TT_ERR_NO_SOLUTION: return "no solution";
+    case TT_ERR_CONFLICT:    return "the file changed on disk since it was read";
     case TT_STATUS_COUNT:    break;
     }
     return "unknown status";

@@ -20,6 +20,7 @@ typedef enum {
     TT_ERR_FORMAT,        /* malformed file */
     TT_ERR_UNSUPPORTED,   /* option not available (e.g. Crosheck's unrecovered law) */
     TT_ERR_NO_SOLUTION,   /* an equation system has no (steady-turn) solution */
+    TT_ERR_CONFLICT,      /* a file changed on disk since it was read: not overwritten */
     TT_STATUS_COUNT
 } tt_status;
 

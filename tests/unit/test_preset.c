@@ -126,7 +126,7 @@ static void test_round_trip_exact(void **state)
     char path[300];
     snprintf(path, sizeof path, "%s/odd.ini", tmpdir);
     char err[400];
-    assert_int_equal(tt_preset_save_as(path, &s, &meta, err, sizeof err), TT_OK);
+    assert_int_equal(tt_preset_save_as(path, &s, &meta, NULL, err, sizeof err), TT_OK);
     assert_int_equal(tt_preset_load(path, &p, &e), TT_OK);
     assert_true(tt_preset_same_scenario(&p.scenario, &s));
 }
@@ -282,7 +282,7 @@ static void test_patch_keeps_comments(void **state)
     p.scenario.turn.slip_outer = 0.3;         /* a key the file lacks, in a section it lacks */
     p.scenario.soil.shear_modulus = 0.02;     /* a key the file lacks, section present */
     bool patched = false;
-    assert_int_equal(tt_preset_save(path, &p.scenario, &p.meta, &patched, err, sizeof err), TT_OK);
+    assert_int_equal(tt_preset_save(path, &p.scenario, &p.meta, NULL, &patched, err, sizeof err), TT_OK);
     assert_true(patched);
     const char *now = read_text(path);
     assert_string_equal(now, "# Teacher's handout: do not remove this line\r\n[scenario]\r\nname = Lab 3\r\n\r\n"
@@ -294,13 +294,13 @@ static void test_patch_keeps_comments(void **state)
     assert_true(tt_preset_same_scenario(&back.scenario, &p.scenario));
     /* saving again without changes changes nothing */
     char *copy = strdup(now);
-    assert_int_equal(tt_preset_save(path, &back.scenario, &back.meta, &patched, err, sizeof err), TT_OK);
+    assert_int_equal(tt_preset_save(path, &back.scenario, &back.meta, NULL, &patched, err, sizeof err), TT_OK);
     assert_string_equal(read_text(path), copy);
     free(copy);
     /* saving to a new path writes a canonical file */
     char fresh[300];
     snprintf(fresh, sizeof fresh, "%s/fresh.ini", tmpdir);
-    assert_int_equal(tt_preset_save(fresh, &back.scenario, &back.meta, &patched, err, sizeof err), TT_OK);
+    assert_int_equal(tt_preset_save(fresh, &back.scenario, &back.meta, NULL, &patched, err, sizeof err), TT_OK);
     assert_false(patched);
     assert_non_null(strstr(read_text(fresh), "# trackturn scenario preset."));
 }
@@ -316,8 +316,8 @@ static void test_atomic_save_failures(void **state)
     tt_scenario_default(&s);
 
     /* a folder that does not exist (root ignores chmod, so no read-only dir) */
-    assert_int_equal(tt_preset_save_as("/nonexistent-dir/x.ini", &s, NULL, err, sizeof err), TT_ERR_IO);
-    assert_string_equal(err, "cannot create /nonexistent-dir/x.ini: No such file or directory");
+    assert_int_equal(tt_preset_save_as("/nonexistent-dir/x.ini", &s, NULL, NULL, err, sizeof err), TT_ERR_IO);
+    assert_string_equal(err, "cannot write /nonexistent-dir/x.ini: No such file or directory");
 
     /* a full disk: a file size limit smaller than the canonical text */
     struct rlimit old_limit, small = { 1024, 1024 };
@@ -325,7 +325,7 @@ static void test_atomic_save_failures(void **state)
     small.rlim_max = old_limit.rlim_max;
     void (*old_handler)(int) = signal(SIGXFSZ, SIG_IGN);
     assert_int_equal(setrlimit(RLIMIT_FSIZE, &small), 0);
-    tt_status st = tt_preset_save_as(path, &s, NULL, err, sizeof err);
+    tt_status st = tt_preset_save_as(path, &s, NULL, NULL, err, sizeof err);
     setrlimit(RLIMIT_FSIZE, &old_limit);
     signal(SIGXFSZ, old_handler);
     assert_int_equal(st, TT_ERR_IO);
@@ -337,7 +337,7 @@ static void test_atomic_save_failures(void **state)
     DIR *d = opendir(tmpdir);
     struct dirent *e;
     while ((e = readdir(d)) != NULL)
-        assert_null(strstr(e->d_name, ".tmp-"));
+        assert_null(strstr(e->d_name, ".trackturn-"));
     closedir(d);
 }
 

@@ -189,7 +189,7 @@ static void test_measure_save_atomic(void **state)
     assert_non_null(mkdtemp(dir));
     char path[128], err[512];
     snprintf(path, sizeof path, "%s/runs.csv", dir);
-    assert_int_equal(uimeasure_save(&l, path, err, sizeof err), TT_OK);
+    assert_int_equal(uimeasure_save(&l, path, NULL, err, sizeof err), TT_OK);
     tt_fc_data d;
     assert_int_equal(tt_fc_load(path, &d, err, sizeof err), TT_OK);
     assert_int_equal(d.nruns, 1);
@@ -197,7 +197,7 @@ static void test_measure_save_atomic(void **state)
     tt_fc_free(&d);
     /* a folder that does not exist: an error, no file */
     snprintf(path, sizeof path, "%s/no/such/runs.csv", dir);
-    assert_int_not_equal(uimeasure_save(&l, path, err, sizeof err), TT_OK);
+    assert_int_not_equal(uimeasure_save(&l, path, NULL, err, sizeof err), TT_OK);
     snprintf(path, sizeof path, "%s/runs.csv", dir);
     remove(path);
     rmdir(dir);

@@ -2,9 +2,11 @@
 #include "actions.h"
 
 #include <ctype.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 
 /* ---- values ------------------------------------------------------------------- */
@@ -118,8 +120,26 @@ static void set_name_from_path(app_state *a, const char *path)
     snprintf(a->preset_name, sizeof a->preset_name, "%.*s", (int)n, base);
 }
 
+/* The built-in default scenario, as if loaded (the title calls it "default"). */
+static void load_default(app_state *a)
+{
+    tt_scenario_default(&a->cur);
+    a->ref = a->cur;
+    memset(&a->meta, 0, sizeof a->meta);
+    snprintf(a->meta.name, sizeof a->meta.name, "default");
+    snprintf(a->preset_name, sizeof a->preset_name, "default");
+    a->preset_path[0] = '\0';
+    memset(&a->preset_stamp, 0, sizeof a->preset_stamp);
+    a->preset_shipped = a->preset_shadows = false;
+}
+
 bool actions_load_into(app_state *a, const char *ref, char *err, size_t errlen)
 {
+    if (strcmp(ref, APP_DEFAULT_PRESET) == 0) {
+        load_default(a);
+        err[0] = '\0';
+        return true;
+    }
     char shipped[PATH_MAX], path[PATH_MAX];
     if (paths_resolve_preset(ref, path, sizeof path, err, errlen) != TT_OK)
         return false;
@@ -133,6 +153,8 @@ bool actions_load_into(app_state *a, const char *ref, char *err, size_t errlen)
         return false;
     }
     errs->count = 0;
+    tt_file_stamp stamp;
+    tt_file_stamp_of(path, &stamp);   /* before reading: a later edit then shows as a change */
     tt_status st = tt_preset_load(path, pr, errs);
     if (st != TT_OK) {
         if (errs->count > 0)
@@ -144,12 +166,20 @@ bool actions_load_into(app_state *a, const char *ref, char *err, size_t errlen)
     a->cur = a->ref = pr->scenario;
     a->meta = pr->meta;
     snprintf(a->preset_path, sizeof a->preset_path, "%s", path);
-    a->preset_shipped = strncmp(path, shipped, strlen(shipped)) == 0 && shipped[0];
+    a->preset_stamp = stamp;
+    a->preset_shipped = shipped[0] && strncmp(path, shipped, strlen(shipped)) == 0;
+    a->preset_shadows = paths_preset_shadows(ref);
     set_name_from_path(a, path);
     char defaulted[512];
     tt_preset_defaulted_text(pr, defaulted, sizeof defaulted);
-    if (defaulted[0]) snprintf(err, errlen, "built-in defaults used for: %s", defaulted);
-    else err[0] = '\0';
+    err[0] = '\0';
+    if (a->preset_shadows)
+        snprintf(err, errlen, "a user preset that shadows the shipped one (%s%s loads that)",
+                 TT_PRESET_SHIPPED_PREFIX, a->preset_name);
+    if (defaulted[0]) {
+        size_t used = strlen(err);
+        snprintf(err + used, errlen - used, "%sbuilt-in defaults used for: %s", used ? "; " : "", defaulted);
+    }
     free(pr); free(errs);
     return true;
 }
@@ -163,25 +193,33 @@ app_reaction actions_load(app_state *a, const char *ref)
     }
     tt_scenario loaded = a->cur;
     state_set_scenario(a, &loaded);
-    if (err[0]) state_message(a, false, "loaded %s; %s", a->preset_name, err);
+    if (!a->preset_path[0]) state_message(a, false, "loaded the built-in default scenario");
+    else if (err[0]) state_message(a, false, "loaded %s; %s", a->preset_name, err);
     else state_message(a, false, "loaded %s (%s)", a->preset_name, a->preset_path);
     return APP_REACT_RECOMPUTE;
+}
+
+/* Put a question on the status line; one of `answers` answers it (actions_answer). */
+__attribute__((format(printf, 5, 6)))
+static app_reaction ask(app_state *a, app_ask_kind kind, const char *answers, const char *keys, const char *fmt, ...)
+{
+    a->ask.kind = kind;
+    snprintf(a->ask.answers, sizeof a->ask.answers, "%s", answers);
+    snprintf(a->ask.keys, sizeof a->ask.keys, "%s", keys);
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(a->ask.text, sizeof a->ask.text, fmt, ap);
+    va_end(ap);
+    a->mode = APP_MODE_ASK;
+    return APP_REACT_NONE;
 }
 
 app_reaction actions_request_load(app_state *a, const char *ref)
 {
     if (!state_modified(a)) return actions_load(a, ref);
-    snprintf(a->pending_load, sizeof a->pending_load, "%s", ref);
-    a->mode = APP_MODE_LOAD_ASK;
-    return APP_REACT_NONE;
-}
-
-app_reaction actions_answer_load(app_state *a, bool yes)
-{
-    a->mode = APP_MODE_NORMAL;
-    if (yes) return actions_load(a, a->pending_load);
-    state_message(a, false, "load cancelled; your changes are still here");
-    return APP_REACT_NONE;
+    snprintf(a->ask.path, sizeof a->ask.path, "%s", ref);
+    const char *base = strrchr(ref, '/');
+    return ask(a, APP_ASK_LOAD, "yn", "(y/n)", "Unsaved changes will be lost. Load %s anyway?", base ? base + 1 : ref);
 }
 
 app_reaction actions_open_load_list(app_state *a)
@@ -206,32 +244,73 @@ static app_reaction begin_line(app_state *a, app_mode mode, const char *prompt, 
     return APP_REACT_LINE;
 }
 
-static app_reaction begin_saveas(app_state *a)
+/* A name no preset has yet: NAME-2, NAME-3, ... */
+static void free_name(const char *base, char *out, size_t len)
 {
-    const char *suggest = a->preset_path[0] ? a->preset_name : "my-scenario";
-    return begin_line(a, APP_MODE_SAVEAS, "Save as (name or path): ", suggest, false, APP_COMPLETE_FILES);
+    char path[PATH_MAX], err[256];
+    for (int k = 2; k < 1000; k++) {
+        snprintf(out, len, "%.*s-%d", (int)(len > 8 ? len - 8 : 0), base, k);
+        if (paths_resolve_preset(out, path, sizeof path, err, sizeof err) != TT_OK) return;
+    }
 }
 
-/* A save that succeeded: quit when it was asked for by the quit question. */
-static app_reaction saved(app_state *a)
+static app_reaction begin_saveas(app_state *a)
 {
-    return a->quit_after_save ? APP_REACT_QUIT : APP_REACT_NONE;
+    char suggest[TT_PRESET_NAME_MAX];
+    if (a->preset_shipped) free_name(a->preset_name, suggest, sizeof suggest);
+    else snprintf(suggest, sizeof suggest, "%s", a->preset_path[0] ? a->preset_name : "my-scenario");
+    return begin_line(a, APP_MODE_SAVEAS, a->preset_shipped ? "Save your copy of the shipped preset as: "
+                                                             : "Save as (name or path): ",
+                      suggest, false, APP_COMPLETE_FILES);
+}
+
+static app_reaction ask_quit(app_state *a, bool scenario_dropped);
+
+/* A save that succeeded: the file is the preset now; quit when the save
+ * was asked for by the quit question. */
+static app_reaction saved(app_state *a, const char *path, const char *how)
+{
+    a->ref = a->cur;
+    if (path != a->preset_path) snprintf(a->preset_path, sizeof a->preset_path, "%s", path);
+    tt_file_stamp_of(a->preset_path, &a->preset_stamp);
+    state_message(a, false, "saved %s%s", a->preset_path, how);
+    if (a->quit_after_save) return ask_quit(a, false);   /* measured runs may still ask */
+    return APP_REACT_NONE;
+}
+
+static app_reaction save_failed(app_state *a, const char *what, const char *err)
+{
+    state_message(a, true, "%s: %s", what, err);
+    a->quit_after_save = false;
+    return APP_REACT_NONE;
+}
+
+/* Save over the current file, expecting it as loaded (expect NULL: as it is now). */
+static app_reaction save_current(app_state *a, const tt_file_stamp *expect)
+{
+    char err[1024];
+    bool patched = false;
+    tt_status st = tt_preset_save(a->preset_path, &a->cur, &a->meta, expect, &patched, err, sizeof err);
+    if (st == TT_OK) return saved(a, a->preset_path, patched ? " (comments and layout kept)" : "");
+    snprintf(a->ask.path, sizeof a->ask.path, "%s", a->preset_path);
+    tt_file_stamp_of(a->preset_path, &a->ask.stamp);
+    if (st == TT_ERR_CONFLICT)
+        return ask(a, APP_ASK_CONFLICT, "orsc", "(o)verwrite, (r)eload, (s)ave as, (c)ancel?",
+                   "%s changed on disk since it was loaded (another editor, or a second trackturn).", a->preset_path);
+    if (st == TT_ERR_FORMAT)
+        return ask(a, APP_ASK_CANONICAL, "yn", "(y/n)", "%s. Write it anew without its comments?", err);
+    return save_failed(a, "save failed", err);
 }
 
 app_reaction actions_save(app_state *a)
 {
-    if (!a->preset_path[0] || a->preset_shipped) return begin_saveas(a);
-    char err[512];
-    bool patched = false;
-    tt_status st = tt_preset_save(a->preset_path, &a->cur, &a->meta, &patched, err, sizeof err);
-    if (st != TT_OK) {
-        state_message(a, true, "save %s failed: %s (nothing changed on disk)", a->preset_path, err);
-        a->quit_after_save = false;
-        return APP_REACT_NONE;
+    if (a->preset_shipped) {
+        state_message(a, false, "%s is a shipped preset: save your version under a name of its own",
+                      a->preset_name);
+        return begin_saveas(a);
     }
-    a->ref = a->cur;
-    state_message(a, false, "saved %s%s", a->preset_path, patched ? " (comments and layout kept)" : "");
-    return saved(a);
+    if (!a->preset_path[0]) return begin_saveas(a);
+    return save_current(a, &a->preset_stamp);
 }
 
 static bool name_ok(const char *s)
@@ -242,57 +321,173 @@ static bool name_ok(const char *s)
     return true;
 }
 
+/* Write a canonical file to path, expecting it to be as `expect` says. */
+static app_reaction write_as(app_state *a, const char *path, const tt_file_stamp *expect)
+{
+    char err[1024];
+    tt_preset_meta meta = a->meta;
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    size_t n = strlen(base);
+    snprintf(meta.name, sizeof meta.name, "%.*s", (int)(n > 4 && strcmp(base + n - 4, ".ini") == 0 ? n - 4 : n), base);
+    tt_status st = tt_preset_save_as(path, &a->cur, &meta, expect, err, sizeof err);
+    if (st != TT_OK) return save_failed(a, "save as failed", err);
+    a->meta = meta;
+    a->preset_shipped = false;
+    a->preset_shadows = paths_preset_shadows(meta.name);
+    set_name_from_path(a, path);
+    a->npresets = paths_list_presets(a->presets, APP_MAX_PRESETS);
+    return saved(a, path, a->preset_shadows ? " (it shadows the shipped preset of that name)" : "");
+}
+
+/* Save as path, once the user has agreed to shadow a shipped preset (if
+ * that was the question): ask before replacing a preset, refuse to
+ * replace anything else. */
+static app_reaction save_as_checked(app_state *a, const char *path)
+{
+    tt_file_stamp now;
+    tt_file_stamp_of(path, &now);
+    if (!now.exists) return write_as(a, path, &now);
+    char err[1024];
+    tt_preset *pr = malloc(sizeof *pr);
+    tt_preset_errors *errs = malloc(sizeof *errs);
+    bool preset = pr && errs && tt_preset_load(path, pr, errs) == TT_OK;
+    if (!preset)
+        snprintf(err, sizeof err, "%s", !pr || !errs ? "out of memory" : errs->count ? errs->message[0] : "unreadable");
+    free(pr);
+    free(errs);
+    if (!preset) {
+        state_message(a, true, "save as %s: not written: a file of that name exists and is not a preset (%s); "
+                      "choose another name", path, err);
+        a->quit_after_save = false;
+        return APP_REACT_NONE;
+    }
+    snprintf(a->ask.path, sizeof a->ask.path, "%s", path);
+    a->ask.stamp = now;
+    return ask(a, APP_ASK_REPLACE, "yn", "(y/n)", "%s exists. Replace it?", path);
+}
+
 app_reaction actions_save_as(app_state *a, const char *ref)
 {
     char path[PATH_MAX], err[512];
     if (tt_preset_is_path(ref)) {
         snprintf(path, sizeof path, "%s", ref);
-    } else {
-        if (!name_ok(ref)) {
-            state_message(a, true, "save as '%s': a preset name uses letters, digits, '-', '_' and '.' "
-                          "(or give a path with '/')", ref);
-            a->quit_after_save = false;
-            return APP_REACT_NONE;
-        }
-        char dir[PATH_MAX];
-        if (paths_make_user_presets(dir, sizeof dir, err, sizeof err) != TT_OK) {
-            state_message(a, true, "save as %s: %s", ref, err);
-            a->quit_after_save = false;
-            return APP_REACT_NONE;
-        }
-        if (strlen(dir) + strlen(ref) + 6 > sizeof path) {
-            state_message(a, true, "save as: the path is too long");
-            return APP_REACT_NONE;
-        }
-        strcpy(path, dir);
-        strcat(path, "/");
-        strcat(path, ref);
-        strcat(path, ".ini");
+        return save_as_checked(a, path);
     }
-    tt_preset_meta meta = a->meta;
-    const char *base = strrchr(path, '/');
-    base = base ? base + 1 : path;
-    snprintf(meta.name, sizeof meta.name, "%.*s", (int)(strlen(base) > 4 ? strlen(base) - 4 : strlen(base)), base);
-    tt_status st = tt_preset_save_as(path, &a->cur, &meta, err, sizeof err);
-    if (st != TT_OK) {
-        state_message(a, true, "save as %s failed: %s", path, err);
+    if (!name_ok(ref)) {
+        state_message(a, true, "save as '%s': a preset name uses letters, digits, '-', '_' and '.' "
+                      "(or give a path with '/')", ref);
         a->quit_after_save = false;
         return APP_REACT_NONE;
     }
-    a->meta = meta;
-    a->ref = a->cur;
-    snprintf(a->preset_path, sizeof a->preset_path, "%s", path);
-    a->preset_shipped = false;
-    set_name_from_path(a, path);
-    a->npresets = paths_list_presets(a->presets, APP_MAX_PRESETS);
-    state_message(a, false, "saved %s", path);
-    return saved(a);
+    char dir[PATH_MAX];
+    if (paths_make_user_presets(dir, sizeof dir, err, sizeof err) != TT_OK) return save_failed(a, "save as", err);
+    if ((size_t)snprintf(path, sizeof path, "%s/%s.ini", dir, ref) >= sizeof path) {
+        state_message(a, true, "save as: the path is too long");
+        a->quit_after_save = false;
+        return APP_REACT_NONE;
+    }
+    /* a shipped preset of that name would be hidden by the user's file */
+    char shipped[PATH_MAX], there[PATH_MAX];
+    tt_file_stamp mine;
+    tt_file_stamp_of(path, &mine);
+    if (!mine.exists && paths_shipped_presets(shipped, sizeof shipped) == TT_OK &&
+        (size_t)snprintf(there, sizeof there, "%s/%s.ini", shipped, ref) < sizeof there && access(there, F_OK) == 0) {
+        snprintf(a->ask.path, sizeof a->ask.path, "%s", path);
+        return ask(a, APP_ASK_SHADOW, "yn", "(y/n)", "'%s' is a shipped preset: your file will shadow it (%s%s still "
+                   "loads the shipped one). Save as %s?", ref, TT_PRESET_SHIPPED_PREFIX, ref, ref);
+    }
+    return save_as_checked(a, path);
+}
+
+app_reaction actions_save_runs(app_state *a, const char *path, bool replace)
+{
+    tt_file_stamp now;
+    tt_file_stamp_of(path, &now);
+    if (now.exists && !replace) {
+        snprintf(a->ask.path, sizeof a->ask.path, "%s", path);
+        a->ask.stamp = now;
+        return ask(a, APP_ASK_REPLACE_RUNS, "yn", "(y/n)", "%s exists. Replace it with the %zu entered run%s?", path,
+                   a->measured.n, a->measured.n == 1 ? "" : "s");
+    }
+    char err[1024];
+    if (uimeasure_save(&a->measured, path, replace ? &a->ask.stamp : &now, err, sizeof err) != TT_OK) {
+        state_message(a, true, ":measure save: %s", err);
+        return APP_REACT_NONE;
+    }
+    a->runs_unsaved = false;
+    state_message(a, false, "wrote %zu run%s to %s (field-check CSV; :fieldcheck %s checks them)", a->measured.n,
+                  a->measured.n == 1 ? "" : "s", path, path);
+    return APP_REACT_NONE;
+}
+
+/* Quit, asking first about what would be lost: the scenario's changes
+ * (unless the user already said to drop them), then unsaved runs. */
+static app_reaction ask_quit(app_state *a, bool scenario_dropped)
+{
+    a->quit_after_save = false;
+    if (!scenario_dropped && state_modified(a))
+        return ask(a, APP_ASK_QUIT, "ync", "(y/n/c)", "Unsaved changes. Save before quitting?");
+    if (a->runs_unsaved && a->measured.n > 0)
+        return ask(a, APP_ASK_QUIT_RUNS, "yn", "(y/n)", "%zu measured run%s not saved (:measure save FILE keeps "
+                   "them). Quit and lose them?", a->measured.n, a->measured.n == 1 ? " is" : "s are");
+    return APP_REACT_QUIT;
 }
 
 app_reaction actions_request_quit(app_state *a)
 {
-    if (!state_modified(a)) return APP_REACT_QUIT;
-    a->mode = APP_MODE_QUIT_ASK;
+    return ask_quit(a, false);
+}
+
+app_reaction actions_answer(app_state *a, int key)
+{
+    int k = key >= 'A' && key <= 'Z' ? key - 'A' + 'a' : key;
+    const bool cancel = key == 27 || key == 3;   /* Esc, Ctrl-C: the safe answer */
+    if (!cancel && (k <= 0 || k > 127 || !strchr(a->ask.answers, k))) return APP_REACT_NONE;   /* keep asking */
+    a->mode = APP_MODE_NORMAL;
+    char path[PATH_MAX];
+    snprintf(path, sizeof path, "%s", a->ask.path);
+    switch (a->ask.kind) {
+    case APP_ASK_QUIT:
+        if (cancel || k == 'c') { state_message(a, false, "quit cancelled"); return APP_REACT_NONE; }
+        if (k == 'n') return ask_quit(a, true);
+        a->quit_after_save = true;   /* saved() quits once the save is done, however it goes */
+        return actions_save(a);
+    case APP_ASK_QUIT_RUNS:
+        if (k == 'y') return APP_REACT_QUIT;
+        state_message(a, false, "quit cancelled; :measure save FILE writes the runs");
+        return APP_REACT_NONE;
+    case APP_ASK_LOAD:
+        if (k == 'y') return actions_load(a, path);
+        state_message(a, false, "load cancelled; your changes are still here");
+        return APP_REACT_NONE;
+    case APP_ASK_CONFLICT:
+        if (k == 'o') return save_current(a, &a->ask.stamp);   /* over the version seen just now */
+        if (k == 'r') return actions_load(a, path);
+        if (k == 's') return begin_saveas(a);
+        a->quit_after_save = false;
+        state_message(a, false, "not saved; %s on disk and your changes are both as they were", a->preset_name);
+        return APP_REACT_NONE;
+    case APP_ASK_CANONICAL:
+        if (k == 'y') return write_as(a, path, &a->ask.stamp);
+        a->quit_after_save = false;
+        state_message(a, false, "not saved; the file is as it was (:saveas NAME writes a new one)");
+        return APP_REACT_NONE;
+    case APP_ASK_REPLACE:
+        if (k == 'y') return write_as(a, path, &a->ask.stamp);
+        a->quit_after_save = false;
+        state_message(a, false, "not saved; %s is as it was", path);
+        return APP_REACT_NONE;
+    case APP_ASK_REPLACE_RUNS:
+        if (k == 'y') return actions_save_runs(a, path, true);
+        state_message(a, false, "runs not written; %s is as it was", path);
+        return APP_REACT_NONE;
+    case APP_ASK_SHADOW:
+        if (k == 'y') return save_as_checked(a, path);
+        a->quit_after_save = false;
+        state_message(a, false, "not saved; choose another name with :saveas NAME");
+        return APP_REACT_NONE;
+    }
     return APP_REACT_NONE;
 }
 

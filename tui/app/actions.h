@@ -27,6 +27,9 @@ app_reaction actions_reset_all(app_state *a);
 app_reaction actions_plot_step(app_state *a, int dir);
 app_reaction actions_plot_show(app_state *a, app_view view);
 
+/* The name that loads the built-in scenario (the title calls it so). */
+#define APP_DEFAULT_PRESET "default"
+
 /* Load a preset by name or path into the state, without a message or a
  * recompute (also before the screen starts). false with err when it
  * cannot; nothing changes then. err may hold a note on success (the keys
@@ -36,15 +39,20 @@ bool actions_load_into(app_state *a, const char *name_or_path, char *err, size_t
 app_reaction actions_load(app_state *a, const char *name_or_path);
 /* The same, but asks first when there are unsaved changes. */
 app_reaction actions_request_load(app_state *a, const char *name_or_path);
-/* The answer to that question. */
-app_reaction actions_answer_load(app_state *a, bool yes);
+/* A key pressed while a question is asked (APP_MODE_ASK): one of its
+ * answers, or Esc / Ctrl-C for the one that loses nothing; any other key
+ * keeps asking. */
+app_reaction actions_answer(app_state *a, int key);
 /* Open the preset list. */
 app_reaction actions_open_load_list(app_state *a);
 /* Save to the current file, or ask for a name when there is none. */
 app_reaction actions_save(app_state *a);
 /* Save under a name (user preset folder) or a path. */
 app_reaction actions_save_as(app_state *a, const char *name_or_path);
-/* Quit, asking first when there are unsaved changes. */
+/* Write the entered runs (E6) as field-check CSV to path; asks before
+ * replacing a file unless replace. */
+app_reaction actions_save_runs(app_state *a, const char *path, bool replace);
+/* Quit, asking first when there are unsaved changes or unsaved runs. */
 app_reaction actions_request_quit(app_state *a);
 
 /* Start editing the selected field (APP_REACT_LINE). */

@@ -126,24 +126,6 @@ static app_reaction key_load(app_state *a, int ch)
     return APP_REACT_NONE;
 }
 
-static app_reaction key_quit_ask(app_state *a, int ch)
-{
-    switch (ch) {
-    case 'y': case 'Y':
-        a->mode = APP_MODE_NORMAL;
-        a->quit_after_save = true;
-        return actions_save(a);
-    case 'n': case 'N':
-        return APP_REACT_QUIT;
-    case 'c': case 'C': case 27: case 'q':
-        a->mode = APP_MODE_NORMAL;
-        state_message(a, false, "quit cancelled");
-        return APP_REACT_NONE;
-    default:
-        return APP_REACT_NONE;   /* Ctrl-C and others: keep asking */
-    }
-}
-
 static app_reaction key_normal(app_state *a, int ch)
 {
     keys_action act = keys_lookup(ch);
@@ -188,8 +170,7 @@ static app_reaction handle_key(app_state *a, int ch)
         return key_line(a, ch);
     case APP_MODE_HELP: return key_help(a, ch);
     case APP_MODE_LOAD: return key_load(a, ch);
-    case APP_MODE_QUIT_ASK: return key_quit_ask(a, ch);
-    case APP_MODE_LOAD_ASK: return actions_answer_load(a, ch == 'y' || ch == 'Y');
+    case APP_MODE_ASK: return actions_answer(a, ch);
     case APP_MODE_REPORT: return key_report(a, ch);
     case APP_MODE_NORMAL: return key_normal(a, ch);
     }

@@ -287,6 +287,7 @@ static app_reaction cmd_measure(app_state *a, char *args)
     if (strcmp(args, "clear") == 0) {
         size_t n = a->measured.n;
         uimeasure_clear(&a->measured);
+        a->runs_unsaved = false;
         state_message(a, false, ":measure: %zu entered run%s forgotten", n, n == 1 ? "" : "s");
         return APP_REACT_NONE;
     }
@@ -300,13 +301,7 @@ static app_reaction cmd_measure(app_state *a, char *args)
             state_message(a, true, ":measure save: no runs entered yet; add one with :measure T_o=... T_i=...");
             return APP_REACT_NONE;
         }
-        char err[512];
-        if (uimeasure_save(&a->measured, file, err, sizeof err) != TT_OK)
-            state_message(a, true, ":measure save: %s", err);
-        else
-            state_message(a, false, "wrote %zu run%s to %s (field-check CSV; :fieldcheck %s checks them)",
-                        a->measured.n, a->measured.n == 1 ? "" : "s", file, file);
-        return APP_REACT_NONE;
+        return actions_save_runs(a, file, false);
     }
     if (strcmp(args, "list") == 0 || args[0] == '\0') {
         if (a->measured.n == 0) {
@@ -339,6 +334,7 @@ static app_reaction cmd_measure(app_state *a, char *args)
         return APP_REACT_NONE;
     }
     if (!uimeasure_add(&a->measured, &r)) { state_message(a, true, ":measure: out of memory"); return APP_REACT_NONE; }
+    a->runs_unsaved = true;
     char d[256];
     measure_describe(&r, d, sizeof d);
     state_message(a, false, "run %zu: %s%s%s", a->measured.n, d,

@@ -30,8 +30,7 @@ typedef enum {
     APP_MODE_SAVEAS,    /* readline line asking for a preset name */
     APP_MODE_HELP,      /* full-screen help */
     APP_MODE_LOAD,      /* preset list */
-    APP_MODE_QUIT_ASK,  /* "Unsaved changes. Save before quitting? (y/n/c)" */
-    APP_MODE_LOAD_ASK,  /* "Unsaved changes will be lost. Load NAME anyway? (y/n)" */
+    APP_MODE_ASK,       /* a question on the status line (a->ask): one key answers */
     APP_MODE_REPORT     /* full-screen text report (field check, E6), scrollable */
 } app_mode;
 
@@ -64,12 +63,35 @@ typedef struct {
 
 #define APP_MAX_PRESETS 128
 
+/* The questions the calculator asks before it loses or overwrites work. */
+typedef enum {
+    APP_ASK_QUIT,       /* unsaved changes: save before quitting? (y/n/c) */
+    APP_ASK_QUIT_RUNS,  /* measured runs not saved: quit anyway? (y/n) */
+    APP_ASK_LOAD,       /* unsaved changes will be lost: load path anyway? (y/n) */
+    APP_ASK_CONFLICT,   /* the file changed on disk: (o)verwrite, (r)eload, (s)ave as, (c)ancel */
+    APP_ASK_CANONICAL,  /* its comments cannot be kept: write it without them? (y/n) */
+    APP_ASK_REPLACE,    /* save as: path exists, replace it? (y/n) */
+    APP_ASK_SHADOW,     /* save as: a shipped preset's name, shadow it? (y/n) */
+    APP_ASK_REPLACE_RUNS /* :measure save: path exists, replace it? (y/n) */
+} app_ask_kind;
+
+typedef struct {
+    app_ask_kind kind;
+    char text[600];             /* the question ("Unsaved changes. Save before quitting?") */
+    char keys[64];              /* its answers as shown ("(y/n/c)"), always visible */
+    char answers[8];            /* the keys that answer it, e.g. "ync" */
+    char path[PATH_MAX];        /* the file it is about */
+    tt_file_stamp stamp;        /* that file as it was when the question was asked */
+} app_question;
+
 typedef struct {
     tt_scenario cur;            /* what the user sees and edits */
     tt_scenario ref;            /* the loaded (or last saved) preset: '*' marks differences */
     char preset_name[TT_PRESET_NAME_MAX]; /* "default" for the built-in scenario */
     char preset_path[PATH_MAX]; /* "" when not from/to a file */
+    tt_file_stamp preset_stamp; /* preset_path as loaded or last saved: a newer edit is not overwritten */
     bool preset_shipped;        /* a shipped file: saving asks for a name */
+    bool preset_shadows;        /* a user preset that hides the shipped one of its name */
     tt_preset_meta meta;        /* name, description, source written on save */
 
     tt_result result;           /* of cur, valid when result_ok */
@@ -109,6 +131,7 @@ typedef struct {
 
     /* extension E6: runs entered with :measure, and the last report */
     uimeasure_list measured;
+    bool runs_unsaved;          /* runs entered since the last :measure save (quitting asks) */
     char *report;               /* malloc'ed text, lines separated by '\n' */
     size_t report_len;
     char report_title[160];
@@ -116,7 +139,7 @@ typedef struct {
     figure fc_fig;              /* predicted against measured with the 1:1 line (E6) */
     bool fc_fig_ok, report_plot; /* report_plot: the report shows fc_fig ('p' toggles) */
 
-    char pending_load[PATH_MAX]; /* preset waiting for APP_MODE_LOAD_ASK's answer */
+    app_question ask;           /* of APP_MODE_ASK */
     bool quit_after_save;       /* a save started from the quit question */
 } app_state;
 

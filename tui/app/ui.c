@@ -160,8 +160,9 @@ void ui_paint_title(WINDOW *w, const app_state *a)
     const tt_param *dir = tt_param_find("turn.direction");
     int d = dir ? (int)tt_param_get(&a->cur, dir) : 0;
     bool straight = a->cur.turn.mode == TT_MODE_STRAIGHT;
-    snprintf(t, sizeof t, " trackturn %s — preset: %s%s — %s%s%s%s", TT_VERSION, a->preset_name,
-             state_modified(a) ? " [modified]" : "", mode_word(a), straight ? " running" : " turn",
+    snprintf(t, sizeof t, " trackturn %s — preset: %s%s%s — %s%s%s%s", TT_VERSION, a->preset_name,
+             a->preset_shadows ? " (yours, shadows shipped)" : "", state_modified(a) ? " [modified]" : "",
+             mode_word(a), straight ? " running" : " turn",
              dir && a->cur.turn.mode != TT_MODE_STRAIGHT ? ", " : "",
              dir && a->cur.turn.mode != TT_MODE_STRAIGHT ? dir->choices[d] : "");
     ui_put(w, 0, 0, t, wd, a->caps.utf8);
@@ -193,6 +194,22 @@ void ui_paint_hint(WINDOW *w, const app_state *a)
         ui_put(w, 1, 5, t + n + (t[n] == ' '), wd - 5, a->caps.utf8);
         return;
     }
+    if (a->mode == APP_MODE_ASK && textw_width(a->ask.text) + textw_width(a->ask.keys) + 1 > wd) {
+        /* the whole question, over both rows, cut at a blank */
+        size_t n = textw_prefix_bytes(a->ask.text, wd);
+        if (a->ask.text[n]) {
+            size_t sp = n;
+            while (sp > 0 && a->ask.text[sp] != ' ') sp--;
+            if (sp > 0) n = sp;
+        }
+        char first[sizeof a->ask.text];
+        snprintf(first, sizeof first, "%.*s", (int)n, a->ask.text);
+        ui_set(w, ui_attr(UI_ATTR_ERROR));
+        ui_put(w, 0, 0, first, wd, a->caps.utf8);
+        ui_put(w, 1, 0, a->ask.text + n + (a->ask.text[n] == ' '), wd, a->caps.utf8);
+        ui_set(w, A_NORMAL);
+        return;
+    }
     const tt_param *p = a->mode == APP_MODE_EDIT && a->editing ? a->editing : fields_selected(&a->form);
     if (!p) return;
     char range[160];
@@ -201,6 +218,13 @@ void ui_paint_hint(WINDOW *w, const app_state *a)
              (p->flags & TT_PARAM_EXTENSION) ? " [extension, not in the paper]" : "");
     ui_put(w, 0, 0, t, wd, a->caps.utf8);
     const char *sep = a->caps.utf8 ? " · " : " | ";
+    const char *why = tt_param_inactive_reason(&a->cur, p);
+    if (why) {
+        /* dim alone says nothing: say that it does not act here, and why */
+        snprintf(t, sizeof t, "does not act here: %s%s%s", why, sep, p->key);
+        ui_put(w, 1, 0, t, wd, a->caps.utf8);
+        return;
+    }
     snprintf(t, sizeof t, "%s%sdefault: %s%s%s", range, sep, p->default_note, sep, p->key);
     ui_set(w, A_DIM);
     ui_put(w, 1, 0, t, wd, a->caps.utf8);
@@ -215,18 +239,13 @@ void ui_paint_status(WINDOW *w, const app_state *a)
         return;
     }
     werase(w);
-    if (a->mode == APP_MODE_QUIT_ASK) {
+    if (a->mode == APP_MODE_ASK) {
+        /* the answers stay visible; a question too long for this line is
+         * shown whole in the hint rows above (ui_paint_hint) */
+        char q[sizeof a->ask.text + sizeof a->ask.keys + 2];
+        snprintf(q, sizeof q, "%s %s", a->ask.text, a->ask.keys);
         ui_set(w, ui_attr(UI_ATTR_ERROR));
-        ui_put(w, 0, 0, "Unsaved changes. Save before quitting? (y/n/c)", wd, a->caps.utf8);
-        ui_set(w, A_NORMAL);
-        return;
-    }
-    if (a->mode == APP_MODE_LOAD_ASK) {
-        char q[PATH_MAX + 80];
-        const char *base = strrchr(a->pending_load, '/');
-        snprintf(q, sizeof q, "Unsaved changes will be lost. Load %s anyway? (y/n)", base ? base + 1 : a->pending_load);
-        ui_set(w, ui_attr(UI_ATTR_ERROR));
-        ui_put(w, 0, 0, q, wd, a->caps.utf8);
+        ui_put(w, 0, 0, textw_width(q) <= wd ? q : a->ask.keys, wd, a->caps.utf8);
         ui_set(w, A_NORMAL);
         return;
     }

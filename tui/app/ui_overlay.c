@@ -85,7 +85,8 @@ void ui_paint_presets(WINDOW *w, app_state *a)
         if (i >= a->npresets) break;
         const paths_preset *e = &a->presets[i];
         char t[PATH_MAX + 200];
-        snprintf(t, sizeof t, " %-32s %-8s %s", e->name, e->shipped ? "shipped" : "yours", e->path);
+        snprintf(t, sizeof t, " %-32s %-16s %s", e->name,
+                 e->shipped ? "shipped" : e->shadows ? "yours, shadows" : "yours", e->path);
         ui_set(w, i == a->preset_sel ? ui_attr(UI_ATTR_SELECTED) : A_NORMAL);
         ui_fill_row(w, row + 2, 1, wd - 2);
         ui_put(w, row + 2, 1, t, wd - 2, a->caps.utf8);

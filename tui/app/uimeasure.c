@@ -194,12 +194,13 @@ char *uimeasure_csv(const uimeasure_list *l, size_t *len)
     return b.buf;
 }
 
-tt_status uimeasure_save(const uimeasure_list *l, const char *path, char *err, size_t errlen)
+tt_status uimeasure_save(const uimeasure_list *l, const char *path, const tt_file_stamp *expect, char *err,
+                         size_t errlen)
 {
     size_t len = 0;
     char *text = uimeasure_csv(l, &len);
     if (!text) { snprintf(err, errlen, "out of memory"); return TT_ERR_NO_MEMORY; }
-    tt_status st = tt_outfile_write(path, text, len, err, errlen);
+    tt_status st = tt_outfile_write(path, text, len, expect, err, errlen);
     free(text);
     return st;
 }

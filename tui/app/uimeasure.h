@@ -8,6 +8,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include "model.h"
+#include "outfile.h"
 #include "scenario.h"
 #include "status.h"
 
@@ -48,7 +49,8 @@ void uimeasure_clear(uimeasure_list *l);                          /* also frees 
  * of memory). Full precision, SI units, a comment header. */
 char *uimeasure_csv(const uimeasure_list *l, size_t *len);
 
-/* Write the CSV atomically (temp file, fsync, rename). */
-tt_status uimeasure_save(const uimeasure_list *l, const char *path, char *err, size_t errlen);
+/* Write the CSV through the one writer (core/outfile.h); expect as there. */
+tt_status uimeasure_save(const uimeasure_list *l, const char *path, const tt_file_stamp *expect, char *err,
+                         size_t errlen);
 
 #endif

@@ -245,6 +245,28 @@ static size_t total_points(const batch_job *job)
     return total;
 }
 
+bool batch_input_note(const batch_job *job, size_t i, char *buf, size_t len)
+{
+    size_t n;
+    const tt_param *table = tt_param_table(&n);
+    size_t k = 0;
+    for (size_t row = 0; row < n; row++) {
+        const tt_param *p = &table[row];
+        bool swept = false;
+        for (size_t j = 0; j < job->nsweeps; j++)
+            swept |= job->sweeps[j].param == p;
+        if (!swept && !(row < BATCH_MAX_KEYS && job->set_by_user[row]))
+            continue;
+        const char *why = tt_param_inactive_reason(&job->base, p);
+        if (!why || k++ != i)
+            continue;
+        snprintf(buf, len, "%s does not act in this scenario: %s%s", p->key, why,
+                 swept ? " (so the sweep gives the same results at every point)" : "");
+        return true;
+    }
+    return false;
+}
+
 int batch_check(const batch_job *job, FILE *err)
 {
     /* A base scenario that is invalid with no sweep to change it is one

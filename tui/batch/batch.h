@@ -52,6 +52,12 @@ typedef struct {
  * EX_DATAERR (bad value, unit or range) with the message in err. */
 int batch_apply_set(batch_job *job, const char *assignment, char *err, size_t errlen);
 
+/* The i-th note about the inputs the user gave (--set, --sweep) that do
+ * not act in the job's scenario: "turn.skid_inner does not act in this
+ * scenario: only a general turn has ..." into buf. false when there is no
+ * i-th note. Batch prints them on stderr, JSON carries them. */
+bool batch_input_note(const batch_job *job, size_t i, char *buf, size_t len);
+
 /* The checks that need no evaluation: the base scenario is valid when no
  * sweep changes it, and the grid is not too large. 0, EX_DATAERR or
  * EX_USAGE with every problem reported on err. Call it before creating an

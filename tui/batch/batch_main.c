@@ -191,7 +191,7 @@ static int run_results(const cli_options *o, const batch_job *job)
             return rc;
     }
     if (o->output) {
-        if (tt_outfile_open(&of, o->output, err, sizeof err) != TT_OK) {
+        if (tt_outfile_open(&of, o->output, NULL, err, sizeof err) != TT_OK) {
             say(err);
             return EX_CANTCREAT;
         }
@@ -263,6 +263,9 @@ int batch_main(const cli_options *o)
         }
         job.nsweeps++;
     }
+    char note[600];
+    for (size_t i = 0; batch_input_note(&job, i, note, sizeof note); i++)
+        fprintf(stderr, "trackturn: note: %s\n", note);
     if (o->plot)
         return run_plot(o, &job);
     return run_results(o, &job);

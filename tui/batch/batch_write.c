@@ -227,12 +227,22 @@ static void json_inputs(batch_writer *w)
         json_string(f, p->quantity == TT_Q_CHOICE ? "" : tt_unit_si_name(p->quantity));
         fputs(", \"display\": ", f);
         json_string(f, shown);
-        fprintf(f, ", \"set\": %s, \"active\": %s, \"extension\": %s}%s\n",
-                i < BATCH_MAX_KEYS && w->job->set_by_user[i] ? "true" : "false",
-                tt_param_is_active(s, p) ? "true" : "false",
-                (p->flags & TT_PARAM_EXTENSION) ? "true" : "false", i + 1 < n ? "," : "");
+        const char *why = tt_param_inactive_reason(s, p);
+        fprintf(f, ", \"set\": %s, \"active\": %s, \"inactive_reason\": ",
+                i < BATCH_MAX_KEYS && w->job->set_by_user[i] ? "true" : "false", why ? "false" : "true");
+        if (why) json_string(f, why); else fputs("null", f);
+        fprintf(f, ", \"extension\": %s}%s\n", (p->flags & TT_PARAM_EXTENSION) ? "true" : "false",
+                i + 1 < n ? "," : "");
     }
     fputs("  ],\n", f);
+    /* the inputs the user gave that do not act (as on stderr) */
+    fputs("  \"notes\": [", f);
+    char note[600];
+    for (size_t i = 0; batch_input_note(w->job, i, note, sizeof note); i++) {
+        fputs(i ? ",\n    " : "\n    ", f);
+        json_string(f, note);
+    }
+    fputs("],\n", f);
 }
 
 static void json_field(FILE *f, const char *name, const char *unit, const char *source, bool last)

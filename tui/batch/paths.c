@@ -138,6 +138,13 @@ tt_status paths_resolve_preset(const char *ref, char *path, size_t len, char *er
     return tt_preset_resolve(ref, have_user ? user : NULL, have_shipped ? shipped : NULL, path, len, err, errlen);
 }
 
+bool paths_preset_shadows(const char *ref)
+{
+    char user[PATH_MAX], shipped[PATH_MAX];
+    return paths_user_presets(user, sizeof user) == TT_OK && paths_shipped_presets(shipped, sizeof shipped) == TT_OK &&
+           tt_preset_shadows(ref, user, shipped);
+}
+
 tt_status paths_make_user_presets(char *dir, size_t len, char *err, size_t errlen)
 {
     if (paths_user_presets(dir, len) != TT_OK) {
@@ -158,14 +165,23 @@ static void join(char *buf, size_t len, const char *a, const char *b)
     memcpy(buf + na, b, nb + 1);
 }
 
+/* The name without its shipped: spelling, for sorting. */
+static const char *bare_name(const char *name)
+{
+    const size_t n = sizeof TT_PRESET_SHIPPED_PREFIX - 1;
+    return strncmp(name, TT_PRESET_SHIPPED_PREFIX, n) == 0 ? name + n : name;
+}
+
 static int entry_cmp(const void *pa, const void *pb)
 {
     const paths_preset *a = pa, *b = pb;
     if (a->shipped != b->shipped) return a->shipped ? 1 : -1;
-    return strcmp(a->name, b->name);
+    return strcmp(bare_name(a->name), bare_name(b->name));
 }
 
-/* Append dir's *.ini files not shadowed by one already listed. */
+/* Append dir's *.ini files. A shipped one that a user preset of the same
+ * name shadows is listed under its own spelling, shipped:NAME, and the
+ * user's entry is marked as shadowing it. */
 static size_t scan_dir(const char *dir, bool shipped, paths_preset *out, size_t n, size_t max)
 {
     DIR *d = opendir(dir);
@@ -178,10 +194,16 @@ static size_t scan_dir(const char *dir, bool shipped, paths_preset *out, size_t 
         snprintf(name, sizeof name, "%.*s", (int)(len - 4), e->d_name);
         bool shadowed = false;
         for (size_t i = 0; i < n; i++)
-            if (strcmp(out[i].name, name) == 0) shadowed = true;
-        if (shadowed) continue;   /* a name resolves to the user's file first */
+            if (!out[i].shipped && strcmp(out[i].name, name) == 0) {
+                shadowed = true;   /* a bare name resolves to the user's file first */
+                out[i].shadows = true;
+            }
         paths_preset *p = &out[n++];
-        snprintf(p->name, sizeof p->name, "%s", name);
+        memset(p, 0, sizeof *p);
+        const char *prefix = shadowed ? TT_PRESET_SHIPPED_PREFIX : "";
+        if (strlen(prefix) + strlen(name) >= sizeof p->name) { n--; continue; }   /* too long to name */
+        memcpy(p->name, prefix, strlen(prefix));
+        memcpy(p->name + strlen(prefix), name, strlen(name) + 1);
         char sub[PATH_MAX];
         join(sub, sizeof sub, "/", e->d_name);
         join(p->path, sizeof p->path, dir, sub);

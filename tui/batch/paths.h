@@ -39,15 +39,20 @@ tt_status paths_make_dirs(const char *dir, char *err, size_t errlen);
  * shipped one (core's tt_preset_resolve over the folders above). */
 tt_status paths_resolve_preset(const char *ref, char *path, size_t len, char *err, size_t errlen);
 
+/* Whether the preset name ref resolves to a user preset that shadows a
+ * shipped one (core's tt_preset_shadows over the folders above). */
+bool paths_preset_shadows(const char *ref);
+
 typedef struct {
-    char name[TT_PRESET_NAME_MAX];  /* without .ini */
+    char name[TT_PRESET_NAME_MAX];  /* without .ini; "shipped:NAME" for a shadowed shipped one */
     char path[PATH_MAX];            /* "" when it does not fit */
     bool shipped;                   /* from the shipped folder */
+    bool shadows;                   /* a user preset that hides a shipped one of its name */
 } paths_preset;
 
-/* The presets there are: the user's, then the shipped ones a user preset
- * of the same name does not shadow, each group sorted by name; at most
- * max. Returns how many were written. */
+/* The presets there are: the user's, then the shipped ones (those a user
+ * preset of the same name shadows as shipped:NAME), each group sorted by
+ * name; at most max. Returns how many were written. */
 size_t paths_list_presets(paths_preset *out, size_t max);
 
 #endif

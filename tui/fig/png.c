@@ -21,6 +21,9 @@
 #include "axis.h"
 #include "outfile.h"
 #include "svg.h"
+#include "textfile.h"
+
+#define PNG_MAX_BYTES (64u << 20)   /* a figure is a few hundred kB */
 
 extern char **environ;
 
@@ -210,26 +213,26 @@ tt_status png_write_figure(const char *path, const figure *fig, char *err, size_
     locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
     locale_t previous = c_locale ? uselocale(c_locale) : (locale_t)0;
 
+    /* gnuplot writes into our private folder; the finished PNG then goes
+     * to path through the one writer (atomic, links and devices kept) */
+    char png[4200];
+    snprintf(png, sizeof png, "%s/figure.png", dir);
     tt_status st = TT_OK;
-    tt_outfile of;   /* gnuplot writes into our temporary file, which is then renamed */
-    if (tt_outfile_open(&of, path, err, errlen) != TT_OK) {
-        st = TT_ERR_IO;
-    } else if (!write_gp_data(data, fig) || !write_gp_script(script, data, of.temp_path, fig, &ax, &ay)) {
+    if (!write_gp_data(data, fig) || !write_gp_script(script, data, png, fig, &ax, &ay)) {
         snprintf(err, errlen, "cannot write gnuplot input in %s: %s", dir, strerror(errno));
-        tt_outfile_abort(&of);
         st = TT_ERR_IO;
     } else if (!run_gnuplot(gnuplot, script, log, err, errlen)) {
-        tt_outfile_abort(&of);
         st = TT_ERR_IO;
     } else {
-        struct stat sb;
-        if (stat(of.temp_path, &sb) != 0 || sb.st_size == 0) {
+        char *bytes = NULL, why[600];
+        size_t n = 0;
+        if (tt_read_text_file(png, PNG_MAX_BYTES, &bytes, &n, why, sizeof why) != TT_OK || n == 0) {
             snprintf(err, errlen, "gnuplot wrote no PNG (no png terminal?)");
-            tt_outfile_abort(&of);
             st = TT_ERR_IO;
-        } else if (tt_outfile_commit(&of, err, errlen) != TT_OK) {
-            st = TT_ERR_IO;
+        } else {
+            st = tt_outfile_write(path, bytes, n, NULL, err, errlen);
         }
+        free(bytes);
     }
     if (c_locale) {
         uselocale(previous);
@@ -238,6 +241,7 @@ tt_status png_write_figure(const char *path, const figure *fig, char *err, size_
     unlink(data);
     unlink(script);
     unlink(log);
+    unlink(png);
     rmdir(dir);
     return st;
 }

@@ -288,7 +288,7 @@ tt_status svg_render_figure(FILE *f, const figure *fig, char *err, size_t errlen
 tt_status svg_write_figure(const char *path, const figure *fig, char *err, size_t errlen)
 {
     tt_outfile of;
-    if (tt_outfile_open(&of, path, err, errlen) != TT_OK)
+    if (tt_outfile_open(&of, path, NULL, err, errlen) != TT_OK)
         return TT_ERR_IO;
     tt_status st = svg_render_figure(of.fp, fig, err, errlen);
     if (st != TT_OK) {
