@@ -536,6 +536,145 @@ typedef struct {
     void (*fn)(void);
 } screen_test;
 
+/* ---- saving never loses or hides work -------------------------------------- */
+
+static bool file_has(const char *path, const char *needle)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return false;
+    char buf[65536];
+    size_t n = fread(buf, 1, sizeof buf - 1, f);
+    fclose(f);
+    buf[n] = '\0';
+    return strstr(buf, needle) != NULL;
+}
+
+static void write_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    if (f) {
+        fputs(text, f);
+        fclose(f);
+    }
+}
+
+/* F2 on a shipped preset proposes a new name; saving under the shipped
+ * name asks and says it will shadow; then the UI says it shadows, and the
+ * shipped one stays loadable as shipped:NAME. */
+static void test_shipped_preset_not_shadowed_silently(void)
+{
+    const char *args[] = { "paddy-38-brake", NULL };
+    scr_session *s = scr_open(binary, args, 24, 80, NULL, NULL);
+    cur_session = s;
+    CHECK(s, "cannot start");
+    WAIT(s, "preset: paddy-38-brake");
+    scr_send(s, ":set soil.cohesion=5kPa" KEY_S_ENTER);
+    WAIT(s, "[modified]");
+    scr_send(s, KEY_S_F2);
+    WAIT(s, "Save your copy of the shipped preset as: paddy-38-brake-2");
+    scr_send(s, KEY_S_ESC);
+    WAIT(s, "save cancelled");
+    scr_send(s, ":saveas paddy-38-brake" KEY_S_ENTER);
+    WAIT(s, "your file will shadow it");
+    WAIT(s, "(y/n)");
+    char user[512];
+    snprintf(user, sizeof user, "%s/.local/share/trackturn/presets/paddy-38-brake.ini", scr_home(s));
+    CHECK(!file_exists(user), "written before the answer");
+    scr_send(s, "y");
+    WAIT(s, "(yours, shadows shipped)");
+    CHECK(file_has(user, "cohesion = 5 kPa"), "%s not written with the new cohesion", user);
+    scr_send(s, KEY_S_F3);
+    WAIT(s, "shipped:paddy-38-brake");
+    WAIT(s, "yours, shadows");
+    scr_send(s, KEY_S_ESC);
+    scr_send(s, ":load shipped:paddy-38-brake" KEY_S_ENTER);
+    WAIT(s, "loaded paddy-38-brake (");
+    WAIT_GONE(s, "(yours, shadows shipped)");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* Someone else's edit since the load is not overwritten unasked; :saveas
+ * asks before replacing a preset and refuses a file that is not one. */
+static void test_save_conflicts(void)
+{
+    char home[256];
+    CHECK(scr_home_new(home, sizeof home), "cannot make a throwaway home");
+    char path[512], notes[512];
+    snprintf(path, sizeof path, "%s/mine.ini", home);
+    snprintf(notes, sizeof notes, "%s/notes.txt", home);
+    write_file(path, "[soil]\ncohesion = 6 kPa ; measured in May\n");
+    write_file(notes, "my notes\n");
+    const char *args[] = { path, NULL };
+    scr_session *s = scr_open(binary, args, 24, 80, NULL, home);
+    cur_session = s;
+    CHECK(s, "cannot start");
+    WAIT(s, "preset: mine");
+    scr_send(s, ":set soil.cohesion=7kPa" KEY_S_ENTER);
+    WAIT(s, "[modified]");
+    write_file(path, "[soil]\ncohesion = 9 kPa ; edited by a colleague\n");
+    scr_send(s, KEY_S_F2);
+    WAIT(s, "changed on disk since it was loaded");
+    WAIT(s, "(o)verwrite, (r)eload, (s)ave as, (c)ancel?");
+    scr_send(s, "c");
+    WAIT(s, "not saved");
+    CHECK(file_has(path, "9 kPa ; edited by a colleague"), "the colleague's edit was touched");
+    scr_send(s, KEY_S_F2);
+    WAIT(s, "(o)verwrite");
+    scr_send(s, "o");
+    WAIT(s, "saved");
+    CHECK(file_has(path, "cohesion = 7 kPa ; edited by a colleague"), "overwrite did not write our value "
+          "into their file");
+    /* :saveas onto a file that is not a preset: refused, no question */
+    char cmd[700];
+    snprintf(cmd, sizeof cmd, ":saveas %s" KEY_S_ENTER, notes);
+    scr_send(s, cmd);
+    WAIT(s, "not a preset");
+    CHECK(file_has(notes, "my notes"), "notes.txt was replaced");
+    /* onto another preset: asks */
+    char other[512];
+    snprintf(other, sizeof other, "%s/other.ini", home);
+    write_file(other, "[vehicle]\nmass = 3 t\n");
+    snprintf(cmd, sizeof cmd, ":saveas %s" KEY_S_ENTER, other);
+    scr_send(s, cmd);
+    WAIT(s, "Replace it?");
+    scr_send(s, "n");
+    WAIT(s, "not saved");
+    CHECK(file_has(other, "mass = 3 t"), "other.ini replaced after 'n'");
+    /* :load default is the built-in scenario */
+    scr_send(s, ":load default" KEY_S_ENTER);
+    WAIT(s, "preset: default");
+    WAIT(s, "loaded the built-in default scenario");
+    quit_without_saving(s);
+    scr_close(s);
+    scr_home_remove(home);
+}
+
+/* Runs entered with :measure are unsaved work: quitting asks. */
+static void test_measured_runs_not_lost(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":measure T_o=500 T_i=480" KEY_S_ENTER);
+    WAIT(s, "run 1:");
+    scr_send(s, "q");
+    WAIT(s, "not saved");
+    WAIT(s, "Quit and lose them?");
+    scr_send(s, "n");
+    WAIT(s, "quit cancelled");
+    char cmd[600], path[512];
+    snprintf(path, sizeof path, "%s/runs.csv", scr_home(s));
+    snprintf(cmd, sizeof cmd, ":measure save %s" KEY_S_ENTER, path);
+    scr_send(s, cmd);
+    WAIT(s, "wrote 1 run");
+    scr_send(s, "q");
+    int st = -1;
+    CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st) && st == 0, "q after saving the runs: status %d", st);
+    scr_close(s);
+}
+
 /* Every signal whose default action ends the process leaves the terminal
  * as the shell needs it: line mode with echo, the normal screen. */
 static void test_signals_restore_terminal(void)
@@ -589,6 +728,9 @@ int main(int argc, char **argv)
         { "predicted_mode", test_predicted_mode },
         { "fieldcheck_overlay", test_fieldcheck_overlay },
         { "signals_restore_terminal", test_signals_restore_terminal },
+        { "shipped_preset_not_shadowed_silently", test_shipped_preset_not_shadowed_silently },
+        { "save_conflicts", test_save_conflicts },
+        { "measured_runs_not_lost", test_measured_runs_not_lost },
     };
     for (size_t i = 0; i < sizeof tests / sizeof tests[0]; i++) {
         bool wanted = argc == 2;

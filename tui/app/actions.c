@@ -357,8 +357,9 @@ static app_reaction save_as_checked(app_state *a, const char *path)
     free(pr);
     free(errs);
     if (!preset) {
-        state_message(a, true, "save as %s: not written: a file of that name exists and is not a preset (%s); "
-                      "choose another name", path, err);
+        const char *base = strrchr(path, '/');
+        state_message(a, true, "not replaced: %s is not a preset; choose another name (%s)", base ? base + 1 : path,
+                      err);
         a->quit_after_save = false;
         return APP_REACT_NONE;
     }
