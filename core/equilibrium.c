@@ -69,6 +69,19 @@
 #define EQ_MAX_ITER 80
 #define EQ_POLISH_ITER 4          /* chord-Newton steps of the polish */
 #define EQ_SIGN_EPS 1e-3          /* smoothing of sg(V), relative to U_ref */
+#define EQ_STRAIGHT_ITER 200      /* Brent steps of straight running */
+#define EQ_PATCH_SHARE 8          /* one patch integral may take 1/8 of the budget */
+/* A coarse root this far outside what a steady turn allows (scaled
+ * unknowns) is not polished: the tight integrals could not bring it back. */
+#define EQ_CLEAR_REJECT 1e-3
+
+/* Why a root of the balances is no steady turn (docs/extensions.md, E4). */
+static const char WHY_TURNS_AWAY[] =
+    "the balances only close with the vehicle turning away from the slower track";
+static const char WHY_FULL_SLIP[] =
+    "the outer track would have to slip 100 % (the soil cannot give the thrust this turn needs)";
+static const char WHY_SLIDES_OUT[] =
+    "the turning centre would lie beyond the track ends (the vehicle slides out sideways)";
 
 /* The terms of the three balances at one trial point. */
 typedef struct {
@@ -87,6 +100,8 @@ typedef struct {
     double tol;             /* patch tolerance */
     tt_status patch_status; /* worst patch status seen at the last evaluation */
     size_t evaluations;
+    tt_budget *budget;      /* the solve's work allowance (never NULL here) */
+    size_t patch_cap;       /* most evaluations one patch integral may take */
     gsl_matrix *frozen;     /* Jacobian kept from the search for the polish */
     double fd_step;         /* finite-difference step of gsl_jacobian, scaled unknowns */
     bool straight;          /* equal belt speeds: straight running */
@@ -97,6 +112,18 @@ typedef struct {
     struct { bool valid; double V_o, V_i, s0, tol; eq_terms t; } last;
 } eq_ctx;
 
+
+/* A patch status whose values can be used (TT_ERR_ACCURACY keeps them). */
+static bool usable(tt_status st)
+{
+    return st == TT_OK || st == TT_ERR_ACCURACY;
+}
+
+/* The work is to stop: the budget is spent or the front end cancelled. */
+static bool stopped(const eq_ctx *c)
+{
+    return c->budget->stop != TT_OK;
+}
 
 /* Direction factor of a motion resistance, which opposes the track's
  * travel. The outer track (and both in straight running) must travel
@@ -158,6 +185,8 @@ static tt_status track_terms(const eq_ctx *c, bool inner, double U, double V, do
     tt_patch_input in;
     tt_model_patch_input(s, U, V, sl, w, s0, &in);
     in.tolerance = c->tol;
+    in.budget = c->budget;
+    in.max_evaluations = c->patch_cap;
     return tt_patch_integrate(&in, pr);
 }
 
@@ -181,8 +210,8 @@ static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *
     const double w = (V_o - V_i) / B;              /* (17) */
     const double wRs = 0.5 * (V_o + V_i);          /* w R_s from (16), no division */
     const double m = s->vehicle.mass;
-    tt_patch_result po, pi;
-    double Fp_o, Fp_i, R_o, R_i;
+    tt_patch_result po = {0}, pi = {0};
+    double Fp_o = 0.0, Fp_i = 0.0, R_o = 0.0, R_i = 0.0;
 
     t->slip_o = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;   /* (12) */
     t->slip_i = inner_slip(s->turn.mode, c->U_i, V_i);
@@ -239,6 +268,11 @@ static void balances(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
         *t = c->last.t;
         return;
     }
+    if (!tt_budget_poll(c->budget)) {    /* each trial point is a stage: ask the front end */
+        memset(t, 0, sizeof *t);
+        t->status = c->budget->stop;
+        return;
+    }
     balances_at(c, V_o, V_i, s0, t);
     c->last.valid = true;
     c->last.V_o = V_o;
@@ -268,7 +302,7 @@ static int gsl_balances(const gsl_vector *x, void *params, gsl_vector *f)
     eq_terms t;
     balances(c, c->U_ref * gsl_vector_get(x, 0), c->U_ref * gsl_vector_get(x, 1),
              L * gsl_vector_get(x, 2), &t);
-    if (t.status != TT_OK && t.status != TT_ERR_ACCURACY)
+    if (!usable(t.status) || stopped(c))
         return GSL_EBADFUNC;
     gsl_vector_set(f, 0, t.f[0] / c->cap);
     gsl_vector_set(f, 1, t.f[1] / c->cap);
@@ -355,11 +389,17 @@ done:
 
 /* ---- straight running: V_o = V_i = V, s0 = 0, one equation ---------------- */
 
+/* NaN where the balance cannot be evaluated (no sinkage, budget spent,
+ * cancelled): the only way a gsl_function can stop GSL's root finder. It
+ * then reports GSL_EBADFUNC (through GSL's error handler, which the core
+ * switches off: tt_status_guard_gsl). */
 static double straight_balance(double V, void *params)
 {
     eq_ctx *c = params;
     eq_terms t;
     balances(c, V, V, 0.0, &t);
+    if (!usable(t.status))
+        return NAN;
     return t.f[1] / c->cap;
 }
 
@@ -370,7 +410,7 @@ static bool solve_straight(eq_ctx *c, double *V)
     const double U = c->U_o;
     double lo = 1e-9 * U, hi = U;
     double flo = straight_balance(lo, c), fhi = straight_balance(hi, c);
-    if (!(flo > 0.0))
+    if (!(flo > 0.0) || isnan(fhi))
         return false;
     if (fhi >= -1e-12) {        /* no resistance: no slip at all */
         *V = hi;
@@ -380,10 +420,14 @@ static bool solve_straight(eq_ctx *c, double *V)
     gsl_root_fsolver *r = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
     if (!r)
         return false;
-    gsl_root_fsolver_set(r, &F, lo, hi);
     bool ok = false;
-    for (int it = 0; it < 200; it++) {
-        gsl_root_fsolver_iterate(r);
+    if (gsl_root_fsolver_set(r, &F, lo, hi) != GSL_SUCCESS) {
+        gsl_root_fsolver_free(r);
+        return false;
+    }
+    for (int it = 0; it < EQ_STRAIGHT_ITER; it++) {
+        if (gsl_root_fsolver_iterate(r) != GSL_SUCCESS)
+            break;
         lo = gsl_root_fsolver_x_lower(r);
         hi = gsl_root_fsolver_x_upper(r);
         if (gsl_root_test_interval(lo, hi, 0.0, 1e-14) == GSL_SUCCESS) {
@@ -439,7 +483,7 @@ static bool fast_eval(eq_ctx *c, int n, const double *z, double tol, double *F, 
     unpack(c, n, z, &V_o, &V_i, &s0);
     c->tol = tol;
     balances(c, V_o, V_i, s0, t);
-    if (t->status != TT_OK && t->status != TT_ERR_ACCURACY)
+    if (!usable(t->status) || stopped(c))
         return false;
     const double hB = 0.5 * c->s->vehicle.tread;
     if (n == 1) {
@@ -605,24 +649,33 @@ static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned 
     return tol <= tight && relative_residual(c, &t) <= EQ_GOAL_STALL;
 }
 
-/* The full search, when the fast path fails (no nearby solution, a far or
- * awkward start, or no steady turn at all): from each start, the dog-leg
- * with integrals at 1e-7, then a chord-Newton polish with the tight ones;
- * the polish starts within the noise of the search and takes a few
- * iterations. */
-static bool full_search(eq_ctx *c, const double starts[][3], int nstarts, double tight_tol,
-                        double x[3], unsigned *total)
+/* Why a root of the balances found on cheap integrals is clearly no
+ * steady turn (NULL if it may be one; the tight check decides then). */
+static const char *clearly_not_a_turn(const eq_ctx *c, const double x[3])
 {
-    bool found = false;
+    const double L = c->s->vehicle.track_length;
+    if ((x[0] - x[1]) / c->U_ref < -EQ_CLEAR_REJECT)
+        return WHY_TURNS_AWAY;
+    if (x[0] / c->U_ref < -EQ_CLEAR_REJECT)
+        return WHY_FULL_SLIP;
+    if (fabs(x[2]) / L > 0.5 + EQ_CLEAR_REJECT)
+        return WHY_SLIDES_OUT;
+    return NULL;
+}
+
+/* From a root y of the cheap search: the dog-leg with integrals at 1e-7,
+ * then a chord-Newton polish with the tight ones; the polish starts within
+ * the noise of the search and takes a few iterations. */
+static bool search_and_polish(eq_ctx *c, const double y[3], double tight_tol, double x[3],
+                              unsigned *total)
+{
     unsigned iters = 0;
     eq_terms t;
     c->tol = fmax(tight_tol, EQ_PATCH_TOL_COARSE);
-    for (int k = 0; k < nstarts && !found; k++) {
-        found = solve_from(c, gsl_multiroot_fdfsolver_hybridsj, starts[k][0], starts[k][1],
-                           starts[k][2], x, &iters, EQ_GOAL_COARSE, EQ_MAX_ITER);
-        *total += iters;
-    }
-    if (found) {
+    const bool found = solve_from(c, gsl_multiroot_fdfsolver_hybridsj, y[0], y[1], y[2], x,
+                                  &iters, EQ_GOAL_COARSE, EQ_MAX_ITER);
+    *total += iters;
+    if (found && !stopped(c)) {
         /* the Jacobian at the coarse root, for the chord-Newton polish */
         gsl_vector_view xv = gsl_vector_view_array((double[3]){x[0] / c->U_ref, x[1] / c->U_ref,
                                                                x[2] / c->s->vehicle.track_length}, 3);
@@ -634,14 +687,14 @@ static bool full_search(eq_ctx *c, const double starts[][3], int nstarts, double
     }
     c->tol = tight_tol;
     if (found && c->frozen) {
-        double y[3];
-        solve_from(c, gsl_multiroot_fdfsolver_newton, x[0], x[1], x[2], y, &iters,
+        double z[3];
+        solve_from(c, gsl_multiroot_fdfsolver_newton, x[0], x[1], x[2], z, &iters,
                    EQ_GOAL_TIGHT, EQ_POLISH_ITER);
         *total += iters;
-        balances(c, y[0], y[1], y[2], &t);
+        balances(c, z[0], z[1], z[2], &t);
         if (relative_residual(c, &t) <= EQ_RESIDUAL_ACCEPT)
-            memcpy(x, y, 3 * sizeof *x);
-        else {                 /* the chord steps stalled: search again, tightly */
+            memcpy(x, z, 3 * sizeof *x);
+        else if (!stopped(c)) {    /* the chord steps stalled: search again, tightly */
             gsl_matrix_free(c->frozen);
             c->frozen = NULL;
             solve_from(c, gsl_multiroot_fdfsolver_hybridsj, x[0], x[1], x[2], x, &iters,
@@ -651,12 +704,52 @@ static bool full_search(eq_ctx *c, const double starts[][3], int nstarts, double
     }
     gsl_matrix_free(c->frozen);
     c->frozen = NULL;
-    return found;
+    return found && !stopped(c);
 }
 
-/* The fast path: Newton from a nearby solution; else the dog-leg on cheap
- * integrals from the paper-mode operating point, then Newton. A pivot turn
- * tries its symmetric one-unknown form first. */
+/* The search, when Newton from a nearby solution fails or there is none:
+ * from each start, the dog-leg on cheap integrals; a root that is clearly
+ * no steady turn is set aside (its reason kept in *why) and the next start
+ * tried; else Newton with tightening integrals, and if that fails the
+ * dog-leg at 1e-7 and the chord polish. So "no steady turn" is only said
+ * after every start was tried, and never costs the tight integrals of a
+ * root that cannot count. */
+static bool full_search(eq_ctx *c, const double starts[][3], int nstarts, double tight_tol,
+                        double x[3], unsigned *total, const char **why)
+{
+    const double L = c->s->vehicle.track_length;
+    for (int k = 0; k < nstarts && !stopped(c); k++) {
+        double y[3], z[3];
+        unsigned it = 0;
+        c->tol = fmax(tight_tol, EQ_TOL_SEARCH);
+        c->fd_step = EQ_FD_STEP_FAST;   /* the search's integrals are noisier */
+        const bool ok = solve_from(c, gsl_multiroot_fdfsolver_hybridsj, starts[k][0], starts[k][1],
+                                   starts[k][2], y, &it, EQ_GOAL_SEARCH, EQ_MAX_ITER);
+        c->fd_step = EQ_FD_STEP;
+        *total += it;
+        if (!ok || stopped(c))
+            continue;
+        const char *no = clearly_not_a_turn(c, y);
+        if (no) {
+            if (!*why)
+                *why = no;
+            continue;
+        }
+        z[0] = y[0] / c->U_ref;
+        z[1] = y[1] / c->U_ref;
+        z[2] = y[2] / L;
+        if (newton_refine(c, 3, z, tight_tol, total)) {
+            unpack(c, 3, z, &x[0], &x[1], &x[2]);
+            return true;
+        }
+        if (!stopped(c) && search_and_polish(c, y, tight_tol, x, total))
+            return true;
+    }
+    return false;
+}
+
+/* The fast path: Newton from a nearby solution (a pivot turn tries its
+ * symmetric one-unknown form first). */
 static bool fast_solve(eq_ctx *c, const double *near, const double *paper, double tight,
                        double x[3], unsigned *iterations)
 {
@@ -670,32 +763,13 @@ static bool fast_solve(eq_ctx *c, const double *near, const double *paper, doubl
             return true;
         }
     }
-    if (near) {
+    if (near && !stopped(c)) {
         z[0] = near[0] / c->U_ref;
         z[1] = near[1] / c->U_ref;
         z[2] = near[2] / L;
         if (newton_refine(c, 3, z, tight, iterations)) {
             unpack(c, 3, z, &x[0], &x[1], &x[2]);
             return true;
-        }
-    }
-    if (paper) {
-        double y[3];
-        unsigned it = 0;
-        c->tol = fmax(tight, EQ_TOL_SEARCH);
-        c->fd_step = EQ_FD_STEP_FAST;   /* the search's integrals are noisier */
-        const bool ok = solve_from(c, gsl_multiroot_fdfsolver_hybridsj, paper[0], paper[1],
-                                   paper[2], y, &it, EQ_GOAL_SEARCH, EQ_MAX_ITER);
-        c->fd_step = EQ_FD_STEP;
-        *iterations += it;
-        if (ok) {
-            z[0] = y[0] / c->U_ref;
-            z[1] = y[1] / c->U_ref;
-            z[2] = y[2] / L;
-            if (newton_refine(c, 3, z, tight, iterations)) {
-                unpack(c, 3, z, &x[0], &x[1], &x[2]);
-                return true;
-            }
         }
     }
     return false;
@@ -731,19 +805,49 @@ static void fill_state(const eq_ctx *c, double V_o, double V_i, tt_equilibrium *
 
 tt_status tt_equilibrium_solve(const tt_scenario *s, tt_equilibrium *eq, char *err, size_t errlen)
 {
-    return tt_equilibrium_solve_near(s, NULL, eq, err, errlen);
+    return tt_equilibrium_solve_with(s, NULL, NULL, eq, err, errlen);
 }
 
 tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *guess,
                                     tt_equilibrium *eq, char *err, size_t errlen)
+{
+    return tt_equilibrium_solve_with(s, guess, NULL, eq, err, errlen);
+}
+
+/* The solve stopped before an answer: say so, and how far it got. */
+static tt_status out_of_budget(const eq_ctx *c, char *err, size_t errlen)
+{
+    const tt_budget *b = c->budget;
+    if (err && errlen) {
+        if (b->stop == TT_ERR_CANCELLED)
+            snprintf(err, errlen, "the search for a steady turn was cancelled");
+        else
+            snprintf(err, errlen, "no steady turn found within the work budget (%zu evaluations "
+                     "of the shear integrals): the integrals are too costly for these inputs",
+                     b->limit);
+    }
+    return b->stop;
+}
+
+tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *guess,
+                                    tt_budget *budget, tt_equilibrium *eq, char *err,
+                                    size_t errlen)
 {
     if (!s || !eq)
         return TT_ERR_INVALID;
     memset(eq, 0, sizeof *eq);
     if (err && errlen)
         err[0] = '\0';
+    tt_status_guard_gsl();
+    tt_budget own;
+    if (!budget) {
+        tt_budget_init(&own, TT_BUDGET_POINT, NULL, NULL);
+        budget = &own;
+    }
+    const size_t used_before = budget->used;
 
-    eq_ctx c = {.s = s, .fd_step = EQ_FD_STEP};
+    eq_ctx c = {.s = s, .fd_step = EQ_FD_STEP, .budget = budget,
+                .patch_cap = budget->limit / EQ_PATCH_SHARE};
     const double r = s->vehicle.sprocket_radius;
     const double om_o = s->turn.sprocket_speed_outer;
     double om_i;
@@ -782,7 +886,11 @@ tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *
     c.straight = (s->turn.mode == TT_MODE_STRAIGHT || c.U_i == c.U_o);
     if (c.straight) {
         double V = 0.0;
-        if (!solve_straight(&c, &V))
+        const bool ok = solve_straight(&c, &V);
+        eq->evaluations = budget->used - used_before;
+        if (stopped(&c))
+            return out_of_budget(&c, err, errlen);
+        if (!ok)
             return no_solution(err, errlen,
                                "the soil cannot give the thrust that the motion resistance needs");
         balances(&c, V, V, 0.0, &t);
@@ -828,33 +936,48 @@ tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *
 
     double x[3] = {0};
     unsigned total = 0;
+    const char *why = NULL;
     bool found = fast_solve(&c, near, paper, tight_tol, x, &total);
-    if (!found)
-        found = full_search(&c, starts, nstarts, tight_tol, x, &total);
+    if (!found && !stopped(&c))
+        found = full_search(&c, starts, nstarts, tight_tol, x, &total, &why);
     c.tol = tight_tol;      /* the reported residual: the tight integrals */
-    if (!found)
-        return no_solution(err, errlen,
-                           "no steady turn satisfies the force and moment balances "
-                           "(the soil cannot give the thrust this turn needs)");
-    balances(&c, x[0], x[1], x[2], &t);
-    eq->residual = relative_residual(&c, &t);
     eq->iterations = total;
+    if (stopped(&c)) {
+        eq->evaluations = budget->used - used_before;
+        return out_of_budget(&c, err, errlen);
+    }
+    if (!found) {
+        eq->evaluations = budget->used - used_before;
+        return no_solution(err, errlen, why ? why
+                           : "no steady turn satisfies the force and moment balances "
+                             "(the soil cannot give the thrust this turn needs)");
+    }
+    balances(&c, x[0], x[1], x[2], &t);
+    eq->evaluations = budget->used - used_before;
+    if (stopped(&c))
+        return out_of_budget(&c, err, errlen);
+    eq->residual = relative_residual(&c, &t);
     eq->offset_s0 = x[2];
     fill_state(&c, x[0], x[1], eq);
 
     const double L = s->vehicle.track_length;
     if (!(x[0] > x[1]))
-        return no_solution(err, errlen, "the balances only close with the vehicle turning "
-                                        "away from the slower track");
+        return no_solution(err, errlen, WHY_TURNS_AWAY);
     if (!(x[0] > 0.0))
-        return no_solution(err, errlen, "the outer track would have to slip 100 % "
-                                        "(the soil cannot give the thrust this turn needs)");
+        return no_solution(err, errlen, WHY_FULL_SLIP);
     if (!(fabs(x[2]) < 0.5 * L))
-        return no_solution(err, errlen, "the turning centre would lie beyond the track ends "
-                                        "(the vehicle slides out sideways)");
+        return no_solution(err, errlen, WHY_SLIDES_OUT);
     if (!(eq->residual <= EQ_RESIDUAL_ACCEPT)) {
         if (err && errlen)
             snprintf(err, errlen, "steady turn found only to a relative residual of %.2g", eq->residual);
+        return TT_ERR_ACCURACY;
+    }
+    if (t.status == TT_ERR_ACCURACY) {
+        /* the residual is only as good as integrals that missed their
+         * tolerance (their evaluation cap was reached) */
+        if (err && errlen)
+            snprintf(err, errlen, "steady turn found, but its shear integrals did not reach "
+                     "their tolerance");
         return TT_ERR_ACCURACY;
     }
     return TT_OK;

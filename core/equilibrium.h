@@ -6,6 +6,7 @@
 #define TT_EQUILIBRIUM_H
 
 #include <stddef.h>
+#include "budget.h"
 #include "kinematics.h"
 #include "scenario.h"
 
@@ -14,10 +15,14 @@ typedef struct {
     double offset_s0;         /* m */
     double residual;          /* max relative residual of the three balances */
     unsigned iterations;
+    size_t evaluations;       /* integrand evaluations spent on this solve */
 } tt_equilibrium;
 
 /* TT_ERR_NO_SOLUTION (err says why in plain words: "the soil cannot give
- * the thrust this turn needs") when no steady turn exists. */
+ * the thrust this turn needs") when no steady turn exists; TT_ERR_BUDGET
+ * ("no steady turn found within the work budget ...") or TT_ERR_CANCELLED
+ * when the budget stopped the search first. Uses a default budget of
+ * TT_BUDGET_POINT evaluations. */
 tt_status tt_equilibrium_solve(const tt_scenario *s, tt_equilibrium *eq, char *err, size_t errlen);
 
 /* The same, trying first from a nearby solution (the previous point of a
@@ -25,5 +30,12 @@ tt_status tt_equilibrium_solve(const tt_scenario *s, tt_equilibrium *eq, char *e
  * of a search, and it keeps a sweep on one branch. guess may be NULL. */
 tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *guess,
                                     tt_equilibrium *eq, char *err, size_t errlen);
+
+/* Both of the above with the caller's budget (NULL: a default one of
+ * TT_BUDGET_POINT evaluations): the solve spends from it, never beyond it,
+ * and polls its cancel callback. */
+tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *guess,
+                                    tt_budget *budget, tt_equilibrium *eq, char *err,
+                                    size_t errlen);
 
 #endif

@@ -351,8 +351,9 @@ tt_status tt_fc_run_scenario(const tt_fc_data *d, size_t run, const tt_scenario 
     return TT_OK;
 }
 
+/* One run, with at most TT_BUDGET_POINT evaluations from `budget`. */
 static tt_status predict_one(const tt_fc_data *d, size_t i, const tt_scenario *base,
-                             tt_fc_prediction *p)
+                             tt_budget *budget, tt_fc_prediction *p)
 {
     memset(p, 0, sizeof *p);
     tt_scenario s;
@@ -360,10 +361,13 @@ static tt_status predict_one(const tt_fc_data *d, size_t i, const tt_scenario *b
     if (p->status != TT_OK)
         return p->status;
     tt_result r;
-    p->status = tt_evaluate(&s, &r);
+    tt_budget point;
+    tt_budget_child(&point, budget, TT_BUDGET_POINT);
+    p->status = tt_evaluate_with(&s, NULL, &point, &r);
+    tt_budget_join(budget, &point);
     if (p->status != TT_OK && p->status != TT_ERR_ACCURACY) {
         snprintf(p->message, sizeof p->message, "line %d: %s", d->runs[i].line,
-                 tt_strerror(p->status));
+                 r.message[0] ? r.message : tt_strerror(p->status));
         return p->status;
     }
     const tt_fc_run *run = &d->runs[i];
@@ -380,11 +384,22 @@ static tt_status predict_one(const tt_fc_data *d, size_t i, const tt_scenario *b
 void tt_fc_predict(const tt_fc_data *d, const tt_scenario *base, tt_fc_prediction *pred,
                    tt_fc_summary *sum)
 {
+    tt_fc_predict_with(d, base, NULL, pred, sum);
+}
+
+void tt_fc_predict_with(const tt_fc_data *d, const tt_scenario *base, tt_budget *budget,
+                        tt_fc_prediction *pred, tt_fc_summary *sum)
+{
     memset(sum, 0, sizeof *sum);
+    tt_budget own;
+    if (!budget) {
+        tt_budget_init(&own, TT_BUDGET_UNLIMITED, NULL, NULL);
+        budget = &own;
+    }
     double so = 0.0, si = 0.0, sq = 0.0;
     size_t nq = 0;
     for (size_t i = 0; i < d->nruns; i++) {
-        tt_status st = predict_one(d, i, base, &pred[i]);
+        tt_status st = predict_one(d, i, base, budget, &pred[i]);
         if (st != TT_OK && st != TT_ERR_ACCURACY) {
             sum->failed++;
             continue;
@@ -424,6 +439,7 @@ typedef struct {
     int index[3];               /* theta slot -> 0 K, 1 c, 2 phi */
     size_t np, nres;
     double scale;               /* mean measured |T| */
+    tt_budget *budget;          /* the whole fit's allowance */
     tt_status failure;
     char failure_msg[256];
 } fit_ctx;
@@ -466,7 +482,7 @@ static int fit_residuals(const gsl_vector *theta, void *params, gsl_vector *f)
     size_t k = 0;
     for (size_t i = 0; i < c->d->nruns; i++) {
         tt_fc_prediction p;
-        tt_status st = predict_one(c->d, i, &base, &p);
+        tt_status st = predict_one(c->d, i, &base, c->budget, &p);
         if (st != TT_OK && st != TT_ERR_ACCURACY) {
             c->failure = st;
             snprintf(c->failure_msg, sizeof c->failure_msg, "%s", p.message);
@@ -549,8 +565,32 @@ static void judge(tt_fc_calibration *cal, const fit_ctx *c, const gsl_matrix *co
 tt_status tt_fc_calibrate(const tt_fc_data *d, const tt_scenario *base, unsigned params,
                           tt_fc_calibration *cal, tt_scenario *fitted, char *err, size_t errlen)
 {
+    return tt_fc_calibrate_with(d, base, params, NULL, cal, fitted, err, errlen);
+}
+
+/* The fit ran out of budget or was cancelled: say so (the GSL status it
+ * caused is only the symptom). */
+static tt_status fit_stopped(const fit_ctx *c, char *err, size_t errlen)
+{
+    if (c->budget->stop == TT_ERR_CANCELLED)
+        return fail(err, errlen, TT_ERR_CANCELLED, 0, "the fit was cancelled");
+    return fail(err, errlen, TT_ERR_BUDGET, 0, "the fit did not finish within its work budget "
+                "(%zu evaluations of the shear integrals): fit fewer runs or fewer parameters",
+                c->budget->limit);
+}
+
+tt_status tt_fc_calibrate_with(const tt_fc_data *d, const tt_scenario *base, unsigned params,
+                               tt_budget *budget, tt_fc_calibration *cal, tt_scenario *fitted,
+                               char *err, size_t errlen)
+{
     memset(cal, 0, sizeof *cal);
-    fit_ctx c = {.d = d, .base = base, .params = params};
+    tt_status_guard_gsl();
+    tt_budget own;
+    if (!budget) {
+        tt_budget_init(&own, TT_BUDGET_FIT, NULL, NULL);
+        budget = &own;
+    }
+    fit_ctx c = {.d = d, .base = base, .params = params, .budget = budget};
     if (params & TT_FC_FIT_K) c.index[c.np++] = 0;
     if (params & TT_FC_FIT_C) c.index[c.np++] = 1;
     if (params & TT_FC_FIT_PHI) c.index[c.np++] = 2;
@@ -598,7 +638,8 @@ tt_status tt_fc_calibrate(const tt_fc_data *d, const tt_scenario *base, unsigned
         gsl_vector_set(theta, k, theta_of(c.index[k], cal->initial[c.index[k]]));
 
     if (gsl_multifit_nlinear_init(theta, &fdf, w) != GSL_SUCCESS) {
-        result = fail(err, errlen, TT_ERR_NO_SOLUTION, 0, "the model fails at the start: %s",
+        result = budget->stop != TT_OK ? fit_stopped(&c, err, errlen)
+               : fail(err, errlen, TT_ERR_NO_SOLUTION, 0, "the model fails at the start: %s",
                       c.failure_msg);
         goto done;
     }
@@ -608,6 +649,10 @@ tt_status tt_fc_calibrate(const tt_fc_data *d, const tt_scenario *base, unsigned
     int info = 0;
     int st = gsl_multifit_nlinear_driver(100, 1e-8, 1e-8, 1e-10, NULL, NULL, &info, w);
     cal->iterations = gsl_multifit_nlinear_niter(w);
+    if (budget->stop != TT_OK) {
+        result = fit_stopped(&c, err, errlen);
+        goto done;
+    }
     if (st != GSL_SUCCESS && st != GSL_EMAXITER && st != GSL_ENOPROG) {
         result = fail(err, errlen, TT_ERR_NO_SOLUTION, 0, "the fit failed: %s %s", gsl_strerror(st),
                       c.failure_msg);

@@ -22,6 +22,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include "budget.h"
 #include "status.h"
 #include "scenario.h"
 #include "model.h"
@@ -80,6 +81,12 @@ typedef struct {
 /* Predict every run (pred has d->nruns entries) and summarise. */
 void tt_fc_predict(const tt_fc_data *d, const tt_scenario *base, tt_fc_prediction *pred,
                    tt_fc_summary *sum);
+/* The same, spending from the caller's budget (NULL: no limit beyond
+ * TT_BUDGET_POINT per run, no cancel callback): each run at most
+ * TT_BUDGET_POINT evaluations; once the budget has stopped, the remaining
+ * runs say TT_ERR_BUDGET or TT_ERR_CANCELLED. */
+void tt_fc_predict_with(const tt_fc_data *d, const tt_scenario *base, tt_budget *budget,
+                        tt_fc_prediction *pred, tt_fc_summary *sum);
 
 /* ---- calibration -------------------------------------------------------- */
 
@@ -105,5 +112,16 @@ typedef struct {
  * parameters or a run is invalid; TT_ERR_NO_SOLUTION if the fit fails. */
 tt_status tt_fc_calibrate(const tt_fc_data *d, const tt_scenario *base, unsigned params,
                           tt_fc_calibration *cal, tt_scenario *fitted, char *err, size_t errlen);
+
+/* The whole fit's default allowance: 1e8 evaluations, a few seconds here;
+ * the 10-run example needs 1e6-3e6 per fit. */
+#define TT_BUDGET_FIT 100000000u
+
+/* The same with the caller's budget for the whole fit (NULL: TT_BUDGET_FIT,
+ * no callback): TT_ERR_BUDGET or TT_ERR_CANCELLED, with err saying so, when
+ * it stops the fit. */
+tt_status tt_fc_calibrate_with(const tt_fc_data *d, const tt_scenario *base, unsigned params,
+                               tt_budget *budget, tt_fc_calibration *cal, tt_scenario *fitted,
+                               char *err, size_t errlen);
 
 #endif

@@ -4,6 +4,7 @@
 #include "model.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "bekker.h"
@@ -36,7 +37,8 @@ void tt_model_patch_input(const tt_scenario *s, double belt_speed, double ground
 /* The patch integrals of one track: everything that does not depend on
  * the sinkage (M_T does not; spec issue 2). */
 static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics *tk,
-                                 double yaw_rate, double offset, tt_track_result *tr)
+                                 double yaw_rate, double offset, tt_budget *budget,
+                                 size_t cap, tt_track_result *tr)
 {
     const tt_vehicle *v = &s->vehicle;
     tr->belt_speed = tk->belt_speed;
@@ -47,6 +49,8 @@ static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics
 
     tt_patch_input in;
     tt_model_patch_input(s, tk->belt_speed, tk->ground_speed, tk->slip, yaw_rate, offset, &in);
+    in.budget = budget;
+    in.max_evaluations = cap;
     const tt_status st = tt_patch_integrate(&in, &tr->patch);
     tr->MT = tr->patch.MT;                  /* (9) */
     tr->Fx = tr->patch.Fx;
@@ -122,10 +126,16 @@ static tt_status finish(const tt_scenario *s, tt_result *r)
 
 tt_status tt_evaluate(const tt_scenario *s, tt_result *r)
 {
-    return tt_evaluate_near(s, NULL, r);
+    return tt_evaluate_with(s, NULL, NULL, r);
 }
 
 tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_result *r)
+{
+    return tt_evaluate_with(s, previous, NULL, r);
+}
+
+tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_budget *budget,
+                           tt_result *r)
 {
     /* the guess is read before r is cleared: previous may be r itself */
     tt_equilibrium guess;
@@ -141,15 +151,25 @@ tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_r
         r->status = TT_ERR_INVALID;
         return TT_ERR_INVALID;
     }
+    tt_budget own;
+    if (!budget) {
+        tt_budget_init(&own, TT_BUDGET_POINT, NULL, NULL);
+        budget = &own;
+    }
+    const size_t used_before = budget->used;
     tt_kinematics_state k;
     double offset = 0.0;
+    tt_status eq_status = TT_OK;
     if (s->model.kinematics == TT_KIN_PREDICTED) {          /* E4 */
         tt_equilibrium eq;
-        const tt_status st = tt_equilibrium_solve_near(s, have_guess ? &guess : NULL, &eq, NULL, 0);
-        if (st != TT_OK) {
+        const tt_status st = tt_equilibrium_solve_with(s, have_guess ? &guess : NULL, budget, &eq,
+                                                       r->message, sizeof r->message);
+        r->evaluations = budget->used - used_before;
+        if (st != TT_OK && st != TT_ERR_ACCURACY) {
             r->status = st;
             return st;
         }
+        eq_status = st;             /* TT_ERR_ACCURACY: a result, flagged */
         k = eq.kin;
         offset = eq.offset_s0;
         r->predicted = true;
@@ -164,7 +184,10 @@ tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_r
     r->yaw_rate = k.yaw_rate;
     r->centre_speed = k.centre_speed;
 
-    tt_status st = integrate_track(s, &k.outer, k.yaw_rate, offset, &r->outer);
+    /* the outer patch may take half of what is left, so the inner one is
+     * never starved by it */
+    tt_status st = integrate_track(s, &k.outer, k.yaw_rate, offset, budget,
+                                   tt_budget_left(budget) / 2, &r->outer);
     tt_status st_inner;
     if (is_point_reflection(&k.outer, &k.inner, offset)) {
         /* pivot turn: the inner patch is the outer one turned 180 deg about
@@ -181,11 +204,20 @@ tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_r
         r->inner.Fy = -r->outer.Fy;
         r->inner.evaluations = r->inner.patch.evaluations = 0;   /* none were needed */
     } else {
-        st_inner = integrate_track(s, &k.inner, k.yaw_rate, offset, &r->inner);
+        st_inner = integrate_track(s, &k.inner, k.yaw_rate, offset, budget,
+                                   tt_budget_left(budget), &r->inner);
     }
+    r->evaluations = budget->used - used_before;
     if (st == TT_OK)
         st = st_inner;
+    if (st == TT_OK)
+        st = eq_status;
     if (st != TT_OK && st != TT_ERR_ACCURACY) {
+        if (st == TT_ERR_CANCELLED)
+            snprintf(r->message, sizeof r->message, "the evaluation was cancelled");
+        else if (st == TT_ERR_BUDGET)
+            snprintf(r->message, sizeof r->message, "the shear integrals did not fit in the work "
+                     "budget (%zu evaluations)", budget->limit);
         r->status = st;
         return st;
     }

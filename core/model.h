@@ -6,6 +6,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include "budget.h"
 #include "status.h"
 #include "scenario.h"
 #include "kinematics.h"
@@ -54,6 +55,12 @@ typedef struct {
     bool predicted;          /* slip/skid/offset below come from the equilibrium */
     double offset_s0;        /* fore-aft offset of the turning centre, m */
     double residual;         /* relative residual of the equilibrium */
+    /* the work */
+    size_t evaluations;      /* integrand evaluations spent on this point (all solves) */
+    char message[240];       /* why there is no result, in plain words: the equilibrium's
+                                reason (TT_ERR_NO_SOLUTION), a spent budget (TT_ERR_BUDGET),
+                                TT_ERR_CANCELLED), or why a predicted result is only
+                                TT_ERR_ACCURACY; else empty */
 } tt_result;
 
 /* The patch integrator's input for one track of scenario s: geometry,
@@ -79,6 +86,17 @@ tt_status tt_evaluate(const tt_scenario *s, tt_result *r);
  * earlier result; the answer does not depend on it beyond the solver's
  * tolerance. */
 tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_result *r);
+
+/* Same, with the caller's budget (NULL: a default one of TT_BUDGET_POINT
+ * evaluations, about a quarter of a second here), which every integral
+ * and the equilibrium spend from and whose cancel callback they poll.
+ * Imposed kinematics: the outer patch may take half of the budget, the
+ * inner one the rest; a patch that runs out keeps its value and gives
+ * TT_ERR_ACCURACY, as any unreached tolerance does. Predicted (E4):
+ * TT_ERR_BUDGET or TT_ERR_CANCELLED, and r->message says so, when the
+ * equilibrium could not be found within the budget. */
+tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_budget *budget,
+                           tt_result *r);
 
 /* Same, reusing the patch integrals of `previous` (same scenario except the
  * sinkage): M_T, F_x, F_y do not depend on Z_0 (spec, issue 2). */

@@ -23,6 +23,7 @@
 
 #include <math.h>
 #include <stdbool.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -487,6 +488,12 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         it.scale[2] = F * c.L * 0.25;
         it.scale[3] = F * c.L * 0.25;   /* it joins M_T in the yaw balance (E4) */
     }
+    /* The cells' first regions, all evaluated before any refinement: a
+     * budget that cannot pay for them gets nothing done (TT_ERR_BUDGET),
+     * so a solve never spends more than its budget. */
+    region *first = malloc(sizeof *first * (size_t)(4 * (ncx > 0 ? ncx : 1) * (ncy > 0 ? ncy : 1)));
+    if (!first)
+        goto nomem;
     for (int i = 0; i < ncx; i++)
         for (int j = 0; j < ncy; j++) {
             const double x0 = bx.v[i], x1 = bx.v[i + 1], y0 = by.v[j], y1 = by.v[j + 1];
@@ -498,11 +505,9 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
                     inside = q;
             if (inside < 0) {
                 maps[nmaps] = (cell_map){.duffy = false};
-                region r = {.c = {0.5 * (x0 + x1), 0.5 * (y0 + y1)},
-                            .h = {0.5 * (x1 - x0), 0.5 * (y1 - y0)}, .map = nmaps};
+                first[nmaps] = (region){.c = {0.5 * (x0 + x1), 0.5 * (y0 + y1)},
+                                        .h = {0.5 * (x1 - x0), 0.5 * (y1 - y0)}, .map = nmaps};
                 nmaps++;
-                genz_malik(&it, &r);
-                if (!heap_push(&h, &r)) goto nomem;
                 continue;
             }
             /* Star decomposition from the singular point P: triangles
@@ -519,22 +524,40 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
                 if (m.jac <= 1e-12 * cell_area)
                     continue;                   /* P on this side: no triangle */
                 maps[nmaps] = m;
-                region r = {.c = {0.5, 0.5}, .h = {0.5, 0.5}, .map = nmaps};
+                first[nmaps] = (region){.c = {0.5, 0.5}, .h = {0.5, 0.5}, .map = nmaps};
                 nmaps++;
-                genz_malik(&it, &r);
-                if (!heap_push(&h, &r)) goto nomem;
             }
         }
 
+    tt_budget *budget = in->budget;
+    const size_t left = budget ? tt_budget_left(budget) : SIZE_MAX;
+    if ((size_t)nmaps * GM_POINTS > left) {
+        free(first);
+        free(maps);
+        if (budget)
+            tt_budget_exhaust(budget);
+        return budget && budget->stop == TT_ERR_CANCELLED ? TT_ERR_CANCELLED : TT_ERR_BUDGET;
+    }
+    for (int k = 0; k < nmaps; k++) {
+        genz_malik(&it, &first[k]);
+        if (!heap_push(&h, &first[k])) {
+            free(first);
+            goto nomem;
+        }
+    }
+    free(first);
+
     const double tol = in->tolerance > 0 ? in->tolerance : 1e-6;
-    const size_t cap = in->max_evaluations ? in->max_evaluations : DEFAULT_MAX_EVALS;
+    const size_t own_cap = in->max_evaluations ? in->max_evaluations : DEFAULT_MAX_EVALS;
+    const size_t cap = own_cap < left ? own_cap : left;
     /* M_T and F_y are the results users read: relative accuracy (with a
      * tiny floor so that an exact zero, e.g. M_T when running straight,
      * terminates). F_x and the longitudinal moment are side results, often
      * near zero by symmetry: accurate to tol times their natural scale. */
     static const double floor_fraction[NCOMP] = {1.0, 0.1, 1e-2, 1.0};  /* see patch.h */
     double val[NCOMP], err[NCOMP], rel_error = 0.0;
-    bool converged = false;
+    bool converged = false, cancelled = false;
+    size_t recorded = 0;          /* evaluations already spent from the budget */
     /* Refine the worst box, one at a time, keeping running totals; when
      * they say the tolerance is met, sum afresh (the running error total
      * drifts by cancellation) and decide on that. */
@@ -545,11 +568,17 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         for (int k = 0; k < NCOMP; k++)
             rel_error = fmax(rel_error, err[k] / fmax(fabs(val[k]), floor_fraction[k] * it.scale[k]));
         converged = rel_error <= tol;
-        if (converged || it.evals + 34 > cap || h.n == 0) {
+        if (converged || cancelled || it.evals + 2 * GM_POINTS > cap || h.n == 0) {
             if (fresh)
                 break;
             sum_regions(&h, val, err);              /* confirm on exact totals */
             fresh = true;
+            continue;
+        }
+        if (budget && it.evals - recorded >= TT_BUDGET_POLL) {
+            /* long work: let the front end stop it */
+            cancelled = !tt_budget_spend(budget, it.evals - recorded);
+            recorded = it.evals;
             continue;
         }
         const region parent = heap_pop(&h);
@@ -569,6 +598,11 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         }
         fresh = false;
     }
+    if (budget) {
+        tt_budget_spend(budget, it.evals - recorded);
+        if (!converged && cap < own_cap && it.evals + 2 * GM_POINTS > cap)
+            tt_budget_exhaust(budget);          /* it was the budget that ran out */
+    }
     free(h.r);
     free(maps);
 
@@ -584,6 +618,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     out->err_Mlong = err[3];
     out->rel_error = rel_error;
     out->evaluations = it.evals;
+    if (budget && budget->stop == TT_ERR_CANCELLED)
+        return TT_ERR_CANCELLED;
     return converged ? TT_OK : TT_ERR_ACCURACY;
 
 nomem:

@@ -11,6 +11,7 @@
 #define TT_PATCH_H
 
 #include <stddef.h>
+#include "budget.h"
 #include "status.h"
 #include "scenario.h"
 
@@ -25,7 +26,9 @@ typedef struct {
     double tau_max_long;    /* longitudinal strength (Kitano-Jyozaki mu_y(i)*p), else = tau_max */
     double shear_modulus;   /* K, m (ignored by the Coulomb-type laws) */
     double tolerance;       /* relative accuracy goal */
-    size_t max_evaluations; /* 0 = default cap */
+    size_t max_evaluations; /* refinement cap of this integral; 0 = default (4e6) */
+    tt_budget *budget;      /* NULL, or the solve's budget: the integral spends from it, never
+                               beyond it, and polls its cancel callback (budget.h) */
 } tt_patch_input;
 
 typedef struct {
@@ -44,7 +47,10 @@ typedef struct {
 /* Fast adaptive path: Genz-Malik cubature on a partition that puts every
  * non-smooth point at a cell corner (Duffy-mapped) and grades the shear
  * build-up near the leading edge. TT_ERR_ACCURACY if the tolerance was not
- * reached within the evaluation cap (the result and its error are still set). */
+ * reached within the evaluation cap or the budget (the result and its
+ * error are still set; a budget that ran out says TT_ERR_BUDGET in its
+ * stop field); TT_ERR_BUDGET, nothing computed, if the budget cannot pay
+ * for the first partition; TT_ERR_CANCELLED if the cancel callback said so. */
 tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out);
 
 /* One evaluation of the integrand at (x, y): out = {tau_x, tau_y, y*tau_x,

@@ -1,5 +1,7 @@
-/* status.c — descriptions of tt_status codes. */
+/* status.c — descriptions of tt_status codes, and GSL kept from aborting. */
 #include "status.h"
+
+#include <gsl/gsl_errno.h>
 
 const char *tt_strerror(tt_status status)
 {
@@ -16,7 +18,14 @@ const char *tt_strerror(tt_status status)
     case TT_ERR_FORMAT:      return "malformed file";
     case TT_ERR_UNSUPPORTED: return "not supported";
     case TT_ERR_NO_SOLUTION: return "no solution";
+    case TT_ERR_BUDGET:      return "work budget spent before an answer was found";
+    case TT_ERR_CANCELLED:   return "cancelled";
     case TT_STATUS_COUNT:    break;
     }
     return "unknown status";
+}
+
+void tt_status_guard_gsl(void)
+{
+    gsl_set_error_handler_off();
 }

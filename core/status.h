@@ -18,10 +18,18 @@ typedef enum {
     TT_ERR_FORMAT,        /* malformed file */
     TT_ERR_UNSUPPORTED,   /* option not available (e.g. Crosheck's unrecovered law) */
     TT_ERR_NO_SOLUTION,   /* an equation system has no (steady-turn) solution */
+    TT_ERR_BUDGET,        /* the solve's work budget was spent first (budget.h) */
+    TT_ERR_CANCELLED,     /* the front end's cancel callback stopped the solve */
     TT_STATUS_COUNT
 } tt_status;
 
 /* A static English description of a status code; never NULL. */
 const char *tt_strerror(tt_status status);
+
+/* GSL's default error handler aborts the process. This switches it off
+ * (GSL then returns its error codes, which the core turns into tt_status).
+ * The handler is GSL's process-wide setting, not state of the core; every
+ * core entry that calls GSL calls this first, so a front end need not. */
+void tt_status_guard_gsl(void);
 
 #endif

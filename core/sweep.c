@@ -13,8 +13,19 @@ static bool sinkage_only(const tt_param *p)
 tt_status tt_sweep(const tt_scenario *base, const tt_param *p, double from, double to,
                    size_t n, tt_sweep_point *out)
 {
+    return tt_sweep_with(base, p, from, to, n, NULL, out);
+}
+
+tt_status tt_sweep_with(const tt_scenario *base, const tt_param *p, double from, double to,
+                        size_t n, tt_budget *budget, tt_sweep_point *out)
+{
     if (!p || p->quantity == TT_Q_CHOICE || (p->flags & (TT_PARAM_BOOL | TT_PARAM_INT)))
         return TT_ERR_INVALID;
+    tt_budget own;
+    if (!budget) {
+        tt_budget_init(&own, TT_BUDGET_UNLIMITED, NULL, NULL);
+        budget = &own;
+    }
     tt_scenario s = *base;
     const tt_result *patches = NULL;      /* a valid point whose integrals can be reused */
     const tt_result *previous = NULL;     /* the last valid point */
@@ -28,10 +39,13 @@ tt_status tt_sweep(const tt_scenario *base, const tt_param *p, double from, doub
             continue;
         }
         tt_param_set(&s, p, pt->value);
+        tt_budget point;
+        tt_budget_child(&point, budget, TT_BUDGET_POINT);
         if (patches && sinkage_only(p))
             pt->status = tt_evaluate_sinkage_only(&s, patches, &pt->result);
         else        /* the previous point starts the equilibrium (E4) of this one */
-            pt->status = tt_evaluate_near(&s, previous, &pt->result);
+            pt->status = tt_evaluate_with(&s, previous, &point, &pt->result);
+        tt_budget_join(budget, &point);
         if (pt->status == TT_OK)
             previous = &pt->result;
         if ((pt->status == TT_OK || pt->status == TT_ERR_ACCURACY) && sinkage_only(p) && !patches)

@@ -8,7 +8,8 @@
 
 typedef struct {
     double value;       /* the swept parameter's SI value at this point */
-    tt_status status;   /* TT_OK, TT_ERR_ACCURACY, or TT_ERR_INVALID for an invalid point */
+    tt_status status;   /* TT_OK, TT_ERR_ACCURACY, TT_ERR_INVALID for an invalid point, or
+                           what tt_evaluate_with says (TT_ERR_NO_SOLUTION, TT_ERR_BUDGET, ...) */
     tt_result result;   /* valid when status is TT_OK or TT_ERR_ACCURACY */
 } tt_sweep_point;
 
@@ -18,5 +19,13 @@ typedef struct {
  * per-point status says which points are valid). */
 tt_status tt_sweep(const tt_scenario *base, const tt_param *p, double from, double to,
                    size_t n, tt_sweep_point *out);
+
+/* The same, spending from the caller's budget (NULL: no limit beyond
+ * TT_BUDGET_POINT per point, no cancel callback): each point at most
+ * TT_BUDGET_POINT evaluations; once the budget has stopped (spent, or its
+ * cancel callback said so), the remaining points say TT_ERR_BUDGET or
+ * TT_ERR_CANCELLED without being computed. */
+tt_status tt_sweep_with(const tt_scenario *base, const tt_param *p, double from, double to,
+                        size_t n, tt_budget *budget, tt_sweep_point *out);
 
 #endif

@@ -2,7 +2,8 @@
  * equilibrium): residuals recomputed independently from the patch
  * integrals, pivot symmetry, the narrow-track limit against the paper's
  * torque, mirror symmetry, continuity along sweeps, straight running
- * against the Janosi-Hanamoto closed form, and the "cannot turn" case. */
+ * against the Janosi-Hanamoto closed form, the "cannot turn" case, and the
+ * work budgets of every solve (budget.h), with GSL errors as statuses. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -12,11 +13,16 @@
 #include <string.h>
 #include <cmocka.h>
 
+#include <gsl/gsl_errno.h>
+
 #include "bekker.h"
 #include "bulldoze.h"
 #include "equilibrium.h"
+#include "fieldcheck.h"
+#include "model.h"
 #include "patch.h"
 #include "shear.h"
+#include "sweep.h"
 
 static tt_scenario predicted(int mode)
 {
@@ -349,6 +355,202 @@ static void test_cannot_turn_near(void **state)
     assert_non_null(strstr(err, "the vehicle cannot turn here"));
 }
 
+
+/* ---- budgets ------------------------------------------------------------ */
+
+/* Scenarios that took 20 s to minutes before every solve had a budget: a
+ * nearly still outer belt against a fast reversed inner one (the outer
+ * patch's shear displacement loops thousands of times, so its integral
+ * cannot be resolved at any tolerance). Each now ends within one point's
+ * budget with a status that says what happened. */
+static void test_hard_points_end_within_budget(void **state)
+{
+    (void)state;
+    static const struct { double om_o, om_i, V_i; } cases[] = {
+        {0.0033, -94.0, 0.05}, {0.0283222, -30.2019, 37.9501}};
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        tt_scenario s = predicted(TT_MODE_GENERAL);
+        s.turn.sprocket_speed_outer = cases[k].om_o;
+        s.turn.sprocket_speed_inner = cases[k].om_i;
+        s.turn.inner_ground_speed = cases[k].V_i;
+        tt_budget b;
+        tt_budget_init(&b, TT_BUDGET_POINT, NULL, NULL);
+        tt_result r;
+        const tt_status st = tt_evaluate_with(&s, NULL, &b, &r);
+        printf("    omega_o %g, omega_i %g: %s, %zu evaluations: %s\n", cases[k].om_o,
+               cases[k].om_i, tt_strerror(st), b.used, r.message);
+        assert_true(b.used <= TT_BUDGET_POINT);
+        assert_true(r.evaluations == b.used);
+        assert_true(st == TT_ERR_NO_SOLUTION || st == TT_ERR_BUDGET || st == TT_OK ||
+                    st == TT_ERR_ACCURACY);
+        if (st == TT_ERR_NO_SOLUTION || st == TT_ERR_BUDGET)
+            assert_true(strlen(r.message) > 20);
+        /* the default budget of tt_evaluate is the same one */
+        tt_result again;
+        assert_int_equal(tt_evaluate(&s, &again), st);
+        assert_true(again.evaluations == r.evaluations);
+    }
+}
+
+/* A budget too small for the equilibrium: TT_ERR_BUDGET in plain words,
+ * never more spent than allowed, and the same answer every time (the
+ * budget counts evaluations, not seconds). */
+static void test_budget_spent_says_so(void **state)
+{
+    (void)state;
+    const int modes[3] = {TT_MODE_BRAKE, TT_MODE_PIVOT, TT_MODE_GENERAL};
+    for (int m = 0; m < 3; m++) {
+        tt_scenario s = predicted(modes[m]);
+        tt_result full;
+        assert_int_equal(tt_evaluate(&s, &full), TT_OK);
+        assert_true(full.evaluations > 0 && full.evaluations <= TT_BUDGET_POINT);
+        const size_t limits[] = {0, 100, 1000, full.evaluations / 3, full.evaluations - 1};
+        for (size_t k = 0; k < sizeof limits / sizeof limits[0]; k++) {
+            tt_budget b, b2;
+            tt_result r, r2;
+            tt_budget_init(&b, limits[k], NULL, NULL);
+            const tt_status st = tt_evaluate_with(&s, NULL, &b, &r);
+            assert_true(b.used <= limits[k]);
+            /* a patch that ran into the budget keeps its value, flagged */
+            assert_true(st == TT_ERR_BUDGET || st == TT_ERR_ACCURACY);
+            if (st == TT_ERR_BUDGET)
+                assert_non_null(strstr(r.message, "work budget"));
+            tt_budget_init(&b2, limits[k], NULL, NULL);
+            assert_int_equal(tt_evaluate_with(&s, NULL, &b2, &r2), st);
+            assert_true(b2.used == b.used);
+        }
+        /* and the imposed model: the first partition does not fit in 10 */
+        s.model.kinematics = TT_KIN_IMPOSED;
+        tt_budget b;
+        tt_budget_init(&b, 10, NULL, NULL);
+        tt_result r;
+        assert_int_equal(tt_evaluate_with(&s, NULL, &b, &r), TT_ERR_BUDGET);
+        assert_true(b.used == 0 && strlen(r.message) > 0);
+    }
+}
+
+static bool cancel_on_call(void *ctx)
+{
+    int *calls = ctx;
+    return --*calls <= 0;
+}
+
+/* The front end's cancel callback stops an equilibrium, an imposed sweep
+ * and a fit, which say TT_ERR_CANCELLED. */
+static void test_cancel_stops_the_work(void **state)
+{
+    (void)state;
+    tt_scenario s = predicted(TT_MODE_GENERAL);
+    int calls = 3;
+    tt_budget b;
+    tt_budget_init(&b, TT_BUDGET_POINT, cancel_on_call, &calls);
+    tt_result r, full;
+    assert_int_equal(tt_evaluate_with(&s, NULL, &b, &r), TT_ERR_CANCELLED);
+    assert_non_null(strstr(r.message, "cancelled"));
+    assert_int_equal(tt_evaluate(&s, &full), TT_OK);
+    assert_true(b.used < full.evaluations);
+
+    /* an imposed brake sweep of 101 points (about 0.1 M evaluations),
+     * cancelled at the sixth poll */
+    s = predicted(TT_MODE_BRAKE);
+    s.model.kinematics = TT_KIN_IMPOSED;
+    static tt_sweep_point pts[101];
+    calls = 6;
+    tt_budget_init(&b, TT_BUDGET_UNLIMITED, cancel_on_call, &calls);
+    assert_int_equal(tt_sweep_with(&s, tt_param_find("turn.slip_outer"), 0.05, 0.9, 101, &b, pts),
+                     TT_OK);
+    size_t done = 0;
+    while (done < 101 && pts[done].status == TT_OK)
+        done++;
+    printf("    sweep cancelled after %zu of 101 points\n", done);
+    assert_true(done > 0 && done < 100);
+    for (size_t k = done + 1; k < 101; k++)
+        assert_int_equal(pts[k].status, TT_ERR_CANCELLED);
+    assert_int_equal(b.stop, TT_ERR_CANCELLED);
+}
+
+/* The field-check fit spends from one budget for all its runs. */
+static void test_fit_budget(void **state)
+{
+    (void)state;
+    static const char csv[] =
+        "run,mode,slip_outer,sinkage,T_outer,T_inner\n"
+        "a,brake,0.30,8 cm,520,510\n"
+        "b,brake,0.45,8 cm,560,540\n"
+        "c,pivot,0.35,6 cm,700,690\n";
+    tt_fc_data d;
+    char err[320];
+    assert_int_equal(tt_fc_parse(csv, sizeof csv - 1, &d, err, sizeof err), TT_OK);
+    tt_scenario base;
+    tt_scenario_default(&base);
+    tt_fc_calibration cal;
+    tt_budget b;
+    tt_budget_init(&b, TT_BUDGET_UNLIMITED, NULL, NULL);
+    assert_int_equal(tt_fc_calibrate_with(&d, &base, TT_FC_FIT_C, &b, &cal, NULL, err, sizeof err),
+                     TT_OK);
+    const size_t needed = b.used;
+    tt_budget_init(&b, needed / 2, NULL, NULL);
+    assert_int_equal(tt_fc_calibrate_with(&d, &base, TT_FC_FIT_C, &b, &cal, NULL, err, sizeof err),
+                     TT_ERR_BUDGET);
+    printf("    fit of c: %zu evaluations; with half of them: %s\n", needed, err);
+    assert_true(b.used <= needed / 2);
+    assert_non_null(strstr(err, "work budget"));
+    tt_fc_free(&d);
+}
+
+/* GSL's default error handler aborts. A straight-running equilibrium whose
+ * budget runs out inside Brent's method makes the balance NaN, on which
+ * GSL raises GSL_EBADFUNC ("function value is not finite") — shown first
+ * with a recording handler that a cancel callback installs from inside the
+ * solve (the core switches the handler off on entry). Then with GSL's
+ * aborting handler installed by the caller: the core must give a tt_status
+ * back, not abort the process. */
+static int gsl_errors;
+static int gsl_last_errno;
+
+static void record_gsl_error(const char *reason, const char *file, int line, int gsl_errno)
+{
+    (void)reason, (void)file, (void)line;
+    gsl_errors++;
+    gsl_last_errno = gsl_errno;
+}
+
+static bool install_recorder(void *ctx)
+{
+    (void)ctx;
+    gsl_set_error_handler(record_gsl_error);
+    return false;
+}
+
+static void test_gsl_error_gives_status(void **state)
+{
+    (void)state;
+    tt_scenario s = predicted(TT_MODE_STRAIGHT);
+    s.model.motion_resistance = true;
+    s.model.running_gear_coefficient = 0.05;
+    s.turn.sinkage = 0.03;
+    tt_equilibrium eq;
+    tt_budget b;
+    tt_budget_init(&b, TT_BUDGET_POINT, NULL, NULL);
+    assert_int_equal(tt_equilibrium_solve_with(&s, NULL, &b, &eq, NULL, 0), TT_OK);
+    const size_t half = b.used / 2;     /* past the bracket, inside Brent's iterations */
+
+    gsl_errors = 0;
+    tt_budget_init(&b, half, install_recorder, NULL);
+    char err[256] = "";
+    assert_int_equal(tt_equilibrium_solve_with(&s, NULL, &b, &eq, err, sizeof err), TT_ERR_BUDGET);
+    assert_true(gsl_errors >= 1);
+    assert_int_equal(gsl_last_errno, GSL_EBADFUNC);
+
+    gsl_set_error_handler(NULL);        /* GSL's own: abort() */
+    tt_budget_init(&b, half, NULL, NULL);
+    err[0] = '\0';
+    assert_int_equal(tt_equilibrium_solve_with(&s, NULL, &b, &eq, err, sizeof err), TT_ERR_BUDGET);
+    assert_non_null(strstr(err, "work budget"));
+    printf("    %s\n", err);
+    gsl_set_error_handler(NULL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -363,6 +565,11 @@ int main(void)
         cmocka_unit_test(test_near_matches_cold),
         cmocka_unit_test(test_pivot_symmetric_with_resistance),
         cmocka_unit_test(test_cannot_turn_near),
+        cmocka_unit_test(test_hard_points_end_within_budget),
+        cmocka_unit_test(test_budget_spent_says_so),
+        cmocka_unit_test(test_cancel_stops_the_work),
+        cmocka_unit_test(test_fit_budget),
+        cmocka_unit_test(test_gsl_error_gives_status),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
