@@ -4,7 +4,7 @@
 #   make run        build and start on the built-in default scenario
 #   make test       unit tests (plain and ASan+UBSan), golden batch tests, screen tests
 #   make bench      model and UI timings
-#   make fuzz       bounded libFuzzer run of the preset parser (clang)
+#   make fuzz       bounded libFuzzer runs of the preset parser and the model (clang)
 #   make install    PREFIX=/usr/local DESTDIR=
 #   make clean
 
@@ -167,10 +167,19 @@ $(B)/fuzz-preset: tests/fuzz/fuzz_preset.c $(CORE_SRC) | $(B)/.deps
 	clang -std=c17 -g -O1 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Icore \
 	  -fsanitize=fuzzer,address,undefined $^ -o $@ $(call pkglibs,$(PKG_CORE)) -lm
 
-fuzz: $(B)/fuzz-preset
-	@mkdir -p $(B)/fuzz-corpus
+$(B)/fuzz-model: tests/fuzz/fuzz_model.c $(CORE_SRC) | $(B)/.deps
+	@mkdir -p $(B)
+	clang -std=c17 -g -O1 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Icore \
+	  -fsanitize=fuzzer,address,undefined $^ -o $@ $(call pkglibs,$(PKG_CORE)) -lm
+
+# the model fuzzer: a point that outlives its budget by far (-timeout) or
+# breaks a promise of tests/fuzz/fuzz_model.c is a crash
+fuzz: $(B)/fuzz-preset $(B)/fuzz-model
+	@mkdir -p $(B)/fuzz-corpus $(B)/fuzz-model-corpus
 	./$(B)/fuzz-preset -max_total_time=$(FUZZ_SECONDS) -max_len=8192 -timeout=5 \
 	  -rss_limit_mb=1024 $(B)/fuzz-corpus presets
+	./$(B)/fuzz-model -max_total_time=$(FUZZ_SECONDS) -max_len=64 -timeout=5 \
+	  -rss_limit_mb=1024 $(B)/fuzz-model-corpus
 
 # ---- install ---------------------------------------------------------------
 install: $(B)/trackturn
