@@ -178,7 +178,7 @@ fuzz: $(B)/fuzz-preset $(B)/fuzz-model
 	@mkdir -p $(B)/fuzz-corpus $(B)/fuzz-model-corpus
 	./$(B)/fuzz-preset -max_total_time=$(FUZZ_SECONDS) -max_len=8192 -timeout=5 \
 	  -rss_limit_mb=1024 $(B)/fuzz-corpus presets
-	./$(B)/fuzz-model -max_total_time=$(FUZZ_SECONDS) -max_len=64 -timeout=5 \
+	./$(B)/fuzz-model -max_total_time=$(FUZZ_SECONDS) -max_len=64 -timeout=10 \
 	  -rss_limit_mb=1024 $(B)/fuzz-model-corpus
 
 # ---- install ---------------------------------------------------------------

@@ -4,9 +4,10 @@
  * patch integrals (docs/model.md §8), the steady-turn equilibrium of E4,
  * the field-check fit of E6. Counting evaluations rather than seconds
  * makes the stop deterministic: the same input gives the same answer, or
- * the same TT_ERR_BUDGET, on every machine. One evaluation costs about
- * 60 ns on the build machine, so the default for one operating point,
- * TT_BUDGET_POINT, is about a quarter of a second of work at most.
+ * the same TT_ERR_BUDGET, on every machine. One evaluation costs 15-30 ns
+ * on the build machine (up to 110 ns in the slowest integrands seen), so
+ * the default for one operating point, TT_BUDGET_POINT, is at most about a
+ * quarter of a second of work; a usual point needs 1e3-1e5 evaluations.
  *
  * A front end may add a cancel callback. The core polls it about every
  * TT_BUDGET_POLL evaluations (well under a millisecond of work) and, when
@@ -25,7 +26,7 @@
 #include <stddef.h>
 #include "status.h"
 
-#define TT_BUDGET_POINT 4000000u   /* one operating point, with or without E4 */
+#define TT_BUDGET_POINT 2000000u   /* one operating point, with or without E4 */
 #define TT_BUDGET_POLL 8192u       /* evaluations between polls of the cancel callback */
 #define TT_BUDGET_UNLIMITED ((size_t)-1) /* a parent that only counts (and may cancel) */
 

@@ -88,7 +88,7 @@ tt_status tt_evaluate(const tt_scenario *s, tt_result *r);
 tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_result *r);
 
 /* Same, with the caller's budget (NULL: a default one of TT_BUDGET_POINT
- * evaluations, about a quarter of a second here), which every integral
+ * evaluations, at most about a quarter of a second here), which every integral
  * and the equilibrium spend from and whose cancel callback they poll.
  * Imposed kinematics: the outer patch may take half of the budget, the
  * inner one the rest; a patch that runs out keeps its value and gives
