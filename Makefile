@@ -162,15 +162,15 @@ bench: $(B)/bench $(B)/trackturn
 
 # ---- fuzzing (clang + libFuzzer) -------------------------------------------
 FUZZ_SECONDS ?= 60
-$(B)/fuzz-preset: tests/fuzz/fuzz_preset.c $(CORE_SRC) | $(B)/.deps
+$(B)/fuzz-preset: tests/fuzz/fuzz_preset.c $(CORE_SRC) $(wildcard core/*.h) | $(B)/.deps
 	@mkdir -p $(B)
 	clang -std=c17 -g -O1 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Icore \
-	  -fsanitize=fuzzer,address,undefined $^ -o $@ $(call pkglibs,$(PKG_CORE)) -lm
+	  -fsanitize=fuzzer,address,undefined $(filter %.c,$^) -o $@ $(call pkglibs,$(PKG_CORE)) -lm
 
-$(B)/fuzz-model: tests/fuzz/fuzz_model.c $(CORE_SRC) | $(B)/.deps
+$(B)/fuzz-model: tests/fuzz/fuzz_model.c $(CORE_SRC) $(wildcard core/*.h) | $(B)/.deps
 	@mkdir -p $(B)
 	clang -std=c17 -g -O1 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Icore \
-	  -fsanitize=fuzzer,address,undefined $^ -o $@ $(call pkglibs,$(PKG_CORE)) -lm
+	  -fsanitize=fuzzer,address,undefined $(filter %.c,$^) -o $@ $(call pkglibs,$(PKG_CORE)) -lm
 
 # the model fuzzer: a point that outlives its budget by far (-timeout) or
 # breaks a promise of tests/fuzz/fuzz_model.c is a crash
