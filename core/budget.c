@@ -44,6 +44,7 @@ void tt_budget_child(tt_budget *child, const tt_budget *parent, size_t limit)
     const size_t left = tt_budget_left(parent);
     tt_budget_init(child, limit < left ? limit : left, parent->cancel, parent->cancel_ctx);
     child->stop = parent->stop;
+    child->bounded = left <= limit;
     /* the polls keep their spacing across the points */
     child->next_poll = parent->next_poll > parent->used ? parent->next_poll - parent->used : 0;
 }
@@ -55,6 +56,6 @@ void tt_budget_join(tt_budget *parent, const tt_budget *child)
                                         ? child->next_poll - child->used : 0);
     if (child->stop == TT_ERR_CANCELLED && parent->stop == TT_OK)
         parent->stop = TT_ERR_CANCELLED;
-    else if (child->stop == TT_ERR_BUDGET && parent->used >= parent->limit)
+    else if (child->stop == TT_ERR_BUDGET && child->bounded)
         tt_budget_exhaust(parent);
 }

@@ -39,6 +39,7 @@ typedef struct {
     void *cancel_ctx;
     size_t next_poll;      /* `used` at which cancel is polled next */
     tt_status stop;        /* TT_OK; TT_ERR_BUDGET once spent; TT_ERR_CANCELLED */
+    bool bounded;          /* a child whose limit is what its parent had left */
 } tt_budget;
 
 void tt_budget_init(tt_budget *b, size_t limit, tt_cancel_fn cancel, void *ctx);
@@ -64,8 +65,9 @@ void tt_budget_exhaust(tt_budget *b);
  * each point gets a child budget of at most `limit` evaluations and no
  * more than the parent has left, with the parent's cancel callback;
  * tt_budget_join then adds what the child spent to the parent, and stops
- * the parent if the child was cancelled or took the parent's last
- * evaluations. A parent that has stopped gives children that have too. */
+ * the parent if the child was cancelled, or ran out where its limit was
+ * what the parent had left. A parent that has stopped gives children that
+ * have too. */
 void tt_budget_child(tt_budget *child, const tt_budget *parent, size_t limit);
 void tt_budget_join(tt_budget *parent, const tt_budget *child);
 

@@ -351,9 +351,11 @@ tt_status tt_fc_run_scenario(const tt_fc_data *d, size_t run, const tt_scenario 
     return TT_OK;
 }
 
-/* One run, with at most TT_BUDGET_POINT evaluations from `budget`. */
+/* One run, with at most TT_BUDGET_POINT evaluations from `budget`; with
+ * `whole` (a fit, which needs every run), a run that runs out of its
+ * allowance stops the budget too. */
 static tt_status predict_one(const tt_fc_data *d, size_t i, const tt_scenario *base,
-                             tt_budget *budget, tt_fc_prediction *p)
+                             tt_budget *budget, bool whole, tt_fc_prediction *p)
 {
     memset(p, 0, sizeof *p);
     tt_scenario s;
@@ -365,6 +367,8 @@ static tt_status predict_one(const tt_fc_data *d, size_t i, const tt_scenario *b
     tt_budget_child(&point, budget, TT_BUDGET_POINT);
     p->status = tt_evaluate_with(&s, NULL, &point, &r);
     tt_budget_join(budget, &point);
+    if (whole && point.stop == TT_ERR_BUDGET)
+        tt_budget_exhaust(budget);
     if (p->status != TT_OK && p->status != TT_ERR_ACCURACY) {
         snprintf(p->message, sizeof p->message, "line %d: %s", d->runs[i].line,
                  r.message[0] ? r.message : tt_strerror(p->status));
@@ -399,7 +403,7 @@ void tt_fc_predict_with(const tt_fc_data *d, const tt_scenario *base, tt_budget 
     double so = 0.0, si = 0.0, sq = 0.0;
     size_t nq = 0;
     for (size_t i = 0; i < d->nruns; i++) {
-        tt_status st = predict_one(d, i, base, budget, &pred[i]);
+        tt_status st = predict_one(d, i, base, budget, false, &pred[i]);
         if (st != TT_OK && st != TT_ERR_ACCURACY) {
             sum->failed++;
             continue;
@@ -475,6 +479,8 @@ static void apply_theta(const fit_ctx *c, const gsl_vector *theta, tt_scenario *
 static int fit_residuals(const gsl_vector *theta, void *params, gsl_vector *f)
 {
     fit_ctx *c = params;
+    if (c->budget->stop != TT_OK)      /* spent or cancelled: no more work */
+        return GSL_EDOM;
     tt_scenario base = *c->base;
     double phys[3];
     apply_theta(c, theta, &base, phys);
@@ -482,8 +488,8 @@ static int fit_residuals(const gsl_vector *theta, void *params, gsl_vector *f)
     size_t k = 0;
     for (size_t i = 0; i < c->d->nruns; i++) {
         tt_fc_prediction p;
-        tt_status st = predict_one(c->d, i, &base, c->budget, &p);
-        if (st != TT_OK && st != TT_ERR_ACCURACY) {
+        tt_status st = predict_one(c->d, i, &base, c->budget, true, &p);
+        if ((st != TT_OK && st != TT_ERR_ACCURACY) || c->budget->stop != TT_OK) {
             c->failure = st;
             snprintf(c->failure_msg, sizeof c->failure_msg, "%s", p.message);
             return GSL_EDOM;

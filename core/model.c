@@ -208,6 +208,10 @@ tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_b
                                    tt_budget_left(budget), &r->inner);
     }
     r->evaluations = budget->used - used_before;
+    /* a patch cut short by its share of the budget: the point ran out of
+     * budget (its values are kept, flagged TT_ERR_ACCURACY) */
+    if (r->outer.patch.capped || r->inner.patch.capped)
+        tt_budget_exhaust(budget);
     if (st == TT_OK)
         st = st_inner;
     if (st == TT_OK)

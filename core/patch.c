@@ -383,6 +383,124 @@ static void sort_breaks(breaks *br)
 
 typedef struct { double x, y; } point;
 
+/* ---- scales, tolerance, result ---------------------------------------------- */
+
+/* Natural magnitudes of the four integrals: tau b L for the forces, a
+ * quarter of that times L for the moments. */
+static void natural_scales(const canon *c, double scale[NCOMP])
+{
+    const double tmax = fmax(fabs(c->tau_lat), fabs(c->tau_long));
+    const double F = (tmax > 0 ? tmax : 1.0) * c->b * c->L;
+    scale[0] = scale[1] = F;
+    scale[2] = F * c->L * 0.25;
+    scale[3] = F * c->L * 0.25;   /* it joins M_T in the yaw balance (E4) */
+}
+
+/* M_T and F_y are the results users read: relative accuracy (with a tiny
+ * floor so that an exact zero, e.g. M_T when running straight,
+ * terminates). F_x and the longitudinal moment are side results, often
+ * near zero by symmetry: accurate to tol times their natural scale. */
+static const double floor_fraction[NCOMP] = {1.0, 0.1, 1e-2, 1.0};  /* see patch.h */
+
+static double relative_error(const double val[NCOMP], const double err[NCOMP],
+                             const double scale[NCOMP])
+{
+    double rel = 0.0;
+    for (int k = 0; k < NCOMP; k++)
+        rel = fmax(rel, err[k] / fmax(fabs(val[k]), floor_fraction[k] * scale[k]));
+    return rel;
+}
+
+/* The canonical integrals back in the track's own frame. */
+static void store(const canon *c, double flip, const double val[NCOMP], const double err[NCOMP],
+                  double rel_error, size_t evaluations, tt_patch_result *out)
+{
+    out->Fx = flip * val[0];
+    out->Fy = flip * val[1];
+    /* resisting moment reported positive: sign of omega (spec §2) */
+    const double sgn = c->omega < 0 ? -1.0 : 1.0;
+    out->MT = sgn * val[2];
+    out->Mlong = val[3];
+    out->err_Fx = err[0];
+    out->err_Fy = err[1];
+    out->err_MT = err[2];
+    out->err_Mlong = err[3];
+    out->rel_error = rel_error;
+    out->evaluations = evaluations;
+}
+
+/* ---- fully mobilised patches: closed form ----------------------------------- */
+
+/* a^n asinh(b/|a|), which tends to 0 with a (n >= 2) */
+static double pow_asinh(double a, int n, double b)
+{
+    if (a == 0.0)
+        return 0.0;
+    const double an = (n == 2) ? a * a : a * a * a;
+    return an * asinh(b / fabs(a));
+}
+
+/* Where the shear is fully mobilised everywhere — a locked belt (U = 0:
+ * the inner track of a brake turn) or a rigid-plastic law (Coulomb,
+ * Kitano-Jyozaki) — the stress has a constant magnitude and the direction
+ * opposite to the sliding velocity V_s = omega (-(y - s0), x - x*). With
+ * X = x - x*, Y = y - s0, r = |(X, Y)| and sg the sign of omega,
+ *   tau_x = sg tau_lat Y/r,   tau_y = -sg tau_long X/r,
+ * so the four integrals need those of X/r, Y/r, X^2/r and Y^2/r over the
+ * patch. Each has an antiderivative G with d^2G/dXdY = integrand:
+ *   X/r:    X^2/2 asinh(Y/|X|) + Y r/2
+ *   Y/r:    Y^2/2 asinh(X/|Y|) + X r/2
+ *   X^2/r:  X^3/3 asinh(Y/|X|) + X Y r/6 - Y^3/6 asinh(X/|Y|)
+ *   Y^2/r:  Y^3/3 asinh(X/|Y|) + X Y r/6 - X^3/6 asinh(Y/|X|)
+ * (from ln(Y + r) = asinh(Y/|X|) + ln|X|, whose ln|X| part depends on X
+ * alone and drops out of the difference over the four corners), and the
+ * integral over the rectangle is G at its corners, + - - +. No cubature
+ * at all, exact but for rounding; the rounding bound, 16 ulp of the sum
+ * of the magnitudes of all the corner terms, is the reported error. When V_s = 0
+ * lies far outside the patch the corner terms cancel (by (distance/size)^2)
+ * and the bound may miss the tolerance: false, and the cubature does it. */
+static bool closed_form(const canon *c, double tol, double val[NCOMP], double err[NCOMP],
+                        double *rel_error)
+{
+    const double px = (c->U - c->v) / c->omega, py = c->s0;
+    const double xs[2] = {-0.5 * c->b - px, 0.5 * c->b - px};
+    const double ys[2] = {-0.5 * c->L - py, 0.5 * c->L - py};
+    double I[4] = {0, 0, 0, 0}, A[4] = {0, 0, 0, 0};   /* X/r, Y/r, X^2/r, Y^2/r; magnitudes */
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2; j++) {
+            const double X = xs[i], Y = ys[j], r = hypot(X, Y);
+            const double sgn = (i == j) ? 1.0 : -1.0;            /* + - - + */
+            const double x2 = pow_asinh(X, 2, Y), y2 = pow_asinh(Y, 2, X);
+            const double x3 = pow_asinh(X, 3, Y), y3 = pow_asinh(Y, 3, X), xyr = X * Y * r;
+            I[0] += sgn * (0.5 * x2 + 0.5 * Y * r);
+            I[1] += sgn * (0.5 * y2 + 0.5 * X * r);
+            I[2] += sgn * (x3 / 3.0 + xyr / 6.0 - y3 / 6.0);
+            I[3] += sgn * (y3 / 3.0 + xyr / 6.0 - x3 / 6.0);
+            /* magnitudes of every term: what the rounding is relative to */
+            A[0] += 0.5 * (fabs(x2) + fabs(Y * r));
+            A[1] += 0.5 * (fabs(y2) + fabs(X * r));
+            A[2] += fabs(x3) / 3.0 + fabs(xyr) / 6.0 + fabs(y3) / 6.0;
+            A[3] += fabs(y3) / 3.0 + fabs(xyr) / 6.0 + fabs(x3) / 6.0;
+        }
+    const double sg = c->omega < 0 ? -1.0 : 1.0;
+    const double eps16 = 16.0 * 2.220446049250313e-16;
+    val[0] = sg * c->tau_lat * I[1];
+    val[1] = -sg * c->tau_long * I[0];
+    val[2] = sg * c->tau_lat * (I[3] + py * I[1]);     /* integral of y tau_x */
+    val[3] = -sg * c->tau_long * (I[2] + px * I[0]);   /* integral of x tau_y */
+    err[0] = eps16 * fabs(c->tau_lat) * A[1];
+    err[1] = eps16 * fabs(c->tau_long) * A[0];
+    err[2] = eps16 * fabs(c->tau_lat) * (A[3] + fabs(py) * A[1]);
+    err[3] = eps16 * fabs(c->tau_long) * (A[2] + fabs(px) * A[0]);
+    double scale[NCOMP];
+    natural_scales(c, scale);
+    *rel_error = relative_error(val, err, scale);
+    for (int k = 0; k < NCOMP; k++)
+        if (!isfinite(val[k]) || !isfinite(err[k]))
+            return false;
+    return *rel_error <= tol;
+}
+
 /* ---- the driver ------------------------------------------------------------- */
 
 tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
@@ -391,6 +509,15 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     double flip;
     canonicalise(in, &c, &flip);
     memset(out, 0, sizeof *out);
+    const double tol = in->tolerance > 0 ? in->tolerance : 1e-6;
+
+    if ((!c.gradual || c.locked) && c.omega != 0.0) {
+        double val[NCOMP], err[NCOMP], rel;
+        if (closed_form(&c, tol, val, err, &rel)) {
+            store(&c, flip, val, err, rel, 0, out);
+            return TT_OK;
+        }
+    }
 
     const double hb = 0.5 * c.b, hl = 0.5 * c.L;
     breaks bx = {.n = 0}, by = {.n = 0};
@@ -481,13 +608,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     if (!maps)
         return TT_ERR_NO_MEMORY;
     integrator it = {.c = &c, .maps = maps, .evals = 0};
-    {
-        const double tmax = fmax(fabs(c.tau_lat), fabs(c.tau_long));
-        const double F = (tmax > 0 ? tmax : 1.0) * c.b * c.L;
-        it.scale[0] = it.scale[1] = F;
-        it.scale[2] = F * c.L * 0.25;
-        it.scale[3] = F * c.L * 0.25;   /* it joins M_T in the yaw balance (E4) */
-    }
+    natural_scales(&c, it.scale);
     /* The cells' first regions, all evaluated before any refinement: a
      * budget that cannot pay for them gets nothing done (TT_ERR_BUDGET),
      * so a solve never spends more than its budget. */
@@ -547,14 +668,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     }
     free(first);
 
-    const double tol = in->tolerance > 0 ? in->tolerance : 1e-6;
     const size_t own_cap = in->max_evaluations ? in->max_evaluations : DEFAULT_MAX_EVALS;
     const size_t cap = own_cap < left ? own_cap : left;
-    /* M_T and F_y are the results users read: relative accuracy (with a
-     * tiny floor so that an exact zero, e.g. M_T when running straight,
-     * terminates). F_x and the longitudinal moment are side results, often
-     * near zero by symmetry: accurate to tol times their natural scale. */
-    static const double floor_fraction[NCOMP] = {1.0, 0.1, 1e-2, 1.0};  /* see patch.h */
     double val[NCOMP], err[NCOMP], rel_error = 0.0;
     bool converged = false, cancelled = false;
     size_t recorded = 0;          /* evaluations already spent from the budget */
@@ -564,9 +679,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     sum_regions(&h, val, err);
     bool fresh = true;
     for (;;) {
-        rel_error = 0.0;
-        for (int k = 0; k < NCOMP; k++)
-            rel_error = fmax(rel_error, err[k] / fmax(fabs(val[k]), floor_fraction[k] * it.scale[k]));
+        rel_error = relative_error(val, err, it.scale);
         converged = rel_error <= tol;
         if (converged || cancelled || it.evals + 2 * GM_POINTS > cap || h.n == 0) {
             if (fresh)
@@ -606,18 +719,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     free(h.r);
     free(maps);
 
-    out->Fx = flip * val[0];
-    out->Fy = flip * val[1];
-    /* resisting moment reported positive: sign of omega (spec §2) */
-    const double sgn = c.omega < 0 ? -1.0 : 1.0;
-    out->MT = sgn * val[2];
-    out->Mlong = val[3];
-    out->err_Fx = err[0];
-    out->err_Fy = err[1];
-    out->err_MT = err[2];
-    out->err_Mlong = err[3];
-    out->rel_error = rel_error;
-    out->evaluations = it.evals;
+    store(&c, flip, val, err, rel_error, it.evals, out);
+    out->capped = !converged && it.evals + 2 * GM_POINTS > cap;
     if (budget && budget->stop == TT_ERR_CANCELLED)
         return TT_ERR_CANCELLED;
     return converged ? TT_OK : TT_ERR_ACCURACY;

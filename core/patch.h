@@ -10,6 +10,7 @@
 #ifndef TT_PATCH_H
 #define TT_PATCH_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include "budget.h"
 #include "status.h"
@@ -42,6 +43,7 @@ typedef struct {
                            measure the tolerance is met in (floors: 1 % of tau b L^2/4 for
                            M_T, 10 % of tau b L for F_y, 100 % for F_x and Mlong) */
     size_t evaluations; /* integrand evaluations used */
+    bool capped;        /* stopped short of the tolerance at max_evaluations or the budget */
 } tt_patch_result;
 
 /* Fast adaptive path: Genz-Malik cubature on a partition that puts every

@@ -16,7 +16,7 @@
 
 typedef struct {
     const tt_patch_input *in;
-    int comp;            /* 0 Fx, 1 Fy, 2 y*tau_x */
+    int comp;            /* 0 Fx, 1 Fy, 2 y*tau_x, 3 x*tau_y */
     double y;            /* current outer variable */
     gsl_integration_workspace *w_inner;
     double xb[8];
@@ -51,7 +51,7 @@ static double ref_inner(double x, void *p)
     const ref_ctx *c = p;
     double tx, ty;
     ref_stress(c->in, x, c->y, &tx, &ty);
-    return c->comp == 0 ? tx : c->comp == 1 ? ty : c->y * tx;
+    return c->comp == 0 ? tx : c->comp == 1 ? ty : c->comp == 2 ? c->y * tx : x * ty;
 }
 
 static int cmpd(const void *a, const void *b)
@@ -85,8 +85,9 @@ static double ref_outer(double y, void *p)
     return r;
 }
 
-/* Fx, Fy, M_T (resisting, >= 0 for the paper's case) of one patch. */
-static void reference_patch(const tt_patch_input *in, double out[3])
+/* Fx, Fy, M_T (resisting, >= 0 for the paper's case) of one patch, and
+ * with ncomp = 4 also the longitudinal moment (integral of x tau_y). */
+static void reference_patch_n(const tt_patch_input *in, double *out, int ncomp)
 {
     gsl_set_error_handler_off();
     const double hb = 0.5 * in->width, hl = 0.5 * in->length;
@@ -109,7 +110,7 @@ static void reference_patch(const tt_patch_input *in, double out[3])
     gsl_integration_workspace *wo = gsl_integration_workspace_alloc(2000);
     double ypts[18];
     const size_t nyp = ref_points(-hl, hl, yc, nyc, ypts);
-    for (int k = 0; k < 3; k++) {
+    for (int k = 0; k < ncomp; k++) {
         c.comp = k;
         gsl_function f = {ref_outer, &c};
         double r, e;
@@ -120,6 +121,11 @@ static void reference_patch(const tt_patch_input *in, double out[3])
     out[2] *= (w < 0 ? -1.0 : 1.0);
     gsl_integration_workspace_free(wo);
     gsl_integration_workspace_free(c.w_inner);
+}
+
+static void reference_patch(const tt_patch_input *in, double out[3])
+{
+    reference_patch_n(in, out, 3);
 }
 
 #endif

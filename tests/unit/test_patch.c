@@ -120,6 +120,8 @@ static double uniform(double lo, double hi)
     return lo + (hi - lo) * (double)(rng_state >> 11) / 9007199254740992.0;
 }
 
+#define REF_ACCURACY 1e-10   /* relative accuracy the reference integrates to (reference.h) */
+
 static void fast_path_matches_reference(void **state)
 {
     (void)state;
@@ -128,6 +130,8 @@ static void fast_path_matches_reference(void **state)
     int worst_case[3] = {0, 0, 0};
     size_t evals = 0;
     double worst_ratio = 0.0;      /* true error / estimated error */
+    double worst_closed = 0.0;     /* closed-form patches against the reference */
+    int closed = 0;
     for (int n = 0; n < cases; n++) {
         const double L = uniform(0.6, 3.0), b = uniform(0.1, 0.8), B = b + uniform(0.3, 2.0);
         const double tau = uniform(2e3, 40e3), K = uniform(0.005, 0.06);
@@ -170,11 +174,21 @@ static void fast_path_matches_reference(void **state)
         }
         assert_true(r.MT >= 0.0);
         /* the estimate is what the tolerance is checked against: it must
-         * bound the true error of every integral, not just on average */
+         * bound the true error of every integral, not just on average. The
+         * true error is known to the reference's accuracy (1e-10 relative,
+         * REF_ACCURACY), which is what the closed form of a fully mobilised
+         * patch (a locked belt, the Coulomb law) is checked to: its own
+         * estimate is rounding, far below that. */
         const double est[3] = {r.err_Fx, r.err_Fy, r.err_MT};
         for (int k = 0; k < 3; k++) {
-            const double q = fabs(got[k] - ref[k]) / est[k];
+            const double e_ref = REF_ACCURACY * fmax(fabs(ref[k]), floor_of[k]);
+            const double q = fmax(fabs(got[k] - ref[k]) - e_ref, 0.0) / est[k];
             if (q > worst_ratio) worst_ratio = q;
+            if (r.evaluations == 0) {       /* the closed form */
+                closed++;
+                if (fabs(got[k] - ref[k]) / fmax(fabs(ref[k]), floor_of[k]) > worst_closed)
+                    worst_closed = fabs(got[k] - ref[k]) / fmax(fabs(ref[k]), floor_of[k]);
+            }
         }
     }
     printf("patch vs reference over %d cases: worst relative error Fx %.2e (case %d), "
@@ -182,9 +196,59 @@ static void fast_path_matches_reference(void **state)
            cases, worst[0], worst_case[0], worst[1], worst_case[1], worst[2], worst_case[2],
            evals / (size_t)cases);
     printf("worst true/estimated error ratio %.3f\n", worst_ratio);
+    printf("%d closed-form patches (locked belt or Coulomb law): worst relative difference from "
+           "the reference %.2e\n", closed / 3, worst_closed);
     for (int k = 0; k < 3; k++)
         assert_true(worst[k] <= 1e-6);
     assert_true(worst_ratio <= 1.0);
+    assert_true(closed > 0 && worst_closed <= 10 * REF_ACCURACY);
+}
+
+/* Fully mobilised patches (a locked belt, the Coulomb and Kitano-Jyozaki
+ * laws) are integrated in closed form: against the reference for all four
+ * integrals, with the turning centre ahead of or behind the track centre,
+ * V_s = 0 inside, on the edge and outside the patch, either yaw sense, and
+ * the anisotropic Kitano-Jyozaki strengths; and V_s = 0 so far outside that
+ * the corner terms cancel (the cubature takes over, as accurate). */
+static void closed_form_matches_reference(void **state)
+{
+    (void)state;
+    static const struct { double U, v, w, s0; int law; double tl; } cases[] = {
+        {0.0, 0.05, 0.37, 0.0, TT_LAW_JANOSI_HANAMOTO, 1.0},    /* brake inner track */
+        {0.0, 0.05, 0.37, 0.21, TT_LAW_JANOSI_HANAMOTO, 1.0},   /* E4: centre ahead */
+        {0.0, -0.04, -0.9, -0.3, TT_LAW_WONG_MU, 1.0},           /* right turn, centre behind */
+        {0.0, 0.2, 0.8898, 0.1, TT_LAW_JANOSI_HANAMOTO, 1.0},   /* V_s = 0 on the edge */
+        {0.0, 0.6, 0.37, 0.0, TT_LAW_JANOSI_HANAMOTO, 1.0},     /* V_s = 0 outside */
+        {1.0, 0.55, 0.37, 0.05, TT_LAW_COULOMB, 1.0},            /* driven belt, Coulomb */
+        {-1.0, -0.7, 1.04, 0.0, TT_LAW_COULOMB, 1.0},            /* pivot inner, Coulomb */
+        {1.0, 0.8, 0.3, 0.02, TT_LAW_KITANO_JYOZAKI, 0.55},      /* anisotropic */
+        {0.0, 400.0, 0.37, 0.0, TT_LAW_JANOSI_HANAMOTO, 1.0},   /* far outside: cubature */
+    };
+    for (size_t n = 0; n < sizeof cases / sizeof cases[0]; n++) {
+        tt_patch_input in = {.length = 1.5, .width = 0.45, .belt_speed = cases[n].U,
+                             .ground_speed = cases[n].v, .yaw_rate = cases[n].w,
+                             .offset = cases[n].s0, .shear_law = cases[n].law, .tau_max = 9800,
+                             .tau_max_long = 9800 * cases[n].tl, .shear_modulus = 0.025,
+                             .tolerance = 1e-6};
+        tt_patch_result r;
+        assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+        double ref[4];
+        reference_patch_n(&in, ref, 4);
+        const double got[4] = {r.Fx, r.Fy, r.MT, r.Mlong};
+        const double est[4] = {r.err_Fx, r.err_Fy, r.err_MT, r.err_Mlong};
+        const double F = 9800 * 0.45 * 1.5;
+        const double floor_of[4] = {F, 0.1 * F, 0.01 * F * 1.5 / 4, F * 1.5 / 4};
+        double worst = 0.0;
+        for (int k = 0; k < 4; k++) {
+            const double e = fabs(got[k] - ref[k]) / fmax(fabs(ref[k]), floor_of[k]);
+            worst = fmax(worst, e);
+            assert_true(fabs(got[k] - ref[k]) <= est[k] + REF_ACCURACY * fmax(fabs(ref[k]), floor_of[k]));
+        }
+        printf("    case %zu: %zu evaluations, worst relative difference %.1e\n", n, r.evaluations,
+               worst);
+        assert_true(worst <= (r.evaluations == 0 ? 10 * REF_ACCURACY : 1e-6));
+        assert_true((r.evaluations == 0) == (n + 1 < sizeof cases / sizeof cases[0]));
+    }
 }
 
 static void tighter_tolerance_is_honoured(void **state)
@@ -215,6 +279,7 @@ int main(void)
         cmocka_unit_test(check_reverse_track_is_point_reflection),
         cmocka_unit_test(tighter_tolerance_is_honoured),
         cmocka_unit_test(fast_path_matches_reference),
+        cmocka_unit_test(closed_form_matches_reference),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
