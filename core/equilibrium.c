@@ -898,7 +898,15 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
         eq->offset_s0 = 0.0;
         eq->residual = relative_residual(&c, &t);
         eq->iterations = 1;
-        return TT_OK;
+        if (!(eq->residual <= EQ_RESIDUAL_ACCEPT)) {
+            /* e.g. a tiny K: the thrust rises so steeply with slip that no
+             * double-precision speed balances it more closely */
+            if (err && errlen)
+                snprintf(err, errlen, "straight running found only to a relative residual of "
+                         "%.2g", eq->residual);
+            return TT_ERR_ACCURACY;
+        }
+        return t.status == TT_ERR_ACCURACY ? TT_ERR_ACCURACY : TT_OK;
     }
 
     /* Starting points: the paper-mode operating point of the inputs first

@@ -265,6 +265,27 @@ static void test_straight_against_closed_form(void **state)
     assert_true(eq.kin.inner.slip == eq.kin.outer.slip);
 }
 
+/* With a tiny K the thrust rises so steeply with slip (slip ~1e-11 here)
+ * that no double-precision speed balances the resistance to 1e-8: the
+ * answer is flagged, not passed off as converged (found by the model
+ * fuzzer). */
+static void test_straight_unresolvable_is_flagged(void **state)
+{
+    (void)state;
+    tt_scenario s = predicted(TT_MODE_STRAIGHT);
+    s.vehicle.mass = 6.6714e5;
+    s.soil.shear_modulus = 1.002e-9;
+    s.model.motion_resistance = true;
+    tt_equilibrium eq;
+    char err[256] = "";
+    const tt_status st = tt_equilibrium_solve(&s, &eq, err, sizeof err);
+    printf("    %s: residual %.2e, slip %.3e: %s\n", tt_strerror(st), eq.residual,
+           eq.kin.outer.slip, err);
+    assert_true(st == TT_OK ? eq.residual <= 1e-8 : st == TT_ERR_ACCURACY);
+    if (st == TT_ERR_ACCURACY)
+        assert_non_null(strstr(err, "residual"));
+}
+
 /* Motion resistance beyond what the soil can give: no steady turn, and
  * the message says so in plain words. */
 static void test_cannot_turn(void **state)
@@ -561,6 +582,7 @@ int main(void)
         cmocka_unit_test(test_right_turn_mirrors_left),
         cmocka_unit_test(test_continuity_sweeps),
         cmocka_unit_test(test_straight_against_closed_form),
+        cmocka_unit_test(test_straight_unresolvable_is_flagged),
         cmocka_unit_test(test_cannot_turn),
         cmocka_unit_test(test_near_matches_cold),
         cmocka_unit_test(test_pivot_symmetric_with_resistance),
