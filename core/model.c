@@ -15,7 +15,8 @@
 /* The patch integrals of one track: everything that does not depend on
  * the sinkage (M_T does not; spec issue 2). */
 static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics *tk,
-                                 double yaw_rate, double offset, tt_track_result *tr)
+                                 double yaw_rate, double offset, tt_budget *budget,
+                                 size_t cap, tt_track_result *tr)
 {
     tr->belt_speed = tk->belt_speed;
     tr->ground_speed = tk->ground_speed;
@@ -25,6 +26,8 @@ static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics
 
     tt_patch_input in;
     tt_track_patch_input(s, tk->belt_speed, tk->ground_speed, tk->slip, yaw_rate, offset, &in);
+    in.budget = budget;
+    in.max_evaluations = cap;
     const tt_status st = tt_patch_integrate(&in, &tr->patch);
     tr->MT = tr->patch.MT;                  /* (9) */
     tr->Fx = tr->patch.Fx;
@@ -100,10 +103,16 @@ static tt_status finish(const tt_scenario *s, tt_result *r)
 
 tt_status tt_evaluate(const tt_scenario *s, tt_result *r)
 {
-    return tt_evaluate_near(s, NULL, r);
+    return tt_evaluate_with(s, NULL, NULL, r);
 }
 
 tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_result *r)
+{
+    return tt_evaluate_with(s, previous, NULL, r);
+}
+
+tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_budget *budget,
+                           tt_result *r)
 {
     /* the guess is read before r is cleared: previous may be r itself */
     tt_equilibrium guess;
@@ -119,21 +128,25 @@ tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_r
         r->status = TT_ERR_INVALID;
         return TT_ERR_INVALID;
     }
+    tt_budget own;
+    if (!budget) {
+        tt_budget_init(&own, TT_BUDGET_POINT, NULL, NULL);
+        budget = &own;
+    }
+    const size_t used_before = budget->used;
     tt_kinematics_state k;
     double offset = 0.0;
+    tt_status eq_status = TT_OK;
     if (s->model.kinematics == TT_KIN_PREDICTED) {          /* E4 */
         tt_equilibrium eq;
-        char why[TT_RESULT_REASON];
-        const tt_status st = tt_equilibrium_solve_near(s, have_guess ? &guess : NULL, &eq, why,
-                                                       sizeof why);
-        if (st != TT_OK) {
-            if (st == TT_ERR_NO_SOLUTION)    /* the one solve says why: no second one needed */
-                snprintf(r->reason, sizeof r->reason, "%s",
-                         why[0] ? why : "no steady turn exists (the soil cannot give the thrust "
-                                        "the turn needs)");
+        const tt_status st = tt_equilibrium_solve_with(s, have_guess ? &guess : NULL, budget, &eq,
+                                                       r->message, sizeof r->message);
+        r->evaluations = budget->used - used_before;
+        if (st != TT_OK && st != TT_ERR_ACCURACY) {
             r->status = st;
             return st;
         }
+        eq_status = st;             /* TT_ERR_ACCURACY: a result, flagged */
         k = eq.kin;
         offset = eq.offset_s0;
         r->predicted = true;
@@ -148,7 +161,10 @@ tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_r
     r->yaw_rate = k.yaw_rate;
     r->centre_speed = k.centre_speed;
 
-    tt_status st = integrate_track(s, &k.outer, k.yaw_rate, offset, &r->outer);
+    /* the outer patch may take half of what is left, so the inner one is
+     * never starved by it */
+    tt_status st = integrate_track(s, &k.outer, k.yaw_rate, offset, budget,
+                                   tt_budget_left(budget) / 2, &r->outer);
     tt_status st_inner;
     if (is_point_reflection(&k.outer, &k.inner, offset)) {
         /* pivot turn: the inner patch is the outer one turned 180 deg about
@@ -165,11 +181,24 @@ tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_r
         r->inner.Fy = -r->outer.Fy;
         r->inner.evaluations = r->inner.patch.evaluations = 0;   /* none were needed */
     } else {
-        st_inner = integrate_track(s, &k.inner, k.yaw_rate, offset, &r->inner);
+        st_inner = integrate_track(s, &k.inner, k.yaw_rate, offset, budget,
+                                   tt_budget_left(budget), &r->inner);
     }
+    r->evaluations = budget->used - used_before;
+    /* a patch cut short by its share of the budget: the point ran out of
+     * budget (its values are kept, flagged TT_ERR_ACCURACY) */
+    if (r->outer.patch.capped || r->inner.patch.capped)
+        tt_budget_exhaust(budget);
     if (st == TT_OK)
         st = st_inner;
+    if (st == TT_OK)
+        st = eq_status;
     if (st != TT_OK && st != TT_ERR_ACCURACY) {
+        if (st == TT_ERR_CANCELLED)
+            snprintf(r->message, sizeof r->message, "the evaluation was cancelled");
+        else if (st == TT_ERR_BUDGET)
+            snprintf(r->message, sizeof r->message, "the shear integrals did not fit in the work "
+                     "budget (%zu evaluations)", budget->limit);
         r->status = st;
         return st;
     }

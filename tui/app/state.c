@@ -88,7 +88,7 @@ static void evaluate(app_state *a)
         /* the panel's heading already says "The vehicle cannot turn here:" */
         a->result_ok = false;
         a->no_turn = true;
-        snprintf(a->result_error, sizeof a->result_error, "%s", a->result.reason);
+        snprintf(a->result_error, sizeof a->result_error, "%s", a->result.message);
     } else {
         a->result_ok = false;
         snprintf(a->result_error, sizeof a->result_error, "the model could not be evaluated: %s",

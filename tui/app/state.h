@@ -124,7 +124,7 @@ typedef struct {
     paths_preset presets[APP_MAX_PRESETS];   /* paths_list_presets */
     size_t npresets, preset_sel, preset_top;
 
-    /* extension E4: why no steady turn exists (tt_result.reason) */
+    /* extension E4: why no steady turn exists (tt_result.message) */
     bool no_turn;               /* TT_ERR_NO_SOLUTION: "The vehicle cannot turn here" */
     tt_result paper;            /* predicted mode: the paper's model at the form's slips */
     bool paper_ok;

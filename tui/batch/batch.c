@@ -192,7 +192,13 @@ static void eval_point(const batch_job *job, const size_t *idx, batch_point *pt)
         return;
     if (pt->status == TT_ERR_NO_SOLUTION) {   /* the result says why (E4) */
         pt->kind = BATCH_POINT_NO_TURN;
-        snprintf(pt->message, sizeof pt->message, "the vehicle cannot turn here: %s", pt->result.reason);
+        snprintf(pt->message, sizeof pt->message, "the vehicle cannot turn here: %s", pt->result.message);
+        return;
+    }
+    if (pt->status == TT_ERR_BUDGET) {        /* every solve has a budget: say it was spent */
+        pt->kind = BATCH_POINT_NO_TURN;
+        snprintf(pt->message, sizeof pt->message, "no result: %s", pt->result.message[0] ? pt->result.message
+                 : tt_strerror(pt->status));
         return;
     }
     pt->kind = BATCH_POINT_FAILED;

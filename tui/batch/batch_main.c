@@ -158,7 +158,7 @@ static int run_plot(const cli_options *o, const batch_job *job)
         tt_result cur;
         tt_status est = tt_evaluate(&job->base, &cur);
         if (est == TT_ERR_NO_SOLUTION) {
-            fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n", cur.reason);
+            fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n", cur.message);
             free(fig);
             return EX_DATAERR;
         }

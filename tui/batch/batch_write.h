@@ -26,7 +26,7 @@ typedef struct {
     tt_result result;
     size_t nissues;                    /* total; at most BATCH_MAX_ISSUES kept */
     tt_issue issues[BATCH_MAX_ISSUES];
-    char message[256];
+    char message[512];
 } batch_point;
 
 typedef struct {
