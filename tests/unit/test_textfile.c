@@ -42,7 +42,7 @@ static tt_status read_it(const char *name, size_t max, char *err, size_t errlen,
     snprintf(p, sizeof p, "%s/%s", dir, name);
     size_t len;
     *data = NULL;
-    return tt_read_text_file(p, max, data, &len, err, errlen);
+    return tt_textfile_read(p, max, data, &len, err, errlen);
 }
 
 static void test_fifo_refused_without_blocking(void **state)
@@ -65,7 +65,7 @@ static void test_directory_refused(void **state)
     char err[256], want[256];
     size_t len;
     char *data = NULL;
-    assert_int_equal(tt_read_text_file(dir, 100, &data, &len, err, sizeof err), TT_ERR_IO);
+    assert_int_equal(tt_textfile_read(dir, 100, &data, &len, err, sizeof err), TT_ERR_IO);
     snprintf(want, sizeof want, "%s: a directory, not a file", dir);
     assert_string_equal(err, want);
 }
