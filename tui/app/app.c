@@ -272,8 +272,9 @@ int app_run(const char *preset)
         if (r & APP_REACT_LINE) begin_line(a);
         if (r & APP_REACT_REDRAW_ALL) ui_redraw_all();
         if (a->eval_pending) {
-            /* predicted kinematics (E4) cost a few ms of equilibrium solve:
-             * keys typed ahead first, then one solve for all of them
+            /* stale results: APP_REACT_RECOMPUTE, from this key or one typed
+             * ahead. Predicted kinematics (E4) cost a few ms of equilibrium
+             * solve: keys typed ahead first, then one solve for all of them
              * (holding '+' solves once, not once per repeat) */
             if (a->cur.model.kinematics == TT_KIN_PREDICTED && ui_key_waiting()) continue;
             state_evaluate(a);
