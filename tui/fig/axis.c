@@ -2,6 +2,8 @@
 #include "axis.h"
 
 #include <math.h>
+#include <stdbool.h>
+#include <stdio.h>
 
 double axis_nice_step(double span, int target)
 {
@@ -14,7 +16,7 @@ double axis_nice_step(double span, int target)
     return nice * mag;
 }
 
-void axis_fit(axis_scale *a, double lo, double hi, int target)
+static void axis_fit(axis_scale *a, double lo, double hi, int target)
 {
     if (!(hi > lo)) {          /* one value, or nothing: give it some room */
         double pad = fabs(lo) > 0 ? 0.1 * fabs(lo) : 1.0;
@@ -29,7 +31,7 @@ void axis_fit(axis_scale *a, double lo, double hi, int target)
     a->decimals = d > 0 ? (int)d : 0;
 }
 
-bool axis_figure_range(const figure *fig, double *xlo, double *xhi, double *ylo, double *yhi)
+static bool figure_range(const figure *fig, double *xlo, double *xhi, double *ylo, double *yhi)
 {
     bool any = false;
     *xlo = *ylo = INFINITY;
@@ -54,4 +56,16 @@ bool axis_figure_range(const figure *fig, double *xlo, double *xhi, double *ylo,
     if (any && *ylo > 0) *ylo = 0;
     if (any && *yhi < 0) *yhi = 0;
     return any;
+}
+
+tt_status axis_fit_figure(const figure *fig, axis_scale *ax, axis_scale *ay, char *err, size_t errlen)
+{
+    double xlo, xhi, ylo, yhi;
+    if (!fig || fig->nseries == 0 || !figure_range(fig, &xlo, &xhi, &ylo, &yhi)) {
+        snprintf(err, errlen, "the figure has no valid points to draw (is the scenario valid?)");
+        return TT_ERR_INVALID;
+    }
+    axis_fit(ax, xlo, xhi, 8);
+    axis_fit(ay, ylo, yhi, 6);
+    return TT_OK;
 }

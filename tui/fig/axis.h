@@ -4,7 +4,7 @@
 #ifndef TT_AXIS_H
 #define TT_AXIS_H
 
-#include <stdbool.h>
+#include <stddef.h>
 #include "figure.h"
 
 typedef struct {
@@ -16,13 +16,11 @@ typedef struct {
 /* 1, 2 or 5 times a power of ten, near span/target (target < 1 counts as 1). */
 double axis_nice_step(double span, int target);
 
-/* The axis of an exported figure over [lo, hi] with about `target` ticks,
- * widened to whole steps; a single value gets 10 % room on each side. */
-void axis_fit(axis_scale *a, double lo, double hi, int target);
-
-/* The range of the figure's valid points and markers, the y range
- * stretched to include 0 (moments and torques are magnitudes: an honest
- * axis starts at zero). false when there is no valid point. */
-bool axis_figure_range(const figure *fig, double *xlo, double *xhi, double *ylo, double *yhi);
+/* The axes of an exported figure (SVG, PNG): about 8 ticks on x and 6 on
+ * y, widened to whole steps (a single value gets 10 % room on each side),
+ * over the figure's valid points and markers with the y range stretched
+ * to include 0 (moments and torques are magnitudes: an honest axis starts
+ * at zero). TT_ERR_INVALID with err when there is no valid point. */
+tt_status axis_fit_figure(const figure *fig, axis_scale *ax, axis_scale *ay, char *err, size_t errlen);
 
 #endif

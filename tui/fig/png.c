@@ -7,6 +7,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <locale.h>
 #include <math.h>
 #include <spawn.h>
@@ -179,23 +180,19 @@ static bool run_gnuplot(const char *gnuplot, const char *script, const char *log
 
 tt_status png_write_figure(const char *path, const figure *fig, char *err, size_t errlen)
 {
-    char gnuplot[4096];
+    char gnuplot[PATH_MAX];
     if (!find_gnuplot(gnuplot, sizeof gnuplot)) {
         snprintf(err, errlen, "PNG export needs gnuplot, which is not installed "
                  "(apt-get install gnuplot-nox); use a .svg file name for SVG, which needs nothing");
         return TT_ERR_UNSUPPORTED;
     }
-    double xlo, xhi, ylo, yhi;
-    if (!fig || fig->nseries == 0 || !axis_figure_range(fig, &xlo, &xhi, &ylo, &yhi)) {
-        snprintf(err, errlen, "the figure has no valid points to draw (is the scenario valid?)");
-        return TT_ERR_INVALID;
-    }
     axis_scale ax, ay;
-    axis_fit(&ax, xlo, xhi, 8);
-    axis_fit(&ay, ylo, yhi, 6);
+    tt_status fit = axis_fit_figure(fig, &ax, &ay, err, errlen);
+    if (fit != TT_OK)
+        return fit;
 
     const char *tmp = getenv("TMPDIR");
-    char dir[4096];
+    char dir[PATH_MAX];
     snprintf(dir, sizeof dir, "%s/trackturn-png-XXXXXX", tmp && *tmp ? tmp : "/tmp");
     if (!mkdtemp(dir)) {
         snprintf(err, errlen, "cannot create a temporary directory in %s: %s",

@@ -231,14 +231,10 @@ static void render_legend(FILE *f, const figure *fig)
 
 tt_status svg_render_figure(FILE *f, const figure *fig, char *err, size_t errlen)
 {
-    double xlo, xhi, ylo, yhi;
-    if (!fig || fig->nseries == 0 || !axis_figure_range(fig, &xlo, &xhi, &ylo, &yhi)) {
-        snprintf(err, errlen, "the figure has no valid points to draw (is the scenario valid?)");
-        return TT_ERR_INVALID;
-    }
     axis_scale ax, ay;
-    axis_fit(&ax, xlo, xhi, 8);
-    axis_fit(&ay, ylo, yhi, 6);
+    tt_status fit = axis_fit_figure(fig, &ax, &ay, err, errlen);
+    if (fit != TT_OK)
+        return fit;
 
     locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
     locale_t previous = c_locale ? uselocale(c_locale) : (locale_t)0;
