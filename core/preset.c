@@ -499,7 +499,7 @@ tt_status tt_preset_load(const char *path, tt_preset *out, tt_preset_errors *err
 {
     char *data = NULL, err[TT_PRESET_MESSAGE];
     size_t len = 0;
-    tt_status st = tt_read_text_file(path, TT_PRESET_MAX_BYTES, &data, &len, err, sizeof err);
+    tt_status st = tt_textfile_read(path, TT_PRESET_MAX_BYTES, &data, &len, err, sizeof err);
     if (st != TT_OK) {
         single_error(errors, err);
         return st;
@@ -919,7 +919,7 @@ tt_status tt_preset_save(const char *path, const tt_scenario *s, const tt_preset
         return tt_preset_save_as(path, s, meta, &read_at, err, errlen);
     char *old = NULL, why[TT_PRESET_MESSAGE];
     size_t oldlen = 0;
-    tt_status st = tt_read_text_file(path, TT_PRESET_MAX_BYTES, &old, &oldlen, why, sizeof why);
+    tt_status st = tt_textfile_read(path, TT_PRESET_MAX_BYTES, &old, &oldlen, why, sizeof why);
     if (st != TT_OK) {
         tt_errorf(err, errlen, "cannot save: %s", why);
         return st;

@@ -241,7 +241,7 @@ static void test_continuity_sweeps(void **state)
 }
 
 /* Straight running with a motion resistance R per track: the predicted
- * slip i must give the Janosi-Hanamoto thrust of spec §7 (c),
+ * slip i must give the Janosi-Hanamoto thrust of docs/model.md §9, check (c),
  * F = b L tau [1 - K/(iL) (1 - e^(-iL/K))], equal to R. */
 static void test_straight_against_closed_form(void **state)
 {
@@ -506,24 +506,24 @@ static void test_fit_budget(void **state)
         "a,brake,0.30,8 cm,520,510\n"
         "b,brake,0.45,8 cm,560,540\n"
         "c,pivot,0.35,6 cm,700,690\n";
-    tt_fc_data d;
+    tt_fieldcheck_data d;
     char err[320];
-    assert_int_equal(tt_fc_parse(csv, sizeof csv - 1, &d, err, sizeof err), TT_OK);
+    assert_int_equal(tt_fieldcheck_parse(csv, sizeof csv - 1, &d, err, sizeof err), TT_OK);
     tt_scenario base;
     tt_scenario_default(&base);
-    tt_fc_calibration cal;
+    tt_fieldcheck_calibration cal;
     tt_budget b;
     tt_budget_init(&b, TT_BUDGET_UNLIMITED, NULL, NULL);
-    assert_int_equal(tt_fc_calibrate_with(&d, &base, TT_FC_FIT_C, &b, &cal, NULL, err, sizeof err),
+    assert_int_equal(tt_fieldcheck_calibrate_with(&d, &base, TT_FIELDCHECK_FIT_C, &b, &cal, NULL, err, sizeof err),
                      TT_OK);
     const size_t needed = b.used;
     tt_budget_init(&b, needed / 2, NULL, NULL);
-    assert_int_equal(tt_fc_calibrate_with(&d, &base, TT_FC_FIT_C, &b, &cal, NULL, err, sizeof err),
+    assert_int_equal(tt_fieldcheck_calibrate_with(&d, &base, TT_FIELDCHECK_FIT_C, &b, &cal, NULL, err, sizeof err),
                      TT_ERR_BUDGET);
     printf("    fit of c: %zu evaluations; with half of them: %s\n", needed, err);
     assert_true(b.used <= needed / 2);
     assert_non_null(strstr(err, "work budget"));
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
 }
 
 /* GSL's default error handler aborts. A straight-running equilibrium whose

@@ -412,7 +412,7 @@ app_reaction actions_save_runs(app_state *a, const char *path, bool replace)
                    a->measured.n, a->measured.n == 1 ? "" : "s");
     }
     char err[1024];
-    if (uimeasure_save(&a->measured, path, replace ? &a->ask.stamp : &now, err, sizeof err) != TT_OK) {
+    if (measure_save(&a->measured, path, replace ? &a->ask.stamp : &now, err, sizeof err) != TT_OK) {
         state_message(a, true, ":measure save: %s", err);
         return APP_REACT_NONE;
     }

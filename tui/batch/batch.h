@@ -30,7 +30,7 @@ typedef struct {
  * Returns 0, EX_USAGE for bad syntax, an unknown or non-numeric key, a zero
  * step or one pointing away from STOP, or too many points; EX_DATAERR when a
  * value does not parse (bad number or unit). err names key, value and unit. */
-int batch_sweep_parse(const char *spec, batch_sweep *sw, char *err, size_t errlen);
+int batch_sweep_parse(const char *arg, batch_sweep *sw, char *err, size_t errlen);
 
 /* The i-th value: START + i*STEP rounded to 15 significant digits, so that
  * 0.05:0.95:0.05 gives 0.15, not 0.15000000000000002. */
@@ -51,12 +51,6 @@ typedef struct {
 /* Apply one "KEY=VALUE" to job->base. 0, EX_USAGE (no '=', unknown key) or
  * EX_DATAERR (bad value, unit or range) with the message in err. */
 int batch_apply_set(batch_job *job, const char *assignment, char *err, size_t errlen);
-
-/* The i-th note about the inputs the user gave (--set, --sweep) that do
- * not act in the job's scenario: "turn.skid_inner does not act in this
- * scenario: only a general turn has ..." into buf. false when there is no
- * i-th note. Batch prints them on stderr, JSON carries them. */
-bool batch_input_note(const batch_job *job, size_t i, char *buf, size_t len);
 
 /* The checks that need no evaluation: the base scenario is valid when no
  * sweep changes it, and the grid is not too large. 0, EX_DATAERR or

@@ -4,6 +4,7 @@
  * FILE (written atomically) or standard output. Exit statuses follow
  * sysexits.h. */
 #include "batch.h"
+#include "batch_write.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -53,7 +54,7 @@ static int load_preset(const char *ref, loaded_preset *lp)
     memset(&errors, 0, sizeof errors);
     tt_status st = tt_preset_load(lp->path, &lp->preset, &errors);
     if (st == TT_OK) {
-        /* issue 4: omitted keys take the built-in default, and we say which */
+        /* omitted keys take the built-in default (docs/presets.md), and we say which */
         char defaulted[1024];
         if (tt_preset_defaulted_text(&lp->preset, defaulted, sizeof defaulted) > 0 && defaulted[0])
             fprintf(stderr, "trackturn: %s: not in the file, built-in default used for: %s\n",
@@ -96,23 +97,23 @@ static int status_exit(tt_status st)
  * scenario, against their measured torques, with the 1:1 line. */
 static tt_status build_field_figure(const char *csv, const tt_scenario *base, figure *fig, int *rc)
 {
-    tt_fc_data d;
+    tt_fieldcheck_data d;
     char err[600];
-    tt_status st = tt_fc_load(csv, &d, err, sizeof err);
+    tt_status st = tt_fieldcheck_load(csv, &d, err, sizeof err);
     if (st != TT_OK) {
         say(err);
         *rc = st == TT_ERR_IO ? EX_NOINPUT : st == TT_ERR_NO_MEMORY ? EX_OSERR : EX_DATAERR;
         return st;
     }
-    tt_fc_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
+    tt_fieldcheck_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
     if (!pred) {
-        tt_fc_free(&d);
+        tt_fieldcheck_free(&d);
         say("out of memory");
         *rc = EX_OSERR;
         return TT_ERR_NO_MEMORY;
     }
-    tt_fc_summary sum;
-    tt_fc_predict(&d, base, pred, &sum);
+    tt_fieldcheck_summary sum;
+    tt_fieldcheck_predict(&d, base, pred, &sum);
     for (size_t i = 0; i < d.nruns; i++)   /* the plot leaves such runs out; say so */
         if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY)
             fprintf(stderr, "trackturn: %s: %s: not plotted: %s\n", csv, d.runs[i].label, pred[i].message);
@@ -122,7 +123,7 @@ static tt_status build_field_figure(const char *csv, const tt_scenario *base, fi
         *rc = EX_DATAERR;
     }
     free(pred);
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
     return st;
 }
 

@@ -200,6 +200,30 @@ static void csv_point(batch_writer *w, const batch_point *pt)
     fprintf(f, ",%s\n", point_status_word(pt));
 }
 
+/* ---- notes on the inputs ------------------------------------------------------- */
+
+bool batch_input_note(const batch_job *job, size_t i, char *buf, size_t len)
+{
+    size_t n;
+    const tt_param *table = tt_param_table(&n);
+    size_t k = 0;
+    for (size_t row = 0; row < n; row++) {
+        const tt_param *p = &table[row];
+        bool swept = false;
+        for (size_t j = 0; j < job->nsweeps; j++)
+            swept |= job->sweeps[j].param == p;
+        if (!swept && !(row < BATCH_MAX_KEYS && job->set_by_user[row]))
+            continue;
+        const char *why = tt_param_inactive_reason(&job->base, p);
+        if (!why || k++ != i)
+            continue;
+        snprintf(buf, len, "%s does not act in this scenario: %s%s", p->key, why,
+                 swept ? " (so the sweep gives the same results at every point)" : "");
+        return true;
+    }
+    return false;
+}
+
 /* ---- JSON ----------------------------------------------------------------------- */
 
 static void json_inputs(batch_writer *w)
@@ -224,7 +248,7 @@ static void json_inputs(batch_writer *w)
             json_number(f, tt_param_get(s, p));
         }
         fputs(", \"unit\": ", f);
-        json_string(f, p->quantity == TT_Q_CHOICE ? "" : tt_unit_si_name(p->quantity));
+        json_string(f, p->quantity == TT_Q_CHOICE ? "" : tt_units_si_name(p->quantity));
         fputs(", \"display\": ", f);
         json_string(f, shown);
         const char *why = tt_param_inactive_reason(s, p);
@@ -305,7 +329,7 @@ static void json_begin(batch_writer *w)
         fputs(", \"start\": ", f); json_number(f, sw->start);
         fputs(", \"stop\": ", f);  json_number(f, sw->stop);
         fputs(", \"step\": ", f);  json_number(f, sw->step);
-        fputs(", \"unit\": ", f);  json_string(f, tt_unit_si_name(sw->param->quantity));
+        fputs(", \"unit\": ", f);  json_string(f, tt_units_si_name(sw->param->quantity));
         fprintf(f, ", \"points\": %zu}", sw->count);
     }
     fputs(job->nsweeps ? "\n  ],\n" : "],\n", f);

@@ -44,4 +44,10 @@ void batch_write_end(batch_writer *w);
  * Non-finite values give "" (the core never returns them; belt and braces). */
 int batch_format_number(char *buf, size_t len, double v);
 
+/* The i-th note about the inputs the user gave (--set, --sweep) that do
+ * not act in the job's scenario: "turn.skid_inner does not act in this
+ * scenario: only a general turn has ..." into buf. false when there is no
+ * i-th note. Batch prints them on stderr, JSON carries them. */
+bool batch_input_note(const batch_job *job, size_t i, char *buf, size_t len);
+
 #endif
