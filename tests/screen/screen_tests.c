@@ -11,8 +11,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "fieldnav.h"
 #include "harness.h"
@@ -675,6 +678,49 @@ static void test_measured_runs_not_lost(void)
     scr_close(s);
 }
 
+/* The exit status of `trackturn --batch ARG` (no terminal), for comparison. */
+static int batch_exit_status(const char *arg)
+{
+    pid_t pid = fork();
+    if (pid == 0) {
+        int devnull = open("/dev/null", O_WRONLY);
+        dup2(devnull, 1);
+        dup2(devnull, 2);
+        execl(binary, binary, "--batch", arg, (char *)NULL);
+        _exit(127);
+    }
+    int st = 0;
+    waitpid(pid, &st, 0);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/* A preset that cannot be found or read, or is not valid: the calculator
+ * ends with the same status as batch mode (66 and 65, sysexits.h). */
+static void test_startup_exit_codes(void)
+{
+    char home[256];
+    CHECK(scr_home_new(home, sizeof home), "cannot make a throwaway home");
+    char dup[512];
+    snprintf(dup, sizeof dup, "%s/dup.ini", home);
+    write_file(dup, "[vehicle]\nmass = 3 t\nmass = 4 t\n");
+    const char *refs[] = { "nonexistent", dup, "/nonexistent/x.ini" };
+    const int want[] = { 66, 65, 66 };
+    for (size_t i = 0; i < 3; i++) {
+        const char *args[] = { refs[i], NULL };
+        scr_session *s = scr_open(binary, args, 24, 80, NULL, home);
+        cur_session = s;
+        CHECK(s, "cannot start");
+        int st = -1;
+        CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st), "%s: did not end", refs[i]);
+        CHECK(st == want[i], "trackturn %s: exit status %d, wanted %d", refs[i], st, want[i]);
+        int batch = batch_exit_status(refs[i]);
+        CHECK(st == batch, "trackturn %s: exit status %d, batch mode %d", refs[i], st, batch);
+        scr_close(s);
+        cur_session = NULL;
+    }
+    scr_home_remove(home);
+}
+
 /* Every signal whose default action ends the process leaves the terminal
  * as the shell needs it: line mode with echo, the normal screen. */
 static void test_signals_restore_terminal(void)
@@ -731,6 +777,7 @@ int main(int argc, char **argv)
         { "shipped_preset_not_shadowed_silently", test_shipped_preset_not_shadowed_silently },
         { "save_conflicts", test_save_conflicts },
         { "measured_runs_not_lost", test_measured_runs_not_lost },
+        { "startup_exit_codes", test_startup_exit_codes },
     };
     for (size_t i = 0; i < sizeof tests / sizeof tests[0]; i++) {
         bool wanted = argc == 2;

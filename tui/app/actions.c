@@ -133,16 +133,16 @@ static void load_default(app_state *a)
     a->preset_shipped = a->preset_shadows = false;
 }
 
-bool actions_load_into(app_state *a, const char *ref, char *err, size_t errlen)
+tt_status actions_load_into(app_state *a, const char *ref, char *err, size_t errlen)
 {
     if (strcmp(ref, APP_DEFAULT_PRESET) == 0) {
         load_default(a);
         err[0] = '\0';
-        return true;
+        return TT_OK;
     }
     char shipped[PATH_MAX], path[PATH_MAX];
     if (paths_resolve_preset(ref, path, sizeof path, err, errlen) != TT_OK)
-        return false;
+        return TT_ERR_IO;
     if (paths_shipped_presets(shipped, sizeof shipped) != TT_OK)
         shipped[0] = '\0';
     tt_preset *pr = malloc(sizeof *pr);
@@ -150,7 +150,7 @@ bool actions_load_into(app_state *a, const char *ref, char *err, size_t errlen)
     if (!pr || !errs) {
         free(pr); free(errs);
         snprintf(err, errlen, "out of memory");
-        return false;
+        return TT_ERR_NO_MEMORY;
     }
     errs->count = 0;
     tt_file_stamp stamp;
@@ -161,7 +161,7 @@ bool actions_load_into(app_state *a, const char *ref, char *err, size_t errlen)
             snprintf(err, errlen, "%s%s", errs->message[0], errs->count > 1 ? " (and more errors)" : "");
         else snprintf(err, errlen, "%.900s: %s", path, tt_strerror(st));
         free(pr); free(errs);
-        return false;
+        return st;
     }
     a->cur = a->ref = pr->scenario;
     a->meta = pr->meta;
@@ -181,13 +181,13 @@ bool actions_load_into(app_state *a, const char *ref, char *err, size_t errlen)
         snprintf(err + used, errlen - used, "%sbuilt-in defaults used for: %s", used ? "; " : "", defaulted);
     }
     free(pr); free(errs);
-    return true;
+    return TT_OK;
 }
 
 app_reaction actions_load(app_state *a, const char *ref)
 {
     char err[1024];
-    if (!actions_load_into(a, ref, err, sizeof err)) {
+    if (actions_load_into(a, ref, err, sizeof err) != TT_OK) {
         state_message(a, true, "load %s: %s", ref, err);
         return APP_REACT_NONE;
     }

@@ -31,10 +31,11 @@ app_reaction actions_plot_show(app_state *a, app_view view);
 #define APP_DEFAULT_PRESET "default"
 
 /* Load a preset by name or path into the state, without a message or a
- * recompute (also before the screen starts). false with err when it
- * cannot; nothing changes then. err may hold a note on success (the keys
+ * recompute (also before the screen starts). A status other than TT_OK
+ * with err when it cannot (TT_ERR_IO: not found or unreadable); nothing
+ * changes then. err may hold a note on success (the keys
  * that took the built-in default), else "". */
-bool actions_load_into(app_state *a, const char *name_or_path, char *err, size_t errlen);
+tt_status actions_load_into(app_state *a, const char *name_or_path, char *err, size_t errlen);
 /* Load and say so; on error nothing changes. */
 app_reaction actions_load(app_state *a, const char *name_or_path);
 /* The same, but asks first when there are unsaved changes. */

@@ -20,6 +20,7 @@
 #include "actions.h"
 #include "cmdline.h"
 #include "commands.h"
+#include "exits.h"
 #include "keys.h"
 #include "state.h"
 #include "term.h"
@@ -207,10 +208,11 @@ int app_run(const char *preset)
     state_init(a);
     char note[1024] = "";
     /* load before curses starts, so a bad preset is an ordinary error message */
-    if (preset && !actions_load_into(a, preset, note, sizeof note)) {
+    tt_status loaded = preset ? actions_load_into(a, preset, note, sizeof note) : TT_OK;
+    if (loaded != TT_OK) {
         fprintf(stderr, "trackturn: %s\n", note);
         free(a);
-        return tt_preset_is_path(preset) ? EX_NOINPUT : EX_DATAERR;
+        return exits_of_status(loaded, EXITS_READING);   /* as batch mode would end */
     }
     state_evaluate(a);
     if (note[0]) state_message(a, false, "%s", note);

@@ -5,6 +5,7 @@
  * sysexits.h. */
 #include "batch.h"
 #include "batch_write.h"
+#include "exits.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -48,8 +49,11 @@ static int load_preset(const char *ref, loaded_preset *lp)
     char err[600];
     if (paths_resolve_preset(ref, lp->path, sizeof lp->path, err, sizeof err) != TT_OK) {
         say(err);
-        return EX_NOINPUT;
+        return exits_of_status(TT_ERR_IO, EXITS_READING);
     }
+    if (paths_preset_shadows(ref))
+        fprintf(stderr, "trackturn: %s: a user preset (%s) that shadows the shipped preset of that name; "
+                "%s%s loads the shipped one\n", ref, lp->path, TT_PRESET_SHIPPED_PREFIX, ref);
     tt_preset_errors errors;
     memset(&errors, 0, sizeof errors);
     tt_status st = tt_preset_load(lp->path, &lp->preset, &errors);
@@ -68,7 +72,7 @@ static int load_preset(const char *ref, loaded_preset *lp)
         fprintf(stderr, "trackturn: %s: and %zu more errors\n", lp->path, errors.count - kept);
     if (kept == 0)
         fprintf(stderr, "trackturn: %s: %s\n", lp->path, tt_strerror(st));
-    return st == TT_ERR_IO ? EX_NOINPUT : st == TT_ERR_NO_MEMORY ? EX_OSERR : EX_DATAERR;
+    return exits_of_status(st, EXITS_READING);
 }
 
 /* ---- batch ------------------------------------------------------------------ */
@@ -77,20 +81,6 @@ static bool has_suffix(const char *s, const char *suffix)
 {
     size_t n = strlen(s), m = strlen(suffix);
     return n >= m && strcasecmp(s + n - m, suffix) == 0;
-}
-
-static int status_exit(tt_status st)
-{
-    switch (st) {
-    case TT_OK:              return 0;
-    case TT_ERR_IO:          return EX_CANTCREAT;
-    case TT_ERR_UNSUPPORTED: return EX_UNAVAILABLE;
-    case TT_ERR_NO_MEMORY:   return EX_OSERR;
-    case TT_ERR_INVALID:
-    case TT_ERR_RANGE:
-    case TT_ERR_NO_SOLUTION: return EX_DATAERR;
-    default:                 return EX_SOFTWARE;
-    }
 }
 
 /* The field-check figure (E6): the runs of FILE predicted with the base
@@ -102,7 +92,7 @@ static tt_status build_field_figure(const char *csv, const tt_scenario *base, fi
     tt_status st = tt_fieldcheck_load(csv, &d, err, sizeof err);
     if (st != TT_OK) {
         say(err);
-        *rc = st == TT_ERR_IO ? EX_NOINPUT : st == TT_ERR_NO_MEMORY ? EX_OSERR : EX_DATAERR;
+        *rc = exits_of_status(st, EXITS_READING);
         return st;
     }
     tt_fieldcheck_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
@@ -169,13 +159,13 @@ static int run_plot(const cli_options *o, const batch_job *job)
         fprintf(stderr, "trackturn: --plot %s: cannot compute the figure: %s\n",
                 figure_kind_name(o->plot_kind), tt_strerror(st));
         free(fig);
-        return status_exit(st) == EX_CANTCREAT ? EX_SOFTWARE : status_exit(st);
+        return exits_of_status(st, EXITS_READING);
     }
     st = png ? png_write_figure(o->output, fig, err, sizeof err) : svg_write_figure(o->output, fig, err, sizeof err);
     free(fig);
     if (st != TT_OK) {
         say(err);
-        return status_exit(st);
+        return exits_of_status(st, EXITS_WRITING);
     }
     return 0;
 }

@@ -6,6 +6,7 @@
  * predicted against measured torques with the 1:1 line is
  * figure_build_fieldcheck's (tui/fig), drawn like every other figure. */
 #include "fieldcheck_report.h"
+#include "exits.h"
 
 #include <math.h>
 #include <stdbool.h>
@@ -362,7 +363,7 @@ int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const c
     tt_status st = tt_fieldcheck_load(csv_path, &d, err, sizeof err);
     if (st != TT_OK) {
         fprintf(err_stream, "trackturn: %s\n", err);
-        return st == TT_ERR_IO ? EX_NOINPUT : (st == TT_ERR_NO_MEMORY ? EX_SOFTWARE : EX_DATAERR);
+        return exits_of_status(st, EXITS_READING);
     }
     int rc = fieldcheck_report_data(&d, csv_path, base, fmt, out, err_stream);
     tt_fieldcheck_free(&d);
