@@ -1,6 +1,8 @@
 /* term.c — newterm start-up, signals and terminal restore. */
 #include "term.h"
 
+#include "outfile.h"
+
 #include <curses.h>
 #include <langinfo.h>
 #include <locale.h>
@@ -60,6 +62,7 @@ static void term_on_fatal_signal(int sig)
         }
         if (term_have_tios) tcsetattr(STDIN_FILENO, TCSAFLUSH, &term_saved_tios);
     }
+    tt_outfile_remove_temporaries();   /* a save in progress leaves nothing behind */
     signal(sig, SIG_DFL);
     raise(sig);
 }

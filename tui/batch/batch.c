@@ -8,6 +8,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sysexits.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "budget.h"
 
 #include "batch_write.h"
 
@@ -156,6 +160,11 @@ int batch_sweep_parse(const char *arg, batch_sweep *sw, char *err, size_t errlen
 
 /* ---- points -------------------------------------------------------------- */
 
+static bool stop_requested(void *flag)
+{
+    return *(const volatile sig_atomic_t *)flag != 0;
+}
+
 /* idx[k] is the index into sweep k. */
 static void eval_point(const batch_job *job, const size_t *idx, batch_point *pt)
 {
@@ -187,8 +196,10 @@ static void eval_point(const batch_job *job, const size_t *idx, batch_point *pt)
         pt->status = TT_ERR_INVALID;
         return;
     }
-    pt->status = tt_evaluate(&pt->scenario, &pt->result);
-    if (pt->status == TT_OK || pt->status == TT_ERR_ACCURACY)
+    tt_budget budget;   /* a point's budget, cancelled by job->stop */
+    tt_budget_init(&budget, TT_BUDGET_POINT, job->stop ? stop_requested : NULL, (void *)job->stop);
+    pt->status = tt_evaluate_with(&pt->scenario, NULL, &budget, &pt->result);
+    if (pt->status == TT_OK || pt->status == TT_ERR_ACCURACY || pt->status == TT_ERR_CANCELLED)
         return;
     if (pt->status == TT_ERR_NO_SOLUTION) {   /* the result says why (E4) */
         pt->kind = BATCH_POINT_NO_TURN;
@@ -273,6 +284,57 @@ int batch_check(const batch_job *job, FILE *err)
     return 0;
 }
 
+/* ---- progress on a terminal ------------------------------------------------------- */
+
+#define PROGRESS_AFTER_S 2.0    /* shown once a run has taken this long */
+#define PROGRESS_EVERY_S 0.25
+
+typedef struct {
+    FILE *err;
+    bool tty, shown;
+    size_t total;
+    double t0, last;
+} progress;
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void progress_start(progress *p, FILE *err, size_t total)
+{
+    p->err = err;
+    p->tty = isatty(fileno(err)) == 1;
+    p->shown = false;
+    p->total = total;
+    p->t0 = p->last = now_s();
+}
+
+static void progress_show(progress *p, size_t done)
+{
+    if (!p->tty || done >= p->total)
+        return;
+    const double t = now_s();
+    if (t - p->t0 < PROGRESS_AFTER_S || t - p->last < PROGRESS_EVERY_S)
+        return;
+    p->last = t;
+    p->shown = true;
+    const double left = (t - p->t0) * (double)(p->total - done) / (double)done;
+    fprintf(p->err, "\rtrackturn: point %zu of %zu (%.0f %%), about %.0f s left; Ctrl-C stops and keeps "
+            "what is done ", done, p->total, 100.0 * (double)done / (double)p->total, left);
+    fflush(p->err);
+}
+
+static void progress_end(progress *p)
+{
+    if (p->shown) {   /* wipe the line: what follows starts clean */
+        fprintf(p->err, "\r%*s\r", 100, "");
+        fflush(p->err);
+    }
+}
+
 int batch_run(const batch_job *job, FILE *out, FILE *err)
 {
     int checked = batch_check(job, err);
@@ -293,7 +355,12 @@ int batch_run(const batch_job *job, FILE *out, FILE *err)
         rc = EX_OSERR;
     }
     size_t idx[CLI_MAX_SWEEPS] = { 0 };
+    progress prog;
+    progress_start(&prog, err, total);
+    size_t done = 0;
     for (size_t i = 0; pt && i < total; i++) {
+        if (job->stop && *job->stop)
+            break;
         /* row-major: the last sweep varies fastest, the first is outermost */
         size_t rest = i;
         for (size_t k = job->nsweeps; k-- > 0;) {
@@ -303,6 +370,8 @@ int batch_run(const batch_job *job, FILE *out, FILE *err)
         memset(pt, 0, sizeof *pt);
         pt->index = i;
         eval_point(job, idx, pt);
+        if (pt->status == TT_ERR_CANCELLED)
+            break;                       /* stopped in the middle of it: not written */
         if (pt->kind == BATCH_POINT_NO_TURN && job->nsweeps == 0) {
             /* one operating point and no steady turn: say it plainly */
             fprintf(err, "trackturn: %s\n", pt->message);
@@ -315,9 +384,18 @@ int batch_run(const batch_job *job, FILE *out, FILE *err)
         if (pt->kind == BATCH_POINT_FAILED)
             rc = EX_SOFTWARE;
         batch_write_point(&w, pt);
+        done++;
+        progress_show(&prog, done);
     }
+    progress_end(&prog);
+    const bool interrupted = pt && done < total && job->stop && *job->stop;
     free(pt);
     batch_write_end(&w);
+    if (interrupted) {
+        fprintf(err, "trackturn: interrupted after %zu of %zu points; the output holds those %zu\n", done, total,
+                done);
+        rc = BATCH_INTERRUPTED;
+    }
 
     if (c_locale) {
         uselocale(previous);

@@ -11,6 +11,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <signal.h>
 #include <stdio.h>
 #include "cli.h"
 #include "model.h"
@@ -46,6 +47,9 @@ typedef struct {
     batch_sweep sweeps[CLI_MAX_SWEEPS];
     size_t nsweeps;
     cli_format format;
+    /* NULL, or a flag a signal handler sets: the run stops at once (the
+     * point being solved is cancelled), with what was done written */
+    const volatile sig_atomic_t *stop;
 } batch_job;
 
 /* Apply one "KEY=VALUE" to job->base. 0, EX_USAGE (no '=', unknown key) or
@@ -58,7 +62,13 @@ int batch_apply_set(batch_job *job, const char *assignment, char *err, size_t er
  * output file, so that a run that cannot start leaves no file behind. */
 int batch_check(const batch_job *job, FILE *err);
 
-/* Evaluate every point and write the results to out. Returns 0; EX_DATAERR
+/* Exit status of a run that job->stop ended (as a shell reports SIGINT). */
+#define BATCH_INTERRUPTED 130
+
+/* Evaluate every point and write the results to out; on a terminal the
+ * error stream shows progress once the run has taken 2 s. Returns 0;
+ * BATCH_INTERRUPTED when job->stop ended it (the points done are written
+ * and the output is complete as a file); EX_DATAERR
  * when the base scenario or any sweep point is invalid (each reported on
  * err), or when a run without sweeps has no steady turn (predicted
  * kinematics: "the vehicle cannot turn here: ..." on err); EX_SOFTWARE

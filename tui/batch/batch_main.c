@@ -8,6 +8,7 @@
 #include "exits.h"
 
 #include <errno.h>
+#include <signal.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -197,7 +198,7 @@ static int run_results(const cli_options *o, const batch_job *job)
     if (o->output) {
         /* Keep a file whose invalid sweep points were reported (they are
          * marked in it); throw it away when nothing useful was produced. */
-        if (rc == 0 || (rc == EX_DATAERR && !o->field_check)) {
+        if (rc == 0 || rc == BATCH_INTERRUPTED || (rc == EX_DATAERR && !o->field_check)) {
             if (tt_outfile_commit(&of, err, sizeof err) != TT_OK) {
                 say(err);
                 return EX_CANTCREAT;
@@ -212,12 +213,63 @@ static int run_results(const cli_options *o, const batch_job *job)
     return rc;
 }
 
+/* ---- signals -------------------------------------------------------------------
+ * INT, TERM and HUP ask the run to stop (batch_job.stop): the point being
+ * solved is cancelled, the points done are written and the file is
+ * completed. A second one, and every other signal whose default action
+ * ends the process, removes the temporary file of a write in progress
+ * and ends the process as the signal would have. */
+
+static volatile sig_atomic_t batch_stop;
+
+static void on_fatal_signal(int sig)
+{
+    tt_outfile_remove_temporaries();
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+static void on_stop_signal(int sig)
+{
+    if (batch_stop)
+        on_fatal_signal(sig);   /* asked twice: stop now */
+    batch_stop = sig;
+}
+
+static void install_signals(void)
+{
+    static const int stop[] = { SIGINT, SIGTERM, SIGHUP };
+    static const int fatal[] = {
+        SIGQUIT, SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGTRAP, SIGSYS, SIGXCPU, SIGXFSZ, SIGUSR1, SIGUSR2,
+        SIGALRM, SIGVTALRM, SIGPROF, SIGPIPE, SIGPOLL,
+#ifdef SIGSTKFLT
+        SIGSTKFLT,
+#endif
+#ifdef SIGPWR
+        SIGPWR,
+#endif
+    };
+    struct sigaction sa, old;
+    memset(&sa, 0, sizeof sa);
+    sigemptyset(&sa.sa_mask);
+    for (size_t i = 0; i < sizeof stop / sizeof stop[0] + sizeof fatal / sizeof fatal[0]; i++) {
+        const bool is_stop = i < sizeof stop / sizeof stop[0];
+        const int sig = is_stop ? stop[i] : fatal[i - sizeof stop / sizeof stop[0]];
+        if (sigaction(sig, NULL, &old) == 0 && old.sa_handler == SIG_IGN)
+            continue;   /* ignored at start (nohup): stays so */
+        sa.sa_handler = is_stop ? on_stop_signal : on_fatal_signal;
+        sigaction(sig, &sa, NULL);
+    }
+}
+
 int batch_main(const cli_options *o)
 {
     static batch_job job;          /* large; one per process */
     static loaded_preset lp;
     memset(&job, 0, sizeof job);
     job.format = o->format;
+    install_signals();
+    job.stop = &batch_stop;
     char err[600];
 
     if (o->preset) {
