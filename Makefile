@@ -28,18 +28,21 @@ ALL_CFLAGS = -std=c17 -D_POSIX_C_SOURCE=200809L -D_XOPEN_SOURCE=700 -D_DEFAULT_S
 # expanded when a recipe runs, i.e. after build/.deps has installed them).
 PKG_CORE = gsl inih
 PKG_TUI  = ncursesw readline
-PKG_TEST = cmocka vterm
 pkgcflags = $(filter-out -D_XOPEN_SOURCE=%,$(shell pkg-config --cflags $(1) 2>/dev/null))
 pkglibs   = $(shell pkg-config --libs $(1) 2>/dev/null)
 
-# Debian package of each pkg-config module; tools the tests use.
-DEB_gsl      = libgsl-dev
-DEB_inih     = libinih-dev
-DEB_ncursesw = libncurses-dev
-DEB_readline = libreadline-dev
-DEB_cmocka   = libcmocka-dev
-DEB_vterm    = libvterm-dev
-TEST_TOOLS   = xmllint:libxml2-utils mandoc:mandoc
+# Debian packages, as CHECK=PACKAGE: CHECK is pc:MODULE (pkg-config), a
+# command, or an absolute path. `make` installs the missing RUN_DEPS (what
+# building and running needs), `make test` the missing TEST_DEPS too; each
+# test step then fails, not skips, when its tool is absent.
+# INSTALL_DEPS=no never calls apt-get (package builds: debian/control lists them).
+RUN_DEPS  = pkg-config=pkg-config pc:gsl=libgsl-dev pc:inih=libinih-dev \
+            pc:ncursesw=libncurses-dev pc:readline=libreadline-dev
+TEST_DEPS = pc:cmocka=libcmocka-dev pc:vterm=libvterm-dev valgrind=valgrind \
+            xmllint=libxml2-utils mandoc=mandoc gnuplot=gnuplot-nox python3=python3 \
+            localedef=libc-bin /usr/share/i18n/locales/de_DE=locales \
+            /usr/share/i18n/charmaps/UTF-8.gz=locales
+INSTALL_DEPS ?= yes
 
 CORE_SRC = $(sort $(wildcard core/*.c))
 TUI_SRC  = $(filter-out tui/main.c,$(sort $(wildcard tui/*.c)))
@@ -62,27 +65,34 @@ ASAN_UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(A)/tests/%)
 
 all: $(B)/trackturn
 
-# ---- dependencies: install what pkg-config cannot find ---------------------
-$(B)/.deps:
-	@mkdir -p $(B)
-	@missing=""; \
-	command -v pkg-config >/dev/null 2>&1 || missing="pkg-config"; \
-	for m in $(PKG_CORE) $(PKG_TUI) $(PKG_TEST); do \
-	  pkg-config --exists $$m 2>/dev/null || case $$m in \
-	    gsl) missing="$$missing $(DEB_gsl)";; inih) missing="$$missing $(DEB_inih)";; \
-	    ncursesw) missing="$$missing $(DEB_ncursesw)";; readline) missing="$$missing $(DEB_readline)";; \
-	    cmocka) missing="$$missing $(DEB_cmocka)";; vterm) missing="$$missing $(DEB_vterm)";; esac; \
+# ---- dependencies: install the Debian packages that are missing ------------
+# $(call install_missing,CHECK=PACKAGE...)
+install_missing = missing=""; \
+	for d in $(1); do c=$${d%%=*}; \
+	  case $$c in pc:*) pkg-config --exists $${c\#pc:} 2>/dev/null;; /*) [ -e $$c ];; \
+	    *) command -v $$c >/dev/null 2>&1;; esac || missing="$$missing $${d\#*=}"; \
 	done; \
-	for t in $(TEST_TOOLS); do command -v $${t%%:*} >/dev/null 2>&1 || missing="$$missing $${t#*:}"; done; \
-	if [ -n "$$missing" ]; then \
-	  echo "trackturn: installing missing Debian packages:$$missing"; \
+	missing=$$(printf '%s\n' $$missing | sort -u | tr '\n' ' '); \
+	if [ -n "$${missing% }" ]; then \
+	  if [ "$(INSTALL_DEPS)" = no ]; then echo "trackturn: missing Debian packages: $$missing"; exit 1; fi; \
+	  echo "trackturn: installing missing Debian packages: $$missing"; \
 	  if [ "$$(id -u)" = 0 ]; then SUDO=""; else SUDO="sudo"; fi; \
 	  $$SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -q $$missing \
-	    || { echo "trackturn: could not install:$$missing (install them and run make again)"; exit 1; }; \
+	    || { echo "trackturn: could not install: $$missing(install them and run make again)"; exit 1; }; \
 	fi
+
+# Checked again whenever the Makefile (and with it a list) changes.
+$(B)/.deps: Makefile
+	@mkdir -p $(B)
+	@$(call install_missing,$(RUN_DEPS))
+	@touch $@
+
+$(B)/.test-deps: Makefile | $(B)/.deps
+	@$(call install_missing,$(TEST_DEPS))
 	@touch $@
 
 deps: $(B)/.deps
+test-deps: $(B)/.test-deps
 
 # ---- the program -----------------------------------------------------------
 $(B)/%.o: %.c | $(B)/.deps
@@ -103,7 +113,7 @@ run: $(B)/trackturn
 	./$(B)/trackturn
 
 # ---- tests -----------------------------------------------------------------
-$(B)/tests/%: tests/unit/%.c $(B)/libtrackturn-tui.a $(B)/libtrackturn.a
+$(B)/tests/%: tests/unit/%.c $(B)/libtrackturn-tui.a $(B)/libtrackturn.a | $(B)/.test-deps
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(call pkgcflags,cmocka) -DTT_SHARED_DIR='"$(abspath ../shared)"' \
 	  -DTT_SOURCE_DIR='"$(CURDIR)"' $< $(B)/libtrackturn-tui.a $(B)/libtrackturn.a -o $@ \
@@ -120,13 +130,13 @@ $(A)/libtrackturn-tui.a: $(ASAN_TUI_OBJ)
 	@mkdir -p $(A)
 	$(AR) rcs $@ $^
 
-$(A)/tests/%: tests/unit/%.c $(A)/libtrackturn-tui.a $(A)/libtrackturn.a
+$(A)/tests/%: tests/unit/%.c $(A)/libtrackturn-tui.a $(A)/libtrackturn.a | $(B)/.test-deps
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(SAN) $(call pkgcflags,cmocka) -DTT_SHARED_DIR='"$(abspath ../shared)"' \
 	  -DTT_SOURCE_DIR='"$(CURDIR)"' $< $(A)/libtrackturn-tui.a $(A)/libtrackturn.a -o $@ \
 	  $(call pkglibs,cmocka $(PKG_TUI) $(PKG_CORE)) -lm
 
-$(B)/screen-test: $(SCREEN_SRC) $(B)/libtrackturn.a | $(B)/trackturn
+$(B)/screen-test: $(SCREEN_SRC) $(B)/libtrackturn.a | $(B)/trackturn $(B)/.test-deps
 	$(CC) $(ALL_CFLAGS) $(call pkgcflags,vterm) $(SCREEN_SRC) $(B)/libtrackturn.a -o $@ \
 	  $(call pkglibs,vterm $(PKG_CORE)) -lutil -lm
 
@@ -137,16 +147,19 @@ asan-test: $(ASAN_UNIT_BIN)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  sh tests/run-unit.sh asan $(ASAN_UNIT_BIN)
 
-valgrind-test: $(B)/trackturn $(UNIT_BIN)
+valgrind-test: $(B)/trackturn $(UNIT_BIN) | $(B)/.test-deps
 	@sh tests/run-valgrind.sh $(B)
 
-golden-test: $(B)/trackturn
-	@if [ -x tests/golden/run.sh ]; then tests/golden/run.sh $(B)/trackturn; else echo "golden: 0 passed, 0 failed"; fi
+$(B)/golden-cmp: tests/golden/golden-cmp.c | $(B)/.deps
+	$(CC) $(ALL_CFLAGS) $< -o $@ -lm
 
-screen-test: $(B)/trackturn $(if $(SCREEN_SRC),$(B)/screen-test)
-	@if [ -n "$(SCREEN_SRC)" ]; then ./$(B)/screen-test ./$(B)/trackturn; else echo "screen: 0 passed, 0 failed"; fi
+golden-test: $(B)/trackturn $(B)/golden-cmp | $(B)/.test-deps
+	@tests/golden/run.sh $(B)/trackturn
 
-test: $(B)/.deps
+screen-test: $(B)/trackturn $(B)/screen-test
+	@./$(B)/screen-test ./$(B)/trackturn
+
+test: $(B)/.test-deps
 	@{ $(MAKE) --no-print-directory -k unit-test asan-test valgrind-test golden-test screen-test; \
 	   echo $$? > $(B)/test-rc; } 2>&1 | tee $(B)/test-log; \
 	  sh tests/summarise.sh $(B)/test-log "$$(cat $(B)/test-rc)"

@@ -3,9 +3,9 @@
 # under valgrind (memcheck, leaks), one line "valgrind: N passed, N failed".
 b=$1
 if ! command -v valgrind >/dev/null 2>&1; then
-    echo "valgrind not installed: skipped"
-    echo "valgrind: 0 passed, 0 failed"
-    exit 0
+    echo "FAIL valgrind is not installed (make test installs it)"
+    echo "valgrind: 0 passed, 1 failed"
+    exit 1
 fi
 passed=0; failed=0
 run() {
@@ -22,7 +22,8 @@ run batch-default "$b/trackturn" --batch --format json
 run batch-sweep "$b/trackturn" --batch --sweep turn.slip_outer=0.1:0.9:0.2 --format csv
 run batch-preset "$b/trackturn" --batch paddy-38-pivot
 for t in test_patch test_model test_units test_scenario test_preset test_bekker; do
-    [ -x "$b/tests/$t" ] && run "$t" "$b/tests/$t"
+    if [ -x "$b/tests/$t" ]; then run "$t" "$b/tests/$t"
+    else failed=$((failed + 1)); echo "FAIL valgrind $t: $b/tests/$t was not built"; fi
 done
 echo "valgrind: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,10 +1,14 @@
 #!/bin/sh
 # tests/golden/run.sh [--update] BINARY — golden tests of batch mode.
 #
-# Runs every case of tests/golden/cases and compares stdout, stderr and the
-# exit status with the checked-in NAME.out and NAME.err; then checks figure
-# export (SVG well-formed under xmllint, PNG through gnuplot or the
-# "not installed" error) and that output files are written atomically.
+# Runs every case of tests/golden/cases and compares the exit status and
+# stderr (messages, byte for byte) with NAME.err and stdout with NAME.out:
+# words, punctuation and layout byte for byte, numbers to the tolerances of
+# tests/golden/tolerances (golden-cmp, built next to BINARY by the Makefile;
+# GOLDEN_CMP overrides). Then shows the comparison can fail, checks figure
+# export (SVG well-formed under xmllint, PNG through gnuplot and the "not
+# installed" error), JSON syntax, the man page, and that output files are
+# written atomically. A tool that is missing is a failure, not a skip.
 # With --update it rewrites the .out/.err files instead of comparing
 # (review the diff before committing!). Prints "golden: N passed, N failed".
 set -u
@@ -15,6 +19,13 @@ case $bin in /*) ;; *) bin=$(pwd)/$bin ;; esac
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 cd "$root" || exit 1
+gcmp=${GOLDEN_CMP:-$(dirname "$bin")/golden-cmp}
+tolerances="$here/tolerances"
+if [ $update = 0 ] && [ ! -x "$gcmp" ]; then
+    echo "golden: FAIL no comparison tool $gcmp (make $(dirname "$bin")/golden-cmp)"
+    echo "golden: 0 passed, 1 failed"
+    exit 1
+fi
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/trackturn-golden.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT INT TERM
@@ -26,6 +37,9 @@ mkdir -p "$HOME"
 passed=0; failed=0
 pass() { passed=$((passed + 1)); }
 fail() { failed=$((failed + 1)); echo "golden: FAIL $1"; }
+# have TOOL WHAT: a check whose tool is missing fails (make test installs it)
+have() { command -v "$1" > /dev/null 2>&1 || { fail "$1 is not installed: $2 not checked"; return 1; }; }
+mkdir -p "$tmp/outs"
 
 while IFS='|' read -r name want args; do
     case $name in ''|'#'*) continue ;; esac
@@ -36,21 +50,49 @@ while IFS='|' read -r name want args; do
     "$bin" $args > "$tmp/out" 2> "$tmp/err" < /dev/null
     rc=$?
     sed -i "s|$work|@TMP@|g" "$tmp/out" "$tmp/err"
+    cp "$tmp/out" "$tmp/outs/$name.out"
     if [ $update = 1 ]; then
         cp "$tmp/out" "$here/$name.out"; cp "$tmp/err" "$here/$name.err"
         [ "$rc" = "$want" ] || echo "golden: note: $name exits $rc, cases says $want"
         continue
     fi
     if [ "$rc" != "$want" ]; then fail "$name: exit status $rc, expected $want"; sed 's/^/    /' "$tmp/err" | head -5; continue; fi
-    if ! cmp -s "$tmp/out" "$here/$name.out"; then fail "$name: stdout differs"; diff -u "$here/$name.out" "$tmp/out" | head -20; continue; fi
+    if ! "$gcmp" -t "$tolerances" "$here/$name.out" "$tmp/out" > "$tmp/cmp"; then
+        fail "$name: stdout differs"; sed 's/^/    /' "$tmp/cmp"; continue
+    fi
     if ! cmp -s "$tmp/err" "$here/$name.err"; then fail "$name: stderr differs"; diff -u "$here/$name.err" "$tmp/err" | head -20; continue; fi
     pass
 done < "$here/cases"
 [ $update = 1 ] && { echo "golden: updated the .out/.err files in $here"; exit 0; }
 
+# The comparison itself: round-off and the near-zero floor pass; a number
+# moved beyond its tolerance, a changed word, a changed count, a changed
+# spacing and a missing line fail. Each variant is made from a golden file.
+variant() {     # variant EXPECT(0|1) WHAT GOLDEN SED-SCRIPT
+    sed "$4" "$here/$3" > "$tmp/variant"
+    if cmp -s "$tmp/variant" "$here/$3"; then fail "comparison check '$2': the edit did not apply"; return; fi
+    "$gcmp" -t "$tolerances" "$here/$3" "$tmp/variant" > "$tmp/cmp"
+    st=$?
+    if [ "$st" = "$1" ]; then pass
+    else fail "comparison check '$2': golden-cmp exit status $st, expected $1"; sed 's/^/    /' "$tmp/cmp"; fi
+}
+variant 0 "CSV round-off, last digit"   csv-slip-sweep.out 's/2145\.539784205951,/2145.539784205952,/'
+variant 0 "CSV near-zero force"         csv-slip-sweep.out 's/,2\.5579538487363607e-13,/,-5.6843418860808015e-14,/'
+variant 0 "table rounding boundary"     default-table.out  's/  0\.8578  /  0.8579  /'
+variant 1 "CSV moment +1e-7 relative"   csv-slip-sweep.out 's/2145\.539784205951,/2145.540,/'
+variant 1 "CSV status word"             csv-slip-sweep.out '2s/,ok$/,no/'
+variant 1 "JSON moment +1e-8 relative"  json-set.out       's/"MT": 932\.7247220070539,/"MT": 932.7247313,/'
+variant 1 "JSON key"                    json-set.out       's/"Md":/"Mb":/'
+variant 1 "table moment"                default-table.out  's/  0\.8578  /  0.8598  /'
+variant 1 "table count"                 default-table.out  's/(11 parameters/(12 parameters/'
+variant 1 "table word"                  default-table.out  's/janosi-hanamoto/janosi-hanamota/'
+variant 1 "table spacing"               default-table.out  's/^Results: paper/Results:  paper/'
+variant 1 "table line dropped"          default-table.out  '/^Accuracy/d'
+
 # -o FILE writes the same bytes as stdout.
+"$bin" --batch --format csv --sweep turn.slip_outer=0.05:0.9:0.05 > "$tmp/stdout.csv" 2> /dev/null
 "$bin" --batch --format csv --sweep turn.slip_outer=0.05:0.9:0.05 -o "$tmp/sweep.csv" > "$tmp/o.out" 2>&1
-if [ $? = 0 ] && [ ! -s "$tmp/o.out" ] && cmp -s "$tmp/sweep.csv" "$here/csv-slip-sweep.out"; then pass; else fail "-o FILE differs from stdout"; fi
+if [ $? = 0 ] && [ ! -s "$tmp/o.out" ] && cmp -s "$tmp/sweep.csv" "$tmp/stdout.csv"; then pass; else fail "-o FILE differs from stdout"; fi
 
 # A run that fails leaves an existing file alone and no temporary behind.
 echo old > "$tmp/keep.csv"
@@ -58,6 +100,7 @@ echo old > "$tmp/keep.csv"
 if [ $? = 65 ] && [ "$(cat "$tmp/keep.csv")" = old ] && [ -z "$(ls "$tmp" | grep 'keep.csv.tmp')" ]; then pass; else fail "failed run touched -o FILE"; fi
 
 # Figures: well-formed SVG with axes, legend and the operating point.
+if have xmllint "SVG figures"; then
 for kind in slip sinkage torque; do
     svg="$tmp/$kind.svg"
     if ! "$bin" --batch --plot $kind -o "$svg" 2> "$tmp/err"; then fail "--plot $kind: exit status"; cat "$tmp/err"; continue; fi
@@ -66,7 +109,7 @@ for kind in slip sinkage torque; do
     else fail "--plot $kind: SVG lacks curves, legend or units"; fi
 done
 # The preset's figure, in a general turn, too.
-if "$bin" --batch tests/golden/teaching.ini --plot slip -o "$tmp/t.svg" && xmllint --noout "$tmp/t.svg"; then pass; else fail "--plot slip of a preset"; fi
+if "$bin" --batch tests/golden/teaching.ini --plot slip -o "$tmp/t.svg" 2> "$tmp/err" && xmllint --noout "$tmp/t.svg"; then pass; else fail "--plot slip of a preset"; cat "$tmp/err"; fi
 
 # Predicted kinematics (E4): the figure marks the predicted point and says
 # the curves are the paper's model at imposed slip.
@@ -84,23 +127,22 @@ if "$bin" --batch --field-check tests/data/field-example.csv --plot field -o "$t
     if [ "$discs" = $((runs + 1)) ] && [ "$tris" = $((runs + 1)) ] && grep -q '>1:1<' "$tmp/f.svg"; then pass
     else fail "--plot field: $discs discs and $tris triangles for $runs runs"; fi
 else fail "--plot field: exit status or SVG"; cat "$tmp/err"; fi
+fi
 
 # PNG: through gnuplot when installed; a clear error when not.
 TRACKTURN_GNUPLOT=/nonexistent/gnuplot "$bin" --batch --plot slip -o "$tmp/x.png" 2> "$tmp/err"
 if [ $? = 69 ] && grep -q 'needs gnuplot' "$tmp/err" && [ ! -e "$tmp/x.png" ]; then pass; else fail "PNG without gnuplot"; cat "$tmp/err"; fi
-if command -v gnuplot > /dev/null 2>&1; then
+if have gnuplot "PNG export"; then
     if "$bin" --batch --plot torque -o "$tmp/fig.png" 2> "$tmp/err" && [ "$(head -c 4 "$tmp/fig.png" | tail -c 3)" = PNG ]; then pass
     else fail "PNG through gnuplot"; cat "$tmp/err"; fi
     if "$bin" --batch --field-check tests/data/field-example.csv --plot field -o "$tmp/field.png" 2> "$tmp/err" &&
        [ "$(head -c 4 "$tmp/field.png" | tail -c 3)" = PNG ]; then pass
     else fail "field PNG through gnuplot"; cat "$tmp/err"; fi
-else
-    echo "golden: gnuplot not installed, PNG export not exercised"
 fi
 
-# JSON outputs parse (python3's json module is a strict parser).
-if command -v python3 > /dev/null 2>&1; then
-    for j in "$here"/*json*.out; do
+# JSON outputs of this run parse (python3's json module is a strict parser).
+if have python3 "JSON syntax"; then
+    for j in "$tmp"/outs/*json*.out; do
         [ -s "$j" ] || continue
         if python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$j" 2> "$tmp/err"; then pass
         else fail "$(basename "$j"): not valid JSON"; head -3 "$tmp/err"; fi
@@ -108,7 +150,7 @@ if command -v python3 > /dev/null 2>&1; then
 fi
 
 # The man page is clean under mandoc -Tlint.
-if command -v mandoc > /dev/null 2>&1; then
+if have mandoc "the man page"; then
     if mandoc -Tlint docs/trackturn.1 > "$tmp/err" 2>&1; then pass; else fail "mandoc -Tlint docs/trackturn.1"; cat "$tmp/err"; fi
 fi
 
