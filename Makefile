@@ -116,7 +116,7 @@ run: $(B)/trackturn
 $(B)/tests/%: tests/unit/%.c $(B)/libtrackturn-tui.a $(B)/libtrackturn.a | $(B)/.test-deps
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(call pkgcflags,cmocka) -DTT_SHARED_DIR='"$(abspath ../shared)"' \
-	  -DTT_SOURCE_DIR='"$(CURDIR)"' $< $(B)/libtrackturn-tui.a $(B)/libtrackturn.a -o $@ \
+	  -DTT_SOURCE_DIR='"$(CURDIR)"' -DTT_TEST_LOCPATH='"$(abspath $(B))/test-locale"' -MMD -MP $< $(B)/libtrackturn-tui.a $(B)/libtrackturn.a -o $@ \
 	  $(call pkglibs,cmocka $(PKG_TUI) $(PKG_CORE)) -lm
 
 $(A)/%.o: %.c | $(B)/.deps
@@ -133,7 +133,7 @@ $(A)/libtrackturn-tui.a: $(ASAN_TUI_OBJ)
 $(A)/tests/%: tests/unit/%.c $(A)/libtrackturn-tui.a $(A)/libtrackturn.a | $(B)/.test-deps
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(SAN) $(call pkgcflags,cmocka) -DTT_SHARED_DIR='"$(abspath ../shared)"' \
-	  -DTT_SOURCE_DIR='"$(CURDIR)"' $< $(A)/libtrackturn-tui.a $(A)/libtrackturn.a -o $@ \
+	  -DTT_SOURCE_DIR='"$(CURDIR)"' -DTT_TEST_LOCPATH='"$(abspath $(B))/test-locale"' -MMD -MP $< $(A)/libtrackturn-tui.a $(A)/libtrackturn.a -o $@ \
 	  $(call pkglibs,cmocka $(PKG_TUI) $(PKG_CORE)) -lm
 
 $(B)/screen-test: $(SCREEN_SRC) $(B)/libtrackturn.a | $(B)/trackturn $(B)/.test-deps
@@ -195,4 +195,5 @@ install: $(B)/trackturn
 clean:
 	rm -rf $(B)
 
--include $(CORE_OBJ:.o=.d) $(TUI_OBJ:.o=.d) $(B)/tui/main.d $(ASAN_CORE_OBJ:.o=.d) $(ASAN_TUI_OBJ:.o=.d)
+-include $(CORE_OBJ:.o=.d) $(TUI_OBJ:.o=.d) $(B)/tui/main.d $(ASAN_CORE_OBJ:.o=.d) $(ASAN_TUI_OBJ:.o=.d) \
+         $(UNIT_BIN:=.d) $(ASAN_UNIT_BIN:=.d)

@@ -16,6 +16,7 @@
 
 #include "figure.h"
 #include "svg.h"
+#include "testlocale.h"
 
 static size_t count(const char *hay, const char *needle)
 {
@@ -125,8 +126,10 @@ static void test_numbers_in_c_locale(void **state)
 {
     (void)state;
     /* A decimal comma would break every coordinate. */
-    if (!setlocale(LC_NUMERIC, "de_DE.UTF-8") && !setlocale(LC_NUMERIC, "fr_FR.UTF-8"))
-        skip();
+    assert_non_null(test_comma_locale(LC_NUMERIC));
+    char probe[16];
+    snprintf(probe, sizeof probe, "%.1f", 0.1);
+    assert_string_equal(probe, "0,1");      /* the locale is really active */
     figure fig;
     two_curves(&fig);
     tt_status st;

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "testlocale.h"
 #include "units.h"
 
 #define PI 3.14159265358979323846
@@ -114,18 +115,10 @@ static void test_rejections(void **state)
 static void test_c_locale_always(void **state)
 {
     (void)state;
-    const char *names[] = { "de_DE.UTF-8", "de_DE.utf8", "de_DE", "fr_FR.UTF-8", NULL };
-    const char *got = NULL;
-    for (int i = 0; names[i] && !got; i++)
-        got = setlocale(LC_ALL, names[i]);
-    if (!got) {
-        /* no such locale installed: still check the C path below */
-        setlocale(LC_ALL, "C");
-    } else {
-        char probe[16];
-        snprintf(probe, sizeof probe, "%.1f", 1.5);
-        assert_string_equal(probe, "1,5"); /* the locale is really active */
-    }
+    assert_non_null(test_comma_locale(LC_ALL));
+    char probe[16];
+    snprintf(probe, sizeof probe, "%.1f", 1.5);
+    assert_string_equal(probe, "1,5"); /* the locale is really active */
     assert_double_equal(parse_ok(TT_Q_PRESSURE, "4.14 kPa"), 4140, 1e-9);
     expect_error(TT_Q_PRESSURE, "4,14 kPa", TT_ERR_UNIT, "unknown unit ',14 kPa' for a pressure; use Pa, kPa, MPa, bar or psi");
     char buf[64];
