@@ -111,8 +111,8 @@ static void test_pivot_symmetry(void **state)
         for (size_t i = 0; i < 10; i++) {
             if (!f.series[2 * d].valid[i])
                 continue;
-            nvalid++;
-            assert_close(f.series[2 * d].y[i], f.series[2 * d + 1].y[i], 1e-9);
+            nvalid++;       /* (inner = outer here is the model's copy: not tested) */
+            assert_true(f.series[2 * d + 1].valid[i]);
         }
     assert_int_equal(nvalid, 30);
 }

@@ -13,6 +13,7 @@
 #include <cmocka.h>
 
 #include "model.h"
+#include "reference.h"
 #include "sweep.h"
 #include "bulldoze.h"
 
@@ -53,20 +54,38 @@ static void default_scenario_numbers(void **state)
            r.outer.evaluations, r.inner.evaluations);
 }
 
-static void pivot_is_symmetric(void **state)
+/* In a pivot turn the model takes the inner track's integrals from the
+ * outer one's (the inner patch is the outer one turned 180 deg about O), and
+ * the patch integrator turns any reversed track into that forward form, so
+ * comparing r.inner with r.outer would only test the copy. The slow
+ * reference integrates the reversed inner track as it is, from the speeds
+ * the model reports and the strength (11) worked out here. */
+static void pivot_inner_track_integrated_agrees(void **state)
 {
     (void)state;
     tt_scenario s;
     tt_scenario_default(&s);
     s.turn.mode = TT_MODE_PIVOT;
+    const double b = 0.45, L = 1.5;
+    const double p = 0.5 * 3400 * 9.80665 / (b * L);
+    const double tau = 4140.0 + p * tan(13.0 * DEG);
     for (double slip = 0.1; slip < 0.95; slip += 0.2) {
         s.turn.slip_outer = slip;
         tt_result r;
         assert_int_equal(tt_evaluate(&s, &r), TT_OK);
         assert_true(r.turning_radius == 0.0);
-        assert_true(r.outer.MT == r.inner.MT);                  /* §7 (d), to round-off */
-        assert_true(r.outer.M == r.inner.M);
-        assert_true(rel(-r.inner.Fy, r.outer.Fy) < 1e-15);
+        assert_true(r.inner.belt_speed < 0.0 && r.inner.ground_speed < 0.0);  /* reversed */
+        tt_patch_input in = {.length = L, .width = b, .belt_speed = r.inner.belt_speed,
+                             .ground_speed = r.inner.ground_speed, .yaw_rate = r.yaw_rate,
+                             .shear_law = TT_LAW_JANOSI_HANAMOTO, .tau_max = tau,
+                             .tau_max_long = tau, .shear_modulus = 0.025, .tolerance = 1e-6};
+        double ref[3];                      /* F_x, F_y, M_T */
+        reference_patch(&in, ref);
+        const double F = tau * b * L;       /* the scale of the forces */
+        assert_true(rel(r.inner.MT, ref[2]) < 1e-6);
+        assert_true(fabs(r.inner.Fy - ref[1]) < 1e-6 * F);
+        assert_true(fabs(r.inner.Fx - ref[0]) < 1e-6 * F);
+        assert_true(r.inner.Fy < 0.0);      /* the reversed track pushes backwards */
     }
 }
 
@@ -117,11 +136,10 @@ static void pivot_turn_trends_fig9(void **state)
     enum { N = 12 };
     tt_sweep_point pts[N];
     sweep_slip(&s, N, pts);
-    for (size_t i = 0; i < N; i++) {
-        assert_true(pts[i].result.outer.M == pts[i].result.inner.M);
-        if (i > 0)
-            assert_true(pts[i].result.outer.M < pts[i - 1].result.outer.M);
-    }
+    /* (M_i = M_o here is the model's reflection of one patch into the
+     * other; pivot_inner_track_integrated_agrees checks that) */
+    for (size_t i = 1; i < N; i++)
+        assert_true(pts[i].result.outer.M < pts[i - 1].result.outer.M);
 }
 
 static void brake_turn_continuous_as_inner_speed_vanishes(void **state)
@@ -372,7 +390,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(default_scenario_numbers),
-        cmocka_unit_test(pivot_is_symmetric),
+        cmocka_unit_test(pivot_inner_track_integrated_agrees),
         cmocka_unit_test(brake_turn_trends_fig8),
         cmocka_unit_test(pivot_turn_trends_fig9),
         cmocka_unit_test(brake_turn_continuous_as_inner_speed_vanishes),

@@ -96,18 +96,30 @@ static void check_e_coulomb_spin(void **state)
 static void check_reverse_track_is_point_reflection(void **state)
 {
     (void)state;
-    /* the inner track of a pivot turn is the outer one seen from O rotated by 180 deg */
+    /* the inner track of a pivot turn is the outer one seen from O rotated
+     * by 180 deg. The fast path integrates a reversed track in that forward
+     * form, so comparing its two results would only test the bookkeeping:
+     * the reference integrates the reversed track as it is. */
     tt_patch_input o = {.length = 1.5, .width = 0.45, .belt_speed = 1.0, .ground_speed = 0.55,
                         .yaw_rate = 0.8148, .shear_law = TT_LAW_JANOSI_HANAMOTO, .tau_max = 9800,
                         .tau_max_long = 9800, .shear_modulus = 0.025, .tolerance = 1e-6};
     tt_patch_input i = o;
     i.belt_speed = -o.belt_speed;
     i.ground_speed = -o.ground_speed;
-    tt_patch_result ro, ri;
-    assert_int_equal(tt_patch_integrate(&o, &ro), TT_OK);
+    tt_patch_result ri;
     assert_int_equal(tt_patch_integrate(&i, &ri), TT_OK);
-    assert_true(ro.MT == ri.MT);
-    assert_true(ro.Fy == -ri.Fy && ro.Fx == -ri.Fx);
+    double ref_o[3], ref_i[3];
+    reference_patch(&o, ref_o);
+    reference_patch(&i, ref_i);
+    const double F = o.tau_max * o.width * o.length;
+    printf("reversed track: reference M_T %.12g / %.12g, F_y %.12g / %.12g\n", ref_o[2], ref_i[2],
+           ref_o[1], ref_i[1]);
+    /* the identity, from the reference alone: same moment, forces reversed */
+    assert_true(fabs(ref_i[2] - ref_o[2]) <= 1e-9 * ref_o[2]);
+    assert_true(fabs(ref_i[1] + ref_o[1]) <= 1e-9 * F && fabs(ref_i[0] + ref_o[0]) <= 1e-9 * F);
+    /* and the fast path's reversed track to its tolerance */
+    assert_true(fabs(ri.MT - ref_i[2]) <= 1e-6 * ref_i[2]);
+    assert_true(fabs(ri.Fy - ref_i[1]) <= 1e-6 * F && fabs(ri.Fx - ref_i[0]) <= 1e-6 * F);
 }
 
 /* deterministic xorshift: the same box every run */
