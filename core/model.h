@@ -41,8 +41,11 @@ typedef struct {
     tt_patch_result patch;  /* raw patch integrals */
 } tt_track_result;
 
+#define TT_RESULT_REASON 200     /* bytes of tt_result.reason */
+
 typedef struct {
-    tt_status status;        /* TT_OK, or TT_ERR_ACCURACY (values kept) */
+    tt_status status;        /* TT_OK, or TT_ERR_ACCURACY (values kept); TT_ERR_NO_SOLUTION
+                                with the reason below */
     bool straight;           /* no turning centre: turning_radius is 0 then */
     double turning_radius;   /* R_s, m (16) */
     double yaw_rate;         /* omega_s, rad/s (17), signed (+ left) */
@@ -54,19 +57,9 @@ typedef struct {
     bool predicted;          /* slip/skid/offset below come from the equilibrium */
     double offset_s0;        /* fore-aft offset of the turning centre, m */
     double residual;         /* relative residual of the equilibrium */
+    char reason[TT_RESULT_REASON]; /* status TT_ERR_NO_SOLUTION (E4): why no steady turn
+                                      exists, in plain words; "" otherwise */
 } tt_result;
-
-/* The patch integrator's input for one track of scenario s: geometry,
- * shear law and its strength ((1), (5), (11)) at the pressure W_j/(b L)
- * of half the weight, for the given belt speed, ground speed, slip (used
- * by the Kitano-Jyozaki law), yaw rate and fore-aft offset of the centre.
- * One builder, so the model, the equilibrium (E4) and the shear-field
- * plot integrate the same thing. */
-void tt_model_patch_input(const tt_scenario *s, double belt_speed, double ground_speed,
-                          double slip, double yaw_rate, double offset, tt_patch_input *in);
-
-/* Normal load on one track, N: W/2 (the paper: no load transfer). */
-double tt_model_track_load(const tt_scenario *s);
 
 /* Evaluate one operating point. Validates first: an invalid scenario gives
  * TT_ERR_INVALID and never reaches the integrals (use tt_scenario_validate

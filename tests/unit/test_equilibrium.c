@@ -15,6 +15,7 @@
 #include "bekker.h"
 #include "bulldoze.h"
 #include "equilibrium.h"
+#include "model.h"
 #include "patch.h"
 #include "shear.h"
 
@@ -33,7 +34,7 @@ static tt_scenario predicted(int mode)
 
 static double pressure(const tt_scenario *s)
 {
-    return 0.5 * s->vehicle.mass * TT_BEKKER_G / (s->vehicle.track_width * s->vehicle.track_length);
+    return 0.5 * s->vehicle.mass * TT_GRAVITY / (s->vehicle.track_width * s->vehicle.track_length);
 }
 
 static void patch_at(const tt_scenario *s, const tt_track_kinematics *k, double w, double s0,
@@ -248,7 +249,7 @@ static void test_straight_against_closed_form(void **state)
     tt_equilibrium eq;
     assert_int_equal(tt_equilibrium_solve(&s, &eq, NULL, 0), TT_OK);
     const double b = s.vehicle.track_width, L = s.vehicle.track_length, K = s.soil.shear_modulus;
-    const double W = 0.5 * s.vehicle.mass * TT_BEKKER_G;
+    const double W = 0.5 * s.vehicle.mass * TT_GRAVITY;
     const double R = tt_bekker_compaction_resistance(&s.soil, b, s.turn.sinkage, 0.0) + 0.05 * W;
     const double tau = s.soil.cohesion + pressure(&s) * tan(s.soil.friction_angle);
     const double i = eq.kin.outer.slip;
@@ -269,7 +270,14 @@ static void test_cannot_turn(void **state)
     char err[256] = "";
     assert_int_equal(tt_equilibrium_solve(&s, &eq, err, sizeof err), TT_ERR_NO_SOLUTION);
     printf("    %s\n", err);
-    assert_non_null(strstr(err, "the vehicle cannot turn here"));
+    assert_non_null(strstr(err, "thrust"));
+    /* the reason alone: the front end says "the vehicle cannot turn here" */
+    assert_null(strstr(err, "cannot turn here"));
+    /* and tt_evaluate carries the same words in the result, from its one solve */
+    tt_result r;
+    assert_int_equal(tt_evaluate(&s, &r), TT_ERR_NO_SOLUTION);
+    assert_int_equal(r.status, TT_ERR_NO_SOLUTION);
+    assert_string_equal(r.reason, err);
     s.turn.mode = TT_MODE_STRAIGHT;
     assert_int_equal(tt_equilibrium_solve(&s, &eq, err, sizeof err), TT_ERR_NO_SOLUTION);
     assert_non_null(strstr(err, "thrust"));
@@ -345,7 +353,7 @@ static void test_cannot_turn_near(void **state)
     s.model.running_gear_coefficient = 0.8;
     char err[256] = "";
     assert_int_equal(tt_equilibrium_solve_near(&s, &prev, &eq, err, sizeof err), TT_ERR_NO_SOLUTION);
-    assert_non_null(strstr(err, "the vehicle cannot turn here"));
+    assert_non_null(strstr(err, "thrust"));
 }
 
 int main(void)
