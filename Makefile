@@ -2,11 +2,17 @@
 #
 #   make            build build/trackturn (installs missing Debian packages first)
 #   make run        build and start on the built-in default scenario
-#   make test       unit tests (plain and ASan+UBSan), golden batch tests, screen tests
+#   make test       unit tests (plain, ASan+UBSan, valgrind), golden batch tests, screen
+#                   tests
 #   make bench      model and UI timings
 #   make fuzz       bounded libFuzzer run of the preset parser (clang)
 #   make install    PREFIX=/usr/local DESTDIR=
 #   make clean
+#
+# CC, CPPFLAGS, CFLAGS (default -O2 -g), LDFLAGS and LDLIBS are honoured and
+# come after the project's own flags. Warnings are always on; -Werror only in
+# the project's own test and CI builds (make test sets WERROR=-Werror), so a
+# newer compiler's new warning does not stop a user's plain make.
 
 PREFIX  ?= /usr/local
 DESTDIR ?=
@@ -14,15 +20,20 @@ BINDIR   = $(PREFIX)/bin
 DATADIR  = $(PREFIX)/share/trackturn
 MANDIR   = $(PREFIX)/share/man/man1
 
-CC      ?= cc
 VERSION  = 0.1.0
-WARN     = -Wall -Wextra -Wshadow -Wconversion -Wstrict-prototypes -Wmissing-prototypes \
-           -Wpointer-arith -Wformat=2 -Werror
-OPT     ?= -O2
-CFLAGS  ?= $(OPT) -g
-ALL_CFLAGS = -std=c17 -D_POSIX_C_SOURCE=200809L -D_XOPEN_SOURCE=700 -D_DEFAULT_SOURCE \
-             -DTT_VERSION='"$(VERSION)"' -DTT_DATADIR='"$(DATADIR)"' \
-             $(WARN) $(CFLAGS)
+# a warning option the compiler knows (clang has no -Wlogical-op)
+cc_option = $(shell $(CC) -Werror $(1) -E -x c /dev/null -o /dev/null >/dev/null 2>&1 && echo $(1))
+WARN    := -Wall -Wextra -Wshadow -Wconversion -Wstrict-prototypes -Wmissing-prototypes \
+           -Wpointer-arith -Wformat=2 -Wwrite-strings -Wundef -Wmissing-declarations \
+           -Wredundant-decls -Wold-style-definition -Wnull-dereference \
+           $(call cc_option,-Wlogical-op)
+WERROR  ?=
+CFLAGS  ?= -O2 -g
+TT_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -D_XOPEN_SOURCE=700 -D_DEFAULT_SOURCE \
+              -DTT_VERSION='"$(VERSION)"' -DTT_DATADIR='"$(DATADIR)"'
+# the project's flags first, then the user's (a compile line puts the
+# project's -I before all of it; links end with $(LDFLAGS) ... $(LDLIBS))
+ALL_CFLAGS = -std=c17 $(TT_CPPFLAGS) $(CPPFLAGS) $(WARN) $(WERROR) $(CFLAGS)
 
 # Libraries, found with pkg-config once the packages are there (these are
 # expanded when a recipe runs, i.e. after build/.deps has installed them).
@@ -42,6 +53,8 @@ TEST_DEPS = pc:cmocka=libcmocka-dev pc:vterm=libvterm-dev valgrind=valgrind \
             xmllint=libxml2-utils mandoc=mandoc gnuplot=gnuplot-nox python3=python3 \
             localedef=libc-bin /usr/share/i18n/locales/de_DE=locales \
             /usr/share/i18n/charmaps/UTF-8.gz=locales
+# a C compiler too, when it is the default cc (a fresh Debian may lack one)
+RUN_DEPS += $(if $(filter cc,$(CC)),cc=gcc)
 INSTALL_DEPS ?= yes
 
 # ---- layers (docs/architecture.md) -----------------------------------------
@@ -92,7 +105,8 @@ $(B)/tui/fig/%.o $(A)/tui/fig/%.o: LAYER = fig
 $(B)/tui/batch/%.o $(A)/tui/batch/%.o: LAYER = batch
 $(B)/tui/app/%.o $(A)/tui/app/%.o $(B)/tui/main.o: LAYER = app
 
-.PHONY: all run test unit-test asan-test valgrind-test golden-test screen-test bench fuzz install clean deps test-deps
+.PHONY: all run test unit-test asan-test valgrind-test golden-test screen-test bench fuzz \
+        install clean deps test-deps FORCE
 .DELETE_ON_ERROR:
 
 all: $(B)/trackturn
@@ -126,10 +140,21 @@ $(B)/.test-deps: Makefile | $(B)/.deps
 deps: $(B)/.deps
 test-deps: $(B)/.test-deps
 
+# The compiler and flags everything was built with: when they change (make
+# CC=clang after a gcc build, other CFLAGS), everything is rebuilt. WERROR is
+# left out: it changes no object, and make, make test, make again must not
+# rebuild all each time (the sanitizer objects that make test compiles cover
+# the sources with it, and CI builds from a clean tree).
+BUILD_FLAGS = $(CC) $(TT_CPPFLAGS) $(CPPFLAGS) $(WARN) $(CFLAGS) | $(SAN) | $(LDFLAGS) | $(LDLIBS)
+$(B)/.flags: FORCE | $(B)/.deps
+	$(file >$@.new,$(BUILD_FLAGS))
+	@if cmp -s $@.new $@; then rm -f $@.new; else mv -f $@.new $@; fi
+FORCE:
+
 # ---- the program -----------------------------------------------------------
-$(B)/%.o: %.c | $(B)/.deps
+$(B)/%.o: %.c $(B)/.flags
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(INC_$(LAYER)) $(call pkgcflags,$(PKG_$(LAYER))) -MMD -MP -c $< -o $@
+	$(CC) $(INC_$(LAYER)) $(ALL_CFLAGS) $(call pkgcflags,$(PKG_$(LAYER))) -MMD -MP -c $< -o $@
 
 # one library per layer: build/libtrackturn.a (core), build/libtrackturn-fig.a, ...
 define layer_lib
@@ -141,7 +166,7 @@ endef
 $(foreach l,$(LAYERS),$(eval $(call layer_lib,$(B),$(l)))$(eval $(call layer_lib,$(A),$(l))))
 
 $(B)/trackturn: $(B)/tui/main.o $(addprefix $(B)/,$(LIBS_app))
-	$(CC) $(ALL_CFLAGS) $^ -o $@ $(call pkglibs,$(PKG_app)) -lm
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ -o $@ $(call pkglibs,$(PKG_app)) -lm $(LDLIBS)
 
 run: $(B)/trackturn
 	./$(B)/trackturn
@@ -149,27 +174,30 @@ run: $(B)/trackturn
 # ---- tests -----------------------------------------------------------------
 # A unit test links the libraries of its layer (test_layer) and no more.
 .SECONDEXPANSION:
-$(B)/tests/%: tests/unit/%.c $$(addprefix $(B)/,$$(LIBS_$$(call test_layer,$$*))) | $(B)/.test-deps
+$(B)/tests/%: tests/unit/%.c $$(addprefix $(B)/,$$(LIBS_$$(call test_layer,$$*))) $(B)/.flags \
+              | $(B)/.test-deps
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(INC_$(call test_layer,$*)) $(call pkgcflags,cmocka) \
+	$(CC) $(INC_$(call test_layer,$*)) $(ALL_CFLAGS) $(LDFLAGS) $(call pkgcflags,cmocka) \
 	  -DTT_SOURCE_DIR='"$(CURDIR)"' -DTT_TEST_LOCPATH='"$(abspath $(B))/test-locale"' -MMD -MP \
 	  $< $(addprefix $(B)/,$(LIBS_$(call test_layer,$*))) -o $@ \
-	  $(call pkglibs,cmocka $(PKG_$(call test_layer,$*))) -lm
+	  $(call pkglibs,cmocka $(PKG_$(call test_layer,$*))) -lm $(LDLIBS)
 
-$(A)/%.o: %.c | $(B)/.deps
+$(A)/%.o: %.c $(B)/.flags
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(SAN) $(INC_$(LAYER)) $(call pkgcflags,$(PKG_$(LAYER))) -MMD -MP -c $< -o $@
+	$(CC) $(INC_$(LAYER)) $(ALL_CFLAGS) $(SAN) $(call pkgcflags,$(PKG_$(LAYER))) -MMD -MP -c $< -o $@
 
-$(A)/tests/%: tests/unit/%.c $$(addprefix $(A)/,$$(LIBS_$$(call test_layer,$$*))) | $(B)/.test-deps
+$(A)/tests/%: tests/unit/%.c $$(addprefix $(A)/,$$(LIBS_$$(call test_layer,$$*))) $(B)/.flags \
+              | $(B)/.test-deps
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(SAN) $(INC_$(call test_layer,$*)) $(call pkgcflags,cmocka) \
+	$(CC) $(INC_$(call test_layer,$*)) $(ALL_CFLAGS) $(SAN) $(LDFLAGS) $(call pkgcflags,cmocka) \
 	  -DTT_SOURCE_DIR='"$(CURDIR)"' -DTT_TEST_LOCPATH='"$(abspath $(B))/test-locale"' -MMD -MP \
 	  $< $(addprefix $(A)/,$(LIBS_$(call test_layer,$*))) -o $@ \
-	  $(call pkglibs,cmocka $(PKG_$(call test_layer,$*))) -lm
+	  $(call pkglibs,cmocka $(PKG_$(call test_layer,$*))) -lm $(LDLIBS)
 
-$(B)/screen-test: $(SCREEN_SRC) $(B)/libtrackturn.a | $(B)/trackturn $(B)/.test-deps
-	$(CC) $(ALL_CFLAGS) $(INC_core) $(call pkgcflags,vterm) $(SCREEN_SRC) $(B)/libtrackturn.a -o $@ \
-	  $(call pkglibs,vterm $(PKG_CORE)) -lutil -lm
+$(B)/screen-test: $(SCREEN_SRC) $(wildcard tests/screen/*.h) $(B)/libtrackturn.a $(B)/.flags \
+                  | $(B)/trackturn $(B)/.test-deps
+	$(CC) $(INC_core) $(ALL_CFLAGS) $(LDFLAGS) $(call pkgcflags,vterm) $(SCREEN_SRC) \
+	  $(B)/libtrackturn.a -o $@ $(call pkglibs,vterm $(PKG_CORE)) -lutil -lm $(LDLIBS)
 
 unit-test: $(UNIT_BIN)
 	@sh tests/run-unit.sh plain $(UNIT_BIN)
@@ -181,8 +209,8 @@ asan-test: $(ASAN_UNIT_BIN)
 valgrind-test: $(B)/trackturn $(UNIT_BIN) | $(B)/.test-deps
 	@sh tests/run-valgrind.sh $(B)
 
-$(B)/golden-cmp: tests/golden/golden-cmp.c | $(B)/.deps
-	$(CC) $(ALL_CFLAGS) $< -o $@ -lm
+$(B)/golden-cmp: tests/golden/golden-cmp.c $(B)/.flags
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -MMD -MP $< -o $@ -lm $(LDLIBS)
 
 golden-test: $(B)/trackturn $(B)/golden-cmp | $(B)/.test-deps
 	@tests/golden/run.sh $(B)/trackturn
@@ -190,15 +218,17 @@ golden-test: $(B)/trackturn $(B)/golden-cmp | $(B)/.test-deps
 screen-test: $(B)/trackturn $(B)/screen-test
 	@./$(B)/screen-test ./$(B)/trackturn
 
+# the project's own test build: warnings are errors here
 test: $(B)/.test-deps
-	@{ $(MAKE) --no-print-directory -k unit-test asan-test valgrind-test golden-test screen-test; \
+	@{ $(MAKE) --no-print-directory -k WERROR=-Werror \
+	     unit-test asan-test valgrind-test golden-test screen-test; \
 	   echo $$? > $(B)/test-rc; } 2>&1 | tee $(B)/test-log; \
 	  sh tests/summarise.sh $(B)/test-log "$$(cat $(B)/test-rc)"
 
 # ---- benchmark -------------------------------------------------------------
-$(B)/bench: tests/bench/bench.c $(B)/libtrackturn.a
-	@mkdir -p $(B)
-	$(CC) $(ALL_CFLAGS) $(INC_core) $< $(B)/libtrackturn.a -o $@ $(call pkglibs,$(PKG_CORE)) -lm
+$(B)/bench: tests/bench/bench.c $(B)/libtrackturn.a $(B)/.flags
+	$(CC) $(INC_core) $(ALL_CFLAGS) $(LDFLAGS) -MMD -MP $< $(B)/libtrackturn.a -o $@ \
+	  $(call pkglibs,$(PKG_CORE)) -lm $(LDLIBS)
 
 bench: $(B)/bench $(B)/trackturn
 	./$(B)/bench
@@ -226,4 +256,4 @@ install: $(B)/trackturn
 clean:
 	rm -rf $(B)
 
--include $(OBJ:.o=.d) $(ASAN_OBJ:.o=.d) $(UNIT_BIN:=.d) $(ASAN_UNIT_BIN:=.d)
+-include $(OBJ:.o=.d) $(ASAN_OBJ:.o=.d) $(UNIT_BIN:=.d) $(ASAN_UNIT_BIN:=.d) $(B)/golden-cmp.d $(B)/bench.d

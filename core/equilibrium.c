@@ -181,7 +181,7 @@ static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *
     const double wRs = 0.5 * (V_o + V_i);          /* w R_s from (16), no division */
     const double m = s->vehicle.mass;
     tt_patch_result po, pi;
-    double Fp_o, Fp_i, R_o, R_i;
+    double Fp_o = 0.0, Fp_i = 0.0, R_o = 0.0, R_i = 0.0;   /* set by track_terms; -O3 cannot see it */
 
     t->slip_o = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;   /* (12) */
     t->slip_i = inner_slip(s->turn.mode, c->U_i, V_i);

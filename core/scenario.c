@@ -545,9 +545,14 @@ static void add_issue(issue_list *l, const tt_param *p, double value, const char
     l->count++;
 }
 
-/* "0.45 m" of a field, in its display unit. */
+/* "0.45 m" of a field, in its display unit ("?" for a key missing from the
+ * table, which the checks below look up by name). */
 static void shown_value(const tt_param *p, double si, char *buf, size_t len)
 {
+    if (!p) {
+        snprintf(buf, len, "?");
+        return;
+    }
     char num[48];
     message_number(p, si, num, sizeof num);
     with_unit(buf, len, num, display_unit(p));
