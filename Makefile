@@ -3,7 +3,7 @@
 #   make            build build/trackturn (installs missing Debian packages first)
 #   make run        build and start on the built-in default scenario
 #   make test       unit tests (plain, ASan+UBSan, valgrind), golden batch tests, screen
-#                   tests
+#                   tests, the bash completion
 #   make bench      model and UI timings
 #   make fuzz       bounded libFuzzer run of the preset parser (clang)
 #   make install    PREFIX=/usr/local DESTDIR=
@@ -52,7 +52,8 @@ RUN_DEPS  = pkg-config=pkg-config pc:gsl=libgsl-dev pc:inih=libinih-dev \
 TEST_DEPS = pc:cmocka=libcmocka-dev pc:vterm=libvterm-dev valgrind=valgrind \
             xmllint=libxml2-utils mandoc=mandoc gnuplot=gnuplot-nox python3=python3 \
             localedef=libc-bin /usr/share/i18n/locales/de_DE=locales \
-            /usr/share/i18n/charmaps/UTF-8.gz=locales
+            /usr/share/i18n/charmaps/UTF-8.gz=locales \
+            /usr/share/bash-completion/bash_completion=bash-completion
 # a C compiler too, when it is the default cc (a fresh Debian may lack one)
 RUN_DEPS += $(if $(filter cc,$(CC)),cc=gcc)
 INSTALL_DEPS ?= yes
@@ -105,8 +106,8 @@ $(B)/tui/fig/%.o $(A)/tui/fig/%.o: LAYER = fig
 $(B)/tui/batch/%.o $(A)/tui/batch/%.o: LAYER = batch
 $(B)/tui/app/%.o $(A)/tui/app/%.o $(B)/tui/main.o: LAYER = app
 
-.PHONY: all run test unit-test asan-test valgrind-test golden-test screen-test bench fuzz \
-        install clean deps test-deps FORCE
+.PHONY: all run test unit-test asan-test valgrind-test golden-test screen-test completion-test \
+        bench fuzz install clean deps test-deps FORCE
 .DELETE_ON_ERROR:
 
 all: $(B)/trackturn
@@ -218,10 +219,13 @@ golden-test: $(B)/trackturn $(B)/golden-cmp | $(B)/.test-deps
 screen-test: $(B)/trackturn $(B)/screen-test
 	@./$(B)/screen-test ./$(B)/trackturn
 
+completion-test: $(B)/trackturn | $(B)/.test-deps
+	@tests/completion/run.sh $(B)/trackturn
+
 # the project's own test build: warnings are errors here
 test: $(B)/.test-deps
 	@{ $(MAKE) --no-print-directory -k WERROR=-Werror \
-	     unit-test asan-test valgrind-test golden-test screen-test; \
+	     unit-test asan-test valgrind-test golden-test screen-test completion-test; \
 	   echo $$? > $(B)/test-rc; } 2>&1 | tee $(B)/test-log; \
 	  sh tests/summarise.sh $(B)/test-log "$$(cat $(B)/test-rc)"
 
