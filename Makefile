@@ -3,10 +3,10 @@
 #   make            build build/trackturn (installs missing Debian packages first)
 #   make run        build and start on the built-in default scenario
 #   make test       unit tests (plain, ASan+UBSan, valgrind), golden batch tests, screen
-#                   tests, the bash completion
+#                   tests, the bash completion, install and uninstall
 #   make bench      model and UI timings
 #   make fuzz       bounded libFuzzer run of the preset parser (clang)
-#   make install    PREFIX=/usr/local DESTDIR=
+#   make install    PREFIX=/usr/local DESTDIR=   (make uninstall removes it again)
 #   make clean
 #
 # CC, CPPFLAGS, CFLAGS (default -O2 -g), LDFLAGS and LDLIBS are honoured and
@@ -19,6 +19,8 @@ DESTDIR ?=
 BINDIR   = $(PREFIX)/bin
 DATADIR  = $(PREFIX)/share/trackturn
 MANDIR   = $(PREFIX)/share/man/man1
+
+BASHCOMPDIR = $(PREFIX)/share/bash-completion/completions
 
 VERSION  = 0.1.0
 # a warning option the compiler knows (clang has no -Wlogical-op)
@@ -107,7 +109,7 @@ $(B)/tui/batch/%.o $(A)/tui/batch/%.o: LAYER = batch
 $(B)/tui/app/%.o $(A)/tui/app/%.o $(B)/tui/main.o: LAYER = app
 
 .PHONY: all run test unit-test asan-test valgrind-test golden-test screen-test completion-test \
-        bench fuzz install clean deps test-deps FORCE
+        install-test bench fuzz install uninstall clean deps test-deps FORCE
 .DELETE_ON_ERROR:
 
 all: $(B)/trackturn
@@ -222,10 +224,13 @@ screen-test: $(B)/trackturn $(B)/screen-test
 completion-test: $(B)/trackturn | $(B)/.test-deps
 	@tests/completion/run.sh $(B)/trackturn
 
+install-test: $(B)/trackturn
+	@MAKE="$(MAKE)" tests/install/run.sh $(B)
+
 # the project's own test build: warnings are errors here
 test: $(B)/.test-deps
 	@{ $(MAKE) --no-print-directory -k WERROR=-Werror \
-	     unit-test asan-test valgrind-test golden-test screen-test completion-test; \
+	     unit-test asan-test valgrind-test golden-test screen-test completion-test install-test; \
 	   echo $$? > $(B)/test-rc; } 2>&1 | tee $(B)/test-log; \
 	  sh tests/summarise.sh $(B)/test-log "$$(cat $(B)/test-rc)"
 
@@ -251,11 +256,49 @@ fuzz: $(B)/fuzz-preset
 	  -rss_limit_mb=1024 $(B)/fuzz-corpus presets
 
 # ---- install ---------------------------------------------------------------
+# What install writes, as SOURCE:TARGET:MODE (TARGET below DESTDIR); uninstall
+# removes exactly these files. The folders install had to create go to
+# $(B)/installed-dirs (one "DESTDIR+PREFIX<tab>folder" a line), so that
+# uninstall removes those again, deepest first and only when empty; with no
+# such record it removes only the program's own folders, when empty.
+COMPLETION    = tui/batch/trackturn.bash-completion
+INSTALL_FILES = $(B)/trackturn:$(BINDIR)/trackturn:755 docs/trackturn.1:$(MANDIR)/trackturn.1:644 \
+                $(COMPLETION):$(BASHCOMPDIR)/trackturn:644 \
+                $(foreach p,$(sort $(wildcard presets/*.ini)),$(p):$(DATADIR)/$(p):644)
+INSTALLED_DIRS = $(B)/installed-dirs
+install_key    = $(DESTDIR)$(PREFIX)
+
 install: $(B)/trackturn
-	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(DATADIR)/presets $(DESTDIR)$(MANDIR)
-	install -m 755 $(B)/trackturn $(DESTDIR)$(BINDIR)/trackturn
-	install -m 644 presets/*.ini $(DESTDIR)$(DATADIR)/presets/
-	if [ -f docs/trackturn.1 ]; then install -m 644 docs/trackturn.1 $(DESTDIR)$(MANDIR)/trackturn.1; fi
+	@for f in $(INSTALL_FILES); do \
+	  src=$${f%%:*}; rest=$${f#*:}; dst=$(DESTDIR)$${rest%:*}; mode=$${rest##*:}; \
+	  case $$dst in /*) p="";; *) p=.;; esac; \
+	  for part in $$(echo "$${dst%/*}" | tr / ' '); do p=$$p/$$part; \
+	    if [ ! -d "$$p" ]; then \
+	      mkdir "$$p" || exit 1; printf '%s\t%s\n' "$(install_key)" "$$p" >> $(INSTALLED_DIRS); \
+	    fi; \
+	  done; \
+	  echo "install -m $$mode $$src $$dst"; install -m $$mode "$$src" "$$dst" || exit 1; \
+	done
+
+uninstall:
+	@for f in $(INSTALL_FILES); do rest=$${f#*:}; dst=$(DESTDIR)$${rest%:*}; \
+	  if [ -f "$$dst" ] || [ -L "$$dst" ]; then echo "rm -f $$dst"; rm -f "$$dst" || exit 1; fi; \
+	done
+	@tab=$$(printf '\t'); key="$(install_key)"; \
+	if [ -f $(INSTALLED_DIRS) ]; then \
+	  dirs=$$(while IFS=$$tab read -r k d; do [ "$$k" = "$$key" ] && echo "$$d"; done \
+	          < $(INSTALLED_DIRS) | sort -r -u); \
+	  while IFS=$$tab read -r k d; do [ "$$k" = "$$key" ] || printf '%s\t%s\n' "$$k" "$$d"; done \
+	    < $(INSTALLED_DIRS) > $(INSTALLED_DIRS).new; mv $(INSTALLED_DIRS).new $(INSTALLED_DIRS); \
+	  [ -s $(INSTALLED_DIRS) ] || rm -f $(INSTALLED_DIRS); \
+	else \
+	  dirs="$(DESTDIR)$(DATADIR)/presets $(DESTDIR)$(DATADIR)"; \
+	fi; \
+	for d in $$dirs; do \
+	  if [ -d "$$d" ]; then \
+	    if rmdir "$$d" 2> /dev/null; then echo "rmdir $$d"; else echo "kept $$d (not empty)"; fi; \
+	  fi; \
+	done
 
 clean:
 	rm -rf $(B)
