@@ -7,6 +7,7 @@
 #   make bench      model and UI timings
 #   make fuzz       bounded libFuzzer run of the preset parser (clang)
 #   make install    PREFIX=/usr/local DESTDIR=   (make uninstall removes it again)
+#   make deb        a Debian package in build/deb (dpkg-buildpackage, lintian)
 #   make clean
 #
 # CC, CPPFLAGS, CFLAGS (default -O2 -g), LDFLAGS and LDLIBS are honoured and
@@ -109,12 +110,20 @@ $(B)/tui/batch/%.o $(A)/tui/batch/%.o: LAYER = batch
 $(B)/tui/app/%.o $(A)/tui/app/%.o $(B)/tui/main.o: LAYER = app
 
 .PHONY: all run test unit-test asan-test valgrind-test golden-test screen-test completion-test \
-        install-test bench fuzz install uninstall clean deps test-deps FORCE
+        install-test bench fuzz install uninstall deb clean deps test-deps FORCE
 .DELETE_ON_ERROR:
 
 all: $(B)/trackturn
 
 # ---- dependencies: install the Debian packages that are missing ------------
+# $(call apt_install,SHELL-WORDS): apt-get install them (sudo unless root),
+# saying so; with INSTALL_DEPS=no only say what is missing, and fail.
+apt_install = \
+	if [ "$(INSTALL_DEPS)" = no ]; then echo "trackturn: missing Debian packages: $(1)"; exit 1; fi; \
+	echo "trackturn: installing missing Debian packages: $(1)"; \
+	if [ "$$(id -u)" = 0 ]; then SUDO=""; else SUDO="sudo"; fi; \
+	$$SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -q $(1) \
+	  || { echo "trackturn: could not install: $(1) (install them and run make again)"; exit 1; }
 # $(call install_missing,CHECK=PACKAGE...)
 install_missing = missing=""; \
 	for d in $(1); do c=$${d%%=*}; \
@@ -122,13 +131,7 @@ install_missing = missing=""; \
 	    *) command -v $$c >/dev/null 2>&1;; esac || missing="$$missing $${d\#*=}"; \
 	done; \
 	missing=$$(printf '%s\n' $$missing | sort -u | tr '\n' ' '); \
-	if [ -n "$${missing% }" ]; then \
-	  if [ "$(INSTALL_DEPS)" = no ]; then echo "trackturn: missing Debian packages: $$missing"; exit 1; fi; \
-	  echo "trackturn: installing missing Debian packages: $$missing"; \
-	  if [ "$$(id -u)" = 0 ]; then SUDO=""; else SUDO="sudo"; fi; \
-	  $$SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -q $$missing \
-	    || { echo "trackturn: could not install: $$missing(install them and run make again)"; exit 1; }; \
-	fi
+	if [ -n "$${missing% }" ]; then $(call apt_install,$$missing); fi
 
 # Checked again whenever the Makefile (and with it a list) changes.
 $(B)/.deps: Makefile
@@ -299,6 +302,26 @@ uninstall:
 	    if rmdir "$$d" 2> /dev/null; then echo "rmdir $$d"; else echo "kept $$d (not empty)"; fi; \
 	  fi; \
 	done
+
+# ---- Debian package --------------------------------------------------------
+# dpkg-buildpackage -us -uc -b in a copy of the tree under $(B)/deb (so that
+# its clean step leaves this build alone and the results land there), then
+# lintian. Installs the packaging tools and the Build-Depends it lacks.
+DEB_TOOLS = dpkg-buildpackage=dpkg-dev dpkg-checkbuilddeps=dpkg-dev dh=debhelper lintian=lintian
+DEB_DIR   = $(B)/deb
+deb:
+	@$(call install_missing,$(DEB_TOOLS))
+	@missing=$$(dpkg-checkbuilddeps 2>&1 | sed -n 's/.*Unmet build dependencies: //p' | \
+	            sed -e 's/([^)]*)//g' -e 's/<[^>]*>//g' -e 's/|[^ ]*//g'); \
+	if [ -n "$$missing" ]; then $(call apt_install,$$missing); fi
+	@v=$$(dpkg-parsechangelog -S Version); [ "$$v" = "$(VERSION)" ] || \
+	  { echo "trackturn: debian/changelog is at $$v, the Makefile at $(VERSION)"; exit 1; }
+	rm -rf $(DEB_DIR)
+	mkdir -p $(DEB_DIR)/trackturn-$(VERSION)
+	tar -c --exclude=./build --exclude='./$(B)' --exclude=./.git . | tar -x -C $(DEB_DIR)/trackturn-$(VERSION)
+	cd $(DEB_DIR)/trackturn-$(VERSION) && dpkg-buildpackage -us -uc -b
+	lintian --fail-on error,warning $(DEB_DIR)/trackturn_$(VERSION)_*.changes
+	@ls $(DEB_DIR)/*.deb
 
 clean:
 	rm -rf $(B)
