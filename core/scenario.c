@@ -1,5 +1,5 @@
 /* scenario.c — the built-in default, the parameter key table, per-field
- * parsing/checking/formatting and whole-scenario validation (spec §4).
+ * parsing/checking/formatting and whole-scenario validation (docs/model.md §2).
  *
  * One table drives every front end: the UI's fields, ":set", batch
  * "--set", preset files and the docs all read the same rows, so a key,
@@ -17,7 +17,7 @@
 
 #define DEG (3.14159265358979323846 / 180.0)
 
-/* ---- the built-in default (issue 2) ---------------------------------------- */
+/* ---- the built-in default (docs/model.md §7) -------------------------------- */
 
 void tt_scenario_default(tt_scenario *s)
 {
@@ -95,17 +95,17 @@ static const char THAI38[] = "Wong Table 2.3, clayey soil (Thailand) 38 %";
 
 static const tt_param PARAMS[] = {
     NUM("vehicle.mass", V, "Mass", "m", TT_Q_MASS, "kg", 0, 1e6, true, false, 100, 1000, 5,
-        "vehicle mass; each track carries half its weight", "4LZ-4.0 spec sheet (spec §8)", vehicle.mass, 0),
+        "vehicle mass; each track carries half its weight", "4LZ-4.0 spec sheet (docs/model.md §7)", vehicle.mass, 0),
     NUM("vehicle.track_length", V, "Track contact length", "L", TT_Q_LENGTH, "m", 0, 20, true, false, 0.05,
-        0.25, 4, "ground-contact length of one track", "assumed: 1.35-1.6 m for this class (spec §8)",
+        0.25, 4, "ground-contact length of one track", "assumed: 1.35-1.6 m for this class (docs/model.md §7)",
         vehicle.track_length, 0),
     NUM("vehicle.track_width", V, "Track width", "b", TT_Q_LENGTH, "m", 0, 5, true, false, 0.01, 0.05, 4,
-        "width of one track", "assumed: 450 mm tracks are common on this class (spec §8)",
+        "width of one track", "assumed: 450 mm tracks are common on this class (docs/model.md §7)",
         vehicle.track_width, 0),
     NUM("vehicle.tread", V, "Tread", "B", TT_Q_LENGTH, "m", 0, 20, true, false, 0.01, 0.1, 4,
-        "distance between the track centre lines", "4LZ-4.0 spec sheet (spec §8)", vehicle.tread, 0),
+        "distance between the track centre lines", "4LZ-4.0 spec sheet (docs/model.md §7)", vehicle.tread, 0),
     NUM("vehicle.sprocket_radius", V, "Sprocket radius", "r", TT_Q_LENGTH, "m", 0, 3, true, false, 0.005,
-        0.02, 4, "pitch radius of the drive sprocket", "assumed: 0.15-0.19 m for this class (spec §8)",
+        0.02, 4, "pitch radius of the drive sprocket", "assumed: 0.15-0.19 m for this class (docs/model.md §7)",
         vehicle.sprocket_radius, 0),
 
     NUM("soil.cohesion", S, "Cohesion", "c", TT_Q_PRESSURE, "kPa", 0, 1e6, false, false, 100, 1000, 4,
@@ -114,12 +114,12 @@ static const tt_param PARAMS[] = {
         1 * DEG, 5 * DEG, 4, "angle of internal shearing resistance", THAI38, soil.friction_angle, 0),
     NUM("soil.shear_modulus", S, "Shear deformation modulus", "K", TT_Q_LENGTH, "cm", 0, 1, true, false,
         0.001, 0.005, 4, "shear displacement to mobilise ~63 % of the strength",
-        "assumed: Wong's 1-3 cm for saturated paddy (spec §8)", soil.shear_modulus, 0),
+        "assumed: Wong's 1-3 cm for saturated paddy (docs/model.md §7)", soil.shear_modulus, 0),
     NUM("soil.unit_weight", S, "Unit weight (wet)", "γ_s", TT_Q_UNIT_WEIGHT, "kN/m3", 0, 5e4, true, false,
         100, 1000, 4, "wet soil weight per volume, used by bulldozing (18)",
         "assumed: rho_d = 1.30 g/cm3 at w = 38.9 %, rho_d (1 + w) g", soil.unit_weight, 0),
     NUM("soil.friction_coefficient", S, "Friction coefficient", "μ", TT_Q_RATIO, "", 0, 2, false, false,
-        0.05, 0.1, 3, "track-soil friction, Wong (5) and Coulomb laws only", "assumed (spec §8)",
+        0.05, 0.1, 3, "track-soil friction, Wong (5) and Coulomb laws only", "assumed (docs/model.md §7)",
         soil.friction_coefficient, 0),
     NUM("soil.sinkage_exponent", S, "Sinkage exponent", "n", TT_Q_RATIO, "", 0, 3, true, false, 0.05, 0.1, 3,
         "Bekker pressure-sinkage exponent (E2)", THAI38, soil.sinkage_exponent, EXT),
@@ -132,32 +132,32 @@ static const tt_param PARAMS[] = {
         soil.sinkage_exponent_slip, EXT),
 
     CHOICE("turn.mode", T, "Turning mode", "", MODE_CHOICES, TT_MODE_COUNT,
-           "brake (inner locked), pivot, general or straight", "issue 2: brake turn", turn.mode, 0),
+           "brake (inner locked), pivot, general or straight", "brake turn (docs/model.md §7)", turn.mode, 0),
     CHOICE("turn.direction", T, "Direction", "", DIR_CHOICES, TT_DIR_COUNT, "left or right turn",
-           "issue 2: left turn", turn.direction, 0),
+           "left turn (docs/model.md §7)", turn.direction, 0),
     CHOICE("turn.brake_by", T, "Brake turn fixed by", "", BRAKE_BY_CHOICES, TT_BRAKE_BY_COUNT,
-           "inner ground speed or turning radius closes the brake turn (spec §4)",
-           "issue 2: inner ground speed", turn.brake_by, 0),
+           "inner ground speed or turning radius closes the brake turn (docs/model.md §2)",
+           "inner ground speed (docs/model.md §2)", turn.brake_by, 0),
     NUM("turn.sprocket_speed_outer", T, "Outer sprocket speed", "ω_o", TT_Q_ANGULAR_SPEED, "rad/s", 0, 100,
         true, false, 0.1, 1, 4, "outer sprocket angular speed (rpm accepted)",
-        "issue 2: U_o = r ω_o = 1.0 m/s", turn.sprocket_speed_outer, 0),
+        "U_o = r ω_o = 1.0 m/s (docs/model.md §7)", turn.sprocket_speed_outer, 0),
     NUM("turn.sprocket_speed_inner", T, "Inner sprocket speed", "ω_i", TT_Q_ANGULAR_SPEED, "rad/s", -100, 100,
         false, false, 0.1, 1, 4, "inner sprocket speed, general turn (negative = reverse)",
         "assumed (general turn only)", turn.sprocket_speed_inner, 0),
     NUM("turn.slip_outer", T, "Outer slip", "σ_o", TT_Q_RATIO, "", 0, 1, false, true, 0.01, 0.05, 3,
-        "slip ratio of the outer track (12)", "paper's mean slip at 38.9 % water content (spec §8)",
+        "slip ratio of the outer track (12)", "the paper's mean slip at 38.9 % water content",
         turn.slip_outer, 0),
     NUM("turn.skid_inner", T, "Inner skid", "σ_i", TT_Q_RATIO, "", 0, 1, false, true, 0.01, 0.05, 3,
         "skid ratio of the inner track (13), general turn", "assumed (general turn only)",
         turn.skid_inner, 0),
     NUM("turn.inner_ground_speed", T, "Inner ground speed", "V_i", TT_Q_SPEED, "m/s", 0, 50, false, false,
         0.01, 0.05, 4, "ground speed of the locked inner track (brake turn)",
-        "assumed small value (spec §4)", turn.inner_ground_speed, 0),
+        "assumed small value (docs/model.md §2)", turn.inner_ground_speed, 0),
     NUM("turn.radius", T, "Turning radius", "R_s", TT_Q_LENGTH, "m", 0, 1e4, false, false, 0.1, 1, 4,
         "turning radius of the vehicle centre (brake turn by radius)", "assumed (brake by radius only)",
         turn.radius, 0),
     NUM("turn.sinkage", T, "Sinkage", "Z_0", TT_Q_LENGTH, "cm", 0, 2, false, false, 0.005, 0.02, 4,
-        "track sinkage depth (both tracks unless the inner one is given)", "assumed (issue 2)",
+        "track sinkage depth (both tracks unless the inner one is given)", "assumed (docs/model.md §7)",
         turn.sinkage, 0),
     NUM("turn.sinkage_inner", T, "Inner sinkage", "Z_0i", TT_Q_LENGTH, "cm", 0, 2, false, false, 0.005, 0.02,
         4, "inner track sinkage when it differs (optional)", "optional: same as turn.sinkage",
@@ -167,7 +167,7 @@ static const tt_param PARAMS[] = {
            "janosi-hanamoto (11), wong (5), coulomb, kitano-jyozaki (1)", "the paper's law (11)",
            model.shear_law, 0),
     NUM("model.tolerance", M, "Tolerance", "tol", TT_Q_RATIO, "", 1e-12, 1e-2, false, false, 1e-6, 1e-5, 3,
-        "relative accuracy of every integral", "issue 2: 1e-6", model.tolerance, 0),
+        "relative accuracy of every integral", "1e-6 (docs/model.md §8)", model.tolerance, 0),
     CHOICE("model.kinematics", M, "Kinematics", "", KIN_CHOICES, TT_KIN_COUNT,
            "imposed slips (paper) or predicted from equilibrium (E4)", "the paper's: imposed",
            model.kinematics, EXT),
@@ -287,7 +287,7 @@ int tt_param_format_number(const tt_param *p, double value, char *buf, size_t le
     /* a unit-less number in the display unit */
     char tmp[64];
     double factor = 1.0;
-    if (tt_unit_factor(p->quantity, p->unit, &factor) != TT_OK)
+    if (tt_units_factor(p->quantity, p->unit, &factor) != TT_OK)
         factor = 1.0;
     tt_units_format(tmp, sizeof tmp, TT_Q_RATIO, value / factor, "", p->digits);
     return snprintf(buf, len, "%s", tmp);
@@ -304,7 +304,7 @@ static const char *display_unit(const tt_param *p)
 static void message_number(const tt_param *p, double si, char *buf, size_t len)
 {
     double factor = 1.0;
-    if (tt_unit_factor(p->quantity, display_unit(p), &factor) != TT_OK)
+    if (tt_units_factor(p->quantity, display_unit(p), &factor) != TT_OK)
         factor = 1.0;
     tt_units_format(buf, len, TT_Q_RATIO, si / factor, "", 10);
 }
@@ -348,17 +348,6 @@ int tt_param_range_text(const tt_param *p, char *buf, size_t len)
 
 /* ---- checking and parsing ----------------------------------------------------------- */
 
-__attribute__((format(printf, 3, 4)))
-static void put_err(char *err, size_t errlen, const char *fmt, ...)
-{
-    if (!err || !errlen)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
-
 /* The bare range test of tt_param_check, without any message. */
 static bool tt_param_value_ok(const tt_param *p, double value)
 {
@@ -379,12 +368,12 @@ tt_status tt_param_check(const tt_param *p, double value, char *err, size_t errl
     if (err && errlen && !tt_param_value_ok(p, value))
         tt_param_range_text(p, range, sizeof range);
     if (!isfinite(value)) {
-        put_err(err, errlen, "%s: not a finite number; allowed %s", p->key, range);
+        tt_errorf(err, errlen, "%s: not a finite number; allowed %s", p->key, range);
         return TT_ERR_RANGE;
     }
     if (is_choice(p)) {
         if (value != round(value) || value < 0 || value >= (double)choice_count(p)) {
-            put_err(err, errlen, "%s = %g: not a valid choice; allowed %s", p->key, value, range);
+            tt_errorf(err, errlen, "%s = %g: not a valid choice; allowed %s", p->key, value, range);
             return TT_ERR_RANGE;
         }
         return TT_OK;
@@ -395,7 +384,7 @@ tt_status tt_param_check(const tt_param *p, double value, char *err, size_t errl
         char num[48], shown[96];
         message_number(p, value, num, sizeof num);
         with_unit(shown, sizeof shown, num, display_unit(p));
-        put_err(err, errlen, "%s = %s: out of range; allowed %s", p->key, shown, range);
+        tt_errorf(err, errlen, "%s = %s: out of range; allowed %s", p->key, shown, range);
         return TT_ERR_RANGE;
     }
     return TT_OK;
@@ -423,7 +412,7 @@ tt_status tt_param_parse(const tt_param *p, const char *text, double *value, cha
         double v;
         tt_status st = tt_units_parse(p->quantity, text, &v, why, sizeof why);
         if (st != TT_OK) {
-            put_err(err, errlen, "%s: %s", p->key, why);
+            tt_errorf(err, errlen, "%s: %s", p->key, why);
             return st;
         }
         if (value)
@@ -440,7 +429,7 @@ tt_status tt_param_parse(const tt_param *p, const char *text, double *value, cha
     char range[160];
     tt_param_range_text(p, range, sizeof range);
     if (n == 0 || n >= sizeof word) {
-        put_err(err, errlen, "%s: %s; allowed %s", p->key, n == 0 ? "empty value" : "value too long", range);
+        tt_errorf(err, errlen, "%s: %s; allowed %s", p->key, n == 0 ? "empty value" : "value too long", range);
         return TT_ERR_PARSE;
     }
     memcpy(word, text, n);
@@ -451,7 +440,7 @@ tt_status tt_param_parse(const tt_param *p, const char *text, double *value, cha
                 *value = word_in(word, TRUE_WORDS) ? 1.0 : 0.0;
             return TT_OK;
         }
-        put_err(err, errlen, "%s = %s: not a choice; allowed on, off (also yes/no, true/false)", p->key, word);
+        tt_errorf(err, errlen, "%s = %s: not a choice; allowed on, off (also yes/no, true/false)", p->key, word);
         return TT_ERR_PARSE;
     }
     size_t count = choice_count(p);
@@ -462,7 +451,7 @@ tt_status tt_param_parse(const tt_param *p, const char *text, double *value, cha
             return TT_OK;
         }
     }
-    put_err(err, errlen, "%s = %s: not a choice; allowed %s", p->key, word, range);
+    tt_errorf(err, errlen, "%s = %s: not a choice; allowed %s", p->key, word, range);
     return TT_ERR_PARSE;
 }
 
@@ -481,46 +470,96 @@ tt_status tt_param_assign(tt_scenario *s, const tt_param *p, const char *text, c
 
 /* ---- which parameters matter --------------------------------------------------------- */
 
+/* Whether a track can have any sinkage: bulldozing (18) and compaction
+ * resistance (E1/E2) vanish without one. */
+static bool any_sinkage(const tt_scenario *s)
+{
+    const tt_turn *t = &s->turn;
+    return s->model.sinkage_source == TT_SINKAGE_BEKKER || t->sinkage != 0.0 ||
+           (t->sinkage_inner_given && t->sinkage_inner != 0.0);
+}
+
+/* Whether motion resistance (E1) can be nonzero: compaction needs a
+ * sinkage, running-gear resistance a coefficient. */
+static bool resistance_acts(const tt_scenario *s)
+{
+    return any_sinkage(s) || s->model.running_gear_coefficient != 0.0;
+}
+
 static bool uses_bekker(const tt_scenario *s)
 {
-    return s->model.sinkage_source == TT_SINKAGE_BEKKER || s->model.motion_resistance;
+    return s->model.sinkage_source == TT_SINKAGE_BEKKER || (s->model.motion_resistance && any_sinkage(s));
+}
+
+const char *tt_param_inactive_reason(const tt_scenario *s, const tt_param *p)
+{
+    const tt_turn *t = &s->turn;
+    const bool predicted = s->model.kinematics == TT_KIN_PREDICTED;
+    const bool straight = t->mode == TT_MODE_STRAIGHT;
+    const int law = s->model.shear_law;
+    const bool bekker_z = s->model.sinkage_source == TT_SINKAGE_BEKKER;
+    const size_t o = p->offset;
+    /* The imposed kinematics' inputs: with predicted kinematics (E4) the
+     * equilibrium gives the slips and the inner ground speed itself. */
+    if (predicted && (o == OFF(turn.slip_outer) || o == OFF(turn.skid_inner) || o == OFF(turn.brake_by) ||
+                      o == OFF(turn.inner_ground_speed) || o == OFF(turn.radius)))
+        return "the slips come from the equilibrium with predicted kinematics (model.kinematics = predicted, "
+               "E4)";
+    if (o == OFF(turn.skid_inner) && t->mode != TT_MODE_GENERAL)
+        return "only a general turn has an inner skid of its own (brake: locked, 1; pivot: = outer slip; "
+               "straight: none)";
+    if (o == OFF(turn.sprocket_speed_inner) && t->mode != TT_MODE_GENERAL)
+        return "only a general turn has an inner sprocket speed of its own (brake: 0; pivot: -omega_o; "
+               "straight: omega_o)";
+    if (o == OFF(turn.brake_by) && t->mode != TT_MODE_BRAKE)
+        return "only a brake turn needs it (turn.mode is not brake)";
+    if (o == OFF(turn.inner_ground_speed) && (t->mode != TT_MODE_BRAKE || t->brake_by != TT_BRAKE_BY_SPEED))
+        return t->mode != TT_MODE_BRAKE ? "only a brake turn needs it (turn.mode is not brake)"
+                                        : "the turning radius fixes the brake turn (turn.brake_by = radius)";
+    if (o == OFF(turn.radius) && (t->mode != TT_MODE_BRAKE || t->brake_by != TT_BRAKE_BY_RADIUS))
+        return t->mode != TT_MODE_BRAKE ? "only a brake turn takes its radius as an input (turn.mode is not "
+                                          "brake)"
+                                        : "the inner ground speed fixes the brake turn (turn.brake_by = speed)";
+    if ((o == OFF(turn.direction) || o == OFF(vehicle.tread)) && straight)
+        return "straight running does not turn (turn.mode = straight): each track runs on its own";
+    if (o == OFF(model.centrifugal)) {
+        if (!predicted)
+            return "only the equilibrium of predicted kinematics has the centrifugal force (model.kinematics = "
+                   "imposed)";
+        if (straight || t->mode == TT_MODE_PIVOT)
+            return "the vehicle centre does not move on a circle here (R_s = 0 or no turn): no centrifugal "
+                   "force";
+    }
+    if (o == OFF(soil.friction_coefficient) && law != TT_LAW_WONG_MU && law != TT_LAW_COULOMB)
+        return "only the wong and coulomb shear laws use mu (model.shear_law)";
+    if (o == OFF(soil.shear_modulus) && law != TT_LAW_JANOSI_HANAMOTO && law != TT_LAW_WONG_MU)
+        return "the coulomb and kitano-jyozaki laws have no shear deformation modulus (model.shear_law)";
+    if ((o == OFF(soil.sinkage_exponent) || o == OFF(soil.k_c) || o == OFF(soil.k_phi) ||
+         o == OFF(soil.sinkage_exponent_slip)) && !uses_bekker(s))
+        return "only Bekker sinkage (model.sinkage_source = bekker, E2) and the compaction resistance of a "
+               "sinking track (model.motion_resistance, E1) use it";
+    if ((o == OFF(turn.sinkage) || o == OFF(turn.sinkage_inner)) && bekker_z)
+        return "the sinkage comes from Bekker's equation (model.sinkage_source = bekker, E2)";
+    if (o == OFF(turn.sinkage_inner) && !t->sinkage_inner_given)
+        return "the inner track sinks like the outer one until an inner sinkage is given";
+    if (o == OFF(model.running_gear_coefficient) && !s->model.motion_resistance)
+        return "motion resistance is off (model.motion_resistance = off, E1)";
+    if (o == OFF(model.motion_resistance) && !resistance_acts(s))
+        return "with no sinkage and no running-gear coefficient there is no motion resistance (E1)";
+    /* Bulldozing (18) is the only use of the unit weight, and of c and phi
+     * outside the Janosi-Hanamoto law: with no sinkage nothing is pushed. */
+    if (!any_sinkage(s)) {
+        if (o == OFF(soil.unit_weight))
+            return "the unit weight only enters the bulldozing force (18), and the sinkage is 0";
+        if ((o == OFF(soil.cohesion) || o == OFF(soil.friction_angle)) && law != TT_LAW_JANOSI_HANAMOTO)
+            return "with this shear law c and phi only enter the bulldozing force (18), and the sinkage is 0";
+    }
+    return NULL;
 }
 
 bool tt_param_is_active(const tt_scenario *s, const tt_param *p)
 {
-    const tt_turn *t = &s->turn;
-    bool predicted = s->model.kinematics == TT_KIN_PREDICTED;
-    size_t o = p->offset;
-    if (o == OFF(turn.skid_inner))
-        return t->mode == TT_MODE_GENERAL && !predicted;
-    if (o == OFF(turn.sprocket_speed_inner))
-        return t->mode == TT_MODE_GENERAL;
-    if (o == OFF(turn.slip_outer))
-        return !predicted;
-    if (o == OFF(turn.brake_by))
-        return t->mode == TT_MODE_BRAKE && !predicted;
-    if (o == OFF(turn.inner_ground_speed))
-        return t->mode == TT_MODE_BRAKE && t->brake_by == TT_BRAKE_BY_SPEED && !predicted;
-    if (o == OFF(turn.radius))
-        return t->mode == TT_MODE_BRAKE && t->brake_by == TT_BRAKE_BY_RADIUS && !predicted;
-    if (o == OFF(turn.direction))
-        return t->mode != TT_MODE_STRAIGHT;
-    if (o == OFF(soil.friction_coefficient))
-        return s->model.shear_law == TT_LAW_WONG_MU || s->model.shear_law == TT_LAW_COULOMB;
-    if (o == OFF(soil.shear_modulus))
-        return s->model.shear_law == TT_LAW_JANOSI_HANAMOTO || s->model.shear_law == TT_LAW_WONG_MU;
-    if (o == OFF(soil.sinkage_exponent) || o == OFF(soil.k_c) || o == OFF(soil.k_phi) ||
-        o == OFF(soil.sinkage_exponent_slip))
-        return uses_bekker(s);
-    if (o == OFF(turn.sinkage_inner))
-        return s->model.sinkage_source != TT_SINKAGE_BEKKER && t->sinkage_inner_given;
-    if (o == OFF(turn.sinkage))
-        return s->model.sinkage_source != TT_SINKAGE_BEKKER;
-    if (o == OFF(model.running_gear_coefficient))
-        return s->model.motion_resistance;
-    if (o == OFF(model.centrifugal))
-        return predicted;
-    return true;
+    return tt_param_inactive_reason(s, p) == NULL;
 }
 
 /* ---- validation ------------------------------------------------------------------------ */
@@ -575,7 +614,7 @@ size_t tt_scenario_validate(const tt_scenario *s, tt_issue *issues, size_t max_i
     }
 
     const tt_param *pb = tt_param_find("vehicle.track_width");
-    if (s->vehicle.track_width >= s->vehicle.tread) {
+    if (s->vehicle.track_width >= s->vehicle.tread && s->turn.mode != TT_MODE_STRAIGHT) {
         char b[64], B[64];
         shown_value(pb, s->vehicle.track_width, b, sizeof b);
         shown_value(tt_param_find("vehicle.tread"), s->vehicle.tread, B, sizeof B);
@@ -618,7 +657,9 @@ size_t tt_scenario_validate(const tt_scenario *s, tt_issue *issues, size_t max_i
 
     /* Only a scenario whose fields are each sensible can be asked whether
      * its turn exists; otherwise the kinematics message would be noise. */
-    if (fields_ok) {
+    if (fields_ok && s->model.kinematics == TT_KIN_IMPOSED) {
+        /* With predicted kinematics (E4) the imposed slips do not act: the
+         * equilibrium finds the speeds, or says there is no steady turn. */
         tt_kinematics_state k;
         char why[200];
         if (tt_kinematics_solve(s, &k, why, sizeof why) != TT_OK) {

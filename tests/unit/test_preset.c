@@ -195,6 +195,14 @@ static void test_error_classes(void **state)
     const char nul[] = "[vehicle]\nmass = 3\0 t\n";
     assert_int_equal(tt_preset_parse(nul, sizeof nul - 1, "n.ini", &p, &e), TT_ERR_FORMAT);
     assert_string_equal(e.message[0], "n.ini:2: NUL byte in the line; a preset is a text file");
+    /* terminal escapes and bytes that are not UTF-8 never get in (they would
+     * retitle the terminal in the batch table and break the JSON) */
+    assert_int_equal(parse("[scenario]\nname = \x1b]0;owned\x07\n", &p, &e), TT_ERR_FORMAT);
+    assert_string_equal(e.message[0], "t.ini:2: control character (byte 0x1B at column 8); a preset is UTF-8 text");
+    assert_int_equal(parse("[scenario]\ndescription = caf\xe9 au lait\n", &p, &e), TT_ERR_FORMAT);
+    assert_string_equal(e.message[0], "t.ini:2: invalid UTF-8 (byte 0xE9 at column 18); a preset is UTF-8 text");
+    assert_int_equal(parse("[scenario]\nname = Caf\xc3\xa9\t\xe2\x80\x94 \xf0\x9f\x9a\x9c\n", &p, &e), TT_OK);
+    assert_string_equal(p.meta.name, "Caf\xc3\xa9\t\xe2\x80\x94 \xf0\x9f\x9a\x9c");
 
     /* several errors: all found, in line order, nothing applied */
     assert_int_equal(parse("[vehicle]\nmass = -1 kg\ntread = x\n[soil]\nk_c = 1 kPa\n", &p, &e), TT_ERR_FORMAT);
@@ -309,8 +317,7 @@ static void test_atomic_save_failures(void **state)
 
     /* a folder that does not exist (root ignores chmod, so no read-only dir) */
     assert_int_equal(tt_preset_save_as("/nonexistent-dir/x.ini", &s, NULL, err, sizeof err), TT_ERR_IO);
-    assert_string_equal(err, "cannot save '/nonexistent-dir/x.ini': cannot create a file in '/nonexistent-dir': "
-                             "No such file or directory");
+    assert_string_equal(err, "cannot create /nonexistent-dir/x.ini: No such file or directory");
 
     /* a full disk: a file size limit smaller than the canonical text */
     struct rlimit old_limit, small = { 1024, 1024 };
@@ -323,7 +330,7 @@ static void test_atomic_save_failures(void **state)
     signal(SIGXFSZ, old_handler);
     assert_int_equal(st, TT_ERR_IO);
     char want[600];
-    snprintf(want, sizeof want, "cannot save '%s' (could not write it): File too large; the old file is unchanged", path);
+    snprintf(want, sizeof want, "cannot write %s (could not write it): File too large; the old file is unchanged", path);
     assert_string_equal(err, want);
     assert_string_equal(read_text(path), old);
     /* and no temporary file is left behind */
@@ -345,7 +352,23 @@ static void test_resolve(void **state)
     write_text(p1, "[vehicle]\nmass = 3 t\n");
     assert_int_equal(tt_preset_resolve("paddy-38-brake", user, shipped, path, sizeof path, err, sizeof err), TT_OK);
     assert_string_equal(path, p1);
+    assert_true(tt_preset_shadows("paddy-38-brake", user, shipped));
+    assert_false(tt_preset_shadows("paddy-38-pivot", user, shipped));
+    assert_false(tt_preset_shadows("shipped:paddy-38-brake", user, shipped));
+    assert_false(tt_preset_shadows(p1, user, shipped));
+    /* the shipped one stays reachable under its own spelling */
+    char want_shipped[700];
+    snprintf(want_shipped, sizeof want_shipped, "%s/paddy-38-brake.ini", shipped);
+    assert_int_equal(tt_preset_resolve("shipped:paddy-38-brake", user, shipped, path, sizeof path, err, sizeof err),
+                     TT_OK);
+    assert_string_equal(path, want_shipped);
+    assert_int_equal(tt_preset_resolve("shipped:nope", user, shipped, path, sizeof path, err, sizeof err), TT_ERR_IO);
+    snprintf(want_shipped, sizeof want_shipped, "no shipped preset 'nope' (looked in %s)", shipped);
+    assert_string_equal(err, want_shipped);
+    assert_int_equal(tt_preset_resolve("shipped:", user, shipped, path, sizeof path, err, sizeof err), TT_ERR_IO);
+    assert_string_equal(err, "shipped:: give a preset name after 'shipped:'");
     unlink(p1);
+    assert_false(tt_preset_shadows("paddy-38-brake", user, shipped));
     assert_int_equal(tt_preset_resolve("paddy-38-brake", user, shipped, path, sizeof path, err, sizeof err), TT_OK);
     snprintf(p1, sizeof p1, "%s/paddy-38-brake.ini", shipped);
     assert_string_equal(path, p1);

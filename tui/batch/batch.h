@@ -30,7 +30,7 @@ typedef struct {
  * Returns 0, EX_USAGE for bad syntax, an unknown or non-numeric key, a zero
  * step or one pointing away from STOP, or too many points; EX_DATAERR when a
  * value does not parse (bad number or unit). err names key, value and unit. */
-int batch_sweep_parse(const char *spec, batch_sweep *sw, char *err, size_t errlen);
+int batch_sweep_parse(const char *arg, batch_sweep *sw, char *err, size_t errlen);
 
 /* The i-th value: START + i*STEP rounded to 15 significant digits, so that
  * 0.05:0.95:0.05 gives 0.15, not 0.15000000000000002. */
@@ -64,5 +64,12 @@ int batch_check(const batch_job *job, FILE *err);
  * kinematics: "the vehicle cannot turn here: ..." on err); EX_SOFTWARE
  * when the core fails unexpectedly. */
 int batch_run(const batch_job *job, FILE *out, FILE *err);
+
+/* The whole batch run the command line asks for (o from cli_parse, with
+ * o->batch set or no terminal): load the preset, apply --set and --sweep,
+ * then batch_run, the field check or the figure of --plot, into -o FILE
+ * or standard output; messages on stderr. Returns the process exit status
+ * (sysexits.h). */
+int batch_main(const cli_options *o);
 
 #endif

@@ -6,6 +6,7 @@
  * double back exactly; the table is rounded, in display units. */
 #include "batch_write.h"
 #include "bekker.h"
+#include "json.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -33,25 +34,6 @@ static void put_number(FILE *f, double v)
     char buf[40];
     batch_format_number(buf, sizeof buf, v);
     fputs(buf, f);
-}
-
-static void json_string(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; s && *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        switch (c) {
-        case '"':  fputs("\\\"", f); break;
-        case '\\': fputs("\\\\", f); break;
-        case '\n': fputs("\\n", f); break;
-        case '\t': fputs("\\t", f); break;
-        case '\r': fputs("\\r", f); break;
-        default:
-            if (c < 0x20) fprintf(f, "\\u%04x", c);
-            else          fputc(c, f);
-        }
-    }
-    fputc('"', f);
 }
 
 static void json_number(FILE *f, double v)
@@ -242,7 +224,7 @@ static void json_inputs(batch_writer *w)
             json_number(f, tt_param_get(s, p));
         }
         fputs(", \"unit\": ", f);
-        json_string(f, p->quantity == TT_Q_CHOICE ? "" : tt_unit_si_name(p->quantity));
+        json_string(f, p->quantity == TT_Q_CHOICE ? "" : tt_units_si_name(p->quantity));
         fputs(", \"display\": ", f);
         json_string(f, shown);
         fprintf(f, ", \"set\": %s, \"active\": %s, \"extension\": %s}%s\n",
@@ -313,7 +295,7 @@ static void json_begin(batch_writer *w)
         fputs(", \"start\": ", f); json_number(f, sw->start);
         fputs(", \"stop\": ", f);  json_number(f, sw->stop);
         fputs(", \"step\": ", f);  json_number(f, sw->step);
-        fputs(", \"unit\": ", f);  json_string(f, tt_unit_si_name(sw->param->quantity));
+        fputs(", \"unit\": ", f);  json_string(f, tt_units_si_name(sw->param->quantity));
         fprintf(f, ", \"points\": %zu}", sw->count);
     }
     fputs(job->nsweeps ? "\n  ],\n" : "],\n", f);
