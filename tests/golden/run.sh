@@ -67,27 +67,47 @@ done < "$here/cases"
 
 # The comparison itself: round-off and the near-zero floor pass; a number
 # moved beyond its tolerance, a changed word, a changed count, a changed
-# spacing and a missing line fail. Each variant is made from a golden file.
-variant() {     # variant EXPECT(0|1) WHAT GOLDEN SED-SCRIPT
-    sed "$4" "$here/$3" > "$tmp/variant"
-    if cmp -s "$tmp/variant" "$here/$3"; then fail "comparison check '$2': the edit did not apply"; return; fi
-    "$gcmp" -t "$tolerances" "$here/$3" "$tmp/variant" > "$tmp/cmp"
+# spacing and a missing line fail. Each variant is made from a golden file
+# by an edit that reads its numbers from the file, so that regenerated
+# goldens keep the checks meaningful (an edit that does not apply fails).
+variant() {     # variant EXPECT(0|1) WHAT GOLDEN COMMAND...  (COMMAND: stdin -> stdout)
+    want=$1 what=$2 golden=$here/$3; shift 3
+    "$@" < "$golden" > "$tmp/variant"
+    if cmp -s "$tmp/variant" "$golden"; then fail "comparison check '$what': the edit did not apply"; return; fi
+    "$gcmp" -t "$tolerances" "$golden" "$tmp/variant" > "$tmp/cmp"
     st=$?
-    if [ "$st" = "$1" ]; then pass
-    else fail "comparison check '$2': golden-cmp exit status $st, expected $1"; sed 's/^/    /' "$tmp/cmp"; fi
+    if [ "$st" = "$want" ]; then pass
+    else fail "comparison check '$what': golden-cmp exit status $st, expected $want"; sed 's/^/    /' "$tmp/cmp"; fi
 }
-variant 0 "CSV round-off, last digit"   csv-slip-sweep.out 's/2145\.539784205951,/2145.539784205952,/'
-variant 0 "CSV near-zero force"         csv-slip-sweep.out 's/,2\.5579538487363607e-13,/,-5.6843418860808015e-14,/'
-variant 0 "table rounding boundary"     default-table.out  's/  0\.8578  /  0.8579  /'
-variant 1 "CSV moment +1e-7 relative"   csv-slip-sweep.out 's/2145\.539784205951,/2145.540,/'
-variant 1 "CSV status word"             csv-slip-sweep.out '2s/,ok$/,no/'
-variant 1 "JSON moment +1e-8 relative"  json-set.out       's/"MT": 932\.7247220070539,/"MT": 932.7247313,/'
-variant 1 "JSON key"                    json-set.out       's/"Md":/"Mb":/'
-variant 1 "table moment"                default-table.out  's/  0\.8578  /  0.8598  /'
-variant 1 "table count"                 default-table.out  's/(11 parameters/(12 parameters/'
-variant 1 "table word"                  default-table.out  's/janosi-hanamoto/janosi-hanamota/'
-variant 1 "table spacing"               default-table.out  's/^Results: paper/Results:  paper/'
-variant 1 "table line dropped"          default-table.out  '/^Accuracy/d'
+# csv COLUMN 'EXPRESSION of v': the first data row's COLUMN (by its header) set to it
+csv() { awk -F, -v OFS=, -v col="$1" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == col) c = i }
+    NR == 2 && c { v = $c; $c = '"$2"' } { print }'; }
+# json KEY FACTOR: the first "KEY": number scaled by FACTOR
+json() { awk -v key="\"$1\": " -v f="$2" '!done && (p = index($0, key)) {
+    rest = substr($0, p + length(key)); match(rest, /^-?[0-9.]+(e[-+]?[0-9]+)?/)
+    $0 = substr($0, 1, p - 1) key sprintf("%.17g", substr(rest, 1, RLENGTH) * f) substr(rest, RLENGTH + 1)
+    done = 1 } { print }'; }
+# table LABEL HOW: the outer-track value of the results row LABEL with its
+# last digit moved by one (HOW=last) or its first digit by one (HOW=first),
+# printed in the same width
+table() { awk -v label="$1" -v how="$2" '$1 == label && !done { t = $(NF - 1)
+    if (how == "last") { k = length(t) } else { k = match(t, /[1-9]/) }
+    d = substr(t, k, 1) + 0; d = (d == 9) ? 8 : d + 1
+    u = substr(t, 1, k - 1) d substr(t, k + 1); p = index($0, " " t " ")
+    $0 = substr($0, 1, p) u substr($0, p + 1 + length(t)); done = 1 } { print }'; }
+variant 0 "CSV round-off, 1e-15 relative" csv-slip-sweep.out csv MT_outer 'sprintf("%.17g", v * (1 + 1e-15))'
+variant 0 "CSV near-zero force"           csv-slip-sweep.out csv Fx_inner '"-5.6843418860808015e-14"'
+variant 0 "table rounding boundary"       default-table.out  table M_T last
+variant 1 "CSV moment +1e-7 relative"     csv-slip-sweep.out csv MT_outer 'sprintf("%.17g", v * (1 + 1e-7))'
+variant 1 "CSV status word"               csv-slip-sweep.out csv status '"no"'
+variant 1 "JSON moment +1e-8 relative"    json-set.out       json MT 1.00000001
+variant 1 "JSON key"                      json-set.out       sed 's/"Md":/"Mb":/'
+variant 1 "table moment"                  default-table.out  table M_T first
+variant 1 "table count"                   default-table.out  awk '{ if (!done && match($0, /\([0-9]+ parameters/)) {
+    n = substr($0, RSTART + 1, RLENGTH - 12) + 1; $0 = substr($0, 1, RSTART) n substr($0, RSTART + RLENGTH - 11); done = 1 } print }'
+variant 1 "table word"                    default-table.out  sed 's/janosi-hanamoto/janosi-hanamota/'
+variant 1 "table spacing"                 default-table.out  sed 's/^Results: paper/Results:  paper/'
+variant 1 "table line dropped"            default-table.out  sed '/^Accuracy/d'
 
 # -o FILE writes the same bytes as stdout.
 "$bin" --batch --format csv --sweep turn.slip_outer=0.05:0.9:0.05 > "$tmp/stdout.csv" 2> /dev/null
