@@ -194,6 +194,20 @@ static void begin_line(app_state *a)
 
 /* ---- run ------------------------------------------------------------------------ */
 
+/* The cancel callback of every solve (state.h): a signal or a key waiting
+ * stops it, so q, Ctrl-C and SIGTERM are answered at once however slow the
+ * point. Keys are looked at no more than every 10 ms of work. */
+static bool cancel_on_input(void *ctx)
+{
+    struct timespec *last = ctx, now;
+    if (term_signal_pending()) return true;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    if ((double)(now.tv_sec - last->tv_sec) * 1e3 + (double)(now.tv_nsec - last->tv_nsec) / 1e6 < 10.0)
+        return false;
+    *last = now;
+    return ui_key_waiting();
+}
+
 static double elapsed_ms(const struct timespec *t0)
 {
     struct timespec t1;
@@ -222,6 +236,9 @@ int app_run(const char *preset)
     int rc = term_start(&a->caps);
     if (rc != 0) { state_free(a); free(a); return rc; }
     ui_init(&a->caps);
+    struct timespec last_poll = { 0, 0 };
+    a->cancel = cancel_on_input;   /* from now on a solve can be interrupted */
+    a->cancel_ctx = &last_poll;
     char hist[PATH_MAX];
     cmdline_init(paths_history_file(hist, sizeof hist) == TT_OK ? hist : NULL);
     a->npresets = paths_list_presets(a->presets, APP_MAX_PRESETS);

@@ -76,14 +76,36 @@ static void evaluate(app_state *a)
          * form gives (about 20 µs, against 1-5 ms for the equilibrium) */
         tt_scenario imposed = a->cur;
         imposed.model.kinematics = TT_KIN_IMPOSED;
-        tt_status ps = tt_evaluate(&imposed, &a->paper);
+        tt_budget b;
+        tt_budget_init(&b, TT_BUDGET_POINT, a->cancel, a->cancel_ctx);
+        tt_status ps = tt_evaluate_with(&imposed, NULL, &b, &a->paper);
         a->paper_ok = ps == TT_OK || ps == TT_ERR_ACCURACY;
     }
-    /* the last result starts the equilibrium (E4): one branch as the user edits */
-    tt_status st = tt_evaluate_near(&a->cur, a->result_ok ? &a->result : NULL, &a->result);
+    /* the last result starts the equilibrium (E4): one branch as the user
+     * edits; a solve cancelled by a waiting key or signal changes nothing
+     * and is done again after it */
+    tt_budget budget;
+    tt_budget_init(&budget, TT_BUDGET_POINT, a->cancel, a->cancel_ctx);
+    tt_result *fresh = malloc(sizeof *fresh);
+    if (!fresh) {
+        a->result_ok = false;
+        snprintf(a->result_error, sizeof a->result_error, "out of memory");
+        return;
+    }
+    tt_status st = tt_evaluate_with(&a->cur, a->result_ok ? &a->result : NULL, &budget, fresh);
+    if (st == TT_ERR_CANCELLED) {
+        free(fresh);
+        a->eval_pending = true;
+        return;
+    }
+    a->result = *fresh;
+    free(fresh);
     if (st == TT_OK || st == TT_ERR_ACCURACY) {
         a->result_ok = true;
         a->result_error[0] = '\0';
+    } else if (st == TT_ERR_BUDGET) {
+        a->result_ok = false;
+        snprintf(a->result_error, sizeof a->result_error, "no result: %s", a->result.message);
     } else if (st == TT_ERR_NO_SOLUTION) {
         /* the panel's heading already says "The vehicle cannot turn here:" */
         a->result_ok = false;

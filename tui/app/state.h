@@ -16,6 +16,7 @@
 #include "fields.h"
 #include "figure.h"
 #include "layout.h"
+#include "budget.h"
 #include "model.h"
 #include "paths.h"
 #include "preset.h"
@@ -94,6 +95,8 @@ typedef struct {
     bool preset_shadows;        /* a user preset that hides the shipped one of its name */
     tt_preset_meta meta;        /* name, description, source written on save */
 
+    tt_cancel_fn cancel;        /* set by the loop: a solve stops when it says so (a key or a */
+    void *cancel_ctx;           /* signal waiting), and the results stay stale until redone */
     tt_result result;           /* of cur, valid when result_ok */
     bool result_ok;
     bool eval_pending;          /* cur changed, result not yet recomputed (state_evaluate) */

@@ -198,3 +198,8 @@ int term_take_terminate(void)
     term_sigterm = 0;
     return s;
 }
+
+bool term_signal_pending(void)
+{
+    return term_sigint != 0 || term_sigterm != 0;
+}

@@ -28,5 +28,6 @@ void term_stop(void);
  * flags; the real work happens outside the handler). */
 bool term_take_interrupt(void);  /* SIGINT arrived: treat as a quit request */
 int term_take_terminate(void);   /* SIGTERM/SIGHUP number, or 0 */
+bool term_signal_pending(void);  /* either is waiting (not taken): long work should stop */
 
 #endif
