@@ -8,6 +8,7 @@
 #include "app.h"
 #include "batch.h"
 #include "cli.h"
+#include "textout.h"
 
 #ifndef TT_VERSION
 #define TT_VERSION "unknown"
@@ -18,7 +19,11 @@ int main(int argc, char **argv)
     cli_options o;
     char err[400];
     if (cli_parse(argc, argv, &o, err, sizeof err) != 0) {
-        fprintf(stderr, "trackturn: %s\ntry 'trackturn --help'\n", err);
+        /* the message quotes the argument: shown, not obeyed (textout.h) */
+        FILE *msg = textout_open(stderr, !textout_locale_utf8());
+        fprintf(msg ? msg : stderr, "trackturn: %s\ntry 'trackturn --help'\n", err);
+        if (msg)
+            fclose(msg);
         return EX_USAGE;
     }
     if (o.help) {

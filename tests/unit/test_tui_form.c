@@ -7,6 +7,8 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+#include <dirent.h>
+
 #include <curses.h>
 #include <string.h>
 
@@ -206,6 +208,92 @@ static void test_textw(void **state)
     assert_string_equal(out, "?x");
 }
 
+/* Every glyph the program can show has an ASCII spelling for a terminal
+ * that is not UTF-8: every string literal of core/ and tui/ is checked
+ * (comments are skipped), and the help text as built. */
+static int unknown_glyphs_in(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return 0;
+    int bad = 0, lineno = 0;
+    bool in_comment = false;
+    char line[4096];
+    while (fgets(line, sizeof line, f)) {
+        lineno++;
+        bool in_string = false;
+        char lit[4096];
+        size_t n = 0;
+        for (size_t i = 0; line[i]; i++) {
+            char c = line[i];
+            if (in_comment) {
+                if (c == '*' && line[i + 1] == '/') { in_comment = false; i++; }
+                continue;
+            }
+            if (!in_string) {
+                if (c == '/' && line[i + 1] == '*') { in_comment = true; i++; continue; }
+                if (c == '/' && line[i + 1] == '/') break;
+                if (c == '\'' && line[i + 1]) { i++; if (line[i] == '\\') i++; while (line[i] && line[i] != '\'') i++; continue; }
+                if (c == '"') { in_string = true; n = 0; }
+                continue;
+            }
+            if (c == '\\' && line[i + 1]) { i++; continue; }
+            if (c == '"') {
+                in_string = false;
+                lit[n] = '\0';
+                size_t at = textw_unknown(lit);
+                if (at < n) {
+                    print_error("%s:%d: no ASCII spelling for the glyph at \"%.12s\"\n", path, lineno, lit + at);
+                    bad++;
+                }
+                continue;
+            }
+            if (n + 1 < sizeof lit) lit[n++] = c;
+        }
+    }
+    fclose(f);
+    return bad;
+}
+
+static void test_every_glyph_has_ascii(void **state)
+{
+    (void)state;
+    static const char *const dirs[] = { "core", "tui", "tui/fig", "tui/batch", "tui/app" };
+    int bad = 0, files = 0;
+    for (size_t d = 0; d < sizeof dirs / sizeof dirs[0]; d++) {
+        char dir[600];
+        snprintf(dir, sizeof dir, "%s/%s", TT_SOURCE_DIR, dirs[d]);
+        DIR *dp = opendir(dir);
+        assert_non_null(dp);
+        struct dirent *e;
+        while ((e = readdir(dp)) != NULL) {
+            size_t len = strlen(e->d_name);
+            if (len < 3 || (strcmp(e->d_name + len - 2, ".c") != 0 && strcmp(e->d_name + len - 2, ".h") != 0))
+                continue;
+            char path[1200];
+            snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+            bad += unknown_glyphs_in(path);
+            files++;
+        }
+        closedir(dp);
+    }
+    assert_true(files > 40);   /* it really read the sources */
+    static help_text h;
+    size_t nc = 0;
+    const commands_entry *cmds = commands_table(&nc);
+    help_build(&h, cmds, nc);
+    for (size_t l = 0; l < h.n; l++) {
+        size_t at = textw_unknown(h.line[l]);
+        if (h.line[l][at]) {
+            print_error("help line %zu: no ASCII spelling for \"%.12s\"\n", l, h.line[l] + at);
+            bad++;
+        }
+    }
+    assert_int_equal(bad, 0);
+    assert_int_equal(textw_unknown("☃x"), 0);   /* and the check can fail */
+    assert_int_equal(textw_unknown("1 − e^(−j/K)"), strlen("1 − e^(−j/K)"));
+}
+
 static void test_plot_view_names(void **state)
 {
     (void)state;
@@ -260,6 +348,7 @@ int main(void)
         cmocka_unit_test(test_keys_required_bindings),
         cmocka_unit_test(test_keys_table_consistent),
         cmocka_unit_test(test_textw),
+        cmocka_unit_test(test_every_glyph_has_ascii),
         cmocka_unit_test(test_plot_view_names),
         cmocka_unit_test(test_help_lists_every_key),
     };

@@ -50,6 +50,7 @@ typedef struct {
     /* NULL, or a flag a signal handler sets: the run stops at once (the
      * point being solved is cancelled), with what was done written */
     const volatile sig_atomic_t *stop;
+    bool ascii;                    /* the table goes to a terminal that is not UTF-8 */
 } batch_job;
 
 /* Apply one "KEY=VALUE" to job->base. 0, EX_USAGE (no '=', unknown key) or

@@ -6,6 +6,7 @@
 #include "batch.h"
 #include "batch_write.h"
 #include "exits.h"
+#include "textout.h"
 
 #include <errno.h>
 #include <signal.h>
@@ -15,6 +16,7 @@
 #include <string.h>
 #include <strings.h>
 #include <sysexits.h>
+#include <unistd.h>
 
 #include "fieldcheck.h"
 #include "fieldcheck_report.h"
@@ -31,9 +33,13 @@
  * so a slide shows smooth curves. */
 #define EXPORT_POINTS FIGURE_MAX_POINTS
 
-static void say(const char *msg)
+/* Messages for the user: stderr through textout, so that a file name or
+ * a value with escape sequences in it is shown, not obeyed. */
+static FILE *msg;
+
+static void say(const char *text)
 {
-    fprintf(stderr, "trackturn: %s\n", msg);
+    fprintf(msg, "trackturn: %s\n", text);
 }
 
 /* ---- presets ---------------------------------------------------------------- */
@@ -53,7 +59,7 @@ static int load_preset(const char *ref, loaded_preset *lp)
         return exits_of_status(TT_ERR_IO, EXITS_READING);
     }
     if (paths_preset_shadows(ref))
-        fprintf(stderr, "trackturn: %s: a user preset (%s) that shadows the shipped preset of that name; "
+        fprintf(msg, "trackturn: %s: a user preset (%s) that shadows the shipped preset of that name; "
                 "%s%s loads the shipped one\n", ref, lp->path, TT_PRESET_SHIPPED_PREFIX, ref);
     tt_preset_errors errors;
     memset(&errors, 0, sizeof errors);
@@ -62,7 +68,7 @@ static int load_preset(const char *ref, loaded_preset *lp)
         /* omitted keys take the built-in default (docs/presets.md), and we say which */
         char defaulted[1024];
         if (tt_preset_defaulted_text(&lp->preset, defaulted, sizeof defaulted) > 0 && defaulted[0])
-            fprintf(stderr, "trackturn: %s: not in the file, built-in default used for: %s\n",
+            fprintf(msg, "trackturn: %s: not in the file, built-in default used for: %s\n",
                     lp->path, defaulted);
         return 0;
     }
@@ -70,9 +76,9 @@ static int load_preset(const char *ref, loaded_preset *lp)
     for (size_t i = 0; i < kept; i++)
         say(errors.message[i]);
     if (errors.count > kept)
-        fprintf(stderr, "trackturn: %s: and %zu more errors\n", lp->path, errors.count - kept);
+        fprintf(msg, "trackturn: %s: and %zu more errors\n", lp->path, errors.count - kept);
     if (kept == 0)
-        fprintf(stderr, "trackturn: %s: %s\n", lp->path, tt_strerror(st));
+        fprintf(msg, "trackturn: %s: %s\n", lp->path, tt_strerror(st));
     return exits_of_status(st, EXITS_READING);
 }
 
@@ -107,10 +113,10 @@ static tt_status build_field_figure(const char *csv, const tt_scenario *base, fi
     tt_fieldcheck_predict(&d, base, pred, &sum);
     for (size_t i = 0; i < d.nruns; i++)   /* the plot leaves such runs out; say so */
         if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY)
-            fprintf(stderr, "trackturn: %s: %s: not plotted: %s\n", csv, d.runs[i].label, pred[i].message);
+            fprintf(msg, "trackturn: %s: %s: not plotted: %s\n", csv, d.runs[i].label, pred[i].message);
     st = figure_build_fieldcheck(&d, pred, &sum, fig);
     if (st != TT_OK) {
-        fprintf(stderr, "trackturn: --plot field: no run of %s has a measured torque that could be predicted\n", csv);
+        fprintf(msg, "trackturn: --plot field: no run of %s has a measured torque that could be predicted\n", csv);
         *rc = EX_DATAERR;
     }
     free(pred);
@@ -122,14 +128,14 @@ static int run_plot(const cli_options *o, const batch_job *job)
 {
     bool png = has_suffix(o->output, ".png");
     if (!png && !has_suffix(o->output, ".svg")) {
-        fprintf(stderr, "trackturn: -o %s: a figure is written as .svg or .png; name the file so\n", o->output);
+        fprintf(msg, "trackturn: -o %s: a figure is written as .svg or .png; name the file so\n", o->output);
         return EX_USAGE;
     }
     tt_issue issues[16];
     size_t n = tt_scenario_validate(&job->base, issues, 16);
     if (n > 0) {
         for (size_t i = 0; i < n && i < 16; i++)
-            fprintf(stderr, "trackturn: invalid scenario: %s\n", issues[i].message);
+            fprintf(msg, "trackturn: invalid scenario: %s\n", issues[i].message);
         return EX_DATAERR;
     }
     figure *fig = malloc(sizeof *fig);
@@ -150,14 +156,14 @@ static int run_plot(const cli_options *o, const batch_job *job)
         tt_result cur;
         tt_status est = tt_evaluate(&job->base, &cur);
         if (est == TT_ERR_NO_SOLUTION) {
-            fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n", cur.message);
+            fprintf(msg, "trackturn: the vehicle cannot turn here: %s\n", cur.message);
             free(fig);
             return EX_DATAERR;
         }
         st = figure_build_with(o->plot_kind, &job->base, &cur, EXPORT_POINTS, fig);
     }
     if (st != TT_OK) {
-        fprintf(stderr, "trackturn: --plot %s: cannot compute the figure: %s\n",
+        fprintf(msg, "trackturn: --plot %s: cannot compute the figure: %s\n",
                 figure_kind_name(o->plot_kind), tt_strerror(st));
         free(fig);
         return exits_of_status(st, EXITS_READING);
@@ -178,7 +184,7 @@ static int run_results(const cli_options *o, const batch_job *job)
     FILE *out = stdout;
     char err[600];
     if (!o->field_check) {
-        int rc = batch_check(job, stderr);
+        int rc = batch_check(job, msg);
         if (rc != 0)
             return rc;
     }
@@ -189,11 +195,18 @@ static int run_results(const cli_options *o, const batch_job *job)
         }
         out = of.fp;
     }
+    /* the table is for people: shown safely, and in ASCII on a terminal
+     * that is not UTF-8 (CSV and JSON keep their bytes; JSON escapes its own) */
+    FILE *people = NULL;
+    if (o->format == CLI_FORMAT_TABLE && (people = textout_open(out, job->ascii)) != NULL)
+        out = people;
     int rc;
     if (o->field_check)
-        rc = fieldcheck_report_run(o->field_check, &job->base, cli_format_name(o->format), out, stderr);
+        rc = fieldcheck_report_run(o->field_check, &job->base, cli_format_name(o->format), out, msg);
     else
-        rc = batch_run(job, out, stderr);
+        rc = batch_run(job, out, msg);
+    if (people && fclose(people) != 0 && rc == 0)
+        rc = EX_IOERR;
 
     if (o->output) {
         /* Keep a file whose invalid sweep points were reported (they are
@@ -207,7 +220,7 @@ static int run_results(const cli_options *o, const batch_job *job)
             tt_outfile_abort(&of);
         }
     } else if (fflush(stdout) != 0 || ferror(stdout)) {
-        fprintf(stderr, "trackturn: writing standard output: %s\n", strerror(errno));
+        fprintf(msg, "trackturn: writing standard output: %s\n", strerror(errno));
         return EX_IOERR;
     }
     return rc;
@@ -262,7 +275,20 @@ static void install_signals(void)
     }
 }
 
+static int run(const cli_options *o);
+
 int batch_main(const cli_options *o)
+{
+    msg = textout_open(stderr, !textout_locale_utf8());
+    if (!msg)
+        msg = stderr;
+    const int rc = run(o);
+    if (msg != stderr)
+        fclose(msg);
+    return rc;
+}
+
+static int run(const cli_options *o)
 {
     static batch_job job;          /* large; one per process */
     static loaded_preset lp;
@@ -299,16 +325,17 @@ int batch_main(const cli_options *o)
         }
         for (size_t j = 0; j < k; j++) {
             if (job.sweeps[j].param == job.sweeps[k].param) {
-                fprintf(stderr, "trackturn: --sweep %s: %s is already swept\n", o->sweeps[k],
+                fprintf(msg, "trackturn: --sweep %s: %s is already swept\n", o->sweeps[k],
                         job.sweeps[k].param->key);
                 return EX_USAGE;
             }
         }
         job.nsweeps++;
     }
+    job.ascii = !o->output && isatty(STDOUT_FILENO) == 1 && !textout_locale_utf8();
     char note[600];
     for (size_t i = 0; batch_input_note(&job, i, note, sizeof note); i++)
-        fprintf(stderr, "trackturn: note: %s\n", note);
+        fprintf(msg, "trackturn: note: %s\n", note);
     if (o->plot)
         return run_plot(o, &job);
     return run_results(o, &job);

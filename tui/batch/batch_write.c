@@ -5,6 +5,7 @@
  * the man page. CSV and JSON are SI with every digit needed to read the
  * double back exactly; the table is rounded, in display units. */
 #include "batch_write.h"
+#include "textw.h"
 #include "bekker.h"
 #include "json.h"
 
@@ -43,19 +44,16 @@ static void json_number(FILE *f, double v)
 }
 
 /* Characters on screen of UTF-8 text (continuation bytes do not count). */
-static int text_width(const char *s)
+/* s padded to width columns. On a terminal that is not UTF-8 the table
+ * goes out in ASCII (textout.h): the padding then counts the ASCII
+ * spelling ("phi", "gamma_s"), so the columns stay straight. */
+static void put_padded(const batch_writer *w, const char *s, int width, bool right)
 {
-    int w = 0;
-    for (; *s; s++)
-        if (((unsigned char)*s & 0xC0) != 0x80)
-            w++;
-    return w;
-}
-
-/* s padded with blanks to width columns, left or right aligned. */
-static void put_padded(FILE *f, const char *s, int width, bool right)
-{
-    int pad = width - text_width(s);
+    FILE *f = w->out;
+    char shown[512];
+    if (w->ascii)
+        s = textw_render(s, false, shown, sizeof shown);
+    int pad = width - textw_width(s);
     if (right)
         for (int i = 0; i < pad; i++) fputc(' ', f);
     fputs(s, f);
@@ -434,8 +432,8 @@ static void table_inputs(batch_writer *w)
         tt_param_format(p, s, shown, sizeof shown);
         bool set = i < BATCH_MAX_KEYS && w->job->set_by_user[i];
         fprintf(f, "  %c ", set ? '*' : ' ');
-        put_padded(f, p->key, 32, false);
-        put_padded(f, p->symbol ? p->symbol : "", 6, false);
+        put_padded(w, p->key, 32, false);
+        put_padded(w, p->symbol ? p->symbol : "", w->ascii ? 9 : 6, false);   /* "gamma_s", "k_phi" */
         fputs(shown, f);
         fputs((p->flags & TT_PARAM_EXTENSION) ? "  [ext]\n" : "\n", f);
     }
@@ -443,7 +441,7 @@ static void table_inputs(batch_writer *w)
         fprintf(f, "  (%zu parameters that do not act in this scenario are not shown)\n", hidden);
 }
 
-static void table_row2(FILE *f, const char *sym, const char *what, const char *unit, double o, double i, double per)
+static void table_row2(const batch_writer *w, const char *sym, const char *what, const char *unit, double o, double i, double per)
 {
     char a[32], b[32];
     /* Integration noise (F_x of a locked track: 1e-11 kN beside 0.1 kN)
@@ -453,33 +451,35 @@ static void table_row2(FILE *f, const char *sym, const char *what, const char *u
     if (fabs(i) < 1e-7 * big) i = 0.0;
     human(a, sizeof a, o, per);
     human(b, sizeof b, i, per);
+    FILE *f = w->out;
     fputs("  ", f);
-    put_padded(f, sym, 5, false);
-    put_padded(f, what, 34, false);
-    put_padded(f, unit, 7, false);
-    put_padded(f, a, 12, true);
-    put_padded(f, b, 12, true);
+    put_padded(w, sym, 5, false);
+    put_padded(w, what, 34, false);
+    put_padded(w, unit, 7, false);
+    put_padded(w, a, 12, true);
+    put_padded(w, b, 12, true);
     fputc('\n', f);
 }
 
 /* A row of integrals with their absolute error estimates: a value no
  * larger than its own error (F_x of a locked track, 1e-5 N of noise beside
  * 100 N) is shown as zero. */
-static void table_row2e(FILE *f, const char *sym, const char *what, const char *unit, double o, double i,
+static void table_row2e(const batch_writer *w, const char *sym, const char *what, const char *unit, double o, double i,
                         double per, double err_o, double err_i)
 {
     if (fabs(o) <= err_o) o = 0.0;
     if (fabs(i) <= err_i) i = 0.0;
-    table_row2(f, sym, what, unit, o, i, per);
+    table_row2(w, sym, what, unit, o, i, per);
 }
 
-static void table_row1(FILE *f, const char *sym, const char *what, const char *unit, const char *value)
+static void table_row1(const batch_writer *w, const char *sym, const char *what, const char *unit, const char *value)
 {
+    FILE *f = w->out;
     fputs("  ", f);
-    put_padded(f, sym, 5, false);
-    put_padded(f, what, 34, false);
-    put_padded(f, unit, 7, false);
-    put_padded(f, value, 12, true);
+    put_padded(w, sym, 5, false);
+    put_padded(w, what, 34, false);
+    put_padded(w, unit, 7, false);
+    put_padded(w, value, 12, true);
     fputc('\n', f);
 }
 
@@ -494,43 +494,43 @@ static void table_single(batch_writer *w, const batch_point *pt)
     fprintf(f, "\nResults: paper's model%s", pred ? " on predicted kinematics (extension E4)" : "");
     fputs("\n", f);
     fputs("                                                      outer       inner\n", f);
-    table_row2(f, "M_T", "lateral shear moment (9)", "kN·m", r->outer.MT, r->inner.MT, KNM);
-    table_row2(f, "M_d", "bulldozing moment (19)", "kN·m", r->outer.Md, r->inner.Md, KNM);
-    table_row2(f, "M", "turning resistance M_T+M_d (20)", "kN·m", r->outer.M, r->inner.M, KNM);
-    table_row2(f, "T", m->motion_resistance ? "sprocket torque (21)-(22) + E1" : "sprocket torque (21)-(22)",
+    table_row2(w, "M_T", "lateral shear moment (9)", "kN·m", r->outer.MT, r->inner.MT, KNM);
+    table_row2(w, "M_d", "bulldozing moment (19)", "kN·m", r->outer.Md, r->inner.Md, KNM);
+    table_row2(w, "M", "turning resistance M_T+M_d (20)", "kN·m", r->outer.M, r->inner.M, KNM);
+    table_row2(w, "T", m->motion_resistance ? "sprocket torque (21)-(22) + E1" : "sprocket torque (21)-(22)",
                "kN·m", r->outer.T, r->inner.T, KNM);
     if (pred)
-        table_row2(f, "T_eq", "equilibrium torque r·|F_y| (E4)", "kN·m", r->outer.torque_from_shear,
+        table_row2(w, "T_eq", "equilibrium torque r·|F_y| (E4)", "kN·m", r->outer.torque_from_shear,
                    r->inner.torque_from_shear, KNM);
-    table_row2e(f, "F_x", "lateral shear force (9)", "kN", r->outer.Fx, r->inner.Fx, KN,
+    table_row2e(w, "F_x", "lateral shear force (9)", "kN", r->outer.Fx, r->inner.Fx, KN,
                 r->outer.err_Fx, r->inner.err_Fx);
-    table_row2(f, "σ", pred ? "slip / skid (E4, predicted)" : "slip / skid (input)", "", r->outer.slip,
+    table_row2(w, "σ", pred ? "slip / skid (E4, predicted)" : "slip / skid (input)", "", r->outer.slip,
                r->inner.slip, 1.0);
-    table_row2(f, "Z_0", m->sinkage_source == TT_SINKAGE_BEKKER ? "sinkage (E2, Bekker)" : "sinkage (input)",
+    table_row2(w, "Z_0", m->sinkage_source == TT_SINKAGE_BEKKER ? "sinkage (E2, Bekker)" : "sinkage (input)",
                "cm", r->outer.sinkage, r->inner.sinkage, 0.01);
     if (r->straight)
         snprintf(v, sizeof v, "straight");
     else
         human(v, sizeof v, r->turning_radius, 1.0);
-    table_row1(f, "R_s", "turning radius (16)", r->straight ? "" : "m", v);
+    table_row1(w, "R_s", "turning radius (16)", r->straight ? "" : "m", v);
     human(v, sizeof v, r->yaw_rate, 1.0);
-    table_row1(f, "ω_s", "yaw rate (17)", "rad/s", v);
+    table_row1(w, "ω_s", "yaw rate (17)", "rad/s", v);
     if (pred) {
         human(v, sizeof v, r->offset_s0, 0.01);
-        table_row1(f, "s_0", "turning-centre offset (E4)", "cm", v);
+        table_row1(w, "s_0", "turning-centre offset (E4)", "cm", v);
     }
 
     fputs("\nExtensions (not in the paper)                         outer       inner\n", f);
-    table_row2e(f, "F_y", "longitudinal shear force", "kN", r->outer.Fy, r->inner.Fy, KN,
+    table_row2e(w, "F_y", "longitudinal shear force", "kN", r->outer.Fy, r->inner.Fy, KN,
                 r->outer.err_Fy, r->inner.err_Fy);
-    table_row2(f, "T/r", "force the torque implies", "kN", r->outer.force_from_torque,
+    table_row2(w, "T/r", "force the torque implies", "kN", r->outer.force_from_torque,
                r->inner.force_from_torque, KN);
-    table_row2(f, "gap", "|F_y| - T/r, consistency (E5)", "kN", r->outer.gap, r->inner.gap, KN);
+    table_row2(w, "gap", "|F_y| - T/r, consistency (E5)", "kN", r->outer.gap, r->inner.gap, KN);
     if (m->motion_resistance) {
-        table_row2(f, "R", "motion resistance (E1)", "kN", r->outer.motion_resistance,
+        table_row2(w, "R", "motion resistance (E1)", "kN", r->outer.motion_resistance,
                    r->inner.motion_resistance, KN);
         human(v, sizeof v, r->steering_power, 1e3);
-        table_row1(f, "P", "steering power (E1)", "kW", v);
+        table_row1(w, "P", "steering power (E1)", "kW", v);
     }
 
     if (m->sinkage_source == TT_SINKAGE_BEKKER) {
@@ -582,10 +582,10 @@ static void table_sweep_begin(batch_writer *w)
         for (size_t k = 0; k < w->job->nsweeps; k++) {
             const tt_param *p = w->job->sweeps[k].param;
             const char *t = line == 0 ? p->key : (p->unit ? p->unit : "");
-            put_padded(f, t, text_width(p->key) > SWEEP_W ? text_width(p->key) + 2 : SWEEP_W, false);
+            put_padded(w, t, textw_width(p->key) > SWEEP_W ? textw_width(p->key) + 2 : SWEEP_W, false);
         }
         for (size_t i = 0; i < nc; i++)
-            put_padded(f, line == 0 ? c[i].head : c[i].unit, SWEEP_W, true);
+            put_padded(w, line == 0 ? c[i].head : c[i].unit, SWEEP_W, true);
         fputc('\n', f);
     }
 }
@@ -597,7 +597,7 @@ static void table_sweep_point(batch_writer *w, const batch_point *pt)
         const tt_param *p = w->job->sweeps[k].param;
         char num[48];
         tt_param_format_number(p, pt->swept[k], num, sizeof num);
-        put_padded(f, num, text_width(p->key) > SWEEP_W ? text_width(p->key) + 2 : SWEEP_W, false);
+        put_padded(w, num, textw_width(p->key) > SWEEP_W ? textw_width(p->key) + 2 : SWEEP_W, false);
     }
     if (pt->kind != BATCH_POINT_OK) {
         fprintf(f, "   %s: %s\n", point_status_word(pt),
@@ -615,7 +615,7 @@ static void table_sweep_point(batch_writer *w, const batch_point *pt)
             snprintf(num, sizeof num, "straight");
         else
             human(num, sizeof num, v[i], c[i].per);
-        put_padded(f, num, SWEEP_W, true);
+        put_padded(w, num, SWEEP_W, true);
     }
     fputs(pt->status == TT_ERR_ACCURACY ? "  (accuracy not reached)\n" : "\n", f);
 }

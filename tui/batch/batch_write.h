@@ -34,6 +34,7 @@ typedef struct {
     const batch_job *job;
     bool predicted;     /* add the E4 columns slip_outer, skid_inner, offset_s0, T_eq_outer, T_eq_inner */
     size_t written;     /* points written so far */
+    bool ascii;         /* table text in its ASCII spelling (a terminal that is not UTF-8) */
 } batch_writer;
 
 void batch_write_begin(batch_writer *w);

@@ -24,6 +24,10 @@ size_t textw_prefix_bytes(const char *s, int cols);
  * true. Always NUL-terminates. Returns out. */
 char *textw_render(const char *s, bool utf8, char *out, size_t outlen);
 
+/* Offset of the first non-ASCII glyph in s that has no ASCII spelling
+ * (strlen(s) when every one has): what textw_render would show as '?'. */
+size_t textw_unknown(const char *s);
+
 /* Wrap the prose lines of a report at width columns, the indent kept plus
  * two (table rows, with runs of blanks inside, stay whole). malloc'ed;
  * NULL when out of memory. */

@@ -49,8 +49,28 @@ static const struct { const char *utf8, *ascii; } translit[] = {
     { "ᵢ", "i" },   { "│", "|" },    { "─", "-" },     { "▶", ">" },
     { "⁻¹", "^-1" }, { "½", "1/2" }, { "ε", "eps" },   { "λ", "lambda" }, { "§", "sec. " }, { "∞", "inf" },
     { "⁰", "^0" },  { "¹", "^1" },   { "━", "-" },     { "┤", "+" },     { "┬", "+" },
-    { "└", "+" },   { "●", "o" },    { "ω", "w" },
+    { "└", "+" },   { "●", "o" },    { "−", "-" },     { "ⁿ", "^n" },    { "ₛ", "s" },
+    { "┼", "+" },    { "├", "+" },     { "┴", "+" },     { "┐", "+" },
+    { "┌", "+" },   { "┘", "+" },    { "║", "|" },     { "═", "=" },     { "η", "eta" },
+    { "ρ", "rho" }, { "Σ", "Sum" },  { "∂", "d" },     { "′", "'" },     { "‘", "'" },
+    { "’", "'" },   { "“", "\"" },   { "”", "\"" },    { "≅", "~=" },    { "∝", "~" },
+    { "░", "." },   { "▒", ":" },    { "▓", "#" },     { "█", "@" },
 };
+
+size_t textw_unknown(const char *s)
+{
+    size_t i = 0;
+    while (s[i]) {
+        if ((unsigned char)s[i] < 0x80u) { i++; continue; }
+        bool known = false;
+        for (size_t k = 0; k < sizeof translit / sizeof translit[0] && !known; k++)
+            known = strncmp(s + i, translit[k].utf8, strlen(translit[k].utf8)) == 0;
+        if (!known) return i;
+        i++;
+        while (s[i] && is_cont((unsigned char)s[i])) i++;
+    }
+    return i;
+}
 
 char *textw_render(const char *s, bool utf8, char *out, size_t outlen)
 {
