@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -721,6 +722,89 @@ static void test_startup_exit_codes(void)
     scr_home_remove(home);
 }
 
+/* A field that does not act says so and why, in its hint and when edited
+ * (dim alone says nothing). */
+static void test_inactive_field_says_why(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    CHECK(scr_goto_field(s, "turn.skid_inner"), "cannot select turn.skid_inner");
+    WAIT(s, "does not act here: only a general turn has an inner skid");
+    scr_send(s, KEY_S_ENTER);
+    WAIT(s, "[does not act]");
+    scr_send(s, "\025" "0.3" KEY_S_ENTER);              /* Ctrl-U, a new value */
+    WAIT(s, "turn.skid_inner = 0.3 (does not act here: only a general turn");
+    scr_send(s, "+");
+    WAIT(s, "turn.skid_inner = 0.31 (does not act here");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* TERM=dumb cannot show a form: refused like an unknown terminal type. */
+static void test_dumb_terminal_refused(void)
+{
+    const char *env[] = { "TERM=dumb", NULL };
+    scr_session *s = scr_open(binary, NULL, 24, 80, env, NULL);
+    cur_session = s;
+    CHECK(s, "cannot start");
+    WAIT(s, "cannot move the cursor");
+    int st = -1;
+    CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st) && st == 69, "TERM=dumb: exit status %d, wanted 69", st);
+    scr_close(s);
+}
+
+/* A long batch run stops on SIGINT with what was done written: the file
+ * is complete (every line whole), the exit status 130, no temporary left. */
+static void test_batch_interrupt_keeps_work(void)
+{
+    char home[256];
+    CHECK(scr_home_new(home, sizeof home), "cannot make a throwaway home");
+    char out[512], errf[512];
+    snprintf(out, sizeof out, "%s/grid.csv", home);
+    snprintf(errf, sizeof errf, "%s/err.txt", home);
+    pid_t pid = fork();
+    if (pid == 0) {
+        signal(SIGINT, SIG_DFL);   /* as from a shell's foreground */
+        int fd = open(errf, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        dup2(fd, 2);
+        execl(binary, binary, "--batch", "--format", "csv", "--set", "model.kinematics=predicted", "--set",
+              "model.tolerance=1e-9", "--sweep", "turn.sprocket_speed_outer=1:60:0.2", "--sweep",
+              "soil.cohesion=1kPa:20kPa:0.06kPa", "-o", out, (char *)NULL);
+        _exit(127);
+    }
+    usleep(500000);
+    kill(pid, SIGINT);
+    int st = 0;
+    waitpid(pid, &st, 0);
+    CHECK(WIFEXITED(st) && WEXITSTATUS(st) == 130, "exit status %d (signal %d), wanted 130",
+          WIFEXITED(st) ? WEXITSTATUS(st) : -1, WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+    FILE *f = fopen(out, "r");
+    CHECK(f, "%s not written", out);
+    char line[8192];
+    size_t rows = 0, commas0 = 0;
+    bool whole = true;
+    while (fgets(line, sizeof line, f)) {
+        size_t c = 0;
+        for (char *p = line; *p; p++) c += *p == ',';
+        if (rows == 0) commas0 = c;
+        else if (c != commas0 || line[strlen(line) - 1] != '\n') whole = false;
+        rows++;
+    }
+    fclose(f);
+    CHECK(rows > 1 && whole, "%zu rows, every one whole: %d", rows, whole);
+    CHECK(file_has(errf, "trackturn: interrupted after"), "no word of the interruption on stderr");
+    CHECK(file_has(errf, "the output holds those"), "stderr does not say what the file holds");
+    DIR *d = opendir(home);
+    struct dirent *e;
+    bool temp = false;
+    while (d && (e = readdir(d)) != NULL)
+        temp |= strncmp(e->d_name, ".trackturn-", 11) == 0;
+    if (d) closedir(d);
+    CHECK(!temp, "a temporary file is left in %s", home);
+    scr_home_remove(home);
+}
+
 /* Every signal whose default action ends the process leaves the terminal
  * as the shell needs it: line mode with echo, the normal screen. */
 static void test_signals_restore_terminal(void)
@@ -778,6 +862,9 @@ int main(int argc, char **argv)
         { "save_conflicts", test_save_conflicts },
         { "measured_runs_not_lost", test_measured_runs_not_lost },
         { "startup_exit_codes", test_startup_exit_codes },
+        { "inactive_field_says_why", test_inactive_field_says_why },
+        { "dumb_terminal_refused", test_dumb_terminal_refused },
+        { "batch_interrupt_keeps_work", test_batch_interrupt_keeps_work },
     };
     for (size_t i = 0; i < sizeof tests / sizeof tests[0]; i++) {
         bool wanted = argc == 2;

@@ -305,6 +305,46 @@ static void test_patch_keeps_comments(void **state)
     assert_non_null(strstr(read_text(fresh), "# trackturn scenario preset."));
 }
 
+/* A patched line that would pass the line limit keeps its comment, on a
+ * line of its own above it; a file whose layout cannot be kept is not
+ * replaced by a canonical one behind the user's back. */
+static void test_patch_never_drops_comments(void **state)
+{
+    (void)state;
+    char comment[200];
+    memset(comment, 'x', 175);
+    comment[175] = '\0';
+    char old[600];
+    snprintf(old, sizeof old, "[vehicle]\nmass = 3.4 t ; %s\n", comment);
+    assert_true(strlen("mass = 3.4 t ; ") + 175 <= TT_PRESET_MAX_LINE);
+    char path[300], err[600];
+    snprintf(path, sizeof path, "%s/long-comment.ini", tmpdir);
+    write_text(path, old);
+    tt_preset p;
+    tt_preset_errors e;
+    assert_int_equal(tt_preset_load(path, &p, &e), TT_OK);
+    p.scenario.vehicle.mass = 3456.7890123456789;   /* a value that needs 17 digits */
+    bool patched = false;
+    assert_int_equal(tt_preset_save(path, &p.scenario, &p.meta, NULL, &patched, err, sizeof err), TT_OK);
+    assert_true(patched);
+    char want[700];
+    snprintf(want, sizeof want, "[vehicle]\n; %s\nmass = 3456.789012345679 kg\n", comment);
+    assert_string_equal(read_text(path), want);
+    tt_preset back;
+    assert_int_equal(tt_preset_load(path, &back, &e), TT_OK);
+    assert_true(back.scenario.vehicle.mass == p.scenario.vehicle.mass);
+
+    /* someone left the file in a state that does not load: not patched,
+     * not rewritten canonically either; the caller is told why */
+    const char *broken = "# notes to keep\n[vehicle]\nmas = 3 t\n";   /* a misspelt key the patch cannot mend */
+    write_text(path, broken);
+    assert_int_equal(tt_preset_save(path, &p.scenario, &p.meta, NULL, &patched, err, sizeof err), TT_ERR_FORMAT);
+    assert_false(patched);
+    assert_non_null(strstr(err, "the comments and layout of"));
+    assert_non_null(strstr(err, "cannot be kept"));
+    assert_string_equal(read_text(path), broken);
+}
+
 static void test_atomic_save_failures(void **state)
 {
     (void)state;
@@ -404,6 +444,10 @@ static void test_shipped_presets(void **state)
         if (tt_preset_load(path, &p, &e) != TT_OK)
             fail_msg("%s", e.message[0]);
         assert_true(p.meta.name[0] && p.meta.source[0] && p.meta.description[0]);
+        /* sources the user has: docs/model.md or the literature */
+        assert_null(strstr(p.meta.source, "spec"));
+        assert_null(strstr(p.meta.source, "issue "));
+        assert_null(strstr(p.meta.description, "issue "));
         tt_result r;
         tt_status st = tt_evaluate(&p.scenario, &r);
         if (st != TT_OK)
@@ -426,6 +470,7 @@ int main(void)
         cmocka_unit_test(test_error_classes),
         cmocka_unit_test(test_crlf_bom_tabs_defaults),
         cmocka_unit_test(test_patch_keeps_comments),
+        cmocka_unit_test(test_patch_never_drops_comments),
         cmocka_unit_test(test_atomic_save_failures),
         cmocka_unit_test(test_resolve),
         cmocka_unit_test(test_shipped_presets),

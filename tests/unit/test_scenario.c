@@ -271,6 +271,30 @@ static void test_parse_format(void **state)
     assert_string_equal(buf, "one of left, right");
 }
 
+/* What the user reads cites docs/model.md or the literature, never a
+ * document the user does not have. */
+static void test_texts_cite_only_what_users_have(void **state)
+{
+    (void)state;
+    static const char *const banned[] = { "spec §", "spec section", "(spec", "issue ", "developer ", "shared/" };
+    size_t n;
+    const tt_param *t = tt_param_table(&n);
+    for (size_t i = 0; i < n; i++) {
+        const char *texts[] = { t[i].label, t[i].hint, t[i].default_note };
+        for (size_t k = 0; k < 3; k++)
+            for (size_t b = 0; b < sizeof banned / sizeof banned[0]; b++)
+                if (texts[k] && strstr(texts[k], banned[b]))
+                    fail_msg("%s: \"%s\" cites '%s'", t[i].key, texts[k], banned[b]);
+    }
+    tt_scenario s;
+    tt_scenario_default(&s);
+    for (size_t i = 0; i < n; i++) {
+        const char *why = tt_param_inactive_reason(&s, &t[i]);
+        for (size_t b = 0; why && b < sizeof banned / sizeof banned[0]; b++)
+            assert_null(strstr(why, banned[b]));
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -281,6 +305,7 @@ int main(void)
         cmocka_unit_test(test_cross_field),
         cmocka_unit_test(test_is_active),
         cmocka_unit_test(test_parse_format),
+        cmocka_unit_test(test_texts_cite_only_what_users_have),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -37,6 +37,18 @@ app_reaction actions_assign(app_state *a, const tt_param *p, const char *text)
     return accept(a, &tmp);
 }
 
+void actions_say_value(app_state *a, const tt_param *p, const char *shown)
+{
+    char own[96];
+    if (!shown) {
+        tt_param_format(p, &a->cur, own, sizeof own);
+        shown = own;
+    }
+    const char *why = tt_param_inactive_reason(&a->cur, p);
+    if (why) state_message(a, false, "%s = %s (does not act here: %s)", p->key, shown, why);
+    else state_message(a, false, "%s = %s", p->key, shown);
+}
+
 app_reaction actions_set_value(app_state *a, const tt_param *p, double value)
 {
     char err[512];
@@ -47,10 +59,7 @@ app_reaction actions_set_value(app_state *a, const tt_param *p, double value)
     tt_scenario tmp = a->cur;
     tt_param_set(&tmp, p, value);
     app_reaction r = accept(a, &tmp);
-    if (!(r & APP_REACT_RECOMPUTE)) return r;
-    char shown[96];
-    tt_param_format(p, &a->cur, shown, sizeof shown);
-    state_message(a, false, "%s = %s", p->key, shown);
+    if (r & APP_REACT_RECOMPUTE) actions_say_value(a, p, NULL);
     return r;
 }
 
@@ -508,8 +517,11 @@ app_reaction actions_begin_edit(app_state *a)
         snprintf(prompt, sizeof prompt, "%s%s%s [%s]: ", p->label, p->symbol[0] ? " " : "", p->symbol,
                  p->unit && p->unit[0] ? p->unit : "-");
     }
-    if (!tt_param_is_active(&a->cur, p))
-        state_message(a, false, "note: %s does not matter in the current mode", p->key);
+    if (!tt_param_is_active(&a->cur, p)) {   /* the hint rows say why */
+        char marked[sizeof prompt + 16];
+        snprintf(marked, sizeof marked, "[does not act] %s", prompt);
+        return begin_line(a, APP_MODE_EDIT, marked, prefill, false, APP_COMPLETE_VALUE);
+    }
     return begin_line(a, APP_MODE_EDIT, prompt, prefill, false, APP_COMPLETE_VALUE);
 }
 
@@ -546,11 +558,7 @@ app_reaction actions_finish_edit(app_state *a, const char *line)
         t = with_unit;
     }
     app_reaction r = actions_assign(a, p, t);
-    if (r & APP_REACT_RECOMPUTE) {
-        char shown[96];
-        tt_param_format(p, &a->cur, shown, sizeof shown);
-        state_message(a, false, "%s = %s", p->key, shown);
-    }
+    if (r & APP_REACT_RECOMPUTE) actions_say_value(a, p, NULL);
     return r;
 }
 

@@ -14,6 +14,10 @@
  * one that makes the scenario invalid (keeps the old one, says why);
  * APP_REACT_RECOMPUTE when accepted. */
 app_reaction actions_assign(app_state *a, const tt_param *p, const char *text);
+/* Say on the status line that p was set: "soil.cohesion = 5 kPa" (shown:
+ * the value as to be shown, NULL = its current value), and when p does not
+ * act here, that and why: such an input is accepted, and the user told so. */
+void actions_say_value(app_state *a, const tt_param *p, const char *shown);
 /* Set a numeric value already in SI (the step keys, reset) and say so. */
 app_reaction actions_set_value(app_state *a, const tt_param *p, double value);
 /* +/- and </>: the selected number steps (clamped to a closed bound),

@@ -114,14 +114,9 @@ static app_reaction cmd_set(app_state *a, char *args)
     }
     app_reaction r = actions_assign(a, p, value);
     if (r & APP_REACT_RECOMPUTE) {
-        char shown[96];
-        tt_param_format(p, &a->cur, shown, sizeof shown);
         fields_select(&a->form, p);
         char note[256];
-        if (commands_bare_number_note(p, value, note, sizeof note))
-            state_message(a, false, "%s = %s", p->key, note);
-        else
-            state_message(a, false, "%s = %s", p->key, shown);
+        actions_say_value(a, p, commands_bare_number_note(p, value, note, sizeof note) ? note : NULL);
     }
     return r;
 }

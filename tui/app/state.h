@@ -56,7 +56,7 @@ typedef enum {
 } app_completion;
 
 typedef struct {
-    char prompt[160];
+    char prompt[192];
     char prefill[TT_PRESET_NAME_MAX]; /* a value, or a preset name to save as */
     bool history;           /* accepted lines go to the history */
     app_completion complete;
