@@ -247,25 +247,32 @@ bench: $(B)/bench $(B)/trackturn
 	@if [ -x tests/bench/ui-bench.sh ]; then tests/bench/ui-bench.sh ./$(B)/trackturn; fi
 
 # ---- fuzzing (clang + libFuzzer) -------------------------------------------
+# One harness per parser, and the model: preset files, field-check CSV,
+# "number unit" values, KEY=VALUE assignments, and every valid scenario
+# within its budget (tests/fuzz/*.c say what each asserts).
 FUZZ_SECONDS ?= 60
-$(B)/fuzz-preset: tests/fuzz/fuzz_preset.c $(CORE_SRC) $(wildcard core/*.h) | $(B)/.deps
+FUZZERS = preset fieldcheck units set model
+FUZZ_SEEDS_preset = presets
+FUZZ_SEEDS_fieldcheck = tests/data
+FUZZ_LEN_model = 64
+FUZZ_TIMEOUT_model = 10
+
+$(B)/fuzz-%: tests/fuzz/fuzz_%.c $(CORE_SRC) $(wildcard core/*.h) | $(B)/.deps
 	@mkdir -p $(B)
 	clang -std=c17 -g -O1 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Icore \
 	  -fsanitize=fuzzer,address,undefined $(filter %.c,$^) -o $@ $(call pkglibs,$(PKG_CORE)) -lm
 
-$(B)/fuzz-model: tests/fuzz/fuzz_model.c $(CORE_SRC) $(wildcard core/*.h) | $(B)/.deps
-	@mkdir -p $(B)
-	clang -std=c17 -g -O1 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Icore \
-	  -fsanitize=fuzzer,address,undefined $(filter %.c,$^) -o $@ $(call pkglibs,$(PKG_CORE)) -lm
-
-# the model fuzzer: a point that outlives its budget by far (-timeout) or
-# breaks a promise of tests/fuzz/fuzz_model.c is a crash
-fuzz: $(B)/fuzz-preset $(B)/fuzz-model
-	@mkdir -p $(B)/fuzz-corpus $(B)/fuzz-model-corpus
-	./$(B)/fuzz-preset -max_total_time=$(FUZZ_SECONDS) -max_len=8192 -timeout=5 \
-	  -rss_limit_mb=1024 $(B)/fuzz-corpus presets
-	./$(B)/fuzz-model -max_total_time=$(FUZZ_SECONDS) -max_len=64 -timeout=10 \
-	  -rss_limit_mb=1024 $(B)/fuzz-model-corpus
+# a crash, a leak, a broken promise (abort) or a run past -timeout fails;
+# the model fuzzer's timeout is a point that outlives its budget by far
+fuzz: $(FUZZERS:%=$(B)/fuzz-%)
+	@for f in $(FUZZERS); do \
+	  mkdir -p $(B)/fuzz-corpus-$$f; \
+	  case $$f in preset) seeds="$(FUZZ_SEEDS_preset)";; fieldcheck) seeds="$(FUZZ_SEEDS_fieldcheck)";; *) seeds="";; esac; \
+	  case $$f in model) len=$(FUZZ_LEN_model); to=$(FUZZ_TIMEOUT_model);; *) len=8192; to=5;; esac; \
+	  echo "fuzz $$f: $(FUZZ_SECONDS) s"; \
+	  ./$(B)/fuzz-$$f -max_total_time=$(FUZZ_SECONDS) -max_len=$$len -timeout=$$to -rss_limit_mb=1024 \
+	    $(B)/fuzz-corpus-$$f $$seeds || exit 1; \
+	done
 
 # ---- install ---------------------------------------------------------------
 # What install writes, as SOURCE:TARGET:MODE (TARGET below DESTDIR); uninstall

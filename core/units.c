@@ -245,6 +245,8 @@ tt_status tt_units_parse(tt_quantity q, const char *text, double *value_si, char
         tt_errorf(err, errlen, "'%s' is too large to be a number here", copy);
         return TT_ERR_RANGE;
     }
+    if (si == 0.0)
+        si = 0.0;   /* "-0" is zero: a signed zero would print as "0" and read back different */
     if (value_si)
         *value_si = si;
     return TT_OK;
