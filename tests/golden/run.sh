@@ -76,13 +76,17 @@ if "$bin" --batch --set model.kinematics=predicted --plot slip -o "$tmp/p.svg" 2
 else fail "--plot slip in predicted mode"; cat "$tmp/err"; fi
 
 # The field-check figure (E6): well-formed, one mark per run and track
-# (discs for T_o, triangles for T_i; the legend adds one of each), the 1:1 line.
+# (filled squares for T_o, hollow ones for T_i; the legend adds one of
+# each), every point named by its run, the 1:1 line.
 runs=$(grep -v '^#' tests/data/field-example.csv | grep -c .); runs=$((runs - 1))
 if "$bin" --batch --field-check tests/data/field-example.csv --plot field -o "$tmp/f.svg" 2> "$tmp/err" &&
    xmllint --noout "$tmp/f.svg" 2>> "$tmp/err"; then
-    discs=$(grep -c '<circle' "$tmp/f.svg"); tris=$(grep -c '<path d="M[^"]* Z" fill=' "$tmp/f.svg")
-    if [ "$discs" = $((runs + 1)) ] && [ "$tris" = $((runs + 1)) ] && grep -q '>1:1<' "$tmp/f.svg"; then pass
-    else fail "--plot field: $discs discs and $tris triangles for $runs runs"; fi
+    outer=$(grep -c '<rect x="[^"]*" y="[^"]*" width="[^"]*" height="[^"]*" fill="#1f5fa8"/>' "$tmp/f.svg")
+    inner=$(grep -c '<rect x="[^"]*" y="[^"]*" width="[^"]*" height="[^"]*" fill="#fff" stroke="#c8312c"' "$tmp/f.svg")
+    named=$(grep -c '<text [^>]*font-size="11"[^>]*>R[0-9]*</text>' "$tmp/f.svg")
+    if [ "$outer" = $((runs + 1)) ] && [ "$inner" = $((runs + 1)) ] && [ "$named" = $((2 * runs)) ] &&
+       grep -q '>1:1<' "$tmp/f.svg"; then pass
+    else fail "--plot field: $outer outer and $inner inner marks, $named run names for $runs runs"; fi
 else fail "--plot field: exit status or SVG"; cat "$tmp/err"; fi
 
 # PNG: through gnuplot when installed; a clear error when not.

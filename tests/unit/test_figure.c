@@ -219,10 +219,10 @@ static void test_render_figure(void **state)
     assert_true(canvas_contains(&c, "Turning resistance M vs slip (brake turn)"));
     assert_true(canvas_contains(&c, "kN·m"));
     assert_true(canvas_contains(&c, "slip ratio σ_o"));
-    assert_true(canvas_contains(&c, "●"));             /* operating point */
+    assert_true(canvas_contains(&c, "╋"));             /* operating point */
     assert_true(canvas_contains(&c, "└"));             /* axes */
-    assert_true(canvas_contains(&c, "M_o, Z0 = 8 cm")); /* legend */
-    assert_true(canvas_contains(&c, "0.5"));           /* a nice x tick */
+    assert_true(canvas_contains(&c, "■M_o 8 cm  □M_i 8 cm")); /* legend, compact at this size */
+    assert_true(canvas_contains(&c, "0.4"));           /* a nice x tick */
     /* some braille dots were drawn */
     int braille = 0;
     for (size_t i = 0; i < (size_t)(c.w * c.h); i++)
@@ -238,11 +238,12 @@ static void test_render_figure(void **state)
     canvas_free(&c);
 
     /* a small plot: title and unit on one row, compact legend with the
-     * other depths */
+     * other depths, each series by its own mark */
     assert_true(canvas_init(&c, 38, 13, true));
     render_figure(&c, &f);
     assert_true(canvas_contains(&c, "Turning resistance M vs slip (kN·m)"));
-    assert_true(canvas_contains(&c, "━M_o ━M_i Z0 = 8 cm ━4 cm ━12 cm"));
+    assert_true(canvas_contains(&c, "■M_o 8 cm  □M_i 8 cm  ▲M_o 4 cm"));
+    assert_true(canvas_contains(&c, "○M_i 12 cm"));
     canvas_free(&c);
 
     /* a very small plot (the 80x24 layout): the current depth only, in the
@@ -250,8 +251,9 @@ static void test_render_figure(void **state)
     assert_true(canvas_init(&c, 38, 9, true));
     render_figure(&c, &f);
     assert_true(canvas_contains(&c, "Turning resistance M vs slip (kN·m)"));
-    assert_true(canvas_contains(&c, "━M_o ━M_i Z0 = 8 cm"));
+    assert_true(canvas_contains(&c, "■M_o  □M_i  Z0 = 8 cm  ╋now"));
     assert_false(canvas_contains(&c, "12 cm"));
+    assert_false(canvas_contains(&c, "▲"));
     /* y ticks never share a row: 0, 2, 4 on a 4-row plot */
     assert_true(canvas_contains(&c, "4┤"));
     assert_true(canvas_contains(&c, "2┤"));
@@ -385,13 +387,13 @@ static void test_predicted_figures(void **state)
     tt_evaluate(&s, &cur);
     t0 = now_ms();
     for (int k = 0; k < 3; k++)
-        assert_int_equal(figure_build_with((figure_kind)k, &s, &cur, 101, &f), TT_OK);
+        assert_int_equal(figure_build_with((figure_kind)k, &s, &cur, NULL, 101, &f), TT_OK);
     double t_with = now_ms() - t0;
     print_message("3 figures x 101 points: imposed %.1f ms, predicted %.1f ms "
                   "(figure_build_with the predicted result: %.1f ms)\n", t_imp, t_pred, t_with);
     assert_true(t_pred < t_imp + 3 * 200.0);   /* a sweep of equilibria would take seconds */
     assert_true(t_with < 3.0 * t_imp + 30.0);
-    assert_int_equal(figure_build_with(FIGURE_SLIP, &s, NULL, 11, &f), TT_ERR_INVALID);
+    assert_int_equal(figure_build_with(FIGURE_SLIP, &s, NULL, NULL, 11, &f), TT_ERR_INVALID);
 
     /* and it renders with the note in the legend */
     assert_int_equal(figure_build(FIGURE_SLIP, &s, 101, &f), TT_OK);
@@ -458,7 +460,9 @@ static void test_fieldcheck_figure(void **state)
     render_figure(&c, &f);
     assert_true(canvas_contains(&c, "Predicted vs measured torque"));
     assert_true(canvas_contains(&c, "1:1"));
-    assert_true(canvas_contains(&c, "▲"));
+    assert_true(canvas_contains(&c, "■ T_o outer"));
+    assert_true(canvas_contains(&c, "□ T_i inner"));
+    assert_true(canvas_contains(&c, "╱ 1:1"));
     canvas_free(&c);
     assert_true(canvas_init(&c, 80, 24, false));
     render_figure(&c, &f);
@@ -468,6 +472,315 @@ static void test_fieldcheck_figure(void **state)
     assert_int_equal(figure_build_fieldcheck(NULL, pred, &sum, &f), TT_ERR_INVALID);
     assert_int_equal(figure_build(FIGURE_FIELD, &base, 11, &f), TT_ERR_INVALID);
     tt_fc_free(&d);
+}
+
+
+/* The legend's rows of a rendered figure: those below the x axis label. */
+static int legend_first_row(const canvas *c)
+{
+    char row[4096];
+    for (int r = c->h - 1; r >= 0; r--) {
+        canvas_row(c, r, row, sizeof row);
+        if (strstr(row, "slip ratio") || strstr(row, "sinkage Z0") || strstr(row, "measured |T|"))
+            return r + 1;
+    }
+    return c->h;
+}
+
+/* The rows of the plot area: from the first axis row down to the one
+ * above the corner └ (ASCII +). */
+static int axis_corner_row(const canvas *c)
+{
+    for (int r = 0; r < c->h; r++) {
+        char cell[5];
+        for (int col = 0; col < 8 && col < c->w; col++) {
+            canvas_cell(c, col, r, cell, NULL);
+            if (strcmp(cell, c->utf8 ? "└" : "+") == 0 && col + 1 < c->w) {
+                char next[5];
+                canvas_cell(c, col + 1, r, next, NULL);
+                if (strcmp(next, c->utf8 ? "┬" : "+") == 0 || strcmp(next, c->utf8 ? "─" : "-") == 0)
+                    return r;
+            }
+        }
+    }
+    return -1;
+}
+
+/* Every glyph in front of a legend entry appears in the plot area: each
+ * series is drawn with the mark its legend shows. */
+static void check_legend_glyphs_on_curves(const figure *f, int w, int h, bool utf8)
+{
+    canvas c;
+    assert_true(canvas_init(&c, w, h, utf8));
+    render_figure(&c, f);
+    int lr = legend_first_row(&c), corner = axis_corner_row(&c);
+    assert_true(corner > 0 && lr > corner);
+    size_t checked = 0;
+    for (int r = lr; r < h; r++) {
+        for (int col = 0; col + 1 < w; col++) {
+            char g[5], next[5];
+            canvas_cell(&c, col, r, g, NULL);
+            canvas_cell(&c, col + 1, r, next, NULL);
+            /* an entry starts the row or follows two blanks: a mark, then
+             * (after a blank, or a twin mark) the quantity "M_o", "T_i" */
+            if (col >= 2) {
+                char p1[5], p2[5];
+                canvas_cell(&c, col - 1, r, p1, NULL);
+                canvas_cell(&c, col - 2, r, p2, NULL);
+                if (strcmp(p1, " ") != 0 || strcmp(p2, " ") != 0)
+                    continue;
+            } else if (col == 1) {
+                continue;
+            }
+            int k = col + 1;
+            bool twin = strcmp(next, " ") != 0 && ((next[0] & 0x80) || strchr("#%&$Xox=~^*/", next[0]));
+            if (strcmp(next, " ") == 0 || twin)
+                k++;
+            char a[5], b[5];
+            canvas_cell(&c, k, r, a, NULL);
+            if (twin && strcmp(a, " ") == 0)
+                k++;
+            canvas_cell(&c, k, r, a, NULL);
+            canvas_cell(&c, k + 1, r, b, NULL);
+            bool quantity = (a[0] == 'M' || a[0] == 'T') && b[0] == '_';
+            if (!quantity || strcmp(g, " ") == 0)
+                continue;
+            if (!(g[0] & 0x80) && !strchr("#%&$Xox=~^*/", g[0]))
+                continue;
+            /* the mark (and a twin's) in the plot area, at least twice */
+            for (int m = 0; m < (twin ? 2 : 1); m++) {
+                const char *mark = m ? next : g;
+                int seen = 0;
+                for (int pr = 1; pr < corner; pr++)
+                    for (int pc = 0; pc < w; pc++) {
+                        char cell[5];
+                        canvas_cell(&c, pc, pr, cell, NULL);
+                        seen += strcmp(cell, mark) == 0;
+                    }
+                if (seen < 2)
+                    print_message("mark '%s' of a legend entry (row %d) is drawn %d times in the plot\n", mark,
+                                  r, seen);
+                assert_true(seen >= 2);
+                checked++;
+            }
+        }
+    }
+    if (checked < 2)
+        print_message("%dx%d %s: %zu legend marks found\n", w, h, utf8 ? "UTF-8" : "ASCII", checked);
+    assert_true(checked >= 2);
+    canvas_free(&c);
+}
+
+static void test_legend_glyph_is_curve_glyph(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    static figure f;
+    for (int k = 0; k < 3; k++) {
+        assert_int_equal(figure_build((figure_kind)k, &s, 81, &f), TT_OK);
+        for (int utf8 = 0; utf8 < 2; utf8++) {
+            check_legend_glyphs_on_curves(&f, 80, 23, utf8);    /* 'z' at 80x24 */
+            check_legend_glyphs_on_curves(&f, 120, 40, utf8);
+            check_legend_glyphs_on_curves(&f, 38, 13, utf8);    /* the 80x24 panel, compact legend */
+        }
+    }
+    /* every series of a figure has its own mark */
+    assert_int_equal(figure_build(FIGURE_SLIP, &s, 41, &f), TT_OK);
+    for (int utf8 = 0; utf8 < 2; utf8++)
+        for (size_t a = 0; a < f.nseries; a++)
+            for (size_t b = a + 1; b < f.nseries; b++)
+                assert_true(render_mark_glyph(f.series[a].style, utf8) != render_mark_glyph(f.series[b].style, utf8));
+}
+
+/* T_o = T_i in a brake turn: the second curve is marked as coinciding,
+ * and the legend says so rather than hiding one under the other. */
+static void test_coincident_curves_legend(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    static figure f;
+    assert_int_equal(figure_build(FIGURE_TORQUE, &s, 41, &f), TT_OK);
+    assert_false(f.series[0].coincident);
+    assert_true(f.series[1].coincident);
+    assert_int_equal(f.series[1].same_as, 0);
+    canvas c;
+    assert_true(canvas_init(&c, 80, 23, true));
+    render_figure(&c, &f);
+    assert_true(canvas_contains(&c, "■□ T_o outer = T_i inner (coincide)"));
+    canvas_free(&c);
+    assert_true(canvas_init(&c, 38, 9, true));
+    render_figure(&c, &f);
+    assert_true(canvas_contains(&c, "■□T_o = T_i"));
+    canvas_free(&c);
+    assert_true(canvas_init(&c, 80, 23, false));
+    render_figure(&c, &f);
+    assert_true(canvas_contains(&c, "#o T_o outer = T_i inner (coincide)"));
+    canvas_free(&c);
+    /* curves that differ are not merged */
+    assert_int_equal(figure_build(FIGURE_SLIP, &s, 41, &f), TT_OK);
+    for (size_t k = 0; k < f.nseries; k++)
+        assert_false(f.series[k].coincident);
+    /* a pivot turn: M_o = M_i at every depth */
+    s.turn.mode = TT_MODE_PIVOT;
+    assert_int_equal(figure_build(FIGURE_SLIP, &s, 21, &f), TT_OK);
+    for (size_t k = 1; k < f.nseries; k += 2) {
+        assert_true(f.series[k].coincident);
+        assert_int_equal(f.series[k].same_as, k - 1);
+    }
+}
+
+static void spec_error(const char *spec, const char *message)
+{
+    figure_kind k = FIGURE_SLIP;
+    bool given = false;
+    figure_options o = { 0 }, before;
+    o.ndepths = 1;
+    o.depth[0] = 0.07;
+    before = o;
+    char err[512] = "", unused[256];
+    assert_true(figure_spec_parse(spec, &k, &given, &o, unused, sizeof unused, err, sizeof err) != TT_OK);
+    if (strcmp(err, message) != 0)
+        print_message("spec '%s':\n  got  '%s'\n  want '%s'\n", spec, err, message);
+    assert_string_equal(err, message);
+    assert_memory_equal(&o, &before, sizeof o);          /* unchanged on error */
+}
+
+static void test_plot_spec_parse(void **state)
+{
+    (void)state;
+    figure_kind k = FIGURE_TORQUE;
+    bool given = true;
+    figure_options o = { 0 };
+    char err[512], unused[256];
+    assert_int_equal(figure_spec_parse("slip Z0=5cm,10cm,15cm sigma=0.1:0.8", &k, &given, &o, unused,
+                                       sizeof unused, err, sizeof err), TT_OK);
+    assert_int_equal(k, FIGURE_SLIP);
+    assert_true(given);
+    assert_int_equal(o.ndepths, 3);
+    assert_close(o.depth[0], 0.05, 1e-12);
+    assert_close(o.depth[2], 0.15, 1e-12);
+    assert_true(o.slip_given);
+    assert_close(o.slip_from, 0.1, 1e-12);
+    assert_close(o.slip_to, 0.8, 1e-12);
+    assert_string_equal(unused, "");
+    char d[128];
+    figure_options_describe(FIGURE_SLIP, &o, d, sizeof d);
+    assert_string_equal(d, "Z0 = 5, 10, 15 cm; σ_o 0.1 to 0.8");
+    /* no kind: the current one stays; the sinkage range; units */
+    k = FIGURE_SINKAGE;
+    assert_int_equal(figure_spec_parse("Z0=20mm:0.3m", &k, &given, &o, unused, sizeof unused, err, sizeof err), TT_OK);
+    assert_false(given);
+    assert_int_equal(k, FIGURE_SINKAGE);
+    assert_true(o.sinkage_given);
+    assert_close(o.sinkage_from, 0.02, 1e-12);
+    assert_close(o.sinkage_to, 0.3, 1e-12);
+    assert_int_equal(o.ndepths, 3);                      /* the slip plot's depths kept */
+    /* options another plot uses are kept, and said not to act */
+    k = FIGURE_TORQUE;
+    assert_int_equal(figure_spec_parse("torque Z0=4cm,6cm", &k, &given, &o, unused, sizeof unused, err, sizeof err),
+                     TT_OK);
+    assert_string_equal(unused, "Z0=LIST does not act on the torque plot (kept for the slip plot)");
+    assert_int_equal(o.ndepths, 2);
+    assert_int_equal(figure_spec_parse("top sigma=0.2:0.4", &k, &given, &o, unused, sizeof unused, err, sizeof err),
+                     TT_OK);
+    assert_int_equal(k, FIGURE_TOP);
+    assert_string_equal(unused, "sigma does not act on the top plot (kept for the slip and torque plots)");
+    /* back to the defaults */
+    k = FIGURE_SLIP;
+    assert_int_equal(figure_spec_parse("Z0=default sigma=default", &k, &given, &o, unused, sizeof unused, err,
+                                       sizeof err), TT_OK);
+    assert_int_equal(o.ndepths, 0);
+    assert_false(o.slip_given);
+    figure_options_describe(FIGURE_SLIP, &o, d, sizeof d);
+    assert_string_equal(d, "defaults");
+
+    /* refusals, byte for byte */
+    spec_error("slip Z0=", "Z0=: an empty sinkage in the list; e.g. Z0=5cm,10cm,15cm");
+    spec_error("slip Z0=abc", "Z0=abc: 'abc' is not a number");
+    spec_error("slip Z0=5", "Z0=5: '5' is 500 cm, outside the allowed 0 ≤ Z_0 ≤ 200 cm "
+                            "(a bare number is metres: write 5cm)");
+    spec_error("slip Z0=5kg", "Z0=5kg: unknown unit 'kg' for a length; use m, mm, cm, km, in or ft");
+    spec_error("slip Z0=-2cm", "Z0=-2cm: '-2cm' is -2 cm, outside the allowed 0 ≤ Z_0 ≤ 200 cm "
+                               "(a bare number is metres: write 5cm)");
+    spec_error("slip Z0=5cm,,6cm", "Z0=5cm,,6cm: an empty sinkage in the list; e.g. Z0=5cm,10cm,15cm");
+    spec_error("slip Z0=5cm,5cm", "Z0=5cm,5cm: the sinkage '5cm' is given twice");
+    spec_error("slip Z0=1cm,2cm,3cm,4cm,5cm,6cm", "Z0=1cm,2cm,3cm,4cm,5cm,6cm: 6 sinkages given; the slip plot "
+                                                  "draws at most 5");
+    spec_error("slip Z0=2cm:8cm", "Z0=2cm:8cm: the slip plot takes a list of sinkages, e.g. Z0=5cm,10cm,15cm "
+                                  "(a range FROM:TO is the sinkage plot's)");
+    spec_error("sinkage Z0=2cm", "Z0=2cm: the sinkage plot takes a range, e.g. Z0=0cm:20cm "
+                                 "(a list is the slip plot's sinkages)");
+    spec_error("sinkage Z0=8cm:2cm", "Z0=8cm:2cm: the range must run upwards (FROM below TO), e.g. Z0=0cm:20cm");
+    spec_error("sigma=0.8:0.1", "sigma=0.8:0.1: the range must run upwards (FROM below TO), e.g. sigma=0.1:0.8");
+    spec_error("sigma=0.1:1", "sigma=0.1:1: '1' is 1, outside the allowed 0 ≤ σ_o < 1");
+    spec_error("sigma=0.1:1.5", "sigma=0.1:1.5: '1.5' is 1.5, outside the allowed 0 ≤ σ_o < 1");
+    spec_error("sigma=0.5", "sigma=0.5: expected a range FROM:TO, e.g. sigma=0.1:0.8");
+    spec_error("sigma=0.1:0.2:0.3", "sigma=0.1:0.2:0.3: expected a range FROM:TO, e.g. sigma=0.1:0.8");
+    spec_error("slip foo=1", "'foo=1': unknown plot option 'foo'; allowed Z0=LIST (slip plot, e.g. "
+                             "Z0=5cm,10cm,15cm), Z0=FROM:TO (sinkage plot), sigma=FROM:TO (slip and torque plots)");
+    spec_error("slips", "'slips': unknown plot; a plot is slip, sinkage, torque, field or top, then "
+                        "Z0=LIST (slip), Z0=FROM:TO (sinkage), sigma=FROM:TO (slip, torque)");
+    spec_error("slip torque", "'torque': expected NAME=VALUE; a plot is slip, sinkage, torque, field or top, then "
+                              "Z0=LIST (slip), Z0=FROM:TO (sinkage), sigma=FROM:TO (slip, torque)");
+}
+
+/* The user's sinkages and ranges reach the curves. */
+static void test_user_options_in_figure(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    tt_result r;
+    assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+    figure_options o = { 0 };
+    o.ndepths = 4;
+    o.depth[0] = 0.05; o.depth[1] = 0.10; o.depth[2] = 0.15; o.depth[3] = 0.0;
+    o.slip_given = true;
+    o.slip_from = 0.1;
+    o.slip_to = 0.8;
+    static figure f;
+    assert_int_equal(figure_build_with(FIGURE_SLIP, &s, &r, &o, 15, &f), TT_OK);
+    assert_int_equal(f.nseries, 8);
+    assert_string_equal(f.series[0].label, "M_o, Z0 = 5 cm");
+    assert_string_equal(f.series[3].label, "M_i, Z0 = 10 cm");
+    assert_string_equal(f.series[6].label, "M_o, Z0 = 0 cm");
+    assert_close(f.series[0].x[0], 0.1, 1e-12);
+    assert_close(f.series[0].x[14], 0.8, 1e-12);
+    /* the depth enters only the bulldozing moment: M(Z) - M_T = M_d(Z),
+     * and no sinkage means no bulldozing */
+    tt_scenario sz = s;
+    sz.turn.slip_outer = f.series[0].x[7];
+    sz.turn.sinkage = 0.0;
+    tt_result r0;
+    assert_int_equal(tt_evaluate(&sz, &r0), TT_OK);
+    assert_close(f.series[6].y[7], r0.outer.MT / 1000, 1e-6);
+    sz.turn.sinkage = 0.15;
+    tt_result r15;
+    assert_int_equal(tt_evaluate(&sz, &r15), TT_OK);
+    assert_close(f.series[4].y[7], r15.outer.M / 1000, 1e-6);
+    assert_close(f.series[5].y[7], r15.inner.M / 1000, 1e-6);
+    /* the operating point (Z0 = 8 cm) is on none of these curves: the legend says where it is */
+    assert_string_equal(f.marker_label, "operating point, Z0 = 8 cm");
+    /* the sinkage plot's range */
+    o.sinkage_given = true;
+    o.sinkage_from = 0.02;
+    o.sinkage_to = 0.2;
+    assert_int_equal(figure_build_with(FIGURE_SINKAGE, &s, &r, &o, 10, &f), TT_OK);
+    assert_close(f.series[0].x[0], 2.0, 1e-12);
+    assert_close(f.series[0].x[9], 20.0, 1e-12);
+    /* torque: the slip range */
+    assert_int_equal(figure_build_with(FIGURE_TORQUE, &s, &r, &o, 8, &f), TT_OK);
+    assert_close(f.series[0].x[0], 0.1, 1e-12);
+    assert_close(f.series[0].x[7], 0.8, 1e-12);
+    /* five depths: ten curves, every one drawn with its own mark */
+    o.ndepths = 5;
+    o.depth[4] = 0.2;
+    assert_int_equal(figure_build_with(FIGURE_SLIP, &s, &r, &o, 41, &f), TT_OK);
+    assert_int_equal(f.nseries, 10);
+    check_legend_glyphs_on_curves(&f, 120, 40, true);
+    check_legend_glyphs_on_curves(&f, 120, 40, false);
 }
 
 int main(void)
@@ -483,6 +796,10 @@ int main(void)
         cmocka_unit_test(test_render_topview),
         cmocka_unit_test(test_predicted_figures),
         cmocka_unit_test(test_fieldcheck_figure),
+        cmocka_unit_test(test_legend_glyph_is_curve_glyph),
+        cmocka_unit_test(test_coincident_curves_legend),
+        cmocka_unit_test(test_plot_spec_parse),
+        cmocka_unit_test(test_user_options_in_figure),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -35,6 +35,7 @@ static void two_curves(figure *fig)
     snprintf(fig->x_label, sizeof fig->x_label, "slip ratio σ_o");
     snprintf(fig->y_label, sizeof fig->y_label, "moment (kN·m)");
     fig->nseries = 2;
+    fig->y_from_zero = true;
     for (int s = 0; s < 2; s++) {
         figure_series *ser = &fig->series[s];
         snprintf(ser->label, sizeof ser->label, s ? "M_i, Z0 = 8 cm" : "M_o, Z0 = 8 cm");
@@ -81,7 +82,12 @@ static void test_structure_ticks_legend(void **state)
     assert_int_equal(st, TT_OK);
     assert_non_null(strstr(svg, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>"));
     assert_non_null(strstr(svg, "xmlns=\"http://www.w3.org/2000/svg\""));
-    assert_int_equal(count(svg, "<path"), 2);            /* one per curve */
+    assert_int_equal(count(svg, "<path fill=\"none\""), 2);   /* one per curve */
+    /* each curve carries its mark (outer: filled square, inner: hollow),
+     * the same one drawn in its legend entry */
+    /* every second point of the 10 (staggered; point 5 of the inner curve
+     * is invalid), one in each legend entry, and the plot frame */
+    assert_int_equal(count(svg, "<rect x="), 5 + 4 + 2 + 1);
     /* the x axis 0.05..0.95 gets ticks 0.0, 0.1, ... 1.0 */
     assert_non_null(strstr(svg, ">0.0</text>"));
     assert_non_null(strstr(svg, ">1.0</text>"));
@@ -93,7 +99,8 @@ static void test_structure_ticks_legend(void **state)
     assert_non_null(strstr(svg, "M<tspan dy=\"0.3em\" font-size=\"75%\">o</tspan>"));
     assert_non_null(strstr(svg, "M<tspan dy=\"0.3em\" font-size=\"75%\">i</tspan>"));
     assert_non_null(strstr(svg, "operating point"));
-    assert_int_equal(count(svg, "<circle"), 2);          /* marker + legend symbol */
+    assert_int_equal(count(svg, "class=\"operating-point\""), 2);   /* marker + legend symbol */
+    assert_int_equal(count(svg, "fill=\"#fff\" stroke=\"#c8312c\""), 4 + 1);      /* hollow inner marks */
     /* escaping */
     assert_non_null(strstr(svg, "M vs slip &lt;test&gt; &amp; co"));
     assert_null(strstr(svg, "<test>"));
@@ -111,7 +118,7 @@ static void test_gap_at_invalid_point(void **state)
     char *svg = render(&fig, &st);
     assert_int_equal(st, TT_OK);
     /* the first curve is one stroke (one M), the second breaks at point 5 */
-    const char *second = strstr(strstr(svg, "<path") + 1, "<path");
+    const char *second = strstr(strstr(svg, "<path fill=\"none\"") + 1, "<path fill=\"none\"");
     assert_non_null(second);
     const char *d = strstr(second, " d=\"");
     const char *end = strchr(d + 4, '"');
@@ -204,16 +211,18 @@ static void test_scatter_note_and_marker_label(void **state)
     (void)state;
     figure fig;
     two_curves(&fig);
-    fig.series[0].points_only = true;     /* 10 discs */
-    fig.series[1].points_only = true;     /* 9 triangles: point 5 invalid */
+    fig.series[0].points_only = true;     /* 10 filled squares */
+    fig.series[1].points_only = true;     /* 9 hollow ones: point 5 invalid */
     snprintf(fig.note, sizeof fig.note, "curves: paper's model at imposed slip; ● predicted");
     snprintf(fig.marker_label, sizeof fig.marker_label, "predicted (E4)");
     tt_status st;
     char *svg = render(&fig, &st);
     assert_int_equal(st, TT_OK);
-    /* discs: 10 points + 1 legend, plus the operating point and its legend circle */
-    assert_int_equal(count(svg, "<circle cx="), 10 + 1 + 2);
-    assert_int_equal(count(svg, " Z\" fill="), 9 + 1);
+    /* filled squares: 10 points + 1 legend; hollow squares 9 + 1 (point 5
+     * invalid); the operating point and its legend symbol */
+    assert_int_equal(count(svg, "\" fill=\"#1f5fa8\"/>"), 10 + 1);
+    assert_int_equal(count(svg, "fill=\"#fff\" stroke=\"#c8312c\""), 9 + 1);
+    assert_int_equal(count(svg, "class=\"operating-point\""), 2);
     assert_int_equal(count(svg, "stroke-linejoin"), 0);     /* no curve drawn */
     assert_non_null(strstr(svg, "paper&apos;s model at imposed slip; ● predicted"));
     assert_non_null(strstr(svg, ">predicted (E4)</text>"));

@@ -10,13 +10,21 @@
 /* ---- colours ------------------------------------------------------------ */
 
 /* Colour of each index: outer tracks warm, inner tracks cool, M_d yellow;
- * the other depths of the slip plot get their own hue and a dash. */
-static const short col_fg[RENDER_COL_COUNT] = {
-    COLOR_RED, COLOR_CYAN, COLOR_YELLOW,       /* current conditions */
-    COLOR_MAGENTA, COLOR_BLUE, COLOR_YELLOW,   /* variant 1 */
-    COLOR_RED, COLOR_CYAN, COLOR_YELLOW,       /* variant 2 (dotted) */
-    COLOR_WHITE, COLOR_WHITE, COLOR_RED, COLOR_BLUE, COLOR_WHITE
-};
+ * every other depth of the slip plot a second hue (and its own mark and
+ * dash, render.c: colour only helps). */
+static short col_fg(int i)
+{
+    static const short track[2][FIGURE_STYLE_TRACKS] = {
+        { COLOR_RED, COLOR_CYAN, COLOR_YELLOW }, { COLOR_MAGENTA, COLOR_BLUE, COLOR_YELLOW }
+    };
+    if (i < FIGURE_STYLE_COUNT)
+        return track[FIGURE_STYLE_VARIANT(i) % 2][FIGURE_STYLE_TRACK(i)];
+    switch (i) {
+    case RENDER_COL_POS: return COLOR_RED;
+    case RENDER_COL_NEG: return COLOR_BLUE;
+    default: return COLOR_WHITE;
+    }
+}
 
 /* The only state of this module: where our colour pairs start (0 = none
  * set up, draw without colour). It is set once at start-up. */
@@ -28,7 +36,7 @@ short plots_init_colors(short first_pair)
         return first_pair;
     short bg = use_default_colors() == OK ? -1 : COLOR_BLACK;
     for (short i = 0; i < RENDER_COL_COUNT; i++)
-        init_pair((short)(first_pair + i), col_fg[i], bg);
+        init_pair((short)(first_pair + i), col_fg(i), bg);
     pair_base = first_pair;
     return (short)(first_pair + RENDER_COL_COUNT);
 }
@@ -43,13 +51,12 @@ static void blit(WINDOW *win, const canvas *cv, const plots_style *st)
             char cell[5];
             int ci;
             canvas_cell(cv, col, row, cell, &ci);
+            /* bold, never dim: a projector washes dim text out */
             attr_t a = A_NORMAL;
-            if (ci == RENDER_COL_TITLE || (ci >= 0 && ci < 3))
+            if (ci == RENDER_COL_TITLE || ci == RENDER_COL_MARK || (ci >= 0 && ci < FIGURE_STYLE_COUNT))
                 a |= A_BOLD;
             if (color && ci >= 0 && ci < RENDER_COL_COUNT)
                 a |= (attr_t)COLOR_PAIR(pair_base + ci);
-            if (ci == RENDER_COL_MARK && !color)
-                a |= A_DIM;
             wattrset(win, (int)a);
             /* the last cell of the window: waddstr would wrap, which is harmless here */
             waddstr(win, cell);

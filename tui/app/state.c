@@ -131,7 +131,7 @@ void state_update_figure(app_state *a, bool coarse)
      * equilibrium solve, so a figure costs what it costs in imposed mode */
     struct timespec t0;
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    a->fig_ok = a->result_ok && figure_build_with(k, &a->cur, &a->result, np, &a->fig) == TT_OK;
+    a->fig_ok = a->result_ok && figure_build_with(k, &a->cur, &a->result, NULL, np, &a->fig) == TT_OK;
     a->fig_ms += elapsed_ms(&t0);
     a->fig_generation = a->generation;
     a->fig_view = (int)a->view;

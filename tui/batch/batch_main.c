@@ -162,7 +162,7 @@ static int run_plot(const cli_options *o, const batch_job *job)
             free(fig);
             return EX_DATAERR;
         }
-        st = figure_build_with(o->plot_kind, &job->base, &cur, EXPORT_POINTS, fig);
+        st = figure_build_with(o->plot_kind, &job->base, &cur, NULL, EXPORT_POINTS, fig);
     }
     if (st != TT_OK) {
         fprintf(stderr, "trackturn: --plot %s: cannot compute the figure: %s\n",

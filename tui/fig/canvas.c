@@ -68,7 +68,8 @@ static signed char clamp_color(int color)
     return (signed char)(color < -1 ? -1 : color > 127 ? 127 : color);
 }
 
-void canvas_dot(canvas *c, int x, int y, int color)
+/* One sub-pixel; in ASCII mode the cell shows mark (1: by colour). */
+static void dot_mark(canvas *c, int x, int y, int color, uint8_t mark)
 {
     if (x < 0 || y < 0 || x >= canvas_px_width(c) || y >= canvas_px_height(c))
         return;
@@ -77,12 +78,31 @@ void canvas_dot(canvas *c, int x, int y, int color)
     if (c->utf8)
         c->dots[i] |= braille_bit[y % 4][x % 2];
     else
-        c->dots[i] = 1;
+        c->dots[i] = mark;
     c->color[i] = clamp_color(color);
+}
+
+void canvas_dot(canvas *c, int x, int y, int color)
+{
+    dot_mark(c, x, y, color, 1);
+}
+
+bool canvas_blank(const canvas *c, int col, int row)
+{
+    if (col < 0 || row < 0 || col >= c->w || row >= c->h)
+        return false;
+    size_t i = (size_t)row * (size_t)c->w + (size_t)col;
+    return c->text[i] == 0 && c->dots[i] == 0;
 }
 
 void canvas_line(canvas *c, int x0, int y0, int x1, int y1, int color)
 {
+    canvas_line_mark(c, x0, y0, x1, y1, color, 0);
+}
+
+void canvas_line_mark(canvas *c, int x0, int y0, int x1, int y1, int color, char mark)
+{
+    uint8_t m = (unsigned char)mark > 0x20 && (unsigned char)mark < 0x7f ? (uint8_t)mark : 1;
     /* Bresenham; lines far outside are clipped to a sane length first so
      * a wild data point cannot make us loop for long. */
     const int lim = 1 << 15;
@@ -93,7 +113,7 @@ void canvas_line(canvas *c, int x0, int y0, int x1, int y1, int color)
     int dy = -abs(y1 - y0), sy = y0 < y1 ? 1 : -1;
     int err = dx + dy;
     for (;;) {
-        canvas_dot(c, x0, y0, color);
+        dot_mark(c, x0, y0, color, m);
         if (x0 == x1 && y0 == y1)
             break;
         int e2 = 2 * err;
@@ -161,6 +181,8 @@ char canvas_ascii_fallback(uint32_t cp)
     case 0x2191: return '^';                             /* ↑ */
     case 0x2193: return 'v';                             /* ↓ */
     case 0x25CF: case 0x25C6: case 0x25C9: return 'O';  /* ● ◆ ◉ */
+    case 0x254B: return '@';                             /* ╋ */
+    case 0x2571: return '/';                             /* ╱ */
     case 0x2591: return '.';                             /* ░ */
     case 0x2592: return ':';                             /* ▒ */
     case 0x2593: return '#';                             /* ▓ */
@@ -228,7 +250,7 @@ void canvas_cell(const canvas *c, int col, int row, char out[5], int *color)
         if (c->utf8) {
             utf8_encode(0x2800u + c->dots[i], out);
         } else {
-            out[0] = canvas_ascii_mark(c->color[i]);
+            out[0] = c->dots[i] > 1 ? (char)c->dots[i] : canvas_ascii_mark(c->color[i]);
         }
     }
 }

@@ -20,7 +20,8 @@
 typedef struct {
     int w, h;            /* cells */
     bool utf8;           /* braille sub-pixels and non-ASCII text allowed */
-    uint8_t *dots;       /* w*h: braille dot mask, or 1 = "set" in ASCII mode */
+    uint8_t *dots;       /* w*h: braille dot mask; in ASCII mode the mark of the
+                            cell (1 = the mark of its colour index) */
     uint32_t *text;      /* w*h: code point of the text layer, 0 = none */
     signed char *color;  /* w*h: colour index, -1 = default */
 } canvas;
@@ -42,6 +43,11 @@ int canvas_px_per_row(const canvas *c);
 void canvas_dot(canvas *c, int x, int y, int color);
 /* Straight line between two sub-pixels, both ends included. */
 void canvas_line(canvas *c, int x0, int y0, int x1, int y1, int color);
+/* The same, with the ASCII mark its cells show in ASCII mode (a printable
+ * character; braille mode draws dots as canvas_line). */
+void canvas_line_mark(canvas *c, int x0, int y0, int x1, int y1, int color, char mark);
+/* Whether a cell is blank: no text, no dots. */
+bool canvas_blank(const canvas *c, int col, int row);
 
 /* One glyph (a Unicode code point) into the text layer of a cell; in
  * ASCII mode it is replaced by its ASCII stand-in (box drawing -> | - +). */

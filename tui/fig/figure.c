@@ -15,6 +15,7 @@
 
 #include "model.h"
 #include "sweep.h"
+#include "units.h"
 
 #define KNM 1e-3   /* N*m -> kN*m */
 #define CM  1e2    /* m -> cm */
@@ -23,7 +24,7 @@
 #define SLIP_FROM 0.05
 #define SLIP_TO   0.95
 
-static const char *const kind_names[FIGURE_KIND_COUNT] = { "slip", "sinkage", "torque", "field" };
+static const char *const kind_names[FIGURE_KIND_COUNT] = { "slip", "sinkage", "torque", "field", "top" };
 
 const char *figure_kind_name(figure_kind kind)
 {
@@ -44,6 +45,20 @@ bool figure_kind_parse(const char *name, figure_kind *kind)
         }
     }
     return false;
+}
+
+figure_mark figure_style_mark(int style, bool *filled)
+{
+    int t = FIGURE_STYLE_TRACK(style), v = FIGURE_STYLE_VARIANT(style);
+    if (filled)
+        *filled = t == 0;
+    if (t == 2)
+        return v == 0 ? FIGURE_MARK_CROSS : FIGURE_MARK_SLASH;
+    static const figure_mark shapes[FIGURE_STYLE_VARIANTS] = {
+        FIGURE_MARK_SQUARE, FIGURE_MARK_TRIANGLE, FIGURE_MARK_CIRCLE, FIGURE_MARK_DIAMOND,
+        FIGURE_MARK_TRIANGLE_DOWN
+    };
+    return shapes[(v >= 0 ? v : 0) % FIGURE_STYLE_VARIANTS];
 }
 
 /* The allowed interval of a parameter, pulled inside open bounds so that
@@ -148,22 +163,29 @@ static const char *slip_label(const tt_scenario *s)
     return s->turn.mode == TT_MODE_PIVOT ? "slip ratio σ_o = σ_i" : "slip ratio σ_o";
 }
 
-/* The slip range of the slip and torque plots: the paper's 0.05..0.95
- * inside the parameter's allowed range. */
-static void slip_range(const tt_param *p, double *from, double *to)
+/* The slip range of the slip and torque plots: the user's, else the
+ * paper's 0.05..0.95, inside the parameter's allowed range. */
+static void slip_range(const tt_param *p, const figure_options *o, double *from, double *to)
 {
     double lo, hi;
     param_interval(p, &lo, &hi);
-    *from = clampd(SLIP_FROM, lo, hi);
-    *to = clampd(SLIP_TO, lo, hi);
+    *from = clampd(o->slip_given ? o->slip_from : SLIP_FROM, lo, hi);
+    *to = clampd(o->slip_given ? o->slip_to : SLIP_TO, lo, hi);
 }
 
-/* The three depths of the slip plot: the current one first, then half and
- * one and a half times it (within the parameter range). */
-static size_t slip_depths(const tt_param *pz, double z0, double depth[3])
+/* The depths of the slip plot: the user's, else the current one first,
+ * then half and one and a half times it (within the parameter range). */
+static size_t slip_depths(const tt_param *pz, const figure_options *o, double z0,
+                          double depth[FIGURE_MAX_DEPTHS])
 {
     double lo, hi;
     param_interval(pz, &lo, &hi);
+    if (o->ndepths > 0) {
+        size_t n = o->ndepths < FIGURE_MAX_DEPTHS ? o->ndepths : FIGURE_MAX_DEPTHS;
+        for (size_t k = 0; k < n; k++)
+            depth[k] = clampd(o->depth[k], lo, hi);
+        return n;
+    }
     depth[0] = z0;
     if (z0 > 1e-6) {
         depth[1] = clampd(0.5 * z0, lo, hi);
@@ -232,7 +254,7 @@ typedef struct {
 /* FIGURE_SLIP and FIGURE_TORQUE share the sweep over the outer slip.
  * s is the scenario the curves are computed for (imposed kinematics). */
 static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, const op_point *op,
-                                 size_t n, figure *f)
+                                 const figure_options *o, size_t n, figure *f)
 {
     const tt_param *ps = tt_param_find("turn.slip_outer");
     const tt_param *pz = tt_param_find("turn.sinkage");
@@ -246,7 +268,7 @@ static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, const o
     double z0 = cur_ok ? cur.outer.sinkage : s->turn.sinkage;
 
     double from, to;
-    slip_range(ps, &from, &to);
+    slip_range(ps, o, &from, &to);
     tt_sweep_point *pts = calloc(n, sizeof *pts);
     if (!pts)
         return TT_ERR_NO_MEMORY;
@@ -285,8 +307,8 @@ static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, const o
     snprintf(f->title, sizeof f->title, "Turning resistance M vs slip (%s)", mode_phrase(s));
     snprintf(f->x_label, sizeof f->x_label, "%s", slip_label(s));
     snprintf(f->y_label, sizeof f->y_label, "moment (kN·m)");
-    double depth[3];
-    size_t nd = slip_depths(pz, z0, depth);
+    double depth[FIGURE_MAX_DEPTHS];
+    size_t nd = slip_depths(pz, o, z0, depth);
     for (size_t d = 0; d < nd; d++) {
         figure_series *so = &f->series[2 * d], *si = &f->series[2 * d + 1];
         char lab[64];
@@ -318,6 +340,14 @@ static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, const o
     if (cur_ok) {
         add_marker(f, op->slip, cur.outer.M * KNM, FIGURE_STYLE(0, 0));
         add_marker(f, op->slip, cur.inner.M * KNM, FIGURE_STYLE(1, 0));
+        /* the user's depths may leave the operating point off every curve */
+        bool on_curve = false;
+        for (size_t d = 0; d < nd; d++)
+            on_curve |= fabs(depth[d] - z0) <= 1e-9 * fmax(1.0, z0);
+        if (!on_curve) {
+            fmt_depth(zb, sizeof zb, z0);
+            snprintf(f->marker_label, sizeof f->marker_label, "operating point, Z0 = %.16s", zb);
+        }
     }
     free(pts);
     return TT_OK;
@@ -325,7 +355,8 @@ static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, const o
 
 /* FIGURE_SINKAGE: M_o, M_i and M_d versus Z_0 from 0 to twice the current
  * depth. One full evaluation; every other depth reuses its integrals. */
-static tt_status build_sinkage(const tt_scenario *s, const op_point *op, size_t n, figure *f)
+static tt_status build_sinkage(const tt_scenario *s, const op_point *op, const figure_options *o,
+                               size_t n, figure *f)
 {
     const tt_param *pz = tt_param_find("turn.sinkage");
     if (!pz)
@@ -338,8 +369,8 @@ static tt_status build_sinkage(const tt_scenario *s, const op_point *op, size_t 
 
     double lo, hi;
     param_interval(pz, &lo, &hi);
-    double from = clampd(0.0, lo, hi);
-    double to = clampd(fmax(2.0 * z0, 0.05), lo, hi);
+    double from = clampd(o->sinkage_given ? o->sinkage_from : 0.0, lo, hi);
+    double to = clampd(o->sinkage_given ? o->sinkage_to : fmax(2.0 * z0, 0.05), lo, hi);
 
     snprintf(f->title, sizeof f->title, "Turning resistance M vs sinkage (%s, σ_o = %.3g)",
              mode_phrase(s), op->slip);
@@ -379,23 +410,62 @@ static tt_status build_sinkage(const tt_scenario *s, const op_point *op, size_t 
     return TT_OK;
 }
 
+static bool curve_kind(figure_kind kind)
+{
+    return kind == FIGURE_SLIP || kind == FIGURE_SINKAGE || kind == FIGURE_TORQUE;
+}
+
 tt_status figure_build(figure_kind kind, const tt_scenario *s, size_t npoints, figure *out)
 {
-    if (!s || !out || (int)kind < 0 || kind >= FIGURE_KIND_COUNT || kind == FIGURE_FIELD)
-        return figure_build_with(kind, s, NULL, npoints, out);
+    if (!s || !out || !curve_kind(kind))
+        return figure_build_with(kind, s, NULL, NULL, npoints, out);
     tt_result cur;
     tt_evaluate(s, &cur);
-    return figure_build_with(kind, s, &cur, npoints, out);
+    return figure_build_with(kind, s, &cur, NULL, npoints, out);
+}
+
+/* Mark every series whose curve is an earlier one's (T_o = T_i in a
+ * brake turn): same points, same validity, the same values within a
+ * relative 1e-9 of the figure's range. */
+static void mark_coincident(figure *f)
+{
+    double span = fmax(fabs(f->y_max), fabs(f->y_min));
+    double tol = 1e-9 * (span > 0 ? span : 1.0);
+    for (size_t k = 1; k < f->nseries; k++) {
+        figure_series *b = &f->series[k];
+        for (size_t j = 0; j < k && !b->coincident; j++) {
+            const figure_series *a = &f->series[j];
+            if (a->coincident || a->n != b->n || a->points_only != b->points_only)
+                continue;
+            bool same = true, any = false;
+            for (size_t i = 0; i < a->n && same; i++) {
+                if (a->valid[i] != b->valid[i] || a->x[i] != b->x[i])
+                    same = false;
+                else if (a->valid[i]) {
+                    any = true;
+                    same = fabs(a->y[i] - b->y[i]) <= tol;
+                }
+            }
+            if (same && any) {
+                b->coincident = true;
+                b->same_as = j;
+            }
+        }
+    }
 }
 
 tt_status figure_build_with(figure_kind kind, const tt_scenario *s, const tt_result *cur,
-                            size_t npoints, figure *out)
+                            const figure_options *opts, size_t npoints, figure *out)
 {
     if (!out)
         return TT_ERR_INVALID;
     memset(out, 0, sizeof *out);
-    if (!s || !cur || (int)kind < 0 || kind >= FIGURE_KIND_COUNT || kind == FIGURE_FIELD)
+    if (!s || !cur || !curve_kind(kind))
         return TT_ERR_INVALID;
+    static const figure_options defaults;
+    if (!opts)
+        opts = &defaults;
+    out->y_from_zero = true;      /* moments and torques are magnitudes */
     out->kind = kind;
     size_t n = npoints < 2 ? 2 : npoints > FIGURE_MAX_POINTS ? FIGURE_MAX_POINTS : npoints;
 
@@ -415,22 +485,43 @@ tt_status figure_build_with(figure_kind kind, const tt_scenario *s, const tt_res
         curves = &imposed;
     }
 
-    tt_status st = kind == FIGURE_SINKAGE ? build_sinkage(curves, &op, n, out)
-                                          : build_slip_like(kind, curves, &op, n, out);
+    tt_status st = kind == FIGURE_SINKAGE ? build_sinkage(curves, &op, opts, n, out)
+                                          : build_slip_like(kind, curves, &op, opts, n, out);
     if (predicted) {
         if (op.ok) {
             snprintf(out->note, sizeof out->note, "curves: paper's model at imposed slip; ● predicted");
-            snprintf(out->marker_label, sizeof out->marker_label, "predicted (E4)");
+            if (out->marker_label[0]) {       /* off the curves: say at which depth */
+                const char *z = strstr(out->marker_label, ", ");
+                char tail[32];
+                snprintf(tail, sizeof tail, "%s", z ? z : "");
+                snprintf(out->marker_label, sizeof out->marker_label, "predicted (E4)%s", tail);
+            } else {
+                snprintf(out->marker_label, sizeof out->marker_label, "predicted (E4)");
+            }
         } else {
             snprintf(out->note, sizeof out->note, "no steady turn (E4): paper's model at the given slip");
         }
     }
     compute_range(out);
+    mark_coincident(out);
     if (st != TT_OK)
         return st;
     if (predicted && !op.ok && pst == TT_ERR_NO_SOLUTION)
         return pst;
     return any_valid(out) ? TT_OK : TT_ERR_INVALID;
+}
+
+/* Copy at most len - 1 bytes of src, never cutting a UTF-8 sequence. */
+static void utf8_copy(char *dst, size_t len, const char *src)
+{
+    size_t n = strlen(src);
+    if (n >= len) {
+        n = len - 1;
+        while (n > 0 && ((unsigned char)src[n] & 0xC0) == 0x80)
+            n--;
+    }
+    memcpy(dst, src, n);
+    dst[n] = '\0';
 }
 
 /* FIGURE_FIELD: predicted against measured torque, one point per run and
@@ -468,11 +559,14 @@ tt_status figure_build_fieldcheck(const tt_fc_data *d, const tt_fc_prediction *p
     series_init(so, lo_lab, FIGURE_STYLE(0, 0), n);
     series_init(si, li_lab, FIGURE_STYLE(1, 0), n);
     so->points_only = si->points_only = true;
+    so->labelled = si->labelled = true;
+    out->same_scale = true;        /* one unit, one range: the 1:1 line is the diagonal */
 
     double lo = INFINITY, hi = -INFINITY;
     for (size_t i = 0; i < n; i++) {
         const tt_fc_run *run = &d->runs[i];
         bool ok = point_ok(pred[i].status);
+        utf8_copy(out->point_label[i], sizeof out->point_label[i], run->label);
         so->x[i] = run->has_T_outer ? fabs(run->T_outer) * KNM : 0.0;
         si->x[i] = run->has_T_inner ? fabs(run->T_inner) * KNM : 0.0;
         if (ok && run->has_T_outer && isfinite(pred[i].T_outer) && isfinite(so->x[i])) {
@@ -490,7 +584,7 @@ tt_status figure_build_fieldcheck(const tt_fc_data *d, const tt_fc_prediction *p
     }
     bool any = lo <= hi;
     if (!any) { lo = 0.0; hi = 1.0; }
-    lo = fmin(lo, 0.0);            /* the 1:1 line from the origin */
+    /* the 1:1 line over the data: the axes fit the runs, not the origin */
     series_init(one, "1:1", FIGURE_STYLE(2, 1), 2);
     one->x[0] = one->y[0] = lo;
     one->x[1] = one->y[1] = hi;
@@ -498,4 +592,226 @@ tt_status figure_build_fieldcheck(const tt_fc_data *d, const tt_fc_prediction *p
     out->nseries = 3;
     compute_range(out);
     return any ? TT_OK : TT_ERR_INVALID;
+}
+
+/* ---- the user's choices: ":plot slip Z0=5cm,10cm sigma=0.1:0.8" -------- */
+
+/* One value of a plot option through the key table's parser and range
+ * (units as in presets, a bare number SI). */
+static bool option_value(const char *word, const char *text, const tt_param *p, double *v,
+                         char *err, size_t errlen)
+{
+    char perr[256];
+    if (tt_param_parse(p, text, v, perr, sizeof perr) != TT_OK) {
+        const char *why = strstr(perr, ": ");
+        tt_errorf(err, errlen, "%s: %s", word, why ? why + 2 : perr);
+        return false;
+    }
+    if (!(*v >= p->min && *v <= p->max) || (p->min_open && *v <= p->min) || (p->max_open && *v >= p->max)) {
+        char range[128], shown[64];
+        tt_param_range_text(p, range, sizeof range);
+        tt_units_format(shown, sizeof shown, p->quantity, *v, p->unit, 4);
+        tt_errorf(err, errlen, "%s: '%s' is %s, outside the allowed %s%s", word, text, shown, range,
+                  p->quantity == TT_Q_LENGTH ? " (a bare number is metres: write 5cm)" : "");
+        return false;
+    }
+    return true;
+}
+
+/* "A:B" into two values, A below B. */
+static bool option_range(const char *word, char *text, const tt_param *p, double *from, double *to,
+                         char *err, size_t errlen)
+{
+    char *colon = strchr(text, ':');
+    if (!colon || strchr(colon + 1, ':')) {
+        tt_errorf(err, errlen, "%s: expected a range FROM:TO, e.g. %s", word,
+                  p->quantity == TT_Q_LENGTH ? "Z0=0cm:20cm" : "sigma=0.1:0.8");
+        return false;
+    }
+    *colon = '\0';
+    if (!option_value(word, text, p, from, err, errlen) || !option_value(word, colon + 1, p, to, err, errlen))
+        return false;
+    if (!(*from < *to)) {
+        tt_errorf(err, errlen, "%s: the range must run upwards (FROM below TO), e.g. %s", word,
+                  p->quantity == TT_Q_LENGTH ? "Z0=0cm:20cm" : "sigma=0.1:0.8");
+        return false;
+    }
+    return true;
+}
+
+/* "5cm,10cm,15cm": up to FIGURE_MAX_DEPTHS different sinkages. */
+static bool option_depths(const char *word, char *text, const tt_param *p, figure_options *o,
+                          char *err, size_t errlen)
+{
+    size_t n = 1;
+    for (const char *c = text; *c; c++)
+        n += *c == ',';
+    if (n > FIGURE_MAX_DEPTHS) {
+        tt_errorf(err, errlen, "%s: %zu sinkages given; the slip plot draws at most %d", word, n,
+                  FIGURE_MAX_DEPTHS);
+        return false;
+    }
+    o->ndepths = 0;
+    for (char *item = text;; ) {
+        char *comma = strchr(item, ',');
+        if (comma)
+            *comma = '\0';
+        double v;
+        if (!*item) {
+            tt_errorf(err, errlen, "%s: an empty sinkage in the list; e.g. Z0=5cm,10cm,15cm", word);
+            return false;
+        }
+        if (!option_value(word, item, p, &v, err, errlen))
+            return false;
+        for (size_t k = 0; k < o->ndepths; k++) {
+            if (fabs(o->depth[k] - v) <= 1e-12) {
+                tt_errorf(err, errlen, "%s: the sinkage '%s' is given twice", word, item);
+                return false;
+            }
+        }
+        o->depth[o->ndepths++] = v;
+        if (!comma)
+            break;
+        item = comma + 1;
+    }
+    return true;
+}
+
+static void add_note(char *buf, size_t len, const char *note)
+{
+    if (!buf || len == 0)
+        return;
+    size_t used = strlen(buf);
+    snprintf(buf + used, len - used, "%s%s", used ? "; " : "", note);
+}
+
+tt_status figure_spec_parse(const char *spec, figure_kind *kind, bool *kind_given, figure_options *opts,
+                            char *unused, size_t unusedlen, char *err, size_t errlen)
+{
+    if (unused && unusedlen)
+        unused[0] = '\0';
+    if (kind_given)
+        *kind_given = false;
+    char buf[512];
+    if (!spec || !kind || !opts || strlen(spec) >= sizeof buf) {
+        tt_errorf(err, errlen, "the plot specification is missing or longer than %zu bytes", sizeof buf - 1);
+        return TT_ERR_INVALID;
+    }
+    snprintf(buf, sizeof buf, "%s", spec);
+    const tt_param *pz = tt_param_find("turn.sinkage"), *ps = tt_param_find("turn.slip_outer");
+    if (!pz || !ps)
+        return TT_ERR_UNKNOWN_KEY;
+    figure_kind k = *kind;
+    figure_options o = *opts;
+    bool first = true, depths_set = false, sink_set = false, slip_set = false;
+    for (char *save = NULL, *w = strtok_r(buf, " \t", &save); w; w = strtok_r(NULL, " \t", &save), first = false) {
+        char *eq = strchr(w, '=');
+        if (!eq) {
+            if (!first || !figure_kind_parse(w, &k)) {
+                tt_errorf(err, errlen, "'%s': %s; a plot is slip, sinkage, torque, field or top, then "
+                          "Z0=LIST (slip), Z0=FROM:TO (sinkage), sigma=FROM:TO (slip, torque)", w,
+                          first ? "unknown plot" : "expected NAME=VALUE");
+                return TT_ERR_INVALID;
+            }
+            if (kind_given)
+                *kind_given = true;
+            continue;
+        }
+        *eq = '\0';
+        char *value = eq + 1;
+        char word[96];
+        snprintf(word, sizeof word, "%s=%s", w, value);
+        bool is_z = strcmp(w, "Z0") == 0 || strcmp(w, "z0") == 0 || strcmp(w, "Z_0") == 0;
+        bool is_s = strcmp(w, "sigma") == 0 || strcmp(w, "σ") == 0 || strcmp(w, "σ_o") == 0;
+        if (!is_z && !is_s) {
+            tt_errorf(err, errlen, "'%s': unknown plot option '%s'; allowed Z0=LIST (slip plot, e.g. "
+                      "Z0=5cm,10cm,15cm), Z0=FROM:TO (sinkage plot), sigma=FROM:TO (slip and torque plots)",
+                      word, w);
+            return TT_ERR_INVALID;
+        }
+        bool is_default = strcmp(value, "default") == 0;
+        if (is_s) {
+            if (is_default) {
+                o.slip_given = false;
+            } else if (!option_range(word, value, ps, &o.slip_from, &o.slip_to, err, errlen)) {
+                return TT_ERR_RANGE;
+            } else {
+                o.slip_given = true;
+            }
+            slip_set = true;
+            continue;
+        }
+        /* Z0: a list for the slip plot, a range for the sinkage plot */
+        bool range = strchr(value, ':') != NULL;
+        if (is_default) {
+            if (k == FIGURE_SINKAGE)
+                o.sinkage_given = false, sink_set = true;
+            else
+                o.ndepths = 0, depths_set = true;
+            continue;
+        }
+        if (range && k == FIGURE_SLIP) {
+            tt_errorf(err, errlen, "%s: the slip plot takes a list of sinkages, e.g. Z0=5cm,10cm,15cm "
+                      "(a range FROM:TO is the sinkage plot's)", word);
+            return TT_ERR_INVALID;
+        }
+        if (!range && k == FIGURE_SINKAGE) {
+            tt_errorf(err, errlen, "%s: the sinkage plot takes a range, e.g. Z0=0cm:20cm "
+                      "(a list is the slip plot's sinkages)", word);
+            return TT_ERR_INVALID;
+        }
+        if (range) {
+            if (!option_range(word, value, pz, &o.sinkage_from, &o.sinkage_to, err, errlen))
+                return TT_ERR_RANGE;
+            o.sinkage_given = true;
+            sink_set = true;
+        } else {
+            if (!option_depths(word, value, pz, &o, err, errlen))
+                return TT_ERR_RANGE;
+            depths_set = true;
+        }
+    }
+    /* what was given that this plot does not draw */
+    char note[160];
+    if (depths_set && k != FIGURE_SLIP) {
+        snprintf(note, sizeof note, "Z0=LIST does not act on the %s plot (kept for the slip plot)",
+                 figure_kind_name(k));
+        add_note(unused, unusedlen, note);
+    }
+    if (sink_set && k != FIGURE_SINKAGE) {
+        snprintf(note, sizeof note, "Z0=FROM:TO does not act on the %s plot (kept for the sinkage plot)",
+                 figure_kind_name(k));
+        add_note(unused, unusedlen, note);
+    }
+    if (slip_set && k != FIGURE_SLIP && k != FIGURE_TORQUE) {
+        snprintf(note, sizeof note, "sigma does not act on the %s plot (kept for the slip and torque plots)",
+                 figure_kind_name(k));
+        add_note(unused, unusedlen, note);
+    }
+    *kind = k;
+    *opts = o;
+    return TT_OK;
+}
+
+void figure_options_describe(figure_kind kind, const figure_options *o, char *buf, size_t len)
+{
+    if (len == 0)
+        return;
+    buf[0] = '\0';
+    size_t used = 0;
+    if (kind == FIGURE_SLIP && o->ndepths > 0) {
+        used += (size_t)snprintf(buf + used, len - used, "Z0 = ");
+        for (size_t k = 0; k < o->ndepths && used < len; k++)
+            used += (size_t)snprintf(buf + used, len - used, "%s%.4g", k ? ", " : "", o->depth[k] * CM);
+        if (used < len)
+            used += (size_t)snprintf(buf + used, len - used, " cm");
+    }
+    if (kind == FIGURE_SINKAGE && o->sinkage_given && used < len)
+        used += (size_t)snprintf(buf + used, len - used, "Z0 %.4g to %.4g cm", o->sinkage_from * CM,
+                                 o->sinkage_to * CM);
+    if ((kind == FIGURE_SLIP || kind == FIGURE_TORQUE) && o->slip_given && used < len)
+        used += (size_t)snprintf(buf + used, len - used, "%sσ_o %.4g to %.4g", used ? "; " : "",
+                                 o->slip_from, o->slip_to);
+    if (used == 0)
+        snprintf(buf, len, "defaults");
 }

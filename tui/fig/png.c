@@ -82,6 +82,23 @@ static bool write_gp_data(const char *path, const figure *fig)
     return fclose(f) == 0;
 }
 
+/* gnuplot's point type for a style's mark (figure.h): filled shapes for
+ * the outer track, open ones for the inner; 0 = no points (the 1:1 line). */
+static int gp_point_type(int style)
+{
+    bool filled;
+    switch (figure_style_mark(style, &filled)) {
+    case FIGURE_MARK_SQUARE:        return filled ? 5 : 4;
+    case FIGURE_MARK_TRIANGLE:      return filled ? 9 : 8;
+    case FIGURE_MARK_CIRCLE:        return filled ? 7 : 6;
+    case FIGURE_MARK_DIAMOND:       return filled ? 13 : 12;
+    case FIGURE_MARK_TRIANGLE_DOWN: return filled ? 11 : 10;
+    case FIGURE_MARK_CROSS:         return 2;
+    case FIGURE_MARK_SLASH:         return 0;
+    }
+    return 7;
+}
+
 static bool write_gp_script(const char *path, const char *data, const char *png, const figure *fig,
                             const axis_scale *ax, const axis_scale *ay)
 {
@@ -106,28 +123,49 @@ static bool write_gp_script(const char *path, const char *data, const char *png,
     fprintf(f, "set xrange [%.17g:%.17g]\nset yrange [%.17g:%.17g]\n", ax->lo, ax->hi, ay->lo, ay->hi);
     fprintf(f, "set xtics %.17g\nset ytics %.17g\n", ax->step, ay->step);
     fputs("set grid lc rgb '#e3e3e3'\nset key outside right top\nset border lw 1.2\n", f);
+    /* the runs' names beside their points (field check) */
+    for (size_t s = 0; s < fig->nseries; s++) {
+        const figure_series *ser = &fig->series[s];
+        for (size_t i = 0; ser->labelled && i < ser->n && i < FIGURE_MAX_POINTS; i++) {
+            if (!ser->valid[i] || !fig->point_label[i][0] || !isfinite(ser->x[i]) || !isfinite(ser->y[i]))
+                continue;
+            fputs("set label ", f);
+            put_gp_string(f, fig->point_label[i]);
+            fprintf(f, " at %.17g,%.17g offset 0.8,0.6 font ',10' tc rgb '#333333'\n", ser->x[i], ser->y[i]);
+        }
+    }
     fputs("plot ", f);
     for (size_t s = 0; s < fig->nseries; s++) {
         const figure_series *ser = &fig->series[s];
         int v = FIGURE_STYLE_VARIANT(ser->style);
+        int pt = gp_point_type(ser->style);
+        char key[160];
+        if (ser->coincident && ser->same_as < fig->nseries)
+            snprintf(key, sizeof key, "%s = %s (coincide)", ser->label, fig->series[ser->same_as].label);
+        else
+            snprintf(key, sizeof key, "%s", ser->label);
         put_gp_string(f, data);
         if (ser->points_only)
             fprintf(f, " index %zu using 1:2 with points pt %d ps 1.6 lc rgb '%s' title ",
-                    s, FIGURE_STYLE_TRACK(ser->style) == 1 ? 9 : 7, svg_track_colour(ser->style));
-        else
+                    s, pt, svg_track_colour(ser->style));
+        else if (pt == 0)
             fprintf(f, " index %zu using 1:2 with lines lw 2.5 dt %d lc rgb '%s' title ",
-                    s, (v >= 0 ? v : 0) % 3 + 1, svg_track_colour(ser->style));
-        put_gp_string(f, ser->label);
+                    s, ser->coincident ? 2 : (v >= 0 ? v : 0) % 5 + 1, svg_track_colour(ser->style));
+        else
+            fprintf(f, " index %zu using 1:2 with linespoints lw 2.5 dt %d pt %d ps 1.3 pi %zu lc rgb '%s' title ",
+                    s, ser->coincident ? 2 : (v >= 0 ? v : 0) % 5 + 1, pt, ser->n >= 16 ? ser->n / 8 : 2,
+                    svg_track_colour(ser->style));
+        put_gp_string(f, key);
         fputs(", \\\n     ", f);
     }
     for (size_t m = 0; m < fig->nmarkers; m++) {
         put_gp_string(f, data);
-        fprintf(f, " index %zu using 1:2 with points pt 6 ps 2 lw 2 lc rgb '%s' notitle, \\\n     ",
+        fprintf(f, " index %zu using 1:2 with points pt 1 ps 3 lw 3 lc rgb '%s' notitle, \\\n     ",
                 fig->nseries + m, svg_track_colour(fig->marker_style[m]));
     }
     /* The legend entry of the markers, in a neutral colour; it also ends
      * the list after the trailing comma. */
-    fputs("NaN with points pt 6 ps 2 lw 2 lc rgb '#222222' ", f);
+    fputs("NaN with points pt 1 ps 3 lw 3 lc rgb '#222222' ", f);
     if (fig->nmarkers) {
         fputs("title ", f);
         put_gp_string(f, fig->marker_label[0] ? fig->marker_label : "operating point");

@@ -1,7 +1,12 @@
 /* render.c — figures and the top view drawn on a canvas (render.h):
  * braille or ASCII, testable without a terminal. The interactive UI copies
  * the canvas into a curses window (tui/app/plots.c); nothing here knows
- * about curses. */
+ * about curses.
+ *
+ * A figure reads without colour: every series has its own mark
+ * (figure_style_mark), drawn along its curve (braille) or as the curve
+ * itself (ASCII) and in front of its legend entry; the other depths are
+ * dashed too. Axes have a label at every tick (axis.h axis_ticks). */
 #include "render.h"
 
 #include <math.h>
@@ -12,80 +17,39 @@
 #include "patch.h"
 #include "track.h"
 
-/* ---- axes --------------------------------------------------------------- */
+/* ---- marks --------------------------------------------------------------- */
 
-/* Axis over [lo, hi] with about `target` ticks and never more than
- * max_ticks (so that every tick gets its own row or label slot). */
-static axis_scale make_scale(double lo, double hi, int target, int max_ticks)
+uint32_t render_mark_glyph(int style, bool utf8)
 {
-    axis_scale a;
-    if (!(hi > lo)) { lo -= 0.5; hi += 0.5; }
-    if (max_ticks < 2) max_ticks = 2;
-    a.step = axis_nice_step(hi - lo, target);
-    for (int guard = 0; guard < 8; guard++) {
-        a.lo = floor(lo / a.step + 1e-9) * a.step;
-        a.hi = ceil(hi / a.step - 1e-9) * a.step;
-        if (a.hi <= a.lo)
-            a.hi = a.lo + a.step;
-        if ((a.hi - a.lo) / a.step + 1 <= max_ticks + 1e-9)
-            break;
-        a.step = axis_nice_step(a.step * 1.5, 1);   /* the next coarser 1-2-5 step */
-    }
-    int d = (int)-floor(log10(a.step) + 1e-9);
-    a.decimals = d < 0 ? 0 : d > 6 ? 6 : d;
-    return a;
+    bool filled;
+    figure_mark m = figure_style_mark(style, &filled);
+    /* UTF-8: geometric shapes, filled for the outer track, hollow for the
+     * inner one; ASCII: one character each, none of the axis's + | - */
+    static const uint32_t solid[] = { 0x25A0, 0x25B2, 0x25CF, 0x25C6, 0x25BC, 0x00D7, 0x2571 };
+    static const uint32_t hollow[] = { 0x25A1, 0x25B3, 0x25CB, 0x25C7, 0x25BD, 0x00D7, 0x2571 };
+    static const char ascii_solid[] = "#%&$X*/";
+    static const char ascii_hollow[] = "ox=~^*/";
+    if (utf8)
+        return filled ? solid[m] : hollow[m];
+    return (uint32_t)(unsigned char)(filled ? ascii_solid[m] : ascii_hollow[m]);
 }
 
-static void tick_text(char *buf, size_t len, const axis_scale *a, double v)
+uint32_t render_marker_glyph(bool utf8)
 {
-    if (fabs(v) < a->step * 1e-6)
-        v = 0.0;                 /* no "-0" */
-    snprintf(buf, len, "%.*f", a->decimals, v);
-}
-
-/* Sub-pixel of a value on an axis of n sub-pixels (flip: 0 at the top). */
-static int to_px(const axis_scale *a, double v, int n, bool flip)
-{
-    double t = (v - a->lo) / (a->hi - a->lo);
-    double p = t * (n - 1);
-    if (flip)
-        p = (n - 1) - p;
-    if (p < -1e4) p = -1e4;
-    if (p > 1e4) p = 1e4;
-    return (int)lround(p);
+    return utf8 ? 0x254B : '@';
 }
 
 /* ---- legend ------------------------------------------------------------- */
 
 typedef struct {
-    uint32_t glyph;     /* 0 = text only */
-    int color;
-    char text[96];
+    uint32_t glyph[2];  /* 0 = none (text only); two for coincident curves */
+    int color[2];
+    char text[128];
 } legend_item;
 
 #define LEGEND_MAX (FIGURE_MAX_SERIES + 4)
 
-static uint32_t series_glyph(int style, bool utf8)
-{
-    return utf8 ? 0x2501 : (uint32_t)canvas_ascii_mark(style);
-}
-
-/* The glyph of a scatter (points_only) series: a disc for the outer
- * track, a triangle for the inner one (o and x in ASCII). */
-static uint32_t scatter_glyph(int style, bool utf8)
-{
-    int t = FIGURE_STYLE_TRACK(style);
-    if (utf8)
-        return t == 0 ? 0x25CF : t == 1 ? 0x25B2 : 0x25C6;
-    return t == 0 ? 'o' : t == 1 ? 'x' : '+';
-}
-
-static uint32_t legend_glyph(const figure_series *ser, bool utf8)
-{
-    return ser->points_only ? scatter_glyph(ser->style, utf8) : series_glyph(ser->style, utf8);
-}
-
-/* The text of a label before ", " (compact: "M_o, Z0 = 8 cm" -> "M_o"). */
+/* The text of a label before ", " ("M_o, Z0 = 8 cm" -> "M_o"). */
 static void label_head(const char *label, char *out, size_t len)
 {
     const char *comma = strstr(label, ", ");
@@ -93,86 +57,141 @@ static void label_head(const char *label, char *out, size_t len)
     snprintf(out, len, "%.*s", (int)n, label);
 }
 
-/* Full legend: one item per series. Compact legend (small plots): the
- * current conditions' series by their quantity only, then the condition
- * and each other variant once ("━M_o ━M_i Z0 = 8 cm ━4 cm ━12 cm"). */
+/* The condition of a label, after ", " ("Z0 = 8 cm"), or "". */
+static const char *label_condition(const char *label)
+{
+    const char *comma = strstr(label, ", ");
+    return comma ? comma + 2 : "";
+}
+
+/* Compact text: the quantity and the condition's value ("M_o 8 cm";
+ * "T_o outer" -> "T_o": the subscript already says which track). */
+static void label_compact(const char *label, bool with_condition, char *out, size_t len)
+{
+    char head[64];
+    label_head(label, head, sizeof head);
+    char *sp = strchr(head, ' ');
+    if (sp) {
+        bool word = sp[1] != '\0';
+        for (const char *p = sp + 1; *p && word; p++)
+            word = (*p >= 'a' && *p <= 'z');
+        if (word)
+            *sp = '\0';
+    }
+    const char *cond = label_condition(label);
+    const char *eq = strstr(cond, "= ");
+    if (with_condition && *cond)
+        snprintf(out, len, "%s %s", head, eq ? eq + 2 : cond);
+    else
+        snprintf(out, len, "%s", head);
+}
+
+static bool drawn(const figure_series *ser, bool current_only)
+{
+    return !current_only || FIGURE_STYLE_VARIANT(ser->style) == 0;
+}
+
+/* Full legend: one item per series, "■M_o, Z0 = 8 cm". Compact (small
+ * plots): the quantity and the depth ("■M_o 8 cm"), or, when every series
+ * drawn shares its condition, the quantities and the condition once
+ * ("■M_o □M_i Z0 = 8 cm"). A series that coincides with an earlier one
+ * joins that one's item: "■□T_o outer = T_i inner (coincide)". */
 static size_t legend_items(const figure *fig, bool compact, bool current_only, bool utf8,
                            legend_item *it)
 {
     size_t n = 0;
-    if (!compact) {
-        for (size_t k = 0; k < fig->nseries && n < LEGEND_MAX; k++, n++) {
-            it[n].glyph = legend_glyph(&fig->series[k], utf8);
-            it[n].color = fig->series[k].style;
-            snprintf(it[n].text, sizeof it[n].text, "%s", fig->series[k].label);
-        }
-    } else {
-        const char *cond = NULL;
-        for (size_t k = 0; k < fig->nseries && n < LEGEND_MAX; k++) {
-            const figure_series *ser = &fig->series[k];
-            if (FIGURE_STYLE_VARIANT(ser->style) != 0)
+    const char *cond = NULL;
+    bool one_cond = true;
+    for (size_t k = 0; k < fig->nseries; k++) {
+        const figure_series *ser = &fig->series[k];
+        if (!drawn(ser, current_only))
+            continue;
+        const char *c = label_condition(ser->label);
+        if (!cond)
+            cond = c;
+        else if (strcmp(cond, c) != 0)
+            one_cond = false;
+    }
+    bool cond_once = compact && one_cond && cond && *cond;
+    for (size_t k = 0; k < fig->nseries && n < LEGEND_MAX; k++) {
+        const figure_series *ser = &fig->series[k];
+        if (!drawn(ser, current_only) || ser->coincident)
+            continue;
+        legend_item *e = &it[n++];
+        memset(e, 0, sizeof *e);
+        e->glyph[0] = render_mark_glyph(ser->style, utf8);
+        e->color[0] = ser->style;
+        char own[96];
+        if (compact)
+            label_compact(ser->label, !cond_once, own, sizeof own);
+        else
+            snprintf(own, sizeof own, "%s", ser->label);
+        snprintf(e->text, sizeof e->text, "%s", own);
+        /* the series that draw the same curve */
+        for (size_t j = k + 1; j < fig->nseries; j++) {
+            const figure_series *twin = &fig->series[j];
+            if (!twin->coincident || twin->same_as != k || !drawn(twin, current_only))
                 continue;
-            it[n].glyph = legend_glyph(ser, utf8);
-            it[n].color = ser->style;
-            label_head(ser->label, it[n].text, sizeof it[n].text);
-            const char *comma = strstr(ser->label, ", ");
-            if (comma && !cond)
-                cond = comma + 2;
-            n++;
-        }
-        if (cond && n < LEGEND_MAX) {
-            it[n].glyph = 0;
-            it[n].color = -1;
-            snprintf(it[n].text, sizeof it[n].text, "%s", cond);
-            n++;
-        }
-        for (int v = 1; v < 3 && !current_only; v++) {
-            for (size_t k = 0; k < fig->nseries && n < LEGEND_MAX; k++) {
-                const figure_series *ser = &fig->series[k];
-                if (FIGURE_STYLE_VARIANT(ser->style) != v)
-                    continue;
-                const char *eq = strstr(ser->label, "= ");
-                it[n].glyph = legend_glyph(ser, utf8);
-                it[n].color = ser->style;
-                snprintf(it[n].text, sizeof it[n].text, "%s", eq ? eq + 2 : ser->label);
-                n++;
-                break;
-            }
+            char other[96];
+            if (compact)
+                label_compact(twin->label, !cond_once, other, sizeof other);
+            else
+                snprintf(other, sizeof other, "%s", twin->label);
+            e->glyph[1] = render_mark_glyph(twin->style, utf8);
+            e->color[1] = twin->style;
+            snprintf(e->text, sizeof e->text, "%.60s = %.50s%s", own, other, compact ? "" : " (coincide)");
+            break;
         }
     }
+    if (cond_once && n < LEGEND_MAX) {
+        memset(&it[n], 0, sizeof it[n]);
+        snprintf(it[n].text, sizeof it[n].text, "%s", cond);
+        n++;
+    }
     if (fig->nmarkers && n < LEGEND_MAX) {
-        it[n].glyph = 0x25CF;
-        it[n].color = RENDER_COL_AXIS;
+        memset(&it[n], 0, sizeof it[n]);
+        it[n].glyph[0] = render_marker_glyph(utf8);
+        it[n].color[0] = RENDER_COL_MARK;
         snprintf(it[n].text, sizeof it[n].text, "%s",
                  fig->marker_label[0] ? fig->marker_label : compact ? "now" : "operating point");
         n++;
     }
     if (fig->note[0] && n < LEGEND_MAX) {
-        it[n].glyph = 0;
-        it[n].color = -1;
+        memset(&it[n], 0, sizeof it[n]);
         snprintf(it[n].text, sizeof it[n].text, "%s", fig->note);
         n++;
     }
     return n;
 }
 
-/* Lay the items out in rows of width w from row0; draw only rows below
- * max_rows (when cv != NULL). Returns the rows needed. */
-static int legend_layout(canvas *cv, const legend_item *it, size_t n, int row0, int w, int max_rows)
+/* Full legends put a blank between the marks and the text. */
+static int item_width(const legend_item *e, bool spaced)
+{
+    int g = (e->glyph[0] ? 1 : 0) + (e->glyph[1] ? 1 : 0);
+    return g + (g && spaced ? 1 : 0) + canvas_text_width(e->text);
+}
+
+/* Lay the items out in rows of width w from row0, two blanks apart; draw
+ * only rows below max_rows (when cv != NULL). Returns the rows needed. */
+static int legend_layout(canvas *cv, const legend_item *it, size_t n, bool spaced, int row0, int w,
+                         int max_rows)
 {
     int row = 0, col = 0;
     for (size_t k = 0; k < n; k++) {
-        int need = (it[k].glyph ? 1 : 0) + canvas_text_width(it[k].text);
-        if (col > 0 && col + 1 + need > w) {
+        int need = item_width(&it[k], spaced);
+        if (col > 0 && col + 2 + need > w) {
             row++;
             col = 0;
         } else if (col > 0) {
-            col += 1;
+            col += 2;
         }
         if (cv && row < max_rows) {
             int c = col;
-            if (it[k].glyph)
-                canvas_put(cv, c++, row0 + row, it[k].glyph, it[k].color);
+            for (int g = 0; g < 2; g++)
+                if (it[k].glyph[g])
+                    canvas_put(cv, c++, row0 + row, it[k].glyph[g], it[k].color[g]);
+            if (spaced && it[k].glyph[0])
+                c++;
             canvas_text(cv, c, row0 + row, it[k].text, -1);
         }
         col += need;
@@ -192,13 +211,123 @@ static void label_unit(const char *label, char *out, size_t len)
     snprintf(out, len, "%.*s", (int)(close - open - 1), open + 1);
 }
 
-/* Draw a dash pattern: variant 0 solid, 1 dashed, 2 dotted (by point). */
+/* ---- the plot area -------------------------------------------------------- */
+
+/* Where the axes are and how values map to sub-pixels. */
+typedef struct {
+    axis_ticks xt, yt;
+    int ax, ay;          /* axis column, axis row */
+    int top;             /* first plot row */
+    int bottom;          /* last plot row (tick 0 of y) */
+    int ppc, ppr;
+} plot_frame;
+
+static int px_of(const plot_frame *f, double v)
+{
+    double c = axis_ticks_cell(&f->xt, v);
+    if (c < -1e4) c = -1e4;
+    if (c > 1e4) c = 1e4;
+    return (int)lround((f->ax + 1 + c) * f->ppc + (f->ppc - 1) * 0.5);
+}
+
+static int py_of(const plot_frame *f, double v)
+{
+    double c = axis_ticks_cell(&f->yt, v);
+    if (c < -1e4) c = -1e4;
+    if (c > 1e4) c = 1e4;
+    return (int)lround((f->bottom - c) * f->ppr + (f->ppr - 1) * 0.5);
+}
+
+static bool in_area(const plot_frame *f, int col, int row, int W)
+{
+    return col > f->ax && col < W && row >= f->top && row <= f->bottom;
+}
+
+/* Dash patterns by variant (by point): solid, dashed, dotted, dash-dot,
+ * long dashes. */
 static bool dash_on(int variant, size_t i)
 {
     switch (variant) {
     case 0: return true;
     case 1: return (i / 3) % 2 == 0;
-    default: return i % 3 == 0;
+    case 2: return i % 3 == 0;
+    case 3: return i % 6 < 3 || i % 6 == 4;
+    default: return i % 8 < 6;
+    }
+}
+
+/* The row of the curve at column col (interpolated), -1 where it has no
+ * valid segment there. */
+static int curve_row_at(const plot_frame *f, const figure_series *ser, int col)
+{
+    double v = f->xt.lo + (double)(col - f->ax - 1) / f->xt.per * f->xt.step;
+    for (size_t i = 0; i + 1 < ser->n; i++) {
+        double x0 = ser->x[i], x1 = ser->x[i + 1];
+        if (!(v >= fmin(x0, x1) && v <= fmax(x0, x1)) || !ser->valid[i] || !ser->valid[i + 1])
+            continue;
+        double t = x1 != x0 ? (v - x0) / (x1 - x0) : 0.0;
+        double y = ser->y[i] + t * (ser->y[i + 1] - ser->y[i]);
+        if (!isfinite(y))
+            return -1;
+        return py_of(f, y) / f->ppr;
+    }
+    return -1;
+}
+
+static void draw_line_series(canvas *cv, const plot_frame *f, const figure_series *ser)
+{
+    int variant = FIGURE_STYLE_VARIANT(ser->style);
+    char mark = cv->utf8 ? 0 : (char)render_mark_glyph(ser->style, false);
+    bool have = false;
+    int lx = 0, ly = 0;
+    for (size_t i = 0; i < ser->n; i++) {
+        if (!ser->valid[i] || !isfinite(ser->x[i]) || !isfinite(ser->y[i])) {
+            have = false;
+            continue;
+        }
+        int x = px_of(f, ser->x[i]), y = py_of(f, ser->y[i]);
+        /* a curve drawn over an earlier one is dashed in ASCII, so both
+         * marks show (braille shows both through the staggered marks) */
+        if (ser->coincident && !cv->utf8) {
+            if (x % 2 == 0)      /* every second column, whatever the point density */
+                canvas_line_mark(cv, x, y, x, y, ser->style, mark);
+        } else if (dash_on(variant, i)) {
+            canvas_line_mark(cv, have ? lx : x, have ? ly : y, x, y, ser->style, mark);
+        }
+        lx = x; ly = y; have = true;
+    }
+}
+
+/* Braille: the series' mark every `gap` columns along its curve, shifted
+ * by `offset` so that the marks of different series do not land on the
+ * same columns. */
+static void draw_curve_marks(canvas *cv, const plot_frame *f, const figure_series *ser, int gap, int offset)
+{
+    uint32_t g = render_mark_glyph(ser->style, true);
+    int last = f->ax + 1 + f->xt.n * f->xt.per;
+    for (int col = f->ax + 1 + offset; col <= last && col < cv->w; col += gap) {
+        int row = curve_row_at(f, ser, col);
+        if (row >= f->top && row <= f->bottom)
+            canvas_put(cv, col, row, g, ser->style);
+    }
+}
+
+/* A run's label beside its point, where the cells are still blank:
+ * right of it, else left of it. */
+static void draw_point_label(canvas *cv, const plot_frame *f, int col, int row, const char *label)
+{
+    int n = canvas_text_width(label);
+    if (n == 0)
+        return;
+    for (int side = 0; side < 2; side++) {
+        int c0 = side == 0 ? col + 1 : col - n;
+        bool free_cells = true;
+        for (int c = c0 - (side == 0 ? 0 : 1); c < c0 + n + (side == 0 ? 1 : 0) && free_cells; c++)
+            free_cells = (c == col) || (in_area(f, c, row, cv->w) && canvas_blank(cv, c, row));
+        if (free_cells) {
+            canvas_text(cv, c0, row, label, -1);
+            return;
+        }
     }
 }
 
@@ -212,15 +341,17 @@ void render_figure(canvas *cv, const figure *fig)
      * What is left is the plot area, at least 4 rows when possible. */
     bool small = H < 16;
     /* In a very small plot (the 80x24 layout) six braille curves merge
-     * into one smear: draw the current conditions only. */
+     * into one smear: draw the current conditions only ('z' shows all). */
     const bool current_only = H < 12;
     int top = small ? 1 : 2;
     legend_item items[LEGEND_MAX];
-    size_t nitems = legend_items(fig, false, false, utf8, items);
-    int legend_rows = legend_layout(NULL, items, nitems, 0, W, 0);
-    if (small || H - top - 3 - legend_rows < 4) {
+    bool compact = false;
+    size_t nitems = legend_items(fig, false, current_only, utf8, items);
+    int legend_rows = legend_layout(NULL, items, nitems, true, 0, W, 0);
+    if (small || legend_rows > 2 || H - top - 3 - legend_rows < 4) {
+        compact = true;
         nitems = legend_items(fig, true, current_only, utf8, items);
-        legend_rows = legend_layout(NULL, items, nitems, 0, W, 0);
+        legend_rows = legend_layout(NULL, items, nitems, false, 0, W, 0);
     }
     while (legend_rows > 0 && H - top - 3 - legend_rows < 4)
         legend_rows--;
@@ -247,26 +378,35 @@ void render_figure(canvas *cv, const figure *fig)
         canvas_text(cv, 0, 0, line, RENDER_COL_TITLE);
     }
 
-    axis_scale ys = make_scale(fig->y_min, fig->y_max, ph / 2 > 1 ? ph / 2 : 2, ph);
-    /* Margin: the widest y tick label. */
-    int ml = 1;
-    char buf[32];
-    for (double v = ys.lo; v <= ys.hi + ys.step * 0.5; v += ys.step) {
-        tick_text(buf, sizeof buf, &ys, v);
-        int lw = (int)strlen(buf);
-        if (lw > ml) ml = lw;
+    double xlo, xhi, ylo, yhi;
+    axis_figure_range(fig, &xlo, &xhi, &ylo, &yhi);
+    plot_frame f;
+    f.top = top;
+    f.bottom = top + ph - 1;
+    f.ay = top + ph;
+    f.ppc = canvas_px_per_col(cv);
+    f.ppr = canvas_px_per_row(cv);
+    /* a label at least every second row where there is room, every row
+     * on the smallest plots, every third on tall ones */
+    if (!axis_ticks_fit(&f.yt, ylo, yhi, ph, ph >= 30 ? 3 : ph >= 7 ? 2 : 1, -1)) {
+        canvas_text(cv, 0, top, "(enlarge for the plot)", RENDER_COL_TITLE);
+        return;
     }
-    int pw = W - ml - 2;              /* plot cells right of the axis column */
+    int ml = axis_ticks_label_width(&f.yt);
+    f.ax = ml;
+    int pw = W - ml - 2;              /* plot cells right of the axis column, one spare */
     if (pw < 8) {
         canvas_text(cv, 0, top, "(enlarge for the plot)", RENDER_COL_TITLE);
         return;
     }
-    axis_scale xs = make_scale(fig->x_min, fig->x_max, pw / 8 > 1 ? pw / 8 : 2, pw / 4);
-    int ax = ml;                      /* axis column */
-    int ay = top + ph;                /* axis row */
-    int ppc = canvas_px_per_col(cv), ppr = canvas_px_per_row(cv);
-    int PW = pw * ppc, PH = ph * ppr;
-    int px0 = (ax + 1) * ppc, py0 = top * ppr;
+    /* x labels at least three blanks apart; the last one may stick out by
+     * half its width, so leave that room on the right */
+    if (!axis_ticks_fit(&f.xt, xlo, xhi, pw - 2, 4, 3)) {
+        canvas_text(cv, 0, top, "(enlarge for the plot)", RENDER_COL_TITLE);
+        return;
+    }
+    const int ax = f.ax, ay = f.ay;
+    char buf[32];
 
     /* axes and ticks */
     for (int r = top; r < ay; r++)
@@ -274,86 +414,93 @@ void render_figure(canvas *cv, const figure *fig)
     canvas_put(cv, ax, ay, 0x2514, RENDER_COL_AXIS);
     for (int col = ax + 1; col < W; col++)
         canvas_put(cv, col, ay, 0x2500, RENDER_COL_AXIS);
-    int last_row = -10;
-    for (double v = ys.lo; v <= ys.hi + ys.step * 0.5; v += ys.step) {
-        int r = top + to_px(&ys, v, PH, true) / ppr;
-        if (r == last_row || r >= ay)
-            continue;
-        last_row = r;
-        tick_text(buf, sizeof buf, &ys, v);
-        canvas_text(cv, ml - (int)strlen(buf), r, buf, -1);
+    for (int k = 0; k <= f.yt.n; k++) {
+        int r = f.bottom - k * f.yt.per;
+        int lw = axis_ticks_label(&f.yt, k, buf, sizeof buf);
+        canvas_text(cv, ml - lw, r, buf, -1);
         canvas_put(cv, ax, r, 0x2524, RENDER_COL_AXIS);
     }
-    int next_free = 0;
-    for (double v = xs.lo; v <= xs.hi + xs.step * 0.5; v += xs.step) {
-        int col = ax + 1 + to_px(&xs, v, PW, false) / ppc;
-        tick_text(buf, sizeof buf, &xs, v);
-        int lw = (int)strlen(buf);
+    for (int k = 0; k <= f.xt.n; k++) {
+        int col = ax + 1 + k * f.xt.per;
+        int lw = axis_ticks_label(&f.xt, k, buf, sizeof buf);
         int start = col - lw / 2;
         if (start + lw > W) start = W - lw;
-        if (start < next_free)
-            continue;
         canvas_put(cv, col, ay, 0x252C, RENDER_COL_AXIS);
         canvas_text(cv, start, ay + 1, buf, -1);
-        next_free = start + lw + 1;
     }
     int xl = canvas_text_width(fig->x_label);
     canvas_text(cv, ax + 1 + (pw - xl > 0 ? (pw - xl) / 2 : 0), ay + 2, fig->x_label, -1);
 
     /* operating point guide: a dotted vertical line under the markers */
     if (fig->nmarkers) {
-        int gx = px0 + to_px(&xs, fig->marker_x[0], PW, false);
-        for (int y = 0; y < PH; y += 2)
-            canvas_dot(cv, gx, py0 + y, RENDER_COL_MARK);
+        int gx = px_of(&f, fig->marker_x[0]);
+        for (int y = top * f.ppr; y <= f.bottom * f.ppr + f.ppr - 1; y += 2)
+            canvas_dot(cv, gx, y, RENDER_COL_MARK);
     }
 
-    /* curves, current conditions last so they stay on top */
+    /* curves, the first depth last so it stays on top */
+    size_t nlines = 0;
+    for (size_t s = 0; s < fig->nseries; s++)
+        nlines += !fig->series[s].points_only && drawn(&fig->series[s], current_only);
     for (size_t pass = 0; pass < 2; pass++) {
         for (size_t s = 0; s < fig->nseries; s++) {
             const figure_series *ser = &fig->series[s];
             int variant = FIGURE_STYLE_VARIANT(ser->style);
-            if ((variant == 0) != (pass == 1) || (current_only && variant != 0))
+            if ((variant == 0) != (pass == 1) || !drawn(ser, current_only) || ser->points_only)
                 continue;
-            if (ser->points_only) {
-                uint32_t g = scatter_glyph(ser->style, utf8);
-                for (size_t i = 0; i < ser->n; i++) {
-                    if (!ser->valid[i] || !isfinite(ser->x[i]) || !isfinite(ser->y[i]))
-                        continue;
-                    int col = (px0 + to_px(&xs, ser->x[i], PW, false)) / ppc;
-                    int row = (py0 + to_px(&ys, ser->y[i], PH, true)) / ppr;
-                    if (col > ax && col < W && row >= top && row < ay)
-                        canvas_put(cv, col, row, g, ser->style);
-                }
+            draw_line_series(cv, &f, ser);
+        }
+    }
+    /* the marks along the curves (braille; ASCII curves are their marks) */
+    if (utf8 && nlines > 0) {
+        int gap = f.xt.n * f.xt.per / 5;
+        gap = gap < 6 ? 6 : gap > 14 ? 14 : gap;
+        size_t j = 0;
+        for (size_t s = 0; s < fig->nseries; s++) {
+            const figure_series *ser = &fig->series[s];
+            if (ser->points_only || !drawn(ser, current_only))
                 continue;
-            }
-            bool have = false;
-            int lx = 0, ly = 0;
-            for (size_t i = 0; i < ser->n; i++) {
-                if (!ser->valid[i] || !isfinite(ser->y[i])) {
-                    have = false;
-                    continue;
-                }
-                int x = px0 + to_px(&xs, ser->x[i], PW, false);
-                int y = py0 + to_px(&ys, ser->y[i], PH, true);
-                if (have && dash_on(variant, i))
-                    canvas_line(cv, lx, ly, x, y, ser->style);
-                else if (!have && dash_on(variant, i))
-                    canvas_dot(cv, x, y, ser->style);
-                lx = x; ly = y; have = true;
-            }
+            int offset = (int)((2 * j + 1) * (size_t)gap / (2 * nlines));
+            draw_curve_marks(cv, &f, ser, gap, offset);
+            j++;
+        }
+    }
+    /* scatter points */
+    for (size_t s = 0; s < fig->nseries; s++) {
+        const figure_series *ser = &fig->series[s];
+        if (!ser->points_only)
+            continue;
+        uint32_t g = render_mark_glyph(ser->style, utf8);
+        for (size_t i = 0; i < ser->n; i++) {
+            if (!ser->valid[i] || !isfinite(ser->x[i]) || !isfinite(ser->y[i]))
+                continue;
+            int col = px_of(&f, ser->x[i]) / f.ppc, row = py_of(&f, ser->y[i]) / f.ppr;
+            if (in_area(&f, col, row, W))
+                canvas_put(cv, col, row, g, ser->style);
+        }
+    }
+    /* markers on top of everything in the plot area */
+    for (size_t m = 0; m < fig->nmarkers; m++) {
+        int col = px_of(&f, fig->marker_x[m]) / f.ppc, row = py_of(&f, fig->marker_y[m]) / f.ppr;
+        if (in_area(&f, col, row, W))
+            canvas_put(cv, col, row, render_marker_glyph(utf8), RENDER_COL_MARK);
+    }
+    /* the runs' names beside their points, where there is room */
+    for (size_t s = 0; s < fig->nseries; s++) {
+        const figure_series *ser = &fig->series[s];
+        if (!ser->labelled)
+            continue;
+        for (size_t i = 0; i < ser->n && i < FIGURE_MAX_POINTS; i++) {
+            if (!ser->valid[i] || !isfinite(ser->x[i]) || !isfinite(ser->y[i]))
+                continue;
+            int col = px_of(&f, ser->x[i]) / f.ppc, row = py_of(&f, ser->y[i]) / f.ppr;
+            if (in_area(&f, col, row, W))
+                draw_point_label(cv, &f, col, row, fig->point_label[i]);
         }
     }
 
-    /* markers on top of everything in the plot area */
-    for (size_t m = 0; m < fig->nmarkers; m++) {
-        int col = (px0 + to_px(&xs, fig->marker_x[m], PW, false)) / ppc;
-        int row = (py0 + to_px(&ys, fig->marker_y[m], PH, true)) / ppr;
-        if (col > ax && col < W && row >= top && row < ay)
-            canvas_put(cv, col, row, 0x25CF, fig->marker_style[m]);
-    }
-
     if (legend_rows > 0)
-        legend_layout(cv, items, nitems, ay + 3, W, legend_rows);
+        legend_layout(cv, items, nitems, !compact, ay + 3, W, legend_rows);
 }
 
 /* ---- top view ----------------------------------------------------------- */

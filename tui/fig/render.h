@@ -10,17 +10,24 @@
 #include "figure.h"
 #include "model.h"
 
-/* Colour indices of the canvas cells: 0 .. FIGURE_STYLE_TRACKS * 3 - 1 are
+/* Colour indices of the canvas cells: 0 .. FIGURE_STYLE_COUNT - 1 are
  * the series styles (figure.h FIGURE_STYLE), then fixed roles. A front end
- * maps them to its colours. */
+ * maps them to its colours; nothing depends on colour alone. */
 enum {
-    RENDER_COL_AXIS = 9,
-    RENDER_COL_MARK = 10,     /* operating-point guide line */
-    RENDER_COL_POS = 11,      /* top view: tau_x towards +X (away from O) */
-    RENDER_COL_NEG = 12,      /* top view: tau_x towards -X (towards O) */
-    RENDER_COL_TITLE = 13,
-    RENDER_COL_COUNT = 14
+    RENDER_COL_AXIS = FIGURE_STYLE_COUNT,
+    RENDER_COL_MARK,          /* the operating point and its guide line */
+    RENDER_COL_POS,           /* top view: tau_x towards +X (away from O) */
+    RENDER_COL_NEG,           /* top view: tau_x towards -X (towards O) */
+    RENDER_COL_TITLE,
+    RENDER_COL_COUNT
 };
+
+/* The mark of a series style (figure.h figure_style_mark) as a glyph:
+ * ■ □ ▲ △ ... in UTF-8, # o % x ... in ASCII; the same one along the
+ * curve and in the legend. */
+uint32_t render_mark_glyph(int style, bool utf8);
+/* The glyph of the operating point (╋, ASCII @). */
+uint32_t render_marker_glyph(bool utf8);
 
 /* Draw a precomputed figure filling the whole canvas. */
 void render_figure(canvas *cv, const figure *fig);

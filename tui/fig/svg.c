@@ -3,10 +3,12 @@
  *
  * The SVG is drawn by hand because it is small and fixed: a title, a
  * framed plot area with "nice" ticks (1, 2, 5 x 10^k) and a light grid,
- * one polyline per curve (broken where a point was invalid), the
- * operating point as open circles and a legend beside the plot. Curves
- * of the same track share a colour; the other depths of the slip plot
- * are dashed and dotted, as in the paper's Figs. 8-9. Numbers are written
+ * one polyline per curve (broken where a point was invalid) with its
+ * series' mark every few points, the operating point as a ringed cross
+ * and a legend beside the plot. Curves of the same track share a colour;
+ * the marks (filled outer, hollow inner, a shape per depth) tell them
+ * apart without it, and the other depths of the slip plot are dashed and
+ * dotted, as in the paper's Figs. 8-9. Numbers are written
  * in the C locale whatever LC_NUMERIC says (the UI runs in the user's
  * locale), and "_x" in labels becomes a subscript. */
 #include "svg.h"
@@ -31,7 +33,7 @@
 #define LEGEND_X   670.0
 
 static const char *const track_colour[] = { "#1f5fa8", "#c8312c", "#2e8b3a" };
-static const char *const variant_dash[] = { "", "9 5", "2 4" };
+static const char *const variant_dash[FIGURE_STYLE_VARIANTS] = { "", "9 5", "2 4", "9 4 2 4", "14 4" };
 
 const char *svg_track_colour(int style)
 {
@@ -42,7 +44,7 @@ const char *svg_track_colour(int style)
 const char *svg_track_dash(int style)
 {
     int v = FIGURE_STYLE_VARIANT(style);
-    return variant_dash[(v >= 0 ? v : 0) % 3];
+    return variant_dash[(v >= 0 ? v : 0) % FIGURE_STYLE_VARIANTS];
 }
 
 /* ---- axis ticks -------------------------------------------------------- */
@@ -155,37 +157,89 @@ static void render_axes(FILE *f, const figure *fig, const axis_scale *ax, const 
     fputs("</text>\n</g>\n", f);
 }
 
-/* One scatter mark centred at (x, y): a filled disc for the outer track,
- * a filled triangle for the inner one, a diamond otherwise. */
-static void render_mark(FILE *f, int style, double x, double y)
+/* The mark of a style (figure.h figure_style_mark) centred at (x, y),
+ * size r: filled in the track's colour for the outer track, white with a
+ * coloured outline for the inner one, so that no series needs its colour
+ * to be told apart. */
+static void render_mark(FILE *f, int style, double x, double y, double r)
 {
+    bool filled;
+    figure_mark m = figure_style_mark(style, &filled);
     const char *c = svg_track_colour(style);
-    switch (FIGURE_STYLE_TRACK(style)) {
-    case 0:
-        fprintf(f, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"5\" fill=\"%s\" fill-opacity=\"0.85\"/>\n", x, y, c);
+    char paint[96];
+    if (filled)
+        snprintf(paint, sizeof paint, "fill=\"%s\"", c);
+    else
+        snprintf(paint, sizeof paint, "fill=\"#fff\" stroke=\"%s\" stroke-width=\"1.8\"", c);
+    switch (m) {
+    case FIGURE_MARK_SQUARE:
+        fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" %s/>\n",
+                x - 0.85 * r, y - 0.85 * r, 1.7 * r, 1.7 * r, paint);
         break;
-    case 1:
-        fprintf(f, "<path d=\"M%.2f %.2f L%.2f %.2f L%.2f %.2f Z\" fill=\"%s\" fill-opacity=\"0.85\"/>\n",
-                x, y - 6.0, x + 5.5, y + 4.0, x - 5.5, y + 4.0, c);
+    case FIGURE_MARK_TRIANGLE:
+        fprintf(f, "<path d=\"M%.2f %.2f L%.2f %.2f L%.2f %.2f Z\" %s/>\n",
+                x, y - 1.1 * r, x + r, y + 0.75 * r, x - r, y + 0.75 * r, paint);
         break;
-    default:
-        fprintf(f, "<path d=\"M%.2f %.2f L%.2f %.2f L%.2f %.2f L%.2f %.2f Z\" fill=\"%s\"/>\n",
-                x, y - 6.0, x + 6.0, y, x, y + 6.0, x - 6.0, y, c);
+    case FIGURE_MARK_TRIANGLE_DOWN:
+        fprintf(f, "<path d=\"M%.2f %.2f L%.2f %.2f L%.2f %.2f Z\" %s/>\n",
+                x, y + 1.1 * r, x + r, y - 0.75 * r, x - r, y - 0.75 * r, paint);
+        break;
+    case FIGURE_MARK_CIRCLE:
+        fprintf(f, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" %s/>\n", x, y, 0.9 * r, paint);
+        break;
+    case FIGURE_MARK_DIAMOND:
+        fprintf(f, "<path d=\"M%.2f %.2f L%.2f %.2f L%.2f %.2f L%.2f %.2f Z\" %s/>\n",
+                x, y - 1.15 * r, x + r, y, x, y + 1.15 * r, x - r, y, paint);
+        break;
+    case FIGURE_MARK_CROSS:
+        fprintf(f, "<path d=\"M%.2f %.2f L%.2f %.2f M%.2f %.2f L%.2f %.2f\" stroke=\"%s\" stroke-width=\"2.2\"/>\n",
+                x - 0.8 * r, y - 0.8 * r, x + 0.8 * r, y + 0.8 * r, x - 0.8 * r, y + 0.8 * r, x + 0.8 * r,
+                y - 0.8 * r, c);
+        break;
+    case FIGURE_MARK_SLASH:
+        break;                 /* the 1:1 line is told by its dots alone */
     }
 }
 
-static void render_series(FILE *f, const figure_series *ser, const axis_scale *ax, const axis_scale *ay)
+/* The operating point: a ring with a cross, unlike every series mark. */
+static void render_operating_point(FILE *f, double x, double y, const char *colour)
+{
+    fprintf(f, "<g class=\"operating-point\" fill=\"none\" stroke=\"%s\" stroke-width=\"2.2\">"
+               "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"7\" fill=\"#fff\" fill-opacity=\"0.6\"/>"
+               "<path d=\"M%.2f %.2f L%.2f %.2f M%.2f %.2f L%.2f %.2f\"/></g>\n",
+            colour, x, y, x - 10, y, x + 10, y, x, y - 10, x, y + 10);
+}
+
+/* Every how many points a curve carries its mark, and from which point:
+ * about eight marks per curve, staggered between the series. */
+static void mark_spacing(const figure_series *ser, size_t j, size_t nlines, size_t *every, size_t *first)
+{
+    *every = ser->n >= 16 ? ser->n / 8 : 2;
+    *first = nlines ? (2 * j + 1) * *every / (2 * nlines) : 0;
+}
+
+static void render_series(FILE *f, const figure *fig, const figure_series *ser, size_t j, size_t nlines,
+                          const axis_scale *ax, const axis_scale *ay)
 {
     if (ser->points_only) {
         fputs("<g class=\"points\">\n", f);
-        for (size_t i = 0; i < ser->n && i < FIGURE_MAX_POINTS; i++)
-            if (ser->valid[i] && isfinite(ser->x[i]) && isfinite(ser->y[i]))
-                render_mark(f, ser->style, map(ax, ser->x[i], PLOT_LEFT, PLOT_RIGHT),
-                            map(ay, ser->y[i], PLOT_BOTTOM, PLOT_TOP));
+        for (size_t i = 0; i < ser->n && i < FIGURE_MAX_POINTS; i++) {
+            if (!ser->valid[i] || !isfinite(ser->x[i]) || !isfinite(ser->y[i]))
+                continue;
+            double x = map(ax, ser->x[i], PLOT_LEFT, PLOT_RIGHT), y = map(ay, ser->y[i], PLOT_BOTTOM, PLOT_TOP);
+            render_mark(f, ser->style, x, y, 5.5);
+            if (ser->labelled && fig->point_label[i][0]) {
+                fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"11\" fill=\"#333\">", x + 7, y - 5);
+                put_plain(f, fig->point_label[i]);
+                fputs("</text>\n", f);
+            }
+        }
         fputs("</g>\n", f);
         return;
     }
-    const char *dash = svg_track_dash(ser->style);
+    /* a curve that coincides with an earlier one is dashed over it, so
+     * both colours show along the line */
+    const char *dash = ser->coincident ? "7 7" : svg_track_dash(ser->style);
     fprintf(f, "<path fill=\"none\" stroke=\"%s\" stroke-width=\"2.5\" stroke-linejoin=\"round\"%s%s%s d=\"",
             svg_track_colour(ser->style), *dash ? " stroke-dasharray=\"" : "", dash, *dash ? "\"" : "");
     bool pen_down = false;
@@ -199,6 +253,12 @@ static void render_series(FILE *f, const figure_series *ser, const axis_scale *a
         pen_down = true;
     }
     fputs("\"/>\n", f);
+    size_t every, first;
+    mark_spacing(ser, j, nlines, &every, &first);
+    for (size_t i = first; i < ser->n && i < FIGURE_MAX_POINTS; i += every)
+        if (ser->valid[i] && isfinite(ser->x[i]) && isfinite(ser->y[i]))
+            render_mark(f, ser->style, map(ax, ser->x[i], PLOT_LEFT, PLOT_RIGHT),
+                        map(ay, ser->y[i], PLOT_BOTTOM, PLOT_TOP), 4.5);
 }
 
 static void render_legend(FILE *f, const figure *fig)
@@ -207,21 +267,26 @@ static void render_legend(FILE *f, const figure *fig)
     fputs("<g font-size=\"14\" fill=\"#222\">\n", f);
     for (size_t s = 0; s < fig->nseries && s < FIGURE_MAX_SERIES; s++) {
         const figure_series *ser = &fig->series[s];
-        const char *dash = svg_track_dash(ser->style);
-        if (ser->points_only)
-            render_mark(f, ser->style, LEGEND_X + 18, y);
-        else
+        const char *dash = ser->coincident ? "7 7" : svg_track_dash(ser->style);
+        if (!ser->points_only)
             fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"%s\" stroke-width=\"2.5\"%s%s%s/>\n",
                     LEGEND_X, y, LEGEND_X + 36, y, svg_track_colour(ser->style),
                     *dash ? " stroke-dasharray=\"" : "", dash, *dash ? "\"" : "");
+        render_mark(f, ser->style, LEGEND_X + 18, y, ser->points_only ? 5.5 : 4.5);
         fprintf(f, "<text x=\"%.2f\" y=\"%.2f\">", LEGEND_X + 44, y + 5);
         put_text(f, ser->label);
         fputs("</text>\n", f);
+        if (ser->coincident && ser->same_as < fig->nseries) {
+            /* the legend says what the figure cannot show: one curve under the other */
+            y += 18;
+            fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"12\">= ", LEGEND_X + 44, y + 5);
+            put_text(f, fig->series[ser->same_as].label);
+            fputs(" (the curves coincide)</text>\n", f);
+        }
         y += 24;
     }
     if (fig->nmarkers > 0) {
-        fprintf(f, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"6\" fill=\"#fff\" stroke=\"#222\" stroke-width=\"2\"/>\n",
-                LEGEND_X + 18, y);
+        render_operating_point(f, LEGEND_X + 18, y, "#222");
         fprintf(f, "<text x=\"%.2f\" y=\"%.2f\">", LEGEND_X + 44, y + 5);
         put_text(f, fig->marker_label[0] ? fig->marker_label : "operating point");
         fputs("</text>\n", f);
@@ -265,14 +330,19 @@ tt_status svg_render_figure(FILE *f, const figure *fig, char *err, size_t errlen
     /* No clip path: the axes always span the data, and simple renderers
      * (ImageMagick, some slide programs) drop clipped groups entirely. */
     fputs("<g>\n", f);
+    size_t nlines = 0, j = 0;
     for (size_t s = 0; s < fig->nseries && s < FIGURE_MAX_SERIES; s++)
-        render_series(f, &fig->series[s], &ax, &ay);
+        nlines += !fig->series[s].points_only;
+    for (size_t s = 0; s < fig->nseries && s < FIGURE_MAX_SERIES; s++) {
+        render_series(f, fig, &fig->series[s], j, nlines, &ax, &ay);
+        j += !fig->series[s].points_only;
+    }
     for (size_t m = 0; m < fig->nmarkers && m < FIGURE_MAX_SERIES; m++) {
         if (!isfinite(fig->marker_x[m]) || !isfinite(fig->marker_y[m]))
             continue;
-        fprintf(f, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"6\" fill=\"#fff\" stroke=\"%s\" stroke-width=\"2.5\"/>\n",
-                map(&ax, fig->marker_x[m], PLOT_LEFT, PLOT_RIGHT),
-                map(&ay, fig->marker_y[m], PLOT_BOTTOM, PLOT_TOP), svg_track_colour(fig->marker_style[m]));
+        render_operating_point(f, map(&ax, fig->marker_x[m], PLOT_LEFT, PLOT_RIGHT),
+                               map(&ay, fig->marker_y[m], PLOT_BOTTOM, PLOT_TOP),
+                               svg_track_colour(fig->marker_style[m]));
     }
     fputs("</g>\n", f);
     render_legend(f, fig);
