@@ -89,12 +89,42 @@ if "$bin" --batch --field-check tests/data/field-example.csv --plot field -o "$t
     else fail "--plot field: $outer outer and $inner inner marks, $named run names for $runs runs"; fi
 else fail "--plot field: exit status or SVG"; cat "$tmp/err"; fi
 
+# The user's sinkages and slip range (the words of :plot): one curve per
+# depth and track, the x axis over the range, the operating point named.
+if "$bin" --batch --plot 'slip Z0=5cm,10cm,15cm sigma=0.1:0.8' -o "$tmp/u.svg" 2> "$tmp/err" &&
+   xmllint --noout "$tmp/u.svg" && [ "$(grep -c '<path fill="none"' "$tmp/u.svg")" = 6 ] &&
+   grep -q '>0.1</text>' "$tmp/u.svg" && grep -q '>0.8</text>' "$tmp/u.svg" && ! grep -q '>0.9</text>' "$tmp/u.svg" &&
+   grep -q 'Z0 = 15 cm' "$tmp/u.svg" && grep -q 'operating point, Z0 = 8 cm' "$tmp/u.svg"; then pass
+else fail "--plot 'slip Z0=... sigma=...'"; cat "$tmp/err"; fi
+"$bin" --batch --plot 'slip Z0=5cm,5cm' -o "$tmp/u2.svg" 2> "$tmp/err"
+if [ $? = 64 ] && [ "$(head -1 "$tmp/err")" = "trackturn: --plot Z0=5cm,5cm: the sinkage '5cm' is given twice" ] &&
+   [ ! -e "$tmp/u2.svg" ]; then pass; else fail "--plot with a sinkage twice"; cat "$tmp/err"; fi
+"$bin" --batch --plot 'torque Z0=4cm' -o "$tmp/u3.svg" 2> "$tmp/err"
+if [ $? = 0 ] && grep -q "note: Z0=LIST does not act on the torque plot" "$tmp/err"; then pass
+else fail "--plot torque Z0: the note that it does not act"; cat "$tmp/err"; fi
+
+# The top view: well-formed SVG with both patches, C, O, the heading and a
+# colour scale in kPa; the same through PNG below.
+if "$bin" --batch --plot top -o "$tmp/top.svg" 2> "$tmp/err" && xmllint --noout "$tmp/top.svg" 2>> "$tmp/err" &&
+   grep -q 'C (vehicle centre)' "$tmp/top.svg" && grep -q 'O (turning centre)' "$tmp/top.svg" &&
+   grep -q '>heading<' "$tmp/top.svg" && grep -q 'class="colour-scale"' "$tmp/top.svg" &&
+   grep -q '(kPa)' "$tmp/top.svg" && grep -q 'τ<tspan dy="0.3em" font-size="75%">max</tspan><tspan dy="-0.3em">&#160;= 9.84 kPa' "$tmp/top.svg" &&
+   [ "$(grep -c '<g class="patch"' "$tmp/top.svg")" = 2 ]; then pass
+else fail "--plot top -o top.svg"; cat "$tmp/err"; fi
+# Results and curves as JSON: the batch results, then the plot; the
+# coinciding torque curves say so.
+if "$bin" --batch --plot torque -o "$tmp/t.json" 2> "$tmp/err" && grep -q '^{"results": {' "$tmp/t.json" &&
+   grep -q '"coincides_with": "T_o outer"' "$tmp/t.json" && tail -1 "$tmp/t.json" | grep -q '^}$'; then pass
+else fail "--plot torque -o t.json"; cat "$tmp/err"; fi
+
 # PNG: through gnuplot when installed; a clear error when not.
 TRACKTURN_GNUPLOT=/nonexistent/gnuplot "$bin" --batch --plot slip -o "$tmp/x.png" 2> "$tmp/err"
 if [ $? = 69 ] && grep -q 'needs gnuplot' "$tmp/err" && [ ! -e "$tmp/x.png" ]; then pass; else fail "PNG without gnuplot"; cat "$tmp/err"; fi
 if command -v gnuplot > /dev/null 2>&1; then
     if "$bin" --batch --plot torque -o "$tmp/fig.png" 2> "$tmp/err" && [ "$(head -c 4 "$tmp/fig.png" | tail -c 3)" = PNG ]; then pass
     else fail "PNG through gnuplot"; cat "$tmp/err"; fi
+    if "$bin" --batch --plot top -o "$tmp/top.png" 2> "$tmp/err" && [ "$(head -c 4 "$tmp/top.png" | tail -c 3)" = PNG ]; then pass
+    else fail "top view PNG through gnuplot"; cat "$tmp/err"; fi
     if "$bin" --batch --field-check tests/data/field-example.csv --plot field -o "$tmp/field.png" 2> "$tmp/err" &&
        [ "$(head -c 4 "$tmp/field.png" | tail -c 3)" = PNG ]; then pass
     else fail "field PNG through gnuplot"; cat "$tmp/err"; fi

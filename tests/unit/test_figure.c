@@ -681,12 +681,13 @@ static void test_plot_spec_parse(void **state)
     k = FIGURE_TORQUE;
     assert_int_equal(figure_spec_parse("torque Z0=4cm,6cm", &k, &given, &o, unused, sizeof unused, err, sizeof err),
                      TT_OK);
-    assert_string_equal(unused, "Z0=LIST does not act on the torque plot (kept for the slip plot)");
+    assert_string_equal(unused, "Z0=LIST does not act on the torque plot (it sets the slip plot's sinkages)");
     assert_int_equal(o.ndepths, 2);
     assert_int_equal(figure_spec_parse("top sigma=0.2:0.4", &k, &given, &o, unused, sizeof unused, err, sizeof err),
                      TT_OK);
     assert_int_equal(k, FIGURE_TOP);
-    assert_string_equal(unused, "sigma does not act on the top plot (kept for the slip and torque plots)");
+    assert_string_equal(unused, "sigma does not act on the top plot (it sets the slip range of the slip and "
+                                "torque plots)");
     /* back to the defaults */
     k = FIGURE_SLIP;
     assert_int_equal(figure_spec_parse("Z0=default sigma=default", &k, &given, &o, unused, sizeof unused, err,

@@ -33,7 +33,7 @@ static void test_layout_sizes(void **state)
     for (int lines = 24; lines <= 80; lines += 7) {
         for (int cols = 80; cols <= 240; cols += 13) {
             layout l;
-            layout_compute(lines, cols, &l);
+            layout_compute(lines, cols, false, &l);
             assert_false(l.too_small);
             layout_rect r[] = { l.title, l.params, l.results, l.plot, l.hint, l.status, l.keybar };
             size_t n = sizeof r / sizeof r[0];
@@ -52,17 +52,32 @@ static void test_layout_too_small(void **state)
 {
     (void)state;
     layout l;
-    layout_compute(23, 80, &l);
+    layout_compute(23, 80, false, &l);
     assert_true(l.too_small);
-    layout_compute(24, 79, &l);
+    layout_compute(24, 79, false, &l);
     assert_true(l.too_small);
-    layout_compute(20, 60, &l);
+    layout_compute(20, 60, false, &l);
     assert_true(l.too_small);
-    layout_compute(24, 80, &l);
+    layout_compute(24, 80, false, &l);
     assert_false(l.too_small);
     assert_false(l.inline_hints);
-    layout_compute(60, 200, &l);
+    layout_compute(60, 200, false, &l);
     assert_true(l.inline_hints);
+    /* the full-window plot: every row but the status line, at every size */
+    for (int lines = 24; lines <= 80; lines += 7) {
+        for (int cols = 80; cols <= 240; cols += 13) {
+            layout_compute(lines, cols, true, &l);
+            assert_true(l.full_plot);
+            assert_int_equal(l.plot.y, 0);
+            assert_int_equal(l.plot.h, lines - 1);
+            assert_int_equal(l.plot.w, cols);
+            assert_int_equal(l.status.y, lines - 1);
+            assert_int_equal(l.params.w * l.params.h + l.results.w * l.results.h + l.hint.h + l.keybar.h +
+                             l.title.h, 0);
+        }
+    }
+    layout_compute(20, 60, true, &l);
+    assert_true(l.too_small);
 }
 
 static void test_fields_rows(void **state)
@@ -164,6 +179,7 @@ static void test_keys_required_bindings(void **state)
     assert_int_equal(keys_lookup(KEY_F(10)), KEYS_ACT_QUIT);
     assert_int_equal(keys_lookup('q'), KEYS_ACT_QUIT);
     assert_int_equal(keys_lookup(0x03), KEYS_ACT_INTERRUPT);
+    assert_int_equal(keys_lookup('z'), KEYS_ACT_FULL_PLOT);
     assert_int_equal(keys_lookup('Z'), KEYS_ACT_NONE);
 }
 

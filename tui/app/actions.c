@@ -102,6 +102,51 @@ app_reaction actions_plot_show(app_state *a, app_view view)
     return APP_REACT_NONE;
 }
 
+app_reaction actions_plot_spec(app_state *a, const char *spec)
+{
+    figure_kind kind = state_view_kind(a->view);
+    bool kind_given = false;
+    figure_options opts = a->plot_opts;
+    char err[512], unused[512];
+    if (figure_spec_parse(spec, &kind, &kind_given, &opts, unused, sizeof unused, err, sizeof err) != TT_OK) {
+        state_message(a, true, ":plot %s", err);
+        return APP_REACT_NONE;
+    }
+    app_view view;
+    if (kind == FIGURE_FIELD) {
+        state_message(a, true, ":plot field: the field-check figure belongs to :fieldcheck FILE "
+                      "(p in its report)");
+        return APP_REACT_NONE;
+    }
+    if (!state_view_parse(figure_kind_name(kind), &view))
+        view = a->view;
+    bool changed = memcmp(&opts, &a->plot_opts, sizeof opts) != 0;
+    a->plot_opts = opts;
+    a->view = view;
+    if (changed)
+        a->fig_view = -1;               /* the cached figure has the old options */
+    char what[256] = "";
+    if (kind != FIGURE_TOP) {
+        what[0] = ' ';
+        what[1] = '(';
+        figure_options_describe(kind, &opts, what + 2, sizeof what - 3);
+        strcat(what, ")");
+    }
+    state_message(a, false, "plot: %s%s%s%s", state_view_name(view), what, unused[0] ? "; " : "", unused);
+    return APP_REACT_NONE;
+}
+
+app_reaction actions_full_plot(app_state *a)
+{
+    a->full_plot = !a->full_plot;
+    if (a->full_plot)
+        state_message(a, false, "%s plot in the whole window: z returns; p/P change the plot, "
+                      "+/- and : still work", state_view_name(a->view));
+    else
+        state_message(a, false, "all panels back (z fills the window with the plot)");
+    return APP_REACT_LAYOUT;
+}
+
 app_reaction actions_plot_step(app_state *a, int dir)
 {
     return actions_plot_show(a, (app_view)(((int)a->view + dir + APP_VIEW_COUNT) % APP_VIEW_COUNT));

@@ -26,6 +26,12 @@ app_reaction actions_reset_all(app_state *a);
 /* The next (dir 1) or previous (-1) plot view, or a given one. */
 app_reaction actions_plot_step(app_state *a, int dir);
 app_reaction actions_plot_show(app_state *a, app_view view);
+/* ":plot [KIND] [Z0=...] [sigma=A:B]" (figure.h figure_spec_parse): show
+ * the plot and take the user's sinkages and ranges; says what it drew and
+ * what does not act on this plot. */
+app_reaction actions_plot_spec(app_state *a, const char *spec);
+/* 'z': the plot in the whole window (every row but the status line), or back. */
+app_reaction actions_full_plot(app_state *a);
 
 /* Load a preset by name or path into the state, without a message or a
  * recompute (also before the screen starts). false with err when it

@@ -161,6 +161,7 @@ static app_reaction key_normal(app_state *a, int ch)
     case KEYS_ACT_RESET_FIELD: return actions_reset_field(a);
     case KEYS_ACT_PLOT_NEXT: return actions_plot_step(a, 1);
     case KEYS_ACT_PLOT_PREV: return actions_plot_step(a, -1);
+    case KEYS_ACT_FULL_PLOT: return actions_full_plot(a);
     case KEYS_ACT_COMMAND: return actions_begin_command(a);
     case KEYS_ACT_HELP: a->mode = APP_MODE_HELP; a->help_top = 0; break;
     case KEYS_ACT_SAVE: return actions_save(a);
@@ -269,6 +270,7 @@ int app_run(const char *preset)
         a->eval_ms = a->fig_ms = 0;
         app_reaction r = handle_key(a, ch);
         if (r & APP_REACT_QUIT) break;
+        if (r & APP_REACT_LAYOUT) ui_rebuild(a);
         if (r & APP_REACT_LINE) begin_line(a);
         if (r & APP_REACT_REDRAW_ALL) ui_redraw_all();
         if (a->eval_pending) {

@@ -10,8 +10,8 @@
 #include "fieldcheck.h"
 #include "fieldcheck_report.h"
 #include "figure.h"
-#include "png.h"
-#include "svg.h"
+#include "export.h"
+#include "paths.h"
 #include "textw.h"
 #include "uimeasure.h"
 
@@ -36,7 +36,9 @@ static const commands_entry commands_list[] = {
     { "saveas", "saveas NAME|PATH", "save as a new preset (your folder, or PATH)", cmd_saveas },
     { "mode",   "mode [MODE]",     "brake, pivot, general, straight (none: next)", cmd_mode },
     { "plot",   "plot [KIND]",     "slip, sinkage, torque, top (none: next)", cmd_plot },
-    { "export", "export FILE",     "write the plot as FILE.svg (.png needs gnuplot)", cmd_export },
+    { "plot",   "plot [KIND] Z0=5cm,10cm sigma=0.1:0.8", "the slip plot's sinkages (at most 5) and slip range", cmd_plot },
+    { "plot",   "plot sinkage Z0=0cm:20cm", "the sinkage plot's range; Z0=default, sigma=default: as before", cmd_plot },
+    { "export", "export FILE",     "the plot as .svg or .png (gnuplot); .csv/.json: results and curves", cmd_export },
     { "reset",  "reset [KEY]",     "back to the preset's values (all, or one key)", cmd_reset },
     { "measure", "measure T_o=T T_i=T", "[E6] add a measured run at the current point (no unit: N·m)", cmd_measure },
     { "measure", "measure list|clear", "[E6] show / forget the runs entered", cmd_measure },
@@ -211,36 +213,47 @@ static app_reaction cmd_mode(app_state *a, char *args)
 static app_reaction cmd_plot(app_state *a, char *args)
 {
     if (args[0] == '\0') return actions_plot_step(a, 1);
-    app_view v;
-    if (!state_view_parse(args, &v)) {
-        state_message(a, true, ":plot '%s': unknown plot; allowed slip, sinkage, torque, top", args);
-        return APP_REACT_NONE;
-    }
-    return actions_plot_show(a, v);
+    return actions_plot_spec(a, args);
 }
 
 static app_reaction cmd_export(app_state *a, char *args)
 {
     if (args[0] == '\0') {
-        state_message(a, true, ":export needs a file name ending in .svg or .png, e.g. :export fig8.svg");
+        state_message(a, true, ":export needs a file name: .svg, .png (drawn by gnuplot), .csv or .json, "
+                      "e.g. :export fig8.svg");
         return APP_REACT_NONE;
     }
-    if (a->view == APP_VIEW_TOPVIEW) {
-        state_message(a, true, ":export: the top view cannot be exported; switch to slip, sinkage "
-                      "or torque (p)");
+    char path[PATH_MAX], err[1024] = "";
+    export_format fmt;
+    if (paths_expand_user(args, path, sizeof path, err, sizeof err) != TT_OK ||
+        !export_format_of(path, &fmt, err, sizeof err)) {
+        state_message(a, true, ":export %s", err);
         return APP_REACT_NONE;
     }
-    if (!a->fig_ok) {
+    state_evaluate(a);
+    if (!a->result_ok) {
         state_message(a, true, ":export: no plot to export (%s)", a->result_error);
         return APP_REACT_NONE;
     }
-    size_t n = strlen(args);
-    bool png = n > 4 && strcmp(args + n - 4, ".png") == 0;
-    char err[512] = "";
-    tt_status st = png ? png_write_figure(args, &a->fig, err, sizeof err)
-                       : svg_write_figure(args, &a->fig, err, sizeof err);
+    /* the figure at the exports' resolution, with the plot's own options */
+    figure *fig = NULL;
+    if (a->view != APP_VIEW_TOPVIEW) {
+        fig = malloc(sizeof *fig);
+        if (!fig) { state_message(a, true, ":export: out of memory"); return APP_REACT_NONE; }
+        if (figure_build_with(state_view_kind(a->view), &a->cur, &a->result, &a->plot_opts, FIGURE_MAX_POINTS,
+                              fig) != TT_OK) {
+            free(fig);
+            state_message(a, true, ":export: this scenario gives no %s plot to export", state_view_name(a->view));
+            return APP_REACT_NONE;
+        }
+    }
+    export_plot plot = { .scenario = &a->cur, .scenario_name = a->preset_name, .result = &a->result, .fig = fig };
+    tt_status st = export_write(path, &plot, err, sizeof err);
+    free(fig);
+    static const char *const what[] = { "SVG", "PNG", "CSV: the results, then the curves",
+                                        "JSON: the results and the curves" };
     if (st != TT_OK) state_message(a, true, ":export %s: %s", args, err[0] ? err : tt_strerror(st));
-    else state_message(a, false, "exported the %s plot to %s", state_view_name(a->view), args);
+    else state_message(a, false, "exported the %s plot to %s (%s)", state_view_name(a->view), path, what[fmt]);
     return APP_REACT_NONE;
 }
 
@@ -426,6 +439,7 @@ static app_reaction cmd_fieldcheck(app_state *a, char *args)
 /* ---- completion ---------------------------------------------------------- */
 
 static const char *const measure_words[] = { "T_o=", "T_i=", "clear", "save", "list" };
+static const char *const plot_words[] = { "Z0=", "sigma=" };
 
 static size_t add_word(const char **out, size_t n, size_t max, const char *w)
 {
@@ -491,7 +505,13 @@ complete_kind commands_candidates(const void *ctx, const char *line, int start, 
         return COMPLETE_WORDS;
     }
     if (strcmp(cmd, "plot") == 0) {
-        for (int v = 0; v < APP_VIEW_COUNT; v++) n = add_word(out, n, max, state_view_name((app_view)v));
+        /* the plot first, then its options ("Z0=" takes its value at once) */
+        size_t j = i;
+        while (line[j] == ' ' || line[j] == '\t') j++;
+        if ((int)j >= start)
+            for (int v = 0; v < APP_VIEW_COUNT; v++) n = add_word(out, n, max, state_view_name((app_view)v));
+        for (size_t k = 0; k < sizeof plot_words / sizeof plot_words[0]; k++) n = add_word(out, n, max, plot_words[k]);
+        *append = COMPLETE_APPEND_SMART;
         *count = n;
         return COMPLETE_WORDS;
     }

@@ -18,6 +18,7 @@ typedef enum {
     KEYS_ACT_RESET_FIELD,
     KEYS_ACT_PLOT_NEXT,
     KEYS_ACT_PLOT_PREV,
+    KEYS_ACT_FULL_PLOT,   /* z: the plot fills the window (projector view) */
     KEYS_ACT_COMMAND,
     KEYS_ACT_HELP,
     KEYS_ACT_SAVE,

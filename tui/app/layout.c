@@ -7,13 +7,19 @@ static layout_rect rect(int y, int x, int h, int w)
     return r;
 }
 
-void layout_compute(int lines, int cols, layout *out)
+void layout_compute(int lines, int cols, bool full_plot, layout *out)
 {
     *out = (layout){ 0 };
     out->lines = lines;
     out->cols = cols;
     if (lines < LAYOUT_MIN_LINES || cols < LAYOUT_MIN_COLS) {
         out->too_small = true;
+        return;
+    }
+    if (full_plot) {
+        out->full_plot = true;
+        out->plot = rect(0, 0, lines - 1, cols);
+        out->status = rect(lines - 1, 0, 1, cols);
         return;
     }
     int body_y = 1, body_h = lines - 5;

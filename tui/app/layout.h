@@ -7,7 +7,10 @@
  *   row h-2          status line / command line
  *   row h-1          key bar
  *
- * Wide terminals get hints inside the parameter panel and a larger plot. */
+ * Wide terminals get hints inside the parameter panel and a larger plot.
+ * The full-window plot ('z', the projector view) gives the plot every row
+ * but the last, which is the status / command line; the other panels are
+ * empty rectangles then. */
 #ifndef TT_LAYOUT_H
 #define TT_LAYOUT_H
 
@@ -23,8 +26,9 @@ typedef struct {
     int lines, cols;
     layout_rect title, params, results, plot, hint, status, keybar;
     bool inline_hints;        /* parameter rows have room for the short hint */
+    bool full_plot;           /* the plot fills the window */
 } layout;
 
-void layout_compute(int lines, int cols, layout *out);
+void layout_compute(int lines, int cols, bool full_plot, layout *out);
 
 #endif

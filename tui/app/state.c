@@ -125,13 +125,12 @@ void state_update_figure(app_state *a, bool coarse)
     if (same && a->fig_points == full) return;
     if (same && coarse) return;          /* already have at least the coarse one */
     size_t np = coarse ? STATE_COARSE_POINTS : full;
-    figure_kind k = a->view == APP_VIEW_SLIP ? FIGURE_SLIP
-                  : a->view == APP_VIEW_SINKAGE ? FIGURE_SINKAGE : FIGURE_TORQUE;
+    figure_kind k = state_view_kind(a->view);
     /* with the result in hand: in predicted mode (E4) this skips the
      * equilibrium solve, so a figure costs what it costs in imposed mode */
     struct timespec t0;
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    a->fig_ok = a->result_ok && figure_build_with(k, &a->cur, &a->result, NULL, np, &a->fig) == TT_OK;
+    a->fig_ok = a->result_ok && figure_build_with(k, &a->cur, &a->result, &a->plot_opts, np, &a->fig) == TT_OK;
     a->fig_ms += elapsed_ms(&t0);
     a->fig_generation = a->generation;
     a->fig_view = (int)a->view;
@@ -162,6 +161,16 @@ const char *state_view_name(app_view view)
     if ((int)view < 0 || view >= APP_VIEW_COUNT)
         return "?";
     return view_names[view];
+}
+
+figure_kind state_view_kind(app_view view)
+{
+    switch (view) {
+    case APP_VIEW_SLIP:    return FIGURE_SLIP;
+    case APP_VIEW_SINKAGE: return FIGURE_SINKAGE;
+    case APP_VIEW_TORQUE:  return FIGURE_TORQUE;
+    default:               return FIGURE_TOP;
+    }
 }
 
 bool state_view_parse(const char *name, app_view *view)

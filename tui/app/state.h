@@ -45,7 +45,8 @@ typedef enum {
     APP_REACT_RECOMPUTE = 1 << 0,   /* the scenario changed: results and figure are stale */
     APP_REACT_LINE = 1 << 1,        /* start the line editor that a->line describes */
     APP_REACT_REDRAW_ALL = 1 << 2,  /* repaint every cell of the terminal (Ctrl-L) */
-    APP_REACT_QUIT = 1 << 3         /* leave the main loop */
+    APP_REACT_QUIT = 1 << 3,        /* leave the main loop */
+    APP_REACT_LAYOUT = 1 << 4       /* the panels move (full-window plot): rebuild them */
 } app_reaction;
 
 /* The line editor an action asks for (APP_REACT_LINE). */
@@ -80,7 +81,9 @@ typedef struct {
     double eval_ms, fig_ms;     /* time spent in the model and the figure (TRACKTURN_TIMING) */
 
     app_view view;
-    figure fig;                 /* cached: rebuilt only when generation or view changes */
+    bool full_plot;             /* 'z': the plot fills the window */
+    figure_options plot_opts;   /* the user's sinkages and ranges (:plot ... Z0= sigma=) */
+    figure fig;                 /* cached: rebuilt only when generation, view or options change */
     unsigned fig_generation;
     int fig_view;               /* -1 = none */
     size_t fig_points;
@@ -137,8 +140,8 @@ void state_set_scenario(app_state *a, const tt_scenario *s);
  * a->result after a change calls this first. */
 void state_evaluate(app_state *a);
 
-/* Rebuild the cached figure of the plot view if the scenario, the view
- * or the plot's size changed. coarse: a quick 25-point figure, so the
+/* Rebuild the cached figure of the plot view if the scenario, the view,
+ * its options or the plot's size changed. coarse: a quick 25-point figure, so the
  * repaint after a keystroke stays within a frame even where the integrals
  * are slow (pivot turns); state_figure_needs_refine then says that a full
  * one is due. */
@@ -150,5 +153,7 @@ void state_show_report(app_state *a, const char *title, char *text, size_t len);
 
 const char *state_view_name(app_view view);        /* "slip", "sinkage", "torque", "top" */
 bool state_view_parse(const char *name, app_view *view);
+/* The figure kind a view draws (FIGURE_TOP for the top view). */
+figure_kind state_view_kind(app_view view);
 
 #endif

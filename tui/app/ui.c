@@ -39,7 +39,7 @@ static WINDOW *mk(layout_rect r)
 void ui_rebuild(app_state *a)
 {
     ui_destroy();
-    layout_compute(LINES, COLS, &a->lay);
+    layout_compute(LINES, COLS, a->full_plot, &a->lay);
     w_full = newwin(LINES, COLS, 0, 0);
     if (w_full) leaveok(w_full, TRUE);
     if (a->lay.too_small) return;
@@ -89,7 +89,7 @@ static void out(WINDOW *w)
 void ui_paint(app_state *a)
 {
     bool editing = a->mode == APP_MODE_EDIT || a->mode == APP_MODE_COMMAND || a->mode == APP_MODE_SAVEAS;
-    if (a->lay.too_small || !w_params) {
+    if (a->lay.too_small || (!w_params && !a->lay.full_plot)) {
         curs_set(0);
         if (w_full) { ui_paint_too_small(w_full, a); out(w_full); }
         doupdate();
@@ -101,6 +101,16 @@ void ui_paint(app_state *a)
         else if (a->mode == APP_MODE_REPORT) ui_paint_report(w_full, a);
         else ui_paint_presets(w_full, a);
         out(w_full);
+        doupdate();
+        return;
+    }
+    if (a->lay.full_plot) {           /* 'z': the plot and the status line only */
+        touchwin(w_plot);
+        ui_paint_plot(w_plot, a);
+        ui_paint_status(w_status, a);
+        out(w_plot);
+        out(w_status);
+        curs_set(editing ? 1 : 0);
         doupdate();
         return;
     }
@@ -256,7 +266,7 @@ void ui_paint_keybar(WINDOW *w, const app_state *a)
             x += ui_put(w, 0, x, " ", wd - x, a->caps.utf8);
         }
     }
-    const char *more = " Enter edit  +/- step  p plot  : command  ? help";
+    const char *more = " Enter edit  +/- step  p plot  z full plot  : command  ? help";
     if (x + textw_width(more) < wd) {
         ui_set(w, A_DIM);
         ui_put(w, 0, x, more, wd - x, a->caps.utf8);

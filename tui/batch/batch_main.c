@@ -13,16 +13,15 @@
 #include <strings.h>
 #include <sysexits.h>
 
+#include "export.h"
 #include "fieldcheck.h"
 #include "fieldcheck_report.h"
 #include "figure.h"
 #include "model.h"
 #include "outfile.h"
 #include "paths.h"
-#include "png.h"
 #include "preset.h"
 #include "scenario.h"
-#include "svg.h"
 
 /* Points per curve of an exported figure: the figure module's maximum,
  * so a slide shows smooth curves. */
@@ -71,12 +70,6 @@ static int load_preset(const char *ref, loaded_preset *lp)
 }
 
 /* ---- batch ------------------------------------------------------------------ */
-
-static bool has_suffix(const char *s, const char *suffix)
-{
-    size_t n = strlen(s), m = strlen(suffix);
-    return n >= m && strcasecmp(s + n - m, suffix) == 0;
-}
 
 static int status_exit(tt_status st)
 {
@@ -128,11 +121,13 @@ static tt_status build_field_figure(const char *csv, const tt_scenario *base, fi
 
 static int run_plot(const cli_options *o, const batch_job *job)
 {
-    bool png = has_suffix(o->output, ".png");
-    if (!png && !has_suffix(o->output, ".svg")) {
-        fprintf(stderr, "trackturn: -o %s: a figure is written as .svg or .png; name the file so\n", o->output);
+    char err[1024] = "";
+    if (!export_format_of(o->output, NULL, err, sizeof err)) {
+        fprintf(stderr, "trackturn: -o %s\n", err);
         return EX_USAGE;
     }
+    if (o->plot_note[0])
+        fprintf(stderr, "trackturn: --plot: note: %s\n", o->plot_note);
     tt_issue issues[16];
     size_t n = tt_scenario_validate(&job->base, issues, 16);
     if (n > 0) {
@@ -145,8 +140,8 @@ static int run_plot(const cli_options *o, const batch_job *job)
         say("out of memory");
         return EX_OSERR;
     }
-    char err[600] = "";
-    tt_status st;
+    tt_result cur;
+    tt_status st = TT_OK;
     if (o->plot_kind == FIGURE_FIELD) {
         int rc = 0;
         st = build_field_figure(o->field_check, &job->base, fig, &rc);
@@ -154,15 +149,16 @@ static int run_plot(const cli_options *o, const batch_job *job)
             free(fig);
             return rc;
         }
-    } else {
-        tt_result cur;
-        tt_status est = tt_evaluate(&job->base, &cur);
+    }
+    tt_status est = tt_evaluate(&job->base, &cur);
+    if (o->plot_kind != FIGURE_FIELD) {
         if (est == TT_ERR_NO_SOLUTION) {
             fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n", cur.reason);
             free(fig);
             return EX_DATAERR;
         }
-        st = figure_build_with(o->plot_kind, &job->base, &cur, NULL, EXPORT_POINTS, fig);
+        if (o->plot_kind != FIGURE_TOP)
+            st = figure_build_with(o->plot_kind, &job->base, &cur, &o->plot_opts, EXPORT_POINTS, fig);
     }
     if (st != TT_OK) {
         fprintf(stderr, "trackturn: --plot %s: cannot compute the figure: %s\n",
@@ -170,7 +166,9 @@ static int run_plot(const cli_options *o, const batch_job *job)
         free(fig);
         return status_exit(st) == EX_CANTCREAT ? EX_SOFTWARE : status_exit(st);
     }
-    st = png ? png_write_figure(o->output, fig, err, sizeof err) : svg_write_figure(o->output, fig, err, sizeof err);
+    export_plot plot = { .scenario = &job->base, .scenario_name = job->scenario_name, .result = &cur,
+                         .fig = o->plot_kind == FIGURE_TOP ? NULL : fig };
+    st = export_write(o->output, &plot, err, sizeof err);
     free(fig);
     if (st != TT_OK) {
         say(err);

@@ -29,6 +29,21 @@ int batch_format_number(char *buf, size_t len, double v)
     return snprintf(buf, len, "%.17g", v);
 }
 
+void batch_csv_text(FILE *out, const char *s)
+{
+    if (strpbrk(s, ",\"\n")) {
+        fputc('"', out);
+        for (; *s; s++) {
+            if (*s == '"')
+                fputc('"', out);
+            fputc(*s, out);
+        }
+        fputc('"', out);
+    } else {
+        fputs(s, out);
+    }
+}
+
 static void put_number(FILE *f, double v)
 {
     char buf[40];

@@ -40,6 +40,10 @@ void batch_write_begin(batch_writer *w);
 void batch_write_point(batch_writer *w, const batch_point *pt);
 void batch_write_end(batch_writer *w);
 
+/* One CSV field: as it is, or in double quotes (quotes doubled) when it
+ * holds a comma, a quote or a newline. */
+void batch_csv_text(FILE *out, const char *s);
+
 /* Shortest "%.{15,16,17}g" text that reads back as exactly v, C locale.
  * Non-finite values give "" (the core never returns them; belt and braces). */
 int batch_format_number(char *buf, size_t len, double v);

@@ -91,15 +91,25 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
             o->output = optarg;
             batch_only = true;
             break;
-        case 'p':
-            if (!figure_kind_parse(optarg, &o->plot_kind)) {
-                tt_errorf(err, errlen, "--plot '%s': allowed plots are slip, sinkage, torque "
-                          "and field (with --field-check)", optarg);
+        case 'p': {
+            /* the same words as the calculator's :plot */
+            bool kind_given = false;
+            char perr[512];
+            o->plot_kind = FIGURE_SLIP;
+            if (figure_spec_parse(optarg, &o->plot_kind, &kind_given, &o->plot_opts, o->plot_note,
+                                  sizeof o->plot_note, perr, sizeof perr) != TT_OK) {
+                tt_errorf(err, errlen, "--plot %s", perr);
+                return EX_USAGE;
+            }
+            if (!kind_given) {
+                tt_errorf(err, errlen, "--plot '%s': name the plot first: slip, sinkage, torque, top, "
+                          "or field (with --field-check), e.g. --plot 'slip Z0=5cm,10cm'", optarg);
                 return EX_USAGE;
             }
             o->plot = true;
             batch_only = true;
             break;
+        }
         case OPT_FIELD_CHECK:
             o->field_check = optarg;
             batch_only = true;
@@ -137,7 +147,7 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
 
     o->batch = o->batch_explicit || batch_only;
     if (o->plot && !o->output) {
-        tt_errorf(err, errlen, "--plot needs -o FILE (a .svg or .png file name)");
+        tt_errorf(err, errlen, "--plot needs -o FILE (.svg, .png, .csv or .json)");
         return EX_USAGE;
     }
     if (o->plot && (o->nsweeps > 0 || format_given)) {
@@ -162,7 +172,7 @@ void cli_print_usage(FILE *out)
 "usage: trackturn [PRESET]\n"
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... [--sweep KEY=START:STOP:STEP]...\n"
 "                 [--format table|csv|json] [-o FILE]\n"
-"       trackturn --batch [PRESET] [--set KEY=VALUE]... --plot slip|sinkage|torque -o FILE.svg|FILE.png\n"
+"       trackturn --batch [PRESET] [--set KEY=VALUE]... --plot 'KIND [OPTIONS]' -o FILE\n"
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... --field-check RUNS.csv [--format ...]\n"
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... --field-check RUNS.csv --plot field -o FILE.svg\n"
 "       trackturn --help | --version\n"
@@ -181,9 +191,15 @@ void cli_print_usage(FILE *out)
 "                            --sweep turn.sinkage=4cm:12cm:2cm); two sweeps make a grid\n"
 "  -f, --format FORMAT       table (default, for people), csv or json (SI units)\n"
 "  -o, --output FILE         write to FILE (atomically) instead of standard output\n"
-"  -p, --plot KIND           export the slip, sinkage or torque figure to -o FILE;\n"
-"                            .svg is written directly, .png needs gnuplot; with\n"
-"                            --field-check, 'field': predicted vs measured torque\n"
+"  -p, --plot 'KIND [OPTIONS]'\n"
+"                            export a figure to -o FILE: KIND slip, sinkage, torque,\n"
+"                            top (the contact patches' shear stress), or with\n"
+"                            --field-check, field (predicted vs measured torque);\n"
+"                            OPTIONS as the calculator's :plot: Z0=5cm,10cm,15cm\n"
+"                            (the slip plot's sinkages, at most 5), Z0=0cm:20cm (the\n"
+"                            sinkage plot's range), sigma=0.1:0.8 (the slip range);\n"
+"                            FILE's extension chooses the format: .svg, .png (drawn\n"
+"                            by gnuplot), .csv or .json (the results, then the curves)\n"
 "      --field-check FILE    compare measured runs (CSV) with the model\n"
 "  -h, --help                this text\n"
 "  -V, --version             the version\n"

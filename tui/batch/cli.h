@@ -29,6 +29,8 @@ typedef struct {
     const char *output;      /* -o FILE; NULL = stdout */
     bool plot;               /* --plot KIND given */
     figure_kind plot_kind;
+    figure_options plot_opts; /* --plot 'KIND Z0=... sigma=...' */
+    char plot_note[320];     /* options the plot does not use ("" = none) */
     const char *field_check; /* --field-check FILE */
 } cli_options;
 

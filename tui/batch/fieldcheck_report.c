@@ -13,6 +13,7 @@
 #include <string.h>
 #include <sysexits.h>
 
+#include "batch_write.h"
 #include "fieldcheck.h"
 #include "json.h"
 #include "units.h"
@@ -210,21 +211,6 @@ static void write_table(FILE *out, const char *path, const tt_fc_data *d, const 
 
 /* ---- csv ---------------------------------------------------------------- */
 
-static void csv_text(FILE *out, const char *s)
-{
-    if (strpbrk(s, ",\"\n")) {
-        fputc('"', out);
-        for (; *s; s++) {
-            if (*s == '"')
-                fputc('"', out);
-            fputc(*s, out);
-        }
-        fputc('"', out);
-    } else {
-        fputs(s, out);
-    }
-}
-
 static void csv_num(FILE *out, bool has, double v)
 {
     if (has)
@@ -242,7 +228,7 @@ static void write_csv(FILE *out, const tt_fc_data *d, const tt_scenario *base,
     for (size_t i = 0; i < d->nruns; i++) {
         const tt_fc_run *r = &d->runs[i];
         const bool ok = pred[i].status == TT_OK || pred[i].status == TT_ERR_ACCURACY;
-        csv_text(out, r->label);
+        batch_csv_text(out, r->label);
         fprintf(out, ",%d,%s", r->line, mode_name((int)run_value(d, i, base, "turn.mode")));
         csv_num(out, true, run_value(d, i, base, "turn.slip_outer"));
         csv_num(out, true, run_value(d, i, base, "turn.skid_inner"));
@@ -258,7 +244,7 @@ static void write_csv(FILE *out, const tt_fc_data *d, const tt_scenario *base,
         csv_num(out, ok, pred[i].M_inner);
         csv_num(out, ok, pred[i].turning_radius);
         fputc(',', out);
-        csv_text(out, ok ? "ok" : pred[i].message);
+        batch_csv_text(out, ok ? "ok" : pred[i].message);
         fputc('\n', out);
     }
 }

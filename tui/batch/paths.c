@@ -4,6 +4,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <limits.h>
+#include <pwd.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -100,6 +101,53 @@ tt_status paths_shipped_presets(char *buf, size_t len)
         return TT_OK;
     }
     return TT_ERR_IO;
+}
+
+tt_status paths_expand_user(const char *name, char *out, size_t len, char *err, size_t errlen)
+{
+    if (name[0] != '~') {
+        if (strlen(name) >= len) {
+            tt_errorf(err, errlen, "'%.200s...': the name is longer than %zu bytes", name, len - 1);
+            return TT_ERR_INVALID;
+        }
+        snprintf(out, len, "%s", name);
+        return TT_OK;
+    }
+    const char *slash = strchr(name, '/');
+    size_t ulen = slash ? (size_t)(slash - name - 1) : strlen(name) - 1;
+    const char *rest = slash ? slash : "";
+    const char *home = NULL;
+    if (ulen == 0) {
+        home = getenv("HOME");
+        if (!home || !*home) {
+            const struct passwd *pw = getpwuid(getuid());
+            home = pw ? pw->pw_dir : NULL;
+        }
+        if (!home || !*home) {
+            tt_errorf(err, errlen, "'%s': no home folder to expand ~ to (HOME is not set)", name);
+            return TT_ERR_INVALID;
+        }
+    } else {
+        char user[256];
+        if (ulen >= sizeof user) {
+            tt_errorf(err, errlen, "'%.80s...': no such user", name);
+            return TT_ERR_INVALID;
+        }
+        memcpy(user, name + 1, ulen);
+        user[ulen] = '\0';
+        const struct passwd *pw = getpwnam(user);
+        if (!pw || !pw->pw_dir || !*pw->pw_dir) {
+            tt_errorf(err, errlen, "'%s': there is no user '%s' to expand ~%s to", name, user, user);
+            return TT_ERR_INVALID;
+        }
+        home = pw->pw_dir;
+    }
+    if (strlen(home) + strlen(rest) >= len) {
+        tt_errorf(err, errlen, "'%s': the expanded name is longer than %zu bytes", name, len - 1);
+        return TT_ERR_INVALID;
+    }
+    snprintf(out, len, "%s%s", home, rest);
+    return TT_OK;
 }
 
 tt_status paths_make_dirs(const char *dir, char *err, size_t errlen)

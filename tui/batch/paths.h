@@ -32,6 +32,12 @@ tt_status paths_shipped_presets(char *buf, size_t len);
 /* $XDG_STATE_HOME/trackturn/history, its folder created. */
 tt_status paths_history_file(char *buf, size_t len);
 
+/* A file name typed in the calculator with a shell's ~ expanded: "~/x"
+ * and "~" are in $HOME (else the password entry's home), "~user/x" in
+ * that user's home; anything else is copied. TT_ERR_INVALID with the
+ * reason in err for an unknown user or a name longer than len. */
+tt_status paths_expand_user(const char *name, char *out, size_t len, char *err, size_t errlen);
+
 /* mkdir -p (mode 0700 for new folders). */
 tt_status paths_make_dirs(const char *dir, char *err, size_t errlen);
 

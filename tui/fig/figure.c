@@ -774,17 +774,18 @@ tt_status figure_spec_parse(const char *spec, figure_kind *kind, bool *kind_give
     /* what was given that this plot does not draw */
     char note[160];
     if (depths_set && k != FIGURE_SLIP) {
-        snprintf(note, sizeof note, "Z0=LIST does not act on the %s plot (kept for the slip plot)",
+        snprintf(note, sizeof note, "Z0=LIST does not act on the %s plot (it sets the slip plot's sinkages)",
                  figure_kind_name(k));
         add_note(unused, unusedlen, note);
     }
     if (sink_set && k != FIGURE_SINKAGE) {
-        snprintf(note, sizeof note, "Z0=FROM:TO does not act on the %s plot (kept for the sinkage plot)",
+        snprintf(note, sizeof note, "Z0=FROM:TO does not act on the %s plot (it sets the sinkage plot's range)",
                  figure_kind_name(k));
         add_note(unused, unusedlen, note);
     }
     if (slip_set && k != FIGURE_SLIP && k != FIGURE_TORQUE) {
-        snprintf(note, sizeof note, "sigma does not act on the %s plot (kept for the slip and torque plots)",
+        snprintf(note, sizeof note, "sigma does not act on the %s plot (it sets the slip range of the slip "
+                 "and torque plots)",
                  figure_kind_name(k));
         add_note(unused, unusedlen, note);
     }

@@ -108,7 +108,8 @@ typedef struct {
  * torque plots); units as in presets, a bare number is SI; "default"
  * brings either back. Options the kind does not use are kept in *opts for
  * when that plot is shown, and `unused` (may be NULL) names them
- * ("Z0 does not act on the torque plot"). opts is changed only on success.
+ * ("Z0=LIST does not act on the torque plot (it sets the slip plot's
+ * sinkages)"). opts is changed only on success.
  * TT_ERR_INVALID etc. with a message naming the word, its value and what
  * is allowed. */
 tt_status figure_spec_parse(const char *spec, figure_kind *kind, bool *kind_given, figure_options *opts,

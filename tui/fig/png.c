@@ -21,6 +21,7 @@
 #include "axis.h"
 #include "outfile.h"
 #include "svg.h"
+#include "topview.h"
 
 extern char **environ;
 
@@ -215,7 +216,13 @@ static bool run_gnuplot(const char *gnuplot, const char *script, const char *log
     return false;
 }
 
-tt_status png_write_figure(const char *path, const figure *fig, char *err, size_t errlen)
+/* What one PNG needs written before gnuplot runs: the data and the
+ * script that draws it into png. */
+typedef bool (*png_input_fn)(const char *data, const char *script, const char *png, const void *ctx);
+
+/* gnuplot in a private temporary folder, drawing into the temporary file
+ * of an atomic write of path. */
+static tt_status run_png(const char *path, png_input_fn write_input, const void *ctx, char *err, size_t errlen)
 {
     char gnuplot[4096];
     if (!find_gnuplot(gnuplot, sizeof gnuplot)) {
@@ -223,15 +230,6 @@ tt_status png_write_figure(const char *path, const figure *fig, char *err, size_
                  "(apt-get install gnuplot-nox); use a .svg file name for SVG, which needs nothing");
         return TT_ERR_UNSUPPORTED;
     }
-    double xlo, xhi, ylo, yhi;
-    if (!fig || fig->nseries == 0 || !axis_figure_range(fig, &xlo, &xhi, &ylo, &yhi)) {
-        snprintf(err, errlen, "the figure has no valid points to draw (is the scenario valid?)");
-        return TT_ERR_INVALID;
-    }
-    axis_scale ax, ay;
-    axis_fit(&ax, xlo, xhi, 8);
-    axis_fit(&ay, ylo, yhi, 6);
-
     const char *tmp = getenv("TMPDIR");
     char dir[4096];
     snprintf(dir, sizeof dir, "%s/trackturn-png-XXXXXX", tmp && *tmp ? tmp : "/tmp");
@@ -252,7 +250,7 @@ tt_status png_write_figure(const char *path, const figure *fig, char *err, size_
     tt_outfile of;   /* gnuplot writes into our temporary file, which is then renamed */
     if (tt_outfile_open(&of, path, err, errlen) != TT_OK) {
         st = TT_ERR_IO;
-    } else if (!write_gp_data(data, fig) || !write_gp_script(script, data, of.temp_path, fig, &ax, &ay)) {
+    } else if (!write_input(data, script, of.temp_path, ctx)) {
         snprintf(err, errlen, "cannot write gnuplot input in %s: %s", dir, strerror(errno));
         tt_outfile_abort(&of);
         st = TT_ERR_IO;
@@ -278,4 +276,116 @@ tt_status png_write_figure(const char *path, const figure *fig, char *err, size_
     unlink(log);
     rmdir(dir);
     return st;
+}
+
+typedef struct {
+    const figure *fig;
+    axis_scale ax, ay;
+} figure_input;
+
+static bool write_figure_input(const char *data, const char *script, const char *png, const void *ctx)
+{
+    const figure_input *in = ctx;
+    return write_gp_data(data, in->fig) && write_gp_script(script, data, png, in->fig, &in->ax, &in->ay);
+}
+
+tt_status png_write_figure(const char *path, const figure *fig, char *err, size_t errlen)
+{
+    double xlo, xhi, ylo, yhi;
+    figure_input in = { .fig = fig };
+    if (!fig || fig->nseries == 0 || !axis_figure_range(fig, &xlo, &xhi, &ylo, &yhi)) {
+        snprintf(err, errlen, "the figure has no valid points to draw (is the scenario valid?)");
+        return TT_ERR_INVALID;
+    }
+    axis_fit(&in.ax, xlo, xhi, 8);
+    axis_fit(&in.ay, ylo, yhi, 6);
+    return run_png(path, write_figure_input, &in, err, errlen);
+}
+
+/* ---- the top view ------------------------------------------------------------ */
+
+/* Each patch a grid of tau_x (kPa), one gnuplot index each; X mirrored
+ * for a right turn, as on screen. */
+static bool write_topview_input(const char *data, const char *script, const char *png, const void *ctx)
+{
+    const topview *tv = ctx;
+    FILE *f = fopen(data, "w");
+    if (!f)
+        return false;
+    const double Xc[2] = { tv->X_outer, tv->X_inner };
+    const double sign = tv->right ? -1.0 : 1.0;
+    const int nx = 16;
+    int ny = (int)lround(nx * tv->L / tv->b);
+    ny = ny < 8 ? 8 : ny > 80 ? 80 : ny;
+    for (int t = 0; t < 2; t++) {
+        for (int j = 0; j < ny; j++) {
+            double Y = -tv->L / 2 + (j + 0.5) * tv->L / ny;
+            for (int i = 0; i < nx; i++) {
+                /* a right turn runs the columns the other way, so X stays ascending */
+                int ii = tv->right ? nx - 1 - i : i;
+                double X = Xc[t] - tv->b / 2 + (ii + 0.5) * tv->b / nx;
+                bool on;
+                double v = topview_stress(tv, X, Y, &on);
+                fprintf(f, "%.9g %.9g %.9g\n", sign * X, Y, v / 1e3);
+            }
+            fputc('\n', f);
+        }
+        fputs("\n\n", f);
+    }
+    if (fclose(f) != 0)
+        return false;
+    f = fopen(script, "w");
+    if (!f)
+        return false;
+    double tmax = topview_tau_max(tv) / 1e3;
+    if (!(tmax > 0))
+        tmax = 1;
+    char title[240], tau[96];
+    topview_tau_max_text(tv, tau, sizeof tau);
+    if (tv->straight)
+        snprintf(title, sizeof title, "Top view, straight running: lateral shear stress τ_x; %s", tau);
+    else
+        snprintf(title, sizeof title, "Top view, %s turn, R_s = %.3g m: lateral shear stress τ_x; %s",
+                 tv->right ? "right" : "left", tv->Rs, tau);
+    fputs("set encoding utf8\n"
+          "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+          "  set terminal pngcairo size 1350,840 font 'DejaVu Sans,15' linewidth 1.5 noenhanced\n"
+          "} else {\n"
+          "  set terminal png size 1350,840 noenhanced\n"
+          "}\n", f);
+    fputs("set output ", f);  put_gp_string(f, png);   fputc('\n', f);
+    fputs("set title ", f);   put_gp_string(f, title); fputc('\n', f);
+    fputs("set size ratio -1\nunset key\nset grid lc rgb '#e3e3e3'\n", f);
+    fputs("set xlabel 'lateral distance from O (m)'\nset ylabel 'forward (m)'\n", f);
+    fputs("set palette defined (-1 '#2166ac', 0 '#f7f7f7', 1 '#b2182b')\n", f);
+    fprintf(f, "set cbrange [%.9g:%.9g]\n", -tmax, tmax);
+    fputs("set cblabel 'τ_x (kPa): − towards O, + away from O'\n", f);
+    fprintf(f, "set label 1 'C (vehicle centre)' at %.9g,0 point pt 7 ps 1.5 offset 1,-1 front\n", sign * tv->Rs);
+    fprintf(f, "set arrow 1 from %.9g,0 to %.9g,%.9g lw 2 lc rgb '#111111' front\n", sign * tv->Rs, sign * tv->Rs,
+            tv->L / 2);
+    fprintf(f, "set label 2 'heading' at %.9g,%.9g offset 1,0 front\n", sign * tv->Rs, tv->L / 2);
+    if (tv->o_near)
+        fprintf(f, "set label 3 'O (turning centre)' at 0,%.9g %s point pt 1 ps 3 lw 2 offset %s,1 front\n",
+                tv->s0, tv->right ? "right" : "left", tv->right ? "-1" : "1");
+    else if (!tv->straight)
+        fprintf(f, "set label 3 'O (turning centre) %.3g m %s' at graph %s, graph 0.5%s\n", tv->Rs,
+                tv->right ? "→" : "←", tv->right ? "0.98" : "0.02", tv->right ? " right" : "");
+    fprintf(f, "set label 4 'outer' at %.9g,%.9g center offset 0,1\n", sign * tv->X_outer, tv->L / 2);
+    fprintf(f, "set label 5 'inner' at %.9g,%.9g center offset 0,1\n", sign * tv->X_inner, tv->L / 2);
+    fputs("plot ", f);
+    put_gp_string(f, data);
+    fputs(" index 0 using 1:2:3 with image, ", f);
+    put_gp_string(f, data);
+    fputs(" index 1 using 1:2:3 with image\n", f);
+    return fclose(f) == 0;
+}
+
+tt_status png_write_topview(const char *path, const tt_scenario *s, const tt_result *r, char *err, size_t errlen)
+{
+    topview tv;
+    if (topview_build(s, r, &tv) != TT_OK) {
+        snprintf(err, errlen, "the top view needs a valid operating point (is the scenario valid?)");
+        return TT_ERR_INVALID;
+    }
+    return run_png(path, write_topview_input, &tv, err, errlen);
 }

@@ -14,8 +14,7 @@
 #include <string.h>
 
 #include "axis.h"
-#include "patch.h"
-#include "track.h"
+#include "topview.h"
 
 /* ---- marks --------------------------------------------------------------- */
 
@@ -505,15 +504,6 @@ void render_figure(canvas *cv, const figure *fig)
 
 /* ---- top view ----------------------------------------------------------- */
 
-/* The patch integrator's input for one track, as the model built it. */
-static void patch_input_for(const tt_scenario *s, const tt_result *r, const tt_track_result *t,
-                            tt_patch_input *in)
-{
-    /* drawn in the left-turn frame, mirrored on screen */
-    tt_track_patch_input(s, t->belt_speed, t->ground_speed, t->slip, fabs(r->yaw_rate),
-                         r->predicted ? r->offset_s0 : 0.0, in);
-}
-
 typedef struct {
     double x0, y1;      /* world X of the left cell edge, world Y of the top edge (m) */
     double sx, sy;      /* metres per column and per row */
@@ -538,13 +528,17 @@ static int map_row(const view_map *m, double Y)
     return m->row0 + (int)floor(r);
 }
 
-/* Shade one track's patch: each cell gets the mean lateral shear stress
- * of 2x2 samples, as a fraction of the lateral strength. */
-static void shade_patch(canvas *cv, const view_map *m, const tt_patch_input *in, double Xc)
+/* Shade the patches: each cell gets the mean lateral shear stress of 2x2
+ * samples, as a fraction of the strength, and each row an arrow outside
+ * its patch for the direction the stress takes on screen. */
+static void shade_patches(canvas *cv, const view_map *m, const topview *tv)
 {
     static const uint32_t shades_utf8[4] = { 0x2591, 0x2592, 0x2593, 0x2588 };
     static const char shades_ascii[4] = { '.', ':', '#', '@' };
-    double hb = in->width / 2, hl = in->length / 2;
+    const double tmax = topview_tau_max(tv);
+    double row_sum[2][256] = { { 0 } };
+    int row_min[2] = { 1 << 20, 1 << 20 }, row_max[2] = { -1, -1 }, col_min[2] = { 1 << 20, 1 << 20 },
+        col_max[2] = { -1, -1 };
     for (int row = m->row0; row < m->row0 + m->h; row++) {
         for (int k = 0; k < m->w; k++) {
             int col = m->col0 + k;
@@ -554,42 +548,68 @@ static void shade_patch(canvas *cv, const view_map *m, const tt_patch_input *in,
             int n = 0;
             for (int a = 0; a < 2; a++)
                 for (int b = 0; b < 2; b++) {
-                    double x = Xl + (a + 0.5) * m->sx / 2 - Xc;
-                    double y = Yt - (b + 0.5) * m->sy / 2;
-                    if (fabs(x) > hb || fabs(y) > hl)
-                        continue;
-                    double tx, ty;
-                    tt_patch_stress(in, x, y, &tx, &ty);
-                    if (isfinite(tx)) {
+                    bool on;
+                    double tx = topview_stress(tv, Xl + (a + 0.5) * m->sx / 2, Yt - (b + 0.5) * m->sy / 2, &on);
+                    if (on) {
                         sum += tx;
                         n++;
                     }
                 }
             if (n == 0)
                 continue;
-            double frac = in->tau_max > 0 ? fabs(sum / n) / in->tau_max : 0;
+            int track = fabs(Xl + m->sx / 2 - tv->X_outer) < fabs(Xl + m->sx / 2 - tv->X_inner) ? 0 : 1;
+            double frac = tmax > 0 ? fabs(sum / n) / tmax : 0;
             int lev = (int)floor(frac * 4);
             lev = lev < 0 ? 0 : lev > 3 ? 3 : lev;
             /* stress along +X pushes away from O; mirrored with the screen */
             int colour = (sum >= 0) != m->mirror ? RENDER_COL_POS : RENDER_COL_NEG;
             uint32_t g = cv->utf8 ? shades_utf8[lev] : (uint32_t)shades_ascii[lev];
             canvas_put(cv, col, row, g, colour);
+            if (row - m->row0 < 256)
+                row_sum[track][row - m->row0] += sum / n;
+            if (row < row_min[track]) row_min[track] = row;
+            if (row > row_max[track]) row_max[track] = row;
+            if (col < col_min[track]) col_min[track] = col;
+            if (col > col_max[track]) col_max[track] = col;
         }
     }
+    /* the arrows: outside each patch, on the side away from the other one */
+    for (int t = 0; t < 2; t++) {
+        if (row_max[t] < 0)
+            continue;
+        bool other_right = (col_min[1 - t] > col_max[t]) && row_max[1 - t] >= 0;
+        int col = other_right ? col_min[t] - 1 : col_max[t] + 1;
+        for (int row = row_min[t]; row <= row_max[t]; row++) {
+            double v = row - m->row0 < 256 ? row_sum[t][row - m->row0] : 0;
+            if (v == 0 || !canvas_blank(cv, col, row))
+                continue;
+            bool screen_right = (v > 0) != m->mirror;
+            canvas_put(cv, col, row, cv->utf8 ? (screen_right ? 0x2192 : 0x2190) : (screen_right ? '>' : '<'),
+                       screen_right != m->mirror ? RENDER_COL_POS : RENDER_COL_NEG);
+        }
+    }
+}
+
+/* The first of the texts that fits in w cells. */
+static const char *first_fitting(const char *const *texts, size_t n, int w)
+{
+    for (size_t k = 0; k < n; k++)
+        if (canvas_text_width(texts[k]) <= w)
+            return texts[k];
+    return texts[n - 1];
 }
 
 void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
 {
     const int W = cv->w, H = cv->h;
-    char buf[160];
-    if (!r || !(r->status == TT_OK || r->status == TT_ERR_ACCURACY)) {
+    topview tv;
+    if (topview_build(s, r, &tv) != TT_OK) {
         canvas_text(cv, 0, 0, "Top view: no valid operating point", RENDER_COL_TITLE);
         return;
     }
-    bool right = s->turn.direction == TT_DIR_RIGHT;
-    double L = s->vehicle.track_length, b = s->vehicle.track_width, B = s->vehicle.tread;
-    double Rs = fabs(r->turning_radius);
-    bool straight = r->straight;
+    char buf[160];
+    const bool right = tv.right, straight = tv.straight;
+    const double L = tv.L, b = tv.b, Rs = tv.Rs;
     /* the longest title that fits */
     char titles[3][160];
     if (straight) {
@@ -601,11 +621,9 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
         snprintf(titles[1], sizeof titles[1], "Top view, %s turn, R_s = %.3g m", right ? "right" : "left", Rs);
     }
     snprintf(titles[2], sizeof titles[2], "Top view");
-    int ti = 0;
-    while (ti < 2 && canvas_text_width(titles[ti]) > W)
-        ti++;
-    canvas_text(cv, 0, 0, titles[ti], RENDER_COL_TITLE);
-    int legend_rows = H >= 12 ? 2 : 1;
+    const char *tp[3] = { titles[0], titles[1], titles[2] };
+    canvas_text(cv, 0, 0, first_fitting(tp, 3, W), RENDER_COL_TITLE);
+    int legend_rows = H >= 9 ? 2 : 1;
     int top = 1, h = H - top - legend_rows;
     if (h < 4 || W < 24) {
         canvas_text(cv, 0, 1, "(enlarge for the top view)", -1);
@@ -613,44 +631,38 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
     }
 
     /* World box: both patches, and O unless it is far away. */
-    double Xo = Rs + B / 2, Xi = Rs - B / 2;
-    double xa = Xi - b / 2, xb = Xo + b / 2;
-    bool o_visible = !straight && Rs <= 3.0 * B;
-    double s0 = r->predicted ? r->offset_s0 : 0.0;
-    if (o_visible) {
+    double xa = tv.X_inner - b / 2, xb = tv.X_outer + b / 2;
+    if (tv.o_near) {
         xa = fmin(xa, 0.0);
         xb = fmax(xb, 0.0);
     }
-    double pad = 0.15 * b;
+    double pad = 0.25 * b;
     xa -= pad; xb += pad;
     double ya = -L / 2 - pad, yb = L / 2 + pad;
-    if (o_visible) { ya = fmin(ya, s0 - pad); yb = fmax(yb, s0 + pad); }
+    if (tv.o_near) { ya = fmin(ya, tv.s0 - pad); yb = fmax(yb, tv.s0 + pad); }
     /* cells are about twice as tall as wide: one row = two columns */
     double sx = fmax((xb - xa) / W, (yb - ya) / (2.0 * h));
     view_map m = { .sx = sx, .sy = 2 * sx, .col0 = 0, .row0 = top, .w = W, .h = h, .mirror = right };
     m.x0 = (xa + xb) / 2 - sx * W / 2;
     m.y1 = (ya + yb) / 2 + m.sy * h / 2;
 
-    tt_patch_input in_o, in_i;
-    patch_input_for(s, r, &r->outer, &in_o);
-    patch_input_for(s, r, &r->inner, &in_i);
-    shade_patch(cv, &m, &in_o, Xo);
-    shade_patch(cv, &m, &in_i, Xi);
+    shade_patches(cv, &m, &tv);
 
     /* track names above the patches */
     int rtop = map_row(&m, L / 2) - 1;
     if (rtop < top) rtop = top;
-    const char *on = "outer", *inn = "inner";
-    canvas_text(cv, map_col(&m, Xo) - 2, rtop, on, -1);
-    canvas_text(cv, map_col(&m, Xi) - 2, rtop, inn, -1);
+    canvas_text(cv, map_col(&m, tv.X_outer) - 2, rtop, "outer", -1);
+    canvas_text(cv, map_col(&m, tv.X_inner) - 2, rtop, "inner", -1);
 
-    /* vehicle centre and heading */
+    /* vehicle centre C and the heading */
     int cc = map_col(&m, Rs), cr = map_row(&m, 0.0);
-    canvas_put(cv, cc, cr, 'C', -1);
-    canvas_put(cv, cc, rtop, 0x2191, -1);
-    /* turning centre */
-    if (o_visible) {
-        int oc = map_col(&m, 0.0), orow = map_row(&m, s0);
+    canvas_put(cv, cc, cr, 'C', RENDER_COL_TITLE);
+    canvas_put(cv, cc, rtop, 0x2191, RENDER_COL_TITLE);
+    if (rtop + 1 < cr && W >= 60 && canvas_blank(cv, cc + 1, rtop + 1))
+        canvas_text(cv, cc + 1, rtop, "heading", -1);
+    /* turning centre O */
+    if (tv.o_near) {
+        int oc = map_col(&m, 0.0), orow = map_row(&m, tv.s0);
         canvas_put(cv, oc, orow, '+', RENDER_COL_TITLE);
         canvas_put(cv, oc + (right ? -1 : 1), orow, 'O', RENDER_COL_TITLE);
     } else if (!straight) {
@@ -659,22 +671,21 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
         canvas_text(cv, right ? W - len : 0, cr, buf, RENDER_COL_TITLE);
     }
 
-    /* legend: shades, then what the colours mean (own row when there is one) */
+    /* legend: the shades in kPa, the arrows, the labels */
     int lr = top + h;
+    char tau[64];
+    topview_tau_max_text(&tv, tau, sizeof tau);
     const char *shade = cv->utf8 ? "░▒▓█" : ".:#@";
-    snprintf(buf, sizeof buf, legend_rows > 1 ? "%s |τ_x|/τ_max 0..1" : "%s |τ_x|/τ_max", shade);
-    int used = canvas_text(cv, 0, lr, buf, -1);
-    static const char *const away[] = { ": away from O  ", ": away from O, ", " out, " };
-    static const char *const to[] = { ": towards O", ": to O", " in" };
-    int col = legend_rows > 1 ? 0 : used + 2, row = legend_rows > 1 ? lr + 1 : lr;
-    for (int k = 0; k < 3; k++) {
-        int need = 3 + canvas_text_width(away[k]) + 4 + canvas_text_width(to[k]);
-        if (col + need > W)
-            continue;
-        col += canvas_text(cv, col, row, "red", RENDER_COL_POS);
-        col += canvas_text(cv, col, row, away[k], -1);
-        col += canvas_text(cv, col, row, "blue", RENDER_COL_NEG);
-        canvas_text(cv, col, row, to[k], -1);
-        break;
-    }
+    const char *arrows = cv->utf8 ? "→←" : "><";
+    char l1[3][192], l2[3][128];
+    snprintf(l1[0], sizeof l1[0], "%s |τ_x| from 0 to %s, %s its direction on the track", shade, tau, arrows);
+    snprintf(l1[1], sizeof l1[1], "%s |τ_x| 0 to %s  %s direction", shade, tau, arrows);
+    snprintf(l1[2], sizeof l1[2], "%s |τ_x| to %s", shade, tau);
+    snprintf(l2[0], sizeof l2[0], "C vehicle centre   O turning centre   %s heading", cv->utf8 ? "↑" : "^");
+    snprintf(l2[1], sizeof l2[1], "C centre  O turning centre  %s heading", cv->utf8 ? "↑" : "^");
+    snprintf(l2[2], sizeof l2[2], "C centre  O turn  %s heading", cv->utf8 ? "↑" : "^");
+    const char *p1[3] = { l1[0], l1[1], l1[2] }, *p2[3] = { l2[0], l2[1], l2[2] };
+    canvas_text(cv, 0, lr, first_fitting(p1, 3, W), -1);
+    if (legend_rows > 1)
+        canvas_text(cv, 0, lr + 1, first_fitting(p2, 3, W), -1);
 }

@@ -22,6 +22,7 @@
 
 #include "axis.h"
 #include "outfile.h"
+#include "topview.h"
 
 /* Canvas and plot area, in SVG user units (px). */
 #define SVG_W      900.0
@@ -361,6 +362,228 @@ tt_status svg_write_figure(const char *path, const figure *fig, char *err, size_
     if (tt_outfile_open(&of, path, err, errlen) != TT_OK)
         return TT_ERR_IO;
     tt_status st = svg_render_figure(of.fp, fig, err, errlen);
+    if (st != TT_OK) {
+        tt_outfile_abort(&of);
+        return st;
+    }
+    return tt_outfile_commit(&of, err, errlen);
+}
+
+/* ---- the top view ----------------------------------------------------------- */
+
+/* The colour of tau_x / tau_max in [-1, 1]: blue (towards O) through
+ * white to red (away from O), a diverging scale that still reads in grey
+ * (the sign is also written on the scale). */
+static void stress_colour(double t, char out[8])
+{
+    static const double neg[3] = { 33, 102, 172 }, mid[3] = { 247, 247, 247 }, pos[3] = { 178, 24, 43 };
+    if (!(t >= -1)) t = -1;
+    if (t > 1) t = 1;
+    const double *end = t < 0 ? neg : pos;
+    double a = fabs(t);
+    int c[3];
+    for (int k = 0; k < 3; k++)
+        c[k] = (int)lround(mid[k] + (end[k] - mid[k]) * a);
+    snprintf(out, 8, "#%02x%02x%02x", c[0] & 0xff, c[1] & 0xff, c[2] & 0xff);
+}
+
+/* Drawing area of the top view and the colour scale, SVG user units. */
+#define TOP_LEFT    60.0
+#define TOP_RIGHT  640.0
+#define TOP_TOP     80.0
+#define TOP_BOTTOM 500.0
+#define SCALE_X    700.0
+
+typedef struct {
+    double x0, y0, k;   /* screen = (x0 + k X, y0 - k Y), mirrored for a right turn */
+    bool mirror;
+    double cx;          /* mirror axis */
+} top_map;
+
+static double tx_of(const top_map *m, double X)
+{
+    double x = m->x0 + m->k * X;
+    return m->mirror ? 2 * m->cx - x : x;
+}
+
+static double ty_of(const top_map *m, double Y)
+{
+    return m->y0 - m->k * Y;
+}
+
+tt_status svg_render_topview(FILE *f, const tt_scenario *s, const tt_result *r, char *err, size_t errlen)
+{
+    topview tv;
+    if (topview_build(s, r, &tv) != TT_OK) {
+        snprintf(err, errlen, "the top view needs a valid operating point (is the scenario valid?)");
+        return TT_ERR_INVALID;
+    }
+    double tmax = topview_tau_max(&tv);
+    if (!(tmax > 0))
+        tmax = 1.0;
+    /* World box: both patches, and O when it is near. */
+    double xa = tv.X_inner - tv.b / 2, xb = tv.X_outer + tv.b / 2;
+    double ya = -tv.L / 2, yb = tv.L / 2;
+    if (tv.o_near) {
+        xa = fmin(xa, 0.0); xb = fmax(xb, 0.0);
+        ya = fmin(ya, tv.s0); yb = fmax(yb, tv.s0);
+    }
+    double pad = 0.35 * tv.b;
+    xa -= pad; xb += pad; ya -= pad; yb += pad;
+    top_map m;
+    m.k = fmin((TOP_RIGHT - TOP_LEFT) / (xb - xa), (TOP_BOTTOM - TOP_TOP) / (yb - ya));
+    m.x0 = (TOP_LEFT + TOP_RIGHT) / 2 - m.k * (xa + xb) / 2;
+    m.y0 = (TOP_TOP + TOP_BOTTOM) / 2 + m.k * (ya + yb) / 2;
+    m.mirror = tv.right;
+    m.cx = (TOP_LEFT + TOP_RIGHT) / 2;
+
+    locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
+    locale_t previous = c_locale ? uselocale(c_locale) : (locale_t)0;
+
+    char title[200], tau[96];
+    topview_tau_max_text(&tv, tau, sizeof tau);
+    if (tv.straight)
+        snprintf(title, sizeof title, "Top view, straight running: lateral shear stress τ_x");
+    else
+        snprintf(title, sizeof title, "Top view, %s turn, R_s = %.3g m: lateral shear stress τ_x",
+                 tv.right ? "right" : "left", tv.Rs);
+    fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+               "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"%.0f\" height=\"%.0f\" "
+               "viewBox=\"0 0 %.0f %.0f\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n",
+            SVG_W, SVG_H, SVG_W, SVG_H);
+    fputs("<title>", f);
+    put_plain(f, title);
+    fputs("</title>\n", f);
+    fprintf(f, "<rect width=\"%.0f\" height=\"%.0f\" fill=\"#fff\"/>\n", SVG_W, SVG_H);
+    fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\" font-size=\"19\" fill=\"#111\">", SVG_W / 2, 34.0);
+    put_text(f, title);
+    fputs("</text>\n", f);
+    fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\" font-size=\"14\" fill=\"#444\">", SVG_W / 2, 56.0);
+    put_text(f, tau);
+    fputs(" (lateral strength); arrows: the direction of τ_x on the track</text>\n", f);
+
+    /* the patches, cell by cell */
+    const double Xc[2] = { tv.X_outer, tv.X_inner };
+    const char *names[2] = { "outer", "inner" };
+    const int nx = 16;
+    for (int t = 0; t < 2; t++) {
+        int ny = (int)lround(nx * tv.L / tv.b);
+        if (ny < 8) ny = 8;
+        if (ny > 80) ny = 80;
+        double dx = tv.b / nx, dy = tv.L / ny;
+        fprintf(f, "<g class=\"patch\" id=\"%s\" stroke=\"none\" shape-rendering=\"crispEdges\">\n", names[t]);
+        for (int j = 0; j < ny; j++) {
+            double Y = tv.L / 2 - (j + 0.5) * dy;
+            for (int i = 0; i < nx; i++) {
+                double X = Xc[t] - tv.b / 2 + (i + 0.5) * dx;
+                bool on;
+                double v = topview_stress(&tv, X, Y, &on);
+                char col[8];
+                stress_colour(v / tmax, col);
+                double x1 = tx_of(&m, X - dx / 2), x2 = tx_of(&m, X + dx / 2);
+                fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"%s\"/>\n",
+                        fmin(x1, x2), ty_of(&m, Y + dy / 2), fabs(x2 - x1) + 0.3, m.k * dy + 0.3, col);
+            }
+        }
+        fputs("</g>\n", f);
+        double x1 = tx_of(&m, Xc[t] - tv.b / 2), x2 = tx_of(&m, Xc[t] + tv.b / 2);
+        fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"none\" stroke=\"#222\" "
+                   "stroke-width=\"1.5\"/>\n", fmin(x1, x2), ty_of(&m, tv.L / 2), fabs(x2 - x1), m.k * tv.L);
+        fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\" font-size=\"14\">%s</text>\n",
+                (x1 + x2) / 2, ty_of(&m, tv.L / 2) - 8, names[t]);
+        /* arrows for the direction of tau_x, beside the patch, every few rows */
+        bool outside_right = (tx_of(&m, Xc[t]) > tx_of(&m, Xc[1 - t]));
+        double ax = outside_right ? fmax(x1, x2) + 14 : fmin(x1, x2) - 14;
+        for (int j = 0; j < 7; j++) {
+            double Y = tv.L / 2 - (j + 0.5) * tv.L / 7;
+            double sum = 0;
+            for (int i = 0; i < nx; i++) {
+                bool on;
+                sum += topview_stress(&tv, Xc[t] - tv.b / 2 + (i + 0.5) * tv.b / nx, Y, &on);
+            }
+            if (sum == 0)
+                continue;
+            double dir = (sum > 0) != tv.right ? 1 : -1;   /* on screen */
+            double y = ty_of(&m, Y);
+            fprintf(f, "<path d=\"M%.2f %.2f L%.2f %.2f M%.2f %.2f L%.2f %.2f L%.2f %.2f\" fill=\"none\" "
+                       "stroke=\"#222\" stroke-width=\"1.8\"/>\n",
+                    ax - 9 * dir, y, ax + 9 * dir, y, ax + 4 * dir, y - 4, ax + 9 * dir, y, ax + 4 * dir, y + 4);
+        }
+    }
+
+    /* C, the heading, O */
+    double cxp = tx_of(&m, tv.Rs), cyp = ty_of(&m, 0.0);
+    fprintf(f, "<g class=\"vehicle-centre\"><circle cx=\"%.2f\" cy=\"%.2f\" r=\"4\" fill=\"#111\"/>"
+               "<text x=\"%.2f\" y=\"%.2f\" font-size=\"14\">C (vehicle centre)</text></g>\n",
+            cxp, cyp, cxp + 8, cyp + 18);
+    double hy = ty_of(&m, tv.L / 2) + 4;
+    fprintf(f, "<g class=\"heading\" stroke=\"#111\" stroke-width=\"2\" fill=\"none\">"
+               "<path d=\"M%.2f %.2f L%.2f %.2f M%.2f %.2f L%.2f %.2f L%.2f %.2f\"/></g>\n",
+            cxp, cyp - 10, cxp, hy, cxp - 6, hy + 9, cxp, hy, cxp + 6, hy + 9);
+    fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"14\">heading</text>\n", cxp + 8, hy + 12);
+    if (tv.o_near) {
+        double ox = tx_of(&m, 0.0), oy = ty_of(&m, tv.s0);
+        fprintf(f, "<g class=\"turning-centre\" stroke=\"#111\" stroke-width=\"2\"><path d=\"M%.2f %.2f L%.2f %.2f "
+                   "M%.2f %.2f L%.2f %.2f\"/></g>\n", ox - 8, oy, ox + 8, oy, ox, oy - 8, ox, oy + 8);
+        fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"14\"%s>O (turning centre)</text>\n",
+                tv.right ? ox - 10 : ox + 10, oy - 10, tv.right ? " text-anchor=\"end\"" : "");
+    } else if (!tv.straight) {
+        double y = cyp;
+        double xe = tv.right ? TOP_RIGHT : TOP_LEFT;
+        fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"14\"%s>%s O (turning centre) %.3g m %s</text>\n",
+                xe, y - 6, tv.right ? " text-anchor=\"end\"" : "", tv.right ? "" : "←", tv.Rs, tv.right ? "→" : "");
+    }
+
+    /* the colour scale, in kPa */
+    axis_scale sc;
+    axis_fit(&sc, -tmax / 1e3, tmax / 1e3, 6);
+    const double s_top = TOP_TOP + 20, s_bot = TOP_BOTTOM - 40, s_w = 22;
+    const int steps = 48;
+    fputs("<g class=\"colour-scale\" stroke=\"none\" shape-rendering=\"crispEdges\">\n", f);
+    for (int k = 0; k < steps; k++) {
+        double t1 = 1.0 - 2.0 * k / steps, t2 = 1.0 - 2.0 * (k + 1) / steps;
+        char col[8];
+        stress_colour((t1 + t2) / 2, col);
+        double y1 = s_top + (s_bot - s_top) * k / steps;
+        fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"%s\"/>\n", SCALE_X, y1, s_w,
+                (s_bot - s_top) / steps + 0.3, col);
+    }
+    fputs("</g>\n", f);
+    fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"none\" stroke=\"#222\"/>\n",
+            SCALE_X, s_top, s_w, s_bot - s_top);
+    fputs("<g font-size=\"13\" fill=\"#222\">\n", f);
+    for (int i = 0;; i++) {
+        double v = sc.lo + i * sc.step;
+        if (v > sc.hi + 1e-9 * sc.step)
+            break;
+        if (fabs(v) > tmax / 1e3 * (1 + 1e-9))
+            continue;
+        double y = s_top + (s_bot - s_top) * (1.0 - (v * 1e3 / tmax + 1.0) / 2.0);
+        char lab[64];
+        tick_label(lab, sizeof lab, v, sc.decimals);
+        fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#222\"/>\n", SCALE_X + s_w, y,
+                SCALE_X + s_w + 5, y);
+        fprintf(f, "<text x=\"%.2f\" y=\"%.2f\">%s</text>\n", SCALE_X + s_w + 9, y + 4, lab);
+    }
+    fprintf(f, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"14\">τ<tspan dy=\"0.3em\" font-size=\"75%%\">x</tspan>"
+               "<tspan dy=\"-0.3em\"> (kPa)</tspan></text>\n", SCALE_X - 4, s_top - 12);
+    fprintf(f, "<text x=\"%.2f\" y=\"%.2f\">away from O</text>\n", SCALE_X - 10, s_top - 30);
+    fprintf(f, "<text x=\"%.2f\" y=\"%.2f\">towards O</text>\n", SCALE_X - 10, s_bot + 22);
+    fputs("</g>\n</svg>\n", f);
+
+    if (c_locale) {
+        uselocale(previous);
+        freelocale(c_locale);
+    }
+    return TT_OK;
+}
+
+tt_status svg_write_topview(const char *path, const tt_scenario *s, const tt_result *r, char *err, size_t errlen)
+{
+    tt_outfile of;
+    if (tt_outfile_open(&of, path, err, errlen) != TT_OK)
+        return TT_ERR_IO;
+    tt_status st = svg_render_topview(of.fp, s, r, err, errlen);
     if (st != TT_OK) {
         tt_outfile_abort(&of);
         return st;

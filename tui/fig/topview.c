@@ -1,0 +1,71 @@
+/* topview.c — geometry and stress field of the top view (topview.h). */
+#include "topview.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "track.h"
+
+/* The patch integrator's input for one track, as the model built it. */
+static void patch_input_for(const tt_scenario *s, const tt_result *r, const tt_track_result *t,
+                            tt_patch_input *in)
+{
+    tt_track_patch_input(s, t->belt_speed, t->ground_speed, t->slip, fabs(r->yaw_rate),
+                         r->predicted ? r->offset_s0 : 0.0, in);
+}
+
+tt_status topview_build(const tt_scenario *s, const tt_result *r, topview *tv)
+{
+    memset(tv, 0, sizeof *tv);
+    if (!s || !r || !(r->status == TT_OK || r->status == TT_ERR_ACCURACY))
+        return TT_ERR_INVALID;
+    tv->right = s->turn.direction == TT_DIR_RIGHT;
+    tv->straight = r->straight;
+    tv->L = s->vehicle.track_length;
+    tv->b = s->vehicle.track_width;
+    tv->B = s->vehicle.tread;
+    tv->Rs = fabs(r->turning_radius);
+    tv->s0 = r->predicted ? r->offset_s0 : 0.0;
+    tv->X_outer = tv->Rs + tv->B / 2;
+    tv->X_inner = tv->Rs - tv->B / 2;
+    tv->o_near = !tv->straight && tv->Rs <= 3.0 * tv->B;
+    patch_input_for(s, r, &r->outer, &tv->in_outer);
+    patch_input_for(s, r, &r->inner, &tv->in_inner);
+    tv->tau_max_outer = tv->in_outer.tau_max;
+    tv->tau_max_inner = tv->in_inner.tau_max;
+    return TT_OK;
+}
+
+double topview_stress(const topview *tv, double X, double Y, bool *on)
+{
+    const double Xc[2] = { tv->X_outer, tv->X_inner };
+    const tt_patch_input *in[2] = { &tv->in_outer, &tv->in_inner };
+    for (int k = 0; k < 2; k++) {
+        double x = X - Xc[k];
+        if (fabs(x) > in[k]->width / 2 || fabs(Y) > in[k]->length / 2)
+            continue;
+        double tx, ty;
+        tt_patch_stress(in[k], x, Y, &tx, &ty);
+        if (on)
+            *on = true;
+        return isfinite(tx) ? tx : 0.0;
+    }
+    if (on)
+        *on = false;
+    return 0.0;
+}
+
+double topview_tau_max(const topview *tv)
+{
+    return fmax(tv->tau_max_outer, tv->tau_max_inner);
+}
+
+void topview_tau_max_text(const topview *tv, char *buf, size_t len)
+{
+    double o = tv->tau_max_outer / 1e3, i = tv->tau_max_inner / 1e3;
+    if (fabs(o - i) <= 5e-3 * fmax(fabs(o), fabs(i)))
+        snprintf(buf, len, "τ_max = %.3g kPa", o);
+    else
+        snprintf(buf, len, "τ_max %.3g / %.3g kPa (outer / inner)", o, i);
+}
