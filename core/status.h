@@ -20,6 +20,9 @@ typedef enum {
     TT_ERR_FORMAT,        /* malformed file */
     TT_ERR_UNSUPPORTED,   /* option not available (e.g. Crosheck's unrecovered law) */
     TT_ERR_NO_SOLUTION,   /* an equation system has no (steady-turn) solution */
+    TT_ERR_CONFLICT,      /* a file changed on disk since it was read: not overwritten */
+    TT_ERR_BUDGET,        /* the solve's work budget was spent first (budget.h) */
+    TT_ERR_CANCELLED,     /* the front end's cancel callback stopped the solve */
     TT_STATUS_COUNT
 } tt_status;
 
@@ -30,5 +33,11 @@ const char *tt_strerror(tt_status status);
  * always terminated); nothing when err is NULL or errlen 0. The one
  * helper every fallible function writes its err with. */
 void tt_errorf(char *err, size_t errlen, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
+/* GSL's default error handler aborts the process. This switches it off
+ * (GSL then returns its error codes, which the core turns into tt_status).
+ * The handler is GSL's process-wide setting, not state of the core; every
+ * core entry that calls GSL calls this first, so a front end need not. */
+void tt_status_guard_gsl(void);
 
 #endif

@@ -20,6 +20,7 @@
 #include "actions.h"
 #include "cmdline.h"
 #include "commands.h"
+#include "exits.h"
 #include "keys.h"
 #include "state.h"
 #include "term.h"
@@ -126,24 +127,6 @@ static app_reaction key_load(app_state *a, int ch)
     return APP_REACT_NONE;
 }
 
-static app_reaction key_quit_ask(app_state *a, int ch)
-{
-    switch (ch) {
-    case 'y': case 'Y':
-        a->mode = APP_MODE_NORMAL;
-        a->quit_after_save = true;
-        return actions_save(a);
-    case 'n': case 'N':
-        return APP_REACT_QUIT;
-    case 'c': case 'C': case 27: case 'q':
-        a->mode = APP_MODE_NORMAL;
-        state_message(a, false, "quit cancelled");
-        return APP_REACT_NONE;
-    default:
-        return APP_REACT_NONE;   /* Ctrl-C and others: keep asking */
-    }
-}
-
 static app_reaction key_normal(app_state *a, int ch)
 {
     keys_action act = keys_lookup(ch);
@@ -189,8 +172,7 @@ static app_reaction handle_key(app_state *a, int ch)
         return key_line(a, ch);
     case APP_MODE_HELP: return key_help(a, ch);
     case APP_MODE_LOAD: return key_load(a, ch);
-    case APP_MODE_QUIT_ASK: return key_quit_ask(a, ch);
-    case APP_MODE_LOAD_ASK: return actions_answer_load(a, ch == 'y' || ch == 'Y');
+    case APP_MODE_ASK: return actions_answer(a, ch);
     case APP_MODE_REPORT: return key_report(a, ch);
     case APP_MODE_NORMAL: return key_normal(a, ch);
     }
@@ -227,10 +209,11 @@ int app_run(const char *preset)
     state_init(a);
     char note[1024] = "";
     /* load before curses starts, so a bad preset is an ordinary error message */
-    if (preset && !actions_load_into(a, preset, note, sizeof note)) {
+    tt_status loaded = preset ? actions_load_into(a, preset, note, sizeof note) : TT_OK;
+    if (loaded != TT_OK) {
         fprintf(stderr, "trackturn: %s\n", note);
         free(a);
-        return tt_preset_is_path(preset) ? EX_NOINPUT : EX_DATAERR;
+        return exits_of_status(loaded, EXITS_READING);   /* as batch mode would end */
     }
     state_evaluate(a);
     if (note[0]) state_message(a, false, "%s", note);
@@ -274,8 +257,9 @@ int app_run(const char *preset)
         if (r & APP_REACT_LINE) begin_line(a);
         if (r & APP_REACT_REDRAW_ALL) ui_redraw_all();
         if (a->eval_pending) {
-            /* predicted kinematics (E4) cost a few ms of equilibrium solve:
-             * keys typed ahead first, then one solve for all of them
+            /* stale results: APP_REACT_RECOMPUTE, from this key or one typed
+             * ahead. Predicted kinematics (E4) cost a few ms of equilibrium
+             * solve: keys typed ahead first, then one solve for all of them
              * (holding '+' solves once, not once per repeat) */
             if (a->cur.model.kinematics == TT_KIN_PREDICTED && ui_key_waiting()) continue;
             state_evaluate(a);

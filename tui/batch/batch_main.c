@@ -4,6 +4,8 @@
  * FILE (written atomically) or standard output. Exit statuses follow
  * sysexits.h. */
 #include "batch.h"
+#include "batch_write.h"
+#include "exits.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -46,13 +48,16 @@ static int load_preset(const char *ref, loaded_preset *lp)
     char err[600];
     if (paths_resolve_preset(ref, lp->path, sizeof lp->path, err, sizeof err) != TT_OK) {
         say(err);
-        return EX_NOINPUT;
+        return exits_of_status(TT_ERR_IO, EXITS_READING);
     }
+    if (paths_preset_shadows(ref))
+        fprintf(stderr, "trackturn: %s: a user preset (%s) that shadows the shipped preset of that name; "
+                "%s%s loads the shipped one\n", ref, lp->path, TT_PRESET_SHIPPED_PREFIX, ref);
     tt_preset_errors errors;
     memset(&errors, 0, sizeof errors);
     tt_status st = tt_preset_load(lp->path, &lp->preset, &errors);
     if (st == TT_OK) {
-        /* issue 4: omitted keys take the built-in default, and we say which */
+        /* omitted keys take the built-in default (docs/presets.md), and we say which */
         char defaulted[1024];
         if (tt_preset_defaulted_text(&lp->preset, defaulted, sizeof defaulted) > 0 && defaulted[0])
             fprintf(stderr, "trackturn: %s: not in the file, built-in default used for: %s\n",
@@ -66,46 +71,33 @@ static int load_preset(const char *ref, loaded_preset *lp)
         fprintf(stderr, "trackturn: %s: and %zu more errors\n", lp->path, errors.count - kept);
     if (kept == 0)
         fprintf(stderr, "trackturn: %s: %s\n", lp->path, tt_strerror(st));
-    return st == TT_ERR_IO ? EX_NOINPUT : st == TT_ERR_NO_MEMORY ? EX_OSERR : EX_DATAERR;
+    return exits_of_status(st, EXITS_READING);
 }
 
 /* ---- batch ------------------------------------------------------------------ */
 
-static int status_exit(tt_status st)
-{
-    switch (st) {
-    case TT_OK:              return 0;
-    case TT_ERR_IO:          return EX_CANTCREAT;
-    case TT_ERR_UNSUPPORTED: return EX_UNAVAILABLE;
-    case TT_ERR_NO_MEMORY:   return EX_OSERR;
-    case TT_ERR_INVALID:
-    case TT_ERR_RANGE:
-    case TT_ERR_NO_SOLUTION: return EX_DATAERR;
-    default:                 return EX_SOFTWARE;
-    }
-}
 
 /* The field-check figure (E6): the runs of FILE predicted with the base
  * scenario, against their measured torques, with the 1:1 line. */
 static tt_status build_field_figure(const char *csv, const tt_scenario *base, figure *fig, int *rc)
 {
-    tt_fc_data d;
+    tt_fieldcheck_data d;
     char err[600];
-    tt_status st = tt_fc_load(csv, &d, err, sizeof err);
+    tt_status st = tt_fieldcheck_load(csv, &d, err, sizeof err);
     if (st != TT_OK) {
         say(err);
-        *rc = st == TT_ERR_IO ? EX_NOINPUT : st == TT_ERR_NO_MEMORY ? EX_OSERR : EX_DATAERR;
+        *rc = exits_of_status(st, EXITS_READING);
         return st;
     }
-    tt_fc_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
+    tt_fieldcheck_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
     if (!pred) {
-        tt_fc_free(&d);
+        tt_fieldcheck_free(&d);
         say("out of memory");
         *rc = EX_OSERR;
         return TT_ERR_NO_MEMORY;
     }
-    tt_fc_summary sum;
-    tt_fc_predict(&d, base, pred, &sum);
+    tt_fieldcheck_summary sum;
+    tt_fieldcheck_predict(&d, base, pred, &sum);
     for (size_t i = 0; i < d.nruns; i++)   /* the plot leaves such runs out; say so */
         if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY)
             fprintf(stderr, "trackturn: %s: %s: not plotted: %s\n", csv, d.runs[i].label, pred[i].message);
@@ -115,7 +107,7 @@ static tt_status build_field_figure(const char *csv, const tt_scenario *base, fi
         *rc = EX_DATAERR;
     }
     free(pred);
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
     return st;
 }
 
@@ -153,7 +145,7 @@ static int run_plot(const cli_options *o, const batch_job *job)
     tt_status est = tt_evaluate(&job->base, &cur);
     if (o->plot_kind != FIGURE_FIELD) {
         if (est == TT_ERR_NO_SOLUTION) {
-            fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n", cur.reason);
+            fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n", cur.message);
             free(fig);
             return EX_DATAERR;
         }
@@ -164,7 +156,7 @@ static int run_plot(const cli_options *o, const batch_job *job)
         fprintf(stderr, "trackturn: --plot %s: cannot compute the figure: %s\n",
                 figure_kind_name(o->plot_kind), tt_strerror(st));
         free(fig);
-        return status_exit(st) == EX_CANTCREAT ? EX_SOFTWARE : status_exit(st);
+        return exits_of_status(st, EXITS_READING);
     }
     export_plot plot = { .scenario = &job->base, .scenario_name = job->scenario_name, .result = &cur,
                          .fig = o->plot_kind == FIGURE_TOP ? NULL : fig };
@@ -172,7 +164,7 @@ static int run_plot(const cli_options *o, const batch_job *job)
     free(fig);
     if (st != TT_OK) {
         say(err);
-        return status_exit(st);
+        return exits_of_status(st, EXITS_WRITING);
     }
     return 0;
 }
@@ -189,7 +181,7 @@ static int run_results(const cli_options *o, const batch_job *job)
             return rc;
     }
     if (o->output) {
-        if (tt_outfile_open(&of, o->output, err, sizeof err) != TT_OK) {
+        if (tt_outfile_open(&of, o->output, NULL, err, sizeof err) != TT_OK) {
             say(err);
             return EX_CANTCREAT;
         }
@@ -261,6 +253,9 @@ int batch_main(const cli_options *o)
         }
         job.nsweeps++;
     }
+    char note[600];
+    for (size_t i = 0; batch_input_note(&job, i, note, sizeof note); i++)
+        fprintf(stderr, "trackturn: note: %s\n", note);
     if (o->plot)
         return run_plot(o, &job);
     return run_results(o, &job);

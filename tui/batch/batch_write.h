@@ -26,7 +26,7 @@ typedef struct {
     tt_result result;
     size_t nissues;                    /* total; at most BATCH_MAX_ISSUES kept */
     tt_issue issues[BATCH_MAX_ISSUES];
-    char message[256];
+    char message[512];
 } batch_point;
 
 typedef struct {
@@ -47,5 +47,11 @@ void batch_csv_text(FILE *out, const char *s);
 /* Shortest "%.{15,16,17}g" text that reads back as exactly v, C locale.
  * Non-finite values give "" (the core never returns them; belt and braces). */
 int batch_format_number(char *buf, size_t len, double v);
+
+/* The i-th note about the inputs the user gave (--set, --sweep) that do
+ * not act in the job's scenario: "turn.skid_inner does not act in this
+ * scenario: only a general turn has ..." into buf. false when there is no
+ * i-th note. Batch prints them on stderr, JSON carries them. */
+bool batch_input_note(const batch_job *job, size_t i, char *buf, size_t len);
 
 #endif

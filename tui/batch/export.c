@@ -253,7 +253,7 @@ static tt_status write_table(const char *path, const export_plot *p, export_form
         return TT_ERR_INVALID;
     }
     tt_outfile of;
-    if (tt_outfile_open(&of, path, err, errlen) != TT_OK)
+    if (tt_outfile_open(&of, path, NULL, err, errlen) != TT_OK)
         return TT_ERR_IO;
     locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
     locale_t previous = c_locale ? uselocale(c_locale) : (locale_t)0;

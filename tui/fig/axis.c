@@ -179,3 +179,15 @@ bool axis_figure_range(const figure *fig, double *xlo, double *xhi, double *ylo,
     }
     return true;
 }
+
+tt_status axis_fit_figure(const figure *fig, axis_scale *ax, axis_scale *ay, char *err, size_t errlen)
+{
+    double xlo, xhi, ylo, yhi;
+    if (!fig || fig->nseries == 0 || !axis_figure_range(fig, &xlo, &xhi, &ylo, &yhi)) {
+        snprintf(err, errlen, "the figure has no valid points to draw (is the scenario valid?)");
+        return TT_ERR_INVALID;
+    }
+    axis_fit(ax, xlo, xhi, 8);
+    axis_fit(ay, ylo, yhi, 6);
+    return TT_OK;
+}

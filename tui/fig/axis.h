@@ -8,6 +8,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include "figure.h"
+#include "status.h"
 
 typedef struct {
     double lo, hi;     /* axis range, a whole number of steps */
@@ -47,6 +48,11 @@ double axis_ticks_cell(const axis_ticks *t, double v);
 int axis_ticks_label(const axis_ticks *t, int k, char *buf, size_t len);
 /* The widest tick label. */
 int axis_ticks_label_width(const axis_ticks *t);
+
+/* The axes of an exported figure (SVG, PNG): axis_fit with about 8 ticks
+ * on x and 6 on y over axis_figure_range. TT_ERR_INVALID with err when
+ * there is no valid point. */
+tt_status axis_fit_figure(const figure *fig, axis_scale *ax, axis_scale *ay, char *err, size_t errlen);
 
 /* The range of the figure's valid points and markers: the y range
  * stretched to include 0 when fig->y_from_zero (moments and torques are

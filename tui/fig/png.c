@@ -7,6 +7,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <locale.h>
 #include <math.h>
 #include <spawn.h>
@@ -21,7 +22,10 @@
 #include "axis.h"
 #include "outfile.h"
 #include "svg.h"
+#include "textfile.h"
 #include "topview.h"
+
+#define PNG_MAX_BYTES (64u << 20)   /* a figure is a few hundred kB */
 
 extern char **environ;
 
@@ -220,18 +224,18 @@ static bool run_gnuplot(const char *gnuplot, const char *script, const char *log
  * script that draws it into png. */
 typedef bool (*png_input_fn)(const char *data, const char *script, const char *png, const void *ctx);
 
-/* gnuplot in a private temporary folder, drawing into the temporary file
- * of an atomic write of path. */
+/* gnuplot in a private temporary folder; its PNG then goes to path
+ * through the one writer. */
 static tt_status run_png(const char *path, png_input_fn write_input, const void *ctx, char *err, size_t errlen)
 {
-    char gnuplot[4096];
+    char gnuplot[PATH_MAX];
     if (!find_gnuplot(gnuplot, sizeof gnuplot)) {
         snprintf(err, errlen, "PNG export needs gnuplot, which is not installed "
                  "(apt-get install gnuplot-nox); use a .svg file name for SVG, which needs nothing");
         return TT_ERR_UNSUPPORTED;
     }
     const char *tmp = getenv("TMPDIR");
-    char dir[4096];
+    char dir[PATH_MAX];
     snprintf(dir, sizeof dir, "%s/trackturn-png-XXXXXX", tmp && *tmp ? tmp : "/tmp");
     if (!mkdtemp(dir)) {
         snprintf(err, errlen, "cannot create a temporary directory in %s: %s",
@@ -246,26 +250,26 @@ static tt_status run_png(const char *path, png_input_fn write_input, const void 
     locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
     locale_t previous = c_locale ? uselocale(c_locale) : (locale_t)0;
 
+    /* gnuplot writes into our private folder; the finished PNG then goes
+     * to path through the one writer (atomic, links and devices kept) */
+    char png[4200];
+    snprintf(png, sizeof png, "%s/figure.png", dir);
     tt_status st = TT_OK;
-    tt_outfile of;   /* gnuplot writes into our temporary file, which is then renamed */
-    if (tt_outfile_open(&of, path, err, errlen) != TT_OK) {
-        st = TT_ERR_IO;
-    } else if (!write_input(data, script, of.temp_path, ctx)) {
+    if (!write_input(data, script, png, ctx)) {
         snprintf(err, errlen, "cannot write gnuplot input in %s: %s", dir, strerror(errno));
-        tt_outfile_abort(&of);
         st = TT_ERR_IO;
     } else if (!run_gnuplot(gnuplot, script, log, err, errlen)) {
-        tt_outfile_abort(&of);
         st = TT_ERR_IO;
     } else {
-        struct stat sb;
-        if (stat(of.temp_path, &sb) != 0 || sb.st_size == 0) {
+        char *bytes = NULL, why[600];
+        size_t n = 0;
+        if (tt_textfile_read(png, PNG_MAX_BYTES, &bytes, &n, why, sizeof why) != TT_OK || n == 0) {
             snprintf(err, errlen, "gnuplot wrote no PNG (no png terminal?)");
-            tt_outfile_abort(&of);
             st = TT_ERR_IO;
-        } else if (tt_outfile_commit(&of, err, errlen) != TT_OK) {
-            st = TT_ERR_IO;
+        } else {
+            st = tt_outfile_write(path, bytes, n, NULL, err, errlen);
         }
+        free(bytes);
     }
     if (c_locale) {
         uselocale(previous);
@@ -274,6 +278,7 @@ static tt_status run_png(const char *path, png_input_fn write_input, const void 
     unlink(data);
     unlink(script);
     unlink(log);
+    unlink(png);
     rmdir(dir);
     return st;
 }
@@ -291,14 +296,10 @@ static bool write_figure_input(const char *data, const char *script, const char 
 
 tt_status png_write_figure(const char *path, const figure *fig, char *err, size_t errlen)
 {
-    double xlo, xhi, ylo, yhi;
     figure_input in = { .fig = fig };
-    if (!fig || fig->nseries == 0 || !axis_figure_range(fig, &xlo, &xhi, &ylo, &yhi)) {
-        snprintf(err, errlen, "the figure has no valid points to draw (is the scenario valid?)");
-        return TT_ERR_INVALID;
-    }
-    axis_fit(&in.ax, xlo, xhi, 8);
-    axis_fit(&in.ay, ylo, yhi, 6);
+    tt_status fit = axis_fit_figure(fig, &in.ax, &in.ay, err, errlen);
+    if (fit != TT_OK)
+        return fit;
     return run_png(path, write_figure_input, &in, err, errlen);
 }
 
