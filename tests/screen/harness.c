@@ -312,6 +312,22 @@ static size_t put_utf8(uint32_t cp, char *out)
     out[2] = (char)(0x80 | ((cp >> 6) & 0x3F)); out[3] = (char)(0x80 | (cp & 0x3F)); return 4;
 }
 
+void scr_cell(scr_session *s, int row, int col, char out[16])
+{
+    VTermScreenCell cell;
+    VTermPos pos = { .row = row, .col = col };
+    size_t n = 0;
+    if (row >= 0 && col >= 0 && row < s->rows && col < s->cols && vterm_screen_get_cell(s->screen, pos, &cell))
+        for (int k = 0; k < VTERM_MAX_CHARS_PER_CELL && cell.chars[k] && n + 4 < 16; k++) {
+            if (cell.chars[k] == (uint32_t)-1)
+                break;
+            n += put_utf8(cell.chars[k], out + n);
+        }
+    if (n == 0)
+        out[n++] = ' ';
+    out[n] = '\0';
+}
+
 size_t scr_row(scr_session *s, int row, char *buf, size_t len)
 {
     size_t used = 0;

@@ -76,6 +76,8 @@ bool scr_has_text(scr_session *s, const char *text);
 
 /* One row as UTF-8 (trailing blanks kept); returns bytes written. */
 size_t scr_row(scr_session *s, int row, char *buf, size_t len);
+/* One cell as UTF-8 (" " when empty). */
+void scr_cell(scr_session *s, int row, int col, char out[16]);
 /* Whether the cell is drawn in reverse video (how the UI marks the selected field). */
 bool scr_cell_reverse(scr_session *s, int row, int col);
 /* The row on which text appears first, or -1. */

@@ -297,7 +297,7 @@ static void test_plot_cycle(void)
     /* next after the top view is the slip plot, with the operating point marked */
     scr_send(s, "p");
     WAIT(s, titles[0]);
-    CHECK(scr_wait_text(s, "●", SCR_TIMEOUT_MS), "no operating-point marker");
+    CHECK(scr_wait_text(s, "╋", SCR_TIMEOUT_MS), "no operating-point marker");
     WAIT(s, "M_o");                         /* the legend; the redraw may still be arriving */
     quit_without_saving(s);
     scr_close(s);
@@ -528,6 +528,342 @@ static void test_help(void)
     scr_send(s, "q");
     WAIT(s, "F1Help");
     CHECK(!scr_has_text(s, "previous field"), "help did not close");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+
+/* ---- figures at every size: 'z', marks, ticks, the wide layout ----------- */
+
+static bool blank_cell(scr_session *s, int row, int col)
+{
+    char c[16];
+    scr_cell(s, row, col, c);
+    return strcmp(c, " ") == 0;
+}
+
+/* The row of the plot's x axis (└ then ─ or ┬), -1 if none. */
+static int axis_row(scr_session *s, int *col)
+{
+    for (int r = 0; r < scr_rows(s); r++)
+        for (int c = 0; c + 1 < scr_cols(s); c++) {
+            char a[16], b[16];
+            scr_cell(s, r, c, a);
+            if (strcmp(a, "└") != 0)
+                continue;
+            scr_cell(s, r, c + 1, b);
+            if (strcmp(b, "─") == 0 || strcmp(b, "┬") == 0) {
+                *col = c;
+                return r;
+            }
+        }
+    return -1;
+}
+
+/* The y ticks of the plot whose axis is at column ac: rows and values;
+ * false when a tick has no number before it. */
+static bool y_ticks(scr_session *s, int ay, int ac, int *rows, double *vals, int *n)
+{
+    *n = 0;
+    for (int r = ay - 1; r >= 0; r--) {
+        char c[16];
+        scr_cell(s, r, ac, c);
+        if (strcmp(c, "│") != 0 && strcmp(c, "┤") != 0)
+            break;
+        if (strcmp(c, "┤") != 0)
+            continue;
+        char num[32];
+        int k = 0;
+        for (int col = 0; col < ac && k < 31; col++) {
+            char d[16];
+            scr_cell(s, r, col, d);
+            if (strchr("0123456789.-", d[0]) && d[1] == '\0')
+                num[k++] = d[0];
+        }
+        num[k] = '\0';
+        if (k == 0)
+            return false;
+        rows[*n] = r;
+        vals[(*n)++] = strtod(num, NULL);
+    }
+    return true;
+}
+
+/* 'z' at 80x24: the plot fills every row but the status line, with at
+ * least 15 plot rows, every y tick labelled and evenly spaced, readable
+ * x ticks and label; z again brings the panels back. */
+static void test_full_window_plot(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, "z");
+    WAIT_GONE(s, "F1Help");
+    WAIT(s, "operating point");
+    scr_wait_quiet(s, 300, SCR_TIMEOUT_MS);
+    CHECK(!scr_has_text(s, "Vehicle") && !scr_has_text(s, "Results"), "panels left beside the full plot");
+    CHECK(scr_find_row(s, "Turning resistance M vs slip") == 0, "the plot does not start at the top row");
+    CHECK(scr_find_row(s, "z returns") == 23, "the status line is not the last row");
+    int ac = -1, ay = axis_row(s, &ac);
+    CHECK(ay > 0, "no x axis");
+    int rows[64], n = 0;
+    double vals[64];
+    CHECK(y_ticks(s, ay, ac, rows, vals, &n), "a y tick without its number");
+    int plot_rows = 0;
+    for (int r = ay - 1; r >= 0; r--) {
+        char c[16];
+        scr_cell(s, r, ac, c);
+        if (strcmp(c, "│") != 0 && strcmp(c, "┤") != 0)
+            break;
+        plot_rows++;
+    }
+    CHECK(plot_rows >= 15, "%d plot rows at 80x24, want at least 15", plot_rows);
+    CHECK(n >= 5, "%d y tick labels", n);
+    for (int i = 2; i < n; i++) {
+        CHECK(rows[i - 1] - rows[i] == rows[0] - rows[1], "y ticks not evenly spaced in rows");
+        CHECK(fabs((vals[i] - vals[i - 1]) - (vals[1] - vals[0])) < 1e-9, "y tick values not evenly spaced");
+    }
+    char row[4096];
+    scr_row(s, ay + 1, row, sizeof row);
+    CHECK(strstr(row, "0.0") && strstr(row, "0.5") && strstr(row, "1.0"), "x tick labels: %s", row);
+    scr_row(s, ay + 2, row, sizeof row);
+    CHECK(strstr(row, "slip ratio σ_o"), "x axis label: %s", row);
+    /* every plot in the full window */
+    scr_send(s, "p");
+    WAIT(s, "vs sinkage");
+    WAIT(s, "sinkage Z0 (cm)");
+    scr_send(s, "p");
+    WAIT(s, "Sprocket torque");
+    WAIT(s, "T_o outer = T_i inner (coincide)");   /* the curves coincide: said, not hidden */
+    scr_send(s, "p");
+    WAIT(s, "Top view");
+    WAIT(s, "C vehicle centre");
+    WAIT(s, "O turning centre");
+    WAIT(s, "heading");
+    WAIT(s, "kPa");
+    scr_send(s, "z");
+    WAIT(s, "F1Help");
+    WAIT(s, "Vehicle");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* The glyph in front of every legend entry is drawn in the plot area. */
+static void check_legend_marks(scr_session *s, int top, int ay, int left, int right)
+{
+    int found = 0;
+    for (int r = ay + 3; r < scr_rows(s); r++) {
+        for (int c = left; c + 2 < right; c++) {
+            char g[16], next[16], a[16], b[16];
+            scr_cell(s, r, c, g);
+            if (!(g[0] & 0x80) || strcmp(g, "╋") == 0 || strcmp(g, "…") == 0)
+                continue;
+            if (c > left && !blank_cell(s, r, c - 1))
+                continue;
+            scr_cell(s, r, c + 1, next);
+            int k = c + 1 + (strcmp(next, " ") == 0);
+            scr_cell(s, r, k, a);
+            scr_cell(s, r, k + 1, b);
+            if (!((a[0] == 'M' || a[0] == 'T') && strcmp(b, "_") == 0))
+                continue;
+            int seen = 0;
+            for (int pr = top; pr < ay; pr++)
+                for (int pc = left; pc < right; pc++) {
+                    char x[16];
+                    scr_cell(s, pr, pc, x);
+                    seen += strcmp(x, g) == 0;
+                }
+            CHECK(seen >= 2, "legend mark %s (row %d) is drawn %d times in the plot", g, r, seen);
+            found++;
+        }
+    }
+    CHECK(found >= 2, "%d legend marks found", found);
+}
+
+static void test_legend_marks_are_curve_marks(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, "z");
+    WAIT(s, "operating point");
+    scr_wait_quiet(s, 300, SCR_TIMEOUT_MS);
+    int ac = -1, ay = axis_row(s, &ac);
+    CHECK(ay > 0, "no x axis");
+    check_legend_marks(s, 2, ay, 0, 80);
+    if (cur_failed) return;
+    /* the user's five sinkages: ten curves, ten marks */
+    scr_send(s, ":plot slip Z0=4cm,6cm,8cm,10cm,12cm" KEY_S_ENTER);
+    WAIT(s, "plot: slip (Z0 = 4, 6, 8, 10, 12 cm)");
+    scr_resize(s, 40, 120);
+    WAIT(s, "M_i 12 cm");
+    scr_wait_quiet(s, 300, SCR_TIMEOUT_MS);
+    ay = axis_row(s, &ac);
+    CHECK(ay > 0, "no x axis at 120x40");
+    check_legend_marks(s, 2, ay, 0, 120);
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* No text of one panel touches the text of the panel beside it: on every
+ * row, the cells on both sides of the boundary are never both drawn. */
+static void check_no_touching(scr_session *s, const char *what)
+{
+    int rr = scr_find_row(s, "Results —");
+    CHECK(rr >= 0, "%s: no results panel", what);
+    char row[4096];
+    scr_row(s, rr, row, sizeof row);
+    int col = -1;
+    for (int c = 0; c < scr_cols(s) && col < 0; c++) {
+        char x[16];
+        scr_cell(s, rr, c, x);
+        if (strcmp(x, "R") == 0 && c + 1 < scr_cols(s)) {
+            char y[16];
+            scr_cell(s, rr, c + 1, y);
+            if (strcmp(y, "e") == 0)
+                col = c;
+        }
+    }
+    int x = col - 1;            /* the results and plot panels start here (their column 0) */
+    CHECK(x > 20, "%s: results panel at column %d", what, x);
+    for (int r = 1; r < scr_rows(s) - 4; r++) {
+        bool left = !blank_cell(s, r, x - 1), right = !blank_cell(s, r, x);
+        if (left && right) {
+            scr_row(s, r, row, sizeof row);
+            CHECK(false, "%s: row %d touches across the panels at column %d: %s", what, r, x, row);
+        }
+        /* from 170 columns: a gutter of two blanks (the scroll marker column aside) */
+        if (scr_cols(s) >= 170 && !blank_cell(s, r, x - 1))
+            CHECK(false, "%s: row %d: no blank before the next panel", what, r);
+    }
+}
+
+static void test_wide_layout_no_touching(void)
+{
+    static const int sizes[][2] = { { 60, 200 }, { 50, 170 }, { 40, 120 }, { 24, 80 } };
+    for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+        scr_session *s = start(sizes[k][0], sizes[k][1], NULL);
+        CHECK(s, "cannot start");
+        WAIT(s, "F1Help");
+        WAIT(s, "╋");                       /* the plot's legend is drawn */
+        scr_wait_quiet(s, 300, SCR_TIMEOUT_MS);
+        char what[64];
+        snprintf(what, sizeof what, "%dx%d", sizes[k][1], sizes[k][0]);
+        check_no_touching(s, what);
+        if (cur_failed) return;
+        if (sizes[k][1] >= 170) {
+            /* the hints are cut with an ellipsis, not silently */
+            CHECK(scr_has_text(s, "…"), "%s: no cut hint ends with …", what);
+        }
+        /* scrolled to the end: both scroll markers, still nothing touching */
+        for (int i = 0; i < 40; i++)
+            scr_cursor(s, SCR_KEY_UP);
+        scr_wait_quiet(s, 200, SCR_TIMEOUT_MS);
+        check_no_touching(s, what);
+        if (cur_failed) return;
+        /* the top view, and a message on the status line */
+        scr_send(s, ":plot top" KEY_S_ENTER);
+        WAIT(s, "O turning centre");
+        scr_wait_quiet(s, 200, SCR_TIMEOUT_MS);
+        check_no_touching(s, what);
+        if (cur_failed) return;
+        quit_without_saving(s);
+        scr_close(s);
+        cur_session = NULL;
+    }
+}
+
+/* :plot with the user's sinkages and slip range, and its refusals. */
+static void test_plot_options(void)
+{
+    scr_session *s = start(30, 160, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":plot slip Z0=5cm,10cm,15cm sigma=0.1:0.8" KEY_S_ENTER);
+    WAIT(s, "plot: slip (Z0 = 5, 10, 15 cm; σ_o 0.1 to 0.8)");
+    WAIT(s, "M_o 15 cm");
+    scr_send(s, ":plot slip Z0=" KEY_S_ENTER);
+    WAIT(s, ":plot Z0=: an empty sinkage in the list; e.g. Z0=5cm,10cm,15cm");
+    scr_send(s, ":plot sigma=0.9:0.2" KEY_S_ENTER);
+    WAIT(s, ":plot sigma=0.9:0.2: the range must run upwards (FROM below TO), e.g. sigma=0.1:0.8");
+    scr_send(s, ":plot sigma=0.1:1.2" KEY_S_ENTER);
+    WAIT(s, ":plot sigma=0.1:1.2: '1.2' is 1.2, outside the allowed 0 ≤ σ_o < 1");
+    scr_send(s, ":plot Z0=1cm,2cm,3cm,4cm,5cm,6cm,7cm" KEY_S_ENTER);
+    WAIT(s, "7 sinkages given; the slip plot draws at most 5");
+    WAIT(s, "M_o 15 cm");                      /* a refusal keeps what was drawn */
+    scr_send(s, ":plot sinkage Z0=2cm:30cm" KEY_S_ENTER);
+    WAIT(s, "plot: sinkage (Z0 2 to 30 cm)");
+    WAIT(s, "30");
+    scr_send(s, ":plot slip Z0=default sigma=default" KEY_S_ENTER);
+    WAIT(s, "plot: slip (defaults)");
+    WAIT(s, "M_o 12 cm");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+static char *read_file(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    static char buf[1 << 20];
+    size_t n = fread(buf, 1, sizeof buf - 1, f);
+    buf[n] = '\0';
+    fclose(f);
+    return buf;
+}
+
+/* :export chooses the format by the name's extension; ~ is the home
+ * folder; anything else is refused naming the accepted extensions. */
+static void test_export_by_extension(void)
+{
+    scr_session *s = start(30, 200, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    const char *home = scr_home(s);
+    char path[4200], want[4400];
+    scr_send(s, ":export ~/res.csv" KEY_S_ENTER);
+    snprintf(want, sizeof want, "exported the slip plot to %s/res.csv (CSV: the results, then the curves)", home);
+    WAIT(s, want);
+    snprintf(path, sizeof path, "%s/res.csv", home);
+    const char *text = read_file(path);
+    CHECK(text && strncmp(text, "turning_radius,yaw_rate,", 24) == 0, "res.csv does not start with the results");
+    CHECK(strstr(text, "\n\nseries,point,slip ratio σ_o,moment (kN·m)\n"), "res.csv has no curves");
+    scr_send(s, ":export ~/res.json" KEY_S_ENTER);
+    WAIT(s, "res.json (JSON: the results and the curves)");
+    snprintf(path, sizeof path, "%s/res.json", home);
+    text = read_file(path);
+    CHECK(text && strncmp(text, "{\"results\": {", 13) == 0, "res.json is not the results and the plot");
+    scr_send(s, ":export ~/fig.svg" KEY_S_ENTER);
+    WAIT(s, "fig.svg (SVG)");
+    snprintf(path, sizeof path, "%s/fig.svg", home);
+    text = read_file(path);
+    CHECK(text && strncmp(text, "<?xml", 5) == 0 && strstr(text, "</svg>"), "fig.svg is not an SVG");
+    /* refusals, word for word, and nothing written */
+    scr_send(s, ":export ~/res.pdf" KEY_S_ENTER);
+    snprintf(want, sizeof want, ":export '%s/res.pdf': .pdf is not a format trackturn writes; name the file "
+             ".svg, .png (drawn by gnuplot), .csv or .json", home);
+    WAIT(s, want);
+    snprintf(path, sizeof path, "%s/res.pdf", home);
+    CHECK(!file_exists(path), "res.pdf was written");
+    scr_send(s, ":export ~/fig" KEY_S_ENTER);
+    snprintf(want, sizeof want, ":export '%s/fig': no extension to choose the format by; name the file .svg, "
+             ".png (drawn by gnuplot), .csv or .json", home);
+    WAIT(s, want);
+    scr_send(s, ":export ~nosuchuser-tt/x.svg" KEY_S_ENTER);
+    WAIT(s, ":export '~nosuchuser-tt/x.svg': there is no user 'nosuchuser-tt' to expand ~nosuchuser-tt to");
+    snprintf(path, sizeof path, "%s/adir.svg", home);
+    CHECK(mkdir(path, 0755) == 0, "cannot make %s", path);
+    scr_send(s, ":export ~/adir.svg" KEY_S_ENTER);
+    WAIT(s, ":export ~/adir.svg: cannot write");
+    /* the top view exports too */
+    scr_send(s, ":plot top" KEY_S_ENTER);
+    WAIT(s, "Top view");
+    scr_send(s, ":export ~/top.svg" KEY_S_ENTER);
+    WAIT(s, "exported the top plot to");
+    snprintf(path, sizeof path, "%s/top.svg", home);
+    text = read_file(path);
+    CHECK(text && strstr(text, "C (vehicle centre)") && strstr(text, "class=\"colour-scale\""), "top.svg");
     quit_without_saving(s);
     scr_close(s);
 }
@@ -774,6 +1110,11 @@ int main(int argc, char **argv)
         { "predicted_mode", test_predicted_mode },
         { "fieldcheck_overlay", test_fieldcheck_overlay },
         { "signals_restore_terminal", test_signals_restore_terminal },
+        { "full_window_plot", test_full_window_plot },
+        { "legend_marks_are_curve_marks", test_legend_marks_are_curve_marks },
+        { "wide_layout_no_touching", test_wide_layout_no_touching },
+        { "plot_options", test_plot_options },
+        { "export_by_extension", test_export_by_extension },
         { "shipped_preset_not_shadowed_silently", test_shipped_preset_not_shadowed_silently },
         { "save_conflicts", test_save_conflicts },
         { "measured_runs_not_lost", test_measured_runs_not_lost },

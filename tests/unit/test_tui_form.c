@@ -222,6 +222,58 @@ static void test_textw(void **state)
     assert_string_equal(out, "?x");
 }
 
+/* Cuts say so: "…" (ASCII "..."), never a silently shortened text. */
+static void test_textw_cut(void **state)
+{
+    (void)state;
+    char out[128];
+    assert_int_equal(textw_cut("vehicle mass; each track", 30, true, out, sizeof out), 24);
+    assert_string_equal(out, "vehicle mass; each track");
+    assert_int_equal(textw_cut("vehicle mass; each track", 14, true, out, sizeof out), 14);
+    assert_string_equal(out, "vehicle mass;…");
+    assert_int_equal(textw_cut("vehicle mass; each track", 14, false, out, sizeof out), 14);
+    assert_string_equal(out, "vehicle mas...");
+    assert_int_equal(textw_cut("angle φ of friction", 10, false, out, sizeof out), 10);
+    assert_string_equal(out, "angle p...");               /* measured after the ASCII spelling */
+    assert_int_equal(textw_cut("abc", 1, true, out, sizeof out), 1);
+    assert_string_equal(out, "…");
+    assert_int_equal(textw_cut("abc", 0, true, out, sizeof out), 0);
+    assert_string_equal(out, "");
+}
+
+/* Every label of the key table fits the 80-column parameter panel beside
+ * its default value without a cut (abbreviated at most), and never
+ * passes its room at any width. */
+static void test_labels_fit_80_columns(void **state)
+{
+    (void)state;
+    size_t n = 0;
+    const tt_param *t = tt_param_table(&n);
+    tt_scenario s;
+    tt_scenario_default(&s);
+    for (size_t k = 0; k < n; k++) {
+        char value[96], out[160];
+        if (t[k].quantity == TT_Q_CHOICE)
+            snprintf(value, sizeof value, "%s", "");
+        else
+            tt_param_format_number(&t[k], tt_param_get(&s, &t[k]), value, sizeof value);
+        /* ui_params.c at 80 columns: label room 26 - the value's width (20 for choices) */
+        int room = t[k].quantity == TT_Q_CHOICE ? 20 : 26 - textw_width(value);
+        for (int utf8 = 0; utf8 < 2; utf8++) {
+            int used = fields_label_fit(&t[k], room, utf8, out, sizeof out);
+            assert_true(used <= room);
+            if (strstr(out, utf8 ? "…" : "..."))
+                print_message("%s: '%s' cut in %d columns\n", t[k].key, out, room);
+            assert_null(strstr(out, utf8 ? "…" : "..."));
+        }
+        for (int w = 0; w < 40; w++)
+            assert_true(fields_label_fit(&t[k], w, true, out, sizeof out) <= w);
+    }
+    char out[160];
+    fields_label_fit(tt_param_find("soil.shear_modulus"), 22, true, out, sizeof out);
+    assert_string_equal(out, "Shear deform. modulus");
+}
+
 static void test_plot_view_names(void **state)
 {
     (void)state;
@@ -276,6 +328,8 @@ int main(void)
         cmocka_unit_test(test_keys_required_bindings),
         cmocka_unit_test(test_keys_table_consistent),
         cmocka_unit_test(test_textw),
+        cmocka_unit_test(test_textw_cut),
+        cmocka_unit_test(test_labels_fit_80_columns),
         cmocka_unit_test(test_plot_view_names),
         cmocka_unit_test(test_help_lists_every_key),
     };

@@ -1,6 +1,11 @@
 /* fields.c — the parameter form's rows, selection and scrolling. */
 #include "fields.h"
 
+#include <stdio.h>
+#include <string.h>
+
+#include "textw.h"
+
 void fields_init(fields_form *f)
 {
     size_t n = 0;
@@ -76,6 +81,29 @@ const char *fields_section_title(tt_section s)
     case TT_SECTION_COUNT:   break;
     }
     return "";
+}
+
+int fields_label_fit(const tt_param *p, int cols, bool utf8, char *out, size_t outlen)
+{
+    /* the abbreviations a reader of the paper knows, tried in turn */
+    static const struct { const char *word, *shorter; } abbrev[] = {
+        { "deformation", "deform." }, { "coefficient", "coeff." }, { "exponent", "expon." },
+        { "sprocket", "sprkt." }, { "resistance", "resist." }, { "Frictional", "Frict." },
+    };
+    char label[160];
+    snprintf(label, sizeof label, "%s", p->label);
+    for (size_t k = 0;; k++) {
+        textw_render(label, utf8, out, outlen);
+        if (textw_width(out) <= cols || k == sizeof abbrev / sizeof abbrev[0])
+            break;
+        char *at = strstr(label, abbrev[k].word);
+        if (!at)
+            continue;
+        char rest[160];
+        snprintf(rest, sizeof rest, "%s", at + strlen(abbrev[k].word));
+        snprintf(at, sizeof label - (size_t)(at - label), "%s%s", abbrev[k].shorter, rest);
+    }
+    return textw_cut(label, cols, utf8, out, outlen);
 }
 
 bool fields_differs(const tt_param *p, const tt_scenario *cur, const tt_scenario *ref)

@@ -34,6 +34,11 @@ const tt_param *fields_selected(const fields_form *f);
 void fields_scroll(fields_form *f, int height);
 /* "Vehicle", "Soil", "Turn", "Model". */
 const char *fields_section_title(tt_section s);
+/* The label of p in at most cols columns: whole when it fits, else with
+ * its long words shortened ("Shear deform. modulus"), else cut with "…"
+ * (textw_cut). Returns the columns used. */
+int fields_label_fit(const tt_param *p, int cols, bool utf8, char *out, size_t outlen);
+
 /* Whether the parameter's value differs from the reference scenario. */
 bool fields_differs(const tt_param *p, const tt_scenario *cur, const tt_scenario *ref);
 /* Whether any parameter differs. */

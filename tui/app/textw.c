@@ -36,6 +36,35 @@ size_t textw_prefix_bytes(const char *s, int cols)
     return i;
 }
 
+int textw_cut(const char *s, int cols, bool utf8, char *out, size_t outlen)
+{
+    if (outlen == 0)
+        return 0;
+    textw_render(s, utf8, out, outlen);
+    if (cols <= 0) {
+        out[0] = '\0';
+        return 0;
+    }
+    int w = textw_width(out);
+    if (w <= cols)
+        return w;
+    const char *ell = utf8 ? "\xe2\x80\xa6" : "...";
+    int ew = utf8 ? 1 : 3;
+    if (cols <= ew) {             /* no room for any text: the mark alone says it is cut */
+        size_t n = textw_prefix_bytes(ell, cols);
+        memcpy(out, ell, n);
+        out[n] = '\0';
+        return cols;
+    }
+    size_t keep = textw_prefix_bytes(out, cols - ew);
+    while (keep > 0 && out[keep - 1] == ' ')
+        keep--;                   /* "mass; …", not "mass; …" with a blank before it */
+    if (keep + strlen(ell) + 1 > outlen)
+        keep = outlen - strlen(ell) - 1;
+    memcpy(out + keep, ell, strlen(ell) + 1);
+    return textw_width(out);
+}
+
 /* Glyphs the program's texts use, with their ASCII spelling. */
 static const struct { const char *utf8, *ascii; } translit[] = {
     { "ω", "w" },   { "φ", "phi" },  { "σ", "sigma" }, { "γ", "gamma" },

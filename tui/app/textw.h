@@ -24,6 +24,11 @@ size_t textw_prefix_bytes(const char *s, int cols);
  * true. Always NUL-terminates. Returns out. */
 char *textw_render(const char *s, bool utf8, char *out, size_t outlen);
 
+/* s rendered for the terminal (textw_render) in at most cols columns:
+ * whole when it fits, else cut and ended with "…" ("..." in ASCII), so a
+ * cut never passes for the whole text. Returns the columns used. */
+int textw_cut(const char *s, int cols, bool utf8, char *out, size_t outlen);
+
 /* Wrap the prose lines of a report at width columns, the indent kept plus
  * two (table rows, with runs of blanks inside, stay whole). malloc'ed;
  * NULL when out of memory. */

@@ -1,10 +1,22 @@
 /* ui_params.c — the parameter panel: section headings, then one row per
- * field: marker, label, value, unit (and the short hint when wide). */
+ * field: marker, label, value, unit (and the short hint when wide).
+ *
+ * Columns, from the left: the changed marker '*', the label, the value
+ * (numbers right-aligned), the unit; from 170 columns the hint. The last
+ * two columns are kept for the scroll markers (^ v) and one blank, so
+ * nothing of this panel ever touches the text of the panel beside it, and
+ * every text that does not fit is cut with "…", never silently. */
 #include <stdio.h>
 #include <string.h>
 
 #include "textw.h"
 #include "ui_parts.h"
+
+enum {
+    PARAMS_VALW = 7,      /* numbers: "1000000", "-94.25", "692.15" */
+    PARAMS_UNITW = 10,    /* "kN/m^(n+1)" */
+    PARAMS_RIGHT = 2      /* scroll marker column and the blank before the next panel */
+};
 
 void ui_paint_params(WINDOW *w, const app_state *a)
 {
@@ -12,23 +24,26 @@ void ui_paint_params(WINDOW *w, const app_state *a)
     werase(w);
     fields_form *form = (fields_form *)&a->form;   /* scrolling is view state */
     fields_scroll(form, h);
-    const int valw = 10, unitw = 10;
-    int labw = wd - 2 - valw - 1 - unitw - 1;   /* one blank column before the next panel */
+    const bool u = a->caps.utf8;
+    const int end = wd - PARAMS_RIGHT;              /* text stays left of this column */
+    int labw = end - 1 - 1 - PARAMS_VALW - 1 - PARAMS_UNITW;
     if (a->lay.inline_hints) labw = 26;
+    const int vx = 1 + labw + 1;                    /* value column */
+    const int ux = vx + PARAMS_VALW + 1;            /* unit column */
     for (int row = 0; row < h; row++) {
         size_t i = form->top + (size_t)row;
         if (i >= form->nrows) break;
         const fields_row *r = &form->rows[i];
+        char text[512];
         if (r->param == NULL) {
             ui_set(w, ui_attr(UI_ATTR_HEADING));
-            ui_put(w, row, 0, fields_section_title(r->section), wd, a->caps.utf8);
+            int used = textw_cut(fields_section_title(r->section), end, u, text, sizeof text);
+            ui_put(w, row, 0, text, end, u);
             ui_set(w, A_NORMAL);
-            if (row == 0 && form->top == 0) {
-                ui_set(w, A_DIM);
-                const char *legend = "* = changed";
-                ui_put(w, row, wd - (int)strlen(legend), legend, (int)strlen(legend), a->caps.utf8);
-                ui_set(w, A_NORMAL);
-            }
+            const char *legend = "* = changed";
+            int lw = (int)strlen(legend);
+            if (row == 0 && form->top == 0 && used + 2 + lw <= end)
+                ui_put(w, row, end - lw, legend, lw, u);
             continue;
         }
         const tt_param *p = r->param;
@@ -40,15 +55,7 @@ void ui_paint_params(WINDOW *w, const app_state *a)
         ui_set(w, changed ? ui_attr(UI_ATTR_MODIFIED) : A_NORMAL);
         mvwaddch(w, row, 0, changed ? '*' : ' ');
         ui_set(w, base);
-        ui_fill_row(w, row, 1, wd - 1);
-        char label[128];
-        snprintf(label, sizeof label, "%s", p->label);
-        int lw = textw_width(label);
-        if (lw > labw) {   /* cut with an ellipsis rather than mid-word silence */
-            size_t cut = textw_prefix_bytes(label, labw - 1);
-            snprintf(label + cut, sizeof label - cut, "%s", a->caps.utf8 ? "…" : "~");
-        }
-        ui_put(w, row, 1, label, labw, a->caps.utf8);
+        ui_fill_row(w, row, 1, end - 1);
         char value[96], unit[48];
         if (p->quantity == TT_Q_CHOICE) {
             tt_param_format(p, &a->cur, value, sizeof value);
@@ -57,26 +64,33 @@ void ui_paint_params(WINDOW *w, const app_state *a)
             tt_param_format_number(p, tt_param_get(&a->cur, p), value, sizeof value);
             snprintf(unit, sizeof unit, "%s", p->unit ? p->unit : "");
         }
-        int vx = 1 + labw + 1;
+        /* the label may use the blanks left of a short right-aligned number */
         int vw = textw_width(value);
+        int vstart = p->quantity == TT_Q_CHOICE ? vx : vx + (PARAMS_VALW - vw > 0 ? PARAMS_VALW - vw : 0);
+        if (vstart + vw > ux - 1 && p->quantity != TT_Q_CHOICE) vstart = ux - 1 - vw;   /* a long number moves left */
+        if (vstart < 2) vstart = 2;
+        fields_label_fit(p, vstart - 1 - 1, u, text, sizeof text);
+        ui_put(w, row, 1, text, vstart - 2, u);
         if (p->quantity == TT_Q_CHOICE) {
-            ui_put(w, row, vx, value, wd - vx, a->caps.utf8);
+            textw_cut(value, end - vx, u, text, sizeof text);
+            ui_put(w, row, vx, text, end - vx, u);
         } else {
-            int pad = valw - vw > 0 ? valw - vw : 0;   /* numbers right-aligned */
-            ui_put(w, row, vx + pad, value, valw, a->caps.utf8);
-            ui_put(w, row, vx + valw + 1, unit, unitw, a->caps.utf8);
+            ui_put(w, row, vstart, value, end - vstart, u);
+            textw_cut(unit, end - ux, u, text, sizeof text);
+            ui_put(w, row, ux, text, end - ux, u);
         }
         if (a->lay.inline_hints) {
-            int hx = vx + valw + 1 + unitw + 1;
-            wattron(w, A_DIM);
+            int hx = ux + PARAMS_UNITW + 1;
             char hint[256];
             snprintf(hint, sizeof hint, "%s%s", p->hint, (p->flags & TT_PARAM_EXTENSION) ? " [ext]" : "");
-            ui_put(w, row, hx, hint, wd - hx, a->caps.utf8);
-            wattroff(w, A_DIM);
+            if (!sel) wattron(w, A_DIM);
+            textw_cut(hint, end - hx, u, text, sizeof text);
+            ui_put(w, row, hx, text, end - hx, u);
+            if (!sel) wattroff(w, A_DIM);
         }
         ui_set(w, A_NORMAL);
     }
-    /* scroll indicators */
-    if (form->top > 0) mvwaddstr(w, 0, wd - 1, "^");
-    if (form->top + (size_t)h < form->nrows) mvwaddstr(w, h - 1, wd - 1, "v");
+    /* scroll indicators, in their own column: never against the next panel */
+    if (form->top > 0) mvwaddstr(w, 0, wd - 2, "^");
+    if (form->top + (size_t)h < form->nrows) mvwaddstr(w, h - 1, wd - 2, "v");
 }
