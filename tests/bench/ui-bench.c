@@ -2,7 +2,8 @@
  * (make bench). Usage: ui-bench TRACKTURN-BINARY [KEYS]
  *
  * Drives the real binary on a pseudo-terminal (the screen-test harness) at
- * 80x24 and at 200x60. On the slip field it sends KEYS (default 50)
+ * 80x24 and at 200x60, and at 200x60 with the plot in the whole window
+ * ('z', the largest figure). On the slip field it sends KEYS (default 50)
  * keystrokes, alternating '+' and '-' (every one changes a value, so the
  * results and the visible plot are recomputed), each time waiting until
  * the new value is on the screen. It reports two figures per size:
@@ -51,7 +52,7 @@ static size_t read_timing(const char *path, double *out, size_t max)
     return n;
 }
 
-static int bench_size(const char *binary, int rows, int cols, int keys)
+static int bench_size(const char *binary, int rows, int cols, int keys, bool full_plot)
 {
     char home[256];
     if (!scr_home_new(home, sizeof home))
@@ -73,6 +74,10 @@ static int bench_size(const char *binary, int rows, int cols, int keys)
         scr_close(s);
         scr_home_remove(home);
         return 1;
+    }
+    if (full_plot) {
+        scr_send(s, "z");
+        scr_wait_text(s, "z returns", SCR_TIMEOUT_MS);
     }
     scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
     /* skip what start-up and navigation logged */
@@ -112,9 +117,9 @@ static int bench_size(const char *binary, int rows, int cols, int keys)
     double amed, amax, smed, smax;
     stats(mine, nmine, &amed, &amax);
     stats(seen, nseen, &smed, &smax);
-    printf("ui-bench %3dx%-3d %d keys: app key_ms median %.2f max %.2f (%zu lines)   "
+    printf("ui-bench %3dx%-3d%s %d keys: app key_ms median %.2f max %.2f (%zu lines)   "
            "seen median %.2f max %.2f ms (%zu)  %s\n",
-           cols, rows, keys, amed, amax, nmine, smed, smax, nseen,
+           cols, rows, full_plot ? " z" : "  ", keys, amed, amax, nmine, smed, smax, nseen,
            nmine == 0 ? "NO TIMING LINES" : amax <= 16.0 ? "<= 16 ms: ok" : "over 16 ms");
     free(seen);
     scr_home_remove(home);
@@ -131,7 +136,8 @@ int main(int argc, char **argv)
     int keys = argc > 2 ? atoi(argv[2]) : 50;
     if (keys < 2 || keys > 1000)
         keys = 50;
-    int rc = bench_size(argv[1], 24, 80, keys);
-    rc |= bench_size(argv[1], 60, 200, keys);
+    int rc = bench_size(argv[1], 24, 80, keys, false);
+    rc |= bench_size(argv[1], 60, 200, keys, false);
+    rc |= bench_size(argv[1], 60, 200, keys, true);
     return rc ? 1 : 0;
 }

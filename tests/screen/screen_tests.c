@@ -603,7 +603,7 @@ static void test_full_window_plot(void)
     scr_wait_quiet(s, 300, SCR_TIMEOUT_MS);
     CHECK(!scr_has_text(s, "Vehicle") && !scr_has_text(s, "Results"), "panels left beside the full plot");
     CHECK(scr_find_row(s, "Turning resistance M vs slip") == 0, "the plot does not start at the top row");
-    CHECK(scr_find_row(s, "z returns") == 23, "the status line is not the last row");
+    CHECK(scr_find_row(s, "z returns, every key works") == 23, "the status line is not the last row");
     int ac = -1, ay = axis_row(s, &ac);
     CHECK(ay > 0, "no x axis");
     int rows[64], n = 0;

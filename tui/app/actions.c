@@ -142,8 +142,8 @@ app_reaction actions_full_plot(app_state *a)
 {
     a->full_plot = !a->full_plot;
     if (a->full_plot)
-        state_message(a, false, "%s plot in the whole window: z returns; p/P change the plot, "
-                      "+/- and : still work", state_view_name(a->view));
+        state_message(a, false, "%s plot in the whole window; z returns, every key works",
+                      state_view_name(a->view));
     else
         state_message(a, false, "all panels back (z fills the window with the plot)");
     return APP_REACT_LAYOUT;

@@ -433,8 +433,8 @@ void render_figure(canvas *cv, const figure *fig)
     /* operating point guide: a dotted vertical line under the markers */
     if (fig->nmarkers) {
         int gx = px_of(&f, fig->marker_x[0]);
-        for (int y = top * f.ppr; y <= f.bottom * f.ppr + f.ppr - 1; y += 2)
-            canvas_dot(cv, gx, y, RENDER_COL_MARK);
+        for (int y = top * f.ppr; y <= f.bottom * f.ppr + f.ppr - 1; y += 2)   /* ASCII: ':', no series' mark */
+            canvas_line_mark(cv, gx, y, gx, y, RENDER_COL_MARK, ':');
     }
 
     /* curves, the first depth last so it stays on top */
