@@ -860,7 +860,7 @@ static void test_export_by_extension(void)
     scr_send(s, ":plot top" KEY_S_ENTER);
     WAIT(s, "Top view");
     scr_send(s, ":export ~/top.svg" KEY_S_ENTER);
-    WAIT(s, "exported the top plot to");
+    WAIT(s, "exported the top view to");
     snprintf(path, sizeof path, "%s/top.svg", home);
     text = read_file(path);
     CHECK(text && strstr(text, "C (vehicle centre)") && strstr(text, "class=\"colour-scale\""), "top.svg");

@@ -723,6 +723,12 @@ static void test_plot_spec_parse(void **state)
                              "Z0=5cm,10cm,15cm), Z0=FROM:TO (sinkage plot), sigma=FROM:TO (slip and torque plots)");
     spec_error("slips", "'slips': unknown plot; a plot is slip, sinkage, torque, field or top, then "
                         "Z0=LIST (slip), Z0=FROM:TO (sinkage), sigma=FROM:TO (slip, torque)");
+    spec_error("slip Z0=\033[2J", "the plot specification holds a control character at byte 9; a plot is slip, "
+                                 "sinkage, torque, field or top, then Z0=..., sigma=...");
+    spec_error("slip Z0=\xff", "the plot specification holds invalid UTF-8 at byte 9; a plot is slip, sinkage, "
+                              "torque, field or top, then Z0=..., sigma=...");
+    spec_error("slip Z0=1e999", "Z0=1e999: '1e999' is too large to be a number here");
+    spec_error("sigma=nan:0.5", "sigma=nan:0.5: 'nan' is not a finite number");
     spec_error("slip torque", "'torque': expected NAME=VALUE; a plot is slip, sinkage, torque, field or top, then "
                               "Z0=LIST (slip), Z0=FROM:TO (sinkage), sigma=FROM:TO (slip, torque)");
 }

@@ -251,10 +251,14 @@ static app_reaction cmd_export(app_state *a, char *args)
     export_plot plot = { .scenario = &a->cur, .scenario_name = a->preset_name, .result = &a->result, .fig = fig };
     tt_status st = export_write(path, &plot, err, sizeof err);
     free(fig);
-    static const char *const what[] = { "SVG", "PNG", "CSV: the results, then the curves",
-                                        "JSON: the results and the curves" };
+    static const char *const what[] = { "SVG", "PNG", "CSV: the results, then the ", "JSON: the results and the " };
+    bool top = a->view == APP_VIEW_TOPVIEW;
+    char kind[64], how[64];
+    if (top) snprintf(kind, sizeof kind, "top view");
+    else snprintf(kind, sizeof kind, "%s plot", state_view_name(a->view));
+    snprintf(how, sizeof how, "%s%s", what[fmt], fmt == EXPORT_CSV || fmt == EXPORT_JSON ? (top ? "stress field" : "curves") : "");
     if (st != TT_OK) state_message(a, true, ":export %s: %s", args, err[0] ? err : tt_strerror(st));
-    else state_message(a, false, "exported the %s plot to %s (%s)", state_view_name(a->view), path, what[fmt]);
+    else state_message(a, false, "exported the %s to %s (%s)", kind, path, how);
     return APP_REACT_NONE;
 }
 

@@ -15,6 +15,7 @@
 
 #include "model.h"
 #include "sweep.h"
+#include "textfile.h"
 #include "units.h"
 
 #define KNM 1e-3   /* N*m -> kN*m */
@@ -607,6 +608,8 @@ static bool option_value(const char *word, const char *text, const tt_param *p, 
         tt_errorf(err, errlen, "%s: %s", word, why ? why + 2 : perr);
         return false;
     }
+    if (*v == 0)
+        *v = 0.0;                  /* "-0" is 0 */
     if (!(*v >= p->min && *v <= p->max) || (p->min_open && *v <= p->min) || (p->max_open && *v >= p->max)) {
         char range[128], shown[64];
         tt_param_range_text(p, range, sizeof range);
@@ -698,6 +701,16 @@ tt_status figure_spec_parse(const char *spec, figure_kind *kind, bool *kind_give
         return TT_ERR_INVALID;
     }
     snprintf(buf, sizeof buf, "%s", spec);
+    /* it is echoed in messages: nothing that a terminal would take for a command */
+    const char *why = NULL;
+    size_t bad = tt_text_check(buf, strlen(buf), &why);
+    if (bad < strlen(buf)) {
+        why = why ? why : "an odd character";
+        tt_errorf(err, errlen, "the plot specification holds %s%s at byte %zu; a plot is slip, sinkage, "
+                  "torque, field or top, then Z0=..., sigma=...", strcmp(why, "control character") == 0 ? "a " : "",
+                  why, bad + 1);
+        return TT_ERR_INVALID;
+    }
     const tt_param *pz = tt_param_find("turn.sinkage"), *ps = tt_param_find("turn.slip_outer");
     if (!pz || !ps)
         return TT_ERR_UNKNOWN_KEY;
@@ -803,15 +816,15 @@ void figure_options_describe(figure_kind kind, const figure_options *o, char *bu
     if (kind == FIGURE_SLIP && o->ndepths > 0) {
         used += (size_t)snprintf(buf + used, len - used, "Z0 = ");
         for (size_t k = 0; k < o->ndepths && used < len; k++)
-            used += (size_t)snprintf(buf + used, len - used, "%s%.4g", k ? ", " : "", o->depth[k] * CM);
+            used += (size_t)snprintf(buf + used, len - used, "%s%.6g", k ? ", " : "", o->depth[k] * CM);
         if (used < len)
             used += (size_t)snprintf(buf + used, len - used, " cm");
     }
     if (kind == FIGURE_SINKAGE && o->sinkage_given && used < len)
-        used += (size_t)snprintf(buf + used, len - used, "Z0 %.4g to %.4g cm", o->sinkage_from * CM,
+        used += (size_t)snprintf(buf + used, len - used, "Z0 %.6g to %.6g cm", o->sinkage_from * CM,
                                  o->sinkage_to * CM);
     if ((kind == FIGURE_SLIP || kind == FIGURE_TORQUE) && o->slip_given && used < len)
-        used += (size_t)snprintf(buf + used, len - used, "%sσ_o %.4g to %.4g", used ? "; " : "",
+        used += (size_t)snprintf(buf + used, len - used, "%sσ_o %.6g to %.6g", used ? "; " : "",
                                  o->slip_from, o->slip_to);
     if (used == 0)
         snprintf(buf, len, "defaults");
