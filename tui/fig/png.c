@@ -104,19 +104,27 @@ static int gp_point_type(int style)
     return 7;
 }
 
-static bool write_gp_script(const char *path, const char *data, const char *png, const figure *fig,
-                            const axis_scale *ax, const axis_scale *ay)
+/* The script's start: UTF-8, the PNG terminal (cairo when there is one), the output file. */
+static void gp_terminal(FILE *f, const char *png)
 {
-    FILE *f = fopen(path, "w");
-    if (!f)
-        return false;
     fputs("set encoding utf8\n"
           "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
           "  set terminal pngcairo size 1350,840 font 'DejaVu Sans,15' linewidth 1.5 noenhanced\n"
           "} else {\n"
           "  set terminal png size 1350,840 noenhanced\n"
           "}\n", f);
-    fputs("set output ", f);  put_gp_string(f, png);         fputc('\n', f);
+    fputs("set output ", f);
+    put_gp_string(f, png);
+    fputc('\n', f);
+}
+
+static bool write_gp_script(const char *path, const char *data, const char *png, const figure *fig,
+                            const axis_scale *ax, const axis_scale *ay)
+{
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return false;
+    gp_terminal(f, png);
     char title[200];
     if (fig->note[0])
         snprintf(title, sizeof title, "%s; %s", fig->title, fig->note);
@@ -341,20 +349,11 @@ static bool write_topview_input(const char *data, const char *script, const char
     double tmax = topview_tau_max(tv) / 1e3;
     if (!(tmax > 0))
         tmax = 1;
-    char title[240], tau[96];
+    char title[300], head[160], tau[96];
+    topview_title(tv, TOPVIEW_TITLE_FULL, head, sizeof head);
     topview_tau_max_text(tv, tau, sizeof tau);
-    if (tv->straight)
-        snprintf(title, sizeof title, "Top view, straight running: lateral shear stress τ_x; %s", tau);
-    else
-        snprintf(title, sizeof title, "Top view, %s turn, R_s = %.3g m: lateral shear stress τ_x; %s",
-                 tv->right ? "right" : "left", tv->Rs, tau);
-    fputs("set encoding utf8\n"
-          "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-          "  set terminal pngcairo size 1350,840 font 'DejaVu Sans,15' linewidth 1.5 noenhanced\n"
-          "} else {\n"
-          "  set terminal png size 1350,840 noenhanced\n"
-          "}\n", f);
-    fputs("set output ", f);  put_gp_string(f, png);   fputc('\n', f);
+    snprintf(title, sizeof title, "%s; %s", head, tau);
+    gp_terminal(f, png);
     fputs("set title ", f);   put_gp_string(f, title); fputc('\n', f);
     fputs("set size ratio -1\nunset key\nset grid lc rgb '#e3e3e3'\n", f);
     fputs("set xlabel 'lateral distance from O (m)'\nset ylabel 'forward (m)'\n", f);

@@ -612,15 +612,8 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
     const double L = tv.L, b = tv.b, Rs = tv.Rs;
     /* the longest title that fits */
     char titles[3][160];
-    if (straight) {
-        snprintf(titles[0], sizeof titles[0], "Top view, straight running: lateral shear stress τ_x");
-        snprintf(titles[1], sizeof titles[1], "Top view, straight running");
-    } else {
-        snprintf(titles[0], sizeof titles[0], "Top view, %s turn, R_s = %.3g m: lateral shear stress τ_x",
-                 right ? "right" : "left", Rs);
-        snprintf(titles[1], sizeof titles[1], "Top view, %s turn, R_s = %.3g m", right ? "right" : "left", Rs);
-    }
-    snprintf(titles[2], sizeof titles[2], "Top view");
+    for (int k = 0; k < 3; k++)
+        topview_title(&tv, (topview_title_length)k, titles[k], sizeof titles[k]);
     const char *tp[3] = { titles[0], titles[1], titles[2] };
     canvas_text(cv, 0, 0, first_fitting(tp, 3, W), RENDER_COL_TITLE);
     int legend_rows = H >= 9 ? 2 : 1;

@@ -438,11 +438,7 @@ tt_status svg_render_topview(FILE *f, const tt_scenario *s, const tt_result *r, 
 
     char title[200], tau[96];
     topview_tau_max_text(&tv, tau, sizeof tau);
-    if (tv.straight)
-        snprintf(title, sizeof title, "Top view, straight running: lateral shear stress τ_x");
-    else
-        snprintf(title, sizeof title, "Top view, %s turn, R_s = %.3g m: lateral shear stress τ_x",
-                 tv.right ? "right" : "left", tv.Rs);
+    topview_title(&tv, TOPVIEW_TITLE_FULL, title, sizeof title);
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
                "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"%.0f\" height=\"%.0f\" "
                "viewBox=\"0 0 %.0f %.0f\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n",

@@ -56,6 +56,17 @@ double topview_stress(const topview *tv, double X, double Y, bool *on)
     return 0.0;
 }
 
+void topview_title(const topview *tv, topview_title_length length, char *buf, size_t len)
+{
+    const char *stress = length == TOPVIEW_TITLE_FULL ? ": lateral shear stress τ_x" : "";
+    if (length == TOPVIEW_TITLE_SHORT)
+        snprintf(buf, len, "Top view");
+    else if (tv->straight)
+        snprintf(buf, len, "Top view, straight running%s", stress);
+    else
+        snprintf(buf, len, "Top view, %s turn, R_s = %.3g m%s", tv->right ? "right" : "left", tv->Rs, stress);
+}
+
 double topview_tau_max(const topview *tv)
 {
     return fmax(tv->tau_max_outer, tv->tau_max_inner);

@@ -35,6 +35,12 @@ tt_status topview_build(const tt_scenario *s, const tt_result *r, topview *tv);
  * (*on = true), else 0. */
 double topview_stress(const topview *tv, double X, double Y, bool *on);
 
+/* The title: TOPVIEW_TITLE_FULL "Top view, left turn, R_s = 0.81 m:
+ * lateral shear stress τ_x", TOPVIEW_TITLE_RADIUS without the stress,
+ * TOPVIEW_TITLE_SHORT "Top view". */
+typedef enum { TOPVIEW_TITLE_FULL, TOPVIEW_TITLE_RADIUS, TOPVIEW_TITLE_SHORT } topview_title_length;
+void topview_title(const topview *tv, topview_title_length length, char *buf, size_t len);
+
 /* The largest lateral strength of the two patches (Pa): the end of the
  * colour scale. */
 double topview_tau_max(const topview *tv);
