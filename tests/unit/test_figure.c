@@ -622,13 +622,18 @@ static void test_coincident_curves_legend(void **state)
     assert_int_equal(figure_build(FIGURE_SLIP, &s, 41, &f), TT_OK);
     for (size_t k = 0; k < f.nseries; k++)
         assert_false(f.series[k].coincident);
-    /* a pivot turn: M_o = M_i at every depth */
+    /* a pivot turn: M_o = M_i at every depth, the depth said once */
     s.turn.mode = TT_MODE_PIVOT;
     assert_int_equal(figure_build(FIGURE_SLIP, &s, 21, &f), TT_OK);
     for (size_t k = 1; k < f.nseries; k += 2) {
         assert_true(f.series[k].coincident);
         assert_int_equal(f.series[k].same_as, k - 1);
     }
+    assert_true(canvas_init(&c, 120, 40, true));
+    render_figure(&c, &f);
+    assert_true(canvas_contains(&c, "■□ M_o = M_i, Z0 = 8 cm (coincide)"));
+    assert_true(canvas_contains(&c, "▲△ M_o = M_i, Z0 = 4 cm (coincide)"));
+    canvas_free(&c);
 }
 
 static void spec_error(const char *spec, const char *message)

@@ -138,7 +138,16 @@ static size_t legend_items(const figure *fig, bool compact, bool current_only, b
                 snprintf(other, sizeof other, "%s", twin->label);
             e->glyph[1] = render_mark_glyph(twin->style, utf8);
             e->color[1] = twin->style;
-            snprintf(e->text, sizeof e->text, "%.60s = %.50s%s", own, other, compact ? "" : " (coincide)");
+            /* the same condition once: "M_o = M_i, Z0 = 8 cm (coincide)" */
+            const char *c1 = label_condition(ser->label), *c2 = label_condition(twin->label);
+            if (!compact && *c1 && strcmp(c1, c2) == 0) {
+                char h1[64], h2[64];
+                label_head(ser->label, h1, sizeof h1);
+                label_head(twin->label, h2, sizeof h2);
+                snprintf(e->text, sizeof e->text, "%.40s = %.40s, %.30s (coincide)", h1, h2, c1);
+            } else {
+                snprintf(e->text, sizeof e->text, "%.60s = %.50s%s", own, other, compact ? "" : " (coincide)");
+            }
             break;
         }
     }
