@@ -35,7 +35,7 @@ static void test_layout_sizes(void **state)
     for (int lines = 24; lines <= 80; lines += 7) {
         for (int cols = 80; cols <= 240; cols += 13) {
             layout l;
-            layout_compute(lines, cols, &l);
+            layout_compute(lines, cols, false, &l);
             assert_false(l.too_small);
             layout_rect r[] = { l.title, l.params, l.results, l.plot, l.hint, l.status, l.keybar };
             size_t n = sizeof r / sizeof r[0];
@@ -54,17 +54,32 @@ static void test_layout_too_small(void **state)
 {
     (void)state;
     layout l;
-    layout_compute(23, 80, &l);
+    layout_compute(23, 80, false, &l);
     assert_true(l.too_small);
-    layout_compute(24, 79, &l);
+    layout_compute(24, 79, false, &l);
     assert_true(l.too_small);
-    layout_compute(20, 60, &l);
+    layout_compute(20, 60, false, &l);
     assert_true(l.too_small);
-    layout_compute(24, 80, &l);
+    layout_compute(24, 80, false, &l);
     assert_false(l.too_small);
     assert_false(l.inline_hints);
-    layout_compute(60, 200, &l);
+    layout_compute(60, 200, false, &l);
     assert_true(l.inline_hints);
+    /* the full-window plot: every row but the status line, at every size */
+    for (int lines = 24; lines <= 80; lines += 7) {
+        for (int cols = 80; cols <= 240; cols += 13) {
+            layout_compute(lines, cols, true, &l);
+            assert_true(l.full_plot);
+            assert_int_equal(l.plot.y, 0);
+            assert_int_equal(l.plot.h, lines - 1);
+            assert_int_equal(l.plot.w, cols);
+            assert_int_equal(l.status.y, lines - 1);
+            assert_int_equal(l.params.w * l.params.h + l.results.w * l.results.h + l.hint.h + l.keybar.h +
+                             l.title.h, 0);
+        }
+    }
+    layout_compute(20, 60, true, &l);
+    assert_true(l.too_small);
 }
 
 static void test_fields_rows(void **state)
@@ -166,6 +181,7 @@ static void test_keys_required_bindings(void **state)
     assert_int_equal(keys_lookup(KEY_F(10)), KEYS_ACT_QUIT);
     assert_int_equal(keys_lookup('q'), KEYS_ACT_QUIT);
     assert_int_equal(keys_lookup(0x03), KEYS_ACT_INTERRUPT);
+    assert_int_equal(keys_lookup('z'), KEYS_ACT_FULL_PLOT);
     assert_int_equal(keys_lookup('Z'), KEYS_ACT_NONE);
 }
 
@@ -294,6 +310,58 @@ static void test_every_glyph_has_ascii(void **state)
     assert_int_equal(textw_unknown("1 − e^(−j/K)"), strlen("1 − e^(−j/K)"));
 }
 
+/* Cuts say so: "…" (ASCII "..."), never a silently shortened text. */
+static void test_textw_cut(void **state)
+{
+    (void)state;
+    char out[128];
+    assert_int_equal(textw_cut("vehicle mass; each track", 30, true, out, sizeof out), 24);
+    assert_string_equal(out, "vehicle mass; each track");
+    assert_int_equal(textw_cut("vehicle mass; each track", 14, true, out, sizeof out), 14);
+    assert_string_equal(out, "vehicle mass;…");
+    assert_int_equal(textw_cut("vehicle mass; each track", 14, false, out, sizeof out), 14);
+    assert_string_equal(out, "vehicle mas...");
+    assert_int_equal(textw_cut("angle φ of friction", 10, false, out, sizeof out), 10);
+    assert_string_equal(out, "angle p...");               /* measured after the ASCII spelling */
+    assert_int_equal(textw_cut("abc", 1, true, out, sizeof out), 1);
+    assert_string_equal(out, "…");
+    assert_int_equal(textw_cut("abc", 0, true, out, sizeof out), 0);
+    assert_string_equal(out, "");
+}
+
+/* Every label of the key table fits the 80-column parameter panel beside
+ * its default value without a cut (abbreviated at most), and never
+ * passes its room at any width. */
+static void test_labels_fit_80_columns(void **state)
+{
+    (void)state;
+    size_t n = 0;
+    const tt_param *t = tt_param_table(&n);
+    tt_scenario s;
+    tt_scenario_default(&s);
+    for (size_t k = 0; k < n; k++) {
+        char value[96], out[160];
+        if (t[k].quantity == TT_Q_CHOICE)
+            snprintf(value, sizeof value, "%s", "");
+        else
+            tt_param_format_number(&t[k], tt_param_get(&s, &t[k]), value, sizeof value);
+        /* ui_params.c at 80 columns: label room 26 - the value's width (20 for choices) */
+        int room = t[k].quantity == TT_Q_CHOICE ? 20 : 26 - textw_width(value);
+        for (int utf8 = 0; utf8 < 2; utf8++) {
+            int used = fields_label_fit(&t[k], room, utf8, out, sizeof out);
+            assert_true(used <= room);
+            if (strstr(out, utf8 ? "…" : "..."))
+                print_message("%s: '%s' cut in %d columns\n", t[k].key, out, room);
+            assert_null(strstr(out, utf8 ? "…" : "..."));
+        }
+        for (int w = 0; w < 40; w++)
+            assert_true(fields_label_fit(&t[k], w, true, out, sizeof out) <= w);
+    }
+    char out[160];
+    fields_label_fit(tt_param_find("soil.shear_modulus"), 22, true, out, sizeof out);
+    assert_string_equal(out, "Shear deform. modulus");
+}
+
 static void test_plot_view_names(void **state)
 {
     (void)state;
@@ -349,6 +417,9 @@ int main(void)
         cmocka_unit_test(test_keys_table_consistent),
         cmocka_unit_test(test_textw),
         cmocka_unit_test(test_every_glyph_has_ascii),
+
+        cmocka_unit_test(test_textw_cut),
+        cmocka_unit_test(test_labels_fit_80_columns),
         cmocka_unit_test(test_plot_view_names),
         cmocka_unit_test(test_help_lists_every_key),
     };
