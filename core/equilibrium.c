@@ -89,6 +89,8 @@ typedef struct {
     double mag[3];          /* sum of |terms| of each balance (relative residual) */
     double slip_o, slip_i;
     tt_status status;
+    tt_patch_input in_o, in_i;    /* the patch integrals of this point and their inputs */
+    tt_patch_result po, pi;
 } eq_terms;
 
 typedef struct {
@@ -165,8 +167,8 @@ static double slip_magnitude(double slip)
 }
 
 static tt_status track_terms(const eq_ctx *c, bool inner, double U, double V, double w,
-                             double s0, double slip, tt_patch_result *pr, double *Fp,
-                             double *R)
+                             double s0, double slip, tt_patch_input *in, tt_patch_result *pr,
+                             double *Fp, double *R)
 {
     const tt_scenario *s = c->s;
     const double sl = slip_magnitude(slip);
@@ -182,12 +184,11 @@ static tt_status track_terms(const eq_ctx *c, bool inner, double U, double V, do
 
     if (!pr)                          /* the caller has the patch integrals already */
         return TT_OK;
-    tt_patch_input in;
-    tt_model_patch_input(s, U, V, sl, w, s0, &in);
-    in.tolerance = c->tol;
-    in.budget = c->budget;
-    in.max_evaluations = c->patch_cap;
-    return tt_patch_integrate(&in, pr);
+    tt_model_patch_input(s, U, V, sl, w, s0, in);
+    in->tolerance = c->tol;
+    in->budget = c->budget;
+    in->max_evaluations = c->patch_cap;
+    return tt_patch_integrate(in, pr);
 }
 
 /* The inner patch is the outer one turned 180 degrees about O when the
@@ -215,17 +216,21 @@ static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *
 
     t->slip_o = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;   /* (12) */
     t->slip_i = inner_slip(s->turn.mode, c->U_i, V_i);
-    t->status = track_terms(c, false, c->U_o, V_o, w, s0, t->slip_o, &po, &Fp_o, &R_o);
+    memset(&t->in_o, 0, sizeof t->in_o);
+    t->status = track_terms(c, false, c->U_o, V_o, w, s0, t->slip_o, &t->in_o, &po, &Fp_o, &R_o);
     tt_status st;
+    memset(&t->in_i, 0, sizeof t->in_i);
     if (inner_is_reflection(c, V_o, V_i, s0, t)) {
-        st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, NULL, &Fp_i, &R_i);
+        st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, NULL, NULL, &Fp_i, &R_i);
         pi = po;                     /* half the cost of a symmetric pivot point */
         pi.Fx = -po.Fx;
         pi.Fy = -po.Fy;
         pi.evaluations = 0;
     } else {
-        st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, &pi, &Fp_i, &R_i);
+        st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, &t->in_i, &pi, &Fp_i, &R_i);
     }
+    t->po = po;
+    t->pi = pi;
     if (st != TT_OK && (t->status == TT_OK || t->status == TT_ERR_ACCURACY))
         t->status = st;
     c->evaluations += po.evaluations + pi.evaluations;
@@ -454,7 +459,7 @@ static bool solve_straight(eq_ctx *c, double *V)
 #define EQ_FD_STEP_FAST 1e-5      /* its step, scaled unknowns */
 #define EQ_TOL_SEARCH 1e-5        /* integrals of the dog-leg search from a cold start */
 #define EQ_GOAL_SEARCH 1e-4       /* sum |scaled residual| that hands over to Newton */
-#define EQ_GOAL_FAST 1e-10        /* relative residual at which Newton stops */
+#define EQ_GOAL_FAST 4e-9         /* relative residual at which Newton stops */
 #define EQ_NEWTON_MAX 12
 #define EQ_CONTRACTION 1e-3       /* expected residual reduction of one Newton step */
 #define EQ_TOL_LOOSEST 1e-5      /* loosest integrals of a Newton step's residual */
@@ -462,6 +467,7 @@ static bool solve_straight(eq_ctx *c, double *V)
 #define EQ_SLOW_GAIN 0.1          /* a step that gains less than a digit: fresh Jacobian */
 #define EQ_MAX_REFRESH 4
 #define EQ_BROYDEN_MIN_STEP 30   /* update the Jacobian on steps > this times the tolerance */
+#define EQ_NOISE_MARGIN 100       /* a residual this many tolerances up is above the noise */
 
 /* The unknowns of the fast path: n = 3, the scaled (V_o, V_i, s0); n = 1,
  * a pivot turn reduced by its point symmetry to V_o/U_o, with V_i = -V_o
@@ -611,7 +617,9 @@ static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned 
         if (!better)    /* no progress: at the integrals' noise, or lost */
             return tol <= tight && relative_residual(c, &t) <= EQ_GOAL_STALL;
         const double gain = max_abs(n, Fn) / fnorm;
-        if (gain > EQ_SLOW_GAIN && refreshes < EQ_MAX_REFRESH) {
+        /* slow progress means a poor Jacobian only while the residual is
+         * well above the noise of the integrals it was measured with */
+        if (gain > EQ_SLOW_GAIN && fnorm > EQ_NOISE_MARGIN * tol && refreshes < EQ_MAX_REFRESH) {
             /* slow: a fresh Jacobian at the new point (its base point is
              * integrated at the Jacobian's tolerance; the step goes on
              * from zn's own residual) */
@@ -776,6 +784,21 @@ static bool fast_solve(eq_ctx *c, const double *near, const double *paper, doubl
 }
 
 /* ---- driver ------------------------------------------------------------------ */
+
+/* What the model can reuse: the patch integrals at the root with their
+ * inputs (the model's own integrals of this point, when the inputs agree,
+ * at a tighter tolerance than it asks for). */
+static void keep_solution(const eq_terms *t, tt_equilibrium *eq)
+{
+    if (t->status != TT_OK)
+        return;
+    eq->outer_input = t->in_o;
+    eq->outer_patch = t->po;
+    eq->inner_input = t->in_i;
+    eq->inner_patch = t->pi;
+    eq->outer_input.budget = eq->inner_input.budget = NULL;   /* the solve's, gone after it */
+    eq->patches = true;
+}
 
 static tt_status no_solution(char *err, size_t errlen, const char *why)
 {
@@ -964,6 +987,7 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
     eq->evaluations = budget->used - used_before;
     if (stopped(&c))
         return out_of_budget(&c, err, errlen);
+    keep_solution(&t, eq);
     eq->residual = relative_residual(&c, &t);
     eq->offset_s0 = x[2];
     fill_state(&c, x[0], x[1], eq);

@@ -8,6 +8,7 @@
 #include <stddef.h>
 #include "budget.h"
 #include "kinematics.h"
+#include "patch.h"
 #include "scenario.h"
 
 typedef struct {
@@ -16,6 +17,12 @@ typedef struct {
     double residual;          /* max relative residual of the three balances */
     unsigned iterations;
     size_t evaluations;       /* integrand evaluations spent on this solve */
+    /* the patch integrals at the root and their inputs (patches = true when
+     * kept; the inner input is zeroed when the inner patch is the point
+     * reflection of the outer one) */
+    bool patches;
+    tt_patch_input outer_input, inner_input;
+    tt_patch_result outer_patch, inner_patch;
 } tt_equilibrium;
 
 /* TT_ERR_NO_SOLUTION (err says why in plain words: "the soil cannot give

@@ -36,9 +36,22 @@ void tt_model_patch_input(const tt_scenario *s, double belt_speed, double ground
 
 /* The patch integrals of one track: everything that does not depend on
  * the sinkage (M_T does not; spec issue 2). */
+/* The same patch integral: everything but the accuracy asked of it. */
+static bool same_patch(const tt_patch_input *a, const tt_patch_input *b)
+{
+    return a->length == b->length && a->width == b->width && a->belt_speed == b->belt_speed &&
+           a->ground_speed == b->ground_speed && a->yaw_rate == b->yaw_rate &&
+           a->offset == b->offset && a->shear_law == b->shear_law && a->tau_max == b->tau_max &&
+           a->tau_max_long == b->tau_max_long && a->shear_modulus == b->shear_modulus;
+}
+
+/* `have` (may be NULL): the same track's integrals from the equilibrium
+ * (E4), taken instead of integrating again when they are of this very
+ * patch and at least as accurate as the model's tolerance asks. */
 static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics *tk,
                                  double yaw_rate, double offset, tt_budget *budget,
-                                 size_t cap, tt_track_result *tr)
+                                 size_t cap, const tt_patch_input *have_in,
+                                 const tt_patch_result *have, tt_track_result *tr)
 {
     const tt_vehicle *v = &s->vehicle;
     tr->belt_speed = tk->belt_speed;
@@ -51,7 +64,13 @@ static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics
     tt_model_patch_input(s, tk->belt_speed, tk->ground_speed, tk->slip, yaw_rate, offset, &in);
     in.budget = budget;
     in.max_evaluations = cap;
-    const tt_status st = tt_patch_integrate(&in, &tr->patch);
+    tt_status st = TT_OK;
+    if (have && same_patch(&in, have_in) && have_in->tolerance <= in.tolerance) {
+        tr->patch = *have;
+        tr->patch.evaluations = 0;              /* counted by the equilibrium */
+    } else {
+        st = tt_patch_integrate(&in, &tr->patch);
+    }
     tr->MT = tr->patch.MT;                  /* (9) */
     tr->Fx = tr->patch.Fx;
     tr->Fy = tr->patch.Fy;
@@ -160,8 +179,8 @@ tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_b
     tt_kinematics_state k;
     double offset = 0.0;
     tt_status eq_status = TT_OK;
+    tt_equilibrium eq = {0};
     if (s->model.kinematics == TT_KIN_PREDICTED) {          /* E4 */
-        tt_equilibrium eq;
         const tt_status st = tt_equilibrium_solve_with(s, have_guess ? &guess : NULL, budget, &eq,
                                                        r->message, sizeof r->message);
         r->evaluations = budget->used - used_before;
@@ -187,7 +206,8 @@ tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_b
     /* the outer patch may take half of what is left, so the inner one is
      * never starved by it */
     tt_status st = integrate_track(s, &k.outer, k.yaw_rate, offset, budget,
-                                   tt_budget_left(budget) / 2, &r->outer);
+                                   tt_budget_left(budget) / 2, &eq.outer_input,
+                                   eq.patches ? &eq.outer_patch : NULL, &r->outer);
     tt_status st_inner;
     if (is_point_reflection(&k.outer, &k.inner, offset)) {
         /* pivot turn: the inner patch is the outer one turned 180 deg about
@@ -205,7 +225,8 @@ tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_b
         r->inner.evaluations = r->inner.patch.evaluations = 0;   /* none were needed */
     } else {
         st_inner = integrate_track(s, &k.inner, k.yaw_rate, offset, budget,
-                                   tt_budget_left(budget), &r->inner);
+                                   tt_budget_left(budget), &eq.inner_input,
+                                   eq.patches ? &eq.inner_patch : NULL, &r->inner);
     }
     r->evaluations = budget->used - used_before;
     /* a patch cut short by its share of the budget: the point ran out of

@@ -341,6 +341,46 @@ static void test_near_matches_cold(void **state)
     }
 }
 
+/* Along a sweep every point starts from the previous one and stops at a
+ * computed residual of 4e-9; recomputed independently from fresh 1e-11
+ * integrals, every point's residual stays inside 1e-8. */
+static void test_sweep_residuals(void **state)
+{
+    (void)state;
+    const int modes[2] = {TT_MODE_BRAKE, TT_MODE_GENERAL};
+    static tt_sweep_point pts[21];
+    for (int m = 0; m < 2; m++) {
+        tt_scenario s = predicted(modes[m]);
+        s.model.centrifugal = true;
+        assert_int_equal(tt_sweep(&s, tt_param_find("soil.cohesion"), 3000.0, 5000.0, 21, pts), TT_OK);
+        double worst = 0.0, solver = 0.0;
+        for (int k = 0; k < 21; k++) {
+            assert_int_equal(pts[k].status, TT_OK);
+            tt_scenario sk = s;
+            sk.soil.cohesion = pts[k].value;
+            tt_equilibrium eq = {0};
+            eq.kin.outer.ground_speed = pts[k].result.outer.ground_speed;
+            eq.kin.inner.ground_speed = pts[k].result.inner.ground_speed;
+            eq.kin.outer.belt_speed = pts[k].result.outer.belt_speed;
+            eq.kin.inner.belt_speed = pts[k].result.inner.belt_speed;
+            eq.kin.outer.slip = pts[k].result.outer.slip;
+            eq.kin.inner.slip = pts[k].result.inner.slip;
+            eq.kin.yaw_rate = pts[k].result.yaw_rate;
+            eq.kin.centre_speed = pts[k].result.centre_speed;
+            eq.offset_s0 = pts[k].result.offset_s0;
+            double res[3];
+            independent_residuals(&sk, &eq, res);
+            for (int j = 0; j < 3; j++)
+                worst = fmax(worst, res[j]);
+            solver = fmax(solver, pts[k].result.residual);
+        }
+        printf("    cohesion sweep, mode %d: worst solver residual %.2e, recomputed %.2e\n", modes[m],
+               solver, worst);
+        assert_true(solver <= 4e-9);
+        assert_true(worst <= 1e-8);
+    }
+}
+
 /* With motion resistance on, the pivot turn is still exactly symmetric
  * (the reversed inner track gets the full resistance, as the outer one). */
 static void test_pivot_symmetric_with_resistance(void **state)
@@ -585,6 +625,7 @@ int main(void)
         cmocka_unit_test(test_straight_unresolvable_is_flagged),
         cmocka_unit_test(test_cannot_turn),
         cmocka_unit_test(test_near_matches_cold),
+        cmocka_unit_test(test_sweep_residuals),
         cmocka_unit_test(test_pivot_symmetric_with_resistance),
         cmocka_unit_test(test_cannot_turn_near),
         cmocka_unit_test(test_hard_points_end_within_budget),
