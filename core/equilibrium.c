@@ -104,6 +104,7 @@ typedef struct {
     size_t evaluations;
     tt_budget *budget;      /* the solve's work allowance (never NULL here) */
     size_t patch_cap;       /* most evaluations one patch integral may take */
+    bool sinkage_failed;    /* the Bekker sinkage (E2) was not finite at some trial point */
     gsl_matrix *frozen;     /* Jacobian kept from the search for the polish */
     double fd_step;         /* finite-difference step of gsl_jacobian, scaled unknowns */
     bool straight;          /* equal belt speeds: straight running */
@@ -166,7 +167,7 @@ static double slip_magnitude(double slip)
     return (a <= 1.0) ? a : 1.0;
 }
 
-static tt_status track_terms(const eq_ctx *c, bool inner, double U, double V, double w,
+static tt_status track_terms(eq_ctx *c, bool inner, double U, double V, double w,
                              double s0, double slip, tt_patch_input *in, tt_patch_result *pr,
                              double *Fp, double *R)
 {
@@ -174,8 +175,10 @@ static tt_status track_terms(const eq_ctx *c, bool inner, double U, double V, do
     const double sl = slip_magnitude(slip);
     double z0 = 0.0;
     tt_status st = tt_track_sinkage(s, inner, sl, &z0);
-    if (st != TT_OK)
+    if (st != TT_OK) {
+        c->sinkage_failed = true;    /* the scenario, not the search: said at the end */
         return st;
+    }
     *Fp = tt_bulldoze_force(s->soil.unit_weight, s->soil.cohesion, s->soil.friction_angle, z0);
     *R = 0.0;
     if (s->model.motion_resistance)       /* E1: compaction (E2) + running gear */
@@ -913,6 +916,11 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
         eq->evaluations = budget->used - used_before;
         if (stopped(&c))
             return out_of_budget(&c, err, errlen);
+        if (!ok && c.sinkage_failed) {
+            if (err && errlen)
+                tt_model_sinkage_message(s, err, errlen);
+            return TT_ERR_RANGE;
+        }
         if (!ok)
             return no_solution(err, errlen,
                                "the soil cannot give the thrust that the motion resistance needs");
@@ -976,6 +984,12 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
     if (stopped(&c)) {
         eq->evaluations = budget->used - used_before;
         return out_of_budget(&c, err, errlen);
+    }
+    if (!found && c.sinkage_failed) {
+        eq->evaluations = budget->used - used_before;
+        if (err && errlen)
+            tt_model_sinkage_message(s, err, errlen);
+        return TT_ERR_RANGE;
     }
     if (!found) {
         eq->evaluations = budget->used - used_before;

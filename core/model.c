@@ -89,6 +89,12 @@ static bool is_point_reflection(const tt_track_kinematics *o, const tt_track_kin
            i->slip == o->slip;
 }
 
+void tt_model_sinkage_message(const tt_scenario *s, char *buf, size_t len)
+{
+    snprintf(buf, len, "the Bekker sinkage (E2) is not a finite number for these soil values: "
+             "(p/(k_c/b + k_phi))^(1/n) with n = %.3g overflows", s->soil.sinkage_exponent);
+}
+
 /* Everything that follows from the patch integrals and the sinkage. */
 static tt_status finish(const tt_scenario *s, tt_result *r)
 {
@@ -97,8 +103,10 @@ static tt_status finish(const tt_scenario *s, tt_result *r)
     for (int k = 0; k < 2; k++) {
         tt_track_result *tr = tracks[k];
         const tt_status st = tt_track_sinkage(s, k == 1, tr->slip, &tr->sinkage);  /* given or E2/E3 */
-        if (st != TT_OK)
+        if (st != TT_OK) {
+            tt_model_sinkage_message(s, r->message, sizeof r->message);
             return st;
+        }
         tr->Fp = tt_bulldoze_force(s->soil.unit_weight, s->soil.cohesion,
                                    s->soil.friction_angle, tr->sinkage);      /* (18) */
         tr->Md = tt_bulldoze_moment(tr->Fp, v->track_length);                 /* (19) */

@@ -72,6 +72,10 @@ typedef struct {
 void tt_model_patch_input(const tt_scenario *s, double belt_speed, double ground_speed,
                           double slip, double yaw_rate, double offset, tt_patch_input *in);
 
+/* Why tt_track_sinkage failed for scenario s (E2 with an exponent n so
+ * small that z0 = (p/(k_c/b + k_phi))^(1/n) overflows), in plain words. */
+void tt_model_sinkage_message(const tt_scenario *s, char *buf, size_t len);
+
 /* Normal load on one track, N: W/2 (the paper: no load transfer). */
 double tt_model_track_load(const tt_scenario *s);
 

@@ -3,7 +3,8 @@
  * value) pairs over the key table's ranges, applied to the built-in
  * default). Every valid scenario must come back within its work budget
  * (budget.h) with finite numbers, or with a status that says why not:
- * TT_ERR_NO_SOLUTION / TT_ERR_BUDGET with a message. The slowest point so
+ * TT_ERR_NO_SOLUTION / TT_ERR_BUDGET / TT_ERR_RANGE (a Bekker sinkage that
+ * overflows) with a message. The slowest point so
  * far is printed when it changes, so a run shows the worst time. */
 #include <math.h>
 #include <stdint.h>
@@ -135,6 +136,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             abort();
         /* fall through */
     case TT_ERR_BUDGET:             /* and either says why */
+    case TT_ERR_RANGE:              /* a derived value (E2's sinkage) not finite: says so */
         if (strlen(r.message) < 10)
             abort();
         break;

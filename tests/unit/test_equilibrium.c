@@ -286,6 +286,28 @@ static void test_straight_unresolvable_is_flagged(void **state)
         assert_non_null(strstr(err, "residual"));
 }
 
+/* A valid scenario whose Bekker sinkage (E2) overflows (n = 5e-9): the
+ * point says so in plain words, imposed or predicted, straight or turning
+ * (found by the model fuzzer). */
+static void test_sinkage_overflow_is_said(void **state)
+{
+    (void)state;
+    const int modes[2] = {TT_MODE_PIVOT, TT_MODE_STRAIGHT};
+    for (int m = 0; m < 2; m++)
+        for (int kin = 0; kin < 2; kin++) {
+            tt_scenario s = predicted(modes[m]);
+            s.model.kinematics = kin ? TT_KIN_PREDICTED : TT_KIN_IMPOSED;
+            s.model.sinkage_source = TT_SINKAGE_BEKKER;
+            s.model.motion_resistance = true;
+            s.vehicle.track_length = 1.061e-4;
+            s.soil.sinkage_exponent = 5.02e-9;
+            assert_int_equal(tt_scenario_validate(&s, NULL, 0), 0);
+            tt_result r;
+            assert_int_equal(tt_evaluate(&s, &r), TT_ERR_RANGE);
+            assert_non_null(strstr(r.message, "Bekker sinkage"));
+        }
+}
+
 /* Motion resistance beyond what the soil can give: no steady turn, and
  * the message says so in plain words. */
 static void test_cannot_turn(void **state)
@@ -623,6 +645,7 @@ int main(void)
         cmocka_unit_test(test_continuity_sweeps),
         cmocka_unit_test(test_straight_against_closed_form),
         cmocka_unit_test(test_straight_unresolvable_is_flagged),
+        cmocka_unit_test(test_sinkage_overflow_is_said),
         cmocka_unit_test(test_cannot_turn),
         cmocka_unit_test(test_near_matches_cold),
         cmocka_unit_test(test_sweep_residuals),
