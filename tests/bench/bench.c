@@ -1,14 +1,21 @@
 /* bench.c — `make bench`: time per operating point (both tracks, all
  * outputs) and per 101-point slip sweep at the default tolerance, for the
  * brake, pivot and general turns of the default vehicle, and the accuracy
- * achieved against a tight-tolerance (1e-11) evaluation. Median of 7
- * repetitions; one core. */
+ * achieved against a tight-tolerance (1e-11) evaluation; the 1001-point
+ * brake slip sweep against a crude fixed 6x24 Gauss rule; predicted
+ * kinematics (E4): the cost of a point and of a 101-point sweep against
+ * the same sweep with imposed kinematics. Median of 7 repetitions; one
+ * core. Wall-clock time on a shared virtual machine drifts (up to 1.6x
+ * between periods): compare variants by instruction counts
+ * (valgrind --tool=callgrind), as docs/model.md §10 does. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
 
+#include "kinematics.h"
 #include "model.h"
+#include "patch.h"
 #include "sweep.h"
 
 static double now(void)
@@ -31,6 +38,145 @@ static double median(double *v, int n)
 }
 
 static double rel(double a, double b) { return fabs(a - b) / fmax(fabs(b), 1e-300); }
+
+/* ---- the crude rule -------------------------------------------------------- */
+
+/* Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n). */
+static void gauss_legendre(int n, double *x, double *w)
+{
+    for (int i = 0; i < n; i++) {
+        double z = cos(M_PI * (i + 0.75) / (n + 0.5)), z1, dp;
+        do {
+            double p1 = 1.0, p2 = 0.0;
+            for (int j = 1; j <= n; j++) {
+                const double p3 = p2;
+                p2 = p1;
+                p1 = ((2.0 * j - 1.0) * z * p2 - (j - 1.0) * p3) / j;
+            }
+            dp = n * (z * p1 - p2) / (z * z - 1.0);
+            z1 = z;
+            z = z1 - p1 / dp;
+        } while (fabs(z - z1) > 1e-15);
+        x[i] = z;
+        w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
+    }
+}
+
+enum { CRUDE_X = 6, CRUDE_Y = 24 };
+static double cx[CRUDE_X], cwx[CRUDE_X], cy[CRUDE_Y], cwy[CRUDE_Y];
+
+/* M_T and F_y of one patch by a fixed 6 x 24 Gauss rule over the whole
+ * patch (no partition, no error control). */
+static void crude_patch(const tt_patch_input *in, double *MT, double *Fy)
+{
+    const double hb = 0.5 * in->width, hl = 0.5 * in->length;
+    double m = 0.0, f = 0.0;
+    for (int j = 0; j < CRUDE_Y; j++)
+        for (int i = 0; i < CRUDE_X; i++) {
+            double tx, ty;
+            const double y = hl * cy[j];
+            tt_patch_stress(in, hb * cx[i], y, &tx, &ty);
+            const double w = cwx[i] * cwy[j] * hb * hl;
+            m += w * y * tx;
+            f += w * ty;
+        }
+    *MT = (in->yaw_rate < 0 ? -1.0 : 1.0) * m;
+    *Fy = f;
+}
+
+/* The 1001-point brake slip sweep (0.05-0.9) as the program computes it,
+ * against the crude rule on both tracks (kinematics and integrals only:
+ * it does less than a model point), and the crude rule's error. */
+static void crude_comparison(void)
+{
+    enum { REPS = 7, N = 1001 };
+    static tt_sweep_point sweep[N];
+    static double crude_MT[N][2];
+    gauss_legendre(CRUDE_X, cx, cwx);
+    gauss_legendre(CRUDE_Y, cy, cwy);
+    tt_scenario s;
+    tt_scenario_default(&s);
+    double t_model[REPS], t_crude[REPS];
+    for (int k = 0; k < REPS; k++) {
+        double t0 = now();
+        tt_sweep(&s, tt_param_find("turn.slip_outer"), 0.05, 0.9, N, sweep);
+        t_model[k] = now() - t0;
+        t0 = now();
+        tt_scenario c = s;
+        for (int i = 0; i < N; i++) {
+            c.turn.slip_outer = 0.05 + 0.85 * (double)i / (N - 1);
+            tt_kinematics_state ks;
+            tt_kinematics_solve(&c, &ks, NULL, 0);
+            const tt_track_kinematics *tk[2] = {&ks.outer, &ks.inner};
+            for (int t = 0; t < 2; t++) {
+                tt_patch_input in;
+                double Fy;
+                tt_model_patch_input(&c, tk[t]->belt_speed, tk[t]->ground_speed, tk[t]->slip,
+                                     ks.yaw_rate, 0.0, &in);
+                crude_patch(&in, &crude_MT[i][t], &Fy);
+            }
+        }
+        t_crude[k] = now() - t0;
+    }
+    double err_model = 0.0, err_crude = 0.0;
+    for (int i = 0; i < N; i++) {
+        const tt_result *r = &sweep[i].result;
+        err_model = fmax(err_model, r->max_relative_error);
+        err_crude = fmax(err_crude, fmax(rel(crude_MT[i][0], r->outer.MT), rel(crude_MT[i][1], r->inner.MT)));
+    }
+    const double tm = median(t_model, REPS), tc = median(t_crude, REPS);
+    printf("\n1001-point brake slip sweep 0.05-0.9: %.2f ms (estimated error <= %.1e); "
+           "crude fixed 6x24 Gauss rule on both tracks %.2f ms (M_T off by up to %.1e): %.2fx\n",
+           1e3 * tm, err_model, 1e3 * tc, err_crude, tm / tc);
+}
+
+/* ---- predicted kinematics (E4) ------------------------------------------------ */
+
+/* One predicted point cold and from the previous keystroke (a 2 % change
+ * of cohesion), and a 101-point cohesion sweep (3-5 kPa) with predicted
+ * kinematics against the same sweep with imposed ones. */
+static void predicted_sweeps(void)
+{
+    static const struct { const char *name; int mode; } cases[] = {
+        {"brake", TT_MODE_BRAKE}, {"pivot", TT_MODE_PIVOT}, {"general", TT_MODE_GENERAL}};
+    enum { REPS = 7 };
+    static tt_sweep_point sweep[101];
+    printf("\npredicted kinematics (E4), default vehicle; sweep: soil.cohesion 3-5 kPa, 101 points\n");
+    printf("%-8s %10s %10s %12s %14s %14s %8s\n", "mode", "cold ms", "near ms", "evals/near",
+           "pred. ms/sweep", "imp. ms/sweep", "ratio");
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        tt_scenario s;
+        tt_scenario_default(&s);
+        s.turn.mode = cases[c].mode;
+        s.model.kinematics = TT_KIN_PREDICTED;
+        double t_cold[REPS], t_near[REPS], t_pred[REPS], t_imp[REPS];
+        size_t evals = 0;
+        for (int k = 0; k < REPS; k++) {
+            tt_result base, r;
+            double t0 = now();
+            tt_evaluate(&s, &base);
+            t_cold[k] = now() - t0;
+            tt_scenario near = s;
+            near.soil.cohesion *= 1.02;
+            t0 = now();
+            tt_evaluate_near(&near, &base, &r);
+            t_near[k] = now() - t0;
+            evals = r.evaluations;
+            t0 = now();
+            tt_sweep(&s, tt_param_find("soil.cohesion"), 3000.0, 5000.0, 101, sweep);
+            t_pred[k] = now() - t0;
+            tt_scenario imposed = s;
+            imposed.model.kinematics = TT_KIN_IMPOSED;
+            t0 = now();
+            tt_sweep(&imposed, tt_param_find("soil.cohesion"), 3000.0, 5000.0, 101, sweep);
+            t_imp[k] = now() - t0;
+        }
+        const double tp = median(t_pred, REPS), ti = median(t_imp, REPS);
+        printf("%-8s %10.2f %10.2f %12zu %14.1f %14.2f %7.0fx\n", cases[c].name,
+               1e3 * median(t_cold, REPS), 1e3 * median(t_near, REPS), evals, 1e3 * tp, 1e3 * ti,
+               tp / ti);
+    }
+}
 
 int main(void)
 {
@@ -84,5 +230,7 @@ int main(void)
         t_z[k] = now() - t0;
     }
     printf("sinkage sweep, 101 points (patches integrated once): %.3f ms\n", 1e3 * median(t_z, REPS));
+    crude_comparison();
+    predicted_sweeps();
     return 0;
 }
