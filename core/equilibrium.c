@@ -25,18 +25,20 @@
  * Scaled unknowns (V/U_ref, s0/L) and scaled balances (forces / shear
  * capacity tau b L, the moment / (capacity B/2)). The patch integrals are
  * the whole cost, and it roughly doubles per digit of their tolerance, so:
- *  - fast path: Newton from a nearby solution (tt_equilibrium_solve_near),
- *    or from a dog-leg search on cheap (1e-5) integrals started at the
- *    paper-mode operating point; the Jacobian by one-sided differences on
- *    1e-5 integrals (good to ~1e-4: nearby points share the integrator's
- *    cell partition), Broyden-updated, each step's residual integrated only
- *    as accurately as that step can use, the tight (1e-8) integrals for the
- *    last steps, stopping at a relative residual of 1e-10; a pivot turn is
+ *  - fast path: Newton from a nearby solution (tt_equilibrium_solve_near);
+ *    the Jacobian by one-sided differences on 1e-5 integrals (good to
+ *    ~1e-4: nearby points share the integrator's cell partition),
+ *    Broyden-updated, each step's residual integrated only as accurately as
+ *    that step can use, the tight (1e-8) integrals for the last steps,
+ *    stopping at a computed relative residual of 4e-9; a pivot turn is
  *    first solved in its point-symmetric form (one unknown, one patch);
- *  - fallback, when the fast path fails: GSL's hybrid (Powell dog-leg)
- *    solver from several starts at 1e-7, then a chord-Newton polish. */
+ *  - search, when the fast path fails: from each start a dog-leg on cheap
+ *    (1e-5) integrals, a root that clearly is no steady turn set aside,
+ *    then the same Newton, else GSL's hybrid (Powell dog-leg) solver at
+ *    1e-7 and a chord-Newton polish;
+ *  - every solve spends from a work budget (budget.h) and stops with
+ *    TT_ERR_BUDGET or TT_ERR_CANCELLED when it runs out or is cancelled. */
 #include "equilibrium.h"
-#include "model.h"
 
 #include <math.h>
 #include <stdbool.h>
@@ -53,19 +55,19 @@
 #include "bulldoze.h"
 #include "patch.h"
 #include "shear.h"
+#include "track.h"
 
-#define EQ_G 9.80665
 /* Accuracies, chosen on the measured cost (tests/unit/test_equilibrium.c
  * checks the residuals independently): the search only has to get near the
  * root; the final integrals at 1e-8 are in error by ~5e-11 of F_y (1e-9:
- * ~2e-12, at twice the cost), so residuals come out ~1e-10, inside issue
- * 6's 1e-8 with a margin of 100. */
+ * ~2e-12, at twice the cost), so residuals come out ~1e-10, inside the
+ * accepted 1e-8 with a margin of 100. */
 #define EQ_PATCH_TOL 1e-8         /* patch accuracy inside the solver (final stage) */
 #define EQ_PATCH_TOL_COARSE 1e-7  /* patch accuracy while searching (FD Jacobian ~1 %) */
 #define EQ_FD_STEP 1e-5           /* finite-difference step, scaled unknowns */
 #define EQ_GOAL_COARSE 1e-7       /* search until sum |scaled residual| < this */
 #define EQ_GOAL_TIGHT 1e-10       /* polish until below this */
-#define EQ_RESIDUAL_ACCEPT 1e-8   /* issue 6: residuals <= 1e-8 relative */
+#define EQ_RESIDUAL_ACCEPT 1e-8   /* accepted: residuals <= 1e-8 relative (docs/extensions.md) */
 #define EQ_MAX_ITER 80
 #define EQ_POLISH_ITER 4          /* chord-Newton steps of the polish */
 #define EQ_SIGN_EPS 1e-3          /* smoothing of sg(V), relative to U_ref */
@@ -106,11 +108,11 @@ typedef struct {
     size_t patch_cap;       /* most evaluations one patch integral may take */
     bool sinkage_failed;    /* the Bekker sinkage (E2) was not finite at some trial point */
     gsl_matrix *frozen;     /* Jacobian kept from the search for the polish */
-    double fd_step;         /* finite-difference step of gsl_jacobian, scaled unknowns */
+    double fd_step;         /* finite-difference step of balances_df, scaled unknowns */
     bool straight;          /* equal belt speeds: straight running */
     bool pivot;             /* pivot turn: the inner track is driven in reverse at -U_o */
     /* the last evaluation: GSL asks for f at a point whose Jacobian it then
-     * wants (gsl_jacobian starts there again), and the polish re-checks its
+     * wants (balances_df starts there again), and the polish re-checks its
      * last iterate, so each point would otherwise be integrated twice */
     struct { bool valid; double V_o, V_i, s0, tol; eq_terms t; } last;
 } eq_ctx;
@@ -187,7 +189,7 @@ static tt_status track_terms(eq_ctx *c, bool inner, double U, double V, double w
 
     if (!pr)                          /* the caller has the patch integrals already */
         return TT_OK;
-    tt_model_patch_input(s, U, V, sl, w, s0, in);
+    tt_track_patch_input(s, U, V, sl, w, s0, in);
     in->tolerance = c->tol;
     in->budget = c->budget;
     in->max_evaluations = c->patch_cap;
@@ -303,7 +305,7 @@ static double relative_residual(const eq_ctx *c, const eq_terms *t)
     return worst;
 }
 
-static int gsl_balances(const gsl_vector *x, void *params, gsl_vector *f)
+static int balances_f(const gsl_vector *x, void *params, gsl_vector *f)
 {
     eq_ctx *c = params;
     const double L = c->s->vehicle.track_length, hB = 0.5 * c->s->vehicle.tread;
@@ -327,7 +329,7 @@ static int gsl_balances(const gsl_vector *x, void *params, gsl_vector *f)
  * integrals' noise), or, in the polishing stage, the Jacobian frozen at
  * the end of the search (a chord Newton: each step costs one tight
  * evaluation and gains several digits). */
-static int gsl_jacobian(const gsl_vector *x, void *params, gsl_matrix *J)
+static int balances_df(const gsl_vector *x, void *params, gsl_matrix *J)
 {
     eq_ctx *c = params;
     if (c->frozen) {
@@ -337,21 +339,21 @@ static int gsl_jacobian(const gsl_vector *x, void *params, gsl_matrix *J)
     double f0buf[3], f1buf[3], xbuf[3];
     gsl_vector_view f0 = gsl_vector_view_array(f0buf, 3), f1 = gsl_vector_view_array(f1buf, 3);
     gsl_vector_view xh = gsl_vector_view_array(xbuf, 3);
-    int st = gsl_balances(x, c, &f0.vector);
+    int st = balances_f(x, c, &f0.vector);
     for (size_t j = 0; j < 3 && st == GSL_SUCCESS; j++) {
         gsl_vector_memcpy(&xh.vector, x);
         xbuf[j] += c->fd_step;
-        st = gsl_balances(&xh.vector, c, &f1.vector);
+        st = balances_f(&xh.vector, c, &f1.vector);
         for (size_t i = 0; i < 3 && st == GSL_SUCCESS; i++)
             gsl_matrix_set(J, i, j, (f1buf[i] - f0buf[i]) / c->fd_step);
     }
     return st;
 }
 
-static int gsl_balances_jacobian(const gsl_vector *x, void *params, gsl_vector *f, gsl_matrix *J)
+static int balances_fdf(const gsl_vector *x, void *params, gsl_vector *f, gsl_matrix *J)
 {
-    int st = gsl_balances(x, params, f);
-    return st == GSL_SUCCESS ? gsl_jacobian(x, params, J) : st;
+    int st = balances_f(x, params, f);
+    return st == GSL_SUCCESS ? balances_df(x, params, J) : st;
 }
 
 /* One solver run from (V_o, V_i, s0) until the sum of the scaled residuals
@@ -362,8 +364,8 @@ static bool solve_from(eq_ctx *c, const gsl_multiroot_fdfsolver_type *type, doub
                        double V_i, double s0, double out[3], unsigned *iterations, double goal,
                        unsigned max_iter)
 {
-    gsl_multiroot_function_fdf F = {.f = gsl_balances, .df = gsl_jacobian,
-                                    .fdf = gsl_balances_jacobian, .n = 3, .params = c};
+    gsl_multiroot_function_fdf F = {.f = balances_f, .df = balances_df,
+                                    .fdf = balances_fdf, .n = 3, .params = c};
     gsl_vector *x = gsl_vector_alloc(3);
     gsl_multiroot_fdfsolver *solver = gsl_multiroot_fdfsolver_alloc(type, 3);
     bool ok = false;
@@ -691,7 +693,7 @@ static bool search_and_polish(eq_ctx *c, const double y[3], double tight_tol, do
         gsl_vector_view xv = gsl_vector_view_array((double[3]){x[0] / c->U_ref, x[1] / c->U_ref,
                                                                x[2] / c->s->vehicle.track_length}, 3);
         gsl_matrix *J = gsl_matrix_alloc(3, 3);   /* c->frozen is NULL here: a fresh FD Jacobian */
-        if (J && gsl_jacobian(&xv.vector, c, J) == GSL_SUCCESS)
+        if (J && balances_df(&xv.vector, c, J) == GSL_SUCCESS)
             c->frozen = J;
         else
             gsl_matrix_free(J);
@@ -806,7 +808,7 @@ static void keep_solution(const eq_terms *t, tt_equilibrium *eq)
 static tt_status no_solution(char *err, size_t errlen, const char *why)
 {
     if (err && errlen)
-        snprintf(err, errlen, "the vehicle cannot turn here: %s", why);
+        snprintf(err, errlen, "%s", why);
     return TT_ERR_NO_SOLUTION;
 }
 
@@ -824,8 +826,8 @@ static void fill_state(const eq_ctx *c, double V_o, double V_i, tt_equilibrium *
     k->inner.ground_speed = V_i;
     k->inner.slip = inner_slip(s->turn.mode, c->U_i, V_i);       /* (13) */
     k->centre_speed = 0.5 * (V_o + V_i);
-    k->yaw_rate = sign * (V_o - V_i) / B;                         /* (17) */
     k->straight = (V_o == V_i);
+    k->yaw_rate = k->straight ? 0.0 : sign * (V_o - V_i) / B;     /* (17); +0 when straight */
     k->turning_radius = k->straight ? 0.0 : 0.5 * B * (V_o + V_i) / (V_o - V_i); /* (16) */
 }
 
@@ -898,8 +900,8 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
     }
     if (!(c.U_o >= c.U_i))
         return no_solution(err, errlen, "the inner sprocket turns faster than the outer one");
-    c.W_j = 0.5 * s->vehicle.mass * EQ_G;               /* no load transfer (paper) */
-    c.p = c.W_j / (s->vehicle.track_width * s->vehicle.track_length);
+    c.W_j = tt_track_load(s);                           /* no load transfer (paper) */
+    c.p = tt_track_pressure(s);
     double tl, tlong;
     tt_shear_strength(s, c.p, 1.0, &tl, &tlong);
     c.cap = fmax(tl, tlong) * s->vehicle.track_width * s->vehicle.track_length;
@@ -918,13 +920,14 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
             return out_of_budget(&c, err, errlen);
         if (!ok && c.sinkage_failed) {
             if (err && errlen)
-                tt_model_sinkage_message(s, err, errlen);
+                tt_track_sinkage_message(s, err, errlen);
             return TT_ERR_RANGE;
         }
         if (!ok)
             return no_solution(err, errlen,
                                "the soil cannot give the thrust that the motion resistance needs");
         balances(&c, V, V, 0.0, &t);
+        keep_solution(&t, eq);
         fill_state(&c, V, V, eq);
         eq->offset_s0 = 0.0;
         eq->residual = relative_residual(&c, &t);
@@ -940,9 +943,11 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
         return t.status == TT_ERR_ACCURACY ? TT_ERR_ACCURACY : TT_OK;
     }
 
-    /* Starting points: the paper-mode operating point of the inputs first
-     * (the user's slip/skid is usually near the truth, and it keeps sweeps
-     * on one branch), then a few generic slips. */
+    /* Starting points: a nearby solution first (it keeps sweeps on one
+     * branch), then a few generic slips, the first of them (0.45, the
+     * paper's mean slip) for the fast path. The imposed slips are NOT a
+     * start: with predicted kinematics they do not act, so the answer must
+     * not depend on them. */
     double starts[6][3];
     int nstarts = 0;
     const double *near = NULL, *paper = NULL;
@@ -954,22 +959,15 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
         starts[nstarts][2] = guess->offset_s0;
         nstarts++;
     }
-
-    tt_kinematics_state k0;
-    if (tt_kinematics_solve(s, &k0, NULL, 0) == TT_OK && k0.outer.ground_speed > k0.inner.ground_speed) {
-        paper = starts[nstarts];
-        starts[nstarts][0] = k0.outer.ground_speed;
-        starts[nstarts][1] = k0.inner.ground_speed;
-        starts[nstarts][2] = 0.0;
-        nstarts++;
-    }
-    const double generic[3] = {0.2, 0.45, 0.7};
+    const double generic[3] = {0.45, 0.2, 0.7};
     for (int g = 0; g < 3; g++) {
         double so = generic[g];
         starts[nstarts][0] = c.U_o * (1.0 - so);
         starts[nstarts][1] = (c.U_i < 0.0) ? c.U_i * (1.0 - so)
                             : (c.U_i > 0.0 ? c.U_i / (1.0 - 0.5 * so) : 0.05 * c.U_o);
         starts[nstarts][2] = 0.0;
+        if (g == 0)
+            paper = starts[nstarts];
         nstarts++;
     }
 
@@ -988,7 +986,7 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
     if (!found && c.sinkage_failed) {
         eq->evaluations = budget->used - used_before;
         if (err && errlen)
-            tt_model_sinkage_message(s, err, errlen);
+            tt_track_sinkage_message(s, err, errlen);
         return TT_ERR_RANGE;
     }
     if (!found) {

@@ -25,11 +25,14 @@ typedef struct {
     tt_patch_result outer_patch, inner_patch;
 } tt_equilibrium;
 
-/* TT_ERR_NO_SOLUTION (err says why in plain words: "the soil cannot give
- * the thrust this turn needs") when no steady turn exists; TT_ERR_BUDGET
- * ("no steady turn found within the work budget ...") or TT_ERR_CANCELLED
- * when the budget stopped the search first. Uses a default budget of
- * TT_BUDGET_POINT evaluations. */
+/* TT_ERR_NO_SOLUTION when no steady turn exists: err (may be NULL) says
+ * why in plain words ("the inner sprocket turns faster than the outer
+ * one", "... the soil cannot give the thrust this turn needs"), for a
+ * front end to put after its own "the vehicle cannot turn here: ";
+ * TT_ERR_BUDGET ("no steady turn found within the work budget ...") or
+ * TT_ERR_CANCELLED when the budget stopped the search first;
+ * TT_ERR_RANGE when a Bekker sinkage (E2) is not finite. Uses a default
+ * budget of TT_BUDGET_POINT evaluations. */
 tt_status tt_equilibrium_solve(const tt_scenario *s, tt_equilibrium *eq, char *err, size_t errlen);
 
 /* The same, trying first from a nearby solution (the previous point of a

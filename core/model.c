@@ -10,32 +10,10 @@
 #include "bekker.h"
 #include "bulldoze.h"
 #include "equilibrium.h"
-#include "shear.h"
-
-#define TT_G 9.80665   /* standard gravity, m/s^2 */
-
-double tt_model_track_load(const tt_scenario *s)
-{
-    return 0.5 * s->vehicle.mass * TT_G;                            /* W/2: no load transfer */
-}
-
-void tt_model_patch_input(const tt_scenario *s, double belt_speed, double ground_speed,
-                          double slip, double yaw_rate, double offset, tt_patch_input *in)
-{
-    const tt_vehicle *v = &s->vehicle;
-    const double pressure = tt_model_track_load(s) / (v->track_width * v->track_length);
-    *in = (tt_patch_input){
-        .length = v->track_length, .width = v->track_width,
-        .belt_speed = belt_speed, .ground_speed = ground_speed,
-        .yaw_rate = yaw_rate, .offset = offset,
-        .shear_law = s->model.shear_law, .shear_modulus = s->soil.shear_modulus,
-        .tolerance = s->model.tolerance,
-    };
-    tt_shear_strength(s, pressure, slip, &in->tau_max, &in->tau_max_long);
-}
+#include "track.h"
 
 /* The patch integrals of one track: everything that does not depend on
- * the sinkage (M_T does not; spec issue 2). */
+ * the sinkage (M_T does not; docs/model.md §4). */
 /* The same patch integral: everything but the accuracy asked of it. */
 static bool same_patch(const tt_patch_input *a, const tt_patch_input *b)
 {
@@ -53,15 +31,14 @@ static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics
                                  size_t cap, const tt_patch_input *have_in,
                                  const tt_patch_result *have, tt_track_result *tr)
 {
-    const tt_vehicle *v = &s->vehicle;
     tr->belt_speed = tk->belt_speed;
     tr->ground_speed = tk->ground_speed;
     tr->slip = tk->slip;
-    tr->normal_load = tt_model_track_load(s);
-    tr->pressure = tr->normal_load / (v->track_width * v->track_length);   /* p = W_j/(bL) */
+    tr->normal_load = tt_track_load(s);
+    tr->pressure = tt_track_pressure(s);   /* p = W_j/(bL) */
 
     tt_patch_input in;
-    tt_model_patch_input(s, tk->belt_speed, tk->ground_speed, tk->slip, yaw_rate, offset, &in);
+    tt_track_patch_input(s, tk->belt_speed, tk->ground_speed, tk->slip, yaw_rate, offset, &in);
     in.budget = budget;
     in.max_evaluations = cap;
     tt_status st = TT_OK;
@@ -89,12 +66,6 @@ static bool is_point_reflection(const tt_track_kinematics *o, const tt_track_kin
            i->slip == o->slip;
 }
 
-void tt_model_sinkage_message(const tt_scenario *s, char *buf, size_t len)
-{
-    snprintf(buf, len, "the Bekker sinkage (E2) is not a finite number for these soil values: "
-             "(p/(k_c/b + k_phi))^(1/n) with n = %.3g overflows", s->soil.sinkage_exponent);
-}
-
 /* Everything that follows from the patch integrals and the sinkage. */
 static tt_status finish(const tt_scenario *s, tt_result *r)
 {
@@ -104,7 +75,7 @@ static tt_status finish(const tt_scenario *s, tt_result *r)
         tt_track_result *tr = tracks[k];
         const tt_status st = tt_track_sinkage(s, k == 1, tr->slip, &tr->sinkage);  /* given or E2/E3 */
         if (st != TT_OK) {
-            tt_model_sinkage_message(s, r->message, sizeof r->message);
+            tt_track_sinkage_message(s, r->reason, sizeof r->reason);
             return st;
         }
         tr->Fp = tt_bulldoze_force(s->soil.unit_weight, s->soil.cohesion,
@@ -190,9 +161,12 @@ tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_b
     tt_equilibrium eq = {0};
     if (s->model.kinematics == TT_KIN_PREDICTED) {          /* E4 */
         const tt_status st = tt_equilibrium_solve_with(s, have_guess ? &guess : NULL, budget, &eq,
-                                                       r->message, sizeof r->message);
+                                                       r->reason, sizeof r->reason);
         r->evaluations = budget->used - used_before;
         if (st != TT_OK && st != TT_ERR_ACCURACY) {
+            if (st == TT_ERR_NO_SOLUTION && !r->reason[0])
+                snprintf(r->reason, sizeof r->reason, "no steady turn exists (the soil cannot give "
+                         "the thrust the turn needs)");
             r->status = st;
             return st;
         }
@@ -219,8 +193,9 @@ tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_b
     tt_status st_inner;
     if (is_point_reflection(&k.outer, &k.inner, offset)) {
         /* pivot turn: the inner patch is the outer one turned 180 deg about
-         * O, so its integrals are the same with the forces reversed (spec
-         * §7 (d)); the patch integrator gives bit-identical values anyway */
+         * O, so its integrals are the same with the forces reversed
+         * (docs/model.md §9, check (d)); the patch integrator gives
+         * bit-identical values anyway */
         st_inner = st;
         r->inner = r->outer;
         r->inner.belt_speed = k.inner.belt_speed;
@@ -247,9 +222,9 @@ tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_b
         st = eq_status;
     if (st != TT_OK && st != TT_ERR_ACCURACY) {
         if (st == TT_ERR_CANCELLED)
-            snprintf(r->message, sizeof r->message, "the evaluation was cancelled");
+            snprintf(r->reason, sizeof r->reason, "the evaluation was cancelled");
         else if (st == TT_ERR_BUDGET)
-            snprintf(r->message, sizeof r->message, "the shear integrals did not fit in the work "
+            snprintf(r->reason, sizeof r->reason, "the shear integrals did not fit in the work "
                      "budget (%zu evaluations)", budget->limit);
         r->status = st;
         return st;

@@ -42,8 +42,11 @@ typedef struct {
     tt_patch_result patch;  /* raw patch integrals */
 } tt_track_result;
 
+#define TT_RESULT_REASON 200     /* bytes of tt_result.reason */
+
 typedef struct {
-    tt_status status;        /* TT_OK, or TT_ERR_ACCURACY (values kept) */
+    tt_status status;        /* TT_OK, or TT_ERR_ACCURACY (values kept); TT_ERR_NO_SOLUTION
+                                with the reason below */
     bool straight;           /* no turning centre: turning_radius is 0 then */
     double turning_radius;   /* R_s, m (16) */
     double yaw_rate;         /* omega_s, rad/s (17), signed (+ left) */
@@ -57,27 +60,13 @@ typedef struct {
     double residual;         /* relative residual of the equilibrium */
     /* the work */
     size_t evaluations;      /* integrand evaluations spent on this point (all solves) */
-    char message[240];       /* why there is no result, in plain words: the equilibrium's
-                                reason (TT_ERR_NO_SOLUTION), a spent budget (TT_ERR_BUDGET),
-                                TT_ERR_CANCELLED), or why a predicted result is only
-                                TT_ERR_ACCURACY; else empty */
+    char reason[TT_RESULT_REASON]; /* why there is no result, in plain words: no steady turn
+                                      (TT_ERR_NO_SOLUTION, E4: for a front end to put after
+                                      its own "the vehicle cannot turn here: "), the budget
+                                      spent (TT_ERR_BUDGET), TT_ERR_CANCELLED, a Bekker sinkage
+                                      that is not finite (TT_ERR_RANGE); or why a predicted
+                                      result is only TT_ERR_ACCURACY; "" otherwise */
 } tt_result;
-
-/* The patch integrator's input for one track of scenario s: geometry,
- * shear law and its strength ((1), (5), (11)) at the pressure W_j/(b L)
- * of half the weight, for the given belt speed, ground speed, slip (used
- * by the Kitano-Jyozaki law), yaw rate and fore-aft offset of the centre.
- * One builder, so the model, the equilibrium (E4) and the shear-field
- * plot integrate the same thing. */
-void tt_model_patch_input(const tt_scenario *s, double belt_speed, double ground_speed,
-                          double slip, double yaw_rate, double offset, tt_patch_input *in);
-
-/* Why tt_track_sinkage failed for scenario s (E2 with an exponent n so
- * small that z0 = (p/(k_c/b + k_phi))^(1/n) overflows), in plain words. */
-void tt_model_sinkage_message(const tt_scenario *s, char *buf, size_t len);
-
-/* Normal load on one track, N: W/2 (the paper: no load transfer). */
-double tt_model_track_load(const tt_scenario *s);
 
 /* Evaluate one operating point. Validates first: an invalid scenario gives
  * TT_ERR_INVALID and never reaches the integrals (use tt_scenario_validate
@@ -103,7 +92,7 @@ tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_b
                            tt_result *r);
 
 /* Same, reusing the patch integrals of `previous` (same scenario except the
- * sinkage): M_T, F_x, F_y do not depend on Z_0 (spec, issue 2). */
+ * sinkage): M_T, F_x, F_y do not depend on Z_0 (docs/model.md §4). */
 tt_status tt_evaluate_sinkage_only(const tt_scenario *s, const tt_result *previous, tt_result *r);
 
 #endif

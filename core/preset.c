@@ -11,6 +11,7 @@
  * existing file scans its lines with the same rules and rewrites only the
  * value spans that changed, so comments and layout survive. */
 #include "preset.h"
+#include "outfile.h"
 #include "textfile.h"
 
 #include <errno.h>
@@ -258,6 +259,14 @@ static char *read_line(char *str, int num, void *stream)
         add_error(c, c->lineno, "NUL byte in the line; a preset is a text file");
         return str;
     }
+    const char *why;
+    const size_t bad = tt_text_check(s, n, &why);
+    if (bad < n) {
+        /* what JSON, the terminal and the next editor would choke on */
+        add_error(c, c->lineno, "%s (byte 0x%02X at column %zu); a preset is UTF-8 text", why,
+                  (unsigned)(unsigned char)s[bad], bad + 1);
+        return str;
+    }
     if (n > TT_PRESET_MAX_LINE || n + 2 > (size_t)num) {
         add_error(c, c->lineno, "line too long (%zu bytes; at most %d)", n, TT_PRESET_MAX_LINE);
         return str;
@@ -490,7 +499,7 @@ tt_status tt_preset_load(const char *path, tt_preset *out, tt_preset_errors *err
 {
     char *data = NULL, err[TT_PRESET_MESSAGE];
     size_t len = 0;
-    tt_status st = tt_read_text_file(path, TT_PRESET_MAX_BYTES, &data, &len, err, sizeof err);
+    tt_status st = tt_textfile_read(path, TT_PRESET_MAX_BYTES, &data, &len, err, sizeof err);
     if (st != TT_OK) {
         single_error(errors, err);
         return st;
@@ -862,73 +871,6 @@ done:
     return st;
 }
 
-/* ---- atomic writing --------------------------------------------------------------- */
-
-tt_status tt_preset_write_atomic(const char *path, const char *data, size_t len, char *err, size_t errlen)
-{
-    char tmp[4096], dir[4096];
-    if (!path || !path[0] || strlen(path) + 16 > sizeof tmp) {
-        snprintf(err, errlen, "cannot save: bad file name");
-        return TT_ERR_IO;
-    }
-    const char *slash = strrchr(path, '/');
-    if (slash)
-        snprintf(dir, sizeof dir, "%.*s", slash == path ? 1 : (int)(slash - path), path);
-    else
-        snprintf(dir, sizeof dir, ".");
-    snprintf(tmp, sizeof tmp, "%s.tmp-XXXXXX", path);
-
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        snprintf(err, errlen, "cannot save '%s': cannot create a file in '%s': %s", path, dir, strerror(errno));
-        return TT_ERR_IO;
-    }
-    struct stat sb;
-    mode_t mode = (stat(path, &sb) == 0) ? (sb.st_mode & 07777) : 0644;
-    const char *step = "write";
-    int e = 0;
-    if (fchmod(fd, mode) != 0) {
-        e = errno;
-        step = "set permissions of";
-    }
-    size_t done = 0;
-    while (!e && done < len) {
-        ssize_t w = write(fd, data + done, len - done);
-        if (w < 0) {
-            if (errno == EINTR)
-                continue;
-            e = errno;
-        } else {
-            done += (size_t)w;
-        }
-    }
-    if (!e && fsync(fd) != 0) {
-        e = errno;
-        step = "flush";
-    }
-    if (close(fd) != 0 && !e) {
-        e = errno;
-        step = "close";
-    }
-    if (!e && rename(tmp, path) != 0) {
-        e = errno;
-        step = "replace";
-    }
-    if (e) {
-        unlink(tmp);
-        snprintf(err, errlen, "cannot save '%s' (could not %s it): %s; the old file is unchanged", path, step,
-                 strerror(e));
-        return TT_ERR_IO;
-    }
-    /* make the rename itself durable */
-    int dfd = open(dir, O_RDONLY | O_DIRECTORY);
-    if (dfd >= 0) {
-        (void)fsync(dfd);
-        close(dfd);
-    }
-    return TT_OK;
-}
-
 tt_status tt_preset_save_as(const char *path, const tt_scenario *s, const tt_preset_meta *meta, char *err,
                             size_t errlen)
 {
@@ -939,7 +881,7 @@ tt_status tt_preset_save_as(const char *path, const tt_scenario *s, const tt_pre
         snprintf(err, errlen, "cannot save '%s': %s", path, tt_strerror(st));
         return st;
     }
-    st = tt_preset_write_atomic(path, text, len, err, errlen);
+    st = tt_outfile_write(path, text, len, err, errlen);
     free(text);
     return st;
 }
@@ -951,7 +893,7 @@ tt_status tt_preset_save(const char *path, const tt_scenario *s, const tt_preset
         *patched = false;
     char *old = NULL, why[TT_PRESET_MESSAGE];
     size_t oldlen = 0;
-    tt_status st = tt_read_text_file(path, TT_PRESET_MAX_BYTES, &old, &oldlen, why, sizeof why);
+    tt_status st = tt_textfile_read(path, TT_PRESET_MAX_BYTES, &old, &oldlen, why, sizeof why);
     if (st != TT_OK) {
         if (access(path, F_OK) != 0 && errno == ENOENT)
             return tt_preset_save_as(path, s, meta, err, errlen);
@@ -969,7 +911,7 @@ tt_status tt_preset_save(const char *path, const tt_scenario *s, const tt_preset
                     tt_preset_same_scenario(&check->scenario, s);
         free(check);
         if (good) {
-            st = tt_preset_write_atomic(path, text, len, err, errlen);
+            st = tt_outfile_write(path, text, len, err, errlen);
             free(text);
             if (st == TT_OK && patched)
                 *patched = true;
@@ -1011,12 +953,19 @@ tt_status tt_preset_resolve(const char *ref, const char *user_dir, const char *s
         snprintf(path, pathlen, "%s", ref);
         return TT_OK;
     }
-    const char *dirs[2] = { user_dir, shipped_dir };
+    const size_t np = sizeof TT_PRESET_SHIPPED_PREFIX - 1;
+    const bool shipped_only = strncmp(ref, TT_PRESET_SHIPPED_PREFIX, np) == 0;
+    const char *name = shipped_only ? ref + np : ref;
+    if (!name[0] || tt_preset_is_path(name)) {
+        snprintf(err, errlen, "%s: give a preset name after '%s'", ref, TT_PRESET_SHIPPED_PREFIX);
+        return TT_ERR_IO;
+    }
+    const char *dirs[2] = { shipped_only ? NULL : user_dir, shipped_dir };
     for (int i = 0; i < 2; i++) {
         if (!dirs[i] || !dirs[i][0])
             continue;
         char candidate[4096];
-        int w = snprintf(candidate, sizeof candidate, "%s/%s.ini", dirs[i], ref);
+        int w = snprintf(candidate, sizeof candidate, "%s/%s.ini", dirs[i], name);
         if (w < 0 || (size_t)w >= sizeof candidate || (size_t)w >= pathlen)
             continue;
         if (is_readable_file(candidate)) {
@@ -1024,8 +973,24 @@ tt_status tt_preset_resolve(const char *ref, const char *user_dir, const char *s
             return TT_OK;
         }
     }
-    snprintf(err, errlen, "preset '%s' not found (looked in %s and %s)", ref,
-             user_dir && user_dir[0] ? user_dir : "(no user folder)",
-             shipped_dir && shipped_dir[0] ? shipped_dir : "(no shipped folder)");
+    if (shipped_only)
+        snprintf(err, errlen, "no shipped preset '%s' (looked in %s)", name,
+                 shipped_dir && shipped_dir[0] ? shipped_dir : "(no shipped folder)");
+    else
+        snprintf(err, errlen, "preset '%s' not found (looked in %s and %s)", ref,
+                 user_dir && user_dir[0] ? user_dir : "(no user folder)",
+                 shipped_dir && shipped_dir[0] ? shipped_dir : "(no shipped folder)");
     return TT_ERR_IO;
+}
+
+bool tt_preset_shadows(const char *ref, const char *user_dir, const char *shipped_dir)
+{
+    if (!ref || !ref[0] || !user_dir || !user_dir[0] || !shipped_dir || !shipped_dir[0] ||
+        tt_preset_is_path(ref) || strncmp(ref, TT_PRESET_SHIPPED_PREFIX, sizeof TT_PRESET_SHIPPED_PREFIX - 1) == 0)
+        return false;
+    char u[4096], sh[4096];
+    const int a = snprintf(u, sizeof u, "%s/%s.ini", user_dir, ref);
+    const int b = snprintf(sh, sizeof sh, "%s/%s.ini", shipped_dir, ref);
+    return a > 0 && (size_t)a < sizeof u && b > 0 && (size_t)b < sizeof sh && is_readable_file(u) &&
+           is_readable_file(sh);
 }

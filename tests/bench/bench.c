@@ -17,6 +17,7 @@
 #include "model.h"
 #include "patch.h"
 #include "sweep.h"
+#include "track.h"
 
 static double now(void)
 {
@@ -111,7 +112,7 @@ static void crude_comparison(void)
             for (int t = 0; t < 2; t++) {
                 tt_patch_input in;
                 double Fy;
-                tt_model_patch_input(&c, tk[t]->belt_speed, tk[t]->ground_speed, tk[t]->slip,
+                tt_track_patch_input(&c, tk[t]->belt_speed, tk[t]->ground_speed, tk[t]->slip,
                                      ks.yaw_rate, 0.0, &in);
                 crude_patch(&in, &crude_MT[i][t], &Fy);
             }

@@ -137,7 +137,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         /* fall through */
     case TT_ERR_BUDGET:             /* and either says why */
     case TT_ERR_RANGE:              /* a derived value (E2's sinkage) not finite: says so */
-        if (strlen(r.message) < 10)
+        if (strlen(r.reason) < 10)
             abort();
         break;
     default:

@@ -39,7 +39,7 @@ static tt_scenario predicted(int mode)
 
 static double pressure(const tt_scenario *s)
 {
-    return 0.5 * s->vehicle.mass * TT_BEKKER_G / (s->vehicle.track_width * s->vehicle.track_length);
+    return 0.5 * s->vehicle.mass * TT_GRAVITY / (s->vehicle.track_width * s->vehicle.track_length);
 }
 
 static void patch_at(const tt_scenario *s, const tt_track_kinematics *k, double w, double s0,
@@ -241,7 +241,7 @@ static void test_continuity_sweeps(void **state)
 }
 
 /* Straight running with a motion resistance R per track: the predicted
- * slip i must give the Janosi-Hanamoto thrust of spec §7 (c),
+ * slip i must give the Janosi-Hanamoto thrust of docs/model.md §9, check (c),
  * F = b L tau [1 - K/(iL) (1 - e^(-iL/K))], equal to R. */
 static void test_straight_against_closed_form(void **state)
 {
@@ -254,7 +254,7 @@ static void test_straight_against_closed_form(void **state)
     tt_equilibrium eq;
     assert_int_equal(tt_equilibrium_solve(&s, &eq, NULL, 0), TT_OK);
     const double b = s.vehicle.track_width, L = s.vehicle.track_length, K = s.soil.shear_modulus;
-    const double W = 0.5 * s.vehicle.mass * TT_BEKKER_G;
+    const double W = 0.5 * s.vehicle.mass * TT_GRAVITY;
     const double R = tt_bekker_compaction_resistance(&s.soil, b, s.turn.sinkage, 0.0) + 0.05 * W;
     const double tau = s.soil.cohesion + pressure(&s) * tan(s.soil.friction_angle);
     const double i = eq.kin.outer.slip;
@@ -304,7 +304,7 @@ static void test_sinkage_overflow_is_said(void **state)
             assert_int_equal(tt_scenario_validate(&s, NULL, 0), 0);
             tt_result r;
             assert_int_equal(tt_evaluate(&s, &r), TT_ERR_RANGE);
-            assert_non_null(strstr(r.message, "Bekker sinkage"));
+            assert_non_null(strstr(r.reason, "Bekker sinkage"));
         }
 }
 
@@ -320,7 +320,14 @@ static void test_cannot_turn(void **state)
     char err[256] = "";
     assert_int_equal(tt_equilibrium_solve(&s, &eq, err, sizeof err), TT_ERR_NO_SOLUTION);
     printf("    %s\n", err);
-    assert_non_null(strstr(err, "the vehicle cannot turn here"));
+    assert_non_null(strstr(err, "thrust"));
+    /* the reason alone: the front end says "the vehicle cannot turn here" */
+    assert_null(strstr(err, "cannot turn here"));
+    /* and tt_evaluate carries the same words in the result, from its one solve */
+    tt_result r;
+    assert_int_equal(tt_evaluate(&s, &r), TT_ERR_NO_SOLUTION);
+    assert_int_equal(r.status, TT_ERR_NO_SOLUTION);
+    assert_string_equal(r.reason, err);
     s.turn.mode = TT_MODE_STRAIGHT;
     assert_int_equal(tt_equilibrium_solve(&s, &eq, err, sizeof err), TT_ERR_NO_SOLUTION);
     assert_non_null(strstr(err, "thrust"));
@@ -435,7 +442,7 @@ static void test_cannot_turn_near(void **state)
     s.model.running_gear_coefficient = 0.8;
     char err[256] = "";
     assert_int_equal(tt_equilibrium_solve_near(&s, &prev, &eq, err, sizeof err), TT_ERR_NO_SOLUTION);
-    assert_non_null(strstr(err, "the vehicle cannot turn here"));
+    assert_non_null(strstr(err, "thrust"));
 }
 
 
@@ -461,13 +468,13 @@ static void test_hard_points_end_within_budget(void **state)
         tt_result r;
         const tt_status st = tt_evaluate_with(&s, NULL, &b, &r);
         printf("    omega_o %g, omega_i %g: %s, %zu evaluations: %s\n", cases[k].om_o,
-               cases[k].om_i, tt_strerror(st), b.used, r.message);
+               cases[k].om_i, tt_strerror(st), b.used, r.reason);
         assert_true(b.used <= TT_BUDGET_POINT);
         assert_true(r.evaluations == b.used);
         assert_true(st == TT_ERR_NO_SOLUTION || st == TT_ERR_BUDGET || st == TT_OK ||
                     st == TT_ERR_ACCURACY);
         if (st == TT_ERR_NO_SOLUTION || st == TT_ERR_BUDGET)
-            assert_true(strlen(r.message) > 20);
+            assert_true(strlen(r.reason) > 20);
         /* the default budget of tt_evaluate is the same one */
         tt_result again;
         assert_int_equal(tt_evaluate(&s, &again), st);
@@ -497,7 +504,7 @@ static void test_budget_spent_says_so(void **state)
             /* a patch that ran into the budget keeps its value, flagged */
             assert_true(st == TT_ERR_BUDGET || st == TT_ERR_ACCURACY);
             if (st == TT_ERR_BUDGET)
-                assert_non_null(strstr(r.message, "work budget"));
+                assert_non_null(strstr(r.reason, "work budget"));
             tt_budget_init(&b2, limits[k], NULL, NULL);
             assert_int_equal(tt_evaluate_with(&s, NULL, &b2, &r2), st);
             assert_true(b2.used == b.used);
@@ -508,7 +515,7 @@ static void test_budget_spent_says_so(void **state)
         tt_budget_init(&b, 10, NULL, NULL);
         tt_result r;
         assert_int_equal(tt_evaluate_with(&s, NULL, &b, &r), TT_ERR_BUDGET);
-        assert_true(b.used == 0 && strlen(r.message) > 0);
+        assert_true(b.used == 0 && strlen(r.reason) > 0);
     }
 }
 
@@ -529,7 +536,7 @@ static void test_cancel_stops_the_work(void **state)
     tt_budget_init(&b, TT_BUDGET_POINT, cancel_on_call, &calls);
     tt_result r, full;
     assert_int_equal(tt_evaluate_with(&s, NULL, &b, &r), TT_ERR_CANCELLED);
-    assert_non_null(strstr(r.message, "cancelled"));
+    assert_non_null(strstr(r.reason, "cancelled"));
     assert_int_equal(tt_evaluate(&s, &full), TT_OK);
     assert_true(b.used < full.evaluations);
 
@@ -561,24 +568,24 @@ static void test_fit_budget(void **state)
         "a,brake,0.30,8 cm,520,510\n"
         "b,brake,0.45,8 cm,560,540\n"
         "c,pivot,0.35,6 cm,700,690\n";
-    tt_fc_data d;
+    tt_fieldcheck_data d;
     char err[320];
-    assert_int_equal(tt_fc_parse(csv, sizeof csv - 1, &d, err, sizeof err), TT_OK);
+    assert_int_equal(tt_fieldcheck_parse(csv, sizeof csv - 1, &d, err, sizeof err), TT_OK);
     tt_scenario base;
     tt_scenario_default(&base);
-    tt_fc_calibration cal;
+    tt_fieldcheck_calibration cal;
     tt_budget b;
     tt_budget_init(&b, TT_BUDGET_UNLIMITED, NULL, NULL);
-    assert_int_equal(tt_fc_calibrate_with(&d, &base, TT_FC_FIT_C, &b, &cal, NULL, err, sizeof err),
+    assert_int_equal(tt_fieldcheck_calibrate_with(&d, &base, TT_FIELDCHECK_FIT_C, &b, &cal, NULL, err, sizeof err),
                      TT_OK);
     const size_t needed = b.used;
     tt_budget_init(&b, needed / 2, NULL, NULL);
-    assert_int_equal(tt_fc_calibrate_with(&d, &base, TT_FC_FIT_C, &b, &cal, NULL, err, sizeof err),
+    assert_int_equal(tt_fieldcheck_calibrate_with(&d, &base, TT_FIELDCHECK_FIT_C, &b, &cal, NULL, err, sizeof err),
                      TT_ERR_BUDGET);
     printf("    fit of c: %zu evaluations; with half of them: %s\n", needed, err);
     assert_true(b.used <= needed / 2);
     assert_non_null(strstr(err, "work budget"));
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
 }
 
 /* GSL's default error handler aborts. A straight-running equilibrium whose

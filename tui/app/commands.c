@@ -1,0 +1,537 @@
+/* commands.c — ':' commands and their completion words (commands.h). */
+#include "commands.h"
+
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "actions.h"
+#include "fieldcheck.h"
+#include "fieldcheck_report.h"
+#include "figure.h"
+#include "png.h"
+#include "svg.h"
+#include "textw.h"
+#include "measure.h"
+
+static app_reaction cmd_set(app_state *a, char *args);
+static app_reaction cmd_load(app_state *a, char *args);
+static app_reaction cmd_save(app_state *a, char *args);
+static app_reaction cmd_saveas(app_state *a, char *args);
+static app_reaction cmd_mode(app_state *a, char *args);
+static app_reaction cmd_plot(app_state *a, char *args);
+static app_reaction cmd_export(app_state *a, char *args);
+static app_reaction cmd_reset(app_state *a, char *args);
+static app_reaction cmd_help(app_state *a, char *args);
+static app_reaction cmd_quit(app_state *a, char *args);
+static app_reaction cmd_quit_force(app_state *a, char *args);
+static app_reaction cmd_measure(app_state *a, char *args);
+static app_reaction cmd_fieldcheck(app_state *a, char *args);
+
+static const commands_entry commands_list[] = {
+    { "set",    "set KEY=VALUE",   "e.g. :set soil.cohesion=12kPa (no unit: SI, not the shown unit)", cmd_set },
+    { "load",   "load [NAME|PATH]", "load a preset, yours first (no name: the list)", cmd_load },
+    { "save",   "save",            "save to the preset file (asks for a name if none)", cmd_save },
+    { "saveas", "saveas NAME|PATH", "save as a new preset (your folder, or PATH)", cmd_saveas },
+    { "mode",   "mode [MODE]",     "brake, pivot, general, straight (none: next)", cmd_mode },
+    { "plot",   "plot [KIND]",     "slip, sinkage, torque, top (none: next)", cmd_plot },
+    { "export", "export FILE",     "write the plot as FILE.svg (.png needs gnuplot)", cmd_export },
+    { "reset",  "reset [KEY]",     "back to the preset's values (all, or one key)", cmd_reset },
+    { "measure", "measure T_o=T T_i=T", "[E6] add a measured run at the current point (no unit: N·m)", cmd_measure },
+    { "measure", "measure list|clear", "[E6] show / forget the runs entered", cmd_measure },
+    { "measure", "measure save FILE", "[E6] write the entered runs as field-check CSV", cmd_measure },
+    { "fieldcheck", "fieldcheck [FILE]", "[E6] predicted vs measured, MAPE, calibration (no FILE: entered runs)", cmd_fieldcheck },
+    { "help",   "help",            "this help", cmd_help },
+    { "quit",   "quit",            "quit (asks when there are unsaved changes)", cmd_quit },
+    { "quit!",  "quit!",           "quit without saving", cmd_quit_force },
+};
+#define COMMANDS_N (sizeof commands_list / sizeof commands_list[0])
+
+const commands_entry *commands_table(size_t *count)
+{
+    *count = COMMANDS_N;
+    return commands_list;
+}
+
+static char *trim(char *s)
+{
+    while (isspace((unsigned char)*s)) s++;
+    size_t n = strlen(s);
+    while (n > 0 && isspace((unsigned char)s[n - 1])) s[--n] = '\0';
+    return s;
+}
+
+app_reaction commands_execute(app_state *a, const char *line)
+{
+    char buf[1024];
+    snprintf(buf, sizeof buf, "%s", line);
+    char *s = trim(buf);
+    if (s[0] == ':') s = trim(s + 1);
+    if (s[0] == '\0') return APP_REACT_NONE;
+    char *args = s;
+    while (*args && !isspace((unsigned char)*args)) args++;
+    if (*args) *args++ = '\0';
+    args = trim(args);
+    /* unique prefixes work too (":q", ":w" as in vi are aliases) */
+    if (strcmp(s, "q") == 0) s = (char *)"quit";
+    else if (strcmp(s, "q!") == 0) s = (char *)"quit!";
+    else if (strcmp(s, "w") == 0) s = (char *)"save";
+    else if (strcmp(s, "e") == 0) s = (char *)"load";
+    size_t match = COMMANDS_N, nmatch = 0;
+    for (size_t i = 0; i < COMMANDS_N; i++) {
+        if (i > 0 && strcmp(commands_list[i].name, commands_list[i - 1].name) == 0) continue;
+        if (strcmp(commands_list[i].name, s) == 0) { match = i; nmatch = 1; break; }
+        if (strncmp(commands_list[i].name, s, strlen(s)) == 0) { match = i; nmatch++; }
+    }
+    if (nmatch != 1) {
+        char names[256] = "";
+        for (size_t i = 0; i < COMMANDS_N; i++) {
+            if (i > 0 && strcmp(commands_list[i].name, commands_list[i - 1].name) == 0) continue;
+            size_t used = strlen(names);
+            snprintf(names + used, sizeof names - used, "%s%s", used ? " " : "", commands_list[i].name);
+        }
+        state_message(a, true, "%s command ':%s'; commands: %s (Tab completes)",
+                      nmatch ? "ambiguous" : "unknown", s, names);
+        return APP_REACT_NONE;
+    }
+    return commands_list[match].exec(a, args);
+}
+
+static app_reaction cmd_set(app_state *a, char *args)
+{
+    char *eq = strchr(args, '=');
+    if (eq == NULL) {
+        state_message(a, true, ":set needs KEY=VALUE, e.g. :set soil.cohesion=12kPa");
+        return APP_REACT_NONE;
+    }
+    *eq = '\0';
+    char *key = trim(args), *value = trim(eq + 1);
+    const tt_param *p = tt_param_find(key);
+    if (p == NULL) {
+        state_message(a, true, ":set: unknown parameter '%s' (Tab completes the keys)", key);
+        return APP_REACT_NONE;
+    }
+    app_reaction r = actions_assign(a, p, value);
+    if (r & APP_REACT_RECOMPUTE) {
+        char shown[96];
+        tt_param_format(p, &a->cur, shown, sizeof shown);
+        fields_select(&a->form, p);
+        char note[256];
+        if (commands_bare_number_note(p, value, note, sizeof note))
+            state_message(a, false, "%s = %s", p->key, note);
+        else
+            state_message(a, false, "%s = %s", p->key, shown);
+    }
+    return r;
+}
+
+/* Long names of the display units, for the bare-number note. */
+static const char *unit_long_name(const char *unit)
+{
+    static const struct { const char *u, *name; } names[] = {
+        { "kPa", "kilopascal" }, { "MPa", "megapascal" }, { "cm", "centimetres" },
+        { "mm", "millimetres" }, { "deg", "degrees" }, { "t", "tonnes" }, { "rpm", "rpm" },
+        { "kN/m3", "kilonewton per cubic metre" }, { "km/h", "km/h" }, { "kN", "kilonewton" },
+        { "kN/m^(n+1)", "kN/m^(n+1)" }, { "kN/m^(n+2)", "kN/m^(n+2)" },
+    };
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (strcmp(names[i].u, unit) == 0) return names[i].name;
+    return unit;
+}
+
+bool commands_bare_number_note(const tt_param *p, const char *value, char *buf, size_t len)
+{
+    if (p->quantity == TT_Q_CHOICE || !p->unit || !p->unit[0]) return false;
+    const char *si = tt_units_si_name(p->quantity);
+    double f = 0;
+    if (strcmp(p->unit, si) == 0 || (tt_units_factor(p->quantity, p->unit, &f) == TT_OK && f == 1.0))
+        return false;   /* the shown unit is SI: nothing to explain */
+    char *end;
+    while (isspace((unsigned char)*value)) value++;
+    double v = strtod(value, &end);
+    if (end == value) return false;
+    while (isspace((unsigned char)*end)) end++;
+    if (*end) return false;   /* a unit was given */
+    /* the unit to type: the shown one if the parser takes it, else its short form */
+    char typed[32];
+    snprintf(typed, sizeof typed, "%s", p->unit);
+    if (tt_units_factor(p->quantity, typed, &f) != TT_OK) {
+        char *slash = strchr(typed, '/');
+        if (slash) *slash = '\0';
+    }
+    char num[48];
+    snprintf(num, sizeof num, "%.*s", (int)(end - value), value);
+    size_t nn = strlen(num);
+    while (nn > 0 && isspace((unsigned char)num[nn - 1])) num[--nn] = '\0';
+    char si_text[64];
+    tt_units_format(si_text, sizeof si_text, p->quantity, v, NULL, 6);
+    const char *longname = unit_long_name(p->unit);
+    bool same = strcmp(longname, p->unit) == 0;
+    snprintf(buf, len, "%s (no unit given: read as SI; type %s%s%s%s)", si_text, num, typed,
+             same ? "" : " for ", same ? "" : longname);
+    return true;
+}
+
+static app_reaction cmd_load(app_state *a, char *args)
+{
+    if (args[0] == '\0') return actions_open_load_list(a);
+    return actions_request_load(a, args);
+}
+
+static app_reaction cmd_save(app_state *a, char *args)
+{
+    if (args[0] != '\0') return actions_save_as(a, args);
+    return actions_save(a);
+}
+
+static app_reaction cmd_saveas(app_state *a, char *args)
+{
+    if (args[0] == '\0') {
+        state_message(a, true, ":saveas needs a preset name or a path, e.g. :saveas my-field-run");
+        return APP_REACT_NONE;
+    }
+    return actions_save_as(a, args);
+}
+
+static app_reaction cmd_mode(app_state *a, char *args)
+{
+    const tt_param *p = tt_param_find("turn.mode");
+    if (args[0] == '\0') {
+        int n = 0;
+        while (p->choices[n]) n++;
+        int next = ((int)tt_param_get(&a->cur, p) + 1) % n;
+        args = (char *)p->choices[next];
+    }
+    app_reaction r = actions_assign(a, p, args);
+    if (r & APP_REACT_RECOMPUTE) state_message(a, false, "turning mode: %s", args);
+    return r;
+}
+
+static app_reaction cmd_plot(app_state *a, char *args)
+{
+    if (args[0] == '\0') return actions_plot_step(a, 1);
+    app_view v;
+    if (!state_view_parse(args, &v)) {
+        state_message(a, true, ":plot '%s': unknown plot; allowed slip, sinkage, torque, top", args);
+        return APP_REACT_NONE;
+    }
+    return actions_plot_show(a, v);
+}
+
+static app_reaction cmd_export(app_state *a, char *args)
+{
+    if (args[0] == '\0') {
+        state_message(a, true, ":export needs a file name ending in .svg or .png, e.g. :export fig8.svg");
+        return APP_REACT_NONE;
+    }
+    if (a->view == APP_VIEW_TOPVIEW) {
+        state_message(a, true, ":export: the top view cannot be exported; switch to slip, sinkage "
+                      "or torque (p)");
+        return APP_REACT_NONE;
+    }
+    if (!a->fig_ok) {
+        state_message(a, true, ":export: no plot to export (%s)", a->result_error);
+        return APP_REACT_NONE;
+    }
+    size_t n = strlen(args);
+    bool png = n > 4 && strcmp(args + n - 4, ".png") == 0;
+    char err[512] = "";
+    tt_status st = png ? png_write_figure(args, &a->fig, err, sizeof err)
+                       : svg_write_figure(args, &a->fig, err, sizeof err);
+    if (st != TT_OK) state_message(a, true, ":export %s: %s", args, err[0] ? err : tt_strerror(st));
+    else state_message(a, false, "exported the %s plot to %s", state_view_name(a->view), args);
+    return APP_REACT_NONE;
+}
+
+static app_reaction cmd_reset(app_state *a, char *args)
+{
+    if (args[0] == '\0') return actions_reset_all(a);
+    const tt_param *p = tt_param_find(args);
+    if (p == NULL) {
+        state_message(a, true, ":reset: unknown parameter '%s'", args);
+        return APP_REACT_NONE;
+    }
+    return actions_set_value(a, p, tt_param_get(&a->ref, p));
+}
+
+static app_reaction cmd_help(app_state *a, char *args)
+{
+    (void)args;
+    a->mode = APP_MODE_HELP;
+    a->help_top = 0;
+    return APP_REACT_NONE;
+}
+
+static app_reaction cmd_quit(app_state *a, char *args) { (void)args; return actions_request_quit(a); }
+static app_reaction cmd_quit_force(app_state *a, char *args) { (void)args; (void)a; return APP_REACT_QUIT; }
+
+/* ---- extension E6: measured runs and the field check ------------------- */
+
+static void measure_describe(const measure_run *r, char *buf, size_t len)
+{
+    static const char *const modes[] = { "brake", "pivot", "general" };
+    char z[32], extra[64] = "";
+    snprintf(z, sizeof z, "%.3g cm", 100 * r->sinkage);
+    if (r->mode == TT_MODE_BRAKE) snprintf(extra, sizeof extra, " V_i %.3g m/s", r->inner_ground_speed);
+    else if (r->mode == TT_MODE_GENERAL) snprintf(extra, sizeof extra, " σ_i %.3g", r->skid_inner);
+    char to[32] = "-", ti[32] = "-";
+    if (r->has_T_outer) snprintf(to, sizeof to, "%.4g", r->T_outer);
+    if (r->has_T_inner) snprintf(ti, sizeof ti, "%.4g", r->T_inner);
+    snprintf(buf, len, "%s σ_o %.3g%s Z_0 %s; measured T_o %s, T_i %s N·m",
+             r->mode >= 0 && r->mode < 3 ? modes[r->mode] : "?", r->slip_outer, extra, z, to, ti);
+}
+
+static app_reaction cmd_measure(app_state *a, char *args)
+{
+    if (strcmp(args, "clear") == 0) {
+        size_t n = a->measured.n;
+        measure_clear(&a->measured);
+        state_message(a, false, ":measure: %zu entered run%s forgotten", n, n == 1 ? "" : "s");
+        return APP_REACT_NONE;
+    }
+    if (strncmp(args, "save", 4) == 0 && (args[4] == '\0' || isspace((unsigned char)args[4]))) {
+        char *file = trim(args + 4);
+        if (!file[0]) {
+            state_message(a, true, ":measure save needs a file name, e.g. :measure save runs.csv");
+            return APP_REACT_NONE;
+        }
+        if (a->measured.n == 0) {
+            state_message(a, true, ":measure save: no runs entered yet; add one with :measure T_o=... T_i=...");
+            return APP_REACT_NONE;
+        }
+        char err[512];
+        if (measure_save(&a->measured, file, err, sizeof err) != TT_OK)
+            state_message(a, true, ":measure save: %s", err);
+        else
+            state_message(a, false, "wrote %zu run%s to %s (field-check CSV; :fieldcheck %s checks them)",
+                        a->measured.n, a->measured.n == 1 ? "" : "s", file, file);
+        return APP_REACT_NONE;
+    }
+    if (strcmp(args, "list") == 0 || args[0] == '\0') {
+        if (a->measured.n == 0) {
+            state_message(a, args[0] != '\0', ":measure T_o=TORQUE T_i=TORQUE adds a measured run at the "
+                        "current operating point (E6); none entered yet");
+            return APP_REACT_NONE;
+        }
+        size_t len = 0;
+        char *csv = measure_csv(&a->measured, &len);
+        if (!csv) { state_message(a, true, ":measure: out of memory"); return APP_REACT_NONE; }
+        char title[160];
+        snprintf(title, sizeof title, "Measured runs entered (extension E6): %zu — as :measure save "
+                 "writes them", a->measured.n);
+        state_show_report(a, title, csv, len);
+        return APP_REACT_NONE;
+    }
+    measure_run r;
+    char err[512];
+    state_evaluate(a);
+    if (!a->result_ok) {
+        state_message(a, true, ":measure: the current scenario has no results (%s)", a->result_error);
+        return APP_REACT_NONE;
+    }
+    if (measure_parse_torques(args, &r, err, sizeof err) != TT_OK) {
+        state_message(a, true, ":measure: %s", err);
+        return APP_REACT_NONE;
+    }
+    if (measure_point(&a->cur, &a->result, &r, err, sizeof err) != TT_OK) {
+        state_message(a, true, ":measure: %s", err);
+        return APP_REACT_NONE;
+    }
+    if (!measure_add(&a->measured, &r)) { state_message(a, true, ":measure: out of memory"); return APP_REACT_NONE; }
+    char d[256];
+    measure_describe(&r, d, sizeof d);
+    state_message(a, false, "run %zu: %s%s%s", a->measured.n, d,
+                r.bare_number ? " (no unit: N·m)" : "",
+                a->result.predicted ? "; slips are the predicted ones (E4)" : "");
+    return APP_REACT_NONE;
+}
+
+static app_reaction cmd_fieldcheck(app_state *a, char *args)
+{
+    state_evaluate(a);
+    tt_fieldcheck_data d;
+    char err[512];
+    const char *label = args;
+    char own[64];
+    tt_status st;
+    if (args[0]) {
+        st = tt_fieldcheck_load(args, &d, err, sizeof err);
+    } else {
+        if (a->measured.n == 0) {
+            state_message(a, true, ":fieldcheck needs a CSV file (docs/extensions.md), or runs entered "
+                        "with :measure T_o=... T_i=...");
+            return APP_REACT_NONE;
+        }
+        size_t len = 0;
+        char *csv = measure_csv(&a->measured, &len);
+        if (!csv) { state_message(a, true, ":fieldcheck: out of memory"); return APP_REACT_NONE; }
+        st = tt_fieldcheck_parse(csv, len, &d, err, sizeof err);
+        free(csv);
+        snprintf(own, sizeof own, "%zu run%s entered with :measure", a->measured.n,
+                 a->measured.n == 1 ? "" : "s");
+        label = own;
+    }
+    if (st != TT_OK) {
+        state_message(a, true, ":fieldcheck: %s", err);
+        return APP_REACT_NONE;
+    }
+    char *text = NULL, *errs = NULL;
+    size_t len = 0, elen = 0;
+    FILE *out = open_memstream(&text, &len);
+    FILE *es = open_memstream(&errs, &elen);
+    if (!out || !es) {
+        if (out) fclose(out);
+        if (es) fclose(es);
+        free(text); free(errs);
+        tt_fieldcheck_free(&d);
+        state_message(a, true, ":fieldcheck: out of memory");
+        return APP_REACT_NONE;
+    }
+    tt_scenario base = a->cur;
+    int rc = fieldcheck_report_data(&d, label, &base, "table", out, es);
+    /* the predicted-against-measured figure with the 1:1 line ('p' in the report) */
+    tt_fieldcheck_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
+    bool fig_ok = false;
+    if (pred) {
+        tt_fieldcheck_summary sum;
+        tt_fieldcheck_predict(&d, &base, pred, &sum);
+        fig_ok = figure_build_fieldcheck(&d, pred, &sum, &a->fc_fig) == TT_OK;
+        free(pred);
+    }
+    fclose(out);
+    fclose(es);
+    size_t nruns = d.nruns;
+    tt_fieldcheck_free(&d);
+    char title[512];
+    snprintf(title, sizeof title, "Field check (extension E6) against %s%s — %s", a->preset_name,
+             state_modified(a) ? " as edited" : "", label);
+    size_t wlen = 0;
+    char *wrapped = text ? textw_wrap_prose(text, a->lay.cols > 63 ? a->lay.cols - 3 : 60, &wlen) : NULL;
+    if (wrapped) { free(text); text = wrapped; len = wlen; }
+    state_show_report(a, title, text, len);
+    a->fc_fig_ok = fig_ok;
+    if (rc != 0 && errs && errs[0]) {
+        char *nl = strchr(errs, '\n');
+        if (nl) *nl = '\0';
+        state_message(a, true, "field check: some runs could not be computed: %s", errs);
+    } else {
+        state_message(a, false, "field check of %zu run%s (E6)%s", nruns, nruns == 1 ? "" : "s",
+                    fig_ok ? "; p in the report plots predicted against measured" : "");
+    }
+    free(errs);
+    return APP_REACT_NONE;
+}
+
+/* ---- completion ---------------------------------------------------------- */
+
+static const char *const measure_words[] = { "T_o=", "T_i=", "clear", "save", "list" };
+
+static size_t add_word(const char **out, size_t n, size_t max, const char *w)
+{
+    if (n < max) out[n++] = w;
+    return n;
+}
+
+/* The key of "set KEY [=] ..." and whether the word at `start` comes
+ * after its '=' (blanks around '=' allowed). */
+static bool set_value_position(const char *line, size_t after_cmd, int start, char *key, size_t keylen)
+{
+    size_t i = after_cmd;
+    while (line[i] == ' ' || line[i] == '\t') i++;
+    size_t k0 = i;
+    while (line[i] && line[i] != ' ' && line[i] != '\t' && line[i] != '=') i++;
+    size_t kl = i - k0 < keylen ? i - k0 : keylen - 1;
+    memcpy(key, line + k0, kl);
+    key[kl] = '\0';
+    while (line[i] == ' ' || line[i] == '\t') i++;
+    return line[i] == '=' && (int)i < start;
+}
+
+complete_kind commands_candidates(const void *ctx, const char *line, int start, const char **out,
+                                  size_t max, size_t *count, int *append)
+{
+    const app_state *a = ctx;
+    size_t n = 0;
+    *append = ' ';
+    size_t i = 0;
+    while (line[i] == ' ' || line[i] == '\t') i++;
+    if (line[i] == ':') i++;
+    if ((int)i >= start) {
+        for (size_t k = 0; k < COMMANDS_N; k++)
+            if (k == 0 || strcmp(commands_list[k].name, commands_list[k - 1].name) != 0)
+                n = add_word(out, n, max, commands_list[k].name);
+        *count = n;
+        return COMPLETE_WORDS;
+    }
+    char cmd[32];
+    size_t c = 0;
+    while (line[i] && line[i] != ' ' && line[i] != '\t' && c + 1 < sizeof cmd) cmd[c++] = line[i++];
+    cmd[c] = '\0';
+    if (strcmp(cmd, "set") == 0 || strcmp(cmd, "reset") == 0) {
+        char key[96];
+        if (strcmp(cmd, "set") == 0 && set_value_position(line, i, start, key, sizeof key)) {
+            const tt_param *p = tt_param_find(key);
+            if (p && p->choices)
+                for (size_t k = 0; p->choices[k]; k++) n = add_word(out, n, max, p->choices[k]);
+            *count = n;
+            return COMPLETE_WORDS;
+        }
+        size_t np = 0;
+        const tt_param *t = tt_param_table(&np);
+        for (size_t k = 0; k < np; k++) n = add_word(out, n, max, t[k].key);
+        *append = strcmp(cmd, "set") == 0 ? '=' : ' ';
+        *count = n;
+        return COMPLETE_WORDS;
+    }
+    if (strcmp(cmd, "mode") == 0) {
+        const tt_param *p = tt_param_find("turn.mode");
+        for (size_t k = 0; p && p->choices[k]; k++) n = add_word(out, n, max, p->choices[k]);
+        *count = n;
+        return COMPLETE_WORDS;
+    }
+    if (strcmp(cmd, "plot") == 0) {
+        for (int v = 0; v < APP_VIEW_COUNT; v++) n = add_word(out, n, max, state_view_name((app_view)v));
+        *count = n;
+        return COMPLETE_WORDS;
+    }
+    if (strcmp(cmd, "measure") == 0) {
+        /* first argument: a sub-command or a torque; "save FILE": files */
+        size_t j = i;
+        while (line[j] == ' ' || line[j] == '\t') j++;
+        size_t w0 = j;
+        while (line[j] && line[j] != ' ' && line[j] != '\t') j++;
+        bool first = (int)w0 >= start;
+        if (!first && j - w0 == 4 && strncmp(line + w0, "save", 4) == 0) { *count = 0; return COMPLETE_FILES; }
+        bool torques = strchr(line + i, '=') != NULL;
+        for (size_t k = 0; k < sizeof measure_words / sizeof measure_words[0]; k++) {
+            bool is_torque = measure_words[k][0] == 'T';
+            if (first || (torques && is_torque)) n = add_word(out, n, max, measure_words[k]);
+        }
+        *append = COMPLETE_APPEND_SMART;   /* "T_o=" takes its value at once, "clear" a blank */
+        *count = n;
+        return COMPLETE_WORDS;
+    }
+    if (strcmp(cmd, "load") == 0 && a && strchr(line + start, '/') == NULL) {
+        for (size_t k = 0; k < a->npresets; k++)
+            n = add_word(out, n, max, a->presets[k].name);
+        *count = n;
+        return COMPLETE_WORDS_OR_FILES;
+    }
+    /* save, saveas, export, fieldcheck, load PATH: file names */
+    *count = 0;
+    return COMPLETE_FILES;
+}
+
+complete_kind commands_value_candidates(const void *ctx, const char *line, int start, const char **out,
+                                        size_t max, size_t *count, int *append)
+{
+    (void)line; (void)start;
+    const tt_param *p = ctx;
+    size_t n = 0;
+    if (p && p->choices)
+        for (size_t k = 0; p->choices[k] && n < max; k++) out[n++] = p->choices[k];
+    *count = n;
+    *append = '\0';
+    return COMPLETE_WORDS;
+}

@@ -1,0 +1,105 @@
+/* help.c — help screen text. */
+#include "help.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "keys.h"
+
+__attribute__((format(printf, 3, 4)))
+static void help_add(help_text *h, int heading, const char *fmt, ...)
+{
+    if (h->n >= HELP_MAX_LINES) return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(h->line[h->n], HELP_LINE_LEN, fmt, ap);
+    va_end(ap);
+    h->heading[h->n] = (unsigned char)heading;
+    h->n++;
+}
+
+/* The model summary: equations (5)-(22) of the paper as rebuilt in
+ * docs/model.md, and the extensions, each marked. */
+static const char *const help_model[] = {
+    "#The model (Math. Probl. Eng. 2020, 4247904: Wong's skid steering, soft soil)",
+    "Paper's model, per track j (outer o, inner i); slips are inputs:",
+    "  (11) shear stress  τ = (c + p tan φ)(1 − e^(−j/K)),  p = W_j/(b L)",
+    "  (5)  Wong's law     τ = p μ (1 − e^(−j/K))  (option; Coulomb: τ = p μ)",
+    "  (6)-(8) shear displacement j of an element since it touched down at the",
+    "       leading edge, from the hull rotation θ = ω_s t;  j = √(j_x² + j_y²)",
+    "  (9)  M_T = ∫∫ y τ cos δ dy dx  — moment of lateral shear resistance (≥ 0)",
+    "  (10) cos δ = ω_s y / |V_s|, sliding velocity V_s = (−ω_s y, ω_s X − r ω)",
+    "  (12)-(13) slip σ_o = 1 − V_o/U_o,  skid σ_i = 1 − U_i/V_i  (locked: σ_i = 1)",
+    "  (14)-(17) U = r ω;  R_s = (B/2)(V_o + V_i)/(V_o − V_i);  ω_s = (V_o − V_i)/B",
+    "  (18) bulldozing  F_p = ½ γ_s Z_0² N_φ + 2 c Z_0 √N_φ,  N_φ = tan²(45° + φ/2)",
+    "  (19) M_d = F_p L²/4      (20) M = M_T + M_d",
+    "  (21)-(22) T_o = T_i = r (M_o + M_i)/B  (no motion resistance in the paper)",
+    "Assumptions: W/2 per track (no load transfer), turning centre not offset",
+    "(s_0 = 0), uniform pressure, Rankine passive pressure on the sides, steady turn.",
+    "Brake turn: inner sprocket locked, so V_i (or R_s) is an extra input.",
+    "Pivot: ω_i = −ω_o, σ_i = σ_o, R_s = 0.  Straight: ω_s = 0 (no division by it).",
+    "#Extensions (not in the paper; tagged E1-E6 on screen, in the extension colour)",
+    "  E1 motion resistance R_j (compaction + running gear) added to the torques",
+    "       (model.motion_resistance); rows R and T then carry the tag E1.",
+    "  E2 Bekker sinkage Z_0 from n, k_c, k_φ (model.sinkage_source = bekker);",
+    "  E3 slip-sinkage n = n + n_1 σ; the Z_0 row in the results is tagged E2/E2+3.",
+    "  E4 predicted kinematics (model.kinematics = predicted): slip σ_o, skid σ_i,",
+    "       offset s_0 and R_s from the force and yaw-moment balance; T_eq = r·|F_y|",
+    "       the equilibrium torque; the paper's (9)-(22) are shown at the predicted",
+    "       slips, and its torque at the form's slips beside them. When no steady",
+    "       turn exists the panel says: The vehicle cannot turn here, and why.",
+    "  E5 F_y = ∫∫ τ sin δ (the shear thrust, companion of (9)) and the gap:",
+    "       |F_y| against T/r — how consistent the imposed slips are.",
+    "  E6 field check of measured torques: :measure, :fieldcheck (above), batch",
+    "       --field-check FILE.",
+    "Numerics: adaptive cubature split where the integrand is not smooth; every",
+    "integral to model.tolerance (1e-6 relative); the error estimate is shown.",
+    "See docs/model.md for the derivation and the accuracy measured.",
+};
+
+void help_build(help_text *h, const commands_entry *cmds, size_t ncmds)
+{
+    h->n = 0;
+    help_add(h, 1, "trackturn help — Esc, q or F1 closes; j/k, PgUp/PgDn scroll");
+    help_add(h, 0, "%s", "");
+    help_add(h, 1, "Keys");
+    for (int a = 1; a < KEYS_ACT_COUNT; a++) {
+        char names[96];
+        keys_names_for((keys_action)a, names, sizeof names);
+        if (names[0] == '\0') continue;
+        help_add(h, 0, "  %-18s %s", names, keys_action_help((keys_action)a));
+    }
+    help_add(h, 0, "  %-18s %s", "Esc (editing)", "cancel the edit; the old value stays");
+    help_add(h, 0, "  %-18s %s", "Tab (editing)", "complete choices, keys, presets, files");
+    help_add(h, 0, "%s", "");
+    help_add(h, 1, "Commands (type : first)");
+    for (size_t i = 0; i < ncmds; i++)
+        help_add(h, 0, "  :%-17s %s", cmds[i].usage, cmds[i].help);
+    help_add(h, 0, "%s", "");
+    help_add(h, 0, "Values accept units: 4.14 kPa, 13 deg, 2.5 cm, 3.4 t, 56 rpm. In a field,");
+    help_add(h, 0, "a bare number is in the unit shown; in :set, as in preset files and batch");
+    help_add(h, 0, "--set, it is SI: :set soil.cohesion=4.14 gives 4.14 Pa, and the status line");
+    help_add(h, 0, "says so (\"no unit given: read as SI; type 4.14kPa for kilopascal\").");
+    help_add(h, 0, ":set accepts blanks around '=' (:set soil.cohesion = 6.5 kPa); Tab after a");
+    help_add(h, 0, "key adds the '=' (typing '=' then steps over it).");
+    help_add(h, 0, "Fields marked * differ from the loaded preset; dimmed fields do not");
+    help_add(h, 0, "matter in the current mode. History: $XDG_STATE_HOME/trackturn/history.");
+    help_add(h, 0, "%s", "");
+    help_add(h, 1, "Field check (extension E6)");
+    help_add(h, 0, "  :measure T_o=560 T_i=0.55kN*m  records the current operating point (mode,");
+    help_add(h, 0, "  slips in use, sinkage) with the measured torques (bare numbers: N·m).");
+    help_add(h, 0, "  :measure list / clear / save FILE (field-check CSV, written atomically).");
+    help_add(h, 0, "  :fieldcheck FILE (CSV, columns in docs/extensions.md) or :fieldcheck alone");
+    help_add(h, 0, "  for the entered runs: predicted vs measured T_o, T_i and %% error per run,");
+    help_add(h, 0, "  MAPE per track, calibrations of K, c and K+c+φ with residuals and a warning");
+    help_add(h, 0, "  when the data cannot determine them; p there plots predicted against");
+    help_add(h, 0, "  measured with the 1:1 line. Predictions use the paper's model at the");
+    help_add(h, 0, "  measured slips; the other parameters are the current scenario's.");
+    help_add(h, 0, "%s", "");
+    for (size_t i = 0; i < sizeof help_model / sizeof help_model[0]; i++) {
+        const char *s = help_model[i];
+        if (s[0] == '#') help_add(h, 1, "%s", s + 1);
+        else help_add(h, 0, "%s", s);
+    }
+}

@@ -1,0 +1,143 @@
+/* textw.c — UTF-8 column counting and ASCII transliteration. */
+#include "textw.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static bool is_cont(unsigned char c) { return (c & 0xC0u) == 0x80u; }
+
+int textw_width(const char *s)
+{
+    int w = 0;
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++)
+        if (!is_cont(*p)) w++;
+    return w;
+}
+
+int textw_width_n(const char *s, size_t n)
+{
+    int w = 0;
+    for (size_t i = 0; i < n && s[i]; i++)
+        if (!is_cont((unsigned char)s[i])) w++;
+    return w;
+}
+
+size_t textw_prefix_bytes(const char *s, int cols)
+{
+    size_t i = 0;
+    int w = 0;
+    while (s[i]) {
+        if (!is_cont((unsigned char)s[i])) {
+            if (w == cols) break;
+            w++;
+        }
+        i++;
+    }
+    return i;
+}
+
+/* Glyphs the program's texts use, with their ASCII spelling. */
+static const struct { const char *utf8, *ascii; } translit[] = {
+    { "ω", "w" },   { "φ", "phi" },  { "σ", "sigma" }, { "γ", "gamma" },
+    { "μ", "mu" },  { "τ", "tau" },  { "δ", "delta" }, { "θ", "theta" },
+    { "Δ", "D" },   { "π", "pi" },   { "·", "*" },     { "×", "x" },
+    { "≤", "<=" },  { "≥", ">=" },   { "≠", "!=" },    { "≈", "~" },
+    { "°", "deg" }, { "²", "^2" },   { "³", "^3" },    { "—", "-" },
+    { "–", "-" },   { "…", "..." },  { "→", "->" },    { "←", "<-" },
+    { "↑", "^" },   { "↓", "v" },    { "•", "*" },     { "√", "sqrt" },
+    { "∫", "int" }, { "±", "+-" },   { "₀", "0" },     { "ₒ", "o" },
+    { "ᵢ", "i" },   { "│", "|" },    { "─", "-" },     { "▶", ">" },
+    { "⁻¹", "^-1" }, { "½", "1/2" }, { "ε", "eps" },   { "λ", "lambda" }, { "§", "sec. " }, { "∞", "inf" },
+    { "⁰", "^0" },  { "¹", "^1" },   { "━", "-" },     { "┤", "+" },     { "┬", "+" },
+    { "└", "+" },   { "●", "o" },    { "ω", "w" },
+};
+
+char *textw_render(const char *s, bool utf8, char *out, size_t outlen)
+{
+    if (outlen == 0) return out;
+    if (utf8) {
+        size_t n = strlen(s);
+        if (n >= outlen) {           /* cut on a code point boundary */
+            n = outlen - 1;
+            while (n > 0 && is_cont((unsigned char)s[n])) n--;
+        }
+        memcpy(out, s, n);
+        out[n] = '\0';
+        return out;
+    }
+    size_t o = 0;
+    for (const char *p = s; *p && o + 1 < outlen;) {
+        unsigned char c = (unsigned char)*p;
+        if (c < 0x80u) { out[o++] = *p++; continue; }
+        const char *rep = "?";
+        size_t skip = 1;
+        for (size_t i = 0; i < sizeof translit / sizeof translit[0]; i++) {
+            size_t n = strlen(translit[i].utf8);
+            if (strncmp(p, translit[i].utf8, n) == 0) { rep = translit[i].ascii; skip = n; break; }
+        }
+        if (skip == 1)                       /* unknown glyph: skip its continuation bytes */
+            while (p[skip] && is_cont((unsigned char)p[skip])) skip++;
+        size_t rn = strlen(rep);
+        if (o + rn >= outlen) break;
+        memcpy(out + o, rep, rn);
+        o += rn;
+        p += skip;
+    }
+    out[o] = '\0';
+    return out;
+}
+
+/* Prose lines of a report (no column gaps after the indent) wrapped at
+ * `width` columns with the indent kept plus two; table rows stay whole
+ * (the report view scrolls sideways for them). Returns a malloc'ed copy,
+ * or NULL when out of memory. */
+char *textw_wrap_prose(const char *text, int width, size_t *len)
+{
+    size_t cap = strlen(text) * 2 + 64, n = 0;
+    char *out = malloc(cap);
+    if (!out) return NULL;
+    const char *p = text;
+    while (*p) {
+        const char *e = strchr(p, '\n');
+        size_t ln = e ? (size_t)(e - p) : strlen(p);
+        size_t ind = 0;
+        while (ind < ln && p[ind] == ' ') ind++;
+        bool table = false;
+        for (size_t k = ind; k + 1 < ln; k++)
+            if (p[k] == ' ' && p[k + 1] == ' ') { table = true; break; }
+        const char *q = p;
+        size_t rest = ln;
+        bool first = true;
+        while (rest > 0) {
+            size_t pad = first ? 0 : ind + 2;
+            size_t room_cols = (size_t)width > pad + 20 ? (size_t)width - pad : 20;
+            size_t take = rest;
+            if (!table && textw_width_n(q, rest) > (int)room_cols) {
+                take = textw_prefix_bytes(q, (int)room_cols);
+                size_t sp = take;
+                while (sp > 0 && q[sp] != ' ') sp--;
+                if (sp > ind) take = sp;
+            }
+            if (n + pad + take + 2 >= cap) {
+                cap = (cap + pad + take + 2) * 2;
+                char *nb = realloc(out, cap);
+                if (!nb) { free(out); return NULL; }
+                out = nb;
+            }
+            memset(out + n, ' ', pad);
+            n += pad;
+            memcpy(out + n, q, take);
+            n += take;
+            out[n++] = '\n';
+            q += take;
+            rest -= take;
+            while (rest > 0 && *q == ' ') { q++; rest--; }
+            first = false;
+        }
+        if (ln == 0) out[n++] = '\n';
+        p = e ? e + 1 : p + ln;
+    }
+    out[n] = '\0';
+    if (len) *len = n;
+    return out;
+}

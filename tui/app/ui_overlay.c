@@ -1,0 +1,166 @@
+/* ui_overlay.c — the plot panel and the two full-screen views: help and
+ * the preset list. */
+#include <stdio.h>
+#include <string.h>
+
+#include "commands.h"
+#include "help.h"
+#include "plots.h"
+#include "textw.h"
+#include "ui_parts.h"
+
+void ui_paint_plot(WINDOW *w, app_state *a)
+{
+    if (!w) return;
+    werase(w);
+    int h = getmaxy(w), wd = getmaxx(w);
+    if (h < 3) return;
+    plots_style st = { a->caps.utf8, a->caps.color };
+    if (!a->result_ok && a->view == APP_VIEW_TOPVIEW) {
+        ui_put(w, h / 2, 1, "top view: no valid operating point", wd - 2, a->caps.utf8);
+        return;
+    }
+    if (a->view == APP_VIEW_TOPVIEW) {
+        plots_draw_topview(w, &a->cur, &a->result, &st);
+        return;
+    }
+    if (!a->fig_ok) {
+        ui_put(w, h / 2, 1, a->no_turn ? "no plot: the vehicle cannot turn here (E4)"
+                                       : "plot unavailable for this scenario", wd - 2, a->caps.utf8);
+        return;
+    }
+    plots_draw_figure(w, &a->fig, &st);
+}
+
+void ui_paint_help(WINDOW *w, app_state *a)
+{
+    static help_text text;   /* large; built once per open */
+    static bool built;
+    if (!built) {
+        size_t n = 0;
+        const commands_entry *cmds = commands_table(&n);
+        help_build(&text, cmds, n);
+        built = true;
+    }
+    werase(w);
+    int h = getmaxy(w), wd = getmaxx(w);
+    int maxtop = (int)text.n - (h - 1);
+    if (maxtop < 0) maxtop = 0;
+    if (a->help_top > maxtop) a->help_top = maxtop;
+    if (a->help_top < 0) a->help_top = 0;
+    for (int row = 0; row < h - 1; row++) {
+        size_t i = (size_t)(a->help_top + row);
+        if (i >= text.n) break;
+        ui_set(w, text.heading[i] ? ui_attr(UI_ATTR_HEADING) : A_NORMAL);
+        ui_put(w, row, 1, text.line[i], wd - 2, a->caps.utf8);
+    }
+    ui_set(w, ui_attr(UI_ATTR_BAR));
+    ui_fill_row(w, h - 1, 0, wd);
+    char t[128];
+    snprintf(t, sizeof t, " Help %d/%d — j/k/PgUp/PgDn scroll, Esc/q/F1 close", a->help_top + 1, maxtop + 1);
+    ui_put(w, h - 1, 0, t, wd, a->caps.utf8);
+    ui_set(w, A_NORMAL);
+}
+
+void ui_paint_presets(WINDOW *w, app_state *a)
+{
+    werase(w);
+    int h = getmaxy(w), wd = getmaxx(w);
+    ui_set(w, ui_attr(UI_ATTR_HEADING));
+    ui_put(w, 0, 1, "Load a preset — Enter loads, Esc cancels (your presets first, then the shipped ones)",
+           wd - 2, a->caps.utf8);
+    ui_set(w, A_NORMAL);
+    int rows = h - 3;
+    if (a->npresets == 0) {
+        char dir[PATH_MAX + 64];
+        ui_put(w, 2, 2, "No presets found. Save one with F2 or :saveas NAME.", wd - 4, a->caps.utf8);
+        snprintf(dir, sizeof dir, "(looked in your preset folder and the shipped one)");
+        ui_put(w, 3, 2, dir, wd - 4, a->caps.utf8);
+        return;
+    }
+    if (a->preset_sel < a->preset_top) a->preset_top = a->preset_sel;
+    if (rows > 0 && a->preset_sel >= a->preset_top + (size_t)rows) a->preset_top = a->preset_sel - (size_t)rows + 1;
+    for (int row = 0; row < rows; row++) {
+        size_t i = a->preset_top + (size_t)row;
+        if (i >= a->npresets) break;
+        const paths_preset *e = &a->presets[i];
+        char t[PATH_MAX + 200];
+        snprintf(t, sizeof t, " %-32s %-8s %s", e->name, e->shipped ? "shipped" : "yours", e->path);
+        ui_set(w, i == a->preset_sel ? ui_attr(UI_ATTR_SELECTED) : A_NORMAL);
+        ui_fill_row(w, row + 2, 1, wd - 2);
+        ui_put(w, row + 2, 1, t, wd - 2, a->caps.utf8);
+        ui_set(w, A_NORMAL);
+    }
+    ui_set(w, ui_attr(UI_ATTR_BAR));
+    ui_fill_row(w, h - 1, 0, wd);
+    ui_put(w, h - 1, 0, " j/k move  Enter load  Esc cancel", wd, a->caps.utf8);
+    ui_set(w, A_NORMAL);
+}
+
+/* A text report (the field check, E6) full screen: scrolls both ways, so
+ * its wide table stays readable at 80 columns. */
+void ui_paint_report(WINDOW *w, app_state *a)
+{
+    werase(w);
+    int h = getmaxy(w), wd = getmaxx(w);
+    const char *text = a->report ? a->report : "";
+    size_t nlines = 0;
+    for (const char *p = text; *p; p++) if (*p == '\n') nlines++;
+    if (a->report_len && text[a->report_len - 1] != '\n') nlines++;
+    int rows = h - 2;
+    int maxtop = (int)nlines - rows;
+    if (maxtop < 0) maxtop = 0;
+    if (a->report_top > maxtop) a->report_top = maxtop;
+    if (a->report_top < 0) a->report_top = 0;
+    ui_set(w, ui_attr(UI_ATTR_HEADING));
+    ui_put(w, 0, 1, a->report_title, wd - 2, a->caps.utf8);
+    ui_set(w, A_NORMAL);
+    if (a->report_plot && a->fc_fig_ok && h > 6) {
+        WINDOW *sub = derwin(w, h - 2, wd, 1, 0);
+        if (sub) {
+            plots_style st = { a->caps.utf8, a->caps.color };
+            plots_draw_figure(sub, &a->fc_fig, &st);
+            delwin(sub);
+        }
+        ui_set(w, ui_attr(UI_ATTR_BAR));
+        ui_fill_row(w, h - 1, 0, wd);
+        ui_put(w, h - 1, 0, " predicted against measured, 1:1 line (E6) — p table, Esc/q close", wd,
+               a->caps.utf8);
+        ui_set(w, A_NORMAL);
+        return;
+    }
+    const char *p = text;
+    bool in_warn = false;
+    for (int i = 0; *p && i < a->report_top + rows; i++) {
+        const char *e = strchr(p, '\n');
+        size_t n = e ? (size_t)(e - p) : strlen(p);
+        if (i >= a->report_top) {
+            char buf[1024];
+            snprintf(buf, sizeof buf, "%.*s", (int)(n < sizeof buf ? n : sizeof buf - 1), p);
+            const char *from = buf + textw_prefix_bytes(buf, a->report_left);
+            bool cont = strncmp(buf, "     ", 5) == 0 && buf[5] != ' ';
+            bool warn = strstr(buf, "WARNING") != NULL || strstr(buf, "not computed") != NULL ||
+                        (in_warn && cont);
+            bool head = buf[0] && buf[0] != ' ' && strchr(buf, ':') && !warn &&
+                        (strncmp(buf, "Calibration", 11) == 0 || strncmp(buf, "Mean", 4) == 0 ||
+                         strncmp(buf, "Field check", 11) == 0 || strncmp(buf, "Predicted", 9) == 0);
+            ui_set(w, warn ? ui_attr(UI_ATTR_ERROR) : head ? ui_attr(UI_ATTR_HEADING) : A_NORMAL);
+            ui_put(w, 1 + i - a->report_top, 1, from, wd - 2, a->caps.utf8);
+            ui_set(w, A_NORMAL);
+        }
+        {
+            bool cont = n > 5 && strncmp(p, "     ", 5) == 0 && p[5] != ' ';
+            bool w_here = false;
+            for (size_t k = 0; k + 7 <= n && !w_here; k++) w_here = strncmp(p + k, "WARNING", 7) == 0;
+            in_warn = w_here || (in_warn && cont);
+        }
+        p = e ? e + 1 : p + n;
+    }
+    ui_set(w, ui_attr(UI_ATTR_BAR));
+    ui_fill_row(w, h - 1, 0, wd);
+    char t[160];
+    snprintf(t, sizeof t, " %d/%d — j/k PgUp/PgDn scroll, h/l sideways,%s Esc/q close", a->report_top + 1,
+             maxtop + 1, a->fc_fig_ok ? " p plot," : "");
+    ui_put(w, h - 1, 0, t, wd, a->caps.utf8);
+    ui_set(w, A_NORMAL);
+}

@@ -1,0 +1,53 @@
+/* paths.h — where trackturn keeps and finds files (XDG base directories).
+ *
+ *   user presets    $XDG_DATA_HOME/trackturn/presets  (~/.local/share/...)
+ *   shipped presets TT_DATADIR/presets when installed, else the source
+ *                   tree's presets/ next to build/ (found from /proc/self/exe)
+ *   history         $XDG_STATE_HOME/trackturn/history (~/.local/state/...)
+ *
+ * The environment is read here, never in core/: core's preset functions
+ * take these folders as arguments. */
+#ifndef TT_PATHS_H
+#define TT_PATHS_H
+
+#include <limits.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include "preset.h"
+#include "status.h"
+
+/* $XDG_DATA_HOME/trackturn/presets (a relative XDG value is ignored, as
+ * the XDG Base Directory specification says). TT_ERR_IO when neither
+ * XDG_DATA_HOME nor HOME is usable. */
+tt_status paths_user_presets(char *buf, size_t len);
+
+/* The same folder, created (mkdir -p) for a save; err says why not. */
+tt_status paths_make_user_presets(char *dir, size_t len, char *err, size_t errlen);
+
+/* The shipped presets folder: TT_DATADIR/presets if it exists, else
+ * <dir of the executable>/../presets (the build tree), else "presets".
+ * TT_ERR_IO when none exists. */
+tt_status paths_shipped_presets(char *buf, size_t len);
+
+/* $XDG_STATE_HOME/trackturn/history, its folder created. */
+tt_status paths_history_file(char *buf, size_t len);
+
+/* mkdir -p (mode 0700 for new folders). */
+tt_status paths_make_dirs(const char *dir, char *err, size_t errlen);
+
+/* Resolve a preset name or path with the user folder first, then the
+ * shipped one (core's tt_preset_resolve over the folders above). */
+tt_status paths_resolve_preset(const char *ref, char *path, size_t len, char *err, size_t errlen);
+
+typedef struct {
+    char name[TT_PRESET_NAME_MAX];  /* without .ini */
+    char path[PATH_MAX];            /* "" when it does not fit */
+    bool shipped;                   /* from the shipped folder */
+} paths_preset;
+
+/* The presets there are: the user's, then the shipped ones a user preset
+ * of the same name does not shadow, each group sorted by name; at most
+ * max. Returns how many were written. */
+size_t paths_list_presets(paths_preset *out, size_t max);
+
+#endif
