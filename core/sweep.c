@@ -41,7 +41,9 @@ tt_status tt_sweep_with(const tt_scenario *base, const tt_param *p, double from,
         tt_param_set(&s, p, pt->value);
         tt_budget point;
         tt_budget_child(&point, budget, TT_BUDGET_POINT);
-        if (patches && sinkage_only(p))
+        /* the sinkage moves the equilibrium (E4): there, each point from the
+         * previous one, not a cold solve per depth */
+        if (patches && sinkage_only(p) && s.model.kinematics == TT_KIN_IMPOSED)
             pt->status = tt_evaluate_sinkage_only(&s, patches, &pt->result);
         else        /* the previous point starts the equilibrium (E4) of this one */
             pt->status = tt_evaluate_with(&s, previous, &point, &pt->result);

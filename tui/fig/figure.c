@@ -227,7 +227,108 @@ typedef struct {
     bool ok;
     tt_result r;
     double slip;       /* marker x of the slip and torque plots */
+    const tt_scenario *own;       /* the user's scenario (the curves are of it in imposed mode) */
 } op_point;
+
+/* The predicted curves (E4): the equilibrium over the sinkage, from 0 to
+ * twice the current depth (as the sinkage plot), solved outwards from the
+ * predicted point, each point from its neighbour. With predicted
+ * kinematics the slip is an output, so the slip and torque plots draw this
+ * as a path in their plane (the predicted slip and M or T of each depth)
+ * through the predicted point. A predicted point costs tens of imposed
+ * ones (docs/model.md §10), hence a fifth of the points, odd so that the
+ * current depth is one of them. */
+#define FIGURE_E4_POINTS 21
+
+typedef struct {
+    size_t n;
+    double z[FIGURE_E4_POINTS];
+    bool ok[FIGURE_E4_POINTS];
+    tt_result r[FIGURE_E4_POINTS];
+} e4_curve;
+
+static void sinkage_span(const tt_param *pz, double z0, double *from, double *to)
+{
+    double lo, hi;
+    param_interval(pz, &lo, &hi);
+    *from = clampd(0.0, lo, hi);
+    *to = clampd(fmax(2.0 * z0, 0.05), lo, hi);
+}
+
+static tt_status predicted_over_sinkage(const tt_scenario *s, const tt_result *at, size_t n,
+                                        e4_curve *c)
+{
+    const tt_param *pz = tt_param_find("turn.sinkage");
+    if (!pz)
+        return TT_ERR_UNKNOWN_KEY;
+    const double z0 = at->outer.sinkage;
+    double from, to;
+    sinkage_span(pz, z0, &from, &to);
+    size_t m = n / 5 < 5 ? 5 : n / 5;
+    c->n = (m > FIGURE_E4_POINTS ? FIGURE_E4_POINTS : m) | 1;
+    size_t mid = 0;
+    for (size_t i = 0; i < c->n; i++) {
+        c->z[i] = from + (to - from) * (double)i / (double)(c->n - 1);
+        c->ok[i] = false;
+        if (fabs(c->z[i] - z0) < fabs(c->z[mid] - z0))
+            mid = i;
+    }
+    for (int dir = 1; dir >= -1; dir -= 2) {       /* up from the predicted point, then down */
+        const tt_result *previous = at;
+        for (size_t i = dir > 0 ? mid : mid - 1; i < c->n; i = dir > 0 ? i + 1 : i - 1) {
+            if (tt_param_check(pz, c->z[i], NULL, 0) != TT_OK)
+                break;
+            tt_scenario sz = *s;
+            set_sinkage(&sz, c->z[i], z0);
+            c->ok[i] = point_ok(tt_evaluate_near(&sz, previous, &c->r[i])) && c->r[i].predicted;
+            previous = c->ok[i] ? &c->r[i] : NULL;
+            if (dir < 0 && i == 0)
+                break;
+        }
+    }
+    return TT_OK;
+}
+
+/* Two E4 series from the curve: y of the outer and inner track (M or |T|),
+ * at x = the sinkage (cm) or the predicted outer slip. */
+static void add_e4_series(figure *f, const e4_curve *c, bool x_is_slip, bool torque)
+{
+    if (f->nseries + 2 > FIGURE_MAX_SERIES)
+        return;
+    figure_series *so = &f->series[f->nseries], *si = &f->series[f->nseries + 1];
+    char span[40] = "";
+    if (x_is_slip)      /* the path's parameter */
+        snprintf(span, sizeof span, ", Z0 %.3g-%.3g cm", c->z[0] * CM, c->z[c->n - 1] * CM);
+    char lab[64];
+    snprintf(lab, sizeof lab, "%s predicted (E4)%s", torque ? "T_o" : "M_o", span);
+    series_init(so, lab, FIGURE_STYLE(0, 0), c->n);
+    snprintf(lab, sizeof lab, "%s predicted (E4)%s", torque ? "T_i" : "M_i", span);
+    series_init(si, lab, FIGURE_STYLE(1, 0), c->n);
+    for (size_t i = 0; i < c->n; i++) {
+        const tt_result *r = &c->r[i];
+        so->x[i] = si->x[i] = x_is_slip ? r->outer.slip : c->z[i] * CM;
+        so->valid[i] = si->valid[i] = c->ok[i];
+        if (!c->ok[i])
+            continue;
+        so->y[i] = (torque ? fabs(r->outer.T) : r->outer.M) * KNM;
+        si->y[i] = (torque ? fabs(r->inner.T) : r->inner.M) * KNM;
+    }
+    f->nseries += 2;
+}
+
+/* In predicted mode the imposed curves are the comparison: dashed (the
+ * variant of another depth), the E4 curves solid on top. */
+static void imposed_as_comparison(figure *f, size_t first, size_t count)
+{
+    for (size_t k = first; k < first + count && k < f->nseries; k++) {
+        figure_series *ser = &f->series[k];
+        if (FIGURE_STYLE_TRACK(ser->style) == 2)
+            continue;                       /* M_d: the same in both */
+        ser->style = FIGURE_STYLE(FIGURE_STYLE_TRACK(ser->style), 1);
+        const size_t len = strlen(ser->label);
+        snprintf(ser->label + len, sizeof ser->label - len, ", imposed");
+    }
+}
 
 /* FIGURE_SLIP and FIGURE_TORQUE share the sweep over the outer slip.
  * s is the scenario the curves are computed for (imposed kinematics). */
@@ -287,6 +388,8 @@ static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, const o
     snprintf(f->y_label, sizeof f->y_label, "moment (kN·m)");
     double depth[3];
     size_t nd = slip_depths(pz, z0, depth);
+    if (s != op->own)
+        nd = 1;     /* predicted mode: the E4 curve and the imposed one at the current depth */
     for (size_t d = 0; d < nd; d++) {
         figure_series *so = &f->series[2 * d], *si = &f->series[2 * d + 1];
         char lab[64];
@@ -336,10 +439,8 @@ static tt_status build_sinkage(const tt_scenario *s, const op_point *op, size_t 
     const bool cur_ok = op->ok;
     double z0 = cur_ok ? cur.outer.sinkage : s->turn.sinkage;
 
-    double lo, hi;
-    param_interval(pz, &lo, &hi);
-    double from = clampd(0.0, lo, hi);
-    double to = clampd(fmax(2.0 * z0, 0.05), lo, hi);
+    double from, to;
+    sinkage_span(pz, z0, &from, &to);
 
     snprintf(f->title, sizeof f->title, "Turning resistance M vs sinkage (%s, σ_o = %.3g)",
              mode_phrase(s), op->slip);
@@ -404,6 +505,7 @@ tt_status figure_build_with(figure_kind kind, const tt_scenario *s, const tt_res
     tt_status pst = cur->status;
     op.ok = point_ok(pst);
     op.slip = op.ok && op.r.predicted ? op.r.outer.slip : s->turn.slip_outer;
+    op.own = s;
 
     /* Predicted kinematics (E4): one equilibrium above; the curves are the
      * paper's model at imposed kinematics through the predicted point. */
@@ -417,9 +519,23 @@ tt_status figure_build_with(figure_kind kind, const tt_scenario *s, const tt_res
 
     tt_status st = kind == FIGURE_SINKAGE ? build_sinkage(curves, &op, n, out)
                                           : build_slip_like(kind, curves, &op, n, out);
+    if (predicted && op.ok && st == TT_OK) {
+        /* the predicted curves themselves, and the imposed ones beside them */
+        e4_curve *c = malloc(sizeof *c);
+        if (!c)
+            return TT_ERR_NO_MEMORY;
+        const size_t imposed_series = out->nseries;
+        st = predicted_over_sinkage(s, &op.r, n, c);
+        if (st == TT_OK) {
+            imposed_as_comparison(out, 0, imposed_series);
+            add_e4_series(out, c, kind != FIGURE_SINKAGE, kind == FIGURE_TORQUE);
+        }
+        free(c);
+    }
     if (predicted) {
         if (op.ok) {
-            snprintf(out->note, sizeof out->note, "curves: paper's model at imposed slip; ● predicted");
+            snprintf(out->note, sizeof out->note,
+                     "solid: predicted (E4); dashed: paper's model at imposed slip");
             snprintf(out->marker_label, sizeof out->marker_label, "predicted (E4)");
         } else {
             snprintf(out->note, sizeof out->note, "no steady turn (E4): paper's model at the given slip");

@@ -8,10 +8,14 @@
  * stored in display units (kN*m, cm, ...) so every renderer shows the same
  * numbers.
  *
- * With model.kinematics = predicted (E4) the slip, torque and sinkage
- * curves are the paper's model at imposed kinematics through the predicted
- * operating point (one equilibrium solve, not one per curve point), the
- * markers are the predicted point, and `note` says so. */
+ * With model.kinematics = predicted (E4) the figures show the predicted
+ * curves themselves, solid and labelled E4: the equilibrium over the
+ * sinkage (0 to twice the current depth, a fifth of the points, each solved
+ * from its neighbour), drawn against Z_0 in the sinkage plot and as the
+ * path of (predicted slip, M or T) in the slip and torque plots; beside
+ * them, dashed, the paper's model at imposed kinematics through the
+ * predicted point (at the current depth only); the markers are the
+ * predicted point, and `note` says which is which. */
 #ifndef TT_FIGURE_H
 #define TT_FIGURE_H
 
