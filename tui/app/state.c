@@ -92,7 +92,7 @@ static void evaluate(app_state *a)
     } else {
         a->result_ok = false;
         snprintf(a->result_error, sizeof a->result_error, "the model could not be evaluated: %s",
-                 tt_strerror(st));
+                 a->result.reason[0] ? a->result.reason : tt_strerror(st));
     }
 }
 

@@ -195,8 +195,9 @@ static void eval_point(const batch_job *job, const size_t *idx, batch_point *pt)
         snprintf(pt->message, sizeof pt->message, "the vehicle cannot turn here: %s", pt->result.reason);
         return;
     }
-    pt->kind = BATCH_POINT_FAILED;
-    snprintf(pt->message, sizeof pt->message, "the model failed: %s", tt_strerror(pt->status));
+    pt->kind = BATCH_POINT_FAILED;     /* a spent budget, a sinkage that overflows: the reason */
+    snprintf(pt->message, sizeof pt->message, "the model failed: %s",
+             pt->result.reason[0] ? pt->result.reason : tt_strerror(pt->status));
 }
 
 /* "point 3 (turn.slip_outer = 0.15, turn.sinkage = 8 cm)" */
