@@ -58,10 +58,12 @@ typedef struct {
     double residual;         /* relative residual of the equilibrium */
     /* the work */
     size_t evaluations;      /* integrand evaluations spent on this point (all solves) */
-    char message[240];       /* why there is no result, in plain words: the equilibrium's
-                                reason (TT_ERR_NO_SOLUTION), a spent budget (TT_ERR_BUDGET),
-                                TT_ERR_CANCELLED), or why a predicted result is only
-                                TT_ERR_ACCURACY; else empty */
+    char message[240];       /* why there is no result, in plain words: no steady turn
+                                (TT_ERR_NO_SOLUTION, E4: for a front end to put after its
+                                own "the vehicle cannot turn here: "), the budget spent
+                                (TT_ERR_BUDGET), TT_ERR_CANCELLED, a Bekker sinkage that is
+                                not finite (TT_ERR_RANGE); or why a predicted result is only
+                                TT_ERR_ACCURACY; "" otherwise */
 } tt_result;
 
 /* Evaluate one operating point. Validates first: an invalid scenario gives

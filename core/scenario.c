@@ -530,6 +530,18 @@ const char *tt_param_inactive_reason(const tt_scenario *s, const tt_param *p)
             return "the vehicle centre does not move on a circle here (R_s = 0 or no turn): no centrifugal "
                    "force";
     }
+    /* The tolerance of the integrals: the rigid-plastic laws are fully
+     * mobilised everywhere, integrated in closed form (docs/model.md §8);
+     * the equilibrium (E4) integrates to 1e-8 whatever a looser tolerance
+     * asks, and reports those integrals. */
+    if (o == OFF(model.tolerance)) {
+        if (law == TT_LAW_COULOMB || law == TT_LAW_KITANO_JYOZAKI)
+            return "the coulomb and kitano-jyozaki laws are fully mobilised everywhere: the integrals "
+                   "are in closed form, exact (docs/model.md §8)";
+        if (predicted && s->model.tolerance >= 1e-8)
+            return "with predicted kinematics (E4) the integrals are computed to 1e-8 for the "
+                   "equilibrium, tighter than this tolerance (it acts below 1e-8)";
+    }
     if (o == OFF(soil.friction_coefficient) && law != TT_LAW_WONG_MU && law != TT_LAW_COULOMB)
         return "only the wong and coulomb shear laws use mu (model.shear_law)";
     if (o == OFF(model.tolerance) && (law == TT_LAW_COULOMB || law == TT_LAW_KITANO_JYOZAKI))

@@ -8,6 +8,7 @@
 #define TT_TRACK_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include "patch.h"
 #include "scenario.h"
 #include "status.h"
@@ -23,6 +24,10 @@ double tt_track_pressure(const tt_scenario *s);
  * or E2/E3 from n, k_c, k_phi at p = W_j/(b L) when model.sinkage_source
  * is bekker. `slip` is that track's slip/skid (E3). */
 tt_status tt_track_sinkage(const tt_scenario *s, bool inner, double slip, double *sinkage);
+
+/* Why tt_track_sinkage failed for scenario s (E2 with an exponent n so
+ * small that z0 = (p/(k_c/b + k_phi))^(1/n) overflows), in plain words. */
+void tt_track_sinkage_message(const tt_scenario *s, char *buf, size_t len);
 
 /* The patch integrator's input for one track of scenario s: geometry,
  * shear law and its strength ((1), (5), (11)) at the pressure p of the
