@@ -1,100 +1,15 @@
-/* plots.c — figures and the top view drawn into an ncurses window
- * (plots.h). Everything is first drawn on a canvas (canvas.h: braille or
- * ASCII, testable without a terminal), then copied cell by cell into the
- * window with the colour pair of each cell. */
-#include "plots.h"
+/* render.c — figures and the top view drawn on a canvas (render.h):
+ * braille or ASCII, testable without a terminal. The interactive UI copies
+ * the canvas into a curses window (tui/app/plots.c); nothing here knows
+ * about curses. */
+#include "render.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "canvas.h"
 #include "patch.h"
-
-/* ---- colours ------------------------------------------------------------ */
-
-/* Canvas colour indices. 0..8 are series styles (figure.h FIGURE_STYLE),
- * the rest fixed roles. */
-enum {
-    COL_AXIS = 9,
-    COL_MARK = 10,     /* operating-point guide line */
-    COL_POS = 11,      /* top view: tau_x towards +X (away from O) */
-    COL_NEG = 12,      /* top view: tau_x towards -X (towards O) */
-    COL_TITLE = 13,
-    COL_COUNT = 14
-};
-
-/* Colour of each index: outer tracks warm, inner tracks cool, M_d yellow;
- * the other depths of the slip plot get their own hue and a dash. */
-static const short col_fg[COL_COUNT] = {
-    COLOR_RED, COLOR_CYAN, COLOR_YELLOW,       /* current conditions */
-    COLOR_MAGENTA, COLOR_BLUE, COLOR_YELLOW,   /* variant 1 */
-    COLOR_RED, COLOR_CYAN, COLOR_YELLOW,       /* variant 2 (dotted) */
-    COLOR_WHITE, COLOR_WHITE, COLOR_RED, COLOR_BLUE, COLOR_WHITE
-};
-
-/* The only state of this module: where our colour pairs start (0 = none
- * set up, draw without colour). It is set once at start-up. */
-static short pair_base;
-
-short plots_init_colors(short first_pair)
-{
-    if (first_pair <= 0 || !has_colors())
-        return first_pair;
-    short bg = use_default_colors() == OK ? -1 : COLOR_BLACK;
-    for (short i = 0; i < COL_COUNT; i++)
-        init_pair((short)(first_pair + i), col_fg[i], bg);
-    pair_base = first_pair;
-    return (short)(first_pair + COL_COUNT);
-}
-
-static const char *const view_names[PLOT_VIEW_COUNT] = { "slip", "sinkage", "torque", "top" };
-
-const char *plot_view_name(plot_view view)
-{
-    if ((int)view < 0 || view >= PLOT_VIEW_COUNT)
-        return "?";
-    return view_names[view];
-}
-
-bool plot_view_parse(const char *name, plot_view *view)
-{
-    if (!name)
-        return false;
-    for (int v = 0; v < PLOT_VIEW_COUNT; v++) {
-        if (strcmp(name, view_names[v]) == 0 || (v == PLOT_VIEW_TOPVIEW && strcmp(name, "topview") == 0)) {
-            if (view)
-                *view = (plot_view)v;
-            return true;
-        }
-    }
-    return false;
-}
-
-/* Copy the canvas into the window. */
-static void blit(WINDOW *win, const canvas *cv, const plots_style *st)
-{
-    bool color = st->color && pair_base > 0;
-    for (int row = 0; row < cv->h; row++) {
-        wmove(win, row, 0);
-        for (int col = 0; col < cv->w; col++) {
-            char cell[5];
-            int ci;
-            canvas_cell(cv, col, row, cell, &ci);
-            attr_t a = A_NORMAL;
-            if (ci == COL_TITLE || (ci >= 0 && ci < 3))
-                a |= A_BOLD;
-            if (color && ci >= 0 && ci < COL_COUNT)
-                a |= (attr_t)COLOR_PAIR(pair_base + ci);
-            if (ci == COL_MARK && !color)
-                a |= A_DIM;
-            wattrset(win, (int)a);
-            /* the last cell of the window: waddstr would wrap, which is harmless here */
-            waddstr(win, cell);
-        }
-    }
-    wattrset(win, A_NORMAL);
-}
+#include "track.h"
 
 /* ---- axes --------------------------------------------------------------- */
 
@@ -243,7 +158,7 @@ static size_t legend_items(const figure *fig, bool compact, bool current_only, b
     }
     if (fig->nmarkers && n < LEGEND_MAX) {
         it[n].glyph = 0x25CF;
-        it[n].color = COL_AXIS;
+        it[n].color = RENDER_COL_AXIS;
         snprintf(it[n].text, sizeof it[n].text, "%s",
                  fig->marker_label[0] ? fig->marker_label : compact ? "now" : "operating point");
         n++;
@@ -303,7 +218,7 @@ static bool dash_on(int variant, size_t i)
     }
 }
 
-void plots_render_figure(canvas *cv, const figure *fig)
+void render_figure(canvas *cv, const figure *fig)
 {
     const int W = cv->w, H = cv->h;
     bool utf8 = cv->utf8;
@@ -327,12 +242,12 @@ void plots_render_figure(canvas *cv, const figure *fig)
         legend_rows--;
     int ph = H - top - 3 - legend_rows;
     if (ph < 2 || W < 20) {
-        canvas_text(cv, 0, 0, "(enlarge for the plot)", COL_TITLE);
+        canvas_text(cv, 0, 0, "(enlarge for the plot)", RENDER_COL_TITLE);
         return;
     }
 
     if (!small) {
-        canvas_text(cv, 0, 0, fig->title, COL_TITLE);
+        canvas_text(cv, 0, 0, fig->title, RENDER_COL_TITLE);
         canvas_text(cv, 0, 1, fig->y_label, -1);
     } else {
         /* "Turning resistance M vs slip (kN·m)": the title without its
@@ -345,7 +260,7 @@ void plots_render_figure(canvas *cv, const figure *fig)
         snprintf(line, sizeof line, "%s (%s)", head, unit);
         if (!unit[0] || canvas_text_width(line) > W)
             snprintf(line, sizeof line, "%s", head);
-        canvas_text(cv, 0, 0, line, COL_TITLE);
+        canvas_text(cv, 0, 0, line, RENDER_COL_TITLE);
     }
 
     axis_scale ys = make_scale(fig->y_min, fig->y_max, ph / 2 > 1 ? ph / 2 : 2, ph);
@@ -359,7 +274,7 @@ void plots_render_figure(canvas *cv, const figure *fig)
     }
     int pw = W - ml - 2;              /* plot cells right of the axis column */
     if (pw < 8) {
-        canvas_text(cv, 0, top, "(enlarge for the plot)", COL_TITLE);
+        canvas_text(cv, 0, top, "(enlarge for the plot)", RENDER_COL_TITLE);
         return;
     }
     axis_scale xs = make_scale(fig->x_min, fig->x_max, pw / 8 > 1 ? pw / 8 : 2, pw / 4);
@@ -371,10 +286,10 @@ void plots_render_figure(canvas *cv, const figure *fig)
 
     /* axes and ticks */
     for (int r = top; r < ay; r++)
-        canvas_put(cv, ax, r, 0x2502, COL_AXIS);
-    canvas_put(cv, ax, ay, 0x2514, COL_AXIS);
+        canvas_put(cv, ax, r, 0x2502, RENDER_COL_AXIS);
+    canvas_put(cv, ax, ay, 0x2514, RENDER_COL_AXIS);
     for (int col = ax + 1; col < W; col++)
-        canvas_put(cv, col, ay, 0x2500, COL_AXIS);
+        canvas_put(cv, col, ay, 0x2500, RENDER_COL_AXIS);
     int last_row = -10;
     for (double v = ys.lo; v <= ys.hi + ys.step * 0.5; v += ys.step) {
         int r = top + to_px(&ys, v, PH, true) / ppr;
@@ -383,7 +298,7 @@ void plots_render_figure(canvas *cv, const figure *fig)
         last_row = r;
         tick_text(buf, sizeof buf, &ys, v);
         canvas_text(cv, ml - (int)strlen(buf), r, buf, -1);
-        canvas_put(cv, ax, r, 0x2524, COL_AXIS);
+        canvas_put(cv, ax, r, 0x2524, RENDER_COL_AXIS);
     }
     int next_free = 0;
     for (double v = xs.lo; v <= xs.hi + xs.step * 0.5; v += xs.step) {
@@ -394,7 +309,7 @@ void plots_render_figure(canvas *cv, const figure *fig)
         if (start + lw > W) start = W - lw;
         if (start < next_free)
             continue;
-        canvas_put(cv, col, ay, 0x252C, COL_AXIS);
+        canvas_put(cv, col, ay, 0x252C, RENDER_COL_AXIS);
         canvas_text(cv, start, ay + 1, buf, -1);
         next_free = start + lw + 1;
     }
@@ -405,7 +320,7 @@ void plots_render_figure(canvas *cv, const figure *fig)
     if (fig->nmarkers) {
         int gx = px0 + to_px(&xs, fig->marker_x[0], PW, false);
         for (int y = 0; y < PH; y += 2)
-            canvas_dot(cv, gx, py0 + y, COL_MARK);
+            canvas_dot(cv, gx, py0 + y, RENDER_COL_MARK);
     }
 
     /* curves, current conditions last so they stay on top */
@@ -457,21 +372,6 @@ void plots_render_figure(canvas *cv, const figure *fig)
         legend_layout(cv, items, nitems, ay + 3, W, legend_rows);
 }
 
-void plots_draw_figure(WINDOW *win, const figure *fig, const plots_style *style)
-{
-    int H, W;
-    getmaxyx(win, H, W);
-    werase(win);
-    if (H < 1 || W < 1 || !fig)
-        return;
-    canvas cv;
-    if (!canvas_init(&cv, W, H, style->utf8))
-        return;
-    plots_render_figure(&cv, fig);
-    blit(win, &cv, style);
-    canvas_free(&cv);
-}
-
 /* ---- top view ----------------------------------------------------------- */
 
 /* The patch integrator's input for one track, as the model built it. */
@@ -479,7 +379,7 @@ static void patch_input_for(const tt_scenario *s, const tt_result *r, const tt_t
                             tt_patch_input *in)
 {
     /* drawn in the left-turn frame, mirrored on screen */
-    tt_model_patch_input(s, t->belt_speed, t->ground_speed, t->slip, fabs(r->yaw_rate),
+    tt_track_patch_input(s, t->belt_speed, t->ground_speed, t->slip, fabs(r->yaw_rate),
                          r->predicted ? r->offset_s0 : 0.0, in);
 }
 
@@ -540,19 +440,19 @@ static void shade_patch(canvas *cv, const view_map *m, const tt_patch_input *in,
             int lev = (int)floor(frac * 4);
             lev = lev < 0 ? 0 : lev > 3 ? 3 : lev;
             /* stress along +X pushes away from O; mirrored with the screen */
-            int colour = (sum >= 0) != m->mirror ? COL_POS : COL_NEG;
+            int colour = (sum >= 0) != m->mirror ? RENDER_COL_POS : RENDER_COL_NEG;
             uint32_t g = cv->utf8 ? shades_utf8[lev] : (uint32_t)shades_ascii[lev];
             canvas_put(cv, col, row, g, colour);
         }
     }
 }
 
-void plots_render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
+void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
 {
     const int W = cv->w, H = cv->h;
     char buf[160];
     if (!r || !(r->status == TT_OK || r->status == TT_ERR_ACCURACY)) {
-        canvas_text(cv, 0, 0, "Top view: no valid operating point", COL_TITLE);
+        canvas_text(cv, 0, 0, "Top view: no valid operating point", RENDER_COL_TITLE);
         return;
     }
     bool right = s->turn.direction == TT_DIR_RIGHT;
@@ -573,7 +473,7 @@ void plots_render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
     int ti = 0;
     while (ti < 2 && canvas_text_width(titles[ti]) > W)
         ti++;
-    canvas_text(cv, 0, 0, titles[ti], COL_TITLE);
+    canvas_text(cv, 0, 0, titles[ti], RENDER_COL_TITLE);
     int legend_rows = H >= 12 ? 2 : 1;
     int top = 1, h = H - top - legend_rows;
     if (h < 4 || W < 24) {
@@ -620,12 +520,12 @@ void plots_render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
     /* turning centre */
     if (o_visible) {
         int oc = map_col(&m, 0.0), orow = map_row(&m, s0);
-        canvas_put(cv, oc, orow, '+', COL_TITLE);
-        canvas_put(cv, oc + (right ? -1 : 1), orow, 'O', COL_TITLE);
+        canvas_put(cv, oc, orow, '+', RENDER_COL_TITLE);
+        canvas_put(cv, oc + (right ? -1 : 1), orow, 'O', RENDER_COL_TITLE);
     } else if (!straight) {
         snprintf(buf, sizeof buf, right ? "O %.3g m →" : "← O %.3g m", Rs);
         int len = canvas_text_width(buf);
-        canvas_text(cv, right ? W - len : 0, cr, buf, COL_TITLE);
+        canvas_text(cv, right ? W - len : 0, cr, buf, RENDER_COL_TITLE);
     }
 
     /* legend: shades, then what the colours mean (own row when there is one) */
@@ -640,25 +540,10 @@ void plots_render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
         int need = 3 + canvas_text_width(away[k]) + 4 + canvas_text_width(to[k]);
         if (col + need > W)
             continue;
-        col += canvas_text(cv, col, row, "red", COL_POS);
+        col += canvas_text(cv, col, row, "red", RENDER_COL_POS);
         col += canvas_text(cv, col, row, away[k], -1);
-        col += canvas_text(cv, col, row, "blue", COL_NEG);
+        col += canvas_text(cv, col, row, "blue", RENDER_COL_NEG);
         canvas_text(cv, col, row, to[k], -1);
         break;
     }
-}
-
-void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, const plots_style *style)
-{
-    int H, W;
-    getmaxyx(win, H, W);
-    werase(win);
-    if (H < 1 || W < 1 || !s)
-        return;
-    canvas cv;
-    if (!canvas_init(&cv, W, H, style->utf8))
-        return;
-    plots_render_topview(&cv, s, r);
-    blit(win, &cv, style);
-    canvas_free(&cv);
 }
