@@ -26,7 +26,11 @@
 
 /* ---- small helpers ------------------------------------------------------------ */
 
-enum { SEC_NONE = -1, SEC_SCENARIO = TT_SECTION_COUNT, SEC_UNKNOWN = TT_SECTION_COUNT + 1 };
+enum {
+    SEC_NONE = -1, SEC_SCENARIO = TT_SECTION_COUNT, SEC_UNCERTAINTY = TT_SECTION_COUNT + 1,
+    SEC_KNOWN = TT_SECTION_COUNT + 2,    /* sections below this are ours */
+    SEC_UNKNOWN = SEC_KNOWN
+};
 enum { META_NAME, META_DESCRIPTION, META_SOURCE, META_FORMAT, META_COUNT };
 static const char *const META_KEYS[META_COUNT] = { "name", "description", "source", "format" };
 
@@ -36,6 +40,8 @@ static int section_index(const char *name)
 {
     if (strcmp(name, "scenario") == 0)
         return SEC_SCENARIO;
+    if (strcmp(name, "uncertainty") == 0)
+        return SEC_UNCERTAINTY;
     for (int i = 0; i < TT_SECTION_COUNT; i++)
         if (strcmp(name, tt_section_name((tt_section)i)) == 0)
             return i;
@@ -213,6 +219,7 @@ typedef struct {
     tt_preset_meta meta;
     bool given[TT_PRESET_MAX_KEYS];
     int line[TT_PRESET_MAX_KEYS];
+    int spread_line[TT_PRESET_MAX_KEYS];
     int meta_line[META_COUNT];
     tt_preset_errors errors;
 } parse_ctx;
@@ -233,7 +240,7 @@ static void add_error(parse_ctx *c, int line, const char *fmt, ...)
     c->errors.count++;
 }
 
-static const char ALLOWED_SECTIONS[] = "[scenario], [vehicle], [soil], [turn], [model]";
+static const char ALLOWED_SECTIONS[] = "[scenario], [vehicle], [soil], [turn], [model], [uncertainty]";
 
 /* inih's fgets-style reader: one normalised line per call. */
 static char *read_line(char *str, int num, void *stream)
@@ -396,6 +403,37 @@ static void param_value(parse_ctx *c, const char *section, const char *name, con
     tt_param_set(&c->work, p, v);
 }
 
+/* [uncertainty] KEY = SD [unit] [, normal | , uniform] */
+static void spread_value(parse_ctx *c, const char *name, const char *value)
+{
+    const tt_param *p = tt_param_find(name);
+    if (!p) {
+        add_error(c, c->lineno, "unknown key '%s' in [uncertainty]; expected an input's full key, such as "
+                  "soil.cohesion", name);
+        return;
+    }
+    char why[TT_PRESET_MESSAGE];
+    if (!tt_spread_allowed(p, why, sizeof why)) {
+        add_error(c, c->lineno, "%s", why);
+        return;
+    }
+    size_t row = row_of(p);
+    if (c->spread_line[row]) {
+        add_error(c, c->lineno, "uncertainty of %s given twice (first on line %d)", p->key, c->spread_line[row]);
+        return;
+    }
+    c->spread_line[row] = c->lineno;
+    if (!value[0]) {
+        char units[120];
+        tt_units_list(p->quantity, units, sizeof units);
+        add_error(c, c->lineno, "%s: missing uncertainty; expected a standard deviation with unit %s, "
+                  "optionally followed by ', uniform'", p->key, units);
+        return;
+    }
+    if (tt_spread_assign(&c->meta.spreads, p, value, why, sizeof why) != TT_OK)
+        add_error(c, c->lineno, "%s", why);
+}
+
 static int on_value(void *user, const char *section, const char *name, const char *value)
 {
     parse_ctx *c = user;
@@ -407,6 +445,8 @@ static int on_value(void *user, const char *section, const char *name, const cha
     }
     if (c->section == SEC_SCENARIO)
         scenario_value(c, name, value ? value : "");
+    else if (c->section == SEC_UNCERTAINTY)
+        spread_value(c, name, value ? value : "");
     else
         param_value(c, section, name, value ? value : "");
     return 1;
@@ -600,6 +640,35 @@ static void write_comment(text_buf *b, const tt_param *p, const tt_scenario *def
               (p->flags & TT_PARAM_EXTENSION) ? " [extension]" : "");
 }
 
+/* "0.5 kPa, uniform": the file text of row's spread. */
+static void file_spread(const tt_spread_set *sp, size_t row, char *buf, size_t len)
+{
+    size_t n;
+    const tt_param *t = tt_param_table(&n);
+    tt_spread_format(&t[row], sp->sd[row], (tt_spread_kind)sp->kind[row], buf, len);
+}
+
+/* The [uncertainty] section of a canonical file, when any input has a spread. */
+static void write_spreads(text_buf *b, const tt_preset_meta *meta)
+{
+    if (!meta || tt_spread_count(&meta->spreads) == 0) {
+        tb_printf(b, "\n# [uncertainty] gives inputs a standard deviation for the sensitivity and\n"
+                     "# Monte Carlo results, e.g. soil.cohesion = 0.5 kPa (docs/presets.md).\n");
+        return;
+    }
+    tb_printf(b, "\n[uncertainty]\n# One standard deviation per input, in its unit; ', uniform' for a uniform\n"
+                 "# spread (default normal). Both are cut to the input's range. docs/presets.md.\n");
+    size_t n;
+    const tt_param *t = tt_param_table(&n);
+    for (size_t row = 0; row < n && row < TT_SPREAD_MAX_KEYS; row++) {
+        if (meta->spreads.sd[row] <= 0.0)
+            continue;
+        char v[128];
+        file_spread(&meta->spreads, row, v, sizeof v);
+        tb_printf(b, "%s = %s\n", t[row].key, v);
+    }
+}
+
 tt_status tt_preset_format_canonical(const tt_scenario *s, const tt_preset_meta *meta, char **text, size_t *len)
 {
     text_buf b = { 0 };
@@ -632,6 +701,7 @@ tt_status tt_preset_format_canonical(const tt_scenario *s, const tt_preset_meta 
                 tb_printf(&b, "%s = %s\n", name, v);
         }
     }
+    write_spreads(&b, meta);
     return tb_finish(&b, text, len);
 }
 
@@ -715,10 +785,11 @@ tt_status tt_preset_patch_text(const char *old, size_t oldlen, const tt_scenario
     char (*repl)[256] = calloc(nlines ? nlines : 1, sizeof *repl);
     bool *replace = calloc(nlines ? nlines : 1, sizeof *replace);
     bool *comment_out = calloc(nlines ? nlines : 1, sizeof *comment_out);
-    insertion *ins = calloc(nparams + META_COUNT, sizeof *ins);
+    insertion *ins = calloc(2 * nparams + META_COUNT, sizeof *ins);
     bool present[TT_PRESET_MAX_KEYS] = { false }, meta_present[META_COUNT] = { false };
-    size_t last_line[SEC_SCENARIO + 1];
-    bool has_section[SEC_SCENARIO + 1] = { false };
+    bool spread_present[TT_PRESET_MAX_KEYS] = { false };
+    size_t last_line[SEC_KNOWN];
+    bool has_section[SEC_KNOWN] = { false };
     if (!repl || !replace || !comment_out || !ins) {
         st = TT_ERR_NO_MEMORY;
         goto done;
@@ -733,7 +804,7 @@ tt_status tt_preset_patch_text(const char *old, size_t oldlen, const tt_scenario
     for (size_t i = 0; i < nlines; i++) {
         line_info *l = &lines[i];
         int sec = l->section;
-        if (sec < 0 || sec > SEC_SCENARIO)
+        if (sec < 0 || sec >= SEC_KNOWN)
             continue;
         if (l->kind == LINE_SECTION || l->kind == LINE_KEY) {
             has_section[sec] = true;
@@ -758,6 +829,27 @@ tt_status tt_preset_patch_text(const char *old, size_t oldlen, const tt_scenario
                 replace[i] = true;
                 snprintf(repl[i], sizeof repl[i], "%s", clean);
             }
+            continue;
+        }
+        if (sec == SEC_UNCERTAINTY) {
+            const tt_param *p = tt_param_find(name);
+            if (!p || !tt_spread_allowed(p, NULL, 0) || !meta)
+                continue;
+            const size_t row = row_of(p);
+            if (spread_present[row])
+                continue;
+            spread_present[row] = true;
+            double sd;
+            tt_spread_kind kind;
+            const bool parsed = tt_spread_parse(p, value, &sd, &kind, NULL, 0) == TT_OK;
+            if (parsed && sd == meta->spreads.sd[row] && (sd == 0.0 || (unsigned)kind == meta->spreads.kind[row]))
+                continue;
+            if (meta->spreads.sd[row] <= 0.0) {      /* the spread was removed */
+                comment_out[i] = true;
+                continue;
+            }
+            replace[i] = true;
+            file_spread(&meta->spreads, row, repl[i], sizeof repl[i]);
             continue;
         }
         char key[160];
@@ -803,6 +895,15 @@ tt_status tt_preset_patch_text(const char *old, size_t oldlen, const tt_scenario
         snprintf(ins[nins].text, sizeof ins[nins].text, "%d %s = %s", (int)p->section, strchr(p->key, '.') + 1, v);
         nins++;
     }
+    for (size_t r = 0; meta && r < nparams && r < TT_SPREAD_MAX_KEYS; r++) {
+        if (spread_present[r] || meta->spreads.sd[r] <= 0.0)
+            continue;
+        char v[128];
+        file_spread(&meta->spreads, r, v, sizeof v);
+        ins[nins].line = has_section[SEC_UNCERTAINTY] ? last_line[SEC_UNCERTAINTY] : SIZE_MAX;
+        snprintf(ins[nins].text, sizeof ins[nins].text, "%d %s = %s", SEC_UNCERTAINTY, t[r].key, v);
+        nins++;
+    }
 
     text_buf b = { 0 };
     for (size_t i = 0; i < nlines; i++) {
@@ -834,7 +935,7 @@ tt_status tt_preset_patch_text(const char *old, size_t oldlen, const tt_scenario
         }
     }
     /* keys of sections the file lacks: new sections at the end */
-    for (int sec = 0; sec <= SEC_SCENARIO; sec++) {
+    for (int sec = 0; sec < SEC_KNOWN; sec++) {
         bool header = false;
         for (size_t k = 0; k < nins; k++) {
             if (ins[k].line != SIZE_MAX || atoi(ins[k].text) != sec)
@@ -842,7 +943,9 @@ tt_status tt_preset_patch_text(const char *old, size_t oldlen, const tt_scenario
             if (!header) {
                 if (b.len && b.data[b.len - 1] != '\n')
                     tb_put(&b, eol, strlen(eol));
-                tb_printf(&b, "%s[%s]%s", eol, sec == SEC_SCENARIO ? "scenario" : tt_section_name((tt_section)sec),
+                tb_printf(&b, "%s[%s]%s", eol, sec == SEC_SCENARIO      ? "scenario"
+                                               : sec == SEC_UNCERTAINTY ? "uncertainty"
+                                                                        : tt_section_name((tt_section)sec),
                           eol);
                 header = true;
             }
@@ -944,6 +1047,18 @@ tt_status tt_preset_save_as(const char *path, const tt_scenario *s, const tt_pre
     return st;
 }
 
+/* Whether a file read back carries exactly the spreads that were saved. */
+static bool same_spreads(const tt_spread_set *read, const tt_spread_set *saved)
+{
+    for (size_t r = 0; r < TT_SPREAD_MAX_KEYS; r++) {
+        const double sd = saved ? saved->sd[r] : 0.0;
+        if ((read->sd[r] > 0.0 || sd > 0.0) &&
+            (read->sd[r] != sd || read->kind[r] != (saved ? saved->kind[r] : 0)))
+            return false;
+    }
+    return true;
+}
+
 tt_status tt_preset_save(const char *path, const tt_scenario *s, const tt_preset_meta *meta, bool *patched,
                          char *err, size_t errlen)
 {
@@ -966,7 +1081,8 @@ tt_status tt_preset_save(const char *path, const tt_scenario *s, const tt_preset
         /* keep the patch only if it reads back as exactly this scenario */
         tt_preset *check = malloc(sizeof *check);
         bool good = check && tt_preset_parse(text, len, path, check, NULL) == TT_OK &&
-                    tt_preset_same_scenario(&check->scenario, s);
+                    tt_preset_same_scenario(&check->scenario, s) &&
+                    same_spreads(&check->meta.spreads, meta ? &meta->spreads : NULL);
         free(check);
         if (good) {
             st = tt_preset_write_atomic(path, text, len, err, errlen);

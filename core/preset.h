@@ -6,6 +6,8 @@
  *   [scenario]            name, description, source, format = 1
  *   [vehicle] [soil] [turn] [model]
  *   mass = 3400 kg        section + key = the parameter key "vehicle.mass"
+ *   [uncertainty]         optional: one standard deviation per input (spread.h)
+ *   soil.cohesion = 0.5 kPa          soil.shear_modulus = 0.5 cm, uniform
  *
  * Loading never half-applies: the result is written only when the whole
  * file is valid. The core does not read the environment: callers (tui/paths)
@@ -17,6 +19,7 @@
 #include <stddef.h>
 #include "status.h"
 #include "scenario.h"
+#include "spread.h"
 
 #define TT_PRESET_FORMAT     1
 #define TT_PRESET_MAX_BYTES  (64 * 1024) /* larger files are refused */
@@ -28,10 +31,14 @@
 #define TT_PRESET_MAX_ERRORS 8           /* messages kept; count goes on */
 #define TT_PRESET_MESSAGE    400
 
+/* What a file says about its scenario besides the values themselves:
+ * [scenario] name, description, source, and the inputs' uncertainties
+ * ([uncertainty]); saving writes all of it back. */
 typedef struct {
     char name[TT_PRESET_META_MAX + 1];
     char description[TT_PRESET_META_MAX + 1];
     char source[TT_PRESET_META_MAX + 1];
+    tt_spread_set spreads;
 } tt_preset_meta;
 
 typedef struct {

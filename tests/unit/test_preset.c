@@ -99,7 +99,7 @@ static void test_round_trip_exact(void **state)
     odd_scenario(&s);
     tt_issue is[4];
     assert_int_equal(tt_scenario_validate(&s, is, 4), 0);
-    tt_preset_meta meta = { "Odd", "every key changed", "test_preset.c" };
+    tt_preset_meta meta = { .name = "Odd", .description = "every key changed", .source = "test_preset.c" };
     char *text = NULL;
     size_t len = 0;
     assert_int_equal(tt_preset_format_canonical(&s, &meta, &text, &len), TT_OK);
@@ -147,7 +147,8 @@ static void test_error_classes(void **state)
 {
     (void)state;
     expect_one_error("[vehicle]\nmass = 3 t\n[bogus]\nx = 1\n",
-                     "t.ini:3: unknown section [bogus]; allowed [scenario], [vehicle], [soil], [turn], [model]");
+                     "t.ini:3: unknown section [bogus]; allowed [scenario], [vehicle], [soil], [turn], [model], "
+                     "[uncertainty]");
     expect_one_error("[soil]\n\ncohesin = 4 kPa\n",
                      "t.ini:3: unknown key 'cohesin' in [soil]; allowed cohesion, friction_angle, shear_modulus, "
                      "unit_weight, friction_coefficient, sinkage_exponent, k_c, k_phi, sinkage_exponent_slip");
@@ -155,7 +156,7 @@ static void test_error_classes(void **state)
                      "t.ini:2: unknown key 'author' in [scenario]; allowed name, description, source, format");
     expect_one_error("mass = 3 t\n",
                      "t.ini:1: 'mass' is outside any section; allowed sections [scenario], [vehicle], [soil], "
-                     "[turn], [model]");
+                     "[turn], [model], [uncertainty]");
     expect_one_error("[vehicle]\nmass =\n", "t.ini:2: vehicle.mass: missing value; expected a number with unit kg, g or t");
     expect_one_error("[turn]\nmode = \n", "t.ini:2: turn.mode: missing value; expected one of brake, pivot, general, straight");
     expect_one_error("[vehicle]\nmass = heavy\n", "t.ini:2: vehicle.mass: 'heavy' is not a number");
@@ -297,6 +298,91 @@ static void test_patch_keeps_comments(void **state)
     assert_non_null(strstr(read_text(fresh), "# trackturn scenario preset."));
 }
 
+static void test_uncertainty_section(void **state)
+{
+    (void)state;
+    const size_t rc = tt_spread_row(tt_param_find("soil.cohesion")), rK = tt_spread_row(tt_param_find("soil.shear_modulus"));
+    tt_preset p;
+    tt_preset_errors e;
+    assert_int_equal(parse("[soil]\ncohesion = 4 kPa\n[uncertainty]\nsoil.cohesion = 0.5 kPa\n"
+                           "soil.shear_modulus = 4 mm, uniform   ; plate tests\n", &p, &e), TT_OK);
+    assert_true(p.scenario.soil.cohesion == 4000.0);
+    assert_true(p.meta.spreads.sd[rc] == 500.0 && p.meta.spreads.kind[rc] == TT_SPREAD_NORMAL);
+    assert_true(p.meta.spreads.sd[rK] == 0.004 && p.meta.spreads.kind[rK] == TT_SPREAD_UNIFORM);
+    assert_int_equal(tt_spread_count(&p.meta.spreads), 2);
+    /* an input that does not act may carry one: not an error */
+    assert_int_equal(parse("[uncertainty]\nturn.skid_inner = 0.02\n", &p, &e), TT_OK);
+
+    expect_one_error("[uncertainty]\nsoil.cohesin = 1 kPa\n",
+                     "t.ini:2: unknown key 'soil.cohesin' in [uncertainty]; expected an input's full key, such as "
+                     "soil.cohesion");
+    expect_one_error("[uncertainty]\nturn.mode = 1\n",
+                     "t.ini:2: turn.mode: a choice has no spread; spreads are for numeric inputs");
+    expect_one_error("[uncertainty]\nsoil.cohesion = 1 kPa\n\nsoil.cohesion = 2 kPa\n",
+                     "t.ini:4: uncertainty of soil.cohesion given twice (first on line 2)");
+    expect_one_error("[uncertainty]\nsoil.cohesion =\n",
+                     "t.ini:2: soil.cohesion: missing uncertainty; expected a standard deviation with unit Pa, kPa, "
+                     "MPa, bar or psi, optionally followed by ', uniform'");
+    expect_one_error("[uncertainty]\nsoil.cohesion = -1 kPa\n",
+                     "t.ini:2: soil.cohesion: spread -1 kPa out of range; allowed 0 ≤ sd ≤ 1000 kPa (the width of "
+                     "its range)");
+    expect_one_error("[uncertainty]\nsoil.cohesion = 1 kPa, lognormal\n",
+                     "t.ini:2: soil.cohesion: unknown distribution 'lognormal'; allowed normal (default), uniform");
+
+    /* canonical: written and read back exactly */
+    tt_scenario s;
+    tt_scenario_default(&s);
+    tt_preset_meta meta = { .name = "U" };
+    meta.spreads.sd[rc] = 612.3456789012345;
+    meta.spreads.sd[rK] = 0.004;
+    meta.spreads.kind[rK] = TT_SPREAD_UNIFORM;
+    char *text = NULL;
+    size_t len = 0;
+    assert_int_equal(tt_preset_format_canonical(&s, &meta, &text, &len), TT_OK);
+    assert_non_null(strstr(text, "\n[uncertainty]\n"));
+    assert_non_null(strstr(text, "soil.shear_modulus = 0.4 cm, uniform\n"));
+    assert_int_equal(tt_preset_parse(text, len, "canon.ini", &p, &e), TT_OK);
+    assert_memory_equal(&p.meta.spreads, &meta.spreads, sizeof meta.spreads);
+    free(text);
+    meta.spreads = (tt_spread_set){ { 0 }, { 0 } };
+    assert_int_equal(tt_preset_format_canonical(&s, &meta, &text, &len), TT_OK);
+    assert_null(strstr(text, "\n[uncertainty]\n"));     /* only a comment says it exists */
+    assert_non_null(strstr(text, "# [uncertainty] gives inputs"));
+    free(text);
+
+    /* patching: comments kept, a changed spread rewritten, a removed one
+     * commented out, a new one added to the section */
+    const char *old = "[soil]\ncohesion = 4.14 kPa\n[uncertainty]\n# from three triaxial tests\n"
+                      "soil.cohesion = 0.5 kPa   ; sd of 3 tests\nsoil.friction_angle = 2 deg\n"
+                      "soil.unit_weight = 0 kN/m3\n";
+    char path[300], err[400];
+    snprintf(path, sizeof path, "%s/spreads.ini", tmpdir);
+    write_text(path, old);
+    assert_int_equal(tt_preset_load(path, &p, &e), TT_OK);
+    const size_t rphi = tt_spread_row(tt_param_find("soil.friction_angle"));
+    p.meta.spreads.sd[rc] = 800.0;
+    p.meta.spreads.sd[rphi] = 0.0;
+    p.meta.spreads.sd[rK] = 0.005;
+    p.meta.spreads.kind[rK] = TT_SPREAD_UNIFORM;
+    bool patched = false;
+    assert_int_equal(tt_preset_save(path, &p.scenario, &p.meta, &patched, err, sizeof err), TT_OK);
+    assert_true(patched);
+    assert_string_equal(read_text(path), "[soil]\ncohesion = 4.14 kPa\n[uncertainty]\n# from three triaxial tests\n"
+                                         "soil.cohesion = 0.8 kPa   ; sd of 3 tests\n# soil.friction_angle = 2 deg\n"
+                                         "soil.unit_weight = 0 kN/m3\nsoil.shear_modulus = 0.5 cm, uniform\n");
+    tt_preset back;
+    assert_int_equal(tt_preset_load(path, &back, &e), TT_OK);
+    assert_memory_equal(&back.meta.spreads, &p.meta.spreads, sizeof p.meta.spreads);
+    /* a file without the section gets one at the end */
+    snprintf(path, sizeof path, "%s/nospreads.ini", tmpdir);
+    write_text(path, "[soil]\ncohesion = 4.14 kPa\n");
+    assert_int_equal(tt_preset_load(path, &p, &e), TT_OK);
+    p.meta.spreads.sd[rc] = 300.0;
+    assert_int_equal(tt_preset_save(path, &p.scenario, &p.meta, &patched, err, sizeof err), TT_OK);
+    assert_true(patched);
+    assert_string_equal(read_text(path), "[soil]\ncohesion = 4.14 kPa\n\n[uncertainty]\nsoil.cohesion = 0.3 kPa\n");
+}
+
 static void test_atomic_save_failures(void **state)
 {
     (void)state;
@@ -403,6 +489,7 @@ int main(void)
         cmocka_unit_test(test_error_classes),
         cmocka_unit_test(test_crlf_bom_tabs_defaults),
         cmocka_unit_test(test_patch_keeps_comments),
+        cmocka_unit_test(test_uncertainty_section),
         cmocka_unit_test(test_atomic_save_failures),
         cmocka_unit_test(test_resolve),
         cmocka_unit_test(test_shipped_presets),
