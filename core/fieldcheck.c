@@ -20,6 +20,7 @@
 #include <gsl/gsl_multifit_nlinear.h>
 #include <gsl/gsl_vector.h>
 
+#include "uncertainty.h"
 #include "units.h"
 
 /* ---- CSV parsing ---------------------------------------------------------- */
@@ -406,6 +407,69 @@ void tt_fc_predict(const tt_fc_data *d, const tt_scenario *base, tt_fc_predictio
     sum->mape_outer = sum->n_outer ? 100.0 * so / (double)sum->n_outer : 0.0;
     sum->mape_inner = sum->n_inner ? 100.0 * si / (double)sum->n_inner : 0.0;
     sum->rms = nq ? sqrt(sq / (double)nq) : 0.0;
+}
+
+/* ---- the predicted 90 % band ------------------------------------------------------ */
+
+tt_status tt_fc_bands(const tt_fc_data *d, const tt_scenario *base, const tt_spread_set *spreads, size_t samples,
+                      uint64_t seed, tt_fc_band *band, tt_fc_band_summary *sum, char *err, size_t errlen)
+{
+    memset(sum, 0, sizeof *sum);
+    tt_unc_run *run = malloc(sizeof *run);
+    tt_unc_summary *us = malloc(sizeof *us);
+    tt_status result = TT_OK;
+    if (!run || !us) {
+        result = TT_ERR_NO_MEMORY;
+        snprintf(err, errlen, "%s", tt_strerror(result));
+    }
+    for (size_t i = 0; result == TT_OK && i < d->nruns; i++) {
+        tt_fc_band *b = &band[i];
+        memset(b, 0, sizeof *b);
+        tt_scenario s;
+        b->status = tt_fc_run_scenario(d, i, base, &s, NULL, 0);
+        if (b->status != TT_OK)
+            continue;
+        char why[300];
+        b->status = tt_unc_begin(run, &s, spreads, samples, seed, why, sizeof why);
+        if (b->status == TT_ERR_RANGE || (b->status == TT_ERR_INVALID && run->nominal_status == TT_OK)) {
+            /* the plan itself (a spread, the sample count) is wrong: for every run */
+            snprintf(err, errlen, "%s", why);
+            result = b->status;
+            break;
+        }
+        if (b->status != TT_OK)
+            continue;
+        tt_unc_finish(run);
+        if (tt_unc_summarise(run, NULL, us) != TT_OK) {
+            tt_unc_end(run);
+            result = TT_ERR_NO_MEMORY;
+            snprintf(err, errlen, "%s", tt_strerror(result));
+            break;
+        }
+        tt_unc_end(run);
+        b->n = us->stat[TT_OUT_T_OUTER].n;
+        b->failed = us->done - b->n;
+        b->q05_outer = us->stat[TT_OUT_T_OUTER].q05;
+        b->q95_outer = us->stat[TT_OUT_T_OUTER].q95;
+        b->q05_inner = us->stat[TT_OUT_T_INNER].q05;
+        b->q95_inner = us->stat[TT_OUT_T_INNER].q95;
+        const tt_fc_run *r = &d->runs[i];
+        if (b->n == 0)
+            continue;
+        if (r->has_T_outer) {
+            b->inside_outer = fabs(r->T_outer) >= b->q05_outer && fabs(r->T_outer) <= b->q95_outer;
+            sum->n_outer++;
+            sum->inside_outer += b->inside_outer;
+        }
+        if (r->has_T_inner) {
+            b->inside_inner = fabs(r->T_inner) >= b->q05_inner && fabs(r->T_inner) <= b->q95_inner;
+            sum->n_inner++;
+            sum->inside_inner += b->inside_inner;
+        }
+    }
+    free(run);
+    free(us);
+    return result;
 }
 
 /* ---- calibration -------------------------------------------------------------- */

@@ -22,9 +22,11 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 #include "status.h"
 #include "scenario.h"
 #include "model.h"
+#include "spread.h"
 
 #define TT_FC_MAX_COLUMNS 24
 #define TT_FC_MAX_RUNS 10000
@@ -80,6 +82,30 @@ typedef struct {
 /* Predict every run (pred has d->nruns entries) and summarise. */
 void tt_fc_predict(const tt_fc_data *d, const tt_scenario *base, tt_fc_prediction *pred,
                    tt_fc_summary *sum);
+
+/* ---- the predicted 90 % band ---------------------------------------------- */
+
+typedef struct {
+    tt_status status;          /* TT_OK, else the run itself could not be computed (message in the prediction) */
+    size_t n;                  /* samples with a result */
+    size_t failed;             /* samples without (invalid, no steady turn): counted, not used */
+    double q05_outer, q95_outer, q05_inner, q95_inner;   /* |T|, N*m */
+    bool inside_outer, inside_inner;   /* the measured |T| within [q05, q95] (when measured) */
+} tt_fc_band;
+
+typedef struct {
+    size_t n_outer, n_inner;           /* runs with a measured torque and a band */
+    size_t inside_outer, inside_inner;
+} tt_fc_band_summary;
+
+/* For every run, the 5 % and 95 % quantiles of the predicted torques
+ * when the inputs vary by their spreads (Monte Carlo as uncertainty.h,
+ * `samples` per run, the same seed for every run), and whether the
+ * measured torque is inside. band has d->nruns entries. TT_ERR_RANGE /
+ * TT_ERR_INVALID with err when a spread or the sample count does not fit;
+ * a run that fails only marks its band. */
+tt_status tt_fc_bands(const tt_fc_data *d, const tt_scenario *base, const tt_spread_set *spreads, size_t samples,
+                      uint64_t seed, tt_fc_band *band, tt_fc_band_summary *sum, char *err, size_t errlen);
 
 /* ---- calibration -------------------------------------------------------- */
 

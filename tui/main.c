@@ -201,8 +201,9 @@ static int run_results(const cli_options *o, const batch_job *job)
         out = of.fp;
     }
     int rc;
+    const fieldcheck_bands bands = { &job->spreads, job->samples, job->seed };
     if (o->field_check)
-        rc = fieldcheck_report_run(o->field_check, &job->base, cli_format_name(o->format), out, stderr);
+        rc = fieldcheck_report_run(o->field_check, &job->base, &bands, cli_format_name(o->format), out, stderr);
     else
         rc = batch_run(job, out, stderr);
 
@@ -240,6 +241,7 @@ static int run_batch(const cli_options *o)
         job.scenario_name = lp.preset.meta.name[0] ? lp.preset.meta.name : o->preset;
         job.scenario_origin = lp.path;
         job.scenario_source = lp.preset.meta.source;
+        job.spreads = lp.preset.meta.spreads;
     } else {
         tt_scenario_default(&job.base);
         job.scenario_name = "built-in default scenario (4LZ-4.0-class combine, brake turn, wet paddy clay loam)";
@@ -251,6 +253,20 @@ static int run_batch(const cli_options *o)
             return rc;
         }
     }
+    for (size_t i = 0; i < o->nuncertain; i++) {
+        int rc = batch_apply_uncertain(&job, o->uncertain[i], err, sizeof err);
+        if (rc != 0) {
+            say(err);
+            return rc;
+        }
+    }
+    job.samples = o->samples;
+    job.seed = o->seed;
+    job.sensitivity = o->sensitivity;
+    job.sensitivity_result = o->sensitivity_result ? tt_output_find(o->sensitivity_result) : TT_OUT_COUNT;
+    if (tt_spread_count(&job.spreads) > 0 && (o->nsweeps > 0 || o->plot))
+        fprintf(stderr, "trackturn: %s: its [uncertainty] spreads are propagated at one operating point only; "
+                "this %s shows the values without them\n", lp.path, o->plot ? "plot" : "sweep");
     for (size_t k = 0; k < o->nsweeps; k++) {
         int rc = batch_sweep_parse(o->sweeps[k], &job.sweeps[k], err, sizeof err);
         if (rc != 0) {

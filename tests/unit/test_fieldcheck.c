@@ -1,7 +1,7 @@
 /* test_fieldcheck.c — extension E6: CSV parsing and its errors, MAPE
  * against exactly known perturbations, calibration recovering a known K
  * from model-made data, the warning when c and phi cannot be told apart,
- * and the batch report's exit codes. */
+ * the predicted 90 % band, and the batch report's exit codes. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -249,10 +249,59 @@ static int report(const char *path, const char *format, char *out, size_t outlen
     assert_non_null(e);
     tt_scenario base;
     tt_scenario_default(&base);
-    int rc = fieldcheck_report_run(path, &base, format, o, e);
+    int rc = fieldcheck_report_run(path, &base, NULL, format, o, e);
     fclose(o);
     fclose(e);
     return rc;
+}
+
+/* The predicted 90 % band (E6 with uncertainty): runs measured exactly as
+ * predicted are inside, runs 50 % off are outside; the counts add up. */
+static void test_band_inside_outside(void **state)
+{
+    (void)state;
+    tt_scenario base;
+    tt_scenario_default(&base);
+    tt_spread_set sp;
+    tt_spread_clear(&sp);
+    char err[256];
+    assert_int_equal(tt_spread_assign(&sp, tt_param_find("soil.cohesion"), "0.4 kPa", err, sizeof err), TT_OK);
+    for (int off = 0; off < 2; off++) {
+        char *csv = synthetic_csv(&base, off ? 1.5 : 1.0, off ? 0.5 : 1.0);
+        tt_fc_data d;
+        assert_int_equal(parse(csv, &d, err, sizeof err), TT_OK);
+        tt_fc_prediction pred[6];
+        tt_fc_summary sum;
+        tt_fc_predict(&d, &base, pred, &sum);
+        tt_fc_band band[6];
+        tt_fc_band_summary bs;
+        assert_int_equal(tt_fc_bands(&d, &base, &sp, 200, 5, band, &bs, err, sizeof err), TT_OK);
+        assert_int_equal(bs.n_outer, 6);
+        assert_int_equal(bs.n_inner, 6);
+        assert_int_equal(bs.inside_outer, off ? 0 : 6);
+        assert_int_equal(bs.inside_inner, off ? 0 : 6);
+        for (int k = 0; k < 6; k++) {
+            assert_int_equal(band[k].n, 200);
+            assert_true(band[k].q05_outer < pred[k].T_outer && pred[k].T_outer < band[k].q95_outer);
+            /* c's elasticity of T is ~0.5: a 0.4/4.14 = 10 % sd gives a band of about -/+ 8 % */
+            assert_true(band[k].q95_outer - band[k].q05_outer > 0.08 * pred[k].T_outer);
+            assert_true(band[k].q95_outer - band[k].q05_outer < 0.25 * pred[k].T_outer);
+        }
+        tt_fc_free(&d);
+        free(csv);
+    }
+    /* a spread that does not fit is refused for every run */
+    sp.sd[tt_spread_row(tt_param_find("soil.cohesion"))] = -1.0;
+    char *csv = synthetic_csv(&base, 1.0, 1.0);
+    tt_fc_data d;
+    assert_int_equal(parse(csv, &d, err, sizeof err), TT_OK);
+    tt_fc_band band[6];
+    tt_fc_band_summary bs;
+    assert_int_equal(tt_fc_bands(&d, &base, &sp, 200, 5, band, &bs, err, sizeof err), TT_ERR_RANGE);
+    assert_string_equal(err, "soil.cohesion: spread -0.001 kPa out of range; allowed 0 ≤ sd ≤ 1000 kPa (the width "
+                             "of its range)");
+    tt_fc_free(&d);
+    free(csv);
 }
 
 static void test_report_exit_codes(void **state)
@@ -301,6 +350,7 @@ int main(void)
         cmocka_unit_test(test_mape_exact),
         cmocka_unit_test(test_calibration_recovers_truth),
         cmocka_unit_test(test_calibration_warns_when_undetermined),
+        cmocka_unit_test(test_band_inside_outside),
         cmocka_unit_test(test_report_exit_codes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

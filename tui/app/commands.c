@@ -388,7 +388,7 @@ static app_reaction cmd_fieldcheck(app_state *a, char *args)
         return APP_REACT_NONE;
     }
     tt_scenario base = a->cur;
-    int rc = fieldcheck_report_data(&d, label, &base, "table", out, es);
+    int rc = fieldcheck_report_data(&d, label, &base, NULL, "table", out, es);
     /* the predicted-against-measured figure with the 1:1 line ('p' in the report) */
     tt_fc_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
     bool fig_ok = false;

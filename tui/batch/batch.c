@@ -10,6 +10,7 @@
 #include <sysexits.h>
 
 #include "batch_write.h"
+#include "study.h"
 
 /* ---- --set --------------------------------------------------------------- */
 
@@ -60,6 +61,30 @@ int batch_apply_set(batch_job *job, const char *assignment, char *err, size_t er
     size_t row = param_row(p);
     if (row < BATCH_MAX_KEYS)
         job->set_by_user[row] = true;
+    return 0;
+}
+
+/* ---- --uncertain ---------------------------------------------------------- */
+
+int batch_apply_uncertain(batch_job *job, const char *assignment, char *err, size_t errlen)
+{
+    char key[96];
+    const char *value;
+    if (!split_assignment(assignment, key, sizeof key, &value)) {
+        snprintf(err, errlen, "--uncertain '%s': expected KEY=SD, e.g. --uncertain soil.cohesion=0.5kPa", assignment);
+        return EX_USAGE;
+    }
+    const tt_param *p = tt_param_find(key);
+    if (!p) {
+        snprintf(err, errlen, "--uncertain %s: unknown key '%s' (trackturn(1) lists the keys, e.g. soil.cohesion)",
+                 assignment, key);
+        return EX_USAGE;
+    }
+    char why[320];
+    if (tt_spread_assign(&job->spreads, p, value, why, sizeof why) != TT_OK) {
+        snprintf(err, errlen, "--uncertain %s: %s", assignment, why);
+        return EX_DATAERR;
+    }
     return 0;
 }
 
@@ -267,11 +292,18 @@ int batch_check(const batch_job *job, FILE *err)
     return 0;
 }
 
+bool batch_is_study(const batch_job *job)
+{
+    return job->nsweeps == 0 && (job->sensitivity || tt_spread_count(&job->spreads) > 0);
+}
+
 int batch_run(const batch_job *job, FILE *out, FILE *err)
 {
     int checked = batch_check(job, err);
     if (checked != 0)
         return checked;
+    if (batch_is_study(job))
+        return study_run(job, out, err);
     size_t total = total_points(job);
 
     locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);

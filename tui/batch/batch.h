@@ -14,7 +14,9 @@
 #include <stdio.h>
 #include "cli.h"
 #include "model.h"
+#include "outputs.h"
 #include "scenario.h"
+#include "spread.h"
 
 #define BATCH_MAX_POINTS 100000   /* a grid larger than this is refused */
 #define BATCH_MAX_KEYS   64       /* >= rows of the key table */
@@ -46,7 +48,18 @@ typedef struct {
     batch_sweep sweeps[CLI_MAX_SWEEPS];
     size_t nsweeps;
     cli_format format;
+    /* sensitivity and uncertainty at the point (study.c) */
+    bool sensitivity;              /* --sensitivity */
+    tt_output sensitivity_result;  /* its RESULT, TT_OUT_COUNT = all */
+    tt_spread_set spreads;         /* the preset's [uncertainty], then every --uncertain */
+    size_t samples;
+    uint64_t seed;
 } batch_job;
+
+/* Apply one "KEY=SD[unit][,uniform]" to job->spreads. 0, EX_USAGE (no '=',
+ * unknown key) or EX_DATAERR (bad value, unit, range, a choice) with the
+ * message in err. */
+int batch_apply_uncertain(batch_job *job, const char *assignment, char *err, size_t errlen);
 
 /* Apply one "KEY=VALUE" to job->base. 0, EX_USAGE (no '=', unknown key) or
  * EX_DATAERR (bad value, unit or range) with the message in err. */
@@ -57,6 +70,10 @@ int batch_apply_set(batch_job *job, const char *assignment, char *err, size_t er
  * EX_USAGE with every problem reported on err. Call it before creating an
  * output file, so that a run that cannot start leaves no file behind. */
 int batch_check(const batch_job *job, FILE *err);
+
+/* Whether the job is a sensitivity or uncertainty study of its point
+ * (study.h) rather than a table of results. */
+bool batch_is_study(const batch_job *job);
 
 /* Evaluate every point and write the results to out. Returns 0; EX_DATAERR
  * when the base scenario or any sweep point is invalid (each reported on

@@ -28,14 +28,14 @@ int batch_format_number(char *buf, size_t len, double v)
     return snprintf(buf, len, "%.17g", v);
 }
 
-static void put_number(FILE *f, double v)
+void batch_put_number(FILE *f, double v)
 {
     char buf[40];
     batch_format_number(buf, sizeof buf, v);
     fputs(buf, f);
 }
 
-static void json_string(FILE *f, const char *s)
+void batch_json_string(FILE *f, const char *s)
 {
     fputc('"', f);
     for (; s && *s; s++) {
@@ -54,14 +54,14 @@ static void json_string(FILE *f, const char *s)
     fputc('"', f);
 }
 
-static void json_number(FILE *f, double v)
+void batch_json_number(FILE *f, double v)
 {
-    if (isfinite(v)) put_number(f, v);
+    if (isfinite(v)) batch_put_number(f, v);
     else             fputs("null", f);
 }
 
 /* Characters on screen of UTF-8 text (continuation bytes do not count). */
-static int text_width(const char *s)
+int batch_text_width(const char *s)
 {
     int w = 0;
     for (; *s; s++)
@@ -71,9 +71,9 @@ static int text_width(const char *s)
 }
 
 /* s padded with blanks to width columns, left or right aligned. */
-static void put_padded(FILE *f, const char *s, int width, bool right)
+void batch_put_padded(FILE *f, const char *s, int width, bool right)
 {
-    int pad = width - text_width(s);
+    int pad = width - batch_text_width(s);
     if (right)
         for (int i = 0; i < pad; i++) fputc(' ', f);
     fputs(s, f);
@@ -188,7 +188,7 @@ static void csv_point(batch_writer *w, const batch_point *pt)
 {
     FILE *f = w->out;
     for (size_t k = 0; k < w->job->nsweeps; k++) {
-        put_number(f, pt->swept[k]);
+        batch_put_number(f, pt->swept[k]);
         fputc(',', f);
     }
     if (pt->kind == BATCH_POINT_OK) {
@@ -202,14 +202,14 @@ static void csv_point(batch_writer *w, const batch_point *pt)
         };
         for (size_t c = 0; c < NCSV_COLUMNS; c++) {
             if (c) fputc(',', f);
-            put_number(f, v[c]);
+            batch_put_number(f, v[c]);
         }
         if (w->predicted) {
-            fputc(',', f); put_number(f, r->outer.slip);
-            fputc(',', f); put_number(f, r->inner.slip);
-            fputc(',', f); put_number(f, r->offset_s0);
-            fputc(',', f); put_number(f, r->outer.torque_from_shear);
-            fputc(',', f); put_number(f, r->inner.torque_from_shear);
+            fputc(',', f); batch_put_number(f, r->outer.slip);
+            fputc(',', f); batch_put_number(f, r->inner.slip);
+            fputc(',', f); batch_put_number(f, r->offset_s0);
+            fputc(',', f); batch_put_number(f, r->outer.torque_from_shear);
+            fputc(',', f); batch_put_number(f, r->inner.torque_from_shear);
         }
     } else {
         for (size_t c = 1; c < NCSV_COLUMNS + (w->predicted ? 5 : 0); c++)
@@ -232,19 +232,19 @@ static void json_inputs(batch_writer *w)
         char shown[128];
         tt_param_format(p, s, shown, sizeof shown);
         fputs("    {\"key\": ", f);
-        json_string(f, p->key);
+        batch_json_string(f, p->key);
         fputs(", \"value\": ", f);
         if (p->quantity == TT_Q_CHOICE) {
             char word[64];
             tt_param_format_number(p, tt_param_get(s, p), word, sizeof word);
-            json_string(f, word);
+            batch_json_string(f, word);
         } else {
-            json_number(f, tt_param_get(s, p));
+            batch_json_number(f, tt_param_get(s, p));
         }
         fputs(", \"unit\": ", f);
-        json_string(f, p->quantity == TT_Q_CHOICE ? "" : tt_unit_si_name(p->quantity));
+        batch_json_string(f, p->quantity == TT_Q_CHOICE ? "" : tt_unit_si_name(p->quantity));
         fputs(", \"display\": ", f);
-        json_string(f, shown);
+        batch_json_string(f, shown);
         fprintf(f, ", \"set\": %s, \"active\": %s, \"extension\": %s}%s\n",
                 i < BATCH_MAX_KEYS && w->job->set_by_user[i] ? "true" : "false",
                 tt_param_is_active(s, p) ? "true" : "false",
@@ -256,13 +256,13 @@ static void json_inputs(batch_writer *w)
 static void json_field(FILE *f, const char *name, const char *unit, const char *source, bool last)
 {
     fputs("    {\"name\": ", f);
-    json_string(f, name);
+    batch_json_string(f, name);
     fputs(", \"unit\": ", f);
-    json_string(f, unit);
+    batch_json_string(f, unit);
     fputs(", \"model\": ", f);
-    json_string(f, !strncmp(source, "paper", 5) ? "paper" : !strncmp(source, "numerics", 8) ? "numerics" : "extension");
+    batch_json_string(f, !strncmp(source, "paper", 5) ? "paper" : !strncmp(source, "numerics", 8) ? "numerics" : "extension");
     fputs(", \"source\": ", f);
-    json_string(f, source);
+    batch_json_string(f, source);
     fprintf(f, "}%s\n", last ? "" : ",");
 }
 
@@ -296,24 +296,24 @@ static void json_begin(batch_writer *w)
     FILE *f = w->out;
     const batch_job *job = w->job;
     fputs("{\n  \"program\": \"trackturn\",\n  \"version\": ", f);
-    json_string(f, TT_VERSION);
+    batch_json_string(f, TT_VERSION);
     fputs(",\n  \"scenario\": {\"name\": ", f);
-    json_string(f, job->scenario_name ? job->scenario_name : "built-in default");
+    batch_json_string(f, job->scenario_name ? job->scenario_name : "built-in default");
     fputs(", \"file\": ", f);
-    if (job->scenario_origin) json_string(f, job->scenario_origin); else fputs("null", f);
+    if (job->scenario_origin) batch_json_string(f, job->scenario_origin); else fputs("null", f);
     fputs(", \"source\": ", f);
-    if (job->scenario_source && *job->scenario_source) json_string(f, job->scenario_source); else fputs("null", f);
+    if (job->scenario_source && *job->scenario_source) batch_json_string(f, job->scenario_source); else fputs("null", f);
     fputs("},\n", f);
     json_inputs(w);
     fputs("  \"sweeps\": [", f);
     for (size_t k = 0; k < job->nsweeps; k++) {
         const batch_sweep *sw = &job->sweeps[k];
         fputs(k ? ",\n    {\"key\": " : "\n    {\"key\": ", f);
-        json_string(f, sw->param->key);
-        fputs(", \"start\": ", f); json_number(f, sw->start);
-        fputs(", \"stop\": ", f);  json_number(f, sw->stop);
-        fputs(", \"step\": ", f);  json_number(f, sw->step);
-        fputs(", \"unit\": ", f);  json_string(f, tt_unit_si_name(sw->param->quantity));
+        batch_json_string(f, sw->param->key);
+        fputs(", \"start\": ", f); batch_json_number(f, sw->start);
+        fputs(", \"stop\": ", f);  batch_json_number(f, sw->stop);
+        fputs(", \"step\": ", f);  batch_json_number(f, sw->step);
+        fputs(", \"unit\": ", f);  batch_json_string(f, tt_unit_si_name(sw->param->quantity));
         fprintf(f, ", \"points\": %zu}", sw->count);
     }
     fputs(job->nsweeps ? "\n  ],\n" : "],\n", f);
@@ -326,7 +326,7 @@ static void json_track(FILE *f, const tt_track_result *t)
     fputc('{', f);
     for (size_t i = 0; i < NTRACK_FIELDS; i++) {
         fprintf(f, "%s\"%s\": ", i ? ", " : "", track_fields[i].name);
-        json_number(f, track_value(t, &track_fields[i]));
+        batch_json_number(f, track_value(t, &track_fields[i]));
     }
     fputc('}', f);
 }
@@ -337,46 +337,46 @@ static void json_point(batch_writer *w, const batch_point *pt)
     fprintf(f, "%s\n    {\"index\": %zu, \"swept\": {", w->written ? "," : "", pt->index + 1);
     for (size_t k = 0; k < w->job->nsweeps; k++) {
         fputs(k ? ", " : "", f);
-        json_string(f, w->job->sweeps[k].param->key);
+        batch_json_string(f, w->job->sweeps[k].param->key);
         fputs(": ", f);
-        json_number(f, pt->swept[k]);
+        batch_json_number(f, pt->swept[k]);
     }
     fputs("}, \"status\": ", f);
-    json_string(f, point_status_word(pt));
+    batch_json_string(f, point_status_word(pt));
     if (pt->kind == BATCH_POINT_INVALID) {
         fputs(", \"errors\": [", f);
         size_t kept = pt->nissues < BATCH_MAX_ISSUES ? pt->nissues : BATCH_MAX_ISSUES;
         for (size_t i = 0; i < kept; i++) {
             fputs(i ? ", " : "", f);
-            json_string(f, pt->issues[i].message);
+            batch_json_string(f, pt->issues[i].message);
         }
         fputs("]}", f);
         return;
     }
     if (pt->kind != BATCH_POINT_OK) {
         fputs(", \"errors\": [", f);
-        json_string(f, pt->message);
+        batch_json_string(f, pt->message);
         fputs("]}", f);
         return;
     }
     const tt_result *r = &pt->result;
     fprintf(f, ",\n     \"results\": {\"straight\": %s, \"turning_radius\": ", r->straight ? "true" : "false");
-    if (r->straight) fputs("null", f); else json_number(f, r->turning_radius);
-    fputs(", \"yaw_rate\": ", f);        json_number(f, r->yaw_rate);
-    fputs(", \"centre_speed\": ", f);    json_number(f, r->centre_speed);
-    fputs(", \"steering_power\": ", f);  json_number(f, r->steering_power);
+    if (r->straight) fputs("null", f); else batch_json_number(f, r->turning_radius);
+    fputs(", \"yaw_rate\": ", f);        batch_json_number(f, r->yaw_rate);
+    fputs(", \"centre_speed\": ", f);    batch_json_number(f, r->centre_speed);
+    fputs(", \"steering_power\": ", f);  batch_json_number(f, r->steering_power);
     if (w->predicted) {
-        fputs(", \"offset_s0\": ", f);   json_number(f, r->offset_s0);
-        fputs(", \"residual\": ", f);    json_number(f, r->residual);
+        fputs(", \"offset_s0\": ", f);   batch_json_number(f, r->offset_s0);
+        fputs(", \"residual\": ", f);    batch_json_number(f, r->residual);
     }
     fputs(",\n      \"outer\": ", f);
     json_track(f, &r->outer);
     fputs(",\n      \"inner\": ", f);
     json_track(f, &r->inner);
     fputs("},\n     \"accuracy\": {\"max_relative_error\": ", f);
-    json_number(f, r->max_relative_error);
+    batch_json_number(f, r->max_relative_error);
     fputs(", \"tolerance\": ", f);
-    json_number(f, pt->scenario.model.tolerance);
+    batch_json_number(f, pt->scenario.model.tolerance);
     fprintf(f, ", \"reached\": %s}}", pt->status == TT_OK ? "true" : "false");
 }
 
@@ -390,15 +390,19 @@ static void json_end(batch_writer *w)
 #define KNM 1e3   /* N*m per kN*m */
 #define KN  1e3
 
-static void table_header(batch_writer *w)
+void batch_write_title(FILE *f, const batch_job *job)
 {
-    const batch_job *job = w->job;
-    fprintf(w->out, "trackturn %s: %s%s%s%s\n", TT_VERSION,
+    fprintf(f, "trackturn %s: %s%s%s%s\n", TT_VERSION,
             job->scenario_name ? job->scenario_name : "built-in default scenario",
             job->scenario_origin ? " (" : "", job->scenario_origin ? job->scenario_origin : "",
             job->scenario_origin ? ")" : "");
     if (job->scenario_source && *job->scenario_source)
-        fprintf(w->out, "source: %s\n", job->scenario_source);
+        fprintf(f, "source: %s\n", job->scenario_source);
+}
+
+static void table_header(batch_writer *w)
+{
+    batch_write_title(w->out, w->job);
 }
 
 static void table_inputs(batch_writer *w)
@@ -418,8 +422,8 @@ static void table_inputs(batch_writer *w)
         tt_param_format(p, s, shown, sizeof shown);
         bool set = i < BATCH_MAX_KEYS && w->job->set_by_user[i];
         fprintf(f, "  %c ", set ? '*' : ' ');
-        put_padded(f, p->key, 32, false);
-        put_padded(f, p->symbol ? p->symbol : "", 6, false);
+        batch_put_padded(f, p->key, 32, false);
+        batch_put_padded(f, p->symbol ? p->symbol : "", 6, false);
         fputs(shown, f);
         fputs((p->flags & TT_PARAM_EXTENSION) ? "  [ext]\n" : "\n", f);
     }
@@ -438,11 +442,11 @@ static void table_row2(FILE *f, const char *sym, const char *what, const char *u
     human(a, sizeof a, o, per);
     human(b, sizeof b, i, per);
     fputs("  ", f);
-    put_padded(f, sym, 5, false);
-    put_padded(f, what, 34, false);
-    put_padded(f, unit, 7, false);
-    put_padded(f, a, 12, true);
-    put_padded(f, b, 12, true);
+    batch_put_padded(f, sym, 5, false);
+    batch_put_padded(f, what, 34, false);
+    batch_put_padded(f, unit, 7, false);
+    batch_put_padded(f, a, 12, true);
+    batch_put_padded(f, b, 12, true);
     fputc('\n', f);
 }
 
@@ -460,10 +464,10 @@ static void table_row2e(FILE *f, const char *sym, const char *what, const char *
 static void table_row1(FILE *f, const char *sym, const char *what, const char *unit, const char *value)
 {
     fputs("  ", f);
-    put_padded(f, sym, 5, false);
-    put_padded(f, what, 34, false);
-    put_padded(f, unit, 7, false);
-    put_padded(f, value, 12, true);
+    batch_put_padded(f, sym, 5, false);
+    batch_put_padded(f, what, 34, false);
+    batch_put_padded(f, unit, 7, false);
+    batch_put_padded(f, value, 12, true);
     fputc('\n', f);
 }
 
@@ -566,10 +570,10 @@ static void table_sweep_begin(batch_writer *w)
         for (size_t k = 0; k < w->job->nsweeps; k++) {
             const tt_param *p = w->job->sweeps[k].param;
             const char *t = line == 0 ? p->key : (p->unit ? p->unit : "");
-            put_padded(f, t, text_width(p->key) > SWEEP_W ? text_width(p->key) + 2 : SWEEP_W, false);
+            batch_put_padded(f, t, batch_text_width(p->key) > SWEEP_W ? batch_text_width(p->key) + 2 : SWEEP_W, false);
         }
         for (size_t i = 0; i < nc; i++)
-            put_padded(f, line == 0 ? c[i].head : c[i].unit, SWEEP_W, true);
+            batch_put_padded(f, line == 0 ? c[i].head : c[i].unit, SWEEP_W, true);
         fputc('\n', f);
     }
 }
@@ -581,7 +585,7 @@ static void table_sweep_point(batch_writer *w, const batch_point *pt)
         const tt_param *p = w->job->sweeps[k].param;
         char num[48];
         tt_param_format_number(p, pt->swept[k], num, sizeof num);
-        put_padded(f, num, text_width(p->key) > SWEEP_W ? text_width(p->key) + 2 : SWEEP_W, false);
+        batch_put_padded(f, num, batch_text_width(p->key) > SWEEP_W ? batch_text_width(p->key) + 2 : SWEEP_W, false);
     }
     if (pt->kind != BATCH_POINT_OK) {
         fprintf(f, "   %s: %s\n", point_status_word(pt),
@@ -599,7 +603,7 @@ static void table_sweep_point(batch_writer *w, const batch_point *pt)
             snprintf(num, sizeof num, "straight");
         else
             human(num, sizeof num, v[i], c[i].per);
-        put_padded(f, num, SWEEP_W, true);
+        batch_put_padded(f, num, SWEEP_W, true);
     }
     fputs(pt->status == TT_ERR_ACCURACY ? "  (accuracy not reached)\n" : "\n", f);
 }

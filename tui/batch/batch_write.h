@@ -39,9 +39,19 @@ typedef struct {
 void batch_write_begin(batch_writer *w);
 void batch_write_point(batch_writer *w, const batch_point *pt);
 void batch_write_end(batch_writer *w);
+/* The table's first lines: program, scenario name and file, source. */
+void batch_write_title(FILE *f, const batch_job *job);
 
 /* Shortest "%.{15,16,17}g" text that reads back as exactly v, C locale.
  * Non-finite values give "" (the core never returns them; belt and braces). */
 int batch_format_number(char *buf, size_t len, double v);
+/* The same, written to f. */
+void batch_put_number(FILE *f, double v);
+/* A JSON string literal (escaped), and a number or null when not finite. */
+void batch_json_string(FILE *f, const char *s);
+void batch_json_number(FILE *f, double v);
+/* Characters on screen of UTF-8 text, and text padded to a width. */
+int batch_text_width(const char *s);
+void batch_put_padded(FILE *f, const char *s, int width, bool right);
 
 #endif

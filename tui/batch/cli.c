@@ -2,11 +2,16 @@
  * permutation: options and the PRESET operand may come in any order). */
 #include "cli.h"
 
+#include <errno.h>
 #include <getopt.h>
 #include <stdarg.h>
+#include <stdlib.h>
 #include <stdio.h>
 #include <string.h>
 #include <sysexits.h>
+
+#include "outputs.h"
+#include "uncertainty.h"
 
 static const char *const format_names[CLI_FORMAT_COUNT] = { "table", "csv", "json" };
 
@@ -26,7 +31,7 @@ bool cli_format_parse(const char *name, cli_format *f)
     return false;
 }
 
-enum { OPT_FIELD_CHECK = 1000 };
+enum { OPT_FIELD_CHECK = 1000, OPT_UNCERTAIN, OPT_SAMPLES, OPT_SEED, OPT_SENSITIVITY };
 
 static const struct option long_options[] = {
     { "batch",       no_argument,       NULL, 'b' },
@@ -36,6 +41,10 @@ static const struct option long_options[] = {
     { "output",      required_argument, NULL, 'o' },
     { "plot",        required_argument, NULL, 'p' },
     { "field-check", required_argument, NULL, OPT_FIELD_CHECK },
+    { "uncertain",   required_argument, NULL, OPT_UNCERTAIN },
+    { "samples",     required_argument, NULL, OPT_SAMPLES },
+    { "seed",        required_argument, NULL, OPT_SEED },
+    { "sensitivity", optional_argument, NULL, OPT_SENSITIVITY },
     { "help",        no_argument,       NULL, 'h' },
     { "version",     no_argument,       NULL, 'V' },
     { NULL, 0, NULL, 0 }
@@ -51,10 +60,26 @@ static int usage_error(char *err, size_t errlen, const char *fmt, ...)
     return EX_USAGE;
 }
 
+/* A whole decimal number without sign, blanks or junk. */
+static bool parse_count(const char *text, uint64_t *v)
+{
+    if (!text || text[0] < '0' || text[0] > '9')
+        return false;
+    char *end;
+    errno = 0;
+    unsigned long long n = strtoull(text, &end, 10);
+    if (errno || *end)
+        return false;
+    *v = (uint64_t)n;
+    return true;
+}
+
 int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
 {
     memset(o, 0, sizeof *o);
     o->format = CLI_FORMAT_TABLE;
+    o->samples = TT_UNC_DEFAULT_SAMPLES;
+    o->seed = TT_UNC_DEFAULT_SEED;
     bool batch_only = false;   /* an option that only makes sense in batch mode */
     bool format_given = false;
 
@@ -103,6 +128,50 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
             o->field_check = optarg;
             batch_only = true;
             break;
+        case OPT_UNCERTAIN:
+            if (o->nuncertain == CLI_MAX_SETS)
+                return usage_error(err, errlen, "too many --uncertain options (at most 128)");
+            if (!strchr(optarg, '='))
+                return usage_error(err, errlen, "--uncertain '%s': expected KEY=SD, e.g. --uncertain "
+                                   "soil.cohesion=0.5kPa (add ,uniform for a uniform spread)", optarg);
+            o->uncertain[o->nuncertain++] = optarg;
+            batch_only = true;
+            break;
+        case OPT_SAMPLES: {
+            uint64_t n;
+            if (!parse_count(optarg, &n) || n < 1 || n > TT_UNC_MAX_SAMPLES)
+                return usage_error(err, errlen, "--samples '%s': expected a whole number from 1 to %d", optarg,
+                                   TT_UNC_MAX_SAMPLES);
+            o->samples = (size_t)n;
+            o->samples_given = true;
+            batch_only = true;
+            break;
+        }
+        case OPT_SEED:
+            if (!parse_count(optarg, &o->seed))
+                return usage_error(err, errlen, "--seed '%s': expected a whole number from 0 to "
+                                   "18446744073709551615", optarg);
+            o->seed_given = true;
+            batch_only = true;
+            break;
+        case OPT_SENSITIVITY:
+            o->sensitivity = true;
+            o->sensitivity_result = optarg;
+            /* "--sensitivity T_outer" as well as "--sensitivity=T_outer": a
+             * following word that names a result is its argument */
+            if (!optarg && optind < argc && tt_output_find(argv[optind]) != TT_OUT_COUNT)
+                o->sensitivity_result = argv[optind++];
+            if (o->sensitivity_result && tt_output_find(o->sensitivity_result) == TT_OUT_COUNT) {
+                char names[400] = "";
+                size_t used = 0;
+                for (int k = 0; k < TT_OUT_COUNT && used < sizeof names; k++)
+                    used += (size_t)snprintf(names + used, sizeof names - used, "%s%s", k ? ", " : "",
+                                             tt_output_get((tt_output)k)->name);
+                return usage_error(err, errlen, "--sensitivity '%s': unknown result; allowed %s",
+                                   o->sensitivity_result, names);
+            }
+            batch_only = true;
+            break;
         case 'h':
             o->help = true;
             break;
@@ -139,6 +208,12 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
     if (o->field_check && (o->nsweeps > 0 || (o->plot && o->plot_kind != FIGURE_FIELD)))
         return usage_error(err, errlen, "--field-check '%s' runs on its own: leave out --sweep, "
                            "and plot it with --plot field", o->field_check);
+    if (o->sensitivity && (o->nsweeps > 0 || o->plot || o->field_check))
+        return usage_error(err, errlen, "--sensitivity is computed at one operating point: leave out "
+                           "--sweep, --plot and --field-check");
+    if (o->nuncertain > 0 && (o->nsweeps > 0 || o->plot))
+        return usage_error(err, errlen, "--uncertain is propagated at one operating point (or per run of "
+                           "--field-check): leave out --sweep and --plot");
     return 0;
 }
 
@@ -151,6 +226,8 @@ void cli_print_usage(FILE *out)
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... --plot slip|sinkage|torque -o FILE.svg|FILE.png\n"
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... --field-check RUNS.csv [--format ...]\n"
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... --field-check RUNS.csv --plot field -o FILE.svg\n"
+"       trackturn --batch [PRESET] [--set KEY=VALUE]... [--sensitivity [RESULT]]\n"
+"                 [--uncertain KEY=SD[,uniform]]... [--samples N] [--seed S] [--format ...]\n"
 "       trackturn --help | --version\n"
 "\n"
 "Turning resistance of a skid-steered tracked vehicle on soft terrain\n"
@@ -171,6 +248,14 @@ void cli_print_usage(FILE *out)
 "                            .svg is written directly, .png needs gnuplot; with\n"
 "                            --field-check, 'field': predicted vs measured torque\n"
 "      --field-check FILE    compare measured runs (CSV) with the model\n"
+"      --sensitivity [RESULT] elasticities (dy/y)/(dx/x) and derivatives of the results\n"
+"                            (or of RESULT, e.g. T_outer) for every input that acts\n"
+"      --uncertain KEY=SD    a standard deviation of an input, with a unit\n"
+"                            (--uncertain soil.cohesion=0.5kPa; ',uniform' for a uniform\n"
+"                            spread): Monte Carlo mean, sd and 90 % band of every result,\n"
+"                            beside the linearised estimate; also per run of --field-check\n"
+"      --samples N           Monte Carlo samples (default 1000, at most 100000)\n"
+"      --seed S              Monte Carlo seed (default 1): the same seed, the same numbers\n"
 "  -h, --help                this text\n"
 "  -V, --version             the version\n"
 "\n"

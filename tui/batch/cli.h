@@ -8,6 +8,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include "figure.h"
 
@@ -30,6 +31,13 @@ typedef struct {
     bool plot;               /* --plot KIND given */
     figure_kind plot_kind;
     const char *field_check; /* --field-check FILE */
+    const char *uncertain[CLI_MAX_SETS]; /* "KEY=SD[unit][,uniform]", in order */
+    size_t nuncertain;
+    bool samples_given, seed_given;
+    size_t samples;          /* --samples N (checked: 1 ..) */
+    uint64_t seed;           /* --seed S */
+    bool sensitivity;        /* --sensitivity [RESULT] */
+    const char *sensitivity_result;   /* RESULT or NULL (all) */
 } cli_options;
 
 const char *cli_format_name(cli_format f);               /* "table", "csv", "json" */

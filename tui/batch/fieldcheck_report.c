@@ -20,6 +20,13 @@
 #define MODEL_NOTE "predictions: the paper's model at the measured slips (imposed kinematics); " \
                    "the field check and the calibration are extension E6"
 
+/* The bands of every run, when the inputs have spreads. */
+typedef struct {
+    const fieldcheck_bands *req;
+    tt_fc_band *band;          /* NULL: no bands */
+    tt_fc_band_summary sum;
+} band_report;
+
 typedef struct {
     unsigned params;
     const char *name;
@@ -166,9 +173,68 @@ static void table_calibration(FILE *out, const fit_report *f)
         fprintf(out, "  WARNING: the data cannot determine this fit: %s\n", f->cal.warning);
 }
 
+static void print_band(FILE *out, bool has, const tt_fc_band *b, double q05, double q95, bool inside)
+{
+    if (b->n == 0) {
+        fprintf(out, " %9s %9s %4s", "-", "-", "");
+        return;
+    }
+    fprintf(out, " %9.1f %9.1f %4s", q05, q95, has ? (inside ? "in" : "OUT") : "");
+}
+
+static void put_fraction(FILE *out, size_t k, size_t n)
+{
+    if (n)
+        fprintf(out, "%zu of %zu (%.0f %%)", k, n, 100.0 * (double)k / (double)n);
+    else
+        fputs("no runs", out);
+}
+
+static void table_bands(FILE *out, const tt_fc_data *d, const tt_fc_prediction *pred, const tt_fc_summary *sum,
+                        const band_report *bands)
+{
+    const tt_spread_set *sp = bands->req->spreads;
+    fprintf(out, "\nPredicted 90 %% band (5 %%-95 %% of %zu Monte Carlo samples per run, seed %llu) for the spreads",
+            bands->req->samples, (unsigned long long)bands->req->seed);
+    size_t n;
+    const tt_param *t = tt_param_table(&n);
+    for (size_t r = 0; r < n && r < TT_SPREAD_MAX_KEYS; r++) {
+        if (sp->sd[r] <= 0.0)
+            continue;
+        char v[96];
+        tt_spread_describe(&t[r], sp->sd[r], (tt_spread_kind)sp->kind[r], v, sizeof v);
+        fprintf(out, "\n  %s %s", t[r].key, v);
+    }
+    fputc('\n', out);
+    fprintf(out, "%-10s %9s %9s %9s %4s %9s %9s %9s %4s\n", "run", "T_o meas", "T_o 5 %", "T_o 95 %", "",
+            "T_i meas", "T_i 5 %", "T_i 95 %", "");
+    for (size_t i = 0; i < d->nruns; i++) {
+        const tt_fc_run *r = &d->runs[i];
+        const tt_fc_band *b = &bands->band[i];
+        fprintf(out, "%-10.10s", r->label);
+        if ((pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY) || b->status != TT_OK) {
+            fputs("  not computed\n", out);
+            continue;
+        }
+        print_T(out, r->has_T_outer, r->T_outer);
+        print_band(out, r->has_T_outer, b, b->q05_outer, b->q95_outer, b->inside_outer);
+        print_T(out, r->has_T_inner, r->T_inner);
+        print_band(out, r->has_T_inner, b, b->q05_inner, b->q95_inner, b->inside_inner);
+        if (b->failed)
+            fprintf(out, "  (%zu samples without a result)", b->failed);
+        fputc('\n', out);
+    }
+    fputs("\nRuns inside the predicted 90 % band: outer ", out);
+    put_fraction(out, bands->sum.inside_outer, bands->sum.n_outer);
+    fputs(", inner ", out);
+    put_fraction(out, bands->sum.inside_inner, bands->sum.n_inner);
+    fprintf(out, "\n(beside MAPE outer %.2f %%, inner %.2f %%: runs outside the band differ from the model by more\n"
+                 "than these spreads of the inputs explain)\n", sum->mape_outer, sum->mape_inner);
+}
+
 static void write_table(FILE *out, const char *path, const tt_fc_data *d, const tt_scenario *base,
                         const tt_fc_prediction *pred, const tt_fc_summary *sum,
-                        const fit_report *fits, size_t nfits)
+                        const fit_report *fits, size_t nfits, const band_report *bands)
 {
     fprintf(out, "Field check (extension E6): %s, %zu runs\n%s.\n\n", path, d->nruns, MODEL_NOTE);
     fprintf(out, "%-10s %-7s %6s %9s %7s %9s %9s %7s %9s %9s %7s\n", "run", "mode", "sigma_o",
@@ -202,6 +268,8 @@ static void write_table(FILE *out, const char *path, const tt_fc_data *d, const 
             sum->mape_outer, sum->n_outer, sum->mape_inner, sum->n_inner, sum->rms, PAPER_NOTE);
     if (sum->failed)
         fprintf(out, "%zu runs could not be computed (see above).\n", sum->failed);
+    if (bands->band)
+        table_bands(out, d, pred, sum, bands);
     text_plot(out, d, pred);
     for (size_t k = 0; k < nfits; k++)
         table_calibration(out, &fits[k]);
@@ -233,11 +301,13 @@ static void csv_num(FILE *out, bool has, double v)
 }
 
 static void write_csv(FILE *out, const tt_fc_data *d, const tt_scenario *base,
-                      const tt_fc_prediction *pred)
+                      const tt_fc_prediction *pred, const band_report *bands)
 {
     fputs("run,line,mode,slip_outer,skid_inner,inner_ground_speed,sinkage,"
           "T_outer_measured,T_outer_predicted,T_outer_error,"
-          "T_inner_measured,T_inner_predicted,T_inner_error,M_outer,M_inner,turning_radius,status\n", out);
+          "T_inner_measured,T_inner_predicted,T_inner_error,M_outer,M_inner,turning_radius,status", out);
+    fputs(bands->band ? ",T_outer_q05,T_outer_q95,T_outer_inside,T_inner_q05,T_inner_q95,T_inner_inside,"
+                        "samples_without_result\n" : "\n", out);
     for (size_t i = 0; i < d->nruns; i++) {
         const tt_fc_run *r = &d->runs[i];
         const bool ok = pred[i].status == TT_OK || pred[i].status == TT_ERR_ACCURACY;
@@ -258,6 +328,17 @@ static void write_csv(FILE *out, const tt_fc_data *d, const tt_scenario *base,
         csv_num(out, ok, pred[i].turning_radius);
         fputc(',', out);
         csv_text(out, ok ? "ok" : pred[i].message);
+        if (bands->band) {
+            const tt_fc_band *b = &bands->band[i];
+            const bool has = ok && b->status == TT_OK && b->n > 0;
+            csv_num(out, has, b->q05_outer);
+            csv_num(out, has, b->q95_outer);
+            fprintf(out, ",%s", has && r->has_T_outer ? (b->inside_outer ? "yes" : "no") : "");
+            csv_num(out, has, b->q05_inner);
+            csv_num(out, has, b->q95_inner);
+            fprintf(out, ",%s", has && r->has_T_inner ? (b->inside_inner ? "yes" : "no") : "");
+            fprintf(out, ",%zu", b->failed);
+        }
         fputc('\n', out);
     }
 }
@@ -289,7 +370,7 @@ static void json_num(FILE *out, bool has, double v)
 
 static void write_json(FILE *out, const char *path, const tt_fc_data *d, const tt_scenario *base,
                        const tt_fc_prediction *pred, const tt_fc_summary *sum,
-                       const fit_report *fits, size_t nfits)
+                       const fit_report *fits, size_t nfits, const band_report *bands)
 {
     fputs("{\n  \"field_check\": {\n    \"file\": ", out);
     json_str(out, path);
@@ -322,12 +403,33 @@ static void write_json(FILE *out, const char *path, const tt_fc_data *d, const t
         json_num(out, ok && r->has_T_inner, pred[i].rel_inner);
         fputs(", \"status\": ", out);
         json_str(out, ok ? "ok" : pred[i].message);
+        if (bands->band) {
+            const tt_fc_band *b = &bands->band[i];
+            const bool has = ok && b->status == TT_OK && b->n > 0;
+            fputs(", \"band\": {\"T_outer_q05\": ", out);
+            json_num(out, has, b->q05_outer);
+            fputs(", \"T_outer_q95\": ", out);
+            json_num(out, has, b->q95_outer);
+            fprintf(out, ", \"T_outer_inside\": %s, \"T_inner_q05\": ",
+                    has && r->has_T_outer ? (b->inside_outer ? "true" : "false") : "null");
+            json_num(out, has, b->q05_inner);
+            fputs(", \"T_inner_q95\": ", out);
+            json_num(out, has, b->q95_inner);
+            fprintf(out, ", \"T_inner_inside\": %s, \"samples_without_result\": %zu}",
+                    has && r->has_T_inner ? (b->inside_inner ? "true" : "false") : "null", b->failed);
+        }
         fprintf(out, "}%s\n", i + 1 < d->nruns ? "," : "");
     }
     fprintf(out, "    ],\n    \"mape_outer\": %.17g,\n    \"mape_inner\": %.17g,\n"
                  "    \"runs_outer\": %zu,\n    \"runs_inner\": %zu,\n    \"rms\": %.17g,\n"
-                 "    \"failed\": %zu,\n    \"calibrations\": [\n",
+                 "    \"failed\": %zu,\n",
             sum->mape_outer, sum->mape_inner, sum->n_outer, sum->n_inner, sum->rms, sum->failed);
+    if (bands->band)
+        fprintf(out, "    \"band\": {\"samples\": %zu, \"seed\": %llu, \"runs_outer\": %zu, \"inside_outer\": %zu, "
+                     "\"runs_inner\": %zu, \"inside_inner\": %zu},\n",
+                bands->req->samples, (unsigned long long)bands->req->seed, bands->sum.n_outer,
+                bands->sum.inside_outer, bands->sum.n_inner, bands->sum.inside_inner);
+    fputs("    \"calibrations\": [\n", out);
     static const char *const names[3] = {"K", "c", "phi"};
     static const char *const units[3] = {"m", "Pa", "rad"};
     for (size_t k = 0; k < nfits; k++) {
@@ -442,8 +544,8 @@ static void write_svg(FILE *out, const char *path, const tt_fc_data *d, const tt
 
 /* ---- driver ------------------------------------------------------------- */
 
-int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const char *format,
-                          FILE *out, FILE *err_stream)
+int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const fieldcheck_bands *bands,
+                          const char *format, FILE *out, FILE *err_stream)
 {
     const char *fmt = format ? format : "table";
     if (strcmp(fmt, "table") && strcmp(fmt, "csv") && strcmp(fmt, "json") && strcmp(fmt, "svg")) {
@@ -457,13 +559,13 @@ int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const c
         fprintf(err_stream, "trackturn: %s\n", err);
         return st == TT_ERR_IO ? EX_NOINPUT : (st == TT_ERR_NO_MEMORY ? EX_SOFTWARE : EX_DATAERR);
     }
-    int rc = fieldcheck_report_data(&d, csv_path, base, fmt, out, err_stream);
+    int rc = fieldcheck_report_data(&d, csv_path, base, bands, fmt, out, err_stream);
     tt_fc_free(&d);
     return rc;
 }
 
 int fieldcheck_report_data(const tt_fc_data *dp, const char *csv_path, const tt_scenario *base,
-                           const char *format, FILE *out, FILE *err_stream)
+                           const fieldcheck_bands *bands, const char *format, FILE *out, FILE *err_stream)
 {
     const char *fmt = format ? format : "table";
     const tt_fc_data d = *dp;
@@ -501,14 +603,29 @@ int fieldcheck_report_data(const tt_fc_data *dp, const char *csv_path, const tt_
             }
         }
     }
+    band_report br = { .req = bands };
+    if (bands && tt_spread_count(bands->spreads) > 0 && strcmp(fmt, "svg") != 0) {
+        br.band = calloc(d.nruns ? d.nruns : 1, sizeof *br.band);
+        char why[400];
+        const tt_status bs = br.band ? tt_fc_bands(&d, base, bands->spreads, bands->samples, bands->seed, br.band,
+                                                   &br.sum, why, sizeof why)
+                                     : TT_ERR_NO_MEMORY;
+        if (bs != TT_OK) {
+            fprintf(err_stream, "trackturn: the predicted band: %s\n", br.band ? why : "out of memory");
+            free(br.band);
+            free(pred);
+            return bs == TT_ERR_NO_MEMORY ? EX_SOFTWARE : EX_DATAERR;
+        }
+    }
     if (!strcmp(fmt, "csv"))
-        write_csv(out, &d, base, pred);
+        write_csv(out, &d, base, pred, &br);
     else if (!strcmp(fmt, "svg"))
         write_svg(out, csv_path, &d, pred, &sum);
     else if (!strcmp(fmt, "json"))
-        write_json(out, csv_path, &d, base, pred, &sum, fits, nfits);
+        write_json(out, csv_path, &d, base, pred, &sum, fits, nfits, &br);
     else
-        write_table(out, csv_path, &d, base, pred, &sum, fits, nfits);
+        write_table(out, csv_path, &d, base, pred, &sum, fits, nfits, &br);
+    free(br.band);
     free(pred);
     return rc;
 }

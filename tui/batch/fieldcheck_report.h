@@ -4,21 +4,31 @@
 #ifndef TT_FIELDCHECK_REPORT_H
 #define TT_FIELDCHECK_REPORT_H
 
+#include <stdint.h>
 #include <stdio.h>
 #include "fieldcheck.h"
 #include "scenario.h"
+#include "spread.h"
+
+/* The inputs' spreads for the predicted 90 % band of each run (E6 with
+ * uncertainty): NULL, or no spread, for none. */
+typedef struct {
+    const tt_spread_set *spreads;
+    size_t samples;
+    uint64_t seed;
+} fieldcheck_bands;
 
 /* format: "table", "csv" or "json" (or "svg": the predicted-against-
  * measured figure with the 1:1 line, as a stand-alone SVG document). Returns a sysexits.h exit status and
  * writes errors (file:line: message) to err_stream. */
-int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const char *format,
-                          FILE *out, FILE *err_stream);
+int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const fieldcheck_bands *bands,
+                          const char *format, FILE *out, FILE *err_stream);
 
 /* The same report for runs already parsed (from a file, or entered in the
  * UI with :measure); csv_path names them in the output. d stays the
  * caller's. The interactive field check (tui :fieldcheck) prints the
  * "table" format into a memory stream and shows it. */
 int fieldcheck_report_data(const tt_fc_data *d, const char *csv_path, const tt_scenario *base,
-                           const char *format, FILE *out, FILE *err_stream);
+                           const fieldcheck_bands *bands, const char *format, FILE *out, FILE *err_stream);
 
 #endif

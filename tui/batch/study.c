@@ -1,0 +1,686 @@
+/* study.c — sensitivity and uncertainty of one operating point in batch
+ * mode (study.h). The numbers come from core/sensitivity.c and
+ * core/uncertainty.c; this file only chooses what to compute and writes it. */
+#include "study.h"
+
+#include <locale.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sysexits.h>
+
+#include "batch_write.h"
+#include "sensitivity.h"
+#include "uncertainty.h"
+
+typedef struct {
+    const batch_job *job;
+    FILE *out, *err;
+    tt_sens *sens;            /* full table with --sensitivity, else the uncertain inputs' rows */
+    tt_unc_run *run;          /* NULL without spreads */
+    tt_unc_summary *sum;
+    bool selected[TT_OUT_COUNT];   /* results written */
+} study;
+
+/* ---- what is shown ------------------------------------------------------------- */
+
+/* The table's display unit of a result. */
+static void display(tt_output k, const char **unit, double *per)
+{
+    switch (tt_output_get(k)->quantity) {
+    case TT_Q_MOMENT:        *unit = "kN·m";  *per = 1e3;  return;
+    case TT_Q_ANGULAR_SPEED: *unit = "rad/s"; *per = 1.0;  return;
+    case TT_Q_RATIO:         *unit = "";      *per = 1.0;  return;
+    default:
+        if (k == TT_OUT_OFFSET_S0) { *unit = "cm"; *per = 0.01; return; }
+        *unit = "m";
+        *per = 1.0;
+        return;
+    }
+}
+
+static const char *si_unit(tt_output k)
+{
+    return tt_unit_si_name(tt_output_get(k)->quantity);
+}
+
+/* "vehicle.mass, soil.k_c" of the rows in a state. */
+static void list_rows(const tt_sens *sens, tt_sens_state state, char *buf, size_t len)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (size_t i = 0; i < sens->count && used < len; i++) {
+        if (sens->row[i].state != state)
+            continue;
+        int w = snprintf(buf + used, len - used, "%s%s", used ? ", " : "", sens->row[i].param->key);
+        if (w < 0)
+            break;
+        used += (size_t)w;
+    }
+}
+
+/* ---- table ----------------------------------------------------------------------- */
+
+/* lead + a ", "-separated list, wrapped at 100 columns with an indent of 4. */
+static void put_wrapped(FILE *f, const char *lead, const char *list)
+{
+    int col = batch_text_width(lead);
+    fputs(lead, f);
+    const char *at = list;
+    while (*at) {
+        const char *comma = strstr(at, ", ");
+        size_t n = comma ? (size_t)(comma - at) + 1 : strlen(at);
+        if (col + (int)n > 100 && col > 4) {
+            fputs("\n    ", f);
+            col = 4;
+        }
+        fprintf(f, "%s%.*s", col > 4 && at != list ? " " : "", (int)n, at);
+        col += (int)n + 1;
+        at += n;
+        if (*at == ' ')
+            at++;
+    }
+    fputc('\n', f);
+}
+
+/* A number right-aligned in width columns with `digits` significant
+ * digits (%g), or signed with `decimals` decimals (%+.Nf); "–" when undefined. */
+static void table_number(FILE *f, double v, bool sign, int digits, int width)
+{
+    char buf[48];
+    if (!isfinite(v))
+        snprintf(buf, sizeof buf, "–");
+    else if (sign)
+        snprintf(buf, sizeof buf, "%+.*f", digits, v);
+    else
+        snprintf(buf, sizeof buf, "%.*g", digits, v);
+    batch_put_padded(f, buf, width, true);
+}
+
+static int cmp_abs_elasticity(const void *a, const void *b, tt_output k)
+{
+    const tt_sens_row *x = *(const tt_sens_row *const *)a, *y = *(const tt_sens_row *const *)b;
+    const double ex = x->state == TT_SENS_OK && isfinite(x->out[k].elasticity) ? fabs(x->out[k].elasticity) : -1;
+    const double ey = y->state == TT_SENS_OK && isfinite(y->out[k].elasticity) ? fabs(y->out[k].elasticity) : -1;
+    if (ex != ey)
+        return ex < ey ? 1 : -1;
+    return (x > y) - (x < y);   /* key-table order among equals */
+}
+
+/* qsort has no context argument: the result being ranked by, per call. */
+static _Thread_local tt_output rank_output;
+
+static int cmp_rank(const void *a, const void *b)
+{
+    return cmp_abs_elasticity(a, b, rank_output);
+}
+
+static void table_sensitivity_one(study *st, tt_output k)
+{
+    FILE *f = st->out;
+    const tt_sens *sens = st->sens;
+    const tt_output_info *o = tt_output_get(k);
+    const char *unit;
+    double per;
+    display(k, &unit, &per);
+    char val[48];
+    snprintf(val, sizeof val, "%.4g", sens->value[k] / per);
+    fprintf(f, "\nSensitivity of %s, %s = %s%s%s, ranked by the size of its elasticity\n", o->symbol, o->label, val,
+            unit[0] ? " " : "", unit);
+    fprintf(f, "  e = (d%s/%s)/(dx/x): +0.5 means +1 %% of x gives +0.5 %% of %s; d = d%s/dx per unit of x\n",
+            o->symbol, o->symbol, o->symbol, o->symbol);
+    fputs("  ", f);
+    batch_put_padded(f, "input", 28, false);
+    batch_put_padded(f, "value", 12, true);
+    batch_put_padded(f, "e", 14, true);
+    batch_put_padded(f, "± error", 11, true);
+    batch_put_padded(f, "d", 14, true);
+    fputc('\n', f);
+    const tt_sens_row *rows[TT_SENS_MAX_INPUTS];
+    size_t n = 0;
+    for (size_t i = 0; i < sens->count; i++)
+        if (sens->row[i].state == TT_SENS_OK || sens->row[i].state == TT_SENS_FAILED)
+            rows[n++] = &sens->row[i];
+    rank_output = k;
+    qsort(rows, n, sizeof rows[0], cmp_rank);
+    for (size_t j = 0; j < n; j++) {
+        const tt_sens_row *r = rows[j];
+        char shown[64];
+        tt_param_format(r->param, &sens->scenario, shown, sizeof shown);
+        fputs("  ", f);
+        batch_put_padded(f, r->param->key, 28, false);
+        batch_put_padded(f, shown, 12, true);
+        if (r->state != TT_SENS_OK) {
+            fputs("   no valid point near this value\n", f);
+            continue;
+        }
+        table_number(f, r->out[k].elasticity, true, 4, 14);
+        table_number(f, r->out[k].elasticity_error, false, 2, 11);
+        /* the derivative per display unit of the input */
+        double factor = 1.0;
+        if (tt_unit_factor(r->param->quantity, r->param->unit, &factor) != TT_OK)
+            factor = 1.0;
+        char d[64];
+        snprintf(d, sizeof d, "%.4g", r->out[k].derivative * factor / per);
+        batch_put_padded(f, d, 14, true);
+        const char *xu = r->param->unit;
+        const bool compound = strchr(xu, '/') != NULL;
+        fprintf(f, " %s%s%s%s%s\n", unit[0] ? unit : "1", xu[0] ? "/" : "", compound ? "(" : "", xu,
+                compound ? ")" : "");
+    }
+}
+
+static void table_sensitivity_all(study *st)
+{
+    FILE *f = st->out;
+    const tt_sens *sens = st->sens;
+    fputs("\nSensitivity: elasticities (dy/y)/(dx/x) of the results to each input that acts\n"
+          "  (+0.5: +1 % of the input gives +0.5 % of the result; – where the result is 0;\n"
+          "  derivatives and error estimates: --sensitivity RESULT, or --format csv or json)\n", f);
+    fputs("  ", f);
+    batch_put_padded(f, "input", 28, false);
+    batch_put_padded(f, "value", 12, true);
+    for (int k = 0; k < TT_OUT_COUNT; k++)
+        if (st->selected[k])
+            batch_put_padded(f, tt_output_get((tt_output)k)->symbol, 8, true);
+    fputc('\n', f);
+    for (size_t i = 0; i < sens->count; i++) {
+        const tt_sens_row *r = &sens->row[i];
+        if (r->state != TT_SENS_OK && r->state != TT_SENS_FAILED)
+            continue;
+        char shown[64];
+        tt_param_format(r->param, &sens->scenario, shown, sizeof shown);
+        fputs("  ", f);
+        batch_put_padded(f, r->param->key, 28, false);
+        batch_put_padded(f, shown, 12, true);
+        if (r->state != TT_SENS_OK) {
+            fputs("   no valid point near this value\n", f);
+            continue;
+        }
+        for (int k = 0; k < TT_OUT_COUNT; k++)
+            if (st->selected[k])
+                table_number(f, r->out[k].elasticity, true, 3, 8);
+        fputc('\n', f);
+    }
+}
+
+static void table_sensitivity_notes(study *st)
+{
+    FILE *f = st->out;
+    const tt_sens *sens = st->sens;
+    char list[1200];
+    list_rows(sens, TT_SENS_INACTIVE, list, sizeof list);
+    if (list[0])
+        put_wrapped(f, "  Not acting in this scenario, so no sensitivity: ", list);
+    double worst = 0.0;
+    for (size_t i = 0; i < sens->count; i++)
+        for (int k = 0; k < TT_OUT_COUNT; k++)
+            if (sens->row[i].state == TT_SENS_OK && st->selected[k] && isfinite(sens->row[i].out[k].elasticity_error))
+                worst = fmax(worst, sens->row[i].out[k].elasticity_error);
+    fprintf(f, "  Central differences (one-sided at a bound) on integrals at %g; %zu evaluations; largest stated\n"
+               "  error of an elasticity shown %.1e (docs/model.md §11)\n", sens->tolerance, sens->evaluations, worst);
+}
+
+static void table_uncertainty(study *st)
+{
+    FILE *f = st->out;
+    const tt_unc_run *run = st->run;
+    const tt_unc_summary *sum = st->sum;
+    fprintf(f, "\nUncertainty: Monte Carlo, %zu samples, seed %llu (the same seed gives the same numbers)\n",
+            run->samples, (unsigned long long)run->seed);
+    fputs("  ", f);
+    batch_put_padded(f, "input", 28, false);
+    batch_put_padded(f, "value", 12, true);
+    fputs("   ", f);
+    batch_put_padded(f, "spread", 22, false);
+    fputs(" after the cut to its range\n", f);
+    for (size_t j = 0; j < run->inputs; j++) {
+        const tt_unc_input *in = &run->input[j];
+        char shown[64], spread[96];
+        tt_param_format(in->param, &run->scenario, shown, sizeof shown);
+        tt_spread_describe(in->param, in->sd, in->kind, spread, sizeof spread);
+        fputs("  ", f);
+        batch_put_padded(f, in->param->key, 28, false);
+        batch_put_padded(f, shown, 12, true);
+        fputs("   ", f);
+        batch_put_padded(f, spread, 22, false);
+        if (!in->active) {
+            fputs(" does not act here: not sampled\n", f);
+            continue;
+        }
+        char m[48], s[48];
+        tt_param_format_number(in->param, in->mean, m, sizeof m);
+        tt_param_format_number(in->param, in->sd_eff, s, sizeof s);
+        fprintf(f, " mean %s, sd %s%s%s\n", m, s, in->param->unit[0] ? " " : "", in->param->unit);
+    }
+    static const char *const heads[7] = { "value", "mean", "sd", "5 %", "95 %", "linear mean", "linear sd" };
+    fputs("  ", f);
+    batch_put_padded(f, "result", 18, false);
+    for (int c = 0; c < 7; c++)
+        batch_put_padded(f, heads[c], c < 5 ? 11 : 13, true);
+    fputc('\n', f);
+    for (int k = 0; k < TT_OUT_COUNT; k++) {
+        if (!st->selected[k])
+            continue;
+        const tt_unc_stat *s = &sum->stat[k];
+        const char *unit;
+        double per;
+        display((tt_output)k, &unit, &per);
+        char head[48];
+        snprintf(head, sizeof head, "%s%s%s%s", tt_output_get((tt_output)k)->symbol, unit[0] ? " (" : "", unit,
+                 unit[0] ? ")" : "");
+        fputs("  ", f);
+        batch_put_padded(f, head, 18, false);
+        const double v[7] = { s->nominal, s->mean, s->sd, s->q05, s->q95, s->linearised ? s->mean_lin : NAN,
+                              s->linearised ? s->sd_lin : NAN };
+        for (int c = 0; c < 7; c++)
+            table_number(f, v[c] / per, false, 4, c < 5 ? 11 : 13);
+        fputc('\n', f);
+    }
+    fprintf(f, "  Samples: %zu evaluated, %zu with results; without: %zu invalid, %zu no steady turn, %zu failed\n"
+               "  (%zu short of the integrals' tolerance, kept)\n", sum->done,
+            sum->count[TT_UNC_SAMPLE_OK] + sum->count[TT_UNC_SAMPLE_ACCURACY],
+            sum->count[TT_UNC_SAMPLE_INVALID], sum->count[TT_UNC_SAMPLE_NO_TURN], sum->count[TT_UNC_SAMPLE_FAILED],
+            sum->count[TT_UNC_SAMPLE_ACCURACY]);
+    /* which input makes the spread: of the torque, or of the one result shown */
+    int k = st->selected[TT_OUT_T_OUTER] ? TT_OUT_T_OUTER : -1;
+    for (int j = 0; k < 0 && j < TT_OUT_COUNT; j++)
+        if (st->selected[j])
+            k = j;
+    if (k >= 0 && sum->stat[k].linearised && sum->stat[k].sd_lin > 0) {
+        fprintf(f, "  Share of the linearised variance of %s:", tt_output_get((tt_output)k)->symbol);
+        bool first = true;
+        for (size_t j = 0; j < run->inputs; j++)
+            if (run->input[j].active) {
+                fprintf(f, "%s %s %.0f %%", first ? "" : ",", run->input[j].param->key,
+                        100.0 * sum->stat[k].share[run->input[j].row]);
+                first = false;
+            }
+        fputc('\n', f);
+    }
+    fputs("  Linear: mean y + Σ d·(E[x] - x), sd sqrt(Σ (d·sd_x)²) with the sensitivities d and the inputs'\n"
+          "  mean and sd after the cut; quantiles interpolate between order statistics (docs/model.md §11)\n", f);
+}
+
+static void write_table(study *st)
+{
+    batch_write_title(st->out, st->job);
+    if (st->job->sensitivity) {
+        if (st->job->sensitivity_result != TT_OUT_COUNT)
+            table_sensitivity_one(st, st->job->sensitivity_result);
+        else
+            table_sensitivity_all(st);
+        table_sensitivity_notes(st);
+    }
+    if (st->run)
+        table_uncertainty(st);
+}
+
+/* ---- CSV ----------------------------------------------------------------------------- */
+
+static void csv_sensitivity(study *st)
+{
+    FILE *f = st->out;
+    const tt_sens *sens = st->sens;
+    static const char *const prefix[4] = { "e_", "d_", "e_err_", "d_err_" };
+    fputs("key,value,unit", f);
+    for (int g = 0; g < 4; g++)
+        for (int k = 0; k < TT_OUT_COUNT; k++)
+            if (st->selected[k])
+                fprintf(f, ",%s%s", prefix[g], tt_output_get((tt_output)k)->name);
+    fputs(",scheme,step\n", f);
+    static const char *const scheme[3] = { "central", "forward", "backward" };
+    for (size_t i = 0; i < sens->count; i++) {
+        const tt_sens_row *r = &sens->row[i];
+        if (r->state != TT_SENS_OK && r->state != TT_SENS_FAILED)
+            continue;
+        fprintf(f, "%s,", r->param->key);
+        batch_put_number(f, r->value);
+        fprintf(f, ",%s", tt_unit_si_name(r->param->quantity));
+        const bool ok = r->state == TT_SENS_OK;
+        for (int g = 0; g < 4; g++)
+            for (int k = 0; k < TT_OUT_COUNT; k++) {
+                if (!st->selected[k])
+                    continue;
+                const tt_sens_value *v = &r->out[k];
+                const double x = g == 0 ? v->elasticity : g == 1 ? v->derivative : g == 2 ? v->elasticity_error
+                                                                                           : v->derivative_error;
+                fputc(',', f);
+                if (ok)
+                    batch_put_number(f, x);   /* NaN (undefined elasticity) is empty */
+            }
+        fprintf(f, ",%s,", ok ? scheme[r->scheme] : "failed");
+        if (ok)
+            batch_put_number(f, r->step);
+        fputc('\n', f);
+    }
+}
+
+static void csv_uncertainty(study *st)
+{
+    FILE *f = st->out;
+    fputs("result,unit,value,mean,sd,q05,q95,mean_lin,sd_lin,n,se_mean\n", f);
+    for (int k = 0; k < TT_OUT_COUNT; k++) {
+        if (!st->selected[k])
+            continue;
+        const tt_unc_stat *s = &st->sum->stat[k];
+        fprintf(f, "%s,%s", tt_output_get((tt_output)k)->name, si_unit((tt_output)k));
+        const double v[8] = { s->nominal, s->mean, s->sd, s->q05, s->q95, s->linearised ? s->mean_lin : NAN,
+                              s->linearised ? s->sd_lin : NAN, (double)s->n };
+        for (int c = 0; c < 8; c++) {
+            fputc(',', f);
+            batch_put_number(f, v[c]);
+        }
+        fputc(',', f);
+        batch_put_number(f, s->se_mean);
+        fputc('\n', f);
+    }
+}
+
+static void write_csv(study *st)
+{
+    if (st->job->sensitivity)
+        csv_sensitivity(st);
+    if (st->job->sensitivity && st->run)
+        fputc('\n', st->out);
+    if (st->run)
+        csv_uncertainty(st);
+}
+
+/* ---- JSON ---------------------------------------------------------------------------- */
+
+static void json_key_numbers(FILE *f, const char *name, const study *st, const tt_sens_row *r, int which)
+{
+    fprintf(f, ", \"%s\": {", name);
+    bool first = true;
+    for (int k = 0; k < TT_OUT_COUNT; k++) {
+        if (!st->selected[k])
+            continue;
+        const tt_sens_value *v = &r->out[k];
+        const double x = which == 0 ? v->elasticity : which == 1 ? v->derivative : which == 2 ? v->elasticity_error
+                                                                                             : v->derivative_error;
+        fprintf(f, "%s\"%s\": ", first ? "" : ", ", tt_output_get((tt_output)k)->name);
+        batch_json_number(f, x);
+        first = false;
+    }
+    fputc('}', f);
+}
+
+static void json_row_list(FILE *f, const tt_sens *sens, tt_sens_state state)
+{
+    fputc('[', f);
+    bool first = true;
+    for (size_t i = 0; i < sens->count; i++) {
+        if (sens->row[i].state != state)
+            continue;
+        fputs(first ? "" : ", ", f);
+        batch_json_string(f, sens->row[i].param->key);
+        first = false;
+    }
+    fputc(']', f);
+}
+
+static void json_sensitivity(study *st)
+{
+    FILE *f = st->out;
+    const tt_sens *sens = st->sens;
+    fputs("  \"sensitivity\": {\"result\": ", f);
+    if (st->job->sensitivity_result != TT_OUT_COUNT)
+        batch_json_string(f, tt_output_get(st->job->sensitivity_result)->name);
+    else
+        fputs("null", f);
+    fputs(", \"tolerance\": ", f);
+    batch_json_number(f, sens->tolerance);
+    fprintf(f, ", \"evaluations\": %zu,\n    \"results\": {", sens->evaluations);
+    bool first = true;
+    for (int k = 0; k < TT_OUT_COUNT; k++) {
+        if (!st->selected[k])
+            continue;
+        fprintf(f, "%s\"%s\": {\"value\": ", first ? "" : ", ", tt_output_get((tt_output)k)->name);
+        batch_json_number(f, sens->value[k]);
+        fprintf(f, ", \"unit\": \"%s\"}", si_unit((tt_output)k));
+        first = false;
+    }
+    fputs("},\n    \"inputs\": [", f);
+    static const char *const scheme[3] = { "central", "forward", "backward" };
+    first = true;
+    for (size_t i = 0; i < sens->count; i++) {
+        const tt_sens_row *r = &sens->row[i];
+        if (r->state != TT_SENS_OK && r->state != TT_SENS_FAILED)
+            continue;
+        fputs(first ? "\n      {\"key\": " : ",\n      {\"key\": ", f);
+        first = false;
+        batch_json_string(f, r->param->key);
+        fputs(", \"value\": ", f);
+        batch_json_number(f, r->value);
+        fprintf(f, ", \"unit\": \"%s\"", tt_unit_si_name(r->param->quantity));
+        if (r->state != TT_SENS_OK) {
+            fputs(", \"scheme\": \"failed\", \"status\": ", f);
+            batch_json_string(f, tt_strerror(r->status));
+            fputc('}', f);
+            continue;
+        }
+        fprintf(f, ", \"scheme\": \"%s\", \"step\": ", scheme[r->scheme]);
+        batch_json_number(f, r->step);
+        json_key_numbers(f, "e", st, r, 0);
+        json_key_numbers(f, "d", st, r, 1);
+        json_key_numbers(f, "e_err", st, r, 2);
+        json_key_numbers(f, "d_err", st, r, 3);
+        fputc('}', f);
+    }
+    fputs("\n    ],\n    \"not_acting\": ", f);
+    json_row_list(f, sens, TT_SENS_INACTIVE);
+    fputs(", \"choices\": ", f);
+    json_row_list(f, sens, TT_SENS_CHOICE);
+    fputs(", \"numerical\": ", f);
+    json_row_list(f, sens, TT_SENS_NUMERICAL);
+    fputs("}", f);
+}
+
+static void json_uncertainty(study *st)
+{
+    FILE *f = st->out;
+    const tt_unc_run *run = st->run;
+    const tt_unc_summary *sum = st->sum;
+    fprintf(f, "  \"uncertainty\": {\"samples\": %zu, \"seed\": %llu, \"evaluated\": %zu,\n", run->samples,
+            (unsigned long long)run->seed, sum->done);
+    fprintf(f, "    \"outcomes\": {\"ok\": %zu, \"accuracy\": %zu, \"invalid\": %zu, \"no_turn\": %zu, \"failed\": %zu},\n",
+            sum->count[TT_UNC_SAMPLE_OK], sum->count[TT_UNC_SAMPLE_ACCURACY], sum->count[TT_UNC_SAMPLE_INVALID],
+            sum->count[TT_UNC_SAMPLE_NO_TURN], sum->count[TT_UNC_SAMPLE_FAILED]);
+    fputs("    \"inputs\": [", f);
+    for (size_t j = 0; j < run->inputs; j++) {
+        const tt_unc_input *in = &run->input[j];
+        fputs(j ? ",\n      {\"key\": " : "\n      {\"key\": ", f);
+        batch_json_string(f, in->param->key);
+        fputs(", \"value\": ", f);
+        batch_json_number(f, in->value);
+        fprintf(f, ", \"unit\": \"%s\", \"sd\": ", tt_unit_si_name(in->param->quantity));
+        batch_json_number(f, in->sd);
+        fprintf(f, ", \"distribution\": \"%s\", \"active\": %s, \"low\": ", tt_spread_kind_name(in->kind),
+                in->active ? "true" : "false");
+        batch_json_number(f, in->lo);
+        fputs(", \"high\": ", f);
+        batch_json_number(f, in->hi);
+        fputs(", \"mean\": ", f);
+        batch_json_number(f, in->mean);
+        fputs(", \"sd_after_cut\": ", f);
+        batch_json_number(f, in->sd_eff);
+        fputc('}', f);
+    }
+    fputs("\n    ],\n    \"results\": [", f);
+    bool first = true;
+    for (int k = 0; k < TT_OUT_COUNT; k++) {
+        if (!st->selected[k])
+            continue;
+        const tt_unc_stat *s = &sum->stat[k];
+        fputs(first ? "\n      {\"name\": " : ",\n      {\"name\": ", f);
+        first = false;
+        batch_json_string(f, tt_output_get((tt_output)k)->name);
+        fprintf(f, ", \"unit\": \"%s\"", si_unit((tt_output)k));
+        const char *names[9] = { "value", "mean", "sd", "q05", "q95", "se_mean", "mean_lin", "sd_lin", "n" };
+        const double v[9] = { s->nominal, s->mean, s->sd, s->q05, s->q95, s->se_mean,
+                              s->linearised ? s->mean_lin : NAN, s->linearised ? s->sd_lin : NAN, (double)s->n };
+        for (int c = 0; c < 9; c++) {
+            fprintf(f, ", \"%s\": ", names[c]);
+            batch_json_number(f, v[c]);
+        }
+        fputs(", \"shares\": {", f);
+        bool first_share = true;
+        for (size_t j = 0; j < run->inputs; j++) {
+            if (!run->input[j].active)
+                continue;
+            fputs(first_share ? "" : ", ", f);
+            batch_json_string(f, run->input[j].param->key);
+            fputs(": ", f);
+            batch_json_number(f, s->linearised ? s->share[run->input[j].row] : NAN);
+            first_share = false;
+        }
+        fputs("}}", f);
+    }
+    fputs("\n    ]}", f);
+}
+
+static void write_json(study *st)
+{
+    FILE *f = st->out;
+    const batch_job *job = st->job;
+    fputs("{\n  \"program\": \"trackturn\",\n  \"version\": ", f);
+    batch_json_string(f, TT_VERSION);
+    fputs(",\n  \"scenario\": {\"name\": ", f);
+    batch_json_string(f, job->scenario_name ? job->scenario_name : "built-in default");
+    fputs(", \"file\": ", f);
+    if (job->scenario_origin) batch_json_string(f, job->scenario_origin); else fputs("null", f);
+    fputs("},\n", f);
+    if (job->sensitivity) {
+        json_sensitivity(st);
+        fputs(st->run ? ",\n" : "\n", f);
+    }
+    if (st->run) {
+        json_uncertainty(st);
+        fputc('\n', f);
+    }
+    fputs("}\n", f);
+}
+
+/* ---- the run ---------------------------------------------------------------------------- */
+
+static void report(study *st)
+{
+    FILE *e = st->err;
+    if (st->job->sensitivity) {
+        for (size_t i = 0; i < st->sens->count; i++) {
+            const tt_sens_row *r = &st->sens->row[i];
+            if (r->state == TT_SENS_FAILED)
+                fprintf(e, "trackturn: sensitivity: %s: no valid point near its value on either side (%s)\n",
+                        r->param->key, tt_strerror(r->status));
+        }
+    }
+    if (!st->run)
+        return;
+    for (size_t j = 0; j < st->run->inputs; j++)
+        if (!st->run->input[j].active)
+            fprintf(e, "trackturn: uncertainty: %s does not act in this scenario; its spread is not sampled\n",
+                    st->run->input[j].param->key);
+    const size_t *c = st->sum->count;
+    const size_t bad = c[TT_UNC_SAMPLE_INVALID] + c[TT_UNC_SAMPLE_NO_TURN] + c[TT_UNC_SAMPLE_FAILED];
+    if (bad)
+        fprintf(e, "trackturn: uncertainty: %zu of %zu samples have no result (%zu invalid scenarios, %zu without "
+                   "a steady turn, %zu failed); the statistics use the other %zu\n", bad, st->sum->done,
+                c[TT_UNC_SAMPLE_INVALID], c[TT_UNC_SAMPLE_NO_TURN], c[TT_UNC_SAMPLE_FAILED], st->sum->done - bad);
+    if (c[TT_UNC_SAMPLE_ACCURACY])
+        fprintf(e, "trackturn: uncertainty: %zu samples did not reach the integrals' tolerance (kept)\n",
+                c[TT_UNC_SAMPLE_ACCURACY]);
+    if (st->sum->draw_limited)
+        fprintf(e, "trackturn: uncertainty: %zu draws stayed outside an input's range %d times and took its value\n",
+                st->sum->draw_limited, TT_UNC_DRAW_BUDGET);
+}
+
+static int compute(study *st)
+{
+    const batch_job *job = st->job;
+    const tt_scenario *s = &job->base;
+    FILE *e = st->err;
+    const tt_output want = job->sensitivity_result;
+    if (job->sensitivity && want != TT_OUT_COUNT && !tt_output_defined(s, want)) {
+        fprintf(e, "trackturn: --sensitivity %s: %s\n", tt_output_get(want)->name,
+                want == TT_OUT_TURNING_RADIUS || want == TT_OUT_YAW_RATE
+                    ? "straight running has no turning centre"
+                    : "a result only with predicted kinematics (model.kinematics = predicted, E4); with imposed "
+                      "kinematics it is an input");
+        return EX_USAGE;
+    }
+    for (int k = 0; k < TT_OUT_COUNT; k++)
+        st->selected[k] = tt_output_defined(s, (tt_output)k) && (want == TT_OUT_COUNT || want == (tt_output)k);
+
+    const tt_result *near = NULL;
+    if (tt_spread_count(&job->spreads) > 0) {
+        char why[400];
+        const tt_status us = tt_unc_begin(st->run, s, &job->spreads, job->samples, job->seed, why, sizeof why);
+        if (us == TT_ERR_NO_SOLUTION) {
+            fprintf(e, "trackturn: the vehicle cannot turn here: %s\n", st->run->nominal.reason);
+            return EX_DATAERR;
+        }
+        if (us != TT_OK) {
+            fprintf(e, "trackturn: %s\n", why);
+            return us == TT_ERR_NO_MEMORY ? EX_OSERR : EX_DATAERR;
+        }
+        tt_unc_finish(st->run);
+        near = &st->run->nominal;
+    } else {
+        st->run = NULL;
+    }
+    tt_status ss;
+    if (job->sensitivity)
+        ss = tt_sens_compute(s, near, st->sens);
+    else
+        ss = tt_unc_sensitivities(st->run, st->sens);
+    if (ss == TT_ERR_NO_SOLUTION) {
+        fprintf(e, "trackturn: the vehicle cannot turn here: %s\n", st->sens->base.reason);
+        return EX_DATAERR;
+    }
+    if (st->sens->status != TT_OK && st->sens->status != TT_ERR_ACCURACY) {
+        fprintf(e, "trackturn: the point cannot be evaluated: %s\n", tt_strerror(st->sens->status));
+        return EX_DATAERR;
+    }
+    if (st->run && tt_unc_summarise(st->run, st->sens, st->sum) != TT_OK) {
+        fprintf(e, "trackturn: out of memory\n");
+        return EX_OSERR;
+    }
+    return 0;
+}
+
+int study_run(const batch_job *job, FILE *out, FILE *err)
+{
+    study st = { .job = job, .out = out, .err = err };
+    st.sens = malloc(sizeof *st.sens);
+    st.run = malloc(sizeof *st.run);
+    st.sum = malloc(sizeof *st.sum);
+    int rc = 0;
+    if (!st.sens || !st.run || !st.sum) {
+        fprintf(err, "trackturn: out of memory\n");
+        rc = EX_OSERR;
+    }
+    tt_unc_run *owned = st.run;
+    if (rc == 0)
+        rc = compute(&st);
+    if (rc == 0) {
+        report(&st);
+        locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
+        locale_t previous = c_locale ? uselocale(c_locale) : (locale_t)0;
+        switch (job->format) {
+        case CLI_FORMAT_CSV:  write_csv(&st); break;
+        case CLI_FORMAT_JSON: write_json(&st); break;
+        default:              write_table(&st); break;
+        }
+        if (c_locale) {
+            uselocale(previous);
+            freelocale(c_locale);
+        }
+    }
+    if (owned)
+        tt_unc_end(owned);
+    free(owned);
+    free(st.sens);
+    free(st.sum);
+    return rc;
+}
