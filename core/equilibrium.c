@@ -87,11 +87,11 @@ typedef struct {
     tt_status patch_status; /* worst patch status seen at the last evaluation */
     size_t evaluations;
     gsl_matrix *frozen;     /* Jacobian kept from the search for the polish */
-    double fd_step;         /* finite-difference step of gsl_jacobian, scaled unknowns */
+    double fd_step;         /* finite-difference step of balances_df, scaled unknowns */
     bool straight;          /* equal belt speeds: straight running */
     bool pivot;             /* pivot turn: the inner track is driven in reverse at -U_o */
     /* the last evaluation: GSL asks for f at a point whose Jacobian it then
-     * wants (gsl_jacobian starts there again), and the polish re-checks its
+     * wants (balances_df starts there again), and the polish re-checks its
      * last iterate, so each point would otherwise be integrated twice */
     struct { bool valid; double V_o, V_i, s0, tol; eq_terms t; } last;
 } eq_ctx;
@@ -260,7 +260,7 @@ static double relative_residual(const eq_ctx *c, const eq_terms *t)
     return worst;
 }
 
-static int gsl_balances(const gsl_vector *x, void *params, gsl_vector *f)
+static int balances_f(const gsl_vector *x, void *params, gsl_vector *f)
 {
     eq_ctx *c = params;
     const double L = c->s->vehicle.track_length, hB = 0.5 * c->s->vehicle.tread;
@@ -284,7 +284,7 @@ static int gsl_balances(const gsl_vector *x, void *params, gsl_vector *f)
  * integrals' noise), or, in the polishing stage, the Jacobian frozen at
  * the end of the search (a chord Newton: each step costs one tight
  * evaluation and gains several digits). */
-static int gsl_jacobian(const gsl_vector *x, void *params, gsl_matrix *J)
+static int balances_df(const gsl_vector *x, void *params, gsl_matrix *J)
 {
     eq_ctx *c = params;
     if (c->frozen) {
@@ -294,21 +294,21 @@ static int gsl_jacobian(const gsl_vector *x, void *params, gsl_matrix *J)
     double f0buf[3], f1buf[3], xbuf[3];
     gsl_vector_view f0 = gsl_vector_view_array(f0buf, 3), f1 = gsl_vector_view_array(f1buf, 3);
     gsl_vector_view xh = gsl_vector_view_array(xbuf, 3);
-    int st = gsl_balances(x, c, &f0.vector);
+    int st = balances_f(x, c, &f0.vector);
     for (size_t j = 0; j < 3 && st == GSL_SUCCESS; j++) {
         gsl_vector_memcpy(&xh.vector, x);
         xbuf[j] += c->fd_step;
-        st = gsl_balances(&xh.vector, c, &f1.vector);
+        st = balances_f(&xh.vector, c, &f1.vector);
         for (size_t i = 0; i < 3 && st == GSL_SUCCESS; i++)
             gsl_matrix_set(J, i, j, (f1buf[i] - f0buf[i]) / c->fd_step);
     }
     return st;
 }
 
-static int gsl_balances_jacobian(const gsl_vector *x, void *params, gsl_vector *f, gsl_matrix *J)
+static int balances_fdf(const gsl_vector *x, void *params, gsl_vector *f, gsl_matrix *J)
 {
-    int st = gsl_balances(x, params, f);
-    return st == GSL_SUCCESS ? gsl_jacobian(x, params, J) : st;
+    int st = balances_f(x, params, f);
+    return st == GSL_SUCCESS ? balances_df(x, params, J) : st;
 }
 
 /* One solver run from (V_o, V_i, s0) until the sum of the scaled residuals
@@ -319,8 +319,8 @@ static bool solve_from(eq_ctx *c, const gsl_multiroot_fdfsolver_type *type, doub
                        double V_i, double s0, double out[3], unsigned *iterations, double goal,
                        unsigned max_iter)
 {
-    gsl_multiroot_function_fdf F = {.f = gsl_balances, .df = gsl_jacobian,
-                                    .fdf = gsl_balances_jacobian, .n = 3, .params = c};
+    gsl_multiroot_function_fdf F = {.f = balances_f, .df = balances_df,
+                                    .fdf = balances_fdf, .n = 3, .params = c};
     gsl_vector *x = gsl_vector_alloc(3);
     gsl_multiroot_fdfsolver *solver = gsl_multiroot_fdfsolver_alloc(type, 3);
     bool ok = false;
@@ -626,7 +626,7 @@ static bool full_search(eq_ctx *c, const double starts[][3], int nstarts, double
         gsl_vector_view xv = gsl_vector_view_array((double[3]){x[0] / c->U_ref, x[1] / c->U_ref,
                                                                x[2] / c->s->vehicle.track_length}, 3);
         gsl_matrix *J = gsl_matrix_alloc(3, 3);   /* c->frozen is NULL here: a fresh FD Jacobian */
-        if (J && gsl_jacobian(&xv.vector, c, J) == GSL_SUCCESS)
+        if (J && balances_df(&xv.vector, c, J) == GSL_SUCCESS)
             c->frozen = J;
         else
             gsl_matrix_free(J);

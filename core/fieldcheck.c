@@ -27,7 +27,7 @@
 enum { COL_RUN = -1, COL_T_OUTER = -2, COL_T_INNER = -3 };
 
 typedef struct {
-    int kind[TT_FC_MAX_COLUMNS * 2];   /* parameter index >= 0, or COL_* */
+    int kind[TT_FIELDCHECK_MAX_COLUMNS * 2];   /* parameter index >= 0, or COL_* */
     size_t n;
 } header_map;
 
@@ -125,11 +125,11 @@ static const tt_param *column_param(const char *name)
     return tt_param_find(full);
 }
 
-static tt_status parse_header(char *line, int lineno, tt_fc_data *d, header_map *h, char *err,
+static tt_status parse_header(char *line, int lineno, tt_fieldcheck_data *d, header_map *h, char *err,
                               size_t errlen)
 {
-    char *fields[TT_FC_MAX_COLUMNS * 2];
-    int nf = split_fields(line, fields, TT_FC_MAX_COLUMNS * 2);
+    char *fields[TT_FIELDCHECK_MAX_COLUMNS * 2];
+    int nf = split_fields(line, fields, TT_FIELDCHECK_MAX_COLUMNS * 2);
     if (nf < 0)
         return fail(err, errlen, TT_ERR_FORMAT, lineno, "too many columns");
     bool have_mode = false, have_slip = false, have_sinkage = false, have_T = false;
@@ -154,7 +154,7 @@ static tt_status parse_header(char *line, int lineno, tt_fc_data *d, header_map 
                         "unknown column '%s' (expected run, mode, slip_outer, skid_inner, "
                         "inner_ground_speed, sinkage, T_outer, T_inner or a key such as soil.cohesion)",
                         name);
-        if (d->ncolumns == TT_FC_MAX_COLUMNS)
+        if (d->ncolumns == TT_FIELDCHECK_MAX_COLUMNS)
             return fail(err, errlen, TT_ERR_FORMAT, lineno, "too many parameter columns");
         have_mode |= strcmp(p->key, "turn.mode") == 0;
         have_slip |= strcmp(p->key, "turn.slip_outer") == 0;
@@ -169,28 +169,28 @@ static tt_status parse_header(char *line, int lineno, tt_fc_data *d, header_map 
     return TT_OK;
 }
 
-static tt_status parse_run(char *line, int lineno, tt_fc_data *d, const header_map *h, char *err,
+static tt_status parse_run(char *line, int lineno, tt_fieldcheck_data *d, const header_map *h, char *err,
                            size_t errlen)
 {
-    char *fields[TT_FC_MAX_COLUMNS * 2];
-    int nf = split_fields(line, fields, TT_FC_MAX_COLUMNS * 2);
+    char *fields[TT_FIELDCHECK_MAX_COLUMNS * 2];
+    int nf = split_fields(line, fields, TT_FIELDCHECK_MAX_COLUMNS * 2);
     if (nf < 0 || (size_t)nf != h->n) {
         char a[32], b[32];
-        snprintf(a, sizeof a, "%d", nf < 0 ? (int)(TT_FC_MAX_COLUMNS * 2) : nf);
+        snprintf(a, sizeof a, "%d", nf < 0 ? (int)(TT_FIELDCHECK_MAX_COLUMNS * 2) : nf);
         snprintf(b, sizeof b, "%zu", h->n);
         return fail(err, errlen, TT_ERR_FORMAT, lineno, "%s fields where the header has %s", a, b);
     }
-    if (d->nruns == TT_FC_MAX_RUNS)
+    if (d->nruns == TT_FIELDCHECK_MAX_RUNS)
         return fail(err, errlen, TT_ERR_FORMAT, lineno, "too many runs");
     if (d->nruns == d->cap) {
         size_t cap = d->cap ? 2 * d->cap : 16;
-        tt_fc_run *r = realloc(d->runs, cap * sizeof *r);
+        tt_fieldcheck_run *r = realloc(d->runs, cap * sizeof *r);
         if (!r)
             return fail(err, errlen, TT_ERR_NO_MEMORY, lineno, "out of memory");
         d->runs = r;
         d->cap = cap;
     }
-    tt_fc_run *run = &d->runs[d->nruns];
+    tt_fieldcheck_run *run = &d->runs[d->nruns];
     memset(run, 0, sizeof *run);
     run->line = lineno;
     snprintf(run->label, sizeof run->label, "line %d", lineno);
@@ -246,7 +246,7 @@ static tt_status parse_run(char *line, int lineno, tt_fc_data *d, const header_m
     return TT_OK;
 }
 
-void tt_fc_free(tt_fc_data *d)
+void tt_fieldcheck_free(tt_fieldcheck_data *d)
 {
     if (!d)
         return;
@@ -254,12 +254,12 @@ void tt_fc_free(tt_fc_data *d)
     memset(d, 0, sizeof *d);
 }
 
-tt_status tt_fc_parse(const char *text, size_t len, tt_fc_data *d, char *err, size_t errlen)
+tt_status tt_fieldcheck_parse(const char *text, size_t len, tt_fieldcheck_data *d, char *err, size_t errlen)
 {
     memset(d, 0, sizeof *d);
     if (err && errlen)
         err[0] = '\0';
-    if (len > TT_FC_MAX_FILE)
+    if (len > TT_FIELDCHECK_MAX_FILE)
         return fail(err, errlen, TT_ERR_FORMAT, 0, "file too large (limit 4 MiB)");
     if (len >= 3 && (unsigned char)text[0] == 0xEF && (unsigned char)text[1] == 0xBB
         && (unsigned char)text[2] == 0xBF) {
@@ -269,7 +269,7 @@ tt_status tt_fc_parse(const char *text, size_t len, tt_fc_data *d, char *err, si
     header_map h = {.n = 0};
     bool have_header = false;
     int lineno = 0;
-    char line[TT_FC_MAX_LINE + 2];
+    char line[TT_FIELDCHECK_MAX_LINE + 2];
     size_t pos = 0;
     tt_status st = TT_OK;
     while (pos < len && st == TT_OK) {
@@ -278,7 +278,7 @@ tt_status tt_fc_parse(const char *text, size_t len, tt_fc_data *d, char *err, si
         while (end < len && text[end] != '\n')
             end++;
         size_t n = end - pos;
-        if (n > TT_FC_MAX_LINE) {
+        if (n > TT_FIELDCHECK_MAX_LINE) {
             st = fail(err, errlen, TT_ERR_FORMAT, lineno, "line longer than 4096 bytes");
             break;
         }
@@ -303,20 +303,20 @@ tt_status tt_fc_parse(const char *text, size_t len, tt_fc_data *d, char *err, si
         st = fail(err, errlen, TT_ERR_FORMAT, 0, have_header ? "no runs after the header"
                                                              : "empty file: no header line");
     if (st != TT_OK)
-        tt_fc_free(d);
+        tt_fieldcheck_free(d);
     return st;
 }
 
-tt_status tt_fc_load(const char *path, tt_fc_data *d, char *err, size_t errlen)
+tt_status tt_fieldcheck_load(const char *path, tt_fieldcheck_data *d, char *err, size_t errlen)
 {
     memset(d, 0, sizeof *d);
     char *buf = NULL;
     size_t n = 0;
-    const tt_status rd = tt_read_text_file(path, TT_FC_MAX_FILE, &buf, &n, err, errlen);
+    const tt_status rd = tt_textfile_read(path, TT_FIELDCHECK_MAX_FILE, &buf, &n, err, errlen);
     if (rd != TT_OK)
         return rd;
     char inner[384];
-    tt_status st = tt_fc_parse(buf, n, d, inner, sizeof inner);
+    tt_status st = tt_fieldcheck_parse(buf, n, d, inner, sizeof inner);
     free(buf);
     if (st != TT_OK && err && errlen)
         snprintf(err, errlen, "%s:%s%s", path, strncmp(inner, "line ", 5) == 0 ? "" : " ",
@@ -326,13 +326,13 @@ tt_status tt_fc_load(const char *path, tt_fc_data *d, char *err, size_t errlen)
 
 /* ---- prediction --------------------------------------------------------------- */
 
-tt_status tt_fc_run_scenario(const tt_fc_data *d, size_t run, const tt_scenario *base,
+tt_status tt_fieldcheck_run_scenario(const tt_fieldcheck_data *d, size_t run, const tt_scenario *base,
                              tt_scenario *out, char *err, size_t errlen)
 {
     *out = *base;
     /* the run gives the measured slips: the paper's imposed kinematics */
     out->model.kinematics = TT_KIN_IMPOSED;
-    const tt_fc_run *r = &d->runs[run];
+    const tt_fieldcheck_run *r = &d->runs[run];
     for (size_t c = 0; c < d->ncolumns; c++) {
         if (!r->given[c])
             continue;
@@ -351,12 +351,12 @@ tt_status tt_fc_run_scenario(const tt_fc_data *d, size_t run, const tt_scenario 
     return TT_OK;
 }
 
-static tt_status predict_one(const tt_fc_data *d, size_t i, const tt_scenario *base,
-                             tt_fc_prediction *p)
+static tt_status predict_one(const tt_fieldcheck_data *d, size_t i, const tt_scenario *base,
+                             tt_fieldcheck_prediction *p)
 {
     memset(p, 0, sizeof *p);
     tt_scenario s;
-    p->status = tt_fc_run_scenario(d, i, base, &s, p->message, sizeof p->message);
+    p->status = tt_fieldcheck_run_scenario(d, i, base, &s, p->message, sizeof p->message);
     if (p->status != TT_OK)
         return p->status;
     tt_result r;
@@ -366,7 +366,7 @@ static tt_status predict_one(const tt_fc_data *d, size_t i, const tt_scenario *b
                  tt_strerror(p->status));
         return p->status;
     }
-    const tt_fc_run *run = &d->runs[i];
+    const tt_fieldcheck_run *run = &d->runs[i];
     p->T_outer = fabs(r.outer.T);
     p->T_inner = fabs(r.inner.T);
     p->M_outer = r.outer.M;
@@ -377,8 +377,8 @@ static tt_status predict_one(const tt_fc_data *d, size_t i, const tt_scenario *b
     return p->status;
 }
 
-void tt_fc_predict(const tt_fc_data *d, const tt_scenario *base, tt_fc_prediction *pred,
-                   tt_fc_summary *sum)
+void tt_fieldcheck_predict(const tt_fieldcheck_data *d, const tt_scenario *base, tt_fieldcheck_prediction *pred,
+                   tt_fieldcheck_summary *sum)
 {
     memset(sum, 0, sizeof *sum);
     double so = 0.0, si = 0.0, sq = 0.0;
@@ -389,7 +389,7 @@ void tt_fc_predict(const tt_fc_data *d, const tt_scenario *base, tt_fc_predictio
             sum->failed++;
             continue;
         }
-        const tt_fc_run *run = &d->runs[i];
+        const tt_fieldcheck_run *run = &d->runs[i];
         if (run->has_T_outer) {
             so += fabs(pred[i].rel_outer);
             sum->n_outer++;
@@ -418,7 +418,7 @@ void tt_fc_predict(const tt_fc_data *d, const tt_scenario *base, tt_fc_predictio
 #define FIT_FD_STEP 1e-4        /* FD step in theta */
 
 typedef struct {
-    const tt_fc_data *d;
+    const tt_fieldcheck_data *d;
     const tt_scenario *base;
     unsigned params;
     int index[3];               /* theta slot -> 0 K, 1 c, 2 phi */
@@ -465,14 +465,14 @@ static int fit_residuals(const gsl_vector *theta, void *params, gsl_vector *f)
     base.model.tolerance = FIT_TOLERANCE;
     size_t k = 0;
     for (size_t i = 0; i < c->d->nruns; i++) {
-        tt_fc_prediction p;
+        tt_fieldcheck_prediction p;
         tt_status st = predict_one(c->d, i, &base, &p);
         if (st != TT_OK && st != TT_ERR_ACCURACY) {
             c->failure = st;
             snprintf(c->failure_msg, sizeof c->failure_msg, "%s", p.message);
             return GSL_EDOM;
         }
-        const tt_fc_run *run = &c->d->runs[i];
+        const tt_fieldcheck_run *run = &c->d->runs[i];
         if (run->has_T_outer)
             gsl_vector_set(f, k++, (p.T_outer - run->T_outer) / c->scale);
         if (run->has_T_inner)
@@ -504,7 +504,7 @@ static double dphys_dtheta(int which, double theta)
 
 static const char *const FIT_NAMES[3] = {"K", "c", "phi"};
 
-static void judge(tt_fc_calibration *cal, const fit_ctx *c, const gsl_matrix *cov)
+static void judge(tt_fieldcheck_calibration *cal, const fit_ctx *c, const gsl_matrix *cov)
 {
     char *w = cal->warning;
     const size_t wl = sizeof cal->warning;
@@ -531,7 +531,7 @@ static void judge(tt_fc_calibration *cal, const fit_ctx *c, const gsl_matrix *co
                 isfinite(se) ? 100.0 * se / fabs(v) : INFINITY);
         }
     }
-    if ((cal->params & TT_FC_FIT_C) && (cal->params & TT_FC_FIT_PHI) && cov) {
+    if ((cal->params & TT_FIELDCHECK_FIT_C) && (cal->params & TT_FIELDCHECK_FIT_PHI) && cov) {
         if (fabs(cal->correlation_c_phi) > 0.98) {
             cal->determined = false;
             ADD("c and phi are almost interchangeable here (correlation %.3f): at one load only "
@@ -546,14 +546,14 @@ static void judge(tt_fc_calibration *cal, const fit_ctx *c, const gsl_matrix *co
         w[n - 1] = '\0';
 }
 
-tt_status tt_fc_calibrate(const tt_fc_data *d, const tt_scenario *base, unsigned params,
-                          tt_fc_calibration *cal, tt_scenario *fitted, char *err, size_t errlen)
+tt_status tt_fieldcheck_calibrate(const tt_fieldcheck_data *d, const tt_scenario *base, unsigned params,
+                          tt_fieldcheck_calibration *cal, tt_scenario *fitted, char *err, size_t errlen)
 {
     memset(cal, 0, sizeof *cal);
     fit_ctx c = {.d = d, .base = base, .params = params};
-    if (params & TT_FC_FIT_K) c.index[c.np++] = 0;
-    if (params & TT_FC_FIT_C) c.index[c.np++] = 1;
-    if (params & TT_FC_FIT_PHI) c.index[c.np++] = 2;
+    if (params & TT_FIELDCHECK_FIT_K) c.index[c.np++] = 0;
+    if (params & TT_FIELDCHECK_FIT_C) c.index[c.np++] = 1;
+    if (params & TT_FIELDCHECK_FIT_PHI) c.index[c.np++] = 2;
     double sumT = 0.0;
     for (size_t i = 0; i < d->nruns; i++) {
         if (d->runs[i].has_T_outer) { c.nres++; sumT += d->runs[i].T_outer; }
@@ -577,7 +577,7 @@ tt_status tt_fc_calibrate(const tt_fc_data *d, const tt_scenario *base, unsigned
     for (size_t i = 0; i < d->nruns; i++) {
         tt_scenario s;
         char why[256];
-        if (tt_fc_run_scenario(d, i, base, &s, why, sizeof why) != TT_OK)
+        if (tt_fieldcheck_run_scenario(d, i, base, &s, why, sizeof why) != TT_OK)
             return fail(err, errlen, TT_ERR_INVALID, 0, "%s", why);
     }
 
@@ -632,7 +632,7 @@ tt_status tt_fc_calibrate(const tt_fc_data *d, const tt_scenario *base, unsigned
         const double var = gsl_matrix_get(cov, k, k) * s2;
         cal->std_error[which] = fabs(dphys_dtheta(which, gsl_vector_get(th, k))) * sqrt(var);
     }
-    if ((params & TT_FC_FIT_C) && (params & TT_FC_FIT_PHI)) {
+    if ((params & TT_FIELDCHECK_FIT_C) && (params & TT_FIELDCHECK_FIT_PHI)) {
         size_t kc = 0, kp = 0;
         for (size_t k = 0; k < c.np; k++) {
             if (c.index[k] == 1) kc = k;

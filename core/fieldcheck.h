@@ -26,39 +26,39 @@
 #include "scenario.h"
 #include "model.h"
 
-#define TT_FC_MAX_COLUMNS 24
-#define TT_FC_MAX_RUNS 10000
-#define TT_FC_MAX_LINE 4096
-#define TT_FC_MAX_FILE (4u << 20)   /* bytes */
+#define TT_FIELDCHECK_MAX_COLUMNS 24
+#define TT_FIELDCHECK_MAX_RUNS 10000
+#define TT_FIELDCHECK_MAX_LINE 4096
+#define TT_FIELDCHECK_MAX_FILE (4u << 20)   /* bytes */
 
 typedef struct {
     char label[48];          /* the "run" column, or "line N" */
     int line;                /* line number in the file */
-    double value[TT_FC_MAX_COLUMNS]; /* SI, per parameter column */
-    bool given[TT_FC_MAX_COLUMNS];
+    double value[TT_FIELDCHECK_MAX_COLUMNS]; /* SI, per parameter column */
+    bool given[TT_FIELDCHECK_MAX_COLUMNS];
     double T_outer, T_inner; /* measured, N*m (magnitudes used) */
     bool has_T_outer, has_T_inner;
-} tt_fc_run;
+} tt_fieldcheck_run;
 
 typedef struct {
     size_t ncolumns;                        /* parameter columns */
-    const tt_param *param[TT_FC_MAX_COLUMNS];
-    tt_fc_run *runs;
+    const tt_param *param[TT_FIELDCHECK_MAX_COLUMNS];
+    tt_fieldcheck_run *runs;
     size_t nruns, cap;
-} tt_fc_data;
+} tt_fieldcheck_data;
 
 /* Parse CSV text. On error: TT_ERR_FORMAT / TT_ERR_PARSE / TT_ERR_UNIT /
  * TT_ERR_RANGE / TT_ERR_UNKNOWN_KEY with "line N: message" in err, and
  * *d left empty. */
-tt_status tt_fc_parse(const char *text, size_t len, tt_fc_data *d, char *err, size_t errlen);
+tt_status tt_fieldcheck_parse(const char *text, size_t len, tt_fieldcheck_data *d, char *err, size_t errlen);
 /* Read and parse a file (TT_ERR_IO with the system's reason when it cannot be read). */
-tt_status tt_fc_load(const char *path, tt_fc_data *d, char *err, size_t errlen);
-void tt_fc_free(tt_fc_data *d);
+tt_status tt_fieldcheck_load(const char *path, tt_fieldcheck_data *d, char *err, size_t errlen);
+void tt_fieldcheck_free(tt_fieldcheck_data *d);
 
 /* The scenario of one run: base with the run's columns applied, the
  * paper's imposed kinematics (the run gives the measured slips). Validates:
  * TT_ERR_INVALID with the first problem in err. */
-tt_status tt_fc_run_scenario(const tt_fc_data *d, size_t run, const tt_scenario *base,
+tt_status tt_fieldcheck_run_scenario(const tt_fieldcheck_data *d, size_t run, const tt_scenario *base,
                              tt_scenario *out, char *err, size_t errlen);
 
 typedef struct {
@@ -68,25 +68,25 @@ typedef struct {
     double rel_outer, rel_inner; /* (pred - meas)/meas, when measured */
     double M_outer, M_inner; /* resultant moments (20), N*m */
     double turning_radius;   /* R_s (16), m */
-} tt_fc_prediction;
+} tt_fieldcheck_prediction;
 
 typedef struct {
     double mape_outer, mape_inner;   /* mean |pred - meas|/meas * 100, % */
     size_t n_outer, n_inner;         /* runs that entered each mean */
     double rms;                      /* root mean square of pred - meas over all torques, N*m */
     size_t failed;                   /* runs that could not be computed */
-} tt_fc_summary;
+} tt_fieldcheck_summary;
 
 /* Predict every run (pred has d->nruns entries) and summarise. */
-void tt_fc_predict(const tt_fc_data *d, const tt_scenario *base, tt_fc_prediction *pred,
-                   tt_fc_summary *sum);
+void tt_fieldcheck_predict(const tt_fieldcheck_data *d, const tt_scenario *base, tt_fieldcheck_prediction *pred,
+                   tt_fieldcheck_summary *sum);
 
 /* ---- calibration -------------------------------------------------------- */
 
-enum { TT_FC_FIT_K = 1u << 0, TT_FC_FIT_C = 1u << 1, TT_FC_FIT_PHI = 1u << 2 };
+enum { TT_FIELDCHECK_FIT_K = 1u << 0, TT_FIELDCHECK_FIT_C = 1u << 1, TT_FIELDCHECK_FIT_PHI = 1u << 2 };
 
 typedef struct {
-    unsigned params;          /* TT_FC_FIT_* that were fitted */
+    unsigned params;          /* TT_FIELDCHECK_FIT_* that were fitted */
     size_t nparams, nresiduals;
     /* index 0 = K (m), 1 = c (Pa), 2 = phi (rad); only fitted ones meaningful */
     double initial[3], value[3], std_error[3];
@@ -96,14 +96,14 @@ typedef struct {
     size_t iterations;
     bool determined;          /* false: see warning */
     char warning[320];        /* why the data cannot determine the parameters */
-} tt_fc_calibration;
+} tt_fieldcheck_calibration;
 
 /* Least-squares fit (gsl_multifit_nlinear, trust region) of the chosen
  * parameters to the measured torques: residuals (T_pred - T_meas)/T_scale
  * with T_scale the mean measured |T|. `fitted` (may be NULL) receives base
  * with the fitted values. TT_ERR_INVALID when there are fewer torques than
  * parameters or a run is invalid; TT_ERR_NO_SOLUTION if the fit fails. */
-tt_status tt_fc_calibrate(const tt_fc_data *d, const tt_scenario *base, unsigned params,
-                          tt_fc_calibration *cal, tt_scenario *fitted, char *err, size_t errlen);
+tt_status tt_fieldcheck_calibrate(const tt_fieldcheck_data *d, const tt_scenario *base, unsigned params,
+                          tt_fieldcheck_calibration *cal, tt_scenario *fitted, char *err, size_t errlen);
 
 #endif

@@ -491,7 +491,7 @@ tt_status tt_preset_load(const char *path, tt_preset *out, tt_preset_errors *err
 {
     char *data = NULL, err[TT_PRESET_MESSAGE];
     size_t len = 0;
-    tt_status st = tt_read_text_file(path, TT_PRESET_MAX_BYTES, &data, &len, err, sizeof err);
+    tt_status st = tt_textfile_read(path, TT_PRESET_MAX_BYTES, &data, &len, err, sizeof err);
     if (st != TT_OK) {
         single_error(errors, err);
         return st;
@@ -885,7 +885,7 @@ tt_status tt_preset_save(const char *path, const tt_scenario *s, const tt_preset
         *patched = false;
     char *old = NULL, why[TT_PRESET_MESSAGE];
     size_t oldlen = 0;
-    tt_status st = tt_read_text_file(path, TT_PRESET_MAX_BYTES, &old, &oldlen, why, sizeof why);
+    tt_status st = tt_textfile_read(path, TT_PRESET_MAX_BYTES, &old, &oldlen, why, sizeof why);
     if (st != TT_OK) {
         if (access(path, F_OK) != 0 && errno == ENOENT)
             return tt_preset_save_as(path, s, meta, err, errlen);

@@ -287,7 +287,7 @@ int tt_param_format_number(const tt_param *p, double value, char *buf, size_t le
     /* a unit-less number in the display unit */
     char tmp[64];
     double factor = 1.0;
-    if (tt_unit_factor(p->quantity, p->unit, &factor) != TT_OK)
+    if (tt_units_factor(p->quantity, p->unit, &factor) != TT_OK)
         factor = 1.0;
     tt_units_format(tmp, sizeof tmp, TT_Q_RATIO, value / factor, "", p->digits);
     return snprintf(buf, len, "%s", tmp);
@@ -304,7 +304,7 @@ static const char *display_unit(const tt_param *p)
 static void message_number(const tt_param *p, double si, char *buf, size_t len)
 {
     double factor = 1.0;
-    if (tt_unit_factor(p->quantity, display_unit(p), &factor) != TT_OK)
+    if (tt_units_factor(p->quantity, display_unit(p), &factor) != TT_OK)
         factor = 1.0;
     tt_units_format(buf, len, TT_Q_RATIO, si / factor, "", 10);
 }

@@ -91,11 +91,3 @@ double tt_shear_line_displacement(const tt_shear_line *l, double wx)
     const double jy = l->t * (wx * l->sinc * l->C - l->belt_speed) - 2.0 * l->yr * l->S * l->S;
     return sqrt(jx * jx + jy * jy);    /* (8) */
 }
-
-double tt_shear_displacement(double belt_speed, double omega, double wx,
-                             double yr, double yr_edge)
-{
-    tt_shear_line line;
-    tt_shear_line_init(&line, belt_speed, omega, yr, yr_edge);
-    return tt_shear_line_displacement(&line, wx);
-}

@@ -28,14 +28,13 @@ bool tt_shear_is_gradual(int shear_law);
  * position) on a belt line whose ground speed is wx = omega*X, with belt
  * speed U != 0 and leading edge at yr_edge (sign(U)*L/2 - s0).
  * Written with sin/cos of half angles so that omega -> 0 (straight
- * running, X -> infinity) stays exact: j -> |U - wx| t. */
-double tt_shear_displacement(double belt_speed, double omega, double wx,
-                             double yr, double yr_edge);
-
-/* The same in two steps: everything that depends only on the element's
- * longitudinal position (contact time, hull rotation), then the lateral
- * part. Cubature rules put many points on one line y = const, so the
- * patch integrator prepares each line once. */
+ * running, X -> infinity) stays exact: j -> |U - wx| t.
+ *
+ * In two steps: tt_shear_line_init does everything that depends only on
+ * the element's longitudinal position (contact time, hull rotation),
+ * tt_shear_line_displacement the lateral part. Cubature rules put many
+ * points on one line y = const, so the patch integrator prepares each
+ * line once. */
 typedef struct {
     double t, S, C, sinc, yr, belt_speed;
 } tt_shear_line;

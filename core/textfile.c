@@ -15,7 +15,7 @@ static tt_status fail(char *err, size_t errlen, tt_status st, const char *path, 
     return st;
 }
 
-tt_status tt_read_text_file(const char *path, size_t max, char **data, size_t *len,
+tt_status tt_textfile_read(const char *path, size_t max, char **data, size_t *len,
                             char *err, size_t errlen)
 {
     FILE *f = fopen(path, "rb");

@@ -10,7 +10,7 @@
  * NUL-terminated buffer; *len excludes the NUL. Errors: TT_ERR_IO (cannot
  * open, not a regular file, read error), TT_ERR_FORMAT (larger than max),
  * TT_ERR_NO_MEMORY; err then says "path: why". */
-tt_status tt_read_text_file(const char *path, size_t max, char **data, size_t *len,
+tt_status tt_textfile_read(const char *path, size_t max, char **data, size_t *len,
                             char *err, size_t errlen);
 
 #endif

@@ -91,13 +91,13 @@ static const char *quantity_name(tt_quantity q)
     return "choice";
 }
 
-const char *tt_unit_si_name(tt_quantity q)
+const char *tt_units_si_name(tt_quantity q)
 {
     const unit_def *u = units_of(q);
     return u[0].name ? u[0].name : "";
 }
 
-tt_status tt_unit_factor(tt_quantity q, const char *unit, double *factor)
+tt_status tt_units_factor(tt_quantity q, const char *unit, double *factor)
 {
     if (!unit)
         unit = "";
@@ -212,7 +212,7 @@ tt_status tt_units_parse(tt_quantity q, const char *text, double *value_si, char
     while (is_blank(*unit))
         unit++;
     double factor = 1.0; /* no unit: the value is in SI */
-    if (unit[0] && tt_unit_factor(q, unit, &factor) != TT_OK) {
+    if (unit[0] && tt_units_factor(q, unit, &factor) != TT_OK) {
         unit_list(q, units, sizeof units);
         char what[64];
         snprintf(what, sizeof what, "%s", quantity_name(q));
@@ -279,10 +279,10 @@ static int append_unit(char *buf, size_t len, int n, const char *unit)
 int tt_units_format(char *buf, size_t len, tt_quantity q, double value_si, const char *unit, int digits)
 {
     double factor = 1.0;
-    if (unit && unit[0] && tt_unit_factor(q, unit, &factor) != TT_OK)
+    if (unit && unit[0] && tt_units_factor(q, unit, &factor) != TT_OK)
         unit = NULL, factor = 1.0;
     if (!unit || !unit[0])
-        unit = tt_unit_si_name(q);
+        unit = tt_units_si_name(q);
     if (!isfinite(value_si))
         return snprintf(buf, len, "n/a");
     if (digits < 1)
@@ -316,7 +316,7 @@ int tt_units_format_exact(char *buf, size_t len, tt_quantity q, double value_si)
     if (strcmp(tmp, "-0") == 0)
         snprintf(tmp, sizeof tmp, "0");
     int n = snprintf(buf, len, "%s", tmp);
-    return append_unit(buf, len, n, tt_unit_si_name(q));
+    return append_unit(buf, len, n, tt_units_si_name(q));
 }
 
 int tt_units_list(tt_quantity q, char *buf, size_t len)

@@ -33,12 +33,12 @@ typedef enum {
 } tt_quantity;
 
 /* The SI unit's printable name for a quantity ("m", "Pa", "rad/s", "" for ratio). */
-const char *tt_unit_si_name(tt_quantity q);
+const char *tt_units_si_name(tt_quantity q);
 
 /* Factor that turns one `unit` of quantity q into SI (e.g. "kPa" -> 1000).
  * Returns TT_ERR_UNIT when the unit is not one of q's. Case-sensitive
  * where SI needs it (mm vs Mm); whitespace is not allowed inside. */
-tt_status tt_unit_factor(tt_quantity q, const char *unit, double *factor);
+tt_status tt_units_factor(tt_quantity q, const char *unit, double *factor);
 
 /* (Parameters are not called si_value: <signal.h> defines that as a macro.)
  * Parse "number [unit]" (leading/trailing blanks allowed, unit optional: then SI)

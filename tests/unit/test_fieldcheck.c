@@ -21,37 +21,37 @@
 #endif
 #define EXAMPLE TT_SOURCE_DIR "/tests/data/field-example.csv"
 
-static tt_status parse(const char *text, tt_fc_data *d, char *err, size_t len)
+static tt_status parse(const char *text, tt_fieldcheck_data *d, char *err, size_t len)
 {
-    return tt_fc_parse(text, strlen(text), d, err, len);
+    return tt_fieldcheck_parse(text, strlen(text), d, err, len);
 }
 
 static void test_example_file(void **state)
 {
     (void)state;
-    tt_fc_data d;
+    tt_fieldcheck_data d;
     char err[512];
-    assert_int_equal(tt_fc_load(EXAMPLE, &d, err, sizeof err), TT_OK);
+    assert_int_equal(tt_fieldcheck_load(EXAMPLE, &d, err, sizeof err), TT_OK);
     assert_int_equal(d.nruns, 10);
     assert_string_equal(d.runs[0].label, "R01");
     assert_true(d.runs[0].has_T_outer && d.runs[0].has_T_inner);
     assert_true(d.runs[0].T_outer == 572.5);
     tt_scenario base, s;
     tt_scenario_default(&base);
-    assert_int_equal(tt_fc_run_scenario(&d, 0, &base, &s, err, sizeof err), TT_OK);
+    assert_int_equal(tt_fieldcheck_run_scenario(&d, 0, &base, &s, err, sizeof err), TT_OK);
     assert_true(fabs(s.turn.sinkage - 0.06) < 1e-15);        /* "6 cm" */
     assert_true(s.turn.slip_outer == 0.25);
     assert_true(s.turn.inner_ground_speed == 0.03);
     assert_int_equal(s.turn.mode, TT_MODE_BRAKE);
-    assert_int_equal(tt_fc_run_scenario(&d, 6, &base, &s, err, sizeof err), TT_OK);
+    assert_int_equal(tt_fieldcheck_run_scenario(&d, 6, &base, &s, err, sizeof err), TT_OK);
     assert_int_equal(s.turn.mode, TT_MODE_PIVOT);
     assert_true(s.turn.inner_ground_speed == base.turn.inner_ground_speed); /* empty cell: base */
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
 }
 
 static void expect_error(const char *text, tt_status want, const char *needle)
 {
-    tt_fc_data d;
+    tt_fieldcheck_data d;
     char err[512] = "";
     tt_status st = parse(text, &d, err, sizeof err);
     if (st != want || !strstr(err, needle))
@@ -94,7 +94,7 @@ static void test_parse_tolerant(void **state)
                        "Run,MODE,slip_outer,skid_inner,sprocket_speed_inner,sinkage,soil.cohesion,T_outer,T_inner\r\n"
                        "\r\n"
                        "\"a, b\",general,0.2,0.1,30 rpm,8 cm,5 kPa,1.2 kN*m,-900\r\n";
-    tt_fc_data d;
+    tt_fieldcheck_data d;
     char err[512] = "";
     assert_int_equal(parse(text, &d, err, sizeof err), TT_OK);
     assert_int_equal(d.nruns, 1);
@@ -104,12 +104,12 @@ static void test_parse_tolerant(void **state)
     assert_true(d.runs[0].T_inner == 900.0);
     tt_scenario base, s;
     tt_scenario_default(&base);
-    assert_int_equal(tt_fc_run_scenario(&d, 0, &base, &s, err, sizeof err), TT_OK);
+    assert_int_equal(tt_fieldcheck_run_scenario(&d, 0, &base, &s, err, sizeof err), TT_OK);
     assert_int_equal(s.turn.mode, TT_MODE_GENERAL);
     assert_true(fabs(s.turn.sprocket_speed_inner - M_PI) < 1e-12);    /* 30 rpm */
     assert_true(s.soil.cohesion == 5000.0);
     assert_true(s.model.kinematics == TT_KIN_IMPOSED);
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
 }
 
 /* Model-made measurements: T_meas = factor * T_model, so the percentage
@@ -145,12 +145,12 @@ static void test_mape_exact(void **state)
     tt_scenario base;
     tt_scenario_default(&base);
     char *csv = synthetic_csv(&base, 1.1, 0.8);
-    tt_fc_data d;
+    tt_fieldcheck_data d;
     char err[256];
     assert_int_equal(parse(csv, &d, err, sizeof err), TT_OK);
-    tt_fc_prediction pred[6];
-    tt_fc_summary sum;
-    tt_fc_predict(&d, &base, pred, &sum);
+    tt_fieldcheck_prediction pred[6];
+    tt_fieldcheck_summary sum;
+    tt_fieldcheck_predict(&d, &base, pred, &sum);
     assert_int_equal(sum.failed, 0);
     assert_int_equal(sum.n_outer, 6);
     /* |1/1.1 - 1| = 9.0909 %, |1/0.8 - 1| = 25 % (to the integrals' 1e-6) */
@@ -160,7 +160,7 @@ static void test_mape_exact(void **state)
     assert_true(fabs(sum.mape_inner - 25.0) < 1e-3);
     for (int k = 0; k < 6; k++)
         assert_true(fabs(pred[k].rel_outer - (1.0 / 1.1 - 1.0)) < 1e-5);
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
     free(csv);
 }
 
@@ -174,12 +174,12 @@ static void test_calibration_recovers_truth(void **state)
     tt_scenario_default(&base);
     truth.soil.shear_modulus = 0.012;
     char *csv = synthetic_csv(&truth, 1.0, 1.0);
-    tt_fc_data d;
+    tt_fieldcheck_data d;
     char err[256];
     assert_int_equal(parse(csv, &d, err, sizeof err), TT_OK);
-    tt_fc_calibration cal;
+    tt_fieldcheck_calibration cal;
     tt_scenario fitted;
-    assert_int_equal(tt_fc_calibrate(&d, &base, TT_FC_FIT_K, &cal, &fitted, err, sizeof err), TT_OK);
+    assert_int_equal(tt_fieldcheck_calibrate(&d, &base, TT_FIELDCHECK_FIT_K, &cal, &fitted, err, sizeof err), TT_OK);
     printf("    K fit: %.8g m (truth 0.012), rms %.3g -> %.3g N*m, %zu iterations, rcond %.2g\n",
            cal.value[0], cal.rms_before, cal.rms_after, cal.iterations, cal.rcond);
     assert_true(fabs(cal.value[0] - 0.012) < 1e-4 * 0.012);
@@ -190,16 +190,16 @@ static void test_calibration_recovers_truth(void **state)
 
     truth.soil.cohesion = 3000.0;
     free(csv);
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
     csv = synthetic_csv(&truth, 1.0, 1.0);
     assert_int_equal(parse(csv, &d, err, sizeof err), TT_OK);
-    assert_int_equal(tt_fc_calibrate(&d, &base, TT_FC_FIT_K | TT_FC_FIT_C, &cal, NULL, err, sizeof err),
+    assert_int_equal(tt_fieldcheck_calibrate(&d, &base, TT_FIELDCHECK_FIT_K | TT_FIELDCHECK_FIT_C, &cal, NULL, err, sizeof err),
                      TT_OK);
     printf("    K, c fit: K %.8g m (0.012), c %.8g Pa (3000)\n", cal.value[0], cal.value[1]);
     assert_true(fabs(cal.value[0] - 0.012) < 1e-3 * 0.012);
     assert_true(fabs(cal.value[1] - 3000.0) < 1e-4 * 3000.0);
     free(csv);
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
 }
 
 /* All runs at one load: c and phi enter almost only through c + p tan(phi),
@@ -207,13 +207,13 @@ static void test_calibration_recovers_truth(void **state)
 static void test_calibration_warns_when_undetermined(void **state)
 {
     (void)state;
-    tt_fc_data d;
+    tt_fieldcheck_data d;
     char err[512];
-    assert_int_equal(tt_fc_load(EXAMPLE, &d, err, sizeof err), TT_OK);
+    assert_int_equal(tt_fieldcheck_load(EXAMPLE, &d, err, sizeof err), TT_OK);
     tt_scenario base;
     tt_scenario_default(&base);
-    tt_fc_calibration cal;
-    assert_int_equal(tt_fc_calibrate(&d, &base, TT_FC_FIT_K | TT_FC_FIT_C | TT_FC_FIT_PHI, &cal,
+    tt_fieldcheck_calibration cal;
+    assert_int_equal(tt_fieldcheck_calibrate(&d, &base, TT_FIELDCHECK_FIT_K | TT_FIELDCHECK_FIT_C | TT_FIELDCHECK_FIT_PHI, &cal,
                                      NULL, err, sizeof err), TT_OK);
     printf("    c-phi correlation %.4f, rcond %.2g\n    warning: %s\n", cal.correlation_c_phi,
            cal.rcond, cal.warning);
@@ -222,23 +222,23 @@ static void test_calibration_warns_when_undetermined(void **state)
     assert_non_null(strstr(cal.warning, "c and phi are almost interchangeable"));
     /* the noisy example cannot pin K down either: its torques change by ~1 %
      * over the plausible K range */
-    assert_int_equal(tt_fc_calibrate(&d, &base, TT_FC_FIT_K | TT_FC_FIT_C, &cal, NULL, err, sizeof err),
+    assert_int_equal(tt_fieldcheck_calibrate(&d, &base, TT_FIELDCHECK_FIT_K | TT_FIELDCHECK_FIT_C, &cal, NULL, err, sizeof err),
                      TT_OK);
     assert_false(cal.determined);
     assert_non_null(strstr(cal.warning, "K is not determined"));
     /* but c alone comes back near the 3.5 kPa the example was made with */
-    assert_int_equal(tt_fc_calibrate(&d, &base, TT_FC_FIT_C, &cal, NULL, err, sizeof err), TT_OK);
+    assert_int_equal(tt_fieldcheck_calibrate(&d, &base, TT_FIELDCHECK_FIT_C, &cal, NULL, err, sizeof err), TT_OK);
     assert_true(cal.determined);
     assert_true(fabs(cal.value[1] - 3500.0) < 3.0 * cal.std_error[1] + 100.0);
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
 
     /* one torque, two parameters: refused */
     assert_int_equal(parse("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,500\n", &d, err, sizeof err),
                      TT_OK);
-    assert_int_equal(tt_fc_calibrate(&d, &base, TT_FC_FIT_K | TT_FC_FIT_C, &cal, NULL, err, sizeof err),
+    assert_int_equal(tt_fieldcheck_calibrate(&d, &base, TT_FIELDCHECK_FIT_K | TT_FIELDCHECK_FIT_C, &cal, NULL, err, sizeof err),
                      TT_ERR_INVALID);
     assert_non_null(strstr(err, "cannot determine"));
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
 }
 
 static int report(const char *path, const char *format, char *out, size_t outlen, char *errs,

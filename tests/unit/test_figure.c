@@ -407,19 +407,19 @@ static void test_predicted_figures(void **state)
 static void test_fieldcheck_figure(void **state)
 {
     (void)state;
-    tt_fc_data d;
+    tt_fieldcheck_data d;
     char err[256];
     const char *path = getenv("TT_FIELD_EXAMPLE");
     if (!path)
         path = "tests/data/field-example.csv";
-    assert_int_equal(tt_fc_load(path, &d, err, sizeof err), TT_OK);
+    assert_int_equal(tt_fieldcheck_load(path, &d, err, sizeof err), TT_OK);
     assert_true(d.nruns > 0);
     tt_scenario base;
     tt_scenario_default(&base);
-    tt_fc_prediction pred[TT_FC_MAX_RUNS > 200 ? 200 : TT_FC_MAX_RUNS];
+    tt_fieldcheck_prediction pred[TT_FIELDCHECK_MAX_RUNS > 200 ? 200 : TT_FIELDCHECK_MAX_RUNS];
     assert_true(d.nruns <= 200);
-    tt_fc_summary sum;
-    tt_fc_predict(&d, &base, pred, &sum);
+    tt_fieldcheck_summary sum;
+    tt_fieldcheck_predict(&d, &base, pred, &sum);
     figure f;
     assert_int_equal(figure_build_fieldcheck(&d, pred, &sum, &f), TT_OK);
     assert_int_equal(f.kind, FIGURE_FIELD);
@@ -467,7 +467,7 @@ static void test_fieldcheck_figure(void **state)
 
     assert_int_equal(figure_build_fieldcheck(NULL, pred, &sum, &f), TT_ERR_INVALID);
     assert_int_equal(figure_build(FIGURE_FIELD, &base, 11, &f), TT_ERR_INVALID);
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
 }
 
 int main(void)

@@ -18,7 +18,7 @@
 #include "fieldcheck.h"
 #include "model.h"
 #include "textw.h"
-#include "uimeasure.h"
+#include "measure.h"
 
 static bool has(const char **w, size_t n, const char *word)
 {
@@ -110,26 +110,26 @@ static void test_bare_number_note(void **state)
 static void test_measure_parse(void **state)
 {
     (void)state;
-    uimeasure_run r;
+    measure_run r;
     char err[256];
-    assert_int_equal(uimeasure_parse_torques("T_o=1.2kN*m T_i=480", &r, err, sizeof err), TT_OK);
+    assert_int_equal(measure_parse_torques("T_o=1.2kN*m T_i=480", &r, err, sizeof err), TT_OK);
     assert_true(r.has_T_outer && r.has_T_inner);
     assert_true(fabs(r.T_outer - 1200) < 1e-9);
     assert_true(fabs(r.T_inner - 480) < 1e-9);
     assert_true(r.bare_number);
-    assert_int_equal(uimeasure_parse_torques("T_i = 0.5 kN*m", &r, err, sizeof err), TT_OK);
+    assert_int_equal(measure_parse_torques("T_i = 0.5 kN*m", &r, err, sizeof err), TT_OK);
     assert_false(r.has_T_outer);
     assert_true(fabs(r.T_inner - 500) < 1e-9);
     assert_false(r.bare_number);
-    assert_int_equal(uimeasure_parse_torques("t_outer=-300 N*m", &r, err, sizeof err), TT_OK);
+    assert_int_equal(measure_parse_torques("t_outer=-300 N*m", &r, err, sizeof err), TT_OK);
     assert_true(fabs(r.T_outer - 300) < 1e-9);   /* magnitudes, as the field check compares */
-    assert_int_not_equal(uimeasure_parse_torques("", &r, err, sizeof err), TT_OK);
-    assert_int_not_equal(uimeasure_parse_torques("T_x=5", &r, err, sizeof err), TT_OK);
+    assert_int_not_equal(measure_parse_torques("", &r, err, sizeof err), TT_OK);
+    assert_int_not_equal(measure_parse_torques("T_x=5", &r, err, sizeof err), TT_OK);
     assert_non_null(strstr(err, "T_x"));
-    assert_int_not_equal(uimeasure_parse_torques("T_o=5 kPa", &r, err, sizeof err), TT_OK);
-    assert_int_not_equal(uimeasure_parse_torques("T_o=", &r, err, sizeof err), TT_OK);
-    assert_int_not_equal(uimeasure_parse_torques("T_o=0", &r, err, sizeof err), TT_OK);
-    assert_int_not_equal(uimeasure_parse_torques("560", &r, err, sizeof err), TT_OK);
+    assert_int_not_equal(measure_parse_torques("T_o=5 kPa", &r, err, sizeof err), TT_OK);
+    assert_int_not_equal(measure_parse_torques("T_o=", &r, err, sizeof err), TT_OK);
+    assert_int_not_equal(measure_parse_torques("T_o=0", &r, err, sizeof err), TT_OK);
+    assert_int_not_equal(measure_parse_torques("560", &r, err, sizeof err), TT_OK);
 }
 
 /* Runs entered at the default operating point come back from the
@@ -141,67 +141,67 @@ static void test_measure_csv_round_trip(void **state)
     tt_scenario_default(&s);
     tt_result r;
     assert_int_equal(tt_evaluate(&s, &r), TT_OK);
-    uimeasure_list l = { 0 };
-    uimeasure_run run;
+    measure_list l = { 0 };
+    measure_run run;
     char err[256];
-    assert_int_equal(uimeasure_point(&s, &r, &run, err, sizeof err), TT_OK);
+    assert_int_equal(measure_point(&s, &r, &run, err, sizeof err), TT_OK);
     run.T_outer = r.outer.T; run.has_T_outer = true;
     run.T_inner = r.inner.T; run.has_T_inner = true;
-    assert_true(uimeasure_add(&l, &run));
+    assert_true(measure_add(&l, &run));
     tt_scenario p = s;
     p.turn.mode = TT_MODE_PIVOT;
     tt_result rp;
     assert_int_equal(tt_evaluate(&p, &rp), TT_OK);
-    assert_int_equal(uimeasure_point(&p, &rp, &run, err, sizeof err), TT_OK);
+    assert_int_equal(measure_point(&p, &rp, &run, err, sizeof err), TT_OK);
     run.T_outer = rp.outer.T; run.has_T_outer = true; run.has_T_inner = false;
-    assert_true(uimeasure_add(&l, &run));
+    assert_true(measure_add(&l, &run));
     size_t len = 0;
-    char *csv = uimeasure_csv(&l, &len);
+    char *csv = measure_csv(&l, &len);
     assert_non_null(csv);
-    tt_fc_data d;
-    assert_int_equal(tt_fc_parse(csv, len, &d, err, sizeof err), TT_OK);
+    tt_fieldcheck_data d;
+    assert_int_equal(tt_fieldcheck_parse(csv, len, &d, err, sizeof err), TT_OK);
     assert_int_equal(d.nruns, 2);
-    tt_fc_prediction pred[2];
-    tt_fc_summary sum;
-    tt_fc_predict(&d, &s, pred, &sum);
+    tt_fieldcheck_prediction pred[2];
+    tt_fieldcheck_summary sum;
+    tt_fieldcheck_predict(&d, &s, pred, &sum);
     assert_int_equal(sum.failed, 0);
     assert_true(sum.mape_outer < 1e-6);
     assert_true(sum.mape_inner < 1e-6);
     assert_int_equal(sum.n_inner, 1);
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
     free(csv);
     /* straight running is no field-check run */
     tt_scenario st = s;
     st.turn.mode = TT_MODE_STRAIGHT;
-    assert_int_not_equal(uimeasure_point(&st, &r, &run, err, sizeof err), TT_OK);
-    uimeasure_clear(&l);
+    assert_int_not_equal(measure_point(&st, &r, &run, err, sizeof err), TT_OK);
+    measure_clear(&l);
     assert_int_equal(l.n, 0);
 }
 
 static void test_measure_save_atomic(void **state)
 {
     (void)state;
-    uimeasure_list l = { 0 };
-    uimeasure_run run = { .mode = TT_MODE_BRAKE, .slip_outer = 0.4, .inner_ground_speed = 0.05,
+    measure_list l = { 0 };
+    measure_run run = { .mode = TT_MODE_BRAKE, .slip_outer = 0.4, .inner_ground_speed = 0.05,
                           .sinkage = 0.08, .T_outer = 550, .has_T_outer = true };
-    assert_true(uimeasure_add(&l, &run));
+    assert_true(measure_add(&l, &run));
     char dir[] = "/tmp/tt-measure-XXXXXX";
     assert_non_null(mkdtemp(dir));
     char path[128], err[512];
     snprintf(path, sizeof path, "%s/runs.csv", dir);
-    assert_int_equal(uimeasure_save(&l, path, err, sizeof err), TT_OK);
-    tt_fc_data d;
-    assert_int_equal(tt_fc_load(path, &d, err, sizeof err), TT_OK);
+    assert_int_equal(measure_save(&l, path, err, sizeof err), TT_OK);
+    tt_fieldcheck_data d;
+    assert_int_equal(tt_fieldcheck_load(path, &d, err, sizeof err), TT_OK);
     assert_int_equal(d.nruns, 1);
     assert_true(d.runs[0].has_T_outer && !d.runs[0].has_T_inner);
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
     /* a folder that does not exist: an error, no file */
     snprintf(path, sizeof path, "%s/no/such/runs.csv", dir);
-    assert_int_not_equal(uimeasure_save(&l, path, err, sizeof err), TT_OK);
+    assert_int_not_equal(measure_save(&l, path, err, sizeof err), TT_OK);
     snprintf(path, sizeof path, "%s/runs.csv", dir);
     remove(path);
     rmdir(dir);
-    uimeasure_clear(&l);
+    measure_clear(&l);
 }
 
 static void test_wrap_prose(void **state)

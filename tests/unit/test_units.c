@@ -105,8 +105,8 @@ static void test_rejections(void **state)
     expect_error(TT_Q_MASS, "1e308 t", TT_ERR_RANGE, "'1e308 t' is too large to be a number here");
     /* case matters where SI says so */
     double f;
-    assert_int_equal(tt_unit_factor(TT_Q_LENGTH, "Mm", &f), TT_ERR_UNIT);
-    assert_int_equal(tt_unit_factor(TT_Q_LENGTH, "mm", &f), TT_OK);
+    assert_int_equal(tt_units_factor(TT_Q_LENGTH, "Mm", &f), TT_ERR_UNIT);
+    assert_int_equal(tt_units_factor(TT_Q_LENGTH, "mm", &f), TT_OK);
     assert_double_equal(f, 1e-3, 0);
 }
 
@@ -154,8 +154,8 @@ static void test_format(void **state)
     assert_string_equal(buf, "0 m");
     tt_units_format(buf, sizeof buf, TT_Q_LENGTH, NAN, "m", 3);
     assert_string_equal(buf, "n/a");
-    assert_string_equal(tt_unit_si_name(TT_Q_MOMENT), "N*m");
-    assert_string_equal(tt_unit_si_name(TT_Q_RATIO), "");
+    assert_string_equal(tt_units_si_name(TT_Q_MOMENT), "N*m");
+    assert_string_equal(tt_units_si_name(TT_Q_RATIO), "");
     tt_units_list(TT_Q_MASS, buf, sizeof buf);
     assert_string_equal(buf, "kg, g or t");
 }

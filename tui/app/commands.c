@@ -13,7 +13,7 @@
 #include "png.h"
 #include "svg.h"
 #include "textw.h"
-#include "uimeasure.h"
+#include "measure.h"
 
 static app_reaction cmd_set(app_state *a, char *args);
 static app_reaction cmd_load(app_state *a, char *args);
@@ -143,9 +143,9 @@ static const char *unit_long_name(const char *unit)
 bool commands_bare_number_note(const tt_param *p, const char *value, char *buf, size_t len)
 {
     if (p->quantity == TT_Q_CHOICE || !p->unit || !p->unit[0]) return false;
-    const char *si = tt_unit_si_name(p->quantity);
+    const char *si = tt_units_si_name(p->quantity);
     double f = 0;
-    if (strcmp(p->unit, si) == 0 || (tt_unit_factor(p->quantity, p->unit, &f) == TT_OK && f == 1.0))
+    if (strcmp(p->unit, si) == 0 || (tt_units_factor(p->quantity, p->unit, &f) == TT_OK && f == 1.0))
         return false;   /* the shown unit is SI: nothing to explain */
     char *end;
     while (isspace((unsigned char)*value)) value++;
@@ -156,7 +156,7 @@ bool commands_bare_number_note(const tt_param *p, const char *value, char *buf, 
     /* the unit to type: the shown one if the parser takes it, else its short form */
     char typed[32];
     snprintf(typed, sizeof typed, "%s", p->unit);
-    if (tt_unit_factor(p->quantity, typed, &f) != TT_OK) {
+    if (tt_units_factor(p->quantity, typed, &f) != TT_OK) {
         char *slash = strchr(typed, '/');
         if (slash) *slash = '\0';
     }
@@ -268,7 +268,7 @@ static app_reaction cmd_quit_force(app_state *a, char *args) { (void)args; (void
 
 /* ---- extension E6: measured runs and the field check ------------------- */
 
-static void measure_describe(const uimeasure_run *r, char *buf, size_t len)
+static void measure_describe(const measure_run *r, char *buf, size_t len)
 {
     static const char *const modes[] = { "brake", "pivot", "general" };
     char z[32], extra[64] = "";
@@ -286,7 +286,7 @@ static app_reaction cmd_measure(app_state *a, char *args)
 {
     if (strcmp(args, "clear") == 0) {
         size_t n = a->measured.n;
-        uimeasure_clear(&a->measured);
+        measure_clear(&a->measured);
         state_message(a, false, ":measure: %zu entered run%s forgotten", n, n == 1 ? "" : "s");
         return APP_REACT_NONE;
     }
@@ -301,7 +301,7 @@ static app_reaction cmd_measure(app_state *a, char *args)
             return APP_REACT_NONE;
         }
         char err[512];
-        if (uimeasure_save(&a->measured, file, err, sizeof err) != TT_OK)
+        if (measure_save(&a->measured, file, err, sizeof err) != TT_OK)
             state_message(a, true, ":measure save: %s", err);
         else
             state_message(a, false, "wrote %zu run%s to %s (field-check CSV; :fieldcheck %s checks them)",
@@ -315,7 +315,7 @@ static app_reaction cmd_measure(app_state *a, char *args)
             return APP_REACT_NONE;
         }
         size_t len = 0;
-        char *csv = uimeasure_csv(&a->measured, &len);
+        char *csv = measure_csv(&a->measured, &len);
         if (!csv) { state_message(a, true, ":measure: out of memory"); return APP_REACT_NONE; }
         char title[160];
         snprintf(title, sizeof title, "Measured runs entered (extension E6): %zu — as :measure save "
@@ -323,22 +323,22 @@ static app_reaction cmd_measure(app_state *a, char *args)
         state_show_report(a, title, csv, len);
         return APP_REACT_NONE;
     }
-    uimeasure_run r;
+    measure_run r;
     char err[512];
     state_evaluate(a);
     if (!a->result_ok) {
         state_message(a, true, ":measure: the current scenario has no results (%s)", a->result_error);
         return APP_REACT_NONE;
     }
-    if (uimeasure_parse_torques(args, &r, err, sizeof err) != TT_OK) {
+    if (measure_parse_torques(args, &r, err, sizeof err) != TT_OK) {
         state_message(a, true, ":measure: %s", err);
         return APP_REACT_NONE;
     }
-    if (uimeasure_point(&a->cur, &a->result, &r, err, sizeof err) != TT_OK) {
+    if (measure_point(&a->cur, &a->result, &r, err, sizeof err) != TT_OK) {
         state_message(a, true, ":measure: %s", err);
         return APP_REACT_NONE;
     }
-    if (!uimeasure_add(&a->measured, &r)) { state_message(a, true, ":measure: out of memory"); return APP_REACT_NONE; }
+    if (!measure_add(&a->measured, &r)) { state_message(a, true, ":measure: out of memory"); return APP_REACT_NONE; }
     char d[256];
     measure_describe(&r, d, sizeof d);
     state_message(a, false, "run %zu: %s%s%s", a->measured.n, d,
@@ -350,13 +350,13 @@ static app_reaction cmd_measure(app_state *a, char *args)
 static app_reaction cmd_fieldcheck(app_state *a, char *args)
 {
     state_evaluate(a);
-    tt_fc_data d;
+    tt_fieldcheck_data d;
     char err[512];
     const char *label = args;
     char own[64];
     tt_status st;
     if (args[0]) {
-        st = tt_fc_load(args, &d, err, sizeof err);
+        st = tt_fieldcheck_load(args, &d, err, sizeof err);
     } else {
         if (a->measured.n == 0) {
             state_message(a, true, ":fieldcheck needs a CSV file (docs/extensions.md), or runs entered "
@@ -364,9 +364,9 @@ static app_reaction cmd_fieldcheck(app_state *a, char *args)
             return APP_REACT_NONE;
         }
         size_t len = 0;
-        char *csv = uimeasure_csv(&a->measured, &len);
+        char *csv = measure_csv(&a->measured, &len);
         if (!csv) { state_message(a, true, ":fieldcheck: out of memory"); return APP_REACT_NONE; }
-        st = tt_fc_parse(csv, len, &d, err, sizeof err);
+        st = tt_fieldcheck_parse(csv, len, &d, err, sizeof err);
         free(csv);
         snprintf(own, sizeof own, "%zu run%s entered with :measure", a->measured.n,
                  a->measured.n == 1 ? "" : "s");
@@ -384,25 +384,25 @@ static app_reaction cmd_fieldcheck(app_state *a, char *args)
         if (out) fclose(out);
         if (es) fclose(es);
         free(text); free(errs);
-        tt_fc_free(&d);
+        tt_fieldcheck_free(&d);
         state_message(a, true, ":fieldcheck: out of memory");
         return APP_REACT_NONE;
     }
     tt_scenario base = a->cur;
     int rc = fieldcheck_report_data(&d, label, &base, "table", out, es);
     /* the predicted-against-measured figure with the 1:1 line ('p' in the report) */
-    tt_fc_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
+    tt_fieldcheck_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
     bool fig_ok = false;
     if (pred) {
-        tt_fc_summary sum;
-        tt_fc_predict(&d, &base, pred, &sum);
+        tt_fieldcheck_summary sum;
+        tt_fieldcheck_predict(&d, &base, pred, &sum);
         fig_ok = figure_build_fieldcheck(&d, pred, &sum, &a->fc_fig) == TT_OK;
         free(pred);
     }
     fclose(out);
     fclose(es);
     size_t nruns = d.nruns;
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
     char title[512];
     snprintf(title, sizeof title, "Field check (extension E6) against %s%s — %s", a->preset_name,
              state_modified(a) ? " as edited" : "", label);

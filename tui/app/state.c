@@ -29,7 +29,7 @@ void state_init(app_state *a)
 
 void state_free(app_state *a)
 {
-    uimeasure_clear(&a->measured);
+    measure_clear(&a->measured);
     free(a->report);
     a->report = NULL;
 }

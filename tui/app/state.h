@@ -21,7 +21,7 @@
 #include "preset.h"
 #include "scenario.h"
 #include "term.h"
-#include "uimeasure.h"
+#include "measure.h"
 
 typedef enum {
     APP_MODE_NORMAL,    /* moving between fields */
@@ -108,7 +108,7 @@ typedef struct {
     bool paper_ok;
 
     /* extension E6: runs entered with :measure, and the last report */
-    uimeasure_list measured;
+    measure_list measured;
     char *report;               /* malloc'ed text, lines separated by '\n' */
     size_t report_len;
     char report_title[160];

@@ -96,23 +96,23 @@ static int status_exit(tt_status st)
  * scenario, against their measured torques, with the 1:1 line. */
 static tt_status build_field_figure(const char *csv, const tt_scenario *base, figure *fig, int *rc)
 {
-    tt_fc_data d;
+    tt_fieldcheck_data d;
     char err[600];
-    tt_status st = tt_fc_load(csv, &d, err, sizeof err);
+    tt_status st = tt_fieldcheck_load(csv, &d, err, sizeof err);
     if (st != TT_OK) {
         say(err);
         *rc = st == TT_ERR_IO ? EX_NOINPUT : st == TT_ERR_NO_MEMORY ? EX_OSERR : EX_DATAERR;
         return st;
     }
-    tt_fc_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
+    tt_fieldcheck_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
     if (!pred) {
-        tt_fc_free(&d);
+        tt_fieldcheck_free(&d);
         say("out of memory");
         *rc = EX_OSERR;
         return TT_ERR_NO_MEMORY;
     }
-    tt_fc_summary sum;
-    tt_fc_predict(&d, base, pred, &sum);
+    tt_fieldcheck_summary sum;
+    tt_fieldcheck_predict(&d, base, pred, &sum);
     for (size_t i = 0; i < d.nruns; i++)   /* the plot leaves such runs out; say so */
         if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY)
             fprintf(stderr, "trackturn: %s: %s: not plotted: %s\n", csv, d.runs[i].label, pred[i].message);
@@ -122,7 +122,7 @@ static tt_status build_field_figure(const char *csv, const tt_scenario *base, fi
         *rc = EX_DATAERR;
     }
     free(pred);
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
     return st;
 }
 

@@ -224,7 +224,7 @@ static void json_inputs(batch_writer *w)
             json_number(f, tt_param_get(s, p));
         }
         fputs(", \"unit\": ", f);
-        json_string(f, p->quantity == TT_Q_CHOICE ? "" : tt_unit_si_name(p->quantity));
+        json_string(f, p->quantity == TT_Q_CHOICE ? "" : tt_units_si_name(p->quantity));
         fputs(", \"display\": ", f);
         json_string(f, shown);
         fprintf(f, ", \"set\": %s, \"active\": %s, \"extension\": %s}%s\n",
@@ -295,7 +295,7 @@ static void json_begin(batch_writer *w)
         fputs(", \"start\": ", f); json_number(f, sw->start);
         fputs(", \"stop\": ", f);  json_number(f, sw->stop);
         fputs(", \"step\": ", f);  json_number(f, sw->step);
-        fputs(", \"unit\": ", f);  json_string(f, tt_unit_si_name(sw->param->quantity));
+        fputs(", \"unit\": ", f);  json_string(f, tt_units_si_name(sw->param->quantity));
         fprintf(f, ", \"points\": %zu}", sw->count);
     }
     fputs(job->nsweeps ? "\n  ],\n" : "],\n", f);

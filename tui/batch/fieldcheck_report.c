@@ -26,8 +26,8 @@ typedef struct {
     const char *name;
     tt_status status;
     char err[320];
-    tt_fc_calibration cal;
-    tt_fc_summary after;
+    tt_fieldcheck_calibration cal;
+    tt_fieldcheck_summary after;
 } fit_report;
 
 static const char *mode_name(int mode)
@@ -37,10 +37,10 @@ static const char *mode_name(int mode)
 }
 
 /* The run's value of a column (or the base's when the run leaves it out). */
-static double run_value(const tt_fc_data *d, size_t i, const tt_scenario *base, const char *key)
+static double run_value(const tt_fieldcheck_data *d, size_t i, const tt_scenario *base, const char *key)
 {
     tt_scenario s;
-    if (tt_fc_run_scenario(d, i, base, &s, NULL, 0) != TT_OK) {
+    if (tt_fieldcheck_run_scenario(d, i, base, &s, NULL, 0) != TT_OK) {
         /* still show what the file says */
         s = *base;
         for (size_t c = 0; c < d->ncolumns; c++)
@@ -56,13 +56,13 @@ static double run_value(const tt_fc_data *d, size_t i, const tt_scenario *base, 
 #define PLOT_W 50
 #define PLOT_H 16
 
-static void text_plot(FILE *out, const tt_fc_data *d, const tt_fc_prediction *pred)
+static void text_plot(FILE *out, const tt_fieldcheck_data *d, const tt_fieldcheck_prediction *pred)
 {
     double lo = INFINITY, hi = -INFINITY;
     for (size_t i = 0; i < d->nruns; i++) {
         if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY)
             continue;
-        const tt_fc_run *r = &d->runs[i];
+        const tt_fieldcheck_run *r = &d->runs[i];
         if (r->has_T_outer) {
             lo = fmin(lo, fmin(r->T_outer, pred[i].T_outer));
             hi = fmax(hi, fmax(r->T_outer, pred[i].T_outer));
@@ -92,7 +92,7 @@ static void text_plot(FILE *out, const tt_fc_data *d, const tt_fc_prediction *pr
     for (size_t i = 0; i < d->nruns; i++) {
         if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY)
             continue;
-        const tt_fc_run *r = &d->runs[i];
+        const tt_fieldcheck_run *r = &d->runs[i];
         for (int t = 0; t < 2; t++) {
             const bool has = t == 0 ? r->has_T_outer : r->has_T_inner;
             if (!has)
@@ -167,8 +167,8 @@ static void table_calibration(FILE *out, const fit_report *f)
         fprintf(out, "  WARNING: the data cannot determine this fit: %s\n", f->cal.warning);
 }
 
-static void write_table(FILE *out, const char *path, const tt_fc_data *d, const tt_scenario *base,
-                        const tt_fc_prediction *pred, const tt_fc_summary *sum,
+static void write_table(FILE *out, const char *path, const tt_fieldcheck_data *d, const tt_scenario *base,
+                        const tt_fieldcheck_prediction *pred, const tt_fieldcheck_summary *sum,
                         const fit_report *fits, size_t nfits)
 {
     fprintf(out, "Field check (extension E6): %s, %zu runs\n%s.\n\n", path, d->nruns, MODEL_NOTE);
@@ -177,7 +177,7 @@ static void write_table(FILE *out, const char *path, const tt_fc_data *d, const 
     fprintf(out, "%-10s %-7s %6s %9s %7s %9s %9s %7s %9s %9s %7s\n", "", "", "", "m/s|-", "cm",
             "N*m", "N*m", "", "N*m", "N*m", "");
     for (size_t i = 0; i < d->nruns; i++) {
-        const tt_fc_run *r = &d->runs[i];
+        const tt_fieldcheck_run *r = &d->runs[i];
         const int mode = (int)run_value(d, i, base, "turn.mode");
         const double second = mode == TT_MODE_GENERAL ? run_value(d, i, base, "turn.skid_inner")
                             : mode == TT_MODE_PIVOT ? run_value(d, i, base, "turn.slip_outer")
@@ -233,14 +233,14 @@ static void csv_num(FILE *out, bool has, double v)
         fputs(",", out);
 }
 
-static void write_csv(FILE *out, const tt_fc_data *d, const tt_scenario *base,
-                      const tt_fc_prediction *pred)
+static void write_csv(FILE *out, const tt_fieldcheck_data *d, const tt_scenario *base,
+                      const tt_fieldcheck_prediction *pred)
 {
     fputs("run,line,mode,slip_outer,skid_inner,inner_ground_speed,sinkage,"
           "T_outer_measured,T_outer_predicted,T_outer_error,"
           "T_inner_measured,T_inner_predicted,T_inner_error,M_outer,M_inner,turning_radius,status\n", out);
     for (size_t i = 0; i < d->nruns; i++) {
-        const tt_fc_run *r = &d->runs[i];
+        const tt_fieldcheck_run *r = &d->runs[i];
         const bool ok = pred[i].status == TT_OK || pred[i].status == TT_ERR_ACCURACY;
         csv_text(out, r->label);
         fprintf(out, ",%d,%s", r->line, mode_name((int)run_value(d, i, base, "turn.mode")));
@@ -273,8 +273,8 @@ static void json_num(FILE *out, bool has, double v)
         fputs("null", out);
 }
 
-static void write_json(FILE *out, const char *path, const tt_fc_data *d, const tt_scenario *base,
-                       const tt_fc_prediction *pred, const tt_fc_summary *sum,
+static void write_json(FILE *out, const char *path, const tt_fieldcheck_data *d, const tt_scenario *base,
+                       const tt_fieldcheck_prediction *pred, const tt_fieldcheck_summary *sum,
                        const fit_report *fits, size_t nfits)
 {
     fputs("{\n  \"field_check\": {\n    \"file\": ", out);
@@ -285,7 +285,7 @@ static void write_json(FILE *out, const char *path, const tt_fc_data *d, const t
           "\"inner_ground_speed\": \"m/s\", \"error\": \"fraction\", \"mape\": \"%\"},\n"
           "    \"runs\": [\n", out);
     for (size_t i = 0; i < d->nruns; i++) {
-        const tt_fc_run *r = &d->runs[i];
+        const tt_fieldcheck_run *r = &d->runs[i];
         const bool ok = pred[i].status == TT_OK || pred[i].status == TT_ERR_ACCURACY;
         fputs("      {\"run\": ", out);
         json_string(out, r->label);
@@ -357,30 +357,30 @@ int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const c
         fprintf(err_stream, "trackturn: --format %s: use table, csv or json\n", fmt);
         return EX_USAGE;
     }
-    tt_fc_data d;
+    tt_fieldcheck_data d;
     char err[512];
-    tt_status st = tt_fc_load(csv_path, &d, err, sizeof err);
+    tt_status st = tt_fieldcheck_load(csv_path, &d, err, sizeof err);
     if (st != TT_OK) {
         fprintf(err_stream, "trackturn: %s\n", err);
         return st == TT_ERR_IO ? EX_NOINPUT : (st == TT_ERR_NO_MEMORY ? EX_SOFTWARE : EX_DATAERR);
     }
     int rc = fieldcheck_report_data(&d, csv_path, base, fmt, out, err_stream);
-    tt_fc_free(&d);
+    tt_fieldcheck_free(&d);
     return rc;
 }
 
-int fieldcheck_report_data(const tt_fc_data *dp, const char *csv_path, const tt_scenario *base,
+int fieldcheck_report_data(const tt_fieldcheck_data *dp, const char *csv_path, const tt_scenario *base,
                            const char *format, FILE *out, FILE *err_stream)
 {
     const char *fmt = format ? format : "table";
-    const tt_fc_data d = *dp;
-    tt_fc_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
+    const tt_fieldcheck_data d = *dp;
+    tt_fieldcheck_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
     if (!pred) {
         fprintf(err_stream, "trackturn: out of memory\n");
         return EX_SOFTWARE;
     }
-    tt_fc_summary sum;
-    tt_fc_predict(&d, base, pred, &sum);
+    tt_fieldcheck_summary sum;
+    tt_fieldcheck_predict(&d, base, pred, &sum);
     int rc = EX_OK;
     for (size_t i = 0; i < d.nruns; i++)
         if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY) {
@@ -390,20 +390,20 @@ int fieldcheck_report_data(const tt_fc_data *dp, const char *csv_path, const tt_
         }
 
     fit_report fits[3] = {
-        {.params = TT_FC_FIT_K, .name = "K"},
-        {.params = TT_FC_FIT_C, .name = "c"},
-        {.params = TT_FC_FIT_K | TT_FC_FIT_C | TT_FC_FIT_PHI, .name = "K, c, phi"},
+        {.params = TT_FIELDCHECK_FIT_K, .name = "K"},
+        {.params = TT_FIELDCHECK_FIT_C, .name = "c"},
+        {.params = TT_FIELDCHECK_FIT_K | TT_FIELDCHECK_FIT_C | TT_FIELDCHECK_FIT_PHI, .name = "K, c, phi"},
     };
     /* a fit needs every run computable */
     const size_t nfits = rc == EX_OK ? 3 : 0;
     for (size_t k = 0; k < nfits; k++) {
         tt_scenario fitted;
-        fits[k].status = tt_fc_calibrate(&d, base, fits[k].params, &fits[k].cal, &fitted,
+        fits[k].status = tt_fieldcheck_calibrate(&d, base, fits[k].params, &fits[k].cal, &fitted,
                                          fits[k].err, sizeof fits[k].err);
         if (fits[k].status == TT_OK) {
-            tt_fc_prediction *after = calloc(d.nruns, sizeof *after);
+            tt_fieldcheck_prediction *after = calloc(d.nruns, sizeof *after);
             if (after) {
-                tt_fc_predict(&d, &fitted, after, &fits[k].after);
+                tt_fieldcheck_predict(&d, &fitted, after, &fits[k].after);
                 free(after);
             }
         }

@@ -17,7 +17,7 @@ int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const c
  * UI with :measure); csv_path names them in the output. d stays the
  * caller's. The interactive field check (tui :fieldcheck) prints the
  * "table" format into a memory stream and shows it. */
-int fieldcheck_report_data(const tt_fc_data *d, const char *csv_path, const tt_scenario *base,
+int fieldcheck_report_data(const tt_fieldcheck_data *d, const char *csv_path, const tt_scenario *base,
                            const char *format, FILE *out, FILE *err_stream);
 
 #endif

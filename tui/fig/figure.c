@@ -435,8 +435,8 @@ tt_status figure_build_with(figure_kind kind, const tt_scenario *s, const tt_res
 
 /* FIGURE_FIELD: predicted against measured torque, one point per run and
  * track, and the 1:1 line over the common range. */
-tt_status figure_build_fieldcheck(const tt_fc_data *d, const tt_fc_prediction *pred,
-                                  const tt_fc_summary *sum, figure *out)
+tt_status figure_build_fieldcheck(const tt_fieldcheck_data *d, const tt_fieldcheck_prediction *pred,
+                                  const tt_fieldcheck_summary *sum, figure *out)
 {
     if (!out)
         return TT_ERR_INVALID;
@@ -471,7 +471,7 @@ tt_status figure_build_fieldcheck(const tt_fc_data *d, const tt_fc_prediction *p
 
     double lo = INFINITY, hi = -INFINITY;
     for (size_t i = 0; i < n; i++) {
-        const tt_fc_run *run = &d->runs[i];
+        const tt_fieldcheck_run *run = &d->runs[i];
         bool ok = point_ok(pred[i].status);
         so->x[i] = run->has_T_outer ? fabs(run->T_outer) * KNM : 0.0;
         si->x[i] = run->has_T_inner ? fabs(run->T_inner) * KNM : 0.0;

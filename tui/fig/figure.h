@@ -77,7 +77,7 @@ tt_status figure_build(figure_kind kind, const tt_scenario *s, size_t npoints, f
 tt_status figure_build_with(figure_kind kind, const tt_scenario *s, const tt_result *cur,
                             size_t npoints, figure *out);
 
-/* FIGURE_FIELD (extension E6) from tt_fc_predict's results: x = measured
+/* FIGURE_FIELD (extension E6) from tt_fieldcheck_predict's results: x = measured
  * |T|, y = predicted |T| (kN*m), one point per run.
  *   series[0] "T_o outer" and series[1] "T_i inner": points_only, n = the
  *             number of runs (at most FIGURE_MAX_POINTS: the first ones,
@@ -86,7 +86,7 @@ tt_status figure_build_with(figure_kind kind, const tt_scenario *s, const tt_res
  *   series[2] "1:1": the line y = x over the data range (2 points).
  * sum may be NULL; when given the legend labels carry the MAPE per track.
  * TT_ERR_INVALID when d or pred is NULL or no run has a usable point. */
-tt_status figure_build_fieldcheck(const tt_fc_data *d, const tt_fc_prediction *pred,
-                                  const tt_fc_summary *sum, figure *out);
+tt_status figure_build_fieldcheck(const tt_fieldcheck_data *d, const tt_fieldcheck_prediction *pred,
+                                  const tt_fieldcheck_summary *sum, figure *out);
 
 #endif

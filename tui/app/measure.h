@@ -1,9 +1,9 @@
-/* uimeasure.h — measured runs entered in the UI (extension E6): the
+/* measure.h — measured runs entered in the UI (extension E6): the
  * ":measure T_o=... T_i=..." arguments, the operating point they belong
  * to, the in-memory list and its CSV text in the field-check format of
  * core/fieldcheck.h (docs/extensions.md). No curses, no readline. */
-#ifndef TT_UIMEASURE_H
-#define TT_UIMEASURE_H
+#ifndef TT_MEASURE_H
+#define TT_MEASURE_H
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -22,33 +22,33 @@ typedef struct {
     double T_outer, T_inner;     /* measured magnitudes, N*m */
     bool has_T_outer, has_T_inner;
     bool bare_number;            /* a torque was typed without a unit (read as N*m) */
-} uimeasure_run;
+} measure_run;
 
 typedef struct {
-    uimeasure_run *run;
+    measure_run *run;
     size_t n, cap;
-} uimeasure_list;
+} measure_list;
 
 /* Parse the measured torques: "T_o=1.2kN*m T_i=480", blanks allowed
  * around '=' and before the unit ("T_o = 1.2 kN*m"); names T_o, T_outer,
  * T_i, T_inner (any case); a bare number is N*m (SI, as in the CSV). At
  * least one torque. TT_ERR_PARSE / TT_ERR_UNIT / TT_ERR_RANGE with err. */
-tt_status uimeasure_parse_torques(const char *args, uimeasure_run *r, char *err, size_t errlen);
+tt_status measure_parse_torques(const char *args, measure_run *r, char *err, size_t errlen);
 
 /* The operating point of the result r of scenario s: mode, slips in use
  * (the predicted ones when s predicts them, E4), sinkage in use. A
  * straight run cannot be a field-check run: TT_ERR_INVALID with err. */
-tt_status uimeasure_point(const tt_scenario *s, const tt_result *r, uimeasure_run *out,
+tt_status measure_point(const tt_scenario *s, const tt_result *r, measure_run *out,
                           char *err, size_t errlen);
 
-bool uimeasure_add(uimeasure_list *l, const uimeasure_run *r);   /* false: out of memory */
-void uimeasure_clear(uimeasure_list *l);                          /* also frees */
+bool measure_add(measure_list *l, const measure_run *r);   /* false: out of memory */
+void measure_clear(measure_list *l);                          /* also frees */
 
 /* The list as field-check CSV (malloc'ed, NUL-terminated; NULL when out
  * of memory). Full precision, SI units, a comment header. */
-char *uimeasure_csv(const uimeasure_list *l, size_t *len);
+char *measure_csv(const measure_list *l, size_t *len);
 
 /* Write the CSV atomically (temp file, fsync, rename). */
-tt_status uimeasure_save(const uimeasure_list *l, const char *path, char *err, size_t errlen);
+tt_status measure_save(const measure_list *l, const char *path, char *err, size_t errlen);
 
 #endif

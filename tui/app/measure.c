@@ -1,5 +1,5 @@
-/* uimeasure.c — measured runs entered in the UI (extension E6). */
-#include "uimeasure.h"
+/* measure.c — measured runs entered in the UI (extension E6). */
+#include "measure.h"
 
 #include <ctype.h>
 #include <stdarg.h>
@@ -43,7 +43,7 @@ static const char *next_assignment(const char *s, const char *line)
     return NULL;
 }
 
-tt_status uimeasure_parse_torques(const char *args, uimeasure_run *r, char *err, size_t errlen)
+tt_status measure_parse_torques(const char *args, measure_run *r, char *err, size_t errlen)
 {
     r->has_T_outer = r->has_T_inner = false;
     r->bare_number = false;
@@ -99,7 +99,7 @@ tt_status uimeasure_parse_torques(const char *args, uimeasure_run *r, char *err,
     return TT_OK;
 }
 
-tt_status uimeasure_point(const tt_scenario *s, const tt_result *r, uimeasure_run *out,
+tt_status measure_point(const tt_scenario *s, const tt_result *r, measure_run *out,
                           char *err, size_t errlen)
 {
     int mode = s->turn.mode;
@@ -117,11 +117,11 @@ tt_status uimeasure_point(const tt_scenario *s, const tt_result *r, uimeasure_ru
     return TT_OK;
 }
 
-bool uimeasure_add(uimeasure_list *l, const uimeasure_run *r)
+bool measure_add(measure_list *l, const measure_run *r)
 {
     if (l->n == l->cap) {
         size_t cap = l->cap ? 2 * l->cap : 16;
-        uimeasure_run *nr = realloc(l->run, cap * sizeof *nr);
+        measure_run *nr = realloc(l->run, cap * sizeof *nr);
         if (!nr) return false;
         l->run = nr;
         l->cap = cap;
@@ -130,7 +130,7 @@ bool uimeasure_add(uimeasure_list *l, const uimeasure_run *r)
     return true;
 }
 
-void uimeasure_clear(uimeasure_list *l)
+void measure_clear(measure_list *l)
 {
     free(l->run);
     l->run = NULL;
@@ -164,7 +164,7 @@ static void sb_num(sbuf *b, bool has, double v)
     else sb_add(b, ",");
 }
 
-char *uimeasure_csv(const uimeasure_list *l, size_t *len)
+char *measure_csv(const measure_list *l, size_t *len)
 {
     static const char *const modes[] = { "brake", "pivot", "general" };
     sbuf b = { malloc(256), 0, 256, false };
@@ -178,7 +178,7 @@ char *uimeasure_csv(const uimeasure_list *l, size_t *len)
     sb_add(&b, "run,mode,slip_outer,skid_inner,inner_ground_speed,sinkage,%sT_outer,T_inner\n",
            inner_z ? "turn.sinkage_inner," : "");
     for (size_t i = 0; i < l->n; i++) {
-        const uimeasure_run *r = &l->run[i];
+        const measure_run *r = &l->run[i];
         sb_add(&b, "run%zu,%s", i + 1, r->mode >= 0 && r->mode < 3 ? modes[r->mode] : "brake");
         sb_num(&b, true, r->slip_outer);
         sb_num(&b, r->mode == TT_MODE_GENERAL, r->skid_inner);
@@ -194,10 +194,10 @@ char *uimeasure_csv(const uimeasure_list *l, size_t *len)
     return b.buf;
 }
 
-tt_status uimeasure_save(const uimeasure_list *l, const char *path, char *err, size_t errlen)
+tt_status measure_save(const measure_list *l, const char *path, char *err, size_t errlen)
 {
     size_t len = 0;
-    char *text = uimeasure_csv(l, &len);
+    char *text = measure_csv(l, &len);
     if (!text) { snprintf(err, errlen, "out of memory"); return TT_ERR_NO_MEMORY; }
     tt_status st = tt_outfile_write(path, text, len, err, errlen);
     free(text);
