@@ -57,14 +57,14 @@
 /* Accuracies, chosen on the measured cost (tests/unit/test_equilibrium.c
  * checks the residuals independently): the search only has to get near the
  * root; the final integrals at 1e-8 are in error by ~5e-11 of F_y (1e-9:
- * ~2e-12, at twice the cost), so residuals come out ~1e-10, inside issue
- * 6's 1e-8 with a margin of 100. */
+ * ~2e-12, at twice the cost), so residuals come out ~1e-10, inside the
+ * accepted 1e-8 with a margin of 100. */
 #define EQ_PATCH_TOL 1e-8         /* patch accuracy inside the solver (final stage) */
 #define EQ_PATCH_TOL_COARSE 1e-7  /* patch accuracy while searching (FD Jacobian ~1 %) */
 #define EQ_FD_STEP 1e-5           /* finite-difference step, scaled unknowns */
 #define EQ_GOAL_COARSE 1e-7       /* search until sum |scaled residual| < this */
 #define EQ_GOAL_TIGHT 1e-10       /* polish until below this */
-#define EQ_RESIDUAL_ACCEPT 1e-8   /* issue 6: residuals <= 1e-8 relative */
+#define EQ_RESIDUAL_ACCEPT 1e-8   /* accepted: residuals <= 1e-8 relative (docs/extensions.md) */
 #define EQ_MAX_ITER 80
 #define EQ_POLISH_ITER 4          /* chord-Newton steps of the polish */
 #define EQ_SIGN_EPS 1e-3          /* smoothing of sg(V), relative to U_ref */

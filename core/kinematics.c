@@ -1,4 +1,4 @@
-/* kinematics.c — equations (12)-(17) for every turning mode (spec §4).
+/* kinematics.c — equations (12)-(17) for every turning mode (docs/model.md §2).
  *
  * Everything is expressed through ground speeds V_o, V_i and the yaw rate
  * omega_s = (V_o - V_i)/B, so that straight running (V_o = V_i) needs no

@@ -1,5 +1,5 @@
 /* kinematics.h — slip/skid <-> speeds, turning radius and yaw rate,
- * equations (12)-(17), for every turning mode of spec §4.
+ * equations (12)-(17), for every turning mode of docs/model.md §2.
  *
  * Each track is described by its belt speed U = r*omega (14)-(15) and the
  * ground speed V of its centre line; the hull by its yaw rate omega_s.

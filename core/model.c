@@ -13,7 +13,7 @@
 #include "track.h"
 
 /* The patch integrals of one track: everything that does not depend on
- * the sinkage (M_T does not; spec issue 2). */
+ * the sinkage (M_T does not; docs/model.md §4). */
 static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics *tk,
                                  double yaw_rate, double offset, tt_track_result *tr)
 {
@@ -152,8 +152,9 @@ tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_r
     tt_status st_inner;
     if (is_point_reflection(&k.outer, &k.inner, offset)) {
         /* pivot turn: the inner patch is the outer one turned 180 deg about
-         * O, so its integrals are the same with the forces reversed (spec
-         * §7 (d)); the patch integrator gives bit-identical values anyway */
+         * O, so its integrals are the same with the forces reversed
+         * (docs/model.md §9, check (d)); the patch integrator gives
+         * bit-identical values anyway */
         st_inner = st;
         r->inner = r->outer;
         r->inner.belt_speed = k.inner.belt_speed;

@@ -74,7 +74,7 @@ tt_status tt_evaluate(const tt_scenario *s, tt_result *r);
 tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_result *r);
 
 /* Same, reusing the patch integrals of `previous` (same scenario except the
- * sinkage): M_T, F_x, F_y do not depend on Z_0 (spec, issue 2). */
+ * sinkage): M_T, F_x, F_y do not depend on Z_0 (docs/model.md §4). */
 tt_status tt_evaluate_sinkage_only(const tt_scenario *s, const tt_result *previous, tt_result *r);
 
 #endif

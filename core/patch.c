@@ -1,5 +1,5 @@
 /* patch.c — integrals over one track's contact patch, (9)-(10), with the
- * error control of spec §6.
+ * error control of docs/model.md §8.
  *
  * Why the partition matters. The integrand is smooth except
  *   - at the point where the sliding velocity vanishes (V_s = 0: x = x*,
@@ -51,7 +51,7 @@ static void integrand_on_line(const canon *c, const tt_shear_line *line, double 
 {
     const double wx = c->v + c->omega * x;          /* omega*X: ground speed of the belt line */
     const double yr = y - c->s0;
-    const double vsx = -c->omega * yr;              /* sliding velocity (spec §2) */
+    const double vsx = -c->omega * yr;              /* sliding velocity (docs/model.md §1) */
     const double vsy = wx - c->U;
     const double vs2 = vsx * vsx + vsy * vsy;
     if (vs2 == 0.0) {                               /* V_s = 0 contributes nothing */
@@ -104,7 +104,7 @@ static void canonicalise(const tt_patch_input *in, canon *c, double *flip)
     c->tau_long = in->tau_max_long;
     c->K = in->shear_modulus;
     c->gradual = tt_shear_is_gradual(in->shear_law) && in->shear_modulus > 0.0;
-    c->locked = (c->U == 0.0);   /* theta -> infinity: fully mobilised (spec (6)-(7)) */
+    c->locked = (c->U == 0.0);   /* theta -> infinity: fully mobilised ((6)-(7)) */
     c->y_edge = 0.5 * in->length;
 }
 
@@ -574,7 +574,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
 
     out->Fx = flip * val[0];
     out->Fy = flip * val[1];
-    /* resisting moment reported positive: sign of omega (spec §2) */
+    /* resisting moment reported positive: sign of omega (docs/model.md §1) */
     const double sgn = c.omega < 0 ? -1.0 : 1.0;
     out->MT = sgn * val[2];
     out->Mlong = val[3];

@@ -1,5 +1,5 @@
 /* patch.h — integrals of the shear stress over one track's contact patch,
- * equations (5)-(11) and the numerics of spec §6.
+ * equations (5)-(11) and the numerics of docs/model.md §8.
  *
  * Track-local coordinates: x lateral in [-b/2, b/2] (same direction as the
  * ground X axis), y longitudinal in [-L/2, L/2]. The patch integrator only

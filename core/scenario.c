@@ -1,5 +1,5 @@
 /* scenario.c — the built-in default, the parameter key table, per-field
- * parsing/checking/formatting and whole-scenario validation (spec §4).
+ * parsing/checking/formatting and whole-scenario validation (docs/model.md §2).
  *
  * One table drives every front end: the UI's fields, ":set", batch
  * "--set", preset files and the docs all read the same rows, so a key,
@@ -17,7 +17,7 @@
 
 #define DEG (3.14159265358979323846 / 180.0)
 
-/* ---- the built-in default (issue 2) ---------------------------------------- */
+/* ---- the built-in default (docs/model.md §7) -------------------------------- */
 
 void tt_scenario_default(tt_scenario *s)
 {
@@ -95,17 +95,17 @@ static const char THAI38[] = "Wong Table 2.3, clayey soil (Thailand) 38 %";
 
 static const tt_param PARAMS[] = {
     NUM("vehicle.mass", V, "Mass", "m", TT_Q_MASS, "kg", 0, 1e6, true, false, 100, 1000, 5,
-        "vehicle mass; each track carries half its weight", "4LZ-4.0 spec sheet (spec §8)", vehicle.mass, 0),
+        "vehicle mass; each track carries half its weight", "4LZ-4.0 spec sheet (docs/model.md §7)", vehicle.mass, 0),
     NUM("vehicle.track_length", V, "Track contact length", "L", TT_Q_LENGTH, "m", 0, 20, true, false, 0.05,
-        0.25, 4, "ground-contact length of one track", "assumed: 1.35-1.6 m for this class (spec §8)",
+        0.25, 4, "ground-contact length of one track", "assumed: 1.35-1.6 m for this class (docs/model.md §7)",
         vehicle.track_length, 0),
     NUM("vehicle.track_width", V, "Track width", "b", TT_Q_LENGTH, "m", 0, 5, true, false, 0.01, 0.05, 4,
-        "width of one track", "assumed: 450 mm tracks are common on this class (spec §8)",
+        "width of one track", "assumed: 450 mm tracks are common on this class (docs/model.md §7)",
         vehicle.track_width, 0),
     NUM("vehicle.tread", V, "Tread", "B", TT_Q_LENGTH, "m", 0, 20, true, false, 0.01, 0.1, 4,
-        "distance between the track centre lines", "4LZ-4.0 spec sheet (spec §8)", vehicle.tread, 0),
+        "distance between the track centre lines", "4LZ-4.0 spec sheet (docs/model.md §7)", vehicle.tread, 0),
     NUM("vehicle.sprocket_radius", V, "Sprocket radius", "r", TT_Q_LENGTH, "m", 0, 3, true, false, 0.005,
-        0.02, 4, "pitch radius of the drive sprocket", "assumed: 0.15-0.19 m for this class (spec §8)",
+        0.02, 4, "pitch radius of the drive sprocket", "assumed: 0.15-0.19 m for this class (docs/model.md §7)",
         vehicle.sprocket_radius, 0),
 
     NUM("soil.cohesion", S, "Cohesion", "c", TT_Q_PRESSURE, "kPa", 0, 1e6, false, false, 100, 1000, 4,
@@ -114,12 +114,12 @@ static const tt_param PARAMS[] = {
         1 * DEG, 5 * DEG, 4, "angle of internal shearing resistance", THAI38, soil.friction_angle, 0),
     NUM("soil.shear_modulus", S, "Shear deformation modulus", "K", TT_Q_LENGTH, "cm", 0, 1, true, false,
         0.001, 0.005, 4, "shear displacement to mobilise ~63 % of the strength",
-        "assumed: Wong's 1-3 cm for saturated paddy (spec §8)", soil.shear_modulus, 0),
+        "assumed: Wong's 1-3 cm for saturated paddy (docs/model.md §7)", soil.shear_modulus, 0),
     NUM("soil.unit_weight", S, "Unit weight (wet)", "γ_s", TT_Q_UNIT_WEIGHT, "kN/m3", 0, 5e4, true, false,
         100, 1000, 4, "wet soil weight per volume, used by bulldozing (18)",
         "assumed: rho_d = 1.30 g/cm3 at w = 38.9 %, rho_d (1 + w) g", soil.unit_weight, 0),
     NUM("soil.friction_coefficient", S, "Friction coefficient", "μ", TT_Q_RATIO, "", 0, 2, false, false,
-        0.05, 0.1, 3, "track-soil friction, Wong (5) and Coulomb laws only", "assumed (spec §8)",
+        0.05, 0.1, 3, "track-soil friction, Wong (5) and Coulomb laws only", "assumed (docs/model.md §7)",
         soil.friction_coefficient, 0),
     NUM("soil.sinkage_exponent", S, "Sinkage exponent", "n", TT_Q_RATIO, "", 0, 3, true, false, 0.05, 0.1, 3,
         "Bekker pressure-sinkage exponent (E2)", THAI38, soil.sinkage_exponent, EXT),
@@ -132,32 +132,32 @@ static const tt_param PARAMS[] = {
         soil.sinkage_exponent_slip, EXT),
 
     CHOICE("turn.mode", T, "Turning mode", "", MODE_CHOICES, TT_MODE_COUNT,
-           "brake (inner locked), pivot, general or straight", "issue 2: brake turn", turn.mode, 0),
+           "brake (inner locked), pivot, general or straight", "brake turn (docs/model.md §7)", turn.mode, 0),
     CHOICE("turn.direction", T, "Direction", "", DIR_CHOICES, TT_DIR_COUNT, "left or right turn",
-           "issue 2: left turn", turn.direction, 0),
+           "left turn (docs/model.md §7)", turn.direction, 0),
     CHOICE("turn.brake_by", T, "Brake turn fixed by", "", BRAKE_BY_CHOICES, TT_BRAKE_BY_COUNT,
-           "inner ground speed or turning radius closes the brake turn (spec §4)",
-           "issue 2: inner ground speed", turn.brake_by, 0),
+           "inner ground speed or turning radius closes the brake turn (docs/model.md §2)",
+           "inner ground speed (docs/model.md §2)", turn.brake_by, 0),
     NUM("turn.sprocket_speed_outer", T, "Outer sprocket speed", "ω_o", TT_Q_ANGULAR_SPEED, "rad/s", 0, 100,
         true, false, 0.1, 1, 4, "outer sprocket angular speed (rpm accepted)",
-        "issue 2: U_o = r ω_o = 1.0 m/s", turn.sprocket_speed_outer, 0),
+        "U_o = r ω_o = 1.0 m/s (docs/model.md §7)", turn.sprocket_speed_outer, 0),
     NUM("turn.sprocket_speed_inner", T, "Inner sprocket speed", "ω_i", TT_Q_ANGULAR_SPEED, "rad/s", -100, 100,
         false, false, 0.1, 1, 4, "inner sprocket speed, general turn (negative = reverse)",
         "assumed (general turn only)", turn.sprocket_speed_inner, 0),
     NUM("turn.slip_outer", T, "Outer slip", "σ_o", TT_Q_RATIO, "", 0, 1, false, true, 0.01, 0.05, 3,
-        "slip ratio of the outer track (12)", "paper's mean slip at 38.9 % water content (spec §8)",
+        "slip ratio of the outer track (12)", "the paper's mean slip at 38.9 % water content",
         turn.slip_outer, 0),
     NUM("turn.skid_inner", T, "Inner skid", "σ_i", TT_Q_RATIO, "", 0, 1, false, true, 0.01, 0.05, 3,
         "skid ratio of the inner track (13), general turn", "assumed (general turn only)",
         turn.skid_inner, 0),
     NUM("turn.inner_ground_speed", T, "Inner ground speed", "V_i", TT_Q_SPEED, "m/s", 0, 50, false, false,
         0.01, 0.05, 4, "ground speed of the locked inner track (brake turn)",
-        "assumed small value (spec §4)", turn.inner_ground_speed, 0),
+        "assumed small value (docs/model.md §2)", turn.inner_ground_speed, 0),
     NUM("turn.radius", T, "Turning radius", "R_s", TT_Q_LENGTH, "m", 0, 1e4, false, false, 0.1, 1, 4,
         "turning radius of the vehicle centre (brake turn by radius)", "assumed (brake by radius only)",
         turn.radius, 0),
     NUM("turn.sinkage", T, "Sinkage", "Z_0", TT_Q_LENGTH, "cm", 0, 2, false, false, 0.005, 0.02, 4,
-        "track sinkage depth (both tracks unless the inner one is given)", "assumed (issue 2)",
+        "track sinkage depth (both tracks unless the inner one is given)", "assumed (docs/model.md §7)",
         turn.sinkage, 0),
     NUM("turn.sinkage_inner", T, "Inner sinkage", "Z_0i", TT_Q_LENGTH, "cm", 0, 2, false, false, 0.005, 0.02,
         4, "inner track sinkage when it differs (optional)", "optional: same as turn.sinkage",
@@ -167,7 +167,7 @@ static const tt_param PARAMS[] = {
            "janosi-hanamoto (11), wong (5), coulomb, kitano-jyozaki (1)", "the paper's law (11)",
            model.shear_law, 0),
     NUM("model.tolerance", M, "Tolerance", "tol", TT_Q_RATIO, "", 1e-12, 1e-2, false, false, 1e-6, 1e-5, 3,
-        "relative accuracy of every integral", "issue 2: 1e-6", model.tolerance, 0),
+        "relative accuracy of every integral", "1e-6 (docs/model.md §8)", model.tolerance, 0),
     CHOICE("model.kinematics", M, "Kinematics", "", KIN_CHOICES, TT_KIN_COUNT,
            "imposed slips (paper) or predicted from equilibrium (E4)", "the paper's: imposed",
            model.kinematics, EXT),

@@ -1,5 +1,5 @@
 /* scenario.h — the parameter set of one operating point, the built-in
- * default, the parameter key table and validation (spec §4).
+ * default, the parameter key table and validation (docs/model.md §2).
  *
  * All values are SI. Every front end (UI fields, ":set", batch "--set",
  * preset files) goes through the same key table, so a key such as
@@ -14,7 +14,7 @@
 
 typedef enum { TT_MODE_BRAKE, TT_MODE_PIVOT, TT_MODE_GENERAL, TT_MODE_STRAIGHT, TT_MODE_COUNT } tt_turn_mode;
 typedef enum { TT_DIR_LEFT, TT_DIR_RIGHT, TT_DIR_COUNT } tt_turn_direction;
-/* What fixes the inner ground speed in a brake turn (spec §4: 0/0 otherwise). */
+/* What fixes the inner ground speed in a brake turn (docs/model.md §2: 0/0 otherwise). */
 typedef enum { TT_BRAKE_BY_SPEED, TT_BRAKE_BY_RADIUS, TT_BRAKE_BY_COUNT } tt_brake_by;
 typedef enum {
     TT_LAW_JANOSI_HANAMOTO,  /* (11) default: tau = (c + p tan phi)(1 - e^(-j/K)) */
@@ -82,7 +82,7 @@ typedef struct {
 } tt_scenario;
 
 /* The built-in default: a 4LZ-4.0-class combine in a brake turn on wet
- * paddy clay loam (issue 2; assumed values are marked in the key table). */
+ * paddy clay loam (docs/model.md §7; assumed values are marked in the key table). */
 void tt_scenario_default(tt_scenario *s);
 
 /* ---- the key table ------------------------------------------------------ */
@@ -149,7 +149,7 @@ typedef struct {
     char message[256];      /* "soil.cohesion = -1 kPa: allowed 0 ≤ c ≤ 1000 kPa" */
 } tt_issue;
 
-/* Checks every field and every cross-field condition of spec §4 (b < B,
+/* Checks every field and every cross-field condition of docs/model.md §2 (b < B,
  * V_o > V_i for a turn, the Crosheck law refused, ...). Writes at most
  * max_issues issues and returns how many there are in total (0 = valid). */
 size_t tt_scenario_validate(const tt_scenario *s, tt_issue *issues, size_t max_issues);

@@ -1,5 +1,5 @@
 /* ui-bench.c — keystroke-to-redraw time of the interactive calculator
- * (issue 3 item 8). Usage: ui-bench TRACKTURN-BINARY [KEYS]
+ * (make bench). Usage: ui-bench TRACKTURN-BINARY [KEYS]
  *
  * Drives the real binary on a pseudo-terminal (the screen-test harness) at
  * 80x24 and at 200x60. On the slip field it sends KEYS (default 50)

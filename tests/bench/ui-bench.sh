@@ -1,6 +1,6 @@
 #!/bin/sh
 # ui-bench.sh TRACKTURN-BINARY [KEYS] — keystroke-to-redraw timing of the
-# interactive UI at 80x24 and 200x60 (issue 3 item 8). Builds the small
+# interactive UI at 80x24 and 200x60 (make bench). Builds the small
 # driver tests/bench/ui-bench.c (on the screen-test pty + libvterm harness)
 # next to the binary and runs it; see that file for what is measured.
 set -e

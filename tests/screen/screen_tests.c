@@ -1,5 +1,5 @@
 /* screen_tests.c — the interactive calculator driven on a pseudo-terminal
- * (issue 3 item 9). Usage: screen-test ./build/trackturn
+ * (make screen-test). Usage: screen-test ./build/trackturn
  *
  * Each test starts the real binary at 80x24 with a throwaway home, types
  * keys and waits (with a timeout) for what a user would see. Expected

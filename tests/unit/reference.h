@@ -1,5 +1,5 @@
 /* reference.h — a slow, independent high-accuracy path for the patch
- * integrals, used only by the tests: the spec's equations (6)-(11) written
+ * integrals, used only by the tests: equations (6)-(11) of docs/model.md §3 written
  * literally (explicit X, cos and sin of the full angle) and integrated with
  * GSL's adaptive QAGP nested in x and y, with break points at the
  * singular lines. Nothing is shared with core/patch.c but the inputs. */

@@ -15,7 +15,7 @@
 static double rel(double a, double b) { return fabs(a - b) / fabs(b); }
 
 /* Wong's "Clayey soil (Thailand)" at 38 % water: n = 0.5, k_c = 13.19 kN/m^1.5,
- * k_phi = 692.15 kN/m^2.5 (../shared/data/wong-terrain-values.csv). */
+ * k_phi = 692.15 kN/m^2.5 (J. Y. Wong, Theory of Ground Vehicles, Table 2.3). */
 static tt_soil thai_clay(void)
 {
     tt_soil s = {0};

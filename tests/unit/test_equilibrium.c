@@ -236,7 +236,7 @@ static void test_continuity_sweeps(void **state)
 }
 
 /* Straight running with a motion resistance R per track: the predicted
- * slip i must give the Janosi-Hanamoto thrust of spec §7 (c),
+ * slip i must give the Janosi-Hanamoto thrust of docs/model.md §9, check (c),
  * F = b L tau [1 - K/(iL) (1 - e^(-iL/K))], equal to R. */
 static void test_straight_against_closed_form(void **state)
 {

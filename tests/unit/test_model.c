@@ -1,5 +1,5 @@
 /* test_model.c — one operating point end to end: the default scenario's
- * numbers against hand formulas, spec §7 (d), the trends of the paper's
+ * numbers against hand formulas, docs/model.md §9 check (d), the trends of the paper's
  * Figs. 8-9, invariants (continuity, straight limit, mirror symmetry),
  * finiteness over a randomised box, thread independence and sweeps. */
 #include <stdarg.h>
@@ -153,7 +153,7 @@ static void straight_running_limit(void **state)
     assert_int_equal(tt_evaluate(&s, &st), TT_OK);
     assert_true(st.straight && st.yaw_rate == 0.0);
     assert_true(st.outer.MT == 0.0 && st.inner.MT == 0.0);
-    /* Janosi-Hanamoto thrust of a straight track, spec §7 (c) form */
+    /* Janosi-Hanamoto thrust of a straight track, docs/model.md §9 check (c) */
     const double b = 0.45, L = 1.5, K = 0.025, i = 0.2;
     const double p = 0.5 * 3400 * 9.80665 / (b * L);
     const double tau = 4140.0 + p * tan(13.0 * DEG);

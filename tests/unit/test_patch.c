@@ -1,4 +1,4 @@
-/* test_patch.c — the patch integrals against closed forms (spec §7 a-c, e),
+/* test_patch.c — the patch integrals against closed forms (docs/model.md §9, checks (a)-(c), (e)),
  * and against the slow independent reference over a randomised box. */
 #include <stdarg.h>
 #include <stddef.h>
@@ -23,7 +23,7 @@ static tt_patch_input spinning(double tau, double b, double L)
 
 static double finite_spin_moment(double tau, double b, double L)
 {
-    /* spec §7 (b) */
+    /* docs/model.md §9, check (b) */
     const double a = 0.5 * b, c = 0.5 * L, d = sqrt(a * a + c * c);
     return tau * ((2.0 / 3.0) * a * c * d + (4.0 / 3.0) * c * c * c * log((a + d) / c) -
                   (2.0 / 3.0) * a * a * a * asinh(c / a));

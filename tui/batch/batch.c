@@ -83,26 +83,26 @@ double batch_sweep_value(const batch_sweep *sw, size_t i)
     return v;
 }
 
-int batch_sweep_parse(const char *spec, batch_sweep *sw, char *err, size_t errlen)
+int batch_sweep_parse(const char *arg, batch_sweep *sw, char *err, size_t errlen)
 {
     static const char form[] = "expected KEY=START:STOP:STEP, e.g. --sweep turn.slip_outer=0.05:0.95:0.05";
     memset(sw, 0, sizeof *sw);
     char key[96];
     const char *range;
-    if (!split_assignment(spec, key, sizeof key, &range)) {
-        snprintf(err, errlen, "--sweep '%s': %s", spec, form);
+    if (!split_assignment(arg, key, sizeof key, &range)) {
+        snprintf(err, errlen, "--sweep '%s': %s", arg, form);
         return EX_USAGE;
     }
     const tt_param *p = tt_param_find(key);
     if (!p) {
-        snprintf(err, errlen, "--sweep %s: unknown key '%s' (trackturn(1) lists the keys)", spec, key);
+        snprintf(err, errlen, "--sweep %s: unknown key '%s' (trackturn(1) lists the keys)", arg, key);
         return EX_USAGE;
     }
     if (p->quantity == TT_Q_CHOICE) {
         char allowed[200];
         tt_param_range_text(p, allowed, sizeof allowed);
         snprintf(err, errlen, "--sweep %s: %s is a choice (%s), not a number; run once per choice with --set",
-                 spec, key, allowed);
+                 arg, key, allowed);
         return EX_USAGE;
     }
     /* Three fields separated by ':' */
@@ -111,7 +111,7 @@ int batch_sweep_parse(const char *spec, batch_sweep *sw, char *err, size_t errle
     for (int k = 0; k < 3; k++) {
         size_t n = strcspn(at, ":");
         if (n == 0 || n >= sizeof parts[k] || (k < 2 && at[n] != ':') || (k == 2 && at[n] != '\0')) {
-            snprintf(err, errlen, "--sweep '%s': %s", spec, form);
+            snprintf(err, errlen, "--sweep '%s': %s", arg, form);
             return EX_USAGE;
         }
         memcpy(parts[k], at, n);
@@ -125,7 +125,7 @@ int batch_sweep_parse(const char *spec, batch_sweep *sw, char *err, size_t errle
         if (tt_units_parse(p->quantity, parts[k], &v[k], why, sizeof why) != TT_OK) {
             char allowed[160];
             tt_param_range_text(p, allowed, sizeof allowed);
-            snprintf(err, errlen, "--sweep %s: %s '%s' of %s: %s; allowed %s", spec, names[k], parts[k], key, why,
+            snprintf(err, errlen, "--sweep %s: %s '%s' of %s: %s; allowed %s", arg, names[k], parts[k], key, why,
                      allowed);
             return EX_DATAERR;
         }
@@ -141,13 +141,13 @@ int batch_sweep_parse(const char *spec, batch_sweep *sw, char *err, size_t errle
     }
     if (v[2] == 0.0 || (span > 0) != (v[2] > 0)) {
         snprintf(err, errlen, "--sweep %s: STEP '%s' must be non-zero and go from START '%s' towards STOP '%s'",
-                 spec, parts[2], parts[0], parts[1]);
+                 arg, parts[2], parts[0], parts[1]);
         return EX_USAGE;
     }
     /* The tolerance lets 0.05:0.95:0.05 end on 0.95 despite rounding. */
     double n = floor(span / v[2] + 1e-9) + 1.0;
     if (!(n <= (double)BATCH_MAX_POINTS)) {
-        snprintf(err, errlen, "--sweep %s: %.0f points; at most %d", spec, n, BATCH_MAX_POINTS);
+        snprintf(err, errlen, "--sweep %s: %.0f points; at most %d", arg, n, BATCH_MAX_POINTS);
         return EX_USAGE;
     }
     sw->count = (size_t)n;

@@ -30,7 +30,7 @@ typedef struct {
  * Returns 0, EX_USAGE for bad syntax, an unknown or non-numeric key, a zero
  * step or one pointing away from STOP, or too many points; EX_DATAERR when a
  * value does not parse (bad number or unit). err names key, value and unit. */
-int batch_sweep_parse(const char *spec, batch_sweep *sw, char *err, size_t errlen);
+int batch_sweep_parse(const char *arg, batch_sweep *sw, char *err, size_t errlen);
 
 /* The i-th value: START + i*STEP rounded to 15 significant digits, so that
  * 0.05:0.95:0.05 gives 0.15, not 0.15000000000000002. */

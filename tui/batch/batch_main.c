@@ -53,7 +53,7 @@ static int load_preset(const char *ref, loaded_preset *lp)
     memset(&errors, 0, sizeof errors);
     tt_status st = tt_preset_load(lp->path, &lp->preset, &errors);
     if (st == TT_OK) {
-        /* issue 4: omitted keys take the built-in default, and we say which */
+        /* omitted keys take the built-in default (docs/presets.md), and we say which */
         char defaulted[1024];
         if (tt_preset_defaulted_text(&lp->preset, defaulted, sizeof defaulted) > 0 && defaulted[0])
             fprintf(stderr, "trackturn: %s: not in the file, built-in default used for: %s\n",
