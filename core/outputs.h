@@ -33,7 +33,7 @@ typedef struct {
     const char *name;       /* "T_outer" */
     const char *symbol;     /* "T_o" */
     const char *label;      /* "outer sprocket torque" */
-    tt_quantity quantity;   /* its SI unit is tt_unit_si_name(quantity) */
+    tt_quantity quantity;   /* its SI unit is tt_units_si_name(quantity) */
 } tt_output_info;
 
 const tt_output_info *tt_output_get(tt_output k);

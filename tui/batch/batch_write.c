@@ -6,6 +6,7 @@
  * double back exactly; the table is rounded, in display units. */
 #include "batch_write.h"
 #include "bekker.h"
+#include "json.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -33,25 +34,6 @@ void batch_put_number(FILE *f, double v)
     char buf[40];
     batch_format_number(buf, sizeof buf, v);
     fputs(buf, f);
-}
-
-void batch_json_string(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; s && *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        switch (c) {
-        case '"':  fputs("\\\"", f); break;
-        case '\\': fputs("\\\\", f); break;
-        case '\n': fputs("\\n", f); break;
-        case '\t': fputs("\\t", f); break;
-        case '\r': fputs("\\r", f); break;
-        default:
-            if (c < 0x20) fprintf(f, "\\u%04x", c);
-            else          fputc(c, f);
-        }
-    }
-    fputc('"', f);
 }
 
 void batch_json_number(FILE *f, double v)
@@ -232,19 +214,19 @@ static void json_inputs(batch_writer *w)
         char shown[128];
         tt_param_format(p, s, shown, sizeof shown);
         fputs("    {\"key\": ", f);
-        batch_json_string(f, p->key);
+        json_string(f, p->key);
         fputs(", \"value\": ", f);
         if (p->quantity == TT_Q_CHOICE) {
             char word[64];
             tt_param_format_number(p, tt_param_get(s, p), word, sizeof word);
-            batch_json_string(f, word);
+            json_string(f, word);
         } else {
             batch_json_number(f, tt_param_get(s, p));
         }
         fputs(", \"unit\": ", f);
-        batch_json_string(f, p->quantity == TT_Q_CHOICE ? "" : tt_unit_si_name(p->quantity));
+        json_string(f, p->quantity == TT_Q_CHOICE ? "" : tt_units_si_name(p->quantity));
         fputs(", \"display\": ", f);
-        batch_json_string(f, shown);
+        json_string(f, shown);
         fprintf(f, ", \"set\": %s, \"active\": %s, \"extension\": %s}%s\n",
                 i < BATCH_MAX_KEYS && w->job->set_by_user[i] ? "true" : "false",
                 tt_param_is_active(s, p) ? "true" : "false",
@@ -256,13 +238,13 @@ static void json_inputs(batch_writer *w)
 static void json_field(FILE *f, const char *name, const char *unit, const char *source, bool last)
 {
     fputs("    {\"name\": ", f);
-    batch_json_string(f, name);
+    json_string(f, name);
     fputs(", \"unit\": ", f);
-    batch_json_string(f, unit);
+    json_string(f, unit);
     fputs(", \"model\": ", f);
-    batch_json_string(f, !strncmp(source, "paper", 5) ? "paper" : !strncmp(source, "numerics", 8) ? "numerics" : "extension");
+    json_string(f, !strncmp(source, "paper", 5) ? "paper" : !strncmp(source, "numerics", 8) ? "numerics" : "extension");
     fputs(", \"source\": ", f);
-    batch_json_string(f, source);
+    json_string(f, source);
     fprintf(f, "}%s\n", last ? "" : ",");
 }
 
@@ -296,24 +278,24 @@ static void json_begin(batch_writer *w)
     FILE *f = w->out;
     const batch_job *job = w->job;
     fputs("{\n  \"program\": \"trackturn\",\n  \"version\": ", f);
-    batch_json_string(f, TT_VERSION);
+    json_string(f, TT_VERSION);
     fputs(",\n  \"scenario\": {\"name\": ", f);
-    batch_json_string(f, job->scenario_name ? job->scenario_name : "built-in default");
+    json_string(f, job->scenario_name ? job->scenario_name : "built-in default");
     fputs(", \"file\": ", f);
-    if (job->scenario_origin) batch_json_string(f, job->scenario_origin); else fputs("null", f);
+    if (job->scenario_origin) json_string(f, job->scenario_origin); else fputs("null", f);
     fputs(", \"source\": ", f);
-    if (job->scenario_source && *job->scenario_source) batch_json_string(f, job->scenario_source); else fputs("null", f);
+    if (job->scenario_source && *job->scenario_source) json_string(f, job->scenario_source); else fputs("null", f);
     fputs("},\n", f);
     json_inputs(w);
     fputs("  \"sweeps\": [", f);
     for (size_t k = 0; k < job->nsweeps; k++) {
         const batch_sweep *sw = &job->sweeps[k];
         fputs(k ? ",\n    {\"key\": " : "\n    {\"key\": ", f);
-        batch_json_string(f, sw->param->key);
+        json_string(f, sw->param->key);
         fputs(", \"start\": ", f); batch_json_number(f, sw->start);
         fputs(", \"stop\": ", f);  batch_json_number(f, sw->stop);
         fputs(", \"step\": ", f);  batch_json_number(f, sw->step);
-        fputs(", \"unit\": ", f);  batch_json_string(f, tt_unit_si_name(sw->param->quantity));
+        fputs(", \"unit\": ", f);  json_string(f, tt_units_si_name(sw->param->quantity));
         fprintf(f, ", \"points\": %zu}", sw->count);
     }
     fputs(job->nsweeps ? "\n  ],\n" : "],\n", f);
@@ -337,25 +319,25 @@ static void json_point(batch_writer *w, const batch_point *pt)
     fprintf(f, "%s\n    {\"index\": %zu, \"swept\": {", w->written ? "," : "", pt->index + 1);
     for (size_t k = 0; k < w->job->nsweeps; k++) {
         fputs(k ? ", " : "", f);
-        batch_json_string(f, w->job->sweeps[k].param->key);
+        json_string(f, w->job->sweeps[k].param->key);
         fputs(": ", f);
         batch_json_number(f, pt->swept[k]);
     }
     fputs("}, \"status\": ", f);
-    batch_json_string(f, point_status_word(pt));
+    json_string(f, point_status_word(pt));
     if (pt->kind == BATCH_POINT_INVALID) {
         fputs(", \"errors\": [", f);
         size_t kept = pt->nissues < BATCH_MAX_ISSUES ? pt->nissues : BATCH_MAX_ISSUES;
         for (size_t i = 0; i < kept; i++) {
             fputs(i ? ", " : "", f);
-            batch_json_string(f, pt->issues[i].message);
+            json_string(f, pt->issues[i].message);
         }
         fputs("]}", f);
         return;
     }
     if (pt->kind != BATCH_POINT_OK) {
         fputs(", \"errors\": [", f);
-        batch_json_string(f, pt->message);
+        json_string(f, pt->message);
         fputs("]}", f);
         return;
     }

@@ -47,8 +47,7 @@ void batch_write_title(FILE *f, const batch_job *job);
 int batch_format_number(char *buf, size_t len, double v);
 /* The same, written to f. */
 void batch_put_number(FILE *f, double v);
-/* A JSON string literal (escaped), and a number or null when not finite. */
-void batch_json_string(FILE *f, const char *s);
+/* A JSON number, or null when not finite (strings: json.h). */
 void batch_json_number(FILE *f, double v);
 /* Characters on screen of UTF-8 text, and text padded to a width. */
 int batch_text_width(const char *s);

@@ -10,6 +10,7 @@
 #include <sysexits.h>
 
 #include "batch_write.h"
+#include "json.h"
 #include "sensitivity.h"
 #include "uncertainty.h"
 
@@ -41,7 +42,7 @@ static void display(tt_output k, const char **unit, double *per)
 
 static const char *si_unit(tt_output k)
 {
-    return tt_unit_si_name(tt_output_get(k)->quantity);
+    return tt_units_si_name(tt_output_get(k)->quantity);
 }
 
 /* "vehicle.mass, soil.k_c" of the rows in a state. */
@@ -158,7 +159,7 @@ static void table_sensitivity_one(study *st, tt_output k)
         table_number(f, r->out[k].elasticity_error, false, 2, 11);
         /* the derivative per display unit of the input */
         double factor = 1.0;
-        if (tt_unit_factor(r->param->quantity, r->param->unit, &factor) != TT_OK)
+        if (tt_units_factor(r->param->quantity, r->param->unit, &factor) != TT_OK)
             factor = 1.0;
         char d[64];
         snprintf(d, sizeof d, "%.4g", r->out[k].derivative * factor / per);
@@ -336,7 +337,7 @@ static void csv_sensitivity(study *st)
             continue;
         fprintf(f, "%s,", r->param->key);
         batch_put_number(f, r->value);
-        fprintf(f, ",%s", tt_unit_si_name(r->param->quantity));
+        fprintf(f, ",%s", tt_units_si_name(r->param->quantity));
         const bool ok = r->state == TT_SENS_OK;
         for (int g = 0; g < 4; g++)
             for (int k = 0; k < TT_OUT_COUNT; k++) {
@@ -414,7 +415,7 @@ static void json_row_list(FILE *f, const tt_sens *sens, tt_sens_state state)
         if (sens->row[i].state != state)
             continue;
         fputs(first ? "" : ", ", f);
-        batch_json_string(f, sens->row[i].param->key);
+        json_string(f, sens->row[i].param->key);
         first = false;
     }
     fputc(']', f);
@@ -426,7 +427,7 @@ static void json_sensitivity(study *st)
     const tt_sens *sens = st->sens;
     fputs("  \"sensitivity\": {\"result\": ", f);
     if (st->job->sensitivity_result != TT_OUT_COUNT)
-        batch_json_string(f, tt_output_get(st->job->sensitivity_result)->name);
+        json_string(f, tt_output_get(st->job->sensitivity_result)->name);
     else
         fputs("null", f);
     fputs(", \"tolerance\": ", f);
@@ -450,13 +451,13 @@ static void json_sensitivity(study *st)
             continue;
         fputs(first ? "\n      {\"key\": " : ",\n      {\"key\": ", f);
         first = false;
-        batch_json_string(f, r->param->key);
+        json_string(f, r->param->key);
         fputs(", \"value\": ", f);
         batch_json_number(f, r->value);
-        fprintf(f, ", \"unit\": \"%s\"", tt_unit_si_name(r->param->quantity));
+        fprintf(f, ", \"unit\": \"%s\"", tt_units_si_name(r->param->quantity));
         if (r->state != TT_SENS_OK) {
             fputs(", \"scheme\": \"failed\", \"status\": ", f);
-            batch_json_string(f, tt_strerror(r->status));
+            json_string(f, tt_strerror(r->status));
             fputc('}', f);
             continue;
         }
@@ -491,10 +492,10 @@ static void json_uncertainty(study *st)
     for (size_t j = 0; j < run->inputs; j++) {
         const tt_unc_input *in = &run->input[j];
         fputs(j ? ",\n      {\"key\": " : "\n      {\"key\": ", f);
-        batch_json_string(f, in->param->key);
+        json_string(f, in->param->key);
         fputs(", \"value\": ", f);
         batch_json_number(f, in->value);
-        fprintf(f, ", \"unit\": \"%s\", \"sd\": ", tt_unit_si_name(in->param->quantity));
+        fprintf(f, ", \"unit\": \"%s\", \"sd\": ", tt_units_si_name(in->param->quantity));
         batch_json_number(f, in->sd);
         fprintf(f, ", \"distribution\": \"%s\", \"active\": %s, \"low\": ", tt_spread_kind_name(in->kind),
                 in->active ? "true" : "false");
@@ -515,7 +516,7 @@ static void json_uncertainty(study *st)
         const tt_unc_stat *s = &sum->stat[k];
         fputs(first ? "\n      {\"name\": " : ",\n      {\"name\": ", f);
         first = false;
-        batch_json_string(f, tt_output_get((tt_output)k)->name);
+        json_string(f, tt_output_get((tt_output)k)->name);
         fprintf(f, ", \"unit\": \"%s\"", si_unit((tt_output)k));
         const char *names[9] = { "value", "mean", "sd", "q05", "q95", "se_mean", "mean_lin", "sd_lin", "n" };
         const double v[9] = { s->nominal, s->mean, s->sd, s->q05, s->q95, s->se_mean,
@@ -530,7 +531,7 @@ static void json_uncertainty(study *st)
             if (!run->input[j].active)
                 continue;
             fputs(first_share ? "" : ", ", f);
-            batch_json_string(f, run->input[j].param->key);
+            json_string(f, run->input[j].param->key);
             fputs(": ", f);
             batch_json_number(f, s->linearised ? s->share[run->input[j].row] : NAN);
             first_share = false;
@@ -545,11 +546,11 @@ static void write_json(study *st)
     FILE *f = st->out;
     const batch_job *job = st->job;
     fputs("{\n  \"program\": \"trackturn\",\n  \"version\": ", f);
-    batch_json_string(f, TT_VERSION);
+    json_string(f, TT_VERSION);
     fputs(",\n  \"scenario\": {\"name\": ", f);
-    batch_json_string(f, job->scenario_name ? job->scenario_name : "built-in default");
+    json_string(f, job->scenario_name ? job->scenario_name : "built-in default");
     fputs(", \"file\": ", f);
-    if (job->scenario_origin) batch_json_string(f, job->scenario_origin); else fputs("null", f);
+    if (job->scenario_origin) json_string(f, job->scenario_origin); else fputs("null", f);
     fputs("},\n", f);
     if (job->sensitivity) {
         json_sensitivity(st);
