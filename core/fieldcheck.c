@@ -411,12 +411,13 @@ void tt_fieldcheck_predict(const tt_fieldcheck_data *d, const tt_scenario *base,
 
 /* ---- the predicted 90 % band ------------------------------------------------------ */
 
-tt_status tt_fieldcheck_bands(const tt_fieldcheck_data *d, const tt_scenario *base, const tt_spread_set *spreads, size_t samples,
-                      uint64_t seed, tt_fieldcheck_band *band, tt_fieldcheck_band_summary *sum, char *err, size_t errlen)
+tt_status tt_fieldcheck_bands(const tt_fieldcheck_data *d, const tt_scenario *base, const tt_spread_set *spreads,
+                              size_t samples, uint64_t seed, tt_fieldcheck_band *band,
+                              tt_fieldcheck_band_summary *sum, char *err, size_t errlen)
 {
     memset(sum, 0, sizeof *sum);
-    tt_unc_run *run = malloc(sizeof *run);
-    tt_unc_summary *us = malloc(sizeof *us);
+    tt_uncertainty_run *run = malloc(sizeof *run);
+    tt_uncertainty_summary *us = malloc(sizeof *us);
     tt_status result = TT_OK;
     if (!run || !us) {
         result = TT_ERR_NO_MEMORY;
@@ -430,7 +431,7 @@ tt_status tt_fieldcheck_bands(const tt_fieldcheck_data *d, const tt_scenario *ba
         if (b->status != TT_OK)
             continue;
         char why[300];
-        b->status = tt_unc_begin(run, &s, spreads, samples, seed, why, sizeof why);
+        b->status = tt_uncertainty_begin(run, &s, spreads, samples, seed, why, sizeof why);
         if (b->status == TT_ERR_RANGE || (b->status == TT_ERR_INVALID && run->nominal_status == TT_OK)) {
             /* the plan itself (a spread, the sample count) is wrong: for every run */
             snprintf(err, errlen, "%s", why);
@@ -439,14 +440,14 @@ tt_status tt_fieldcheck_bands(const tt_fieldcheck_data *d, const tt_scenario *ba
         }
         if (b->status != TT_OK)
             continue;
-        tt_unc_finish(run);
-        if (tt_unc_summarise(run, NULL, us) != TT_OK) {
-            tt_unc_end(run);
+        tt_uncertainty_finish(run);
+        if (tt_uncertainty_summarise(run, NULL, us) != TT_OK) {
+            tt_uncertainty_end(run);
             result = TT_ERR_NO_MEMORY;
             snprintf(err, errlen, "%s", tt_strerror(result));
             break;
         }
-        tt_unc_end(run);
+        tt_uncertainty_end(run);
         b->n = us->stat[TT_OUT_T_OUTER].n;
         b->failed = us->done - b->n;
         b->q05_outer = us->stat[TT_OUT_T_OUTER].q05;

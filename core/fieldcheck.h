@@ -104,8 +104,9 @@ typedef struct {
  * measured torque is inside. band has d->nruns entries. TT_ERR_RANGE /
  * TT_ERR_INVALID with err when a spread or the sample count does not fit;
  * a run that fails only marks its band. */
-tt_status tt_fieldcheck_bands(const tt_fieldcheck_data *d, const tt_scenario *base, const tt_spread_set *spreads, size_t samples,
-                      uint64_t seed, tt_fieldcheck_band *band, tt_fieldcheck_band_summary *sum, char *err, size_t errlen);
+tt_status tt_fieldcheck_bands(const tt_fieldcheck_data *d, const tt_scenario *base, const tt_spread_set *spreads,
+                              size_t samples, uint64_t seed, tt_fieldcheck_band *band,
+                              tt_fieldcheck_band_summary *sum, char *err, size_t errlen);
 
 /* ---- calibration -------------------------------------------------------- */
 

@@ -25,7 +25,7 @@ static void read_outputs(const tt_scenario *s, const tt_result *r, double y[TT_O
     }
 }
 
-tt_sens_row *tt_sens_row_of(tt_sens *sens, const tt_param *p)
+tt_sensitivity_row *tt_sensitivity_row_of(tt_sensitivity *sens, const tt_param *p)
 {
     size_t n;
     const tt_param *t = tt_param_table(&n);
@@ -34,32 +34,32 @@ tt_sens_row *tt_sens_row_of(tt_sens *sens, const tt_param *p)
     return &sens->row[p - t];
 }
 
-tt_status tt_sens_prepare(const tt_scenario *s, const tt_result *near, tt_sens *sens)
+tt_status tt_sensitivity_prepare(const tt_scenario *s, const tt_result *near, tt_sensitivity *sens)
 {
     memset(sens, 0, sizeof *sens);
     sens->scenario = *s;
-    sens->tolerance = fmin(s->model.tolerance, TT_SENS_TOLERANCE);
+    sens->tolerance = fmin(s->model.tolerance, TT_SENSITIVITY_TOLERANCE);
     if (!(sens->tolerance > 0.0))
-        sens->tolerance = TT_SENS_TOLERANCE;
+        sens->tolerance = TT_SENSITIVITY_TOLERANCE;
     sens->scenario.model.tolerance = sens->tolerance;
     size_t n;
     const tt_param *t = tt_param_table(&n);
-    sens->count = n < TT_SENS_MAX_INPUTS ? n : TT_SENS_MAX_INPUTS;
+    sens->count = n < TT_SENSITIVITY_MAX_INPUTS ? n : TT_SENSITIVITY_MAX_INPUTS;
     sens->status = tt_evaluate_near(&sens->scenario, near, &sens->base);
     sens->evaluations = 1;
     for (size_t i = 0; i < sens->count; i++) {
-        tt_sens_row *row = &sens->row[i];
+        tt_sensitivity_row *row = &sens->row[i];
         const tt_param *p = &t[i];
         row->param = p;
         row->value = tt_param_get(s, p);
         if (p->quantity == TT_Q_CHOICE || (p->flags & (TT_PARAM_BOOL | TT_PARAM_INT)))
-            row->state = TT_SENS_CHOICE;
+            row->state = TT_SENSITIVITY_CHOICE;
         else if (strcmp(p->key, "model.tolerance") == 0)
-            row->state = TT_SENS_NUMERICAL;
+            row->state = TT_SENSITIVITY_NUMERICAL;
         else if (!tt_param_is_active(s, p))
-            row->state = TT_SENS_INACTIVE;
+            row->state = TT_SENSITIVITY_INACTIVE;
         else
-            row->state = TT_SENS_PENDING;
+            row->state = TT_SENSITIVITY_PENDING;
     }
     if (sens->status != TT_OK && sens->status != TT_ERR_ACCURACY)
         return sens->status;
@@ -72,7 +72,7 @@ tt_status tt_sens_prepare(const tt_scenario *s, const tt_result *near, tt_sens *
 /* One evaluation at x: the sinkage only moves the bulldozing (with imposed
  * kinematics), so the patch integrals of the point are reused; E4 starts
  * from the point's equilibrium. */
-static tt_status eval_at(const tt_sens *sens, const tt_param *p, double x, double y[TT_OUT_COUNT],
+static tt_status eval_at(const tt_sensitivity *sens, const tt_param *p, double x, double y[TT_OUT_COUNT],
                          double e[TT_OUT_COUNT])
 {
     tt_scenario ps = sens->scenario;
@@ -92,7 +92,7 @@ static tt_status eval_at(const tt_sens *sens, const tt_param *p, double x, doubl
 /* The step from the noise: the largest relative error bound of the results
  * (s_0 left out: it is ~0, so its relative error says nothing about the
  * integrals). */
-static double base_step(const tt_sens *sens, const tt_param *p, double x)
+static double base_step(const tt_sensitivity *sens, const tt_param *p, double x)
 {
     double eps = 4.0 * DBL_EPSILON;
     for (int k = 0; k < TT_OUT_COUNT; k++) {
@@ -129,7 +129,7 @@ static bool scheme_fits(const tt_param *p, double x, double h, const int *off, i
 }
 
 /* Values at x + off[i] h; TT_OK or the first failing status. */
-static tt_status eval_points(const tt_sens *sens, tt_sens_row *row, double h, const int *off, int n,
+static tt_status eval_points(const tt_sensitivity *sens, tt_sensitivity_row *row, double h, const int *off, int n,
                              double y[][TT_OUT_COUNT], double e[][TT_OUT_COUNT])
 {
     for (int i = 0; i < n; i++) {
@@ -141,8 +141,8 @@ static tt_status eval_points(const tt_sens *sens, tt_sens_row *row, double h, co
     return TT_OK;
 }
 
-static void finish_value(const tt_sens *sens, const tt_sens_row *row, int k, double d, double err,
-                         tt_sens_value *v)
+static void finish_value(const tt_sensitivity *sens, const tt_sensitivity_row *row, int k, double d, double err,
+                         tt_sensitivity_value *v)
 {
     v->derivative = d;
     v->derivative_error = err;
@@ -159,7 +159,7 @@ static void finish_value(const tt_sens *sens, const tt_sens_row *row, int k, dou
     }
 }
 
-static void central(const tt_sens *sens, tt_sens_row *row, double h, double y[][TT_OUT_COUNT],
+static void central(const tt_sensitivity *sens, tt_sensitivity_row *row, double h, double y[][TT_OUT_COUNT],
                     double e[][TT_OUT_COUNT])
 {
     /* rows of y: x-2h, x-h, x+h, x+2h */
@@ -172,8 +172,8 @@ static void central(const tt_sens *sens, tt_sens_row *row, double h, double y[][
     }
 }
 
-static void one_sided(const tt_sens *sens, tt_sens_row *row, double h, double sign, double y[][TT_OUT_COUNT],
-                      double e[][TT_OUT_COUNT])
+static void one_sided(const tt_sensitivity *sens, tt_sensitivity_row *row, double h, double sign,
+                      double y[][TT_OUT_COUNT], double e[][TT_OUT_COUNT])
 {
     /* rows of y: x + sign h, x + 2 sign h, x + 4 sign h; the point itself from sens */
     const double sh = sign * h;
@@ -187,10 +187,10 @@ static void one_sided(const tt_sens *sens, tt_sens_row *row, double h, double si
     }
 }
 
-static tt_status compute_row(const tt_sens *sens, tt_sens_row *row)
+static tt_status compute_row(const tt_sensitivity *sens, tt_sensitivity_row *row)
 {
     if (sens->status != TT_OK && sens->status != TT_ERR_ACCURACY) {
-        row->state = TT_SENS_FAILED;
+        row->state = TT_SENSITIVITY_FAILED;
         row->status = sens->status;
         return sens->status;
     }
@@ -213,9 +213,9 @@ static tt_status compute_row(const tt_sens *sens, tt_sens_row *row)
         if (c_fit) {
             last = eval_points(sens, row, h, CENTRAL, 4, y, e);
             if (last == TT_OK) {
-                row->scheme = TT_SENS_CENTRAL;
+                row->scheme = TT_SENSITIVITY_CENTRAL;
                 central(sens, row, h, y, e);
-                row->state = TT_SENS_OK;
+                row->state = TT_SENSITIVITY_OK;
                 return TT_OK;
             }
         }
@@ -227,9 +227,9 @@ static tt_status compute_row(const tt_sens *sens, tt_sens_row *row)
                 continue;
             last = eval_points(sens, row, h, forward ? FORWARD : BACKWARD, 3, y, e);
             if (last == TT_OK) {
-                row->scheme = forward ? TT_SENS_FORWARD : TT_SENS_BACKWARD;
+                row->scheme = forward ? TT_SENSITIVITY_FORWARD : TT_SENSITIVITY_BACKWARD;
                 one_sided(sens, row, h, forward ? 1.0 : -1.0, y, e);
-                row->state = TT_SENS_OK;
+                row->state = TT_SENSITIVITY_OK;
                 return TT_OK;
             }
         }
@@ -239,42 +239,42 @@ static tt_status compute_row(const tt_sens *sens, tt_sens_row *row)
         if (last != TT_ERR_INVALID)
             break;
     }
-    row->state = TT_SENS_FAILED;
+    row->state = TT_SENSITIVITY_FAILED;
     row->status = last;
     return last;
 }
 
-tt_status tt_sens_row_compute(tt_sens *sens, size_t index)
+tt_status tt_sensitivity_row_compute(tt_sensitivity *sens, size_t index)
 {
     if (index >= sens->count)
         return TT_ERR_INVALID;
-    tt_sens_row *row = &sens->row[index];
-    if (row->state != TT_SENS_PENDING)
+    tt_sensitivity_row *row = &sens->row[index];
+    if (row->state != TT_SENSITIVITY_PENDING)
         return TT_OK;
     const tt_status st = compute_row(sens, row);
     sens->evaluations += row->evaluations;
     return st;
 }
 
-tt_status tt_sens_compute(const tt_scenario *s, const tt_result *near, tt_sens *sens)
+tt_status tt_sensitivity_compute(const tt_scenario *s, const tt_result *near, tt_sensitivity *sens)
 {
-    const tt_status st = tt_sens_prepare(s, near, sens);
+    const tt_status st = tt_sensitivity_prepare(s, near, sens);
     if (st != TT_OK && st != TT_ERR_ACCURACY)
         return st;
     for (size_t i = 0; i < sens->count; i++)
-        tt_sens_row_compute(sens, i);
+        tt_sensitivity_row_compute(sens, i);
     return st;
 }
 
-tt_status tt_sens_effects(const tt_sens *sens, size_t index, double fraction, double minus[TT_OUT_COUNT],
+tt_status tt_sensitivity_effects(const tt_sensitivity *sens, size_t index, double fraction, double minus[TT_OUT_COUNT],
                           double plus[TT_OUT_COUNT])
 {
     for (int k = 0; k < TT_OUT_COUNT; k++)
         minus[k] = plus[k] = NAN;
     if (index >= sens->count || (sens->status != TT_OK && sens->status != TT_ERR_ACCURACY))
         return TT_ERR_INVALID;
-    const tt_sens_row *row = &sens->row[index];
-    if (row->state != TT_SENS_OK && row->state != TT_SENS_PENDING)
+    const tt_sensitivity_row *row = &sens->row[index];
+    if (row->state != TT_SENSITIVITY_OK && row->state != TT_SENSITIVITY_PENDING)
         return TT_ERR_INVALID;
     const double x = row->value;
     if (x == 0.0) {

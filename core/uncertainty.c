@@ -48,7 +48,7 @@ static void truncated_normal(double mu, double sigma, double a, double b, double
 }
 
 static void plan_input(const tt_scenario *s, const tt_param *p, size_t row, double sd, tt_spread_kind kind,
-                       tt_unc_input *in)
+                       tt_uncertainty_input *in)
 {
     memset(in, 0, sizeof *in);
     in->param = p;
@@ -71,11 +71,11 @@ static void plan_input(const tt_scenario *s, const tt_param *p, size_t row, doub
 
 /* The value of input `in` in sample i: its own stream, redrawn until it
  * is valid (the open bounds too). */
-static double draw_value(const tt_unc_run *run, const tt_unc_input *in, size_t i, bool *limited)
+static double draw_value(const tt_uncertainty_run *run, const tt_uncertainty_input *in, size_t i, bool *limited)
 {
     tt_rng g;
     tt_rng_seed_stream(&g, run->seed ^ tt_rng_hash(in->param->key), (uint64_t)i);
-    for (int t = 0; t < TT_UNC_DRAW_BUDGET; t++) {
+    for (int t = 0; t < TT_UNCERTAINTY_DRAW_BUDGET; t++) {
         double x;
         if (in->kind == TT_SPREAD_UNIFORM)
             x = in->lo + (in->hi - in->lo) * tt_rng_uniform(&g);
@@ -89,12 +89,12 @@ static double draw_value(const tt_unc_run *run, const tt_unc_input *in, size_t i
 }
 
 /* Sample i's scenario; *same when no value differs from the point's. */
-static void draw_scenario(const tt_unc_run *run, size_t i, tt_scenario *out, bool *same, bool *limited)
+static void draw_scenario(const tt_uncertainty_run *run, size_t i, tt_scenario *out, bool *same, bool *limited)
 {
     *out = run->scenario;
     *same = true;
     for (size_t k = 0; k < run->inputs; k++) {
-        const tt_unc_input *in = &run->input[k];
+        const tt_uncertainty_input *in = &run->input[k];
         if (!in->active)
             continue;
         const double x = draw_value(run, in, i, limited);
@@ -105,7 +105,7 @@ static void draw_scenario(const tt_unc_run *run, size_t i, tt_scenario *out, boo
     }
 }
 
-void tt_unc_draw(const tt_unc_run *run, size_t i, tt_scenario *out)
+void tt_uncertainty_draw(const tt_uncertainty_run *run, size_t i, tt_scenario *out)
 {
     bool same, limited = false;
     draw_scenario(run, i, out, &same, &limited);
@@ -113,12 +113,13 @@ void tt_unc_draw(const tt_unc_run *run, size_t i, tt_scenario *out)
 
 /* ---- the run ---------------------------------------------------------------------- */
 
-tt_status tt_unc_begin(tt_unc_run *run, const tt_scenario *s, const tt_spread_set *spreads, size_t samples,
-                       uint64_t seed, char *err, size_t errlen)
+tt_status tt_uncertainty_begin(tt_uncertainty_run *run, const tt_scenario *s, const tt_spread_set *spreads,
+                               size_t samples, uint64_t seed, char *err, size_t errlen)
 {
     memset(run, 0, sizeof *run);
-    if (samples < 1 || samples > TT_UNC_MAX_SAMPLES) {
-        put_err(err, errlen, "samples = %zu: out of range; allowed 1 ≤ N ≤ %d", samples, TT_UNC_MAX_SAMPLES);
+    if (samples < 1 || samples > TT_UNCERTAINTY_MAX_SAMPLES) {
+        put_err(err, errlen, "samples = %zu: out of range; allowed 1 ≤ N ≤ %d", samples,
+                TT_UNCERTAINTY_MAX_SAMPLES);
         return TT_ERR_RANGE;
     }
     size_t n;
@@ -142,25 +143,25 @@ tt_status tt_unc_begin(tt_unc_run *run, const tt_scenario *s, const tt_spread_se
     run->values = malloc(samples * TT_OUT_COUNT * sizeof *run->values);
     run->outcome = calloc(samples, sizeof *run->outcome);
     if (!run->values || !run->outcome) {
-        tt_unc_end(run);
+        tt_uncertainty_end(run);
         put_err(err, errlen, "%s", tt_strerror(TT_ERR_NO_MEMORY));
         return TT_ERR_NO_MEMORY;
     }
     return TT_OK;
 }
 
-static tt_unc_outcome outcome_of(tt_status st)
+static tt_uncertainty_outcome outcome_of(tt_status st)
 {
     switch (st) {
-    case TT_OK:              return TT_UNC_SAMPLE_OK;
-    case TT_ERR_ACCURACY:    return TT_UNC_SAMPLE_ACCURACY;
-    case TT_ERR_INVALID:     return TT_UNC_SAMPLE_INVALID;
-    case TT_ERR_NO_SOLUTION: return TT_UNC_SAMPLE_NO_TURN;
-    default:                 return TT_UNC_SAMPLE_FAILED;
+    case TT_OK:              return TT_UNCERTAINTY_SAMPLE_OK;
+    case TT_ERR_ACCURACY:    return TT_UNCERTAINTY_SAMPLE_ACCURACY;
+    case TT_ERR_INVALID:     return TT_UNCERTAINTY_SAMPLE_INVALID;
+    case TT_ERR_NO_SOLUTION: return TT_UNCERTAINTY_SAMPLE_NO_TURN;
+    default:                 return TT_UNCERTAINTY_SAMPLE_FAILED;
     }
 }
 
-tt_status tt_unc_step(tt_unc_run *run, size_t count)
+tt_status tt_uncertainty_step(tt_uncertainty_run *run, size_t count)
 {
     if (!run->values)
         return TT_ERR_INVALID;
@@ -177,23 +178,24 @@ tt_status tt_unc_step(tt_unc_run *run, size_t count)
             st = tt_evaluate_near(&sc, &run->nominal, &r);
             res = &r;
         }
-        const tt_unc_outcome oc = outcome_of(st);
+        const tt_uncertainty_outcome oc = outcome_of(st);
         run->outcome[i] = (unsigned char)oc;
         run->count[oc]++;
         double *v = &run->values[i * TT_OUT_COUNT];
         for (int k = 0; k < TT_OUT_COUNT; k++)
-            v[k] = (oc == TT_UNC_SAMPLE_OK || oc == TT_UNC_SAMPLE_ACCURACY) ? tt_output_value(res, (tt_output)k)
-                                                                           : NAN;
+            v[k] = (oc == TT_UNCERTAINTY_SAMPLE_OK || oc == TT_UNCERTAINTY_SAMPLE_ACCURACY)
+                       ? tt_output_value(res, (tt_output)k)
+                       : NAN;
     }
     return TT_OK;
 }
 
-tt_status tt_unc_finish(tt_unc_run *run)
+tt_status tt_uncertainty_finish(tt_uncertainty_run *run)
 {
-    return tt_unc_step(run, run->samples);
+    return tt_uncertainty_step(run, run->samples);
 }
 
-void tt_unc_end(tt_unc_run *run)
+void tt_uncertainty_end(tt_uncertainty_run *run)
 {
     free(run->values);
     free(run->outcome);
@@ -201,16 +203,16 @@ void tt_unc_end(tt_unc_run *run)
     run->outcome = NULL;
 }
 
-tt_status tt_unc_sensitivities(const tt_unc_run *run, tt_sens *sens)
+tt_status tt_uncertainty_sensitivities(const tt_uncertainty_run *run, tt_sensitivity *sens)
 {
-    const tt_status st = tt_sens_prepare(&run->scenario, &run->nominal, sens);
+    const tt_status st = tt_sensitivity_prepare(&run->scenario, &run->nominal, sens);
     if (st != TT_OK && st != TT_ERR_ACCURACY)
         return st;
     tt_status worst = TT_OK;
     for (size_t k = 0; k < run->inputs; k++) {
         if (!run->input[k].active)
             continue;
-        const tt_status rs = tt_sens_row_compute(sens, run->input[k].row);
+        const tt_status rs = tt_sensitivity_row_compute(sens, run->input[k].row);
         if (rs != TT_OK)
             worst = rs;
     }
@@ -219,7 +221,7 @@ tt_status tt_unc_sensitivities(const tt_unc_run *run, tt_sens *sens)
 
 /* ---- statistics --------------------------------------------------------------------- */
 
-double tt_unc_quantile(const double *sorted, size_t n, double p)
+double tt_uncertainty_quantile(const double *sorted, size_t n, double p)
 {
     if (n == 0)
         return NAN;
@@ -236,17 +238,17 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-static void linearise(const tt_unc_run *run, const tt_sens *sens, int k, tt_unc_stat *st)
+static void linearise(const tt_uncertainty_run *run, const tt_sensitivity *sens, int k, tt_uncertainty_stat *st)
 {
     st->linearised = false;
     if (!sens || sens->count == 0)
         return;
     double var = 0.0, shift = 0.0;
     for (size_t j = 0; j < run->inputs; j++) {
-        const tt_unc_input *in = &run->input[j];
+        const tt_uncertainty_input *in = &run->input[j];
         if (!in->active)
             continue;
-        if (in->row >= sens->count || sens->row[in->row].state != TT_SENS_OK)
+        if (in->row >= sens->count || sens->row[in->row].state != TT_SENSITIVITY_OK)
             return;
         const double d = sens->row[in->row].out[k].derivative;
         var += (d * in->sd_eff) * (d * in->sd_eff);
@@ -256,7 +258,7 @@ static void linearise(const tt_unc_run *run, const tt_sens *sens, int k, tt_unc_
     st->mean_lin = st->nominal + shift;
     st->sd_lin = sqrt(var);
     for (size_t j = 0; j < run->inputs; j++) {
-        const tt_unc_input *in = &run->input[j];
+        const tt_uncertainty_input *in = &run->input[j];
         if (!in->active)
             continue;
         const double c = sens->row[in->row].out[k].derivative * in->sd_eff;
@@ -264,7 +266,8 @@ static void linearise(const tt_unc_run *run, const tt_sens *sens, int k, tt_unc_
     }
 }
 
-tt_status tt_unc_summarise(const tt_unc_run *run, const tt_sens *sens, tt_unc_summary *out)
+tt_status tt_uncertainty_summarise(const tt_uncertainty_run *run, const tt_sensitivity *sens,
+                                   tt_uncertainty_summary *out)
 {
     memset(out, 0, sizeof *out);
     out->samples = run->samples;
@@ -275,7 +278,7 @@ tt_status tt_unc_summarise(const tt_unc_run *run, const tt_sens *sens, tt_unc_su
     if (!v)
         return TT_ERR_NO_MEMORY;
     for (int k = 0; k < TT_OUT_COUNT; k++) {
-        tt_unc_stat *st = &out->stat[k];
+        tt_uncertainty_stat *st = &out->stat[k];
         st->defined = tt_output_defined(&run->scenario, (tt_output)k);
         st->nominal = tt_output_value(&run->nominal, (tt_output)k);
         size_t n = 0;
@@ -298,8 +301,8 @@ tt_status tt_unc_summarise(const tt_unc_run *run, const tt_sens *sens, tt_unc_su
             st->sd = n > 1 ? sqrt(ss / (double)(n - 1)) : 0.0;
             st->se_mean = st->sd / sqrt((double)n);
             qsort(v, n, sizeof *v, cmp_double);
-            st->q05 = tt_unc_quantile(v, n, 0.05);
-            st->q95 = tt_unc_quantile(v, n, 0.95);
+            st->q05 = tt_uncertainty_quantile(v, n, 0.05);
+            st->q95 = tt_uncertainty_quantile(v, n, 0.95);
         }
         linearise(run, sens, k, st);
     }

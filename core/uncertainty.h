@@ -1,5 +1,5 @@
 /* uncertainty.h — Monte Carlo propagation of the inputs' spreads
- * (spread.h) to every result (outputs.h), with the linearised estimate
+ * (spread.h) to every result (output.h), with the linearised estimate
  * from the sensitivities (sensitivity.h) beside it.
  *
  * Sampling. Sample i of an input with key KEY is drawn from its own
@@ -33,19 +33,23 @@
 #include <stddef.h>
 #include <stdint.h>
 #include "model.h"
-#include "outputs.h"
+#include "output.h"
 #include "sensitivity.h"
 #include "spread.h"
 
-#define TT_UNC_DEFAULT_SAMPLES 1000
-#define TT_UNC_MAX_SAMPLES 100000
-#define TT_UNC_DEFAULT_SEED 1
-#define TT_UNC_DRAW_BUDGET 1000   /* redraws of one truncated value before giving up */
+#define TT_UNCERTAINTY_DEFAULT_SAMPLES 1000
+#define TT_UNCERTAINTY_MAX_SAMPLES 100000
+#define TT_UNCERTAINTY_DEFAULT_SEED 1
+#define TT_UNCERTAINTY_DRAW_BUDGET 1000   /* redraws of one truncated value before giving up */
 
 typedef enum {
-    TT_UNC_SAMPLE_PENDING, TT_UNC_SAMPLE_OK, TT_UNC_SAMPLE_ACCURACY, TT_UNC_SAMPLE_INVALID,
-    TT_UNC_SAMPLE_NO_TURN, TT_UNC_SAMPLE_FAILED
-} tt_unc_outcome;
+    TT_UNCERTAINTY_SAMPLE_PENDING,
+    TT_UNCERTAINTY_SAMPLE_OK,
+    TT_UNCERTAINTY_SAMPLE_ACCURACY,
+    TT_UNCERTAINTY_SAMPLE_INVALID,
+    TT_UNCERTAINTY_SAMPLE_NO_TURN,
+    TT_UNCERTAINTY_SAMPLE_FAILED
+} tt_uncertainty_outcome;
 
 typedef struct {
     const tt_param *param;
@@ -56,7 +60,7 @@ typedef struct {
     bool active;             /* acts in the scenario; inputs that do not are listed, not sampled */
     double lo, hi;           /* interval sampled: the range (normal), x -/+ sd sqrt(3) within it (uniform) */
     double mean, sd_eff;     /* mean and sd of the truncated distribution */
-} tt_unc_input;
+} tt_uncertainty_input;
 
 typedef struct {
     /* the plan */
@@ -66,14 +70,14 @@ typedef struct {
     uint64_t seed;
     size_t samples;
     size_t inputs;                          /* inputs with sd > 0 */
-    tt_unc_input input[TT_SPREAD_MAX_KEYS];
+    tt_uncertainty_input input[TT_SPREAD_MAX_KEYS];
     /* progress */
     size_t done;                            /* samples 0 .. done-1 are evaluated */
-    size_t count[TT_UNC_SAMPLE_FAILED + 1]; /* per outcome, over the done samples */
-    size_t draw_limited;                    /* draws that hit TT_UNC_DRAW_BUDGET (value left at x) */
+    size_t count[TT_UNCERTAINTY_SAMPLE_FAILED + 1]; /* per outcome, over the done samples */
+    size_t draw_limited;                    /* draws that hit TT_UNCERTAINTY_DRAW_BUDGET (value left at x) */
     double *values;                         /* samples x TT_OUT_COUNT, NaN where a sample failed */
-    unsigned char *outcome;                 /* per sample, tt_unc_outcome */
-} tt_unc_run;
+    unsigned char *outcome;                 /* per sample, tt_uncertainty_outcome */
+} tt_uncertainty_run;
 
 typedef struct {
     bool defined;            /* the result exists in this scenario */
@@ -84,37 +88,38 @@ typedef struct {
     bool linearised;         /* the derivatives of every active uncertain input were available */
     double mean_lin, sd_lin;
     double share[TT_SPREAD_MAX_KEYS];   /* per key-table row: (d_k sd_k)^2 / sd_lin^2 */
-} tt_unc_stat;
+} tt_uncertainty_stat;
 
 typedef struct {
     size_t samples, done;
-    size_t count[TT_UNC_SAMPLE_FAILED + 1];
+    size_t count[TT_UNCERTAINTY_SAMPLE_FAILED + 1];
     size_t draw_limited;
-    tt_unc_stat stat[TT_OUT_COUNT];
-} tt_unc_summary;
+    tt_uncertainty_stat stat[TT_OUT_COUNT];
+} tt_uncertainty_summary;
 
 /* Plan a run: checks the spreads (tt_spread_check) and the sample count
- * (1 .. TT_UNC_MAX_SAMPLES), evaluates the point, allocates the sample
+ * (1 .. TT_UNCERTAINTY_MAX_SAMPLES), evaluates the point, allocates the sample
  * table. On error (err says what) nothing is allocated; the point's own
  * failure is TT_ERR_INVALID / TT_ERR_NO_SOLUTION like tt_evaluate. */
-tt_status tt_unc_begin(tt_unc_run *run, const tt_scenario *s, const tt_spread_set *spreads, size_t samples,
-                       uint64_t seed, char *err, size_t errlen);
+tt_status tt_uncertainty_begin(tt_uncertainty_run *run, const tt_scenario *s, const tt_spread_set *spreads,
+                               size_t samples, uint64_t seed, char *err, size_t errlen);
 /* Evaluate the next `count` samples (fewer at the end); returns TT_OK. */
-tt_status tt_unc_step(tt_unc_run *run, size_t count);
+tt_status tt_uncertainty_step(tt_uncertainty_run *run, size_t count);
 /* All remaining samples. */
-tt_status tt_unc_finish(tt_unc_run *run);
+tt_status tt_uncertainty_finish(tt_uncertainty_run *run);
 /* The scenario of sample i (any i, evaluated or not). */
-void tt_unc_draw(const tt_unc_run *run, size_t i, tt_scenario *out);
+void tt_uncertainty_draw(const tt_uncertainty_run *run, size_t i, tt_scenario *out);
 /* The sensitivities the linearised estimate needs: the point's, with only
  * the rows of the active uncertain inputs computed. */
-tt_status tt_unc_sensitivities(const tt_unc_run *run, tt_sens *sens);
+tt_status tt_uncertainty_sensitivities(const tt_uncertainty_run *run, tt_sensitivity *sens);
 /* Statistics of the samples done so far; sens (may be NULL: no linearised
  * estimate) is the point's sensitivities. TT_ERR_NO_MEMORY possible. */
-tt_status tt_unc_summarise(const tt_unc_run *run, const tt_sens *sens, tt_unc_summary *out);
+tt_status tt_uncertainty_summarise(const tt_uncertainty_run *run, const tt_sensitivity *sens,
+                                   tt_uncertainty_summary *out);
 /* Free the sample table (the run can be begun again). */
-void tt_unc_end(tt_unc_run *run);
+void tt_uncertainty_end(tt_uncertainty_run *run);
 
 /* Quantile of sorted values (type 7). Public for the tests and the UI's bands. */
-double tt_unc_quantile(const double *sorted, size_t n, double p);
+double tt_uncertainty_quantile(const double *sorted, size_t n, double p);
 
 #endif

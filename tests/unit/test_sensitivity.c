@@ -18,7 +18,7 @@
 
 #define DEG (M_PI / 180.0)
 
-static tt_sens S, S2;   /* large: not on the stack */
+static tt_sensitivity S, S2;   /* large: not on the stack */
 
 /* y_k at x, integrals at 1e-11, a cold evaluation shared with nothing. */
 static void independent(const tt_scenario *s0, const tt_param *p, double x, double y[TT_OUT_COUNT])
@@ -40,18 +40,18 @@ static void independent(const tt_scenario *s0, const tt_param *p, double x, doub
  * difference. Returns the worst ratio |difference| / allowed. */
 static double check_against_independent(const tt_scenario *s, const char *name, double informative)
 {
-    assert_int_equal(tt_sens_compute(s, NULL, &S), TT_OK);
+    assert_int_equal(tt_sensitivity_compute(s, NULL, &S), TT_OK);
     double worst = 0.0, worst_e_err = 0.0;
     const char *worst_e_key = "";
     size_t checked = 0;
     for (size_t i = 0; i < S.count; i++) {
-        const tt_sens_row *row = &S.row[i];
-        if (row->state != TT_SENS_OK)
+        const tt_sensitivity_row *row = &S.row[i];
+        if (row->state != TT_SENSITIVITY_OK)
             continue;
         const double x = row->value, h = 0.4 * row->step;
-        const double sg = row->scheme == TT_SENS_BACKWARD ? -1.0 : 1.0;
+        const double sg = row->scheme == TT_SENSITIVITY_BACKWARD ? -1.0 : 1.0;
         double y0[TT_OUT_COUNT], y1[TT_OUT_COUNT], y2[TT_OUT_COUNT], y3[TT_OUT_COUNT];
-        if (row->scheme == TT_SENS_CENTRAL) {           /* x - h, x + h, x - 2h, x + 2h */
+        if (row->scheme == TT_SENSITIVITY_CENTRAL) {           /* x - h, x + h, x - 2h, x + 2h */
             independent(s, row->param, x - h, y0);
             independent(s, row->param, x + h, y1);
             independent(s, row->param, x - 2 * h, y2);
@@ -66,7 +66,7 @@ static double check_against_independent(const tt_scenario *s, const char *name, 
             if (!S.defined[k])
                 continue;
             double d1, d2;
-            if (row->scheme == TT_SENS_CENTRAL) {
+            if (row->scheme == TT_SENSITIVITY_CENTRAL) {
                 d1 = (y1[k] - y0[k]) / (2 * h);
                 d2 = (y3[k] - y2[k]) / (4 * h);
             } else {
@@ -75,7 +75,7 @@ static double check_against_independent(const tt_scenario *s, const char *name, 
             }
             /* the check's truncation, plus its integrals' noise (~1e-11 relative) */
             const double check_err = fabs(d1 - d2) / 3 + 8e-11 * fmax(fabs(y0[k]), fabs(y1[k])) / h + 1e-300;
-            const tt_sens_value *v = &row->out[k];
+            const tt_sensitivity_value *v = &row->out[k];
             const double allowed = v->derivative_error + check_err;
             const double ratio = fabs(v->derivative - d1) / allowed;
             if (ratio > 1.0)
@@ -126,9 +126,9 @@ static void predicted_slips_have_derivatives(void **state)
     check_against_independent(&s, "brake E4", 1e-3);
     assert_true(S.defined[TT_OUT_SLIP_OUTER] && S.defined[TT_OUT_SKID_INNER] && S.defined[TT_OUT_OFFSET_S0]);
     /* imposed slip does not act under E4; the predicted slip moves with the soil */
-    assert_int_equal(tt_sens_row_of(&S, tt_param_find("turn.slip_outer"))->state, TT_SENS_INACTIVE);
-    const tt_sens_row *c = tt_sens_row_of(&S, tt_param_find("soil.cohesion"));
-    assert_int_equal(c->state, TT_SENS_OK);
+    assert_int_equal(tt_sensitivity_row_of(&S, tt_param_find("turn.slip_outer"))->state, TT_SENSITIVITY_INACTIVE);
+    const tt_sensitivity_row *c = tt_sensitivity_row_of(&S, tt_param_find("soil.cohesion"));
+    assert_int_equal(c->state, TT_SENSITIVITY_OK);
     assert_true(fabs(c->out[TT_OUT_SLIP_OUTER].elasticity) > 1e-3);
     /* a locked inner track stays locked: its skid does not move */
     assert_true(fabs(c->out[TT_OUT_SKID_INNER].derivative) <= c->out[TT_OUT_SKID_INNER].derivative_error);
@@ -139,27 +139,27 @@ static void inputs_that_do_not_act_have_none(void **state)
     (void)state;
     tt_scenario s;
     tt_scenario_default(&s);           /* brake turn by speed, Janosi-Hanamoto, given sinkage */
-    assert_int_equal(tt_sens_compute(&s, NULL, &S), TT_OK);
+    assert_int_equal(tt_sensitivity_compute(&s, NULL, &S), TT_OK);
     const char *inactive[] = { "turn.skid_inner", "turn.sprocket_speed_inner", "turn.radius",
                                "soil.friction_coefficient", "soil.k_c", "soil.k_phi", "soil.sinkage_exponent",
                                "soil.sinkage_exponent_slip", "turn.sinkage_inner", "model.running_gear_coefficient" };
     for (size_t i = 0; i < sizeof inactive / sizeof inactive[0]; i++) {
-        const tt_sens_row *r = tt_sens_row_of(&S, tt_param_find(inactive[i]));
+        const tt_sensitivity_row *r = tt_sensitivity_row_of(&S, tt_param_find(inactive[i]));
         assert_non_null(r);
-        assert_int_equal(r->state, TT_SENS_INACTIVE);
+        assert_int_equal(r->state, TT_SENSITIVITY_INACTIVE);
         assert_int_equal(r->evaluations, 0);
         for (int k = 0; k < TT_OUT_COUNT; k++)
             assert_true(r->out[k].derivative == 0.0 && r->out[k].elasticity == 0.0);
     }
-    assert_int_equal(tt_sens_row_of(&S, tt_param_find("turn.mode"))->state, TT_SENS_CHOICE);
-    assert_int_equal(tt_sens_row_of(&S, tt_param_find("model.centrifugal"))->state, TT_SENS_CHOICE);
-    assert_int_equal(tt_sens_row_of(&S, tt_param_find("model.tolerance"))->state, TT_SENS_NUMERICAL);
+    assert_int_equal(tt_sensitivity_row_of(&S, tt_param_find("turn.mode"))->state, TT_SENSITIVITY_CHOICE);
+    assert_int_equal(tt_sensitivity_row_of(&S, tt_param_find("model.centrifugal"))->state, TT_SENSITIVITY_CHOICE);
+    assert_int_equal(tt_sensitivity_row_of(&S, tt_param_find("model.tolerance"))->state, TT_SENSITIVITY_NUMERICAL);
     /* every row that acts was computed; nothing else */
     size_t ok = 0, evals = 1;
     for (size_t i = 0; i < S.count; i++) {
-        const bool acts = S.row[i].state == TT_SENS_OK;
-        assert_true(acts == (tt_param_is_active(&s, S.row[i].param) && S.row[i].state != TT_SENS_CHOICE &&
-                             S.row[i].state != TT_SENS_NUMERICAL));
+        const bool acts = S.row[i].state == TT_SENSITIVITY_OK;
+        assert_true(acts == (tt_param_is_active(&s, S.row[i].param) && S.row[i].state != TT_SENSITIVITY_CHOICE &&
+                             S.row[i].state != TT_SENSITIVITY_NUMERICAL));
         ok += acts;
         evals += S.row[i].evaluations;
     }
@@ -170,9 +170,9 @@ static void inputs_that_do_not_act_have_none(void **state)
     /* a given inner sinkage acts */
     s.turn.sinkage_inner = 0.06;
     s.turn.sinkage_inner_given = true;
-    assert_int_equal(tt_sens_compute(&s, NULL, &S), TT_OK);
-    const tt_sens_row *zi = tt_sens_row_of(&S, tt_param_find("turn.sinkage_inner"));
-    assert_int_equal(zi->state, TT_SENS_OK);
+    assert_int_equal(tt_sensitivity_compute(&s, NULL, &S), TT_OK);
+    const tt_sensitivity_row *zi = tt_sensitivity_row_of(&S, tt_param_find("turn.sinkage_inner"));
+    assert_int_equal(zi->state, TT_SENSITIVITY_OK);
     assert_true(zi->out[TT_OUT_MD_INNER].derivative > 0 && zi->out[TT_OUT_MD_OUTER].derivative == 0.0);
 }
 
@@ -183,10 +183,10 @@ static void resultant_elasticity_is_weighted_sum(void **state)
     tt_scenario_default(&s);
     for (int mode = 0; mode < 2; mode++) {
         s.turn.mode = mode ? TT_MODE_PIVOT : TT_MODE_BRAKE;
-        assert_int_equal(tt_sens_compute(&s, NULL, &S), TT_OK);
+        assert_int_equal(tt_sensitivity_compute(&s, NULL, &S), TT_OK);
         for (size_t i = 0; i < S.count; i++) {
-            const tt_sens_row *r = &S.row[i];
-            if (r->state != TT_SENS_OK)
+            const tt_sensitivity_row *r = &S.row[i];
+            if (r->state != TT_SENSITIVITY_OK)
                 continue;
             for (int side = 0; side < 2; side++) {
                 const int kM = side ? TT_OUT_M_INNER : TT_OUT_M_OUTER;
@@ -208,7 +208,7 @@ static void closed_forms(void **state)
     (void)state;
     tt_scenario s;
     tt_scenario_default(&s);
-    assert_int_equal(tt_sens_compute(&s, NULL, &S), TT_OK);
+    assert_int_equal(tt_sensitivity_compute(&s, NULL, &S), TT_OK);
     /* (18)-(19): F_p = gamma Z^2 N/2 + 2 c Z sqrt(N), M_d = F_p L^2/4 */
     const double g = s.soil.unit_weight, c = s.soil.cohesion, Z = s.turn.sinkage, L = s.vehicle.track_length;
     const double N = pow(tan(M_PI / 4 + s.soil.friction_angle / 2), 2);
@@ -220,26 +220,30 @@ static void closed_forms(void **state)
         { "vehicle.track_length", Fp * L / 2 },
     };
     for (size_t i = 0; i < sizeof md / sizeof md[0]; i++) {
-        const tt_sens_row *r = tt_sens_row_of(&S, tt_param_find(md[i].key));
-        const tt_sens_value *v = &r->out[TT_OUT_MD_OUTER];
+        const tt_sensitivity_row *r = tt_sensitivity_row_of(&S, tt_param_find(md[i].key));
+        const tt_sensitivity_value *v = &r->out[TT_OUT_MD_OUTER];
         assert_true(fabs(v->derivative - md[i].d) <= v->derivative_error);
         assert_true(v->derivative_error <= 1e-6 * fabs(md[i].d));
     }
     /* (16): R_s = (B/2)(V_o + V_i)/(V_o - V_i) is proportional to B */
-    const tt_sens_row *rB = tt_sens_row_of(&S, tt_param_find("vehicle.tread"));
-    assert_true(fabs(rB->out[TT_OUT_TURNING_RADIUS].elasticity - 1.0) <= rB->out[TT_OUT_TURNING_RADIUS].elasticity_error);
+    const tt_sensitivity_row *rB = tt_sensitivity_row_of(&S, tt_param_find("vehicle.tread"));
+    assert_true(fabs(rB->out[TT_OUT_TURNING_RADIUS].elasticity - 1.0) <=
+                rB->out[TT_OUT_TURNING_RADIUS].elasticity_error);
     const double Vo = s.vehicle.sprocket_radius * s.turn.sprocket_speed_outer * (1 - s.turn.slip_outer);
     const double Vi = s.turn.inner_ground_speed;
-    const tt_sens_row *rV = tt_sens_row_of(&S, tt_param_find("turn.inner_ground_speed"));
+    const tt_sensitivity_row *rV = tt_sensitivity_row_of(&S, tt_param_find("turn.inner_ground_speed"));
     const double dR = s.vehicle.tread / 2 * 2 * Vo / ((Vo - Vi) * (Vo - Vi));
-    assert_true(fabs(rV->out[TT_OUT_TURNING_RADIUS].derivative - dR) <= rV->out[TT_OUT_TURNING_RADIUS].derivative_error);
+    assert_true(fabs(rV->out[TT_OUT_TURNING_RADIUS].derivative - dR) <=
+                rV->out[TT_OUT_TURNING_RADIUS].derivative_error);
     /* M_T does not depend on the sinkage or on gamma: exactly zero */
-    assert_true(tt_sens_row_of(&S, tt_param_find("turn.sinkage"))->out[TT_OUT_MT_OUTER].derivative == 0.0);
+    assert_true(tt_sensitivity_row_of(&S, tt_param_find("turn.sinkage"))->out[TT_OUT_MT_OUTER].derivative == 0.0);
     /* a pivot turn has R_s = 0: no elasticity, a derivative */
     s.turn.mode = TT_MODE_PIVOT;
-    assert_int_equal(tt_sens_compute(&s, NULL, &S), TT_OK);
-    assert_true(isnan(tt_sens_row_of(&S, tt_param_find("soil.cohesion"))->out[TT_OUT_TURNING_RADIUS].elasticity));
-    assert_true(tt_sens_row_of(&S, tt_param_find("soil.cohesion"))->out[TT_OUT_TURNING_RADIUS].derivative == 0.0);
+    assert_int_equal(tt_sensitivity_compute(&s, NULL, &S), TT_OK);
+    assert_true(
+        isnan(tt_sensitivity_row_of(&S, tt_param_find("soil.cohesion"))->out[TT_OUT_TURNING_RADIUS].elasticity));
+    assert_true(tt_sensitivity_row_of(&S, tt_param_find("soil.cohesion"))->out[TT_OUT_TURNING_RADIUS].derivative ==
+                0.0);
 }
 
 static void one_sided_at_bounds(void **state)
@@ -251,8 +255,8 @@ static void one_sided_at_bounds(void **state)
     s.turn.inner_ground_speed = 0.0;  /* V_i = 0: forward */
     s.turn.sinkage = 2.0;             /* at its closed upper bound: backward */
     check_against_independent(&s, "at bounds", 1e-3);
-    const tt_sens_row *c = tt_sens_row_of(&S, tt_param_find("soil.cohesion"));
-    assert_int_equal(c->scheme, TT_SENS_FORWARD);
+    const tt_sensitivity_row *c = tt_sensitivity_row_of(&S, tt_param_find("soil.cohesion"));
+    assert_int_equal(c->scheme, TT_SENSITIVITY_FORWARD);
     assert_true(c->out[TT_OUT_T_OUTER].elasticity == 0.0);       /* x = 0 */
     assert_true(c->out[TT_OUT_T_OUTER].derivative > 0.0);
     assert_true(c->out[TT_OUT_T_OUTER].derivative_error < 1e-3 * c->out[TT_OUT_T_OUTER].derivative);
@@ -260,8 +264,9 @@ static void one_sided_at_bounds(void **state)
     const double N = pow(tan(M_PI / 4 + s.soil.friction_angle / 2), 2);
     assert_true(fabs(c->out[TT_OUT_MD_OUTER].derivative - 2 * Z * sqrt(N) * L * L / 4) <=
                 c->out[TT_OUT_MD_OUTER].derivative_error);
-    assert_int_equal(tt_sens_row_of(&S, tt_param_find("turn.inner_ground_speed"))->scheme, TT_SENS_FORWARD);
-    assert_int_equal(tt_sens_row_of(&S, tt_param_find("turn.sinkage"))->scheme, TT_SENS_BACKWARD);
+    assert_int_equal(tt_sensitivity_row_of(&S, tt_param_find("turn.inner_ground_speed"))->scheme,
+                     TT_SENSITIVITY_FORWARD);
+    assert_int_equal(tt_sensitivity_row_of(&S, tt_param_find("turn.sinkage"))->scheme, TT_SENSITIVITY_BACKWARD);
 
     /* sigma_o -> 1 with V_i = 0 is singular (the outer track stalls): the
      * step follows the distance to the open bound, and V_i, which must stay
@@ -271,12 +276,12 @@ static void one_sided_at_bounds(void **state)
     s.turn.sinkage = 0.08;
     s.turn.slip_outer = 0.9999;
     check_against_independent(&s, "sigma_o -> 1", 1.0);
-    const tt_sens_row *sl = tt_sens_row_of(&S, tt_param_find("turn.slip_outer"));
-    assert_int_equal(sl->scheme, TT_SENS_CENTRAL);
+    const tt_sensitivity_row *sl = tt_sensitivity_row_of(&S, tt_param_find("turn.slip_outer"));
+    assert_int_equal(sl->scheme, TT_SENSITIVITY_CENTRAL);
     assert_true(2 * sl->step < 1 - s.turn.slip_outer);
-    const tt_sens_row *vi = tt_sens_row_of(&S, tt_param_find("turn.inner_ground_speed"));
-    assert_int_equal(vi->state, TT_SENS_OK);
-    assert_int_equal(vi->scheme, TT_SENS_FORWARD);
+    const tt_sensitivity_row *vi = tt_sensitivity_row_of(&S, tt_param_find("turn.inner_ground_speed"));
+    assert_int_equal(vi->state, TT_SENSITIVITY_OK);
+    assert_int_equal(vi->scheme, TT_SENSITIVITY_FORWARD);
     assert_true(4 * vi->step < 1e-4 * s.vehicle.sprocket_radius * s.turn.sprocket_speed_outer);
 }
 
@@ -287,9 +292,9 @@ static void cross_field_limit_falls_back_to_one_side(void **state)
     tt_scenario_default(&s);
     s.vehicle.track_width = s.vehicle.tread * (1 - 1e-4);     /* b just below B: b + h is invalid */
     check_against_independent(&s, "b next to B", 1e-3);
-    const tt_sens_row *b = tt_sens_row_of(&S, tt_param_find("vehicle.track_width"));
-    assert_int_equal(b->state, TT_SENS_OK);
-    assert_int_equal(b->scheme, TT_SENS_BACKWARD);
+    const tt_sensitivity_row *b = tt_sensitivity_row_of(&S, tt_param_find("vehicle.track_width"));
+    assert_int_equal(b->state, TT_SENSITIVITY_OK);
+    assert_int_equal(b->scheme, TT_SENSITIVITY_BACKWARD);
     assert_true(b->evaluations > 3);   /* the central points were tried first */
 }
 
@@ -299,11 +304,11 @@ static void an_invalid_point_has_no_rows(void **state)
     tt_scenario s;
     tt_scenario_default(&s);
     s.vehicle.track_width = 2.0;      /* b > B */
-    assert_int_equal(tt_sens_compute(&s, NULL, &S), TT_ERR_INVALID);
+    assert_int_equal(tt_sensitivity_compute(&s, NULL, &S), TT_ERR_INVALID);
     for (size_t i = 0; i < S.count; i++)
-        assert_true(S.row[i].state != TT_SENS_OK);
+        assert_true(S.row[i].state != TT_SENSITIVITY_OK);
     double lo[TT_OUT_COUNT], hi[TT_OUT_COUNT];
-    assert_int_equal(tt_sens_effects(&S, 0, 0.1, lo, hi), TT_ERR_INVALID);
+    assert_int_equal(tt_sensitivity_effects(&S, 0, 0.1, lo, hi), TT_ERR_INVALID);
     assert_true(isnan(lo[0]) && isnan(hi[0]));
 }
 
@@ -312,34 +317,35 @@ static void effects_of_ten_percent(void **state)
     (void)state;
     tt_scenario s;
     tt_scenario_default(&s);
-    assert_int_equal(tt_sens_prepare(&s, NULL, &S), TT_OK);   /* effects need no derivatives */
+    assert_int_equal(tt_sensitivity_prepare(&s, NULL, &S), TT_OK);   /* effects need no derivatives */
     const tt_param *pc = tt_param_find("soil.cohesion");
     const size_t row = (size_t)(pc - tt_param_table(NULL));
     double lo[TT_OUT_COUNT], hi[TT_OUT_COUNT];
-    assert_int_equal(tt_sens_effects(&S, row, 0.1, lo, hi), TT_OK);
+    assert_int_equal(tt_sensitivity_effects(&S, row, 0.1, lo, hi), TT_OK);
     /* M_d is linear in c: the effects are -/+ 0.1 c dM_d/dc */
     const double Z = s.turn.sinkage, L = s.vehicle.track_length;
     const double N = pow(tan(M_PI / 4 + s.soil.friction_angle / 2), 2);
     const double e = 0.1 * s.soil.cohesion * 2 * Z * sqrt(N) * L * L / 4;
     assert_true(fabs(hi[TT_OUT_MD_OUTER] - e) < 1e-9 * e && fabs(lo[TT_OUT_MD_OUTER] + e) < 1e-9 * e);
     /* M_T = tau_max G with tau_max = c + p tan(phi) for this law: also linear in c */
-    const double p = S.base.outer.pressure, share = s.soil.cohesion / (s.soil.cohesion + p * tan(s.soil.friction_angle));
+    const double p = S.base.outer.pressure,
+                 share = s.soil.cohesion / (s.soil.cohesion + p * tan(s.soil.friction_angle));
     assert_true(fabs(hi[TT_OUT_MT_OUTER] / S.value[TT_OUT_MT_OUTER] - 0.1 * share) < 1e-6);
     assert_true(fabs(lo[TT_OUT_MT_OUTER] / S.value[TT_OUT_MT_OUTER] + 0.1 * share) < 1e-6);
     /* 0.93 + 10 % leaves the slip's range: only that side is NaN */
     s.turn.slip_outer = 0.93;
-    assert_int_equal(tt_sens_prepare(&s, NULL, &S), TT_OK);
+    assert_int_equal(tt_sensitivity_prepare(&s, NULL, &S), TT_OK);
     const size_t rs = (size_t)(tt_param_find("turn.slip_outer") - tt_param_table(NULL));
-    assert_int_equal(tt_sens_effects(&S, rs, 0.1, lo, hi), TT_ERR_RANGE);
+    assert_int_equal(tt_sensitivity_effects(&S, rs, 0.1, lo, hi), TT_ERR_RANGE);
     assert_true(isnan(hi[TT_OUT_T_OUTER]) && isfinite(lo[TT_OUT_T_OUTER]) && lo[TT_OUT_T_OUTER] != 0.0);
     /* an input at 0: no change either way */
     s.soil.cohesion = 0.0;
-    assert_int_equal(tt_sens_prepare(&s, NULL, &S), TT_OK);
-    assert_int_equal(tt_sens_effects(&S, row, 0.1, lo, hi), TT_OK);
+    assert_int_equal(tt_sensitivity_prepare(&s, NULL, &S), TT_OK);
+    assert_int_equal(tt_sensitivity_effects(&S, row, 0.1, lo, hi), TT_OK);
     assert_true(lo[TT_OUT_T_OUTER] == 0.0 && hi[TT_OUT_T_OUTER] == 0.0);
     /* inactive rows have none */
     const size_t rk = (size_t)(tt_param_find("soil.k_c") - tt_param_table(NULL));
-    assert_int_equal(tt_sens_effects(&S, rk, 0.1, lo, hi), TT_ERR_INVALID);
+    assert_int_equal(tt_sensitivity_effects(&S, rk, 0.1, lo, hi), TT_ERR_INVALID);
 }
 
 static void lazy_rows_equal_full_table(void **state)
@@ -347,23 +353,23 @@ static void lazy_rows_equal_full_table(void **state)
     (void)state;
     tt_scenario s;
     tt_scenario_default(&s);
-    assert_int_equal(tt_sens_compute(&s, NULL, &S), TT_OK);
-    assert_int_equal(tt_sens_prepare(&s, NULL, &S2), TT_OK);
+    assert_int_equal(tt_sensitivity_compute(&s, NULL, &S), TT_OK);
+    assert_int_equal(tt_sensitivity_prepare(&s, NULL, &S2), TT_OK);
     for (size_t i = S2.count; i-- > 0;)       /* any order */
-        tt_sens_row_compute(&S2, i);
+        tt_sensitivity_row_compute(&S2, i);
     for (size_t i = 0; i < S.count; i++)
         assert_memory_equal(&S.row[i], &S2.row[i], sizeof S.row[i]);
 }
 
 typedef struct {
     tt_scenario s;
-    tt_sens *out;
+    tt_sensitivity *out;
 } job;
 
 static void *run_job(void *arg)
 {
     job *j = arg;
-    tt_sens_compute(&j->s, NULL, j->out);
+    tt_sensitivity_compute(&j->s, NULL, j->out);
     return NULL;
 }
 
@@ -381,11 +387,11 @@ static void two_threads_do_not_interfere(void **state)
     assert_int_equal(pthread_create(&tb, NULL, run_job, &b), 0);
     pthread_join(ta, NULL);
     pthread_join(tb, NULL);
-    static tt_sens serial;
-    tt_sens_compute(&a.s, NULL, &serial);
+    static tt_sensitivity serial;
+    tt_sensitivity_compute(&a.s, NULL, &serial);
     for (size_t i = 0; i < serial.count; i++)
         assert_memory_equal(&serial.row[i], &S.row[i], sizeof serial.row[i]);
-    tt_sens_compute(&b.s, NULL, &serial);
+    tt_sensitivity_compute(&b.s, NULL, &serial);
     for (size_t i = 0; i < serial.count; i++)
         assert_memory_equal(&serial.row[i], &S2.row[i], sizeof serial.row[i]);
 }

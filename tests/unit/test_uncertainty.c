@@ -21,9 +21,9 @@
 
 #define DEG (M_PI / 180.0)
 
-static tt_unc_run R, R2;
-static tt_unc_summary U;
-static tt_sens S;
+static tt_uncertainty_run R, R2;
+static tt_uncertainty_summary U;
+static tt_sensitivity S;
 
 /* ---- rng ---------------------------------------------------------------------- */
 
@@ -179,10 +179,10 @@ static void spreads_of(tt_spread_set *set, const char *const *assign)
 static void run_all(const tt_scenario *s, const tt_spread_set *set, size_t n, uint64_t seed)
 {
     char err[300] = "";
-    assert_int_equal(tt_unc_begin(&R, s, set, n, seed, err, sizeof err), TT_OK);
-    assert_int_equal(tt_unc_finish(&R), TT_OK);
-    assert_int_equal(tt_unc_sensitivities(&R, &S), TT_OK);
-    assert_int_equal(tt_unc_summarise(&R, &S, &U), TT_OK);
+    assert_int_equal(tt_uncertainty_begin(&R, s, set, n, seed, err, sizeof err), TT_OK);
+    assert_int_equal(tt_uncertainty_finish(&R), TT_OK);
+    assert_int_equal(tt_uncertainty_sensitivities(&R, &S), TT_OK);
+    assert_int_equal(tt_uncertainty_summarise(&R, &S, &U), TT_OK);
 }
 
 static void zero_spreads_give_zero_width(void **state)
@@ -196,9 +196,9 @@ static void zero_spreads_give_zero_width(void **state)
     for (int e4 = 0; e4 < 2; e4++) {
         s.model.kinematics = e4 ? TT_KIN_PREDICTED : TT_KIN_IMPOSED;
         run_all(&s, &set, 200, 7);
-        assert_int_equal(U.count[TT_UNC_SAMPLE_OK], 200);
+        assert_int_equal(U.count[TT_UNCERTAINTY_SAMPLE_OK], 200);
         for (int k = 0; k < TT_OUT_COUNT; k++) {
-            const tt_unc_stat *st = &U.stat[k];
+            const tt_uncertainty_stat *st = &U.stat[k];
             if (!st->defined)
                 continue;
             assert_int_equal(st->n, 200);
@@ -206,7 +206,7 @@ static void zero_spreads_give_zero_width(void **state)
             assert_true(st->sd == 0.0 && st->se_mean == 0.0);
             assert_true(st->linearised && st->sd_lin == 0.0 && st->mean_lin == st->nominal);
         }
-        tt_unc_end(&R);
+        tt_uncertainty_end(&R);
     }
 }
 
@@ -225,7 +225,7 @@ static void linear_result_has_exact_moments(void **state)
     const double N = pow(tan(M_PI / 4 + s.soil.friction_angle / 2), 2);
     const double A = 0.5 * g * Z * Z * N * L * L / 4, B = 2 * Z * sqrt(N) * L * L / 4;
     const double sigma = 600.0, mean = A + B * s.soil.cohesion, sd = B * sigma;   /* truncation at c = 0: 7 sd away */
-    const tt_unc_stat *st = &U.stat[TT_OUT_MD_OUTER];
+    const tt_uncertainty_stat *st = &U.stat[TT_OUT_MD_OUTER];
     assert_int_equal(st->n, n);
     /* within 4 standard errors of the sampling */
     assert_true(fabs(st->mean - mean) <= 4 * sd / sqrt((double)n));
@@ -243,7 +243,7 @@ static void linear_result_has_exact_moments(void **state)
            st->mean, mean, sd / sqrt((double)n), st->sd, sd, st->q05, mean - z95 * sd, st->q95, mean + z95 * sd);
     /* results that do not depend on c have no spread at all */
     assert_true(U.stat[TT_OUT_TURNING_RADIUS].sd == 0.0);
-    tt_unc_end(&R);
+    tt_uncertainty_end(&R);
 }
 
 static void same_seed_same_bits(void **state)
@@ -256,34 +256,34 @@ static void same_seed_same_bits(void **state)
                                  "0.5 cm, uniform", NULL };
     spreads_of(&set, spec);
     char err[300];
-    assert_int_equal(tt_unc_begin(&R, &s, &set, 300, 42, err, sizeof err), TT_OK);
-    assert_int_equal(tt_unc_finish(&R), TT_OK);
+    assert_int_equal(tt_uncertainty_begin(&R, &s, &set, 300, 42, err, sizeof err), TT_OK);
+    assert_int_equal(tt_uncertainty_finish(&R), TT_OK);
     /* the same plan stepped in uneven chunks */
-    assert_int_equal(tt_unc_begin(&R2, &s, &set, 300, 42, err, sizeof err), TT_OK);
+    assert_int_equal(tt_uncertainty_begin(&R2, &s, &set, 300, 42, err, sizeof err), TT_OK);
     while (R2.done < R2.samples)
-        tt_unc_step(&R2, 1 + R2.done % 7);
+        tt_uncertainty_step(&R2, 1 + R2.done % 7);
     assert_memory_equal(R.values, R2.values, 300 * TT_OUT_COUNT * sizeof(double));
-    tt_unc_end(&R2);
+    tt_uncertainty_end(&R2);
     /* another seed differs */
-    assert_int_equal(tt_unc_begin(&R2, &s, &set, 300, 43, err, sizeof err), TT_OK);
-    assert_int_equal(tt_unc_finish(&R2), TT_OK);
+    assert_int_equal(tt_uncertainty_begin(&R2, &s, &set, 300, 43, err, sizeof err), TT_OK);
+    assert_int_equal(tt_uncertainty_finish(&R2), TT_OK);
     assert_true(memcmp(R.values, R2.values, 300 * TT_OUT_COUNT * sizeof(double)) != 0);
-    tt_unc_end(&R2);
+    tt_uncertainty_end(&R2);
     /* an input's values do not depend on other inputs carrying spreads,
      * nor on the number of samples */
     tt_spread_set only_c;
     const char *const spec_c[] = { "soil.cohesion", "0.8 kPa", NULL };
     spreads_of(&only_c, spec_c);
-    assert_int_equal(tt_unc_begin(&R2, &s, &only_c, 50, 42, err, sizeof err), TT_OK);
+    assert_int_equal(tt_uncertainty_begin(&R2, &s, &only_c, 50, 42, err, sizeof err), TT_OK);
     for (size_t i = 0; i < 50; i++) {
         tt_scenario a, b;
-        tt_unc_draw(&R, i, &a);
-        tt_unc_draw(&R2, i, &b);
+        tt_uncertainty_draw(&R, i, &a);
+        tt_uncertainty_draw(&R2, i, &b);
         assert_true(a.soil.cohesion == b.soil.cohesion);
         assert_true(a.soil.friction_angle != s.soil.friction_angle && b.soil.friction_angle == s.soil.friction_angle);
     }
-    tt_unc_end(&R2);
-    tt_unc_end(&R);
+    tt_uncertainty_end(&R2);
+    tt_uncertainty_end(&R);
 }
 
 static void truncation_respected(void **state)
@@ -299,8 +299,8 @@ static void truncation_respected(void **state)
     spreads_of(&set, spec);
     char err[300];
     const size_t n = 20000;
-    assert_int_equal(tt_unc_begin(&R, &s, &set, n, 5, err, sizeof err), TT_OK);
-    const tt_unc_input *ic = NULL, *iK = NULL;
+    assert_int_equal(tt_uncertainty_begin(&R, &s, &set, n, 5, err, sizeof err), TT_OK);
+    const tt_uncertainty_input *ic = NULL, *iK = NULL;
     for (size_t j = 0; j < R.inputs; j++) {
         if (!strcmp(R.input[j].param->key, "soil.cohesion"))
             ic = &R.input[j];
@@ -314,7 +314,7 @@ static void truncation_respected(void **state)
     double sum_c = 0, ss_c = 0, sum_K = 0, ss_K = 0;
     for (size_t i = 0; i < n; i++) {
         tt_scenario d;
-        tt_unc_draw(&R, i, &d);
+        tt_uncertainty_draw(&R, i, &d);
         assert_true(d.soil.cohesion >= 0.0);
         assert_true(d.soil.friction_angle >= 0.0 && d.soil.friction_angle < 60 * DEG);
         assert_true(d.soil.shear_modulus > 0.0 && d.soil.shear_modulus <= iK->hi);
@@ -332,7 +332,7 @@ static void truncation_respected(void **state)
     assert_true(ic->mean > 300.0 + 1000.0);   /* half-normal-like: the mean moves up */
     assert_true(fabs(mK - iK->mean) < 4 * iK->sd_eff / sqrt((double)n));
     assert_true(fabs(sK - iK->sd_eff) < 4 * iK->sd_eff / sqrt(2.0 * (double)n));
-    tt_unc_end(&R);
+    tt_uncertainty_end(&R);
 }
 
 static void failed_samples_are_counted(void **state)
@@ -345,18 +345,18 @@ static void failed_samples_are_counted(void **state)
     const char *const spec[] = { "turn.inner_ground_speed", "0.4 m/s", NULL };
     spreads_of(&set, spec);
     run_all(&s, &set, 400, 9);
-    const size_t bad = U.count[TT_UNC_SAMPLE_INVALID];
+    const size_t bad = U.count[TT_UNCERTAINTY_SAMPLE_INVALID];
     assert_true(bad > 10 && bad < 300);
-    assert_int_equal(U.count[TT_UNC_SAMPLE_OK] + bad, 400);
+    assert_int_equal(U.count[TT_UNCERTAINTY_SAMPLE_OK] + bad, 400);
     assert_int_equal(U.stat[TT_OUT_T_OUTER].n, 400 - bad);
     for (size_t i = 0; i < 400; i++) {
         tt_scenario d;
-        tt_unc_draw(&R, i, &d);
+        tt_uncertainty_draw(&R, i, &d);
         const bool invalid = tt_scenario_validate(&d, NULL, 0) != 0;
-        assert_int_equal(invalid, R.outcome[i] == TT_UNC_SAMPLE_INVALID);
+        assert_int_equal(invalid, R.outcome[i] == TT_UNCERTAINTY_SAMPLE_INVALID);
         assert_int_equal(invalid, isnan(R.values[i * TT_OUT_COUNT + TT_OUT_T_OUTER]));
     }
-    tt_unc_end(&R);
+    tt_uncertainty_end(&R);
 
     /* E4: a running-gear resistance beyond the shear capacity has no steady turn */
     s.model.kinematics = TT_KIN_PREDICTED;
@@ -366,11 +366,14 @@ static void failed_samples_are_counted(void **state)
     const char *const spec_f[] = { "model.running_gear_coefficient", "0.1", NULL };
     spreads_of(&set, spec_f);
     run_all(&s, &set, 24, 3);
-    assert_true(U.count[TT_UNC_SAMPLE_NO_TURN] > 0);
-    assert_int_equal(U.count[TT_UNC_SAMPLE_OK] + U.count[TT_UNC_SAMPLE_ACCURACY] + U.count[TT_UNC_SAMPLE_NO_TURN] +
-                         U.count[TT_UNC_SAMPLE_INVALID] + U.count[TT_UNC_SAMPLE_FAILED], 24);
-    assert_int_equal(U.stat[TT_OUT_SLIP_OUTER].n, U.count[TT_UNC_SAMPLE_OK] + U.count[TT_UNC_SAMPLE_ACCURACY]);
-    tt_unc_end(&R);
+    assert_true(U.count[TT_UNCERTAINTY_SAMPLE_NO_TURN] > 0);
+    assert_int_equal(U.count[TT_UNCERTAINTY_SAMPLE_OK] + U.count[TT_UNCERTAINTY_SAMPLE_ACCURACY] +
+                         U.count[TT_UNCERTAINTY_SAMPLE_NO_TURN] + U.count[TT_UNCERTAINTY_SAMPLE_INVALID] +
+                         U.count[TT_UNCERTAINTY_SAMPLE_FAILED],
+                     24);
+    assert_int_equal(U.stat[TT_OUT_SLIP_OUTER].n,
+                     U.count[TT_UNCERTAINTY_SAMPLE_OK] + U.count[TT_UNCERTAINTY_SAMPLE_ACCURACY]);
+    tt_uncertainty_end(&R);
 }
 
 static void linearised_agrees_for_small_spreads(void **state)
@@ -385,7 +388,7 @@ static void linearised_agrees_for_small_spreads(void **state)
     const size_t n = 2000;
     run_all(&s, &set, n, 21);
     for (int k = TT_OUT_MT_OUTER; k <= TT_OUT_T_INNER; k++) {
-        const tt_unc_stat *st = &U.stat[k];
+        const tt_uncertainty_stat *st = &U.stat[k];
         assert_true(st->linearised);
         /* ~1 % spreads: the model is linear to ~1e-2 of the spread */
         assert_true(fabs(st->sd - st->sd_lin) <= 4 * st->sd_lin / sqrt(2.0 * (double)n) + 0.02 * st->sd_lin);
@@ -395,7 +398,7 @@ static void linearised_agrees_for_small_spreads(void **state)
             share += st->share[j];
         assert_true(fabs(share - 1.0) < 1e-12);
     }
-    tt_unc_end(&R);
+    tt_uncertainty_end(&R);
 }
 
 static void inactive_spreads_are_listed_not_sampled(void **state)
@@ -410,8 +413,8 @@ static void inactive_spreads_are_listed_not_sampled(void **state)
     assert_int_equal(R.inputs, 1);
     assert_false(R.input[0].active);
     assert_true(U.stat[TT_OUT_T_OUTER].sd == 0.0);
-    assert_int_equal(U.count[TT_UNC_SAMPLE_OK], 50);
-    tt_unc_end(&R);
+    assert_int_equal(U.count[TT_UNCERTAINTY_SAMPLE_OK], 50);
+    tt_uncertainty_end(&R);
 }
 
 static void plan_errors(void **state)
@@ -422,17 +425,18 @@ static void plan_errors(void **state)
     tt_spread_set set;
     tt_spread_clear(&set);
     char err[300];
-    assert_int_equal(tt_unc_begin(&R, &s, &set, 0, 1, err, sizeof err), TT_ERR_RANGE);
+    assert_int_equal(tt_uncertainty_begin(&R, &s, &set, 0, 1, err, sizeof err), TT_ERR_RANGE);
     assert_string_equal(err, "samples = 0: out of range; allowed 1 ≤ N ≤ 100000");
     assert_null(R.values);
-    assert_int_equal(tt_unc_begin(&R, &s, &set, TT_UNC_MAX_SAMPLES + 1, 1, err, sizeof err), TT_ERR_RANGE);
+    assert_int_equal(tt_uncertainty_begin(&R, &s, &set, TT_UNCERTAINTY_MAX_SAMPLES + 1, 1, err, sizeof err),
+                     TT_ERR_RANGE);
     set.sd[tt_spread_row(tt_param_find("soil.cohesion"))] = -5;
-    assert_int_equal(tt_unc_begin(&R, &s, &set, 10, 1, err, sizeof err), TT_ERR_RANGE);
+    assert_int_equal(tt_uncertainty_begin(&R, &s, &set, 10, 1, err, sizeof err), TT_ERR_RANGE);
     assert_string_equal(err, "soil.cohesion: spread -0.005 kPa out of range; allowed 0 ≤ sd ≤ 1000 kPa (the width of "
                              "its range)");
     tt_spread_clear(&set);
     s.vehicle.track_width = 3.0;
-    assert_int_equal(tt_unc_begin(&R, &s, &set, 10, 1, err, sizeof err), TT_ERR_INVALID);
+    assert_int_equal(tt_uncertainty_begin(&R, &s, &set, 10, 1, err, sizeof err), TT_ERR_INVALID);
     assert_null(R.values);
 }
 
@@ -440,11 +444,11 @@ static void quantile_type_7(void **state)
 {
     (void)state;
     const double v[5] = { 1, 2, 3, 4, 10 };
-    assert_true(tt_unc_quantile(v, 5, 0.0) == 1 && tt_unc_quantile(v, 5, 1.0) == 10);
-    assert_true(tt_unc_quantile(v, 5, 0.5) == 3);
-    assert_true(fabs(tt_unc_quantile(v, 5, 0.95) - 8.8) < 1e-12);   /* R: quantile(c(1,2,3,4,10), 0.95) */
-    assert_true(fabs(tt_unc_quantile(v, 5, 0.05) - 1.2) < 1e-12);
-    assert_true(isnan(tt_unc_quantile(v, 0, 0.5)));
+    assert_true(tt_uncertainty_quantile(v, 5, 0.0) == 1 && tt_uncertainty_quantile(v, 5, 1.0) == 10);
+    assert_true(tt_uncertainty_quantile(v, 5, 0.5) == 3);
+    assert_true(fabs(tt_uncertainty_quantile(v, 5, 0.95) - 8.8) < 1e-12);   /* R: quantile(c(1,2,3,4,10), 0.95) */
+    assert_true(fabs(tt_uncertainty_quantile(v, 5, 0.05) - 1.2) < 1e-12);
+    assert_true(isnan(tt_uncertainty_quantile(v, 0, 0.5)));
 }
 
 int main(void)

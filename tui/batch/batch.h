@@ -14,7 +14,7 @@
 #include <stdio.h>
 #include "cli.h"
 #include "model.h"
-#include "outputs.h"
+#include "output.h"
 #include "scenario.h"
 #include "spread.h"
 

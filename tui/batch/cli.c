@@ -9,7 +9,7 @@
 #include <string.h>
 #include <sysexits.h>
 
-#include "outputs.h"
+#include "output.h"
 #include "uncertainty.h"
 
 static const char *const format_names[CLI_FORMAT_COUNT] = { "table", "csv", "json" };
@@ -79,8 +79,8 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
 {
     memset(o, 0, sizeof *o);
     o->format = CLI_FORMAT_TABLE;
-    o->samples = TT_UNC_DEFAULT_SAMPLES;
-    o->seed = TT_UNC_DEFAULT_SEED;
+    o->samples = TT_UNCERTAINTY_DEFAULT_SAMPLES;
+    o->seed = TT_UNCERTAINTY_DEFAULT_SEED;
     bool batch_only = false;   /* an option that only makes sense in batch mode */
     bool format_given = false;
 
@@ -156,9 +156,9 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
             break;
         case OPT_SAMPLES: {
             uint64_t n;
-            if (!parse_count(optarg, &n) || n < 1 || n > TT_UNC_MAX_SAMPLES) {
+            if (!parse_count(optarg, &n) || n < 1 || n > TT_UNCERTAINTY_MAX_SAMPLES) {
                 tt_errorf(err, errlen, "--samples '%s': expected a whole number from 1 to %d", optarg,
-                          TT_UNC_MAX_SAMPLES);
+                          TT_UNCERTAINTY_MAX_SAMPLES);
                 return EX_USAGE;
             }
             o->samples = (size_t)n;

@@ -191,8 +191,8 @@ static void put_fraction(FILE *out, size_t k, size_t n)
         fputs("no runs", out);
 }
 
-static void table_bands(FILE *out, const tt_fieldcheck_data *d, const tt_fieldcheck_prediction *pred, const tt_fieldcheck_summary *sum,
-                        const band_report *bands)
+static void table_bands(FILE *out, const tt_fieldcheck_data *d, const tt_fieldcheck_prediction *pred,
+                        const tt_fieldcheck_summary *sum, const band_report *bands)
 {
     const tt_spread_set *sp = bands->req->spreads;
     fprintf(out, "\nPredicted 90 %% band (5 %%-95 %% of %zu Monte Carlo samples per run, seed %llu) for the spreads",

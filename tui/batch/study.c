@@ -17,9 +17,9 @@
 typedef struct {
     const batch_job *job;
     FILE *out, *err;
-    tt_sens *sens;            /* full table with --sensitivity, else the uncertain inputs' rows */
-    tt_unc_run *run;          /* NULL without spreads */
-    tt_unc_summary *sum;
+    tt_sensitivity *sens;            /* full table with --sensitivity, else the uncertain inputs' rows */
+    tt_uncertainty_run *run;          /* NULL without spreads */
+    tt_uncertainty_summary *sum;
     bool selected[TT_OUT_COUNT];   /* results written */
 } study;
 
@@ -46,7 +46,7 @@ static const char *si_unit(tt_output k)
 }
 
 /* "vehicle.mass, soil.k_c" of the rows in a state. */
-static void list_rows(const tt_sens *sens, tt_sens_state state, char *buf, size_t len)
+static void list_rows(const tt_sensitivity *sens, tt_sensitivity_state state, char *buf, size_t len)
 {
     size_t used = 0;
     buf[0] = '\0';
@@ -98,28 +98,24 @@ static void table_number(FILE *f, double v, bool sign, int digits, int width)
     batch_put_padded(f, buf, width, true);
 }
 
-static int cmp_abs_elasticity(const void *a, const void *b, tt_output k)
-{
-    const tt_sens_row *x = *(const tt_sens_row *const *)a, *y = *(const tt_sens_row *const *)b;
-    const double ex = x->state == TT_SENS_OK && isfinite(x->out[k].elasticity) ? fabs(x->out[k].elasticity) : -1;
-    const double ey = y->state == TT_SENS_OK && isfinite(y->out[k].elasticity) ? fabs(y->out[k].elasticity) : -1;
-    if (ex != ey)
-        return ex < ey ? 1 : -1;
-    return (x > y) - (x < y);   /* key-table order among equals */
-}
+/* A row and the size of its elasticity, for ranking (-1: none). */
+typedef struct {
+    double size;
+    const tt_sensitivity_row *row;
+} ranked_row;
 
-/* qsort has no context argument: the result being ranked by, per call. */
-static _Thread_local tt_output rank_output;
-
-static int cmp_rank(const void *a, const void *b)
+static int cmp_ranked(const void *a, const void *b)
 {
-    return cmp_abs_elasticity(a, b, rank_output);
+    const ranked_row *x = a, *y = b;
+    if (x->size != y->size)
+        return x->size < y->size ? 1 : -1;
+    return (x->row > y->row) - (x->row < y->row);   /* key-table order among equals */
 }
 
 static void table_sensitivity_one(study *st, tt_output k)
 {
     FILE *f = st->out;
-    const tt_sens *sens = st->sens;
+    const tt_sensitivity *sens = st->sens;
     const tt_output_info *o = tt_output_get(k);
     const char *unit;
     double per;
@@ -137,21 +133,24 @@ static void table_sensitivity_one(study *st, tt_output k)
     batch_put_padded(f, "± error", 11, true);
     batch_put_padded(f, "d", 14, true);
     fputc('\n', f);
-    const tt_sens_row *rows[TT_SENS_MAX_INPUTS];
+    ranked_row rows[TT_SENSITIVITY_MAX_INPUTS];
     size_t n = 0;
-    for (size_t i = 0; i < sens->count; i++)
-        if (sens->row[i].state == TT_SENS_OK || sens->row[i].state == TT_SENS_FAILED)
-            rows[n++] = &sens->row[i];
-    rank_output = k;
-    qsort(rows, n, sizeof rows[0], cmp_rank);
+    for (size_t i = 0; i < sens->count; i++) {
+        const tt_sensitivity_row *r = &sens->row[i];
+        if (r->state != TT_SENSITIVITY_OK && r->state != TT_SENSITIVITY_FAILED)
+            continue;
+        const double e = r->out[k].elasticity;
+        rows[n++] = (ranked_row){ r->state == TT_SENSITIVITY_OK && isfinite(e) ? fabs(e) : -1.0, r };
+    }
+    qsort(rows, n, sizeof rows[0], cmp_ranked);
     for (size_t j = 0; j < n; j++) {
-        const tt_sens_row *r = rows[j];
+        const tt_sensitivity_row *r = rows[j].row;
         char shown[64];
         tt_param_format(r->param, &sens->scenario, shown, sizeof shown);
         fputs("  ", f);
         batch_put_padded(f, r->param->key, 28, false);
         batch_put_padded(f, shown, 12, true);
-        if (r->state != TT_SENS_OK) {
+        if (r->state != TT_SENSITIVITY_OK) {
             fputs("   no valid point near this value\n", f);
             continue;
         }
@@ -174,7 +173,7 @@ static void table_sensitivity_one(study *st, tt_output k)
 static void table_sensitivity_all(study *st)
 {
     FILE *f = st->out;
-    const tt_sens *sens = st->sens;
+    const tt_sensitivity *sens = st->sens;
     fputs("\nSensitivity: elasticities (dy/y)/(dx/x) of the results to each input that acts\n"
           "  (+0.5: +1 % of the input gives +0.5 % of the result; – where the result is 0;\n"
           "  derivatives and error estimates: --sensitivity RESULT, or --format csv or json)\n", f);
@@ -186,15 +185,15 @@ static void table_sensitivity_all(study *st)
             batch_put_padded(f, tt_output_get((tt_output)k)->symbol, 8, true);
     fputc('\n', f);
     for (size_t i = 0; i < sens->count; i++) {
-        const tt_sens_row *r = &sens->row[i];
-        if (r->state != TT_SENS_OK && r->state != TT_SENS_FAILED)
+        const tt_sensitivity_row *r = &sens->row[i];
+        if (r->state != TT_SENSITIVITY_OK && r->state != TT_SENSITIVITY_FAILED)
             continue;
         char shown[64];
         tt_param_format(r->param, &sens->scenario, shown, sizeof shown);
         fputs("  ", f);
         batch_put_padded(f, r->param->key, 28, false);
         batch_put_padded(f, shown, 12, true);
-        if (r->state != TT_SENS_OK) {
+        if (r->state != TT_SENSITIVITY_OK) {
             fputs("   no valid point near this value\n", f);
             continue;
         }
@@ -208,25 +207,28 @@ static void table_sensitivity_all(study *st)
 static void table_sensitivity_notes(study *st)
 {
     FILE *f = st->out;
-    const tt_sens *sens = st->sens;
+    const tt_sensitivity *sens = st->sens;
     char list[1200];
-    list_rows(sens, TT_SENS_INACTIVE, list, sizeof list);
+    list_rows(sens, TT_SENSITIVITY_INACTIVE, list, sizeof list);
     if (list[0])
         put_wrapped(f, "  Not acting in this scenario, so no sensitivity: ", list);
     double worst = 0.0;
     for (size_t i = 0; i < sens->count; i++)
         for (int k = 0; k < TT_OUT_COUNT; k++)
-            if (sens->row[i].state == TT_SENS_OK && st->selected[k] && isfinite(sens->row[i].out[k].elasticity_error))
+            if (sens->row[i].state == TT_SENSITIVITY_OK && st->selected[k] &&
+                isfinite(sens->row[i].out[k].elasticity_error))
                 worst = fmax(worst, sens->row[i].out[k].elasticity_error);
-    fprintf(f, "  Central differences (one-sided at a bound) on integrals at %g; %zu evaluations; largest stated\n"
-               "  error of an elasticity shown %.1e (docs/model.md §11)\n", sens->tolerance, sens->evaluations, worst);
+    fprintf(f,
+            "  Central differences (one-sided at a bound) on integrals at %g; %zu evaluations; largest stated\n"
+            "  error of an elasticity shown %.1e (docs/model.md §11)\n",
+            sens->tolerance, sens->evaluations, worst);
 }
 
 static void table_uncertainty(study *st)
 {
     FILE *f = st->out;
-    const tt_unc_run *run = st->run;
-    const tt_unc_summary *sum = st->sum;
+    const tt_uncertainty_run *run = st->run;
+    const tt_uncertainty_summary *sum = st->sum;
     fprintf(f, "\nUncertainty: Monte Carlo, %zu samples, seed %llu (the same seed gives the same numbers)\n",
             run->samples, (unsigned long long)run->seed);
     fputs("  ", f);
@@ -236,7 +238,7 @@ static void table_uncertainty(study *st)
     batch_put_padded(f, "spread", 22, false);
     fputs(" after the cut to its range\n", f);
     for (size_t j = 0; j < run->inputs; j++) {
-        const tt_unc_input *in = &run->input[j];
+        const tt_uncertainty_input *in = &run->input[j];
         char shown[64], spread[96];
         tt_param_format(in->param, &run->scenario, shown, sizeof shown);
         tt_spread_describe(in->param, in->sd, in->kind, spread, sizeof spread);
@@ -263,7 +265,7 @@ static void table_uncertainty(study *st)
     for (int k = 0; k < TT_OUT_COUNT; k++) {
         if (!st->selected[k])
             continue;
-        const tt_unc_stat *s = &sum->stat[k];
+        const tt_uncertainty_stat *s = &sum->stat[k];
         const char *unit;
         double per;
         display((tt_output)k, &unit, &per);
@@ -278,11 +280,12 @@ static void table_uncertainty(study *st)
             table_number(f, v[c] / per, false, 4, c < 5 ? 11 : 13);
         fputc('\n', f);
     }
-    fprintf(f, "  Samples: %zu evaluated, %zu with results; without: %zu invalid, %zu no steady turn, %zu failed\n"
-               "  (%zu short of the integrals' tolerance, kept)\n", sum->done,
-            sum->count[TT_UNC_SAMPLE_OK] + sum->count[TT_UNC_SAMPLE_ACCURACY],
-            sum->count[TT_UNC_SAMPLE_INVALID], sum->count[TT_UNC_SAMPLE_NO_TURN], sum->count[TT_UNC_SAMPLE_FAILED],
-            sum->count[TT_UNC_SAMPLE_ACCURACY]);
+    fprintf(f,
+            "  Samples: %zu evaluated, %zu with results; without: %zu invalid, %zu no steady turn, %zu failed\n"
+            "  (%zu short of the integrals' tolerance, kept)\n",
+            sum->done, sum->count[TT_UNCERTAINTY_SAMPLE_OK] + sum->count[TT_UNCERTAINTY_SAMPLE_ACCURACY],
+            sum->count[TT_UNCERTAINTY_SAMPLE_INVALID], sum->count[TT_UNCERTAINTY_SAMPLE_NO_TURN],
+            sum->count[TT_UNCERTAINTY_SAMPLE_FAILED], sum->count[TT_UNCERTAINTY_SAMPLE_ACCURACY]);
     /* which input makes the spread: of the torque, or of the one result shown */
     int k = st->selected[TT_OUT_T_OUTER] ? TT_OUT_T_OUTER : -1;
     for (int j = 0; k < 0 && j < TT_OUT_COUNT; j++)
@@ -322,7 +325,7 @@ static void write_table(study *st)
 static void csv_sensitivity(study *st)
 {
     FILE *f = st->out;
-    const tt_sens *sens = st->sens;
+    const tt_sensitivity *sens = st->sens;
     static const char *const prefix[4] = { "e_", "d_", "e_err_", "d_err_" };
     fputs("key,value,unit", f);
     for (int g = 0; g < 4; g++)
@@ -332,18 +335,18 @@ static void csv_sensitivity(study *st)
     fputs(",scheme,step\n", f);
     static const char *const scheme[3] = { "central", "forward", "backward" };
     for (size_t i = 0; i < sens->count; i++) {
-        const tt_sens_row *r = &sens->row[i];
-        if (r->state != TT_SENS_OK && r->state != TT_SENS_FAILED)
+        const tt_sensitivity_row *r = &sens->row[i];
+        if (r->state != TT_SENSITIVITY_OK && r->state != TT_SENSITIVITY_FAILED)
             continue;
         fprintf(f, "%s,", r->param->key);
         batch_put_number(f, r->value);
         fprintf(f, ",%s", tt_units_si_name(r->param->quantity));
-        const bool ok = r->state == TT_SENS_OK;
+        const bool ok = r->state == TT_SENSITIVITY_OK;
         for (int g = 0; g < 4; g++)
             for (int k = 0; k < TT_OUT_COUNT; k++) {
                 if (!st->selected[k])
                     continue;
-                const tt_sens_value *v = &r->out[k];
+                const tt_sensitivity_value *v = &r->out[k];
                 const double x = g == 0 ? v->elasticity : g == 1 ? v->derivative : g == 2 ? v->elasticity_error
                                                                                            : v->derivative_error;
                 fputc(',', f);
@@ -364,7 +367,7 @@ static void csv_uncertainty(study *st)
     for (int k = 0; k < TT_OUT_COUNT; k++) {
         if (!st->selected[k])
             continue;
-        const tt_unc_stat *s = &st->sum->stat[k];
+        const tt_uncertainty_stat *s = &st->sum->stat[k];
         fprintf(f, "%s,%s", tt_output_get((tt_output)k)->name, si_unit((tt_output)k));
         const double v[8] = { s->nominal, s->mean, s->sd, s->q05, s->q95, s->linearised ? s->mean_lin : NAN,
                               s->linearised ? s->sd_lin : NAN, (double)s->n };
@@ -390,14 +393,14 @@ static void write_csv(study *st)
 
 /* ---- JSON ---------------------------------------------------------------------------- */
 
-static void json_key_numbers(FILE *f, const char *name, const study *st, const tt_sens_row *r, int which)
+static void json_key_numbers(FILE *f, const char *name, const study *st, const tt_sensitivity_row *r, int which)
 {
     fprintf(f, ", \"%s\": {", name);
     bool first = true;
     for (int k = 0; k < TT_OUT_COUNT; k++) {
         if (!st->selected[k])
             continue;
-        const tt_sens_value *v = &r->out[k];
+        const tt_sensitivity_value *v = &r->out[k];
         const double x = which == 0 ? v->elasticity : which == 1 ? v->derivative : which == 2 ? v->elasticity_error
                                                                                              : v->derivative_error;
         fprintf(f, "%s\"%s\": ", first ? "" : ", ", tt_output_get((tt_output)k)->name);
@@ -407,7 +410,7 @@ static void json_key_numbers(FILE *f, const char *name, const study *st, const t
     fputc('}', f);
 }
 
-static void json_row_list(FILE *f, const tt_sens *sens, tt_sens_state state)
+static void json_row_list(FILE *f, const tt_sensitivity *sens, tt_sensitivity_state state)
 {
     fputc('[', f);
     bool first = true;
@@ -424,7 +427,7 @@ static void json_row_list(FILE *f, const tt_sens *sens, tt_sens_state state)
 static void json_sensitivity(study *st)
 {
     FILE *f = st->out;
-    const tt_sens *sens = st->sens;
+    const tt_sensitivity *sens = st->sens;
     fputs("  \"sensitivity\": {\"result\": ", f);
     if (st->job->sensitivity_result != TT_OUT_COUNT)
         json_string(f, tt_output_get(st->job->sensitivity_result)->name);
@@ -446,8 +449,8 @@ static void json_sensitivity(study *st)
     static const char *const scheme[3] = { "central", "forward", "backward" };
     first = true;
     for (size_t i = 0; i < sens->count; i++) {
-        const tt_sens_row *r = &sens->row[i];
-        if (r->state != TT_SENS_OK && r->state != TT_SENS_FAILED)
+        const tt_sensitivity_row *r = &sens->row[i];
+        if (r->state != TT_SENSITIVITY_OK && r->state != TT_SENSITIVITY_FAILED)
             continue;
         fputs(first ? "\n      {\"key\": " : ",\n      {\"key\": ", f);
         first = false;
@@ -455,7 +458,7 @@ static void json_sensitivity(study *st)
         fputs(", \"value\": ", f);
         batch_json_number(f, r->value);
         fprintf(f, ", \"unit\": \"%s\"", tt_units_si_name(r->param->quantity));
-        if (r->state != TT_SENS_OK) {
+        if (r->state != TT_SENSITIVITY_OK) {
             fputs(", \"scheme\": \"failed\", \"status\": ", f);
             json_string(f, tt_strerror(r->status));
             fputc('}', f);
@@ -470,27 +473,30 @@ static void json_sensitivity(study *st)
         fputc('}', f);
     }
     fputs("\n    ],\n    \"not_acting\": ", f);
-    json_row_list(f, sens, TT_SENS_INACTIVE);
+    json_row_list(f, sens, TT_SENSITIVITY_INACTIVE);
     fputs(", \"choices\": ", f);
-    json_row_list(f, sens, TT_SENS_CHOICE);
+    json_row_list(f, sens, TT_SENSITIVITY_CHOICE);
     fputs(", \"numerical\": ", f);
-    json_row_list(f, sens, TT_SENS_NUMERICAL);
+    json_row_list(f, sens, TT_SENSITIVITY_NUMERICAL);
     fputs("}", f);
 }
 
 static void json_uncertainty(study *st)
 {
     FILE *f = st->out;
-    const tt_unc_run *run = st->run;
-    const tt_unc_summary *sum = st->sum;
+    const tt_uncertainty_run *run = st->run;
+    const tt_uncertainty_summary *sum = st->sum;
     fprintf(f, "  \"uncertainty\": {\"samples\": %zu, \"seed\": %llu, \"evaluated\": %zu,\n", run->samples,
             (unsigned long long)run->seed, sum->done);
-    fprintf(f, "    \"outcomes\": {\"ok\": %zu, \"accuracy\": %zu, \"invalid\": %zu, \"no_turn\": %zu, \"failed\": %zu},\n",
-            sum->count[TT_UNC_SAMPLE_OK], sum->count[TT_UNC_SAMPLE_ACCURACY], sum->count[TT_UNC_SAMPLE_INVALID],
-            sum->count[TT_UNC_SAMPLE_NO_TURN], sum->count[TT_UNC_SAMPLE_FAILED]);
+    fprintf(
+        f,
+        "    \"outcomes\": {\"ok\": %zu, \"accuracy\": %zu, \"invalid\": %zu, \"no_turn\": %zu, \"failed\": %zu},\n",
+        sum->count[TT_UNCERTAINTY_SAMPLE_OK], sum->count[TT_UNCERTAINTY_SAMPLE_ACCURACY],
+        sum->count[TT_UNCERTAINTY_SAMPLE_INVALID], sum->count[TT_UNCERTAINTY_SAMPLE_NO_TURN],
+        sum->count[TT_UNCERTAINTY_SAMPLE_FAILED]);
     fputs("    \"inputs\": [", f);
     for (size_t j = 0; j < run->inputs; j++) {
-        const tt_unc_input *in = &run->input[j];
+        const tt_uncertainty_input *in = &run->input[j];
         fputs(j ? ",\n      {\"key\": " : "\n      {\"key\": ", f);
         json_string(f, in->param->key);
         fputs(", \"value\": ", f);
@@ -513,7 +519,7 @@ static void json_uncertainty(study *st)
     for (int k = 0; k < TT_OUT_COUNT; k++) {
         if (!st->selected[k])
             continue;
-        const tt_unc_stat *s = &sum->stat[k];
+        const tt_uncertainty_stat *s = &sum->stat[k];
         fputs(first ? "\n      {\"name\": " : ",\n      {\"name\": ", f);
         first = false;
         json_string(f, tt_output_get((tt_output)k)->name);
@@ -570,8 +576,8 @@ static void report(study *st)
     FILE *e = st->err;
     if (st->job->sensitivity) {
         for (size_t i = 0; i < st->sens->count; i++) {
-            const tt_sens_row *r = &st->sens->row[i];
-            if (r->state == TT_SENS_FAILED)
+            const tt_sensitivity_row *r = &st->sens->row[i];
+            if (r->state == TT_SENSITIVITY_FAILED)
                 fprintf(e, "trackturn: sensitivity: %s: no valid point near its value on either side (%s)\n",
                         r->param->key, tt_strerror(r->status));
         }
@@ -583,17 +589,20 @@ static void report(study *st)
             fprintf(e, "trackturn: uncertainty: %s does not act in this scenario; its spread is not sampled\n",
                     st->run->input[j].param->key);
     const size_t *c = st->sum->count;
-    const size_t bad = c[TT_UNC_SAMPLE_INVALID] + c[TT_UNC_SAMPLE_NO_TURN] + c[TT_UNC_SAMPLE_FAILED];
+    const size_t bad =
+        c[TT_UNCERTAINTY_SAMPLE_INVALID] + c[TT_UNCERTAINTY_SAMPLE_NO_TURN] + c[TT_UNCERTAINTY_SAMPLE_FAILED];
     if (bad)
-        fprintf(e, "trackturn: uncertainty: %zu of %zu samples have no result (%zu invalid scenarios, %zu without "
-                   "a steady turn, %zu failed); the statistics use the other %zu\n", bad, st->sum->done,
-                c[TT_UNC_SAMPLE_INVALID], c[TT_UNC_SAMPLE_NO_TURN], c[TT_UNC_SAMPLE_FAILED], st->sum->done - bad);
-    if (c[TT_UNC_SAMPLE_ACCURACY])
+        fprintf(e,
+                "trackturn: uncertainty: %zu of %zu samples have no result (%zu invalid scenarios, %zu without "
+                "a steady turn, %zu failed); the statistics use the other %zu\n",
+                bad, st->sum->done, c[TT_UNCERTAINTY_SAMPLE_INVALID], c[TT_UNCERTAINTY_SAMPLE_NO_TURN],
+                c[TT_UNCERTAINTY_SAMPLE_FAILED], st->sum->done - bad);
+    if (c[TT_UNCERTAINTY_SAMPLE_ACCURACY])
         fprintf(e, "trackturn: uncertainty: %zu samples did not reach the integrals' tolerance (kept)\n",
-                c[TT_UNC_SAMPLE_ACCURACY]);
+                c[TT_UNCERTAINTY_SAMPLE_ACCURACY]);
     if (st->sum->draw_limited)
         fprintf(e, "trackturn: uncertainty: %zu draws stayed outside an input's range %d times and took its value\n",
-                st->sum->draw_limited, TT_UNC_DRAW_BUDGET);
+                st->sum->draw_limited, TT_UNCERTAINTY_DRAW_BUDGET);
 }
 
 static int compute(study *st)
@@ -616,7 +625,7 @@ static int compute(study *st)
     const tt_result *near = NULL;
     if (tt_spread_count(&job->spreads) > 0) {
         char why[400];
-        const tt_status us = tt_unc_begin(st->run, s, &job->spreads, job->samples, job->seed, why, sizeof why);
+        const tt_status us = tt_uncertainty_begin(st->run, s, &job->spreads, job->samples, job->seed, why, sizeof why);
         if (us == TT_ERR_NO_SOLUTION) {
             fprintf(e, "trackturn: the vehicle cannot turn here: %s\n", st->run->nominal.reason);
             return EX_DATAERR;
@@ -625,16 +634,16 @@ static int compute(study *st)
             fprintf(e, "trackturn: %s\n", why);
             return us == TT_ERR_NO_MEMORY ? EX_OSERR : EX_DATAERR;
         }
-        tt_unc_finish(st->run);
+        tt_uncertainty_finish(st->run);
         near = &st->run->nominal;
     } else {
         st->run = NULL;
     }
     tt_status ss;
     if (job->sensitivity)
-        ss = tt_sens_compute(s, near, st->sens);
+        ss = tt_sensitivity_compute(s, near, st->sens);
     else
-        ss = tt_unc_sensitivities(st->run, st->sens);
+        ss = tt_uncertainty_sensitivities(st->run, st->sens);
     if (ss == TT_ERR_NO_SOLUTION) {
         fprintf(e, "trackturn: the vehicle cannot turn here: %s\n", st->sens->base.reason);
         return EX_DATAERR;
@@ -643,7 +652,7 @@ static int compute(study *st)
         fprintf(e, "trackturn: the point cannot be evaluated: %s\n", tt_strerror(st->sens->status));
         return EX_DATAERR;
     }
-    if (st->run && tt_unc_summarise(st->run, st->sens, st->sum) != TT_OK) {
+    if (st->run && tt_uncertainty_summarise(st->run, st->sens, st->sum) != TT_OK) {
         fprintf(e, "trackturn: out of memory\n");
         return EX_OSERR;
     }
@@ -661,7 +670,7 @@ int study_run(const batch_job *job, FILE *out, FILE *err)
         fprintf(err, "trackturn: out of memory\n");
         rc = EX_OSERR;
     }
-    tt_unc_run *owned = st.run;
+    tt_uncertainty_run *owned = st.run;
     if (rc == 0)
         rc = compute(&st);
     if (rc == 0) {
@@ -679,7 +688,7 @@ int study_run(const batch_job *job, FILE *out, FILE *err)
         }
     }
     if (owned)
-        tt_unc_end(owned);
+        tt_uncertainty_end(owned);
     free(owned);
     free(st.sens);
     free(st.sum);

@@ -1,5 +1,5 @@
-/* outputs.c — the result rows of sensitivity and uncertainty tables. */
-#include "outputs.h"
+/* output.c — the result rows of sensitivity and uncertainty tables. */
+#include "output.h"
 
 #include <float.h>
 #include <math.h>

@@ -1,12 +1,12 @@
-/* outputs.h — the results that sensitivities and uncertainties are given
+/* output.h — the results that sensitivities and uncertainties are given
  * for: one row per result with its name, unit and accessor, so the core,
  * the batch columns (e_T_outer, d_T_outer, ...) and the UI agree.
  *
  * The names are those of the batch CSV columns. The predicted slips and
  * the offset of the turning centre are results only with predicted
  * kinematics (E4); with imposed kinematics they are inputs. */
-#ifndef TT_OUTPUTS_H
-#define TT_OUTPUTS_H
+#ifndef TT_OUTPUT_H
+#define TT_OUTPUT_H
 
 #include <stdbool.h>
 #include "model.h"
