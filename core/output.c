@@ -6,19 +6,19 @@
 #include <string.h>
 
 static const tt_output_info OUTPUTS[TT_OUT_COUNT] = {
-    [TT_OUT_TURNING_RADIUS] = { "turning_radius", "R_s", "turning radius", TT_Q_LENGTH },
-    [TT_OUT_YAW_RATE] = { "yaw_rate", "ω_s", "yaw rate", TT_Q_ANGULAR_SPEED },
-    [TT_OUT_MT_OUTER] = { "MT_outer", "M_T,o", "lateral shear moment, outer", TT_Q_MOMENT },
-    [TT_OUT_MT_INNER] = { "MT_inner", "M_T,i", "lateral shear moment, inner", TT_Q_MOMENT },
-    [TT_OUT_MD_OUTER] = { "Md_outer", "M_d,o", "bulldozing moment, outer", TT_Q_MOMENT },
-    [TT_OUT_MD_INNER] = { "Md_inner", "M_d,i", "bulldozing moment, inner", TT_Q_MOMENT },
-    [TT_OUT_M_OUTER] = { "M_outer", "M_o", "turning resistance moment, outer", TT_Q_MOMENT },
-    [TT_OUT_M_INNER] = { "M_inner", "M_i", "turning resistance moment, inner", TT_Q_MOMENT },
-    [TT_OUT_T_OUTER] = { "T_outer", "T_o", "outer sprocket torque", TT_Q_MOMENT },
-    [TT_OUT_T_INNER] = { "T_inner", "T_i", "inner sprocket torque", TT_Q_MOMENT },
-    [TT_OUT_SLIP_OUTER] = { "slip_outer", "σ_o", "predicted outer slip (E4)", TT_Q_RATIO },
-    [TT_OUT_SKID_INNER] = { "skid_inner", "σ_i", "predicted inner skid (E4)", TT_Q_RATIO },
-    [TT_OUT_OFFSET_S0] = { "offset_s0", "s_0", "offset of the turning centre (E4)", TT_Q_LENGTH },
+    [TT_OUT_TURNING_RADIUS] = { "turning_radius", "R_s", "turning radius", TT_Q_LENGTH, "m", 1.0 },
+    [TT_OUT_YAW_RATE] = { "yaw_rate", "ω_s", "yaw rate", TT_Q_ANGULAR_SPEED, "rad/s", 1.0 },
+    [TT_OUT_MT_OUTER] = { "MT_outer", "M_T,o", "lateral shear moment, outer", TT_Q_MOMENT, "kN·m", 1e3 },
+    [TT_OUT_MT_INNER] = { "MT_inner", "M_T,i", "lateral shear moment, inner", TT_Q_MOMENT, "kN·m", 1e3 },
+    [TT_OUT_MD_OUTER] = { "Md_outer", "M_d,o", "bulldozing moment, outer", TT_Q_MOMENT, "kN·m", 1e3 },
+    [TT_OUT_MD_INNER] = { "Md_inner", "M_d,i", "bulldozing moment, inner", TT_Q_MOMENT, "kN·m", 1e3 },
+    [TT_OUT_M_OUTER] = { "M_outer", "M_o", "turning resistance moment, outer", TT_Q_MOMENT, "kN·m", 1e3 },
+    [TT_OUT_M_INNER] = { "M_inner", "M_i", "turning resistance moment, inner", TT_Q_MOMENT, "kN·m", 1e3 },
+    [TT_OUT_T_OUTER] = { "T_outer", "T_o", "outer sprocket torque", TT_Q_MOMENT, "kN·m", 1e3 },
+    [TT_OUT_T_INNER] = { "T_inner", "T_i", "inner sprocket torque", TT_Q_MOMENT, "kN·m", 1e3 },
+    [TT_OUT_SLIP_OUTER] = { "slip_outer", "σ_o", "predicted outer slip (E4)", TT_Q_RATIO, "", 1.0 },
+    [TT_OUT_SKID_INNER] = { "skid_inner", "σ_i", "predicted inner skid (E4)", TT_Q_RATIO, "", 1.0 },
+    [TT_OUT_OFFSET_S0] = { "offset_s0", "s_0", "offset of the turning centre (E4)", TT_Q_LENGTH, "cm", 0.01 },
 };
 
 const tt_output_info *tt_output_get(tt_output k)

@@ -34,6 +34,8 @@ typedef struct {
     const char *symbol;     /* "T_o" */
     const char *label;      /* "outer sprocket torque" */
     tt_quantity quantity;   /* its SI unit is tt_units_si_name(quantity) */
+    const char *unit;       /* display unit of tables and the UI ("kN·m", "" for a ratio) */
+    double per;             /* SI per display unit (1e3 for kN·m) */
 } tt_output_info;
 
 const tt_output_info *tt_output_get(tt_output k);

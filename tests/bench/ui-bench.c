@@ -11,6 +11,13 @@
  *   seen: from writing the key to the pty until the last byte of the
  *         redraw arrived (output then quiet for 30 ms; adds the pty and
  *         the idle-time refinement of the plot to full resolution).
+ * Then the same at 200x60 with the soil's spreads (tests/golden/uncertain.ini)
+ * once on the sensitivity view and once on the slip plot with its 90 %
+ * band: the idle-time work (tornado rows, 1000 Monte Carlo samples, 100
+ * band figures) runs between the keys, so "seen" then includes it. A third
+ * figure, for every run:
+ *   shown: from writing the key until the new value is in its field (with
+ *          spreads the key waits for at most one slice of idle work).
  * Target: app median and max <= 16 ms. Exit 0 always unless it cannot run
  * (a bench reports, it does not fail the build). */
 #include <math.h>
@@ -51,7 +58,26 @@ static size_t read_timing(const char *path, double *out, size_t max)
     return n;
 }
 
-static int bench_size(const char *binary, int rows, int cols, int keys)
+/* Until the row of field p shows text; the time then, or -1. */
+static double wait_field_text(scr_session *s, const tt_param *p, const char *text)
+{
+    double end = scr_now_ms() + SCR_TIMEOUT_MS;
+    char row[4096];
+    while (scr_now_ms() < end) {
+        int r = scr_find_row(s, p->label);
+        if (r >= 0) {
+            scr_row(s, r, row, sizeof row);
+            const char *at = strstr(row, p->label);
+            if (at && strstr(at, text))
+                return scr_now_ms();
+        }
+        scr_pump(s, 1);
+    }
+    return -1;
+}
+
+static int bench_size(const char *binary, int rows, int cols, int keys, const char *preset, const char *setup,
+                      const char *label)
 {
     char home[256];
     if (!scr_home_new(home, sizeof home))
@@ -60,7 +86,8 @@ static int bench_size(const char *binary, int rows, int cols, int keys)
     snprintf(timing, sizeof timing, "%s/timing.log", home);
     snprintf(env_timing, sizeof env_timing, "TRACKTURN_TIMING=%s", timing);
     const char *env[] = { env_timing, NULL };
-    scr_session *s = scr_open(binary, NULL, rows, cols, env, home);
+    const char *args[] = { preset, NULL };
+    scr_session *s = scr_open(binary, preset ? args : NULL, rows, cols, env, home);
     if (!s || !scr_wait_text(s, "F1Help", SCR_TIMEOUT_MS)) {
         fprintf(stderr, "ui-bench: %s did not start at %dx%d\n", binary, cols, rows);
         scr_close(s);
@@ -74,6 +101,8 @@ static int bench_size(const char *binary, int rows, int cols, int keys)
         scr_home_remove(home);
         return 1;
     }
+    if (setup)
+        scr_send(s, setup);
     scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
     /* skip what start-up and navigation logged */
     double skip_buf[4096];
@@ -83,12 +112,20 @@ static int bench_size(const char *binary, int rows, int cols, int keys)
     tt_scenario_default(&sc);
     double v0 = tt_param_get(&sc, p);
     double *seen = calloc((size_t)keys, sizeof *seen);
-    size_t nseen = 0;
+    double *shown = calloc((size_t)keys, sizeof *shown);
+    size_t nseen = 0, nshown = 0;
     for (int k = 0; k < keys; k++) {
         bool up = k % 2 == 0;
         tt_param_set(&sc, p, up ? v0 + p->step : v0);
         double t0 = scr_now_ms();
         scr_send(s, up ? "+" : "-");
+        {
+            char val[48];
+            tt_param_format_number(p, tt_param_get(&sc, p), val, sizeof val);
+            double at = wait_field_text(s, p, val);
+            if (at >= 0)
+                shown[nshown++] = at - t0;
+        }
         /* the redraw is over when the output pauses for 30 ms */
         double last = scr_wait_redraw(s, 30, SCR_TIMEOUT_MS);
         if (last >= 0)
@@ -112,11 +149,18 @@ static int bench_size(const char *binary, int rows, int cols, int keys)
     double amed, amax, smed, smax;
     stats(mine, nmine, &amed, &amax);
     stats(seen, nseen, &smed, &smax);
-    printf("ui-bench %3dx%-3d %d keys: app key_ms median %.2f max %.2f (%zu lines)   "
+    printf("ui-bench %3dx%-3d %s%d keys: app key_ms median %.2f max %.2f (%zu lines)   "
            "seen median %.2f max %.2f ms (%zu)  %s\n",
-           cols, rows, keys, amed, amax, nmine, smed, smax, nseen,
+           cols, rows, label, keys, amed, amax, nmine, smed, smax, nseen,
            nmine == 0 ? "NO TIMING LINES" : amax <= 16.0 ? "<= 16 ms: ok" : "over 16 ms");
+    {
+        double hmed, hmax;
+        stats(shown, nshown, &hmed, &hmax);
+        printf("ui-bench %3dx%-3d %sshown (key to the new value on screen) median %.2f max %.2f ms (%zu)\n", cols,
+               rows, label, hmed, hmax, nshown);
+    }
     free(seen);
+    free(shown);
     scr_home_remove(home);
     return 0;
 }
@@ -131,7 +175,10 @@ int main(int argc, char **argv)
     int keys = argc > 2 ? atoi(argv[2]) : 50;
     if (keys < 2 || keys > 1000)
         keys = 50;
-    int rc = bench_size(argv[1], 24, 80, keys);
-    rc |= bench_size(argv[1], 60, 200, keys);
+    int rc = bench_size(argv[1], 24, 80, keys, NULL, NULL, "");
+    rc |= bench_size(argv[1], 60, 200, keys, NULL, NULL, "");
+    /* with spreads: the work between keys must not hold them up */
+    rc |= bench_size(argv[1], 60, 200, keys, "tests/golden/uncertain.ini", ":sensitivity\r", "spreads+tornado ");
+    rc |= bench_size(argv[1], 60, 200, keys, "tests/golden/uncertain.ini", NULL, "spreads+band ");
     return rc ? 1 : 0;
 }

@@ -17,6 +17,8 @@
 #include "harness.h"
 #include "model.h"
 #include "scenario.h"
+#include "sensitivity.h"
+#include "uncertainty.h"
 
 static const char *binary;
 static int n_passed, n_failed;
@@ -260,27 +262,28 @@ static void test_plot_cycle(void)
     scr_session *s = start(24, 80, NULL);
     CHECK(s, "cannot start");
     WAIT(s, "F1Help");
-    /* the four views in order; the first one is shown at start-up */
-    const char *titles[] = { "resistance M vs slip", "vs sinkage", "Sprocket torque", "Top view" };
+    /* the five views in order; the first one is shown at start-up */
+    const char *titles[] = { "resistance M vs slip", "vs sinkage", "Sprocket torque", "Top view", "Sensitivity of" };
+    enum { NV = 5 };
     int first = -1;
     double end = scr_now_ms() + SCR_TIMEOUT_MS;
     while (first < 0 && scr_now_ms() < end) {
-        for (int i = 0; i < 4; i++)
+        for (int i = 0; i < NV; i++)
             if (scr_has_text(s, titles[i]))
                 first = i;
         if (first < 0)
             scr_pump(s, 50);
     }
     CHECK(first >= 0, "no plot title on the start-up screen");
-    for (int k = 1; k <= 4; k++) {
+    for (int k = 1; k <= NV; k++) {
         scr_send(s, "p");
-        WAIT(s, titles[(first + k) % 4]);
+        WAIT(s, titles[(first + k) % NV]);
     }
     scr_send(s, "P");
-    WAIT(s, titles[(first + 3) % 4]);
+    WAIT(s, titles[(first + NV - 1) % NV]);
     /* the top view: both patches shaded, the turning centre O marked
      * (the default's R_s = 0.81 m puts O inside the locked inner track) */
-    for (int i = 0; i < 4 && !scr_has_text(s, "Top view"); i++) {
+    for (int i = 0; i < NV && !scr_has_text(s, "Top view"); i++) {
         scr_send(s, "p");
         scr_wait_text(s, "Top view", 2000);
     }
@@ -290,7 +293,10 @@ static void test_plot_cycle(void)
     WAIT(s, "+O");
     WAIT(s, "████");                        /* the locked inner track: fully mobilised */
     WAIT(s, "τ_x");
-    /* next after the top view is the slip plot, with the operating point marked */
+    /* after the top view the sensitivity view, then the slip plot with the
+     * operating point marked */
+    scr_send(s, "p");
+    WAIT(s, titles[4]);
     scr_send(s, "p");
     WAIT(s, titles[0]);
     CHECK(scr_wait_text(s, "●", SCR_TIMEOUT_MS), "no operating-point marker");
@@ -400,8 +406,15 @@ static void test_command_completion(void)
     scr_session *s = start(24, 80, NULL);
     CHECK(s, "cannot start");
     WAIT(s, "F1Help");
-    scr_send(s, ":se");
-    WAIT(s, ":se");
+    /* ":se" is set or sensitivity: one more letter decides */
+    scr_send(s, ":sen");
+    WAIT(s, ":sen");
+    scr_send(s, KEY_S_TAB);
+    WAIT(s, ":sensitivity ");
+    scr_send(s, KEY_S_ESC);
+    WAIT_GONE(s, ":sensitivity ");
+    scr_send(s, ":set");
+    WAIT(s, ":set");
     scr_send(s, KEY_S_TAB);
     WAIT(s, ":set ");
     scr_send(s, "soil.coh");
@@ -528,6 +541,170 @@ static void test_help(void)
     scr_close(s);
 }
 
+
+/* The label of a tornado row (tornado.c): "symbol value-as-shown". */
+static void tornado_label(const tt_sensitivity_row *r, const tt_scenario *s, char *buf, size_t len)
+{
+    char shown[32];
+    tt_param_format(r->param, s, shown, sizeof shown);
+    snprintf(buf, len, "%s %s", r->param->symbol, shown);
+}
+
+/* The rows of `sens` ranked by |elasticity| of result k, as tornado.c ranks them. */
+static size_t ranked_rows(const tt_sensitivity *sens, tt_output k, const tt_sensitivity_row **out)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < sens->count; i++)
+        if (sens->row[i].state == TT_SENSITIVITY_OK)
+            out[n++] = &sens->row[i];
+    for (size_t i = 1; i < n; i++)
+        for (size_t j = i; j > 0 && fabs(out[j]->out[k].elasticity) > fabs(out[j - 1]->out[k].elasticity); j--) {
+            const tt_sensitivity_row *t = out[j];
+            out[j] = out[j - 1];
+            out[j - 1] = t;
+        }
+    return n;
+}
+
+/* :sensitivity shows the tornado of T_o with the inputs in the order of
+ * the core's elasticities, follows a change of the scenario, and takes
+ * another result; at 200x60 and at 80x24. */
+static void sensitivity_at(int rows, int cols)
+{
+    scr_session *s = start(rows, cols, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":sensitivity" KEY_S_ENTER);
+    WAIT(s, "Sensitivity of T_o");
+    static tt_sensitivity sens;
+    tt_scenario sc;
+    tt_scenario_default(&sc);
+    CHECK(tt_sensitivity_compute(&sc, NULL, &sens) == TT_OK, "the default has no sensitivities");
+    const tt_sensitivity_row *rk[TT_SENSITIVITY_MAX_INPUTS];
+    size_t n = ranked_rows(&sens, TT_OUT_T_OUTER, rk);
+    CHECK(n >= 10, "too few inputs act");
+    char a[64], b[64], c[64];
+    tornado_label(rk[0], &sc, a, sizeof a);
+    tornado_label(rk[1], &sc, b, sizeof b);
+    tornado_label(rk[2], &sc, c, sizeof c);
+    WAIT(s, a);
+    WAIT(s, c);
+    scr_wait_quiet(s, 300, SCR_TIMEOUT_MS);   /* every row computed */
+    const int ra = scr_find_row(s, a), rb = scr_find_row(s, b), rc = scr_find_row(s, c);
+    CHECK(ra >= 0 && rb > ra && rc > rb, "rows not ranked by |elasticity| (%s %d, %s %d, %s %d)", a, ra, b, rb, c, rc);
+    /* beside the bar its -/+ 10 % changes (kN·m); on a wide plot its elasticity too, as the core gives them */
+    static double lo[TT_OUT_COUNT], hi[TT_OUT_COUNT];
+    tt_sensitivity_effects(&sens, (size_t)(rk[0] - sens.row), 0.1, lo, hi);
+    char e[64];
+    snprintf(e, sizeof e, "%+#.3g %+#.3g", lo[TT_OUT_T_OUTER] / 1e3, hi[TT_OUT_T_OUTER] / 1e3);
+    WAIT(s, e);
+    if (cols >= 120) {
+        snprintf(e, sizeof e, "e %+.3f", rk[0]->out[TT_OUT_T_OUTER].elasticity);
+        WAIT(s, e);
+    }
+    /* live: a longer track moves the torque; the title follows */
+    scr_send(s, ":set vehicle.track_length=1.8m" KEY_S_ENTER);
+    tt_param_assign(&sc, tt_param_find("vehicle.track_length"), "1.8m", NULL, 0);
+    tt_result r;
+    CHECK(tt_evaluate(&sc, &r) == TT_OK, "L = 1.8 m does not evaluate");
+    char title[64];
+    snprintf(title, sizeof title, "T_o = %.4g kN", r.outer.T / 1e3);
+    /* the tornado is at tolerance 1e-7, the title 4 digits: the same text */
+    WAIT(s, title);
+    scr_send(s, ":sensitivity M_inner" KEY_S_ENTER);
+    WAIT(s, "Sensitivity of M_i");
+    scr_send(s, ":sensitivity slip_outer" KEY_S_ENTER);
+    WAIT(s, "only with predicted kinematics");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+static void test_sensitivity_view(void)
+{
+    sensitivity_at(24, 80);
+    if (!cur_failed)
+        sensitivity_at(60, 200);
+}
+
+/* The results panel line of a spread result, as ui_results.c writes it. */
+static void spread_text(char *buf, size_t len, const char *sym, const tt_uncertainty_stat *st)
+{
+    char m[32], sd[32], lo[32], hi[32];
+    result_text(m, sizeof m, st->mean / 1e3);
+    result_text(sd, sizeof sd, st->sd / 1e3);
+    result_text(lo, sizeof lo, st->q05 / 1e3);
+    result_text(hi, sizeof hi, st->q95 / 1e3);
+    snprintf(buf, len, "%s %s ± %s kN·m (90 %%: %s–%s)", sym, m, sd, lo, hi);
+}
+
+/* :uncertain gives the results panel "T mean ± sd kN·m (90 %: q05–q95)"
+ * from 1000 samples with seed 1 — the core's numbers to the digit — and
+ * the slip plot its 90 % band; :band off and :uncertain off take them away. */
+static void test_uncertainty_panel(void)
+{
+    scr_session *s = start(40, 120, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":uncertain soil.cohesion=0.8kPa" KEY_S_ENTER);
+    WAIT(s, "spreads: soil.cohesion ± 0.8 kPa");
+    tt_scenario sc;
+    tt_scenario_default(&sc);
+    tt_spread_set sp;
+    tt_spread_clear(&sp);
+    tt_spread_assign(&sp, tt_param_find("soil.cohesion"), "0.8kPa", NULL, 0);
+    static tt_uncertainty_run run;
+    static tt_uncertainty_summary sum;
+    CHECK(tt_uncertainty_begin(&run, &sc, &sp, TT_UNCERTAINTY_DEFAULT_SAMPLES, TT_UNCERTAINTY_DEFAULT_SEED, NULL, 0) ==
+              TT_OK, "no Monte Carlo at the default");
+    tt_uncertainty_finish(&run);
+    tt_uncertainty_summarise(&run, NULL, &sum);
+    tt_uncertainty_end(&run);
+    char want[160];
+    spread_text(want, sizeof want, "T", &sum.stat[TT_OUT_T_OUTER]);
+    WAIT(s, want);
+    WAIT(s, "[modified]");                  /* a spread is an unsaved change too */
+    /* the slip plot (the first view) draws the band */
+    WAIT(s, "M_o 90 % band");
+    scr_send(s, ":band off" KEY_S_ENTER);
+    WAIT_GONE(s, "M_o 90 % band");
+    scr_send(s, ":band on" KEY_S_ENTER);
+    WAIT(s, "M_o 90 % band");
+    /* an input that does not act keeps its spread, unsampled */
+    scr_send(s, ":uncertain turn.skid_inner=0.05" KEY_S_ENTER);
+    WAIT(s, "does not act in this scenario");
+    scr_send(s, ":uncertain off" KEY_S_ENTER);
+    WAIT_GONE(s, want);
+    WAIT_GONE(s, "M_o 90 % band");
+    scr_send(s, ":uncertain soil.cohesion=-1kPa" KEY_S_ENTER);
+    WAIT(s, "out of range; allowed 0");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* :fieldcheck with a spread: each run inside or outside its predicted
+ * 90 % band, and the fraction inside beside the MAPE. */
+static void test_fieldcheck_band(void)
+{
+    char path[4096];
+    if (!realpath("tests/data/field-example.csv", path)) {
+        failf("tests/data/field-example.csv not found (run from the repository root)");
+        return;
+    }
+    scr_session *s = start(60, 200, NULL);   /* tall: the band's table on the first page */
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":uncertain soil.cohesion=0.3kPa" KEY_S_ENTER);
+    WAIT(s, "spreads:");
+    char cmd[4200];
+    snprintf(cmd, sizeof cmd, ":fieldcheck %s" KEY_S_ENTER, path);
+    scr_send(s, cmd);
+    WAIT(s, "MAPE");
+    WAIT(s, "Runs inside the predicted 90 % band");
+    WAIT(s, "beside MAPE");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
 /* ---- main --------------------------------------------------------------- */
 
 typedef struct {
@@ -557,6 +734,9 @@ int main(int argc, char **argv)
         { "ascii_fallback", test_ascii_fallback },
         { "predicted_mode", test_predicted_mode },
         { "fieldcheck_overlay", test_fieldcheck_overlay },
+        { "sensitivity_view", test_sensitivity_view },
+        { "uncertainty_panel", test_uncertainty_panel },
+        { "fieldcheck_band", test_fieldcheck_band },
     };
     for (size_t i = 0; i < sizeof tests / sizeof tests[0]; i++) {
         bool wanted = argc == 2;

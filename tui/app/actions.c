@@ -143,6 +143,7 @@ bool actions_load_into(app_state *a, const char *ref, char *err, size_t errlen)
     }
     a->cur = a->ref = pr->scenario;
     a->meta = pr->meta;
+    a->ref_spreads = pr->meta.spreads;
     snprintf(a->preset_path, sizeof a->preset_path, "%s", path);
     a->preset_shipped = strncmp(path, shipped, strlen(shipped)) == 0 && shipped[0];
     set_name_from_path(a, path);
@@ -230,6 +231,7 @@ app_reaction actions_save(app_state *a)
         return APP_REACT_NONE;
     }
     a->ref = a->cur;
+    a->ref_spreads = a->meta.spreads;
     state_message(a, false, "saved %s%s", a->preset_path, patched ? " (comments and layout kept)" : "");
     return saved(a);
 }
@@ -281,6 +283,7 @@ app_reaction actions_save_as(app_state *a, const char *ref)
     }
     a->meta = meta;
     a->ref = a->cur;
+    a->ref_spreads = a->meta.spreads;
     snprintf(a->preset_path, sizeof a->preset_path, "%s", path);
     a->preset_shipped = false;
     set_name_from_path(a, path);

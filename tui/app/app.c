@@ -2,7 +2,10 @@
  * action of the current mode, then what its reaction asks for: the line
  * editor started, the results recomputed, the figure rebuilt, one paint.
  * After a change the plot is first drawn from a coarse sweep and refined
- * to one point per column as soon as no key is waiting.
+ * to one point per column as soon as no key is waiting; then, still only
+ * while no key is waiting, the sensitivities, the Monte Carlo of the inputs'
+ * spreads and the slip band are computed in slices of ANALYSIS_SLICE_MS
+ * (analysis.h), each followed by a repaint.
  *
  * TRACKTURN_TIMING=FILE: for benchmarks (tests/bench), append one line
  * "key_ms=<ms>" per handled key to FILE, measured from the moment the key
@@ -26,6 +29,7 @@
 #include "ui.h"
 
 #define CTRL_KEY(c) ((c) & 0x1f)
+#define ANALYSIS_SLICE_MS 4.0   /* idle work between two looks at the keyboard */
 
 /* ---- keys per mode ------------------------------------------------------------- */
 
@@ -253,7 +257,8 @@ int app_run(const char *preset)
     int exit_code = 0;
     for (;;) {
         bool refine = state_figure_needs_refine(a);
-        int ch = ui_read_key(refine ? 0 : 250);   /* wake up to notice signals */
+        bool analyse = !refine && a->mode == APP_MODE_NORMAL && state_analysis_pending(a);
+        int ch = ui_read_key(refine || analyse ? 0 : 250);   /* wake up to notice signals */
         struct timespec t0;
         clock_gettime(CLOCK_MONOTONIC, &t0);
         int sig = term_take_terminate();
@@ -262,6 +267,8 @@ int app_run(const char *preset)
         if (ch == ERR) {
             if (refine) {   /* idle: bring the plot to full resolution */
                 state_update_figure(a, false);
+                ui_paint(a);
+            } else if (analyse && state_analysis_step(a, ANALYSIS_SLICE_MS)) {
                 ui_paint(a);
             }
             continue;

@@ -28,6 +28,9 @@ static app_reaction cmd_quit(app_state *a, char *args);
 static app_reaction cmd_quit_force(app_state *a, char *args);
 static app_reaction cmd_measure(app_state *a, char *args);
 static app_reaction cmd_fieldcheck(app_state *a, char *args);
+static app_reaction cmd_sensitivity(app_state *a, char *args);
+static app_reaction cmd_uncertain(app_state *a, char *args);
+static app_reaction cmd_band(app_state *a, char *args);
 
 static const commands_entry commands_list[] = {
     { "set",    "set KEY=VALUE",   "e.g. :set soil.cohesion=12kPa (no unit: SI, not the shown unit)", cmd_set },
@@ -35,7 +38,11 @@ static const commands_entry commands_list[] = {
     { "save",   "save",            "save to the preset file (asks for a name if none)", cmd_save },
     { "saveas", "saveas NAME|PATH", "save as a new preset (your folder, or PATH)", cmd_saveas },
     { "mode",   "mode [MODE]",     "brake, pivot, general, straight (none: next)", cmd_mode },
-    { "plot",   "plot [KIND]",     "slip, sinkage, torque, top (none: next)", cmd_plot },
+    { "plot",   "plot [KIND]",     "slip, sinkage, torque, top, sensitivity (none: next)", cmd_plot },
+    { "sensitivity", "sensitivity [RESULT]", "tornado of the inputs for RESULT (T_outer, M_inner, ...)", cmd_sensitivity },
+    { "uncertain", "uncertain KEY=SD[,uniform]", "a spread of an input (0: none); Monte Carlo ± and band", cmd_uncertain },
+    { "uncertain", "uncertain [off]", "list the spreads / remove them all", cmd_uncertain },
+    { "band",   "band on|off",     "the 90 % band of the slip plot when inputs have spreads", cmd_band },
     { "export", "export FILE",     "write the plot as FILE.svg (.png needs gnuplot)", cmd_export },
     { "reset",  "reset [KEY]",     "back to the preset's values (all, or one key)", cmd_reset },
     { "measure", "measure T_o=T T_i=T", "[E6] add a measured run at the current point (no unit: N·m)", cmd_measure },
@@ -213,7 +220,7 @@ static app_reaction cmd_plot(app_state *a, char *args)
     if (args[0] == '\0') return actions_plot_step(a, 1);
     app_view v;
     if (!state_view_parse(args, &v)) {
-        state_message(a, true, ":plot '%s': unknown plot; allowed slip, sinkage, torque, top", args);
+        state_message(a, true, ":plot '%s': unknown plot; allowed slip, sinkage, torque, top, sensitivity", args);
         return APP_REACT_NONE;
     }
     return actions_plot_show(a, v);
@@ -225,9 +232,9 @@ static app_reaction cmd_export(app_state *a, char *args)
         state_message(a, true, ":export needs a file name ending in .svg or .png, e.g. :export fig8.svg");
         return APP_REACT_NONE;
     }
-    if (a->view == APP_VIEW_TOPVIEW) {
-        state_message(a, true, ":export: the top view cannot be exported; switch to slip, sinkage "
-                      "or torque (p)");
+    if (a->view == APP_VIEW_TOPVIEW || a->view == APP_VIEW_SENSITIVITY) {
+        state_message(a, true, ":export: the %s view cannot be exported; switch to slip, sinkage "
+                      "or torque (p)", state_view_name(a->view));
         return APP_REACT_NONE;
     }
     if (!a->fig_ok) {
@@ -389,7 +396,10 @@ static app_reaction cmd_fieldcheck(app_state *a, char *args)
         return APP_REACT_NONE;
     }
     tt_scenario base = a->cur;
-    int rc = fieldcheck_report_data(&d, label, &base, NULL, "table", out, es);
+    /* with spreads: each run's predicted 90 % band, 1000 samples per run
+     * (imposed kinematics, ~20 ms per 1000 samples and run) */
+    const fieldcheck_bands bands = { &a->meta.spreads, ANALYSIS_SAMPLES, ANALYSIS_SEED };
+    int rc = fieldcheck_report_data(&d, label, &base, &bands, "table", out, es);
     /* the predicted-against-measured figure with the 1:1 line ('p' in the report) */
     tt_fieldcheck_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
     bool fig_ok = false;
@@ -420,6 +430,105 @@ static app_reaction cmd_fieldcheck(app_state *a, char *args)
                     fig_ok ? "; p in the report plots predicted against measured" : "");
     }
     free(errs);
+    return APP_REACT_NONE;
+}
+
+/* ---- sensitivity and uncertainty ---------------------------------------- */
+
+static app_reaction cmd_sensitivity(app_state *a, char *args)
+{
+    char *name = trim(args);
+    if (name[0]) {
+        tt_output k = tt_output_find(name);
+        if (k == TT_OUT_COUNT) {
+            state_message(a, true, ":sensitivity '%s': unknown result; allowed T_outer, T_inner, M_outer, M_inner, "
+                          "MT_outer, MT_inner, Md_outer, Md_inner, turning_radius, yaw_rate, slip_outer, "
+                          "skid_inner, offset_s0", name);
+            return APP_REACT_NONE;
+        }
+        if (!tt_output_defined(&a->cur, k)) {
+            state_message(a, true, ":sensitivity %s: %s", name,
+                          k == TT_OUT_TURNING_RADIUS || k == TT_OUT_YAW_RATE
+                              ? "straight running has no turning centre"
+                              : "a result only with predicted kinematics (E4); here it is an input");
+            return APP_REACT_NONE;
+        }
+        a->sens_result = k;
+    }
+    state_message(a, false, "sensitivity of %s: each input -/+ 10 %%, ranked by |elasticity| (computed between "
+                  "keys)", tt_output_get(a->sens_result)->symbol);
+    return actions_plot_show(a, APP_VIEW_SENSITIVITY);
+}
+
+/* "soil.cohesion ± 0.8 kPa, soil.shear_modulus ± 0.5 cm uniform" */
+static void list_spreads(const tt_spread_set *sp, const tt_scenario *s, char *buf, size_t len)
+{
+    size_t n, used = 0;
+    const tt_param *t = tt_param_table(&n);
+    buf[0] = '\0';
+    for (size_t r = 0; r < n && r < TT_SPREAD_MAX_KEYS && used < len; r++) {
+        if (sp->sd[r] <= 0.0)
+            continue;
+        char d[96];
+        tt_spread_describe(&t[r], sp->sd[r], (tt_spread_kind)sp->kind[r], d, sizeof d);
+        int w = snprintf(buf + used, len - used, "%s%s %s%s", used ? ", " : "", t[r].key, d,
+                         tt_param_is_active(s, &t[r]) ? "" : " (does not act here)");
+        if (w < 0)
+            break;
+        used += (size_t)w;
+    }
+}
+
+static app_reaction cmd_uncertain(app_state *a, char *args)
+{
+    char *arg = trim(args);
+    char list[400];
+    if (arg[0] == '\0') {
+        list_spreads(&a->meta.spreads, &a->cur, list, sizeof list);
+        state_message(a, false, "%s", list[0] ? list : "no input has a spread; :uncertain soil.cohesion=0.8kPa "
+                                                      "gives one");
+        return APP_REACT_NONE;
+    }
+    if (strcmp(arg, "off") == 0) {
+        tt_spread_clear(&a->meta.spreads);
+        state_message(a, false, "spreads removed: the results are point values again");
+        return APP_REACT_NONE;
+    }
+    char *eq = strchr(arg, '=');
+    if (!eq) {
+        state_message(a, true, ":uncertain needs KEY=SD, e.g. :uncertain soil.cohesion=0.8kPa (add ,uniform)");
+        return APP_REACT_NONE;
+    }
+    *eq = '\0';
+    char *key = trim(arg), *value = trim(eq + 1);
+    const tt_param *p = tt_param_find(key);
+    if (!p) {
+        state_message(a, true, ":uncertain: unknown parameter '%s' (Tab completes the keys)", key);
+        return APP_REACT_NONE;
+    }
+    char err[320];
+    if (tt_spread_assign(&a->meta.spreads, p, value, err, sizeof err) != TT_OK) {
+        state_message(a, true, ":uncertain: %s", err);
+        return APP_REACT_NONE;
+    }
+    list_spreads(&a->meta.spreads, &a->cur, list, sizeof list);
+    state_message(a, false, "%s%s", list[0] ? "spreads: " : "no spreads left", list);
+    if (!tt_param_is_active(&a->cur, p) && a->meta.spreads.sd[tt_spread_row(p)] > 0)
+        state_message(a, false, "%s does not act in this scenario: its spread is kept but not sampled", p->key);
+    return APP_REACT_NONE;
+}
+
+static app_reaction cmd_band(app_state *a, char *args)
+{
+    char *arg = trim(args);
+    if (strcmp(arg, "on") == 0 || strcmp(arg, "off") == 0 || arg[0] == '\0') {
+        a->band = arg[0] ? strcmp(arg, "on") == 0 : !a->band;
+        state_message(a, false, "slip plot band %s%s", a->band ? "on" : "off",
+                      a->band && tt_spread_count(&a->meta.spreads) == 0
+                          ? " (no input has a spread yet: :uncertain KEY=SD)" : "");
+        return APP_REACT_NONE;
+    }
+    state_message(a, true, ":band '%s': allowed on, off", arg);
     return APP_REACT_NONE;
 }
 
@@ -468,6 +577,27 @@ complete_kind commands_candidates(const void *ctx, const char *line, int start, 
     size_t c = 0;
     while (line[i] && line[i] != ' ' && line[i] != '\t' && c + 1 < sizeof cmd) cmd[c++] = line[i++];
     cmd[c] = '\0';
+    if (strcmp(cmd, "sensitivity") == 0) {
+        for (int k = 0; k < TT_OUT_COUNT; k++) n = add_word(out, n, max, tt_output_get((tt_output)k)->name);
+        *count = n;
+        return COMPLETE_WORDS;
+    }
+    if (strcmp(cmd, "band") == 0) {
+        n = add_word(out, n, max, "on");
+        n = add_word(out, n, max, "off");
+        *count = n;
+        return COMPLETE_WORDS;
+    }
+    if (strcmp(cmd, "uncertain") == 0) {
+        size_t np = 0;
+        const tt_param *t = tt_param_table(&np);
+        n = add_word(out, n, max, "off");
+        for (size_t k = 0; k < np; k++)
+            if (tt_spread_allowed(&t[k], NULL, 0)) n = add_word(out, n, max, t[k].key);
+        *append = '=';
+        *count = n;
+        return COMPLETE_WORDS;
+    }
     if (strcmp(cmd, "set") == 0 || strcmp(cmd, "reset") == 0) {
         char key[96];
         if (strcmp(cmd, "set") == 0 && set_value_position(line, i, start, key, sizeof key)) {

@@ -87,3 +87,18 @@ void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, c
     blit(win, &cv, style);
     canvas_free(&cv);
 }
+
+void plots_draw_tornado(WINDOW *win, const tornado *t, const plots_style *style)
+{
+    int H, W;
+    getmaxyx(win, H, W);
+    werase(win);
+    if (H < 1 || W < 1 || !t)
+        return;
+    canvas cv;
+    if (!canvas_init(&cv, W, H, style->utf8))
+        return;
+    tornado_render(&cv, t);
+    blit(win, &cv, style);
+    canvas_free(&cv);
+}

@@ -8,6 +8,7 @@
 #include <curses.h>
 #include "figure.h"
 #include "model.h"
+#include "tornado.h"
 
 typedef struct {
     bool utf8;   /* braille and box drawing allowed */
@@ -24,5 +25,8 @@ void plots_draw_figure(WINDOW *win, const figure *fig, const plots_style *style)
 /* Top view of both tracks and the turning centre with the lateral
  * shear-stress field shaded over each contact patch. */
 void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, const plots_style *style);
+
+/* The sensitivity view's tornado chart (tornado.h). */
+void plots_draw_tornado(WINDOW *win, const tornado *t, const plots_style *style);
 
 #endif

@@ -25,6 +25,9 @@ void state_init(app_state *a)
     a->view = APP_VIEW_SLIP;
     fields_init(&a->form);
     a->eval_pending = true;
+    a->an = analysis_new();
+    a->sens_result = TT_OUT_T_OUTER;
+    a->band = true;
 }
 
 void state_free(app_state *a)
@@ -32,6 +35,8 @@ void state_free(app_state *a)
     measure_clear(&a->measured);
     free(a->report);
     a->report = NULL;
+    analysis_free(a->an);
+    a->an = NULL;
 }
 
 void state_message(app_state *a, bool error, const char *fmt, ...)
@@ -43,7 +48,11 @@ void state_message(app_state *a, bool error, const char *fmt, ...)
     a->status_error = error;
 }
 
-bool state_modified(const app_state *a) { return !tt_preset_same_scenario(&a->cur, &a->ref); }
+bool state_modified(const app_state *a)
+{
+    return !tt_preset_same_scenario(&a->cur, &a->ref) ||
+           memcmp(&a->meta.spreads, &a->ref_spreads, sizeof a->ref_spreads) != 0;
+}
 
 void state_set_scenario(app_state *a, const tt_scenario *s)
 {
@@ -119,7 +128,7 @@ static size_t full_points(const app_state *a)
 void state_update_figure(app_state *a, bool coarse)
 {
     state_evaluate(a);
-    if (a->view == APP_VIEW_TOPVIEW || a->lay.too_small) return;
+    if (a->view == APP_VIEW_TOPVIEW || a->view == APP_VIEW_SENSITIVITY || a->lay.too_small) return;
     size_t full = full_points(a);
     bool same = a->fig_generation == a->generation && a->fig_view == (int)a->view;
     if (same && a->fig_points == full) return;
@@ -140,7 +149,8 @@ void state_update_figure(app_state *a, bool coarse)
 
 bool state_figure_needs_refine(const app_state *a)
 {
-    return a->view != APP_VIEW_TOPVIEW && !a->lay.too_small && a->fig_view == (int)a->view &&
+    return a->view != APP_VIEW_TOPVIEW && a->view != APP_VIEW_SENSITIVITY && !a->lay.too_small &&
+           a->fig_view == (int)a->view &&
            a->fig_generation == a->generation && a->fig_points != full_points(a);
 }
 
@@ -155,7 +165,7 @@ void state_show_report(app_state *a, const char *title, char *text, size_t len)
     a->mode = APP_MODE_REPORT;
 }
 
-static const char *const view_names[APP_VIEW_COUNT] = { "slip", "sinkage", "torque", "top" };
+static const char *const view_names[APP_VIEW_COUNT] = { "slip", "sinkage", "torque", "top", "sensitivity" };
 
 const char *state_view_name(app_view view)
 {
@@ -176,4 +186,46 @@ bool state_view_parse(const char *name, app_view *view)
         }
     }
     return false;
+}
+
+/* ---- sensitivity and uncertainty between keys ---------------------------------------- */
+
+void state_analysis_request(const app_state *a, analysis_request *rq)
+{
+    const bool full_slip = a->view == APP_VIEW_SLIP && a->fig_ok && a->fig_view == (int)APP_VIEW_SLIP &&
+                           a->fig_generation == a->generation && a->fig_points == full_points(a);
+    *rq = (analysis_request){
+        .scenario = &a->cur,
+        .result = a->result_ok && !a->eval_pending ? &a->result : NULL,
+        .generation = a->generation,
+        .spreads = &a->meta.spreads,
+        .sensitivity = a->view == APP_VIEW_SENSITIVITY,
+        .band_points = a->band && full_slip && !a->lay.too_small ? a->fig_points : 0,
+    };
+}
+
+bool state_analysis_pending(const app_state *a)
+{
+    analysis_request rq;
+    state_analysis_request(a, &rq);
+    return analysis_pending(a->an, &rq);
+}
+
+bool state_analysis_step(app_state *a, double budget_ms)
+{
+    analysis_request rq;
+    state_analysis_request(a, &rq);
+    return analysis_step(a->an, &rq, budget_ms);
+}
+
+const figure *state_band_figure(app_state *a)
+{
+    analysis_request rq;
+    state_analysis_request(a, &rq);
+    const analysis *an = a->an;
+    if (!rq.band_points || !analysis_current(an, &rq) || an->band_points != rq.band_points || an->band_done < 2)
+        return NULL;
+    if (figure_with_band(&a->fig, an->band_lo, an->band_hi, an->band_done - an->band_failed, &a->band_fig) != TT_OK)
+        return NULL;
+    return &a->band_fig;
 }

@@ -13,6 +13,7 @@
 #include <limits.h>
 #include <stdbool.h>
 #include <stddef.h>
+#include "analysis.h"
 #include "fields.h"
 #include "figure.h"
 #include "layout.h"
@@ -36,7 +37,11 @@ typedef enum {
 } app_mode;
 
 /* What the plot panel shows. */
-typedef enum { APP_VIEW_SLIP, APP_VIEW_SINKAGE, APP_VIEW_TORQUE, APP_VIEW_TOPVIEW, APP_VIEW_COUNT } app_view;
+typedef enum {
+    APP_VIEW_SLIP, APP_VIEW_SINKAGE, APP_VIEW_TORQUE, APP_VIEW_TOPVIEW,
+    APP_VIEW_SENSITIVITY,   /* the tornado chart of one result (:sensitivity) */
+    APP_VIEW_COUNT
+} app_view;
 
 /* What an action changed (a mask; 0: only the state the screen shows, so
  * a repaint does). */
@@ -70,7 +75,9 @@ typedef struct {
     char preset_name[TT_PRESET_NAME_MAX]; /* "default" for the built-in scenario */
     char preset_path[PATH_MAX]; /* "" when not from/to a file */
     bool preset_shipped;        /* a shipped file: saving asks for a name */
-    tt_preset_meta meta;        /* name, description, source written on save */
+    tt_preset_meta meta;        /* name, description, source and the inputs' spreads
+                                   ([uncertainty], :uncertain) written on save */
+    tt_spread_set ref_spreads;  /* the spreads as loaded (or last saved): changes are unsaved too */
 
     tt_result result;           /* of cur, valid when result_ok */
     bool result_ok;
@@ -116,6 +123,12 @@ typedef struct {
     figure fc_fig;              /* predicted against measured with the 1:1 line (E6) */
     bool fc_fig_ok, report_plot; /* report_plot: the report shows fc_fig ('p' toggles) */
 
+    /* sensitivity and uncertainty, computed between keys (analysis.h) */
+    analysis *an;               /* NULL when out of memory: the features are off */
+    tt_output sens_result;      /* the tornado's result (:sensitivity RESULT), T_outer at start */
+    bool band;                  /* the slip plot draws the 90 % band when spreads are set (:band) */
+    figure band_fig;            /* the slip figure with its band, as last drawn */
+
     char pending_load[PATH_MAX]; /* preset waiting for APP_MODE_LOAD_ASK's answer */
     bool quit_after_save;       /* a save started from the quit question */
 } app_state;
@@ -147,6 +160,16 @@ bool state_figure_needs_refine(const app_state *a);
 
 /* Show a text report full screen (takes text, malloc'ed; lines end in '\n'). */
 void state_show_report(app_state *a, const char *title, char *text, size_t len);
+
+/* What the sensitivity view, the results panel's ± and the slip band need
+ * now, whether any of it is still to be computed, and a slice of that
+ * work of about budget_ms (true when the screen should be repainted). */
+void state_analysis_request(const app_state *a, analysis_request *rq);
+bool state_analysis_pending(const app_state *a);
+bool state_analysis_step(app_state *a, double budget_ms);
+/* The slip figure with the band, when the band is shown and has samples;
+ * else NULL (draw a->fig). */
+const figure *state_band_figure(app_state *a);
 
 const char *state_view_name(app_view view);        /* "slip", "sinkage", "torque", "top" */
 bool state_view_parse(const char *name, app_view *view);

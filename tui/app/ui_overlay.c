@@ -9,6 +9,28 @@
 #include "textw.h"
 #include "ui_parts.h"
 
+/* The sensitivity view: the rows computed so far, ranked (analysis.h). */
+static void paint_tornado(WINDOW *w, app_state *a, const plots_style *st)
+{
+    int h = getmaxy(w), wd = getmaxx(w);
+    if (!a->result_ok) {
+        ui_put(w, h / 2, 1, a->no_turn ? "no sensitivity: the vehicle cannot turn here (E4)"
+                                       : "no sensitivity: the scenario is not valid", wd - 2, a->caps.utf8);
+        return;
+    }
+    analysis_request rq;
+    state_analysis_request(a, &rq);
+    if (!a->an || !analysis_current(a->an, &rq) || !a->an->sens_begun) {
+        ui_put(w, h / 2, 1, a->an ? "sensitivity: computing…" : "sensitivity: out of memory", wd - 2,
+               a->caps.utf8);
+        return;
+    }
+    static tornado t;   /* large; painted from one thread */
+    tornado_build(&t, &a->an->sens, (const double (*)[TT_OUT_COUNT])a->an->minus,
+                  (const double (*)[TT_OUT_COUNT])a->an->plus, a->sens_result);
+    plots_draw_tornado(w, &t, st);
+}
+
 void ui_paint_plot(WINDOW *w, app_state *a)
 {
     if (!w) return;
@@ -24,12 +46,17 @@ void ui_paint_plot(WINDOW *w, app_state *a)
         plots_draw_topview(w, &a->cur, &a->result, &st);
         return;
     }
+    if (a->view == APP_VIEW_SENSITIVITY) {
+        paint_tornado(w, a, &st);
+        return;
+    }
     if (!a->fig_ok) {
         ui_put(w, h / 2, 1, a->no_turn ? "no plot: the vehicle cannot turn here (E4)"
                                        : "plot unavailable for this scenario", wd - 2, a->caps.utf8);
         return;
     }
-    plots_draw_figure(w, &a->fig, &st);
+    const figure *band = state_band_figure(a);
+    plots_draw_figure(w, band ? band : &a->fig, &st);
 }
 
 void ui_paint_help(WINDOW *w, app_state *a)

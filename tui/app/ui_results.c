@@ -138,6 +138,68 @@ static void paper_rows(res_ctx *c, const tt_result *r)
          e1 ? "E1" : NULL);
 }
 
+/* "T_o 0.526 ± 0.041 kN·m (90 %: 0.46–0.59)" of one result's Monte Carlo. */
+static void spread_line(res_ctx *c, const tt_uncertainty_summary *sum, tt_output k, const char *label)
+{
+    const tt_uncertainty_stat *st = &sum->stat[k];
+    const tt_output_info *o = tt_output_get(k);
+    const char *sym = label ? label : o->symbol;
+    const bool u = c->a->caps.utf8;
+    const char *unit = u ? o->unit : (k >= TT_OUT_MT_OUTER && k <= TT_OUT_T_INNER ? "kN*m" : o->unit);
+    char m[32], sd[32], lo[32], hi[32], t[200];
+    fmt(m, sizeof m, st->mean / o->per);
+    fmt(sd, sizeof sd, st->sd / o->per);
+    fmt(lo, sizeof lo, st->q05 / o->per);
+    fmt(hi, sizeof hi, st->q95 / o->per);
+    if (st->n == 0)
+        snprintf(t, sizeof t, "%s: no sample gave a result", sym);
+    else
+        snprintf(t, sizeof t, "%s %s %s %s%s%s (90 %%: %s%s%s)", sym, m, u ? "±" : "+-", sd, unit[0] ? " " : "",
+                 unit, lo, u ? "–" : "..", hi);
+    line(c, ui_attr(UI_ATTR_VALUE), t);
+}
+
+/* The Monte Carlo of the inputs' spreads ([uncertainty], :uncertain),
+ * computed while the keyboard is idle (analysis.h). */
+static void uncertainty_rows(res_ctx *c)
+{
+    const app_state *a = c->a;
+    if (tt_spread_count(&a->meta.spreads) == 0 || !room(c) || !a->an)
+        return;
+    analysis_request rq;
+    state_analysis_request(a, &rq);
+    const analysis *an = a->an;
+    char t[256];
+    const bool now = analysis_current(an, &rq) && an->mc_begun;
+    if (now && an->mc_status != TT_OK) {
+        snprintf(t, sizeof t, "uncertainty: %.200s", an->mc_error);
+        line(c, ui_attr(UI_ATTR_ERROR), t);
+        return;
+    }
+    if (!now || !an->mc_done) {
+        snprintf(t, sizeof t, "uncertainty of %zu inputs: Monte Carlo %zu of %d samples…",
+                 tt_spread_count(&a->meta.spreads), now ? an->run.done : 0, ANALYSIS_SAMPLES);
+        line(c, A_DIM, t);
+        return;
+    }
+    const size_t bad = an->sum.done - an->sum.stat[TT_OUT_T_OUTER].n;
+    snprintf(t, sizeof t, "with the inputs' spreads (%zu samples%s):", an->sum.done,
+             bad ? ", some without a result" : "");
+    line(c, A_DIM, t);
+    /* (21)-(22) without motion resistance: T_o = T_i, one line "T" */
+    const bool equal = !a->cur.model.motion_resistance && a->cur.turn.mode != TT_MODE_STRAIGHT;
+    spread_line(c, &an->sum, TT_OUT_T_OUTER, equal ? "T" : NULL);
+    if (!equal)
+        spread_line(c, &an->sum, TT_OUT_T_INNER, NULL);
+    if (a->result.predicted)
+        spread_line(c, &an->sum, TT_OUT_SLIP_OUTER, NULL);
+    if (bad && room(c)) {
+        snprintf(t, sizeof t, "%zu of %zu samples: %zu invalid, %zu no steady turn", bad, an->sum.done,
+                 an->sum.count[TT_UNCERTAINTY_SAMPLE_INVALID], an->sum.count[TT_UNCERTAINTY_SAMPLE_NO_TURN]);
+        line(c, A_DIM, t);
+    }
+}
+
 static void tail_rows(res_ctx *c)
 {
     const app_state *a = c->a;
@@ -168,6 +230,7 @@ static void paint_imposed(res_ctx *c)
     line(c, A_NORMAL, t);
     column_header(c);
     paper_rows(c, r);
+    uncertainty_rows(c);
     sinkage_row(c);
     line(c, ui_attr(UI_ATTR_EXT), c->wide ? "Extensions — not in the paper:" : "Extensions (not in paper):");
     row2(c, "F_y", "kN", r->outer.Fy / 1e3, r->inner.Fy / 1e3, "shear thrust (+) / braking (-)", "E5");
@@ -196,6 +259,7 @@ static void paint_predicted(res_ctx *c)
          "equilibrium torque r·|F_y|", "E4");
     /* the paper's formulas at the predicted slips */
     paper_rows(c, r);
+    uncertainty_rows(c);
     if (room(c)) {
         if (a->paper_ok) {
             char to[32], ti[32], rs[48];

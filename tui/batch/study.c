@@ -28,16 +28,8 @@ typedef struct {
 /* The table's display unit of a result. */
 static void display(tt_output k, const char **unit, double *per)
 {
-    switch (tt_output_get(k)->quantity) {
-    case TT_Q_MOMENT:        *unit = "kN·m";  *per = 1e3;  return;
-    case TT_Q_ANGULAR_SPEED: *unit = "rad/s"; *per = 1.0;  return;
-    case TT_Q_RATIO:         *unit = "";      *per = 1.0;  return;
-    default:
-        if (k == TT_OUT_OFFSET_S0) { *unit = "cm"; *per = 0.01; return; }
-        *unit = "m";
-        *per = 1.0;
-        return;
-    }
+    *unit = tt_output_get(k)->unit;
+    *per = tt_output_get(k)->per;
 }
 
 static const char *si_unit(tt_output k)

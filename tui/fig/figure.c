@@ -499,3 +499,35 @@ tt_status figure_build_fieldcheck(const tt_fieldcheck_data *d, const tt_fieldche
     compute_range(out);
     return any ? TT_OK : TT_ERR_INVALID;
 }
+
+tt_status figure_with_band(const figure *f, const double (*lo)[FIGURE_MAX_POINTS],
+                           const double (*hi)[FIGURE_MAX_POINTS], size_t nsamples, figure *out)
+{
+    if (f->kind != FIGURE_SLIP || f->nseries < 2)
+        return TT_ERR_INVALID;
+    *out = *f;
+    out->nseries = 2;
+    static const char *const names[2] = { "M_o", "M_i" };
+    for (int t = 0; t < 2; t++) {
+        for (int edge = 0; edge < 2; edge++) {
+            figure_series *b = &out->series[2 + 2 * t + edge];
+            *b = f->series[t];
+            b->style = FIGURE_STYLE(t, 2);
+            b->band = true;
+            b->label[0] = '\0';
+            if (edge == 0)
+                snprintf(b->label, sizeof b->label, "%s 90 %% band (%zu samples)", names[t], nsamples);
+            const double *y = edge ? hi[t] : lo[t];
+            for (size_t i = 0; i < b->n; i++) {
+                b->valid[i] = f->series[t].valid[i] && isfinite(y[i]);
+                b->y[i] = y[i];
+                if (b->valid[i]) {
+                    out->y_min = fmin(out->y_min, y[i]);
+                    out->y_max = fmax(out->y_max, y[i]);
+                }
+            }
+        }
+    }
+    out->nseries = 6;
+    return TT_OK;
+}

@@ -40,6 +40,7 @@ typedef struct {
     char label[64];            /* legend text, e.g. "M_o, Z0 = 8 cm" */
     int style;                 /* 0.. : colour/dash index, same index = same track */
     bool points_only;          /* scatter: draw a marker at each valid point, no line */
+    bool band;                 /* an edge of a 90 % band: dotted, drawn on small plots too */
     size_t n;
     double x[FIGURE_MAX_POINTS];
     double y[FIGURE_MAX_POINTS];
@@ -76,6 +77,16 @@ tt_status figure_build(figure_kind kind, const tt_scenario *s, size_t npoints, f
  * gets the figure at the cost of imposed mode. */
 tt_status figure_build_with(figure_kind kind, const tt_scenario *s, const tt_result *cur,
                             size_t npoints, figure *out);
+
+/* The slip figure with the 90 % band of each track's curve at the current
+ * depth: the curves of the current depth (series 0 and 1, variant 0) are
+ * kept, the other depths dropped, and each band added as two dotted series
+ * of the track's colour (variant 2; the upper one without a legend entry).
+ * lo/hi are per track and point in the figure's units, NaN where a point
+ * has no band; nsamples goes into the legend. TT_ERR_INVALID unless f is a
+ * slip figure. */
+tt_status figure_with_band(const figure *f, const double (*lo)[FIGURE_MAX_POINTS],
+                           const double (*hi)[FIGURE_MAX_POINTS], size_t nsamples, figure *out);
 
 /* FIGURE_FIELD (extension E6) from tt_fieldcheck_predict's results: x = measured
  * |T|, y = predicted |T| (kN*m), one point per run.

@@ -102,6 +102,10 @@ static size_t legend_items(const figure *fig, bool compact, bool current_only, b
     size_t n = 0;
     if (!compact) {
         for (size_t k = 0; k < fig->nseries && n < LEGEND_MAX; k++, n++) {
+            if (!fig->series[k].label[0]) {   /* a series drawn but not listed (a band's upper edge) */
+                n--;
+                continue;
+            }
             it[n].glyph = legend_glyph(&fig->series[k], utf8);
             it[n].color = fig->series[k].style;
             snprintf(it[n].text, sizeof it[n].text, "%s", fig->series[k].label);
@@ -125,6 +129,15 @@ static size_t legend_items(const figure *fig, bool compact, bool current_only, b
             it[n].color = -1;
             snprintf(it[n].text, sizeof it[n].text, "%s", cond);
             n++;
+        }
+        for (size_t k = 0; current_only && k < fig->nseries && n < LEGEND_MAX; k++) {
+            if (!fig->series[k].band || !fig->series[k].label[0])
+                continue;
+            it[n].glyph = legend_glyph(&fig->series[k], utf8);   /* the band, even on a small plot */
+            it[n].color = fig->series[k].style;
+            label_head(fig->series[k].label, it[n].text, sizeof it[n].text);
+            n++;
+            break;
         }
         for (int v = 1; v < 3 && !current_only; v++) {
             for (size_t k = 0; k < fig->nseries && n < LEGEND_MAX; k++) {
@@ -312,8 +325,10 @@ void render_figure(canvas *cv, const figure *fig)
         for (size_t s = 0; s < fig->nseries; s++) {
             const figure_series *ser = &fig->series[s];
             int variant = FIGURE_STYLE_VARIANT(ser->style);
-            if ((variant == 0) != (pass == 1) || (current_only && variant != 0))
+            if ((variant == 0) != (pass == 1) || (current_only && variant != 0 && !ser->band))
                 continue;
+            if (ser->band)
+                variant = 2;   /* dotted */
             if (ser->points_only) {
                 uint32_t g = scatter_glyph(ser->style, utf8);
                 for (size_t i = 0; i < ser->n; i++) {
