@@ -177,8 +177,12 @@ static void uncertainty_rows(res_ctx *c)
         return;
     }
     if (!now || !an->mc_done) {
-        snprintf(t, sizeof t, "uncertainty of %zu inputs: Monte Carlo %zu of %d samples…",
-                 tt_spread_count(&a->meta.spreads), now ? an->run.done : 0, ANALYSIS_SAMPLES);
+        size_t n = 0, rows;
+        const tt_param *tab = tt_param_table(&rows);
+        for (size_t i = 0; i < rows && i < TT_SPREAD_MAX_KEYS; i++)
+            n += a->meta.spreads.sd[i] > 0.0 && tt_param_is_active(&a->cur, &tab[i]);
+        snprintf(t, sizeof t, "spreads of %zu inputs: Monte Carlo %zu of %d samples…", n, now ? an->run.done : 0,
+                 ANALYSIS_SAMPLES);
         line(c, A_DIM, t);
         return;
     }

@@ -125,7 +125,7 @@ static void table_sensitivity_one(study *st, tt_output k)
     batch_put_padded(f, "± error", 11, true);
     batch_put_padded(f, "d", 14, true);
     fputc('\n', f);
-    ranked_row rows[TT_SENSITIVITY_MAX_INPUTS];
+    ranked_row rows[TT_SENSITIVITY_MAX_INPUTS] = { { 0 } };
     size_t n = 0;
     for (size_t i = 0; i < sens->count; i++) {
         const tt_sensitivity_row *r = &sens->row[i];
