@@ -532,6 +532,9 @@ const char *tt_param_inactive_reason(const tt_scenario *s, const tt_param *p)
     }
     if (o == OFF(soil.friction_coefficient) && law != TT_LAW_WONG_MU && law != TT_LAW_COULOMB)
         return "only the wong and coulomb shear laws use mu (model.shear_law)";
+    if (o == OFF(model.tolerance) && (law == TT_LAW_COULOMB || law == TT_LAW_KITANO_JYOZAKI))
+        return "with a fully mobilised shear law (coulomb, kitano-jyozaki) the patch integrals are exact, in "
+               "closed form (docs/model.md section 8)";
     if (o == OFF(soil.shear_modulus) && law != TT_LAW_JANOSI_HANAMOTO && law != TT_LAW_WONG_MU)
         return "the coulomb and kitano-jyozaki laws have no shear deformation modulus (model.shear_law)";
     if ((o == OFF(soil.sinkage_exponent) || o == OFF(soil.k_c) || o == OFF(soil.k_phi) ||
@@ -584,9 +587,14 @@ static void add_issue(issue_list *l, const tt_param *p, double value, const char
     l->count++;
 }
 
-/* "0.45 m" of a field, in its display unit. */
+/* "0.45 m" of a field, in its display unit ("?" for a key missing from the
+ * table, which the checks below look up by name). */
 static void shown_value(const tt_param *p, double si, char *buf, size_t len)
 {
+    if (!p) {
+        snprintf(buf, len, "?");
+        return;
+    }
     char num[48];
     message_number(p, si, num, sizeof num);
     with_unit(buf, len, num, display_unit(p));

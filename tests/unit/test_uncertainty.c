@@ -309,6 +309,8 @@ static void truncation_respected(void **state)
     }
     assert_non_null(ic);
     assert_non_null(iK);
+    if (!ic || !iK)
+        return;
     /* the uniform's interval is x -/+ sqrt(3) sd, cut at K > 0 */
     assert_true(iK->lo == 0.0 && fabs(iK->hi - (0.025 + sqrt(3.0) * 0.02)) < 1e-15);
     double sum_c = 0, ss_c = 0, sum_K = 0, ss_K = 0;

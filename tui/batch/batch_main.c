@@ -4,8 +4,11 @@
  * FILE (written atomically) or standard output. Exit statuses follow
  * sysexits.h. */
 #include "batch.h"
+#include "batch_write.h"
+#include "exits.h"
 
 #include <errno.h>
+#include <signal.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -47,8 +50,11 @@ static int load_preset(const char *ref, loaded_preset *lp)
     char err[600];
     if (paths_resolve_preset(ref, lp->path, sizeof lp->path, err, sizeof err) != TT_OK) {
         say(err);
-        return EX_NOINPUT;
+        return exits_of_status(TT_ERR_IO, EXITS_READING);
     }
+    if (paths_preset_shadows(ref))
+        fprintf(stderr, "trackturn: %s: a user preset (%s) that shadows the shipped preset of that name; "
+                "%s%s loads the shipped one\n", ref, lp->path, TT_PRESET_SHIPPED_PREFIX, ref);
     tt_preset_errors errors;
     memset(&errors, 0, sizeof errors);
     tt_status st = tt_preset_load(lp->path, &lp->preset, &errors);
@@ -67,7 +73,7 @@ static int load_preset(const char *ref, loaded_preset *lp)
         fprintf(stderr, "trackturn: %s: and %zu more errors\n", lp->path, errors.count - kept);
     if (kept == 0)
         fprintf(stderr, "trackturn: %s: %s\n", lp->path, tt_strerror(st));
-    return st == TT_ERR_IO ? EX_NOINPUT : st == TT_ERR_NO_MEMORY ? EX_OSERR : EX_DATAERR;
+    return exits_of_status(st, EXITS_READING);
 }
 
 /* ---- batch ------------------------------------------------------------------ */
@@ -76,20 +82,6 @@ static bool has_suffix(const char *s, const char *suffix)
 {
     size_t n = strlen(s), m = strlen(suffix);
     return n >= m && strcasecmp(s + n - m, suffix) == 0;
-}
-
-static int status_exit(tt_status st)
-{
-    switch (st) {
-    case TT_OK:              return 0;
-    case TT_ERR_IO:          return EX_CANTCREAT;
-    case TT_ERR_UNSUPPORTED: return EX_UNAVAILABLE;
-    case TT_ERR_NO_MEMORY:   return EX_OSERR;
-    case TT_ERR_INVALID:
-    case TT_ERR_RANGE:
-    case TT_ERR_NO_SOLUTION: return EX_DATAERR;
-    default:                 return EX_SOFTWARE;
-    }
 }
 
 /* The field-check figure (E6): the runs of FILE predicted with the base
@@ -101,7 +93,7 @@ static tt_status build_field_figure(const char *csv, const tt_scenario *base, fi
     tt_status st = tt_fieldcheck_load(csv, &d, err, sizeof err);
     if (st != TT_OK) {
         say(err);
-        *rc = st == TT_ERR_IO ? EX_NOINPUT : st == TT_ERR_NO_MEMORY ? EX_OSERR : EX_DATAERR;
+        *rc = exits_of_status(st, EXITS_READING);
         return st;
     }
     tt_fieldcheck_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
@@ -158,7 +150,7 @@ static int run_plot(const cli_options *o, const batch_job *job)
         tt_result cur;
         tt_status est = tt_evaluate(&job->base, &cur);
         if (est == TT_ERR_NO_SOLUTION) {
-            fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n", cur.reason);
+            fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n", cur.message);
             free(fig);
             return EX_DATAERR;
         }
@@ -168,13 +160,13 @@ static int run_plot(const cli_options *o, const batch_job *job)
         fprintf(stderr, "trackturn: --plot %s: cannot compute the figure: %s\n",
                 figure_kind_name(o->plot_kind), tt_strerror(st));
         free(fig);
-        return status_exit(st) == EX_CANTCREAT ? EX_SOFTWARE : status_exit(st);
+        return exits_of_status(st, EXITS_READING);
     }
     st = png ? png_write_figure(o->output, fig, err, sizeof err) : svg_write_figure(o->output, fig, err, sizeof err);
     free(fig);
     if (st != TT_OK) {
         say(err);
-        return status_exit(st);
+        return exits_of_status(st, EXITS_WRITING);
     }
     return 0;
 }
@@ -191,7 +183,7 @@ static int run_results(const cli_options *o, const batch_job *job)
             return rc;
     }
     if (o->output) {
-        if (tt_outfile_open(&of, o->output, err, sizeof err) != TT_OK) {
+        if (tt_outfile_open(&of, o->output, NULL, err, sizeof err) != TT_OK) {
             say(err);
             return EX_CANTCREAT;
         }
@@ -207,7 +199,7 @@ static int run_results(const cli_options *o, const batch_job *job)
     if (o->output) {
         /* Keep a file whose invalid sweep points were reported (they are
          * marked in it); throw it away when nothing useful was produced. */
-        if (rc == 0 || (rc == EX_DATAERR && !o->field_check)) {
+        if (rc == 0 || rc == BATCH_INTERRUPTED || (rc == EX_DATAERR && !o->field_check)) {
             if (tt_outfile_commit(&of, err, sizeof err) != TT_OK) {
                 say(err);
                 return EX_CANTCREAT;
@@ -222,12 +214,63 @@ static int run_results(const cli_options *o, const batch_job *job)
     return rc;
 }
 
+/* ---- signals -------------------------------------------------------------------
+ * INT, TERM and HUP ask the run to stop (batch_job.stop): the point being
+ * solved is cancelled, the points done are written and the file is
+ * completed. A second one, and every other signal whose default action
+ * ends the process, removes the temporary file of a write in progress
+ * and ends the process as the signal would have. */
+
+static volatile sig_atomic_t batch_stop;
+
+static void on_fatal_signal(int sig)
+{
+    tt_outfile_remove_temporaries();
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+static void on_stop_signal(int sig)
+{
+    if (batch_stop)
+        on_fatal_signal(sig);   /* asked twice: stop now */
+    batch_stop = sig;
+}
+
+static void install_signals(void)
+{
+    static const int stop[] = { SIGINT, SIGTERM, SIGHUP };
+    static const int fatal[] = {
+        SIGQUIT, SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGTRAP, SIGSYS, SIGXCPU, SIGXFSZ, SIGUSR1, SIGUSR2,
+        SIGALRM, SIGVTALRM, SIGPROF, SIGPIPE, SIGPOLL,
+#ifdef SIGSTKFLT
+        SIGSTKFLT,
+#endif
+#ifdef SIGPWR
+        SIGPWR,
+#endif
+    };
+    struct sigaction sa, old;
+    memset(&sa, 0, sizeof sa);
+    sigemptyset(&sa.sa_mask);
+    for (size_t i = 0; i < sizeof stop / sizeof stop[0] + sizeof fatal / sizeof fatal[0]; i++) {
+        const bool is_stop = i < sizeof stop / sizeof stop[0];
+        const int sig = is_stop ? stop[i] : fatal[i - sizeof stop / sizeof stop[0]];
+        if (sigaction(sig, NULL, &old) == 0 && old.sa_handler == SIG_IGN)
+            continue;   /* ignored at start (nohup): stays so */
+        sa.sa_handler = is_stop ? on_stop_signal : on_fatal_signal;
+        sigaction(sig, &sa, NULL);
+    }
+}
+
 int batch_main(const cli_options *o)
 {
     static batch_job job;          /* large; one per process */
     static loaded_preset lp;
     memset(&job, 0, sizeof job);
     job.format = o->format;
+    install_signals();
+    job.stop = &batch_stop;
     char err[600];
 
     if (o->preset) {
@@ -279,6 +322,9 @@ int batch_main(const cli_options *o)
         }
         job.nsweeps++;
     }
+    char note[600];
+    for (size_t i = 0; batch_input_note(&job, i, note, sizeof note); i++)
+        fprintf(stderr, "trackturn: note: %s\n", note);
     if (o->plot)
         return run_plot(o, &job);
     return run_results(o, &job);

@@ -26,7 +26,7 @@ typedef struct {
     tt_result result;
     size_t nissues;                    /* total; at most BATCH_MAX_ISSUES kept */
     tt_issue issues[BATCH_MAX_ISSUES];
-    char message[256];
+    char message[512];
 } batch_point;
 
 typedef struct {
@@ -52,5 +52,11 @@ void batch_json_number(FILE *f, double v);
 /* Characters on screen of UTF-8 text, and text padded to a width. */
 int batch_text_width(const char *s);
 void batch_put_padded(FILE *f, const char *s, int width, bool right);
+
+/* The i-th note about the inputs the user gave (--set, --sweep) that do
+ * not act in the job's scenario: "turn.skid_inner does not act in this
+ * scenario: only a general turn has ..." into buf. false when there is no
+ * i-th note. Batch prints them on stderr, JSON carries them. */
+bool batch_input_note(const batch_job *job, size_t i, char *buf, size_t len);
 
 #endif

@@ -21,6 +21,7 @@ typedef struct {
     tt_uncertainty_run *run;          /* NULL without spreads */
     tt_uncertainty_summary *sum;
     bool selected[TT_OUT_COUNT];   /* results written */
+    bool interrupted;              /* job->stop ended the run: what was done is written */
 } study;
 
 /* ---- what is shown ------------------------------------------------------------- */
@@ -619,25 +620,34 @@ static int compute(study *st)
         char why[400];
         const tt_status us = tt_uncertainty_begin(st->run, s, &job->spreads, job->samples, job->seed, why, sizeof why);
         if (us == TT_ERR_NO_SOLUTION) {
-            fprintf(e, "trackturn: the vehicle cannot turn here: %s\n", st->run->nominal.reason);
+            fprintf(e, "trackturn: the vehicle cannot turn here: %s\n", st->run->nominal.message);
             return EX_DATAERR;
         }
         if (us != TT_OK) {
-            fprintf(e, "trackturn: %s\n", why);
+            fprintf(e, "trackturn: %s\n", st->run->nominal.message[0] ? st->run->nominal.message : why);
             return us == TT_ERR_NO_MEMORY ? EX_OSERR : EX_DATAERR;
         }
-        tt_uncertainty_finish(st->run);
+        /* one sample at a time, so Ctrl-C (job->stop) ends the run at once
+         * with the samples done so far */
+        while (st->run->done < st->run->samples && !(st->interrupted = job->stop && *job->stop))
+            tt_uncertainty_step(st->run, 1);
         near = &st->run->nominal;
     } else {
         st->run = NULL;
     }
-    tt_status ss;
-    if (job->sensitivity)
-        ss = tt_sensitivity_compute(s, near, st->sens);
-    else
-        ss = tt_uncertainty_sensitivities(st->run, st->sens);
+    /* the rows: all with --sensitivity, else those of the uncertain inputs
+     * that act (the linearised estimate); row by row for Ctrl-C */
+    tt_status ss = tt_sensitivity_prepare(s, near, st->sens);
+    for (size_t i = 0; (ss == TT_OK || ss == TT_ERR_ACCURACY) && i < st->sens->count && !st->interrupted; i++) {
+        const bool uncertain = st->run && i < TT_SPREAD_MAX_KEYS && job->spreads.sd[i] > 0.0;
+        if (!job->sensitivity && !uncertain)
+            continue;
+        if ((st->interrupted = job->stop && *job->stop))
+            break;
+        tt_sensitivity_row_compute(st->sens, i);
+    }
     if (ss == TT_ERR_NO_SOLUTION) {
-        fprintf(e, "trackturn: the vehicle cannot turn here: %s\n", st->sens->base.reason);
+        fprintf(e, "trackturn: the vehicle cannot turn here: %s\n", st->sens->base.message);
         return EX_DATAERR;
     }
     if (st->sens->status != TT_OK && st->sens->status != TT_ERR_ACCURACY) {
@@ -647,6 +657,12 @@ static int compute(study *st)
     if (st->run && tt_uncertainty_summarise(st->run, st->sens, st->sum) != TT_OK) {
         fprintf(e, "trackturn: out of memory\n");
         return EX_OSERR;
+    }
+    if (st->interrupted) {
+        fprintf(e, "trackturn: interrupted: %zu of %zu samples%s; the output holds what was done\n",
+                st->run ? st->run->done : 0, st->run ? st->run->samples : 0,
+                job->sensitivity ? " and part of the sensitivity table" : "");
+        return BATCH_INTERRUPTED;
     }
     return 0;
 }
@@ -665,7 +681,7 @@ int study_run(const batch_job *job, FILE *out, FILE *err)
     tt_uncertainty_run *owned = st.run;
     if (rc == 0)
         rc = compute(&st);
-    if (rc == 0) {
+    if (rc == 0 || rc == BATCH_INTERRUPTED) {
         report(&st);
         locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
         locale_t previous = c_locale ? uselocale(c_locale) : (locale_t)0;
