@@ -180,6 +180,7 @@ static void load_default(app_state *a)
     tt_scenario_default(&a->cur);
     a->ref = a->cur;
     memset(&a->meta, 0, sizeof a->meta);
+    tt_spread_clear(&a->ref_spreads);
     snprintf(a->meta.name, sizeof a->meta.name, "default");
     snprintf(a->preset_name, sizeof a->preset_name, "default");
     a->preset_path[0] = '\0';
@@ -219,6 +220,7 @@ tt_status actions_load_into(app_state *a, const char *ref, char *err, size_t err
     }
     a->cur = a->ref = pr->scenario;
     a->meta = pr->meta;
+    a->ref_spreads = pr->meta.spreads;
     snprintf(a->preset_path, sizeof a->preset_path, "%s", path);
     a->preset_stamp = stamp;
     a->preset_shipped = shipped[0] && strncmp(path, shipped, strlen(shipped)) == 0;
@@ -325,6 +327,7 @@ static app_reaction ask_quit(app_state *a, bool scenario_dropped);
 static app_reaction saved(app_state *a, const char *path, const char *how)
 {
     a->ref = a->cur;
+    a->ref_spreads = a->meta.spreads;
     if (path != a->preset_path) snprintf(a->preset_path, sizeof a->preset_path, "%s", path);
     tt_file_stamp_of(a->preset_path, &a->preset_stamp);
     state_message(a, false, "saved %s%s", a->preset_path, how);

@@ -45,28 +45,28 @@ void batch_csv_text(FILE *out, const char *s)
     }
 }
 
-static void put_number(FILE *f, double v)
+void batch_put_number(FILE *f, double v)
 {
     char buf[40];
     batch_format_number(buf, sizeof buf, v);
     fputs(buf, f);
 }
 
-static void json_number(FILE *f, double v)
+void batch_json_number(FILE *f, double v)
 {
-    if (isfinite(v)) put_number(f, v);
+    if (isfinite(v)) batch_put_number(f, v);
     else             fputs("null", f);
 }
 
 /* Characters on screen of UTF-8 text (continuation bytes do not count). */
-/* s padded to width columns. On a terminal that is not UTF-8 the table
- * goes out in ASCII (textout.h): the padding then counts the ASCII
- * spelling ("phi", "gamma_s"), so the columns stay straight. */
-static void put_padded(const batch_writer *w, const char *s, int width, bool right)
+/* s padded with blanks to width columns, left or right aligned. On a
+ * terminal that is not UTF-8 (ascii) the table goes out in ASCII
+ * (textout.h): the padding then counts the ASCII spelling ("phi",
+ * "gamma_s"), so the columns stay straight. */
+void batch_put_padded(FILE *f, const char *s, int width, bool right, bool ascii)
 {
-    FILE *f = w->out;
     char shown[512];
-    if (w->ascii)
+    if (ascii)
         s = textw_render(s, false, shown, sizeof shown);
     int pad = width - textw_width(s);
     if (right)
@@ -74,6 +74,11 @@ static void put_padded(const batch_writer *w, const char *s, int width, bool rig
     fputs(s, f);
     if (!right)
         for (int i = 0; i < pad; i++) fputc(' ', f);
+}
+
+static void put_padded(const batch_writer *w, const char *s, int width, bool right)
+{
+    batch_put_padded(w->out, s, width, right, w->ascii);
 }
 
 /* A number for people: 4 significant digits in a display unit. */
@@ -183,7 +188,7 @@ static void csv_point(batch_writer *w, const batch_point *pt)
 {
     FILE *f = w->out;
     for (size_t k = 0; k < w->job->nsweeps; k++) {
-        put_number(f, pt->swept[k]);
+        batch_put_number(f, pt->swept[k]);
         fputc(',', f);
     }
     if (pt->kind == BATCH_POINT_OK) {
@@ -197,14 +202,14 @@ static void csv_point(batch_writer *w, const batch_point *pt)
         };
         for (size_t c = 0; c < NCSV_COLUMNS; c++) {
             if (c) fputc(',', f);
-            put_number(f, v[c]);
+            batch_put_number(f, v[c]);
         }
         if (w->predicted) {
-            fputc(',', f); put_number(f, r->outer.slip);
-            fputc(',', f); put_number(f, r->inner.slip);
-            fputc(',', f); put_number(f, r->offset_s0);
-            fputc(',', f); put_number(f, r->outer.torque_from_shear);
-            fputc(',', f); put_number(f, r->inner.torque_from_shear);
+            fputc(',', f); batch_put_number(f, r->outer.slip);
+            fputc(',', f); batch_put_number(f, r->inner.slip);
+            fputc(',', f); batch_put_number(f, r->offset_s0);
+            fputc(',', f); batch_put_number(f, r->outer.torque_from_shear);
+            fputc(',', f); batch_put_number(f, r->inner.torque_from_shear);
         }
     } else {
         for (size_t c = 1; c < NCSV_COLUMNS + (w->predicted ? 5 : 0); c++)
@@ -258,7 +263,7 @@ static void json_inputs(batch_writer *w)
             tt_param_format_number(p, tt_param_get(s, p), word, sizeof word);
             json_string(f, word);
         } else {
-            json_number(f, tt_param_get(s, p));
+            batch_json_number(f, tt_param_get(s, p));
         }
         fputs(", \"unit\": ", f);
         json_string(f, p->quantity == TT_Q_CHOICE ? "" : tt_units_si_name(p->quantity));
@@ -339,9 +344,9 @@ static void json_begin(batch_writer *w)
         const batch_sweep *sw = &job->sweeps[k];
         fputs(k ? ",\n    {\"key\": " : "\n    {\"key\": ", f);
         json_string(f, sw->param->key);
-        fputs(", \"start\": ", f); json_number(f, sw->start);
-        fputs(", \"stop\": ", f);  json_number(f, sw->stop);
-        fputs(", \"step\": ", f);  json_number(f, sw->step);
+        fputs(", \"start\": ", f); batch_json_number(f, sw->start);
+        fputs(", \"stop\": ", f);  batch_json_number(f, sw->stop);
+        fputs(", \"step\": ", f);  batch_json_number(f, sw->step);
         fputs(", \"unit\": ", f);  json_string(f, tt_units_si_name(sw->param->quantity));
         fprintf(f, ", \"points\": %zu}", sw->count);
     }
@@ -355,7 +360,7 @@ static void json_track(FILE *f, const tt_track_result *t)
     fputc('{', f);
     for (size_t i = 0; i < NTRACK_FIELDS; i++) {
         fprintf(f, "%s\"%s\": ", i ? ", " : "", track_fields[i].name);
-        json_number(f, track_value(t, &track_fields[i]));
+        batch_json_number(f, track_value(t, &track_fields[i]));
     }
     fputc('}', f);
 }
@@ -368,7 +373,7 @@ static void json_point(batch_writer *w, const batch_point *pt)
         fputs(k ? ", " : "", f);
         json_string(f, w->job->sweeps[k].param->key);
         fputs(": ", f);
-        json_number(f, pt->swept[k]);
+        batch_json_number(f, pt->swept[k]);
     }
     fputs("}, \"status\": ", f);
     json_string(f, point_status_word(pt));
@@ -390,22 +395,22 @@ static void json_point(batch_writer *w, const batch_point *pt)
     }
     const tt_result *r = &pt->result;
     fprintf(f, ",\n     \"results\": {\"straight\": %s, \"turning_radius\": ", r->straight ? "true" : "false");
-    if (r->straight) fputs("null", f); else json_number(f, r->turning_radius);
-    fputs(", \"yaw_rate\": ", f);        json_number(f, r->yaw_rate);
-    fputs(", \"centre_speed\": ", f);    json_number(f, r->centre_speed);
-    fputs(", \"steering_power\": ", f);  json_number(f, r->steering_power);
+    if (r->straight) fputs("null", f); else batch_json_number(f, r->turning_radius);
+    fputs(", \"yaw_rate\": ", f);        batch_json_number(f, r->yaw_rate);
+    fputs(", \"centre_speed\": ", f);    batch_json_number(f, r->centre_speed);
+    fputs(", \"steering_power\": ", f);  batch_json_number(f, r->steering_power);
     if (w->predicted) {
-        fputs(", \"offset_s0\": ", f);   json_number(f, r->offset_s0);
-        fputs(", \"residual\": ", f);    json_number(f, r->residual);
+        fputs(", \"offset_s0\": ", f);   batch_json_number(f, r->offset_s0);
+        fputs(", \"residual\": ", f);    batch_json_number(f, r->residual);
     }
     fputs(",\n      \"outer\": ", f);
     json_track(f, &r->outer);
     fputs(",\n      \"inner\": ", f);
     json_track(f, &r->inner);
     fputs("},\n     \"accuracy\": {\"max_relative_error\": ", f);
-    json_number(f, r->max_relative_error);
+    batch_json_number(f, r->max_relative_error);
     fputs(", \"tolerance\": ", f);
-    json_number(f, pt->scenario.model.tolerance);
+    batch_json_number(f, pt->scenario.model.tolerance);
     fprintf(f, ", \"reached\": %s}}", pt->status == TT_OK ? "true" : "false");
 }
 
@@ -419,15 +424,19 @@ static void json_end(batch_writer *w)
 #define KNM 1e3   /* N*m per kN*m */
 #define KN  1e3
 
-static void table_header(batch_writer *w)
+void batch_write_title(FILE *f, const batch_job *job)
 {
-    const batch_job *job = w->job;
-    fprintf(w->out, "trackturn %s: %s%s%s%s\n", TT_VERSION,
+    fprintf(f, "trackturn %s: %s%s%s%s\n", TT_VERSION,
             job->scenario_name ? job->scenario_name : "built-in default scenario",
             job->scenario_origin ? " (" : "", job->scenario_origin ? job->scenario_origin : "",
             job->scenario_origin ? ")" : "");
     if (job->scenario_source && *job->scenario_source)
-        fprintf(w->out, "source: %s\n", job->scenario_source);
+        fprintf(f, "source: %s\n", job->scenario_source);
+}
+
+static void table_header(batch_writer *w)
+{
+    batch_write_title(w->out, w->job);
 }
 
 static void table_inputs(batch_writer *w)

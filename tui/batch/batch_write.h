@@ -40,6 +40,8 @@ typedef struct {
 void batch_write_begin(batch_writer *w);
 void batch_write_point(batch_writer *w, const batch_point *pt);
 void batch_write_end(batch_writer *w);
+/* The table's first lines: program, scenario name and file, source. */
+void batch_write_title(FILE *f, const batch_job *job);
 
 /* One CSV field: as it is, or in double quotes (quotes doubled) when it
  * holds a comma, a quote or a newline. */
@@ -48,6 +50,12 @@ void batch_csv_text(FILE *out, const char *s);
 /* Shortest "%.{15,16,17}g" text that reads back as exactly v, C locale.
  * Non-finite values give "" (the core never returns them; belt and braces). */
 int batch_format_number(char *buf, size_t len, double v);
+/* The same, written to f. */
+void batch_put_number(FILE *f, double v);
+/* A JSON number, or null when not finite (strings: json.h). */
+void batch_json_number(FILE *f, double v);
+
+void batch_put_padded(FILE *f, const char *s, int width, bool right, bool ascii);
 
 /* The i-th note about the inputs the user gave (--set, --sweep) that do
  * not act in the job's scenario: "turn.skid_inner does not act in this

@@ -85,9 +85,10 @@ static void label_compact(const char *label, bool with_condition, char *out, siz
         snprintf(out, len, "%s", head);
 }
 
+/* Small plots draw the current depth only, and the 90 % band around it. */
 static bool drawn(const figure_series *ser, bool current_only)
 {
-    return !current_only || FIGURE_STYLE_VARIANT(ser->style) == 0;
+    return !current_only || FIGURE_STYLE_VARIANT(ser->style) == 0 || ser->band;
 }
 
 /* Full legend: one item per series, "■M_o, Z0 = 8 cm". Compact (small
@@ -114,8 +115,8 @@ static size_t legend_items(const figure *fig, bool compact, bool current_only, b
     bool cond_once = compact && one_cond && cond && *cond;
     for (size_t k = 0; k < fig->nseries && n < LEGEND_MAX; k++) {
         const figure_series *ser = &fig->series[k];
-        if (!drawn(ser, current_only) || ser->coincident)
-            continue;
+        if (!drawn(ser, current_only) || ser->coincident || !ser->label[0])
+            continue;   /* not listed: a band's upper edge has no label of its own */
         legend_item *e = &it[n++];
         memset(e, 0, sizeof *e);
         e->glyph[0] = render_mark_glyph(ser->style, utf8);
@@ -284,7 +285,7 @@ static int curve_row_at(const plot_frame *f, const figure_series *ser, int col)
 
 static void draw_line_series(canvas *cv, const plot_frame *f, const figure_series *ser)
 {
-    int variant = FIGURE_STYLE_VARIANT(ser->style);
+    int variant = ser->band ? 2 : FIGURE_STYLE_VARIANT(ser->style);   /* a band's edges: dotted */
     char mark = cv->utf8 ? 0 : (char)render_mark_glyph(ser->style, false);
     bool have = false;
     int lx = 0, ly = 0;
