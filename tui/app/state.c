@@ -161,8 +161,22 @@ void state_update_figure(app_state *a, bool coarse)
      * equilibrium solve, so a figure costs what it costs in imposed mode */
     struct timespec t0;
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    a->fig_ok = a->result_ok && figure_build_with(k, &a->cur, &a->result, &a->plot_opts, np, &a->fig) == TT_OK;
+    /* a key or a signal waiting stops the work (a->cancel): the figure on
+     * screen stays, and this one is built again after it */
+    figure *fresh = malloc(sizeof *fresh);
+    if (!fresh) return;
+    tt_budget budget;
+    tt_budget_init(&budget, TT_BUDGET_UNLIMITED, a->cancel, a->cancel_ctx);
+    tt_status st = a->result_ok ? figure_build_budgeted(k, &a->cur, &a->result, &a->plot_opts, np, &budget, fresh)
+                                : TT_ERR_INVALID;
     a->fig_ms += elapsed_ms(&t0);
+    if (st == TT_ERR_CANCELLED) {
+        free(fresh);
+        return;
+    }
+    a->fig_ok = st == TT_OK;
+    if (a->fig_ok) a->fig = *fresh;
+    free(fresh);
     a->fig_generation = a->generation;
     a->fig_view = (int)a->view;
     a->fig_points = np;

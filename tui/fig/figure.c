@@ -251,7 +251,21 @@ typedef struct {
     tt_result r;
     double slip;       /* marker x of the slip and torque plots */
     const tt_scenario *own;       /* the user's scenario (the curves are of it in imposed mode) */
+    tt_budget *budget;            /* every solve of the figure spends from it (NULL: defaults) */
 } op_point;
+
+/* One point of a figure, from the figure's budget (a child of at most
+ * TT_BUDGET_POINT), starting from `near` (may be NULL). */
+static tt_status figure_point(tt_budget *budget, const tt_scenario *s, const tt_result *near, tt_result *r)
+{
+    if (!budget)
+        return tt_evaluate_near(s, near, r);
+    tt_budget child;
+    tt_budget_child(&child, budget, TT_BUDGET_POINT);
+    const tt_status st = tt_evaluate_with(s, near, &child, r);
+    tt_budget_join(budget, &child);
+    return st;
+}
 
 /* The predicted curves (E4): the equilibrium over the sinkage, from 0 to
  * twice the current depth (as the sinkage plot), solved outwards from the
@@ -281,7 +295,7 @@ static void sinkage_span(const tt_param *pz, const figure_options *o, double z0,
 }
 
 static tt_status predicted_over_sinkage(const tt_scenario *s, const figure_options *o, const tt_result *at,
-                                        size_t n, e4_curve *c)
+                                        size_t n, tt_budget *budget, e4_curve *c)
 {
     const tt_param *pz = tt_param_find("turn.sinkage");
     if (!pz)
@@ -305,7 +319,7 @@ static tt_status predicted_over_sinkage(const tt_scenario *s, const figure_optio
                 break;
             tt_scenario sz = *s;
             set_sinkage(&sz, c->z[i], z0);
-            c->ok[i] = point_ok(tt_evaluate_near(&sz, previous, &c->r[i])) && c->r[i].predicted;
+            c->ok[i] = point_ok(figure_point(budget, &sz, previous, &c->r[i])) && c->r[i].predicted;
             previous = c->ok[i] ? &c->r[i] : NULL;
             if (dir < 0 && i == 0)
                 break;
@@ -376,7 +390,7 @@ static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, const o
     tt_sweep_point *pts = calloc(n, sizeof *pts);
     if (!pts)
         return TT_ERR_NO_MEMORY;
-    tt_status st = tt_sweep(s, ps, from, to, n, pts);
+    tt_status st = tt_sweep_with(s, ps, from, to, n, op->budget, pts);
     if (st != TT_OK) {
         free(pts);
         return st;
@@ -490,7 +504,7 @@ static tt_status build_sinkage(const tt_scenario *s, const op_point *op, const f
     tt_scenario base = *s;
     set_sinkage(&base, z0, z0);
     tt_result ref;
-    bool ref_ok = point_ok(tt_evaluate(&base, &ref));
+    bool ref_ok = point_ok(figure_point(op->budget, &base, NULL, &ref));
     for (size_t i = 0; i < n; i++) {
         double z = n > 1 ? from + (to - from) * (double)i / (double)(n - 1) : from;
         so->x[i] = si->x[i] = sd->x[i] = z * CM;
@@ -561,6 +575,12 @@ static void mark_coincident(figure *f)
 tt_status figure_build_with(figure_kind kind, const tt_scenario *s, const tt_result *cur,
                             const figure_options *opts, size_t npoints, figure *out)
 {
+    return figure_build_budgeted(kind, s, cur, opts, npoints, NULL, out);
+}
+
+tt_status figure_build_budgeted(figure_kind kind, const tt_scenario *s, const tt_result *cur,
+                                const figure_options *opts, size_t npoints, tt_budget *budget, figure *out)
+{
     if (!out)
         return TT_ERR_INVALID;
     memset(out, 0, sizeof *out);
@@ -579,6 +599,7 @@ tt_status figure_build_with(figure_kind kind, const tt_scenario *s, const tt_res
     op.ok = point_ok(pst);
     op.slip = op.ok && op.r.predicted ? op.r.outer.slip : s->turn.slip_outer;
     op.own = s;
+    op.budget = budget;
 
     /* Predicted kinematics (E4): one equilibrium above; the curves are the
      * paper's model at imposed kinematics through the predicted point. */
@@ -598,7 +619,7 @@ tt_status figure_build_with(figure_kind kind, const tt_scenario *s, const tt_res
         if (!c)
             return TT_ERR_NO_MEMORY;
         const size_t imposed_series = out->nseries;
-        st = predicted_over_sinkage(s, opts, &op.r, n, c);
+        st = predicted_over_sinkage(s, opts, &op.r, n, budget, c);
         if (st == TT_OK) {
             imposed_as_comparison(out, 0, imposed_series);
             add_e4_series(out, c, kind != FIGURE_SINKAGE, kind == FIGURE_TORQUE);
@@ -624,6 +645,8 @@ tt_status figure_build_with(figure_kind kind, const tt_scenario *s, const tt_res
     mark_coincident(out);
     if (st != TT_OK)
         return st;
+    if (budget && budget->stop == TT_ERR_CANCELLED)
+        return TT_ERR_CANCELLED;         /* a part of it is missing: not a figure to show */
     if (predicted && !op.ok && pst == TT_ERR_NO_SOLUTION)
         return pst;
     return any_valid(out) ? TT_OK : TT_ERR_INVALID;

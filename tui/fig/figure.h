@@ -21,6 +21,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include "budget.h"
 #include "scenario.h"
 #include "fieldcheck.h"
 #include "status.h"
@@ -137,6 +138,13 @@ tt_status figure_build(figure_kind kind, const tt_scenario *s, size_t npoints, f
  * gets the figure at the cost of imposed mode. */
 tt_status figure_build_with(figure_kind kind, const tt_scenario *s, const tt_result *cur,
                             const figure_options *opts, size_t npoints, figure *out);
+/* The same, every solve spending from budget (a parent: each point gets a
+ * child of at most TT_BUDGET_POINT; NULL as figure_build_with). When the
+ * budget's cancel callback stops the work, TT_ERR_CANCELLED and the figure
+ * is incomplete: the calculator keeps the one it had and builds it again
+ * after the key that stopped it. */
+tt_status figure_build_budgeted(figure_kind kind, const tt_scenario *s, const tt_result *cur,
+                                const figure_options *opts, size_t npoints, tt_budget *budget, figure *out);
 
 /* The slip figure with the 90 % band of each track's curve at the current
  * depth: the curves of the current depth (series 0 and 1, variant 0) are
