@@ -569,6 +569,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         }
         fresh = false;
     }
+    const size_t nregions = h.n;
     free(h.r);
     free(maps);
 
@@ -584,6 +585,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     out->err_Mlong = err[3];
     out->rel_error = rel_error;
     out->evaluations = it.evals;
+    out->cells = (size_t)nmaps;
+    out->regions = nregions;
     return converged ? TT_OK : TT_ERR_ACCURACY;
 
 nomem:

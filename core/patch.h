@@ -39,6 +39,9 @@ typedef struct {
                            measure the tolerance is met in (floors: 1 % of tau b L^2/4 for
                            M_T, 10 % of tau b L for F_y, 100 % for F_x and Mlong) */
     size_t evaluations; /* integrand evaluations used */
+    size_t cells;       /* cells of the first partition (a star of up to four Duffy triangles
+                           around a singular point counts each triangle) */
+    size_t regions;     /* boxes at the end of the adaptive refinement */
 } tt_patch_result;
 
 /* Fast adaptive path: Genz-Malik cubature on a partition that puts every

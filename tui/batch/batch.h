@@ -46,6 +46,11 @@ typedef struct {
     batch_sweep sweeps[CLI_MAX_SWEEPS];
     size_t nsweeps;
     cli_format format;
+    /* --baseline PRESET: every point is compared with that preset's results */
+    bool has_baseline;
+    tt_result baseline;
+    const char *baseline_name;     /* the preset's name */
+    const char *baseline_origin;   /* its file */
 } batch_job;
 
 /* Apply one "KEY=VALUE" to job->base. 0, EX_USAGE (no '=', unknown key) or

@@ -4,6 +4,7 @@
  * FILE (written atomically) or standard output. Exit statuses follow
  * sysexits.h. */
 #include "batch.h"
+#include "explain.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -179,6 +180,114 @@ static int run_plot(const cli_options *o, const batch_job *job)
     return 0;
 }
 
+/* --baseline PRESET: that preset's results, evaluated once, beside every
+ * point. Returns 0 or the exit status of what went wrong (said on stderr). */
+static int load_baseline(const char *ref, batch_job *job)
+{
+    static loaded_preset lp;
+    int rc = load_preset(ref, &lp);
+    if (rc != 0) {
+        fprintf(stderr, "trackturn: --baseline %s: the baseline preset cannot be used\n", ref);
+        return rc;
+    }
+    tt_issue issues[16];
+    size_t n = tt_scenario_validate(&lp.preset.scenario, issues, 16);
+    if (n > 0) {
+        for (size_t i = 0; i < n && i < 16; i++)
+            fprintf(stderr, "trackturn: --baseline %s: invalid scenario: %s\n", ref, issues[i].message);
+        return EX_DATAERR;
+    }
+    tt_status st = tt_evaluate(&lp.preset.scenario, &job->baseline);
+    if (st == TT_ERR_NO_SOLUTION) {
+        fprintf(stderr, "trackturn: --baseline %s: the vehicle cannot turn here: %s\n", ref, job->baseline.reason);
+        return EX_DATAERR;
+    }
+    if (st != TT_OK && st != TT_ERR_ACCURACY) {
+        fprintf(stderr, "trackturn: --baseline %s: the model failed: %s\n", ref, tt_strerror(st));
+        return EX_SOFTWARE;
+    }
+    if (st == TT_ERR_ACCURACY)
+        fprintf(stderr, "trackturn: --baseline %s: warning: the integrals reached only %.2g relative error\n", ref,
+                job->baseline.max_relative_error);
+    job->has_baseline = true;
+    job->baseline_name = lp.preset.meta.name[0] ? lp.preset.meta.name : ref;
+    job->baseline_origin = lp.path;
+    return 0;
+}
+
+/* Write text to -o FILE (atomically) or standard output. */
+static int write_text(const cli_options *o, const char *text, size_t len)
+{
+    char err[600];
+    if (o->output) {
+        if (tt_outfile_write(o->output, text, len, err, sizeof err) != TT_OK) {
+            say(err);
+            return EX_CANTCREAT;
+        }
+        return 0;
+    }
+    if (fwrite(text, 1, len, stdout) != len || fflush(stdout) != 0) {
+        fprintf(stderr, "trackturn: writing standard output: %s\n", strerror(errno));
+        return EX_IOERR;
+    }
+    return 0;
+}
+
+/* --explain RESULT: the derivation of one result of the base scenario. */
+static int run_explain(const cli_options *o, const batch_job *job)
+{
+    char err[1024];
+    if (!explain_find(o->explain)) {
+        explain_page probe;
+        explain_build(&job->base, NULL, o->explain, &probe, err, sizeof err);
+        fprintf(stderr, "trackturn: --explain: %s\n", err);
+        return EX_USAGE;
+    }
+    int rc = batch_check(job, stderr);
+    if (rc != 0)
+        return rc;
+    tt_result r;
+    tt_status st = tt_evaluate(&job->base, &r);
+    if (st == TT_ERR_NO_SOLUTION) {
+        fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n", r.reason);
+        return EX_DATAERR;
+    }
+    if (st != TT_OK && st != TT_ERR_ACCURACY) {
+        fprintf(stderr, "trackturn: the model failed: %s\n", tt_strerror(st));
+        return EX_SOFTWARE;
+    }
+    explain_page *pg = malloc(sizeof *pg);
+    if (!pg) {
+        say("out of memory");
+        return EX_OSERR;
+    }
+    st = explain_build(&job->base, &r, o->explain, pg, err, sizeof err);
+    if (st != TT_OK) {
+        fprintf(stderr, "trackturn: --explain: %s\n", err);
+        free(pg);
+        return EX_USAGE;
+    }
+    size_t len = 0;
+    char *body = explain_text(pg, &len);
+    free(pg);
+    char head[1200];
+    int hn = snprintf(head, sizeof head, "trackturn %s: %s%s%s%s\n\n", TT_VERSION, job->scenario_name,
+                      job->scenario_origin ? " (" : "", job->scenario_origin ? job->scenario_origin : "",
+                      job->scenario_origin ? ")" : "");
+    char *text = body ? malloc((size_t)hn + len + 1) : NULL;
+    if (!text) {
+        free(body);
+        say("out of memory");
+        return EX_OSERR;
+    }
+    memcpy(text, head, (size_t)hn);
+    memcpy(text + hn, body, len + 1);
+    free(body);
+    rc = write_text(o, text, (size_t)hn + len);
+    free(text);
+    return rc;
+}
+
 /* Run the results (or field check) into -o FILE or stdout. */
 static int run_results(const cli_options *o, const batch_job *job)
 {
@@ -265,5 +374,12 @@ int batch_main(const cli_options *o)
     }
     if (o->plot)
         return run_plot(o, &job);
+    if (o->explain)
+        return run_explain(o, &job);
+    if (o->baseline) {
+        int rc = load_baseline(o->baseline, &job);
+        if (rc != 0)
+            return rc;
+    }
     return run_results(o, &job);
 }

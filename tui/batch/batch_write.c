@@ -72,6 +72,22 @@ static void human(char *buf, size_t len, double si, double per_unit)
     snprintf(buf, len, "%.4g", v);
 }
 
+double batch_change_percent(double now, double base)
+{
+    if (!isfinite(now) || !isfinite(base)) return NAN;
+    if (base == 0.0) return now == 0.0 ? 0.0 : NAN;
+    return 100.0 * (now - base) / fabs(base);
+}
+
+/* "+54.0 %", "n/a" where the baseline value is 0 */
+static void change_text(char *buf, size_t len, double now, double base)
+{
+    double pc = batch_change_percent(now, base);
+    if (!isfinite(pc)) snprintf(buf, len, "n/a");
+    else if (fabs(pc) < 999.95) snprintf(buf, len, "%+.1f %%", pc);
+    else snprintf(buf, len, "%+.3g %%", pc);
+}
+
 static const char *point_status_word(const batch_point *pt)
 {
     switch (pt->kind) {
@@ -152,8 +168,35 @@ static const char *const csv_columns[] = {
     "turning_radius", "yaw_rate", "MT_outer", "MT_inner", "Md_outer", "Md_inner",
     "M_outer", "M_inner", "T_outer", "T_inner", "Fx_outer", "Fx_inner", "Fy_outer", "Fy_inner",
     "gap_outer", "gap_inner", "rel_error",
+    /* predicted kinematics (E4) only */
+    "slip_outer", "skid_inner", "offset_s0", "T_eq_outer", "T_eq_inner",
 };
-#define NCSV_COLUMNS (sizeof csv_columns / sizeof csv_columns[0])
+#define NCSV_COLUMNS (sizeof csv_columns / sizeof csv_columns[0] - BATCH_E4_COLUMNS)
+
+const char *const *batch_result_columns(size_t *count)
+{
+    *count = sizeof csv_columns / sizeof csv_columns[0];
+    return csv_columns;
+}
+
+/* The value of result column c (csv_columns) of r, SI; NAN where it has
+ * none (straight running has no turning centre). */
+static double result_column(const tt_result *r, size_t c)
+{
+    const double v[] = {
+        r->straight ? NAN : r->turning_radius, r->yaw_rate,
+        r->outer.MT, r->inner.MT, r->outer.Md, r->inner.Md, r->outer.M, r->inner.M,
+        r->outer.T, r->inner.T, r->outer.Fx, r->inner.Fx, r->outer.Fy, r->inner.Fy,
+        r->outer.gap, r->inner.gap, r->max_relative_error,
+        r->outer.slip, r->inner.slip, r->offset_s0, r->outer.torque_from_shear, r->inner.torque_from_shear,
+    };
+    _Static_assert(sizeof v / sizeof v[0] == sizeof csv_columns / sizeof csv_columns[0], "one value per column");
+    return c < sizeof v / sizeof v[0] ? v[c] : NAN;
+}
+
+/* The columns compared with a baseline: the physical results (not the
+ * numerical rel_error, not the E4 ones). */
+#define NBASE_COLUMNS (NCSV_COLUMNS - 1)
 
 static void csv_begin(batch_writer *w)
 {
@@ -162,7 +205,12 @@ static void csv_begin(batch_writer *w)
     for (size_t c = 0; c < NCSV_COLUMNS; c++)
         fprintf(w->out, "%s%s", c ? "," : "", csv_columns[c]);
     if (w->predicted)
-        fputs(",slip_outer,skid_inner,offset_s0,T_eq_outer,T_eq_inner", w->out);
+        for (size_t c = NCSV_COLUMNS; c < NCSV_COLUMNS + BATCH_E4_COLUMNS; c++)
+            fprintf(w->out, ",%s", csv_columns[c]);
+    if (w->job->has_baseline) {
+        for (size_t c = 0; c < NBASE_COLUMNS; c++) fprintf(w->out, ",base_%s", csv_columns[c]);
+        for (size_t c = 0; c < NBASE_COLUMNS; c++) fprintf(w->out, ",delta_%s", csv_columns[c]);
+    }
     fputs(",status\n", w->out);
 }
 
@@ -173,28 +221,25 @@ static void csv_point(batch_writer *w, const batch_point *pt)
         put_number(f, pt->swept[k]);
         fputc(',', f);
     }
+    const size_t ncols = NCSV_COLUMNS + (w->predicted ? BATCH_E4_COLUMNS : 0);
+    const tt_result *base = w->job->has_baseline ? &w->job->baseline : NULL;
     if (pt->kind == BATCH_POINT_OK) {
-        const tt_result *r = &pt->result;
         /* Straight running has no turning centre: the field stays empty. */
-        double v[NCSV_COLUMNS] = {
-            r->straight ? NAN : r->turning_radius, r->yaw_rate,
-            r->outer.MT, r->inner.MT, r->outer.Md, r->inner.Md, r->outer.M, r->inner.M,
-            r->outer.T, r->inner.T, r->outer.Fx, r->inner.Fx, r->outer.Fy, r->inner.Fy,
-            r->outer.gap, r->inner.gap, r->max_relative_error,
-        };
-        for (size_t c = 0; c < NCSV_COLUMNS; c++) {
+        const tt_result *r = &pt->result;
+        for (size_t c = 0; c < ncols; c++) {
             if (c) fputc(',', f);
-            put_number(f, v[c]);
+            put_number(f, result_column(r, c));
         }
-        if (w->predicted) {
-            fputc(',', f); put_number(f, r->outer.slip);
-            fputc(',', f); put_number(f, r->inner.slip);
-            fputc(',', f); put_number(f, r->offset_s0);
-            fputc(',', f); put_number(f, r->outer.torque_from_shear);
-            fputc(',', f); put_number(f, r->inner.torque_from_shear);
+        for (size_t c = 0; base && c < NBASE_COLUMNS; c++) {
+            fputc(',', f);
+            put_number(f, result_column(base, c));
+        }
+        for (size_t c = 0; base && c < NBASE_COLUMNS; c++) {
+            fputc(',', f);
+            put_number(f, result_column(r, c) - result_column(base, c));
         }
     } else {
-        for (size_t c = 1; c < NCSV_COLUMNS + (w->predicted ? 5 : 0); c++)
+        for (size_t c = 1; c < ncols + (base ? 2 * NBASE_COLUMNS : 0); c++)
             fputc(',', f);
     }
     fprintf(f, ",%s\n", point_status_word(pt));
@@ -242,10 +287,44 @@ static void json_field(FILE *f, const char *name, const char *unit, const char *
     fputs(", \"unit\": ", f);
     json_string(f, unit);
     fputs(", \"model\": ", f);
-    json_string(f, !strncmp(source, "paper", 5) ? "paper" : !strncmp(source, "numerics", 8) ? "numerics" : "extension");
+    json_string(f, !strncmp(source, "paper", 5) ? "paper" : !strncmp(source, "numerics", 8) ? "numerics"
+                 : !strncmp(source, "baseline", 8) ? "baseline" : "extension");
     fputs(", \"source\": ", f);
     json_string(f, source);
     fprintf(f, "}%s\n", last ? "" : ",");
+}
+
+/* The track results compared with a baseline (base_X, delta_X in JSON). */
+static const char *const json_base_track[] = { "MT", "Md", "M", "T", "Fx", "Fy", "gap" };
+#define NJSON_BASE_TRACK (sizeof json_base_track / sizeof json_base_track[0])
+
+static const track_field *track_field_named(const char *name)
+{
+    for (size_t i = 0; i < NTRACK_FIELDS; i++)
+        if (!strcmp(track_fields[i].name, name)) return &track_fields[i];
+    return NULL;
+}
+
+static void json_base_fields(batch_writer *w)
+{
+    FILE *f = w->out;
+    static const char *const top[][2] = { { "turning_radius", "m" }, { "yaw_rate", "rad/s" } };
+    for (int d = 0; d < 2; d++)
+        for (size_t i = 0; i < 2; i++) {
+            char name[64];
+            snprintf(name, sizeof name, "%s_%s", d ? "delta" : "base", top[i][0]);
+            json_field(f, name, top[i][1], d ? "baseline: this point minus the baseline" : "baseline", false);
+        }
+    for (int side = 0; side < 2; side++)
+        for (int d = 0; d < 2; d++)
+            for (size_t i = 0; i < NJSON_BASE_TRACK; i++) {
+                char name[64];
+                snprintf(name, sizeof name, "%s.%s_%s", side ? "inner" : "outer", d ? "delta" : "base",
+                         json_base_track[i]);
+                const track_field *tf = track_field_named(json_base_track[i]);
+                json_field(f, name, tf ? tf->unit : "", d ? "baseline: this point minus the baseline" : "baseline",
+                           false);
+            }
 }
 
 static void json_fields(batch_writer *w)
@@ -253,6 +332,8 @@ static void json_fields(batch_writer *w)
     FILE *f = w->out;
     const batch_job *job = w->job;
     fputs("  \"fields\": [\n", f);
+    if (job->has_baseline)
+        json_base_fields(w);
     json_field(f, "turning_radius", "m", kinematics_source(job, "paper (16)"), false);
     json_field(f, "yaw_rate", "rad/s", kinematics_source(job, "paper (17)"), false);
     json_field(f, "centre_speed", "m/s", kinematics_source(job, "paper (16)-(17)"), false);
@@ -286,6 +367,13 @@ static void json_begin(batch_writer *w)
     fputs(", \"source\": ", f);
     if (job->scenario_source && *job->scenario_source) json_string(f, job->scenario_source); else fputs("null", f);
     fputs("},\n", f);
+    if (job->has_baseline) {
+        fputs("  \"baseline\": {\"name\": ", f);
+        json_string(f, job->baseline_name ? job->baseline_name : "");
+        fputs(", \"file\": ", f);
+        if (job->baseline_origin) json_string(f, job->baseline_origin); else fputs("null", f);
+        fputs("},\n", f);
+    }
     json_inputs(w);
     fputs("  \"sweeps\": [", f);
     for (size_t k = 0; k < job->nsweeps; k++) {
@@ -303,13 +391,20 @@ static void json_begin(batch_writer *w)
     fputs("  \"points\": [", f);
 }
 
-static void json_track(FILE *f, const tt_track_result *t)
+static void json_track(FILE *f, const tt_track_result *t, const tt_track_result *base)
 {
     fputc('{', f);
     for (size_t i = 0; i < NTRACK_FIELDS; i++) {
         fprintf(f, "%s\"%s\": ", i ? ", " : "", track_fields[i].name);
         json_number(f, track_value(t, &track_fields[i]));
     }
+    for (int d = 0; base && d < 2; d++)
+        for (size_t i = 0; i < NJSON_BASE_TRACK; i++) {
+            const track_field *tf = track_field_named(json_base_track[i]);
+            double b = track_value(base, tf);
+            fprintf(f, ", \"%s_%s\": ", d ? "delta" : "base", tf->name);
+            json_number(f, d ? track_value(t, tf) - b : b);
+        }
     fputc('}', f);
 }
 
@@ -351,10 +446,19 @@ static void json_point(batch_writer *w, const batch_point *pt)
         fputs(", \"offset_s0\": ", f);   json_number(f, r->offset_s0);
         fputs(", \"residual\": ", f);    json_number(f, r->residual);
     }
+    const tt_result *base = w->job->has_baseline ? &w->job->baseline : NULL;
+    if (base) {
+        /* NAN (no turning centre) comes out as null */
+        double br = base->straight ? NAN : base->turning_radius, nr = r->straight ? NAN : r->turning_radius;
+        fputs(",\n      \"base_turning_radius\": ", f); json_number(f, br);
+        fputs(", \"delta_turning_radius\": ", f);       json_number(f, nr - br);
+        fputs(", \"base_yaw_rate\": ", f);              json_number(f, base->yaw_rate);
+        fputs(", \"delta_yaw_rate\": ", f);             json_number(f, r->yaw_rate - base->yaw_rate);
+    }
     fputs(",\n      \"outer\": ", f);
-    json_track(f, &r->outer);
+    json_track(f, &r->outer, base ? &base->outer : NULL);
     fputs(",\n      \"inner\": ", f);
-    json_track(f, &r->inner);
+    json_track(f, &r->inner, base ? &base->inner : NULL);
     fputs("},\n     \"accuracy\": {\"max_relative_error\": ", f);
     json_number(f, r->max_relative_error);
     fputs(", \"tolerance\": ", f);
@@ -409,8 +513,22 @@ static void table_inputs(batch_writer *w)
         fprintf(f, "  (%zu parameters that do not act in this scenario are not shown)\n", hidden);
 }
 
-static void table_row2(FILE *f, const char *sym, const char *what, const char *unit, double o, double i, double per)
+/* The change columns of a row against the baseline: base NULL for none
+ * (no baseline, or a row with no counterpart). */
+static void table_change(FILE *f, const double *now, const double *base, size_t n)
 {
+    for (size_t k = 0; base && k < n; k++) {
+        char c[32];
+        change_text(c, sizeof c, now[k], base[k]);
+        fputc(' ', f);
+        put_padded(f, c, 10, true);
+    }
+}
+
+static void table_row2(FILE *f, const char *sym, const char *what, const char *unit, double o, double i, double per,
+                       const double *base)
+{
+    const double now[2] = { o, i };
     char a[32], b[32];
     /* Integration noise (F_x of a locked track: 1e-11 kN beside 0.1 kN)
      * reads as a real number; below the integrals' accuracy it is zero. */
@@ -425,6 +543,7 @@ static void table_row2(FILE *f, const char *sym, const char *what, const char *u
     put_padded(f, unit, 7, false);
     put_padded(f, a, 12, true);
     put_padded(f, b, 12, true);
+    table_change(f, now, base, 2);
     fputc('\n', f);
 }
 
@@ -432,22 +551,35 @@ static void table_row2(FILE *f, const char *sym, const char *what, const char *u
  * larger than its own error (F_x of a locked track, 1e-5 N of noise beside
  * 100 N) is shown as zero. */
 static void table_row2e(FILE *f, const char *sym, const char *what, const char *unit, double o, double i,
-                        double per, double err_o, double err_i)
+                        double per, double err_o, double err_i, const double *base, const double *base_err)
 {
     if (fabs(o) <= err_o) o = 0.0;
     if (fabs(i) <= err_i) i = 0.0;
-    table_row2(f, sym, what, unit, o, i, per);
+    double b[2];
+    if (base) {   /* the baseline's noise is zero too: no change in % of 1e-13 N */
+        for (int k = 0; k < 2; k++) b[k] = fabs(base[k]) <= base_err[k] ? 0.0 : base[k];
+    }
+    table_row2(f, sym, what, unit, o, i, per, base ? b : NULL);
 }
 
-static void table_row1(FILE *f, const char *sym, const char *what, const char *unit, const char *value)
+static void table_row1(FILE *f, const char *sym, const char *what, const char *unit, const char *value,
+                       double now, const double *base)
 {
     fputs("  ", f);
     put_padded(f, sym, 5, false);
     put_padded(f, what, 34, false);
     put_padded(f, unit, 7, false);
     put_padded(f, value, 12, true);
+    if (base) {
+        put_padded(f, "", 12, true);
+        table_change(f, &now, base, 1);
+    }
     fputc('\n', f);
 }
+
+/* The baseline's two values of a track field, for the change columns. */
+#define BASE2(field) (base ? (const double[2]){ base->outer.field, base->inner.field } : NULL)
+#define BASE1(value) (base ? (const double[1]){ (value) } : NULL)
 
 static void table_single(batch_writer *w, const batch_point *pt)
 {
@@ -456,47 +588,54 @@ static void table_single(batch_writer *w, const batch_point *pt)
     const tt_model_options *m = &pt->scenario.model;
     char v[64];
     bool pred = m->kinematics == TT_KIN_PREDICTED;
+    const tt_result *base = w->job->has_baseline ? &w->job->baseline : NULL;
+    const char *change_head = base ? "    Δ% outer   Δ% inner" : "";
 
     fprintf(f, "\nResults: paper's model%s", pred ? " on predicted kinematics (extension E4)" : "");
     fputs("\n", f);
-    fputs("                                                      outer       inner\n", f);
-    table_row2(f, "M_T", "lateral shear moment (9)", "kN·m", r->outer.MT, r->inner.MT, KNM);
-    table_row2(f, "M_d", "bulldozing moment (19)", "kN·m", r->outer.Md, r->inner.Md, KNM);
-    table_row2(f, "M", "turning resistance M_T+M_d (20)", "kN·m", r->outer.M, r->inner.M, KNM);
+    if (base)
+        fprintf(f, "Baseline: %s%s%s%s; change = (this - baseline)/|baseline|\n", w->job->baseline_name,
+                w->job->baseline_origin ? " (" : "", w->job->baseline_origin ? w->job->baseline_origin : "",
+                w->job->baseline_origin ? ")" : "");
+    fprintf(f, "                                                      outer       inner%s\n", change_head);
+    table_row2(f, "M_T", "lateral shear moment (9)", "kN·m", r->outer.MT, r->inner.MT, KNM, BASE2(MT));
+    table_row2(f, "M_d", "bulldozing moment (19)", "kN·m", r->outer.Md, r->inner.Md, KNM, BASE2(Md));
+    table_row2(f, "M", "turning resistance M_T+M_d (20)", "kN·m", r->outer.M, r->inner.M, KNM, BASE2(M));
     table_row2(f, "T", m->motion_resistance ? "sprocket torque (21)-(22) + E1" : "sprocket torque (21)-(22)",
-               "kN·m", r->outer.T, r->inner.T, KNM);
+               "kN·m", r->outer.T, r->inner.T, KNM, BASE2(T));
     if (pred)
         table_row2(f, "T_eq", "equilibrium torque r·|F_y| (E4)", "kN·m", r->outer.torque_from_shear,
-                   r->inner.torque_from_shear, KNM);
+                   r->inner.torque_from_shear, KNM, BASE2(torque_from_shear));
     table_row2e(f, "F_x", "lateral shear force (9)", "kN", r->outer.Fx, r->inner.Fx, KN,
-                r->outer.err_Fx, r->inner.err_Fx);
+                r->outer.err_Fx, r->inner.err_Fx, BASE2(Fx), BASE2(err_Fx));
     table_row2(f, "σ", pred ? "slip / skid (E4, predicted)" : "slip / skid (input)", "", r->outer.slip,
-               r->inner.slip, 1.0);
+               r->inner.slip, 1.0, BASE2(slip));
     table_row2(f, "Z_0", m->sinkage_source == TT_SINKAGE_BEKKER ? "sinkage (E2, Bekker)" : "sinkage (input)",
-               "cm", r->outer.sinkage, r->inner.sinkage, 0.01);
+               "cm", r->outer.sinkage, r->inner.sinkage, 0.01, BASE2(sinkage));
     if (r->straight)
         snprintf(v, sizeof v, "straight");
     else
         human(v, sizeof v, r->turning_radius, 1.0);
-    table_row1(f, "R_s", "turning radius (16)", r->straight ? "" : "m", v);
+    table_row1(f, "R_s", "turning radius (16)", r->straight ? "" : "m", v, r->straight ? NAN : r->turning_radius,
+               BASE1(base->straight ? NAN : base->turning_radius));
     human(v, sizeof v, r->yaw_rate, 1.0);
-    table_row1(f, "ω_s", "yaw rate (17)", "rad/s", v);
+    table_row1(f, "ω_s", "yaw rate (17)", "rad/s", v, r->yaw_rate, BASE1(base->yaw_rate));
     if (pred) {
         human(v, sizeof v, r->offset_s0, 0.01);
-        table_row1(f, "s_0", "turning-centre offset (E4)", "cm", v);
+        table_row1(f, "s_0", "turning-centre offset (E4)", "cm", v, r->offset_s0, BASE1(base->offset_s0));
     }
 
-    fputs("\nExtensions (not in the paper)                         outer       inner\n", f);
+    fprintf(f, "\nExtensions (not in the paper)                         outer       inner%s\n", change_head);
     table_row2e(f, "F_y", "longitudinal shear force", "kN", r->outer.Fy, r->inner.Fy, KN,
-                r->outer.err_Fy, r->inner.err_Fy);
+                r->outer.err_Fy, r->inner.err_Fy, BASE2(Fy), BASE2(err_Fy));
     table_row2(f, "T/r", "force the torque implies", "kN", r->outer.force_from_torque,
-               r->inner.force_from_torque, KN);
-    table_row2(f, "gap", "|F_y| - T/r, consistency (E5)", "kN", r->outer.gap, r->inner.gap, KN);
+               r->inner.force_from_torque, KN, BASE2(force_from_torque));
+    table_row2(f, "gap", "|F_y| - T/r, consistency (E5)", "kN", r->outer.gap, r->inner.gap, KN, BASE2(gap));
     if (m->motion_resistance) {
         table_row2(f, "R", "motion resistance (E1)", "kN", r->outer.motion_resistance,
-                   r->inner.motion_resistance, KN);
+                   r->inner.motion_resistance, KN, BASE2(motion_resistance));
         human(v, sizeof v, r->steering_power, 1e3);
-        table_row1(f, "P", "steering power (E1)", "kW", v);
+        table_row1(f, "P", "steering power (E1)", "kW", v, r->steering_power, BASE1(base->steering_power));
     }
 
     if (m->sinkage_source == TT_SINKAGE_BEKKER) {
@@ -533,6 +672,10 @@ static size_t sweep_columns(const batch_writer *w, sweep_col *c)
         c[n++] = (sweep_col){ "T_eq_o", "kN·m", KNM };
         c[n++] = (sweep_col){ "T_eq_i", "kN·m", KNM };
     }
+    if (w->job->has_baseline) {   /* the change of the torques against the baseline */
+        c[n++] = (sweep_col){ "ΔT_o", "%", 0.0 };
+        c[n++] = (sweep_col){ "ΔT_i", "%", 0.0 };
+    }
     return n;
 }
 
@@ -541,7 +684,7 @@ static size_t sweep_columns(const batch_writer *w, sweep_col *c)
 static void table_sweep_begin(batch_writer *w)
 {
     FILE *f = w->out;
-    sweep_col c[10];
+    sweep_col c[12];
     size_t nc = sweep_columns(w, c);
     fputc('\n', f);
     for (int line = 0; line < 2; line++) {
@@ -571,13 +714,22 @@ static void table_sweep_point(batch_writer *w, const batch_point *pt)
         return;
     }
     const tt_result *r = &pt->result;
-    sweep_col c[10];
+    sweep_col c[12];
     size_t nc = sweep_columns(w, c);
-    double v[10] = { r->turning_radius, r->outer.M, r->inner.M, r->outer.T, r->inner.T, r->outer.gap,
-                     r->outer.slip, r->inner.slip, r->outer.torque_from_shear, r->inner.torque_from_shear };
+    double v[12] = { r->turning_radius, r->outer.M, r->inner.M, r->outer.T, r->inner.T, r->outer.gap };
+    size_t k = 6;
+    if (w->predicted) {
+        v[k++] = r->outer.slip;
+        v[k++] = r->inner.slip;
+        v[k++] = r->outer.torque_from_shear;
+        v[k++] = r->inner.torque_from_shear;
+    }
     for (size_t i = 0; i < nc; i++) {
         char num[32];
-        if (i == 0 && r->straight)
+        if (c[i].per == 0.0)   /* a change column: T_o then T_i */
+            change_text(num, sizeof num, i + 1 == nc ? r->inner.T : r->outer.T,
+                        i + 1 == nc ? w->job->baseline.inner.T : w->job->baseline.outer.T);
+        else if (i == 0 && r->straight)
             snprintf(num, sizeof num, "straight");
         else
             human(num, sizeof num, v[i], c[i].per);
@@ -595,6 +747,9 @@ static void table_sweep_end(batch_writer *w)
     if (w->predicted)
         fputs(";\nσ_o, σ_i predicted from the equilibrium, T_eq = r·|F_y| the equilibrium torques:\n"
               "extension E4", w->out);
+    if (w->job->has_baseline)
+        fprintf(w->out, ";\nΔT_o, ΔT_i: change of the torques against the baseline %s, in %% of its value",
+                w->job->baseline_name);
     fputs(".\n", w->out);
 }
 

@@ -40,6 +40,18 @@ void batch_write_begin(batch_writer *w);
 void batch_write_point(batch_writer *w, const batch_point *pt);
 void batch_write_end(batch_writer *w);
 
+/* The result columns of CSV output, in order: the paper's model and E5
+ * (turning_radius ... rel_error), then the last BATCH_E4_COLUMNS, written
+ * only with predicted kinematics (slip_outer ... T_eq_inner). The names
+ * :explain and --explain take. */
+#define BATCH_E4_COLUMNS 5
+const char *const *batch_result_columns(size_t *count);
+
+/* The change of a result against a baseline, in % of the baseline's
+ * magnitude: 100 (now - base)/|base| (the sign says which way the value
+ * moved); NAN when base is 0 and now is not. */
+double batch_change_percent(double now, double base);
+
 /* Shortest "%.{15,16,17}g" text that reads back as exactly v, C locale.
  * Non-finite values give "" (the core never returns them; belt and braces). */
 int batch_format_number(char *buf, size_t len, double v);

@@ -25,7 +25,7 @@ bool cli_format_parse(const char *name, cli_format *f)
     return false;
 }
 
-enum { OPT_FIELD_CHECK = 1000 };
+enum { OPT_FIELD_CHECK = 1000, OPT_EXPLAIN, OPT_BASELINE };
 
 static const struct option long_options[] = {
     { "batch",       no_argument,       NULL, 'b' },
@@ -35,6 +35,8 @@ static const struct option long_options[] = {
     { "output",      required_argument, NULL, 'o' },
     { "plot",        required_argument, NULL, 'p' },
     { "field-check", required_argument, NULL, OPT_FIELD_CHECK },
+    { "explain",     required_argument, NULL, OPT_EXPLAIN },
+    { "baseline",    required_argument, NULL, OPT_BASELINE },
     { "help",        no_argument,       NULL, 'h' },
     { "version",     no_argument,       NULL, 'V' },
     { NULL, 0, NULL, 0 }
@@ -104,6 +106,14 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
             o->field_check = optarg;
             batch_only = true;
             break;
+        case OPT_EXPLAIN:
+            o->explain = optarg;
+            batch_only = true;
+            break;
+        case OPT_BASELINE:
+            o->baseline = optarg;
+            batch_only = true;
+            break;
         case 'h':
             o->help = true;
             break;
@@ -153,6 +163,16 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
                   "and plot it with --plot field", o->field_check);
         return EX_USAGE;
     }
+    if (o->explain && (o->nsweeps > 0 || o->plot || o->field_check || format_given || o->baseline)) {
+        tt_errorf(err, errlen, "--explain %s derives one result of one scenario as text: leave out "
+                  "--sweep, --plot, --field-check, --baseline and --format", o->explain);
+        return EX_USAGE;
+    }
+    if (o->baseline && (o->plot || o->field_check)) {
+        tt_errorf(err, errlen, "--baseline %s compares results (table, CSV, JSON): leave out --plot "
+                  "and --field-check", o->baseline);
+        return EX_USAGE;
+    }
     return 0;
 }
 
@@ -162,6 +182,8 @@ void cli_print_usage(FILE *out)
 "usage: trackturn [PRESET]\n"
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... [--sweep KEY=START:STOP:STEP]...\n"
 "                 [--format table|csv|json] [-o FILE]\n"
+"                 [--baseline PRESET]\n"
+"       trackturn --batch [PRESET] [--set KEY=VALUE]... --explain RESULT\n"
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... --plot slip|sinkage|torque -o FILE.svg|FILE.png\n"
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... --field-check RUNS.csv [--format ...]\n"
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... --field-check RUNS.csv --plot field -o FILE.svg\n"
@@ -185,6 +207,11 @@ void cli_print_usage(FILE *out)
 "                            .svg is written directly, .png needs gnuplot; with\n"
 "                            --field-check, 'field': predicted vs measured torque\n"
 "      --field-check FILE    compare measured runs (CSV) with the model\n"
+"      --baseline PRESET     add that preset's results (base_*) and the change (delta_*;\n"
+"                            the table: change in %) to every point\n"
+"      --explain RESULT      derive one result step by step with this scenario's numbers;\n"
+"                            RESULT is a CSV column: turning_radius, MT_outer, Md_outer,\n"
+"                            T_outer, Fy_inner, ... (trackturn(1) lists them)\n"
 "  -h, --help                this text\n"
 "  -V, --version             the version\n"
 "\n"

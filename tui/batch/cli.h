@@ -30,6 +30,8 @@ typedef struct {
     bool plot;               /* --plot KIND given */
     figure_kind plot_kind;
     const char *field_check; /* --field-check FILE */
+    const char *explain;     /* --explain RESULT: the derivation of one result (explain.h) */
+    const char *baseline;    /* --baseline PRESET: every point compared with that preset's results */
 } cli_options;
 
 const char *cli_format_name(cli_format f);               /* "table", "csv", "json" */
