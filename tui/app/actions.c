@@ -6,8 +6,72 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "batch_write.h"
 
 /* ---- values ------------------------------------------------------------------- */
+
+/* ---- undo ----------------------------------------------------------------------- */
+
+static void doc_get(const app_state *a, history_doc *d)
+{
+    d->cur = a->cur;
+    d->ref = a->ref;
+    snprintf(d->preset_name, sizeof d->preset_name, "%s", a->preset_name);
+    snprintf(d->preset_path, sizeof d->preset_path, "%s", a->preset_path);
+    d->preset_shipped = a->preset_shipped;
+    d->meta = a->meta;
+}
+
+static void doc_put(app_state *a, const history_doc *d)
+{
+    a->ref = d->ref;
+    snprintf(a->preset_name, sizeof a->preset_name, "%s", d->preset_name);
+    snprintf(a->preset_path, sizeof a->preset_path, "%s", d->preset_path);
+    a->preset_shipped = d->preset_shipped;
+    a->meta = d->meta;
+    state_set_scenario(a, &d->cur);
+}
+
+/* Make tmp the scenario and remember the change (what: "" for an edit,
+ * whose values describe it). */
+static void change_scenario(app_state *a, const tt_scenario *tmp, const char *what)
+{
+    if (!tt_preset_same_scenario(tmp, &a->cur) || tmp->turn.sinkage_inner_given != a->cur.turn.sinkage_inner_given) {
+        history_step st = { .before = a->cur, .after = *tmp };
+        snprintf(st.what, sizeof st.what, "%s", what);
+        history_push(&a->hist, &st);
+    }
+    state_set_scenario(a, tmp);
+}
+
+/* undo (back) or redo (forward) one step */
+static app_reaction travel(app_state *a, bool back)
+{
+    const history_step *st = back ? history_undo(&a->hist) : history_redo(&a->hist);
+    if (!st) {
+        state_message(a, false, "nothing to %s%s", back ? "undo" : "redo",
+                      back && a->hist.count == HISTORY_MAX ? " (the last 200 changes are kept)" : "");
+        return APP_REACT_NONE;
+    }
+    const tt_scenario *from = back ? &st->after : &st->before, *to = back ? &st->before : &st->after;
+    char what[400];
+    history_describe(from, to, what, sizeof what);
+    const history_doc *doc = back ? st->doc_before : st->doc_after;
+    const tt_param *one = history_single_change(from, to);
+    if (doc) doc_put(a, doc);
+    else state_set_scenario(a, to);
+    if (one) fields_select(&a->form, one);
+    if (st->what[0] && doc && back)
+        state_message(a, false, "undid %s; %s is open again: %s", st->what, a->preset_name, what);
+    else if (st->what[0])
+        state_message(a, false, "%s %s: %s", back ? "undid" : "redid", st->what, what);
+    else
+        state_message(a, false, "%s %s", back ? "undid" : "redid", what);
+    return APP_REACT_RECOMPUTE;
+}
+
+app_reaction actions_undo(app_state *a) { return travel(a, true); }
+app_reaction actions_redo(app_state *a) { return travel(a, false); }
 
 /* Accept tmp as the new scenario unless it breaks a cross-field rule
  * that the current scenario keeps (b < B, V_o > V_i, ...). */
@@ -20,7 +84,7 @@ static app_reaction accept(app_state *a, const tt_scenario *tmp)
         state_message(a, true, "refused: %s", next[0].message);
         return APP_REACT_NONE;
     }
-    state_set_scenario(a, tmp);
+    change_scenario(a, tmp, "");
     return APP_REACT_RECOMPUTE;
 }
 
@@ -90,7 +154,7 @@ app_reaction actions_reset_field(app_state *a)
 app_reaction actions_reset_all(app_state *a)
 {
     tt_scenario ref = a->ref;
-    state_set_scenario(a, &ref);
+    change_scenario(a, &ref, "the reset of every value");
     state_message(a, false, "all values back to the preset '%s'", a->preset_name);
     return APP_REACT_RECOMPUTE;
 }
@@ -157,9 +221,24 @@ bool actions_load_into(app_state *a, const char *ref, char *err, size_t errlen)
 app_reaction actions_load(app_state *a, const char *ref)
 {
     char err[1024];
+    /* what was open, so u can bring it back */
+    history_step st = { .doc_before = malloc(sizeof(history_doc)), .doc_after = malloc(sizeof(history_doc)) };
+    if (st.doc_before) doc_get(a, st.doc_before);
     if (!actions_load_into(a, ref, err, sizeof err)) {
+        free(st.doc_before);
+        free(st.doc_after);
         state_message(a, true, "load %s: %s", ref, err);
         return APP_REACT_NONE;
+    }
+    if (st.doc_before && st.doc_after) {
+        doc_get(a, st.doc_after);
+        st.before = st.doc_before->cur;
+        st.after = a->cur;
+        snprintf(st.what, sizeof st.what, "the load of %.120s", a->preset_name);
+        history_push(&a->hist, &st);
+    } else {
+        free(st.doc_before);
+        free(st.doc_after);
     }
     tt_scenario loaded = a->cur;
     state_set_scenario(a, &loaded);
@@ -198,6 +277,8 @@ app_reaction actions_open_load_list(app_state *a)
 static app_reaction begin_line(app_state *a, app_mode mode, const char *prompt, const char *prefill,
                                bool history, app_completion complete)
 {
+    /* a command typed over a report (":export fig.svg") goes back to it */
+    a->line_return = a->mode == APP_MODE_REPORT ? APP_MODE_REPORT : APP_MODE_NORMAL;
     a->mode = mode;
     snprintf(a->line.prompt, sizeof a->line.prompt, "%s", prompt);
     snprintf(a->line.prefill, sizeof a->line.prefill, "%s", prefill ? prefill : "");
@@ -361,4 +442,140 @@ app_reaction actions_finish_edit(app_state *a, const char *line)
 app_reaction actions_begin_command(app_state *a)
 {
     return begin_line(a, APP_MODE_COMMAND, ":", NULL, true, APP_COMPLETE_COMMAND);
+}
+
+/* ---- baseline ------------------------------------------------------------------ */
+
+static void mode_phrase(const tt_scenario *s, char *buf, size_t len)
+{
+    const tt_param *p = tt_param_find("turn.mode");
+    int m = (int)tt_param_get(s, p);
+    snprintf(buf, len, "%s %s%s", p->choices[m], m == TT_MODE_STRAIGHT ? "running" : "turn",
+             s->model.kinematics == TT_KIN_PREDICTED ? ", predicted (E4)" : "");
+}
+
+app_reaction actions_baseline_pin(app_state *a)
+{
+    state_evaluate(a);
+    if (!a->result_ok) {
+        state_message(a, true, "baseline: the current scenario has no results to pin (%s)", a->result_error);
+        return APP_REACT_NONE;
+    }
+    bool again = a->base_ok;
+    a->base = a->result;
+    a->base_ok = true;
+    char mode[64];
+    mode_phrase(&a->cur, mode, sizeof mode);
+    snprintf(a->base_label, sizeof a->base_label, "%.120s%s, %s", a->preset_name, state_modified(a) ? " as edited" : "",
+             mode);
+    state_message(a, false, "baseline %s: %s; the results show the change against it (:baseline off clears)",
+                  again ? "moved to the current results" : "pinned", a->base_label);
+    return APP_REACT_NONE;
+}
+
+app_reaction actions_baseline_off(app_state *a)
+{
+    if (!a->base_ok) {
+        state_message(a, false, "no baseline pinned (b pins the current results)");
+        return APP_REACT_NONE;
+    }
+    a->base_ok = false;
+    state_message(a, false, "baseline %s cleared", a->base_label);
+    return APP_REACT_NONE;
+}
+
+app_reaction actions_baseline_preset(app_state *a, const char *ref)
+{
+    char path[PATH_MAX], err[1024];
+    tt_preset *pr = malloc(sizeof *pr);
+    tt_preset_errors *errs = malloc(sizeof *errs);
+    tt_result *r = malloc(sizeof *r);
+    app_reaction out = APP_REACT_NONE;
+    if (!pr || !errs || !r) {
+        state_message(a, true, "baseline %s: out of memory", ref);
+        goto done;
+    }
+    if (paths_resolve_preset(ref, path, sizeof path, err, sizeof err) != TT_OK) {
+        state_message(a, true, "baseline %s: %s (the baseline stays as it was)", ref, err);
+        goto done;
+    }
+    errs->count = 0;
+    tt_status st = tt_preset_load(path, pr, errs);
+    if (st != TT_OK) {
+        state_message(a, true, "baseline %s: %s%s (the baseline stays as it was)", ref,
+                      errs->count ? errs->message[0] : tt_strerror(st), errs->count > 1 ? " (and more errors)" : "");
+        goto done;
+    }
+    tt_issue issue[1];
+    if (tt_scenario_validate(&pr->scenario, issue, 1) > 0) {
+        state_message(a, true, "baseline %s: invalid scenario: %s (the baseline stays as it was)", ref, issue[0].message);
+        goto done;
+    }
+    st = tt_evaluate(&pr->scenario, r);
+    if (st == TT_ERR_NO_SOLUTION) {
+        state_message(a, true, "baseline %s: the vehicle cannot turn there: %s (the baseline stays as it was)", ref,
+                      r->reason);
+        goto done;
+    }
+    if (st != TT_OK && st != TT_ERR_ACCURACY) {
+        state_message(a, true, "baseline %s: the model failed: %s", ref, tt_strerror(st));
+        goto done;
+    }
+    a->base = *r;
+    a->base_ok = true;
+    char mode[64];
+    mode_phrase(&pr->scenario, mode, sizeof mode);
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    size_t n = strlen(base);
+    if (n > 4 && strcmp(base + n - 4, ".ini") == 0) n -= 4;
+    snprintf(a->base_label, sizeof a->base_label, "preset %.*s, %s", (int)(n > 120 ? 120 : n), base, mode);
+    state_message(a, false, "baseline pinned: %s (%s)", a->base_label, path);
+done:
+    free(pr);
+    free(errs);
+    free(r);
+    return out;
+}
+
+/* ---- explain ------------------------------------------------------------------- */
+
+app_reaction actions_explain(app_state *a, const char *name)
+{
+    if (name && name[0]) {
+        const char *known = explain_find(name);
+        if (!known) {
+            char err[600];
+            explain_page probe;
+            explain_build(&a->cur, NULL, name, &probe, err, sizeof err);
+            state_message(a, true, ":explain: %s", err);
+            return APP_REACT_NONE;
+        }
+        snprintf(a->explain_name, sizeof a->explain_name, "%s", known);
+    }
+    a->explain_open = true;
+    a->explain_built = false;
+    a->explain_top = a->explain_left = 0;
+    state_message(a, false, "explain %s (n/N: the next result; x or Esc closes)", a->explain_name);
+    return APP_REACT_NONE;
+}
+
+app_reaction actions_explain_step(app_state *a, int dir)
+{
+    size_t n = 0, i = 0;
+    const char *const *names = explain_names(&n);
+    while (i < n && strcmp(names[i], a->explain_name) != 0) i++;
+    /* skip the predicted-only results when they do not exist */
+    for (size_t k = 0; k < n; k++) {
+        i = (i + n + (size_t)(dir > 0 ? 1 : (int)n - 1)) % n;
+        if (a->cur.model.kinematics == TT_KIN_PREDICTED || i + BATCH_E4_COLUMNS < n) break;
+    }
+    return actions_explain(a, names[i]);
+}
+
+app_reaction actions_explain_close(app_state *a)
+{
+    a->explain_open = false;
+    state_message(a, false, "explain closed (x opens it again)");
+    return APP_REACT_NONE;
 }

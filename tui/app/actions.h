@@ -54,4 +54,23 @@ app_reaction actions_finish_edit(app_state *a, const char *line);
 /* The ':' command line (APP_REACT_LINE). */
 app_reaction actions_begin_command(app_state *a);
 
+/* Undo the last change of the scenario (a field, :set, a mode, a reset,
+ * a load: then the preset open before), redo what was undone; the status
+ * line names what ("undid soil.cohesion 5 kPa → 4.14 kPa"). */
+app_reaction actions_undo(app_state *a);
+app_reaction actions_redo(app_state *a);
+
+/* Pin the current results as the baseline the results panel compares
+ * with; pin a preset's results instead (nothing changes when it cannot
+ * be loaded or has no results); clear it. */
+app_reaction actions_baseline_pin(app_state *a);
+app_reaction actions_baseline_preset(app_state *a, const char *name_or_path);
+app_reaction actions_baseline_off(app_state *a);
+
+/* Open the explain page of a result (NULL or "": the last one), step to
+ * the next (dir 1) or previous (-1) result, close it. */
+app_reaction actions_explain(app_state *a, const char *name);
+app_reaction actions_explain_step(app_state *a, int dir);
+app_reaction actions_explain_close(app_state *a);
+
 #endif

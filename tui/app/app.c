@@ -35,7 +35,7 @@ static app_reaction key_line(app_state *a, int ch)
     cmdline_state st = cmdline_feed(ui_input_window(), ch);
     if (st == CMDLINE_EDITING) return APP_REACT_NONE;
     app_mode was = a->mode;
-    a->mode = APP_MODE_NORMAL;
+    a->mode = a->line_return;
     if (st == CMDLINE_CANCELLED) {
         if (was == APP_MODE_EDIT) state_message(a, false, "edit cancelled; %s unchanged", a->editing->key);
         else if (was == APP_MODE_SAVEAS) { state_message(a, false, "save cancelled"); a->quit_after_save = false; }
@@ -57,7 +57,9 @@ static app_reaction key_line(app_state *a, int ch)
         a->quit_after_save = false;
         return APP_REACT_NONE;
     }
-    return commands_execute(a, line);
+    app_reaction r = commands_execute(a, line);
+    a->report_status = a->mode == APP_MODE_REPORT;   /* what the command did, shown over the report */
+    return r;
 }
 
 static app_reaction key_help(app_state *a, int ch)
@@ -81,6 +83,7 @@ static app_reaction key_help(app_state *a, int ch)
 static app_reaction key_report(app_state *a, int ch)
 {
     int page = a->lay.lines - 2;
+    a->report_status = false;
     switch (ch) {
     case 'j': case KEY_DOWN: case '\r': a->report_top++; break;
     case 'k': case KEY_UP: a->report_top--; break;
@@ -90,12 +93,16 @@ static app_reaction key_report(app_state *a, int ch)
     case 'G': case KEY_END: a->report_top = 1 << 20; break;
     case 'l': case KEY_RIGHT: a->report_left += 8; break;
     case 'p': case KEY_F(4):
-        if (a->fc_fig_ok) a->report_plot = !a->report_plot;
+        if (a->fc_fig_ok && a->report_kind == APP_REPORT_FIELDCHECK) a->report_plot = !a->report_plot;
         break;
     case 'h': case KEY_LEFT: a->report_left = a->report_left > 8 ? a->report_left - 8 : 0; break;
+    case ':': return actions_begin_command(a);   /* :export FILE writes the field-check figure */
     case 27: case 'q': case KEY_F(10): case CTRL_KEY('c'):
         a->mode = APP_MODE_NORMAL;
-        state_message(a, false, "field check closed; :fieldcheck shows it again");
+        if (a->report_kind == APP_REPORT_FIELDCHECK)
+            state_message(a, false, "field check closed; :fieldcheck shows it again");
+        else
+            state_message(a, false, "%s", "");
         break;
     default: break;
     }
@@ -166,11 +173,39 @@ static app_reaction key_normal(app_state *a, int ch)
     case KEYS_ACT_SAVE: return actions_save(a);
     case KEYS_ACT_LOAD: return actions_open_load_list(a);
     case KEYS_ACT_MODE: return commands_execute(a, "mode");
+    case KEYS_ACT_UNDO: return actions_undo(a);
+    case KEYS_ACT_REDO: return actions_redo(a);
+    case KEYS_ACT_BASELINE: return actions_baseline_pin(a);
+    case KEYS_ACT_EXPLAIN: return a->explain_open ? actions_explain_close(a) : actions_explain(a, NULL);
+    case KEYS_ACT_MESSAGES: return commands_execute(a, "messages");
     case KEYS_ACT_REDRAW: return APP_REACT_REDRAW_ALL;
     case KEYS_ACT_QUIT: case KEYS_ACT_INTERRUPT: return actions_request_quit(a);
     case KEYS_ACT_NONE: case KEYS_ACT_COUNT: break;
     }
     return APP_REACT_NONE;
+}
+
+/* The explain page over the panels: it scrolls and steps through the
+ * results; every other key does what it does on the main screen (+/-
+ * step the selected field, Tab selects another, : commands), and the page
+ * follows the scenario. */
+static app_reaction key_explain(app_state *a, int ch)
+{
+    int page = a->lay.lines - 7;
+    switch (ch) {
+    case 'j': case KEY_DOWN: a->explain_top++; return APP_REACT_NONE;
+    case 'k': case KEY_UP: a->explain_top--; return APP_REACT_NONE;
+    case ' ': case KEY_NPAGE: a->explain_top += page; return APP_REACT_NONE;
+    case KEY_PPAGE: a->explain_top -= page; return APP_REACT_NONE;
+    case 'g': case KEY_HOME: a->explain_top = 0; a->explain_left = 0; return APP_REACT_NONE;
+    case 'G': case KEY_END: a->explain_top = 1 << 20; return APP_REACT_NONE;
+    case 'l': case KEY_RIGHT: a->explain_left += 8; return APP_REACT_NONE;
+    case 'h': case KEY_LEFT: a->explain_left = a->explain_left > 8 ? a->explain_left - 8 : 0; return APP_REACT_NONE;
+    case 'n': return actions_explain_step(a, 1);
+    case 'N': return actions_explain_step(a, -1);
+    case 27: case 'q': return actions_explain_close(a);
+    default: return key_normal(a, ch);
+    }
 }
 
 static app_reaction handle_key(app_state *a, int ch)
@@ -191,7 +226,7 @@ static app_reaction handle_key(app_state *a, int ch)
     case APP_MODE_QUIT_ASK: return key_quit_ask(a, ch);
     case APP_MODE_LOAD_ASK: return actions_answer_load(a, ch == 'y' || ch == 'Y');
     case APP_MODE_REPORT: return key_report(a, ch);
-    case APP_MODE_NORMAL: return key_normal(a, ch);
+    case APP_MODE_NORMAL: return a->explain_open && !a->lay.too_small ? key_explain(a, ch) : key_normal(a, ch);
     }
     return APP_REACT_NONE;
 }
@@ -249,6 +284,7 @@ int app_run(const char *preset)
 
     ui_rebuild(a);
     state_update_figure(a, false);
+    state_update_field(a);
     ui_paint(a);
     int exit_code = 0;
     for (;;) {
@@ -279,6 +315,8 @@ int app_run(const char *preset)
             state_evaluate(a);
         }
         state_update_figure(a, true);
+        state_update_field(a);
+        if (a->explain_open) state_update_explain(a);
         ui_paint(a);
         if (timing) {
             fprintf(timing, "key_ms=%.3f eval_ms=%.3f fig_ms=%.3f\n", elapsed_ms(&t0), a->eval_ms,

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "actions.h"
+#include "explain.h"
 #include "fieldcheck.h"
 #include "fieldcheck_report.h"
 #include "figure.h"
@@ -28,6 +29,11 @@ static app_reaction cmd_quit(app_state *a, char *args);
 static app_reaction cmd_quit_force(app_state *a, char *args);
 static app_reaction cmd_measure(app_state *a, char *args);
 static app_reaction cmd_fieldcheck(app_state *a, char *args);
+static app_reaction cmd_undo(app_state *a, char *args);
+static app_reaction cmd_redo(app_state *a, char *args);
+static app_reaction cmd_baseline(app_state *a, char *args);
+static app_reaction cmd_explain(app_state *a, char *args);
+static app_reaction cmd_messages(app_state *a, char *args);
 
 static const commands_entry commands_list[] = {
     { "set",    "set KEY=VALUE",   "e.g. :set soil.cohesion=12kPa (no unit: SI, not the shown unit)", cmd_set },
@@ -42,6 +48,13 @@ static const commands_entry commands_list[] = {
     { "measure", "measure list|clear", "[E6] show / forget the runs entered", cmd_measure },
     { "measure", "measure save FILE", "[E6] write the entered runs as field-check CSV", cmd_measure },
     { "fieldcheck", "fieldcheck [FILE]", "[E6] predicted vs measured, MAPE, calibration (no FILE: entered runs)", cmd_fieldcheck },
+    { "undo",     "undo",            "undo the last change of the scenario (u)", cmd_undo },
+    { "redo",     "redo",            "redo what was undone (Ctrl-R)", cmd_redo },
+    { "baseline", "baseline",        "pin the current results; the panel shows the change (b)", cmd_baseline },
+    { "baseline", "baseline PRESET", "pin a preset's results instead", cmd_baseline },
+    { "baseline", "baseline off",    "no baseline", cmd_baseline },
+    { "explain",  "explain [RESULT]", "derive MT_outer, Md_outer, T_outer, turning_radius ... (x)", cmd_explain },
+    { "messages", "messages",        "the recent status messages in full (M)", cmd_messages },
     { "help",   "help",            "this help", cmd_help },
     { "quit",   "quit",            "quit (asks when there are unsaved changes)", cmd_quit },
     { "quit!",  "quit!",           "quit without saving", cmd_quit_force },
@@ -219,10 +232,30 @@ static app_reaction cmd_plot(app_state *a, char *args)
     return actions_plot_show(a, v);
 }
 
+/* A figure to FILE, the format by its extension (.png through gnuplot, else SVG). */
+static void export_figure(app_state *a, const figure *fig, const char *path, const char *what)
+{
+    size_t n = strlen(path);
+    bool png = n > 4 && strcmp(path + n - 4, ".png") == 0;
+    char err[512] = "";
+    tt_status st = png ? png_write_figure(path, fig, err, sizeof err) : svg_write_figure(path, fig, err, sizeof err);
+    if (st != TT_OK) state_message(a, true, ":export %s: %s", path, err[0] ? err : tt_strerror(st));
+    else state_message(a, false, "exported %s to %s", what, path);
+}
+
 static app_reaction cmd_export(app_state *a, char *args)
 {
     if (args[0] == '\0') {
         state_message(a, true, ":export needs a file name ending in .svg or .png, e.g. :export fig8.svg");
+        return APP_REACT_NONE;
+    }
+    if (a->mode == APP_MODE_REPORT && a->report_kind == APP_REPORT_FIELDCHECK) {
+        /* from the field-check report: its predicted-against-measured figure (E6) */
+        if (!a->fc_fig_ok) {
+            state_message(a, true, ":export: the field check has no figure (no run could be predicted)");
+            return APP_REACT_NONE;
+        }
+        export_figure(a, &a->fc_fig, args, "the field-check figure (E6)");
         return APP_REACT_NONE;
     }
     if (a->view == APP_VIEW_TOPVIEW) {
@@ -234,13 +267,9 @@ static app_reaction cmd_export(app_state *a, char *args)
         state_message(a, true, ":export: no plot to export (%s)", a->result_error);
         return APP_REACT_NONE;
     }
-    size_t n = strlen(args);
-    bool png = n > 4 && strcmp(args + n - 4, ".png") == 0;
-    char err[512] = "";
-    tt_status st = png ? png_write_figure(args, &a->fig, err, sizeof err)
-                       : svg_write_figure(args, &a->fig, err, sizeof err);
-    if (st != TT_OK) state_message(a, true, ":export %s: %s", args, err[0] ? err : tt_strerror(st));
-    else state_message(a, false, "exported the %s plot to %s", state_view_name(a->view), args);
+    char what[64];
+    snprintf(what, sizeof what, "the %s plot", state_view_name(a->view));
+    export_figure(a, &a->fig, args, what);
     return APP_REACT_NONE;
 }
 
@@ -320,7 +349,7 @@ static app_reaction cmd_measure(app_state *a, char *args)
         char title[160];
         snprintf(title, sizeof title, "Measured runs entered (extension E6): %zu — as :measure save "
                  "writes them", a->measured.n);
-        state_show_report(a, title, csv, len);
+        state_show_report(a, APP_REPORT_TEXT, title, csv, len);
         return APP_REACT_NONE;
     }
     uimeasure_run r;
@@ -409,7 +438,7 @@ static app_reaction cmd_fieldcheck(app_state *a, char *args)
     size_t wlen = 0;
     char *wrapped = text ? textw_wrap_prose(text, a->lay.cols > 63 ? a->lay.cols - 3 : 60, &wlen) : NULL;
     if (wrapped) { free(text); text = wrapped; len = wlen; }
-    state_show_report(a, title, text, len);
+    state_show_report(a, APP_REPORT_FIELDCHECK, title, text, len);
     a->fc_fig_ok = fig_ok;
     if (rc != 0 && errs && errs[0]) {
         char *nl = strchr(errs, '\n');
@@ -420,6 +449,46 @@ static app_reaction cmd_fieldcheck(app_state *a, char *args)
                     fig_ok ? "; p in the report plots predicted against measured" : "");
     }
     free(errs);
+    return APP_REACT_NONE;
+}
+
+/* ---- what-if and teaching ---------------------------------------------------- */
+
+static app_reaction cmd_undo(app_state *a, char *args) { (void)args; return actions_undo(a); }
+static app_reaction cmd_redo(app_state *a, char *args) { (void)args; return actions_redo(a); }
+
+static app_reaction cmd_baseline(app_state *a, char *args)
+{
+    if (args[0] == '\0') return actions_baseline_pin(a);
+    if (strcmp(args, "off") == 0) return actions_baseline_off(a);
+    return actions_baseline_preset(a, args);
+}
+
+static app_reaction cmd_explain(app_state *a, char *args) { return actions_explain(a, args); }
+
+static app_reaction cmd_messages(app_state *a, char *args)
+{
+    (void)args;
+    if (a->msg_count == 0) {
+        state_message(a, false, "no messages yet");
+        return APP_REACT_NONE;
+    }
+    char *text = NULL;
+    size_t len = 0;
+    FILE *out = open_memstream(&text, &len);
+    if (!out) { state_message(a, true, ":messages: out of memory"); return APP_REACT_NONE; }
+    for (size_t k = 0; k < a->msg_count; k++) {
+        const app_message *m = &a->messages[(a->msg_first + k) % APP_MESSAGES];
+        fprintf(out, "%3zu. %s%s\n", k + 1, m->error ? "error: " : "", m->text);
+    }
+    fclose(out);
+    size_t wlen = 0;
+    char *wrapped = text ? textw_wrap_prose(text, a->lay.cols > 23 ? a->lay.cols - 3 : 20, &wlen) : NULL;
+    if (wrapped) { free(text); text = wrapped; len = wlen; }
+    if (!text) { state_message(a, true, ":messages: out of memory"); return APP_REACT_NONE; }
+    char title[96];
+    snprintf(title, sizeof title, "Recent messages, newest last (%zu of the last 64)", a->msg_count);
+    state_show_report(a, APP_REPORT_TEXT, title, text, len);
     return APP_REACT_NONE;
 }
 
@@ -489,6 +558,19 @@ complete_kind commands_candidates(const void *ctx, const char *line, int start, 
         for (size_t k = 0; p && p->choices[k]; k++) n = add_word(out, n, max, p->choices[k]);
         *count = n;
         return COMPLETE_WORDS;
+    }
+    if (strcmp(cmd, "explain") == 0) {
+        size_t ne = 0;
+        const char *const *names = explain_names(&ne);
+        for (size_t k = 0; k < ne; k++) n = add_word(out, n, max, names[k]);
+        *count = n;
+        return COMPLETE_WORDS;
+    }
+    if (strcmp(cmd, "baseline") == 0 && strchr(line + start, '/') == NULL) {
+        n = add_word(out, n, max, "off");
+        for (size_t k = 0; a && k < a->npresets; k++) n = add_word(out, n, max, a->presets[k].name);
+        *count = n;
+        return COMPLETE_WORDS_OR_FILES;
     }
     if (strcmp(cmd, "plot") == 0) {
         for (int v = 0; v < APP_VIEW_COUNT; v++) n = add_word(out, n, max, state_view_name((app_view)v));

@@ -23,6 +23,11 @@ typedef enum {
     KEYS_ACT_SAVE,
     KEYS_ACT_LOAD,
     KEYS_ACT_MODE,
+    KEYS_ACT_UNDO,        /* what-if and teaching: undo, redo, baseline, explain, messages */
+    KEYS_ACT_REDO,
+    KEYS_ACT_BASELINE,
+    KEYS_ACT_EXPLAIN,
+    KEYS_ACT_MESSAGES,
     KEYS_ACT_REDRAW,
     KEYS_ACT_QUIT,
     KEYS_ACT_INTERRUPT,   /* Ctrl-C: a quit request that asks about unsaved changes */

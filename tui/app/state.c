@@ -12,6 +12,8 @@
 #include <string.h>
 #include <time.h>
 
+#include "fieldcheck.h"
+
 #define STATE_COARSE_POINTS 25
 
 void state_init(app_state *a)
@@ -25,6 +27,9 @@ void state_init(app_state *a)
     a->view = APP_VIEW_SLIP;
     fields_init(&a->form);
     a->eval_pending = true;
+    history_init(&a->hist);
+    snprintf(a->explain_name, sizeof a->explain_name, "MT_outer");
+    a->line_return = APP_MODE_NORMAL;
 }
 
 void state_free(app_state *a)
@@ -32,6 +37,9 @@ void state_free(app_state *a)
     uimeasure_clear(&a->measured);
     free(a->report);
     a->report = NULL;
+    free(a->explain);
+    a->explain = NULL;
+    history_free(&a->hist);
 }
 
 void state_message(app_state *a, bool error, const char *fmt, ...)
@@ -41,6 +49,15 @@ void state_message(app_state *a, bool error, const char *fmt, ...)
     vsnprintf(a->status, sizeof a->status, fmt, ap);
     va_end(ap);
     a->status_error = error;
+    if (!a->status[0]) return;
+    /* kept for :messages: a status line cuts long ones */
+    size_t last = (a->msg_first + a->msg_count + APP_MESSAGES - 1) % APP_MESSAGES;
+    if (a->msg_count && strcmp(a->messages[last].text, a->status) == 0) return;
+    size_t i = (a->msg_first + a->msg_count) % APP_MESSAGES;
+    if (a->msg_count == APP_MESSAGES) a->msg_first = (a->msg_first + 1) % APP_MESSAGES;
+    else a->msg_count++;
+    snprintf(a->messages[i].text, sizeof a->messages[i].text, "%s", a->status);
+    a->messages[i].error = error;
 }
 
 bool state_modified(const app_state *a) { return !tt_preset_same_scenario(&a->cur, &a->ref); }
@@ -144,8 +161,9 @@ bool state_figure_needs_refine(const app_state *a)
            a->fig_generation == a->generation && a->fig_points != full_points(a);
 }
 
-void state_show_report(app_state *a, const char *title, char *text, size_t len)
+void state_show_report(app_state *a, app_report kind, const char *title, char *text, size_t len)
 {
+    a->report_kind = kind;
     free(a->report);
     a->report = text;
     a->report_len = len;
@@ -153,6 +171,83 @@ void state_show_report(app_state *a, const char *title, char *text, size_t len)
     a->report_top = a->report_left = 0;
     a->report_plot = false;
     a->mode = APP_MODE_REPORT;
+}
+
+void state_update_explain(app_state *a)
+{
+    state_evaluate(a);
+    if (a->explain_built && a->explain_generation == a->generation) return;
+    if (!a->explain && !(a->explain = malloc(sizeof *a->explain))) return;
+    char err[600];
+    /* without results the page says why (explain_build reads the reason) */
+    const bool have = a->result_ok || a->no_turn;
+    if (explain_build(&a->cur, have ? &a->result : NULL, a->explain_name, a->explain, err, sizeof err) != TT_OK) {
+        /* a result this scenario does not have (E4's with imposed kinematics): the page says so */
+        explain_page *pg = a->explain;
+        snprintf(pg->title, sizeof pg->title, "%s", a->explain_name);
+        pg->n = 1;
+        pg->line[0] = (explain_line){ .kind = EXPLAIN_TEXT, .value = 0 };
+        snprintf(pg->line[0].text, sizeof pg->line[0].text, "%.300s", err);
+    }
+    a->explain_built = true;
+    a->explain_generation = a->generation;
+}
+
+/* The last run entered at the operating point `now` (1-based), 0 if none. */
+static size_t field_match(const uimeasure_list *l, const uimeasure_run *now, size_t *matches)
+{
+    size_t found = 0;
+    *matches = 0;
+    for (size_t i = 0; i < l->n; i++) {
+        const uimeasure_run *r = &l->run[i];
+        bool same = r->mode == now->mode && r->slip_outer == now->slip_outer && r->sinkage == now->sinkage &&
+                    r->sinkage_inner == now->sinkage_inner &&
+                    (r->mode != TT_MODE_GENERAL || r->skid_inner == now->skid_inner) &&
+                    (r->mode != TT_MODE_BRAKE || r->inner_ground_speed == now->inner_ground_speed);
+        if (same) { found = i + 1; (*matches)++; }
+    }
+    return found;
+}
+
+void state_update_field(app_state *a)
+{
+    state_evaluate(a);
+    if (a->field_generation == a->generation && a->field_runs == a->measured.n) return;
+    a->field_generation = a->generation;
+    a->field_runs = a->measured.n;
+    app_field_point *f = &a->field;
+    memset(f, 0, sizeof *f);
+    f->runs = a->measured.n;
+    uimeasure_run now;
+    char err[256];
+    if (f->runs == 0 || !a->result_ok || uimeasure_point(&a->cur, &a->result, &now, err, sizeof err) != TT_OK)
+        return;
+    f->run = field_match(&a->measured, &now, &f->matches);
+    if (f->run == 0) return;
+    const uimeasure_run *r = &a->measured.run[f->run - 1];
+    f->has_outer = r->has_T_outer;
+    f->has_inner = r->has_T_inner;
+    f->meas_outer = r->T_outer;
+    f->meas_inner = r->T_inner;
+    /* predicted as :fieldcheck predicts it: the run's CSV through the field-check core */
+    uimeasure_list one = { (uimeasure_run *)r, 1, 1 };
+    size_t len = 0;
+    char *csv = uimeasure_csv(&one, &len);
+    tt_fc_data d;
+    if (!csv || tt_fc_parse(csv, len, &d, f->why, sizeof f->why) != TT_OK) {
+        free(csv);
+        if (!f->why[0]) snprintf(f->why, sizeof f->why, "out of memory");
+        return;
+    }
+    free(csv);
+    tt_fc_prediction pred;
+    tt_fc_summary sum;
+    tt_fc_predict(&d, &a->cur, &pred, &sum);
+    tt_fc_free(&d);
+    f->pred_ok = pred.status == TT_OK || pred.status == TT_ERR_ACCURACY;
+    f->pred_outer = pred.T_outer;
+    f->pred_inner = pred.T_inner;
+    if (!f->pred_ok) snprintf(f->why, sizeof f->why, "%s", pred.message);
 }
 
 static const char *const view_names[APP_VIEW_COUNT] = { "slip", "sinkage", "torque", "top" };

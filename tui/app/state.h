@@ -13,8 +13,10 @@
 #include <limits.h>
 #include <stdbool.h>
 #include <stddef.h>
+#include "explain.h"
 #include "fields.h"
 #include "figure.h"
+#include "history.h"
 #include "layout.h"
 #include "model.h"
 #include "paths.h"
@@ -63,6 +65,32 @@ typedef struct {
 } app_line;
 
 #define APP_MAX_PRESETS 128
+
+/* What a full-screen text report shows (APP_MODE_REPORT). */
+typedef enum {
+    APP_REPORT_FIELDCHECK,   /* :fieldcheck: 'p' plots it, :export writes that figure */
+    APP_REPORT_TEXT          /* anything else (:measure list, :messages) */
+} app_report;
+
+/* The status messages kept for :messages (the status line shows the last one). */
+#define APP_MESSAGES 64
+typedef struct {
+    char text[512];
+    bool error;
+} app_message;
+
+/* The field check of the current point (extension E6): the run entered
+ * with :measure at this operating point, its measured torques and what
+ * the model predicts for it now (as :fieldcheck predicts). */
+typedef struct {
+    size_t runs;                 /* runs entered */
+    size_t run;                  /* 1-based number of the matching run; 0: none at this point */
+    size_t matches;              /* runs at this point (the last one is shown) */
+    bool has_outer, has_inner;
+    double meas_outer, meas_inner, pred_outer, pred_inner;   /* N*m */
+    bool pred_ok;
+    char why[256];               /* when pred_ok is false */
+} app_field_point;
 
 typedef struct {
     tt_scenario cur;            /* what the user sees and edits */
@@ -118,6 +146,26 @@ typedef struct {
 
     char pending_load[PATH_MAX]; /* preset waiting for APP_MODE_LOAD_ASK's answer */
     bool quit_after_save;       /* a save started from the quit question */
+
+    /* ---- what-if and teaching ---- */
+    history_list hist;              /* u undoes, Ctrl-R redoes (actions_undo, actions_redo) */
+    bool base_ok;               /* a baseline is pinned ('b', :baseline) */
+    tt_result base;             /* its results: the panel shows the change against them */
+    char base_label[200];       /* what it is: "default, brake turn", "preset paddy-38-pivot, ..." */
+    bool explain_open;          /* the explain page covers the panels ('x', :explain) */
+    char explain_name[24];      /* the result it derives (a CSV column) */
+    explain_page *explain;      /* malloc'ed; rebuilt when the scenario changes (state_update_explain) */
+    unsigned explain_generation;
+    bool explain_built;
+    int explain_top, explain_left;
+    app_message messages[APP_MESSAGES];   /* a ring, oldest first from msg_first */
+    size_t msg_first, msg_count;
+    app_report report_kind;     /* of the report shown (APP_MODE_REPORT) */
+    app_mode line_return;       /* the mode a line editor returns to (a report, or normal) */
+    bool report_status;         /* the report's bottom bar shows the status line (after a command) */
+    app_field_point field;      /* E6 at the current point (state_update_field) */
+    unsigned field_generation;
+    size_t field_runs;          /* measured.n when field was computed */
 } app_state;
 
 /* The built-in default scenario, nothing computed yet. */
@@ -146,7 +194,14 @@ void state_update_figure(app_state *a, bool coarse);
 bool state_figure_needs_refine(const app_state *a);
 
 /* Show a text report full screen (takes text, malloc'ed; lines end in '\n'). */
-void state_show_report(app_state *a, const char *title, char *text, size_t len);
+void state_show_report(app_state *a, app_report kind, const char *title, char *text, size_t len);
+
+/* The explain page of a->explain_name for the current scenario, rebuilt
+ * if the scenario changed since. */
+void state_update_explain(app_state *a);
+/* The field check of the current point, recomputed if the scenario or
+ * the entered runs changed (cheap: one evaluation of one run). */
+void state_update_field(app_state *a);
 
 const char *state_view_name(app_view view);        /* "slip", "sinkage", "torque", "top" */
 bool state_view_parse(const char *name, app_view *view);

@@ -95,6 +95,34 @@ void ui_paint(app_state *a)
         doupdate();
         return;
     }
+    if (editing && a->line_return == APP_MODE_REPORT) {
+        /* a command typed over a report: the report stays, the line below it */
+        ui_paint_report(w_full, a);
+        ui_paint_status(w_status, a);
+        touchwin(w_status);
+        out(w_full); out(w_status);
+        curs_set(1);
+        doupdate();
+        return;
+    }
+    if (a->explain_open && a->mode != APP_MODE_HELP && a->mode != APP_MODE_LOAD && a->mode != APP_MODE_REPORT) {
+        ui_paint_explain(w_full, a);
+        ui_paint_title(w_title, a);
+        ui_paint_explain_hint(w_hint, a);
+        ui_paint_explain_keybar(w_keybar, a);
+        ui_paint_status(w_status, a);
+        touchwin(w_title); touchwin(w_hint); touchwin(w_keybar); touchwin(w_status);
+        out(w_full); out(w_title); out(w_hint); out(w_keybar);
+        if (ui_explain_left(a) > 0) {
+            ui_paint_params(w_params, a);
+            touchwin(w_params);
+            out(w_params);
+        }
+        out(w_status);
+        curs_set(editing ? 1 : 0);
+        doupdate();
+        return;
+    }
     if (a->mode == APP_MODE_HELP || a->mode == APP_MODE_LOAD || a->mode == APP_MODE_REPORT) {
         curs_set(0);
         if (a->mode == APP_MODE_HELP) ui_paint_help(w_full, a);
@@ -231,7 +259,19 @@ void ui_paint_status(WINDOW *w, const app_state *a)
         return;
     }
     if (a->status_error) ui_set(w, ui_attr(UI_ATTR_ERROR));
-    ui_put(w, 0, 0, a->status, wd, a->caps.utf8);
+    char shown[1024];
+    textw_render(a->status, a->caps.utf8, shown, sizeof shown);
+    if (textw_width(shown) <= wd) {
+        ui_put(w, 0, 0, a->status, wd, a->caps.utf8);
+        ui_set(w, A_NORMAL);
+        return;
+    }
+    /* a message that does not fit says where the rest is (:messages) */
+    const char *more = a->caps.utf8 ? "… M shows all" : "... M shows all";
+    int mw = textw_width(more);
+    ui_put(w, 0, 0, a->status, wd - mw - 1, a->caps.utf8);
+    ui_set(w, A_BOLD);
+    ui_put(w, 0, wd - mw, more, mw, a->caps.utf8);
     ui_set(w, A_NORMAL);
 }
 

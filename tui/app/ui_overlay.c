@@ -115,7 +115,7 @@ void ui_paint_report(WINDOW *w, app_state *a)
     ui_set(w, ui_attr(UI_ATTR_HEADING));
     ui_put(w, 0, 1, a->report_title, wd - 2, a->caps.utf8);
     ui_set(w, A_NORMAL);
-    if (a->report_plot && a->fc_fig_ok && h > 6) {
+    if (a->report_plot && a->fc_fig_ok && a->report_kind == APP_REPORT_FIELDCHECK && h > 6) {
         WINDOW *sub = derwin(w, h - 2, wd, 1, 0);
         if (sub) {
             plots_style st = { a->caps.utf8, a->caps.color };
@@ -124,8 +124,10 @@ void ui_paint_report(WINDOW *w, app_state *a)
         }
         ui_set(w, ui_attr(UI_ATTR_BAR));
         ui_fill_row(w, h - 1, 0, wd);
-        ui_put(w, h - 1, 0, " predicted against measured, 1:1 line (E6) — p table, Esc/q close", wd,
-               a->caps.utf8);
+        char bar[600];
+        if (a->report_status && a->status[0]) snprintf(bar, sizeof bar, " %s", a->status);
+        else snprintf(bar, sizeof bar, " predicted against measured, 1:1 line (E6) — p table, :export FILE, Esc/q close");
+        ui_put(w, h - 1, 0, bar, wd, a->caps.utf8);
         ui_set(w, A_NORMAL);
         return;
     }
@@ -158,9 +160,14 @@ void ui_paint_report(WINDOW *w, app_state *a)
     }
     ui_set(w, ui_attr(UI_ATTR_BAR));
     ui_fill_row(w, h - 1, 0, wd);
-    char t[160];
-    snprintf(t, sizeof t, " %d/%d — j/k PgUp/PgDn scroll, h/l sideways,%s Esc/q close", a->report_top + 1,
-             maxtop + 1, a->fc_fig_ok ? " p plot," : "");
+    char t[600];
+    bool fc = a->report_kind == APP_REPORT_FIELDCHECK && a->fc_fig_ok;
+    if (a->report_status && a->status[0])   /* what a command typed here did (:export) */
+        snprintf(t, sizeof t, " %s", a->status);
+    else
+        snprintf(t, sizeof t, " %d/%d — j/k PgUp/PgDn scroll, h/l sideways,%s : command, Esc/q close",
+                 a->report_top + 1, maxtop + 1, fc ? " p plot, :export FILE," : "");
+    if (a->report_status && a->status_error) ui_set(w, ui_attr(UI_ATTR_ERROR) | A_REVERSE);
     ui_put(w, h - 1, 0, t, wd, a->caps.utf8);
     ui_set(w, A_NORMAL);
 }

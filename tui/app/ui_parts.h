@@ -40,5 +40,11 @@ void ui_paint_help(WINDOW *w, app_state *a);
 void ui_paint_presets(WINDOW *w, app_state *a);
 void ui_paint_report(WINDOW *w, app_state *a);
 void ui_paint_too_small(WINDOW *w, const app_state *a);
+/* The explain page over the panel rows of w (the full window), and its key line. */
+void ui_paint_explain(WINDOW *w, app_state *a);
+void ui_paint_explain_keybar(WINDOW *w, const app_state *a);
+void ui_paint_explain_hint(WINDOW *w, const app_state *a);
+/* The column the page starts at (the parameter form stays left of it when wide). */
+int ui_explain_left(const app_state *a);
 
 #endif

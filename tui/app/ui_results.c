@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "batch_write.h"
 #include "bekker.h"
 #include "textw.h"
 #include "ui_parts.h"
@@ -23,19 +24,77 @@ static void fmt(char *b, size_t n, double v)
     snprintf(b, n, "%.*f", dec, v);
 }
 
+/* With a baseline pinned every two-track row also shows the change in %,
+ * and as the panel widens the baseline's value and the absolute change:
+ *   BASE_COMPACT  label unit  now chg%  now chg%              (38 columns)
+ *   BASE_VALUE    label unit  now base chg%  now base chg%    (from 54)
+ *   BASE_FULL     label unit  now base chg chg%  (twice)      (from 68) */
+typedef enum { BASE_NONE, BASE_COMPACT, BASE_VALUE, BASE_FULL } base_cols;
+
 typedef struct {
     WINDOW *w;
     const app_state *a;
     int width, height;
     int y;           /* next free row */
     bool wide;       /* room for a description column */
+    const tt_result *base;   /* the baseline, or NULL */
+    base_cols bcols;
 } res_ctx;
+
+#define BASE_W 7     /* columns of a number in the baseline layouts */
+
+static int base_track_width(base_cols b) { return b == BASE_FULL ? 4 * BASE_W : b == BASE_VALUE ? 3 * BASE_W : 0; }
+
+/* The change in %, at most 7 columns: "+54.0%", "-100%", "n/a" where the baseline is 0. */
+static void pct(char *b, size_t n, double now, double base)
+{
+    double p = batch_change_percent(now, base);
+    if (!isfinite(p)) snprintf(b, n, "n/a");
+    else if (fabs(p) < 99.95) snprintf(b, n, "%+.1f%%", p);
+    else if (fabs(p) < 9999.5) snprintf(b, n, "%+.0f%%", p);
+    else snprintf(b, n, "%+.0e%%", p);
+}
 
 static bool room(const res_ctx *c) { return c->y < c->height; }
 
-/* label, unit, outer, inner, description; tag = "E4" etc. for an
- * extension, NULL for the paper's model */
-static void row2(res_ctx *c, const char *label, const char *unit, double o, double i,
+static void put_right(res_ctx *c, int y, int x, int w, const char *text)
+{
+    ui_put(c->w, y, x + w - textw_width(text), text, w, c->a->caps.utf8);
+}
+
+/* One track's numbers of a row against the baseline, from column x. */
+static int base_numbers(res_ctx *c, int y, int x, double now, double base, bool percent)
+{
+    char v[32];
+    bool have = isfinite(base);
+    fmt(v, sizeof v, now);
+    ui_set(c->w, ui_attr(UI_ATTR_VALUE));
+    put_right(c, y, x, BASE_W, v);
+    ui_set(c->w, A_NORMAL);
+    x += BASE_W;
+    if (c->bcols != BASE_COMPACT) {
+        fmt(v, sizeof v, base);
+        put_right(c, y, x, BASE_W, have ? v : "");
+        x += BASE_W;
+    }
+    if (c->bcols == BASE_FULL) {
+        if (percent) snprintf(v, sizeof v, "%+.1f", now - base);
+        else fmt(v, sizeof v, now - base);
+        if (have && !percent && now - base > 0) { memmove(v + 1, v, strlen(v) + 1); v[0] = '+'; }
+        put_right(c, y, x, BASE_W, have ? v : "");
+        x += BASE_W;
+    }
+    /* a quantity in % changes by percentage points, not by a % of itself */
+    if (percent && c->bcols == BASE_FULL) snprintf(v, sizeof v, "pp");
+    else if (percent) snprintf(v, sizeof v, fabs(now - base) < 9.95 ? "%+.1fpp" : "%+.0fpp", now - base);
+    else pct(v, sizeof v, now, base);
+    put_right(c, y, x, BASE_W, have ? v : "");
+    return x + BASE_W;
+}
+
+/* label, unit, outer, inner (and the baseline's, NAN for none),
+ * description; tag = "E4" etc. for an extension, NULL for the paper's model */
+static void row2(res_ctx *c, const char *label, const char *unit, double o, double i, double bo, double bi,
                  const char *desc, const char *tag)
 {
     if (!room(c)) return;
@@ -45,6 +104,27 @@ static void row2(res_ctx *c, const char *label, const char *unit, double o, doub
     fmt(vi, sizeof vi, i);
     bool u = c->a->caps.utf8;
     if (tag) ui_set(c->w, ui_attr(UI_ATTR_EXT));
+    if (c->bcols != BASE_NONE) {
+        bool compact = c->bcols == BASE_COMPACT;
+        ui_put(c->w, y, 1, label, compact ? 4 : 5, u);
+        ui_set(c->w, A_DIM);
+        ui_put(c->w, y, compact ? 5 : 6, unit, compact ? 5 : 6, u);
+        ui_set(c->w, A_NORMAL);
+        bool percent = strcmp(unit, "%") == 0;
+        int x = base_numbers(c, y, compact ? 10 : 12, o, bo, percent);
+        if (isfinite(i) || isfinite(bi))   /* R_s, ω_s: one value */
+            x = base_numbers(c, y, x + (compact ? 0 : 1), i, bi, percent);
+        else
+            x += base_track_width(c->bcols) + 1;
+        if (c->wide && c->width - x > 24) {
+            char d[256];
+            snprintf(d, sizeof d, "%s%s%s%s", desc, tag ? " [" : "", tag ? tag : "", tag ? "]" : "");
+            ui_set(c->w, tag ? ui_attr(UI_ATTR_EXT) : A_DIM);
+            ui_put(c->w, y, x + 2, d, c->width - x - 2, u);
+        }
+        ui_set(c->w, A_NORMAL);
+        return;
+    }
     ui_put(c->w, y, 1, label, 5, u);
     ui_set(c->w, A_DIM);
     ui_put(c->w, y, 6, unit, 6, u);
@@ -62,6 +142,10 @@ static void row2(res_ctx *c, const char *label, const char *unit, double o, doub
     }
     ui_set(c->w, A_NORMAL);
 }
+
+/* The baseline's value of a track field (display units), NAN without one. */
+#define BO(field, per) (c->base ? c->base->outer.field / (per) : NAN)
+#define BI(field, per) (c->base ? c->base->inner.field / (per) : NAN)
 
 static void line(res_ctx *c, attr_t attr, const char *text)
 {
@@ -100,11 +184,53 @@ static void radius_text(const tt_result *r, char *b, size_t n)
 static void column_header(res_ctx *c)
 {
     if (!room(c)) return;
+    bool u = c->a->caps.utf8;
     ui_set(c->w, A_DIM);
-    ui_put(c->w, c->y, 12 + 5, "outer", 5, c->a->caps.utf8);
-    ui_put(c->w, c->y, 23 + 5, "inner", 5, c->a->caps.utf8);
+    if (c->bcols == BASE_NONE) {
+        ui_put(c->w, c->y, 12 + 5, "outer", 5, u);
+        ui_put(c->w, c->y, 23 + 5, "inner", 5, u);
+    } else {
+        static const char *const heads[] = { "base", "chg", "chg%" };
+        bool compact = c->bcols == BASE_COMPACT;
+        int x = compact ? 10 : 12;
+        for (int t = 0; t < 2; t++) {
+            put_right(c, c->y, x, BASE_W, t ? "inner" : "outer");
+            x += BASE_W;
+            int extra = compact ? 1 : base_track_width(c->bcols) / BASE_W - 1;
+            for (int k = 0; k < extra; k++) {
+                const char *h = compact ? heads[2] : heads[k == extra - 1 ? 2 : k];
+                put_right(c, c->y, x, BASE_W, h);
+                x += BASE_W;
+            }
+            if (!compact) x++;
+        }
+    }
     ui_set(c->w, A_NORMAL);
     c->y++;
+}
+
+/* R_s and ω_s against the baseline: one line when narrow, rows when wide. */
+static void kinematics_vs_base(res_ctx *c, const tt_result *r)
+{
+    const tt_result *b = c->base;
+    double rs = r->straight ? NAN : r->turning_radius, brs = b->straight ? NAN : b->turning_radius;
+    if (c->bcols == BASE_COMPACT) {
+        if (!room(c)) return;
+        char t[160], v1[48], v2[32], p1[16], p2[16];
+        radius_text(r, v1, sizeof v1);
+        fmt(v2, sizeof v2, r->yaw_rate);
+        pct(p1, sizeof p1, rs, brs);
+        pct(p2, sizeof p2, r->yaw_rate, b->yaw_rate);
+        snprintf(t, sizeof t, "R_s %s %s  ω_s %s %s", v1, p1, v2, p2);
+        if (textw_width(t) > c->width - 2) {   /* no room for the units */
+            fmt(v1, sizeof v1, rs);
+            snprintf(t, sizeof t, "R_s %s %s  ω_s %s %s", r->straight ? "∞" : v1, p1, v2, p2);
+        }
+        line(c, A_NORMAL, t);
+        return;
+    }
+    row2(c, "R_s", "m", rs, NAN, brs, NAN, "turning radius (16)", NULL);
+    row2(c, "ω_s", "rad/s", r->yaw_rate, NAN, b->yaw_rate, NAN, "yaw rate (17)", NULL);
 }
 
 /* Z_0 in use when it is not simply the given one (E2 Bekker, E3 slip-sinkage) */
@@ -114,7 +240,7 @@ static void sinkage_row(res_ctx *c)
     if (s->model.sinkage_source != TT_SINKAGE_BEKKER) return;
     const tt_result *r = &c->a->result;
     bool e3 = s->soil.sinkage_exponent_slip != 0.0;
-    row2(c, "Z_0", "cm", 100 * r->outer.sinkage, 100 * r->inner.sinkage,
+    row2(c, "Z_0", "cm", 100 * r->outer.sinkage, 100 * r->inner.sinkage, BO(sinkage, 0.01), BI(sinkage, 0.01),
          e3 ? "sinkage from Bekker with slip-sinkage" : "sinkage from Bekker's n, k_c, k_φ",
          e3 ? "E2+3" : "E2");
     /* E2: textbook values give millimetres under a harvester; say so */
@@ -126,16 +252,46 @@ static void sinkage_row(res_ctx *c)
     }
 }
 
+/* E6: after :measure, the measured torques of the run entered at this
+ * operating point and how far the model's prediction is from them. */
+static void field_rows(res_ctx *c)
+{
+    const app_field_point *f = &c->a->field;
+    if (f->runs == 0 || !room(c)) return;
+    const char *knm = c->a->caps.utf8 ? "kN·m" : "kN*m";
+    if (f->run == 0) {
+        char t[128];
+        snprintf(t, sizeof t, "E6: %zu run%s, none at this point", f->runs, f->runs == 1 ? "" : "s");
+        line(c, A_DIM, t);
+        return;
+    }
+    char desc[96];
+    snprintf(desc, sizeof desc, "measured, run %zu%s", f->run, f->matches > 1 ? " (the last here)" : "");
+    row2(c, "T_m", knm, f->has_outer ? f->meas_outer / 1e3 : NAN, f->has_inner ? f->meas_inner / 1e3 : NAN, NAN, NAN,
+         desc, "E6");
+    if (!f->pred_ok) {
+        char t[300];
+        snprintf(t, sizeof t, "E6: run %zu not predicted: %s", f->run, f->why);
+        line(c, ui_attr(UI_ATTR_ERROR), t);
+        return;
+    }
+    double eo = f->has_outer ? 100 * (f->pred_outer - f->meas_outer) / f->meas_outer : NAN;
+    double ei = f->has_inner ? 100 * (f->pred_inner - f->meas_inner) / f->meas_inner : NAN;
+    row2(c, "err", "%", eo, ei, NAN, NAN, "predicted against measured (as :fieldcheck)", "E6");
+}
+
 static void paper_rows(res_ctx *c, const tt_result *r)
 {
     const char *knm = c->a->caps.utf8 ? "kN·m" : "kN*m";
-    row2(c, "M_T", knm, r->outer.MT / 1e3, r->inner.MT / 1e3, "moment of lateral shear resistance (9)", NULL);
-    row2(c, "M_d", knm, r->outer.Md / 1e3, r->inner.Md / 1e3, "bulldozing moment (18)-(19)", NULL);
-    row2(c, "M", knm, r->outer.M / 1e3, r->inner.M / 1e3, "resultant M_T + M_d (20)", NULL);
+    row2(c, "M_T", knm, r->outer.MT / 1e3, r->inner.MT / 1e3, BO(MT, 1e3), BI(MT, 1e3),
+         "moment of lateral shear resistance (9)", NULL);
+    row2(c, "M_d", knm, r->outer.Md / 1e3, r->inner.Md / 1e3, BO(Md, 1e3), BI(Md, 1e3), "bulldozing moment (18)-(19)", NULL);
+    row2(c, "M", knm, r->outer.M / 1e3, r->inner.M / 1e3, BO(M, 1e3), BI(M, 1e3), "resultant M_T + M_d (20)", NULL);
     bool e1 = c->a->cur.model.motion_resistance;
-    row2(c, "T", knm, r->outer.T / 1e3, r->inner.T / 1e3,
+    row2(c, "T", knm, r->outer.T / 1e3, r->inner.T / 1e3, BO(T, 1e3), BI(T, 1e3),
          e1 ? "sprocket torque (21)-(22) with motion resistance" : "sprocket torque (21)-(22)",
          e1 ? "E1" : NULL);
+    field_rows(c);
 }
 
 static void tail_rows(res_ctx *c)
@@ -145,11 +301,11 @@ static void tail_rows(res_ctx *c)
     bool pred = r->predicted;
     if (a->cur.model.motion_resistance)
         row2(c, "R", "kN", r->outer.motion_resistance / 1e3, r->inner.motion_resistance / 1e3,
-             "motion resistance", "E1");
-    row2(c, "V", "m/s", r->outer.ground_speed, r->inner.ground_speed,
+             BO(motion_resistance, 1e3), BI(motion_resistance, 1e3), "motion resistance", "E1");
+    row2(c, "V", "m/s", r->outer.ground_speed, r->inner.ground_speed, BO(ground_speed, 1), BI(ground_speed, 1),
          pred ? "track ground speeds, predicted" : "track ground speeds (12)-(15)", pred ? "E4" : NULL);
     if (!pred)
-        row2(c, "σ", "", r->outer.slip, r->inner.slip, "slip / skid used (inputs)", NULL);
+        row2(c, "σ", "", r->outer.slip, r->inner.slip, BO(slip, 1), BI(slip, 1), "slip / skid used (inputs)", NULL);
     if (room(c)) {
         char t[256];
         snprintf(t, sizeof t, "accuracy: est. rel. error %.1e (tol %.0e)%s", r->max_relative_error,
@@ -162,17 +318,22 @@ static void paint_imposed(res_ctx *c)
 {
     const tt_result *r = &c->a->result;
     char t[256], v1[48], v2[32];
-    radius_text(r, v1, sizeof v1);
-    fmt(v2, sizeof v2, r->yaw_rate);
-    snprintf(t, sizeof t, "R_s %s   ω_s %s rad/s", v1, v2);
-    line(c, A_NORMAL, t);
+    if (c->base) {
+        kinematics_vs_base(c, r);
+    } else {
+        radius_text(r, v1, sizeof v1);
+        fmt(v2, sizeof v2, r->yaw_rate);
+        snprintf(t, sizeof t, "R_s %s   ω_s %s rad/s", v1, v2);
+        line(c, A_NORMAL, t);
+    }
     column_header(c);
     paper_rows(c, r);
     sinkage_row(c);
     line(c, ui_attr(UI_ATTR_EXT), c->wide ? "Extensions — not in the paper:" : "Extensions (not in paper):");
-    row2(c, "F_y", "kN", r->outer.Fy / 1e3, r->inner.Fy / 1e3, "shear thrust (+) / braking (-)", "E5");
-    row2(c, "gap", "%", 100 * r->outer.gap_relative, 100 * r->inner.gap_relative,
-         "|F_y| against T/r, relative", "E5");
+    row2(c, "F_y", "kN", r->outer.Fy / 1e3, r->inner.Fy / 1e3, BO(Fy, 1e3), BI(Fy, 1e3),
+         "shear thrust (+) / braking (-)", "E5");
+    row2(c, "gap", "%", 100 * r->outer.gap_relative, 100 * r->inner.gap_relative, BO(gap_relative, 0.01),
+         BI(gap_relative, 0.01), "|F_y| against T/r, relative", "E5");
     tail_rows(c);
 }
 
@@ -184,16 +345,18 @@ static void paint_predicted(res_ctx *c)
     radius_text(r, v1, sizeof v1);
     fmt(v2, sizeof v2, r->yaw_rate);
     fmt(v3, sizeof v3, r->offset_s0);
-    if (c->wide)
+    if (c->base)
+        kinematics_vs_base(c, r);
+    else if (c->wide)
         snprintf(t, sizeof t, "R_s %s   ω_s %s rad/s   s_0 %s m   [E4 predicted]", v1, v2, v3);
     else
         snprintf(t, sizeof t, "R_s %s  s_0 %s m  [E4]", v1, v3);
-    line(c, ui_attr(UI_ATTR_EXT), t);
+    if (!c->base) line(c, ui_attr(UI_ATTR_EXT), t);
     column_header(c);
-    row2(c, "σ", "", r->outer.slip, r->inner.slip, "slip σ_o / skid σ_i, predicted", "E4");
+    row2(c, "σ", "", r->outer.slip, r->inner.slip, BO(slip, 1), BI(slip, 1), "slip σ_o / skid σ_i, predicted", "E4");
     const char *knm = a->caps.utf8 ? "kN·m" : "kN*m";
     row2(c, "T_eq", knm, r->outer.torque_from_shear / 1e3, r->inner.torque_from_shear / 1e3,
-         "equilibrium torque r·|F_y|", "E4");
+         BO(torque_from_shear, 1e3), BI(torque_from_shear, 1e3), "equilibrium torque r·|F_y|", "E4");
     /* the paper's formulas at the predicted slips */
     paper_rows(c, r);
     if (room(c)) {
@@ -216,7 +379,8 @@ static void paint_predicted(res_ctx *c)
         snprintf(t, sizeof t, "equilibrium residual %.1e  [E4]", r->residual);
         line(c, ui_attr(UI_ATTR_EXT), t);
     }
-    row2(c, "F_y", "kN", r->outer.Fy / 1e3, r->inner.Fy / 1e3, "shear thrust (+) / braking (-)", "E4");
+    row2(c, "F_y", "kN", r->outer.Fy / 1e3, r->inner.Fy / 1e3, BO(Fy, 1e3), BI(Fy, 1e3),
+         "shear thrust (+) / braking (-)", "E4");
     tail_rows(c);
 }
 
@@ -224,11 +388,19 @@ void ui_paint_results(WINDOW *w, const app_state *a)
 {
     int h = getmaxy(w), wd = getmaxx(w);
     werase(w);
-    res_ctx c = { w, a, wd, h, 0, wd >= 60 };
+    res_ctx c = { w, a, wd, h, 0, wd >= 60, NULL, BASE_NONE };
     bool pred = a->cur.model.kinematics == TT_KIN_PREDICTED;
     const char *title = pred ? (c.wide ? "Results — predicted kinematics (E4) with the paper's (9)–(22)"
                                        : "Results — predicted slips [E4]")
                              : "Results — paper's model (9)–(22)";
+    char btitle[300];
+    if (a->base_ok) {
+        c.base = &a->base;
+        c.bcols = wd - 1 >= 12 + 2 * 4 * BASE_W + 1 ? BASE_FULL : wd - 1 >= 12 + 2 * 3 * BASE_W + 1 ? BASE_VALUE
+                                                                                                    : BASE_COMPACT;
+        snprintf(btitle, sizeof btitle, "Results vs baseline: %s", a->base_label);
+        title = btitle;
+    }
     line(&c, ui_attr(UI_ATTR_HEADING), title);
     if (!a->result_ok) {
         if (a->no_turn) {

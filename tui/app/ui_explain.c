@@ -1,0 +1,148 @@
+/* ui_explain.c — the explain page (explain.h) over the panels: the
+ * derivation of one result, wrapped to the terminal's width (a long line
+ * continues under its own text), scrolled with j/k. The number each step
+ * arrives at is drawn bold, so it reads from the back of a lecture hall;
+ * the title, the field hint, the status line and a key line of its own
+ * stay around it. */
+#include <stdio.h>
+#include <string.h>
+
+#include "textw.h"
+#include "ui_parts.h"
+
+#define EXPLAIN_ROWS 512
+
+typedef struct {
+    unsigned short line;   /* index into the page */
+    unsigned short from;   /* byte offset of the row in the line's text */
+    unsigned short len;    /* bytes */
+    unsigned short indent; /* columns before the text (continuation rows) */
+} ex_row;
+
+/* Cut every line into rows of at most `width` columns, at blanks where
+ * possible; continuation rows start under the line's own text. */
+static size_t layout_rows(const explain_page *pg, int width, ex_row *rows, size_t max)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < pg->n && n < max; i++) {
+        const char *t = pg->line[i].text;
+        size_t len = strlen(t), at = 0;
+        size_t lead = 0;
+        while (t[lead] == ' ') lead++;
+        /* continuation indent: after the equation-number column of a step */
+        int cont = pg->line[i].kind == EXPLAIN_HEADING ? 2 : (int)lead + (lead >= 2 && t[lead] == '(' ? 12 : 2);
+        if (cont > width / 2) cont = 2;
+        bool first = true;
+        do {
+            int ind = first ? 0 : cont;
+            int room = width - ind;
+            if (room < 10) room = 10;
+            size_t take = textw_prefix_bytes(t + at, room);
+            if (t[at + take]) {   /* break at a blank */
+                size_t sp = take;
+                while (sp > 0 && t[at + sp] != ' ') sp--;
+                if (sp > 0) take = sp;
+            }
+            rows[n++] = (ex_row){ (unsigned short)i, (unsigned short)at, (unsigned short)take, (unsigned short)ind };
+            at += take;
+            while (t[at] == ' ') at++;
+            first = false;
+        } while (at < len && n < max);
+    }
+    return n;
+}
+
+/* Draw one row, scrolled `left` columns; of a step line, the part from
+ * the last " = " on (the number it arrives at) in bold. */
+static void draw_row(WINDOW *w, int y, int x, int maxw, const explain_line *l, const ex_row *r, int left, bool utf8)
+{
+    char row[EXPLAIN_LINE_MAX + 64];
+    int ind = r->indent < 60 ? r->indent : 60;
+    memset(row, ' ', (size_t)ind);
+    snprintf(row + ind, sizeof row - (size_t)ind, "%.*s", (int)r->len, l->text + r->from);
+    long bold = -1;   /* byte in row where bold starts */
+    if (l->kind == EXPLAIN_STEP) {
+        const char *last = NULL;
+        for (const char *p = strstr(l->text, " = "); p; p = strstr(p + 1, " = ")) last = p + 3;
+        long at = last ? (long)(last - l->text) - (long)r->from : -1;
+        if (last && at < (long)r->len) bold = at < 0 ? ind : ind + at;
+    }
+    size_t skip = textw_prefix_bytes(row, left);
+    const char *s = row + skip;
+    if (bold >= 0 && (size_t)bold < skip) bold = (long)skip;
+    if (bold < 0) {
+        ui_put(w, y, x, s, maxw - x, utf8);
+        return;
+    }
+    char head[EXPLAIN_LINE_MAX + 64];
+    snprintf(head, sizeof head, "%.*s", (int)((size_t)bold - skip), s);
+    int used = ui_put(w, y, x, head, maxw - x, utf8);
+    ui_set(w, ui_attr(UI_ATTR_VALUE));
+    ui_put(w, y, x + used, row + bold, maxw - x - used, utf8);
+    ui_set(w, A_NORMAL);
+}
+
+int ui_explain_left(const app_state *a)
+{
+    /* wide terminals keep the parameter form beside the page, so the
+     * fields a derivation uses stay in view while they are stepped */
+    return a->lay.cols >= 150 ? a->lay.params.w : 0;
+}
+
+void ui_paint_explain(WINDOW *w, app_state *a)
+{
+    werase(w);
+    const explain_page *pg = a->explain;
+    int top = a->lay.title.h, h = a->lay.hint.y - top, x0 = ui_explain_left(a);
+    int wd = getmaxx(w) - x0;
+    if (!pg || h < 3 || wd < 20) return;
+    static ex_row rows[EXPLAIN_ROWS];
+    size_t n = layout_rows(pg, wd - 4, rows, EXPLAIN_ROWS);
+    int body = h - 1;
+    int maxtop = (int)n - body;
+    if (maxtop < 0) maxtop = 0;
+    if (a->explain_top > maxtop) a->explain_top = maxtop;
+    if (a->explain_top < 0) a->explain_top = 0;
+    ui_set(w, ui_attr(UI_ATTR_HEADING));
+    char title[260];
+    snprintf(title, sizeof title, "Explain %s", pg->title);
+    ui_put(w, top, x0 + 2, title, wd - 4, a->caps.utf8);
+    ui_set(w, A_NORMAL);
+    for (int k = 0; k < body; k++) {
+        size_t i = (size_t)(a->explain_top + k);
+        if (i >= n) break;
+        const explain_line *l = &pg->line[rows[i].line];
+        if (l->kind == EXPLAIN_HEADING) ui_set(w, ui_attr(UI_ATTR_HEADING));
+        draw_row(w, top + 1 + k, x0 + 2, x0 + wd - 2, l, &rows[i], a->explain_left, a->caps.utf8);
+        ui_set(w, A_NORMAL);
+    }
+    /* how much is left, where the key line cannot say it */
+    if (a->explain_top > 0) mvwaddstr(w, top + 1, x0 + wd - 1, "^");
+    if (a->explain_top < maxtop) mvwaddstr(w, top + body, x0 + wd - 1, "v");
+}
+
+void ui_paint_explain_hint(WINDOW *w, const app_state *a)
+{
+    ui_paint_hint(w, a);   /* the selected field's meaning, range and default */
+    const tt_param *p = a->mode == APP_MODE_EDIT && a->editing ? a->editing : fields_selected(&a->form);
+    if (!p || a->mode != APP_MODE_NORMAL) return;
+    char v[96], t[400];
+    tt_param_format(p, &a->cur, v, sizeof v);
+    snprintf(t, sizeof t, "Field %s %s = %s (%s): Tab/Shift-Tab another, +/- step, Enter edit; the page follows",
+             p->label, p->symbol, v, p->key);
+    wmove(w, 0, 0);
+    wclrtoeol(w);
+    ui_put(w, 0, 0, t, getmaxx(w), a->caps.utf8);
+}
+
+void ui_paint_explain_keybar(WINDOW *w, const app_state *a)
+{
+    int wd = getmaxx(w);
+    werase(w);
+    ui_set(w, ui_attr(UI_ATTR_BAR));
+    ui_fill_row(w, 0, 0, wd);
+    char t[200];
+    snprintf(t, sizeof t, " j/k PgUp/PgDn scroll  n/N next result  Tab field  +/- step  : command  u undo  Esc close");
+    ui_put(w, 0, 0, t, wd, a->caps.utf8);
+    ui_set(w, A_NORMAL);
+}
