@@ -68,7 +68,7 @@ LIBS_app   = libtrackturn-app.a $(LIBS_batch)
 # the layer of a unit test (default core): it links that layer's libraries
 TESTS_fig   = test_canvas test_figure test_svg
 TESTS_batch = test_batch test_fieldcheck test_explain
-TESTS_app   = test_tui_commands test_tui_form
+TESTS_app   = test_tui_commands test_tui_form test_tui_history
 test_layer  = $(or $(firstword $(foreach l,fig batch app,$(if $(filter $(1),$(TESTS_$(l))),$(l)))),core)
 
 CORE_SRC = $(SRC_core)

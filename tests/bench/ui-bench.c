@@ -11,6 +11,10 @@
  *   seen: from writing the key to the pty until the last byte of the
  *         redraw arrived (output then quiet for 30 ms; adds the pty and
  *         the idle-time refinement of the plot to full resolution).
+ * Each size runs three times: the main screen as it starts; with a
+ * baseline pinned ('b': every result row also shows its change); and with
+ * the baseline and the explain page of MT_inner open ('x', the page is
+ * rebuilt on every change).
  * Target: app median and max <= 16 ms. Exit 0 always unless it cannot run
  * (a bench reports, it does not fail the build). */
 #include <math.h>
@@ -51,7 +55,9 @@ static size_t read_timing(const char *path, double *out, size_t max)
     return n;
 }
 
-static int bench_size(const char *binary, int rows, int cols, int keys)
+typedef enum { BENCH_PLAIN, BENCH_BASELINE, BENCH_EXPLAIN } bench_screen;
+
+static int bench_size(const char *binary, int rows, int cols, int keys, bench_screen screen)
 {
     char home[256];
     if (!scr_home_new(home, sizeof home))
@@ -73,6 +79,14 @@ static int bench_size(const char *binary, int rows, int cols, int keys)
         scr_close(s);
         scr_home_remove(home);
         return 1;
+    }
+    if (screen >= BENCH_BASELINE) {
+        scr_send(s, "b");
+        scr_wait_text(s, "vs baseline", SCR_TIMEOUT_MS);
+    }
+    if (screen == BENCH_EXPLAIN) {
+        scr_send(s, ":explain MT_inner\r");
+        scr_wait_text(s, "Explain MT_inner", SCR_TIMEOUT_MS);
     }
     scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
     /* skip what start-up and navigation logged */
@@ -99,6 +113,10 @@ static int bench_size(const char *binary, int rows, int cols, int keys)
     tt_param_format_number(p, tt_param_get(&sc, p), want, sizeof want);
     if (!scr_wait_text(s, want, SCR_TIMEOUT_MS))
         fprintf(stderr, "ui-bench: %s never showed %s\n", p->key, want);
+    if (screen == BENCH_EXPLAIN) {
+        scr_send(s, "\033");   /* q would only close the page */
+        scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
+    }
     scr_send(s, "q");
     if (scr_wait_text(s, "(y/n/c)", 3000))
         scr_send(s, "n");
@@ -112,9 +130,10 @@ static int bench_size(const char *binary, int rows, int cols, int keys)
     double amed, amax, smed, smax;
     stats(mine, nmine, &amed, &amax);
     stats(seen, nseen, &smed, &smax);
-    printf("ui-bench %3dx%-3d %d keys: app key_ms median %.2f max %.2f (%zu lines)   "
+    static const char *const what[] = { "main screen", "baseline", "baseline+explain" };
+    printf("ui-bench %3dx%-3d %-16s %d keys: app key_ms median %.2f max %.2f (%zu lines)   "
            "seen median %.2f max %.2f ms (%zu)  %s\n",
-           cols, rows, keys, amed, amax, nmine, smed, smax, nseen,
+           cols, rows, what[screen], keys, amed, amax, nmine, smed, smax, nseen,
            nmine == 0 ? "NO TIMING LINES" : amax <= 16.0 ? "<= 16 ms: ok" : "over 16 ms");
     free(seen);
     scr_home_remove(home);
@@ -131,7 +150,10 @@ int main(int argc, char **argv)
     int keys = argc > 2 ? atoi(argv[2]) : 50;
     if (keys < 2 || keys > 1000)
         keys = 50;
-    int rc = bench_size(argv[1], 24, 80, keys);
-    rc |= bench_size(argv[1], 60, 200, keys);
+    int rc = 0;
+    for (int screen = BENCH_PLAIN; screen <= BENCH_EXPLAIN; screen++) {
+        rc |= bench_size(argv[1], 24, 80, keys, (bench_screen)screen);
+        rc |= bench_size(argv[1], 60, 200, keys, (bench_screen)screen);
+    }
     return rc ? 1 : 0;
 }

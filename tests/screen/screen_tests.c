@@ -17,7 +17,9 @@
 #include "fieldnav.h"
 #include "harness.h"
 #include "model.h"
+#include "preset.h"
 #include "scenario.h"
+#include "../unit/reference.h"
 
 static const char *binary;
 static int n_passed, n_failed;
@@ -529,6 +531,533 @@ static void test_help(void)
     scr_close(s);
 }
 
+
+/* ---- what-if and teaching: baseline, explain, undo, messages, field check ---- */
+
+/* The results panel's change in % (ui_results.c pct) against a baseline. */
+static void pct_text(char *b, size_t n, double now, double base)
+{
+    if (base == 0.0) { snprintf(b, n, now == 0.0 ? "+0.0%%" : "n/a"); return; }
+    double p = 100.0 * (now - base) / fabs(base);
+    if (fabs(p) < 99.95) snprintf(b, n, "%+.1f%%", p);
+    else if (fabs(p) < 9999.5) snprintf(b, n, "%+.0f%%", p);
+    else snprintf(b, n, "%+.0e%%", p);
+}
+
+/* A row that holds every one of parts, in order, left to right. */
+static bool row_holds(scr_session *s, const char *const *parts)
+{
+    char row[4096];
+    for (int r = 0; r < scr_rows(s); r++) {
+        scr_row(s, r, row, sizeof row);
+        const char *at = row;
+        size_t k = 0;
+        for (; parts[k]; k++) {
+            const char *f = strstr(at, parts[k]);
+            if (!f) break;
+            at = f + strlen(parts[k]);
+        }
+        if (!parts[k]) return true;
+    }
+    return false;
+}
+
+static bool wait_row_holds(scr_session *s, const char *const *parts)
+{
+    double end = scr_now_ms() + SCR_TIMEOUT_MS;
+    while (scr_now_ms() < end) {
+        if (row_holds(s, parts)) return true;
+        scr_pump(s, 30);
+    }
+    return row_holds(s, parts);
+}
+
+/* b pins the default brake turn, m makes it a pivot turn: every row
+ * shows the pivot value and its change against the brake turn, as the
+ * core computes both; at 120 columns the baseline's value too. */
+static void test_baseline_compare(void)
+{
+    tt_scenario brake, pivot;
+    tt_scenario_default(&brake);
+    pivot = brake;
+    pivot.turn.mode = TT_MODE_PIVOT;
+    tt_result rb, rp;
+    CHECK(tt_evaluate(&brake, &rb) == TT_OK && tt_evaluate(&pivot, &rp) == TT_OK, "core evaluation failed");
+    for (int size = 0; size < 2; size++) {
+        scr_session *s = size ? start(40, 120, NULL) : start(24, 80, NULL);
+        CHECK(s, "cannot start");
+        WAIT(s, "F1Help");
+        scr_send(s, "b");
+        WAIT(s, "baseline pinned");
+        WAIT(s, "Results vs baseline: default, brake");
+        scr_send(s, "m");
+        WAIT(s, "pivot turn");
+        struct { const char *label; double now_o, now_i, base_o, base_i; } rows[] = {
+            { "M_T ", rp.outer.MT, rp.inner.MT, rb.outer.MT, rb.inner.MT },
+            { "M_d ", rp.outer.Md, rp.inner.Md, rb.outer.Md, rb.inner.Md },
+            { "M ", rp.outer.M, rp.inner.M, rb.outer.M, rb.inner.M },
+            { "T ", rp.outer.T, rp.inner.T, rb.outer.T, rb.inner.T },
+            { "F_y ", rp.outer.Fy, rp.inner.Fy, rb.outer.Fy, rb.inner.Fy },
+        };
+        for (size_t k = 0; k < sizeof rows / sizeof rows[0]; k++) {
+            char no[32], ni[32], bo[32], bi[32], po[32], pi[32];
+            result_text(no, sizeof no, rows[k].now_o / 1e3);
+            result_text(ni, sizeof ni, rows[k].now_i / 1e3);
+            result_text(bo, sizeof bo, rows[k].base_o / 1e3);
+            result_text(bi, sizeof bi, rows[k].base_i / 1e3);
+            pct_text(po, sizeof po, rows[k].now_o, rows[k].base_o);
+            pct_text(pi, sizeof pi, rows[k].now_i, rows[k].base_i);
+            const char *narrow[] = { rows[k].label, no, po, ni, pi, NULL };
+            const char *wide[] = { rows[k].label, no, bo, po, ni, bi, pi, NULL };
+            CHECK(wait_row_holds(s, size ? wide : narrow), "%dx%d: row %s does not show %s %s %s / %s %s %s",
+                  size ? 120 : 80, size ? 40 : 24, rows[k].label, no, size ? bo : "", po, ni, size ? bi : "", pi);
+        }
+        /* R_s and ω_s: a pivot turn has R_s = 0, -100 % of the brake turn's */
+        char yaw[32], yp[32];
+        result_text(yaw, sizeof yaw, rp.yaw_rate);
+        pct_text(yp, sizeof yp, rp.yaw_rate, rb.yaw_rate);
+        const char *kin[] = { "ω_s", yaw, yp, NULL };
+        CHECK(wait_row_holds(s, kin), "ω_s %s %s not shown", yaw, yp);
+        const char *rs[] = { "R_s", "-100%", NULL };
+        CHECK(wait_row_holds(s, rs), "R_s change not shown");
+        scr_send(s, ":baseline off" KEY_S_ENTER);
+        WAIT(s, "cleared");
+        WAIT_GONE(s, "vs baseline");
+        WAIT(s, "Results — paper's model");
+        quit_without_saving(s);
+        scr_close(s);
+    }
+}
+
+/* :baseline PRESET pins that preset's results; one that does not load
+ * leaves the baseline as it was and says why. */
+static void test_baseline_preset(void)
+{
+    char bad[4096], teach[4096];
+    CHECK(realpath("tests/golden/bad.ini", bad) && realpath("tests/golden/teaching.ini", teach),
+          "tests/golden presets not found (run from the repository root)");
+    tt_preset pr;
+    CHECK(tt_preset_load(teach, &pr, NULL) == TT_OK, "teaching.ini does not load");
+    tt_result rt, rd;
+    tt_scenario d;
+    tt_scenario_default(&d);
+    CHECK(tt_evaluate(&pr.scenario, &rt) == TT_OK && tt_evaluate(&d, &rd) == TT_OK, "core evaluation failed");
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    char cmd[4200];
+    snprintf(cmd, sizeof cmd, ":baseline %s" KEY_S_ENTER, teach);
+    scr_send(s, cmd);
+    WAIT(s, "vs baseline: preset teaching");
+    char no[32], po[32];
+    result_text(no, sizeof no, rd.outer.T / 1e3);
+    pct_text(po, sizeof po, rd.outer.T, rt.outer.T);
+    const char *row[] = { "T ", no, po, NULL };
+    CHECK(wait_row_holds(s, row), "T against the preset's baseline: %s %s not shown", no, po);
+    snprintf(cmd, sizeof cmd, ":baseline %s" KEY_S_ENTER, bad);
+    scr_send(s, cmd);
+    WAIT(s, "baseline unchanged: ");
+    WAIT(s, "vs baseline: preset teaching");
+    CHECK(wait_row_holds(s, row), "a preset that failed to load moved the baseline");
+    scr_send(s, ":baseline no-such-preset" KEY_S_ENTER);
+    WAIT(s, "baseline unchanged: ");
+    WAIT(s, "no-such-preset");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* 4 significant digits as the explain page writes computed values. */
+static void v4_text(char *b, size_t n, double v)
+{
+    double av = fabs(v);
+    if (av < 1e-3 || av >= 1e5) { snprintf(b, n, "%.3e", v); return; }
+    int dec = 3 - (int)floor(log10(av));
+    if (dec < 0) dec = 0;
+    snprintf(b, n, "%.*f", dec, v);
+}
+
+/* :explain on a projector-size terminal: every intermediate of Md_outer,
+ * T_outer, turning_radius and MT_outer recomputed here from the scenario
+ * (the integral from the GSL reference); the page follows an edit; and
+ * in the C locale it is ASCII. */
+static void test_explain_page(void)
+{
+    tt_scenario sc;
+    tt_scenario_default(&sc);
+    tt_result r;
+    CHECK(tt_evaluate(&sc, &r) == TT_OK, "default does not evaluate");
+    const tt_soil *so = &sc.soil;
+    const double L = sc.vehicle.track_length, B = sc.vehicle.tread, rr = sc.vehicle.sprocket_radius;
+    const double tq = tan(M_PI / 4 + so->friction_angle / 2), nphi = tq * tq, z = sc.turn.sinkage;
+    const double Fp = 0.5 * so->unit_weight * z * z * nphi + 2 * so->cohesion * z * sqrt(nphi);
+    const double Md = Fp * L * L / 4;
+    const double p = sc.vehicle.mass * 9.80665 / 2 / (sc.vehicle.track_width * L);
+    const double tau = so->cohesion + p * tan(so->friction_angle);
+    const double Uo = rr * sc.turn.sprocket_speed_outer, Vo = Uo * (1 - sc.turn.slip_outer);
+    const double Vi = sc.turn.inner_ground_speed, w = (Vo - Vi) / B, Rs = 0.5 * B * (Vo + Vi) / (Vo - Vi);
+    tt_patch_input pin[2];
+    double ref[2][3];
+    for (int k = 0; k < 2; k++) {
+        pin[k] = (tt_patch_input){ .length = L, .width = sc.vehicle.track_width, .belt_speed = k ? 0.0 : Uo,
+                                   .ground_speed = k ? Vi : Vo, .yaw_rate = w, .shear_law = TT_LAW_JANOSI_HANAMOTO,
+                                   .tau_max = tau, .tau_max_long = tau, .shear_modulus = so->shear_modulus };
+        reference_patch(&pin[k], ref[k]);
+    }
+    const double Mo = ref[0][2] + Md, Mi = ref[1][2] + Md, T = rr * (Mo + Mi) / B;
+    char v1[32], v2[32], v3[32], want[256];
+
+    scr_session *s = start(60, 200, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":explain Md_outer" KEY_S_ENTER);
+    WAIT(s, "Explain Md_outer");
+    v4_text(v1, sizeof v1, nphi);
+    snprintf(want, sizeof want, "N_φ = tan²(45° + φ/2) = tan²(%.4g°) = %s", 45 + 90 * so->friction_angle / M_PI, v1);
+    WAIT(s, want);
+    v4_text(v1, sizeof v1, Fp);
+    snprintf(want, sizeof want, "= %s N/m", v1);
+    WAIT(s, want);
+    v4_text(v2, sizeof v2, Md);
+    snprintf(want, sizeof want, "M_d = F_p L²/4 = %s N/m · (%.4g m)²/4 = %s N·m", v1, L, v2);
+    WAIT(s, want);
+    /* the parameter form stays beside the page at 200 columns */
+    WAIT(s, "Cohesion");
+    /* the page follows an edit: c = 6 kPa */
+    scr_send(s, ":set soil.cohesion=6kPa" KEY_S_ENTER);
+    const double Fp6 = 0.5 * so->unit_weight * z * z * nphi + 2 * 6000.0 * z * sqrt(nphi);
+    v4_text(v1, sizeof v1, Fp6 * L * L / 4);
+    snprintf(want, sizeof want, "= %s N·m", v1);
+    WAIT(s, want);
+    scr_send(s, "u");
+    WAIT(s, "undid soil.cohesion 6 kPa");
+    v4_text(v2, sizeof v2, Md);
+    snprintf(want, sizeof want, "= %s N·m", v2);
+    WAIT(s, want);
+
+    scr_send(s, ":explain T_outer" KEY_S_ENTER);
+    WAIT(s, "Explain T_outer");
+    v4_text(v1, sizeof v1, ref[0][2]);
+    v4_text(v2, sizeof v2, Md);
+    v4_text(v3, sizeof v3, Mo);
+    snprintf(want, sizeof want, "M_o = M_T(o) + M_d(o) = %s N·m + %s N·m = %s N·m", v1, v2, v3);
+    WAIT(s, want);
+    v4_text(v1, sizeof v1, Mi);
+    snprintf(want, sizeof want, "= %s N·m", v1);
+    WAIT(s, want);
+    v4_text(v1, sizeof v1, (Mo + Mi) / B);
+    v4_text(v2, sizeof v2, T);
+    snprintf(want, sizeof want, "T_o = r (M_o + M_i)/B = %.4g m · %s N = %s N·m", rr, v1, v2);
+    WAIT(s, want);
+
+    scr_send(s, ":explain turning_radius" KEY_S_ENTER);
+    WAIT(s, "Explain turning_radius");
+    v4_text(v1, sizeof v1, Uo);
+    snprintf(want, sizeof want, "U_o = r ω_o = %.4g m · %.4g rad/s = %s m/s", rr, sc.turn.sprocket_speed_outer, v1);
+    WAIT(s, want);
+    v4_text(v2, sizeof v2, Vo);
+    snprintf(want, sizeof want, "V_o = U_o (1 − σ_o) = %s m/s · (1 − %.4g) = %s m/s", v1, sc.turn.slip_outer, v2);
+    WAIT(s, want);
+    v4_text(v1, sizeof v1, w);
+    snprintf(want, sizeof want, "= %s rad/s", v1);
+    WAIT(s, want);
+    v4_text(v1, sizeof v1, Rs);
+    snprintf(want, sizeof want, "R_s = (B/2)(V_o + V_i)/(V_o − V_i) = %.4g m · ", B / 2);
+    WAIT(s, want);
+    snprintf(want, sizeof want, "= %s m", v1);
+    WAIT(s, want);
+
+    scr_send(s, ":explain MT_outer" KEY_S_ENTER);
+    WAIT(s, "Explain MT_outer");
+    v4_text(v1, sizeof v1, p / 1e3);
+    snprintf(want, sizeof want, "p = W_j/(b L) = ");
+    WAIT(s, want);
+    snprintf(want, sizeof want, "= %s kPa", v1);
+    WAIT(s, want);
+    v4_text(v2, sizeof v2, tau / 1e3);
+    snprintf(want, sizeof want, "τ_max = c + p tan φ = %.4g kPa + %s kPa · tan %.4g° = %s kPa", so->cohesion / 1e3, v1,
+             180 * so->friction_angle / M_PI, v2);
+    WAIT(s, want);
+    v4_text(v1, sizeof v1, Vo / w);
+    snprintf(want, sizeof want, "X_c = V_o/ω_s = ");
+    WAIT(s, want);
+    v4_text(v1, sizeof v1, (Uo - Vo) / w);
+    snprintf(want, sizeof want, "x* = (U − V)/ω_s = ");
+    WAIT(s, want);
+    snprintf(want, sizeof want, "= %s m", v1);
+    WAIT(s, want);
+    v4_text(v1, sizeof v1, ref[0][2]);
+    snprintf(want, sizeof want, "M_T(o) = %s N·m", v1);
+    WAIT(s, want);
+    snprintf(want, sizeof want, "%zu integrand evaluations", r.outer.evaluations);
+    WAIT(s, want);
+    /* n steps on to the next result, Esc closes */
+    scr_send(s, "n");
+    WAIT(s, "Explain MT_inner");
+    WAIT(s, "inside the patch");
+    scr_send(s, KEY_S_ESC);
+    WAIT_GONE(s, "Explain MT_inner");
+    WAIT(s, "Results — paper's model");
+    quit_without_saving(s);
+    scr_close(s);
+
+    /* ASCII in the C locale, at 80x24 */
+    const char *env[] = { "LC_ALL=C", "LANG=C", NULL };
+    s = scr_open(binary, NULL, 24, 80, env, NULL);
+    cur_session = s;
+    CHECK(s, "cannot start in the C locale");
+    WAIT(s, "F1Help");
+    scr_send(s, "x");
+    WAIT(s, "Explain MT_outer");
+    scr_send(s, ":explain Md_outer" KEY_S_ENTER);
+    v4_text(v1, sizeof v1, nphi);
+    snprintf(want, sizeof want, "N_phi = tan^2(45deg + phi/2) = tan^2(%.4gdeg) = %s", 45 + 90 * so->friction_angle / M_PI, v1);
+    WAIT(s, want);
+    WAIT(s, "2 c Z_0 sqrt(N_phi) = 2 * ");
+    scr_send(s, "q");   /* q closes the page, as it closes help; a second q quits */
+    WAIT_GONE(s, "Explain Md_outer");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* The explain page of a scenario without a steady turn says why, and
+ * one in predicted mode derives the predicted kinematics. */
+static void test_explain_no_turn(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":set model.kinematics=predicted" KEY_S_ENTER);
+    WAIT(s, "E4");
+    scr_send(s, ":explain slip_outer" KEY_S_ENTER);
+    WAIT(s, "Explain slip_outer");
+    WAIT(s, "(predicted)");
+    scr_send(s, ":set model.motion_resistance=on" KEY_S_ENTER);
+    scr_send(s, ":set model.running_gear_coefficient=0.9" KEY_S_ENTER);
+    WAIT(s, "The vehicle cannot turn here:");
+    scr_send(s, ":set model.kinematics=imposed" KEY_S_ENTER);
+    /* an E4 result with imposed kinematics: the page says it does not exist */
+    WAIT(s, "predicted only with model.kinematics = predicted");
+    scr_send(s, ":explain nonsense" KEY_S_ENTER);
+    WAIT(s, "'nonsense' is not a result");
+    scr_send(s, KEY_S_ESC);
+    WAIT(s, "explain closed");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* Read a preset file the program saved: its scenario, exactly. */
+static bool saved_scenario(const char *home, const char *name, tt_scenario *out)
+{
+    char path[600];
+    snprintf(path, sizeof path, "%s/.local/share/trackturn/presets/%s.ini", home, name);
+    tt_preset pr;
+    if (tt_preset_load(path, &pr, NULL) != TT_OK) return false;
+    *out = pr.scenario;
+    return true;
+}
+
+/* Bit for bit over the key table (and the inner sinkage's flag). */
+static bool same_bits(const tt_scenario *a, const tt_scenario *b, const char **which)
+{
+    size_t n;
+    const tt_param *t = tt_param_table(&n);
+    for (size_t i = 0; i < n; i++) {
+        double x = tt_param_get(a, &t[i]), y = tt_param_get(b, &t[i]);
+        if (memcmp(&x, &y, sizeof x) != 0) { *which = t[i].key; return false; }
+    }
+    *which = "turn.sinkage_inner (given)";
+    return a->turn.sinkage_inner_given == b->turn.sinkage_inner_given;
+}
+
+/* 20 mixed edits (:set with units, a choice, m, :mode, +, U, :reset, a
+ * load, a load that fails), then u 20 times and Ctrl-R 20 times: the
+ * scenario is exactly each earlier one again (saved and read back). */
+static void test_undo_redo(void)
+{
+    char home[256];
+    CHECK(scr_home_new(home, sizeof home), "no throwaway home");
+    char bad[4096], teach[4096];
+    CHECK(realpath("tests/golden/bad.ini", bad) && realpath("tests/golden/teaching.ini", teach), "presets not found");
+    scr_session *s = start(24, 80, home);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    tt_scenario st[32];
+    int n = 0;
+    tt_scenario_default(&st[0]);
+    char err[256], cmd[4200];
+    /* one edit: keys to send, the text that says it was done, how the scenario changes */
+    #define SETV(key, val) do { \
+        st[n + 1] = st[n]; \
+        CHECK(tt_param_assign(&st[n + 1], tt_param_find(key), val, err, sizeof err) == TT_OK, "%s", err); \
+        snprintf(cmd, sizeof cmd, ":set %s=%s" KEY_S_ENTER, key, val); \
+        scr_send(s, cmd); \
+        WAIT(s, key " = "); \
+        n++; \
+        scr_send(s, ":redo" KEY_S_ENTER); WAIT(s, "nothing to redo"); \
+    } while (0)
+    SETV("soil.cohesion", "5kPa");
+    SETV("vehicle.mass", "4.2t");
+    SETV("turn.slip_outer", "0.3");
+    SETV("soil.friction_angle", "18deg");
+    SETV("turn.sinkage", "6cm");
+    /* m: the next mode */
+    st[n + 1] = st[n]; st[n + 1].turn.mode = (st[n].turn.mode + 1) % TT_MODE_COUNT; n++;
+    scr_send(s, "m"); WAIT(s, "turning mode: pivot");
+    SETV("model.shear_law", "wong");
+    SETV("soil.friction_coefficient", "0.6");
+    /* :mode general, then + on the outer slip */
+    st[n + 1] = st[n]; st[n + 1].turn.mode = TT_MODE_GENERAL; n++;
+    scr_send(s, ":mode general" KEY_S_ENTER); WAIT(s, "turning mode: general");
+    const tt_param *slip = tt_param_find("turn.slip_outer");
+    CHECK(scr_goto_field(s, slip->key), "cannot select turn.slip_outer");
+    st[n + 1] = st[n];
+    double v = tt_param_get(&st[n], slip) + slip->step, k = v / slip->step;
+    double rk = (double)(long long)(k + 0.5);
+    if (fabs(rk - k) < 1e-9) v = rk * slip->step;
+    tt_param_set(&st[n + 1], slip, v);
+    n++;
+    scr_send(s, "+"); WAIT(s, "turn.slip_outer = 0.31");
+    /* U: the field back to the preset's value */
+    st[n + 1] = st[n]; st[n + 1].turn.slip_outer = 0.45; n++;
+    scr_send(s, "U"); WAIT(s, "turn.slip_outer = 0.45");
+    SETV("turn.sprocket_speed_inner", "1.5");
+    SETV("turn.skid_inner", "0.25");
+    /* :reset KEY */
+    st[n + 1] = st[n]; st[n + 1].soil.cohesion = 4140; n++;
+    scr_send(s, ":reset soil.cohesion" KEY_S_ENTER); WAIT(s, "soil.cohesion = 4.14 kPa");
+    /* a load, then one that fails (nothing to undo for it) */
+    tt_preset pr;
+    CHECK(tt_preset_load(teach, &pr, NULL) == TT_OK, "teaching.ini");
+    st[n + 1] = pr.scenario; n++;
+    snprintf(cmd, sizeof cmd, ":load %s" KEY_S_ENTER, teach);
+    scr_send(s, cmd);
+    WAIT(s, "anyway? (y/n)");
+    scr_send(s, "y");
+    WAIT(s, "preset: teaching");
+    snprintf(cmd, sizeof cmd, ":load %s" KEY_S_ENTER, bad);
+    scr_send(s, cmd);
+    WAIT(s, "load ");
+    SETV("vehicle.track_length", "1.6m");
+    SETV("vehicle.track_width", "0.4m");
+    SETV("model.tolerance", "1e-7");
+    SETV("turn.sinkage", "10cm");
+    SETV("soil.shear_modulus", "3cm");
+    CHECK(n == 20, "%d edits, meant 20", n);
+    #undef SETV
+    const char *which;
+    tt_scenario got;
+    /* back through all of them, checking on the way */
+    for (int u = 1; u <= 20; u++) {
+        scr_send(s, "u");
+        WAIT(s, "undid ");
+        scr_wait_quiet(s, 60, SCR_TIMEOUT_MS);
+        {   /* every one of them, exactly */
+            char name[32];
+            snprintf(name, sizeof name, "undo%d", u);
+            snprintf(cmd, sizeof cmd, ":saveas %s" KEY_S_ENTER, name);
+            scr_send(s, cmd);
+            snprintf(cmd, sizeof cmd, "saved %s/.local/share/trackturn/presets/%s.ini", home, name);
+            WAIT(s, "saved ");
+            CHECK(saved_scenario(home, name, &got), "%s not saved", name);
+            CHECK(same_bits(&got, &st[20 - u], &which), "after %d undos: %s differs from the scenario before edit %d",
+                  u, which, 20 - u + 1);
+        }
+    }
+    scr_send(s, "u");
+    WAIT(s, "nothing to undo");
+    for (int u = 1; u <= 20; u++) {
+        scr_send(s, "\022");   /* Ctrl-R */
+        WAIT(s, "redid ");
+        scr_wait_quiet(s, 60, SCR_TIMEOUT_MS);
+    }
+    scr_send(s, "\022");
+    WAIT(s, "nothing to redo");
+    scr_send(s, ":saveas redone" KEY_S_ENTER);
+    WAIT(s, "redone.ini");
+    CHECK(saved_scenario(home, "redone", &got), "redone not saved");
+    CHECK(same_bits(&got, &st[20], &which), "after 20 redos: %s differs from the last scenario", which);
+    /* 1000 undos in a row: the history runs out, nothing breaks */
+    char many[1001];
+    memset(many, 'u', 1000);
+    many[1000] = '\0';
+    scr_send(s, many);
+    WAIT(s, "nothing to undo");
+    scr_send(s, ":saveas thousand" KEY_S_ENTER);
+    WAIT(s, "thousand.ini");
+    CHECK(saved_scenario(home, "thousand", &got), "thousand not saved");
+    CHECK(same_bits(&got, &st[0], &which), "after 1000 undos: %s is not the default's", which);
+    quit_without_saving(s);
+    scr_close(s);
+    scr_home_remove(home);
+}
+
+/* :measure, then the results panel: the measured torques of the run at
+ * this point and the model's error, following edits of the soil. */
+static void test_field_point(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":measure T_o=560 T_i=0.55kN*m" KEY_S_ENTER);
+    WAIT(s, "run 1:");
+    tt_scenario sc;
+    tt_scenario_default(&sc);
+    tt_result r;
+    CHECK(tt_evaluate(&sc, &r) == TT_OK, "default");
+    char eo[32], ei[32];
+    result_text(eo, sizeof eo, 100 * (r.outer.T - 560) / 560);
+    result_text(ei, sizeof ei, 100 * (r.inner.T - 550) / 550);
+    const char *meas[] = { "T_m", "0.560", "0.550", NULL };
+    const char *errs[] = { "err", eo, ei, NULL };
+    CHECK(wait_row_holds(s, meas), "no measured row");
+    CHECK(wait_row_holds(s, errs), "error row does not show %s %s", eo, ei);
+    /* c = 5 kPa: the same point, another prediction */
+    scr_send(s, ":set soil.cohesion=5kPa" KEY_S_ENTER);
+    sc.soil.cohesion = 5000;
+    CHECK(tt_evaluate(&sc, &r) == TT_OK, "c = 5 kPa");
+    result_text(eo, sizeof eo, 100 * (r.outer.T - 560) / 560);
+    result_text(ei, sizeof ei, 100 * (r.inner.T - 550) / 550);
+    CHECK(wait_row_holds(s, errs), "error row after c = 5 kPa does not show %s %s", eo, ei);
+    /* another slip is another point */
+    scr_send(s, ":set turn.slip_outer=0.5" KEY_S_ENTER);
+    WAIT(s, "none at this point");
+    scr_send(s, "u");
+    CHECK(wait_row_holds(s, errs), "undo did not bring the run's point back");
+    /* :export from the field-check report */
+    char out[300];
+    snprintf(out, sizeof out, "%s/fc.svg", scr_home(s));
+    scr_send(s, ":fieldcheck" KEY_S_ENTER);
+    WAIT(s, "MAPE");
+    char cmd[400];
+    snprintf(cmd, sizeof cmd, ":export %s" KEY_S_ENTER, out);
+    scr_send(s, cmd);
+    WAIT(s, "exported the field-check figure");
+    WAIT(s, "MAPE");   /* the report is still there */
+    CHECK(file_exists(out), "%s not written", out);
+    scr_send(s, KEY_S_ESC);
+    WAIT_GONE(s, "MAPE");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* A message too long for the status line says so, and M shows it whole. */
+static void test_messages(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":load /no/such/folder/with/a/rather/long/name/for/the/status/line/preset.ini" KEY_S_ENTER);
+    WAIT(s, "… M shows all");
+    CHECK(!scr_has_text(s, "No such file"), "the end of the message fits after all");
+    scr_send(s, "M");
+    WAIT(s, "Recent messages");
+    WAIT(s, "No such file");   /* the end of the message, cut on the status line */
+    scr_send(s, KEY_S_ESC);
+    WAIT_GONE(s, "Recent messages");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
 /* ---- main --------------------------------------------------------------- */
 
 typedef struct {
@@ -588,6 +1117,13 @@ int main(int argc, char **argv)
         { "ascii_fallback", test_ascii_fallback },
         { "predicted_mode", test_predicted_mode },
         { "fieldcheck_overlay", test_fieldcheck_overlay },
+        { "baseline_compare", test_baseline_compare },
+        { "baseline_preset", test_baseline_preset },
+        { "explain_page", test_explain_page },
+        { "explain_no_turn", test_explain_no_turn },
+        { "undo_redo", test_undo_redo },
+        { "field_point", test_field_point },
+        { "messages", test_messages },
         { "signals_restore_terminal", test_signals_restore_terminal },
     };
     for (size_t i = 0; i < sizeof tests / sizeof tests[0]; i++) {

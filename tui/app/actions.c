@@ -496,29 +496,28 @@ app_reaction actions_baseline_preset(app_state *a, const char *ref)
         goto done;
     }
     if (paths_resolve_preset(ref, path, sizeof path, err, sizeof err) != TT_OK) {
-        state_message(a, true, "baseline %s: %s (the baseline stays as it was)", ref, err);
+        state_message(a, true, "baseline unchanged: %s", err);
         goto done;
     }
     errs->count = 0;
     tt_status st = tt_preset_load(path, pr, errs);
     if (st != TT_OK) {
-        state_message(a, true, "baseline %s: %s%s (the baseline stays as it was)", ref,
-                      errs->count ? errs->message[0] : tt_strerror(st), errs->count > 1 ? " (and more errors)" : "");
+        state_message(a, true, "baseline unchanged: %s%s", errs->count ? errs->message[0] : tt_strerror(st),
+                      errs->count > 1 ? " (and more errors)" : "");
         goto done;
     }
     tt_issue issue[1];
     if (tt_scenario_validate(&pr->scenario, issue, 1) > 0) {
-        state_message(a, true, "baseline %s: invalid scenario: %s (the baseline stays as it was)", ref, issue[0].message);
+        state_message(a, true, "baseline unchanged: %s is not a valid scenario: %s", ref, issue[0].message);
         goto done;
     }
     st = tt_evaluate(&pr->scenario, r);
     if (st == TT_ERR_NO_SOLUTION) {
-        state_message(a, true, "baseline %s: the vehicle cannot turn there: %s (the baseline stays as it was)", ref,
-                      r->reason);
+        state_message(a, true, "baseline unchanged: in %s the vehicle cannot turn: %s", ref, r->reason);
         goto done;
     }
     if (st != TT_OK && st != TT_ERR_ACCURACY) {
-        state_message(a, true, "baseline %s: the model failed: %s", ref, tt_strerror(st));
+        state_message(a, true, "baseline unchanged: %s: the model failed: %s", ref, tt_strerror(st));
         goto done;
     }
     a->base = *r;

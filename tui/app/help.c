@@ -86,6 +86,19 @@ void help_build(help_text *h, const commands_entry *cmds, size_t ncmds)
     help_add(h, 0, "Fields marked * differ from the loaded preset; dimmed fields do not");
     help_add(h, 0, "matter in the current mode. History: $XDG_STATE_HOME/trackturn/history.");
     help_add(h, 0, "%s", "");
+    help_add(h, 1, "What-if and teaching");
+    help_add(h, 0, "  b pins the current results as the baseline; from then on the results show,");
+    help_add(h, 0, "  per row, the baseline's value, the change and the change in %% (narrow: the");
+    help_add(h, 0, "  change in %% only). Change the mode (m) to compare brake with pivot as the");
+    help_add(h, 0, "  paper does; :baseline PRESET compares with a preset, :baseline off clears.");
+    help_add(h, 0, "  x (or :explain RESULT, Tab completes the CSV column names) derives a result");
+    help_add(h, 0, "  equation by equation with this scenario's numbers; +/- and Tab still edit");
+    help_add(h, 0, "  the fields and the page follows; n/N steps to the next result, Esc closes.");
+    help_add(h, 0, "  u undoes any change (field, :set, mode, reset, load), Ctrl-R redoes; the");
+    help_add(h, 0, "  last 200 are kept. U puts the selected field back to the preset's value.");
+    help_add(h, 0, "  A status message too long for its line ends in '… M shows all': M lists");
+    help_add(h, 0, "  the recent messages whole.");
+    help_add(h, 0, "%s", "");
     help_add(h, 1, "Field check (extension E6)");
     help_add(h, 0, "  :measure T_o=560 T_i=0.55kN*m  records the current operating point (mode,");
     help_add(h, 0, "  slips in use, sinkage) with the measured torques (bare numbers: N·m).");
@@ -94,8 +107,10 @@ void help_build(help_text *h, const commands_entry *cmds, size_t ncmds)
     help_add(h, 0, "  for the entered runs: predicted vs measured T_o, T_i and %% error per run,");
     help_add(h, 0, "  MAPE per track, calibrations of K, c and K+c+φ with residuals and a warning");
     help_add(h, 0, "  when the data cannot determine them; p there plots predicted against");
-    help_add(h, 0, "  measured with the 1:1 line. Predictions use the paper's model at the");
-    help_add(h, 0, "  measured slips; the other parameters are the current scenario's.");
+    help_add(h, 0, "  measured with the 1:1 line, :export FILE writes that figure. Predictions");
+    help_add(h, 0, "  use the paper's model at the measured slips, the other parameters are the");
+    help_add(h, 0, "  current scenario's. After :measure the results panel shows the measured");
+    help_add(h, 0, "  torques (T_m) of the run at the current point and the model's error.");
     help_add(h, 0, "%s", "");
     for (size_t i = 0; i < sizeof help_model / sizeof help_model[0]; i++) {
         const char *s = help_model[i];

@@ -58,12 +58,21 @@ const history_step *history_redo(history_list *h)
 size_t history_can_undo(const history_list *h) { return h->done; }
 size_t history_can_redo(const history_list *h) { return h->count - h->done; }
 
+/* Whether p differs; the inner sinkage only counts when either scenario
+ * gives it (otherwise it follows turn.sinkage and is no change of its own). */
+static bool differs(const tt_param *p, const tt_scenario *a, const tt_scenario *b)
+{
+    if (!strcmp(p->key, "turn.sinkage_inner") && !a->turn.sinkage_inner_given && !b->turn.sinkage_inner_given)
+        return false;
+    return tt_param_get(a, p) != tt_param_get(b, p);
+}
+
 const tt_param *history_single_change(const tt_scenario *from, const tt_scenario *to)
 {
     size_t n = 0, found = 0;
     const tt_param *t = tt_param_table(&n), *one = NULL;
     for (size_t i = 0; i < n; i++)
-        if (tt_param_get(from, &t[i]) != tt_param_get(to, &t[i])) {
+        if (differs(&t[i], from, to)) {
             one = &t[i];
             found++;
         }
@@ -77,7 +86,7 @@ void history_describe(const tt_scenario *from, const tt_scenario *to, char *buf,
     const tt_param *diff[4];
     size_t ndiff = 0;
     for (size_t i = 0; i < n; i++)
-        if (tt_param_get(from, &t[i]) != tt_param_get(to, &t[i])) {
+        if (differs(&t[i], from, to)) {
             if (ndiff < 4) diff[ndiff] = &t[i];
             ndiff++;
         }

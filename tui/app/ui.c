@@ -108,6 +108,7 @@ void ui_paint(app_state *a)
     if (a->explain_open && a->mode != APP_MODE_HELP && a->mode != APP_MODE_LOAD && a->mode != APP_MODE_REPORT) {
         ui_paint_explain(w_full, a);
         ui_paint_title(w_title, a);
+        ui_paint_hint(w_hint, a);
         ui_paint_explain_hint(w_hint, a);
         ui_paint_explain_keybar(w_keybar, a);
         ui_paint_status(w_status, a);

@@ -123,7 +123,7 @@ void ui_paint_explain(WINDOW *w, app_state *a)
 
 void ui_paint_explain_hint(WINDOW *w, const app_state *a)
 {
-    ui_paint_hint(w, a);   /* the selected field's meaning, range and default */
+    /* over the first row of the usual hint (the field's range and default stay below) */
     const tt_param *p = a->mode == APP_MODE_EDIT && a->editing ? a->editing : fields_selected(&a->form);
     if (!p || a->mode != APP_MODE_NORMAL) return;
     char v[96], t[400];

@@ -43,6 +43,7 @@ void ui_paint_too_small(WINDOW *w, const app_state *a);
 /* The explain page over the panel rows of w (the full window), and its key line. */
 void ui_paint_explain(WINDOW *w, app_state *a);
 void ui_paint_explain_keybar(WINDOW *w, const app_state *a);
+/* The first hint row over the page: which field +/- steps (after ui_paint_hint). */
 void ui_paint_explain_hint(WINDOW *w, const app_state *a);
 /* The column the page starts at (the parameter form stays left of it when wide). */
 int ui_explain_left(const app_state *a);
