@@ -505,7 +505,7 @@ static void test_no_result_and_errors(void **state)
     assert_int_equal(explain_build(&s, &r, "MT_outer", &pg, err, sizeof err), TT_OK);
     text = explain_text(&pg, NULL);
     assert_non_null(strstr(text, "cannot turn here"));
-    assert_non_null(strstr(text, r.reason));
+    assert_non_null(strstr(text, r.message));
     free(text);
 }
 

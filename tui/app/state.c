@@ -34,7 +34,7 @@ void state_init(app_state *a)
 
 void state_free(app_state *a)
 {
-    uimeasure_clear(&a->measured);
+    measure_clear(&a->measured);
     free(a->report);
     a->report = NULL;
     free(a->explain);
@@ -105,7 +105,7 @@ static void evaluate(app_state *a)
         /* the panel's heading already says "The vehicle cannot turn here:" */
         a->result_ok = false;
         a->no_turn = true;
-        snprintf(a->result_error, sizeof a->result_error, "%s", a->result.reason);
+        snprintf(a->result_error, sizeof a->result_error, "%s", a->result.message);
     } else {
         a->result_ok = false;
         snprintf(a->result_error, sizeof a->result_error, "the model could not be evaluated: %s",
@@ -180,7 +180,7 @@ void state_update_explain(app_state *a)
     if (!a->explain && !(a->explain = malloc(sizeof *a->explain))) return;
     char err[600];
     /* without results the page says why (explain_build reads the reason) */
-    const bool have = a->result_ok || a->no_turn;
+    const bool have = a->result_ok || tt_scenario_validate(&a->cur, NULL, 0) == 0;   /* evaluated */
     if (explain_build(&a->cur, have ? &a->result : NULL, a->explain_name, a->explain, err, sizeof err) != TT_OK) {
         /* a result this scenario does not have (E4's with imposed kinematics): the page says so */
         explain_page *pg = a->explain;
@@ -194,12 +194,12 @@ void state_update_explain(app_state *a)
 }
 
 /* The last run entered at the operating point `now` (1-based), 0 if none. */
-static size_t field_match(const uimeasure_list *l, const uimeasure_run *now, size_t *matches)
+static size_t field_match(const measure_list *l, const measure_run *now, size_t *matches)
 {
     size_t found = 0;
     *matches = 0;
     for (size_t i = 0; i < l->n; i++) {
-        const uimeasure_run *r = &l->run[i];
+        const measure_run *r = &l->run[i];
         bool same = r->mode == now->mode && r->slip_outer == now->slip_outer && r->sinkage == now->sinkage &&
                     r->sinkage_inner == now->sinkage_inner &&
                     (r->mode != TT_MODE_GENERAL || r->skid_inner == now->skid_inner) &&
@@ -218,32 +218,32 @@ void state_update_field(app_state *a)
     app_field_point *f = &a->field;
     memset(f, 0, sizeof *f);
     f->runs = a->measured.n;
-    uimeasure_run now;
+    measure_run now;
     char err[256];
-    if (f->runs == 0 || !a->result_ok || uimeasure_point(&a->cur, &a->result, &now, err, sizeof err) != TT_OK)
+    if (f->runs == 0 || !a->result_ok || measure_point(&a->cur, &a->result, &now, err, sizeof err) != TT_OK)
         return;
     f->run = field_match(&a->measured, &now, &f->matches);
     if (f->run == 0) return;
-    const uimeasure_run *r = &a->measured.run[f->run - 1];
+    const measure_run *r = &a->measured.run[f->run - 1];
     f->has_outer = r->has_T_outer;
     f->has_inner = r->has_T_inner;
     f->meas_outer = r->T_outer;
     f->meas_inner = r->T_inner;
     /* predicted as :fieldcheck predicts it: the run's CSV through the field-check core */
-    uimeasure_list one = { (uimeasure_run *)r, 1, 1 };
+    measure_list one = { (measure_run *)r, 1, 1 };
     size_t len = 0;
-    char *csv = uimeasure_csv(&one, &len);
-    tt_fc_data d;
-    if (!csv || tt_fc_parse(csv, len, &d, f->why, sizeof f->why) != TT_OK) {
+    char *csv = measure_csv(&one, &len);
+    tt_fieldcheck_data d;
+    if (!csv || tt_fieldcheck_parse(csv, len, &d, f->why, sizeof f->why) != TT_OK) {
         free(csv);
         if (!f->why[0]) snprintf(f->why, sizeof f->why, "out of memory");
         return;
     }
     free(csv);
-    tt_fc_prediction pred;
-    tt_fc_summary sum;
-    tt_fc_predict(&d, &a->cur, &pred, &sum);
-    tt_fc_free(&d);
+    tt_fieldcheck_prediction pred;
+    tt_fieldcheck_summary sum;
+    tt_fieldcheck_predict(&d, &a->cur, &pred, &sum);
+    tt_fieldcheck_free(&d);
     f->pred_ok = pred.status == TT_OK || pred.status == TT_ERR_ACCURACY;
     f->pred_outer = pred.T_outer;
     f->pred_inner = pred.T_inner;

@@ -737,7 +737,7 @@ static void page_no_result(ex_ctx *c)
     const tt_result *r = c->r;
     if (r && r->status == TT_ERR_NO_SOLUTION) {
         HEAD(c, "The vehicle cannot turn here:");
-        TEXT(c, "  %s", r->reason[0] ? r->reason : "no steady turn exists");
+        TEXT(c, "  %s", r->message[0] ? r->message : "no steady turn exists");
         blank(c);
         TEXT(c, "  predicted kinematics (E4) found no steady turn, so there is no number to derive;");
         TEXT(c, "  model.kinematics = imposed gives the paper's model at the form's slips");
@@ -747,7 +747,8 @@ static void page_no_result(ex_ctx *c)
     size_t n = tt_scenario_validate(c->s, issues, 6);
     HEAD(c, "No results: nothing to derive");
     if (n == 0) {
-        TEXT(c, "  the model could not be evaluated (%s)", r ? tt_strerror(r->status) : "no result");
+        TEXT(c, "  the model could not be evaluated: %s",
+             r && r->message[0] ? r->message : r ? tt_strerror(r->status) : "no result");
         return;
     }
     for (size_t i = 0; i < n && i < 6; i++) TEXT(c, "  %s", issues[i].message);

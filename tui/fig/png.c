@@ -7,6 +7,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <locale.h>
 #include <math.h>
 #include <spawn.h>
@@ -21,6 +22,9 @@
 #include "axis.h"
 #include "outfile.h"
 #include "svg.h"
+#include "textfile.h"
+
+#define PNG_MAX_BYTES (64u << 20)   /* a figure is a few hundred kB */
 
 extern char **environ;
 
@@ -179,23 +183,19 @@ static bool run_gnuplot(const char *gnuplot, const char *script, const char *log
 
 tt_status png_write_figure(const char *path, const figure *fig, char *err, size_t errlen)
 {
-    char gnuplot[4096];
+    char gnuplot[PATH_MAX];
     if (!find_gnuplot(gnuplot, sizeof gnuplot)) {
         snprintf(err, errlen, "PNG export needs gnuplot, which is not installed "
                  "(apt-get install gnuplot-nox); use a .svg file name for SVG, which needs nothing");
         return TT_ERR_UNSUPPORTED;
     }
-    double xlo, xhi, ylo, yhi;
-    if (!fig || fig->nseries == 0 || !axis_figure_range(fig, &xlo, &xhi, &ylo, &yhi)) {
-        snprintf(err, errlen, "the figure has no valid points to draw (is the scenario valid?)");
-        return TT_ERR_INVALID;
-    }
     axis_scale ax, ay;
-    axis_fit(&ax, xlo, xhi, 8);
-    axis_fit(&ay, ylo, yhi, 6);
+    tt_status fit = axis_fit_figure(fig, &ax, &ay, err, errlen);
+    if (fit != TT_OK)
+        return fit;
 
     const char *tmp = getenv("TMPDIR");
-    char dir[4096];
+    char dir[PATH_MAX];
     snprintf(dir, sizeof dir, "%s/trackturn-png-XXXXXX", tmp && *tmp ? tmp : "/tmp");
     if (!mkdtemp(dir)) {
         snprintf(err, errlen, "cannot create a temporary directory in %s: %s",
@@ -210,26 +210,26 @@ tt_status png_write_figure(const char *path, const figure *fig, char *err, size_
     locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
     locale_t previous = c_locale ? uselocale(c_locale) : (locale_t)0;
 
+    /* gnuplot writes into our private folder; the finished PNG then goes
+     * to path through the one writer (atomic, links and devices kept) */
+    char png[4200];
+    snprintf(png, sizeof png, "%s/figure.png", dir);
     tt_status st = TT_OK;
-    tt_outfile of;   /* gnuplot writes into our temporary file, which is then renamed */
-    if (tt_outfile_open(&of, path, err, errlen) != TT_OK) {
-        st = TT_ERR_IO;
-    } else if (!write_gp_data(data, fig) || !write_gp_script(script, data, of.temp_path, fig, &ax, &ay)) {
+    if (!write_gp_data(data, fig) || !write_gp_script(script, data, png, fig, &ax, &ay)) {
         snprintf(err, errlen, "cannot write gnuplot input in %s: %s", dir, strerror(errno));
-        tt_outfile_abort(&of);
         st = TT_ERR_IO;
     } else if (!run_gnuplot(gnuplot, script, log, err, errlen)) {
-        tt_outfile_abort(&of);
         st = TT_ERR_IO;
     } else {
-        struct stat sb;
-        if (stat(of.temp_path, &sb) != 0 || sb.st_size == 0) {
+        char *bytes = NULL, why[600];
+        size_t n = 0;
+        if (tt_textfile_read(png, PNG_MAX_BYTES, &bytes, &n, why, sizeof why) != TT_OK || n == 0) {
             snprintf(err, errlen, "gnuplot wrote no PNG (no png terminal?)");
-            tt_outfile_abort(&of);
             st = TT_ERR_IO;
-        } else if (tt_outfile_commit(&of, err, errlen) != TT_OK) {
-            st = TT_ERR_IO;
+        } else {
+            st = tt_outfile_write(path, bytes, n, NULL, err, errlen);
         }
+        free(bytes);
     }
     if (c_locale) {
         uselocale(previous);
@@ -238,6 +238,7 @@ tt_status png_write_figure(const char *path, const figure *fig, char *err, size_
     unlink(data);
     unlink(script);
     unlink(log);
+    unlink(png);
     rmdir(dir);
     return st;
 }
