@@ -471,6 +471,7 @@ static void test_default_text(void **state)
     text = explain_text(&pg, &len);
     assert_non_null(strstr(text, "inside the patch"));
     assert_non_null(strstr(text, "locked sprocket"));
+    assert_non_null(strstr(text, "in closed form"));   /* a locked belt: no cubature */
     free(text);
 }
 

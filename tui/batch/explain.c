@@ -384,7 +384,13 @@ static void integral_page(ex_ctx *c, bool inner, ex_integral which)
     blank(c);
     track_geometry(c, &k);
     blank(c);
-    HEAD(c, "The integral (adaptive Genz-Malik cubature on Duffy-mapped cells, §8)");
+    /* the inner patch of a pivot turn is the outer one point-reflected (model.c) */
+    const tt_track_result *o = &c->r->outer;
+    const bool reflected = inner && !c->r->predicted && s->turn.mode == TT_MODE_PIVOT &&
+                           k.tr->belt_speed == -o->belt_speed && k.tr->ground_speed == -o->ground_speed;
+    const bool closed = !reflected && k.tr->evaluations == 0 && pr->cells == 0;
+    HEAD(c, "%s", closed ? "The integral, in closed form (§8)"
+                         : "The integral (adaptive Genz-Malik cubature on Duffy-mapped cells, §8)");
     const double val = which == INTEGRAL_MT ? k.tr->MT : which == INTEGRAL_FX ? k.tr->Fx : k.tr->Fy;
     const double err = which == INTEGRAL_MT ? k.tr->err_MT : which == INTEGRAL_FX ? k.tr->err_Fx : k.tr->err_Fy;
     const char *unit = which == INTEGRAL_MT ? "N·m" : "N";
@@ -411,10 +417,14 @@ static void integral_page(ex_ctx *c, bool inner, ex_integral which)
         STEP(c, "bound", bound, "", "bound |%s| ≤ τ_max b L = %s kPa · %s m · %s m = %s N", S, v4(c, fabs(t_one) / 1e3),
              vin(c, b), vin(c, L), v4(c, bound));
     }
-    const bool reflected = inner && k.tr->evaluations == 0 && c->r->outer.evaluations > 0;
-    if (reflected) {
+    if (closed) {
+        TEXT(c, "  %-10sthe shear is fully mobilised everywhere (%s), so τ is τ_max and only its", "",
+             k.tr->belt_speed == 0.0 ? "a locked belt" : "a rigid-plastic law");
+        TEXT(c, "  %-10sdirection varies: the integrals are antiderivatives taken at the patch's", "");
+        TEXT(c, "  %-10scorners, no integrand evaluations; the error is the rounding of those terms", "");
+    } else if (reflected) {
         TEXT(c, "  %-10sthe inner patch of a pivot turn is the outer one turned 180° about O: its", "");
-        TEXT(c, "  %-10sintegrals are the outer track's with the forces reversed (model.md §9 (d)),", "");
+        TEXT(c, "  %-10sintegrals are the outer track's with the forces reversed (docs/model.md §9 (d)),", "");
         TEXT(c, "  %-10sso it took no evaluations of its own (the outer one: %zu cells, %zu boxes,", "", pr->cells,
              pr->regions);
         TEXT(c, "  %-10s%zu integrand evaluations)", "", c->r->outer.evaluations);
