@@ -361,7 +361,7 @@ static void integral_page(ex_ctx *c, bool inner, ex_integral which)
     static const char *const sym[] = { "M_T", "F_x", "F_y" };
     const char *S = sym[which];
     if (which == INTEGRAL_MT)
-        TEXT(c, "(9)  M_T = ∫∫ y τ cos δ dA   (sign of ω_s: M_T ≥ 0 resists the yaw)");
+        TEXT(c, "(9)  M_T = ∫∫ y τ cos δ dA   (with the sign of ω_s: M_T ≥ 0 resists the yaw)");
     else if (which == INTEGRAL_FX)
         TEXT(c, "(9)  F_x = ∫∫ τ cos δ dA   (the lateral shear force on the track)");
     else
