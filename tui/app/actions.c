@@ -664,8 +664,7 @@ app_reaction actions_baseline_pin(app_state *a)
     mode_phrase(&a->cur, mode, sizeof mode);
     snprintf(a->base_label, sizeof a->base_label, "%.120s%s, %s", a->preset_name, state_modified(a) ? " as edited" : "",
              mode);
-    state_message(a, false, "baseline %s: %s; the results show the change against it (:baseline off clears)",
-                  again ? "moved to the current results" : "pinned", a->base_label);
+    state_message(a, false, "baseline %s: %s (:baseline off clears)", again ? "moved here" : "pinned", a->base_label);
     return APP_REACT_NONE;
 }
 

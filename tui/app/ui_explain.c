@@ -19,13 +19,25 @@ typedef struct {
     unsigned short indent; /* columns before the text (continuation rows) */
 } ex_row;
 
+/* The lines as they will be drawn: transliterated on a terminal that is
+ * not UTF-8 ("σ_o" is "sigma_o" there), so rows are cut where the drawn
+ * text really ends. */
+#define EXPLAIN_DRAWN_MAX (2 * EXPLAIN_LINE_MAX)
+static char ex_drawn[EXPLAIN_MAX_LINES][EXPLAIN_DRAWN_MAX];
+
+static const char *drawn(const explain_page *pg, size_t i, bool utf8)
+{
+    if (utf8) return pg->line[i].text;
+    return textw_render(pg->line[i].text, false, ex_drawn[i], sizeof ex_drawn[i]);
+}
+
 /* Cut every line into rows of at most `width` columns, at blanks where
  * possible; continuation rows start under the line's own text. */
-static size_t layout_rows(const explain_page *pg, int width, ex_row *rows, size_t max)
+static size_t layout_rows(const explain_page *pg, const char *const *texts, int width, ex_row *rows, size_t max)
 {
     size_t n = 0;
     for (size_t i = 0; i < pg->n && n < max; i++) {
-        const char *t = pg->line[i].text;
+        const char *t = texts[i];
         size_t len = strlen(t), at = 0;
         size_t lead = 0;
         while (t[lead] == ' ') lead++;
@@ -54,17 +66,18 @@ static size_t layout_rows(const explain_page *pg, int width, ex_row *rows, size_
 
 /* Draw one row, scrolled `left` columns; of a step line, the part from
  * the last " = " on (the number it arrives at) in bold. */
-static void draw_row(WINDOW *w, int y, int x, int maxw, const explain_line *l, const ex_row *r, int left, bool utf8)
+static void draw_row(WINDOW *w, int y, int x, int maxw, const explain_line *l, const char *text, const ex_row *r,
+                     int left, bool utf8)
 {
-    char row[EXPLAIN_LINE_MAX + 64];
+    char row[EXPLAIN_DRAWN_MAX + 64];
     int ind = r->indent < 60 ? r->indent : 60;
     memset(row, ' ', (size_t)ind);
-    snprintf(row + ind, sizeof row - (size_t)ind, "%.*s", (int)r->len, l->text + r->from);
+    snprintf(row + ind, sizeof row - (size_t)ind, "%.*s", (int)r->len, text + r->from);
     long bold = -1;   /* byte in row where bold starts */
     if (l->kind == EXPLAIN_STEP) {
         const char *last = NULL;
-        for (const char *p = strstr(l->text, " = "); p; p = strstr(p + 1, " = ")) last = p + 3;
-        long at = last ? (long)(last - l->text) - (long)r->from : -1;
+        for (const char *p = strstr(text, " = "); p; p = strstr(p + 1, " = ")) last = p + 3;
+        long at = last ? (long)(last - text) - (long)r->from : -1;
         if (last && at < (long)r->len) bold = at < 0 ? ind : ind + at;
     }
     size_t skip = textw_prefix_bytes(row, left);
@@ -74,7 +87,7 @@ static void draw_row(WINDOW *w, int y, int x, int maxw, const explain_line *l, c
         ui_put(w, y, x, s, maxw - x, utf8);
         return;
     }
-    char head[EXPLAIN_LINE_MAX + 64];
+    char head[EXPLAIN_DRAWN_MAX + 64];
     snprintf(head, sizeof head, "%.*s", (int)((size_t)bold - skip), s);
     int used = ui_put(w, y, x, head, maxw - x, utf8);
     ui_set(w, ui_attr(UI_ATTR_VALUE));
@@ -97,7 +110,9 @@ void ui_paint_explain(WINDOW *w, app_state *a)
     int wd = getmaxx(w) - x0;
     if (!pg || h < 3 || wd < 20) return;
     static ex_row rows[EXPLAIN_ROWS];
-    size_t n = layout_rows(pg, wd - 4, rows, EXPLAIN_ROWS);
+    const char *texts[EXPLAIN_MAX_LINES];
+    for (size_t i = 0; i < pg->n; i++) texts[i] = drawn(pg, i, a->caps.utf8);
+    size_t n = layout_rows(pg, texts, wd - 4, rows, EXPLAIN_ROWS);
     int body = h - 1;
     int maxtop = (int)n - body;
     if (maxtop < 0) maxtop = 0;
@@ -113,7 +128,7 @@ void ui_paint_explain(WINDOW *w, app_state *a)
         if (i >= n) break;
         const explain_line *l = &pg->line[rows[i].line];
         if (l->kind == EXPLAIN_HEADING) ui_set(w, ui_attr(UI_ATTR_HEADING));
-        draw_row(w, top + 1 + k, x0 + 2, x0 + wd - 2, l, &rows[i], a->explain_left, a->caps.utf8);
+        draw_row(w, top + 1 + k, x0 + 2, x0 + wd - 2, l, texts[rows[i].line], &rows[i], a->explain_left, a->caps.utf8);
         ui_set(w, A_NORMAL);
     }
     /* how much is left, where the key line cannot say it */

@@ -613,7 +613,7 @@ static void table_row1(FILE *f, const char *sym, const char *what, const char *u
 
 /* The baseline's two values of a track field, for the change columns. */
 #define BASE2(field) (base ? (const double[2]){ base->outer.field, base->inner.field } : NULL)
-#define BASE1(value) (base ? (const double[1]){ (value) } : NULL)
+#define BASE1(field) (base ? &base->field : NULL)
 
 static void table_single(batch_writer *w, const batch_point *pt)
 {
@@ -624,6 +624,7 @@ static void table_single(batch_writer *w, const batch_point *pt)
     bool pred = m->kinematics == TT_KIN_PREDICTED;
     const tt_result *base = w->job->has_baseline ? &w->job->baseline : NULL;
     const char *change_head = base ? "    Δ% outer   Δ% inner" : "";
+    const double base_rs = base && !base->straight ? base->turning_radius : NAN;   /* none when straight */
 
     fprintf(f, "\nResults: paper's model%s", pred ? " on predicted kinematics (extension E4)" : "");
     fputs("\n", f);
@@ -651,12 +652,12 @@ static void table_single(batch_writer *w, const batch_point *pt)
     else
         human(v, sizeof v, r->turning_radius, 1.0);
     table_row1(f, "R_s", "turning radius (16)", r->straight ? "" : "m", v, r->straight ? NAN : r->turning_radius,
-               BASE1(base->straight ? NAN : base->turning_radius));
+               base ? &base_rs : NULL);
     human(v, sizeof v, r->yaw_rate, 1.0);
-    table_row1(f, "ω_s", "yaw rate (17)", "rad/s", v, r->yaw_rate, BASE1(base->yaw_rate));
+    table_row1(f, "ω_s", "yaw rate (17)", "rad/s", v, r->yaw_rate, BASE1(yaw_rate));
     if (pred) {
         human(v, sizeof v, r->offset_s0, 0.01);
-        table_row1(f, "s_0", "turning-centre offset (E4)", "cm", v, r->offset_s0, BASE1(base->offset_s0));
+        table_row1(f, "s_0", "turning-centre offset (E4)", "cm", v, r->offset_s0, BASE1(offset_s0));
     }
 
     fprintf(f, "\nExtensions (not in the paper)                         outer       inner%s\n", change_head);
@@ -669,7 +670,7 @@ static void table_single(batch_writer *w, const batch_point *pt)
         table_row2(f, "R", "motion resistance (E1)", "kN", r->outer.motion_resistance,
                    r->inner.motion_resistance, KN, BASE2(motion_resistance));
         human(v, sizeof v, r->steering_power, 1e3);
-        table_row1(f, "P", "steering power (E1)", "kW", v, r->steering_power, BASE1(base->steering_power));
+        table_row1(f, "P", "steering power (E1)", "kW", v, r->steering_power, BASE1(steering_power));
     }
 
     if (m->sinkage_source == TT_SINKAGE_BEKKER) {
