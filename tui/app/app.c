@@ -271,7 +271,7 @@ int app_run(const char *preset)
     ui_paint(a);
     int exit_code = 0;
     for (;;) {
-        bool refine = state_figure_needs_refine(a);
+        bool refine = !a->explain_open && state_figure_needs_refine(a);   /* the page hides the plot */
         int ch = ui_read_key(refine ? 0 : 250);   /* wake up to notice signals */
         struct timespec t0;
         clock_gettime(CLOCK_MONOTONIC, &t0);
@@ -298,9 +298,9 @@ int app_run(const char *preset)
             if (a->cur.model.kinematics == TT_KIN_PREDICTED && ui_key_waiting()) continue;
             state_evaluate(a);
         }
-        state_update_figure(a, true);
-        state_update_field(a);
         if (a->explain_open) state_update_explain(a);
+        else state_update_figure(a, true);
+        state_update_field(a);
         ui_paint(a);
         if (timing) {
             fprintf(timing, "key_ms=%.3f eval_ms=%.3f fig_ms=%.3f\n", elapsed_ms(&t0), a->eval_ms,
