@@ -653,6 +653,10 @@ static void mode_phrase(const tt_scenario *s, char *buf, size_t len)
 app_reaction actions_baseline_pin(app_state *a)
 {
     state_evaluate(a);
+    if (a->eval_pending) {   /* the solve gave way to keys typed ahead */
+        state_message(a, true, "baseline: the results are still being computed; press b again");
+        return APP_REACT_NONE;
+    }
     if (!a->result_ok) {
         state_message(a, true, "baseline: the current scenario has no results to pin (%s)", a->result_error);
         return APP_REACT_NONE;
