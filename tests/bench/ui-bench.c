@@ -82,7 +82,7 @@ static int bench_size(const char *binary, int rows, int cols, int keys, bench_sc
     }
     if (screen >= BENCH_BASELINE) {
         scr_send(s, "b");
-        scr_wait_text(s, "vs baseline", SCR_TIMEOUT_MS);
+        scr_wait_text(s, "Results vs base", SCR_TIMEOUT_MS);
     }
     if (screen == BENCH_EXPLAIN) {
         scr_send(s, ":explain MT_inner\r");

@@ -592,7 +592,7 @@ static void test_baseline_compare(void)
         WAIT(s, "F1Help");
         scr_send(s, "b");
         WAIT(s, "baseline pinned");
-        WAIT(s, "Results vs baseline: default, brake");
+        WAIT(s, size ? "Results vs baseline: default, brake turn" : "Results vs base: default, brake turn");
         scr_send(s, "m");
         WAIT(s, "pivot turn");
         struct { const char *label; double now_o, now_i, base_o, base_i; } rows[] = {
@@ -625,7 +625,7 @@ static void test_baseline_compare(void)
         CHECK(wait_row_holds(s, rs), "R_s change not shown");
         scr_send(s, ":baseline off" KEY_S_ENTER);
         WAIT(s, "cleared");
-        WAIT_GONE(s, "vs baseline");
+        WAIT_GONE(s, "Results vs");
         WAIT(s, "Results — paper's model");
         quit_without_saving(s);
         scr_close(s);
@@ -651,7 +651,7 @@ static void test_baseline_preset(void)
     char cmd[4200];
     snprintf(cmd, sizeof cmd, ":baseline %s" KEY_S_ENTER, teach);
     scr_send(s, cmd);
-    WAIT(s, "vs baseline: preset teaching");
+    WAIT(s, "vs base: preset teaching");
     char no[32], po[32];
     result_text(no, sizeof no, rd.outer.T / 1e3);
     pct_text(po, sizeof po, rd.outer.T, rt.outer.T);
@@ -660,7 +660,7 @@ static void test_baseline_preset(void)
     snprintf(cmd, sizeof cmd, ":baseline %s" KEY_S_ENTER, bad);
     scr_send(s, cmd);
     WAIT(s, "baseline unchanged: ");
-    WAIT(s, "vs baseline: preset teaching");
+    WAIT(s, "vs base: preset teaching");
     CHECK(wait_row_holds(s, row), "a preset that failed to load moved the baseline");
     scr_send(s, ":baseline no-such-preset" KEY_S_ENTER);
     WAIT(s, "baseline unchanged: ");

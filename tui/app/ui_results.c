@@ -399,6 +399,8 @@ void ui_paint_results(WINDOW *w, const app_state *a)
         c.bcols = wd - 1 >= 12 + 2 * 4 * BASE_W + 1 ? BASE_FULL : wd - 1 >= 12 + 2 * 3 * BASE_W + 1 ? BASE_VALUE
                                                                                                     : BASE_COMPACT;
         snprintf(btitle, sizeof btitle, "Results vs baseline: %s", a->base_label);
+        if (textw_width(btitle) > wd - 2)   /* narrow: the baseline's name matters more */
+            snprintf(btitle, sizeof btitle, "Results vs base: %s", a->base_label);
         title = btitle;
     }
     line(&c, ui_attr(UI_ATTR_HEADING), title);
