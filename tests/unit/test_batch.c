@@ -434,6 +434,74 @@ static void test_no_turn_is_said_plainly(void **state)
     free(err);
 }
 
+/* Column index of name in a CSV header line. */
+static int csv_column(const char *header, const char *name)
+{
+    int col = 0;
+    size_t n = strlen(name);
+    for (const char *p = header; *p && *p != '\n'; col++) {
+        size_t len = strcspn(p, ",\n");
+        if (len == n && strncmp(p, name, n) == 0) return col;
+        p += len;
+        if (*p == ',') p++;
+    }
+    fail_msg("no column %s", name);
+    return -1;
+}
+
+/* --baseline: base_X is the baseline's X and delta_X the change, to the
+ * bit, for a pivot turn against the brake turn; the table gives the
+ * change in % of the baseline's value. */
+static void test_baseline_columns(void **state)
+{
+    (void)state;
+    static batch_job job;
+    default_job(&job, CLI_FORMAT_CSV);
+    tt_scenario brake = job.base;
+    job.base.turn.mode = TT_MODE_PIVOT;
+    assert_true(tt_evaluate(&brake, &job.baseline) == TT_OK);
+    job.has_baseline = true;
+    job.baseline_name = "brake";
+    tt_result r;
+    assert_true(tt_evaluate(&job.base, &r) == TT_OK);
+    int rc;
+    char *text = run_to_string(&job, &rc);
+    assert_int_equal(rc, 0);
+    const char *row = strchr(text, '\n') + 1;
+    char f[64];
+    const struct { const char *name; double now, base; } cols[] = {
+        { "turning_radius", r.turning_radius, job.baseline.turning_radius },
+        { "yaw_rate", r.yaw_rate, job.baseline.yaw_rate },
+        { "MT_outer", r.outer.MT, job.baseline.outer.MT },
+        { "Md_inner", r.inner.Md, job.baseline.inner.Md },
+        { "T_outer", r.outer.T, job.baseline.outer.T },
+        { "gap_inner", r.inner.gap, job.baseline.inner.gap },
+    };
+    for (size_t k = 0; k < sizeof cols / sizeof cols[0]; k++) {
+        char bn[64], dn[64];
+        snprintf(bn, sizeof bn, "base_%s", cols[k].name);
+        snprintf(dn, sizeof dn, "delta_%s", cols[k].name);
+        assert_true(strtod(csv_field(row, csv_column(text, bn), f, sizeof f), NULL) == cols[k].base);
+        assert_true(strtod(csv_field(row, csv_column(text, dn), f, sizeof f), NULL) == cols[k].now - cols[k].base);
+    }
+    assert_string_equal(csv_field(row, csv_column(text, "status"), f, sizeof f), "ok");
+    free(text);
+    /* the table: T's change in % of the brake turn's */
+    job.format = CLI_FORMAT_TABLE;
+    text = run_to_string(&job, &rc);
+    char want[64];
+    snprintf(want, sizeof want, "%+.1f %%", 100 * (r.outer.T - job.baseline.outer.T) / fabs(job.baseline.outer.T));
+    const char *trow = strstr(text, "  T    sprocket torque");
+    assert_non_null(trow);
+    const char *eol = strchr(trow, '\n');
+    const char *hit = strstr(trow, want);
+    assert_true(hit && hit < eol);
+    assert_non_null(strstr(text, "Baseline: brake"));
+    free(text);
+    assert_true(batch_change_percent(1.0, 0.0) != batch_change_percent(1.0, 0.0));   /* NAN: no % of 0 */
+    assert_true(batch_change_percent(-3.0, -2.0) == -50.0);   /* a more negative value: its change is negative */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -453,6 +521,7 @@ int main(void)
         cmocka_unit_test(test_output_deterministic),
         cmocka_unit_test(test_predicted_outputs),
         cmocka_unit_test(test_no_turn_is_said_plainly),
+        cmocka_unit_test(test_baseline_columns),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
