@@ -20,7 +20,9 @@ static void doc_get(const app_state *a, history_doc *d)
     d->ref = a->ref;
     snprintf(d->preset_name, sizeof d->preset_name, "%s", a->preset_name);
     snprintf(d->preset_path, sizeof d->preset_path, "%s", a->preset_path);
+    d->preset_stamp = a->preset_stamp;
     d->preset_shipped = a->preset_shipped;
+    d->preset_shadows = a->preset_shadows;
     d->meta = a->meta;
 }
 
@@ -29,7 +31,9 @@ static void doc_put(app_state *a, const history_doc *d)
     a->ref = d->ref;
     snprintf(a->preset_name, sizeof a->preset_name, "%s", d->preset_name);
     snprintf(a->preset_path, sizeof a->preset_path, "%s", d->preset_path);
+    a->preset_stamp = d->preset_stamp;
     a->preset_shipped = d->preset_shipped;
+    a->preset_shadows = d->preset_shadows;
     a->meta = d->meta;
     state_set_scenario(a, &d->cur);
 }
@@ -694,12 +698,15 @@ app_reaction actions_baseline_preset(app_state *a, const char *ref)
         state_message(a, true, "baseline %s: out of memory", ref);
         goto done;
     }
-    if (paths_resolve_preset(ref, path, sizeof path, err, sizeof err) != TT_OK) {
+    if (strcmp(ref, APP_DEFAULT_PRESET) == 0) {   /* the built-in default, as :load takes it */
+        tt_scenario_default(&pr->scenario);
+        snprintf(path, sizeof path, "%s", APP_DEFAULT_PRESET);
+    } else if (paths_resolve_preset(ref, path, sizeof path, err, sizeof err) != TT_OK) {
         state_message(a, true, "baseline unchanged: %s", err);
         goto done;
     }
     errs->count = 0;
-    tt_status st = tt_preset_load(path, pr, errs);
+    tt_status st = strcmp(ref, APP_DEFAULT_PRESET) == 0 ? TT_OK : tt_preset_load(path, pr, errs);
     if (st != TT_OK) {
         state_message(a, true, "baseline unchanged: %s%s", errs->count ? errs->message[0] : tt_strerror(st),
                       errs->count > 1 ? " (and more errors)" : "");
@@ -728,7 +735,8 @@ app_reaction actions_baseline_preset(app_state *a, const char *ref)
     size_t n = strlen(base);
     if (n > 4 && strcmp(base + n - 4, ".ini") == 0) n -= 4;
     snprintf(a->base_label, sizeof a->base_label, "preset %.*s, %s", (int)(n > 120 ? 120 : n), base, mode);
-    state_message(a, false, "baseline pinned: %s (%s)", a->base_label, path);
+    if (strcmp(ref, APP_DEFAULT_PRESET) == 0) state_message(a, false, "baseline pinned: %s", a->base_label);
+    else state_message(a, false, "baseline pinned: %s (%s)", a->base_label, path);
 done:
     free(pr);
     free(errs);

@@ -10,6 +10,7 @@
 #include <limits.h>
 #include <stdbool.h>
 #include <stddef.h>
+#include "outfile.h"
 #include "preset.h"
 #include "scenario.h"
 
@@ -20,7 +21,8 @@ typedef struct {
     tt_scenario cur, ref;
     char preset_name[TT_PRESET_NAME_MAX];
     char preset_path[PATH_MAX];
-    bool preset_shipped;
+    tt_file_stamp preset_stamp;   /* the file as it was read: a save still notices a newer edit */
+    bool preset_shipped, preset_shadows;
     tt_preset_meta meta;
 } history_doc;
 
