@@ -92,6 +92,8 @@ expect "trackturn --plot s"               slip sinkage
 expect "trackturn --batch paddy-38"       paddy-38-brake paddy-38-pivot
 expect "trackturn my-f"                   my-field
 expect "trackturn --version "             # nothing after --version
+expect "trackturn --explain Md"           Md_outer Md_inner
+expect "trackturn --baseline paddy-38"    paddy-38-brake paddy-38-pivot
 
 # the lists are the program's: keys from its JSON output, the words of each
 # choice from its message for a bad one, the options from --help
@@ -110,6 +112,11 @@ for k in $keys; do
     if [ "$GOT" != "$want" ]; then bad=1; fail "--set $k=: completes [$(echo $GOT)], the program allows [$(echo $want)]"; fi
 done
 [ $bad = 0 ] && pass
+# the results --explain takes: the names its message for an unknown one lists
+results=$("$bin" --batch --explain no-such-result 2>&1 | sed -n 's/.*explain one of: //p' | tr ' ' '\n' | sort)
+complete_line "trackturn --explain "
+if [ -n "$results" ] && [ "$results" = "$GOT" ]; then pass
+else fail "--explain results differ from the program's: $(diff <(echo "$results") <(echo "$GOT") | grep '^[<>]' | tr '\n' ' ')"; fi
 opts=$("$bin" --help | grep -o -- '--[a-z][a-z-]*' | sort -u)
 complete_line "trackturn --"; listed=$GOT
 if [ "$opts" = "$listed" ]; then pass
