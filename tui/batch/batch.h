@@ -50,6 +50,7 @@ typedef struct {
     /* NULL, or a flag a signal handler sets: the run stops at once (the
      * point being solved is cancelled), with what was done written */
     const volatile sig_atomic_t *stop;
+    bool ascii;                    /* the table goes to a terminal that is not UTF-8 */
     /* --baseline PRESET: every point is compared with that preset's results */
     bool has_baseline;
     tt_result baseline;

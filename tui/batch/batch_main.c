@@ -7,6 +7,7 @@
 #include "batch_write.h"
 #include "exits.h"
 #include "explain.h"
+#include "textout.h"
 
 #include <errno.h>
 #include <signal.h>
@@ -16,6 +17,7 @@
 #include <string.h>
 #include <strings.h>
 #include <sysexits.h>
+#include <unistd.h>
 
 #include "fieldcheck.h"
 #include "fieldcheck_report.h"
@@ -32,9 +34,13 @@
  * so a slide shows smooth curves. */
 #define EXPORT_POINTS FIGURE_MAX_POINTS
 
-static void say(const char *msg)
+/* Messages for the user: stderr through textout, so that a file name or
+ * a value with escape sequences in it is shown, not obeyed. */
+static FILE *msg;
+
+static void say(const char *text)
 {
-    fprintf(stderr, "trackturn: %s\n", msg);
+    fprintf(msg, "trackturn: %s\n", text);
 }
 
 /* ---- presets ---------------------------------------------------------------- */
@@ -54,7 +60,7 @@ static int load_preset(const char *ref, loaded_preset *lp)
         return exits_of_status(TT_ERR_IO, EXITS_READING);
     }
     if (paths_preset_shadows(ref))
-        fprintf(stderr, "trackturn: %s: a user preset (%s) that shadows the shipped preset of that name; "
+        fprintf(msg, "trackturn: %s: a user preset (%s) that shadows the shipped preset of that name; "
                 "%s%s loads the shipped one\n", ref, lp->path, TT_PRESET_SHIPPED_PREFIX, ref);
     tt_preset_errors errors;
     memset(&errors, 0, sizeof errors);
@@ -63,7 +69,7 @@ static int load_preset(const char *ref, loaded_preset *lp)
         /* omitted keys take the built-in default (docs/presets.md), and we say which */
         char defaulted[1024];
         if (tt_preset_defaulted_text(&lp->preset, defaulted, sizeof defaulted) > 0 && defaulted[0])
-            fprintf(stderr, "trackturn: %s: not in the file, built-in default used for: %s\n",
+            fprintf(msg, "trackturn: %s: not in the file, built-in default used for: %s\n",
                     lp->path, defaulted);
         return 0;
     }
@@ -71,9 +77,9 @@ static int load_preset(const char *ref, loaded_preset *lp)
     for (size_t i = 0; i < kept; i++)
         say(errors.message[i]);
     if (errors.count > kept)
-        fprintf(stderr, "trackturn: %s: and %zu more errors\n", lp->path, errors.count - kept);
+        fprintf(msg, "trackturn: %s: and %zu more errors\n", lp->path, errors.count - kept);
     if (kept == 0)
-        fprintf(stderr, "trackturn: %s: %s\n", lp->path, tt_strerror(st));
+        fprintf(msg, "trackturn: %s: %s\n", lp->path, tt_strerror(st));
     return exits_of_status(st, EXITS_READING);
 }
 
@@ -108,10 +114,10 @@ static tt_status build_field_figure(const char *csv, const tt_scenario *base, fi
     tt_fieldcheck_predict(&d, base, pred, &sum);
     for (size_t i = 0; i < d.nruns; i++)   /* the plot leaves such runs out; say so */
         if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY)
-            fprintf(stderr, "trackturn: %s: %s: not plotted: %s\n", csv, d.runs[i].label, pred[i].message);
+            fprintf(msg, "trackturn: %s: %s: not plotted: %s\n", csv, d.runs[i].label, pred[i].message);
     st = figure_build_fieldcheck(&d, pred, &sum, fig);
     if (st != TT_OK) {
-        fprintf(stderr, "trackturn: --plot field: no run of %s has a measured torque that could be predicted\n", csv);
+        fprintf(msg, "trackturn: --plot field: no run of %s has a measured torque that could be predicted\n", csv);
         *rc = EX_DATAERR;
     }
     free(pred);
@@ -123,14 +129,14 @@ static int run_plot(const cli_options *o, const batch_job *job)
 {
     bool png = has_suffix(o->output, ".png");
     if (!png && !has_suffix(o->output, ".svg")) {
-        fprintf(stderr, "trackturn: -o %s: a figure is written as .svg or .png; name the file so\n", o->output);
+        fprintf(msg, "trackturn: -o %s: a figure is written as .svg or .png; name the file so\n", o->output);
         return EX_USAGE;
     }
     tt_issue issues[16];
     size_t n = tt_scenario_validate(&job->base, issues, 16);
     if (n > 0) {
         for (size_t i = 0; i < n && i < 16; i++)
-            fprintf(stderr, "trackturn: invalid scenario: %s\n", issues[i].message);
+            fprintf(msg, "trackturn: invalid scenario: %s\n", issues[i].message);
         return EX_DATAERR;
     }
     figure *fig = malloc(sizeof *fig);
@@ -151,14 +157,14 @@ static int run_plot(const cli_options *o, const batch_job *job)
         tt_result cur;
         tt_status est = tt_evaluate(&job->base, &cur);
         if (est == TT_ERR_NO_SOLUTION) {
-            fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n", cur.message);
+            fprintf(msg, "trackturn: the vehicle cannot turn here: %s\n", cur.message);
             free(fig);
             return EX_DATAERR;
         }
         st = figure_build_with(o->plot_kind, &job->base, &cur, EXPORT_POINTS, fig);
     }
     if (st != TT_OK) {
-        fprintf(stderr, "trackturn: --plot %s: cannot compute the figure: %s\n",
+        fprintf(msg, "trackturn: --plot %s: cannot compute the figure: %s\n",
                 figure_kind_name(o->plot_kind), tt_strerror(st));
         free(fig);
         return exits_of_status(st, EXITS_READING);
@@ -179,28 +185,28 @@ static int load_baseline(const char *ref, batch_job *job)
     static loaded_preset lp;
     int rc = load_preset(ref, &lp);
     if (rc != 0) {
-        fprintf(stderr, "trackturn: --baseline %s: the baseline preset cannot be used\n", ref);
+        fprintf(msg, "trackturn: --baseline %s: the baseline preset cannot be used\n", ref);
         return rc;
     }
     tt_issue issues[16];
     size_t n = tt_scenario_validate(&lp.preset.scenario, issues, 16);
     if (n > 0) {
         for (size_t i = 0; i < n && i < 16; i++)
-            fprintf(stderr, "trackturn: --baseline %s: invalid scenario: %s\n", ref, issues[i].message);
+            fprintf(msg, "trackturn: --baseline %s: invalid scenario: %s\n", ref, issues[i].message);
         return EX_DATAERR;
     }
     tt_status st = tt_evaluate(&lp.preset.scenario, &job->baseline);
     if (st == TT_ERR_NO_SOLUTION) {
-        fprintf(stderr, "trackturn: --baseline %s: the vehicle cannot turn here: %s\n", ref, job->baseline.message);
+        fprintf(msg, "trackturn: --baseline %s: the vehicle cannot turn here: %s\n", ref, job->baseline.message);
         return exits_of_status(st, EXITS_READING);
     }
     if (st != TT_OK && st != TT_ERR_ACCURACY) {
-        fprintf(stderr, "trackturn: --baseline %s: no results: %s\n", ref,
+        fprintf(msg, "trackturn: --baseline %s: no results: %s\n", ref,
                 job->baseline.message[0] ? job->baseline.message : tt_strerror(st));
         return exits_of_status(st, EXITS_READING);
     }
     if (st == TT_ERR_ACCURACY)
-        fprintf(stderr, "trackturn: --baseline %s: warning: the integrals reached only %.2g relative error\n", ref,
+        fprintf(msg, "trackturn: --baseline %s: warning: the integrals reached only %.2g relative error\n", ref,
                 job->baseline.max_relative_error);
     job->has_baseline = true;
     job->baseline_name = lp.preset.meta.name[0] ? lp.preset.meta.name : ref;
@@ -209,7 +215,7 @@ static int load_baseline(const char *ref, batch_job *job)
 }
 
 /* Write text to -o FILE (atomically) or standard output. */
-static int write_text(const cli_options *o, const char *text, size_t len)
+static int write_text(const cli_options *o, const char *text, size_t len, bool ascii)
 {
     char err[600];
     if (o->output) {
@@ -219,8 +225,13 @@ static int write_text(const cli_options *o, const char *text, size_t len)
         }
         return 0;
     }
-    if (fwrite(text, 1, len, stdout) != len || fflush(stdout) != 0) {
-        fprintf(stderr, "trackturn: writing standard output: %s\n", strerror(errno));
+    /* a terminal sees the text through textout: shown, not obeyed, in ASCII where not UTF-8 */
+    FILE *people = textout_open(stdout, ascii);
+    FILE *out = people ? people : stdout;
+    bool ok = fwrite(text, 1, len, out) == len;
+    if (people) ok = fclose(people) == 0 && ok;
+    if (!ok || fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(msg, "trackturn: writing standard output: %s\n", strerror(errno));
         return EX_IOERR;
     }
     return 0;
@@ -233,20 +244,20 @@ static int run_explain(const cli_options *o, const batch_job *job)
     if (!explain_find(o->explain)) {
         explain_page probe;
         explain_build(&job->base, NULL, o->explain, &probe, err, sizeof err);
-        fprintf(stderr, "trackturn: --explain: %s\n", err);
+        fprintf(msg, "trackturn: --explain: %s\n", err);
         return EX_USAGE;
     }
-    int rc = batch_check(job, stderr);
+    int rc = batch_check(job, msg);
     if (rc != 0)
         return rc;
     tt_result r;
     tt_status st = tt_evaluate(&job->base, &r);
     if (st == TT_ERR_NO_SOLUTION) {
-        fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n", r.message);
+        fprintf(msg, "trackturn: the vehicle cannot turn here: %s\n", r.message);
         return exits_of_status(st, EXITS_READING);
     }
     if (st != TT_OK && st != TT_ERR_ACCURACY) {
-        fprintf(stderr, "trackturn: no results: %s\n", r.message[0] ? r.message : tt_strerror(st));
+        fprintf(msg, "trackturn: no results: %s\n", r.message[0] ? r.message : tt_strerror(st));
         return exits_of_status(st, EXITS_READING);
     }
     explain_page *pg = malloc(sizeof *pg);
@@ -256,7 +267,7 @@ static int run_explain(const cli_options *o, const batch_job *job)
     }
     st = explain_build(&job->base, &r, o->explain, pg, err, sizeof err);
     if (st != TT_OK) {
-        fprintf(stderr, "trackturn: --explain: %s\n", err);
+        fprintf(msg, "trackturn: --explain: %s\n", err);
         free(pg);
         return EX_USAGE;
     }
@@ -276,7 +287,7 @@ static int run_explain(const cli_options *o, const batch_job *job)
     memcpy(text, head, (size_t)hn);
     memcpy(text + hn, body, len + 1);
     free(body);
-    rc = write_text(o, text, (size_t)hn + len);
+    rc = write_text(o, text, (size_t)hn + len, job->ascii);
     free(text);
     return rc;
 }
@@ -288,7 +299,7 @@ static int run_results(const cli_options *o, const batch_job *job)
     FILE *out = stdout;
     char err[600];
     if (!o->field_check) {
-        int rc = batch_check(job, stderr);
+        int rc = batch_check(job, msg);
         if (rc != 0)
             return rc;
     }
@@ -299,11 +310,18 @@ static int run_results(const cli_options *o, const batch_job *job)
         }
         out = of.fp;
     }
+    /* the table is for people: shown safely, and in ASCII on a terminal
+     * that is not UTF-8 (CSV and JSON keep their bytes; JSON escapes its own) */
+    FILE *people = NULL;
+    if (o->format == CLI_FORMAT_TABLE && (people = textout_open(out, job->ascii)) != NULL)
+        out = people;
     int rc;
     if (o->field_check)
-        rc = fieldcheck_report_run(o->field_check, &job->base, cli_format_name(o->format), out, stderr);
+        rc = fieldcheck_report_run(o->field_check, &job->base, cli_format_name(o->format), out, msg);
     else
-        rc = batch_run(job, out, stderr);
+        rc = batch_run(job, out, msg);
+    if (people && fclose(people) != 0 && rc == 0)
+        rc = EX_IOERR;
 
     if (o->output) {
         /* Keep a file whose invalid sweep points were reported (they are
@@ -317,7 +335,7 @@ static int run_results(const cli_options *o, const batch_job *job)
             tt_outfile_abort(&of);
         }
     } else if (fflush(stdout) != 0 || ferror(stdout)) {
-        fprintf(stderr, "trackturn: writing standard output: %s\n", strerror(errno));
+        fprintf(msg, "trackturn: writing standard output: %s\n", strerror(errno));
         return EX_IOERR;
     }
     return rc;
@@ -372,7 +390,20 @@ static void install_signals(void)
     }
 }
 
+static int run(const cli_options *o);
+
 int batch_main(const cli_options *o)
+{
+    msg = textout_open(stderr, !textout_locale_utf8());
+    if (!msg)
+        msg = stderr;
+    const int rc = run(o);
+    if (msg != stderr)
+        fclose(msg);
+    return rc;
+}
+
+static int run(const cli_options *o)
 {
     static batch_job job;          /* large; one per process */
     static loaded_preset lp;
@@ -409,16 +440,17 @@ int batch_main(const cli_options *o)
         }
         for (size_t j = 0; j < k; j++) {
             if (job.sweeps[j].param == job.sweeps[k].param) {
-                fprintf(stderr, "trackturn: --sweep %s: %s is already swept\n", o->sweeps[k],
+                fprintf(msg, "trackturn: --sweep %s: %s is already swept\n", o->sweeps[k],
                         job.sweeps[k].param->key);
                 return EX_USAGE;
             }
         }
         job.nsweeps++;
     }
+    job.ascii = !o->output && isatty(STDOUT_FILENO) == 1 && !textout_locale_utf8();
     char note[600];
     for (size_t i = 0; batch_input_note(&job, i, note, sizeof note); i++)
-        fprintf(stderr, "trackturn: note: %s\n", note);
+        fprintf(msg, "trackturn: note: %s\n", note);
     if (o->plot)
         return run_plot(o, &job);
     if (o->explain)
