@@ -2,7 +2,8 @@
  * (make bench). Usage: ui-bench TRACKTURN-BINARY [KEYS]
  *
  * Drives the real binary on a pseudo-terminal (the screen-test harness) at
- * 80x24 and at 200x60. On the slip field it sends KEYS (default 50)
+ * 80x24 and at 200x60, and at 200x60 with the plot in the whole window
+ * ('z', the largest figure). On the slip field it sends KEYS (default 50)
  * keystrokes, alternating '+' and '-' (every one changes a value, so the
  * results and the visible plot are recomputed), each time waiting until
  * the new value is on the screen. It reports two figures per size:
@@ -11,7 +12,7 @@
  *   seen: from writing the key to the pty until the last byte of the
  *         redraw arrived (output then quiet for 30 ms; adds the pty and
  *         the idle-time refinement of the plot to full resolution).
- * Each size runs three times: the main screen as it starts; with a
+ * Both sizes also run with a
  * baseline pinned ('b': every result row also shows its change); and with
  * the baseline and the explain page of MT_inner open ('x', the page is
  * rebuilt on every change).
@@ -55,7 +56,7 @@ static size_t read_timing(const char *path, double *out, size_t max)
     return n;
 }
 
-typedef enum { BENCH_PLAIN, BENCH_BASELINE, BENCH_EXPLAIN } bench_screen;
+typedef enum { BENCH_PLAIN, BENCH_FULL_PLOT, BENCH_BASELINE, BENCH_EXPLAIN } bench_screen;
 
 static int bench_size(const char *binary, int rows, int cols, int keys, bench_screen screen)
 {
@@ -79,6 +80,10 @@ static int bench_size(const char *binary, int rows, int cols, int keys, bench_sc
         scr_close(s);
         scr_home_remove(home);
         return 1;
+    }
+    if (screen == BENCH_FULL_PLOT) {
+        scr_send(s, "z");
+        scr_wait_text(s, "z returns", SCR_TIMEOUT_MS);
     }
     if (screen >= BENCH_BASELINE) {
         scr_send(s, "b");
@@ -130,7 +135,7 @@ static int bench_size(const char *binary, int rows, int cols, int keys, bench_sc
     double amed, amax, smed, smax;
     stats(mine, nmine, &amed, &amax);
     stats(seen, nseen, &smed, &smax);
-    static const char *const what[] = { "main screen", "baseline", "baseline+explain" };
+    static const char *const what[] = { "main screen", "z (whole window)", "baseline", "baseline+explain" };
     printf("ui-bench %3dx%-3d %-16s %d keys: app key_ms median %.2f max %.2f (%zu lines)   "
            "seen median %.2f max %.2f ms (%zu)  %s\n",
            cols, rows, what[screen], keys, amed, amax, nmine, smed, smax, nseen,
@@ -152,7 +157,8 @@ int main(int argc, char **argv)
         keys = 50;
     int rc = 0;
     for (int screen = BENCH_PLAIN; screen <= BENCH_EXPLAIN; screen++) {
-        rc |= bench_size(argv[1], 24, 80, keys, (bench_screen)screen);
+        if (screen != BENCH_FULL_PLOT)
+            rc |= bench_size(argv[1], 24, 80, keys, (bench_screen)screen);
         rc |= bench_size(argv[1], 60, 200, keys, (bench_screen)screen);
     }
     return rc ? 1 : 0;

@@ -53,6 +53,10 @@ const char *const *batch_result_columns(size_t *count);
  * moved); NAN when base is 0 and now is not. */
 double batch_change_percent(double now, double base);
 
+/* One CSV field: as it is, or in double quotes (quotes doubled) when it
+ * holds a comma, a quote or a newline. */
+void batch_csv_text(FILE *out, const char *s);
+
 /* Shortest "%.{15,16,17}g" text that reads back as exactly v, C locale.
  * Non-finite values give "" (the core never returns them; belt and braces). */
 int batch_format_number(char *buf, size_t len, double v);

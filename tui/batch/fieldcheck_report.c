@@ -14,6 +14,7 @@
 #include <string.h>
 #include <sysexits.h>
 
+#include "batch_write.h"
 #include "fieldcheck.h"
 #include "json.h"
 #include "units.h"
@@ -211,21 +212,6 @@ static void write_table(FILE *out, const char *path, const tt_fieldcheck_data *d
 
 /* ---- csv ---------------------------------------------------------------- */
 
-static void csv_text(FILE *out, const char *s)
-{
-    if (strpbrk(s, ",\"\n")) {
-        fputc('"', out);
-        for (; *s; s++) {
-            if (*s == '"')
-                fputc('"', out);
-            fputc(*s, out);
-        }
-        fputc('"', out);
-    } else {
-        fputs(s, out);
-    }
-}
-
 static void csv_num(FILE *out, bool has, double v)
 {
     if (has)
@@ -243,7 +229,7 @@ static void write_csv(FILE *out, const tt_fieldcheck_data *d, const tt_scenario 
     for (size_t i = 0; i < d->nruns; i++) {
         const tt_fieldcheck_run *r = &d->runs[i];
         const bool ok = pred[i].status == TT_OK || pred[i].status == TT_ERR_ACCURACY;
-        csv_text(out, r->label);
+        batch_csv_text(out, r->label);
         fprintf(out, ",%d,%s", r->line, mode_name((int)run_value(d, i, base, "turn.mode")));
         csv_num(out, true, run_value(d, i, base, "turn.slip_outer"));
         csv_num(out, true, run_value(d, i, base, "turn.skid_inner"));
@@ -259,7 +245,7 @@ static void write_csv(FILE *out, const tt_fieldcheck_data *d, const tt_scenario 
         csv_num(out, ok, pred[i].M_inner);
         csv_num(out, ok, pred[i].turning_radius);
         fputc(',', out);
-        csv_text(out, ok ? "ok" : pred[i].message);
+        batch_csv_text(out, ok ? "ok" : pred[i].message);
         fputc('\n', out);
     }
 }
