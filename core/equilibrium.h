@@ -8,6 +8,7 @@
 #include <stddef.h>
 #include "budget.h"
 #include "kinematics.h"
+#include "patch.h"
 #include "scenario.h"
 
 typedef struct {
@@ -16,6 +17,12 @@ typedef struct {
     double residual;          /* max relative residual of the three balances */
     unsigned iterations;
     size_t evaluations;       /* integrand evaluations spent on this solve */
+    /* the patch integrals at the root and their inputs (patches = true when
+     * kept; the inner input is zeroed when the inner patch is the point
+     * reflection of the outer one) */
+    bool patches;
+    tt_patch_input outer_input, inner_input;
+    tt_patch_result outer_patch, inner_patch;
 } tt_equilibrium;
 
 /* TT_ERR_NO_SOLUTION when no steady turn exists: err (may be NULL) says
@@ -23,8 +30,9 @@ typedef struct {
  * one", "... the soil cannot give the thrust this turn needs"), for a
  * front end to put after its own "the vehicle cannot turn here: ";
  * TT_ERR_BUDGET ("no steady turn found within the work budget ...") or
- * TT_ERR_CANCELLED when the budget stopped the search first. Uses a
- * default budget of TT_BUDGET_POINT evaluations. */
+ * TT_ERR_CANCELLED when the budget stopped the search first;
+ * TT_ERR_RANGE when a Bekker sinkage (E2) is not finite. Uses a default
+ * budget of TT_BUDGET_POINT evaluations. */
 tt_status tt_equilibrium_solve(const tt_scenario *s, tt_equilibrium *eq, char *err, size_t errlen);
 
 /* The same, trying first from a nearby solution (the previous point of a

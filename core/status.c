@@ -6,6 +6,8 @@
 #include <stdarg.h>
 #include <stdio.h>
 
+#include <gsl/gsl_errno.h>
+
 void tt_errorf(char *err, size_t errlen, const char *fmt, ...)
 {
     if (!err || !errlen)

@@ -1,6 +1,8 @@
 /* track.c — one track's load, pressure, sinkage and patch input (track.h). */
 #include "track.h"
 
+#include <stdio.h>
+
 #include "bekker.h"
 #include "shear.h"
 
@@ -37,4 +39,10 @@ void tt_track_patch_input(const tt_scenario *s, double belt_speed, double ground
         .tolerance = s->model.tolerance,
     };
     tt_shear_strength(s, tt_track_pressure(s), slip, &in->tau_max, &in->tau_max_long);
+}
+
+void tt_track_sinkage_message(const tt_scenario *s, char *buf, size_t len)
+{
+    snprintf(buf, len, "the Bekker sinkage (E2) is not a finite number for these soil values: "
+             "(p/(k_c/b + k_phi))^(1/n) with n = %.3g overflows", s->soil.sinkage_exponent);
 }

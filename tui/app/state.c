@@ -131,7 +131,7 @@ static void evaluate(app_state *a)
     } else {
         a->result_ok = false;
         snprintf(a->result_error, sizeof a->result_error, "the model could not be evaluated: %s",
-                 tt_strerror(st));
+                 a->result.message[0] ? a->result.message : tt_strerror(st));
     }
 }
 
