@@ -428,6 +428,12 @@ static void integral_page(ex_ctx *c, bool inner, ex_integral which)
         TEXT(c, "  %-10sso it took no evaluations of its own (the outer one: %zu cells, %zu boxes,", "", pr->cells,
              pr->regions);
         TEXT(c, "  %-10s%zu integrand evaluations)", "", c->r->outer.evaluations);
+    } else if (c->r->predicted && k.tr->evaluations == 0) {
+        TEXT(c, "  %-10sthe equilibrium (E4) integrated this very patch last, to a tolerance at", "");
+        TEXT(c, "  %-10sleast as tight, and its integrals are taken: %zu cells in the first partition,", "",
+             pr->cells);
+        TEXT(c, "  %-10s%zu boxes after refinement; the whole point took %zu integrand evaluations", "",
+             pr->regions, c->r->evaluations);
     } else {
         TEXT(c, "  %-10swork: %zu cells in the first partition, %zu boxes after refinement,", "", pr->cells,
              pr->regions);
