@@ -716,10 +716,13 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         if (!converged && cap < own_cap && it.evals + 2 * GM_POINTS > cap)
             tt_budget_exhaust(budget);          /* it was the budget that ran out */
     }
+    const size_t nregions = h.n;
     free(h.r);
     free(maps);
 
     store(&c, flip, val, err, rel_error, it.evals, out);
+    out->cells = (size_t)nmaps;
+    out->regions = nregions;
     out->capped = !converged && it.evals + 2 * GM_POINTS > cap;
     if (budget && budget->stop == TT_ERR_CANCELLED)
         return TT_ERR_CANCELLED;

@@ -12,13 +12,13 @@
  *   seen: from writing the key to the pty until the last byte of the
  *         redraw arrived (output then quiet for 30 ms; adds the pty and
  *         the idle-time refinement of the plot to full resolution).
- * Then the same at 200x60 with the soil's spreads (tests/golden/uncertain.ini)
- * once on the sensitivity view and once on the slip plot with its 90 %
- * band: the idle-time work (tornado rows, 1000 Monte Carlo samples, 100
- * band figures) runs between the keys, so "seen" then includes it. A third
- * figure, for every run:
- *   shown: from writing the key until the new value is in its field (with
- *          spreads the key waits for at most one slice of idle work).
+ * Both sizes also run with a
+ * baseline pinned ('b': every result row also shows its change); and with
+ * the baseline and the explain page of MT_inner open ('x', the page is
+ * rebuilt on every change). At 200x60 also with inputs that have spreads
+ * (tests/golden/uncertain.ini): the tornado of the sensitivity view, and
+ * the slip plot's 90 % band; that work runs between keys in slices, so a
+ * key waits at most for the slice in progress.
  * Target: app median and max <= 16 ms. Exit 0 always unless it cannot run
  * (a bench reports, it does not fail the build). */
 #include <math.h>
@@ -59,26 +59,11 @@ static size_t read_timing(const char *path, double *out, size_t max)
     return n;
 }
 
-/* Until the row of field p shows text; the time then, or -1. */
-static double wait_field_text(scr_session *s, const tt_param *p, const char *text)
-{
-    double end = scr_now_ms() + SCR_TIMEOUT_MS;
-    char row[4096];
-    while (scr_now_ms() < end) {
-        int r = scr_find_row(s, p->label);
-        if (r >= 0) {
-            scr_row(s, r, row, sizeof row);
-            const char *at = strstr(row, p->label);
-            if (at && strstr(at, text))
-                return scr_now_ms();
-        }
-        scr_pump(s, 1);
-    }
-    return -1;
-}
+typedef enum {
+    BENCH_PLAIN, BENCH_FULL_PLOT, BENCH_BASELINE, BENCH_EXPLAIN, BENCH_TORNADO, BENCH_BAND, BENCH_SCREENS
+} bench_screen;
 
-static int bench_size(const char *binary, int rows, int cols, int keys, const char *preset, const char *setup,
-                      const char *label)
+static int bench_size(const char *binary, int rows, int cols, int keys, bench_screen screen)
 {
     char home[256];
     if (!scr_home_new(home, sizeof home))
@@ -87,8 +72,9 @@ static int bench_size(const char *binary, int rows, int cols, int keys, const ch
     snprintf(timing, sizeof timing, "%s/timing.log", home);
     snprintf(env_timing, sizeof env_timing, "TRACKTURN_TIMING=%s", timing);
     const char *env[] = { env_timing, NULL };
-    const char *args[] = { preset, NULL };
-    scr_session *s = scr_open(binary, preset ? args : NULL, rows, cols, env, home);
+    const bool spreads = screen == BENCH_TORNADO || screen == BENCH_BAND;
+    const char *args[] = { "tests/golden/uncertain.ini", NULL };
+    scr_session *s = scr_open(binary, spreads ? args : NULL, rows, cols, env, home);
     if (!s || !scr_wait_text(s, "F1Help", SCR_TIMEOUT_MS)) {
         fprintf(stderr, "ui-bench: %s did not start at %dx%d\n", binary, cols, rows);
         scr_close(s);
@@ -102,10 +88,19 @@ static int bench_size(const char *binary, int rows, int cols, int keys, const ch
         scr_home_remove(home);
         return 1;
     }
-    if (setup) {
-        scr_send(s, setup);
-        if (strcmp(setup, "z") == 0)
-            scr_wait_text(s, "z returns", SCR_TIMEOUT_MS);
+    if (screen == BENCH_FULL_PLOT) {
+        scr_send(s, "z");
+        scr_wait_text(s, "z returns", SCR_TIMEOUT_MS);
+    }
+    if (screen == BENCH_TORNADO)
+        scr_send(s, ":sensitivity\r");
+    if (screen == BENCH_BASELINE || screen == BENCH_EXPLAIN) {
+        scr_send(s, "b");
+        scr_wait_text(s, "Results vs base", SCR_TIMEOUT_MS);
+    }
+    if (screen == BENCH_EXPLAIN) {
+        scr_send(s, ":explain MT_inner\r");
+        scr_wait_text(s, "Explain MT_inner", SCR_TIMEOUT_MS);
     }
     scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
     /* skip what start-up and navigation logged */
@@ -116,20 +111,12 @@ static int bench_size(const char *binary, int rows, int cols, int keys, const ch
     tt_scenario_default(&sc);
     double v0 = tt_param_get(&sc, p);
     double *seen = calloc((size_t)keys, sizeof *seen);
-    double *shown = calloc((size_t)keys, sizeof *shown);
-    size_t nseen = 0, nshown = 0;
+    size_t nseen = 0;
     for (int k = 0; k < keys; k++) {
         bool up = k % 2 == 0;
         tt_param_set(&sc, p, up ? v0 + p->step : v0);
         double t0 = scr_now_ms();
         scr_send(s, up ? "+" : "-");
-        {
-            char val[48];
-            tt_param_format_number(p, tt_param_get(&sc, p), val, sizeof val);
-            double at = wait_field_text(s, p, val);
-            if (at >= 0)
-                shown[nshown++] = at - t0;
-        }
         /* the redraw is over when the output pauses for 30 ms */
         double last = scr_wait_redraw(s, 30, SCR_TIMEOUT_MS);
         if (last >= 0)
@@ -140,6 +127,10 @@ static int bench_size(const char *binary, int rows, int cols, int keys, const ch
     tt_param_format_number(p, tt_param_get(&sc, p), want, sizeof want);
     if (!scr_wait_text(s, want, SCR_TIMEOUT_MS))
         fprintf(stderr, "ui-bench: %s never showed %s\n", p->key, want);
+    if (screen == BENCH_EXPLAIN) {
+        scr_send(s, "\033");   /* q would only close the page */
+        scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
+    }
     scr_send(s, "q");
     if (scr_wait_text(s, "(y/n/c)", 3000))
         scr_send(s, "n");
@@ -153,18 +144,13 @@ static int bench_size(const char *binary, int rows, int cols, int keys, const ch
     double amed, amax, smed, smax;
     stats(mine, nmine, &amed, &amax);
     stats(seen, nseen, &smed, &smax);
-    printf("ui-bench %3dx%-3d %s%d keys: app key_ms median %.2f max %.2f (%zu lines)   "
+    static const char *const what[BENCH_SCREENS] = { "main screen", "z (whole window)", "baseline",
+                                                      "baseline+explain", "spreads+tornado", "spreads+band" };
+    printf("ui-bench %3dx%-3d %-16s %d keys: app key_ms median %.2f max %.2f (%zu lines)   "
            "seen median %.2f max %.2f ms (%zu)  %s\n",
-           cols, rows, label, keys, amed, amax, nmine, smed, smax, nseen,
+           cols, rows, what[screen], keys, amed, amax, nmine, smed, smax, nseen,
            nmine == 0 ? "NO TIMING LINES" : amax <= 16.0 ? "<= 16 ms: ok" : "over 16 ms");
-    {
-        double hmed, hmax;
-        stats(shown, nshown, &hmed, &hmax);
-        printf("ui-bench %3dx%-3d %sshown (key to the new value on screen) median %.2f max %.2f ms (%zu)\n", cols,
-               rows, label, hmed, hmax, nshown);
-    }
     free(seen);
-    free(shown);
     scr_home_remove(home);
     return 0;
 }
@@ -179,11 +165,11 @@ int main(int argc, char **argv)
     int keys = argc > 2 ? atoi(argv[2]) : 50;
     if (keys < 2 || keys > 1000)
         keys = 50;
-    int rc = bench_size(argv[1], 24, 80, keys, NULL, NULL, "");
-    rc |= bench_size(argv[1], 60, 200, keys, NULL, NULL, "");
-    rc |= bench_size(argv[1], 60, 200, keys, NULL, "z", "z ");
-    /* with spreads: the work between keys must not hold them up */
-    rc |= bench_size(argv[1], 60, 200, keys, "tests/golden/uncertain.ini", ":sensitivity\r", "spreads+tornado ");
-    rc |= bench_size(argv[1], 60, 200, keys, "tests/golden/uncertain.ini", NULL, "spreads+band ");
+    int rc = 0;
+    for (int screen = BENCH_PLAIN; screen < BENCH_SCREENS; screen++) {
+        if (screen == BENCH_PLAIN || screen == BENCH_BASELINE || screen == BENCH_EXPLAIN)
+            rc |= bench_size(argv[1], 24, 80, keys, (bench_screen)screen);
+        rc |= bench_size(argv[1], 60, 200, keys, (bench_screen)screen);
+    }
     return rc ? 1 : 0;
 }

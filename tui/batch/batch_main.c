@@ -6,6 +6,7 @@
 #include "batch.h"
 #include "batch_write.h"
 #include "exits.h"
+#include "explain.h"
 #include "textout.h"
 
 #include <errno.h>
@@ -174,6 +175,120 @@ static int run_plot(const cli_options *o, const batch_job *job)
         return exits_of_status(st, EXITS_WRITING);
     }
     return 0;
+}
+
+/* --baseline PRESET: that preset's results, evaluated once, beside every
+ * point. Returns 0 or the exit status of what went wrong (said on stderr). */
+static int load_baseline(const char *ref, batch_job *job)
+{
+    static loaded_preset lp;
+    int rc = load_preset(ref, &lp);
+    if (rc != 0) {
+        fprintf(msg, "trackturn: --baseline %s: the baseline preset cannot be used\n", ref);
+        return rc;
+    }
+    tt_issue issues[16];
+    size_t n = tt_scenario_validate(&lp.preset.scenario, issues, 16);
+    if (n > 0) {
+        for (size_t i = 0; i < n && i < 16; i++)
+            fprintf(msg, "trackturn: --baseline %s: invalid scenario: %s\n", ref, issues[i].message);
+        return EX_DATAERR;
+    }
+    tt_status st = tt_evaluate(&lp.preset.scenario, &job->baseline);
+    if (st == TT_ERR_NO_SOLUTION) {
+        fprintf(msg, "trackturn: --baseline %s: the vehicle cannot turn here: %s\n", ref, job->baseline.message);
+        return exits_of_status(st, EXITS_READING);
+    }
+    if (st != TT_OK && st != TT_ERR_ACCURACY) {
+        fprintf(msg, "trackturn: --baseline %s: no results: %s\n", ref,
+                job->baseline.message[0] ? job->baseline.message : tt_strerror(st));
+        return exits_of_status(st, EXITS_READING);
+    }
+    if (st == TT_ERR_ACCURACY)
+        fprintf(msg, "trackturn: --baseline %s: warning: the integrals reached only %.2g relative error\n", ref,
+                job->baseline.max_relative_error);
+    job->has_baseline = true;
+    job->baseline_name = lp.preset.meta.name[0] ? lp.preset.meta.name : ref;
+    job->baseline_origin = lp.path;
+    return 0;
+}
+
+/* Write text to -o FILE (atomically) or standard output. */
+static int write_text(const cli_options *o, const char *text, size_t len, bool ascii)
+{
+    char err[600];
+    if (o->output) {
+        if (tt_outfile_write(o->output, text, len, NULL, err, sizeof err) != TT_OK) {
+            say(err);
+            return EX_CANTCREAT;
+        }
+        return 0;
+    }
+    /* a terminal sees the text through textout: shown, not obeyed, in ASCII where not UTF-8 */
+    FILE *people = textout_open(stdout, ascii);
+    FILE *out = people ? people : stdout;
+    bool ok = fwrite(text, 1, len, out) == len;
+    if (people) ok = fclose(people) == 0 && ok;
+    if (!ok || fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(msg, "trackturn: writing standard output: %s\n", strerror(errno));
+        return EX_IOERR;
+    }
+    return 0;
+}
+
+/* --explain RESULT: the derivation of one result of the base scenario. */
+static int run_explain(const cli_options *o, const batch_job *job)
+{
+    char err[1024];
+    if (!explain_find(o->explain)) {
+        explain_page probe;
+        explain_build(&job->base, NULL, o->explain, &probe, err, sizeof err);
+        fprintf(msg, "trackturn: --explain: %s\n", err);
+        return EX_USAGE;
+    }
+    int rc = batch_check(job, msg);
+    if (rc != 0)
+        return rc;
+    tt_result r;
+    tt_status st = tt_evaluate(&job->base, &r);
+    if (st == TT_ERR_NO_SOLUTION) {
+        fprintf(msg, "trackturn: the vehicle cannot turn here: %s\n", r.message);
+        return exits_of_status(st, EXITS_READING);
+    }
+    if (st != TT_OK && st != TT_ERR_ACCURACY) {
+        fprintf(msg, "trackturn: no results: %s\n", r.message[0] ? r.message : tt_strerror(st));
+        return exits_of_status(st, EXITS_READING);
+    }
+    explain_page *pg = malloc(sizeof *pg);
+    if (!pg) {
+        say("out of memory");
+        return EX_OSERR;
+    }
+    st = explain_build(&job->base, &r, o->explain, pg, err, sizeof err);
+    if (st != TT_OK) {
+        fprintf(msg, "trackturn: --explain: %s\n", err);
+        free(pg);
+        return EX_USAGE;
+    }
+    size_t len = 0;
+    char *body = explain_text(pg, &len);
+    free(pg);
+    char head[1200];
+    int hn = snprintf(head, sizeof head, "trackturn %s: %s%s%s%s\n\n", TT_VERSION, job->scenario_name,
+                      job->scenario_origin ? " (" : "", job->scenario_origin ? job->scenario_origin : "",
+                      job->scenario_origin ? ")" : "");
+    char *text = body ? malloc((size_t)hn + len + 1) : NULL;
+    if (!text) {
+        free(body);
+        say("out of memory");
+        return EX_OSERR;
+    }
+    memcpy(text, head, (size_t)hn);
+    memcpy(text + hn, body, len + 1);
+    free(body);
+    rc = write_text(o, text, (size_t)hn + len, job->ascii);
+    free(text);
+    return rc;
 }
 
 /* Run the results (or field check) into -o FILE or stdout. */
@@ -353,5 +468,12 @@ static int run(const cli_options *o)
         fprintf(msg, "trackturn: note: %s\n", note);
     if (o->plot)
         return run_plot(o, &job);
+    if (o->explain)
+        return run_explain(o, &job);
+    if (o->baseline) {
+        int rc = load_baseline(o->baseline, &job);
+        if (rc != 0)
+            return rc;
+    }
     return run_results(o, &job);
 }

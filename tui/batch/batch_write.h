@@ -43,6 +43,18 @@ void batch_write_end(batch_writer *w);
 /* The table's first lines: program, scenario name and file, source. */
 void batch_write_title(FILE *f, const batch_job *job);
 
+/* The result columns of CSV output, in order: the paper's model and E5
+ * (turning_radius ... rel_error), then the last BATCH_E4_COLUMNS, written
+ * only with predicted kinematics (slip_outer ... T_eq_inner). The names
+ * :explain and --explain take. */
+#define BATCH_E4_COLUMNS 5
+const char *const *batch_result_columns(size_t *count);
+
+/* The change of a result against a baseline, in % of the baseline's
+ * magnitude: 100 (now - base)/|base| (the sign says which way the value
+ * moved); NAN when base is 0 and now is not. */
+double batch_change_percent(double now, double base);
+
 /* One CSV field: as it is, or in double quotes (quotes doubled) when it
  * holds a comma, a quote or a newline. */
 void batch_csv_text(FILE *out, const char *s);

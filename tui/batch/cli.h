@@ -40,6 +40,8 @@ typedef struct {
     uint64_t seed;           /* --seed S */
     bool sensitivity;        /* --sensitivity [RESULT] */
     const char *sensitivity_result;   /* RESULT or NULL (all) */
+    const char *explain;     /* --explain RESULT: the derivation of one result (explain.h) */
+    const char *baseline;    /* --baseline PRESET: every point compared with that preset's results */
 } cli_options;
 
 const char *cli_format_name(cli_format f);               /* "table", "csv", "json" */
