@@ -18,7 +18,27 @@
  * smooth integrands. Every cell is then integrated with the adaptive
  * Genz-Malik 7/5 rule (17 points per 2-D box, the degree-5 rule embedded
  * as error estimate), always subdividing the box with the worst error
- * until all four integrals meet the tolerance. */
+ * until all four integrals meet the tolerance.
+ *
+ * The fully mobilised part in closed form. The stress is
+ * tau (1 - e^(-j/K)) times the direction opposite V_s; the part tau times
+ * the direction has a closed form over the rectangle (closed_form below),
+ * so the cubature only integrates -tau e^(-j/K) times the direction, which
+ * lives in the leading-edge layer and around the cone and is ~0 elsewhere:
+ * the direction field's variation (steep near V_s = 0) no longer costs
+ * cubature anywhere it is fully mobilised. Done where the ground path turns
+ * less than once over the patch (omega L/U < 2 pi); beyond that j has a
+ * valley per revolution, cut by the partition ("ridges"), and the whole
+ * integrand is integrated.
+ *
+ * Derivatives. On request the integrals' derivatives with respect to the
+ * ground speed v, the yaw rate omega and the offset s0 come from the same
+ * points and partition (forward mode through the integrand, and the
+ * derivative of the closed form): the integrand is continuous across the
+ * cuts, which move with the parameters, so there are no boundary terms,
+ * and the Duffy stars around V_s = 0 also absorb the 1/r of the
+ * direction's derivative. Their error is not controlled (a Newton
+ * Jacobian needs no more). */
 #include "patch.h"
 
 #include <math.h>
@@ -30,9 +50,15 @@
 #include "shear.h"
 
 #define NCOMP 4            /* Fx, Fy, y*tau_x, x*tau_y */
+#define NDIR 3             /* derivative directions: v, omega, s0 */
+#define NDER (NDIR * NCOMP)
 #define MAX_BREAKS 24
 #define NEAR 0.25        /* a singular point this close outside the patch (relative) still shapes it */
 #define DEFAULT_MAX_EVALS 4000000u
+#define TWO_PI 6.283185307179586
+/* The remainder e^(-j/K) below this fraction of the tolerance is no
+ * feature: a singular point or valley where it has died out needs no cell. */
+#define REST_NEGLIGIBLE 1e-2
 
 /* ---- integrand ------------------------------------------------------------ */
 
@@ -43,6 +69,8 @@ typedef struct {
     double U, v, omega, s0, L, b;
     double tau_lat, tau_long, K;
     bool gradual, locked;
+    bool rest;                    /* the cubature integrates -e^(-j/K) only: the fully
+                                     mobilised part is in closed form */
     double y_edge;                /* leading edge (L/2 when U > 0) */
 } canon;
 
@@ -63,9 +91,13 @@ static void integrand_on_line(const canon *c, const tt_shear_line *line, double 
     if (line) {
         /* (5)/(11): 1 - e^(-j/K); expm1 only where the difference would
          * cancel (j < K/2: 1 - e^(-1/2) loses under one bit), since exp is
-         * about half the cost and most of the patch is well mobilised */
+         * about half the cost and most of the patch is well mobilised. The
+         * remainder (c->rest) is -e^(-j/K). */
         const double jk = tt_shear_line_displacement(line, wx) / c->K;
-        mob = jk < 0.5 ? -expm1(-jk) : 1.0 - exp(-jk);
+        if (c->rest)
+            mob = -exp(-jk);
+        else
+            mob = jk < 0.5 ? -expm1(-jk) : 1.0 - exp(-jk);
     }
     const double inv = 1.0 / sqrt(vs2);
     const double tx = c->tau_lat * mob * (-vsx) * inv;    /* tau cos(delta), (10) */
@@ -76,19 +108,78 @@ static void integrand_on_line(const canon *c, const tt_shear_line *line, double 
     f[3] = x * ty;
 }
 
-/* NULL when the shear is fully mobilised everywhere (no displacement needed). */
-static const tt_shear_line *prepare_line(const canon *c, double y, tt_shear_line *line)
+/* The same with the derivatives df[k*NCOMP + i] of component i with
+ * respect to v, omega, s0 (k = 0, 1, 2); the line prepared with
+ * tt_shear_line_init_d. */
+static void integrand_d_on_line(const canon *c, const tt_shear_line *line, double x, double y,
+                                double f[NCOMP], double df[NDER])
+{
+    const double wx = c->v + c->omega * x;
+    const double yr = y - c->s0;
+    const double vsx = -c->omega * yr;
+    const double vsy = wx - c->U;
+    const double vs2 = vsx * vsx + vsy * vsy;
+    if (vs2 == 0.0) {
+        f[0] = f[1] = f[2] = f[3] = 0.0;
+        memset(df, 0, NDER * sizeof *df);
+        return;
+    }
+    double mob = 1.0, e = 0.0;
+    double dj[NDIR] = {0.0, 0.0, 0.0};
+    if (line) {
+        const double jk = tt_shear_line_displacement_d(line, wx, x, dj) / c->K;
+        e = exp(-jk);
+        mob = c->rest ? -e : (jk < 0.5 ? -expm1(-jk) : 1.0 - e);
+    }
+    const double inv = 1.0 / sqrt(vs2);
+    const double ex = -vsx * inv, ey = -vsy * inv;  /* unit vector opposite V_s */
+    const double tx = c->tau_lat * mob * ex;
+    const double ty = c->tau_long * mob * ey;
+    f[0] = tx;
+    f[1] = ty;
+    f[2] = y * tx;
+    f[3] = x * ty;
+    /* d V_s/d(v, omega, s0) = (0, 1), (-yr, x), (omega, 0); the unit vector's
+     * derivative is the normal part of d V_s over |V_s|; d mob = e dj/K in
+     * both forms of mob */
+    const double dvx[NDIR] = {0.0, -yr, c->omega}, dvy[NDIR] = {1.0, x, 0.0};
+    for (int k = 0; k < NDIR; k++) {
+        const double along = ex * dvx[k] + ey * dvy[k];
+        const double dex = -(dvx[k] - ex * along) * inv;
+        const double dey = -(dvy[k] - ey * along) * inv;
+        const double dmob = e * dj[k] / c->K;
+        const double dtx = c->tau_lat * (dmob * ex + mob * dex);
+        const double dty = c->tau_long * (dmob * ey + mob * dey);
+        double *d = df + k * NCOMP;
+        d[0] = dtx;
+        d[1] = dty;
+        d[2] = y * dtx;
+        d[3] = x * dty;
+    }
+}
+
+/* NULL when the shear is fully mobilised everywhere (no displacement
+ * needed); with derivatives, prepared for them. */
+static const tt_shear_line *prepare_line(const canon *c, double y, bool derivs, tt_shear_line *line)
 {
     if (!c->gradual || c->locked)
         return NULL;
-    tt_shear_line_init(line, c->U, c->omega, y - c->s0, c->y_edge - c->s0);
+    if (derivs)
+        tt_shear_line_init_d(line, c->U, c->omega, y - c->s0, c->y_edge - c->s0);
+    else
+        tt_shear_line_init(line, c->U, c->omega, y - c->s0, c->y_edge - c->s0);
     return line;
 }
 
-static void integrand(const canon *c, double x, double y, double f[NCOMP])
+/* The integrand at one point (with df, and its derivatives). */
+static void integrand(const canon *c, double x, double y, double f[NCOMP], double *df)
 {
     tt_shear_line line;
-    integrand_on_line(c, prepare_line(c, y, &line), x, y, f);
+    const tt_shear_line *lp = prepare_line(c, y, df != NULL, &line);
+    if (df)
+        integrand_d_on_line(c, lp, x, y, f, df);
+    else
+        integrand_on_line(c, lp, x, y, f);
 }
 
 static void canonicalise(const tt_patch_input *in, canon *c, double *flip)
@@ -106,6 +197,7 @@ static void canonicalise(const tt_patch_input *in, canon *c, double *flip)
     c->K = in->shear_modulus;
     c->gradual = tt_shear_is_gradual(in->shear_law) && in->shear_modulus > 0.0;
     c->locked = (c->U == 0.0);   /* theta -> infinity: fully mobilised ((6)-(7)) */
+    c->rest = false;
     c->y_edge = 0.5 * in->length;
 }
 
@@ -114,7 +206,7 @@ void tt_patch_stress(const tt_patch_input *in, double x, double y, double *tau_x
     canon c;
     double flip, f[NCOMP];
     canonicalise(in, &c, &flip);
-    integrand(&c, flip * x, flip * y, f);
+    integrand(&c, flip * x, flip * y, f, NULL);
     *tau_x = flip * f[0];
     *tau_y = flip * f[1];
 }
@@ -133,6 +225,7 @@ typedef struct {
     double c[2], h[2];            /* parameter-space box: centre, half widths */
     int map;                      /* index into the cell maps */
     int axis;                     /* axis to split next */
+    int slot;                     /* its derivatives in the integrator's store (or -1) */
     double val[NCOMP], err[NCOMP];
     double key;                   /* weighted worst error (heap order) */
 } region;
@@ -142,7 +235,31 @@ typedef struct {
     const cell_map *maps;
     double scale[NCOMP];          /* natural magnitudes, to weigh errors */
     size_t evals;
+    /* derivatives (NULL when not asked for): one NDER vector per region
+     * slot; a split reuses the parent's slot for one child */
+    double (*dstore)[NDER];
+    size_t dcount, dcap;
 } integrator;
+
+/* A slot for a new region's derivatives; -1 if none are kept or there is
+ * no memory (then the integrator's dstore is freed and derivatives off). */
+static int new_slot(integrator *it)
+{
+    if (!it->dstore)
+        return -1;
+    if (it->dcount == it->dcap) {
+        const size_t cap = 2 * it->dcap;
+        double (*p)[NDER] = realloc(it->dstore, cap * sizeof *p);
+        if (!p) {
+            free(it->dstore);
+            it->dstore = NULL;
+            return -1;
+        }
+        it->dstore = p;
+        it->dcap = cap;
+    }
+    return (int)it->dcount++;
+}
 
 /* The 17 Genz-Malik points of a box in its parameter space (u, s), in the
  * order the rule combines them: centre, the two axes at +-l2 and +-l4,
@@ -154,15 +271,17 @@ enum { GM_POINTS = 17 };
 static const int u_line[GM_POINTS] = {0, 1, 2, 3, 4, 0, 0, 0, 0, 4, 4, 3, 3, 6, 6, 5, 5};
 static const int s_line[GM_POINTS] = {0, 0, 0, 0, 0, 1, 2, 3, 4, 4, 3, 4, 3, 6, 5, 6, 5};
 
-/* Evaluate the integrand at the 17 points of one box. Points on one line
- * y = const share its shear geometry (contact time, hull rotation: a
- * sincos and a division, about a third of the cost of a point). In a plain
- * box the 17 points lie on 7 lines s = const, and so they do in a Duffy
- * triangle over a horizontal side (B - A along x, so y = P_y + u A_y
- * depends on u alone: 7 lines u = const); a triangle over a vertical side
- * has 17 distinct lines. The values are the same as point by point. */
+/* Evaluate the integrand at the 17 points of one box (and, with df, its
+ * derivatives). Points on one line y = const share its shear geometry
+ * (contact time, hull rotation: a sincos and a division, about a third of
+ * the cost of a point). In a plain box the 17 points lie on 7 lines
+ * s = const, and so they do in a Duffy triangle over a horizontal side
+ * (B - A along x, so y = P_y + u A_y depends on u alone: 7 lines u = const);
+ * a triangle over a vertical side has 17 distinct lines. The values are
+ * the same as point by point. */
 static void eval_points(integrator *it, const cell_map *m, const double u[GM_POINTS],
-                        const double s[GM_POINTS], double f[GM_POINTS][NCOMP])
+                        const double s[GM_POINTS], double f[GM_POINTS][NCOMP],
+                        double (*df)[NDER])
 {
     const canon *c = it->c;
     const int *shared = !m->duffy ? s_line : (m->dy == 0.0 ? u_line : NULL);
@@ -176,26 +295,34 @@ static void eval_points(integrator *it, const cell_map *m, const double u[GM_POI
             x = m->px + u[q] * (m->ax + s[q] * m->dx);
             y = m->py + u[q] * (m->ay + s[q] * m->dy);
         }
+        double *dq = df ? df[q] : NULL;
         if (shared) {
             const int l = shared[q];
             if (!ready[l]) {
-                lp[l] = prepare_line(c, y, &ln[l]);
+                lp[l] = prepare_line(c, y, dq != NULL, &ln[l]);
                 ready[l] = true;
             }
-            integrand_on_line(c, lp[l], x, y, f[q]);
+            if (dq)
+                integrand_d_on_line(c, lp[l], x, y, f[q], dq);
+            else
+                integrand_on_line(c, lp[l], x, y, f[q]);
         } else {
-            integrand(c, x, y, f[q]);
+            integrand(c, x, y, f[q], dq);
         }
         if (m->duffy) {
             const double w = u[q] * m->jac;        /* dA = u |det| du ds */
             for (int k = 0; k < NCOMP; k++)
                 f[q][k] *= w;
+            if (dq)
+                for (int k = 0; k < NDER; k++)
+                    dq[k] *= w;
         }
     }
 }
 
 /* Genz-Malik degree-7 rule with embedded degree-5 rule, 2-D (Genz & Malik
- * 1980; the weights as in Johnson's hcubature). */
+ * 1980; the weights as in Johnson's hcubature). The derivatives, which
+ * steer nothing, get the degree-7 sum only. */
 static void genz_malik(integrator *it, region *r)
 {
     static const double l2 = 0.35856858280031809199;  /* sqrt(9/70) */
@@ -224,8 +351,9 @@ static void genz_malik(integrator *it, region *r)
         cy + hy * l2, cy - hy * l2, cy + hy * l4, cy - hy * l4,
         cy - hy * l4, cy + hy * l4, cy - hy * l4, cy + hy * l4,
         cy - hy * l5, cy + hy * l5, cy - hy * l5, cy + hy * l5};
-    double f[GM_POINTS][NCOMP];
-    eval_points(it, m, u, s, f);
+    double f[GM_POINTS][NCOMP], df[GM_POINTS][NDER];
+    const bool derivs = r->slot >= 0 && it->dstore;
+    eval_points(it, m, u, s, f, derivs ? df : NULL);
     double f0[NCOMP], s2[2][NCOMP], s3[2][NCOMP], s4[NCOMP], s5[NCOMP];
     for (int k = 0; k < NCOMP; k++) {
         f0[k] = f[0][k];
@@ -250,6 +378,16 @@ static void genz_malik(integrator *it, region *r)
         if (wk > worst) worst = wk;
     }
     r->key = worst;
+    if (derivs) {
+        double *d = it->dstore[r->slot];
+        for (int k = 0; k < NDER; k++) {
+            const double t2 = df[1][k] + df[2][k] + df[5][k] + df[6][k];
+            const double t3 = df[3][k] + df[4][k] + df[7][k] + df[8][k];
+            const double t4 = (df[9][k] + df[10][k]) + (df[11][k] + df[12][k]);
+            const double t5 = (df[13][k] + df[14][k]) + (df[15][k] + df[16][k]);
+            d[k] = vol * (w1 * df[0][k] + w2 * t2 + w3 * t3 + w4 * t4 + w5 * t5);
+        }
+    }
 
     /* Split where the fourth difference is largest (hcubature's choice),
      * weighing the components by their scales. */
@@ -340,10 +478,14 @@ static region heap_pop(heap *h)
     return top;
 }
 
-static void sum_regions(const heap *h, double val[NCOMP], double err[NCOMP])
+/* The totals: the closed-form part (zero unless c->rest) plus every region. */
+static void sum_regions(const heap *h, const double base_val[NCOMP], const double base_err[NCOMP],
+                        double val[NCOMP], double err[NCOMP])
 {
-    for (int k = 0; k < NCOMP; k++)
-        val[k] = err[k] = 0.0;
+    for (int k = 0; k < NCOMP; k++) {
+        val[k] = base_val[k];
+        err[k] = base_err[k];
+    }
     for (size_t i = 0; i < h->n; i++)
         for (int k = 0; k < NCOMP; k++) {
             val[k] += h->r[i].val[k];
@@ -381,7 +523,10 @@ static void sort_breaks(breaks *br)
     }
 }
 
-typedef struct { double x, y; } point;
+/* A singular point of the partition: V_s = 0, or where e^(-j/K) peaks
+ * away from the leading edge (the j = 0 cone, or its stand-in). */
+typedef enum { SING_DIRECTION, SING_CONE } sing_kind;
+typedef struct { double x, y; sing_kind kind; } point;
 
 /* ---- scales, tolerance, result ---------------------------------------------- */
 
@@ -411,9 +556,13 @@ static double relative_error(const double val[NCOMP], const double err[NCOMP],
     return rel;
 }
 
-/* The canonical integrals back in the track's own frame. */
+/* The canonical integrals back in the track's own frame; with dval (the
+ * canonical derivatives, [k][i]: direction k = v, omega, s0, integral i),
+ * also their derivatives. The canonical v and s0 are flip times the
+ * track's, omega is the same. */
 static void store(const canon *c, double flip, const double val[NCOMP], const double err[NCOMP],
-                  double rel_error, size_t evaluations, tt_patch_result *out)
+                  double rel_error, size_t evaluations, const double dval[NDIR][NCOMP],
+                  tt_patch_result *out)
 {
     out->Fx = flip * val[0];
     out->Fy = flip * val[1];
@@ -427,17 +576,25 @@ static void store(const canon *c, double flip, const double val[NCOMP], const do
     out->err_Mlong = err[3];
     out->rel_error = rel_error;
     out->evaluations = evaluations;
+    out->has_derivatives = dval != NULL;
+    if (!dval)
+        return;
+    const double by[NDIR] = {flip, 1.0, flip};      /* d(canonical)/d(track's) */
+    for (int k = 0; k < NDIR; k++) {
+        out->dFx[k] = flip * by[k] * dval[k][0];
+        out->dFy[k] = flip * by[k] * dval[k][1];
+        out->dMT[k] = sgn * by[k] * dval[k][2];
+        out->dMlong[k] = by[k] * dval[k][3];
+    }
 }
 
 /* ---- fully mobilised patches: closed form ----------------------------------- */
 
-/* a^n asinh(b/|a|), which tends to 0 with a (n >= 2) */
-static double pow_asinh(double a, int n, double b)
+/* asinh(b/|a|), which a^n (n >= 1) multiplies everywhere: 0 at a = 0,
+ * where a^n asinh(b/|a|) tends to 0 */
+static double asinh_over(double a, double b)
 {
-    if (a == 0.0)
-        return 0.0;
-    const double an = (n == 2) ? a * a : a * a * a;
-    return an * asinh(b / fabs(a));
+    return a == 0.0 ? 0.0 : asinh(b / fabs(a));
 }
 
 /* Where the shear is fully mobilised everywhere — a locked belt (U = 0:
@@ -458,20 +615,31 @@ static double pow_asinh(double a, int n, double b)
  * at all, exact but for rounding; the rounding bound, 16 ulp of the sum
  * of the magnitudes of all the corner terms, is the reported error. When V_s = 0
  * lies far outside the patch the corner terms cancel (by (distance/size)^2)
- * and the bound may miss the tolerance: false, and the cubature does it. */
+ * and the bound may miss the tolerance: false, and the cubature does it.
+ *
+ * With dval, also the derivatives with respect to v, omega, s0: the
+ * corners move with x* = (U - v)/omega and s0, and dG/dX, dG/dY are the
+ * one-dimensional antiderivatives
+ *   X/r:    X asinh(Y/|X|),              r
+ *   Y/r:    r,                           Y asinh(X/|Y|)
+ *   X^2/r:  X^2 asinh(Y/|X|),            (X r - Y^2 asinh(X/|Y|))/2
+ *   Y^2/r:  (Y r - X^2 asinh(Y/|X|))/2,  Y^2 asinh(X/|Y|)
+ * (each up to a function of the other variable, which the corners cancel). */
 static bool closed_form(const canon *c, double tol, double val[NCOMP], double err[NCOMP],
-                        double *rel_error)
+                        double *rel_error, double dval[NDIR][NCOMP])
 {
     const double px = (c->U - c->v) / c->omega, py = c->s0;
     const double xs[2] = {-0.5 * c->b - px, 0.5 * c->b - px};
     const double ys[2] = {-0.5 * c->L - py, 0.5 * c->L - py};
     double I[4] = {0, 0, 0, 0}, A[4] = {0, 0, 0, 0};   /* X/r, Y/r, X^2/r, Y^2/r; magnitudes */
+    double IX[4] = {0, 0, 0, 0}, IY[4] = {0, 0, 0, 0}; /* their d/dX, d/dY summed over corners */
     for (int i = 0; i < 2; i++)
         for (int j = 0; j < 2; j++) {
             const double X = xs[i], Y = ys[j], r = hypot(X, Y);
             const double sgn = (i == j) ? 1.0 : -1.0;            /* + - - + */
-            const double x2 = pow_asinh(X, 2, Y), y2 = pow_asinh(Y, 2, X);
-            const double x3 = pow_asinh(X, 3, Y), y3 = pow_asinh(Y, 3, X), xyr = X * Y * r;
+            const double ax = asinh_over(X, Y), ay = asinh_over(Y, X);
+            const double x2 = X * X * ax, y2 = Y * Y * ay;
+            const double x3 = X * x2, y3 = Y * y2, xyr = X * Y * r;
             I[0] += sgn * (0.5 * x2 + 0.5 * Y * r);
             I[1] += sgn * (0.5 * y2 + 0.5 * X * r);
             I[2] += sgn * (x3 / 3.0 + xyr / 6.0 - y3 / 6.0);
@@ -481,6 +649,17 @@ static bool closed_form(const canon *c, double tol, double val[NCOMP], double er
             A[1] += 0.5 * (fabs(y2) + fabs(X * r));
             A[2] += fabs(x3) / 3.0 + fabs(xyr) / 6.0 + fabs(y3) / 6.0;
             A[3] += fabs(y3) / 3.0 + fabs(xyr) / 6.0 + fabs(x3) / 6.0;
+            if (dval) {
+                const double x1 = X * ax, y1 = Y * ay;
+                IX[0] += sgn * x1;
+                IY[0] += sgn * r;
+                IX[1] += sgn * r;
+                IY[1] += sgn * y1;
+                IX[2] += sgn * x2;
+                IY[2] += sgn * 0.5 * (X * r - y2);
+                IX[3] += sgn * 0.5 * (Y * r - x2);
+                IY[3] += sgn * y2;
+            }
         }
     const double sg = c->omega < 0 ? -1.0 : 1.0;
     const double eps16 = 16.0 * 2.220446049250313e-16;
@@ -492,6 +671,20 @@ static bool closed_form(const canon *c, double tol, double val[NCOMP], double er
     err[1] = eps16 * fabs(c->tau_long) * A[0];
     err[2] = eps16 * fabs(c->tau_lat) * (A[3] + fabs(py) * A[1]);
     err[3] = eps16 * fabs(c->tau_long) * (A[2] + fabs(px) * A[0]);
+    if (dval) {
+        /* X = corner - px, Y = corner - py: d/dpx = -d/dX, d/dpy = -d/dY */
+        const double vx[NCOMP] = {-sg * c->tau_lat * IX[1], sg * c->tau_long * IX[0],
+                                  -sg * c->tau_lat * (IX[3] + py * IX[1]),
+                                  -sg * c->tau_long * (I[0] - IX[2] - px * IX[0])};
+        const double vy[NCOMP] = {-sg * c->tau_lat * IY[1], sg * c->tau_long * IY[0],
+                                  sg * c->tau_lat * (I[1] - IY[3] - py * IY[1]),
+                                  sg * c->tau_long * (IY[2] + px * IY[0])};
+        for (int k = 0; k < NCOMP; k++) {
+            dval[0][k] = -vx[k] / c->omega;            /* dpx/dv = -1/omega */
+            dval[1][k] = -vx[k] * px / c->omega;       /* dpx/domega = -px/omega */
+            dval[2][k] = vy[k];                        /* dpy/ds0 = 1 */
+        }
+    }
     double scale[NCOMP];
     natural_scales(c, scale);
     *rel_error = relative_error(val, err, scale);
@@ -499,6 +692,229 @@ static bool closed_form(const canon *c, double tol, double val[NCOMP], double er
         if (!isfinite(val[k]) || !isfinite(err[k]))
             return false;
     return *rel_error <= tol;
+}
+
+/* ---- the partition ---------------------------------------------------------- */
+
+/* The smallest shear displacement j on the line y over the patch width:
+ * on a line, j^2 is a quadratic in omega X (shear.h), least at
+ * omega X_m = U h cot h, h = omega t/2, clamped to the patch. *x_at gets
+ * where (may be NULL). */
+static double line_minimum_j(const canon *c, double y, double *x_at)
+{
+    tt_shear_line line;
+    tt_shear_line_init(&line, c->U, c->omega, y - c->s0, c->y_edge - c->s0);
+    const double hb = 0.5 * c->b, h = 0.5 * c->omega * line.t;
+    double xm = (line.S == 0.0) ? (line.C * c->omega > 0.0 ? hb : -hb)   /* X_m at infinity */
+                                : (c->U * h * line.C / line.S - c->v) / c->omega;
+    xm = fmin(fmax(xm, -hb), hb);
+    if (x_at)
+        *x_at = xm;
+    return tt_shear_line_displacement(&line, c->v + c->omega * xm);
+}
+
+/* Golden-section search for a minimum of line_minimum_j in [a, b]. */
+static double valley(const canon *c, double a, double b, int steps)
+{
+    const double gr = 0.6180339887498949;
+    double x1 = b - gr * (b - a), x2 = a + gr * (b - a);
+    double f1 = line_minimum_j(c, x1, NULL), f2 = line_minimum_j(c, x2, NULL);
+    for (int k = 0; k < steps; k++) {
+        if (f1 < f2) {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - gr * (b - a);
+            f1 = line_minimum_j(c, x1, NULL);
+        } else {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + gr * (b - a);
+            f2 = line_minimum_j(c, x2, NULL);
+        }
+    }
+    return 0.5 * (a + b);
+}
+
+/* Where e^(-j/K) is largest behind the leading-edge layer of a patch whose
+ * cone lies outside it: the least line minimum of j between the trailing
+ * edge and the largest line minimum (sampled, then searched). False when
+ * j only grows towards the trailing edge or e^(-j/K) is negligible there. */
+static bool rear_peak(const canon *c, double tol, point *p)
+{
+    enum { NS = 9 };
+    const double hl = 0.5 * c->L;
+    double J[NS], Y[NS];
+    int imax = 0;
+    for (int i = 0; i < NS; i++) {
+        Y[i] = -hl + c->L * i / (NS - 1);
+        J[i] = line_minimum_j(c, Y[i], NULL);
+        if (J[i] > J[imax])
+            imax = i;
+    }
+    int imin = 0;
+    for (int i = 1; i <= imax; i++)
+        if (J[i] < J[imin])
+            imin = i;
+    if (imin == imax)
+        return false;
+    double y = valley(c, Y[imin > 0 ? imin - 1 : 0], Y[imin + 1], 12), x;
+    double j = line_minimum_j(c, y, &x);
+    if (imin == 0 && J[0] <= j) {
+        y = -hl;
+        j = line_minimum_j(c, y, &x);
+    }
+    if (exp(-j / c->K) < REST_NEGLIGIBLE * tol)
+        return false;
+    *p = (point){x, y, SING_CONE};
+    return true;
+}
+
+typedef struct {
+    breaks bx, by;
+    point sing[2];
+    int nsing;
+} partition;
+
+/* The cuts and singular points of the patch (see the top of this file). */
+static void build_partition(const canon *c, double tol, partition *pt)
+{
+    const double hb = 0.5 * c->b, hl = 0.5 * c->L;
+    breaks *bx = &pt->bx, *by = &pt->by;
+    bx->n = by->n = 0;
+    add_break(bx, -hb, 0);
+    add_break(bx, hb, 0);
+    add_break(by, -hl, 0);
+    add_break(by, hl, 0);
+
+    point sing[3];
+    int nsing = 0;
+    if (c->omega != 0.0) {
+        /* V_s = 0 at x* = (U - v)/omega, y = s0 */
+        sing[nsing++] = (point){(c->U - c->v) / c->omega, c->s0, SING_DIRECTION};
+        /* j = 0 again at y = 2 s0 - y_e, omega X0 = U phi/tan(phi) */
+        if (c->gradual && !c->locked) {
+            const double phi = c->omega * (c->y_edge - c->s0) / c->U;
+            const double tp = tan(phi);
+            if (fabs(tp) > 1e-300) {
+                const double phicot = fabs(phi) < 1e-6 ? 1.0 - phi * phi / 3.0 : phi / tp;
+                sing[nsing++] = (point){(c->U * phicot - c->v) / c->omega, 2.0 * c->s0 - c->y_edge,
+                                        SING_CONE};
+            }
+            /* the remainder peaks where j is least behind the layer: at the
+             * cone, or (the cone outside) where the patch comes closest */
+            const bool cone_inside = nsing == 2 && fabs(sing[1].x) <= hb && fabs(sing[1].y) <= hl;
+            point q;
+            if (c->rest && !cone_inside && rear_peak(c, tol, &q)) {
+                sing[1] = q;
+                nsing = 2;
+            } else if (c->rest && !cone_inside) {
+                nsing = 1;
+            }
+        }
+    }
+    /* Keep the singular points that matter: inside the patch, or close
+     * outside it — then the nearest boundary point stands in for them, since
+     * the integrand varies steeply there. For the remainder, a jump of
+     * V_s's direction only matters where e^(-j/K) has not died out, and the
+     * peak found behind the layer always does. */
+    int nkeep = 0;
+    for (int q = 0; q < nsing; q++) {
+        if (!isfinite(sing[q].x) || !isfinite(sing[q].y))
+            continue;
+        const double px = fmin(fmax(sing[q].x, -hb), hb), py = fmin(fmax(sing[q].y, -hl), hl);
+        const double dx = (sing[q].x - px) / c->b, dy = (sing[q].y - py) / c->L;
+        const bool near = dx * dx + dy * dy <= NEAR * NEAR;
+        if (!near && !(c->rest && sing[q].kind == SING_CONE))
+            continue;
+        if (c->rest && sing[q].kind == SING_DIRECTION) {
+            tt_shear_line line;
+            tt_shear_line_init(&line, c->U, c->omega, py - c->s0, c->y_edge - c->s0);
+            const double jk = tt_shear_line_displacement(&line, c->v + c->omega * px) / c->K;
+            if (exp(-jk) < REST_NEGLIGIBLE * tol)
+                continue;
+        }
+        sing[nkeep++] = (point){px, py, sing[q].kind};
+    }
+    nsing = nkeep;
+
+    /* Grade the shear build-up behind the leading edge: j ~ d |V_s|/U,
+     * so 1 - e^(-j/K) changes over d ~ K U/|V_s|. */
+    if (c->gradual && !c->locked) {
+        double vmax = 0.0;
+        for (int e = -1; e <= 1; e += 2) {
+            const double wx = c->v + c->omega * e * hb;
+            const double vsx = c->omega * (c->y_edge - c->s0), vsy = wx - c->U;
+            const double vsn = sqrt(vsx * vsx + vsy * vsy);
+            if (vsn > vmax) vmax = vsn;
+        }
+        /* a grading line close to a singular point would make the star cell
+         * around it thin and its neighbour nearly singular; the remainder
+         * lives in the layer, whose tail must not end up in a large star */
+        const double keep_off = (c->rest ? 0.25 : 0.75) * c->b;
+        if (vmax > 0.0) {
+            double w = c->K * c->U / vmax;
+            for (int k = 0; k < 12 && w < c->L; k++, w *= 3.0) {
+                const double yb = c->y_edge - w;
+                bool near_singular = false;
+                for (int q = 0; q < nsing; q++)
+                    near_singular = near_singular || fabs(yb - sing[q].y) < keep_off;
+                if (!near_singular)
+                    add_break(by, yb, 0.02 * w);
+            }
+        }
+    }
+    /* Ridges: a belt element whose ground path turns more than once comes
+     * back near its touchdown point once per revolution, so j has a valley
+     * along a line y there. Sample the line minimum of j (about 16 samples
+     * a revolution) and cut at each valley where e^(-j/K) matters, graded
+     * by K over its slope, keeping room for the cut between singular points. */
+    if (c->gradual && !c->locked && c->omega != 0.0 && fabs(c->omega) * c->L / c->U >= TWO_PI) {
+        enum { NS_MAX = 1024 };
+        const double turns = fabs(c->omega) * c->L / (c->U * TWO_PI);
+        const int ns = (int)fmin(NS_MAX, fmax(64.0, 32.0 * turns));
+        double J[NS_MAX], Y[NS_MAX];
+        for (int i = 0; i < ns; i++) {
+            Y[i] = -hl + c->L * i / (ns - 1);
+            J[i] = line_minimum_j(c, Y[i], NULL);
+        }
+        for (int i = 1; i + 1 < ns && by->n + 3 <= MAX_BREAKS - 4; i++) {
+            if (!(J[i] <= J[i - 1] && J[i] < J[i + 1]))
+                continue;
+            const double yk = valley(c, Y[i - 1], Y[i + 1], 30);
+            const double Jk = line_minimum_j(c, yk, NULL);
+            if (exp(-Jk / c->K) < REST_NEGLIGIBLE * tol)
+                continue;
+            const double slope = fmax(fabs(J[i + 1] - Jk) / (Y[i + 1] - yk + 1e-300),
+                                      fabs(J[i - 1] - Jk) / (yk - Y[i - 1] + 1e-300));
+            add_break(by, yk, 0.0);
+            const double reach = 2.0 * c->L / (ns - 1);
+            for (double d = c->K / fmax(slope, 1e-300); d < reach && by->n + 2 <= MAX_BREAKS - 4;
+                 d *= 3.0) {
+                if (yk - d > -hl)
+                    add_break(by, yk - d, 0.0);
+                if (yk + d < hl)
+                    add_break(by, yk + d, 0.0);
+            }
+        }
+    }
+    /* Two singular points never share a cell: cut between them. */
+    if (nsing == 2) {
+        /* cut across the larger separation, which keeps both cells squarer */
+        const double dx = fabs(sing[0].x - sing[1].x), dy = fabs(sing[0].y - sing[1].y);
+        if (dx > dy)
+            add_break(bx, 0.5 * (sing[0].x + sing[1].x), 0.0);
+        else if (dy > 0)
+            add_break(by, 0.5 * (sing[0].y + sing[1].y), 0.0);
+        else
+            nsing = 1;                      /* the same point */
+    }
+    sort_breaks(bx);
+    sort_breaks(by);
+    pt->sing[0] = sing[0];
+    pt->sing[1] = sing[1];
+    pt->nsing = nsing;
 }
 
 /* ---- the driver ------------------------------------------------------------- */
@@ -510,114 +926,62 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     canonicalise(in, &c, &flip);
     memset(out, 0, sizeof *out);
     const double tol = in->tolerance > 0 ? in->tolerance : 1e-6;
+    /* derivatives: the closed form's (base_d) plus the cubature's */
+    double dval[NDIR][NCOMP], base_d[NDIR][NCOMP];
+    double (*want_d)[NCOMP] = in->derivatives ? dval : NULL;
+    memset(base_d, 0, sizeof base_d);
 
     if ((!c.gradual || c.locked) && c.omega != 0.0) {
         double val[NCOMP], err[NCOMP], rel;
-        if (closed_form(&c, tol, val, err, &rel)) {
-            store(&c, flip, val, err, rel, 0, out);
+        if (closed_form(&c, tol, val, err, &rel, want_d)) {
+            store(&c, flip, val, err, rel, 0, want_d, out);
             return TT_OK;
         }
     }
-
-    const double hb = 0.5 * c.b, hl = 0.5 * c.L;
-    breaks bx = {.n = 0}, by = {.n = 0};
-    add_break(&bx, -hb, 0);
-    add_break(&bx, hb, 0);
-    add_break(&by, -hl, 0);
-    add_break(&by, hl, 0);
-
-    point sing[2];
-    int nsing = 0;
-    if (c.omega != 0.0) {
-        /* V_s = 0 at x* = (U - v)/omega, y = s0 */
-        sing[nsing].x = (c.U - c.v) / c.omega;
-        sing[nsing].y = c.s0;
-        nsing++;
-        /* j = 0 again at y = 2 s0 - y_e, omega X0 = U phi/tan(phi) */
-        if (c.gradual && !c.locked) {
-            const double phi = c.omega * (c.y_edge - c.s0) / c.U;
-            const double tp = tan(phi);
-            if (fabs(tp) > 1e-300) {
-                const double phicot = fabs(phi) < 1e-6 ? 1.0 - phi * phi / 3.0 : phi / tp;
-                sing[nsing].x = (c.U * phicot - c.v) / c.omega;
-                sing[nsing].y = 2.0 * c.s0 - c.y_edge;
-                nsing++;
-            }
+    /* the fully mobilised part in closed form, the rest by cubature, where
+     * the ground path turns less than once over the patch */
+    double base_val[NCOMP] = {0, 0, 0, 0}, base_err[NCOMP] = {0, 0, 0, 0};
+    if (c.gradual && !c.locked && c.omega != 0.0 && fabs(c.omega) * c.L / c.U < TWO_PI) {
+        double rel;
+        if (closed_form(&c, 0.1 * tol, base_val, base_err, &rel, want_d ? base_d : NULL))
+            c.rest = true;
+        else {
+            memset(base_val, 0, sizeof base_val);
+            memset(base_err, 0, sizeof base_err);
+            memset(base_d, 0, sizeof base_d);
         }
     }
-    /* Keep the singular points that matter: inside the patch, or close
-     * outside it — then the nearest boundary point stands in for them, since
-     * the integrand varies steeply there. */
-    int nkeep = 0;
-    for (int q = 0; q < nsing; q++) {
-        const double px = fmin(fmax(sing[q].x, -hb), hb), py = fmin(fmax(sing[q].y, -hl), hl);
-        const double dx = (sing[q].x - px) / c.b, dy = (sing[q].y - py) / c.L;
-        if (!isfinite(sing[q].x) || !isfinite(sing[q].y) || dx * dx + dy * dy > NEAR * NEAR)
-            continue;
-        sing[nkeep].x = px;
-        sing[nkeep].y = py;
-        nkeep++;
-    }
-    nsing = nkeep;
 
-    /* Grade the shear build-up behind the leading edge: j ~ d |V_s|/U,
-     * so 1 - e^(-j/K) changes over d ~ K U/|V_s|. */
-    if (c.gradual && !c.locked) {
-        double vmax = 0.0;
-        for (int e = -1; e <= 1; e += 2) {
-            const double wx = c.v + c.omega * e * hb;
-            const double vsx = c.omega * (c.y_edge - c.s0), vsy = wx - c.U;
-            const double vsn = sqrt(vsx * vsx + vsy * vsy);
-            if (vsn > vmax) vmax = vsn;
-        }
-        if (vmax > 0.0) {
-            double w = c.K * c.U / vmax;
-            for (int k = 0; k < 12 && w < c.L; k++, w *= 3.0)
-            {
-                /* a grading line close to a singular point would make the
-                 * star cell around it thin and its neighbour nearly singular */
-                const double yb = c.y_edge - w;
-                bool near_singular = false;
-                for (int q = 0; q < nsing; q++)
-                    near_singular = near_singular || fabs(yb - sing[q].y) < 0.75 * c.b;
-                if (!near_singular)
-                    add_break(&by, yb, 0.02 * w);
-            }
-        }
-    }
-    /* Two singular points never share a cell: cut between them. */
-    if (nsing == 2) {
-        /* cut across the larger separation, which keeps both cells squarer */
-        const double dx = fabs(sing[0].x - sing[1].x), dy = fabs(sing[0].y - sing[1].y);
-        if (dx > dy)
-            add_break(&bx, 0.5 * (sing[0].x + sing[1].x), 0.0);
-        else if (dy > 0)
-            add_break(&by, 0.5 * (sing[0].y + sing[1].y), 0.0);
-        else
-            nsing = 1;                      /* the same point */
-    }
-    sort_breaks(&bx);
-    sort_breaks(&by);
+    partition pt;
+    build_partition(&c, tol, &pt);
+    const breaks *bx = &pt.bx, *by = &pt.by;
+    const point *sing = pt.sing;
+    const int nsing = pt.nsing;
 
     /* cells -> maps and initial regions */
-    const int ncx = bx.n - 1, ncy = by.n - 1;
+    const int ncx = bx->n - 1, ncy = by->n - 1;
     /* at most four triangles per cell (a star), one map for a plain cell */
-    cell_map *maps = malloc(sizeof *maps * (size_t)(4 * (ncx > 0 ? ncx : 1) * (ncy > 0 ? ncy : 1)));
+    const size_t nmax = (size_t)(4 * (ncx > 0 ? ncx : 1) * (ncy > 0 ? ncy : 1));
+    cell_map *maps = malloc(sizeof *maps * nmax);
     int nmaps = 0;
     heap h = {0};
     if (!maps)
         return TT_ERR_NO_MEMORY;
     integrator it = {.c = &c, .maps = maps, .evals = 0};
     natural_scales(&c, it.scale);
+    if (want_d) {
+        it.dcap = 2 * nmax + 64;
+        it.dstore = malloc(it.dcap * sizeof *it.dstore);   /* NULL: no derivatives after all */
+    }
     /* The cells' first regions, all evaluated before any refinement: a
      * budget that cannot pay for them gets nothing done (TT_ERR_BUDGET),
      * so a solve never spends more than its budget. */
-    region *first = malloc(sizeof *first * (size_t)(4 * (ncx > 0 ? ncx : 1) * (ncy > 0 ? ncy : 1)));
+    region *first = malloc(sizeof *first * nmax);
     if (!first)
         goto nomem;
     for (int i = 0; i < ncx; i++)
         for (int j = 0; j < ncy; j++) {
-            const double x0 = bx.v[i], x1 = bx.v[i + 1], y0 = by.v[j], y1 = by.v[j + 1];
+            const double x0 = bx->v[i], x1 = bx->v[i + 1], y0 = by->v[j], y1 = by->v[j + 1];
             if (x1 <= x0 || y1 <= y0)
                 continue;
             int inside = -1;
@@ -627,7 +991,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
             if (inside < 0) {
                 maps[nmaps] = (cell_map){.duffy = false};
                 first[nmaps] = (region){.c = {0.5 * (x0 + x1), 0.5 * (y0 + y1)},
-                                        .h = {0.5 * (x1 - x0), 0.5 * (y1 - y0)}, .map = nmaps};
+                                        .h = {0.5 * (x1 - x0), 0.5 * (y1 - y0)}, .map = nmaps,
+                                        .slot = new_slot(&it)};
                 nmaps++;
                 continue;
             }
@@ -635,17 +1000,18 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
              * P-C_k-C_{k+1} over the cell's four sides, each Duffy-mapped,
              * so the singularity sits at u = 0 of every triangle. */
             const point P = sing[inside];
-            const point C[5] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}};
+            const double C[5][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}};
             const double cell_area = (x1 - x0) * (y1 - y0);
             for (int t = 0; t < 4; t++) {
                 cell_map m = {.duffy = true, .px = P.x, .py = P.y,
-                              .ax = C[t].x - P.x, .ay = C[t].y - P.y,
-                              .dx = C[t + 1].x - C[t].x, .dy = C[t + 1].y - C[t].y};
+                              .ax = C[t][0] - P.x, .ay = C[t][1] - P.y,
+                              .dx = C[t + 1][0] - C[t][0], .dy = C[t + 1][1] - C[t][1]};
                 m.jac = fabs(m.ax * m.dy - m.ay * m.dx);
                 if (m.jac <= 1e-12 * cell_area)
                     continue;                   /* P on this side: no triangle */
                 maps[nmaps] = m;
-                first[nmaps] = (region){.c = {0.5, 0.5}, .h = {0.5, 0.5}, .map = nmaps};
+                first[nmaps] = (region){.c = {0.5, 0.5}, .h = {0.5, 0.5}, .map = nmaps,
+                                        .slot = new_slot(&it)};
                 nmaps++;
             }
         }
@@ -655,6 +1021,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     if ((size_t)nmaps * GM_POINTS > left) {
         free(first);
         free(maps);
+        free(it.dstore);
         if (budget)
             tt_budget_exhaust(budget);
         return budget && budget->stop == TT_ERR_CANCELLED ? TT_ERR_CANCELLED : TT_ERR_BUDGET;
@@ -676,7 +1043,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     /* Refine the worst box, one at a time, keeping running totals; when
      * they say the tolerance is met, sum afresh (the running error total
      * drifts by cancellation) and decide on that. */
-    sum_regions(&h, val, err);
+    sum_regions(&h, base_val, base_err, val, err);
     bool fresh = true;
     for (;;) {
         rel_error = relative_error(val, err, it.scale);
@@ -684,7 +1051,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         if (converged || cancelled || it.evals + 2 * GM_POINTS > cap || h.n == 0) {
             if (fresh)
                 break;
-            sum_regions(&h, val, err);              /* confirm on exact totals */
+            sum_regions(&h, base_val, base_err, val, err);   /* confirm on exact totals */
             fresh = true;
             continue;
         }
@@ -701,6 +1068,10 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         r2.h[a] *= 0.5;
         r.c[a] -= r.h[a];
         r2.c[a] += r2.h[a];
+        /* the parent's slot serves the first child (derivatives are
+         * summed at the end) */
+        if (parent.slot >= 0)
+            r2.slot = new_slot(&it);
         genz_malik(&it, &r);
         genz_malik(&it, &r2);
         sharpen_error(&it, &parent, &r, &r2);
@@ -716,11 +1087,23 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         if (!converged && cap < own_cap && it.evals + 2 * GM_POINTS > cap)
             tt_budget_exhaust(budget);          /* it was the budget that ran out */
     }
+    /* the derivatives: the closed form's plus every region's */
+    bool have_d = false;
+    if (want_d && it.dstore) {
+        memcpy(dval, base_d, sizeof dval);
+        for (size_t i = 0; i < h.n; i++)
+            if (h.r[i].slot >= 0)
+                for (int k = 0; k < NDIR; k++)
+                    for (int q = 0; q < NCOMP; q++)
+                        dval[k][q] += it.dstore[h.r[i].slot][k * NCOMP + q];
+        have_d = true;
+    }
     const size_t nregions = h.n;
     free(h.r);
     free(maps);
+    free(it.dstore);
 
-    store(&c, flip, val, err, rel_error, it.evals, out);
+    store(&c, flip, val, err, rel_error, it.evals, have_d ? dval : NULL, out);
     out->cells = (size_t)nmaps;
     out->regions = nregions;
     out->capped = !converged && it.evals + 2 * GM_POINTS > cap;
@@ -731,5 +1114,6 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
 nomem:
     free(h.r);
     free(maps);
+    free(it.dstore);
     return TT_ERR_NO_MEMORY;
 }

@@ -30,7 +30,12 @@ typedef struct {
     size_t max_evaluations; /* refinement cap of this integral; 0 = default (4e6) */
     tt_budget *budget;      /* NULL, or the solve's budget: the integral spends from it, never
                                beyond it, and polls its cancel callback (budget.h) */
+    bool derivatives;       /* also the integrals' derivatives (tt_patch_result.dFx ...) */
 } tt_patch_input;
+
+/* The directions of the derivatives in tt_patch_result: with respect to
+ * ground_speed, yaw_rate and offset (the other inputs fixed). */
+enum { TT_PATCH_D_SPEED, TT_PATCH_D_YAW, TT_PATCH_D_OFFSET, TT_PATCH_NDIR };
 
 typedef struct {
     double Fx;          /* lateral force on the track, N (9) */
@@ -47,6 +52,12 @@ typedef struct {
     size_t cells;       /* cells of the first partition (a star of up to four Duffy triangles
                            around a singular point counts each triangle); 0 in closed form */
     size_t regions;     /* boxes at the end of the adaptive refinement; 0 in closed form */
+    /* with input.derivatives: d/d(ground_speed, yaw_rate, offset) of each
+     * integral, from the same points and partition as the values (their
+     * error is not estimated; fine for a Newton Jacobian). has_derivatives
+     * is false when they were not asked for or there was no memory. */
+    bool has_derivatives;
+    double dFx[TT_PATCH_NDIR], dFy[TT_PATCH_NDIR], dMT[TT_PATCH_NDIR], dMlong[TT_PATCH_NDIR];
 } tt_patch_result;
 
 /* Fast adaptive path: Genz-Malik cubature on a partition that puts every

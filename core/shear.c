@@ -61,6 +61,24 @@ static void sinc_cos_small(double h, double *sinc, double *cosine)
     *cosine = 1.0 - z * cs;
 }
 
+/* d sinc(h)/dh = (cos h - sinc h)/h, which cancels for small h: there
+ * its series sum_k (-1)^k 2k h^(2k-1)/(2k+1)!, k = 1..7 (the first omitted
+ * term is below 1e-17 for |h| <= 1/2). */
+static double dsinc_of(double h, double sinc, double cosine)
+{
+    if (fabs(h) > 0.5)
+        return (cosine - sinc) / h;
+    const double z = h * h;
+    double d = -14.0 / 1307674368000.0;             /* k = 7: -14/15! */
+    d = 12.0 / 6227020800.0 + z * d;                /* 12/13! */
+    d = -10.0 / 39916800.0 + z * d;                 /* -10/11! */
+    d = 8.0 / 362880.0 + z * d;                     /* 8/9! */
+    d = -6.0 / 5040.0 + z * d;                      /* -6/7! */
+    d = 4.0 / 120.0 + z * d;                        /* 4/5! */
+    d = -2.0 / 6.0 + z * d;                         /* -2/3! */
+    return h * d;
+}
+
 void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
                         double yr, double yr_edge)
 {
@@ -74,6 +92,8 @@ void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
         sincos(h, &line->S, &line->C);
         line->sinc = line->S / h;
     }
+    line->h = h;
+    line->dsinc = 0.0;
     line->t = t;
     line->yr = yr;
     line->belt_speed = belt_speed;
@@ -90,4 +110,33 @@ double tt_shear_line_displacement(const tt_shear_line *l, double wx)
     const double jx = -wx * l->t * l->S * l->sinc - 2.0 * l->yr * l->S * l->C;
     const double jy = l->t * (wx * l->sinc * l->C - l->belt_speed) - 2.0 * l->yr * l->S * l->S;
     return sqrt(jx * jx + jy * jy);    /* (8) */
+}
+
+void tt_shear_line_init_d(tt_shear_line *line, double belt_speed, double omega,
+                          double yr, double yr_edge)
+{
+    tt_shear_line_init(line, belt_speed, omega, yr, yr_edge);
+    line->dsinc = dsinc_of(line->h, line->sinc, line->C);
+}
+
+double tt_shear_line_displacement_d(const tt_shear_line *l, double wx, double x, double dj[3])
+{
+    const double t = l->t, S = l->S, C = l->C, sn = l->sinc, yr = l->yr;
+    const double jx = -wx * t * S * sn - 2.0 * yr * S * C;
+    const double jy = t * (wx * sn * C - l->belt_speed) - 2.0 * yr * S * S;
+    const double j = sqrt(jx * jx + jy * jy);
+    if (j == 0.0) {
+        dj[0] = dj[1] = dj[2] = 0.0;
+        return 0.0;
+    }
+    /* h = omega t/2: dS = C t/2, dC = -S t/2, d sinc = sinc'(h) t/2 per unit omega */
+    const double dS = 0.5 * t * C, dC = -0.5 * t * S, dsn = 0.5 * t * l->dsinc;
+    const double jx_v = -t * S * sn, jy_v = t * sn * C;                       /* d/dv */
+    const double jx_w = -x * t * S * sn - wx * t * (dS * sn + S * dsn) - 2.0 * yr * (dS * C + S * dC);
+    const double jy_w = t * (x * sn * C + wx * (dsn * C + sn * dC)) - 4.0 * yr * S * dS;
+    const double jx_s = 2.0 * S * C, jy_s = 2.0 * S * S;                       /* d/ds0: dyr = -1 */
+    dj[0] = (jx * jx_v + jy * jy_v) / j;
+    dj[1] = (jx * jx_w + jy * jy_w) / j;
+    dj[2] = (jx * jx_s + jy * jy_s) / j;
+    return j;
 }

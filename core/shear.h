@@ -37,11 +37,24 @@ bool tt_shear_is_gradual(int shear_law);
  * line once. */
 typedef struct {
     double t, S, C, sinc, yr, belt_speed;
+    double h;          /* omega t/2 */
+    double dsinc;      /* d sinc(h)/dh: set by tt_shear_line_init_d only */
 } tt_shear_line;
 
 void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
                         double yr, double yr_edge);
 double tt_shear_line_displacement(const tt_shear_line *line, double wx);
+
+/* tt_shear_line_init, prepared for tt_shear_line_displacement_d too. */
+void tt_shear_line_init_d(tt_shear_line *line, double belt_speed, double omega,
+                          double yr, double yr_edge);
+
+/* The same j, and its derivatives dj[0..2] with respect to the ground
+ * speed v of the track centre line, the yaw rate omega and the fore-aft
+ * offset s0 of the turning centre, at a fixed point (x, y) of the patch and
+ * a fixed belt speed: wx = v + omega x, yr = y - s0 (the contact time
+ * (y_e - y)/U does not depend on s0). dj = 0 where j = 0. */
+double tt_shear_line_displacement_d(const tt_shear_line *line, double wx, double x, double dj[3]);
 
 
 #endif

@@ -539,12 +539,12 @@ static void test_cancel_stops_the_work(void **state)
     assert_int_equal(tt_evaluate(&s, &full), TT_OK);
     assert_true(b.used < full.evaluations);
 
-    /* an imposed brake sweep of 101 points (about 0.1 M evaluations),
-     * cancelled at the sixth poll */
+    /* an imposed brake sweep of 101 points (about 45 000 evaluations, a
+     * poll every 8192), cancelled at the third poll */
     s = predicted(TT_MODE_BRAKE);
     s.model.kinematics = TT_KIN_IMPOSED;
     static tt_sweep_point pts[101];
-    calls = 6;
+    calls = 3;
     tt_budget_init(&b, TT_BUDGET_UNLIMITED, cancel_on_call, &calls);
     assert_int_equal(tt_sweep_with(&s, tt_param_find("turn.slip_outer"), 0.05, 0.9, 101, &b, pts),
                      TT_OK);

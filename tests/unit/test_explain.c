@@ -377,9 +377,11 @@ static void check_page(const indep *t, const char *name, const explain_page *pg,
             /* the documented accuracy of the fast path against the reference */
             const int k = strstr(name, "_inner") ? 1 : 0;
             const double scale = fmax(t->tau[k], t->tau_long[k]) * t->s.vehicle.track_width * t->s.vehicle.track_length;
+            /* (patch.h: floors of 10 % of tau b L for F_y, 100 % for F_x) */
+            const double force_floor = !strncmp(name, "Fx_", 3) ? 1.0 : 0.1;
             const double floor_ = strstr(l->id, "M") || !strcmp(l->id, "T") || !strcmp(l->id, "T_eq") ||
                                   !strcmp(l->id, "turning_force") || !strcmp(l->id, "ratio")
-                                      ? 1e-6 * fabs(want) : 1e-6 * scale * 0.1;
+                                      ? 1e-6 * fabs(want) : 1e-6 * scale * force_floor;
             tol = 3e-6 * fabs(want) + floor_;
             integral_steps++;
         } else {

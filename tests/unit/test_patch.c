@@ -263,6 +263,71 @@ static void closed_form_matches_reference(void **state)
     }
 }
 
+/* The derivatives with respect to the ground speed, the yaw rate and the
+ * offset come from the same cubature as the values (docs/model.md §8):
+ * against central differences of tight integrals, over the closed form
+ * (a locked belt, the Coulomb law), the closed form plus the cubature of
+ * e^(-j/K) (driven belts turning less than once), the whole integrand
+ * (a belt whose ground path turns many times), a reverse-driven track, an
+ * offset turning centre and a right turn. A wrong term is off by a
+ * quantity of the order of the integral itself; the differences of
+ * 1e-10 integrals over a step of 1e-5 are good to about 1e-5 of it. */
+static void derivatives_match_differences(void **state)
+{
+    (void)state;
+    static const struct { const char *what; double U, v, w, s0; int law; } cases[] = {
+        {"brake outer, slip 0.45", 1.0, 0.55, 0.37, 0.0, TT_LAW_JANOSI_HANAMOTO},
+        {"brake outer, slip 0.15, V_s = 0 near", 1.0, 0.85, 0.5926, 0.0, TT_LAW_JANOSI_HANAMOTO},
+        {"pivot outer, cone inside, offset", 1.0, 0.7, 1.037, -0.03, TT_LAW_JANOSI_HANAMOTO},
+        {"pivot inner, reverse-driven", -1.0, -0.7, 1.037, 0.0, TT_LAW_JANOSI_HANAMOTO},
+        {"right turn, offset", 1.0, 0.55, -0.37, 0.04, TT_LAW_JANOSI_HANAMOTO},
+        {"many turns of the ground path", 0.0257, 0.0452, 0.5156, 0.0, TT_LAW_JANOSI_HANAMOTO},
+        {"locked belt, offset, right turn", 0.0, 0.05, -0.4, 0.1, TT_LAW_JANOSI_HANAMOTO},
+        {"Coulomb, offset", 1.0, 0.55, 0.37, 0.05, TT_LAW_COULOMB},
+    };
+    const double h = 1e-5;
+    for (size_t n = 0; n < sizeof cases / sizeof cases[0]; n++) {
+        tt_patch_input in = {.length = 1.5, .width = 0.45, .belt_speed = cases[n].U,
+                             .ground_speed = cases[n].v, .yaw_rate = cases[n].w,
+                             .offset = cases[n].s0, .shear_law = cases[n].law, .tau_max = 9800,
+                             .tau_max_long = 9800, .shear_modulus = 0.025, .tolerance = 1e-10,
+                             .derivatives = true};
+        tt_patch_result r;
+        assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+        assert_true(r.has_derivatives);
+        const double F = 9800 * 0.45 * 1.5, scale[4] = {F, F, F * 1.5, F * 1.5};
+        double worst = 0.0;
+        for (int k = 0; k < TT_PATCH_NDIR; k++) {
+            tt_patch_input a = in, b = in;
+            a.derivatives = b.derivatives = false;
+            double *pa[3] = {&a.ground_speed, &a.yaw_rate, &a.offset};
+            double *pb[3] = {&b.ground_speed, &b.yaw_rate, &b.offset};
+            *pa[k] += h;
+            *pb[k] -= h;
+            tt_patch_result ra, rb;
+            assert_int_equal(tt_patch_integrate(&a, &ra), TT_OK);
+            assert_int_equal(tt_patch_integrate(&b, &rb), TT_OK);
+            const double fd[4] = {(ra.Fx - rb.Fx) / (2 * h), (ra.Fy - rb.Fy) / (2 * h),
+                                  (ra.MT - rb.MT) / (2 * h), (ra.Mlong - rb.Mlong) / (2 * h)};
+            const double an[4] = {r.dFx[k], r.dFy[k], r.dMT[k], r.dMlong[k]};
+            for (int i = 0; i < 4; i++) {
+                assert_true(isfinite(an[i]));
+                worst = fmax(worst, fabs(an[i] - fd[i]) / scale[i]);
+            }
+        }
+        printf("    %-38s %6zu evaluations, |derivative - difference| <= %.1e of the scale\n",
+               cases[n].what, r.evaluations, worst);
+        assert_true(worst <= 1e-5);
+    }
+    /* without asking, none */
+    tt_patch_input in = {.length = 1.5, .width = 0.45, .belt_speed = 1.0, .ground_speed = 0.55,
+                         .yaw_rate = 0.37, .shear_law = TT_LAW_JANOSI_HANAMOTO, .tau_max = 9800,
+                         .tau_max_long = 9800, .shear_modulus = 0.025, .tolerance = 1e-6};
+    tt_patch_result r;
+    assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+    assert_false(r.has_derivatives);
+}
+
 static void tighter_tolerance_is_honoured(void **state)
 {
     (void)state;
@@ -292,6 +357,7 @@ int main(void)
         cmocka_unit_test(tighter_tolerance_is_honoured),
         cmocka_unit_test(fast_path_matches_reference),
         cmocka_unit_test(closed_form_matches_reference),
+        cmocka_unit_test(derivatives_match_differences),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
