@@ -25,13 +25,15 @@
  * Scaled unknowns (V/U_ref, s0/L) and scaled balances (forces / shear
  * capacity tau b L, the moment / (capacity B/2)). The patch integrals are
  * the whole cost, and it roughly doubles per digit of their tolerance, so:
- *  - fast path: Newton from a nearby solution (tt_equilibrium_solve_near);
- *    the Jacobian by one-sided differences on 1e-5 integrals (good to
- *    ~1e-4: nearby points share the integrator's cell partition),
- *    Broyden-updated, each step's residual integrated only as accurately as
- *    that step can use, the tight (1e-8) integrals for the last steps,
- *    stopping at a computed relative residual of 4e-9; a pivot turn is
- *    first solved in its point-symmetric form (one unknown, one patch);
+ *  - fast path: Newton from a nearby solution (tt_equilibrium_solve_near,
+ *    or a sweep's secant through its last two points); the Jacobian from
+ *    the patch integrals' derivatives, which come from the same cubature
+ *    pass as the values (patch.h), with the other terms differenced on
+ *    the integrals to first order (no extra integral); each step's
+ *    residual integrated only as accurately as that step can use, the
+ *    tight (1e-8) integrals for the last steps, stopping at a computed
+ *    relative residual of 4e-9; a pivot turn is first solved in its
+ *    point-symmetric form (one unknown, one patch);
  *  - search, when the fast path fails: from each start a dog-leg on cheap
  *    (1e-5) integrals, a root that clearly is no steady turn set aside,
  *    then the same Newton, else GSL's hybrid (Powell dog-leg) solver at
@@ -93,6 +95,8 @@ typedef struct {
     tt_status status;
     tt_patch_input in_o, in_i;    /* the patch integrals of this point and their inputs */
     tt_patch_result po, pi;
+    bool reflected;               /* pi is po's point reflection (in_i unset) */
+    double V_o, V_i, s0;          /* the point */
 } eq_terms;
 
 typedef struct {
@@ -109,12 +113,13 @@ typedef struct {
     bool sinkage_failed;    /* the Bekker sinkage (E2) was not finite at some trial point */
     gsl_matrix *frozen;     /* Jacobian kept from the search for the polish */
     double fd_step;         /* finite-difference step of balances_df, scaled unknowns */
+    bool derivs;            /* ask the patch integrals for their derivatives (the Jacobian) */
     bool straight;          /* equal belt speeds: straight running */
     bool pivot;             /* pivot turn: the inner track is driven in reverse at -U_o */
     /* the last evaluation: GSL asks for f at a point whose Jacobian it then
      * wants (balances_df starts there again), and the polish re-checks its
      * last iterate, so each point would otherwise be integrated twice */
-    struct { bool valid; double V_o, V_i, s0, tol; eq_terms t; } last;
+    struct { bool valid, derivs; double V_o, V_i, s0, tol; eq_terms t; } last;
 } eq_ctx;
 
 
@@ -193,6 +198,7 @@ static tt_status track_terms(eq_ctx *c, bool inner, double U, double V, double w
     in->tolerance = c->tol;
     in->budget = c->budget;
     in->max_evaluations = c->patch_cap;
+    in->derivatives = c->derivs;
     return tt_patch_integrate(in, pr);
 }
 
@@ -207,43 +213,22 @@ static bool inner_is_reflection(const eq_ctx *c, double V_o, double V_i, double 
     return s0 == 0.0 && c->U_i == -c->U_o && V_i == -V_o && t->slip_i == t->slip_o;
 }
 
-/* Evaluate the balances (E4.1)-(E4.3) at (V_o, V_i, s0) with the patch
- * integrals at tolerance c->tol. */
-static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
+/* The balances (E4.1)-(E4.3) at (V_o, V_i, s0) from the patch integrals
+ * po, pi and each track's bulldozing force and motion resistance. */
+static void assemble(const eq_ctx *c, double V_o, double V_i, double s0, const tt_patch_result *po,
+                     const tt_patch_result *pi, double Fp_o, double Fp_i, double R_o, double R_i,
+                     eq_terms *t)
 {
     const tt_scenario *s = c->s;
     const double B = s->vehicle.tread, L = s->vehicle.track_length;
     const double w = (V_o - V_i) / B;              /* (17) */
     const double wRs = 0.5 * (V_o + V_i);          /* w R_s from (16), no division */
     const double m = s->vehicle.mass;
-    tt_patch_result po = {0}, pi = {0};
-    double Fp_o = 0.0, Fp_i = 0.0, R_o = 0.0, R_i = 0.0;
-
-    t->slip_o = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;   /* (12) */
-    t->slip_i = inner_slip(s->turn.mode, c->U_i, V_i);
-    memset(&t->in_o, 0, sizeof t->in_o);
-    t->status = track_terms(c, false, c->U_o, V_o, w, s0, t->slip_o, &t->in_o, &po, &Fp_o, &R_o);
-    tt_status st;
-    memset(&t->in_i, 0, sizeof t->in_i);
-    if (inner_is_reflection(c, V_o, V_i, s0, t)) {
-        st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, NULL, NULL, &Fp_i, &R_i);
-        pi = po;                     /* half the cost of a symmetric pivot point */
-        pi.Fx = -po.Fx;
-        pi.Fy = -po.Fy;
-        pi.evaluations = 0;
-    } else {
-        st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, &t->in_i, &pi, &Fp_i, &R_i);
-    }
-    t->po = po;
-    t->pi = pi;
-    if (st != TT_OK && (t->status == TT_OK || t->status == TT_ERR_ACCURACY))
-        t->status = st;
-    c->evaluations += po.evaluations + pi.evaluations;
 
     /* signed moment of the lateral forces about each track centre:
      * patch.c reports M_T = sg(w) * integral(y tau_x) >= 0 */
     const double sgw = (w < 0.0) ? -1.0 : 1.0;
-    const double Mx_o = sgw * po.MT, Mx_i = sgw * pi.MT;
+    const double Mx_o = sgw * po->MT, Mx_i = sgw * pi->MT;
 
     /* bulldozing (18) with the sliding direction changing at y = s0; the
      * passive pressure is rigid-plastic, so it acts in full against any
@@ -258,15 +243,122 @@ static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *
     const double Cy = -cf * m * w * w * s0;        /* longitudinal part of m w^2 (C - O) */
     const double Ro = R_o * resistance_sign(c, false, V_o), Ri = R_i * resistance_sign(c, true, V_i);
 
-    t->f[0] = po.Fx + pi.Fx + Fb + Cx;                                        /* (E4.1) */
-    t->mag[0] = fabs(po.Fx) + fabs(pi.Fx) + fabs(Fb) + fabs(Cx);
-    t->f[1] = po.Fy + pi.Fy - Ro - Ri + Cy;                                   /* (E4.2) */
-    t->mag[1] = fabs(po.Fy) + fabs(pi.Fy) + fabs(Ro) + fabs(Ri) + fabs(Cy);
+    t->f[0] = po->Fx + pi->Fx + Fb + Cx;                                      /* (E4.1) */
+    t->mag[0] = fabs(po->Fx) + fabs(pi->Fx) + fabs(Fb) + fabs(Cx);
+    t->f[1] = po->Fy + pi->Fy - Ro - Ri + Cy;                                 /* (E4.2) */
+    t->mag[1] = fabs(po->Fy) + fabs(pi->Fy) + fabs(Ro) + fabs(Ri) + fabs(Cy);
     const double hB = 0.5 * B;
-    t->f[2] = hB * (po.Fy - pi.Fy) + po.Mlong + pi.Mlong - Mx_o - Mx_i - Md
+    t->f[2] = hB * (po->Fy - pi->Fy) + po->Mlong + pi->Mlong - Mx_o - Mx_i - Md
             - hB * Ro + hB * Ri;                                              /* (E4.3) */
-    t->mag[2] = hB * (fabs(po.Fy) + fabs(pi.Fy)) + fabs(po.Mlong) + fabs(pi.Mlong)
+    t->mag[2] = hB * (fabs(po->Fy) + fabs(pi->Fy)) + fabs(po->Mlong) + fabs(pi->Mlong)
               + fabs(Mx_o) + fabs(Mx_i) + fabs(Md) + hB * (fabs(Ro) + fabs(Ri));
+}
+
+/* The inner patch as the point reflection of the outer one: the forces
+ * reversed, the moments kept; as functions of (v, omega, s0) the inner's
+ * are the outer's at (-v, omega, -s0), which turns the derivatives. */
+static void reflect_patch(const tt_patch_result *po, tt_patch_result *pi)
+{
+    *pi = *po;
+    pi->Fx = -po->Fx;
+    pi->Fy = -po->Fy;
+    pi->evaluations = 0;
+    static const double odd[TT_PATCH_NDIR] = {-1.0, 1.0, -1.0};   /* v, omega, s0 */
+    for (int k = 0; k < TT_PATCH_NDIR; k++) {
+        pi->dFx[k] = -odd[k] * po->dFx[k];
+        pi->dFy[k] = -odd[k] * po->dFy[k];
+        pi->dMT[k] = odd[k] * po->dMT[k];
+        pi->dMlong[k] = odd[k] * po->dMlong[k];
+    }
+}
+
+/* Evaluate the balances (E4.1)-(E4.3) at (V_o, V_i, s0) with the patch
+ * integrals at tolerance c->tol (and their derivatives if c->derivs). */
+static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
+{
+    const tt_scenario *s = c->s;
+    const double B = s->vehicle.tread;
+    const double w = (V_o - V_i) / B;              /* (17) */
+    tt_patch_result po = {0}, pi = {0};
+    double Fp_o = 0.0, Fp_i = 0.0, R_o = 0.0, R_i = 0.0;
+
+    t->slip_o = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;   /* (12) */
+    t->slip_i = inner_slip(s->turn.mode, c->U_i, V_i);
+    memset(&t->in_o, 0, sizeof t->in_o);
+    t->status = track_terms(c, false, c->U_o, V_o, w, s0, t->slip_o, &t->in_o, &po, &Fp_o, &R_o);
+    tt_status st;
+    memset(&t->in_i, 0, sizeof t->in_i);
+    t->reflected = inner_is_reflection(c, V_o, V_i, s0, t);
+    if (t->reflected) {
+        st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, NULL, NULL, &Fp_i, &R_i);
+        reflect_patch(&po, &pi);     /* half the cost of a symmetric pivot point */
+    } else {
+        st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, &t->in_i, &pi, &Fp_i, &R_i);
+    }
+    t->po = po;
+    t->pi = pi;
+    t->V_o = V_o;
+    t->V_i = V_i;
+    t->s0 = s0;
+    if (st != TT_OK && (t->status == TT_OK || t->status == TT_ERR_ACCURACY))
+        t->status = st;
+    c->evaluations += po.evaluations + pi.evaluations;
+    assemble(c, V_o, V_i, s0, &po, &pi, Fp_o, Fp_i, R_o, R_i, t);
+
+}
+
+/* One track's patch integrals at (v, w, s0) from those of t0's point and
+ * their derivatives, to first order; a strength that depends on the slip
+ * (the Kitano-Jyozaki law) scales its integrals. */
+static void linear_patch(const eq_ctx *c, const tt_patch_input *in0, const tt_patch_result *p0,
+                         double U, double v, double w, double s0, double slip, tt_patch_result *p)
+{
+    const double d[TT_PATCH_NDIR] = {v - in0->ground_speed, w - in0->yaw_rate, s0 - in0->offset};
+    *p = *p0;
+    for (int k = 0; k < TT_PATCH_NDIR; k++) {
+        p->Fx += p0->dFx[k] * d[k];
+        p->Fy += p0->dFy[k] * d[k];
+        p->MT += p0->dMT[k] * d[k];
+        p->Mlong += p0->dMlong[k] * d[k];
+    }
+    if (c->s->model.shear_law == TT_LAW_KITANO_JYOZAKI && in0->tau_max_long != 0.0) {
+        tt_patch_input in;
+        tt_track_patch_input(c->s, U, v, slip_magnitude(slip), w, s0, &in);
+        const double q = in.tau_max_long / in0->tau_max_long;
+        p->Fy *= q;
+        p->Mlong *= q;
+    }
+}
+
+/* The balances at (V_o, V_i, s0) near t0's point, whose patch integrals
+ * have derivatives: the integrals to first order, everything else (the
+ * bulldozing, the sinkage that may follow the slip, the resistances, the
+ * centrifugal force) computed. Cheap: no integral. False if a sinkage
+ * cannot be computed. */
+static bool balances_linear(eq_ctx *c, const eq_terms *t0, double V_o, double V_i, double s0,
+                            eq_terms *t)
+{
+    const tt_scenario *s = c->s;
+    const double w = (V_o - V_i) / s->vehicle.tread;
+    double Fp_o, Fp_i, R_o, R_i;
+    t->slip_o = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;
+    t->slip_i = inner_slip(s->turn.mode, c->U_i, V_i);
+    if (track_terms(c, false, c->U_o, V_o, w, s0, t->slip_o, NULL, NULL, &Fp_o, &R_o) != TT_OK ||
+        track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, NULL, NULL, &Fp_i, &R_i) != TT_OK)
+        return false;
+    tt_patch_result po, pi;
+    linear_patch(c, &t0->in_o, &t0->po, c->U_o, V_o, w, s0, t->slip_o, &po);
+    if (t0->reflected) {
+        /* the inner input is the outer's reflection: (-v, w, -s0) */
+        tt_patch_input in_i = t0->in_o;
+        in_i.ground_speed = -t0->in_o.ground_speed;
+        in_i.offset = -t0->in_o.offset;
+        linear_patch(c, &in_i, &t0->pi, c->U_i, V_i, w, s0, t->slip_i, &pi);
+    } else {
+        linear_patch(c, &t0->in_i, &t0->pi, c->U_i, V_i, w, s0, t->slip_i, &pi);
+    }
+    assemble(c, V_o, V_i, s0, &po, &pi, Fp_o, Fp_i, R_o, R_i, t);
+    return true;
 }
 
 /* balances_at, remembering the last point: the same point at the same
@@ -274,7 +366,7 @@ static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *
 static void balances(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
 {
     if (c->last.valid && c->last.V_o == V_o && c->last.V_i == V_i && c->last.s0 == s0 &&
-        c->last.tol == c->tol) {
+        c->last.tol == c->tol && (c->last.derivs || !c->derivs)) {
         *t = c->last.t;
         return;
     }
@@ -289,6 +381,7 @@ static void balances(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
     c->last.V_i = V_i;
     c->last.s0 = s0;
     c->last.tol = c->tol;
+    c->last.derivs = c->derivs;
     c->last.t = *t;
 }
 
@@ -303,6 +396,59 @@ static double relative_residual(const eq_ctx *c, const eq_terms *t)
     for (int k = 0; k < 3; k++)
         worst = fmax(worst, fabs(t->f[k]) / fmax(t->mag[k], floor_[k]));
     return worst;
+}
+
+#define EQ_LINEAR_STEP 1e-7       /* step of the Jacobian on linearised integrals, scaled unknowns */
+
+/* The unknowns of the fast path: n = 3, the scaled (V_o, V_i, s0); n = 1,
+ * a pivot turn reduced by its point symmetry to V_o/U_o, with V_i = -V_o
+ * and s0 = 0 (the lateral and longitudinal balances then hold exactly and
+ * only the yaw balance is left, at one patch integral per evaluation). */
+static void unpack(const eq_ctx *c, int n, const double *z, double *V_o, double *V_i, double *s0)
+{
+    *V_o = c->U_ref * z[0];
+    *V_i = (n == 1) ? -*V_o : c->U_ref * z[1];
+    *s0 = (n == 1) ? 0.0 : c->s->vehicle.track_length * z[2];
+}
+
+/* The n scaled balances of an evaluated (or linearised) point. */
+static void scaled_balances(const eq_ctx *c, int n, const eq_terms *t, double *F)
+{
+    const double hB = 0.5 * c->s->vehicle.tread;
+    if (n == 1) {
+        F[0] = t->f[2] / (c->cap * hB);
+        return;
+    }
+    F[0] = t->f[0] / c->cap;
+    F[1] = t->f[1] / c->cap;
+    F[2] = t->f[2] / (c->cap * hB);
+}
+
+/* The Jacobian at z from t, the evaluation at z, when its patch integrals
+ * came with derivatives (docs/model.md §8): the balances at z + h e_j with
+ * the integrals to first order and everything else computed
+ * (balances_linear), so no integral beyond the one at z. False without
+ * derivatives (they ran out of memory). */
+static bool analytic_jacobian(eq_ctx *c, int n, const double z[3], const eq_terms *t,
+                              double J[3][3])
+{
+    if (!t->po.has_derivatives || !t->pi.has_derivatives)
+        return false;
+    double F0[3], Fh[3], zh[3];
+    scaled_balances(c, n, t, F0);
+    for (int j = 0; j < n; j++) {
+        double V_o, V_i, s0;
+        eq_terms th;
+        memcpy(zh, z, sizeof zh);
+        zh[j] += EQ_LINEAR_STEP;
+        unpack(c, n, zh, &V_o, &V_i, &s0);
+        if (!balances_linear(c, t, V_o, V_i, s0, &th))
+            return false;
+        scaled_balances(c, n, &th, Fh);
+        for (int i = 0; i < n; i++)
+            J[i][j] = (Fh[i] - F0[i]) / EQ_LINEAR_STEP;
+    }
+    return true;
 }
 
 static int balances_f(const gsl_vector *x, void *params, gsl_vector *f)
@@ -323,17 +469,33 @@ static int balances_f(const gsl_vector *x, void *params, gsl_vector *f)
     return GSL_SUCCESS;
 }
 
-/* The Jacobian: forward differences of the scaled balances with an
- * absolute step (the scaled unknowns are O(1), s0/L is often ~0, where a
- * relative step as in gsl_multiroot_fdjacobian would drown in the
- * integrals' noise), or, in the polishing stage, the Jacobian frozen at
- * the end of the search (a chord Newton: each step costs one tight
- * evaluation and gains several digits). */
+/* The Jacobian: from the patch integrals' derivatives at x (an
+ * evaluation of x with them, then balances_linear), or where there are
+ * none, forward differences of the scaled balances with an absolute step
+ * (the scaled unknowns are O(1), s0/L is often ~0, where a relative step as
+ * in gsl_multiroot_fdjacobian would drown in the integrals' noise); in the
+ * polishing stage, the Jacobian frozen at the end of the search (a chord
+ * Newton: each step costs one tight evaluation and gains several digits). */
 static int balances_df(const gsl_vector *x, void *params, gsl_matrix *J)
 {
     eq_ctx *c = params;
     if (c->frozen) {
         gsl_matrix_memcpy(J, c->frozen);
+        return GSL_SUCCESS;
+    }
+    const double L = c->s->vehicle.track_length;
+    const double z[3] = {gsl_vector_get(x, 0), gsl_vector_get(x, 1), gsl_vector_get(x, 2)};
+    eq_terms t;
+    double Ja[3][3];
+    c->derivs = true;
+    balances(c, c->U_ref * z[0], c->U_ref * z[1], L * z[2], &t);
+    c->derivs = false;
+    if (!usable(t.status) || stopped(c))
+        return GSL_EBADFUNC;
+    if (analytic_jacobian(c, 3, z, &t, Ja)) {
+        for (size_t i = 0; i < 3; i++)
+            for (size_t j = 0; j < 3; j++)
+                gsl_matrix_set(J, i, j, Ja[i][j]);
         return GSL_SUCCESS;
     }
     double f0buf[3], f1buf[3], xbuf[3];
@@ -471,19 +633,7 @@ static bool solve_straight(eq_ctx *c, double *V)
 #define EQ_GOAL_STALL 1e-9        /* accepted where the integrals' noise stops Newton */
 #define EQ_SLOW_GAIN 0.1          /* a step that gains less than a digit: fresh Jacobian */
 #define EQ_MAX_REFRESH 4
-#define EQ_BROYDEN_MIN_STEP 30   /* update the Jacobian on steps > this times the tolerance */
 #define EQ_NOISE_MARGIN 100       /* a residual this many tolerances up is above the noise */
-
-/* The unknowns of the fast path: n = 3, the scaled (V_o, V_i, s0); n = 1,
- * a pivot turn reduced by its point symmetry to V_o/U_o, with V_i = -V_o
- * and s0 = 0 (the lateral and longitudinal balances then hold exactly and
- * only the yaw balance is left, at one patch integral per evaluation). */
-static void unpack(const eq_ctx *c, int n, const double *z, double *V_o, double *V_i, double *s0)
-{
-    *V_o = c->U_ref * z[0];
-    *V_i = (n == 1) ? -*V_o : c->U_ref * z[1];
-    *s0 = (n == 1) ? 0.0 : c->s->vehicle.track_length * z[2];
-}
 
 /* The n scaled balances at z with the integrals at tol; false if the point
  * cannot be evaluated (or, for n = 1, the turn is not symmetric after all,
@@ -560,56 +710,70 @@ static bool solve_linear(int n, double A[3][3], double b[3], double x[3])
     return true;
 }
 
-/* The Jacobian at z by one-sided differences, all at the tolerance tol
+/* The Jacobian at z, where t is the evaluation at tolerance tol: from the
+ * derivatives when t has them, else by one-sided differences, all at tol
  * (the base point too: the differences are only smooth between integrals
- * on the same footing). F and t get the base point's balances. */
-static bool fd_jacobian(eq_ctx *c, int n, const double z[3], double tol, double F[3],
+ * on the same footing; F and t then get the base point anew). */
+static bool jacobian_at(eq_ctx *c, int n, const double z[3], double tol, double F[3],
                         eq_terms *t, double J[3][3])
 {
+    if (analytic_jacobian(c, n, z, t, J))
+        return true;
     double zh[3], Fh[3];
     eq_terms th;
-    if (!fast_eval(c, n, z, tol, F, t))
-        return false;
-    for (int j = 0; j < n; j++) {
+    const bool derivs = c->derivs;
+    c->derivs = false;
+    bool ok = fast_eval(c, n, z, tol, F, t);
+    for (int j = 0; j < n && ok; j++) {
         memcpy(zh, z, sizeof zh);
         zh[j] += EQ_FD_STEP_FAST;
-        if (!fast_eval(c, n, zh, tol, Fh, &th))
-            return false;
-        for (int i = 0; i < n; i++)
+        ok = fast_eval(c, n, zh, tol, Fh, &th);
+        for (int i = 0; i < n && ok; i++)
             J[i][j] = (Fh[i] - F[i]) / EQ_FD_STEP_FAST;
     }
-    return true;
+    c->derivs = derivs;
+    return ok;
 }
 
-/* Newton from z (n unknowns, see unpack) with a finite-difference Jacobian
- * on cheap integrals, updated by Broyden's formula after each step and
- * recomputed when a step gains less than a digit (a start 5-15 % off the
- * root moves the Jacobian enough for that). Steps that make the residual
- * grow are halved. Returns true with z at a point whose relative residual,
- * at the tight integrals, is <= EQ_GOAL_FAST (or <= EQ_GOAL_STALL where the
- * integrals' noise stops the progress); false if Newton does not get
- * there, and the caller searches. */
+/* Newton from z (n unknowns, see unpack). Each evaluation that is not yet
+ * at the tight tolerance brings the Jacobian with it (the patch integrals'
+ * derivatives from the same pass); a tight evaluation does not, since it is
+ * the last one unless its residual is still too large, when the next step
+ * reuses the Jacobian of the evaluation before (a chord step, a few 1e-4
+ * off near the root) or, if that step gains less than a digit, takes a
+ * fresh one. Each step's residual is integrated only as accurately as that
+ * step can use. Steps that make the residual grow are halved. Returns true
+ * with z at a point whose relative residual, at the tight integrals, is
+ * <= EQ_GOAL_FAST (or <= EQ_GOAL_STALL where the integrals' noise stops
+ * the progress); false if Newton does not get there, and the caller
+ * searches. */
 static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned *iterations)
 {
     double F[3], J[3][3];
     eq_terms t;
     double tol = fmax(tight, EQ_TOL_JACOBIAN);
-    if (!fd_jacobian(c, n, z, tol, F, &t, J))
-        return false;
+    bool ok = false;
+    c->derivs = true;
+    if (!fast_eval(c, n, z, tol, F, &t) || !jacobian_at(c, n, z, tol, F, &t, J))
+        goto done;
     double fnorm = max_abs(n, F);
+    bool j_here = true;             /* J was taken at z */
     unsigned refreshes = 0;
     for (unsigned it = 0; it < EQ_NEWTON_MAX; it++) {
-        if (tol <= tight && relative_residual(c, &t) <= EQ_GOAL_FAST)
-            return true;
+        if (tol <= tight && relative_residual(c, &t) <= EQ_GOAL_FAST) {
+            ok = true;
+            goto done;
+        }
         double A[3][3], b[3], dz[3];
         memcpy(A, J, sizeof A);
         for (int i = 0; i < n; i++)
             b[i] = -F[i];
         if (!solve_linear(n, A, b, dz))
-            return false;
+            goto done;
         /* the next residual should be ~EQ_CONTRACTION of this one: the
          * integrals need to resolve that, and no more */
         const double next_tol = fmin(fmax(EQ_CONTRACTION * fnorm, tight), EQ_TOL_LOOSEST);
+        c->derivs = next_tol > tight;
         double zn[3], Fn[3];
         eq_terms tn;
         bool better = false;
@@ -619,38 +783,33 @@ static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned 
             better = fast_eval(c, n, zn, next_tol, Fn, &tn) && max_abs(n, Fn) < fnorm;
         }
         *iterations += 1;
-        if (!better)    /* no progress: at the integrals' noise, or lost */
-            return tol <= tight && relative_residual(c, &t) <= EQ_GOAL_STALL;
-        const double gain = max_abs(n, Fn) / fnorm;
-        /* slow progress means a poor Jacobian only while the residual is
-         * well above the noise of the integrals it was measured with */
-        if (gain > EQ_SLOW_GAIN && fnorm > EQ_NOISE_MARGIN * tol && refreshes < EQ_MAX_REFRESH) {
-            /* slow: a fresh Jacobian at the new point (its base point is
-             * integrated at the Jacobian's tolerance; the step goes on
-             * from zn's own residual) */
-            double Fj[3];
-            eq_terms tj;
+        if (!better && !j_here && refreshes < EQ_MAX_REFRESH && !stopped(c)) {
+            /* a chord step that failed: a Jacobian at z, then again */
             refreshes++;
-            if (!fd_jacobian(c, n, zn, fmax(tight, EQ_TOL_JACOBIAN), Fj, &tj, J))
-                return false;
+            c->derivs = true;
+            if (!fast_eval(c, n, z, tol, F, &t) || !jacobian_at(c, n, z, tol, F, &t, J))
+                goto done;
+            j_here = true;
+            continue;
+        }
+        if (!better) {  /* no progress: at the integrals' noise, or lost */
+            ok = tol <= tight && relative_residual(c, &t) <= EQ_GOAL_STALL;
+            goto done;
+        }
+        const double gain = max_abs(n, Fn) / fnorm;
+        if (tn.po.has_derivatives && analytic_jacobian(c, n, zn, &tn, J)) {
+            j_here = true;
         } else {
-            /* Broyden's update with the secant of this step, only for
-             * steps well above the integrals' noise, which would otherwise
-             * be divided by a tiny step */
-            double step = 0.0, dd = 0.0;
-            for (int k = 0; k < n; k++) {
-                const double d = zn[k] - z[k];
-                step = fmax(step, fabs(d));
-                dd += d * d;
-            }
-            if (step > EQ_BROYDEN_MIN_STEP * fmax(tol, next_tol)) {
-                for (int i = 0; i < n; i++) {
-                    double r = Fn[i] - F[i];
-                    for (int k = 0; k < n; k++)
-                        r -= J[i][k] * (zn[k] - z[k]);
-                    for (int k = 0; k < n; k++)
-                        J[i][k] += r * (zn[k] - z[k]) / dd;
-                }
+            j_here = false;
+            /* slow progress means a poor Jacobian only while the residual is
+             * well above the noise of the integrals it was measured with */
+            if (gain > EQ_SLOW_GAIN && fnorm > EQ_NOISE_MARGIN * tol && refreshes < EQ_MAX_REFRESH) {
+                refreshes++;
+                c->derivs = true;
+                if (!fast_eval(c, n, zn, next_tol, Fn, &tn) ||
+                    !jacobian_at(c, n, zn, next_tol, Fn, &tn, J))
+                    goto done;
+                j_here = true;
             }
         }
         memcpy(z, zn, sizeof zn);
@@ -659,7 +818,10 @@ static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned 
         tol = next_tol;
         fnorm = max_abs(n, F);
     }
-    return tol <= tight && relative_residual(c, &t) <= EQ_GOAL_STALL;
+    ok = tol <= tight && relative_residual(c, &t) <= EQ_GOAL_STALL;
+done:
+    c->derivs = false;
+    return ok;
 }
 
 /* Why a root of the balances found on cheap integrals is clearly no

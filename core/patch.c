@@ -139,17 +139,17 @@ static void integrand_d_on_line(const canon *c, const tt_shear_line *line, doubl
     f[1] = ty;
     f[2] = y * tx;
     f[3] = x * ty;
-    /* d V_s/d(v, omega, s0) = (0, 1), (-yr, x), (omega, 0); the unit vector's
-     * derivative is the normal part of d V_s over |V_s|; d mob = e dj/K in
-     * both forms of mob */
-    const double dvx[NDIR] = {0.0, -yr, c->omega}, dvy[NDIR] = {1.0, x, 0.0};
+    /* d V_s/d(v, omega, s0) = (0, 1), (-yr, x), (omega, 0); only its part
+     * along the normal p = (-e_y, e_x) turns the unit vector:
+     * de = (e_y, -e_x) (p . dV_s)/|V_s|; d mob = e^(-j/K) dj/K in both
+     * forms of mob */
+    const double q[NDIR] = {ex * inv, (ey * yr + ex * x) * inv, -ey * c->omega * inv};
+    const double eK = e / c->K;
+    const double ax = c->tau_lat * ex * eK, bx = c->tau_lat * mob * ey;
+    const double ay = c->tau_long * ey * eK, by = -c->tau_long * mob * ex;
     for (int k = 0; k < NDIR; k++) {
-        const double along = ex * dvx[k] + ey * dvy[k];
-        const double dex = -(dvx[k] - ex * along) * inv;
-        const double dey = -(dvy[k] - ey * along) * inv;
-        const double dmob = e * dj[k] / c->K;
-        const double dtx = c->tau_lat * (dmob * ex + mob * dex);
-        const double dty = c->tau_long * (dmob * ey + mob * dey);
+        const double dtx = ax * dj[k] + bx * q[k];
+        const double dty = ay * dj[k] + by * q[k];
         double *d = df + k * NCOMP;
         d[0] = dtx;
         d[1] = dty;

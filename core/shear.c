@@ -93,22 +93,27 @@ void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
         line->sinc = line->S / h;
     }
     line->h = h;
-    line->dsinc = 0.0;
     line->t = t;
     line->yr = yr;
     line->belt_speed = belt_speed;
-}
-
-double tt_shear_line_displacement(const tt_shear_line *l, double wx)
-{
     /*   j_x = X (cos theta - 1) - y sin theta
      *   j_y = X sin theta + y cos theta - y_e
      * With X = wx/omega, h = theta/2, S = sin h, C = cos h, sinc h = S/h:
      *   X (cos theta - 1) = -2 wx t S^2/theta = -wx t S sinc(h)
      *   X sin theta       = wx t sinc(h) C
-     *   y cos theta - y_e = -U t - 2 y S^2          (y - y_e = -U t)      */
-    const double jx = -wx * l->t * l->S * l->sinc - 2.0 * l->yr * l->S * l->C;
-    const double jy = l->t * (wx * l->sinc * l->C - l->belt_speed) - 2.0 * l->yr * l->S * l->S;
+     *   y cos theta - y_e = -U t - 2 y S^2          (y - y_e = -U t)
+     * so j_x and j_y are affine in wx on a line */
+    const double S = line->S, C = line->C, sn = line->sinc;
+    line->ax = t * S * sn;
+    line->bx = 2.0 * yr * S * C;
+    line->ay = t * sn * C;
+    line->by = belt_speed * t + 2.0 * yr * S * S;
+}
+
+double tt_shear_line_displacement(const tt_shear_line *l, double wx)
+{
+    const double jx = -(wx * l->ax + l->bx);
+    const double jy = wx * l->ay - l->by;
     return sqrt(jx * jx + jy * jy);    /* (8) */
 }
 
@@ -116,27 +121,31 @@ void tt_shear_line_init_d(tt_shear_line *line, double belt_speed, double omega,
                           double yr, double yr_edge)
 {
     tt_shear_line_init(line, belt_speed, omega, yr, yr_edge);
-    line->dsinc = dsinc_of(line->h, line->sinc, line->C);
+    const double t = line->t, S = line->S, C = line->C, sn = line->sinc;
+    /* per unit omega, h = omega t/2 moves by t/2: dS = C t/2, dC = -S t/2,
+     * d sinc = sinc'(h) t/2 */
+    const double dS = 0.5 * t * C, dC = -0.5 * t * S;
+    const double dsn = 0.5 * t * dsinc_of(line->h, sn, C);
+    line->dax = t * (dS * sn + S * dsn);
+    line->dbx = 2.0 * yr * (dS * C + S * dC);
+    line->day = t * (dsn * C + sn * dC);
+    line->dby = 4.0 * yr * S * dS;
+    line->sx = 2.0 * S * C;             /* d/ds0, where d yr = -1 */
+    line->sy = 2.0 * S * S;
 }
 
 double tt_shear_line_displacement_d(const tt_shear_line *l, double wx, double x, double dj[3])
 {
-    const double t = l->t, S = l->S, C = l->C, sn = l->sinc, yr = l->yr;
-    const double jx = -wx * t * S * sn - 2.0 * yr * S * C;
-    const double jy = t * (wx * sn * C - l->belt_speed) - 2.0 * yr * S * S;
+    const double jx = -(wx * l->ax + l->bx);
+    const double jy = wx * l->ay - l->by;
     const double j = sqrt(jx * jx + jy * jy);
     if (j == 0.0) {
         dj[0] = dj[1] = dj[2] = 0.0;
         return 0.0;
     }
-    /* h = omega t/2: dS = C t/2, dC = -S t/2, d sinc = sinc'(h) t/2 per unit omega */
-    const double dS = 0.5 * t * C, dC = -0.5 * t * S, dsn = 0.5 * t * l->dsinc;
-    const double jx_v = -t * S * sn, jy_v = t * sn * C;                       /* d/dv */
-    const double jx_w = -x * t * S * sn - wx * t * (dS * sn + S * dsn) - 2.0 * yr * (dS * C + S * dC);
-    const double jy_w = t * (x * sn * C + wx * (dsn * C + sn * dC)) - 4.0 * yr * S * dS;
-    const double jx_s = 2.0 * S * C, jy_s = 2.0 * S * S;                       /* d/ds0: dyr = -1 */
-    dj[0] = (jx * jx_v + jy * jy_v) / j;
-    dj[1] = (jx * jx_w + jy * jy_w) / j;
-    dj[2] = (jx * jx_s + jy * jy_s) / j;
+    const double inv = 1.0 / j;
+    dj[0] = (jy * l->ay - jx * l->ax) * inv;                                    /* d/dv */
+    dj[1] = (jy * (x * l->ay + wx * l->day - l->dby) - jx * (x * l->ax + wx * l->dax + l->dbx)) * inv;
+    dj[2] = (jx * l->sx + jy * l->sy) * inv;                                    /* d/ds0 */
     return j;
 }

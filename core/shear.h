@@ -38,7 +38,10 @@ bool tt_shear_is_gradual(int shear_law);
 typedef struct {
     double t, S, C, sinc, yr, belt_speed;
     double h;          /* omega t/2 */
-    double dsinc;      /* d sinc(h)/dh: set by tt_shear_line_init_d only */
+    /* j_x = -(wx ax + bx), j_y = wx ay - by on this line */
+    double ax, bx, ay, by;
+    /* their derivatives in omega, and d(j_x, j_y)/ds0: tt_shear_line_init_d only */
+    double dax, dbx, day, dby, sx, sy;
 } tt_shear_line;
 
 void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
