@@ -78,6 +78,14 @@
 /* A coarse root this far outside what a steady turn allows (scaled
  * unknowns) is not polished: the tight integrals could not bring it back. */
 #define EQ_CLEAR_REJECT 1e-3
+/* A last Newton step from tight integrals may be taken to first order
+ * (docs/extensions.md, E4 numerics), with derivatives from an evaluation
+ * at most EQ_TAYLOR_NEAR away (scaled unknowns: their change over that
+ * distance is second order), if the error it adds to any integral (its
+ * derivatives' error estimates times the step) stays below EQ_TAYLOR_SHARE
+ * of that integral's own estimate. */
+#define EQ_TAYLOR_SHARE 0.25
+#define EQ_TAYLOR_NEAR 1e-3       /* J's derivatives from at most this far (scaled unknowns) */
 
 /* Why a root of the balances is no steady turn (docs/extensions.md, E4). */
 static const char WHY_TURNS_AWAY[] =
@@ -106,6 +114,7 @@ typedef struct {
     double W_j, p;          /* normal load and pressure per track */
     double cap;             /* shear capacity tau_max b L of one track: force scale */
     double tol;             /* patch tolerance */
+    double user_tol;        /* model.tolerance: what the reported integrals must meet */
     tt_status patch_status; /* worst patch status seen at the last evaluation */
     size_t evaluations;
     tt_budget *budget;      /* the solve's work allowance (never NULL here) */
@@ -307,20 +316,42 @@ static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *
 
 }
 
-/* One track's patch integrals at (v, w, s0) from those of t0's point and
- * their derivatives, to first order; a strength that depends on the slip
- * (the Kitano-Jyozaki law) scales its integrals. */
+/* One track's patch integrals at (v, w, s0) to first order: the values p0
+ * of the point in0 plus the derivatives of pd (p0's own, or those of an
+ * evaluation nearby) times the step, whose error (the derivatives' error
+ * estimates times the step) joins the values' error estimates; *change
+ * gets the largest share it adds to one of them. A strength that depends
+ * on the slip (the Kitano-Jyozaki law) scales its integrals. */
 static void linear_patch(const eq_ctx *c, const tt_patch_input *in0, const tt_patch_result *p0,
-                         double U, double v, double w, double s0, double slip, tt_patch_result *p)
+                         const tt_patch_result *pd, double U, double v, double w, double s0,
+                         double slip, tt_patch_result *p, double *change)
 {
     const double d[TT_PATCH_NDIR] = {v - in0->ground_speed, w - in0->yaw_rate, s0 - in0->offset};
-    *p = *p0;
+    double dFx = 0.0, dFy = 0.0, dMT = 0.0, dMl = 0.0, eFx = 0.0, eFy = 0.0, eMT = 0.0, eMl = 0.0;
     for (int k = 0; k < TT_PATCH_NDIR; k++) {
-        p->Fx += p0->dFx[k] * d[k];
-        p->Fy += p0->dFy[k] * d[k];
-        p->MT += p0->dMT[k] * d[k];
-        p->Mlong += p0->dMlong[k] * d[k];
+        dFx += pd->dFx[k] * d[k];
+        dFy += pd->dFy[k] * d[k];
+        dMT += pd->dMT[k] * d[k];
+        dMl += pd->dMlong[k] * d[k];
+        eFx += pd->err_dFx[k] * fabs(d[k]);
+        eFy += pd->err_dFy[k] * fabs(d[k]);
+        eMT += pd->err_dMT[k] * fabs(d[k]);
+        eMl += pd->err_dMlong[k] * fabs(d[k]);
     }
+    *p = *p0;
+    p->Fx += dFx;
+    p->Fy += dFy;
+    p->MT += dMT;
+    p->Mlong += dMl;
+    p->err_Fx += eFx;
+    p->err_Fy += eFy;
+    p->err_MT += eMT;
+    p->err_Mlong += eMl;
+    p->evaluations = 0;
+    *change = fmax(fmax(eFx / p0->err_Fx, eFy / p0->err_Fy), fmax(eMT / p0->err_MT, eMl / p0->err_Mlong));
+    if (!isfinite(*change))
+        *change = INFINITY;
+    p->rel_error = p0->rel_error * (1.0 + *change);     /* an upper bound of the new ratio */
     if (c->s->model.shear_law == TT_LAW_KITANO_JYOZAKI && in0->tau_max_long != 0.0) {
         tt_patch_input in;
         tt_track_patch_input(c->s, U, v, slip_magnitude(slip), w, s0, &in);
@@ -330,35 +361,77 @@ static void linear_patch(const eq_ctx *c, const tt_patch_input *in0, const tt_pa
     }
 }
 
-/* The balances at (V_o, V_i, s0) near t0's point, whose patch integrals
- * have derivatives: the integrals to first order, everything else (the
- * bulldozing, the sinkage that may follow the slip, the resistances, the
- * centrifugal force) computed. Cheap: no integral. False if a sinkage
- * cannot be computed. */
-static bool balances_linear(eq_ctx *c, const eq_terms *t0, double V_o, double V_i, double s0,
-                            eq_terms *t)
+/* The balances at (V_o, V_i, s0) near the point of t0: the patch integrals
+ * to first order from t0's values and td's derivatives (td = t0, or a
+ * nearby evaluation with derivatives; both of the same form, reflected or
+ * not), everything else (the bulldozing, the sinkage that may follow the
+ * slip, the resistances, the centrifugal force) computed. Cheap: no
+ * integral. t gets the linearised patch results with their inputs, as an
+ * evaluation would, and *change the largest change of an integral over its
+ * error estimate (see linear_patch). False if a sinkage cannot be
+ * computed. */
+static bool balances_linear(eq_ctx *c, const eq_terms *t0, const eq_terms *td, double V_o,
+                            double V_i, double s0, eq_terms *t, double *change)
 {
     const tt_scenario *s = c->s;
     const double w = (V_o - V_i) / s->vehicle.tread;
-    double Fp_o, Fp_i, R_o, R_i;
+    double Fp_o, Fp_i, R_o, R_i, ch_o, ch_i;
+    memset(t, 0, sizeof *t);
+    t->status = t0->status;
     t->slip_o = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;
     t->slip_i = inner_slip(s->turn.mode, c->U_i, V_i);
     if (track_terms(c, false, c->U_o, V_o, w, s0, t->slip_o, NULL, NULL, &Fp_o, &R_o) != TT_OK ||
         track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, NULL, NULL, &Fp_i, &R_i) != TT_OK)
         return false;
-    tt_patch_result po, pi;
-    linear_patch(c, &t0->in_o, &t0->po, c->U_o, V_o, w, s0, t->slip_o, &po);
+    /* a patch in closed form (no evaluations) is simply computed again */
+    const double tol = c->tol;
+    const bool derivs = c->derivs;
+    c->derivs = false;
+    ch_o = ch_i = 0.0;
+    if (t0->po.evaluations == 0) {
+        c->tol = t0->in_o.tolerance;
+        track_terms(c, false, c->U_o, V_o, w, s0, t->slip_o, &t->in_o, &t->po, &Fp_o, &R_o);
+    } else {
+        linear_patch(c, &t0->in_o, &t0->po, &td->po, c->U_o, V_o, w, s0, t->slip_o, &t->po, &ch_o);
+        /* the inputs the linearised integrals belong to (the model reuses them) */
+        tt_track_patch_input(s, c->U_o, V_o, slip_magnitude(t->slip_o), w, s0, &t->in_o);
+        t->in_o.tolerance = t0->in_o.tolerance;
+    }
+    t->reflected = t0->reflected;
     if (t0->reflected) {
         /* the inner input is the outer's reflection: (-v, w, -s0) */
         tt_patch_input in_i = t0->in_o;
         in_i.ground_speed = -t0->in_o.ground_speed;
         in_i.offset = -t0->in_o.offset;
-        linear_patch(c, &in_i, &t0->pi, c->U_i, V_i, w, s0, t->slip_i, &pi);
+        linear_patch(c, &in_i, &t0->pi, &td->pi, c->U_i, V_i, w, s0, t->slip_i, &t->pi, &ch_i);
+    } else if (t0->pi.evaluations == 0) {
+        c->tol = t0->in_i.tolerance;
+        track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, &t->in_i, &t->pi, &Fp_i, &R_i);
     } else {
-        linear_patch(c, &t0->in_i, &t0->pi, c->U_i, V_i, w, s0, t->slip_i, &pi);
+        linear_patch(c, &t0->in_i, &t0->pi, &td->pi, c->U_i, V_i, w, s0, t->slip_i, &t->pi, &ch_i);
+        tt_track_patch_input(s, c->U_i, V_i, slip_magnitude(t->slip_i), w, s0, &t->in_i);
+        t->in_i.tolerance = t0->in_i.tolerance;
     }
-    assemble(c, V_o, V_i, s0, &po, &pi, Fp_o, Fp_i, R_o, R_i, t);
+    c->tol = tol;
+    c->derivs = derivs;
+    *change = fmax(ch_o, ch_i);
+    t->V_o = V_o;
+    t->V_i = V_i;
+    t->s0 = s0;
+    assemble(c, V_o, V_i, s0, &t->po, &t->pi, Fp_o, Fp_i, R_o, R_i, t);
     return true;
+}
+
+/* The last point's balances at c->tol (with derivatives if c->derivs). */
+static void remember(eq_ctx *c, double V_o, double V_i, double s0, const eq_terms *t)
+{
+    c->last.valid = true;
+    c->last.V_o = V_o;
+    c->last.V_i = V_i;
+    c->last.s0 = s0;
+    c->last.tol = c->tol;
+    c->last.derivs = c->derivs;
+    c->last.t = *t;
 }
 
 /* balances_at, remembering the last point: the same point at the same
@@ -376,13 +449,7 @@ static void balances(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
         return;
     }
     balances_at(c, V_o, V_i, s0, t);
-    c->last.valid = true;
-    c->last.V_o = V_o;
-    c->last.V_i = V_i;
-    c->last.s0 = s0;
-    c->last.tol = c->tol;
-    c->last.derivs = c->derivs;
-    c->last.t = *t;
+    remember(c, V_o, V_i, s0, t);
 }
 
 /* Relative residual: each balance against the size of its own terms (with
@@ -442,7 +509,8 @@ static bool analytic_jacobian(eq_ctx *c, int n, const double z[3], const eq_term
         memcpy(zh, z, sizeof zh);
         zh[j] += EQ_LINEAR_STEP;
         unpack(c, n, zh, &V_o, &V_i, &s0);
-        if (!balances_linear(c, t, V_o, V_i, s0, &th))
+        double change;
+        if (!balances_linear(c, t, t, V_o, V_i, s0, &th, &change))
             return false;
         scaled_balances(c, n, &th, Fh);
         for (int i = 0; i < n; i++)
@@ -715,9 +783,10 @@ static bool solve_linear(int n, double A[3][3], double b[3], double x[3])
  * (the base point too: the differences are only smooth between integrals
  * on the same footing; F and t then get the base point anew). */
 static bool jacobian_at(eq_ctx *c, int n, const double z[3], double tol, double F[3],
-                        eq_terms *t, double J[3][3])
+                        eq_terms *t, double J[3][3], bool *analytic)
 {
-    if (analytic_jacobian(c, n, z, t, J))
+    *analytic = analytic_jacobian(c, n, z, t, J);
+    if (*analytic)
         return true;
     double zh[3], Fh[3];
     eq_terms th;
@@ -753,9 +822,18 @@ static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned 
     eq_terms t;
     double tol = fmax(tight, EQ_TOL_JACOBIAN);
     bool ok = false;
+    /* the evaluation whose derivatives made J, and where (for a last step
+     * taken to first order) */
+    eq_terms tJ;
+    double zJ[3] = {0.0, 0.0, 0.0};
+    bool analytic = false;
     c->derivs = true;
-    if (!fast_eval(c, n, z, tol, F, &t) || !jacobian_at(c, n, z, tol, F, &t, J))
+    if (!fast_eval(c, n, z, tol, F, &t) || !jacobian_at(c, n, z, tol, F, &t, J, &analytic))
         goto done;
+    if (analytic) {
+        tJ = t;
+        memcpy(zJ, z, sizeof zJ);
+    }
     double fnorm = max_abs(n, F);
     bool j_here = true;             /* J was taken at z */
     unsigned refreshes = 0;
@@ -770,6 +848,29 @@ static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned 
             b[i] = -F[i];
         if (!solve_linear(n, A, b, dz))
             goto done;
+        if (tol <= tight && analytic && tJ.reflected == t.reflected) {
+            /* from tight integrals, the step to first order: the point's
+             * integrals are these plus the derivatives times the step, if
+             * that adds little to their errors and J's derivatives are from
+             * close by */
+            double zl[3], V_o, V_i, s0, change, far = 0.0;
+            eq_terms tl;
+            for (int k = 0; k < n; k++) {
+                zl[k] = z[k] + dz[k];
+                far = fmax(far, fabs(z[k] - zJ[k]));
+            }
+            unpack(c, n, zl, &V_o, &V_i, &s0);
+            if (far <= EQ_TAYLOR_NEAR && balances_linear(c, &t, &tJ, V_o, V_i, s0, &tl, &change) &&
+                change <= EQ_TAYLOR_SHARE && relative_residual(c, &tl) <= EQ_GOAL_FAST &&
+                fmax(tl.po.rel_error, tl.pi.rel_error) <= c->user_tol) {
+                *iterations += 1;
+                memcpy(z, zl, (size_t)n * sizeof *z);
+                c->derivs = false;              /* tl has no derivatives of its own */
+                remember(c, V_o, V_i, s0, &tl);
+                ok = true;
+                goto done;
+            }
+        }
         /* the next residual should be ~EQ_CONTRACTION of this one: the
          * integrals need to resolve that, and no more */
         const double next_tol = fmin(fmax(EQ_CONTRACTION * fnorm, tight), EQ_TOL_LOOSEST);
@@ -787,8 +888,12 @@ static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned 
             /* a chord step that failed: a Jacobian at z, then again */
             refreshes++;
             c->derivs = true;
-            if (!fast_eval(c, n, z, tol, F, &t) || !jacobian_at(c, n, z, tol, F, &t, J))
+            if (!fast_eval(c, n, z, tol, F, &t) || !jacobian_at(c, n, z, tol, F, &t, J, &analytic))
                 goto done;
+            if (analytic) {
+                tJ = t;
+                memcpy(zJ, z, sizeof zJ);
+            }
             j_here = true;
             continue;
         }
@@ -798,7 +903,9 @@ static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned 
         }
         const double gain = max_abs(n, Fn) / fnorm;
         if (tn.po.has_derivatives && analytic_jacobian(c, n, zn, &tn, J)) {
-            j_here = true;
+            j_here = analytic = true;
+            tJ = tn;
+            memcpy(zJ, zn, sizeof zJ);
         } else {
             j_here = false;
             /* slow progress means a poor Jacobian only while the residual is
@@ -807,8 +914,12 @@ static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned 
                 refreshes++;
                 c->derivs = true;
                 if (!fast_eval(c, n, zn, next_tol, Fn, &tn) ||
-                    !jacobian_at(c, n, zn, next_tol, Fn, &tn, J))
+                    !jacobian_at(c, n, zn, next_tol, Fn, &tn, J, &analytic))
                     goto done;
+                if (analytic) {
+                    tJ = tn;
+                    memcpy(zJ, zn, sizeof zJ);
+                }
                 j_here = true;
             }
         }
@@ -1068,6 +1179,7 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
     tt_shear_strength(s, c.p, 1.0, &tl, &tlong);
     c.cap = fmax(tl, tlong) * s->vehicle.track_width * s->vehicle.track_length;
     const double tight_tol = fmin(EQ_PATCH_TOL, s->model.tolerance > 0 ? s->model.tolerance : EQ_PATCH_TOL);
+    c.user_tol = s->model.tolerance > 0 ? s->model.tolerance : 1e-6;
     c.tol = tight_tol;
     if (!(c.cap > 0.0))
         return no_solution(err, errlen, "the soil has no shear strength");

@@ -235,9 +235,10 @@ typedef struct {
     const cell_map *maps;
     double scale[NCOMP];          /* natural magnitudes, to weigh errors */
     size_t evals;
-    /* derivatives (NULL when not asked for): one NDER vector per region
-     * slot; a split reuses the parent's slot for one child */
-    double (*dstore)[NDER];
+    /* derivatives (NULL when not asked for): per region slot, the NDER
+     * derivatives and their NDER error estimates; a split reuses the
+     * parent's slot for one child */
+    double (*dstore)[2 * NDER];
     size_t dcount, dcap;
 } integrator;
 
@@ -249,7 +250,7 @@ static int new_slot(integrator *it)
         return -1;
     if (it->dcount == it->dcap) {
         const size_t cap = 2 * it->dcap;
-        double (*p)[NDER] = realloc(it->dstore, cap * sizeof *p);
+        double (*p)[2 * NDER] = realloc(it->dstore, cap * sizeof *p);
         if (!p) {
             free(it->dstore);
             it->dstore = NULL;
@@ -385,7 +386,10 @@ static void genz_malik(integrator *it, region *r)
             const double t3 = df[3][k] + df[4][k] + df[7][k] + df[8][k];
             const double t4 = (df[9][k] + df[10][k]) + (df[11][k] + df[12][k]);
             const double t5 = (df[13][k] + df[14][k]) + (df[15][k] + df[16][k]);
-            d[k] = vol * (w1 * df[0][k] + w2 * t2 + w3 * t3 + w4 * t4 + w5 * t5);
+            const double r7 = w1 * df[0][k] + w2 * t2 + w3 * t3 + w4 * t4 + w5 * t5;
+            const double r5 = e1 * df[0][k] + e2 * t2 + e3 * t3 + e4 * t4;
+            d[k] = vol * r7;
+            d[NDER + k] = vol * fabs(r7 - r5);
         }
     }
 
@@ -1089,13 +1093,17 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     }
     /* the derivatives: the closed form's plus every region's */
     bool have_d = false;
+    double derr[NDIR][NCOMP];
+    memset(derr, 0, sizeof derr);
     if (want_d && it.dstore) {
         memcpy(dval, base_d, sizeof dval);
         for (size_t i = 0; i < h.n; i++)
             if (h.r[i].slot >= 0)
                 for (int k = 0; k < NDIR; k++)
-                    for (int q = 0; q < NCOMP; q++)
+                    for (int q = 0; q < NCOMP; q++) {
                         dval[k][q] += it.dstore[h.r[i].slot][k * NCOMP + q];
+                        derr[k][q] += it.dstore[h.r[i].slot][NDER + k * NCOMP + q];
+                    }
         have_d = true;
     }
     const size_t nregions = h.n;
@@ -1104,6 +1112,13 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     free(it.dstore);
 
     store(&c, flip, val, err, rel_error, it.evals, have_d ? dval : NULL, out);
+    if (have_d)
+        for (int k = 0; k < NDIR; k++) {
+            out->err_dFx[k] = derr[k][0];
+            out->err_dFy[k] = derr[k][1];
+            out->err_dMT[k] = derr[k][2];
+            out->err_dMlong[k] = derr[k][3];
+        }
     out->cells = (size_t)nmaps;
     out->regions = nregions;
     out->capped = !converged && it.evals + 2 * GM_POINTS > cap;

@@ -53,11 +53,15 @@ typedef struct {
                            around a singular point counts each triangle); 0 in closed form */
     size_t regions;     /* boxes at the end of the adaptive refinement; 0 in closed form */
     /* with input.derivatives: d/d(ground_speed, yaw_rate, offset) of each
-     * integral, from the same points and partition as the values (their
-     * error is not estimated; fine for a Newton Jacobian). has_derivatives
-     * is false when they were not asked for or there was no memory. */
+     * integral, from the same points and partition as the values, and
+     * their absolute error estimates (the embedded rule's, unsharpened; 0
+     * for a closed form, exact but for rounding). The refinement follows the
+     * values only. has_derivatives is false when they were not asked for or
+     * there was no memory. At yaw_rate = 0, dMT is a left turn's. */
     bool has_derivatives;
     double dFx[TT_PATCH_NDIR], dFy[TT_PATCH_NDIR], dMT[TT_PATCH_NDIR], dMlong[TT_PATCH_NDIR];
+    double err_dFx[TT_PATCH_NDIR], err_dFy[TT_PATCH_NDIR], err_dMT[TT_PATCH_NDIR],
+           err_dMlong[TT_PATCH_NDIR];
 } tt_patch_result;
 
 /* Fast adaptive path: Genz-Malik cubature on a partition that puts every

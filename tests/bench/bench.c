@@ -7,7 +7,13 @@
  * the same sweep with imposed kinematics. Median of 7 repetitions; one
  * core. Wall-clock time on a shared virtual machine drifts (up to 1.6x
  * between periods): compare variants by instruction counts
- * (valgrind --tool=callgrind), as docs/model.md §10 does.
+ * (valgrind --tool=callgrind), as docs/model.md §10 does:
+ *   valgrind --tool=callgrind --toggle-collect=workload build/bench --workload NAME ARG
+ * runs one of the workloads of that table once (points brake|pivot|general:
+ * 200 points, slips 0.30-0.60; slipsweep N: an N-point brake slip sweep
+ * 0.05-0.9; crude N: the crude rule on the same N points; pred|imp
+ * brake|pivot|general: the 101-point cohesion sweep with predicted or
+ * imposed kinematics) and prints its evaluations.
  * Then the sensitivity table of the default scenario (elasticities of
  * T_o, M_o, M_i with their stated errors) and the time of a whole table
  * and of 1000 Monte Carlo samples (spreads of c, phi and K), with imposed
@@ -15,6 +21,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "kinematics.h"
@@ -96,7 +103,7 @@ static void crude_patch(const tt_patch_input *in, double *MT, double *Fy)
 /* The 1001-point brake slip sweep (0.05-0.9) as the program computes it,
  * against the crude rule on both tracks (kinematics and integrals only:
  * it does less than a model point), and the crude rule's error. */
-static void crude_comparison(void)
+static double crude_comparison(void)
 {
     enum { REPS = 7, N = 1001 };
     static tt_sweep_point sweep[N];
@@ -137,6 +144,7 @@ static void crude_comparison(void)
     printf("\n1001-point brake slip sweep 0.05-0.9: %.2f ms (estimated error <= %.1e); "
            "crude fixed 6x24 Gauss rule on both tracks %.2f ms (M_T off by up to %.1e): %.2fx\n",
            1e3 * tm, err_model, 1e3 * tc, err_crude, tm / tc);
+    return tm / tc;
 }
 
 /* ---- predicted kinematics (E4) ------------------------------------------------ */
@@ -144,7 +152,7 @@ static void crude_comparison(void)
 /* One predicted point cold and from the previous keystroke (a 2 % change
  * of cohesion), and a 101-point cohesion sweep (3-5 kPa) with predicted
  * kinematics against the same sweep with imposed ones. */
-static void predicted_sweeps(void)
+static void predicted_sweeps(double ratio[3])
 {
     static const struct { const char *name; int mode; } cases[] = {
         {"brake", TT_MODE_BRAKE}, {"pivot", TT_MODE_PIVOT}, {"general", TT_MODE_GENERAL}};
@@ -181,6 +189,7 @@ static void predicted_sweeps(void)
             t_imp[k] = now() - t0;
         }
         const double tp = median(t_pred, REPS), ti = median(t_imp, REPS);
+        ratio[c] = tp / ti;
         printf("%-8s %10.2f %10.2f %12zu %14.1f %14.2f %7.0fx\n", cases[c].name,
                1e3 * median(t_cold, REPS), 1e3 * median(t_near, REPS), evals, 1e3 * tp, 1e3 * ti,
                tp / ti);
@@ -250,11 +259,88 @@ static void bench_sensitivity_and_uncertainty(void)
     }
 }
 
-int main(void)
+/* ---- one workload, for callgrind ---------------------------------------------- */
+
+static int mode_named(const char *m)
 {
+    return !strcmp(m, "pivot") ? TT_MODE_PIVOT : !strcmp(m, "general") ? TT_MODE_GENERAL : TT_MODE_BRAKE;
+}
+
+static size_t sweep_evaluations(const tt_sweep_point *pts, size_t n)
+{
+    size_t e = 0;
+    for (size_t i = 0; i < n; i++)
+        e += pts[i].result.evaluations;
+    return e;
+}
+
+/* One workload of docs/model.md §10 (see the top of this file); returns
+ * the evaluations, or (size_t)-1 for an unknown one. */
+__attribute__((noinline)) size_t workload(const char *name, const char *arg);
+__attribute__((noinline)) size_t workload(const char *name, const char *arg)
+{
+    static tt_sweep_point pts[1001];
+    tt_scenario s;
+    tt_scenario_default(&s);
+    size_t evals = 0;
+    if (!strcmp(name, "points")) {
+        s.turn.mode = mode_named(arg);
+        tt_result r;
+        for (int i = 0; i < 200; i++) {
+            s.turn.slip_outer = 0.30 + 0.3 * (double)i / 200;
+            tt_evaluate(&s, &r);
+            evals += r.evaluations;
+        }
+    } else if (!strcmp(name, "slipsweep") || !strcmp(name, "crude")) {
+        const long n = strtol(arg, NULL, 10);
+        if (n < 2 || n > 1001)
+            return (size_t)-1;
+        if (name[0] == 's') {
+            tt_sweep(&s, tt_param_find("turn.slip_outer"), 0.05, 0.9, (size_t)n, pts);
+            return sweep_evaluations(pts, (size_t)n);
+        }
+        gauss_legendre(CRUDE_X, cx, cwx);
+        gauss_legendre(CRUDE_Y, cy, cwy);
+        for (long i = 0; i < n; i++) {
+            s.turn.slip_outer = 0.05 + 0.85 * (double)i / (double)(n - 1);
+            tt_kinematics_state ks;
+            tt_kinematics_solve(&s, &ks, NULL, 0);
+            const tt_track_kinematics *tk[2] = {&ks.outer, &ks.inner};
+            for (int t = 0; t < 2; t++) {
+                tt_patch_input in;
+                double MT, Fy;
+                tt_track_patch_input(&s, tk[t]->belt_speed, tk[t]->ground_speed, tk[t]->slip,
+                                     ks.yaw_rate, 0.0, &in);
+                crude_patch(&in, &MT, &Fy);
+                evals += CRUDE_X * CRUDE_Y;
+            }
+        }
+    } else if (!strcmp(name, "pred") || !strcmp(name, "imp")) {
+        s.turn.mode = mode_named(arg);
+        s.model.kinematics = name[0] == 'p' ? TT_KIN_PREDICTED : TT_KIN_IMPOSED;
+        tt_sweep(&s, tt_param_find("soil.cohesion"), 3000.0, 5000.0, 101, pts);
+        return sweep_evaluations(pts, 101);
+    } else {
+        return (size_t)-1;
+    }
+    return evals;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc == 4 && !strcmp(argv[1], "--workload")) {
+        const size_t e = workload(argv[2], argv[3]);
+        if (e == (size_t)-1) {
+            fprintf(stderr, "bench: unknown workload '%s %s'\n", argv[2], argv[3]);
+            return 64;
+        }
+        printf("%s %s: %zu evaluations\n", argv[2], argv[3], e);
+        return 0;
+    }
     static const struct { const char *name; int mode; } cases[] = {
         {"brake", TT_MODE_BRAKE}, {"pivot", TT_MODE_PIVOT}, {"general", TT_MODE_GENERAL}};
     enum { REPS = 7, POINTS = 200 };
+    double us_point[3];
     static tt_sweep_point sweep[101];
     printf("trackturn bench: default vehicle, tolerance 1e-6, median of %d runs\n", REPS);
     printf("%-8s %12s %12s %12s %14s %14s\n", "mode", "us/point", "evals/point", "ms/sweep101",
@@ -289,6 +375,7 @@ int main(void)
         tt_evaluate(&tight, &exact);
         const double err = fmax(fmax(rel(fast.outer.MT, exact.outer.MT), rel(fast.inner.MT, exact.inner.MT)),
                                 fmax(rel(fast.outer.Fy, exact.outer.Fy), rel(fast.outer.T, exact.outer.T)));
+        us_point[c] = 1e6 * median(t_point, REPS);
         printf("%-8s %12.1f %12zu %12.2f %14.1e %14.1e\n", cases[c].name, 1e6 * median(t_point, REPS),
                evals / POINTS, 1e3 * median(t_sweep, REPS), fast.max_relative_error, err);
     }
@@ -302,8 +389,13 @@ int main(void)
         t_z[k] = now() - t0;
     }
     printf("sinkage sweep, 101 points (patches integrated once): %.3f ms\n", 1e3 * median(t_z, REPS));
-    crude_comparison();
-    predicted_sweeps();
+    const double crude = crude_comparison();
+    double e4[3];
+    predicted_sweeps(e4);
+    /* the figures of the speed goals (docs/model.md §10) */
+    printf("\ngoals: a point <= 10 us: brake %.1f, pivot %.1f, general %.1f us; pivot/brake %.2f (<= 1.2); "
+           "1001-point sweep / crude rule %.2f (<= 1.0); predicted/imposed sweep %.0f / %.0f / %.0f (<= 8)\n",
+           us_point[0], us_point[1], us_point[2], us_point[1] / us_point[0], crude, e4[0], e4[1], e4[2]);
     bench_sensitivity_and_uncertainty();
     return 0;
 }

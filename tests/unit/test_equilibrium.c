@@ -374,13 +374,13 @@ static void test_near_matches_cold(void **state)
 static void test_sweep_residuals(void **state)
 {
     (void)state;
-    const int modes[2] = {TT_MODE_BRAKE, TT_MODE_GENERAL};
+    const int modes[3] = {TT_MODE_BRAKE, TT_MODE_PIVOT, TT_MODE_GENERAL};
     static tt_sweep_point pts[21];
-    for (int m = 0; m < 2; m++) {
+    for (int m = 0; m < 3; m++) {
         tt_scenario s = predicted(modes[m]);
         s.model.centrifugal = true;
         assert_int_equal(tt_sweep(&s, tt_param_find("soil.cohesion"), 3000.0, 5000.0, 21, pts), TT_OK);
-        double worst = 0.0, solver = 0.0;
+        double worst = 0.0, solver = 0.0, stated = 0.0;
         for (int k = 0; k < 21; k++) {
             assert_int_equal(pts[k].status, TT_OK);
             tt_scenario sk = s;
@@ -400,9 +400,21 @@ static void test_sweep_residuals(void **state)
             for (int j = 0; j < 3; j++)
                 worst = fmax(worst, res[j]);
             solver = fmax(solver, pts[k].result.residual);
+            /* the point's reported integrals (the last Newton step may have
+             * been taken to first order) within their stated errors */
+            const tt_track_result *tr[2] = {&pts[k].result.outer, &pts[k].result.inner};
+            const tt_track_kinematics *tk[2] = {&eq.kin.outer, &eq.kin.inner};
+            for (int j = 0; j < 2; j++) {
+                tt_patch_result exact;
+                patch_at(&sk, tk[j], eq.kin.yaw_rate, eq.offset_s0, tk[j]->slip, &exact);
+                assert_true(fabs(tr[j]->MT - exact.MT) <= tr[j]->err_MT + 1e-11 * fabs(exact.MT));
+                assert_true(fabs(tr[j]->Fy - exact.Fy) <= tr[j]->err_Fy + 1e-11 * fabs(exact.Fy));
+                assert_true(fabs(tr[j]->Fx - exact.Fx) <= tr[j]->err_Fx + 1e-11 * fabs(exact.Fx) + 1e-9);
+                stated = fmax(stated, tr[j]->patch.rel_error);
+            }
         }
-        printf("    cohesion sweep, mode %d: worst solver residual %.2e, recomputed %.2e\n", modes[m],
-               solver, worst);
+        printf("    cohesion sweep, mode %d: worst solver residual %.2e, recomputed %.2e; integrals "
+               "within their estimates, the worst %.1e relative\n", modes[m], solver, worst, stated);
         assert_true(solver <= 4e-9);
         assert_true(worst <= 1e-8);
     }

@@ -315,9 +315,26 @@ static void derivatives_match_differences(void **state)
                 worst = fmax(worst, fabs(an[i] - fd[i]) / scale[i]);
             }
         }
-        printf("    %-38s %6zu evaluations, |derivative - difference| <= %.1e of the scale\n",
-               cases[n].what, r.evaluations, worst);
+        /* at a loose tolerance, the derivatives' error estimates bound
+         * their error (against the tight ones, far more accurate) */
+        tt_patch_input loose = in;
+        loose.tolerance = 1e-5;
+        tt_patch_result rl;
+        assert_int_equal(tt_patch_integrate(&loose, &rl), TT_OK);
+        double ratio = 0.0;
+        for (int k = 0; k < TT_PATCH_NDIR; k++) {
+            const double got[4] = {rl.dFx[k], rl.dFy[k], rl.dMT[k], rl.dMlong[k]};
+            const double est[4] = {rl.err_dFx[k], rl.err_dFy[k], rl.err_dMT[k], rl.err_dMlong[k]};
+            const double ref[4] = {r.dFx[k], r.dFy[k], r.dMT[k], r.dMlong[k]};
+            for (int i = 0; i < 4; i++) {
+                const double e = fmax(fabs(got[i] - ref[i]) - 1e-7 * scale[i], 0.0);
+                ratio = fmax(ratio, e / fmax(est[i], 1e-300));
+            }
+        }
+        printf("    %-38s %6zu evaluations, |derivative - difference| <= %.1e of the scale; at 1e-5 "
+               "true/estimated derivative error %.3f\n", cases[n].what, r.evaluations, worst, ratio);
         assert_true(worst <= 1e-5);
+        assert_true(ratio <= 1.0);
     }
     /* without asking, none */
     tt_patch_input in = {.length = 1.5, .width = 0.45, .belt_speed = 1.0, .ground_speed = 0.55,
