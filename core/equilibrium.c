@@ -32,8 +32,11 @@
  *    the integrals to first order (no extra integral); each step's
  *    residual integrated only as accurately as that step can use, the
  *    tight (1e-8) integrals for the last steps, stopping at a computed
- *    relative residual of 4e-9; a pivot turn is first solved in its
- *    point-symmetric form (one unknown, one patch);
+ *    relative residual of 4e-9; from tight integrals the last step is
+ *    taken to first order when that adds little to their errors, so a
+ *    sweep point costs one cheap evaluation with derivatives and one
+ *    tight one; a pivot turn is first solved in its point-symmetric form
+ *    (one unknown, one patch);
  *  - search, when the fast path fails: from each start a dog-leg on cheap
  *    (1e-5) integrals, a root that clearly is no steady turn set aside,
  *    then the same Newton, else GSL's hybrid (Powell dog-leg) solver at

@@ -37,8 +37,8 @@
  * derivative of the closed form): the integrand is continuous across the
  * cuts, which move with the parameters, so there are no boundary terms,
  * and the Duffy stars around V_s = 0 also absorb the 1/r of the
- * direction's derivative. Their error is not controlled (a Newton
- * Jacobian needs no more). */
+ * direction's derivative. Each gets the embedded rule's error estimate;
+ * the refinement follows the values only. */
 #include "patch.h"
 
 #include <math.h>
