@@ -1721,6 +1721,54 @@ static void test_measured_runs_not_lost(void)
     scr_close(s);
 }
 
+/* A session that ends on a signal (the terminal closed: SIGHUP) cannot ask:
+ * the entered runs and the unsaved changes are kept, and the next session
+ * takes the runs back and says where the changes are. */
+static void test_signal_keeps_work(void)
+{
+    char home[256];
+    CHECK(scr_home_new(home, sizeof home), "cannot make a throwaway home");
+    scr_session *s = scr_open(binary, NULL, 24, 80, NULL, home);
+    cur_session = s;
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":measure T_o=560 T_i=550" KEY_S_ENTER);
+    WAIT(s, "run 1:");
+    scr_send(s, ":set soil.cohesion=7kPa" KEY_S_ENTER);
+    WAIT(s, "[modified]");
+    kill(scr_pid(s), SIGHUP);
+    int st = -1;
+    CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st) && st == 128 + SIGHUP, "SIGHUP: exit status %d", st);
+    scr_close(s);
+    char kept[600];
+    snprintf(kept, sizeof kept, "%s/.local/state/trackturn/recovered.ini", home);
+    CHECK(file_has(kept, "cohesion = 7 kPa"), "the unsaved change was not kept in %s", kept);
+    s = scr_open(binary, NULL, 24, 80, NULL, home);
+    cur_session = s;
+    CHECK(s, "cannot start again");
+    WAIT(s, "1 measured run kept");
+    scr_send(s, ":messages" KEY_S_ENTER);
+    WAIT(s, "recovered.ini.seen");
+    scr_send(s, KEY_S_ESC);
+    scr_send(s, ":measure list" KEY_S_ENTER);
+    WAIT(s, "560");
+    scr_send(s, KEY_S_ESC);
+    scr_send(s, "q");                       /* the runs are unsaved work again */
+    WAIT(s, "Quit and lose them?");
+    scr_send(s, "y");
+    CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st) && st == 0, "quit: status %d", st);
+    scr_close(s);
+    /* let go: nothing is taken back by a third session */
+    s = scr_open(binary, NULL, 24, 80, NULL, home);
+    cur_session = s;
+    CHECK(s, "cannot start a third time");
+    WAIT(s, "F1Help");
+    CHECK(!scr_has_text(s, "measured run kept"), "runs the user let go came back");
+    quit_without_saving(s);
+    scr_close(s);
+    scr_home_remove(home);
+}
+
 /* The exit status of `trackturn --batch ARG` (no terminal), for comparison. */
 static int batch_exit_status(const char *arg)
 {
@@ -1919,6 +1967,7 @@ int main(int argc, char **argv)
         { "save_conflicts", test_save_conflicts },
         { "measured_runs_not_lost", test_measured_runs_not_lost },
         { "startup_exit_codes", test_startup_exit_codes },
+        { "signal_keeps_work", test_signal_keeps_work },
         { "inactive_field_says_why", test_inactive_field_says_why },
         { "dumb_terminal_refused", test_dumb_terminal_refused },
         { "batch_interrupt_keeps_work", test_batch_interrupt_keeps_work },

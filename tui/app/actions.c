@@ -2,6 +2,9 @@
 #include "actions.h"
 
 #include <ctype.h>
+#include <dirent.h>
+#include <errno.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -544,6 +547,89 @@ app_reaction actions_save_as(app_state *a, const char *ref)
     return save_as_checked(a, path);
 }
 
+void actions_runs_changed(app_state *a)
+{
+    if (!a->runs_journal[0]) return;
+    if (!a->runs_unsaved || a->measured.n == 0) {
+        unlink(a->runs_journal);
+        return;
+    }
+    char err[600];
+    if (measure_save(&a->measured, a->runs_journal, NULL, err, sizeof err) != TT_OK)
+        state_message(a, true, "the entered runs could not be kept in %s: %s (:measure save FILE writes them)",
+                      a->runs_journal, err);
+}
+
+/* runs-PID.csv of a session that is no longer running */
+static bool journal_of_ended_session(const char *name, pid_t self)
+{
+    unsigned long pid = 0;
+    char tail[8] = "";
+    if (sscanf(name, "runs-%lu%7s", &pid, tail) != 2 || strcmp(tail, ".csv") != 0 || pid == 0) return false;
+    if ((pid_t)pid == self) return false;
+    return kill((pid_t)pid, 0) != 0 && errno == ESRCH;
+}
+
+void actions_recover(app_state *a)
+{
+    char name[64];
+    snprintf(name, sizeof name, "runs-%ld.csv", (long)getpid());
+    if (paths_state_file(name, a->runs_journal, sizeof a->runs_journal) != TT_OK) a->runs_journal[0] = '\0';
+    char dir[PATH_MAX];
+    snprintf(dir, sizeof dir, "%s", a->runs_journal);
+    char *slash = strrchr(dir, '/');
+    if (!a->runs_journal[0] || !slash) return;
+    *slash = '\0';
+    size_t before = a->measured.n, sessions = 0;
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    while (d && (e = readdir(d)) != NULL) {
+        if (!journal_of_ended_session(e->d_name, getpid())) continue;
+        char path[PATH_MAX], err[600];
+        if ((size_t)snprintf(path, sizeof path, "%s/%s", dir, e->d_name) >= sizeof path) continue;
+        if (measure_load(&a->measured, path, err, sizeof err) == TT_OK) {
+            unlink(path);      /* they are this session's now (and its journal's) */
+            sessions++;
+        }
+    }
+    if (d) closedir(d);
+    char kept[PATH_MAX];
+    bool recovered = paths_state_file("recovered.ini", kept, sizeof kept) == TT_OK && access(kept, F_OK) == 0;
+    char runs[200] = "", changes[PATH_MAX + 120] = "";
+    if (a->measured.n > before) {
+        a->runs_unsaved = true;
+        actions_runs_changed(a);
+        snprintf(runs, sizeof runs, "%zu measured run%s kept from %zu earlier session%s that ended unsaved "
+                 "(:measure list, :measure save FILE)", a->measured.n - before, a->measured.n - before == 1 ? "" : "s",
+                 sessions, sessions == 1 ? "" : "s");
+    }
+    if (recovered) {
+        /* said once: the file stays, under a name that is not announced again */
+        char seen[PATH_MAX + 8];
+        snprintf(seen, sizeof seen, "%s.seen", kept);
+        if (rename(kept, seen) == 0)
+            snprintf(changes, sizeof changes, "the unsaved changes of a session that ended on a signal: :load %s",
+                     seen);
+    }
+    if (runs[0] || changes[0])
+        state_message(a, false, "%s%s%s", runs, runs[0] && changes[0] ? "; " : "", changes);
+}
+
+const char *actions_keep_on_signal(app_state *a, char *path, size_t len)
+{
+    path[0] = '\0';
+    if (!state_modified(a) || paths_state_file("recovered.ini", path, len) != TT_OK) {
+        path[0] = '\0';
+        return path;
+    }
+    char err[600];
+    tt_preset_meta meta = a->meta;
+    snprintf(meta.description, sizeof meta.description, "unsaved changes of %.100s, kept when the session "
+             "ended on a signal", a->preset_name);
+    if (tt_preset_save_as(path, &a->cur, &meta, NULL, err, sizeof err) != TT_OK) path[0] = '\0';
+    return path;
+}
+
 app_reaction actions_save_runs(app_state *a, const char *path, bool replace)
 {
     tt_file_stamp now;
@@ -560,6 +646,7 @@ app_reaction actions_save_runs(app_state *a, const char *path, bool replace)
         return APP_REACT_NONE;
     }
     a->runs_unsaved = false;
+    actions_runs_changed(a);
     state_message(a, false, "wrote %zu run%s to %s (field-check CSV; :fieldcheck %s checks them)", a->measured.n,
                   a->measured.n == 1 ? "" : "s", path, path);
     return APP_REACT_NONE;
@@ -598,7 +685,11 @@ app_reaction actions_answer(app_state *a, int key)
         a->quit_after_save = true;   /* saved() quits once the save is done, however it goes */
         return actions_save(a);
     case APP_ASK_QUIT_RUNS:
-        if (k == 'y') return APP_REACT_QUIT;
+        if (k == 'y') {
+            a->runs_unsaved = false;   /* the user let them go: no journal to take back */
+            actions_runs_changed(a);
+            return APP_REACT_QUIT;
+        }
         state_message(a, false, "quit cancelled; :measure save FILE writes the runs");
         return APP_REACT_NONE;
     case APP_ASK_LOAD:

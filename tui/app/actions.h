@@ -60,6 +60,19 @@ app_reaction actions_open_load_list(app_state *a);
 app_reaction actions_save(app_state *a);
 /* Save under a name (user preset folder) or a path. */
 app_reaction actions_save_as(app_state *a, const char *name_or_path);
+/* The entered runs changed (added, saved, forgotten): keep the unsaved
+ * ones in the journal (a->runs_journal), or remove it when none are. */
+void actions_runs_changed(app_state *a);
+/* At start: set up this session's journal and take back the runs that
+ * earlier sessions left in theirs (ended by a signal, a closed terminal or
+ * a crash before the runs were saved), and say where a scenario that such
+ * a session could not save was kept. Messages on the status line. */
+void actions_recover(app_state *a);
+/* The session ends on SIGTERM or SIGHUP (no question can be asked):
+ * unsaved changes of the scenario are written to the state folder's
+ * recovered.ini. Returns the path written ("" when there was nothing to
+ * keep) for a message after the terminal is restored. */
+const char *actions_keep_on_signal(app_state *a, char *path, size_t len);
 /* Write the entered runs (E6) as field-check CSV to path; asks before
  * replacing a file unless replace. */
 app_reaction actions_save_runs(app_state *a, const char *path, bool replace);

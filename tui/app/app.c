@@ -280,13 +280,15 @@ int app_run(const char *preset)
     a->cancel = cancel_on_input;   /* from now on a solve can be interrupted */
     a->cancel_ctx = &last_poll;
     char hist[PATH_MAX];
-    cmdline_init(paths_history_file(hist, sizeof hist) == TT_OK ? hist : NULL);
+    cmdline_init(paths_state_file("history", hist, sizeof hist) == TT_OK ? hist : NULL);
     a->npresets = paths_list_presets(a->presets, APP_MAX_PRESETS);
 
     FILE *timing = NULL;
     const char *tpath = getenv("TRACKTURN_TIMING");
     if (tpath && tpath[0]) timing = fopen(tpath, "a");
 
+    actions_recover(a);   /* runs and changes that an ended session could not save */
+    char kept[PATH_MAX] = "";
     ui_rebuild(a);
     state_update_figure(a, false);
     state_update_field(a);
@@ -299,7 +301,11 @@ int app_run(const char *preset)
         struct timespec t0;
         clock_gettime(CLOCK_MONOTONIC, &t0);
         int sig = term_take_terminate();
-        if (sig) { exit_code = 128 + sig; break; }
+        if (sig) {   /* no question can be asked now: keep what would be lost */
+            exit_code = 128 + sig;
+            actions_keep_on_signal(a, kept, sizeof kept);
+            break;
+        }
         if (term_take_interrupt()) ch = CTRL_KEY('c');   /* kill -INT: a quit request too */
         if (ch == ERR) {
             if (refine) {   /* idle: bring the plot to full resolution */
@@ -338,6 +344,12 @@ int app_run(const char *preset)
     cmdline_shutdown();
     ui_destroy();
     term_stop();
+    if (kept[0])
+        fprintf(stderr, "trackturn: ended by a signal; the unsaved changes are kept in %s\n", kept);
+    if (a->runs_unsaved && a->measured.n > 0 && a->runs_journal[0])
+        fprintf(stderr, "trackturn: %zu unsaved measured run%s kept in %s; the next start takes %s back\n",
+                a->measured.n, a->measured.n == 1 ? " is" : "s are", a->runs_journal,
+                a->measured.n == 1 ? "it" : "them");
     state_free(a);
     free(a);
     return exit_code;

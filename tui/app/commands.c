@@ -344,6 +344,7 @@ static app_reaction cmd_measure(app_state *a, char *args)
         size_t n = a->measured.n;
         measure_clear(&a->measured);
         a->runs_unsaved = false;
+        actions_runs_changed(a);
         state_message(a, false, ":measure: %zu entered run%s forgotten", n, n == 1 ? "" : "s");
         return APP_REACT_NONE;
     }
@@ -391,6 +392,7 @@ static app_reaction cmd_measure(app_state *a, char *args)
     }
     if (!measure_add(&a->measured, &r)) { state_message(a, true, ":measure: out of memory"); return APP_REACT_NONE; }
     a->runs_unsaved = true;
+    actions_runs_changed(a);   /* kept in the journal until saved */
     char d[256];
     measure_describe(&r, d, sizeof d);
     state_message(a, false, "run %zu: %s%s%s", a->measured.n, d,

@@ -204,3 +204,37 @@ tt_status measure_save(const measure_list *l, const char *path, const tt_file_st
     free(text);
     return st;
 }
+
+tt_status measure_load(measure_list *l, const char *path, char *err, size_t errlen)
+{
+    tt_fieldcheck_data d;
+    tt_status st = tt_fieldcheck_load(path, &d, err, errlen);
+    if (st != TT_OK) return st;
+    for (size_t i = 0; i < d.nruns; i++) {
+        const tt_fieldcheck_run *fr = &d.runs[i];
+        measure_run r = { .mode = TT_MODE_BRAKE, .skid_inner = NAN, .inner_ground_speed = NAN };
+        for (size_t c = 0; c < d.ncolumns; c++) {
+            if (!fr->given[c]) continue;
+            const char *k = d.param[c]->key;
+            const double v = fr->value[c];
+            if (!strcmp(k, "turn.mode")) r.mode = (int)v;
+            else if (!strcmp(k, "turn.slip_outer")) r.slip_outer = v;
+            else if (!strcmp(k, "turn.skid_inner")) r.skid_inner = v;
+            else if (!strcmp(k, "turn.inner_ground_speed")) r.inner_ground_speed = v;
+            else if (!strcmp(k, "turn.sinkage")) r.sinkage = v;
+            else if (!strcmp(k, "turn.sinkage_inner")) { r.sinkage_inner = v; r.sinkage_inner_given = true; }
+        }
+        if (!r.sinkage_inner_given) r.sinkage_inner = r.sinkage;
+        r.T_outer = fr->T_outer;
+        r.T_inner = fr->T_inner;
+        r.has_T_outer = fr->has_T_outer;
+        r.has_T_inner = fr->has_T_inner;
+        if (!measure_add(l, &r)) {
+            tt_fieldcheck_free(&d);
+            snprintf(err, errlen, "out of memory");
+            return TT_ERR_NO_MEMORY;
+        }
+    }
+    tt_fieldcheck_free(&d);
+    return TT_OK;
+}

@@ -7,6 +7,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include "fieldcheck.h"
 #include "model.h"
 #include "outfile.h"
 #include "scenario.h"
@@ -48,6 +49,11 @@ void measure_clear(measure_list *l);                          /* also frees */
 /* The list as field-check CSV (malloc'ed, NUL-terminated; NULL when out
  * of memory). Full precision, SI units, a comment header. */
 char *measure_csv(const measure_list *l, size_t *len);
+
+/* Append the runs of a field-check CSV file (as measure_csv writes it) to
+ * l: the journal of a session that ended before its runs were saved.
+ * TT_ERR_* with err when the file cannot be read or is not such a file. */
+tt_status measure_load(measure_list *l, const char *path, char *err, size_t errlen);
 
 /* Write the CSV through the one writer (core/outfile.h); expect as there. */
 tt_status measure_save(const measure_list *l, const char *path, const tt_file_stamp *expect, char *err,

@@ -172,6 +172,9 @@ typedef struct {
     /* extension E6: runs entered with :measure, and the last report */
     measure_list measured;
     bool runs_unsaved;          /* runs entered since the last :measure save (quitting asks) */
+    char runs_journal[PATH_MAX]; /* where unsaved runs are kept meanwhile ("" = nowhere): a
+                                    session that ends on a signal or a crash leaves them there,
+                                    and the next one takes them back (actions_recover) */
     char *report;               /* malloc'ed text, lines separated by '\n' */
     size_t report_len;
     char report_title[160];

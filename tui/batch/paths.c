@@ -44,9 +44,12 @@ tt_status paths_user_presets(char *buf, size_t len)
     return xdg_base("XDG_DATA_HOME", ".local/share", "/presets", buf, len);
 }
 
-tt_status paths_history_file(char *buf, size_t len)
+tt_status paths_state_file(const char *name, char *buf, size_t len)
 {
-    tt_status st = xdg_base("XDG_STATE_HOME", ".local/state", "/history", buf, len);
+    char tail[NAME_MAX + 2];
+    if ((size_t)snprintf(tail, sizeof tail, "/%s", name) >= sizeof tail)
+        return TT_ERR_IO;
+    tt_status st = xdg_base("XDG_STATE_HOME", ".local/state", tail, buf, len);
     if (st != TT_OK)
         return st;
     char dir[PATH_MAX], err[256];

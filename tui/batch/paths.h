@@ -29,8 +29,9 @@ tt_status paths_make_user_presets(char *dir, size_t len, char *err, size_t errle
  * TT_ERR_IO when none exists. */
 tt_status paths_shipped_presets(char *buf, size_t len);
 
-/* $XDG_STATE_HOME/trackturn/history, its folder created. */
-tt_status paths_history_file(char *buf, size_t len);
+/* $XDG_STATE_HOME/trackturn/NAME ("history", the journal of measured
+ * runs, a recovered scenario), its folder created. */
+tt_status paths_state_file(const char *name, char *buf, size_t len);
 
 /* A file name typed in the calculator with a shell's ~ expanded: "~/x"
  * and "~" are in $HOME (else the password entry's home), "~user/x" in
