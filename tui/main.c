@@ -2,6 +2,7 @@
  * terminal, batch mode otherwise (see cli.c for the options, batch.c for
  * the run, svg.c for figures). Exit statuses follow sysexits.h. */
 #include <errno.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,7 +13,6 @@
 #include "app.h"
 #include "batch.h"
 #include "cli.h"
-#include "equilibrium.h"
 #include "fieldcheck.h"
 #include "fieldcheck_report.h"
 #include "figure.h"
@@ -40,7 +40,7 @@ static void say(const char *msg)
 
 typedef struct {
     tt_preset preset;
-    char path[4096];
+    char path[PATH_MAX];
 } loaded_preset;
 
 /* Load the preset named ref into lp. Returns 0, EX_NOINPUT (cannot be
@@ -48,7 +48,7 @@ typedef struct {
 static int load_preset(const char *ref, loaded_preset *lp)
 {
     char err[600];
-    if (tt_paths_resolve_preset(ref, lp->path, sizeof lp->path, err, sizeof err) != TT_OK) {
+    if (paths_resolve_preset(ref, lp->path, sizeof lp->path, err, sizeof err) != TT_OK) {
         say(err);
         return EX_NOINPUT;
     }
@@ -161,13 +161,7 @@ static int run_plot(const cli_options *o, const batch_job *job)
         tt_result cur;
         tt_status est = tt_evaluate(&job->base, &cur);
         if (est == TT_ERR_NO_SOLUTION) {
-            char why[400] = "";
-            tt_equilibrium eq;
-            tt_equilibrium_solve(&job->base, &eq, why, sizeof why);
-            static const char lead[] = "the vehicle cannot turn here: ";
-            const char *w = strncmp(why, lead, sizeof lead - 1) == 0 ? why + sizeof lead - 1 : why;
-            fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n",
-                    w[0] ? w : "no steady turn exists (the soil cannot give the thrust the turn needs)");
+            fprintf(stderr, "trackturn: the vehicle cannot turn here: %s\n", cur.reason);
             free(fig);
             return EX_DATAERR;
         }
@@ -191,7 +185,7 @@ static int run_plot(const cli_options *o, const batch_job *job)
 /* Run the results (or field check) into -o FILE or stdout. */
 static int run_results(const cli_options *o, const batch_job *job)
 {
-    outfile of = { 0 };
+    tt_outfile of = { 0 };
     FILE *out = stdout;
     char err[600];
     if (!o->field_check) {
@@ -200,7 +194,7 @@ static int run_results(const cli_options *o, const batch_job *job)
             return rc;
     }
     if (o->output) {
-        if (!outfile_open(&of, o->output, err, sizeof err)) {
+        if (tt_outfile_open(&of, o->output, err, sizeof err) != TT_OK) {
             say(err);
             return EX_CANTCREAT;
         }
@@ -216,12 +210,12 @@ static int run_results(const cli_options *o, const batch_job *job)
         /* Keep a file whose invalid sweep points were reported (they are
          * marked in it); throw it away when nothing useful was produced. */
         if (rc == 0 || (rc == EX_DATAERR && !o->field_check)) {
-            if (!outfile_commit(&of, err, sizeof err)) {
+            if (tt_outfile_commit(&of, err, sizeof err) != TT_OK) {
                 say(err);
                 return EX_CANTCREAT;
             }
         } else {
-            outfile_abort(&of);
+            tt_outfile_abort(&of);
         }
     } else if (fflush(stdout) != 0 || ferror(stdout)) {
         fprintf(stderr, "trackturn: writing standard output: %s\n", strerror(errno));
@@ -296,6 +290,6 @@ int main(int argc, char **argv)
     /* The calculator needs a terminal; anything else (a pipe, a file) is
      * batch mode, so `trackturn > out.txt` does what it says. */
     if (!o.batch && isatty(STDOUT_FILENO))
-        return tui_app_run(o.preset);
+        return app_run(o.preset);
     return run_batch(&o);
 }
