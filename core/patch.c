@@ -29,7 +29,7 @@
 #include "shear.h"
 
 #define NCOMP 4            /* Fx, Fy, y*tau_x, x*tau_y */
-#define MAX_BREAKS 24
+#define MAX_BREAKS (24 + TT_PRESSURE_MAX_CUTS)
 #define NEAR 0.25        /* a singular point this close outside the patch (relative) still shapes it */
 #define DEFAULT_MAX_EVALS 4000000u
 
@@ -42,8 +42,21 @@ typedef struct {
     double U, v, omega, s0, L, b;
     double tau_lat, tau_long, K;
     bool gradual, locked;
-    double y_edge;                /* leading edge (L/2 when U > 0) */
+    double y_edge;                /* leading edge: the front of the contact (L/2 when U > 0) */
+    double ylo, yhi;              /* the contact (the patch unless an end is lifted) */
+    bool varying;                 /* the pressure, hence the strength, varies along the track */
+    tt_pressure pressure;         /* in the input's coordinates: shape at pflip * y */
+    double pflip, tau_c;          /* +-1; the strength's pressure-free part */
 } canon;
+
+/* The strengths at y of a track whose pressure varies along it: the
+ * pressure-free part (cohesion) plus the rest in proportion to p(y). */
+static void strength_at(const canon *c, double y, double *tau_lat, double *tau_long)
+{
+    const double shape = tt_pressure_shape(&c->pressure, c->pflip * y);
+    *tau_lat = c->tau_c + (c->tau_lat - c->tau_c) * shape;
+    *tau_long = c->tau_c + (c->tau_long - c->tau_c) * shape;
+}
 
 /* The integrand at (x, y) for a prepared line y = const (see shear.h). */
 static void integrand_on_line(const canon *c, const tt_shear_line *line, double x, double y,
@@ -66,9 +79,12 @@ static void integrand_on_line(const canon *c, const tt_shear_line *line, double 
         const double jk = tt_shear_line_displacement(line, wx) / c->K;
         mob = jk < 0.5 ? -expm1(-jk) : 1.0 - exp(-jk);
     }
+    double tau_lat = c->tau_lat, tau_long = c->tau_long;
+    if (c->varying)
+        strength_at(c, y, &tau_lat, &tau_long);
     const double inv = 1.0 / sqrt(vs2);
-    const double tx = c->tau_lat * mob * (-vsx) * inv;    /* tau cos(delta), (10) */
-    const double ty = c->tau_long * mob * (-vsy) * inv;   /* tau sin(delta) */
+    const double tx = tau_lat * mob * (-vsx) * inv;       /* tau cos(delta), (10) */
+    const double ty = tau_long * mob * (-vsy) * inv;      /* tau sin(delta) */
     f[0] = tx;
     f[1] = ty;
     f[2] = y * tx;
@@ -105,7 +121,19 @@ static void canonicalise(const tt_patch_input *in, canon *c, double *flip)
     c->K = in->shear_modulus;
     c->gradual = tt_shear_is_gradual(in->shear_law) && in->shear_modulus > 0.0;
     c->locked = (c->U == 0.0);   /* theta -> infinity: fully mobilised (spec (6)-(7)) */
-    c->y_edge = 0.5 * in->length;
+    c->varying = !tt_pressure_is_uniform(&in->pressure);
+    c->pressure = in->pressure;
+    c->pflip = *flip;
+    c->tau_c = in->tau_cohesion;
+    c->ylo = -0.5 * in->length;
+    c->yhi = 0.5 * in->length;
+    if (c->varying) {
+        /* a lifted end is no contact at all; the belt meets the ground,
+         * and starts to shear, at the front of the contact */
+        c->ylo = reverse ? -in->pressure.hi : in->pressure.lo;
+        c->yhi = reverse ? -in->pressure.lo : in->pressure.hi;
+    }
+    c->y_edge = c->yhi;
 }
 
 void tt_patch_stress(const tt_patch_input *in, double x, double y, double *tau_x, double *tau_y)
@@ -113,6 +141,10 @@ void tt_patch_stress(const tt_patch_input *in, double x, double y, double *tau_x
     canon c;
     double flip, f[NCOMP];
     canonicalise(in, &c, &flip);
+    if (flip * y < c.ylo || flip * y > c.yhi) {      /* lifted off: no contact */
+        *tau_x = *tau_y = 0.0;
+        return;
+    }
     integrand(&c, flip * x, flip * y, f);
     *tau_x = flip * f[0];
     *tau_y = flip * f[1];
@@ -391,12 +423,20 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     canonicalise(in, &c, &flip);
     memset(out, 0, sizeof *out);
 
-    const double hb = 0.5 * c.b, hl = 0.5 * c.L;
+    const double hb = 0.5 * c.b;
     breaks bx = {.n = 0}, by = {.n = 0};
     add_break(&bx, -hb, 0);
     add_break(&bx, hb, 0);
-    add_break(&by, -hl, 0);
-    add_break(&by, hl, 0);
+    add_break(&by, c.ylo, 0);
+    add_break(&by, c.yhi, 0);
+    if (c.varying) {
+        /* the pressure's lift-off line and wheel peaks and troughs: no
+         * cell spans a kink or a period of the pressure */
+        double cuts[TT_PRESSURE_MAX_CUTS];
+        const int ncuts = tt_pressure_cuts(&in->pressure, cuts, TT_PRESSURE_MAX_CUTS);
+        for (int k = 0; k < ncuts; k++)
+            add_break(&by, flip * cuts[k], 0);
+    }
 
     point sing[2];
     int nsing = 0;
@@ -422,7 +462,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
      * the integrand varies steeply there. */
     int nkeep = 0;
     for (int q = 0; q < nsing; q++) {
-        const double px = fmin(fmax(sing[q].x, -hb), hb), py = fmin(fmax(sing[q].y, -hl), hl);
+        const double px = fmin(fmax(sing[q].x, -hb), hb), py = fmin(fmax(sing[q].y, c.ylo), c.yhi);
         const double dx = (sing[q].x - px) / c.b, dy = (sing[q].y - py) / c.L;
         if (!isfinite(sing[q].x) || !isfinite(sing[q].y) || dx * dx + dy * dy > NEAR * NEAR)
             continue;
@@ -444,7 +484,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         }
         if (vmax > 0.0) {
             double w = c.K * c.U / vmax;
-            for (int k = 0; k < 12 && w < c.L; k++, w *= 3.0)
+            for (int k = 0; k < 12 && w < c.yhi - c.ylo; k++, w *= 3.0)
             {
                 /* a grading line close to a singular point would make the
                  * star cell around it thin and its neighbour nearly singular */

@@ -11,6 +11,7 @@
 #define TT_PATCH_H
 
 #include <stddef.h>
+#include "pressure.h"
 #include "status.h"
 #include "scenario.h"
 
@@ -21,8 +22,14 @@ typedef struct {
     double yaw_rate;        /* omega_s, rad/s signed */
     double offset;          /* s0, m: turning centre at y = s0 (0 in the paper) */
     int shear_law;          /* tt_shear_law */
-    double tau_max;         /* c + p tan(phi) (11) or p*mu (5), Pa; lateral for Kitano */
+    double tau_max;         /* c + p tan(phi) (11) or p*mu (5) at the mean pressure p, Pa;
+                               lateral for Kitano */
     double tau_max_long;    /* longitudinal strength (Kitano-Jyozaki mu_y(i)*p), else = tau_max */
+    tt_pressure pressure;   /* the pressure along the track, p(y) = p shape(y); zero-initialised =
+                               uniform (the paper): the strengths above everywhere. Otherwise the
+                               strength at y is tau_cohesion + (tau_max - tau_cohesion) shape(y),
+                               and there is no contact (no stress) where an end is lifted */
+    double tau_cohesion;    /* the part of both strengths that does not grow with p (c of (11)) */
     double shear_modulus;   /* K, m (ignored by the Coulomb-type laws) */
     double tolerance;       /* relative accuracy goal */
     size_t max_evaluations; /* 0 = default cap */

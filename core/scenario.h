@@ -28,6 +28,12 @@ typedef enum {
 typedef enum { TT_KIN_IMPOSED, TT_KIN_PREDICTED, TT_KIN_COUNT } tt_kinematics;
 /* given = Z_0 is an input (paper); bekker = from n, k_c, k_phi (extension E2). */
 typedef enum { TT_SINKAGE_GIVEN, TT_SINKAGE_BEKKER, TT_SINKAGE_COUNT } tt_sinkage_source;
+/* Normal pressure along each track (docs/model.md §11): uniform = the paper's
+ * W_j/(b L); linear = from the track's fore-aft load moment (partial contact
+ * once p would turn negative); wheels = peaks under the road wheels on it. */
+typedef enum { TT_PRESSURE_UNIFORM, TT_PRESSURE_LINEAR, TT_PRESSURE_WHEELS, TT_PRESSURE_COUNT } tt_pressure_model;
+
+#define TT_MAX_ROAD_WHEELS 20     /* vehicle.road_wheels allowed per track */
 
 typedef struct {
     double mass;              /* m, kg */
@@ -35,6 +41,9 @@ typedef struct {
     double track_width;       /* b, m */
     double tread;             /* B, m: between track centre lines */
     double sprocket_radius;   /* r, m */
+    double cg_height;         /* h, m: centre of gravity above the track's contact plane (0 = paper) */
+    double cg_offset;         /* d, m: centre of gravity ahead of the track centres (0 = paper) */
+    double road_wheels;       /* n, road wheels per track (a whole number; 0 = no wheel peaks) */
 } tt_vehicle;
 
 typedef struct {
@@ -72,6 +81,7 @@ typedef struct {
     double running_gear_coefficient; /* f of E1: running-gear resistance f*W_j (0 = off) */
     bool motion_resistance;       /* E1 on/off (compaction + running gear in the torques) */
     bool centrifugal;             /* E4: include m*omega_s^2*R_s */
+    int pressure;                 /* tt_pressure_model */
 } tt_model_options;
 
 typedef struct {
@@ -92,7 +102,8 @@ typedef enum { TT_SECTION_VEHICLE, TT_SECTION_SOIL, TT_SECTION_TURN, TT_SECTION_
 enum {
     TT_PARAM_EXTENSION = 1u << 0, /* only used by an extension beyond the paper */
     TT_PARAM_BOOL      = 1u << 1, /* a bool field, choices {"off","on"} */
-    TT_PARAM_INT       = 1u << 2  /* an int (enum) field, TT_Q_CHOICE */
+    TT_PARAM_INT       = 1u << 2, /* an int (enum) field, TT_Q_CHOICE */
+    TT_PARAM_WHOLE     = 1u << 3  /* a double that must be a whole number (a count) */
 };
 
 typedef struct {
