@@ -81,7 +81,8 @@ typedef struct {
     const tt_scenario *s;
     double U_o, U_i;        /* belt speeds (14)-(15), left-turn frame */
     double U_ref;           /* |U_o|: speed scale */
-    double W_j, p;          /* normal load and pressure per track */
+    double p;               /* the paper's mean pressure W/(2 b L): the force scale */
+    tt_tip tipped;          /* the last trial point whose loads were impossible, and why */
     double cap;             /* shear capacity tau_max b L of one track: force scale */
     double tol;             /* patch tolerance */
     tt_status patch_status; /* worst patch status seen at the last evaluation */
@@ -136,39 +137,42 @@ static double slip_magnitude(double slip)
     return (a <= 1.0) ? a : 1.0;
 }
 
-static tt_status track_terms(const eq_ctx *c, bool inner, double U, double V, double w,
-                             double s0, double slip, tt_patch_result *pr, double *Fp,
-                             double *R)
+static tt_status track_terms(const eq_ctx *c, const tt_track_state *ts, bool inner, double U,
+                             double V, double w, double s0, double slip, tt_patch_result *pr,
+                             double *Fp, double *R)
 {
     const tt_scenario *s = c->s;
     const double sl = slip_magnitude(slip);
     double z0 = 0.0;
-    tt_status st = tt_track_sinkage(s, inner, sl, &z0);
+    tt_status st = tt_track_sinkage(s, ts, inner, sl, &z0);
     if (st != TT_OK)
         return st;
     *Fp = tt_bulldoze_force(s->soil.unit_weight, s->soil.cohesion, s->soil.friction_angle, z0);
     *R = 0.0;
     if (s->model.motion_resistance)       /* E1: compaction (E2) + running gear */
         *R = tt_bekker_compaction_resistance(&s->soil, s->vehicle.track_width, z0, sl)
-           + s->model.running_gear_coefficient * c->W_j;
+           + s->model.running_gear_coefficient * ts->load;
 
     if (!pr)                          /* the caller has the patch integrals already */
         return TT_OK;
     tt_patch_input in;
-    tt_track_patch_input(s, U, V, sl, w, s0, &in);
+    tt_track_patch_input(s, ts, U, V, sl, w, s0, &in);
     in.tolerance = c->tol;
     return tt_patch_integrate(&in, pr);
 }
 
 /* The inner patch is the outer one turned 180 degrees about O when the
  * inner track runs exactly backwards (U_i = -U_o, V_i = -V_o, the same
- * slip) about a turning centre level with the track centres (s0 = 0): its
- * integrals are the outer ones with the forces reversed (the moments keep
- * their sign). model.c uses the same identity in the paper's mode. */
+ * slip) about a turning centre level with the track centres (s0 = 0) and
+ * carries the same load, its pressure the outer's mirrored fore and aft:
+ * its integrals are the outer ones with the forces reversed (the moments
+ * keep their sign). model.c uses the same identity in the paper's mode. */
 static bool inner_is_reflection(const eq_ctx *c, double V_o, double V_i, double s0,
-                                const eq_terms *t)
+                                const eq_terms *t, const tt_track_state *o,
+                                const tt_track_state *i)
 {
-    return s0 == 0.0 && c->U_i == -c->U_o && V_i == -V_o && t->slip_i == t->slip_o;
+    return s0 == 0.0 && c->U_i == -c->U_o && V_i == -V_o && t->slip_i == t->slip_o &&
+           o->load == i->load && tt_pressure_is_mirror(&o->profile, &i->profile);
 }
 
 /* Evaluate the balances (E4.1)-(E4.3) at (V_o, V_i, s0) with the patch
@@ -179,22 +183,36 @@ static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *
     const double B = s->vehicle.tread, L = s->vehicle.track_length;
     const double w = (V_o - V_i) / B;              /* (17) */
     const double wRs = 0.5 * (V_o + V_i);          /* w R_s from (16), no division */
-    const double m = s->vehicle.mass;
+    const double m = s->vehicle.mass, d = s->vehicle.cg_offset;
     tt_patch_result po, pi;
     double Fp_o, Fp_i, R_o, R_i;
 
     t->slip_o = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;   /* (12) */
     t->slip_i = inner_slip(s->turn.mode, c->U_i, V_i);
-    t->status = track_terms(c, false, c->U_o, V_o, w, s0, t->slip_o, &po, &Fp_o, &R_o);
+    /* the loads follow the trial kinematics: solving for the speeds and
+     * s0 solves for the load transfer with them */
+    tt_loads loads;
+    tt_track_state so, si;
+    t->status = tt_track_loads(s, w, wRs, s0, &loads);
+    if (t->status == TT_OK)
+        t->status = tt_track_state_of(s, &loads, false, &so);
+    if (t->status == TT_OK)
+        t->status = tt_track_state_of(s, &loads, true, &si);
+    if (t->status != TT_OK) {
+        c->tipped = loads.tip != TT_TIP_NONE ? loads.tip : TT_TIP_PITCH;
+        t->status = TT_ERR_NO_SOLUTION;
+        return;
+    }
+    t->status = track_terms(c, &so, false, c->U_o, V_o, w, s0, t->slip_o, &po, &Fp_o, &R_o);
     tt_status st;
-    if (inner_is_reflection(c, V_o, V_i, s0, t)) {
-        st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, NULL, &Fp_i, &R_i);
+    if (inner_is_reflection(c, V_o, V_i, s0, t, &so, &si)) {
+        st = track_terms(c, &si, true, c->U_i, V_i, w, s0, t->slip_i, NULL, &Fp_i, &R_i);
         pi = po;                     /* half the cost of a symmetric pivot point */
         pi.Fx = -po.Fx;
         pi.Fy = -po.Fy;
         pi.evaluations = 0;
     } else {
-        st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, &pi, &Fp_i, &R_i);
+        st = track_terms(c, &si, true, c->U_i, V_i, w, s0, t->slip_i, &pi, &Fp_i, &R_i);
     }
     if (st != TT_OK && (t->status == TT_OK || t->status == TT_ERR_ACCURACY))
         t->status = st;
@@ -213,9 +231,12 @@ static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *
     const double Fb = -2.0 * a * (Fp_o + Fp_i) * sgb;
     const double Md = (Fp_o + Fp_i) * (0.25 * L * L - a * a) * sgb;
 
+    /* the d'Alembert force m w^2 (CG - O) = m w^2 (R_s, d - s0) at the CG,
+     * which lies d ahead of C: a moment -d Cx about C */
     const double cf = s->model.centrifugal ? 1.0 : 0.0;
     const double Cx = cf * m * w * wRs;            /* m w^2 R_s, outwards */
-    const double Cy = -cf * m * w * w * s0;        /* longitudinal part of m w^2 (C - O) */
+    const double Cy = -cf * m * w * w * (s0 - d);  /* its fore-aft part */
+    const double Mc = (d != 0.0) ? -d * Cx : 0.0;
     const double Ro = R_o * resistance_sign(c, false, V_o), Ri = R_i * resistance_sign(c, true, V_i);
 
     t->f[0] = po.Fx + pi.Fx + Fb + Cx;                                        /* (E4.1) */
@@ -227,6 +248,10 @@ static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *
             - hB * Ro + hB * Ri;                                              /* (E4.3) */
     t->mag[2] = hB * (fabs(po.Fy) + fabs(pi.Fy)) + fabs(po.Mlong) + fabs(pi.Mlong)
               + fabs(Mx_o) + fabs(Mx_i) + fabs(Md) + hB * (fabs(Ro) + fabs(Ri));
+    if (Mc != 0.0) {
+        t->f[2] += Mc;
+        t->mag[2] += fabs(Mc);
+    }
 }
 
 /* balances_at, remembering the last point: the same point at the same
@@ -767,8 +792,9 @@ tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *
     }
     if (!(c.U_o >= c.U_i))
         return no_solution(err, errlen, "the inner sprocket turns faster than the outer one");
-    c.W_j = tt_track_load(s);                           /* no load transfer (paper) */
-    c.p = tt_track_pressure(s);
+    tt_track_state even;
+    tt_track_state_paper(s, &even);
+    c.p = even.pressure;                               /* scales only: W/2 uniform */
     double tl, tlong;
     tt_shear_strength(s, c.p, 1.0, &tl, &tlong);
     c.cap = fmax(tl, tlong) * s->vehicle.track_width * s->vehicle.track_length;
@@ -826,6 +852,16 @@ tt_status tt_equilibrium_solve_near(const tt_scenario *s, const tt_equilibrium *
     if (!found)
         found = full_search(&c, starts, nstarts, tight_tol, x, &total);
     c.tol = tight_tol;      /* the reported residual: the tight integrals */
+    if (!found && c.tipped == TT_TIP_ROLL)
+        return no_solution(err, errlen,
+                           "no steady turn satisfies the force and moment balances; the search "
+                           "met turns in which the centrifugal force lifts the inner track "
+                           "(vehicle.cg_height)");
+    if (!found && c.tipped == TT_TIP_PITCH)
+        return no_solution(err, errlen,
+                           "no steady turn satisfies the force and moment balances; the search "
+                           "met turns in which the load leaves a track end (vehicle.cg_offset, "
+                           "vehicle.cg_height)");
     if (!found)
         return no_solution(err, errlen,
                            "no steady turn satisfies the force and moment balances "

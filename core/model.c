@@ -14,17 +14,23 @@
 
 /* The patch integrals of one track: everything that does not depend on
  * the sinkage (M_T does not; spec issue 2). */
-static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics *tk,
-                                 double yaw_rate, double offset, tt_track_result *tr)
+static void set_track(const tt_track_kinematics *tk, const tt_track_state *ts, tt_track_result *tr)
 {
     tr->belt_speed = tk->belt_speed;
     tr->ground_speed = tk->ground_speed;
     tr->slip = tk->slip;
-    tr->normal_load = tt_track_load(s);
-    tr->pressure = tt_track_pressure(s);   /* p = W_j/(bL) */
+    tr->state = *ts;
+    tr->normal_load = ts->load;
+    tr->pressure = ts->pressure;           /* p = W_j/(bL) */
+}
 
+static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics *tk,
+                                 const tt_track_state *ts, double yaw_rate, double offset,
+                                 tt_track_result *tr)
+{
+    set_track(tk, ts, tr);
     tt_patch_input in;
-    tt_track_patch_input(s, tk->belt_speed, tk->ground_speed, tk->slip, yaw_rate, offset, &in);
+    tt_track_patch_input(s, ts, tk->belt_speed, tk->ground_speed, tk->slip, yaw_rate, offset, &in);
     const tt_status st = tt_patch_integrate(&in, &tr->patch);
     tr->MT = tr->patch.MT;                  /* (9) */
     tr->Fx = tr->patch.Fx;
@@ -37,11 +43,13 @@ static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics
 }
 
 static bool is_point_reflection(const tt_track_kinematics *o, const tt_track_kinematics *i,
-                                double offset)
+                                const tt_track_state *so, const tt_track_state *si, double offset)
 {
-    /* same slip too: the Kitano-Jyozaki strength depends on it */
+    /* same slip too: the Kitano-Jyozaki strength depends on it; the same
+     * load with the pressure mirrored fore and aft */
     return offset == 0.0 && i->belt_speed == -o->belt_speed && i->ground_speed == -o->ground_speed &&
-           i->slip == o->slip;
+           i->slip == o->slip && so->load == si->load &&
+           tt_pressure_is_mirror(&so->profile, &si->profile);
 }
 
 /* Everything that follows from the patch integrals and the sinkage. */
@@ -51,7 +59,7 @@ static tt_status finish(const tt_scenario *s, tt_result *r)
     tt_track_result *tracks[2] = {&r->outer, &r->inner};
     for (int k = 0; k < 2; k++) {
         tt_track_result *tr = tracks[k];
-        const tt_status st = tt_track_sinkage(s, k == 1, tr->slip, &tr->sinkage);  /* given or E2/E3 */
+        const tt_status st = tt_track_sinkage(s, &tr->state, k == 1, tr->slip, &tr->sinkage); /* given, E2/E3 */
         if (st != TT_OK)
             return st;
         tr->Fp = tt_bulldoze_force(s->soil.unit_weight, s->soil.cohesion,
@@ -148,24 +156,34 @@ tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_r
     r->yaw_rate = k.yaw_rate;
     r->centre_speed = k.centre_speed;
 
-    tt_status st = integrate_track(s, &k.outer, k.yaw_rate, offset, &r->outer);
+    /* the loads at these kinematics (docs/model.md §11); validation has
+     * refused imposed turns that tip, the equilibrium predicted ones */
+    tt_track_state so, si;
+    tt_status st = tt_track_loads(s, k.yaw_rate, k.centre_speed, offset, &r->loads);
+    if (st == TT_OK)
+        st = tt_track_state_of(s, &r->loads, false, &so);
+    if (st == TT_OK)
+        st = tt_track_state_of(s, &r->loads, true, &si);
+    if (st != TT_OK) {
+        r->status = TT_ERR_INVALID;
+        return TT_ERR_INVALID;
+    }
+    st = integrate_track(s, &k.outer, &so, k.yaw_rate, offset, &r->outer);
     tt_status st_inner;
-    if (is_point_reflection(&k.outer, &k.inner, offset)) {
+    if (is_point_reflection(&k.outer, &k.inner, &so, &si, offset)) {
         /* pivot turn: the inner patch is the outer one turned 180 deg about
          * O, so its integrals are the same with the forces reversed (spec
          * §7 (d)); the patch integrator gives bit-identical values anyway */
         st_inner = st;
         r->inner = r->outer;
-        r->inner.belt_speed = k.inner.belt_speed;
-        r->inner.ground_speed = k.inner.ground_speed;
-        r->inner.slip = k.inner.slip;
+        set_track(&k.inner, &si, &r->inner);
         r->inner.patch.Fx = -r->outer.patch.Fx;
         r->inner.patch.Fy = -r->outer.patch.Fy;
         r->inner.Fx = -r->outer.Fx;
         r->inner.Fy = -r->outer.Fy;
         r->inner.evaluations = r->inner.patch.evaluations = 0;   /* none were needed */
     } else {
-        st_inner = integrate_track(s, &k.inner, k.yaw_rate, offset, &r->inner);
+        st_inner = integrate_track(s, &k.inner, &si, k.yaw_rate, offset, &r->inner);
     }
     if (st == TT_OK)
         st = st_inner;

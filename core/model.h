@@ -10,14 +10,16 @@
 #include "scenario.h"
 #include "kinematics.h"
 #include "patch.h"
+#include "track.h"
 
 typedef struct {
     /* kinematics */
     double belt_speed;      /* U, m/s */
     double ground_speed;    /* V, m/s */
     double slip;            /* slip (outer) / skid (inner) ratio used */
-    double normal_load;     /* W_j, N */
-    double pressure;        /* p = W_j/(b L), Pa */
+    double normal_load;     /* W_j, N (W/2 in the paper; load transfer, docs/model.md §11) */
+    double pressure;        /* mean p = W_j/(b L), Pa */
+    tt_track_state state;   /* the load, pressure profile and contact the patch integrals used */
     double sinkage;         /* Z_0 used, m (given, or Bekker E2) */
     /* paper's model */
     double MT;              /* moment of lateral shear resistance (9), N*m, >= 0 */
@@ -53,6 +55,9 @@ typedef struct {
     tt_track_result outer, inner;
     double steering_power;   /* P = T_o*omega_o + T_i*omega_i (E1), W, signed */
     double max_relative_error; /* worst estimated relative error of M_T, F_x, F_y */
+    /* load transfer and pressure distribution (docs/model.md §11) */
+    tt_loads loads;          /* W_o, W_i (= outer/inner.normal_load), the resultants' fore-aft
+                                position e and the accelerations that moved them */
     /* extension E4 (model.kinematics = predicted) */
     bool predicted;          /* slip/skid/offset below come from the equilibrium */
     double offset_s0;        /* fore-aft offset of the turning centre, m */

@@ -14,6 +14,7 @@
 #include <strings.h>
 
 #include "kinematics.h"
+#include "track.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
 
@@ -59,6 +60,7 @@ void tt_scenario_default(tt_scenario *s)
     s->model.running_gear_coefficient = 0.0;
     s->model.motion_resistance = false;
     s->model.centrifugal = false;
+    s->model.pressure = TT_PRESSURE_UNIFORM;
 }
 
 /* ---- the key table ---------------------------------------------------------- */
@@ -70,6 +72,7 @@ static const char *const LAW_CHOICES[] = { "janosi-hanamoto", "wong", "coulomb",
                                            "crosheck", NULL };
 static const char *const KIN_CHOICES[] = { "imposed", "predicted", NULL };
 static const char *const SINKAGE_CHOICES[] = { "given", "bekker", NULL };
+static const char *const PRESSURE_CHOICES[] = { "uniform", "linear", "wheels", NULL };
 static const char *const BOOL_CHOICES[] = { "off", "on", NULL };
 
 #define OFF(f) offsetof(tt_scenario, f)
@@ -107,6 +110,15 @@ static const tt_param PARAMS[] = {
     NUM("vehicle.sprocket_radius", V, "Sprocket radius", "r", TT_Q_LENGTH, "m", 0, 3, true, false, 0.005,
         0.02, 4, "pitch radius of the drive sprocket", "assumed: 0.15-0.19 m for this class (spec §8)",
         vehicle.sprocket_radius, 0),
+    NUM("vehicle.cg_height", V, "CG height", "h", TT_Q_LENGTH, "m", 0, 20, false, false, 0.05, 0.25, 4,
+        "centre of gravity above the track's contact plane: centrifugal load transfer to the outer track",
+        "0: no load transfer (the paper)", vehicle.cg_height, EXT),
+    NUM("vehicle.cg_offset", V, "CG offset", "d", TT_Q_LENGTH, "m", -10, 10, false, false, 0.01, 0.05, 4,
+        "centre of gravity ahead of the track centres (- behind): fore-aft pressure trend",
+        "0: centred (the paper)", vehicle.cg_offset, EXT),
+    NUM("vehicle.road_wheels", V, "Road wheels per track", "n_w", TT_Q_RATIO, "", 0, TT_MAX_ROAD_WHEELS, false,
+        false, 1, 1, 3, "road wheels under each track: pressure peaks under them (model.pressure = wheels)",
+        "0: not given, no peaks", vehicle.road_wheels, EXT | TT_PARAM_WHOLE),
 
     NUM("soil.cohesion", S, "Cohesion", "c", TT_Q_PRESSURE, "kPa", 0, 1e6, false, false, 100, 1000, 4,
         "soil cohesion (Mohr-Coulomb)", THAI38, soil.cohesion, 0),
@@ -180,6 +192,9 @@ static const tt_param PARAMS[] = {
         EXT),
     BOOLEAN("model.centrifugal", M, "Centrifugal force", "", "include m ω_s² R_s in predicted turns (E4)",
             "off", model.centrifugal, EXT),
+    CHOICE("model.pressure", M, "Pressure distribution", "", PRESSURE_CHOICES, TT_PRESSURE_COUNT,
+           "normal pressure along each track: uniform, linear from the load moment, or wheel peaks on it",
+           "uniform (the paper)", model.pressure, EXT),
 };
 
 #define PARAM_COUNT (sizeof PARAMS / sizeof PARAMS[0])
@@ -357,7 +372,7 @@ static bool tt_param_value_ok(const tt_param *p, double value)
         return value == round(value) && value >= 0 && value < (double)choice_count(p);
     const bool below = p->min_open ? value <= p->min : value < p->min;
     const bool above = p->max_open ? value >= p->max : value > p->max;
-    return !below && !above;
+    return !below && !above && (!(p->flags & TT_PARAM_WHOLE) || value == floor(value));
 }
 
 tt_status tt_param_check(const tt_param *p, double value, char *err, size_t errlen)
@@ -385,6 +400,14 @@ tt_status tt_param_check(const tt_param *p, double value, char *err, size_t errl
         message_number(p, value, num, sizeof num);
         with_unit(shown, sizeof shown, num, display_unit(p));
         tt_errorf(err, errlen, "%s = %s: out of range; allowed %s", p->key, shown, range);
+        return TT_ERR_RANGE;
+    }
+    if ((p->flags & TT_PARAM_WHOLE) && value != floor(value)) {
+        char num[48], shown[96];
+        message_number(p, value, num, sizeof num);
+        with_unit(shown, sizeof shown, num, display_unit(p));
+        tt_errorf(err, errlen, "%s = %s: not a whole number; allowed %s, whole numbers only", p->key, shown,
+                  range);
         return TT_ERR_RANGE;
     }
     return TT_OK;
@@ -491,6 +514,49 @@ static bool uses_bekker(const tt_scenario *s)
     return s->model.sinkage_source == TT_SINKAGE_BEKKER || (s->model.motion_resistance && any_sinkage(s));
 }
 
+/* Whether a track's load resultant can lie off its centre (docs/model.md
+ * §11): a CG offset, or the fore-aft d'Alembert force of a predicted turn
+ * whose centre moves off the track centres (s0 != 0; a pivot turn about a
+ * centred CG stays symmetric). */
+static bool load_moment_possible(const tt_scenario *s)
+{
+    const int mode = s->turn.mode;
+    return s->vehicle.cg_offset != 0.0 ||
+           (s->model.kinematics == TT_KIN_PREDICTED && tt_track_centrifugal(s) && mode != TT_MODE_STRAIGHT &&
+            mode != TT_MODE_PIVOT && s->vehicle.cg_height != 0.0);
+}
+
+/* Why an input of the load transfer or the pressure distribution does not
+ * act, or NULL. */
+static const char *load_inactive_reason(const tt_scenario *s, size_t o)
+{
+    const int mode = s->turn.mode;
+    const bool predicted = s->model.kinematics == TT_KIN_PREDICTED;
+    const bool uniform = s->model.pressure == TT_PRESSURE_UNIFORM;
+    if (o == OFF(vehicle.cg_height)) {
+        if (mode == TT_MODE_STRAIGHT)
+            return "straight running has no centrifugal force to move load (turn.mode = straight)";
+        if (!tt_track_centrifugal(s))
+            return "the centrifugal force is off (model.centrifugal = off), and only it moves load with the "
+                   "CG height";
+        if (mode == TT_MODE_PIVOT && s->vehicle.cg_offset == 0.0)
+            return "a pivot turn spins a centred CG on the spot: no centrifugal force (vehicle.cg_offset = 0)";
+        if (mode == TT_MODE_PIVOT && !predicted && uniform)
+            return "in a pivot turn the centrifugal force on an offset CG only moves load fore and aft, which "
+                   "the uniform pressure does not see (model.pressure = uniform)";
+    }
+    if (o == OFF(vehicle.cg_offset) && uniform &&
+        !(predicted && s->model.centrifugal && mode != TT_MODE_STRAIGHT))
+        return "the pressure is uniform (model.pressure = uniform): where the CG lies fore and aft does not "
+               "enter";
+    if (o == OFF(vehicle.road_wheels) && s->model.pressure != TT_PRESSURE_WHEELS)
+        return "only model.pressure = wheels puts peaks under the road wheels";
+    if (o == OFF(model.pressure) && s->vehicle.road_wheels == 0.0 && !load_moment_possible(s))
+        return "with no fore-aft load moment (vehicle.cg_offset = 0) and no road wheels every pressure "
+               "model is the uniform one";
+    return NULL;
+}
+
 const char *tt_param_inactive_reason(const tt_scenario *s, const tt_param *p)
 {
     const tt_turn *t = &s->turn;
@@ -524,12 +590,15 @@ const char *tt_param_inactive_reason(const tt_scenario *s, const tt_param *p)
         return "straight running does not turn (turn.mode = straight): each track runs on its own";
     if (o == OFF(model.centrifugal)) {
         if (!predicted)
-            return "only the equilibrium of predicted kinematics has the centrifugal force (model.kinematics = "
-                   "imposed)";
-        if (straight || t->mode == TT_MODE_PIVOT)
-            return "the vehicle centre does not move on a circle here (R_s = 0 or no turn): no centrifugal "
-                   "force";
+            return "only the equilibrium of predicted kinematics has the switch (model.kinematics = imposed); "
+                   "imposed turns always move load with it (vehicle.cg_height)";
+        if (straight || (t->mode == TT_MODE_PIVOT && s->vehicle.cg_offset == 0.0))
+            return "the CG does not move on a circle here (a pivot turn about a centred CG, or no turn): no "
+                   "centrifugal force";
     }
+    const char *load_reason = load_inactive_reason(s, o);
+    if (load_reason)
+        return load_reason;
     if (o == OFF(soil.friction_coefficient) && law != TT_LAW_WONG_MU && law != TT_LAW_COULOMB)
         return "only the wong and coulomb shear laws use mu (model.shear_law)";
     if (o == OFF(soil.shear_modulus) && law != TT_LAW_JANOSI_HANAMOTO && law != TT_LAW_WONG_MU)
@@ -592,6 +661,45 @@ static void shown_value(const tt_param *p, double si, char *buf, size_t len)
     with_unit(buf, len, num, display_unit(p));
 }
 
+/* A CG that tips the vehicle over a track end at rest, or (imposed
+ * kinematics: the turn is known here) over the inner track or a track end
+ * in the turn (docs/model.md §11). Checked only where the input acts. */
+static void check_tipping(issue_list *l, const tt_scenario *s, const tt_kinematics_state *k)
+{
+    const tt_param *ph = tt_param_find("vehicle.cg_height"), *pd = tt_param_find("vehicle.cg_offset");
+    const double L = s->vehicle.track_length, d = s->vehicle.cg_offset;
+    char shown[64], limit[64];
+    if (!tt_param_is_active(s, pd))
+        pd = NULL;
+    if (pd && !(fabs(d) < 0.5 * L)) {
+        shown_value(pd, d, shown, sizeof shown);
+        shown_value(pd, 0.5 * L, limit, sizeof limit);
+        add_issue(l, pd, d, "vehicle.cg_offset = %s: beyond the track ends, the vehicle tips; allowed |d| < L/2 = %s",
+                  shown, limit);
+        return;
+    }
+    if (!k)
+        return;
+    tt_loads loads;
+    if (tt_track_loads(s, k->yaw_rate, k->centre_speed, 0.0, &loads) == TT_OK)
+        return;
+    if (loads.tip == TT_TIP_ROLL && loads.lateral_accel != 0.0) {
+        /* W/2 = m a h/B at the limit */
+        shown_value(ph, s->vehicle.cg_height, shown, sizeof shown);
+        shown_value(ph, TT_GRAVITY * s->vehicle.tread / (2.0 * fabs(loads.lateral_accel)), limit, sizeof limit);
+        add_issue(l, ph, s->vehicle.cg_height,
+                  "vehicle.cg_height = %s: the centrifugal force (%.3g m/s2) lifts the inner track; allowed h < %s "
+                  "in this turn", shown, fabs(loads.lateral_accel), limit);
+    } else if (loads.tip == TT_TIP_PITCH && pd) {
+        /* e = d (1 + h w^2/g) with s0 = 0 */
+        const double grow = 1.0 + s->vehicle.cg_height * k->yaw_rate * k->yaw_rate / TT_GRAVITY;
+        shown_value(pd, d, shown, sizeof shown);
+        shown_value(pd, 0.5 * L / grow, limit, sizeof limit);
+        add_issue(l, pd, d, "vehicle.cg_offset = %s: the load leaves the track end in this turn; allowed |d| < %s",
+                  shown, limit);
+    }
+}
+
 size_t tt_scenario_validate(const tt_scenario *s, tt_issue *issues, size_t max_issues)
 {
     issue_list l = { issues, issues ? max_issues : 0, 0 };
@@ -652,6 +760,8 @@ size_t tt_scenario_validate(const tt_scenario *s, tt_issue *issues, size_t max_i
 
     /* Only a scenario whose fields are each sensible can be asked whether
      * its turn exists; otherwise the kinematics message would be noise. */
+    if (fields_ok && s->model.kinematics == TT_KIN_PREDICTED)
+        check_tipping(&l, s, NULL);          /* at rest; the equilibrium checks the turn */
     if (fields_ok && s->model.kinematics == TT_KIN_IMPOSED) {
         /* With predicted kinematics (E4) the imposed slips do not act: the
          * equilibrium finds the speeds, or says there is no steady turn. */
@@ -662,6 +772,8 @@ size_t tt_scenario_validate(const tt_scenario *s, tt_issue *issues, size_t max_i
             char sig[64];
             shown_value(ps, s->turn.slip_outer, sig, sizeof sig);
             add_issue(&l, ps, s->turn.slip_outer, "turn.slip_outer = %s: %s", sig, why);
+        } else if (fields_ok) {
+            check_tipping(&l, s, &k);
         }
     }
     return l.count;

@@ -32,8 +32,11 @@ static void result_numbers(const tt_result *r, double *v, size_t *n)
     v[k++] = r->centre_speed;
     v[k++] = r->steering_power;
     v[k++] = r->offset_s0;
+    v[k++] = r->loads.centre;
     const tt_track_result *t[2] = { &r->outer, &r->inner };
     for (int i = 0; i < 2; i++) {
+        v[k++] = t[i]->normal_load;
+        v[k++] = t[i]->pressure;
         v[k++] = t[i]->belt_speed;
         v[k++] = t[i]->ground_speed;
         v[k++] = t[i]->slip;
@@ -63,30 +66,33 @@ static bool same_results(const tt_result *a, const tt_result *b)
     return true;
 }
 
-/* Another valid value of p: a clear change inside its range. */
-static bool other_value(const tt_param *p, const tt_scenario *s, double *out)
+/* The other valid values of p to try: every other choice of a choice,
+ * else one clear change inside its range. Returns how many. */
+static size_t other_values(const tt_param *p, const tt_scenario *s, double *out, size_t max)
 {
     const double v = tt_param_get(s, p);
+    size_t n = 0;
     if (p->quantity == TT_Q_CHOICE) {
-        size_t n = (size_t)p->max + 1;
-        for (size_t k = 1; k < n; k++) {
-            double c = fmod(v + (double)k, (double)n);
+        size_t count = (size_t)p->max + 1;
+        for (size_t k = 1; k < count && n < max; k++) {
+            double c = fmod(v + (double)k, (double)count);
             if (p->choices && strcmp(p->choices[(size_t)c], "crosheck") == 0)
                 continue;           /* always refused, never a result */
-            *out = c;
-            return true;
+            out[n++] = c;
         }
-        return false;
+        return n;
     }
     if (strcmp(p->key, "model.tolerance") == 0) {
-        *out = v * 10.0;
-        return true;
+        out[0] = v * 10.0;
+        return 1;
     }
     double c = v != 0.0 ? v * 1.05 : p->step;
+    if (p->flags & TT_PARAM_WHOLE)
+        c = v + p->step;            /* a count: the next one */
     if (p->max_open ? c >= p->max : c > p->max)
-        c = v * 0.95;
-    *out = c;
-    return tt_param_check(p, c, NULL, 0) == TT_OK;
+        c = (p->flags & TT_PARAM_WHOLE) ? v - p->step : v * 0.95;
+    out[0] = c;
+    return tt_param_check(p, c, NULL, 0) == TT_OK ? 1 : 0;
 }
 
 typedef struct {
@@ -118,6 +124,31 @@ static const base_case BASES[] = {
                                   { "turn.sprocket_speed_outer", "15" } } },
     { "running gear only", { { "turn.sinkage", "0" }, { "model.motion_resistance", "on" },
                              { "model.running_gear_coefficient", "0.05" } } },
+    /* load transfer and pressure distribution (docs/model.md §11) */
+    { "CG height", { { "vehicle.cg_height", "1 m" } } },
+    { "linear, CG ahead", { { "model.pressure", "linear" }, { "vehicle.cg_offset", "0.2 m" } } },
+    { "linear, CG behind, high", { { "model.pressure", "linear" }, { "vehicle.cg_offset", "-0.1 m" },
+                                   { "vehicle.cg_height", "1.2 m" } } },
+    { "wheels", { { "model.pressure", "wheels" }, { "vehicle.road_wheels", "5" } } },
+    { "wheels, none given", { { "model.pressure", "wheels" } } },
+    { "wheels, CG ahead, bekker", { { "model.pressure", "wheels" }, { "vehicle.road_wheels", "4" },
+                                    { "vehicle.cg_offset", "0.1 m" }, { "model.sinkage_source", "bekker" },
+                                    { "vehicle.cg_height", "1 m" } } },
+    { "pivot, linear, CG ahead", { { "turn.mode", "pivot" }, { "model.pressure", "linear" },
+                                   { "vehicle.cg_offset", "0.1 m" } } },
+    { "pivot, CG ahead, high", { { "turn.mode", "pivot" }, { "vehicle.cg_offset", "0.1 m" },
+                                 { "vehicle.cg_height", "1 m" } } },
+    { "straight, linear, CG ahead", { { "turn.mode", "straight" }, { "turn.slip_outer", "0.2" },
+                                      { "model.pressure", "linear" }, { "vehicle.cg_offset", "0.15 m" } } },
+    { "predicted, centrifugal, high, linear", { { "model.kinematics", "predicted" }, { "model.centrifugal", "on" },
+                                                { "vehicle.cg_height", "1 m" }, { "model.pressure", "linear" },
+                                                { "turn.sprocket_speed_outer", "10" } } },
+    { "predicted, centrifugal, CG ahead", { { "model.kinematics", "predicted" }, { "model.centrifugal", "on" },
+                                            { "vehicle.cg_offset", "0.1 m" } } },
+    { "predicted pivot, centrifugal, CG ahead", { { "model.kinematics", "predicted" }, { "turn.mode", "pivot" },
+                                                  { "model.centrifugal", "on" }, { "vehicle.cg_offset", "0.1 m" } } },
+    { "predicted, no centrifugal, high, wheels", { { "model.kinematics", "predicted" }, { "vehicle.cg_height", "1 m" },
+                                                   { "model.pressure", "wheels" }, { "vehicle.road_wheels", "5" } } },
 };
 
 static void test_inactive_inputs_do_not_act(void **state)
@@ -142,27 +173,34 @@ static void test_inactive_inputs_do_not_act(void **state)
             const tt_param *p = &table[i];
             const char *why = tt_param_inactive_reason(&base, p);
             assert_true(tt_param_is_active(&base, p) == (why == NULL));
-            tt_scenario s = base;
-            double v;
-            if (!other_value(p, &base, &v))
+            double values[8];
+            const size_t nv = other_values(p, &base, values, 8);
+            if (nv == 0)
                 continue;
-            tt_param_set(&s, p, v);
-            if (strcmp(p->key, "turn.sinkage_inner") == 0)
-                s.turn.sinkage_inner_given = base.turn.sinkage_inner_given;  /* the value alone */
-            tt_result r1;
-            tt_evaluate(&s, &r1);
-            const bool valid = tt_scenario_validate(&s, NULL, 0) == 0;
-            if (why) {
-                inactive_seen++;
-                if (!valid && ++wrong)
+            /* inactive: no other value may change anything; active: some must */
+            bool changed_any = false;
+            for (size_t k = 0; k < nv; k++) {
+                tt_scenario s = base;
+                tt_param_set(&s, p, values[k]);
+                if (strcmp(p->key, "turn.sinkage_inner") == 0)
+                    s.turn.sinkage_inner_given = base.turn.sinkage_inner_given;  /* the value alone */
+                tt_result r1;
+                tt_evaluate(&s, &r1);
+                const bool valid = tt_scenario_validate(&s, NULL, 0) == 0;
+                const bool changed = !valid || !same_results(&r0, &r1);
+                changed_any = changed_any || changed;
+                if (why && !valid && ++wrong)
                     print_error("%s: %s does not act (%s) but makes the scenario invalid\n", BASES[b].name, p->key,
                                 why);
-                if (!same_results(&r0, &r1) && ++wrong)
+                if (why && valid && changed && ++wrong)
                     print_error("%s: %s is called inactive (%s) but changes the results\n", BASES[b].name, p->key,
                                 why);
+            }
+            if (why) {
+                inactive_seen++;
             } else {
                 active_seen++;
-                if (valid && same_results(&r0, &r1) && ++wrong)
+                if (!changed_any && ++wrong)
                     print_error("%s: %s is called active but changing it changes no result\n", BASES[b].name,
                                 p->key);
             }

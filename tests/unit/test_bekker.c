@@ -146,16 +146,18 @@ static void test_track_sinkage_source(void **state)
     s.turn.sinkage = 0.08;
     s.turn.sinkage_inner = 0.05;
     double z = 0.0;
+    tt_track_state even;
+    tt_track_state_paper(&s, &even);
     s.model.sinkage_source = TT_SINKAGE_GIVEN;
-    assert_int_equal(tt_track_sinkage(&s, false, 0.4, &z), TT_OK);
+    assert_int_equal(tt_track_sinkage(&s, &even, false, 0.4, &z), TT_OK);
     assert_true(z == 0.08);
-    assert_int_equal(tt_track_sinkage(&s, true, 1.0, &z), TT_OK);
+    assert_int_equal(tt_track_sinkage(&s, &even, true, 1.0, &z), TT_OK);
     assert_true(z == 0.08);          /* inner sinks like the outer unless given */
     s.turn.sinkage_inner_given = true;
-    assert_int_equal(tt_track_sinkage(&s, true, 1.0, &z), TT_OK);
+    assert_int_equal(tt_track_sinkage(&s, &even, true, 1.0, &z), TT_OK);
     assert_true(z == 0.05);
     s.model.sinkage_source = TT_SINKAGE_BEKKER;
-    assert_int_equal(tt_track_sinkage(&s, false, 0.4, &z), TT_OK);
+    assert_int_equal(tt_track_sinkage(&s, &even, false, 0.4, &z), TT_OK);
     assert_true(fabs(z - 1.1718e-3) < 1e-6);
     /* textbook clay under a harvester: millimetres, and the program says so */
     char note[256];

@@ -237,7 +237,8 @@ static void test_crlf_bom_tabs_defaults(void **state)
     assert_true(p.scenario.soil.cohesion == def.soil.cohesion);
     char buf[600];
     tt_preset_defaulted_text(&p, buf, sizeof buf);
-    assert_string_equal(buf, "vehicle.track_length, vehicle.track_width, vehicle.sprocket_radius, soil.cohesion, "
+    assert_string_equal(buf, "vehicle.track_length, vehicle.track_width, vehicle.sprocket_radius, "
+                             "vehicle.cg_height, soil.cohesion, "
                              "soil.shear_modulus, soil.unit_weight, turn.mode, turn.direction, turn.brake_by, "
                              "turn.sprocket_speed_outer, turn.inner_ground_speed, turn.sinkage, model.shear_law, "
                              "model.tolerance, model.kinematics, model.sinkage_source, model.motion_resistance");

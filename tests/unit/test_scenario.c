@@ -36,13 +36,14 @@ static void test_table_keys(void **state)
     (void)state;
     static const char *const keys[] = {
         "vehicle.mass", "vehicle.track_length", "vehicle.track_width", "vehicle.tread", "vehicle.sprocket_radius",
+        "vehicle.cg_height", "vehicle.cg_offset", "vehicle.road_wheels",
         "soil.cohesion", "soil.friction_angle", "soil.shear_modulus", "soil.unit_weight",
         "soil.friction_coefficient", "soil.sinkage_exponent", "soil.k_c", "soil.k_phi",
         "soil.sinkage_exponent_slip", "turn.mode", "turn.direction", "turn.brake_by",
         "turn.sprocket_speed_outer", "turn.sprocket_speed_inner", "turn.slip_outer", "turn.skid_inner",
         "turn.inner_ground_speed", "turn.radius", "turn.sinkage", "turn.sinkage_inner", "model.shear_law",
         "model.tolerance", "model.kinematics", "model.sinkage_source", "model.motion_resistance",
-        "model.running_gear_coefficient", "model.centrifugal" };
+        "model.running_gear_coefficient", "model.centrifugal", "model.pressure" };
     size_t n;
     const tt_param *t = tt_param_table(&n);
     assert_int_equal(n, sizeof keys / sizeof keys[0]);

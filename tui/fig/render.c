@@ -379,7 +379,7 @@ static void patch_input_for(const tt_scenario *s, const tt_result *r, const tt_t
                             tt_patch_input *in)
 {
     /* drawn in the left-turn frame, mirrored on screen */
-    tt_track_patch_input(s, t->belt_speed, t->ground_speed, t->slip, fabs(r->yaw_rate),
+    tt_track_patch_input(s, &t->state, t->belt_speed, t->ground_speed, t->slip, fabs(r->yaw_rate),
                          r->predicted ? r->offset_s0 : 0.0, in);
 }
 
