@@ -156,7 +156,7 @@ static void fast_path_matches_reference(void **state)
         assert_int_equal(st, TT_OK);
         evals += r.evaluations;
         double ref[3];
-        reference_patch(&in, ref);
+        assert_int_equal(reference_patch(&in, ref), 0);
         const double got[3] = {r.Fx, r.Fy, r.MT};
         /* the documented accuracy: relative for M_T and F_y (floors of 1 %
          * and 10 % of the natural scale for integrals that vanish by
@@ -187,6 +187,226 @@ static void fast_path_matches_reference(void **state)
     assert_true(worst_ratio <= 1.0);
 }
 
+/* ---- a pressure varying along the track (docs/model.md §11) ---------------- */
+
+static tt_pressure profile(int model, int wheels, double L, double e)
+{
+    tt_pressure p;
+    assert_int_equal(tt_pressure_solve(model, wheels, L, e, &p), TT_OK);
+    return p;
+}
+
+/* Full slip in straight running under a Coulomb law: every element slides
+ * backwards at the belt speed, so the thrust is mu times the load carried,
+ * whatever its distribution: F_y = mu p_m b L = mu W_j. */
+static void coulomb_thrust_is_mu_times_load(void **state)
+{
+    (void)state;
+    const double L = 1.5, b = 0.45, mu = 0.6, pm = 24.7e3;
+    const struct { int model, wheels; double e; } cases[] = {
+        {TT_PRESSURE_LINEAR, 0, 0.2},    /* full contact */
+        {TT_PRESSURE_LINEAR, 0, -0.5},   /* front lifted */
+        {TT_PRESSURE_LINEAR, 0, 0.4},    /* rear lifted */
+        {TT_PRESSURE_WHEELS, 5, 0.0},
+        {TT_PRESSURE_WHEELS, 4, 0.1},
+        {TT_PRESSURE_WHEELS, 6, -0.45},  /* wheels, partial contact */
+    };
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        tt_patch_input in = {.length = L, .width = b, .belt_speed = 1.0, .ground_speed = 0.0,
+                             .yaw_rate = 0.0, .shear_law = TT_LAW_COULOMB, .tau_max = mu * pm,
+                             .tau_max_long = mu * pm, .tolerance = 1e-8,
+                             .pressure = profile(cases[k].model, cases[k].wheels, L, cases[k].e)};
+        tt_patch_result r;
+        assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+        assert_true(fabs(r.Fy - mu * pm * b * L) <= 1e-8 * mu * pm * b * L);
+        /* its moment about the track's lateral axis: the load moment, mu W e */
+        assert_true(fabs(r.Mlong) <= 1e-7 * mu * pm * b * L * b);
+    }
+}
+
+/* Janosi-Hanamoto thrust of a straight-running track under a linear
+ * pressure, in closed form: with j = i (y_e - y) and t = y_e - y over the
+ * contact length l, lambda = K/i, tau(y) = alpha + beta y,
+ *   F = b [ (alpha + beta y_e)(l - lambda (1 - e^(-l/lambda)))
+ *           - beta (l^2/2 - lambda^2 + lambda (l + lambda) e^(-l/lambda)) ]. */
+static void janosi_thrust_under_linear_pressure(void **state)
+{
+    (void)state;
+    const double L = 1.5, b = 0.45, K = 0.025, i = 0.2, c = 4140.0, pm = 24.7e3, tf = tan(13.0 * M_PI / 180);
+    const double es[] = {0.2, -0.2, 0.4, -0.4};   /* full contact both ways; rear, front lifted */
+    for (size_t k = 0; k < sizeof es / sizeof es[0]; k++) {
+        const tt_pressure pr = profile(TT_PRESSURE_LINEAR, 0, L, es[k]);
+        tt_patch_input in = {.length = L, .width = b, .belt_speed = 1.0, .ground_speed = 1.0 - i,
+                             .yaw_rate = 0.0, .shear_law = TT_LAW_JANOSI_HANAMOTO,
+                             .tau_max = c + pm * tf, .tau_max_long = c + pm * tf, .shear_modulus = K,
+                             .tolerance = 1e-9, .pressure = pr, .tau_cohesion = c};
+        tt_patch_result r;
+        assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+        /* tau(y) = c + pm tan(phi) (a + k (y - y0)) */
+        const double beta = pm * tf * pr.k, alpha = c + pm * tf * (pr.a - pr.k * pr.y0);
+        const double ye = pr.hi, l = pr.hi - pr.lo, lam = K / i, ex = exp(-l / lam);
+        const double F = b * ((alpha + beta * ye) * (l - lam * (1.0 - ex)) -
+                              beta * (0.5 * l * l - lam * lam + lam * (l + lam) * ex));
+        assert_true(fabs(r.Fy - F) <= 2e-9 * F);
+        assert_true(fabs(r.Fy - F) <= r.err_Fy);
+    }
+    /* a front-loaded track pulls less than a rear-loaded one: its most
+     * loaded part has slid the least (Wong's result for the tractive effort) */
+    tt_patch_result fr, rr;
+    tt_patch_input in = {.length = L, .width = b, .belt_speed = 1.0, .ground_speed = 1.0 - i,
+                         .shear_law = TT_LAW_JANOSI_HANAMOTO, .tau_max = c + pm * tf,
+                         .tau_max_long = c + pm * tf, .shear_modulus = K, .tolerance = 1e-8,
+                         .tau_cohesion = c};
+    in.pressure = profile(TT_PRESSURE_LINEAR, 0, L, 0.2);
+    assert_int_equal(tt_patch_integrate(&in, &fr), TT_OK);
+    in.pressure = profile(TT_PRESSURE_LINEAR, 0, L, -0.2);
+    assert_int_equal(tt_patch_integrate(&in, &rr), TT_OK);
+    assert_true(fr.Fy < rr.Fy);
+}
+
+/* The moment of a linearly varying Coulomb friction over a narrow track
+ * that turns about the point y = s0 on it (locked, its centre line still):
+ * tau_x = tau(y) sign(y - s0), so with tau = mu p_m (1 + k y)
+ *   M_T = mu p_m b [F(L/2) + F(-L/2) - 2 F(s0)],  F(y) = y^2/2 + k y^3/3
+ *       = mu p_m b (L^2/4 - s0^2 - 2 k s0^3/3).
+ * About the centre (s0 = 0) the linear part cancels: the uniform value. */
+static void coulomb_moment_of_linear_friction(void **state)
+{
+    (void)state;
+    const double L = 1.5, b = 0.001, mu = 0.5, pm = 24.7e3;
+    const double offsets[] = {0.0, 0.3, -0.25};
+    for (size_t k = 0; k < sizeof offsets / sizeof offsets[0]; k++) {
+        const double s0 = offsets[k];
+        const tt_pressure pr = profile(TT_PRESSURE_LINEAR, 0, L, 0.2);
+        tt_patch_input in = {.length = L, .width = b, .belt_speed = 0.0, .ground_speed = 0.0,
+                             .yaw_rate = 0.4, .offset = s0, .shear_law = TT_LAW_COULOMB,
+                             .tau_max = mu * pm, .tau_max_long = mu * pm, .tolerance = 1e-9,
+                             .pressure = pr};
+        tt_patch_result r;
+        assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+        const double M = mu * pm * b * (0.25 * L * L - s0 * s0 - 2.0 * pr.k * s0 * s0 * s0 / 3.0);
+        assert_true(fabs(r.MT - M) <= 1e-5 * M);     /* b = 1 mm: the narrow-track limit */
+    }
+}
+
+/* A profile with a vanishing load moment is the uniform one, continuously:
+ * e = 1e-12 L changes M_T and F_y by O(1e-12). */
+static void linear_pressure_tends_to_uniform(void **state)
+{
+    (void)state;
+    tt_patch_input in = {.length = 1.5, .width = 0.45, .belt_speed = 1.0, .ground_speed = 0.55,
+                         .yaw_rate = 0.37, .shear_law = TT_LAW_JANOSI_HANAMOTO, .tau_max = 9800,
+                         .tau_max_long = 9800, .shear_modulus = 0.025, .tolerance = 1e-6,
+                         .tau_cohesion = 4140};
+    tt_patch_result u, l;
+    assert_int_equal(tt_patch_integrate(&in, &u), TT_OK);
+    in.pressure = profile(TT_PRESSURE_LINEAR, 0, 1.5, 1.5e-12);
+    assert_false(tt_pressure_is_uniform(&in.pressure));
+    assert_int_equal(tt_patch_integrate(&in, &l), TT_OK);
+    assert_true(fabs(l.MT - u.MT) <= 1e-12 * u.MT);
+    assert_true(fabs(l.Fy - u.Fy) <= 1e-12 * fabs(u.Fy));
+    /* and e = 0 is the uniform profile itself */
+    in.pressure = profile(TT_PRESSURE_LINEAR, 0, 1.5, 0.0);
+    assert_true(tt_pressure_is_uniform(&in.pressure));
+}
+
+/* The pivot turn's inner track is the outer one turned about O: with the
+ * loads' resultants both ahead (a CG offset) the inner track at +e is the
+ * outer one at -e, bit for bit. */
+static void reverse_track_mirrors_its_pressure(void **state)
+{
+    (void)state;
+    tt_patch_input o = {.length = 1.5, .width = 0.45, .belt_speed = 1.0, .ground_speed = 0.55,
+                        .yaw_rate = 0.8148, .shear_law = TT_LAW_JANOSI_HANAMOTO, .tau_max = 9800,
+                        .tau_max_long = 9800, .shear_modulus = 0.025, .tolerance = 1e-6,
+                        .tau_cohesion = 4140};
+    tt_patch_input i = o;
+    i.belt_speed = -o.belt_speed;
+    i.ground_speed = -o.ground_speed;
+    for (int model = TT_PRESSURE_LINEAR; model <= TT_PRESSURE_WHEELS; model++) {
+        o.pressure = profile(model, 5, 1.5, -0.3);
+        i.pressure = profile(model, 5, 1.5, 0.3);
+        tt_patch_result ro, ri, rf;
+        assert_int_equal(tt_patch_integrate(&o, &ro), TT_OK);
+        assert_int_equal(tt_patch_integrate(&i, &ri), TT_OK);
+        assert_true(ro.MT == ri.MT && ro.Fy == -ri.Fy && ro.Fx == -ri.Fx);
+        /* the same load ahead on both tracks is not symmetric */
+        o.pressure = i.pressure;
+        assert_int_equal(tt_patch_integrate(&o, &rf), TT_OK);
+        assert_true(fabs(rf.MT - ri.MT) > 1e-4 * ri.MT);
+    }
+}
+
+static void fast_path_matches_reference_with_varying_pressure(void **state)
+{
+    (void)state;
+    const int cases = 120;
+    double worst[3] = {0, 0, 0};
+    int worst_case[3] = {0, 0, 0};
+    size_t evals = 0;
+    double worst_ratio = 0.0;
+    int partial = 0;
+    for (int n = 0; n < cases; n++) {
+        const double L = uniform(0.6, 3.0), b = uniform(0.1, 0.8), B = b + uniform(0.3, 2.0);
+        const double tau = uniform(2e3, 40e3), K = uniform(0.005, 0.06);
+        const double Uo = uniform(0.3, 3.0), so = uniform(0.05, 0.9);
+        const double Vo = Uo * (1 - so);
+        double U, V, Vi;
+        const int kind = n % 4;
+        if (kind == 0) {
+            Vi = uniform(0.0, 0.4) * Vo; U = 0.0; V = Vi;
+        } else if (kind == 1) {
+            Vi = -Vo; U = -Uo; V = Vi;
+        } else if (kind == 2) {
+            const double si = uniform(0.02, 0.8);
+            U = uniform(0.05, 0.8) * Vo * (1 - si); V = U / (1 - si); Vi = V;
+        } else {
+            Vi = uniform(-1.0, 0.5) * Vo; U = Uo; V = Vo;
+        }
+        const double w = (Vo - Vi) / B;
+        /* the pressure: linear up to well into partial contact, or 1-8 wheels on a trend */
+        const int model = (n % 3 == 0) ? TT_PRESSURE_LINEAR : TT_PRESSURE_WHEELS;
+        const int wheels = 1 + (int)uniform(0.0, 8.0);
+        const double e = uniform(-0.35, 0.35) * L;
+        const bool coulomb = (n % 5 == 0);
+        tt_patch_input in = {.length = L, .width = b, .belt_speed = U, .ground_speed = V,
+                             .yaw_rate = (n % 8 < 4) ? w : -w,
+                             .shear_law = coulomb ? TT_LAW_COULOMB : TT_LAW_JANOSI_HANAMOTO,
+                             .tau_max = tau, .tau_max_long = tau, .shear_modulus = K,
+                             .tolerance = 1e-6,
+                             .pressure = profile(model, wheels, L, e),
+                             .tau_cohesion = coulomb ? 0.0 : uniform(0.0, 0.8) * tau};
+        partial += in.pressure.hi - in.pressure.lo < L;
+        tt_patch_result r;
+        assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+        evals += r.evaluations;
+        double ref[3];
+        assert_int_equal(reference_patch(&in, ref), 0);
+        const double got[3] = {r.Fx, r.Fy, r.MT};
+        const double F = tau * b * L;
+        const double floor_of[3] = {F, 0.1 * F, 0.01 * F * L / 4};
+        for (int k = 0; k < 3; k++) {
+            assert_true(isfinite(got[k]));
+            const double err = fabs(got[k] - ref[k]) / fmax(fabs(ref[k]), floor_of[k]);
+            if (err > worst[k]) { worst[k] = err; worst_case[k] = n; }
+        }
+        const double est[3] = {r.err_Fx, r.err_Fy, r.err_MT};
+        for (int k = 0; k < 3; k++) {
+            const double q = fabs(got[k] - ref[k]) / est[k];
+            if (q > worst_ratio) worst_ratio = q;
+        }
+    }
+    printf("varying pressure, patch vs reference over %d cases (%d in partial contact): worst relative "
+           "error Fx %.2e (case %d), Fy %.2e (case %d), M_T %.2e (case %d); mean %zu evaluations\n",
+           cases, partial, worst[0], worst_case[0], worst[1], worst_case[1], worst[2], worst_case[2],
+           evals / (size_t)cases);
+    printf("varying pressure, worst true/estimated error ratio %.3f\n", worst_ratio);
+    assert_true(partial > 10);
+    for (int k = 0; k < 3; k++)
+        assert_true(worst[k] <= 1e-6);
+    assert_true(worst_ratio <= 1.0);
+}
+
 static void tighter_tolerance_is_honoured(void **state)
 {
     (void)state;
@@ -196,7 +416,7 @@ static void tighter_tolerance_is_honoured(void **state)
     tt_patch_result r;
     double ref[3];
     assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
-    reference_patch(&in, ref);
+    assert_int_equal(reference_patch(&in, ref), 0);
     assert_true(fabs(r.MT - ref[2]) / ref[2] < 1e-9);
     assert_true(fabs(r.Fy - ref[1]) / ref[1] < 1e-9);
     /* and a cap too small to reach the tolerance says so, keeping the estimate */
@@ -215,6 +435,12 @@ int main(void)
         cmocka_unit_test(check_reverse_track_is_point_reflection),
         cmocka_unit_test(tighter_tolerance_is_honoured),
         cmocka_unit_test(fast_path_matches_reference),
+        cmocka_unit_test(coulomb_thrust_is_mu_times_load),
+        cmocka_unit_test(janosi_thrust_under_linear_pressure),
+        cmocka_unit_test(coulomb_moment_of_linear_friction),
+        cmocka_unit_test(linear_pressure_tends_to_uniform),
+        cmocka_unit_test(reverse_track_mirrors_its_pressure),
+        cmocka_unit_test(fast_path_matches_reference_with_varying_pressure),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
