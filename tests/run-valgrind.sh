@@ -21,7 +21,7 @@ run() {
 run batch-default "$b/trackturn" --batch --format json
 run batch-sweep "$b/trackturn" --batch --sweep turn.slip_outer=0.1:0.9:0.2 --format csv
 run batch-preset "$b/trackturn" --batch paddy-38-pivot
-for t in test_patch test_model test_units test_scenario test_preset test_bekker; do
+for t in test_patch test_model test_units test_scenario test_preset test_bekker test_loads; do
     [ -x "$b/tests/$t" ] && run "$t" "$b/tests/$t"
 done
 echo "valgrind: $passed passed, $failed failed"

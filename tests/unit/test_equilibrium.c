@@ -111,6 +111,66 @@ static void check_residuals(int mode, bool centrifugal)
     assert_true(fabs(eq.kin.turning_radius - 0.5 * B * (Vo + Vi) / (Vo - Vi)) <= 1e-12 * B);
 }
 
+/* The balances with load transfer (docs/model.md §11), written out again
+ * from the solver's answer: the loads from the d'Alembert force at the CG
+ * (W_o - W/2 = m w V_c h/B, e = d + h w^2 (d - s0)/g), each track's wheel
+ * profile and strength, patch integrals at 1e-11, and the centrifugal
+ * force m w^2 (R_s, d - s0) with its moment -d m w^2 R_s about C. */
+static void test_residuals_with_load_transfer(void **state)
+{
+    (void)state;
+    tt_scenario s = predicted(TT_MODE_BRAKE);
+    s.model.centrifugal = true;
+    s.turn.sprocket_speed_outer = 12.0;
+    s.vehicle.cg_height = 1.2;
+    s.vehicle.cg_offset = 0.12;
+    s.vehicle.road_wheels = 5;
+    s.model.pressure = TT_PRESSURE_WHEELS;
+    tt_equilibrium eq;
+    char err[256];
+    assert_int_equal(tt_equilibrium_solve(&s, &eq, err, sizeof err), TT_OK);
+    const double w = eq.kin.yaw_rate, s0 = eq.offset_s0, Vc = eq.kin.centre_speed;
+    const double B = s.vehicle.tread, L = s.vehicle.track_length, b = s.vehicle.track_width, m = s.vehicle.mass;
+    const double h = s.vehicle.cg_height, d = s.vehicle.cg_offset, W = m * TT_GRAVITY;
+    const double Wo = 0.5 * W + m * w * Vc * h / B, Wi = W - Wo;
+    const double e = d + h * w * w * (d - s0) / TT_GRAVITY;
+    tt_patch_result pr[2];
+    const tt_track_kinematics *k[2] = {&eq.kin.outer, &eq.kin.inner};
+    const double load[2] = {Wo, Wi};
+    for (int j = 0; j < 2; j++) {
+        tt_patch_input in = {.length = L, .width = b, .belt_speed = k[j]->belt_speed,
+                             .ground_speed = k[j]->ground_speed, .yaw_rate = w, .offset = s0,
+                             .shear_law = s.model.shear_law, .shear_modulus = s.soil.shear_modulus,
+                             .tolerance = 1e-11, .tau_cohesion = s.soil.cohesion};
+        const double p = load[j] / (b * L);
+        in.tau_max = in.tau_max_long = s.soil.cohesion + p * tan(s.soil.friction_angle);
+        assert_int_equal(tt_pressure_solve(TT_PRESSURE_WHEELS, 5, L, e, &in.pressure), TT_OK);
+        const tt_status st = tt_patch_integrate(&in, &pr[j]);
+        assert_true(st == TT_OK || st == TT_ERR_ACCURACY);
+    }
+    const tt_patch_result *o = &pr[0], *i = &pr[1];
+    const double Fp = 2.0 * tt_bulldoze_force(s.soil.unit_weight, s.soil.cohesion, s.soil.friction_angle,
+                                              s.turn.sinkage);
+    const double Cx = m * w * Vc, Cy = m * w * w * (d - s0);
+    double f[3], mag[3];
+    f[0] = o->Fx + i->Fx - 2.0 * s0 * Fp + Cx;
+    mag[0] = fabs(o->Fx) + fabs(i->Fx) + fabs(2.0 * s0 * Fp) + fabs(Cx);
+    f[1] = o->Fy + i->Fy + Cy;
+    mag[1] = fabs(o->Fy) + fabs(i->Fy) + fabs(Cy);
+    f[2] = 0.5 * B * (o->Fy - i->Fy) + o->Mlong + i->Mlong - o->MT - i->MT - Fp * (0.25 * L * L - s0 * s0) - d * Cx;
+    mag[2] = 0.5 * B * (fabs(o->Fy) + fabs(i->Fy)) + fabs(o->Mlong) + fabs(i->Mlong) + o->MT + i->MT +
+             Fp * 0.25 * L * L + fabs(d * Cx);
+    printf("    E4 with load transfer: slip_o %.6f s0 %.4f m W_o/W %.4f e %.4f m; residuals %.2e %.2e %.2e\n",
+           eq.kin.outer.slip, s0, Wo / W, e, fabs(f[0]) / mag[0], fabs(f[1]) / mag[1], fabs(f[2]) / mag[2]);
+    for (int j = 0; j < 3; j++)
+        assert_true(fabs(f[j]) <= 1e-8 * mag[j]);
+    assert_true(Wo > 0.5 * W && s0 > 0.0);
+    /* and tt_evaluate reports those loads */
+    tt_result r;
+    assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+    assert_true(fabs(r.outer.normal_load - Wo) <= 1e-6 * W && fabs(r.loads.centre - e) <= 1e-6 * L);
+}
+
 static void test_brake_residuals(void **state)
 {
     (void)state;
@@ -362,6 +422,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_brake_residuals),
         cmocka_unit_test(test_general_residuals),
+        cmocka_unit_test(test_residuals_with_load_transfer),
         cmocka_unit_test(test_pivot_symmetric),
         cmocka_unit_test(test_narrow_track_limit),
         cmocka_unit_test(test_right_turn_mirrors_left),
