@@ -199,8 +199,13 @@ static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *
     if (t->status == TT_OK)
         t->status = tt_track_state_of(s, &loads, true, &si);
     if (t->status != TT_OK) {
+        /* the vehicle tips at this trial point: no balance to evaluate */
         c->tipped = loads.tip != TT_TIP_NONE ? loads.tip : TT_TIP_PITCH;
         t->status = TT_ERR_NO_SOLUTION;
+        for (int k = 0; k < 3; k++) {
+            t->f[k] = NAN;
+            t->mag[k] = 1.0;
+        }
         return;
     }
     t->status = track_terms(c, &so, false, c->U_o, V_o, w, s0, t->slip_o, &po, &Fp_o, &R_o);
@@ -279,6 +284,8 @@ static double relative_residual(const eq_ctx *c, const eq_terms *t)
 {
     const double hB = 0.5 * c->s->vehicle.tread;
     const double floor_[3] = {1e-3 * c->cap, 1e-3 * c->cap, 1e-3 * c->cap * hB};
+    if (t->status != TT_OK && t->status != TT_ERR_ACCURACY)
+        return INFINITY;                /* not evaluated (the vehicle tips there) */
     double worst = 0.0;
     for (int k = 0; k < 3; k++)
         worst = fmax(worst, fabs(t->f[k]) / fmax(t->mag[k], floor_[k]));
@@ -371,6 +378,15 @@ static bool solve_from(eq_ctx *c, const gsl_multiroot_fdfsolver_type *type, doub
     out[0] = c->U_ref * gsl_vector_get(solver->x, 0);
     out[1] = c->U_ref * gsl_vector_get(solver->x, 1);
     out[2] = c->s->vehicle.track_length * gsl_vector_get(solver->x, 2);
+    if (ok) {
+        /* GSL's set does not always pass on a failed evaluation (a start
+         * where the vehicle tips leaves f at zero, "converged"): the root
+         * must be a point the balances can be evaluated at (the last
+         * evaluation, remembered: no extra integral) */
+        eq_terms t;
+        balances(c, out[0], out[1], out[2], &t);
+        ok = t.status == TT_OK || t.status == TT_ERR_ACCURACY;
+    }
 done:
     gsl_multiroot_fdfsolver_free(solver);
     gsl_vector_free(x);

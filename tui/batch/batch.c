@@ -278,7 +278,8 @@ int batch_run(const batch_job *job, FILE *out, FILE *err)
     locale_t previous = c_locale ? uselocale(c_locale) : (locale_t)0;
 
     batch_writer w = { .out = out, .job = job,
-                       .predicted = job->base.model.kinematics == TT_KIN_PREDICTED };
+                       .predicted = job->base.model.kinematics == TT_KIN_PREDICTED,
+                       .loads = batch_loads_in_play(job) };
     batch_write_begin(&w);
     batch_point *pt = malloc(sizeof *pt);
     int rc = 0;

@@ -97,7 +97,7 @@ static const track_field track_fields[] = {
     TF(ground_speed,      "m/s", "paper (12)-(13)"),
     TF(slip,              "",    "paper input (12)-(13)"),
     TF(normal_load,       "N",   "paper (W/2 per track)"),
-    TF(pressure,          "Pa",  "paper (11)"),
+    TF(pressure,          "Pa",  "paper (11), mean W_j/(b L)"),
     TF(sinkage,           "m",   "paper input Z_0"),
     TF(MT,                "N*m", "paper (9)"),
     TF(Fp,                "N/m", "paper (18)"),
@@ -129,6 +129,8 @@ static double track_value(const tt_track_result *t, const track_field *f)
 static const char *track_source(const batch_job *job, const track_field *f)
 {
     const tt_model_options *m = &job->base.model;
+    if (batch_loads_in_play(job) && (!strcmp(f->name, "normal_load") || !strcmp(f->name, "pressure")))
+        return "extension: load transfer (docs/model.md §11)";
     if (m->kinematics == TT_KIN_PREDICTED &&
         (!strcmp(f->name, "slip") || !strcmp(f->name, "ground_speed")))
         return "extension E4 (predicted from the equilibrium)";
@@ -144,6 +146,27 @@ static const char *track_source(const batch_job *job, const track_field *f)
 static const char *kinematics_source(const batch_job *job, const char *paper)
 {
     return job->base.model.kinematics == TT_KIN_PREDICTED ? "extension E4 (predicted from the equilibrium)" : paper;
+}
+
+bool batch_loads_in_play(const batch_job *job)
+{
+    const tt_scenario *s = &job->base;
+    if (s->vehicle.cg_height != 0.0 || s->vehicle.cg_offset != 0.0 || s->model.pressure != TT_PRESSURE_UNIFORM)
+        return true;
+    for (size_t k = 0; k < job->nsweeps; k++) {
+        const char *key = job->sweeps[k].param->key;
+        if (!strcmp(key, "vehicle.cg_height") || !strcmp(key, "vehicle.cg_offset") ||
+            !strcmp(key, "vehicle.road_wheels") || !strcmp(key, "model.pressure"))
+            return true;
+    }
+    return false;
+}
+
+/* The word of a point's pressure model ("uniform", "linear", "wheels"). */
+static void pressure_word(const tt_scenario *s, char *buf, size_t len)
+{
+    const tt_param *p = tt_param_find("model.pressure");
+    tt_param_format_number(p, tt_param_get(s, p), buf, len);
 }
 
 /* ---- CSV ------------------------------------------------------------------------ */
@@ -163,6 +186,8 @@ static void csv_begin(batch_writer *w)
         fprintf(w->out, "%s%s", c ? "," : "", csv_columns[c]);
     if (w->predicted)
         fputs(",slip_outer,skid_inner,offset_s0,T_eq_outer,T_eq_inner", w->out);
+    if (w->loads)
+        fputs(",W_outer,W_inner,load_centre,pressure_model", w->out);
     fputs(",status\n", w->out);
 }
 
@@ -193,8 +218,16 @@ static void csv_point(batch_writer *w, const batch_point *pt)
             fputc(',', f); put_number(f, r->outer.torque_from_shear);
             fputc(',', f); put_number(f, r->inner.torque_from_shear);
         }
+        if (w->loads) {
+            char word[32];
+            pressure_word(&pt->scenario, word, sizeof word);
+            fputc(',', f); put_number(f, r->outer.normal_load);
+            fputc(',', f); put_number(f, r->inner.normal_load);
+            fputc(',', f); put_number(f, r->loads.centre);
+            fprintf(f, ",%s", word);
+        }
     } else {
-        for (size_t c = 1; c < NCSV_COLUMNS + (w->predicted ? 5 : 0); c++)
+        for (size_t c = 1; c < NCSV_COLUMNS + (w->predicted ? 5 : 0) + (w->loads ? 4 : 0); c++)
             fputc(',', f);
     }
     fprintf(f, ",%s\n", point_status_word(pt));
@@ -262,6 +295,11 @@ static void json_fields(batch_writer *w)
         json_field(f, "offset_s0", "m", "extension E4", false);
         json_field(f, "residual", "", "extension E4 (numerics)", false);
     }
+    const char *load_source = w->loads ? "extension: load transfer (docs/model.md §11)" : "paper (W/2 per track)";
+    json_field(f, "W_outer", "N", load_source, false);
+    json_field(f, "W_inner", "N", load_source, false);
+    json_field(f, "load_centre", "m", w->loads ? load_source : "paper (uniform pressure)", false);
+    json_field(f, "pressure_model", "", w->loads ? load_source : "paper (uniform pressure)", false);
     for (int side = 0; side < 2; side++) {
         for (size_t i = 0; i < NTRACK_FIELDS; i++) {
             char name[64];
@@ -351,6 +389,12 @@ static void json_point(batch_writer *w, const batch_point *pt)
         fputs(", \"offset_s0\": ", f);   json_number(f, r->offset_s0);
         fputs(", \"residual\": ", f);    json_number(f, r->residual);
     }
+    char word[32];
+    pressure_word(&pt->scenario, word, sizeof word);
+    fputs(",\n      \"W_outer\": ", f);  json_number(f, r->outer.normal_load);
+    fputs(", \"W_inner\": ", f);         json_number(f, r->inner.normal_load);
+    fputs(", \"load_centre\": ", f);     json_number(f, r->loads.centre);
+    fputs(", \"pressure_model\": ", f);  json_string(f, word);
     fputs(",\n      \"outer\": ", f);
     json_track(f, &r->outer);
     fputs(",\n      \"inner\": ", f);
@@ -449,6 +493,26 @@ static void table_row1(FILE *f, const char *sym, const char *what, const char *u
     fputc('\n', f);
 }
 
+/* The load transfer and the pressure along the tracks (docs/model.md §11). */
+static void table_loads(FILE *f, const batch_point *pt)
+{
+    const tt_result *r = &pt->result;
+    const tt_pressure *po = &r->outer.state.profile, *pi = &r->inner.state.profile;
+    char v[64], word[32];
+    table_row2(f, "p_pk", "peak ground pressure", "kPa", r->outer.pressure * tt_pressure_peak(po),
+               r->inner.pressure * tt_pressure_peak(pi), 1e3);
+    table_row2(f, "l_c", "contact length (an end lifted)", "m", po->hi - po->lo, pi->hi - pi->lo, 1.0);
+    human(v, sizeof v, r->loads.centre, 0.01);
+    table_row1(f, "e", "load resultant ahead of centre", "cm", v);
+    human(v, sizeof v, r->loads.lateral_accel, 1.0);
+    table_row1(f, "a_y", "centrifugal acceleration at CG", "m/s²", v);
+    pressure_word(&pt->scenario, word, sizeof word);
+    fprintf(f, "  pressure along the tracks: %s", word);
+    if (pt->scenario.model.pressure == TT_PRESSURE_WHEELS)
+        fprintf(f, ", peaks under %g road wheels per track", pt->scenario.vehicle.road_wheels);
+    fputs(" (docs/model.md §11)\n", f);
+}
+
 static void table_single(batch_writer *w, const batch_point *pt)
 {
     FILE *f = w->out;
@@ -474,6 +538,8 @@ static void table_single(batch_writer *w, const batch_point *pt)
                r->inner.slip, 1.0);
     table_row2(f, "Z_0", m->sinkage_source == TT_SINKAGE_BEKKER ? "sinkage (E2, Bekker)" : "sinkage (input)",
                "cm", r->outer.sinkage, r->inner.sinkage, 0.01);
+    table_row2(f, "W", w->loads ? "normal load (load transfer, ext.)" : "normal load (W/2)", "kN",
+               r->outer.normal_load, r->inner.normal_load, KN);
     if (r->straight)
         snprintf(v, sizeof v, "straight");
     else
@@ -492,6 +558,8 @@ static void table_single(batch_writer *w, const batch_point *pt)
     table_row2(f, "T/r", "force the torque implies", "kN", r->outer.force_from_torque,
                r->inner.force_from_torque, KN);
     table_row2(f, "gap", "|F_y| - T/r, consistency (E5)", "kN", r->outer.gap, r->inner.gap, KN);
+    if (w->loads)
+        table_loads(f, pt);
     if (m->motion_resistance) {
         table_row2(f, "R", "motion resistance (E1)", "kN", r->outer.motion_resistance,
                    r->inner.motion_resistance, KN);
@@ -533,15 +601,20 @@ static size_t sweep_columns(const batch_writer *w, sweep_col *c)
         c[n++] = (sweep_col){ "T_eq_o", "kN·m", KNM };
         c[n++] = (sweep_col){ "T_eq_i", "kN·m", KNM };
     }
+    if (w->loads) {
+        c[n++] = (sweep_col){ "W_o", "kN", KN };
+        c[n++] = (sweep_col){ "W_i", "kN", KN };
+    }
     return n;
 }
 
 #define SWEEP_W 12
+#define SWEEP_MAX_COLS 12
 
 static void table_sweep_begin(batch_writer *w)
 {
     FILE *f = w->out;
-    sweep_col c[10];
+    sweep_col c[SWEEP_MAX_COLS];
     size_t nc = sweep_columns(w, c);
     fputc('\n', f);
     for (int line = 0; line < 2; line++) {
@@ -571,10 +644,23 @@ static void table_sweep_point(batch_writer *w, const batch_point *pt)
         return;
     }
     const tt_result *r = &pt->result;
-    sweep_col c[10];
+    sweep_col c[SWEEP_MAX_COLS];
     size_t nc = sweep_columns(w, c);
-    double v[10] = { r->turning_radius, r->outer.M, r->inner.M, r->outer.T, r->inner.T, r->outer.gap,
-                     r->outer.slip, r->inner.slip, r->outer.torque_from_shear, r->inner.torque_from_shear };
+    double v[SWEEP_MAX_COLS];
+    size_t n = 0;
+    const double paper[] = { r->turning_radius, r->outer.M, r->inner.M, r->outer.T, r->inner.T, r->outer.gap };
+    for (size_t i = 0; i < sizeof paper / sizeof paper[0]; i++)
+        v[n++] = paper[i];
+    if (w->predicted) {
+        v[n++] = r->outer.slip;
+        v[n++] = r->inner.slip;
+        v[n++] = r->outer.torque_from_shear;
+        v[n++] = r->inner.torque_from_shear;
+    }
+    if (w->loads) {
+        v[n++] = r->outer.normal_load;
+        v[n++] = r->inner.normal_load;
+    }
     for (size_t i = 0; i < nc; i++) {
         char num[32];
         if (i == 0 && r->straight)
@@ -595,6 +681,8 @@ static void table_sweep_end(batch_writer *w)
     if (w->predicted)
         fputs(";\nσ_o, σ_i predicted from the equilibrium, T_eq = r·|F_y| the equilibrium torques:\n"
               "extension E4", w->out);
+    if (w->loads)
+        fputs(";\nW_o, W_i the normal loads with load transfer: extension (docs/model.md §11)", w->out);
     fputs(".\n", w->out);
 }
 

@@ -33,8 +33,15 @@ typedef struct {
     FILE *out;
     const batch_job *job;
     bool predicted;     /* add the E4 columns slip_outer, skid_inner, offset_s0, T_eq_outer, T_eq_inner */
+    bool loads;         /* add the load-transfer columns W_outer, W_inner, load_centre, pressure_model
+                           (batch_loads_in_play) */
     size_t written;     /* points written so far */
 } batch_writer;
+
+/* Whether the job moves load off the paper's W/2 uniform: a CG height or
+ * offset, a pressure model other than uniform, or a sweep over one of
+ * them (docs/model.md §11). */
+bool batch_loads_in_play(const batch_job *job);
 
 void batch_write_begin(batch_writer *w);
 void batch_write_point(batch_writer *w, const batch_point *pt);
