@@ -98,7 +98,7 @@ static const char THAI38[] = "Wong Table 2.3, clayey soil (Thailand) 38 %";
 
 static const tt_param PARAMS[] = {
     NUM("vehicle.mass", V, "Mass", "m", TT_Q_MASS, "kg", 0, 1e6, true, false, 100, 1000, 5,
-        "vehicle mass; each track carries half its weight", "4LZ-4.0 spec sheet (docs/model.md §7)", vehicle.mass, 0),
+        "vehicle mass; its weight is shared by the tracks (half each in the paper)", "4LZ-4.0 spec sheet (docs/model.md §7)", vehicle.mass, 0),
     NUM("vehicle.track_length", V, "Track contact length", "L", TT_Q_LENGTH, "m", 0, 20, true, false, 0.05,
         0.25, 4, "ground-contact length of one track", "assumed: 1.35-1.6 m for this class (docs/model.md §7)",
         vehicle.track_length, 0),
@@ -117,7 +117,7 @@ static const tt_param PARAMS[] = {
         "centre of gravity ahead of the track centres (- behind): fore-aft pressure trend",
         "0: centred (the paper)", vehicle.cg_offset, EXT),
     NUM("vehicle.road_wheels", V, "Road wheels per track", "n_w", TT_Q_RATIO, "", 0, TT_MAX_ROAD_WHEELS, false,
-        false, 1, 1, 3, "road wheels under each track: pressure peaks under them (model.pressure = wheels)",
+        false, 1, 1, 3, "road wheels under each track, a whole number: pressure peaks under them (model.pressure = wheels)",
         "0: not given, no peaks", vehicle.road_wheels, EXT | TT_PARAM_WHOLE),
 
     NUM("soil.cohesion", S, "Cohesion", "c", TT_Q_PRESSURE, "kPa", 0, 1e6, false, false, 100, 1000, 4,

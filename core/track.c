@@ -6,6 +6,11 @@
 #include "bekker.h"
 #include "shear.h"
 
+bool tt_track_loads_in_play(const tt_scenario *s)
+{
+    return s->vehicle.cg_height != 0.0 || s->vehicle.cg_offset != 0.0 || s->model.pressure != TT_PRESSURE_UNIFORM;
+}
+
 bool tt_track_centrifugal(const tt_scenario *s)
 {
     return s->model.kinematics != TT_KIN_PREDICTED || s->model.centrifugal;

@@ -33,6 +33,11 @@ typedef struct {
     tt_tip tip;                /* why the loads are impossible (TT_ERR_RANGE), else TT_TIP_NONE */
 } tt_loads;
 
+/* Whether the scenario asks for anything beyond the paper's W/2 uniform
+ * per track: a CG height or offset, or a pressure model other than
+ * uniform (front ends then show the loads and the pressure). */
+bool tt_track_loads_in_play(const tt_scenario *s);
+
 /* Whether the centrifugal force transfers load: always with imposed
  * kinematics (the turn is given, and so is its centrifugal force), with
  * predicted kinematics (E4) only when model.centrifugal puts the force in

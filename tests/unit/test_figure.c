@@ -274,7 +274,7 @@ static void test_render_topview(void **state)
     assert_int_equal(tt_evaluate(&s, &r), TT_OK);
     canvas c;
     assert_true(canvas_init(&c, 60, 18, true));
-    render_topview(&c, &s, &r);
+    render_topview(&c, &s, &r, RENDER_FIELD_SHEAR);
     assert_true(canvas_contains(&c, "Top view, left turn"));
     assert_true(canvas_contains(&c, "inner"));
     assert_true(canvas_contains(&c, "outer"));
@@ -287,7 +287,7 @@ static void test_render_topview(void **state)
     s.turn.direction = TT_DIR_RIGHT;
     assert_int_equal(tt_evaluate(&s, &r), TT_OK);
     assert_true(canvas_init(&c, 60, 18, false));
-    render_topview(&c, &s, &r);
+    render_topview(&c, &s, &r, RENDER_FIELD_SHEAR);
     assert_true(canvas_all_ascii(&c));
     assert_true(canvas_contains(&c, "O+"));
     assert_true(canvas_contains(&c, "right turn"));
@@ -295,8 +295,59 @@ static void test_render_topview(void **state)
 
     r.status = TT_ERR_INVALID;
     assert_true(canvas_init(&c, 60, 18, true));
-    render_topview(&c, &s, &r);
+    render_topview(&c, &s, &r, RENDER_FIELD_SHEAR);
     assert_true(canvas_contains(&c, "no valid operating point"));
+    canvas_free(&c);
+}
+
+/* cells of the top view's drawing shaded with glyph cp (the title row
+ * and the two legend rows, which show the shades, not counted) */
+static int count_glyph(const canvas *c, uint32_t cp)
+{
+    int n = 0;
+    for (int i = c->w; i < c->w * (c->h - 2); i++)
+        n += c->text[i] == cp;
+    return n;
+}
+
+/* The top view of the ground pressure (docs/model.md §11): uniform is one
+ * shade at the full scale; a load ahead darkens the fronts; a lifted rear
+ * is left blank. */
+static void test_render_pressure_view(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    tt_result r;
+    assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+    canvas c;
+    assert_true(canvas_init(&c, 60, 18, true));
+    render_topview(&c, &s, &r, RENDER_FIELD_PRESSURE);
+    assert_true(canvas_contains(&c, "ground pressure p(x, y)"));
+    assert_true(canvas_contains(&c, "p_max 24.7 kPa"));
+    assert_true(canvas_contains(&c, "uniform, W/(2 b L) on each track (the paper)"));
+    const int full = count_glyph(&c, 0x2588);
+    assert_true(full > 20 && count_glyph(&c, 0x2591) == 0 && count_glyph(&c, 0x2593) == 0);
+    canvas_free(&c);
+
+    s.model.pressure = TT_PRESSURE_LINEAR;
+    s.vehicle.cg_offset = 0.1;                 /* full contact, heavier at the front */
+    assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+    assert_true(canvas_init(&c, 60, 18, true));
+    render_topview(&c, &s, &r, RENDER_FIELD_PRESSURE);
+    assert_true(canvas_contains(&c, "linear from the load moment"));
+    const int shaded = count_glyph(&c, 0x2588) + count_glyph(&c, 0x2593) + count_glyph(&c, 0x2592) +
+                       count_glyph(&c, 0x2591);
+    assert_true(count_glyph(&c, 0x2588) > 0 && count_glyph(&c, 0x2588) < full);
+    canvas_free(&c);
+
+    s.vehicle.cg_offset = 0.45;                /* the rear 40 % lifted */
+    assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+    assert_true(canvas_init(&c, 60, 18, false));
+    render_topview(&c, &s, &r, RENDER_FIELD_PRESSURE);
+    assert_true(canvas_all_ascii(&c));
+    const int lifted = count_glyph(&c, '@') + count_glyph(&c, '#') + count_glyph(&c, ':') + count_glyph(&c, '.');
+    assert_true(lifted < 0.75 * shaded && lifted > 0.4 * shaded);
     canvas_free(&c);
 }
 
@@ -481,6 +532,7 @@ int main(void)
         cmocka_unit_test(test_points_clamped_and_invalid),
         cmocka_unit_test(test_render_figure),
         cmocka_unit_test(test_render_topview),
+        cmocka_unit_test(test_render_pressure_view),
         cmocka_unit_test(test_predicted_figures),
         cmocka_unit_test(test_fieldcheck_figure),
     };

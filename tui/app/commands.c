@@ -225,7 +225,7 @@ static app_reaction cmd_export(app_state *a, char *args)
         state_message(a, true, ":export needs a file name ending in .svg or .png, e.g. :export fig8.svg");
         return APP_REACT_NONE;
     }
-    if (a->view == APP_VIEW_TOPVIEW) {
+    if (state_view_is_top(a->view)) {
         state_message(a, true, ":export: the top view cannot be exported; switch to slip, sinkage "
                       "or torque (p)");
         return APP_REACT_NONE;

@@ -73,7 +73,8 @@ void plots_draw_figure(WINDOW *win, const figure *fig, const plots_style *style)
     canvas_free(&cv);
 }
 
-void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, const plots_style *style)
+void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, render_field field,
+                        const plots_style *style)
 {
     int H, W;
     getmaxyx(win, H, W);
@@ -83,7 +84,7 @@ void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, c
     canvas cv;
     if (!canvas_init(&cv, W, H, style->utf8))
         return;
-    render_topview(&cv, s, r);
+    render_topview(&cv, s, r, field);
     blit(win, &cv, style);
     canvas_free(&cv);
 }

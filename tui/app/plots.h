@@ -8,6 +8,7 @@
 #include <curses.h>
 #include "figure.h"
 #include "model.h"
+#include "render.h"
 
 typedef struct {
     bool utf8;   /* braille and box drawing allowed */
@@ -23,6 +24,7 @@ void plots_draw_figure(WINDOW *win, const figure *fig, const plots_style *style)
 
 /* Top view of both tracks and the turning centre with the lateral
  * shear-stress field shaded over each contact patch. */
-void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, const plots_style *style);
+void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, render_field field,
+                        const plots_style *style);
 
 #endif

@@ -119,7 +119,7 @@ static size_t full_points(const app_state *a)
 void state_update_figure(app_state *a, bool coarse)
 {
     state_evaluate(a);
-    if (a->view == APP_VIEW_TOPVIEW || a->lay.too_small) return;
+    if (state_view_is_top(a->view) || a->lay.too_small) return;
     size_t full = full_points(a);
     bool same = a->fig_generation == a->generation && a->fig_view == (int)a->view;
     if (same && a->fig_points == full) return;
@@ -140,7 +140,7 @@ void state_update_figure(app_state *a, bool coarse)
 
 bool state_figure_needs_refine(const app_state *a)
 {
-    return a->view != APP_VIEW_TOPVIEW && !a->lay.too_small && a->fig_view == (int)a->view &&
+    return !state_view_is_top(a->view) && !a->lay.too_small && a->fig_view == (int)a->view &&
            a->fig_generation == a->generation && a->fig_points != full_points(a);
 }
 
@@ -155,7 +155,7 @@ void state_show_report(app_state *a, const char *title, char *text, size_t len)
     a->mode = APP_MODE_REPORT;
 }
 
-static const char *const view_names[APP_VIEW_COUNT] = { "slip", "sinkage", "torque", "top" };
+static const char *const view_names[APP_VIEW_COUNT] = { "slip", "sinkage", "torque", "top", "pressure" };
 
 const char *state_view_name(app_view view)
 {

@@ -36,7 +36,18 @@ typedef enum {
 } app_mode;
 
 /* What the plot panel shows. */
-typedef enum { APP_VIEW_SLIP, APP_VIEW_SINKAGE, APP_VIEW_TORQUE, APP_VIEW_TOPVIEW, APP_VIEW_COUNT } app_view;
+typedef enum {
+    APP_VIEW_SLIP, APP_VIEW_SINKAGE, APP_VIEW_TORQUE,
+    APP_VIEW_TOPVIEW,      /* top view: the lateral shear stress over the patches */
+    APP_VIEW_PRESSURE,     /* top view: the ground pressure p(x, y) (docs/model.md §11) */
+    APP_VIEW_COUNT
+} app_view;
+
+/* The views drawn as a top view of the tracks (no figure, no export). */
+static inline bool state_view_is_top(app_view view)
+{
+    return view == APP_VIEW_TOPVIEW || view == APP_VIEW_PRESSURE;
+}
 
 /* What an action changed (a mask; 0: only the state the screen shows, so
  * a repaint does). */

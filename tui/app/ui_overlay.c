@@ -16,12 +16,13 @@ void ui_paint_plot(WINDOW *w, app_state *a)
     int h = getmaxy(w), wd = getmaxx(w);
     if (h < 3) return;
     plots_style st = { a->caps.utf8, a->caps.color };
-    if (!a->result_ok && a->view == APP_VIEW_TOPVIEW) {
+    if (!a->result_ok && state_view_is_top(a->view)) {
         ui_put(w, h / 2, 1, "top view: no valid operating point", wd - 2, a->caps.utf8);
         return;
     }
-    if (a->view == APP_VIEW_TOPVIEW) {
-        plots_draw_topview(w, &a->cur, &a->result, &st);
+    if (state_view_is_top(a->view)) {
+        plots_draw_topview(w, &a->cur, &a->result,
+                           a->view == APP_VIEW_PRESSURE ? RENDER_FIELD_PRESSURE : RENDER_FIELD_SHEAR, &st);
         return;
     }
     if (!a->fig_ok) {

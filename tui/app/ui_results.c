@@ -12,6 +12,7 @@
 
 #include "bekker.h"
 #include "textw.h"
+#include "track.h"
 #include "ui_parts.h"
 
 static void fmt(char *b, size_t n, double v)
@@ -138,6 +139,34 @@ static void paper_rows(res_ctx *c, const tt_result *r)
          e1 ? "E1" : NULL);
 }
 
+/* The loads and the pressure along the tracks, when the scenario moves
+ * them off the paper's W/2 uniform (docs/model.md §11). */
+static void load_rows(res_ctx *c)
+{
+    const app_state *a = c->a;
+    if (!tt_track_loads_in_play(&a->cur))
+        return;
+    const tt_result *r = &a->result;
+    row2(c, "W", "kN", r->outer.normal_load / 1e3, r->inner.normal_load / 1e3,
+         "normal load with load transfer", "load");
+    const tt_pressure *po = &r->outer.state.profile, *pi = &r->inner.state.profile;
+    row2(c, "p_pk", "kPa", r->outer.pressure * tt_pressure_peak(po) / 1e3,
+         r->inner.pressure * tt_pressure_peak(pi) / 1e3,
+         tt_pressure_is_uniform(po) ? "ground pressure, uniform" :
+         po->wheels > 0 ? "peak p, under the wheels" : "peak p, linear trend", "load");
+    if (room(c) && !tt_pressure_is_uniform(po)) {
+        char t[160], e[32], lo[32], li[32];
+        fmt(e, sizeof e, 100 * r->loads.centre);
+        fmt(lo, sizeof lo, po->hi - po->lo);
+        fmt(li, sizeof li, pi->hi - pi->lo);
+        if (c->wide)
+            snprintf(t, sizeof t, "load resultant %s cm ahead; contact %s / %s m  [load]", e, lo, li);
+        else
+            snprintf(t, sizeof t, "e %s cm, contact %s/%s m", e, lo, li);
+        line(c, ui_attr(UI_ATTR_EXT), t);
+    }
+}
+
 static void tail_rows(res_ctx *c)
 {
     const app_state *a = c->a;
@@ -170,6 +199,7 @@ static void paint_imposed(res_ctx *c)
     paper_rows(c, r);
     sinkage_row(c);
     line(c, ui_attr(UI_ATTR_EXT), c->wide ? "Extensions — not in the paper:" : "Extensions (not in paper):");
+    load_rows(c);
     row2(c, "F_y", "kN", r->outer.Fy / 1e3, r->inner.Fy / 1e3, "shear thrust (+) / braking (-)", "E5");
     row2(c, "gap", "%", 100 * r->outer.gap_relative, 100 * r->inner.gap_relative,
          "|F_y| against T/r, relative", "E5");
@@ -212,6 +242,7 @@ static void paint_predicted(res_ctx *c)
         }
     }
     sinkage_row(c);
+    load_rows(c);
     if (room(c)) {
         snprintf(t, sizeof t, "equilibrium residual %.1e  [E4]", r->residual);
         line(c, ui_attr(UI_ATTR_EXT), t);

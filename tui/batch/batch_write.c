@@ -150,8 +150,7 @@ static const char *kinematics_source(const batch_job *job, const char *paper)
 
 bool batch_loads_in_play(const batch_job *job)
 {
-    const tt_scenario *s = &job->base;
-    if (s->vehicle.cg_height != 0.0 || s->vehicle.cg_offset != 0.0 || s->model.pressure != TT_PRESSURE_UNIFORM)
+    if (tt_track_loads_in_play(&job->base))
         return true;
     for (size_t k = 0; k < job->nsweeps; k++) {
         const char *key = job->sweeps[k].param->key;

@@ -391,9 +391,12 @@ static int map_row(const view_map *m, double Y)
     return m->row0 + (int)floor(r);
 }
 
-/* Shade one track's patch: each cell gets the mean lateral shear stress
- * of 2x2 samples, as a fraction of the lateral strength. */
-static void shade_patch(canvas *cv, const view_map *m, const tt_patch_input *in, double Xc)
+/* Shade one track's patch: each cell gets the mean of 2x2 samples — of
+ * the lateral shear stress as a fraction of the lateral strength, or of
+ * the pressure as a fraction of `p_top` (shape times the track's mean
+ * pressure p_mean). Samples where the track is lifted are not drawn. */
+static void shade_patch(canvas *cv, const view_map *m, const tt_patch_input *in, double Xc,
+                        render_field field, double p_mean, double p_top)
 {
     static const uint32_t shades_utf8[4] = { 0x2591, 0x2592, 0x2593, 0x2588 };
     static const char shades_ascii[4] = { '.', ':', '#', '@' };
@@ -411,8 +414,13 @@ static void shade_patch(canvas *cv, const view_map *m, const tt_patch_input *in,
                     double y = Yt - (b + 0.5) * m->sy / 2;
                     if (fabs(x) > hb || fabs(y) > hl)
                         continue;
+                    if (!tt_pressure_is_uniform(&in->pressure) && !tt_pressure_in_contact(&in->pressure, y))
+                        continue;                   /* lifted: no contact */
                     double tx, ty;
-                    tt_patch_stress(in, x, y, &tx, &ty);
+                    if (field == RENDER_FIELD_PRESSURE)
+                        tx = p_mean * tt_pressure_shape(&in->pressure, y);
+                    else
+                        tt_patch_stress(in, x, y, &tx, &ty);
                     if (isfinite(tx)) {
                         sum += tx;
                         n++;
@@ -420,18 +428,21 @@ static void shade_patch(canvas *cv, const view_map *m, const tt_patch_input *in,
                 }
             if (n == 0)
                 continue;
-            double frac = in->tau_max > 0 ? fabs(sum / n) / in->tau_max : 0;
+            const double full = field == RENDER_FIELD_PRESSURE ? p_top : in->tau_max;
+            double frac = full > 0 ? fabs(sum / n) / full : 0;
             int lev = (int)floor(frac * 4);
             lev = lev < 0 ? 0 : lev > 3 ? 3 : lev;
             /* stress along +X pushes away from O; mirrored with the screen */
             int colour = (sum >= 0) != m->mirror ? RENDER_COL_POS : RENDER_COL_NEG;
+            if (field == RENDER_FIELD_PRESSURE)
+                colour = RENDER_COL_TITLE;
             uint32_t g = cv->utf8 ? shades_utf8[lev] : (uint32_t)shades_ascii[lev];
             canvas_put(cv, col, row, g, colour);
         }
     }
 }
 
-void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
+void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r, render_field field)
 {
     const int W = cv->w, H = cv->h;
     char buf[160];
@@ -445,12 +456,14 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
     bool straight = r->straight;
     /* the longest title that fits */
     char titles[3][160];
+    const bool pressure = field == RENDER_FIELD_PRESSURE;
+    const char *what = pressure ? "ground pressure p(x, y)" : "lateral shear stress τ_x";
     if (straight) {
-        snprintf(titles[0], sizeof titles[0], "Top view, straight running: lateral shear stress τ_x");
+        snprintf(titles[0], sizeof titles[0], "Top view, straight running: %s", what);
         snprintf(titles[1], sizeof titles[1], "Top view, straight running");
     } else {
-        snprintf(titles[0], sizeof titles[0], "Top view, %s turn, R_s = %.3g m: lateral shear stress τ_x",
-                 right ? "right" : "left", Rs);
+        snprintf(titles[0], sizeof titles[0], "Top view, %s turn, R_s = %.3g m: %s",
+                 right ? "right" : "left", Rs, what);
         snprintf(titles[1], sizeof titles[1], "Top view, %s turn, R_s = %.3g m", right ? "right" : "left", Rs);
     }
     snprintf(titles[2], sizeof titles[2], "Top view");
@@ -487,8 +500,12 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
     tt_patch_input in_o, in_i;
     patch_input_for(s, r, &r->outer, &in_o);
     patch_input_for(s, r, &r->inner, &in_i);
-    shade_patch(cv, &m, &in_o, Xo);
-    shade_patch(cv, &m, &in_i, Xi);
+    /* the pressure of both tracks on one scale: the higher peak */
+    const double pk_o = r->outer.pressure * tt_pressure_peak(&r->outer.state.profile);
+    const double pk_i = r->inner.pressure * tt_pressure_peak(&r->inner.state.profile);
+    const double p_top = fmax(pk_o, pk_i);
+    shade_patch(cv, &m, &in_o, Xo, field, r->outer.pressure, p_top);
+    shade_patch(cv, &m, &in_i, Xi, field, r->inner.pressure, p_top);
 
     /* track names above the patches */
     int rtop = map_row(&m, L / 2) - 1;
@@ -515,6 +532,22 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
     /* legend: shades, then what the colours mean (own row when there is one) */
     int lr = top + h;
     const char *shade = cv->utf8 ? "░▒▓█" : ".:#@";
+    if (pressure) {
+        /* the scale, and where the pressure comes from */
+        snprintf(buf, sizeof buf, "%s p/p_max 0..1, p_max %.3g kPa", shade, p_top / 1e3);
+        canvas_text(cv, 0, lr, buf, -1);
+        if (legend_rows > 1) {
+            const tt_pressure *po = &r->outer.state.profile;
+            if (tt_pressure_is_uniform(po))
+                snprintf(buf, sizeof buf, "uniform, W/(2 b L) on each track (the paper)");
+            else
+                snprintf(buf, sizeof buf, "%s; load %.3g / %.3g kN, resultant %+.3g cm",
+                         po->wheels > 0 ? "peaks under the road wheels" : "linear from the load moment",
+                         r->outer.normal_load / 1e3, r->inner.normal_load / 1e3, 100 * r->loads.centre);
+            canvas_text(cv, 0, lr + 1, buf, -1);
+        }
+        return;
+    }
     snprintf(buf, sizeof buf, legend_rows > 1 ? "%s |τ_x|/τ_max 0..1" : "%s |τ_x|/τ_max", shade);
     int used = canvas_text(cv, 0, lr, buf, -1);
     static const char *const away[] = { ": away from O  ", ": away from O, ", " out, " };

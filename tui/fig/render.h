@@ -25,8 +25,14 @@ enum {
 /* Draw a precomputed figure filling the whole canvas. */
 void render_figure(canvas *cv, const figure *fig);
 
-/* Top view of both tracks and the turning centre with the lateral
- * shear-stress field shaded over each contact patch. */
-void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r);
+/* What the top view shades over each contact patch. */
+typedef enum {
+    RENDER_FIELD_SHEAR,      /* the lateral shear stress tau_x, by its direction */
+    RENDER_FIELD_PRESSURE    /* the ground pressure p(x, y) (docs/model.md §11) */
+} render_field;
+
+/* Top view of both tracks and the turning centre with a field shaded
+ * over each contact patch; a lifted end of a track is left blank. */
+void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r, render_field field);
 
 #endif
