@@ -261,29 +261,32 @@ static void test_plot_cycle(void)
     scr_session *s = start(24, 80, NULL);
     CHECK(s, "cannot start");
     WAIT(s, "F1Help");
-    /* the four views in order; the first one is shown at start-up */
-    const char *titles[] = { "resistance M vs slip", "vs sinkage", "Sprocket torque", "Top view" };
+    /* the five views in order (the two top views told apart by their
+     * legends: shear stress, ground pressure); the first one is shown at
+     * start-up */
+    const char *titles[] = { "resistance M vs slip", "vs sinkage", "Sprocket torque", "|τ_x|/τ_max", "p/p_max" };
+    const int nviews = 5;
     int first = -1;
     double end = scr_now_ms() + SCR_TIMEOUT_MS;
     while (first < 0 && scr_now_ms() < end) {
-        for (int i = 0; i < 4; i++)
+        for (int i = 0; i < nviews; i++)
             if (scr_has_text(s, titles[i]))
                 first = i;
         if (first < 0)
             scr_pump(s, 50);
     }
     CHECK(first >= 0, "no plot title on the start-up screen");
-    for (int k = 1; k <= 4; k++) {
+    for (int k = 1; k <= nviews; k++) {
         scr_send(s, "p");
-        WAIT(s, titles[(first + k) % 4]);
+        WAIT(s, titles[(first + k) % nviews]);
     }
     scr_send(s, "P");
-    WAIT(s, titles[(first + 3) % 4]);
+    WAIT(s, titles[(first + nviews - 1) % nviews]);
     /* the top view: both patches shaded, the turning centre O marked
      * (the default's R_s = 0.81 m puts O inside the locked inner track) */
-    for (int i = 0; i < 4 && !scr_has_text(s, "Top view"); i++) {
+    for (int i = 0; i < nviews && !scr_has_text(s, titles[3]); i++) {
         scr_send(s, "p");
-        scr_wait_text(s, "Top view", 2000);
+        scr_wait_text(s, titles[3], 2000);
     }
     CHECK(scr_has_text(s, "Top view"), "no top view in the cycle");
     WAIT(s, "inner");
@@ -291,7 +294,10 @@ static void test_plot_cycle(void)
     WAIT(s, "+O");
     WAIT(s, "████");                        /* the locked inner track: fully mobilised */
     WAIT(s, "τ_x");
-    /* next after the top view is the slip plot, with the operating point marked */
+    /* then the ground pressure: the paper's uniform W/(2 b L) */
+    scr_send(s, "p");
+    WAIT(s, "p_max 24.7 kPa");
+    /* next after the top views is the slip plot, with the operating point marked */
     scr_send(s, "p");
     WAIT(s, titles[0]);
     CHECK(scr_wait_text(s, "●", SCR_TIMEOUT_MS), "no operating-point marker");
