@@ -35,7 +35,7 @@ static const commands_entry commands_list[] = {
     { "save",   "save",            "save to the preset file (asks for a name if none)", cmd_save },
     { "saveas", "saveas NAME|PATH", "save as a new preset (your folder, or PATH)", cmd_saveas },
     { "mode",   "mode [MODE]",     "brake, pivot, general, straight (none: next)", cmd_mode },
-    { "plot",   "plot [KIND]",     "slip, sinkage, torque, top (none: next)", cmd_plot },
+    { "plot",   "plot [KIND]",     "slip, sinkage, torque, top, pressure (none: next)", cmd_plot },
     { "export", "export FILE",     "write the plot as FILE.svg (.png needs gnuplot)", cmd_export },
     { "reset",  "reset [KEY]",     "back to the preset's values (all, or one key)", cmd_reset },
     { "measure", "measure T_o=T T_i=T", "[E6] add a measured run at the current point (no unit: N·m)", cmd_measure },
@@ -213,7 +213,7 @@ static app_reaction cmd_plot(app_state *a, char *args)
     if (args[0] == '\0') return actions_plot_step(a, 1);
     app_view v;
     if (!state_view_parse(args, &v)) {
-        state_message(a, true, ":plot '%s': unknown plot; allowed slip, sinkage, torque, top", args);
+        state_message(a, true, ":plot '%s': unknown plot; allowed slip, sinkage, torque, top, pressure", args);
         return APP_REACT_NONE;
     }
     return actions_plot_show(a, v);
