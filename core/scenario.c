@@ -772,7 +772,7 @@ size_t tt_scenario_validate(const tt_scenario *s, tt_issue *issues, size_t max_i
             char sig[64];
             shown_value(ps, s->turn.slip_outer, sig, sizeof sig);
             add_issue(&l, ps, s->turn.slip_outer, "turn.slip_outer = %s: %s", sig, why);
-        } else if (fields_ok) {
+        } else {
             check_tipping(&l, s, &k);
         }
     }

@@ -120,71 +120,91 @@ static double uniform(double lo, double hi)
     return lo + (hi - lo) * (double)(rng_state >> 11) / 9007199254740992.0;
 }
 
+/* One case of the randomised box: a brake turn's locked inner track, a
+ * pivot's reverse-driven inner track, a general turn's skidding inner
+ * track or the outer track of any of those, left or right, under the
+ * Janosi-Hanamoto or the Coulomb law; L 0.6-3 m, b 0.1-0.8 m, K 5-60 mm. */
+static tt_patch_input random_case(int n)
+{
+    const double L = uniform(0.6, 3.0), b = uniform(0.1, 0.8), B = b + uniform(0.3, 2.0);
+    const double tau = uniform(2e3, 40e3), K = uniform(0.005, 0.06);
+    const double Uo = uniform(0.3, 3.0), so = uniform(0.05, 0.9);
+    const double Vo = Uo * (1 - so);
+    double U, V, Vi;
+    const int kind = n % 4;
+    if (kind == 0) {            /* brake turn, locked inner track */
+        Vi = uniform(0.0, 0.4) * Vo; U = 0.0; V = Vi;
+    } else if (kind == 1) {     /* pivot: reverse-driven inner track */
+        Vi = -Vo; U = -Uo; V = Vi;
+    } else if (kind == 2) {     /* general: skidding inner track */
+        const double si = uniform(0.02, 0.8);
+        U = uniform(0.05, 0.8) * Vo * (1 - si); V = U / (1 - si); Vi = V;
+    } else {                    /* the outer track of any of those */
+        Vi = uniform(-1.0, 0.5) * Vo; U = Uo; V = Vo;
+    }
+    const double w = (Vo - Vi) / B;
+    return (tt_patch_input){.length = L, .width = b, .belt_speed = U, .ground_speed = V,
+                            .yaw_rate = (n % 8 < 4) ? w : -w,
+                            .shear_law = (n % 5 == 0) ? TT_LAW_COULOMB : TT_LAW_JANOSI_HANAMOTO,
+                            .tau_max = tau, .tau_max_long = tau, .shear_modulus = K, .tolerance = 1e-6};
+}
+
+typedef struct {
+    int cases;
+    double worst[3];       /* relative errors of Fx, Fy, M_T */
+    int worst_case[3];
+    size_t evals;
+    double worst_ratio;    /* true error / estimated error */
+} box_stats;
+
+/* The fast path against the reference for case n. */
+static void compare_with_reference(const tt_patch_input *in, int n, box_stats *st)
+{
+    tt_patch_result r;
+    assert_int_equal(tt_patch_integrate(in, &r), TT_OK);
+    st->evals += r.evaluations;
+    st->cases++;
+    double ref[3];
+    assert_int_equal(reference_patch(in, ref), 0);
+    const double got[3] = {r.Fx, r.Fy, r.MT};
+    /* the documented accuracy: relative for M_T and F_y (floors of 1 %
+     * and 10 % of the natural scale for integrals that vanish by
+     * symmetry), F_x to tol times tau b L */
+    const double F = in->tau_max * in->width * in->length;
+    const double floor_of[3] = {F, 0.1 * F, 0.01 * F * in->length / 4};
+    /* the estimate is what the tolerance is checked against: it must
+     * bound the true error of every integral, not just on average */
+    const double est[3] = {r.err_Fx, r.err_Fy, r.err_MT};
+    for (int k = 0; k < 3; k++) {
+        assert_true(isfinite(got[k]));
+        const double e = fabs(got[k] - ref[k]) / fmax(fabs(ref[k]), floor_of[k]);
+        if (e > st->worst[k]) { st->worst[k] = e; st->worst_case[k] = n; }
+        st->worst_ratio = fmax(st->worst_ratio, fabs(got[k] - ref[k]) / est[k]);
+    }
+    assert_true(r.MT >= 0.0);
+}
+
+static void report_box(const char *what, const box_stats *st)
+{
+    printf("%s over %d cases: worst relative error Fx %.2e (case %d), "
+           "Fy %.2e (case %d), M_T %.2e (case %d); mean %zu evaluations\n",
+           what, st->cases, st->worst[0], st->worst_case[0], st->worst[1], st->worst_case[1], st->worst[2],
+           st->worst_case[2], st->evals / (size_t)st->cases);
+    printf("%s: worst true/estimated error ratio %.3f\n", what, st->worst_ratio);
+    for (int k = 0; k < 3; k++)
+        assert_true(st->worst[k] <= 1e-6);
+    assert_true(st->worst_ratio <= 1.0);
+}
+
 static void fast_path_matches_reference(void **state)
 {
     (void)state;
-    const int cases = 240;
-    double worst[3] = {0, 0, 0};
-    int worst_case[3] = {0, 0, 0};
-    size_t evals = 0;
-    double worst_ratio = 0.0;      /* true error / estimated error */
-    for (int n = 0; n < cases; n++) {
-        const double L = uniform(0.6, 3.0), b = uniform(0.1, 0.8), B = b + uniform(0.3, 2.0);
-        const double tau = uniform(2e3, 40e3), K = uniform(0.005, 0.06);
-        const double Uo = uniform(0.3, 3.0), so = uniform(0.05, 0.9);
-        const double Vo = Uo * (1 - so);
-        double U, V, Vi;
-        const int kind = n % 4;
-        if (kind == 0) {            /* brake turn, locked inner track */
-            Vi = uniform(0.0, 0.4) * Vo; U = 0.0; V = Vi;
-        } else if (kind == 1) {     /* pivot: reverse-driven inner track */
-            Vi = -Vo; U = -Uo; V = Vi;
-        } else if (kind == 2) {     /* general: skidding inner track */
-            const double si = uniform(0.02, 0.8);
-            U = uniform(0.05, 0.8) * Vo * (1 - si); V = U / (1 - si); Vi = V;
-        } else {                    /* the outer track of any of those */
-            Vi = uniform(-1.0, 0.5) * Vo; U = Uo; V = Vo;
-        }
-        const double w = (Vo - Vi) / B;
-        tt_patch_input in = {.length = L, .width = b, .belt_speed = U, .ground_speed = V,
-                             .yaw_rate = (n % 8 < 4) ? w : -w,
-                             .shear_law = (n % 5 == 0) ? TT_LAW_COULOMB : TT_LAW_JANOSI_HANAMOTO,
-                             .tau_max = tau, .tau_max_long = tau, .shear_modulus = K,
-                             .tolerance = 1e-6};
-        tt_patch_result r;
-        const tt_status st = tt_patch_integrate(&in, &r);
-        assert_int_equal(st, TT_OK);
-        evals += r.evaluations;
-        double ref[3];
-        assert_int_equal(reference_patch(&in, ref), 0);
-        const double got[3] = {r.Fx, r.Fy, r.MT};
-        /* the documented accuracy: relative for M_T and F_y (floors of 1 %
-         * and 10 % of the natural scale for integrals that vanish by
-         * symmetry), F_x to tol times tau b L */
-        const double F = tau * b * L;
-        const double floor_of[3] = {F, 0.1 * F, 0.01 * F * L / 4};
-        for (int k = 0; k < 3; k++) {
-            assert_true(isfinite(got[k]));
-            const double e = fabs(got[k] - ref[k]) / fmax(fabs(ref[k]), floor_of[k]);
-            if (e > worst[k]) { worst[k] = e; worst_case[k] = n; }
-        }
-        assert_true(r.MT >= 0.0);
-        /* the estimate is what the tolerance is checked against: it must
-         * bound the true error of every integral, not just on average */
-        const double est[3] = {r.err_Fx, r.err_Fy, r.err_MT};
-        for (int k = 0; k < 3; k++) {
-            const double q = fabs(got[k] - ref[k]) / est[k];
-            if (q > worst_ratio) worst_ratio = q;
-        }
+    box_stats st = {0};
+    for (int n = 0; n < 240; n++) {
+        const tt_patch_input in = random_case(n);
+        compare_with_reference(&in, n, &st);
     }
-    printf("patch vs reference over %d cases: worst relative error Fx %.2e (case %d), "
-           "Fy %.2e (case %d), M_T %.2e (case %d); mean %zu evaluations\n",
-           cases, worst[0], worst_case[0], worst[1], worst_case[1], worst[2], worst_case[2],
-           evals / (size_t)cases);
-    printf("worst true/estimated error ratio %.3f\n", worst_ratio);
-    for (int k = 0; k < 3; k++)
-        assert_true(worst[k] <= 1e-6);
-    assert_true(worst_ratio <= 1.0);
+    report_box("patch vs reference", &st);
 }
 
 /* ---- a pressure varying along the track (docs/model.md §11) ---------------- */
@@ -337,74 +357,26 @@ static void reverse_track_mirrors_its_pressure(void **state)
     }
 }
 
+/* The same box with the pressure varying along the track: linear up to
+ * well into partial contact, or 1-8 road wheels on a trend, with 0-80 % of
+ * the strength from cohesion. */
 static void fast_path_matches_reference_with_varying_pressure(void **state)
 {
     (void)state;
-    const int cases = 120;
-    double worst[3] = {0, 0, 0};
-    int worst_case[3] = {0, 0, 0};
-    size_t evals = 0;
-    double worst_ratio = 0.0;
+    box_stats st = {0};
     int partial = 0;
-    for (int n = 0; n < cases; n++) {
-        const double L = uniform(0.6, 3.0), b = uniform(0.1, 0.8), B = b + uniform(0.3, 2.0);
-        const double tau = uniform(2e3, 40e3), K = uniform(0.005, 0.06);
-        const double Uo = uniform(0.3, 3.0), so = uniform(0.05, 0.9);
-        const double Vo = Uo * (1 - so);
-        double U, V, Vi;
-        const int kind = n % 4;
-        if (kind == 0) {
-            Vi = uniform(0.0, 0.4) * Vo; U = 0.0; V = Vi;
-        } else if (kind == 1) {
-            Vi = -Vo; U = -Uo; V = Vi;
-        } else if (kind == 2) {
-            const double si = uniform(0.02, 0.8);
-            U = uniform(0.05, 0.8) * Vo * (1 - si); V = U / (1 - si); Vi = V;
-        } else {
-            Vi = uniform(-1.0, 0.5) * Vo; U = Uo; V = Vo;
-        }
-        const double w = (Vo - Vi) / B;
-        /* the pressure: linear up to well into partial contact, or 1-8 wheels on a trend */
+    for (int n = 0; n < 120; n++) {
+        tt_patch_input in = random_case(n);
         const int model = (n % 3 == 0) ? TT_PRESSURE_LINEAR : TT_PRESSURE_WHEELS;
         const int wheels = 1 + (int)uniform(0.0, 8.0);
-        const double e = uniform(-0.35, 0.35) * L;
-        const bool coulomb = (n % 5 == 0);
-        tt_patch_input in = {.length = L, .width = b, .belt_speed = U, .ground_speed = V,
-                             .yaw_rate = (n % 8 < 4) ? w : -w,
-                             .shear_law = coulomb ? TT_LAW_COULOMB : TT_LAW_JANOSI_HANAMOTO,
-                             .tau_max = tau, .tau_max_long = tau, .shear_modulus = K,
-                             .tolerance = 1e-6,
-                             .pressure = profile(model, wheels, L, e),
-                             .tau_cohesion = coulomb ? 0.0 : uniform(0.0, 0.8) * tau};
-        partial += in.pressure.hi - in.pressure.lo < L;
-        tt_patch_result r;
-        assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
-        evals += r.evaluations;
-        double ref[3];
-        assert_int_equal(reference_patch(&in, ref), 0);
-        const double got[3] = {r.Fx, r.Fy, r.MT};
-        const double F = tau * b * L;
-        const double floor_of[3] = {F, 0.1 * F, 0.01 * F * L / 4};
-        for (int k = 0; k < 3; k++) {
-            assert_true(isfinite(got[k]));
-            const double err = fabs(got[k] - ref[k]) / fmax(fabs(ref[k]), floor_of[k]);
-            if (err > worst[k]) { worst[k] = err; worst_case[k] = n; }
-        }
-        const double est[3] = {r.err_Fx, r.err_Fy, r.err_MT};
-        for (int k = 0; k < 3; k++) {
-            const double q = fabs(got[k] - ref[k]) / est[k];
-            if (q > worst_ratio) worst_ratio = q;
-        }
+        in.pressure = profile(model, wheels, in.length, uniform(-0.35, 0.35) * in.length);
+        in.tau_cohesion = in.shear_law == TT_LAW_COULOMB ? 0.0 : uniform(0.0, 0.8) * in.tau_max;
+        partial += in.pressure.hi - in.pressure.lo < in.length;
+        compare_with_reference(&in, n, &st);
     }
-    printf("varying pressure, patch vs reference over %d cases (%d in partial contact): worst relative "
-           "error Fx %.2e (case %d), Fy %.2e (case %d), M_T %.2e (case %d); mean %zu evaluations\n",
-           cases, partial, worst[0], worst_case[0], worst[1], worst_case[1], worst[2], worst_case[2],
-           evals / (size_t)cases);
-    printf("varying pressure, worst true/estimated error ratio %.3f\n", worst_ratio);
+    printf("varying pressure: %d of %d cases in partial contact\n", partial, st.cases);
     assert_true(partial > 10);
-    for (int k = 0; k < 3; k++)
-        assert_true(worst[k] <= 1e-6);
-    assert_true(worst_ratio <= 1.0);
+    report_box("varying pressure, patch vs reference", &st);
 }
 
 static void tighter_tolerance_is_honoured(void **state)
