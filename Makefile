@@ -2,11 +2,18 @@
 #
 #   make            build build/trackturn (installs missing Debian packages first)
 #   make run        build and start on the built-in default scenario
-#   make test       unit tests (plain and ASan+UBSan), golden batch tests, screen tests
+#   make test       unit tests (plain, ASan+UBSan, valgrind), golden batch tests, screen
+#                   tests, the bash completion, install and uninstall
 #   make bench      model and UI timings
-#   make fuzz       bounded libFuzzer run of the preset parser (clang)
-#   make install    PREFIX=/usr/local DESTDIR=
+#   make fuzz       bounded libFuzzer runs of the preset parser and the model (clang)
+#   make install    PREFIX=/usr/local DESTDIR=   (make uninstall removes it again)
+#   make deb        a Debian package in build/deb (dpkg-buildpackage, lintian)
 #   make clean
+#
+# CC, CPPFLAGS, CFLAGS (default -O2 -g), LDFLAGS and LDLIBS are honoured and
+# come after the project's own flags. Warnings are always on; -Werror only in
+# the project's own test and CI builds (make test sets WERROR=-Werror), so a
+# newer compiler's new warning does not stop a user's plain make.
 
 PREFIX  ?= /usr/local
 DESTDIR ?=
@@ -14,32 +21,45 @@ BINDIR   = $(PREFIX)/bin
 DATADIR  = $(PREFIX)/share/trackturn
 MANDIR   = $(PREFIX)/share/man/man1
 
-CC      ?= cc
+BASHCOMPDIR = $(PREFIX)/share/bash-completion/completions
+
 VERSION  = 0.1.0
-WARN     = -Wall -Wextra -Wshadow -Wconversion -Wstrict-prototypes -Wmissing-prototypes \
-           -Wpointer-arith -Wformat=2 -Werror
-OPT     ?= -O2
-CFLAGS  ?= $(OPT) -g
-ALL_CFLAGS = -std=c17 -D_POSIX_C_SOURCE=200809L -D_XOPEN_SOURCE=700 -D_DEFAULT_SOURCE \
-             -DTT_VERSION='"$(VERSION)"' -DTT_DATADIR='"$(DATADIR)"' \
-             $(WARN) $(CFLAGS)
+# a warning option the compiler knows (clang has no -Wlogical-op)
+cc_option = $(shell $(CC) -Werror $(1) -E -x c /dev/null -o /dev/null >/dev/null 2>&1 && echo $(1))
+WARN    := -Wall -Wextra -Wshadow -Wconversion -Wstrict-prototypes -Wmissing-prototypes \
+           -Wpointer-arith -Wformat=2 -Wwrite-strings -Wundef -Wmissing-declarations \
+           -Wredundant-decls -Wold-style-definition -Wnull-dereference \
+           $(call cc_option,-Wlogical-op)
+WERROR  ?=
+CFLAGS  ?= -O2 -g
+TT_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -D_XOPEN_SOURCE=700 -D_DEFAULT_SOURCE \
+              -DTT_VERSION='"$(VERSION)"' -DTT_DATADIR='"$(DATADIR)"'
+# the project's flags first, then the user's (a compile line puts the
+# project's -I before all of it; links end with $(LDFLAGS) ... $(LDLIBS))
+ALL_CFLAGS = -std=c17 $(TT_CPPFLAGS) $(CPPFLAGS) $(WARN) $(WERROR) $(CFLAGS)
 
 # Libraries, found with pkg-config once the packages are there (these are
 # expanded when a recipe runs, i.e. after build/.deps has installed them).
 PKG_CORE = gsl inih
 PKG_TUI  = ncursesw readline
-PKG_TEST = cmocka vterm
 pkgcflags = $(filter-out -D_XOPEN_SOURCE=%,$(shell pkg-config --cflags $(1) 2>/dev/null))
 pkglibs   = $(shell pkg-config --libs $(1) 2>/dev/null)
 
-# Debian package of each pkg-config module; tools the tests use.
-DEB_gsl      = libgsl-dev
-DEB_inih     = libinih-dev
-DEB_ncursesw = libncurses-dev
-DEB_readline = libreadline-dev
-DEB_cmocka   = libcmocka-dev
-DEB_vterm    = libvterm-dev
-TEST_TOOLS   = xmllint:libxml2-utils mandoc:mandoc
+# Debian packages, as CHECK=PACKAGE: CHECK is pc:MODULE (pkg-config), a
+# command, or an absolute path. `make` installs the missing RUN_DEPS (what
+# building and running needs), `make test` the missing TEST_DEPS too; each
+# test step then fails, not skips, when its tool is absent.
+# INSTALL_DEPS=no never calls apt-get (package builds: debian/control lists them).
+RUN_DEPS  = pkg-config=pkg-config pc:gsl=libgsl-dev pc:inih=libinih-dev \
+            pc:ncursesw=libncurses-dev pc:readline=libreadline-dev
+TEST_DEPS = pc:cmocka=libcmocka-dev pc:vterm=libvterm-dev valgrind=valgrind \
+            xmllint=libxml2-utils mandoc=mandoc gnuplot=gnuplot-nox python3=python3 \
+            localedef=libc-bin /usr/share/i18n/locales/de_DE=locales \
+            /usr/share/i18n/charmaps/UTF-8.gz=locales \
+            /usr/share/bash-completion/bash_completion=bash-completion
+# a C compiler too, when it is the default cc (a fresh Debian may lack one)
+RUN_DEPS += $(if $(filter cc,$(CC)),cc=gcc)
+INSTALL_DEPS ?= yes
 
 # ---- layers (docs/architecture.md) -----------------------------------------
 # core < tui/fig < tui/batch < tui/app, each a static library. A layer's files
@@ -89,37 +109,58 @@ $(B)/tui/fig/%.o $(A)/tui/fig/%.o: LAYER = fig
 $(B)/tui/batch/%.o $(A)/tui/batch/%.o: LAYER = batch
 $(B)/tui/app/%.o $(A)/tui/app/%.o $(B)/tui/main.o: LAYER = app
 
-.PHONY: all run test unit-test asan-test valgrind-test golden-test screen-test bench fuzz install clean deps test-deps
+.PHONY: all run test unit-test asan-test valgrind-test golden-test screen-test completion-test \
+        install-test bench fuzz install uninstall deb clean deps test-deps FORCE
 .DELETE_ON_ERROR:
 
 all: $(B)/trackturn
 
-# ---- dependencies: install what pkg-config cannot find ---------------------
-$(B)/.deps:
-	@mkdir -p $(B)
-	@missing=""; \
-	command -v pkg-config >/dev/null 2>&1 || missing="pkg-config"; \
-	for m in $(PKG_CORE) $(PKG_TUI) $(PKG_TEST); do \
-	  pkg-config --exists $$m 2>/dev/null || case $$m in \
-	    gsl) missing="$$missing $(DEB_gsl)";; inih) missing="$$missing $(DEB_inih)";; \
-	    ncursesw) missing="$$missing $(DEB_ncursesw)";; readline) missing="$$missing $(DEB_readline)";; \
-	    cmocka) missing="$$missing $(DEB_cmocka)";; vterm) missing="$$missing $(DEB_vterm)";; esac; \
+# ---- dependencies: install the Debian packages that are missing ------------
+# $(call apt_install,SHELL-WORDS): apt-get install them (sudo unless root),
+# saying so; with INSTALL_DEPS=no only say what is missing, and fail.
+apt_install = \
+	if [ "$(INSTALL_DEPS)" = no ]; then echo "trackturn: missing Debian packages: $(1)"; exit 1; fi; \
+	echo "trackturn: installing missing Debian packages: $(1)"; \
+	if [ "$$(id -u)" = 0 ]; then SUDO=""; else SUDO="sudo"; fi; \
+	$$SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -q $(1) \
+	  || { echo "trackturn: could not install: $(1) (install them and run make again)"; exit 1; }
+# $(call install_missing,CHECK=PACKAGE...)
+install_missing = missing=""; \
+	for d in $(1); do c=$${d%%=*}; \
+	  case $$c in pc:*) pkg-config --exists $${c\#pc:} 2>/dev/null;; /*) [ -e $$c ];; \
+	    *) command -v $$c >/dev/null 2>&1;; esac || missing="$$missing $${d\#*=}"; \
 	done; \
-	for t in $(TEST_TOOLS); do command -v $${t%%:*} >/dev/null 2>&1 || missing="$$missing $${t#*:}"; done; \
-	if [ -n "$$missing" ]; then \
-	  echo "trackturn: installing missing Debian packages:$$missing"; \
-	  if [ "$$(id -u)" = 0 ]; then SUDO=""; else SUDO="sudo"; fi; \
-	  $$SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -q $$missing \
-	    || { echo "trackturn: could not install:$$missing (install them and run make again)"; exit 1; }; \
-	fi
+	missing=$$(printf '%s\n' $$missing | sort -u | tr '\n' ' '); \
+	if [ -n "$${missing% }" ]; then $(call apt_install,$$missing); fi
+
+# Checked again whenever the Makefile (and with it a list) changes.
+$(B)/.deps: Makefile
+	@mkdir -p $(B)
+	@$(call install_missing,$(RUN_DEPS))
+	@touch $@
+
+$(B)/.test-deps: Makefile | $(B)/.deps
+	@$(call install_missing,$(TEST_DEPS))
 	@touch $@
 
 deps: $(B)/.deps
+test-deps: $(B)/.test-deps
+
+# The compiler and flags everything was built with: when they change (make
+# CC=clang after a gcc build, other CFLAGS), everything is rebuilt. WERROR is
+# left out: it changes no object, and make, make test, make again must not
+# rebuild all each time (the sanitizer objects that make test compiles cover
+# the sources with it, and CI builds from a clean tree).
+BUILD_FLAGS = $(CC) $(TT_CPPFLAGS) $(CPPFLAGS) $(WARN) $(CFLAGS) | $(SAN) | $(LDFLAGS) | $(LDLIBS)
+$(B)/.flags: FORCE | $(B)/.deps
+	$(file >$@.new,$(BUILD_FLAGS))
+	@if cmp -s $@.new $@; then rm -f $@.new; else mv -f $@.new $@; fi
+FORCE:
 
 # ---- the program -----------------------------------------------------------
-$(B)/%.o: %.c | $(B)/.deps
+$(B)/%.o: %.c $(B)/.flags
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(INC_$(LAYER)) $(call pkgcflags,$(PKG_$(LAYER))) -MMD -MP -c $< -o $@
+	$(CC) $(INC_$(LAYER)) $(ALL_CFLAGS) $(call pkgcflags,$(PKG_$(LAYER))) -MMD -MP -c $< -o $@
 
 # one library per layer: build/libtrackturn.a (core), build/libtrackturn-fig.a, ...
 define layer_lib
@@ -131,7 +172,7 @@ endef
 $(foreach l,$(LAYERS),$(eval $(call layer_lib,$(B),$(l)))$(eval $(call layer_lib,$(A),$(l))))
 
 $(B)/trackturn: $(B)/tui/main.o $(addprefix $(B)/,$(LIBS_app))
-	$(CC) $(ALL_CFLAGS) $^ -o $@ $(call pkglibs,$(PKG_app)) -lm
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ -o $@ $(call pkglibs,$(PKG_app)) -lm $(LDLIBS)
 
 run: $(B)/trackturn
 	./$(B)/trackturn
@@ -139,25 +180,30 @@ run: $(B)/trackturn
 # ---- tests -----------------------------------------------------------------
 # A unit test links the libraries of its layer (test_layer) and no more.
 .SECONDEXPANSION:
-$(B)/tests/%: tests/unit/%.c $$(addprefix $(B)/,$$(LIBS_$$(call test_layer,$$*)))
+$(B)/tests/%: tests/unit/%.c $$(addprefix $(B)/,$$(LIBS_$$(call test_layer,$$*))) $(B)/.flags \
+              | $(B)/.test-deps
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(INC_$(call test_layer,$*)) $(call pkgcflags,cmocka) \
-	  -DTT_SOURCE_DIR='"$(CURDIR)"' $< $(addprefix $(B)/,$(LIBS_$(call test_layer,$*))) -o $@ \
-	  $(call pkglibs,cmocka $(PKG_$(call test_layer,$*))) -lm
+	$(CC) $(INC_$(call test_layer,$*)) $(ALL_CFLAGS) $(LDFLAGS) $(call pkgcflags,cmocka) \
+	  -DTT_SOURCE_DIR='"$(CURDIR)"' -DTT_TEST_LOCPATH='"$(abspath $(B))/test-locale"' -MMD -MP \
+	  $< $(addprefix $(B)/,$(LIBS_$(call test_layer,$*))) -o $@ \
+	  $(call pkglibs,cmocka $(PKG_$(call test_layer,$*))) -lm $(LDLIBS)
 
-$(A)/%.o: %.c | $(B)/.deps
+$(A)/%.o: %.c $(B)/.flags
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(SAN) $(INC_$(LAYER)) $(call pkgcflags,$(PKG_$(LAYER))) -MMD -MP -c $< -o $@
+	$(CC) $(INC_$(LAYER)) $(ALL_CFLAGS) $(SAN) $(call pkgcflags,$(PKG_$(LAYER))) -MMD -MP -c $< -o $@
 
-$(A)/tests/%: tests/unit/%.c $$(addprefix $(A)/,$$(LIBS_$$(call test_layer,$$*)))
+$(A)/tests/%: tests/unit/%.c $$(addprefix $(A)/,$$(LIBS_$$(call test_layer,$$*))) $(B)/.flags \
+              | $(B)/.test-deps
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(SAN) $(INC_$(call test_layer,$*)) $(call pkgcflags,cmocka) \
-	  -DTT_SOURCE_DIR='"$(CURDIR)"' $< $(addprefix $(A)/,$(LIBS_$(call test_layer,$*))) -o $@ \
-	  $(call pkglibs,cmocka $(PKG_$(call test_layer,$*))) -lm
+	$(CC) $(INC_$(call test_layer,$*)) $(ALL_CFLAGS) $(SAN) $(LDFLAGS) $(call pkgcflags,cmocka) \
+	  -DTT_SOURCE_DIR='"$(CURDIR)"' -DTT_TEST_LOCPATH='"$(abspath $(B))/test-locale"' -MMD -MP \
+	  $< $(addprefix $(A)/,$(LIBS_$(call test_layer,$*))) -o $@ \
+	  $(call pkglibs,cmocka $(PKG_$(call test_layer,$*))) -lm $(LDLIBS)
 
-$(B)/screen-test: $(SCREEN_SRC) $(B)/libtrackturn.a | $(B)/trackturn
-	$(CC) $(ALL_CFLAGS) $(INC_core) $(call pkgcflags,vterm) $(SCREEN_SRC) $(B)/libtrackturn.a -o $@ \
-	  $(call pkglibs,vterm $(PKG_CORE)) -lutil -lm
+$(B)/screen-test: $(SCREEN_SRC) $(wildcard tests/screen/*.h) $(B)/libtrackturn.a $(B)/.flags \
+                  | $(B)/trackturn $(B)/.test-deps
+	$(CC) $(INC_core) $(ALL_CFLAGS) $(LDFLAGS) $(call pkgcflags,vterm) $(SCREEN_SRC) \
+	  $(B)/libtrackturn.a -o $@ $(call pkglibs,vterm $(PKG_CORE)) -lutil -lm $(LDLIBS)
 
 unit-test: $(UNIT_BIN)
 	@sh tests/run-unit.sh plain $(UNIT_BIN)
@@ -166,24 +212,35 @@ asan-test: $(ASAN_UNIT_BIN)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  sh tests/run-unit.sh asan $(ASAN_UNIT_BIN)
 
-valgrind-test: $(B)/trackturn $(UNIT_BIN)
+valgrind-test: $(B)/trackturn $(UNIT_BIN) | $(B)/.test-deps
 	@sh tests/run-valgrind.sh $(B)
 
-golden-test: $(B)/trackturn
-	@if [ -x tests/golden/run.sh ]; then tests/golden/run.sh $(B)/trackturn; else echo "golden: 0 passed, 0 failed"; fi
+$(B)/golden-cmp: tests/golden/golden-cmp.c $(B)/.flags
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -MMD -MP $< -o $@ -lm $(LDLIBS)
 
-screen-test: $(B)/trackturn $(if $(SCREEN_SRC),$(B)/screen-test)
-	@if [ -n "$(SCREEN_SRC)" ]; then ./$(B)/screen-test ./$(B)/trackturn; else echo "screen: 0 passed, 0 failed"; fi
+golden-test: $(B)/trackturn $(B)/golden-cmp | $(B)/.test-deps
+	@tests/golden/run.sh $(B)/trackturn
 
-test: $(B)/.deps
-	@{ $(MAKE) --no-print-directory -k unit-test asan-test valgrind-test golden-test screen-test; \
+screen-test: $(B)/trackturn $(B)/screen-test
+	@./$(B)/screen-test ./$(B)/trackturn
+
+completion-test: $(B)/trackturn | $(B)/.test-deps
+	@tests/completion/run.sh $(B)/trackturn
+
+install-test: $(B)/trackturn
+	@MAKE="$(MAKE)" tests/install/run.sh $(B)
+
+# the project's own test build: warnings are errors here
+test: $(B)/.test-deps
+	@{ $(MAKE) --no-print-directory -k WERROR=-Werror \
+	     unit-test asan-test valgrind-test golden-test screen-test completion-test install-test; \
 	   echo $$? > $(B)/test-rc; } 2>&1 | tee $(B)/test-log; \
 	  sh tests/summarise.sh $(B)/test-log "$$(cat $(B)/test-rc)"
 
 # ---- benchmark -------------------------------------------------------------
-$(B)/bench: tests/bench/bench.c $(B)/libtrackturn.a
-	@mkdir -p $(B)
-	$(CC) $(ALL_CFLAGS) $(INC_core) $< $(B)/libtrackturn.a -o $@ $(call pkglibs,$(PKG_CORE)) -lm
+$(B)/bench: tests/bench/bench.c $(B)/libtrackturn.a $(B)/.flags
+	$(CC) $(INC_core) $(ALL_CFLAGS) $(LDFLAGS) -MMD -MP $< $(B)/libtrackturn.a -o $@ \
+	  $(call pkglibs,$(PKG_CORE)) -lm $(LDLIBS)
 
 bench: $(B)/bench $(B)/trackturn
 	./$(B)/bench
@@ -191,24 +248,91 @@ bench: $(B)/bench $(B)/trackturn
 
 # ---- fuzzing (clang + libFuzzer) -------------------------------------------
 FUZZ_SECONDS ?= 60
-$(B)/fuzz-preset: tests/fuzz/fuzz_preset.c $(CORE_SRC) | $(B)/.deps
+$(B)/fuzz-preset: tests/fuzz/fuzz_preset.c $(CORE_SRC) $(wildcard core/*.h) | $(B)/.deps
 	@mkdir -p $(B)
 	clang -std=c17 -g -O1 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Icore \
-	  -fsanitize=fuzzer,address,undefined $^ -o $@ $(call pkglibs,$(PKG_CORE)) -lm
+	  -fsanitize=fuzzer,address,undefined $(filter %.c,$^) -o $@ $(call pkglibs,$(PKG_CORE)) -lm
 
-fuzz: $(B)/fuzz-preset
-	@mkdir -p $(B)/fuzz-corpus
+$(B)/fuzz-model: tests/fuzz/fuzz_model.c $(CORE_SRC) $(wildcard core/*.h) | $(B)/.deps
+	@mkdir -p $(B)
+	clang -std=c17 -g -O1 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Icore \
+	  -fsanitize=fuzzer,address,undefined $(filter %.c,$^) -o $@ $(call pkglibs,$(PKG_CORE)) -lm
+
+# the model fuzzer: a point that outlives its budget by far (-timeout) or
+# breaks a promise of tests/fuzz/fuzz_model.c is a crash
+fuzz: $(B)/fuzz-preset $(B)/fuzz-model
+	@mkdir -p $(B)/fuzz-corpus $(B)/fuzz-model-corpus
 	./$(B)/fuzz-preset -max_total_time=$(FUZZ_SECONDS) -max_len=8192 -timeout=5 \
 	  -rss_limit_mb=1024 $(B)/fuzz-corpus presets
+	./$(B)/fuzz-model -max_total_time=$(FUZZ_SECONDS) -max_len=64 -timeout=10 \
+	  -rss_limit_mb=1024 $(B)/fuzz-model-corpus
 
 # ---- install ---------------------------------------------------------------
+# What install writes, as SOURCE:TARGET:MODE (TARGET below DESTDIR); uninstall
+# removes exactly these files. The folders install had to create go to
+# $(B)/installed-dirs (one "DESTDIR+PREFIX<tab>folder" a line), so that
+# uninstall removes those again, deepest first and only when empty; with no
+# such record it removes only the program's own folders, when empty.
+COMPLETION    = tui/batch/trackturn.bash-completion
+INSTALL_FILES = $(B)/trackturn:$(BINDIR)/trackturn:755 docs/trackturn.1:$(MANDIR)/trackturn.1:644 \
+                $(COMPLETION):$(BASHCOMPDIR)/trackturn:644 \
+                $(foreach p,$(sort $(wildcard presets/*.ini)),$(p):$(DATADIR)/$(p):644)
+INSTALLED_DIRS = $(B)/installed-dirs
+install_key    = $(DESTDIR)$(PREFIX)
+
 install: $(B)/trackturn
-	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(DATADIR)/presets $(DESTDIR)$(MANDIR)
-	install -m 755 $(B)/trackturn $(DESTDIR)$(BINDIR)/trackturn
-	install -m 644 presets/*.ini $(DESTDIR)$(DATADIR)/presets/
-	if [ -f docs/trackturn.1 ]; then install -m 644 docs/trackturn.1 $(DESTDIR)$(MANDIR)/trackturn.1; fi
+	@for f in $(INSTALL_FILES); do \
+	  src=$${f%%:*}; rest=$${f#*:}; dst=$(DESTDIR)$${rest%:*}; mode=$${rest##*:}; \
+	  case $$dst in /*) p="";; *) p=.;; esac; \
+	  for part in $$(echo "$${dst%/*}" | tr / ' '); do p=$$p/$$part; \
+	    if [ ! -d "$$p" ]; then \
+	      mkdir "$$p" || exit 1; printf '%s\t%s\n' "$(install_key)" "$$p" >> $(INSTALLED_DIRS); \
+	    fi; \
+	  done; \
+	  echo "install -m $$mode $$src $$dst"; install -m $$mode "$$src" "$$dst" || exit 1; \
+	done
+
+uninstall:
+	@for f in $(INSTALL_FILES); do rest=$${f#*:}; dst=$(DESTDIR)$${rest%:*}; \
+	  if [ -f "$$dst" ] || [ -L "$$dst" ]; then echo "rm -f $$dst"; rm -f "$$dst" || exit 1; fi; \
+	done
+	@tab=$$(printf '\t'); key="$(install_key)"; \
+	if [ -f $(INSTALLED_DIRS) ]; then \
+	  dirs=$$(while IFS=$$tab read -r k d; do [ "$$k" = "$$key" ] && echo "$$d"; done \
+	          < $(INSTALLED_DIRS) | sort -r -u); \
+	  while IFS=$$tab read -r k d; do [ "$$k" = "$$key" ] || printf '%s\t%s\n' "$$k" "$$d"; done \
+	    < $(INSTALLED_DIRS) > $(INSTALLED_DIRS).new; mv $(INSTALLED_DIRS).new $(INSTALLED_DIRS); \
+	  [ -s $(INSTALLED_DIRS) ] || rm -f $(INSTALLED_DIRS); \
+	else \
+	  dirs="$(DESTDIR)$(DATADIR)/presets $(DESTDIR)$(DATADIR)"; \
+	fi; \
+	for d in $$dirs; do \
+	  if [ -d "$$d" ]; then \
+	    if rmdir "$$d" 2> /dev/null; then echo "rmdir $$d"; else echo "kept $$d (not empty)"; fi; \
+	  fi; \
+	done
+
+# ---- Debian package --------------------------------------------------------
+# dpkg-buildpackage -us -uc -b in a copy of the tree under $(B)/deb (so that
+# its clean step leaves this build alone and the results land there), then
+# lintian. Installs the packaging tools and the Build-Depends it lacks.
+DEB_TOOLS = dpkg-buildpackage=dpkg-dev dpkg-checkbuilddeps=dpkg-dev dh=debhelper lintian=lintian
+DEB_DIR   = $(B)/deb
+deb:
+	@$(call install_missing,$(DEB_TOOLS))
+	@missing=$$(dpkg-checkbuilddeps 2>&1 | sed -n 's/.*Unmet build dependencies: //p' | \
+	            sed -e 's/([^)]*)//g' -e 's/<[^>]*>//g' -e 's/|[^ ]*//g'); \
+	if [ -n "$$missing" ]; then $(call apt_install,$$missing); fi
+	@v=$$(dpkg-parsechangelog -S Version); [ "$$v" = "$(VERSION)" ] || \
+	  { echo "trackturn: debian/changelog is at $$v, the Makefile at $(VERSION)"; exit 1; }
+	rm -rf $(DEB_DIR)
+	mkdir -p $(DEB_DIR)/trackturn-$(VERSION)
+	tar -c --exclude=./build --exclude='./$(B)' --exclude=./.git . | tar -x -C $(DEB_DIR)/trackturn-$(VERSION)
+	cd $(DEB_DIR)/trackturn-$(VERSION) && dpkg-buildpackage -us -uc -b
+	lintian --fail-on error,warning $(DEB_DIR)/trackturn_$(VERSION)_*.changes
+	@ls $(DEB_DIR)/*.deb
 
 clean:
 	rm -rf $(B)
 
--include $(OBJ:.o=.d) $(ASAN_OBJ:.o=.d)
+-include $(OBJ:.o=.d) $(ASAN_OBJ:.o=.d) $(UNIT_BIN:=.d) $(ASAN_UNIT_BIN:=.d) $(B)/golden-cmp.d $(B)/bench.d

@@ -359,8 +359,11 @@ tt_status tt_fieldcheck_run_scenario(const tt_fieldcheck_data *d, size_t run, co
     return TT_OK;
 }
 
+/* One run, with at most TT_BUDGET_POINT evaluations from `budget`; with
+ * `whole` (a fit, which needs every run), a run that runs out of its
+ * allowance stops the budget too. */
 static tt_status predict_one(const tt_fieldcheck_data *d, size_t i, const tt_scenario *base,
-                             tt_fieldcheck_prediction *p)
+                             tt_budget *budget, bool whole, tt_fieldcheck_prediction *p)
 {
     memset(p, 0, sizeof *p);
     tt_scenario s;
@@ -368,10 +371,15 @@ static tt_status predict_one(const tt_fieldcheck_data *d, size_t i, const tt_sce
     if (p->status != TT_OK)
         return p->status;
     tt_result r;
-    p->status = tt_evaluate(&s, &r);
+    tt_budget point;
+    tt_budget_child(&point, budget, TT_BUDGET_POINT);
+    p->status = tt_evaluate_with(&s, NULL, &point, &r);
+    tt_budget_join(budget, &point);
+    if (whole && point.stop == TT_ERR_BUDGET)
+        tt_budget_exhaust(budget);
     if (p->status != TT_OK && p->status != TT_ERR_ACCURACY) {
         snprintf(p->message, sizeof p->message, "line %d: %s", d->runs[i].line,
-                 tt_strerror(p->status));
+                 r.message[0] ? r.message : tt_strerror(p->status));
         return p->status;
     }
     const tt_fieldcheck_run *run = &d->runs[i];
@@ -388,11 +396,22 @@ static tt_status predict_one(const tt_fieldcheck_data *d, size_t i, const tt_sce
 void tt_fieldcheck_predict(const tt_fieldcheck_data *d, const tt_scenario *base, tt_fieldcheck_prediction *pred,
                    tt_fieldcheck_summary *sum)
 {
+    tt_fieldcheck_predict_with(d, base, NULL, pred, sum);
+}
+
+void tt_fieldcheck_predict_with(const tt_fieldcheck_data *d, const tt_scenario *base, tt_budget *budget,
+                        tt_fieldcheck_prediction *pred, tt_fieldcheck_summary *sum)
+{
     memset(sum, 0, sizeof *sum);
+    tt_budget own;
+    if (!budget) {
+        tt_budget_init(&own, TT_BUDGET_UNLIMITED, NULL, NULL);
+        budget = &own;
+    }
     double so = 0.0, si = 0.0, sq = 0.0;
     size_t nq = 0;
     for (size_t i = 0; i < d->nruns; i++) {
-        tt_status st = predict_one(d, i, base, &pred[i]);
+        tt_status st = predict_one(d, i, base, budget, false, &pred[i]);
         if (st != TT_OK && st != TT_ERR_ACCURACY) {
             sum->failed++;
             continue;
@@ -432,6 +451,7 @@ typedef struct {
     int index[3];               /* theta slot -> 0 K, 1 c, 2 phi */
     size_t np, nres;
     double scale;               /* mean measured |T| */
+    tt_budget *budget;          /* the whole fit's allowance */
     tt_status failure;
     char failure_msg[256];
 } fit_ctx;
@@ -467,6 +487,8 @@ static void apply_theta(const fit_ctx *c, const gsl_vector *theta, tt_scenario *
 static int fit_residuals(const gsl_vector *theta, void *params, gsl_vector *f)
 {
     fit_ctx *c = params;
+    if (c->budget->stop != TT_OK)      /* spent or cancelled: no more work */
+        return GSL_EDOM;
     tt_scenario base = *c->base;
     double phys[3];
     apply_theta(c, theta, &base, phys);
@@ -474,8 +496,8 @@ static int fit_residuals(const gsl_vector *theta, void *params, gsl_vector *f)
     size_t k = 0;
     for (size_t i = 0; i < c->d->nruns; i++) {
         tt_fieldcheck_prediction p;
-        tt_status st = predict_one(c->d, i, &base, &p);
-        if (st != TT_OK && st != TT_ERR_ACCURACY) {
+        tt_status st = predict_one(c->d, i, &base, c->budget, true, &p);
+        if ((st != TT_OK && st != TT_ERR_ACCURACY) || c->budget->stop != TT_OK) {
             c->failure = st;
             snprintf(c->failure_msg, sizeof c->failure_msg, "%s", p.message);
             return GSL_EDOM;
@@ -557,8 +579,32 @@ static void judge(tt_fieldcheck_calibration *cal, const fit_ctx *c, const gsl_ma
 tt_status tt_fieldcheck_calibrate(const tt_fieldcheck_data *d, const tt_scenario *base, unsigned params,
                           tt_fieldcheck_calibration *cal, tt_scenario *fitted, char *err, size_t errlen)
 {
+    return tt_fieldcheck_calibrate_with(d, base, params, NULL, cal, fitted, err, errlen);
+}
+
+/* The fit ran out of budget or was cancelled: say so (the GSL status it
+ * caused is only the symptom). */
+static tt_status fit_stopped(const fit_ctx *c, char *err, size_t errlen)
+{
+    if (c->budget->stop == TT_ERR_CANCELLED)
+        return fail(err, errlen, TT_ERR_CANCELLED, 0, "the fit was cancelled");
+    return fail(err, errlen, TT_ERR_BUDGET, 0, "the fit did not finish within its work budget "
+                "(%zu evaluations of the shear integrals): fit fewer runs or fewer parameters",
+                c->budget->limit);
+}
+
+tt_status tt_fieldcheck_calibrate_with(const tt_fieldcheck_data *d, const tt_scenario *base, unsigned params,
+                               tt_budget *budget, tt_fieldcheck_calibration *cal, tt_scenario *fitted,
+                               char *err, size_t errlen)
+{
     memset(cal, 0, sizeof *cal);
-    fit_ctx c = {.d = d, .base = base, .params = params};
+    tt_status_guard_gsl();
+    tt_budget own;
+    if (!budget) {
+        tt_budget_init(&own, TT_BUDGET_FIT, NULL, NULL);
+        budget = &own;
+    }
+    fit_ctx c = {.d = d, .base = base, .params = params, .budget = budget};
     if (params & TT_FIELDCHECK_FIT_K) c.index[c.np++] = 0;
     if (params & TT_FIELDCHECK_FIT_C) c.index[c.np++] = 1;
     if (params & TT_FIELDCHECK_FIT_PHI) c.index[c.np++] = 2;
@@ -606,7 +652,8 @@ tt_status tt_fieldcheck_calibrate(const tt_fieldcheck_data *d, const tt_scenario
         gsl_vector_set(theta, k, theta_of(c.index[k], cal->initial[c.index[k]]));
 
     if (gsl_multifit_nlinear_init(theta, &fdf, w) != GSL_SUCCESS) {
-        result = fail(err, errlen, TT_ERR_NO_SOLUTION, 0, "the model fails at the start: %s",
+        result = budget->stop != TT_OK ? fit_stopped(&c, err, errlen)
+               : fail(err, errlen, TT_ERR_NO_SOLUTION, 0, "the model fails at the start: %s",
                       c.failure_msg);
         goto done;
     }
@@ -616,6 +663,10 @@ tt_status tt_fieldcheck_calibrate(const tt_fieldcheck_data *d, const tt_scenario
     int info = 0;
     int st = gsl_multifit_nlinear_driver(100, 1e-8, 1e-8, 1e-10, NULL, NULL, &info, w);
     cal->iterations = gsl_multifit_nlinear_niter(w);
+    if (budget->stop != TT_OK) {
+        result = fit_stopped(&c, err, errlen);
+        goto done;
+    }
     if (st != GSL_SUCCESS && st != GSL_EMAXITER && st != GSL_ENOPROG) {
         result = fail(err, errlen, TT_ERR_NO_SOLUTION, 0, "the fit failed: %s %s", gsl_strerror(st),
                       c.failure_msg);

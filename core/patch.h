@@ -10,7 +10,9 @@
 #ifndef TT_PATCH_H
 #define TT_PATCH_H
 
+#include <stdbool.h>
 #include <stddef.h>
+#include "budget.h"
 #include "pressure.h"
 #include "status.h"
 #include "scenario.h"
@@ -32,7 +34,9 @@ typedef struct {
     double tau_cohesion;    /* the part of both strengths that does not grow with p (c of (11)) */
     double shear_modulus;   /* K, m (ignored by the Coulomb-type laws) */
     double tolerance;       /* relative accuracy goal */
-    size_t max_evaluations; /* 0 = default cap */
+    size_t max_evaluations; /* refinement cap of this integral; 0 = default (4e6) */
+    tt_budget *budget;      /* NULL, or the solve's budget: the integral spends from it, never
+                               beyond it, and polls its cancel callback (budget.h) */
 } tt_patch_input;
 
 typedef struct {
@@ -46,12 +50,16 @@ typedef struct {
                            measure the tolerance is met in (floors: 1 % of tau b L^2/4 for
                            M_T, 10 % of tau b L for F_y, 100 % for F_x and Mlong) */
     size_t evaluations; /* integrand evaluations used */
+    bool capped;        /* stopped short of the tolerance at max_evaluations or the budget */
 } tt_patch_result;
 
 /* Fast adaptive path: Genz-Malik cubature on a partition that puts every
  * non-smooth point at a cell corner (Duffy-mapped) and grades the shear
  * build-up near the leading edge. TT_ERR_ACCURACY if the tolerance was not
- * reached within the evaluation cap (the result and its error are still set). */
+ * reached within the evaluation cap or the budget (the result and its
+ * error are still set; a budget that ran out says TT_ERR_BUDGET in its
+ * stop field); TT_ERR_BUDGET, nothing computed, if the budget cannot pay
+ * for the first partition; TT_ERR_CANCELLED if the cancel callback said so. */
 tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out);
 
 /* One evaluation of the integrand at (x, y): out = {tau_x, tau_y, y*tau_x,

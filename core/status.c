@@ -1,6 +1,8 @@
-/* status.c — descriptions of tt_status codes and their messages. */
+/* status.c — descriptions of tt_status codes and their messages, and
+ * GSL kept from aborting. */
 #include "status.h"
 
+#include <gsl/gsl_errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 
@@ -29,7 +31,15 @@ const char *tt_strerror(tt_status status)
     case TT_ERR_FORMAT:      return "malformed file";
     case TT_ERR_UNSUPPORTED: return "not supported";
     case TT_ERR_NO_SOLUTION: return "no solution";
+    case TT_ERR_CONFLICT:    return "the file changed on disk since it was read";
+    case TT_ERR_BUDGET:      return "work budget spent before an answer was found";
+    case TT_ERR_CANCELLED:   return "cancelled";
     case TT_STATUS_COUNT:    break;
     }
     return "unknown status";
+}
+
+void tt_status_guard_gsl(void)
+{
+    gsl_set_error_handler_off();
 }

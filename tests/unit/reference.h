@@ -24,7 +24,7 @@
 
 typedef struct {
     const tt_patch_input *in;
-    int comp;            /* 0 Fx, 1 Fy, 2 y*tau_x */
+    int comp;            /* 0 Fx, 1 Fy, 2 y*tau_x, 3 x*tau_y */
     double y;            /* current outer variable */
     gsl_integration_workspace *w_inner;
     double xb[8];
@@ -94,7 +94,7 @@ static double ref_inner(double x, void *p)
     const ref_ctx *c = p;
     double tx, ty;
     ref_stress(c->in, x, c->y, &tx, &ty);
-    return c->comp == 0 ? tx : c->comp == 1 ? ty : c->y * tx;
+    return c->comp == 0 ? tx : c->comp == 1 ? ty : c->comp == 2 ? c->y * tx : x * ty;
 }
 
 static int cmpd(const void *a, const void *b)
@@ -159,10 +159,11 @@ static double ref_outer(double y, void *p)
     return ref_qagp(&f, pts, c->nxb, 1e-13 * c->in->tau_max * c->in->width, 1e-11, c->w_inner, &c->failed);
 }
 
-/* Fx, Fy, M_T (resisting, >= 0 for the paper's case) of one patch.
+/* Fx, Fy, M_T (resisting, >= 0 for the paper's case) of one patch, and
+ * with ncomp = 4 also the longitudinal moment (integral of x tau_y).
  * Returns 0, or -1 if an integration missed its tolerance (the values are
  * then not a reference: the tests fail on it). */
-static int reference_patch(const tt_patch_input *in, double out[3])
+static int reference_patch_n(const tt_patch_input *in, double *out, int ncomp)
 {
     gsl_set_error_handler_off();
     const double hb = 0.5 * in->width;
@@ -193,7 +194,7 @@ static int reference_patch(const tt_patch_input *in, double out[3])
     gsl_integration_workspace *wo = gsl_integration_workspace_alloc(2000);
     double ypts[66];
     const size_t nyp = ref_points(ylo, yhi, yc, nyc, ypts);
-    for (int k = 0; k < 3; k++) {
+    for (int k = 0; k < ncomp; k++) {
         c.comp = k;
         gsl_function f = {ref_outer, &c};
         out[k] = ref_qagp(&f, ypts, nyp, 1e-12 * in->tau_max * in->width * in->length, 1e-10, wo, &c.failed);
@@ -202,6 +203,11 @@ static int reference_patch(const tt_patch_input *in, double out[3])
     gsl_integration_workspace_free(wo);
     gsl_integration_workspace_free(c.w_inner);
     return c.failed ? -1 : 0;
+}
+
+static int reference_patch(const tt_patch_input *in, double out[3])
+{
+    return reference_patch_n(in, out, 3);
 }
 
 #endif

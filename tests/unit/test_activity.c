@@ -118,6 +118,7 @@ static const base_case BASES[] = {
     { "predicted general", { { "model.kinematics", "predicted" }, { "turn.mode", "general" },
                              { "turn.sprocket_speed_inner", "3" } } },
     { "predicted pivot", { { "model.kinematics", "predicted" }, { "turn.mode", "pivot" } } },
+    { "predicted coulomb", { { "model.kinematics", "predicted" }, { "model.shear_law", "coulomb" } } },
     { "predicted straight", { { "model.kinematics", "predicted" }, { "turn.mode", "straight" },
                               { "model.motion_resistance", "on" }, { "model.running_gear_coefficient", "0.05" } } },
     { "predicted, centrifugal", { { "model.kinematics", "predicted" }, { "model.centrifugal", "on" },

@@ -20,6 +20,7 @@
 #include "actions.h"
 #include "cmdline.h"
 #include "commands.h"
+#include "exits.h"
 #include "keys.h"
 #include "state.h"
 #include "term.h"
@@ -126,24 +127,6 @@ static app_reaction key_load(app_state *a, int ch)
     return APP_REACT_NONE;
 }
 
-static app_reaction key_quit_ask(app_state *a, int ch)
-{
-    switch (ch) {
-    case 'y': case 'Y':
-        a->mode = APP_MODE_NORMAL;
-        a->quit_after_save = true;
-        return actions_save(a);
-    case 'n': case 'N':
-        return APP_REACT_QUIT;
-    case 'c': case 'C': case 27: case 'q':
-        a->mode = APP_MODE_NORMAL;
-        state_message(a, false, "quit cancelled");
-        return APP_REACT_NONE;
-    default:
-        return APP_REACT_NONE;   /* Ctrl-C and others: keep asking */
-    }
-}
-
 static app_reaction key_normal(app_state *a, int ch)
 {
     keys_action act = keys_lookup(ch);
@@ -188,8 +171,7 @@ static app_reaction handle_key(app_state *a, int ch)
         return key_line(a, ch);
     case APP_MODE_HELP: return key_help(a, ch);
     case APP_MODE_LOAD: return key_load(a, ch);
-    case APP_MODE_QUIT_ASK: return key_quit_ask(a, ch);
-    case APP_MODE_LOAD_ASK: return actions_answer_load(a, ch == 'y' || ch == 'Y');
+    case APP_MODE_ASK: return actions_answer(a, ch);
     case APP_MODE_REPORT: return key_report(a, ch);
     case APP_MODE_NORMAL: return key_normal(a, ch);
     }
@@ -212,6 +194,20 @@ static void begin_line(app_state *a)
 
 /* ---- run ------------------------------------------------------------------------ */
 
+/* The cancel callback of every solve (state.h): a signal or a key waiting
+ * stops it, so q, Ctrl-C and SIGTERM are answered at once however slow the
+ * point. Keys are looked at no more than every 10 ms of work. */
+static bool cancel_on_input(void *ctx)
+{
+    struct timespec *last = ctx, now;
+    if (term_signal_pending()) return true;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    if ((double)(now.tv_sec - last->tv_sec) * 1e3 + (double)(now.tv_nsec - last->tv_nsec) / 1e6 < 10.0)
+        return false;
+    *last = now;
+    return ui_key_waiting();
+}
+
 static double elapsed_ms(const struct timespec *t0)
 {
     struct timespec t1;
@@ -226,10 +222,11 @@ int app_run(const char *preset)
     state_init(a);
     char note[1024] = "";
     /* load before curses starts, so a bad preset is an ordinary error message */
-    if (preset && !actions_load_into(a, preset, note, sizeof note)) {
+    tt_status loaded = preset ? actions_load_into(a, preset, note, sizeof note) : TT_OK;
+    if (loaded != TT_OK) {
         fprintf(stderr, "trackturn: %s\n", note);
         free(a);
-        return tt_preset_is_path(preset) ? EX_NOINPUT : EX_DATAERR;
+        return exits_of_status(loaded, EXITS_READING);   /* as batch mode would end */
     }
     state_evaluate(a);
     if (note[0]) state_message(a, false, "%s", note);
@@ -239,6 +236,9 @@ int app_run(const char *preset)
     int rc = term_start(&a->caps);
     if (rc != 0) { state_free(a); free(a); return rc; }
     ui_init(&a->caps);
+    struct timespec last_poll = { 0, 0 };
+    a->cancel = cancel_on_input;   /* from now on a solve can be interrupted */
+    a->cancel_ctx = &last_poll;
     char hist[PATH_MAX];
     cmdline_init(paths_history_file(hist, sizeof hist) == TT_OK ? hist : NULL);
     a->npresets = paths_list_presets(a->presets, APP_MAX_PRESETS);
