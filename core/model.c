@@ -12,6 +12,16 @@
 #include "equilibrium.h"
 #include "track.h"
 
+/* The same patch integral: everything but the accuracy asked of it. */
+static bool same_patch(const tt_patch_input *a, const tt_patch_input *b)
+{
+    return a->length == b->length && a->width == b->width && a->belt_speed == b->belt_speed &&
+           a->ground_speed == b->ground_speed && a->yaw_rate == b->yaw_rate &&
+           a->offset == b->offset && a->shear_law == b->shear_law && a->tau_max == b->tau_max &&
+           a->tau_max_long == b->tau_max_long && a->shear_modulus == b->shear_modulus &&
+           a->tau_cohesion == b->tau_cohesion && tt_pressure_same(&a->pressure, &b->pressure);
+}
+
 /* A track's kinematics and load state as the result reports them. */
 static void set_track(const tt_track_kinematics *tk, const tt_track_state *ts, tt_track_result *tr)
 {
@@ -24,17 +34,27 @@ static void set_track(const tt_track_kinematics *tk, const tt_track_state *ts, t
 }
 
 /* The patch integrals of one track: everything that does not depend on
- * the sinkage (M_T does not; docs/model.md §4). */
+ * the sinkage (M_T does not; docs/model.md §4). `have` (may be NULL): the
+ * same track's integrals from the equilibrium (E4), taken instead of
+ * integrating again when they are of this very patch and at least as
+ * accurate as the model's tolerance asks. */
 static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics *tk,
                                  const tt_track_state *ts, double yaw_rate, double offset,
-                                 tt_budget *budget, size_t cap, tt_track_result *tr)
+                                 tt_budget *budget, size_t cap, const tt_patch_input *have_in,
+                                 const tt_patch_result *have, tt_track_result *tr)
 {
     set_track(tk, ts, tr);
     tt_patch_input in;
     tt_track_patch_input(s, ts, tk->belt_speed, tk->ground_speed, tk->slip, yaw_rate, offset, &in);
     in.budget = budget;
     in.max_evaluations = cap;
-    const tt_status st = tt_patch_integrate(&in, &tr->patch);
+    tt_status st = TT_OK;
+    if (have && same_patch(&in, have_in) && have_in->tolerance <= in.tolerance) {
+        tr->patch = *have;
+        tr->patch.evaluations = 0;              /* counted by the equilibrium */
+    } else {
+        st = tt_patch_integrate(&in, &tr->patch);
+    }
     tr->MT = tr->patch.MT;                  /* (9) */
     tr->Fx = tr->patch.Fx;
     tr->Fy = tr->patch.Fy;
@@ -63,8 +83,10 @@ static tt_status finish(const tt_scenario *s, tt_result *r)
     for (int k = 0; k < 2; k++) {
         tt_track_result *tr = tracks[k];
         const tt_status st = tt_track_sinkage(s, &tr->state, k == 1, tr->slip, &tr->sinkage); /* given, E2/E3 */
-        if (st != TT_OK)
+        if (st != TT_OK) {
+            tt_track_sinkage_message(s, r->message, sizeof r->message);
             return st;
+        }
         tr->Fp = tt_bulldoze_force(s->soil.unit_weight, s->soil.cohesion,
                                    s->soil.friction_angle, tr->sinkage);      /* (18) */
         tr->Md = tt_bulldoze_moment(tr->Fp, v->track_length);                 /* (19) */
@@ -145,12 +167,15 @@ tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_b
     tt_kinematics_state k;
     double offset = 0.0;
     tt_status eq_status = TT_OK;
+    tt_equilibrium eq = {0};
     if (s->model.kinematics == TT_KIN_PREDICTED) {          /* E4 */
-        tt_equilibrium eq;
         const tt_status st = tt_equilibrium_solve_with(s, have_guess ? &guess : NULL, budget, &eq,
                                                        r->message, sizeof r->message);
         r->evaluations = budget->used - used_before;
         if (st != TT_OK && st != TT_ERR_ACCURACY) {
+            if (st == TT_ERR_NO_SOLUTION && !r->message[0])
+                snprintf(r->message, sizeof r->message, "no steady turn exists (the soil cannot give "
+                         "the thrust the turn needs)");
             r->status = st;
             return st;
         }
@@ -169,7 +194,7 @@ tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_b
     r->yaw_rate = k.yaw_rate;
     r->centre_speed = k.centre_speed;
 
-    /* the loads at these kinematics (docs/model.md §11); validation has
+    /* the loads at these kinematics (docs/model.md §12); validation has
      * refused imposed turns that tip, the equilibrium predicted ones */
     tt_track_state so, si;
     tt_status st = tt_track_loads(s, k.yaw_rate, k.centre_speed, offset, &r->loads);
@@ -184,7 +209,7 @@ tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_b
     /* the outer patch may take half of what is left, so the inner one is
      * never starved by it */
     st = integrate_track(s, &k.outer, &so, k.yaw_rate, offset, budget, tt_budget_left(budget) / 2,
-                         &r->outer);
+                         &eq.outer_input, eq.patches ? &eq.outer_patch : NULL, &r->outer);
     tt_status st_inner;
     if (is_point_reflection(&k.outer, &k.inner, &so, &si, offset)) {
         /* pivot turn: the inner patch is the outer one turned 180 deg about
@@ -201,7 +226,7 @@ tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_b
         r->inner.evaluations = r->inner.patch.evaluations = 0;   /* none were needed */
     } else {
         st_inner = integrate_track(s, &k.inner, &si, k.yaw_rate, offset, budget, tt_budget_left(budget),
-                                   &r->inner);
+                                   &eq.inner_input, eq.patches ? &eq.inner_patch : NULL, &r->inner);
     }
     r->evaluations = budget->used - used_before;
     /* a patch cut short by its share of the budget: the point ran out of

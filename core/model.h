@@ -18,7 +18,7 @@ typedef struct {
     double belt_speed;      /* U, m/s */
     double ground_speed;    /* V, m/s */
     double slip;            /* slip (outer) / skid (inner) ratio used */
-    double normal_load;     /* W_j, N (W/2 in the paper; load transfer, docs/model.md §11) */
+    double normal_load;     /* W_j, N (W/2 in the paper; load transfer, docs/model.md §12) */
     double pressure;        /* mean p = W_j/(b L), Pa */
     tt_track_state state;   /* the load, pressure profile and contact the patch integrals used */
     double sinkage;         /* Z_0 used, m (given, or Bekker E2) */
@@ -54,7 +54,7 @@ typedef struct {
     tt_track_result outer, inner;
     double steering_power;   /* P = T_o*omega_o + T_i*omega_i (E1), W, signed */
     double max_relative_error; /* worst estimated relative error of M_T, F_x, F_y */
-    /* load transfer and pressure distribution (docs/model.md §11) */
+    /* load transfer and pressure distribution (docs/model.md §12) */
     tt_loads loads;          /* W_o, W_i (= outer/inner.normal_load), the resultants' fore-aft
                                 position e and the accelerations that moved them */
     /* extension E4 (model.kinematics = predicted) */
@@ -63,10 +63,12 @@ typedef struct {
     double residual;         /* relative residual of the equilibrium */
     /* the work */
     size_t evaluations;      /* integrand evaluations spent on this point (all solves) */
-    char message[240];       /* why there is no result, in plain words: the equilibrium's
-                                reason (TT_ERR_NO_SOLUTION), a spent budget (TT_ERR_BUDGET),
-                                TT_ERR_CANCELLED), or why a predicted result is only
-                                TT_ERR_ACCURACY; else empty */
+    char message[240];       /* why there is no result, in plain words: no steady turn
+                                (TT_ERR_NO_SOLUTION, E4: for a front end to put after its
+                                own "the vehicle cannot turn here: "), the budget spent
+                                (TT_ERR_BUDGET), TT_ERR_CANCELLED, a Bekker sinkage that is
+                                not finite (TT_ERR_RANGE); or why a predicted result is only
+                                TT_ERR_ACCURACY; "" otherwise */
 } tt_result;
 
 /* Evaluate one operating point. Validates first: an invalid scenario gives

@@ -1,5 +1,5 @@
 /* pressure.c — the normal pressure along a track (pressure.h,
- * docs/model.md §11).
+ * docs/model.md §12).
  *
  * The wheel form: n road wheels, each centred in its n-th of the contact
  * length, under a sinusoidal multi-peak distribution (Wong, Theory of
@@ -156,6 +156,16 @@ double tt_pressure_shape(const tt_pressure *p, double y)
 bool tt_pressure_is_uniform(const tt_pressure *p)
 {
     return p->model == TT_PRESSURE_UNIFORM;
+}
+
+bool tt_pressure_same(const tt_pressure *a, const tt_pressure *b)
+{
+    if (a->model != b->model)
+        return false;
+    if (a->model == TT_PRESSURE_UNIFORM)
+        return true;
+    return a->length == b->length && a->centre == b->centre && a->lo == b->lo && a->hi == b->hi &&
+           a->a == b->a && a->k == b->k && a->y0 == b->y0 && a->wheels == b->wheels;
 }
 
 bool tt_pressure_is_mirror(const tt_pressure *a, const tt_pressure *b)

@@ -1,5 +1,5 @@
 /* pressure.h — the normal pressure along one track's contact patch
- * (docs/model.md §11): the paper's uniform p = W_j/(b L); a linear
+ * (docs/model.md §12): the paper's uniform p = W_j/(b L); a linear
  * distribution from the track's fore-aft load moment, with partial contact
  * (the unloaded end lifted) once the pressure would turn negative; and
  * peaks under the road wheels on top of that trend (Wong's sinusoidal
@@ -55,6 +55,9 @@ bool tt_pressure_in_contact(const tt_pressure *p, double y);
 
 /* True when the shape is 1 everywhere (the paper's uniform pressure). */
 bool tt_pressure_is_uniform(const tt_pressure *p);
+
+/* True when a and b are the same profile. */
+bool tt_pressure_same(const tt_pressure *a, const tt_pressure *b);
 
 /* True when b is the mirror image y -> -y of a (same loads assumed). */
 bool tt_pressure_is_mirror(const tt_pressure *a, const tt_pressure *b);

@@ -192,7 +192,7 @@ static const tt_param PARAMS[] = {
         EXT),
     BOOLEAN("model.centrifugal", M, "Centrifugal force", "", "include m ω_s² R_s in predicted turns (E4)",
             "off", model.centrifugal, EXT),
-    CHOICE("model.pressure", M, "Pressure distribution", "", PRESSURE_CHOICES, TT_PRESSURE_COUNT,
+    CHOICE("model.pressure", M, "Pressure profile", "", PRESSURE_CHOICES, TT_PRESSURE_COUNT,
            "normal pressure along each track: uniform, linear from the load moment, or wheel peaks on it",
            "uniform (the paper)", model.pressure, EXT),
 };
@@ -515,7 +515,7 @@ static bool uses_bekker(const tt_scenario *s)
 }
 
 /* Whether a track's load resultant can lie off its centre (docs/model.md
- * §11): a CG offset, or the fore-aft d'Alembert force of a predicted turn
+ * §12): a CG offset, or the fore-aft d'Alembert force of a predicted turn
  * whose centre moves off the track centres (s0 != 0; a pivot turn about a
  * centred CG stays symmetric). */
 static bool load_moment_possible(const tt_scenario *s)
@@ -524,6 +524,14 @@ static bool load_moment_possible(const tt_scenario *s)
     return s->vehicle.cg_offset != 0.0 ||
            (s->model.kinematics == TT_KIN_PREDICTED && tt_track_centrifugal(s) && mode != TT_MODE_STRAIGHT &&
             mode != TT_MODE_PIVOT && s->vehicle.cg_height != 0.0);
+}
+
+/* Whether every track's pressure is the uniform one (a linear or wheel-free
+ * model with no load moment is: core/pressure.c). */
+static bool pressure_uniform(const tt_scenario *s)
+{
+    return s->model.pressure == TT_PRESSURE_UNIFORM ||
+           (s->vehicle.road_wheels == 0.0 && !load_moment_possible(s));
 }
 
 /* Why an input of the load transfer or the pressure distribution does not
@@ -599,11 +607,20 @@ const char *tt_param_inactive_reason(const tt_scenario *s, const tt_param *p)
     const char *load_reason = load_inactive_reason(s, o);
     if (load_reason)
         return load_reason;
+    /* The tolerance of the integrals: the rigid-plastic laws are fully
+     * mobilised everywhere, integrated in closed form (docs/model.md §8);
+     * the equilibrium (E4) integrates to 1e-8 whatever a looser tolerance
+     * asks, and reports those integrals. */
+    if (o == OFF(model.tolerance)) {
+        if ((law == TT_LAW_COULOMB || law == TT_LAW_KITANO_JYOZAKI) && pressure_uniform(s))
+            return "the coulomb and kitano-jyozaki laws are fully mobilised everywhere: the integrals "
+                   "are in closed form, exact (docs/model.md §8)";
+        if (predicted && s->model.tolerance >= 1e-8)
+            return "with predicted kinematics (E4) the integrals are computed to 1e-8 for the "
+                   "equilibrium, tighter than this tolerance (it acts below 1e-8)";
+    }
     if (o == OFF(soil.friction_coefficient) && law != TT_LAW_WONG_MU && law != TT_LAW_COULOMB)
         return "only the wong and coulomb shear laws use mu (model.shear_law)";
-    if (o == OFF(model.tolerance) && (law == TT_LAW_COULOMB || law == TT_LAW_KITANO_JYOZAKI))
-        return "with a fully mobilised shear law (coulomb, kitano-jyozaki) the patch integrals are exact, in "
-               "closed form (docs/model.md section 8)";
     if (o == OFF(soil.shear_modulus) && law != TT_LAW_JANOSI_HANAMOTO && law != TT_LAW_WONG_MU)
         return "the coulomb and kitano-jyozaki laws have no shear deformation modulus (model.shear_law)";
     if ((o == OFF(soil.sinkage_exponent) || o == OFF(soil.k_c) || o == OFF(soil.k_phi) ||
@@ -671,7 +688,7 @@ static void shown_value(const tt_param *p, double si, char *buf, size_t len)
 
 /* A CG that tips the vehicle over a track end at rest, or (imposed
  * kinematics: the turn is known here) over the inner track or a track end
- * in the turn (docs/model.md §11). Checked only where the input acts. */
+ * in the turn (docs/model.md §12). Checked only where the input acts. */
 static void check_tipping(issue_list *l, const tt_scenario *s, const tt_kinematics_state *k)
 {
     const tt_param *ph = tt_param_find("vehicle.cg_height"), *pd = tt_param_find("vehicle.cg_offset");

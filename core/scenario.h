@@ -28,7 +28,7 @@ typedef enum {
 typedef enum { TT_KIN_IMPOSED, TT_KIN_PREDICTED, TT_KIN_COUNT } tt_kinematics;
 /* given = Z_0 is an input (paper); bekker = from n, k_c, k_phi (extension E2). */
 typedef enum { TT_SINKAGE_GIVEN, TT_SINKAGE_BEKKER, TT_SINKAGE_COUNT } tt_sinkage_source;
-/* Normal pressure along each track (docs/model.md §11): uniform = the paper's
+/* Normal pressure along each track (docs/model.md §12): uniform = the paper's
  * W_j/(b L); linear = from the track's fore-aft load moment (partial contact
  * once p would turn negative); wheels = peaks under the road wheels on it. */
 typedef enum { TT_PRESSURE_UNIFORM, TT_PRESSURE_LINEAR, TT_PRESSURE_WHEELS, TT_PRESSURE_COUNT } tt_pressure_model;

@@ -2,6 +2,7 @@
 #include "track.h"
 
 #include <math.h>
+#include <stdio.h>
 
 #include "bekker.h"
 #include "shear.h"
@@ -115,4 +116,10 @@ void tt_track_patch_input(const tt_scenario *s, const tt_track_state *t, double 
         tt_shear_strength(s, 0.0, slip, &c_lat, &c_long);
         in->tau_cohesion = c_lat;
     }
+}
+
+void tt_track_sinkage_message(const tt_scenario *s, char *buf, size_t len)
+{
+    snprintf(buf, len, "the Bekker sinkage (E2) is not a finite number for these soil values: "
+             "(p/(k_c/b + k_phi))^(1/n) with n = %.3g overflows", s->soil.sinkage_exponent);
 }

@@ -1,5 +1,5 @@
 /* track.h — one track's share of the vehicle, as every part of the model
- * uses it: the normal loads with their transfer (docs/model.md §11: the
+ * uses it: the normal loads with their transfer (docs/model.md §12: the
  * centrifugal force at the CG height over the tread, the CG offset and the
  * fore-aft d'Alembert force), each track's pressure profile along it, its
  * sinkage Z_0 (given, or Bekker E2/E3 at its own load) and the patch
@@ -12,6 +12,7 @@
 #define TT_TRACK_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include "patch.h"
 #include "pressure.h"
 #include "scenario.h"
@@ -82,6 +83,10 @@ void tt_track_state_paper(const tt_scenario *s, tt_track_state *out);
  * is that track's slip/skid (E3). */
 tt_status tt_track_sinkage(const tt_scenario *s, const tt_track_state *t, bool inner, double slip,
                            double *sinkage);
+
+/* Why tt_track_sinkage failed for scenario s (E2 with an exponent n so
+ * small that z0 = (p/(k_c/b + k_phi))^(1/n) overflows), in plain words. */
+void tt_track_sinkage_message(const tt_scenario *s, char *buf, size_t len);
 
 /* The patch integrator's input for one track of scenario s: geometry,
  * shear law and its strength ((1), (5), (11)) at the track's mean

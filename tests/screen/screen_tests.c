@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -21,6 +22,8 @@
 #include "harness.h"
 #include "model.h"
 #include "scenario.h"
+#include "sensitivity.h"
+#include "uncertainty.h"
 
 static const char *binary;
 static int n_passed, n_failed;
@@ -264,30 +267,31 @@ static void test_plot_cycle(void)
     scr_session *s = start(24, 80, NULL);
     CHECK(s, "cannot start");
     WAIT(s, "F1Help");
-    /* the five views in order (the two top views told apart by their
+    /* the six views in order (the two top views told apart by their
      * legends: shear stress, ground pressure); the first one is shown at
      * start-up */
-    const char *titles[] = { "resistance M vs slip", "vs sinkage", "Sprocket torque", "|τ_x|/τ_max", "p/p_max" };
-    const int nviews = 5;
+    const char *titles[] = { "resistance M vs slip", "vs sinkage", "Sprocket torque", "|τ_x|", "p/p_max",
+                             "Sensitivity of" };
+    enum { NV = 6 };
     int first = -1;
     double end = scr_now_ms() + SCR_TIMEOUT_MS;
     while (first < 0 && scr_now_ms() < end) {
-        for (int i = 0; i < nviews; i++)
+        for (int i = 0; i < NV; i++)
             if (scr_has_text(s, titles[i]))
                 first = i;
         if (first < 0)
             scr_pump(s, 50);
     }
     CHECK(first >= 0, "no plot title on the start-up screen");
-    for (int k = 1; k <= nviews; k++) {
+    for (int k = 1; k <= NV; k++) {
         scr_send(s, "p");
-        WAIT(s, titles[(first + k) % nviews]);
+        WAIT(s, titles[(first + k) % NV]);
     }
     scr_send(s, "P");
-    WAIT(s, titles[(first + nviews - 1) % nviews]);
+    WAIT(s, titles[(first + NV - 1) % NV]);
     /* the top view: both patches shaded, the turning centre O marked
      * (the default's R_s = 0.81 m puts O inside the locked inner track) */
-    for (int i = 0; i < nviews && !scr_has_text(s, titles[3]); i++) {
+    for (int i = 0; i < NV && !scr_has_text(s, titles[3]); i++) {
         scr_send(s, "p");
         scr_wait_text(s, titles[3], 2000);
     }
@@ -297,13 +301,15 @@ static void test_plot_cycle(void)
     WAIT(s, "+O");
     WAIT(s, "████");                        /* the locked inner track: fully mobilised */
     WAIT(s, "τ_x");
-    /* then the ground pressure: the paper's uniform W/(2 b L) */
+    /* then the ground pressure: the paper's uniform W/(2 b L); then the
+     * sensitivity view, then the slip plot with the operating point marked */
     scr_send(s, "p");
     WAIT(s, "p_max 24.7 kPa");
-    /* next after the top views is the slip plot, with the operating point marked */
+    scr_send(s, "p");
+    WAIT(s, titles[5]);
     scr_send(s, "p");
     WAIT(s, titles[0]);
-    CHECK(scr_wait_text(s, "●", SCR_TIMEOUT_MS), "no operating-point marker");
+    CHECK(scr_wait_text(s, "╋", SCR_TIMEOUT_MS), "no operating-point marker");
     WAIT(s, "M_o");                         /* the legend; the redraw may still be arriving */
     quit_without_saving(s);
     scr_close(s);
@@ -410,8 +416,15 @@ static void test_command_completion(void)
     scr_session *s = start(24, 80, NULL);
     CHECK(s, "cannot start");
     WAIT(s, "F1Help");
-    scr_send(s, ":se");
-    WAIT(s, ":se");
+    /* ":se" is set or sensitivity: one more letter decides */
+    scr_send(s, ":sen");
+    WAIT(s, ":sen");
+    scr_send(s, KEY_S_TAB);
+    WAIT(s, ":sensitivity ");
+    scr_send(s, KEY_S_ESC);
+    WAIT_GONE(s, ":sensitivity ");
+    scr_send(s, ":set");
+    WAIT(s, ":set");
     scr_send(s, KEY_S_TAB);
     WAIT(s, ":set ");
     scr_send(s, "soil.coh");
@@ -534,6 +547,505 @@ static void test_help(void)
     scr_send(s, "q");
     WAIT(s, "F1Help");
     CHECK(!scr_has_text(s, "previous field"), "help did not close");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+
+/* ---- figures at every size: 'z', marks, ticks, the wide layout ----------- */
+
+static bool blank_cell(scr_session *s, int row, int col)
+{
+    char c[16];
+    scr_cell(s, row, col, c);
+    return strcmp(c, " ") == 0;
+}
+
+/* The row of the plot's x axis (└ then ─ or ┬), -1 if none. */
+static int axis_row(scr_session *s, int *col)
+{
+    for (int r = 0; r < scr_rows(s); r++)
+        for (int c = 0; c + 1 < scr_cols(s); c++) {
+            char a[16], b[16];
+            scr_cell(s, r, c, a);
+            if (strcmp(a, "└") != 0)
+                continue;
+            scr_cell(s, r, c + 1, b);
+            if (strcmp(b, "─") == 0 || strcmp(b, "┬") == 0) {
+                *col = c;
+                return r;
+            }
+        }
+    return -1;
+}
+
+/* The y ticks of the plot whose axis is at column ac: rows and values;
+ * false when a tick has no number before it. */
+static bool y_ticks(scr_session *s, int ay, int ac, int *rows, double *vals, int *n)
+{
+    *n = 0;
+    for (int r = ay - 1; r >= 0; r--) {
+        char c[16];
+        scr_cell(s, r, ac, c);
+        if (strcmp(c, "│") != 0 && strcmp(c, "┤") != 0)
+            break;
+        if (strcmp(c, "┤") != 0)
+            continue;
+        char num[32];
+        int k = 0;
+        for (int col = 0; col < ac && k < 31; col++) {
+            char d[16];
+            scr_cell(s, r, col, d);
+            if (strchr("0123456789.-", d[0]) && d[1] == '\0')
+                num[k++] = d[0];
+        }
+        num[k] = '\0';
+        if (k == 0)
+            return false;
+        rows[*n] = r;
+        vals[(*n)++] = strtod(num, NULL);
+    }
+    return true;
+}
+
+/* 'z' at 80x24: the plot fills every row but the status line, with at
+ * least 15 plot rows, every y tick labelled and evenly spaced, readable
+ * x ticks and label; z again brings the panels back. */
+static void test_full_window_plot(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, "z");
+    WAIT_GONE(s, "F1Help");
+    WAIT(s, "operating point");
+    scr_wait_quiet(s, 300, SCR_TIMEOUT_MS);
+    CHECK(!scr_has_text(s, "Vehicle") && !scr_has_text(s, "Results"), "panels left beside the full plot");
+    CHECK(scr_find_row(s, "Turning resistance M vs slip") == 0, "the plot does not start at the top row");
+    CHECK(scr_find_row(s, "z returns, every key works") == 23, "the status line is not the last row");
+    int ac = -1, ay = axis_row(s, &ac);
+    CHECK(ay > 0, "no x axis");
+    int rows[64], n = 0;
+    double vals[64];
+    CHECK(y_ticks(s, ay, ac, rows, vals, &n), "a y tick without its number");
+    int plot_rows = 0;
+    for (int r = ay - 1; r >= 0; r--) {
+        char c[16];
+        scr_cell(s, r, ac, c);
+        if (strcmp(c, "│") != 0 && strcmp(c, "┤") != 0)
+            break;
+        plot_rows++;
+    }
+    CHECK(plot_rows >= 15, "%d plot rows at 80x24, want at least 15", plot_rows);
+    CHECK(n >= 5, "%d y tick labels", n);
+    for (int i = 2; i < n; i++) {
+        CHECK(rows[i - 1] - rows[i] == rows[0] - rows[1], "y ticks not evenly spaced in rows");
+        CHECK(fabs((vals[i] - vals[i - 1]) - (vals[1] - vals[0])) < 1e-9, "y tick values not evenly spaced");
+    }
+    char row[4096];
+    scr_row(s, ay + 1, row, sizeof row);
+    CHECK(strstr(row, "0.0") && strstr(row, "0.5") && strstr(row, "1.0"), "x tick labels: %s", row);
+    scr_row(s, ay + 2, row, sizeof row);
+    CHECK(strstr(row, "slip ratio σ_o"), "x axis label: %s", row);
+    /* every plot in the full window */
+    scr_send(s, "p");
+    WAIT(s, "vs sinkage");
+    WAIT(s, "sinkage Z0 (cm)");
+    scr_send(s, "p");
+    WAIT(s, "Sprocket torque");
+    WAIT(s, "T_o outer = T_i inner (coincide)");   /* the curves coincide: said, not hidden */
+    scr_send(s, "p");
+    WAIT(s, "Top view");
+    WAIT(s, "C vehicle centre");
+    WAIT(s, "O turning centre");
+    WAIT(s, "heading");
+    WAIT(s, "kPa");
+    scr_send(s, "z");
+    WAIT(s, "F1Help");
+    WAIT(s, "Vehicle");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* The label of a tornado row (tornado.c): "symbol value-as-shown". */
+static void tornado_label(const tt_sensitivity_row *r, const tt_scenario *s, char *buf, size_t len)
+{
+    char shown[32];
+    tt_param_format(r->param, s, shown, sizeof shown);
+    snprintf(buf, len, "%s %s", r->param->symbol, shown);
+}
+
+/* The rows of `sens` ranked by |elasticity| of result k, as tornado.c ranks them. */
+static size_t ranked_rows(const tt_sensitivity *sens, tt_output k, const tt_sensitivity_row **out)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < sens->count; i++)
+        if (sens->row[i].state == TT_SENSITIVITY_OK)
+            out[n++] = &sens->row[i];
+    for (size_t i = 1; i < n; i++)
+        for (size_t j = i; j > 0 && fabs(out[j]->out[k].elasticity) > fabs(out[j - 1]->out[k].elasticity); j--) {
+            const tt_sensitivity_row *t = out[j];
+            out[j] = out[j - 1];
+            out[j - 1] = t;
+        }
+    return n;
+}
+
+/* :sensitivity shows the tornado of T_o with the inputs in the order of
+ * the core's elasticities, follows a change of the scenario, and takes
+ * another result; at 200x60 and at 80x24. */
+static void sensitivity_at(int rows, int cols)
+{
+    scr_session *s = start(rows, cols, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":sensitivity" KEY_S_ENTER);
+    WAIT(s, "Sensitivity of T_o");
+    static tt_sensitivity sens;
+    tt_scenario sc;
+    tt_scenario_default(&sc);
+    CHECK(tt_sensitivity_compute(&sc, NULL, &sens) == TT_OK, "the default has no sensitivities");
+    const tt_sensitivity_row *rk[TT_SENSITIVITY_MAX_INPUTS];
+    size_t n = ranked_rows(&sens, TT_OUT_T_OUTER, rk);
+    CHECK(n >= 10, "too few inputs act");
+    char a[64], b[64], c[64];
+    tornado_label(rk[0], &sc, a, sizeof a);
+    tornado_label(rk[1], &sc, b, sizeof b);
+    tornado_label(rk[2], &sc, c, sizeof c);
+    WAIT(s, a);
+    WAIT(s, c);
+    scr_wait_quiet(s, 300, SCR_TIMEOUT_MS);   /* every row computed */
+    const int ra = scr_find_row(s, a), rb = scr_find_row(s, b), rc = scr_find_row(s, c);
+    CHECK(ra >= 0 && rb > ra && rc > rb, "rows not ranked by |elasticity| (%s %d, %s %d, %s %d)", a, ra, b, rb, c, rc);
+    /* beside the bar its -/+ 10 % changes (kN·m); on a wide plot its elasticity too, as the core gives them */
+    static double lo[TT_OUT_COUNT], hi[TT_OUT_COUNT];
+    tt_sensitivity_effects(&sens, (size_t)(rk[0] - sens.row), 0.1, lo, hi);
+    char e[64];
+    snprintf(e, sizeof e, "%+#.3g %+#.3g", lo[TT_OUT_T_OUTER] / 1e3, hi[TT_OUT_T_OUTER] / 1e3);
+    WAIT(s, e);
+    if (cols >= 120) {
+        snprintf(e, sizeof e, "e %+.3f", rk[0]->out[TT_OUT_T_OUTER].elasticity);
+        WAIT(s, e);
+    }
+    /* live: a longer track moves the torque; the title follows */
+    scr_send(s, ":set vehicle.track_length=1.8m" KEY_S_ENTER);
+    tt_param_assign(&sc, tt_param_find("vehicle.track_length"), "1.8m", NULL, 0);
+    tt_result r;
+    CHECK(tt_evaluate(&sc, &r) == TT_OK, "L = 1.8 m does not evaluate");
+    char title[64];
+    snprintf(title, sizeof title, "T_o = %.4g kN", r.outer.T / 1e3);
+    /* the tornado is at tolerance 1e-7, the title 4 digits: the same text */
+    WAIT(s, title);
+    scr_send(s, ":sensitivity M_inner" KEY_S_ENTER);
+    WAIT(s, "Sensitivity of M_i");
+    scr_send(s, ":sensitivity slip_outer" KEY_S_ENTER);
+    WAIT(s, "only with predicted kinematics");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* The glyph in front of every legend entry is drawn in the plot area. */
+static void check_legend_marks(scr_session *s, int top, int ay, int left, int right)
+{
+    int found = 0;
+    for (int r = ay + 3; r < scr_rows(s); r++) {
+        for (int c = left; c + 2 < right; c++) {
+            char g[16], next[16], a[16], b[16];
+            scr_cell(s, r, c, g);
+            if (!(g[0] & 0x80) || strcmp(g, "╋") == 0 || strcmp(g, "…") == 0)
+                continue;
+            if (c > left && !blank_cell(s, r, c - 1))
+                continue;
+            scr_cell(s, r, c + 1, next);
+            int k = c + 1 + (strcmp(next, " ") == 0);
+            scr_cell(s, r, k, a);
+            scr_cell(s, r, k + 1, b);
+            if (!((a[0] == 'M' || a[0] == 'T') && strcmp(b, "_") == 0))
+                continue;
+            int seen = 0;
+            for (int pr = top; pr < ay; pr++)
+                for (int pc = left; pc < right; pc++) {
+                    char x[16];
+                    scr_cell(s, pr, pc, x);
+                    seen += strcmp(x, g) == 0;
+                }
+            CHECK(seen >= 2, "legend mark %s (row %d) is drawn %d times in the plot", g, r, seen);
+            found++;
+        }
+    }
+    CHECK(found >= 2, "%d legend marks found", found);
+}
+
+static void test_legend_marks_are_curve_marks(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, "z");
+    WAIT(s, "operating point");
+    scr_wait_quiet(s, 300, SCR_TIMEOUT_MS);
+    int ac = -1, ay = axis_row(s, &ac);
+    CHECK(ay > 0, "no x axis");
+    check_legend_marks(s, 2, ay, 0, 80);
+    if (cur_failed) return;
+    /* the user's five sinkages: ten curves, ten marks */
+    scr_send(s, ":plot slip Z0=4cm,6cm,8cm,10cm,12cm" KEY_S_ENTER);
+    WAIT(s, "plot: slip (Z0 = 4, 6, 8, 10, 12 cm)");
+    scr_resize(s, 40, 120);
+    WAIT(s, "M_i 12 cm");
+    scr_wait_quiet(s, 300, SCR_TIMEOUT_MS);
+    ay = axis_row(s, &ac);
+    CHECK(ay > 0, "no x axis at 120x40");
+    check_legend_marks(s, 2, ay, 0, 120);
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* No text of one panel touches the text of the panel beside it: on every
+ * row, the cells on both sides of the boundary are never both drawn. */
+static void check_no_touching(scr_session *s, const char *what)
+{
+    int rr = scr_find_row(s, "Results —");
+    CHECK(rr >= 0, "%s: no results panel", what);
+    char row[4096];
+    scr_row(s, rr, row, sizeof row);
+    int col = -1;
+    for (int c = 0; c < scr_cols(s) && col < 0; c++) {
+        char x[16];
+        scr_cell(s, rr, c, x);
+        if (strcmp(x, "R") == 0 && c + 1 < scr_cols(s)) {
+            char y[16];
+            scr_cell(s, rr, c + 1, y);
+            if (strcmp(y, "e") == 0)
+                col = c;
+        }
+    }
+    int x = col - 1;            /* the results and plot panels start here (their column 0) */
+    CHECK(x > 20, "%s: results panel at column %d", what, x);
+    for (int r = 1; r < scr_rows(s) - 4; r++) {
+        bool left = !blank_cell(s, r, x - 1), right = !blank_cell(s, r, x);
+        if (left && right) {
+            scr_row(s, r, row, sizeof row);
+            CHECK(false, "%s: row %d touches across the panels at column %d: %s", what, r, x, row);
+        }
+        /* from 170 columns: a gutter of two blanks (the scroll marker column aside) */
+        if (scr_cols(s) >= 170 && !blank_cell(s, r, x - 1))
+            CHECK(false, "%s: row %d: no blank before the next panel", what, r);
+    }
+}
+
+static void test_wide_layout_no_touching(void)
+{
+    static const int sizes[][2] = { { 60, 200 }, { 50, 170 }, { 40, 120 }, { 24, 80 } };
+    for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+        scr_session *s = start(sizes[k][0], sizes[k][1], NULL);
+        CHECK(s, "cannot start");
+        WAIT(s, "F1Help");
+        WAIT(s, "╋");                       /* the plot's legend is drawn */
+        scr_wait_quiet(s, 300, SCR_TIMEOUT_MS);
+        char what[64];
+        snprintf(what, sizeof what, "%dx%d", sizes[k][1], sizes[k][0]);
+        check_no_touching(s, what);
+        if (cur_failed) return;
+        if (sizes[k][1] >= 170) {
+            /* the hints are cut with an ellipsis, not silently */
+            CHECK(scr_has_text(s, "…"), "%s: no cut hint ends with …", what);
+        }
+        /* scrolled to the end: both scroll markers, still nothing touching */
+        for (int i = 0; i < 40; i++)
+            scr_cursor(s, SCR_KEY_UP);
+        scr_wait_quiet(s, 200, SCR_TIMEOUT_MS);
+        check_no_touching(s, what);
+        if (cur_failed) return;
+        /* the top view, and a message on the status line */
+        scr_send(s, ":plot top" KEY_S_ENTER);
+        WAIT(s, "O turning centre");
+        scr_wait_quiet(s, 200, SCR_TIMEOUT_MS);
+        check_no_touching(s, what);
+        if (cur_failed) return;
+        quit_without_saving(s);
+        scr_close(s);
+        cur_session = NULL;
+    }
+}
+
+/* :plot with the user's sinkages and slip range, and its refusals. */
+static void test_plot_options(void)
+{
+    scr_session *s = start(30, 160, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":plot slip Z0=5cm,10cm,15cm sigma=0.1:0.8" KEY_S_ENTER);
+    WAIT(s, "plot: slip (Z0 = 5, 10, 15 cm; σ_o 0.1 to 0.8)");
+    WAIT(s, "M_o 15 cm");
+    scr_send(s, ":plot slip Z0=" KEY_S_ENTER);
+    WAIT(s, ":plot Z0=: an empty sinkage in the list; e.g. Z0=5cm,10cm,15cm");
+    scr_send(s, ":plot sigma=0.9:0.2" KEY_S_ENTER);
+    WAIT(s, ":plot sigma=0.9:0.2: the range must run upwards (FROM below TO), e.g. sigma=0.1:0.8");
+    scr_send(s, ":plot sigma=0.1:1.2" KEY_S_ENTER);
+    WAIT(s, ":plot sigma=0.1:1.2: '1.2' is 1.2, outside the allowed 0 ≤ σ_o < 1");
+    scr_send(s, ":plot Z0=1cm,2cm,3cm,4cm,5cm,6cm,7cm" KEY_S_ENTER);
+    WAIT(s, "7 sinkages given; the slip plot draws at most 5");
+    WAIT(s, "M_o 15 cm");                      /* a refusal keeps what was drawn */
+    scr_send(s, ":plot sinkage Z0=2cm:30cm" KEY_S_ENTER);
+    WAIT(s, "plot: sinkage (Z0 2 to 30 cm)");
+    WAIT(s, "30");
+    scr_send(s, ":plot slip Z0=default sigma=default" KEY_S_ENTER);
+    WAIT(s, "plot: slip (defaults)");
+    WAIT(s, "M_o 12 cm");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+static char *read_file(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    static char buf[1 << 20];
+    size_t n = fread(buf, 1, sizeof buf - 1, f);
+    buf[n] = '\0';
+    fclose(f);
+    return buf;
+}
+
+/* :export chooses the format by the name's extension; ~ is the home
+ * folder; anything else is refused naming the accepted extensions. */
+static void test_export_by_extension(void)
+{
+    scr_session *s = start(30, 200, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    const char *home = scr_home(s);
+    char path[4200], want[4400];
+    scr_send(s, ":export ~/res.csv" KEY_S_ENTER);
+    snprintf(want, sizeof want, "exported the slip plot to %s/res.csv (CSV: the results, then the curves)", home);
+    WAIT(s, want);
+    snprintf(path, sizeof path, "%s/res.csv", home);
+    const char *text = read_file(path);
+    CHECK(text && strncmp(text, "turning_radius,yaw_rate,", 24) == 0, "res.csv does not start with the results");
+    CHECK(strstr(text, "\n\nseries,point,slip ratio σ_o,moment (kN·m)\n"), "res.csv has no curves");
+    scr_send(s, ":export ~/res.json" KEY_S_ENTER);
+    WAIT(s, "res.json (JSON: the results and the curves)");
+    snprintf(path, sizeof path, "%s/res.json", home);
+    text = read_file(path);
+    CHECK(text && strncmp(text, "{\"results\": {", 13) == 0, "res.json is not the results and the plot");
+    scr_send(s, ":export ~/fig.svg" KEY_S_ENTER);
+    WAIT(s, "fig.svg (SVG)");
+    snprintf(path, sizeof path, "%s/fig.svg", home);
+    text = read_file(path);
+    CHECK(text && strncmp(text, "<?xml", 5) == 0 && strstr(text, "</svg>"), "fig.svg is not an SVG");
+    /* refusals, word for word, and nothing written */
+    scr_send(s, ":export ~/res.pdf" KEY_S_ENTER);
+    snprintf(want, sizeof want, ":export '%s/res.pdf': .pdf is not a format trackturn writes; name the file "
+             ".svg, .png (drawn by gnuplot), .csv or .json", home);
+    WAIT(s, want);
+    snprintf(path, sizeof path, "%s/res.pdf", home);
+    CHECK(!file_exists(path), "res.pdf was written");
+    scr_send(s, ":export ~/fig" KEY_S_ENTER);
+    snprintf(want, sizeof want, ":export '%s/fig': no extension to choose the format by; name the file .svg, "
+             ".png (drawn by gnuplot), .csv or .json", home);
+    WAIT(s, want);
+    scr_send(s, ":export ~nosuchuser-tt/x.svg" KEY_S_ENTER);
+    WAIT(s, ":export '~nosuchuser-tt/x.svg': there is no user 'nosuchuser-tt' to expand ~nosuchuser-tt to");
+    snprintf(path, sizeof path, "%s/adir.svg", home);
+    CHECK(mkdir(path, 0755) == 0, "cannot make %s", path);
+    scr_send(s, ":export ~/adir.svg" KEY_S_ENTER);
+    WAIT(s, ":export ~/adir.svg: cannot write");
+    /* the top view exports too */
+    scr_send(s, ":plot top" KEY_S_ENTER);
+    WAIT(s, "Top view");
+    scr_send(s, ":export ~/top.svg" KEY_S_ENTER);
+    WAIT(s, "exported the top view to");
+    snprintf(path, sizeof path, "%s/top.svg", home);
+    text = read_file(path);
+    CHECK(text && strstr(text, "C (vehicle centre)") && strstr(text, "class=\"colour-scale\""), "top.svg");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+static void test_sensitivity_view(void)
+{
+    sensitivity_at(24, 80);
+    if (!cur_failed)
+        sensitivity_at(60, 200);
+}
+
+/* The results panel line of a spread result, as ui_results.c writes it. */
+static void spread_text(char *buf, size_t len, const char *sym, const tt_uncertainty_stat *st)
+{
+    char m[32], sd[32], lo[32], hi[32];
+    result_text(m, sizeof m, st->mean / 1e3);
+    result_text(sd, sizeof sd, st->sd / 1e3);
+    result_text(lo, sizeof lo, st->q05 / 1e3);
+    result_text(hi, sizeof hi, st->q95 / 1e3);
+    snprintf(buf, len, "%s %s ± %s kN·m (90 %%: %s–%s)", sym, m, sd, lo, hi);
+}
+
+/* :uncertain gives the results panel "T mean ± sd kN·m (90 %: q05–q95)"
+ * from 1000 samples with seed 1 — the core's numbers to the digit — and
+ * the slip plot its 90 % band; :band off and :uncertain off take them away. */
+static void test_uncertainty_panel(void)
+{
+    scr_session *s = start(40, 120, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":uncertain soil.cohesion=0.8kPa" KEY_S_ENTER);
+    WAIT(s, "spreads: soil.cohesion ± 0.8 kPa");
+    tt_scenario sc;
+    tt_scenario_default(&sc);
+    tt_spread_set sp;
+    tt_spread_clear(&sp);
+    tt_spread_assign(&sp, tt_param_find("soil.cohesion"), "0.8kPa", NULL, 0);
+    static tt_uncertainty_run run;
+    static tt_uncertainty_summary sum;
+    CHECK(tt_uncertainty_begin(&run, &sc, &sp, TT_UNCERTAINTY_DEFAULT_SAMPLES, TT_UNCERTAINTY_DEFAULT_SEED, NULL, 0) ==
+              TT_OK, "no Monte Carlo at the default");
+    tt_uncertainty_finish(&run);
+    tt_uncertainty_summarise(&run, NULL, &sum);
+    tt_uncertainty_end(&run);
+    char want[160];
+    spread_text(want, sizeof want, "T", &sum.stat[TT_OUT_T_OUTER]);
+    WAIT(s, want);
+    WAIT(s, "[modified]");                  /* a spread is an unsaved change too */
+    /* the slip plot (the first view) draws the band */
+    WAIT(s, "M_o 90 % band");
+    scr_send(s, ":band off" KEY_S_ENTER);
+    WAIT_GONE(s, "M_o 90 % band");
+    scr_send(s, ":band on" KEY_S_ENTER);
+    WAIT(s, "M_o 90 % band");
+    /* an input that does not act keeps its spread, unsampled */
+    scr_send(s, ":uncertain turn.skid_inner=0.05" KEY_S_ENTER);
+    WAIT(s, "does not act in this scenario");
+    scr_send(s, ":uncertain off" KEY_S_ENTER);
+    WAIT_GONE(s, want);
+    WAIT_GONE(s, "M_o 90 % band");
+    scr_send(s, ":uncertain soil.cohesion=-1kPa" KEY_S_ENTER);
+    WAIT(s, "out of range; allowed 0");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* :fieldcheck with a spread: each run inside or outside its predicted
+ * 90 % band, and the fraction inside beside the MAPE. */
+static void test_fieldcheck_band(void)
+{
+    char path[4096];
+    if (!realpath("tests/data/field-example.csv", path)) {
+        failf("tests/data/field-example.csv not found (run from the repository root)");
+        return;
+    }
+    scr_session *s = start(60, 200, NULL);   /* tall: the band's table on the first page */
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":uncertain soil.cohesion=0.3kPa" KEY_S_ENTER);
+    WAIT(s, "spreads:");
+    char cmd[4200];
+    snprintf(cmd, sizeof cmd, ":fieldcheck %s" KEY_S_ENTER, path);
+    scr_send(s, cmd);
+    WAIT(s, "MAPE");
+    WAIT(s, "Runs inside the predicted 90 % band");
+    WAIT(s, "beside MAPE");
     quit_without_saving(s);
     scr_close(s);
 }
@@ -727,6 +1239,89 @@ static void test_startup_exit_codes(void)
     scr_home_remove(home);
 }
 
+/* A field that does not act says so and why, in its hint and when edited
+ * (dim alone says nothing). */
+static void test_inactive_field_says_why(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    CHECK(scr_goto_field(s, "turn.skid_inner"), "cannot select turn.skid_inner");
+    WAIT(s, "does not act here: only a general turn has an inner skid");
+    scr_send(s, KEY_S_ENTER);
+    WAIT(s, "[does not act]");
+    scr_send(s, "\025" "0.3" KEY_S_ENTER);              /* Ctrl-U, a new value */
+    WAIT(s, "turn.skid_inner = 0.3 (does not act here: only a general turn");
+    scr_send(s, "+");
+    WAIT(s, "turn.skid_inner = 0.31 (does not act here");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
+/* TERM=dumb cannot show a form: refused like an unknown terminal type. */
+static void test_dumb_terminal_refused(void)
+{
+    const char *env[] = { "TERM=dumb", NULL };
+    scr_session *s = scr_open(binary, NULL, 24, 80, env, NULL);
+    cur_session = s;
+    CHECK(s, "cannot start");
+    WAIT(s, "cannot move the cursor");
+    int st = -1;
+    CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st) && st == 69, "TERM=dumb: exit status %d, wanted 69", st);
+    scr_close(s);
+}
+
+/* A long batch run stops on SIGINT with what was done written: the file
+ * is complete (every line whole), the exit status 130, no temporary left. */
+static void test_batch_interrupt_keeps_work(void)
+{
+    char home[256];
+    CHECK(scr_home_new(home, sizeof home), "cannot make a throwaway home");
+    char out[512], errf[512];
+    snprintf(out, sizeof out, "%s/grid.csv", home);
+    snprintf(errf, sizeof errf, "%s/err.txt", home);
+    pid_t pid = fork();
+    if (pid == 0) {
+        signal(SIGINT, SIG_DFL);   /* as from a shell's foreground */
+        int fd = open(errf, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        dup2(fd, 2);
+        execl(binary, binary, "--batch", "--format", "csv", "--set", "model.kinematics=predicted", "--set",
+              "model.tolerance=1e-9", "--sweep", "turn.sprocket_speed_outer=1:60:0.2", "--sweep",
+              "soil.cohesion=1kPa:20kPa:0.06kPa", "-o", out, (char *)NULL);
+        _exit(127);
+    }
+    usleep(500000);
+    kill(pid, SIGINT);
+    int st = 0;
+    waitpid(pid, &st, 0);
+    CHECK(WIFEXITED(st) && WEXITSTATUS(st) == 130, "exit status %d (signal %d), wanted 130",
+          WIFEXITED(st) ? WEXITSTATUS(st) : -1, WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+    FILE *f = fopen(out, "r");
+    CHECK(f, "%s not written", out);
+    char line[8192];
+    size_t rows = 0, commas0 = 0;
+    bool whole = true;
+    while (fgets(line, sizeof line, f)) {
+        size_t c = 0;
+        for (char *p = line; *p; p++) c += *p == ',';
+        if (rows == 0) commas0 = c;
+        else if (c != commas0 || line[strlen(line) - 1] != '\n') whole = false;
+        rows++;
+    }
+    fclose(f);
+    CHECK(rows > 1 && whole, "%zu rows, every one whole: %d", rows, whole);
+    CHECK(file_has(errf, "trackturn: interrupted after"), "no word of the interruption on stderr");
+    CHECK(file_has(errf, "the output holds those"), "stderr does not say what the file holds");
+    DIR *d = opendir(home);
+    struct dirent *e;
+    bool temp = false;
+    while (d && (e = readdir(d)) != NULL)
+        temp |= strncmp(e->d_name, ".trackturn-", 11) == 0;
+    if (d) closedir(d);
+    CHECK(!temp, "a temporary file is left in %s", home);
+    scr_home_remove(home);
+}
+
 /* Every signal whose default action ends the process leaves the terminal
  * as the shell needs it: line mode with echo, the normal screen. */
 static void test_signals_restore_terminal(void)
@@ -779,11 +1374,22 @@ int main(int argc, char **argv)
         { "ascii_fallback", test_ascii_fallback },
         { "predicted_mode", test_predicted_mode },
         { "fieldcheck_overlay", test_fieldcheck_overlay },
+        { "sensitivity_view", test_sensitivity_view },
+        { "uncertainty_panel", test_uncertainty_panel },
+        { "fieldcheck_band", test_fieldcheck_band },
         { "signals_restore_terminal", test_signals_restore_terminal },
+        { "full_window_plot", test_full_window_plot },
+        { "legend_marks_are_curve_marks", test_legend_marks_are_curve_marks },
+        { "wide_layout_no_touching", test_wide_layout_no_touching },
+        { "plot_options", test_plot_options },
+        { "export_by_extension", test_export_by_extension },
         { "shipped_preset_not_shadowed_silently", test_shipped_preset_not_shadowed_silently },
         { "save_conflicts", test_save_conflicts },
         { "measured_runs_not_lost", test_measured_runs_not_lost },
         { "startup_exit_codes", test_startup_exit_codes },
+        { "inactive_field_says_why", test_inactive_field_says_why },
+        { "dumb_terminal_refused", test_dumb_terminal_refused },
+        { "batch_interrupt_keeps_work", test_batch_interrupt_keeps_work },
     };
     for (size_t i = 0; i < sizeof tests / sizeof tests[0]; i++) {
         bool wanted = argc == 2;

@@ -4,7 +4,7 @@
  * GSL's adaptive QAGP nested in x and y, with break points at the
  * singular lines. Nothing is shared with core/patch.c but the inputs.
  *
- * A pressure varying along the track (docs/model.md §11) is read from the
+ * A pressure varying along the track (docs/model.md §12) is read from the
  * input's profile parameters and written out literally too: the trend
  * a + k (y - y0) on the contact [lo, hi] times the wheel form
  * 1 - cos(2 pi n (y + L/2)/L) as in the docs (not the even form the core
@@ -46,7 +46,7 @@ static void ref_contact(const tt_patch_input *in, double *lo, double *hi)
     *hi = ref_varying(in) ? in->pressure.hi : 0.5 * in->length;
 }
 
-/* p(y)/p_m, docs/model.md §11 */
+/* p(y)/p_m, docs/model.md §12 */
 static double ref_shape(const tt_patch_input *in, double y)
 {
     const tt_pressure *p = &in->pressure;

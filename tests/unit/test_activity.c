@@ -125,7 +125,7 @@ static const base_case BASES[] = {
                                   { "turn.sprocket_speed_outer", "15" } } },
     { "running gear only", { { "turn.sinkage", "0" }, { "model.motion_resistance", "on" },
                              { "model.running_gear_coefficient", "0.05" } } },
-    /* load transfer and pressure distribution (docs/model.md §11) */
+    /* load transfer and pressure distribution (docs/model.md §12) */
     { "CG height", { { "vehicle.cg_height", "1 m" } } },
     { "linear, CG ahead", { { "model.pressure", "linear" }, { "vehicle.cg_offset", "0.2 m" } } },
     { "linear, CG behind, high", { { "model.pressure", "linear" }, { "vehicle.cg_offset", "-0.1 m" },

@@ -1,5 +1,5 @@
 /* test_loads.c — load transfer and the pressure along the tracks
- * (docs/model.md §11): the profiles carry the load and its moment, the two
+ * (docs/model.md §12): the profiles carry the load and its moment, the two
  * tracks carry m g, the paper's inputs give the paper's model bit for bit,
  * and the symmetries of the turn hold (mirror, pivot) or break the way the
  * physics says. */

@@ -285,7 +285,7 @@ static void closed_form_matches_reference(void **state)
     }
 }
 
-/* ---- a pressure varying along the track (docs/model.md §11) ---------------- */
+/* ---- a pressure varying along the track (docs/model.md §12) ---------------- */
 
 static tt_pressure profile(int model, int wheels, double L, double e)
 {

@@ -37,6 +37,18 @@ app_reaction actions_assign(app_state *a, const tt_param *p, const char *text)
     return accept(a, &tmp);
 }
 
+void actions_say_value(app_state *a, const tt_param *p, const char *shown)
+{
+    char own[96];
+    if (!shown) {
+        tt_param_format(p, &a->cur, own, sizeof own);
+        shown = own;
+    }
+    const char *why = tt_param_inactive_reason(&a->cur, p);
+    if (why) state_message(a, false, "%s = %s (does not act here: %s)", p->key, shown, why);
+    else state_message(a, false, "%s = %s", p->key, shown);
+}
+
 app_reaction actions_set_value(app_state *a, const tt_param *p, double value)
 {
     char err[512];
@@ -47,10 +59,7 @@ app_reaction actions_set_value(app_state *a, const tt_param *p, double value)
     tt_scenario tmp = a->cur;
     tt_param_set(&tmp, p, value);
     app_reaction r = accept(a, &tmp);
-    if (!(r & APP_REACT_RECOMPUTE)) return r;
-    char shown[96];
-    tt_param_format(p, &a->cur, shown, sizeof shown);
-    state_message(a, false, "%s = %s", p->key, shown);
+    if (r & APP_REACT_RECOMPUTE) actions_say_value(a, p, NULL);
     return r;
 }
 
@@ -104,6 +113,51 @@ app_reaction actions_plot_show(app_state *a, app_view view)
     return APP_REACT_NONE;
 }
 
+app_reaction actions_plot_spec(app_state *a, const char *spec)
+{
+    figure_kind kind = state_view_kind(a->view);
+    bool kind_given = false;
+    figure_options opts = a->plot_opts;
+    char err[512], unused[512];
+    if (figure_spec_parse(spec, &kind, &kind_given, &opts, unused, sizeof unused, err, sizeof err) != TT_OK) {
+        state_message(a, true, ":plot %s", err);
+        return APP_REACT_NONE;
+    }
+    app_view view;
+    if (kind == FIGURE_FIELD) {
+        state_message(a, true, ":plot field: the field-check figure belongs to :fieldcheck FILE "
+                      "(p in its report)");
+        return APP_REACT_NONE;
+    }
+    if (!state_view_parse(figure_kind_name(kind), &view))
+        view = a->view;
+    bool changed = memcmp(&opts, &a->plot_opts, sizeof opts) != 0;
+    a->plot_opts = opts;
+    a->view = view;
+    if (changed)
+        a->fig_view = -1;               /* the cached figure has the old options */
+    char what[256] = "";
+    if (kind != FIGURE_TOP) {
+        what[0] = ' ';
+        what[1] = '(';
+        figure_options_describe(kind, &opts, what + 2, sizeof what - 3);
+        strcat(what, ")");
+    }
+    state_message(a, false, "plot: %s%s%s%s", state_view_name(view), what, unused[0] ? "; " : "", unused);
+    return APP_REACT_NONE;
+}
+
+app_reaction actions_full_plot(app_state *a)
+{
+    a->full_plot = !a->full_plot;
+    if (a->full_plot)
+        state_message(a, false, "%s plot in the whole window; z returns, every key works",
+                      state_view_name(a->view));
+    else
+        state_message(a, false, "all panels back (z fills the window with the plot)");
+    return APP_REACT_LAYOUT;
+}
+
 app_reaction actions_plot_step(app_state *a, int dir)
 {
     return actions_plot_show(a, (app_view)(((int)a->view + dir + APP_VIEW_COUNT) % APP_VIEW_COUNT));
@@ -126,6 +180,7 @@ static void load_default(app_state *a)
     tt_scenario_default(&a->cur);
     a->ref = a->cur;
     memset(&a->meta, 0, sizeof a->meta);
+    tt_spread_clear(&a->ref_spreads);
     snprintf(a->meta.name, sizeof a->meta.name, "default");
     snprintf(a->preset_name, sizeof a->preset_name, "default");
     a->preset_path[0] = '\0';
@@ -165,6 +220,7 @@ tt_status actions_load_into(app_state *a, const char *ref, char *err, size_t err
     }
     a->cur = a->ref = pr->scenario;
     a->meta = pr->meta;
+    a->ref_spreads = pr->meta.spreads;
     snprintf(a->preset_path, sizeof a->preset_path, "%s", path);
     a->preset_stamp = stamp;
     a->preset_shipped = shipped[0] && strncmp(path, shipped, strlen(shipped)) == 0;
@@ -271,6 +327,7 @@ static app_reaction ask_quit(app_state *a, bool scenario_dropped);
 static app_reaction saved(app_state *a, const char *path, const char *how)
 {
     a->ref = a->cur;
+    a->ref_spreads = a->meta.spreads;
     if (path != a->preset_path) snprintf(a->preset_path, sizeof a->preset_path, "%s", path);
     tt_file_stamp_of(a->preset_path, &a->preset_stamp);
     state_message(a, false, "saved %s%s", a->preset_path, how);
@@ -508,8 +565,11 @@ app_reaction actions_begin_edit(app_state *a)
         snprintf(prompt, sizeof prompt, "%s%s%s [%s]: ", p->label, p->symbol[0] ? " " : "", p->symbol,
                  p->unit && p->unit[0] ? p->unit : "-");
     }
-    if (!tt_param_is_active(&a->cur, p))
-        state_message(a, false, "note: %s does not matter in the current mode", p->key);
+    if (!tt_param_is_active(&a->cur, p)) {   /* the hint rows say why */
+        char marked[sizeof prompt + 16];
+        snprintf(marked, sizeof marked, "[does not act] %s", prompt);
+        return begin_line(a, APP_MODE_EDIT, marked, prefill, false, APP_COMPLETE_VALUE);
+    }
     return begin_line(a, APP_MODE_EDIT, prompt, prefill, false, APP_COMPLETE_VALUE);
 }
 
@@ -546,11 +606,7 @@ app_reaction actions_finish_edit(app_state *a, const char *line)
         t = with_unit;
     }
     app_reaction r = actions_assign(a, p, t);
-    if (r & APP_REACT_RECOMPUTE) {
-        char shown[96];
-        tt_param_format(p, &a->cur, shown, sizeof shown);
-        state_message(a, false, "%s = %s", p->key, shown);
-    }
+    if (r & APP_REACT_RECOMPUTE) actions_say_value(a, p, NULL);
     return r;
 }
 

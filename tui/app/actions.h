@@ -14,6 +14,10 @@
  * one that makes the scenario invalid (keeps the old one, says why);
  * APP_REACT_RECOMPUTE when accepted. */
 app_reaction actions_assign(app_state *a, const tt_param *p, const char *text);
+/* Say on the status line that p was set: "soil.cohesion = 5 kPa" (shown:
+ * the value as to be shown, NULL = its current value), and when p does not
+ * act here, that and why: such an input is accepted, and the user told so. */
+void actions_say_value(app_state *a, const tt_param *p, const char *shown);
 /* Set a numeric value already in SI (the step keys, reset) and say so. */
 app_reaction actions_set_value(app_state *a, const tt_param *p, double value);
 /* +/- and </>: the selected number steps (clamped to a closed bound),
@@ -26,6 +30,12 @@ app_reaction actions_reset_all(app_state *a);
 /* The next (dir 1) or previous (-1) plot view, or a given one. */
 app_reaction actions_plot_step(app_state *a, int dir);
 app_reaction actions_plot_show(app_state *a, app_view view);
+/* ":plot [KIND] [Z0=...] [sigma=A:B]" (figure.h figure_spec_parse): show
+ * the plot and take the user's sinkages and ranges; says what it drew and
+ * what does not act on this plot. */
+app_reaction actions_plot_spec(app_state *a, const char *spec);
+/* 'z': the plot in the whole window (every row but the status line), or back. */
+app_reaction actions_full_plot(app_state *a);
 
 /* The name that loads the built-in scenario (the title calls it so). */
 #define APP_DEFAULT_PRESET "default"

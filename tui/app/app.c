@@ -2,7 +2,10 @@
  * action of the current mode, then what its reaction asks for: the line
  * editor started, the results recomputed, the figure rebuilt, one paint.
  * After a change the plot is first drawn from a coarse sweep and refined
- * to one point per column as soon as no key is waiting.
+ * to one point per column as soon as no key is waiting; then, still only
+ * while no key is waiting, the sensitivities, the Monte Carlo of the inputs'
+ * spreads and the slip band are computed in slices of ANALYSIS_SLICE_MS
+ * (analysis.h), each followed by a repaint.
  *
  * TRACKTURN_TIMING=FILE: for benchmarks (tests/bench), append one line
  * "key_ms=<ms>" per handled key to FILE, measured from the moment the key
@@ -27,6 +30,7 @@
 #include "ui.h"
 
 #define CTRL_KEY(c) ((c) & 0x1f)
+#define ANALYSIS_SLICE_MS 4.0   /* idle work between two looks at the keyboard */
 
 /* ---- keys per mode ------------------------------------------------------------- */
 
@@ -144,6 +148,7 @@ static app_reaction key_normal(app_state *a, int ch)
     case KEYS_ACT_RESET_FIELD: return actions_reset_field(a);
     case KEYS_ACT_PLOT_NEXT: return actions_plot_step(a, 1);
     case KEYS_ACT_PLOT_PREV: return actions_plot_step(a, -1);
+    case KEYS_ACT_FULL_PLOT: return actions_full_plot(a);
     case KEYS_ACT_COMMAND: return actions_begin_command(a);
     case KEYS_ACT_HELP: a->mode = APP_MODE_HELP; a->help_top = 0; break;
     case KEYS_ACT_SAVE: return actions_save(a);
@@ -253,7 +258,8 @@ int app_run(const char *preset)
     int exit_code = 0;
     for (;;) {
         bool refine = state_figure_needs_refine(a);
-        int ch = ui_read_key(refine ? 0 : 250);   /* wake up to notice signals */
+        bool analyse = !refine && a->mode == APP_MODE_NORMAL && state_analysis_pending(a);
+        int ch = ui_read_key(refine || analyse ? 0 : 250);   /* wake up to notice signals */
         struct timespec t0;
         clock_gettime(CLOCK_MONOTONIC, &t0);
         int sig = term_take_terminate();
@@ -263,12 +269,15 @@ int app_run(const char *preset)
             if (refine) {   /* idle: bring the plot to full resolution */
                 state_update_figure(a, false);
                 ui_paint(a);
+            } else if (analyse && state_analysis_step(a, ANALYSIS_SLICE_MS)) {
+                ui_paint(a);
             }
             continue;
         }
         a->eval_ms = a->fig_ms = 0;
         app_reaction r = handle_key(a, ch);
         if (r & APP_REACT_QUIT) break;
+        if (r & APP_REACT_LAYOUT) ui_rebuild(a);
         if (r & APP_REACT_LINE) begin_line(a);
         if (r & APP_REACT_REDRAW_ALL) ui_redraw_all();
         if (a->eval_pending) {

@@ -9,6 +9,7 @@
 #include "figure.h"
 #include "model.h"
 #include "render.h"
+#include "tornado.h"
 
 typedef struct {
     bool utf8;   /* braille and box drawing allowed */
@@ -23,8 +24,11 @@ short plots_init_colors(short first_pair);
 void plots_draw_figure(WINDOW *win, const figure *fig, const plots_style *style);
 
 /* Top view of both tracks and the turning centre with the lateral
- * shear-stress field shaded over each contact patch. */
-void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, render_field field,
+ * shear stress or the ground pressure shaded over each contact patch. */
+void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, topview_field field,
                         const plots_style *style);
+
+/* The sensitivity view's tornado chart (tornado.h). */
+void plots_draw_tornado(WINDOW *win, const tornado *t, const plots_style *style);
 
 #endif

@@ -13,6 +13,7 @@
 #include <limits.h>
 #include <stdbool.h>
 #include <stddef.h>
+#include "analysis.h"
 #include "fields.h"
 #include "figure.h"
 #include "layout.h"
@@ -38,12 +39,13 @@ typedef enum {
 /* What the plot panel shows. */
 typedef enum {
     APP_VIEW_SLIP, APP_VIEW_SINKAGE, APP_VIEW_TORQUE,
-    APP_VIEW_TOPVIEW,      /* top view: the lateral shear stress over the patches */
-    APP_VIEW_PRESSURE,     /* top view: the ground pressure p(x, y) (docs/model.md §11) */
+    APP_VIEW_TOPVIEW,       /* top view: the lateral shear stress over the patches */
+    APP_VIEW_PRESSURE,      /* top view: the ground pressure p(x, y) (docs/model.md §12) */
+    APP_VIEW_SENSITIVITY,   /* the tornado chart of one result (:sensitivity) */
     APP_VIEW_COUNT
 } app_view;
 
-/* The views drawn as a top view of the tracks (no figure, no export). */
+/* The views drawn as a top view of the tracks. */
 static inline bool state_view_is_top(app_view view)
 {
     return view == APP_VIEW_TOPVIEW || view == APP_VIEW_PRESSURE;
@@ -56,7 +58,8 @@ typedef enum {
     APP_REACT_RECOMPUTE = 1 << 0,   /* the scenario changed: results and figure are stale */
     APP_REACT_LINE = 1 << 1,        /* start the line editor that a->line describes */
     APP_REACT_REDRAW_ALL = 1 << 2,  /* repaint every cell of the terminal (Ctrl-L) */
-    APP_REACT_QUIT = 1 << 3         /* leave the main loop */
+    APP_REACT_QUIT = 1 << 3,        /* leave the main loop */
+    APP_REACT_LAYOUT = 1 << 4       /* the panels move (full-window plot): rebuild them */
 } app_reaction;
 
 /* The line editor an action asks for (APP_REACT_LINE). */
@@ -67,7 +70,7 @@ typedef enum {
 } app_completion;
 
 typedef struct {
-    char prompt[160];
+    char prompt[192];
     char prefill[TT_PRESET_NAME_MAX]; /* a value, or a preset name to save as */
     bool history;           /* accepted lines go to the history */
     app_completion complete;
@@ -104,7 +107,9 @@ typedef struct {
     tt_file_stamp preset_stamp; /* preset_path as loaded or last saved: a newer edit is not overwritten */
     bool preset_shipped;        /* a shipped file: saving asks for a name */
     bool preset_shadows;        /* a user preset that hides the shipped one of its name */
-    tt_preset_meta meta;        /* name, description, source written on save */
+    tt_preset_meta meta;        /* name, description, source and the inputs' spreads
+                                   ([uncertainty], :uncertain) written on save */
+    tt_spread_set ref_spreads;  /* the spreads as loaded (or last saved): changes are unsaved too */
 
     tt_cancel_fn cancel;        /* set by the loop: a solve stops when it says so (a key or a */
     void *cancel_ctx;           /* signal waiting), and the results stay stale until redone */
@@ -116,7 +121,9 @@ typedef struct {
     double eval_ms, fig_ms;     /* time spent in the model and the figure (TRACKTURN_TIMING) */
 
     app_view view;
-    figure fig;                 /* cached: rebuilt only when generation or view changes */
+    bool full_plot;             /* 'z': the plot fills the window */
+    figure_options plot_opts;   /* the user's sinkages and ranges (:plot ... Z0= sigma=) */
+    figure fig;                 /* cached: rebuilt only when generation, view or options change */
     unsigned fig_generation;
     int fig_view;               /* -1 = none */
     size_t fig_points;
@@ -153,6 +160,12 @@ typedef struct {
     figure fc_fig;              /* predicted against measured with the 1:1 line (E6) */
     bool fc_fig_ok, report_plot; /* report_plot: the report shows fc_fig ('p' toggles) */
 
+    /* sensitivity and uncertainty, computed between keys (analysis.h) */
+    analysis *an;               /* NULL when out of memory: the features are off */
+    tt_output sens_result;      /* the tornado's result (:sensitivity RESULT), T_outer at start */
+    bool band;                  /* the slip plot draws the 90 % band when spreads are set (:band) */
+    figure band_fig;            /* the slip figure with its band, as last drawn */
+
     app_question ask;           /* of APP_MODE_ASK */
     bool quit_after_save;       /* a save started from the quit question */
 } app_state;
@@ -174,8 +187,8 @@ void state_set_scenario(app_state *a, const tt_scenario *s);
  * a->result after a change calls this first. */
 void state_evaluate(app_state *a);
 
-/* Rebuild the cached figure of the plot view if the scenario, the view
- * or the plot's size changed. coarse: a quick 25-point figure, so the
+/* Rebuild the cached figure of the plot view if the scenario, the view,
+ * its options or the plot's size changed. coarse: a quick 25-point figure, so the
  * repaint after a keystroke stays within a frame even where the integrals
  * are slow (pivot turns); state_figure_needs_refine then says that a full
  * one is due. */
@@ -185,7 +198,19 @@ bool state_figure_needs_refine(const app_state *a);
 /* Show a text report full screen (takes text, malloc'ed; lines end in '\n'). */
 void state_show_report(app_state *a, const char *title, char *text, size_t len);
 
+/* What the sensitivity view, the results panel's ± and the slip band need
+ * now, whether any of it is still to be computed, and a slice of that
+ * work of about budget_ms (true when the screen should be repainted). */
+void state_analysis_request(const app_state *a, analysis_request *rq);
+bool state_analysis_pending(const app_state *a);
+bool state_analysis_step(app_state *a, double budget_ms);
+/* The slip figure with the band, when the band is shown and has samples;
+ * else NULL (draw a->fig). */
+const figure *state_band_figure(app_state *a);
+
 const char *state_view_name(app_view view);        /* "slip", "sinkage", "torque", "top" */
 bool state_view_parse(const char *name, app_view *view);
+/* The figure kind a view draws (FIGURE_TOP for the top view). */
+figure_kind state_view_kind(app_view view);
 
 #endif

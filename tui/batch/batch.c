@@ -14,6 +14,7 @@
 #include "budget.h"
 
 #include "batch_write.h"
+#include "study.h"
 
 /* ---- --set --------------------------------------------------------------- */
 
@@ -64,6 +65,30 @@ int batch_apply_set(batch_job *job, const char *assignment, char *err, size_t er
     size_t row = param_row(p);
     if (row < BATCH_MAX_KEYS)
         job->set_by_user[row] = true;
+    return 0;
+}
+
+/* ---- --uncertain ---------------------------------------------------------- */
+
+int batch_apply_uncertain(batch_job *job, const char *assignment, char *err, size_t errlen)
+{
+    char key[96];
+    const char *value;
+    if (!split_assignment(assignment, key, sizeof key, &value)) {
+        snprintf(err, errlen, "--uncertain '%s': expected KEY=SD, e.g. --uncertain soil.cohesion=0.5kPa", assignment);
+        return EX_USAGE;
+    }
+    const tt_param *p = tt_param_find(key);
+    if (!p) {
+        snprintf(err, errlen, "--uncertain %s: unknown key '%s' (trackturn(1) lists the keys, e.g. soil.cohesion)",
+                 assignment, key);
+        return EX_USAGE;
+    }
+    char why[320];
+    if (tt_spread_assign(&job->spreads, p, value, why, sizeof why) != TT_OK) {
+        snprintf(err, errlen, "--uncertain %s: %s", assignment, why);
+        return EX_DATAERR;
+    }
     return 0;
 }
 
@@ -212,8 +237,9 @@ static void eval_point(const batch_job *job, const size_t *idx, batch_point *pt)
                  : tt_strerror(pt->status));
         return;
     }
-    pt->kind = BATCH_POINT_FAILED;
-    snprintf(pt->message, sizeof pt->message, "the model failed: %s", tt_strerror(pt->status));
+    pt->kind = BATCH_POINT_FAILED;     /* a spent budget, a sinkage that overflows: the reason */
+    snprintf(pt->message, sizeof pt->message, "the model failed: %s",
+             pt->result.message[0] ? pt->result.message : tt_strerror(pt->status));
 }
 
 /* "point 3 (turn.slip_outer = 0.15, turn.sinkage = 8 cm)" */
@@ -284,6 +310,11 @@ int batch_check(const batch_job *job, FILE *err)
     return 0;
 }
 
+bool batch_is_study(const batch_job *job)
+{
+    return job->nsweeps == 0 && (job->sensitivity || tt_spread_count(&job->spreads) > 0);
+}
+
 /* ---- progress on a terminal ------------------------------------------------------- */
 
 #define PROGRESS_AFTER_S 2.0    /* shown once a run has taken this long */
@@ -340,13 +371,15 @@ int batch_run(const batch_job *job, FILE *out, FILE *err)
     int checked = batch_check(job, err);
     if (checked != 0)
         return checked;
+    if (batch_is_study(job))
+        return study_run(job, out, err);
     size_t total = total_points(job);
 
     locale_t c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
     locale_t previous = c_locale ? uselocale(c_locale) : (locale_t)0;
 
     batch_writer w = { .out = out, .job = job,
-                       .predicted = job->base.model.kinematics == TT_KIN_PREDICTED,
+                       .predicted = job->base.model.kinematics == TT_KIN_PREDICTED, .ascii = job->ascii,
                        .loads = batch_loads_in_play(job) };
     batch_write_begin(&w);
     batch_point *pt = malloc(sizeof *pt);

@@ -15,7 +15,9 @@
 #include <stdio.h>
 #include "cli.h"
 #include "model.h"
+#include "output.h"
 #include "scenario.h"
+#include "spread.h"
 
 #define BATCH_MAX_POINTS 100000   /* a grid larger than this is refused */
 #define BATCH_MAX_KEYS   64       /* >= rows of the key table */
@@ -47,10 +49,22 @@ typedef struct {
     batch_sweep sweeps[CLI_MAX_SWEEPS];
     size_t nsweeps;
     cli_format format;
+    /* sensitivity and uncertainty at the point (study.c) */
+    bool sensitivity;              /* --sensitivity */
+    tt_output sensitivity_result;  /* its RESULT, TT_OUT_COUNT = all */
+    tt_spread_set spreads;         /* the preset's [uncertainty], then every --uncertain */
+    size_t samples;
+    uint64_t seed;
     /* NULL, or a flag a signal handler sets: the run stops at once (the
      * point being solved is cancelled), with what was done written */
     const volatile sig_atomic_t *stop;
+    bool ascii;                    /* the table goes to a terminal that is not UTF-8 */
 } batch_job;
+
+/* Apply one "KEY=SD[unit][,uniform]" to job->spreads. 0, EX_USAGE (no '=',
+ * unknown key) or EX_DATAERR (bad value, unit, range, a choice) with the
+ * message in err. */
+int batch_apply_uncertain(batch_job *job, const char *assignment, char *err, size_t errlen);
 
 /* Apply one "KEY=VALUE" to job->base. 0, EX_USAGE (no '=', unknown key) or
  * EX_DATAERR (bad value, unit or range) with the message in err. */
@@ -61,6 +75,10 @@ int batch_apply_set(batch_job *job, const char *assignment, char *err, size_t er
  * EX_USAGE with every problem reported on err. Call it before creating an
  * output file, so that a run that cannot start leaves no file behind. */
 int batch_check(const batch_job *job, FILE *err);
+
+/* Whether the job is a sensitivity or uncertainty study of its point
+ * (study.h) rather than a table of results. */
+bool batch_is_study(const batch_job *job);
 
 /* Exit status of a run that job->stop ended (as a shell reports SIGINT). */
 #define BATCH_INTERRUPTED 130

@@ -5,6 +5,7 @@
  * the man page. CSV and JSON are SI with every digit needed to read the
  * double back exactly; the table is rounded, in display units. */
 #include "batch_write.h"
+#include "textw.h"
 #include "bekker.h"
 #include "json.h"
 
@@ -29,38 +30,55 @@ int batch_format_number(char *buf, size_t len, double v)
     return snprintf(buf, len, "%.17g", v);
 }
 
-static void put_number(FILE *f, double v)
+void batch_csv_text(FILE *out, const char *s)
+{
+    if (strpbrk(s, ",\"\n")) {
+        fputc('"', out);
+        for (; *s; s++) {
+            if (*s == '"')
+                fputc('"', out);
+            fputc(*s, out);
+        }
+        fputc('"', out);
+    } else {
+        fputs(s, out);
+    }
+}
+
+void batch_put_number(FILE *f, double v)
 {
     char buf[40];
     batch_format_number(buf, sizeof buf, v);
     fputs(buf, f);
 }
 
-static void json_number(FILE *f, double v)
+void batch_json_number(FILE *f, double v)
 {
-    if (isfinite(v)) put_number(f, v);
+    if (isfinite(v)) batch_put_number(f, v);
     else             fputs("null", f);
 }
 
 /* Characters on screen of UTF-8 text (continuation bytes do not count). */
-static int text_width(const char *s)
+/* s padded with blanks to width columns, left or right aligned. On a
+ * terminal that is not UTF-8 (ascii) the table goes out in ASCII
+ * (textout.h): the padding then counts the ASCII spelling ("phi",
+ * "gamma_s"), so the columns stay straight. */
+void batch_put_padded(FILE *f, const char *s, int width, bool right, bool ascii)
 {
-    int w = 0;
-    for (; *s; s++)
-        if (((unsigned char)*s & 0xC0) != 0x80)
-            w++;
-    return w;
-}
-
-/* s padded with blanks to width columns, left or right aligned. */
-static void put_padded(FILE *f, const char *s, int width, bool right)
-{
-    int pad = width - text_width(s);
+    char shown[512];
+    if (ascii)
+        s = textw_render(s, false, shown, sizeof shown);
+    int pad = width - textw_width(s);
     if (right)
         for (int i = 0; i < pad; i++) fputc(' ', f);
     fputs(s, f);
     if (!right)
         for (int i = 0; i < pad; i++) fputc(' ', f);
+}
+
+static void put_padded(const batch_writer *w, const char *s, int width, bool right)
+{
+    batch_put_padded(w->out, s, width, right, w->ascii);
 }
 
 /* A number for people: 4 significant digits in a display unit. */
@@ -130,7 +148,7 @@ static const char *track_source(const batch_job *job, const track_field *f)
 {
     const tt_model_options *m = &job->base.model;
     if (batch_loads_in_play(job) && (!strcmp(f->name, "normal_load") || !strcmp(f->name, "pressure")))
-        return "extension: load transfer (docs/model.md §11)";
+        return "extension: load transfer (docs/model.md §12)";
     if (m->kinematics == TT_KIN_PREDICTED &&
         (!strcmp(f->name, "slip") || !strcmp(f->name, "ground_speed")))
         return "extension E4 (predicted from the equilibrium)";
@@ -194,7 +212,7 @@ static void csv_point(batch_writer *w, const batch_point *pt)
 {
     FILE *f = w->out;
     for (size_t k = 0; k < w->job->nsweeps; k++) {
-        put_number(f, pt->swept[k]);
+        batch_put_number(f, pt->swept[k]);
         fputc(',', f);
     }
     if (pt->kind == BATCH_POINT_OK) {
@@ -208,21 +226,21 @@ static void csv_point(batch_writer *w, const batch_point *pt)
         };
         for (size_t c = 0; c < NCSV_COLUMNS; c++) {
             if (c) fputc(',', f);
-            put_number(f, v[c]);
+            batch_put_number(f, v[c]);
         }
         if (w->predicted) {
-            fputc(',', f); put_number(f, r->outer.slip);
-            fputc(',', f); put_number(f, r->inner.slip);
-            fputc(',', f); put_number(f, r->offset_s0);
-            fputc(',', f); put_number(f, r->outer.torque_from_shear);
-            fputc(',', f); put_number(f, r->inner.torque_from_shear);
+            fputc(',', f); batch_put_number(f, r->outer.slip);
+            fputc(',', f); batch_put_number(f, r->inner.slip);
+            fputc(',', f); batch_put_number(f, r->offset_s0);
+            fputc(',', f); batch_put_number(f, r->outer.torque_from_shear);
+            fputc(',', f); batch_put_number(f, r->inner.torque_from_shear);
         }
         if (w->loads) {
             char word[32];
             pressure_word(&pt->scenario, word, sizeof word);
-            fputc(',', f); put_number(f, r->outer.normal_load);
-            fputc(',', f); put_number(f, r->inner.normal_load);
-            fputc(',', f); put_number(f, r->loads.centre);
+            fputc(',', f); batch_put_number(f, r->outer.normal_load);
+            fputc(',', f); batch_put_number(f, r->inner.normal_load);
+            fputc(',', f); batch_put_number(f, r->loads.centre);
             fprintf(f, ",%s", word);
         }
     } else {
@@ -277,7 +295,7 @@ static void json_inputs(batch_writer *w)
             tt_param_format_number(p, tt_param_get(s, p), word, sizeof word);
             json_string(f, word);
         } else {
-            json_number(f, tt_param_get(s, p));
+            batch_json_number(f, tt_param_get(s, p));
         }
         fputs(", \"unit\": ", f);
         json_string(f, p->quantity == TT_Q_CHOICE ? "" : tt_units_si_name(p->quantity));
@@ -328,7 +346,7 @@ static void json_fields(batch_writer *w)
         json_field(f, "offset_s0", "m", "extension E4", false);
         json_field(f, "residual", "", "extension E4 (numerics)", false);
     }
-    const char *load_source = w->loads ? "extension: load transfer (docs/model.md §11)" : "paper (W/2 per track)";
+    const char *load_source = w->loads ? "extension: load transfer (docs/model.md §12)" : "paper (W/2 per track)";
     json_field(f, "W_outer", "N", load_source, false);
     json_field(f, "W_inner", "N", load_source, false);
     json_field(f, "load_centre", "m", w->loads ? load_source : "paper (uniform pressure)", false);
@@ -363,9 +381,9 @@ static void json_begin(batch_writer *w)
         const batch_sweep *sw = &job->sweeps[k];
         fputs(k ? ",\n    {\"key\": " : "\n    {\"key\": ", f);
         json_string(f, sw->param->key);
-        fputs(", \"start\": ", f); json_number(f, sw->start);
-        fputs(", \"stop\": ", f);  json_number(f, sw->stop);
-        fputs(", \"step\": ", f);  json_number(f, sw->step);
+        fputs(", \"start\": ", f); batch_json_number(f, sw->start);
+        fputs(", \"stop\": ", f);  batch_json_number(f, sw->stop);
+        fputs(", \"step\": ", f);  batch_json_number(f, sw->step);
         fputs(", \"unit\": ", f);  json_string(f, tt_units_si_name(sw->param->quantity));
         fprintf(f, ", \"points\": %zu}", sw->count);
     }
@@ -379,7 +397,7 @@ static void json_track(FILE *f, const tt_track_result *t)
     fputc('{', f);
     for (size_t i = 0; i < NTRACK_FIELDS; i++) {
         fprintf(f, "%s\"%s\": ", i ? ", " : "", track_fields[i].name);
-        json_number(f, track_value(t, &track_fields[i]));
+        batch_json_number(f, track_value(t, &track_fields[i]));
     }
     fputc('}', f);
 }
@@ -392,7 +410,7 @@ static void json_point(batch_writer *w, const batch_point *pt)
         fputs(k ? ", " : "", f);
         json_string(f, w->job->sweeps[k].param->key);
         fputs(": ", f);
-        json_number(f, pt->swept[k]);
+        batch_json_number(f, pt->swept[k]);
     }
     fputs("}, \"status\": ", f);
     json_string(f, point_status_word(pt));
@@ -414,28 +432,28 @@ static void json_point(batch_writer *w, const batch_point *pt)
     }
     const tt_result *r = &pt->result;
     fprintf(f, ",\n     \"results\": {\"straight\": %s, \"turning_radius\": ", r->straight ? "true" : "false");
-    if (r->straight) fputs("null", f); else json_number(f, r->turning_radius);
-    fputs(", \"yaw_rate\": ", f);        json_number(f, r->yaw_rate);
-    fputs(", \"centre_speed\": ", f);    json_number(f, r->centre_speed);
-    fputs(", \"steering_power\": ", f);  json_number(f, r->steering_power);
+    if (r->straight) fputs("null", f); else batch_json_number(f, r->turning_radius);
+    fputs(", \"yaw_rate\": ", f);        batch_json_number(f, r->yaw_rate);
+    fputs(", \"centre_speed\": ", f);    batch_json_number(f, r->centre_speed);
+    fputs(", \"steering_power\": ", f);  batch_json_number(f, r->steering_power);
     if (w->predicted) {
-        fputs(", \"offset_s0\": ", f);   json_number(f, r->offset_s0);
-        fputs(", \"residual\": ", f);    json_number(f, r->residual);
+        fputs(", \"offset_s0\": ", f);   batch_json_number(f, r->offset_s0);
+        fputs(", \"residual\": ", f);    batch_json_number(f, r->residual);
     }
     char word[32];
     pressure_word(&pt->scenario, word, sizeof word);
-    fputs(",\n      \"W_outer\": ", f);  json_number(f, r->outer.normal_load);
-    fputs(", \"W_inner\": ", f);         json_number(f, r->inner.normal_load);
-    fputs(", \"load_centre\": ", f);     json_number(f, r->loads.centre);
+    fputs(",\n      \"W_outer\": ", f);  batch_json_number(f, r->outer.normal_load);
+    fputs(", \"W_inner\": ", f);         batch_json_number(f, r->inner.normal_load);
+    fputs(", \"load_centre\": ", f);     batch_json_number(f, r->loads.centre);
     fputs(", \"pressure_model\": ", f);  json_string(f, word);
     fputs(",\n      \"outer\": ", f);
     json_track(f, &r->outer);
     fputs(",\n      \"inner\": ", f);
     json_track(f, &r->inner);
     fputs("},\n     \"accuracy\": {\"max_relative_error\": ", f);
-    json_number(f, r->max_relative_error);
+    batch_json_number(f, r->max_relative_error);
     fputs(", \"tolerance\": ", f);
-    json_number(f, pt->scenario.model.tolerance);
+    batch_json_number(f, pt->scenario.model.tolerance);
     fprintf(f, ", \"reached\": %s}}", pt->status == TT_OK ? "true" : "false");
 }
 
@@ -449,15 +467,19 @@ static void json_end(batch_writer *w)
 #define KNM 1e3   /* N*m per kN*m */
 #define KN  1e3
 
-static void table_header(batch_writer *w)
+void batch_write_title(FILE *f, const batch_job *job)
 {
-    const batch_job *job = w->job;
-    fprintf(w->out, "trackturn %s: %s%s%s%s\n", TT_VERSION,
+    fprintf(f, "trackturn %s: %s%s%s%s\n", TT_VERSION,
             job->scenario_name ? job->scenario_name : "built-in default scenario",
             job->scenario_origin ? " (" : "", job->scenario_origin ? job->scenario_origin : "",
             job->scenario_origin ? ")" : "");
     if (job->scenario_source && *job->scenario_source)
-        fprintf(w->out, "source: %s\n", job->scenario_source);
+        fprintf(f, "source: %s\n", job->scenario_source);
+}
+
+static void table_header(batch_writer *w)
+{
+    batch_write_title(w->out, w->job);
 }
 
 static void table_inputs(batch_writer *w)
@@ -477,8 +499,8 @@ static void table_inputs(batch_writer *w)
         tt_param_format(p, s, shown, sizeof shown);
         bool set = i < BATCH_MAX_KEYS && w->job->set_by_user[i];
         fprintf(f, "  %c ", set ? '*' : ' ');
-        put_padded(f, p->key, 32, false);
-        put_padded(f, p->symbol ? p->symbol : "", 6, false);
+        put_padded(w, p->key, 32, false);
+        put_padded(w, p->symbol ? p->symbol : "", w->ascii ? 9 : 6, false);   /* "gamma_s", "k_phi" */
         fputs(shown, f);
         fputs((p->flags & TT_PARAM_EXTENSION) ? "  [ext]\n" : "\n", f);
     }
@@ -486,7 +508,7 @@ static void table_inputs(batch_writer *w)
         fprintf(f, "  (%zu parameters that do not act in this scenario are not shown)\n", hidden);
 }
 
-static void table_row2(FILE *f, const char *sym, const char *what, const char *unit, double o, double i, double per)
+static void table_row2(const batch_writer *w, const char *sym, const char *what, const char *unit, double o, double i, double per)
 {
     char a[32], b[32];
     /* Integration noise (F_x of a locked track: 1e-11 kN beside 0.1 kN)
@@ -496,54 +518,58 @@ static void table_row2(FILE *f, const char *sym, const char *what, const char *u
     if (fabs(i) < 1e-7 * big) i = 0.0;
     human(a, sizeof a, o, per);
     human(b, sizeof b, i, per);
+    FILE *f = w->out;
     fputs("  ", f);
-    put_padded(f, sym, 5, false);
-    put_padded(f, what, 34, false);
-    put_padded(f, unit, 7, false);
-    put_padded(f, a, 12, true);
-    put_padded(f, b, 12, true);
+    put_padded(w, sym, 5, false);
+    put_padded(w, what, 34, false);
+    put_padded(w, unit, 7, false);
+    put_padded(w, a, 12, true);
+    put_padded(w, b, 12, true);
     fputc('\n', f);
 }
 
 /* A row of integrals with their absolute error estimates: a value no
  * larger than its own error (F_x of a locked track, 1e-5 N of noise beside
  * 100 N) is shown as zero. */
-static void table_row2e(FILE *f, const char *sym, const char *what, const char *unit, double o, double i,
+static void table_row2e(const batch_writer *w, const char *sym, const char *what, const char *unit, double o, double i,
                         double per, double err_o, double err_i)
 {
     if (fabs(o) <= err_o) o = 0.0;
     if (fabs(i) <= err_i) i = 0.0;
-    table_row2(f, sym, what, unit, o, i, per);
+    table_row2(w, sym, what, unit, o, i, per);
 }
 
-static void table_row1(FILE *f, const char *sym, const char *what, const char *unit, const char *value)
+static void table_row1(const batch_writer *w, const char *sym, const char *what, const char *unit, const char *value)
 {
+    FILE *f = w->out;
     fputs("  ", f);
-    put_padded(f, sym, 5, false);
-    put_padded(f, what, 34, false);
-    put_padded(f, unit, 7, false);
-    put_padded(f, value, 12, true);
+    put_padded(w, sym, 5, false);
+    put_padded(w, what, 34, false);
+    put_padded(w, unit, 7, false);
+    put_padded(w, value, 12, true);
     fputc('\n', f);
 }
 
-/* The load transfer and the pressure along the tracks (docs/model.md §11). */
-static void table_loads(FILE *f, const batch_point *pt)
+/* The load transfer and the pressure along the tracks (docs/model.md §12). */
+static void table_loads(const batch_writer *w, const batch_point *pt)
 {
     const tt_result *r = &pt->result;
     const tt_pressure *po = &r->outer.state.profile, *pi = &r->inner.state.profile;
-    char v[64], word[32];
-    table_row2(f, "p_pk", "peak ground pressure", "kPa", r->outer.pressure * tt_pressure_peak(po),
+    char v[64], word[32], line[256];
+    table_row2(w, "p_pk", "peak ground pressure", "kPa", r->outer.pressure * tt_pressure_peak(po),
                r->inner.pressure * tt_pressure_peak(pi), 1e3);
-    table_row2(f, "l_c", "contact length (an end lifted)", "m", po->hi - po->lo, pi->hi - pi->lo, 1.0);
+    table_row2(w, "l_c", "contact length (an end lifted)", "m", po->hi - po->lo, pi->hi - pi->lo, 1.0);
     human(v, sizeof v, r->loads.centre, 0.01);
-    table_row1(f, "e", "load resultant ahead of centre", "cm", v);
+    table_row1(w, "e", "load resultant ahead of centre", "cm", v);
     human(v, sizeof v, r->loads.lateral_accel, 1.0);
-    table_row1(f, "a_y", "centrifugal acceleration at CG", "m/s²", v);
+    table_row1(w, "a_y", "centrifugal acceleration at CG", "m/s²", v);
     pressure_word(&pt->scenario, word, sizeof word);
-    fprintf(f, "  pressure along the tracks: %s", word);
-    if (pt->scenario.model.pressure == TT_PRESSURE_WHEELS)
-        fprintf(f, ", peaks under %g road wheels per track", pt->scenario.vehicle.road_wheels);
-    fputs(" (docs/model.md §11)\n", f);
+    int n = snprintf(line, sizeof line, "  pressure along the tracks: %s", word);
+    if (pt->scenario.model.pressure == TT_PRESSURE_WHEELS && n > 0 && (size_t)n < sizeof line)
+        snprintf(line + n, sizeof line - (size_t)n, ", peaks under %g road wheels per track",
+                 pt->scenario.vehicle.road_wheels);
+    put_padded(w, line, 0, false);
+    put_padded(w, " (docs/model.md §12)\n", 0, false);
 }
 
 static void table_single(batch_writer *w, const batch_point *pt)
@@ -557,47 +583,47 @@ static void table_single(batch_writer *w, const batch_point *pt)
     fprintf(f, "\nResults: paper's model%s", pred ? " on predicted kinematics (extension E4)" : "");
     fputs("\n", f);
     fputs("                                                      outer       inner\n", f);
-    table_row2(f, "M_T", "lateral shear moment (9)", "kN·m", r->outer.MT, r->inner.MT, KNM);
-    table_row2(f, "M_d", "bulldozing moment (19)", "kN·m", r->outer.Md, r->inner.Md, KNM);
-    table_row2(f, "M", "turning resistance M_T+M_d (20)", "kN·m", r->outer.M, r->inner.M, KNM);
-    table_row2(f, "T", m->motion_resistance ? "sprocket torque (21)-(22) + E1" : "sprocket torque (21)-(22)",
+    table_row2(w, "M_T", "lateral shear moment (9)", "kN·m", r->outer.MT, r->inner.MT, KNM);
+    table_row2(w, "M_d", "bulldozing moment (19)", "kN·m", r->outer.Md, r->inner.Md, KNM);
+    table_row2(w, "M", "turning resistance M_T+M_d (20)", "kN·m", r->outer.M, r->inner.M, KNM);
+    table_row2(w, "T", m->motion_resistance ? "sprocket torque (21)-(22) + E1" : "sprocket torque (21)-(22)",
                "kN·m", r->outer.T, r->inner.T, KNM);
     if (pred)
-        table_row2(f, "T_eq", "equilibrium torque r·|F_y| (E4)", "kN·m", r->outer.torque_from_shear,
+        table_row2(w, "T_eq", "equilibrium torque r·|F_y| (E4)", "kN·m", r->outer.torque_from_shear,
                    r->inner.torque_from_shear, KNM);
-    table_row2e(f, "F_x", "lateral shear force (9)", "kN", r->outer.Fx, r->inner.Fx, KN,
+    table_row2e(w, "F_x", "lateral shear force (9)", "kN", r->outer.Fx, r->inner.Fx, KN,
                 r->outer.err_Fx, r->inner.err_Fx);
-    table_row2(f, "σ", pred ? "slip / skid (E4, predicted)" : "slip / skid (input)", "", r->outer.slip,
+    table_row2(w, "σ", pred ? "slip / skid (E4, predicted)" : "slip / skid (input)", "", r->outer.slip,
                r->inner.slip, 1.0);
-    table_row2(f, "Z_0", m->sinkage_source == TT_SINKAGE_BEKKER ? "sinkage (E2, Bekker)" : "sinkage (input)",
+    table_row2(w, "Z_0", m->sinkage_source == TT_SINKAGE_BEKKER ? "sinkage (E2, Bekker)" : "sinkage (input)",
                "cm", r->outer.sinkage, r->inner.sinkage, 0.01);
-    table_row2(f, "W", w->loads ? "normal load (load transfer, ext.)" : "normal load (W/2)", "kN",
+    table_row2(w, "W", w->loads ? "normal load (load transfer, ext.)" : "normal load (W/2)", "kN",
                r->outer.normal_load, r->inner.normal_load, KN);
     if (r->straight)
         snprintf(v, sizeof v, "straight");
     else
         human(v, sizeof v, r->turning_radius, 1.0);
-    table_row1(f, "R_s", "turning radius (16)", r->straight ? "" : "m", v);
+    table_row1(w, "R_s", "turning radius (16)", r->straight ? "" : "m", v);
     human(v, sizeof v, r->yaw_rate, 1.0);
-    table_row1(f, "ω_s", "yaw rate (17)", "rad/s", v);
+    table_row1(w, "ω_s", "yaw rate (17)", "rad/s", v);
     if (pred) {
         human(v, sizeof v, r->offset_s0, 0.01);
-        table_row1(f, "s_0", "turning-centre offset (E4)", "cm", v);
+        table_row1(w, "s_0", "turning-centre offset (E4)", "cm", v);
     }
 
     fputs("\nExtensions (not in the paper)                         outer       inner\n", f);
-    table_row2e(f, "F_y", "longitudinal shear force", "kN", r->outer.Fy, r->inner.Fy, KN,
+    table_row2e(w, "F_y", "longitudinal shear force", "kN", r->outer.Fy, r->inner.Fy, KN,
                 r->outer.err_Fy, r->inner.err_Fy);
-    table_row2(f, "T/r", "force the torque implies", "kN", r->outer.force_from_torque,
+    table_row2(w, "T/r", "force the torque implies", "kN", r->outer.force_from_torque,
                r->inner.force_from_torque, KN);
-    table_row2(f, "gap", "|F_y| - T/r, consistency (E5)", "kN", r->outer.gap, r->inner.gap, KN);
+    table_row2(w, "gap", "|F_y| - T/r, consistency (E5)", "kN", r->outer.gap, r->inner.gap, KN);
     if (w->loads)
-        table_loads(f, pt);
+        table_loads(w, pt);
     if (m->motion_resistance) {
-        table_row2(f, "R", "motion resistance (E1)", "kN", r->outer.motion_resistance,
+        table_row2(w, "R", "motion resistance (E1)", "kN", r->outer.motion_resistance,
                    r->inner.motion_resistance, KN);
         human(v, sizeof v, r->steering_power, 1e3);
-        table_row1(f, "P", "steering power (E1)", "kW", v);
+        table_row1(w, "P", "steering power (E1)", "kW", v);
     }
 
     if (m->sinkage_source == TT_SINKAGE_BEKKER) {
@@ -654,10 +680,10 @@ static void table_sweep_begin(batch_writer *w)
         for (size_t k = 0; k < w->job->nsweeps; k++) {
             const tt_param *p = w->job->sweeps[k].param;
             const char *t = line == 0 ? p->key : (p->unit ? p->unit : "");
-            put_padded(f, t, text_width(p->key) > SWEEP_W ? text_width(p->key) + 2 : SWEEP_W, false);
+            put_padded(w, t, textw_width(p->key) > SWEEP_W ? textw_width(p->key) + 2 : SWEEP_W, false);
         }
         for (size_t i = 0; i < nc; i++)
-            put_padded(f, line == 0 ? c[i].head : c[i].unit, SWEEP_W, true);
+            put_padded(w, line == 0 ? c[i].head : c[i].unit, SWEEP_W, true);
         fputc('\n', f);
     }
 }
@@ -669,7 +695,7 @@ static void table_sweep_point(batch_writer *w, const batch_point *pt)
         const tt_param *p = w->job->sweeps[k].param;
         char num[48];
         tt_param_format_number(p, pt->swept[k], num, sizeof num);
-        put_padded(f, num, text_width(p->key) > SWEEP_W ? text_width(p->key) + 2 : SWEEP_W, false);
+        put_padded(w, num, textw_width(p->key) > SWEEP_W ? textw_width(p->key) + 2 : SWEEP_W, false);
     }
     if (pt->kind != BATCH_POINT_OK) {
         fprintf(f, "   %s: %s\n", point_status_word(pt),
@@ -700,7 +726,7 @@ static void table_sweep_point(batch_writer *w, const batch_point *pt)
             snprintf(num, sizeof num, "straight");
         else
             human(num, sizeof num, v[i], c[i].per);
-        put_padded(f, num, SWEEP_W, true);
+        put_padded(w, num, SWEEP_W, true);
     }
     fputs(pt->status == TT_ERR_ACCURACY ? "  (accuracy not reached)\n" : "\n", f);
 }
@@ -715,7 +741,7 @@ static void table_sweep_end(batch_writer *w)
         fputs(";\nσ_o, σ_i predicted from the equilibrium, T_eq = r·|F_y| the equilibrium torques:\n"
               "extension E4", w->out);
     if (w->loads)
-        fputs(";\nW_o, W_i the normal loads with load transfer: extension (docs/model.md §11)", w->out);
+        fputs(";\nW_o, W_i the normal loads with load transfer: extension (docs/model.md §12)", w->out);
     fputs(".\n", w->out);
 }
 
