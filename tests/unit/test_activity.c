@@ -132,6 +132,8 @@ static const base_case BASES[] = {
                                    { "vehicle.cg_height", "1.2 m" } } },
     { "wheels", { { "model.pressure", "wheels" }, { "vehicle.road_wheels", "5" } } },
     { "wheels, none given", { { "model.pressure", "wheels" } } },
+    { "coulomb, linear, CG ahead", { { "model.shear_law", "coulomb" }, { "model.pressure", "linear" },
+                                     { "vehicle.cg_offset", "0.15 m" } } },
     { "wheels, CG ahead, bekker", { { "model.pressure", "wheels" }, { "vehicle.road_wheels", "4" },
                                     { "vehicle.cg_offset", "0.1 m" }, { "model.sinkage_source", "bekker" },
                                     { "vehicle.cg_height", "1 m" } } },
