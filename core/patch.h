@@ -51,6 +51,9 @@ typedef struct {
                            M_T, 10 % of tau b L for F_y, 100 % for F_x and Mlong) */
     size_t evaluations; /* integrand evaluations used */
     bool capped;        /* stopped short of the tolerance at max_evaluations or the budget */
+    size_t cells;       /* cells of the first partition (a star of up to four Duffy triangles
+                           around a singular point counts each triangle); 0 in closed form */
+    size_t regions;     /* boxes at the end of the adaptive refinement; 0 in closed form */
 } tt_patch_result;
 
 /* Fast adaptive path: Genz-Malik cubature on a partition that puts every

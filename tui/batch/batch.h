@@ -59,6 +59,11 @@ typedef struct {
      * point being solved is cancelled), with what was done written */
     const volatile sig_atomic_t *stop;
     bool ascii;                    /* the table goes to a terminal that is not UTF-8 */
+    /* --baseline PRESET: every point is compared with that preset's results */
+    bool has_baseline;
+    tt_result baseline;
+    const char *baseline_name;     /* the preset's name */
+    const char *baseline_origin;   /* its file */
 } batch_job;
 
 /* Apply one "KEY=SD[unit][,uniform]" to job->spreads. 0, EX_USAGE (no '=',

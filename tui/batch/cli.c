@@ -30,7 +30,7 @@ bool cli_format_parse(const char *name, cli_format *f)
     return false;
 }
 
-enum { OPT_FIELD_CHECK = 1000, OPT_UNCERTAIN, OPT_SAMPLES, OPT_SEED, OPT_SENSITIVITY };
+enum { OPT_FIELD_CHECK = 1000, OPT_UNCERTAIN, OPT_SAMPLES, OPT_SEED, OPT_SENSITIVITY, OPT_EXPLAIN, OPT_BASELINE };
 
 static const struct option long_options[] = {
     { "batch",       no_argument,       NULL, 'b' },
@@ -44,6 +44,8 @@ static const struct option long_options[] = {
     { "samples",     required_argument, NULL, OPT_SAMPLES },
     { "seed",        required_argument, NULL, OPT_SEED },
     { "sensitivity", optional_argument, NULL, OPT_SENSITIVITY },
+    { "explain",     required_argument, NULL, OPT_EXPLAIN },
+    { "baseline",    required_argument, NULL, OPT_BASELINE },
     { "help",        no_argument,       NULL, 'h' },
     { "version",     no_argument,       NULL, 'V' },
     { NULL, 0, NULL, 0 }
@@ -195,6 +197,14 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
                 return unknown_result(o->sensitivity_result, err, errlen);
             batch_only = true;
             break;
+        case OPT_EXPLAIN:
+            o->explain = optarg;
+            batch_only = true;
+            break;
+        case OPT_BASELINE:
+            o->baseline = optarg;
+            batch_only = true;
+            break;
         case 'h':
             o->help = true;
             break;
@@ -254,6 +264,21 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
                   "leave out --sweep and --plot");
         return EX_USAGE;
     }
+    if (o->explain && (o->nsweeps > 0 || o->plot || o->field_check || format_given || o->baseline)) {
+        tt_errorf(err, errlen, "--explain %s derives one result of one scenario as text: leave out "
+                  "--sweep, --plot, --field-check, --baseline and --format", o->explain);
+        return EX_USAGE;
+    }
+    if (o->baseline && (o->plot || o->field_check)) {
+        tt_errorf(err, errlen, "--baseline %s compares results (table, CSV, JSON): leave out --plot "
+                  "and --field-check", o->baseline);
+        return EX_USAGE;
+    }
+    if ((o->explain || o->baseline) && (o->sensitivity || o->nuncertain > 0)) {
+        tt_errorf(err, errlen, "--%s does not combine with --sensitivity or --uncertain: run them one at a time",
+                  o->explain ? "explain" : "baseline");
+        return EX_USAGE;
+    }
     return 0;
 }
 
@@ -263,6 +288,8 @@ void cli_print_usage(FILE *out)
 "usage: trackturn [PRESET]\n"
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... [--sweep KEY=START:STOP:STEP]...\n"
 "                 [--format table|csv|json] [-o FILE]\n"
+"                 [--baseline PRESET]\n"
+"       trackturn --batch [PRESET] [--set KEY=VALUE]... --explain RESULT\n"
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... --plot 'KIND [OPTIONS]' -o FILE\n"
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... --field-check RUNS.csv [--format ...]\n"
 "       trackturn --batch [PRESET] [--set KEY=VALUE]... --field-check RUNS.csv --plot field -o FILE.svg\n"
@@ -302,6 +329,11 @@ void cli_print_usage(FILE *out)
 "                            beside the linearised estimate; also per run of --field-check\n"
 "      --samples N           Monte Carlo samples (default 1000, at most 100000)\n"
 "      --seed S              Monte Carlo seed (default 1): the same seed, the same numbers\n"
+"      --baseline PRESET     add that preset's results (base_*) and the change (delta_*;\n"
+"                            the table: change in %) to every point\n"
+"      --explain RESULT      derive one result step by step with this scenario's numbers;\n"
+"                            RESULT is a CSV column: turning_radius, MT_outer, Md_outer,\n"
+"                            T_outer, Fy_inner, ... (trackturn(1) lists them)\n"
 "  -h, --help                this text\n"
 "  -V, --version             the version\n"
 "\n"
