@@ -12,33 +12,40 @@
 #include "equilibrium.h"
 #include "track.h"
 
-/* The patch integrals of one track: everything that does not depend on
- * the sinkage (M_T does not; docs/model.md §4). */
 /* The same patch integral: everything but the accuracy asked of it. */
 static bool same_patch(const tt_patch_input *a, const tt_patch_input *b)
 {
     return a->length == b->length && a->width == b->width && a->belt_speed == b->belt_speed &&
            a->ground_speed == b->ground_speed && a->yaw_rate == b->yaw_rate &&
            a->offset == b->offset && a->shear_law == b->shear_law && a->tau_max == b->tau_max &&
-           a->tau_max_long == b->tau_max_long && a->shear_modulus == b->shear_modulus;
+           a->tau_max_long == b->tau_max_long && a->shear_modulus == b->shear_modulus &&
+           a->tau_cohesion == b->tau_cohesion && tt_pressure_same(&a->pressure, &b->pressure);
 }
 
-/* `have` (may be NULL): the same track's integrals from the equilibrium
- * (E4), taken instead of integrating again when they are of this very
- * patch and at least as accurate as the model's tolerance asks. */
-static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics *tk,
-                                 double yaw_rate, double offset, tt_budget *budget,
-                                 size_t cap, const tt_patch_input *have_in,
-                                 const tt_patch_result *have, tt_track_result *tr)
+/* A track's kinematics and load state as the result reports them. */
+static void set_track(const tt_track_kinematics *tk, const tt_track_state *ts, tt_track_result *tr)
 {
     tr->belt_speed = tk->belt_speed;
     tr->ground_speed = tk->ground_speed;
     tr->slip = tk->slip;
-    tr->normal_load = tt_track_load(s);
-    tr->pressure = tt_track_pressure(s);   /* p = W_j/(bL) */
+    tr->state = *ts;
+    tr->normal_load = ts->load;
+    tr->pressure = ts->pressure;           /* p = W_j/(bL) */
+}
 
+/* The patch integrals of one track: everything that does not depend on
+ * the sinkage (M_T does not; docs/model.md §4). `have` (may be NULL): the
+ * same track's integrals from the equilibrium (E4), taken instead of
+ * integrating again when they are of this very patch and at least as
+ * accurate as the model's tolerance asks. */
+static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics *tk,
+                                 const tt_track_state *ts, double yaw_rate, double offset,
+                                 tt_budget *budget, size_t cap, const tt_patch_input *have_in,
+                                 const tt_patch_result *have, tt_track_result *tr)
+{
+    set_track(tk, ts, tr);
     tt_patch_input in;
-    tt_track_patch_input(s, tk->belt_speed, tk->ground_speed, tk->slip, yaw_rate, offset, &in);
+    tt_track_patch_input(s, ts, tk->belt_speed, tk->ground_speed, tk->slip, yaw_rate, offset, &in);
     in.budget = budget;
     in.max_evaluations = cap;
     tt_status st = TT_OK;
@@ -59,11 +66,13 @@ static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics
 }
 
 static bool is_point_reflection(const tt_track_kinematics *o, const tt_track_kinematics *i,
-                                double offset)
+                                const tt_track_state *so, const tt_track_state *si, double offset)
 {
-    /* same slip too: the Kitano-Jyozaki strength depends on it */
+    /* same slip too: the Kitano-Jyozaki strength depends on it; the same
+     * load with the pressure mirrored fore and aft */
     return offset == 0.0 && i->belt_speed == -o->belt_speed && i->ground_speed == -o->ground_speed &&
-           i->slip == o->slip;
+           i->slip == o->slip && so->load == si->load &&
+           tt_pressure_is_mirror(&so->profile, &si->profile);
 }
 
 /* Everything that follows from the patch integrals and the sinkage. */
@@ -73,7 +82,7 @@ static tt_status finish(const tt_scenario *s, tt_result *r)
     tt_track_result *tracks[2] = {&r->outer, &r->inner};
     for (int k = 0; k < 2; k++) {
         tt_track_result *tr = tracks[k];
-        const tt_status st = tt_track_sinkage(s, k == 1, tr->slip, &tr->sinkage);  /* given or E2/E3 */
+        const tt_status st = tt_track_sinkage(s, &tr->state, k == 1, tr->slip, &tr->sinkage); /* given, E2/E3 */
         if (st != TT_OK) {
             tt_track_sinkage_message(s, r->message, sizeof r->message);
             return st;
@@ -185,31 +194,39 @@ tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_b
     r->yaw_rate = k.yaw_rate;
     r->centre_speed = k.centre_speed;
 
+    /* the loads at these kinematics (docs/model.md §12); validation has
+     * refused imposed turns that tip, the equilibrium predicted ones */
+    tt_track_state so, si;
+    tt_status st = tt_track_loads(s, k.yaw_rate, k.centre_speed, offset, &r->loads);
+    if (st == TT_OK)
+        st = tt_track_state_of(s, &r->loads, false, &so);
+    if (st == TT_OK)
+        st = tt_track_state_of(s, &r->loads, true, &si);
+    if (st != TT_OK) {
+        r->status = TT_ERR_INVALID;
+        return TT_ERR_INVALID;
+    }
     /* the outer patch may take half of what is left, so the inner one is
      * never starved by it */
-    tt_status st = integrate_track(s, &k.outer, k.yaw_rate, offset, budget,
-                                   tt_budget_left(budget) / 2, &eq.outer_input,
-                                   eq.patches ? &eq.outer_patch : NULL, &r->outer);
+    st = integrate_track(s, &k.outer, &so, k.yaw_rate, offset, budget, tt_budget_left(budget) / 2,
+                         &eq.outer_input, eq.patches ? &eq.outer_patch : NULL, &r->outer);
     tt_status st_inner;
-    if (is_point_reflection(&k.outer, &k.inner, offset)) {
+    if (is_point_reflection(&k.outer, &k.inner, &so, &si, offset)) {
         /* pivot turn: the inner patch is the outer one turned 180 deg about
          * O, so its integrals are the same with the forces reversed
          * (docs/model.md §9, check (d)); the patch integrator gives
          * bit-identical values anyway */
         st_inner = st;
         r->inner = r->outer;
-        r->inner.belt_speed = k.inner.belt_speed;
-        r->inner.ground_speed = k.inner.ground_speed;
-        r->inner.slip = k.inner.slip;
+        set_track(&k.inner, &si, &r->inner);
         r->inner.patch.Fx = -r->outer.patch.Fx;
         r->inner.patch.Fy = -r->outer.patch.Fy;
         r->inner.Fx = -r->outer.Fx;
         r->inner.Fy = -r->outer.Fy;
         r->inner.evaluations = r->inner.patch.evaluations = 0;   /* none were needed */
     } else {
-        st_inner = integrate_track(s, &k.inner, k.yaw_rate, offset, budget,
-                                   tt_budget_left(budget), &eq.inner_input,
-                                   eq.patches ? &eq.inner_patch : NULL, &r->inner);
+        st_inner = integrate_track(s, &k.inner, &si, k.yaw_rate, offset, budget, tt_budget_left(budget),
+                                   &eq.inner_input, eq.patches ? &eq.inner_patch : NULL, &r->inner);
     }
     r->evaluations = budget->used - used_before;
     /* a patch cut short by its share of the budget: the point ran out of

@@ -33,7 +33,7 @@ typedef enum {
     TT_SENSITIVITY_PENDING,    /* acts, not computed yet (tt_sensitivity_prepare without tt_sensitivity_row_compute) */
     TT_SENSITIVITY_OK,
     TT_SENSITIVITY_INACTIVE,   /* does not act in this scenario */
-    TT_SENSITIVITY_CHOICE,     /* a choice or on/off switch: no derivative */
+    TT_SENSITIVITY_CHOICE,     /* a choice, an on/off switch or a count: no derivative */
     TT_SENSITIVITY_NUMERICAL,  /* model.tolerance: a numerical setting */
     TT_SENSITIVITY_FAILED      /* no valid point near x on either side (status says why) */
 } tt_sensitivity_state;

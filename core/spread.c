@@ -55,6 +55,10 @@ bool tt_spread_allowed(const tt_param *p, char *err, size_t errlen)
         put_err(err, errlen, "%s: a numerical setting, not an uncertain input", p->key);
         return false;
     }
+    if (p->flags & TT_PARAM_WHOLE) {
+        put_err(err, errlen, "%s: a count takes whole values only; spreads are for continuous inputs", p->key);
+        return false;
+    }
     if (tt_spread_row(p) >= TT_SPREAD_MAX_KEYS) {
         put_err(err, errlen, "%s: internal: key table larger than TT_SPREAD_MAX_KEYS", p->key);
         return false;

@@ -269,9 +269,12 @@ static void test_plot_cycle(void)
     scr_session *s = start(24, 80, NULL);
     CHECK(s, "cannot start");
     WAIT(s, "F1Help");
-    /* the five views in order; the first one is shown at start-up */
-    const char *titles[] = { "resistance M vs slip", "vs sinkage", "Sprocket torque", "Top view", "Sensitivity of" };
-    enum { NV = 5 };
+    /* the six views in order (the two top views told apart by their
+     * legends: shear stress, ground pressure); the first one is shown at
+     * start-up */
+    const char *titles[] = { "resistance M vs slip", "vs sinkage", "Sprocket torque", "|τ_x|", "p/p_max",
+                             "Sensitivity of" };
+    enum { NV = 6 };
     int first = -1;
     double end = scr_now_ms() + SCR_TIMEOUT_MS;
     while (first < 0 && scr_now_ms() < end) {
@@ -290,9 +293,9 @@ static void test_plot_cycle(void)
     WAIT(s, titles[(first + NV - 1) % NV]);
     /* the top view: both patches shaded, the turning centre O marked
      * (the default's R_s = 0.81 m puts O inside the locked inner track) */
-    for (int i = 0; i < NV && !scr_has_text(s, "Top view"); i++) {
+    for (int i = 0; i < NV && !scr_has_text(s, titles[3]); i++) {
         scr_send(s, "p");
-        scr_wait_text(s, "Top view", 2000);
+        scr_wait_text(s, titles[3], 2000);
     }
     CHECK(scr_has_text(s, "Top view"), "no top view in the cycle");
     WAIT(s, "inner");
@@ -300,10 +303,12 @@ static void test_plot_cycle(void)
     WAIT(s, "+O");
     WAIT(s, "████");                        /* the locked inner track: fully mobilised */
     WAIT(s, "τ_x");
-    /* after the top view the sensitivity view, then the slip plot with the
-     * operating point marked */
+    /* then the ground pressure: the paper's uniform W/(2 b L); then the
+     * sensitivity view, then the slip plot with the operating point marked */
     scr_send(s, "p");
-    WAIT(s, titles[4]);
+    WAIT(s, "p_max 24.7 kPa");
+    scr_send(s, "p");
+    WAIT(s, titles[5]);
     scr_send(s, "p");
     WAIT(s, titles[0]);
     CHECK(scr_wait_text(s, "╋", SCR_TIMEOUT_MS), "no operating-point marker");

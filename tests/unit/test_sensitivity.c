@@ -163,7 +163,7 @@ static void inputs_that_do_not_act_have_none(void **state)
         ok += acts;
         evals += S.row[i].evaluations;
     }
-    assert_int_equal(ok, 13);
+    assert_int_equal(ok, 14);          /* vehicle.cg_height acts in a brake turn */
     assert_int_equal(S.evaluations, evals);
     /* the predicted results do not exist with imposed kinematics */
     assert_false(S.defined[TT_OUT_SLIP_OUTER] || S.defined[TT_OUT_OFFSET_S0]);

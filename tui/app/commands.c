@@ -44,7 +44,7 @@ static const commands_entry commands_list[] = {
     { "save",   "save",            "save to the preset file (asks for a name if none)", cmd_save },
     { "saveas", "saveas NAME|PATH", "save as a new preset (your folder, or PATH)", cmd_saveas },
     { "mode",   "mode [MODE]",     "brake, pivot, general, straight (none: next)", cmd_mode },
-    { "plot",   "plot [KIND]",     "slip, sinkage, torque, top, sensitivity (none: next)", cmd_plot },
+    { "plot",   "plot [KIND]",     "slip, sinkage, torque, top, pressure, sensitivity (none: next)", cmd_plot },
     { "plot",   "plot Z0=LIST",    "slip plot's sinkages: Z0=5cm,10cm,15cm (at most 5)", cmd_plot },
     { "plot",   "plot Z0=FROM:TO", "sinkage plot's range: :plot sinkage Z0=0cm:20cm", cmd_plot },
     { "plot",   "plot sigma=FROM:TO", "slip range: sigma=0.1:0.8; Z0=default etc. go back", cmd_plot },
@@ -230,8 +230,8 @@ static app_reaction cmd_plot(app_state *a, char *args)
 {
     if (args[0] == '\0') return actions_plot_step(a, 1);
     app_view v;
-    if (state_view_parse(args, &v) && v == APP_VIEW_SENSITIVITY)
-        return actions_plot_show(a, v);        /* the tornado: a view, not a figure with options */
+    if (state_view_parse(args, &v) && (v == APP_VIEW_SENSITIVITY || v == APP_VIEW_PRESSURE))
+        return actions_plot_show(a, v);        /* the tornado, the pressure: views, not figures with options */
     return actions_plot_spec(a, args);
 }
 
@@ -245,6 +245,11 @@ static app_reaction cmd_export(app_state *a, char *args)
     if (a->view == APP_VIEW_SENSITIVITY) {
         state_message(a, true, ":export: the sensitivity view is not a figure to export; --sensitivity "
                       "in batch mode writes its table (CSV, JSON)");
+        return APP_REACT_NONE;
+    }
+    if (a->view == APP_VIEW_PRESSURE) {
+        state_message(a, true, ":export: the pressure view is drawn on the terminal only; the top view of "
+                      "the shear stress (:plot top) exports");
         return APP_REACT_NONE;
     }
     char path[PATH_MAX], err[1024] = "";

@@ -40,10 +40,18 @@ typedef enum {
 
 /* What the plot panel shows. */
 typedef enum {
-    APP_VIEW_SLIP, APP_VIEW_SINKAGE, APP_VIEW_TORQUE, APP_VIEW_TOPVIEW,
+    APP_VIEW_SLIP, APP_VIEW_SINKAGE, APP_VIEW_TORQUE,
+    APP_VIEW_TOPVIEW,       /* top view: the lateral shear stress over the patches */
+    APP_VIEW_PRESSURE,      /* top view: the ground pressure p(x, y) (docs/model.md §12) */
     APP_VIEW_SENSITIVITY,   /* the tornado chart of one result (:sensitivity) */
     APP_VIEW_COUNT
 } app_view;
+
+/* The views drawn as a top view of the tracks. */
+static inline bool state_view_is_top(app_view view)
+{
+    return view == APP_VIEW_TOPVIEW || view == APP_VIEW_PRESSURE;
+}
 
 /* What an action changed (a mask; 0: only the state the screen shows, so
  * a repaint does). */

@@ -538,14 +538,16 @@ static int map_row(const view_map *m, double Y)
     return m->row0 + (int)floor(r);
 }
 
-/* Shade the patches: each cell gets the mean lateral shear stress of 2x2
- * samples, as a fraction of the strength, and each row an arrow outside
- * its patch for the direction the stress takes on screen. */
-static void shade_patches(canvas *cv, const view_map *m, const topview *tv)
+/* Shade the patches: each cell gets the mean of 2x2 samples of the field
+ * as a fraction of its largest value — the lateral shear stress, with an
+ * arrow outside its patch per row for the direction it takes on screen,
+ * or the ground pressure. Lifted ends are left blank. */
+static void shade_patches(canvas *cv, const view_map *m, const topview *tv, topview_field field)
 {
     static const uint32_t shades_utf8[4] = { 0x2591, 0x2592, 0x2593, 0x2588 };
     static const char shades_ascii[4] = { '.', ':', '#', '@' };
-    const double tmax = topview_tau_max(tv);
+    const bool pressure = field == TOPVIEW_PRESSURE;
+    const double tmax = pressure ? topview_p_max(tv) : topview_tau_max(tv);
     double row_sum[2][256] = { { 0 } };
     int row_min[2] = { 1 << 20, 1 << 20 }, row_max[2] = { -1, -1 }, col_min[2] = { 1 << 20, 1 << 20 },
         col_max[2] = { -1, -1 };
@@ -559,7 +561,8 @@ static void shade_patches(canvas *cv, const view_map *m, const topview *tv)
             for (int a = 0; a < 2; a++)
                 for (int b = 0; b < 2; b++) {
                     bool on;
-                    double tx = topview_stress(tv, Xl + (a + 0.5) * m->sx / 2, Yt - (b + 0.5) * m->sy / 2, &on);
+                    const double X = Xl + (a + 0.5) * m->sx / 2, Y = Yt - (b + 0.5) * m->sy / 2;
+                    double tx = pressure ? topview_pressure(tv, X, Y, &on) : topview_stress(tv, X, Y, &on);
                     if (on) {
                         sum += tx;
                         n++;
@@ -573,6 +576,8 @@ static void shade_patches(canvas *cv, const view_map *m, const topview *tv)
             lev = lev < 0 ? 0 : lev > 3 ? 3 : lev;
             /* stress along +X pushes away from O; mirrored with the screen */
             int colour = (sum >= 0) != m->mirror ? RENDER_COL_POS : RENDER_COL_NEG;
+            if (pressure)
+                colour = RENDER_COL_TITLE;
             uint32_t g = cv->utf8 ? shades_utf8[lev] : (uint32_t)shades_ascii[lev];
             canvas_put(cv, col, row, g, colour);
             if (row - m->row0 < 256)
@@ -584,7 +589,7 @@ static void shade_patches(canvas *cv, const view_map *m, const topview *tv)
         }
     }
     /* the arrows: outside each patch, on the side away from the other one */
-    for (int t = 0; t < 2; t++) {
+    for (int t = 0; t < 2 && !pressure; t++) {
         if (row_max[t] < 0)
             continue;
         bool other_right = (col_min[1 - t] > col_max[t]) && row_max[1 - t] >= 0;
@@ -609,7 +614,7 @@ static const char *first_fitting(const char *const *texts, size_t n, int w)
     return texts[n - 1];
 }
 
-void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
+void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r, topview_field field)
 {
     const int W = cv->w, H = cv->h;
     topview tv;
@@ -624,6 +629,10 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
     char titles[3][160];
     for (int k = 0; k < 3; k++)
         topview_title(&tv, (topview_title_length)k, titles[k], sizeof titles[k]);
+    if (field == TOPVIEW_PRESSURE) {
+        topview_title(&tv, TOPVIEW_TITLE_RADIUS, titles[0], sizeof titles[0]);
+        strncat(titles[0], ": ground pressure p(x, y)", sizeof titles[0] - strlen(titles[0]) - 1);
+    }
     const char *tp[3] = { titles[0], titles[1], titles[2] };
     canvas_text(cv, 0, 0, first_fitting(tp, 3, W), RENDER_COL_TITLE);
     int legend_rows = H >= 9 ? 2 : 1;
@@ -649,7 +658,7 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
     m.x0 = (xa + xb) / 2 - sx * W / 2;
     m.y1 = (ya + yb) / 2 + m.sy * h / 2;
 
-    shade_patches(cv, &m, &tv);
+    shade_patches(cv, &m, &tv, field);
 
     /* track names above the patches */
     int rtop = map_row(&m, L / 2) - 1;
@@ -676,6 +685,23 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r)
 
     /* legend: the shades in kPa, the arrows, the labels */
     int lr = top + h;
+    if (field == TOPVIEW_PRESSURE) {
+        /* the scale, and where the pressure comes from */
+        const tt_pressure *po = &r->outer.state.profile;
+        snprintf(buf, sizeof buf, "%s p/p_max 0..1, p_max %.3g kPa", cv->utf8 ? "░▒▓█" : ".:#@",
+                 topview_p_max(&tv) / 1e3);
+        canvas_text(cv, 0, lr, buf, -1);
+        if (legend_rows > 1) {
+            if (tt_pressure_is_uniform(po))
+                snprintf(buf, sizeof buf, "uniform, W/(2 b L) on each track (the paper)");
+            else
+                snprintf(buf, sizeof buf, "%s; load %.3g / %.3g kN, resultant %+.3g cm",
+                         po->wheels > 0 ? "peaks under the road wheels" : "linear from the load moment",
+                         r->outer.normal_load / 1e3, r->inner.normal_load / 1e3, 100 * r->loads.centre);
+            canvas_text(cv, 0, lr + 1, buf, -1);
+        }
+        return;
+    }
     char tau[64];
     topview_tau_max_text(&tv, tau, sizeof tau);
     const char *shade = cv->utf8 ? "░▒▓█" : ".:#@";
