@@ -27,6 +27,15 @@
 
 enum { COL_RUN = -1, COL_T_OUTER = -2, COL_T_INNER = -3 };
 
+tt_status tt_fieldcheck_torque_check(const char *name, double T, char *err, size_t errlen)
+{
+    if (isfinite(T) && fabs(T) >= TT_FIELDCHECK_T_MIN && fabs(T) <= TT_FIELDCHECK_T_MAX)
+        return TT_OK;
+    tt_errorf(err, errlen, "%s = %.6g N·m: out of range; allowed %g N·m ≤ |T| ≤ %g N·m (a measured "
+              "magnitude; 0 gives no percentage error)", name, T, TT_FIELDCHECK_T_MIN, TT_FIELDCHECK_T_MAX);
+    return TT_ERR_RANGE;
+}
+
 typedef struct {
     int kind[TT_FIELDCHECK_MAX_COLUMNS * 2];   /* parameter index >= 0, or COL_* */
     size_t n;
@@ -211,10 +220,9 @@ static tt_status parse_run(char *line, int lineno, tt_fieldcheck_data *d, const 
             if (st != TT_OK)
                 return fail(err, errlen, st, lineno, "%s: %s",
                             h->kind[i] == COL_T_OUTER ? "T_outer" : "T_inner", why);
-            if (!(fabs(T) > 0.0))
-                return fail(err, errlen, TT_ERR_RANGE, lineno,
-                            "%s: a measured torque must not be 0 (percentage errors need it)",
-                            h->kind[i] == COL_T_OUTER ? "T_outer" : "T_inner");
+            if (tt_fieldcheck_torque_check(h->kind[i] == COL_T_OUTER ? "T_outer" : "T_inner", T, why, sizeof why)
+                != TT_OK)
+                return fail(err, errlen, TT_ERR_RANGE, lineno, "%s", why);
             if (h->kind[i] == COL_T_OUTER) {
                 run->T_outer = fabs(T);
                 run->has_T_outer = true;
@@ -439,7 +447,7 @@ void tt_fieldcheck_predict_with(const tt_fieldcheck_data *d, const tt_scenario *
 /* ---- the predicted 90 % band ------------------------------------------------------ */
 
 tt_status tt_fieldcheck_bands(const tt_fieldcheck_data *d, const tt_scenario *base, const tt_spread_set *spreads,
-                              size_t samples, uint64_t seed, tt_fieldcheck_band *band,
+                              size_t samples, uint64_t seed, tt_budget *budget, tt_fieldcheck_band *band,
                               tt_fieldcheck_band_summary *sum, char *err, size_t errlen)
 {
     memset(sum, 0, sizeof *sum);
@@ -467,7 +475,15 @@ tt_status tt_fieldcheck_bands(const tt_fieldcheck_data *d, const tt_scenario *ba
         }
         if (b->status != TT_OK)
             continue;
-        tt_uncertainty_finish(run);
+        /* in steps, so that the budget's cancel callback is heard */
+        while (run->done < run->samples && (!budget || tt_budget_poll(budget)))
+            tt_uncertainty_step(run, 16);
+        if (run->done < run->samples) {
+            tt_uncertainty_end(run);
+            result = TT_ERR_CANCELLED;
+            snprintf(err, errlen, "%s", tt_strerror(result));
+            break;
+        }
         if (tt_uncertainty_summarise(run, NULL, us) != TT_OK) {
             tt_uncertainty_end(run);
             result = TT_ERR_NO_MEMORY;

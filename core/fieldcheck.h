@@ -34,6 +34,17 @@
 #define TT_FIELDCHECK_MAX_LINE 4096
 #define TT_FIELDCHECK_MAX_FILE (4u << 20)   /* bytes */
 
+/* A measured sprocket torque, N*m: its magnitude is used (the sign only
+ * says drive or brake), and it must lie in this range — below it a
+ * percentage error means nothing, above it no tracked vehicle turns. */
+#define TT_FIELDCHECK_T_MIN 1e-3
+#define TT_FIELDCHECK_T_MAX 1e9
+
+/* The one check of a measured torque T named `name` (the CSV column, or
+ * T_o/T_i as typed): TT_ERR_RANGE with "T_outer = 1e+308 N·m: out of
+ * range; allowed 0.001 N·m ≤ |T| ≤ 1e+09 N·m" in err, else TT_OK. */
+tt_status tt_fieldcheck_torque_check(const char *name, double T, char *err, size_t errlen);
+
 typedef struct {
     char label[48];          /* the "run" column, or "line N" */
     int line;                /* line number in the file */
@@ -111,8 +122,10 @@ typedef struct {
  * measured torque is inside. band has d->nruns entries. TT_ERR_RANGE /
  * TT_ERR_INVALID with err when a spread or the sample count does not fit;
  * a run that fails only marks its band. */
+/* (budget may be NULL; its cancel callback, polled between samples, stops
+ * the work with TT_ERR_CANCELLED.) */
 tt_status tt_fieldcheck_bands(const tt_fieldcheck_data *d, const tt_scenario *base, const tt_spread_set *spreads,
-                              size_t samples, uint64_t seed, tt_fieldcheck_band *band,
+                              size_t samples, uint64_t seed, tt_budget *budget, tt_fieldcheck_band *band,
                               tt_fieldcheck_band_summary *sum, char *err, size_t errlen);
 
 /* ---- calibration -------------------------------------------------------- */

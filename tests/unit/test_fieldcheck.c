@@ -83,7 +83,15 @@ static void test_parse_errors(void **state)
     expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08\n", TT_ERR_FORMAT,
                  "line 2: 3 fields where the header has 4");
     expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,abc\n", TT_ERR_PARSE, "line 2: T_outer");
-    expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,0\n", TT_ERR_RANGE, "must not be 0");
+    expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,0\n", TT_ERR_RANGE,
+                 "line 2: T_outer = 0 N·m: out of range; allowed 0.001 N·m ≤ |T| ≤ 1e+09 N·m (a measured magnitude; "
+                 "0 gives no percentage error)");
+    /* no torque so large that the errors overflow (the JSON had "rms": inf), none so small that
+     * the error in % has 300 digits */
+    expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,1e308\n", TT_ERR_RANGE,
+                 "line 2: T_outer = 1e+308 N·m: out of range");
+    expect_error("mode,slip_outer,sinkage,T_inner\nbrake,0.3,0.08,1e-300\n", TT_ERR_RANGE,
+                 "line 2: T_inner = 1e-300 N·m: out of range");
     expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,\n", TT_ERR_FORMAT, "no measured torque");
     expect_error("mode,slip_outer,sinkage,T_outer\n,0.3,0.08,500\n", TT_ERR_FORMAT, "mode is empty");
     expect_error("mode,slip_outer,sinkage,T_outer\nsideways,0.3,0.08,500\n", TT_ERR_PARSE, "line 2:");
@@ -253,7 +261,7 @@ static int report(const char *path, const char *format, char *out, size_t outlen
     assert_non_null(e);
     tt_scenario base;
     tt_scenario_default(&base);
-    int rc = fieldcheck_report_run(path, &base, NULL, format, o, e);
+    int rc = fieldcheck_report_run(path, &base, NULL, format, NULL, o, e);
     fclose(o);
     fclose(e);
     return rc;
@@ -279,7 +287,7 @@ static void test_band_inside_outside(void **state)
         tt_fieldcheck_predict(&d, &base, pred, &sum);
         tt_fieldcheck_band band[6];
         tt_fieldcheck_band_summary bs;
-        assert_int_equal(tt_fieldcheck_bands(&d, &base, &sp, 200, 5, band, &bs, err, sizeof err), TT_OK);
+        assert_int_equal(tt_fieldcheck_bands(&d, &base, &sp, 200, 5, NULL, band, &bs, err, sizeof err), TT_OK);
         assert_int_equal(bs.n_outer, 6);
         assert_int_equal(bs.n_inner, 6);
         assert_int_equal(bs.inside_outer, off ? 0 : 6);
@@ -301,7 +309,7 @@ static void test_band_inside_outside(void **state)
     assert_int_equal(parse(csv, &d, err, sizeof err), TT_OK);
     tt_fieldcheck_band band[6];
     tt_fieldcheck_band_summary bs;
-    assert_int_equal(tt_fieldcheck_bands(&d, &base, &sp, 200, 5, band, &bs, err, sizeof err), TT_ERR_RANGE);
+    assert_int_equal(tt_fieldcheck_bands(&d, &base, &sp, 200, 5, NULL, band, &bs, err, sizeof err), TT_ERR_RANGE);
     assert_string_equal(err, "soil.cohesion: spread -0.001 kPa out of range; allowed 0 ≤ sd ≤ 1000 kPa (the width "
                              "of its range)");
     tt_fieldcheck_free(&d);

@@ -400,8 +400,9 @@ static app_reaction cmd_measure(app_state *a, char *args)
     actions_runs_changed(a);   /* kept in the journal until saved */
     char d[256];
     measure_describe(&r, d, sizeof d);
-    state_message(a, false, "run %zu: %s%s%s", a->measured.n, d,
+    state_message(a, false, "run %zu: %s%s%s%s", a->measured.n, d,
                 r.bare_number ? " (no unit: N·m)" : "",
+                r.negative ? " (a negative torque: its magnitude is used)" : "",
                 a->result.predicted ? "; slips are the predicted ones (E4)" : "");
     return APP_REACT_NONE;
 }
@@ -451,7 +452,18 @@ static app_reaction cmd_fieldcheck(app_state *a, char *args)
     /* with spreads: each run's predicted 90 % band, 1000 samples per run
      * (imposed kinematics, ~20 ms per 1000 samples and run) */
     const fieldcheck_bands bands = { &a->meta.spreads, ANALYSIS_SAMPLES, ANALYSIS_SEED };
-    int rc = fieldcheck_report_data(&d, label, &base, &bands, "table", out, es);
+    tt_budget budget;   /* a key or a signal waiting stops it (the calibrations take seconds) */
+    tt_budget_init(&budget, TT_BUDGET_UNLIMITED, a->cancel, a->cancel_ctx);
+    int rc = fieldcheck_report_data(&d, label, &base, &bands, "table", &budget, out, es);
+    if (rc == FIELDCHECK_REPORT_INTERRUPTED) {
+        fclose(out);
+        fclose(es);
+        free(text);
+        free(errs);
+        tt_fieldcheck_free(&d);
+        state_message(a, false, ":fieldcheck interrupted by a key; :fieldcheck runs it again");
+        return APP_REACT_NONE;
+    }
     /* the predicted-against-measured figure with the 1:1 line ('p' in the report) */
     tt_fieldcheck_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
     bool fig_ok = false;

@@ -46,7 +46,7 @@ static const char *next_assignment(const char *s, const char *line)
 tt_status measure_parse_torques(const char *args, measure_run *r, char *err, size_t errlen)
 {
     r->has_T_outer = r->has_T_inner = false;
-    r->bare_number = false;
+    r->bare_number = r->negative = false;
     const char *p = skip_blanks(args);
     if (!*p) {
         snprintf(err, errlen, "give the measured torques, e.g. :measure T_o=1.2kN*m T_i=480N*m");
@@ -85,13 +85,16 @@ tt_status measure_parse_torques(const char *args, measure_run *r, char *err, siz
             snprintf(err, errlen, "%s = '%s': %s", which ? "T_i" : "T_o", val, why);
             return TT_ERR_UNIT;
         }
-        if (!(fabs(v) > 0.0) || !isfinite(v)) {
-            snprintf(err, errlen, "%s = '%s': a measured torque must be non-zero", which ? "T_i" : "T_o", val);
+        if (tt_fieldcheck_torque_check(which ? "T_i" : "T_o", v, err, errlen) != TT_OK)
             return TT_ERR_RANGE;
+        if (which == 0 ? r->has_T_outer : r->has_T_inner) {
+            snprintf(err, errlen, "%s given twice; give each measured torque once", which ? "T_i" : "T_o");
+            return TT_ERR_PARSE;
         }
         char *end;
         strtod(val, &end);
         if (*skip_blanks(end) == '\0') r->bare_number = true;
+        if (v < 0) r->negative = true;   /* its magnitude is used: the status line says so */
         if (which == 0) { r->T_outer = fabs(v); r->has_T_outer = true; }
         else { r->T_inner = fabs(v); r->has_T_inner = true; }
         p = ve;

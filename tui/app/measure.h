@@ -24,6 +24,7 @@ typedef struct {
     double T_outer, T_inner;     /* measured magnitudes, N*m */
     bool has_T_outer, has_T_inner;
     bool bare_number;            /* a torque was typed without a unit (read as N*m) */
+    bool negative;               /* a torque was typed negative (its magnitude is used) */
 } measure_run;
 
 typedef struct {

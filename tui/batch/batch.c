@@ -185,9 +185,9 @@ int batch_sweep_parse(const char *arg, batch_sweep *sw, char *err, size_t errlen
 
 /* ---- points -------------------------------------------------------------- */
 
-static bool stop_requested(void *flag)
+bool batch_stop_requested(void *flag)
 {
-    return *(const volatile sig_atomic_t *)flag != 0;
+    return flag && *(const volatile sig_atomic_t *)flag != 0;
 }
 
 /* idx[k] is the index into sweep k. */
@@ -222,7 +222,7 @@ static void eval_point(const batch_job *job, const size_t *idx, batch_point *pt)
         return;
     }
     tt_budget budget;   /* a point's budget, cancelled by job->stop */
-    tt_budget_init(&budget, TT_BUDGET_POINT, job->stop ? stop_requested : NULL, (void *)job->stop);
+    tt_budget_init(&budget, TT_BUDGET_POINT, job->stop ? batch_stop_requested : NULL, (void *)job->stop);
     pt->status = tt_evaluate_with(&pt->scenario, NULL, &budget, &pt->result);
     if (pt->status == TT_OK || pt->status == TT_ERR_ACCURACY || pt->status == TT_ERR_CANCELLED)
         return;
@@ -334,10 +334,10 @@ static double now_s(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-static void progress_start(progress *p, FILE *err, size_t total)
+static void progress_start(progress *p, const batch_job *job, FILE *err, size_t total)
 {
     p->err = err;
-    p->tty = isatty(fileno(err)) == 1;
+    p->tty = job->progress;
     p->shown = false;
     p->total = total;
     p->t0 = p->last = now_s();
@@ -390,7 +390,7 @@ int batch_run(const batch_job *job, FILE *out, FILE *err)
     }
     size_t idx[CLI_MAX_SWEEPS] = { 0 };
     progress prog;
-    progress_start(&prog, err, total);
+    progress_start(&prog, job, err, total);
     size_t done = 0;
     for (size_t i = 0; pt && i < total; i++) {
         if (job->stop && *job->stop)

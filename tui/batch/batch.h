@@ -59,6 +59,7 @@ typedef struct {
      * point being solved is cancelled), with what was done written */
     const volatile sig_atomic_t *stop;
     bool ascii;                    /* the table goes to a terminal that is not UTF-8 */
+    bool progress;                 /* the messages go to a terminal: show the progress of long runs */
     /* --baseline PRESET: every point is compared with that preset's results */
     bool has_baseline;
     tt_result baseline;
@@ -84,6 +85,10 @@ int batch_check(const batch_job *job, FILE *err);
 /* Whether the job is a sensitivity or uncertainty study of its point
  * (study.h) rather than a table of results. */
 bool batch_is_study(const batch_job *job);
+
+/* The cancel callback (budget.h) of batch work: whether the flag a signal
+ * handler sets (batch_job.stop, passed as ctx) is up. */
+bool batch_stop_requested(void *flag);
 
 /* Exit status of a run that job->stop ended (as a shell reports SIGINT). */
 #define BATCH_INTERRUPTED 130

@@ -150,15 +150,24 @@ static int run_plot(const cli_options *o, const batch_job *job)
             return rc;
         }
     }
-    tt_status est = tt_evaluate(&job->base, &cur);
-    if (o->plot_kind != FIGURE_FIELD) {
+    /* INT/TERM/HUP stop the work (job->stop): nothing is written then */
+    tt_budget point, whole;
+    tt_budget_init(&point, TT_BUDGET_POINT, batch_stop_requested, (void *)job->stop);
+    tt_budget_init(&whole, TT_BUDGET_UNLIMITED, batch_stop_requested, (void *)job->stop);
+    tt_status est = tt_evaluate_with(&job->base, NULL, &point, &cur);
+    if (est != TT_ERR_CANCELLED && o->plot_kind != FIGURE_FIELD) {
         if (est == TT_ERR_NO_SOLUTION) {
             fprintf(msg, "trackturn: the vehicle cannot turn here: %s\n", cur.message);
             free(fig);
             return EX_DATAERR;
         }
         if (o->plot_kind != FIGURE_TOP)
-            st = figure_build_with(o->plot_kind, &job->base, &cur, &o->plot_opts, EXPORT_POINTS, fig);
+            st = figure_build_budgeted(o->plot_kind, &job->base, &cur, &o->plot_opts, EXPORT_POINTS, &whole, fig);
+    }
+    if (est == TT_ERR_CANCELLED || st == TT_ERR_CANCELLED || batch_stop_requested((void *)job->stop)) {
+        fprintf(msg, "trackturn: --plot interrupted; nothing written\n");
+        free(fig);
+        return BATCH_INTERRUPTED;
     }
     if (st != TT_OK) {
         fprintf(msg, "trackturn: --plot %s: cannot compute the figure: %s\n",
@@ -316,17 +325,21 @@ static int run_results(const cli_options *o, const batch_job *job)
         out = people;
     int rc;
     const fieldcheck_bands bands = { &job->spreads, job->samples, job->seed };
-    if (o->field_check)
-        rc = fieldcheck_report_run(o->field_check, &job->base, &bands, cli_format_name(o->format), out, msg);
-    else
+    if (o->field_check) {
+        tt_budget budget;   /* stopped by INT/TERM/HUP (job->stop) */
+        tt_budget_init(&budget, TT_BUDGET_UNLIMITED, batch_stop_requested, (void *)job->stop);
+        rc = fieldcheck_report_run(o->field_check, &job->base, &bands, cli_format_name(o->format), &budget, out,
+                                   msg);
+    } else {
         rc = batch_run(job, out, msg);
+    }
     if (people && fclose(people) != 0 && rc == 0)
         rc = EX_IOERR;
 
     if (o->output) {
         /* Keep a file whose invalid sweep points were reported (they are
          * marked in it); throw it away when nothing useful was produced. */
-        if (rc == 0 || rc == BATCH_INTERRUPTED || (rc == EX_DATAERR && !o->field_check)) {
+        if (rc == 0 || ((rc == BATCH_INTERRUPTED || rc == EX_DATAERR) && !o->field_check)) {
             if (tt_outfile_commit(&of, err, sizeof err) != TT_OK) {
                 say(err);
                 return EX_CANTCREAT;
@@ -463,6 +476,7 @@ static int run(const cli_options *o)
         job.nsweeps++;
     }
     job.ascii = !o->output && isatty(STDOUT_FILENO) == 1 && !textout_locale_utf8();
+    job.progress = isatty(STDERR_FILENO) == 1;   /* msg is a filter on stderr: ask stderr itself */
     char note[600];
     for (size_t i = 0; batch_input_note(&job, i, note, sizeof note); i++)
         fprintf(msg, "trackturn: note: %s\n", note);

@@ -393,10 +393,14 @@ static void write_json(FILE *out, const char *path, const tt_fieldcheck_data *d,
         }
         fprintf(out, "}%s\n", i + 1 < d->nruns ? "," : "");
     }
-    fprintf(out, "    ],\n    \"mape_outer\": %.17g,\n    \"mape_inner\": %.17g,\n"
-                 "    \"runs_outer\": %zu,\n    \"runs_inner\": %zu,\n    \"rms\": %.17g,\n"
-                 "    \"failed\": %zu,\n",
-            sum->mape_outer, sum->mape_inner, sum->n_outer, sum->n_inner, sum->rms, sum->failed);
+    /* every number through json_num: a non-finite one is null, never "inf" (invalid JSON) */
+    fputs("    ],\n    \"mape_outer\": ", out);
+    json_num(out, true, sum->mape_outer);
+    fputs(",\n    \"mape_inner\": ", out);
+    json_num(out, true, sum->mape_inner);
+    fprintf(out, ",\n    \"runs_outer\": %zu,\n    \"runs_inner\": %zu,\n    \"rms\": ", sum->n_outer, sum->n_inner);
+    json_num(out, true, sum->rms);
+    fprintf(out, ",\n    \"failed\": %zu,\n", sum->failed);
     if (bands->band)
         fprintf(out, "    \"band\": {\"samples\": %zu, \"seed\": %llu, \"runs_outer\": %zu, \"inside_outer\": %zu, "
                      "\"runs_inner\": %zu, \"inside_inner\": %zu},\n",
@@ -418,16 +422,24 @@ static void write_json(FILE *out, const char *path, const tt_fieldcheck_data *d,
             for (int j = 0; j < 3; j++) {
                 if (!(f->params & (1u << j)))
                     continue;
-                fprintf(out, "%s\"%s\": {\"value\": %.17g, \"std_error\": ", first ? "" : ", ",
-                        names[j], f->cal.value[j]);
+                fprintf(out, "%s\"%s\": {\"value\": ", first ? "" : ", ", names[j]);
+                json_num(out, true, f->cal.value[j]);
+                fputs(", \"std_error\": ", out);
                 json_num(out, true, f->cal.std_error[j]);
-                fprintf(out, ", \"initial\": %.17g, \"unit\": \"%s\"}", f->cal.initial[j], units[j]);
+                fputs(", \"initial\": ", out);
+                json_num(out, true, f->cal.initial[j]);
+                fprintf(out, ", \"unit\": \"%s\"}", units[j]);
                 first = false;
             }
-            fprintf(out, "}, \"rms_before\": %.17g, \"rms_after\": %.17g, \"mape_outer_after\": %.17g, "
-                         "\"mape_inner_after\": %.17g, \"rcond\": %.17g, \"determined\": %s, \"warning\": ",
-                    f->cal.rms_before, f->cal.rms_after, f->after.mape_outer, f->after.mape_inner,
-                    f->cal.rcond, f->cal.determined ? "true" : "false");
+            const char *keys[5] = { "rms_before", "rms_after", "mape_outer_after", "mape_inner_after", "rcond" };
+            const double vals[5] = { f->cal.rms_before, f->cal.rms_after, f->after.mape_outer, f->after.mape_inner,
+                                     f->cal.rcond };
+            fputc('}', out);
+            for (int j = 0; j < 5; j++) {
+                fprintf(out, ", \"%s\": ", keys[j]);
+                json_num(out, true, vals[j]);
+            }
+            fprintf(out, ", \"determined\": %s, \"warning\": ", f->cal.determined ? "true" : "false");
             json_string(out, f->cal.warning);
         }
         fprintf(out, "}%s\n", k + 1 < nfits ? "," : "");
@@ -439,7 +451,7 @@ static void write_json(FILE *out, const char *path, const tt_fieldcheck_data *d,
 /* ---- driver ------------------------------------------------------------- */
 
 int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const fieldcheck_bands *bands,
-                          const char *format, FILE *out, FILE *err_stream)
+                          const char *format, tt_budget *budget, FILE *out, FILE *err_stream)
 {
     const char *fmt = format ? format : "table";
     if (strcmp(fmt, "table") && strcmp(fmt, "csv") && strcmp(fmt, "json")) {
@@ -453,13 +465,22 @@ int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const f
         fprintf(err_stream, "trackturn: %s\n", err);
         return exits_of_status(st, EXITS_READING);
     }
-    int rc = fieldcheck_report_data(&d, csv_path, base, bands, fmt, out, err_stream);
+    int rc = fieldcheck_report_data(&d, csv_path, base, bands, fmt, budget, out, err_stream);
     tt_fieldcheck_free(&d);
     return rc;
 }
 
+static bool interrupted(const tt_budget *budget, FILE *err_stream)
+{
+    if (!budget || budget->stop != TT_ERR_CANCELLED)
+        return false;
+    fprintf(err_stream, "trackturn: field check interrupted; nothing written\n");
+    return true;
+}
+
 int fieldcheck_report_data(const tt_fieldcheck_data *dp, const char *csv_path, const tt_scenario *base,
-                           const fieldcheck_bands *bands, const char *format, FILE *out, FILE *err_stream)
+                           const fieldcheck_bands *bands, const char *format, tt_budget *budget, FILE *out,
+                           FILE *err_stream)
 {
     const char *fmt = format ? format : "table";
     const tt_fieldcheck_data d = *dp;
@@ -469,7 +490,11 @@ int fieldcheck_report_data(const tt_fieldcheck_data *dp, const char *csv_path, c
         return EX_SOFTWARE;
     }
     tt_fieldcheck_summary sum;
-    tt_fieldcheck_predict(&d, base, pred, &sum);
+    tt_fieldcheck_predict_with(&d, base, budget, pred, &sum);
+    if (interrupted(budget, err_stream)) {
+        free(pred);
+        return FIELDCHECK_REPORT_INTERRUPTED;
+    }
     int rc = EX_OK;
     for (size_t i = 0; i < d.nruns; i++)
         if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY) {
@@ -487,14 +512,22 @@ int fieldcheck_report_data(const tt_fieldcheck_data *dp, const char *csv_path, c
     const size_t nfits = rc == EX_OK ? 3 : 0;
     for (size_t k = 0; k < nfits; k++) {
         tt_scenario fitted;
-        fits[k].status = tt_fieldcheck_calibrate(&d, base, fits[k].params, &fits[k].cal, &fitted,
-                                         fits[k].err, sizeof fits[k].err);
+        tt_budget fit;   /* the fit's own allowance, stopped with the report's */
+        tt_budget_init(&fit, TT_BUDGET_FIT, budget ? budget->cancel : NULL, budget ? budget->cancel_ctx : NULL);
+        fits[k].status = tt_fieldcheck_calibrate_with(&d, base, fits[k].params, &fit, &fits[k].cal, &fitted,
+                                                      fits[k].err, sizeof fits[k].err);
+        if (fit.stop == TT_ERR_CANCELLED && budget)
+            budget->stop = TT_ERR_CANCELLED;
         if (fits[k].status == TT_OK) {
             tt_fieldcheck_prediction *after = calloc(d.nruns, sizeof *after);
             if (after) {
-                tt_fieldcheck_predict(&d, &fitted, after, &fits[k].after);
+                tt_fieldcheck_predict_with(&d, &fitted, budget, after, &fits[k].after);
                 free(after);
             }
+        }
+        if (interrupted(budget, err_stream)) {
+            free(pred);
+            return FIELDCHECK_REPORT_INTERRUPTED;
         }
     }
     band_report br = { .req = bands };
@@ -502,8 +535,14 @@ int fieldcheck_report_data(const tt_fieldcheck_data *dp, const char *csv_path, c
         br.band = calloc(d.nruns ? d.nruns : 1, sizeof *br.band);
         char why[400];
         const tt_status bs = br.band ? tt_fieldcheck_bands(&d, base, bands->spreads, bands->samples, bands->seed,
-                                                           br.band, &br.sum, why, sizeof why)
+                                                           budget, br.band, &br.sum, why, sizeof why)
                                      : TT_ERR_NO_MEMORY;
+        if (bs == TT_ERR_CANCELLED) {
+            fprintf(err_stream, "trackturn: field check interrupted; nothing written\n");
+            free(br.band);
+            free(pred);
+            return FIELDCHECK_REPORT_INTERRUPTED;
+        }
         if (bs != TT_OK) {
             fprintf(err_stream, "trackturn: the predicted band: %s\n", br.band ? why : "out of memory");
             free(br.band);

@@ -19,15 +19,21 @@ typedef struct {
 } fieldcheck_bands;
 
 /* format: "table", "csv" or "json". Returns a sysexits.h exit status and
- * writes errors (file:line: message) to err_stream. */
+ * writes errors (file:line: message) to err_stream. budget (may be NULL):
+ * every solve of the report spends from it; when its cancel callback stops
+ * the work, nothing is written and the status is 130 (interrupted). */
 int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const fieldcheck_bands *bands,
-                          const char *format, FILE *out, FILE *err_stream);
+                          const char *format, tt_budget *budget, FILE *out, FILE *err_stream);
 
 /* The same report for runs already parsed (from a file, or entered in the
  * UI with :measure); csv_path names them in the output. d stays the
  * caller's. The interactive field check (tui :fieldcheck) prints the
  * "table" format into a memory stream and shows it. */
 int fieldcheck_report_data(const tt_fieldcheck_data *d, const char *csv_path, const tt_scenario *base,
-                           const fieldcheck_bands *bands, const char *format, FILE *out, FILE *err_stream);
+                           const fieldcheck_bands *bands, const char *format, tt_budget *budget, FILE *out,
+                           FILE *err_stream);
+
+/* The exit status of a report its budget's cancel callback stopped. */
+#define FIELDCHECK_REPORT_INTERRUPTED 130
 
 #endif
