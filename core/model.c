@@ -89,7 +89,11 @@ static tt_status finish(const tt_scenario *s, tt_result *r)
         }
         tr->Fp = tt_bulldoze_force(s->soil.unit_weight, s->soil.cohesion,
                                    s->soil.friction_angle, tr->sinkage);      /* (18) */
-        tr->Md = tt_bulldoze_moment(tr->Fp, v->track_length);                 /* (19) */
+        /* (19) is the moment of the side faces about the track centre as the
+         * hull turns; straight running turns nothing, so it pushes no soil
+         * sideways and has no bulldozing moment (F_p stays: the pressure a
+         * turn would meet) */
+        tr->Md = r->straight ? 0.0 : tt_bulldoze_moment(tr->Fp, v->track_length);
         tr->M = tr->MT + tr->Md;                                              /* (20) */
         tr->motion_resistance = 0.0;
         if (s->model.motion_resistance)                                       /* E1 */

@@ -42,6 +42,7 @@ static void result_numbers(const tt_result *r, double *v, size_t *n)
         v[k++] = t[i]->slip;
         v[k++] = t[i]->sinkage;
         v[k++] = t[i]->MT;
+        v[k++] = t[i]->Fp;
         v[k++] = t[i]->Md;
         v[k++] = t[i]->M;
         v[k++] = t[i]->T;

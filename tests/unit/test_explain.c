@@ -206,7 +206,8 @@ static void compute(indep *t)
         }
         const double tq = tan(M_PI / 4 + so->friction_angle / 2), nphi = tq * tq;
         t->Fp[k] = 0.5 * so->unit_weight * t->z[k] * t->z[k] * nphi + 2 * so->cohesion * t->z[k] * sqrt(nphi);
-        t->Md[k] = t->Fp[k] * L * L / 4;
+        /* (19): no bulldozing moment when nothing turns (straight running) */
+        t->Md[k] = s->turn.mode == TT_MODE_STRAIGHT ? 0.0 : t->Fp[k] * L * L / 4;
         t->Rres[0] = t->Rres[1] = 0.0;
     }
     if (s->model.motion_resistance)

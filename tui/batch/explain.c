@@ -516,6 +516,11 @@ static void bulldozing(ex_ctx *c, const ex_track *k)
     STEP(c, "F_p.c", fc, "", "2 c Z_0 √(N_φ) = 2 · %s kPa · %s m · √(%s) = %s N/m", vin(c, so->cohesion / 1e3), vin(c, z),
          v4(c, nphi), v4(c, fc));
     STEP(c, "F_p", k->tr->Fp, "(18)", "F_p = %s N/m + %s N/m = %s N/m", v4(c, fg), v4(c, fc), v4(c, k->tr->Fp));
+    if (c->r->straight) {
+        STEP(c, "M_d", k->tr->Md, "(19)", "M_d = %s N·m  (straight running does not turn: the side faces push "
+             "no soil sideways)", v4(c, k->tr->Md));
+        return;
+    }
     STEP(c, "M_d", k->tr->Md, "(19)", "M_d = F_p L²/4 = %s N/m · (%s m)²/4 = %s N·m", v4(c, k->tr->Fp), vin(c, L),
          v4(c, k->tr->Md));
     TEXT(c, "  %-10swith s_0 = 0 the front half of each side face pushes towards O and the rear", "");
