@@ -1774,6 +1774,32 @@ static void test_signal_keeps_work(void)
     scr_home_remove(home);
 }
 
+/* Undoing a load brings the old preset back as it was: a preset with
+ * spreads is not "[modified]" after it (its spreads are compared too). */
+static void test_undo_load_not_modified(void)
+{
+    char home[256], path[512];
+    CHECK(scr_home_new(home, sizeof home), "cannot make a throwaway home");
+    snprintf(path, sizeof path, "%s/unc.ini", home);
+    write_file(path, "[soil]\ncohesion = 5 kPa\n[uncertainty]\nsoil.cohesion = 0.5 kPa\n");
+    const char *args[] = { path, NULL };
+    scr_session *s = scr_open(binary, args, 24, 80, NULL, home);
+    cur_session = s;
+    CHECK(s, "cannot start");
+    WAIT(s, "preset: unc");
+    scr_send(s, ":load paddy-28-pivot" KEY_S_ENTER);
+    WAIT(s, "preset: paddy-28-pivot");
+    scr_send(s, "u");
+    WAIT(s, "preset: unc");
+    scr_pump(s, 100);
+    CHECK(!scr_has_text(s, "[modified]"), "undoing the load left the preset [modified]");
+    scr_send(s, "q");
+    int st = -1;
+    CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st) && st == 0, "q asked or failed: status %d", st);
+    scr_close(s);
+    scr_home_remove(home);
+}
+
 /* The exit status of `trackturn --batch ARG` (no terminal), for comparison. */
 static int batch_exit_status(const char *arg)
 {
@@ -1973,6 +1999,7 @@ int main(int argc, char **argv)
         { "measured_runs_not_lost", test_measured_runs_not_lost },
         { "startup_exit_codes", test_startup_exit_codes },
         { "signal_keeps_work", test_signal_keeps_work },
+        { "undo_load_not_modified", test_undo_load_not_modified },
         { "inactive_field_says_why", test_inactive_field_says_why },
         { "dumb_terminal_refused", test_dumb_terminal_refused },
         { "batch_interrupt_keeps_work", test_batch_interrupt_keeps_work },

@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "batch_write.h"
@@ -27,6 +28,7 @@ static void doc_get(const app_state *a, history_doc *d)
     d->preset_shipped = a->preset_shipped;
     d->preset_shadows = a->preset_shadows;
     d->meta = a->meta;
+    d->ref_spreads = a->ref_spreads;
 }
 
 static void doc_put(app_state *a, const history_doc *d)
@@ -38,6 +40,7 @@ static void doc_put(app_state *a, const history_doc *d)
     a->preset_shipped = d->preset_shipped;
     a->preset_shadows = d->preset_shadows;
     a->meta = d->meta;
+    a->ref_spreads = d->ref_spreads;
     state_set_scenario(a, &d->cur);
 }
 
@@ -634,14 +637,17 @@ app_reaction actions_save_runs(app_state *a, const char *path, bool replace)
 {
     tt_file_stamp now;
     tt_file_stamp_of(path, &now);
-    if (now.exists && !replace) {
+    struct stat sb;
+    const bool regular = stat(path, &sb) == 0 && S_ISREG(sb.st_mode);   /* only a file is "replaced" */
+    if (now.exists && regular && !replace) {
         snprintf(a->ask.path, sizeof a->ask.path, "%s", path);
         a->ask.stamp = now;
         return ask(a, APP_ASK_REPLACE_RUNS, "yn", "(y/n)", "%s exists. Replace it with the %zu entered run%s?", path,
                    a->measured.n, a->measured.n == 1 ? "" : "s");
     }
     char err[1024];
-    if (measure_save(&a->measured, path, replace ? &a->ask.stamp : &now, err, sizeof err) != TT_OK) {
+    const tt_file_stamp *expect = replace ? &a->ask.stamp : now.exists && !regular ? NULL : &now;   /* a device: as it is */
+    if (measure_save(&a->measured, path, expect, err, sizeof err) != TT_OK) {
         state_message(a, true, ":measure save: %s", err);
         return APP_REACT_NONE;
     }

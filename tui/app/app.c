@@ -57,7 +57,13 @@ static app_reaction key_line(app_state *a, int ch)
     if (was == APP_MODE_SAVEAS) {
         char *s = line;
         while (isspace((unsigned char)*s)) s++;
-        if (*s) return actions_save_as(a, s);
+        char path[PATH_MAX], err[512];
+        if (*s && paths_expand_user(s, path, sizeof path, err, sizeof err) != TT_OK) {
+            state_message(a, true, "save as %s", err);
+            a->quit_after_save = false;
+            return APP_REACT_NONE;
+        }
+        if (*s) return actions_save_as(a, path);
         state_message(a, false, "save cancelled");
         a->quit_after_save = false;
         return APP_REACT_NONE;

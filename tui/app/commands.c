@@ -191,15 +191,28 @@ bool commands_bare_number_note(const tt_param *p, const char *value, char *buf, 
     return true;
 }
 
+/* A file argument with ~ and ~user expanded, as a shell would; false
+ * (with the reason on the status line) when it cannot be. */
+static bool file_arg(app_state *a, const char *cmd, const char *args, char *out, size_t len)
+{
+    char err[512];
+    if (paths_expand_user(args, out, len, err, sizeof err) == TT_OK) return true;
+    state_message(a, true, ":%s %s", cmd, err);
+    return false;
+}
+
 static app_reaction cmd_load(app_state *a, char *args)
 {
     if (args[0] == '\0') return actions_open_load_list(a);
-    return actions_request_load(a, args);
+    char path[PATH_MAX];
+    return file_arg(a, "load", args, path, sizeof path) ? actions_request_load(a, path) : APP_REACT_NONE;
 }
 
 static app_reaction cmd_save(app_state *a, char *args)
 {
-    if (args[0] != '\0') return actions_save_as(a, args);
+    char path[PATH_MAX];
+    if (args[0] != '\0')
+        return file_arg(a, "save", args, path, sizeof path) ? actions_save_as(a, path) : APP_REACT_NONE;
     return actions_save(a);
 }
 
@@ -209,7 +222,8 @@ static app_reaction cmd_saveas(app_state *a, char *args)
         state_message(a, true, ":saveas needs a preset name or a path, e.g. :saveas my-field-run");
         return APP_REACT_NONE;
     }
-    return actions_save_as(a, args);
+    char path[PATH_MAX];
+    return file_arg(a, "saveas", args, path, sizeof path) ? actions_save_as(a, path) : APP_REACT_NONE;
 }
 
 static app_reaction cmd_mode(app_state *a, char *args)
@@ -363,7 +377,9 @@ static app_reaction cmd_measure(app_state *a, char *args)
             state_message(a, true, ":measure save: no runs entered yet; add one with :measure T_o=... T_i=...");
             return APP_REACT_NONE;
         }
-        return actions_save_runs(a, file, false);
+        char path[PATH_MAX];
+        return file_arg(a, "measure save", file, path, sizeof path) ? actions_save_runs(a, path, false)
+                                                                     : APP_REACT_NONE;
     }
     if (strcmp(args, "list") == 0 || args[0] == '\0') {
         if (a->measured.n == 0) {
@@ -413,10 +429,11 @@ static app_reaction cmd_fieldcheck(app_state *a, char *args)
     tt_fieldcheck_data d;
     char err[512];
     const char *label = args;
-    char own[64];
+    char own[64], path[PATH_MAX];
     tt_status st;
     if (args[0]) {
-        st = tt_fieldcheck_load(args, &d, err, sizeof err);
+        if (!file_arg(a, "fieldcheck", args, path, sizeof path)) return APP_REACT_NONE;
+        st = tt_fieldcheck_load(path, &d, err, sizeof err);
     } else {
         if (a->measured.n == 0) {
             state_message(a, true, ":fieldcheck needs a CSV file (docs/extensions.md), or runs entered "

@@ -24,6 +24,7 @@ typedef struct {
     tt_file_stamp preset_stamp;   /* the file as it was read: a save still notices a newer edit */
     bool preset_shipped, preset_shadows;
     tt_preset_meta meta;
+    tt_spread_set ref_spreads;    /* the spreads '*' compares with, as ref the values */
 } history_doc;
 
 typedef struct {
