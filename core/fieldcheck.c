@@ -245,6 +245,11 @@ static tt_status parse_run(char *line, int lineno, tt_fieldcheck_data *d, const 
     }
     if (!run->has_T_outer && !run->has_T_inner)
         return fail(err, errlen, TT_ERR_FORMAT, lineno, "no measured torque (T_outer or T_inner)");
+    for (size_t c = 0; c < d->ncolumns; c++)
+        if (run->given[c] && !strcmp(d->param[c]->key, "turn.mode") && (int)run->value[c] == TT_MODE_STRAIGHT)
+            return fail(err, errlen, TT_ERR_RANGE, lineno,
+                        "mode = straight: a field-check run is a turn (brake, pivot or general); straight "
+                        "running has no turning torque to compare");
     for (size_t c = 0; c < d->ncolumns; c++) {
         const char *k = d->param[c]->key;
         if (!run->given[c] && (!strcmp(k, "turn.mode") || !strcmp(k, "turn.slip_outer")

@@ -88,6 +88,8 @@ static void test_parse_errors(void **state)
                  "0 gives no percentage error)");
     /* no torque so large that the errors overflow (the JSON had "rms": inf), none so small that
      * the error in % has 300 digits */
+    expect_error("mode,slip_outer,sinkage,T_outer\nstraight,0.3,0.08,500\n", TT_ERR_RANGE,
+                 "line 2: mode = straight: a field-check run is a turn (brake, pivot or general)");
     expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,1e308\n", TT_ERR_RANGE,
                  "line 2: T_outer = 1e+308 N·m: out of range");
     expect_error("mode,slip_outer,sinkage,T_inner\nbrake,0.3,0.08,1e-300\n", TT_ERR_RANGE,

@@ -9,6 +9,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "batch_write.h"
 #include "outfile.h"
 #include "units.h"
 
@@ -163,8 +164,9 @@ static void sb_add(sbuf *b, const char *fmt, ...)
 
 static void sb_num(sbuf *b, bool has, double v)
 {
-    if (has && isfinite(v)) sb_add(b, ",%.17g", v);
-    else sb_add(b, ",");
+    char num[40] = "";
+    if (has) batch_format_number(num, sizeof num, v);   /* shortest exact text; "" when not finite */
+    sb_add(b, ",%s", num);
 }
 
 char *measure_csv(const measure_list *l, size_t *len)

@@ -280,12 +280,12 @@ static void write_table(FILE *out, const char *path, const tt_fieldcheck_data *d
 
 /* ---- csv ---------------------------------------------------------------- */
 
+/* As the results CSV: the shortest text that reads back exactly. */
 static void csv_num(FILE *out, bool has, double v)
 {
+    fputc(',', out);
     if (has)
-        fprintf(out, ",%.17g", v);
-    else
-        fputs(",", out);
+        batch_put_number(out, v);
 }
 
 static void write_csv(FILE *out, const tt_fieldcheck_data *d, const tt_scenario *base,
@@ -300,10 +300,12 @@ static void write_csv(FILE *out, const tt_fieldcheck_data *d, const tt_scenario 
         const tt_fieldcheck_run *r = &d->runs[i];
         const bool ok = pred[i].status == TT_OK || pred[i].status == TT_ERR_ACCURACY;
         batch_csv_text(out, r->label);
-        fprintf(out, ",%d,%s", r->line, mode_name((int)run_value(d, i, base, "turn.mode")));
+        const int mode = (int)run_value(d, i, base, "turn.mode");
+        fprintf(out, ",%d,%s", r->line, mode_name(mode));
         csv_num(out, true, run_value(d, i, base, "turn.slip_outer"));
-        csv_num(out, true, run_value(d, i, base, "turn.skid_inner"));
-        csv_num(out, true, run_value(d, i, base, "turn.inner_ground_speed"));
+        /* as the table: a value that does not act in the run's turn stays empty */
+        csv_num(out, mode == TT_MODE_GENERAL, run_value(d, i, base, "turn.skid_inner"));
+        csv_num(out, mode == TT_MODE_BRAKE, run_value(d, i, base, "turn.inner_ground_speed"));
         csv_num(out, true, run_value(d, i, base, "turn.sinkage"));
         csv_num(out, r->has_T_outer, r->T_outer);
         csv_num(out, ok, pred[i].T_outer);
@@ -335,8 +337,8 @@ static void write_csv(FILE *out, const tt_fieldcheck_data *d, const tt_scenario 
 
 static void json_num(FILE *out, bool has, double v)
 {
-    if (has && isfinite(v))
-        fprintf(out, "%.17g", v);
+    if (has)
+        batch_json_number(out, v);   /* null when not finite */
     else
         fputs("null", out);
 }
@@ -470,6 +472,35 @@ int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const f
     return rc;
 }
 
+/* A run's kinematics that the file leaves to the preset: said once per
+ * key, so that a general run without its inner skid does not silently
+ * take the preset's. */
+static void note_preset_values(const tt_fieldcheck_data *d, const char *csv_path, const tt_scenario *base,
+                               FILE *err_stream)
+{
+    static const struct { const char *key; int mode; } needs[] = {
+        { "turn.skid_inner", TT_MODE_GENERAL }, { "turn.sprocket_speed_inner", TT_MODE_GENERAL },
+        { "turn.inner_ground_speed", TT_MODE_BRAKE },
+    };
+    for (size_t k = 0; k < sizeof needs / sizeof needs[0]; k++) {
+        size_t runs = 0;
+        for (size_t i = 0; i < d->nruns; i++) {
+            if ((int)run_value(d, i, base, "turn.mode") != needs[k].mode) continue;
+            bool given = false;
+            for (size_t c = 0; c < d->ncolumns; c++)
+                given |= d->runs[i].given[c] && !strcmp(d->param[c]->key, needs[k].key);
+            runs += !given;
+        }
+        if (runs == 0) continue;
+        const tt_param *p = tt_param_find(needs[k].key);
+        char shown[96];
+        tt_param_format(p, base, shown, sizeof shown);
+        fprintf(err_stream, "trackturn: %s: note: %zu %s run%s without %s take%s the preset's %s\n", csv_path,
+                runs, needs[k].mode == TT_MODE_GENERAL ? "general" : "brake", runs == 1 ? "" : "s", needs[k].key,
+                runs == 1 ? "s" : "", shown);
+    }
+}
+
 static bool interrupted(const tt_budget *budget, FILE *err_stream)
 {
     if (!budget || budget->stop != TT_ERR_CANCELLED)
@@ -489,6 +520,7 @@ int fieldcheck_report_data(const tt_fieldcheck_data *dp, const char *csv_path, c
         fprintf(err_stream, "trackturn: out of memory\n");
         return EX_SOFTWARE;
     }
+    note_preset_values(&d, csv_path, base, err_stream);
     tt_fieldcheck_summary sum;
     tt_fieldcheck_predict_with(&d, base, budget, pred, &sum);
     if (interrupted(budget, err_stream)) {
