@@ -475,6 +475,19 @@ static app_reaction write_as(app_state *a, const char *path, const tt_file_stamp
 {
     char err[1024];
     tt_preset_meta meta = a->meta;
+    if (a->preset_shipped && state_modified(a)) {
+        /* a changed copy must not pass for the shipped preset's source */
+        char line[512];
+        snprintf(line, sizeof line, "changed from the shipped preset %.60s; that one's source: %s", a->preset_name,
+                 meta.source);
+        size_t n = strlen(line);
+        if (n >= sizeof meta.source) {   /* cut to the field's size, on a character boundary */
+            n = sizeof meta.source - 1;
+            while (n > 0 && ((unsigned char)line[n] & 0xC0) == 0x80) n--;
+        }
+        memcpy(meta.source, line, n);
+        meta.source[n] = '\0';
+    }
     const char *base = strrchr(path, '/');
     base = base ? base + 1 : path;
     size_t n = strlen(base);

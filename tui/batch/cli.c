@@ -66,6 +66,20 @@ static bool parse_count(const char *text, uint64_t *v)
 }
 
 /* "--sensitivity 'x': unknown result; allowed turning_radius, ..." */
+/* Whether a word after --sensitivity is meant as a result: it has the
+ * shape of one (T_outer, Md_inner, turning_radius, ...) and cannot be a
+ * preset path. A preset named like that is still reached as ./NAME.ini. */
+static bool looks_like_result(const char *w)
+{
+    static const char *const starts[] = { "T_", "M_", "MT_", "Md_", "turning", "yaw", "slip", "skid", "offset" };
+    if (strchr(w, '/') || strstr(w, ".ini"))
+        return false;
+    for (size_t i = 0; i < sizeof starts / sizeof starts[0]; i++)
+        if (strncmp(w, starts[i], strlen(starts[i])) == 0)
+            return true;
+    return false;
+}
+
 static int unknown_result(const char *name, char *err, size_t errlen)
 {
     char names[400] = "";
@@ -191,8 +205,9 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
             o->sensitivity_result = optarg;
             /* "--sensitivity T_outer" as well as "--sensitivity=T_outer": a
              * following word that names a result is its argument */
-            if (!optarg && optind < argc && tt_output_find(argv[optind]) != TT_OUT_COUNT)
-                o->sensitivity_result = argv[optind++];
+            if (!optarg && optind < argc && (tt_output_find(argv[optind]) != TT_OUT_COUNT ||
+                                             looks_like_result(argv[optind])))
+                o->sensitivity_result = argv[optind++];   /* a misspelt result is refused, not taken as a preset */
             if (o->sensitivity_result && tt_output_find(o->sensitivity_result) == TT_OUT_COUNT)
                 return unknown_result(o->sensitivity_result, err, errlen);
             batch_only = true;
