@@ -50,14 +50,10 @@ void ui_set(WINDOW *w, attr_t attr)
 int ui_put(WINDOW *w, int y, int x, const char *s, int maxw, bool utf8)
 {
     if (maxw <= 0) return 0;
+    /* a text that does not fit ends in "…" ("..."): a cut never passes for the whole */
     char buf[1024];
-    textw_render(s, utf8, buf, sizeof buf);
-    size_t n = textw_prefix_bytes(buf, maxw);
-    mvwaddnstr(w, y, x, buf, (int)n);
-    char cut = buf[n];
-    buf[n] = '\0';
-    int cols = textw_width(buf);
-    buf[n] = cut;
+    int cols = textw_cut(s, maxw, utf8, buf, sizeof buf);
+    mvwaddstr(w, y, x, buf);
     return cols;
 }
 

@@ -113,8 +113,20 @@ void ui_paint_presets(WINDOW *w, app_state *a)
         if (i >= a->npresets) break;
         const paths_preset *e = &a->presets[i];
         char t[PATH_MAX + 200];
+        /* a path too long for its column keeps its end (the file name) and
+         * starts with "…", so the files can still be told apart */
+        const int room = wd - 2 - 1 - 32 - 1 - 16 - 1;
+        const char *path = e->path;
+        char tail[PATH_MAX + 8];
+        if (room > 4 && textw_width(path) > room) {
+            const char *p = path;
+            while (*p && textw_width(p) > room - 1) p++;
+            while (*p && ((unsigned char)*p & 0xC0) == 0x80) p++;
+            snprintf(tail, sizeof tail, "…%s", p);
+            path = tail;
+        }
         snprintf(t, sizeof t, " %-32s %-16s %s", e->name,
-                 e->shipped ? "shipped" : e->shadows ? "yours, shadows" : "yours", e->path);
+                 e->shipped ? "shipped" : e->shadows ? "yours, shadows" : "yours", path);
         ui_set(w, i == a->preset_sel ? ui_attr(UI_ATTR_SELECTED) : A_NORMAL);
         ui_fill_row(w, row + 2, 1, wd - 2);
         ui_put(w, row + 2, 1, t, wd - 2, a->caps.utf8);
