@@ -533,7 +533,7 @@ static void test_ascii_fallback(void)
     cur_session = s;
     CHECK(s, "cannot start in the C locale");
     WAIT(s, "F1Help");
-    WAIT(s, "slip ratio s_o");
+    WAIT(s, "slip ratio sigma_o");
     CHECK(!screen_has_braille(s), "braille on an ASCII terminal");
     quit_without_saving(s);
     scr_close(s);

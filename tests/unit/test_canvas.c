@@ -111,14 +111,15 @@ static void test_text_layer(void **state)
     canvas_cell(&c, 2, 0, cell, &color);
     assert_string_equal(cell, "_");
     assert_int_equal(color, 5);
-    assert_int_equal(canvas_text_width("kN·m"), 4);
+    assert_int_equal(canvas_text_width(true, "kN·m"), 4);
+    assert_int_equal(canvas_text_width(false, "σ_o kN·m"), 12);   /* "sigma_o kN*m" */
     canvas_free(&c);
 
-    /* ASCII mode: non-ASCII text gets stand-ins */
-    assert_true(canvas_init(&c, 10, 1, false));
+    /* ASCII mode: text takes the one ASCII spelling of every other text */
+    assert_true(canvas_init(&c, 14, 1, false));
     canvas_text(&c, 0, 0, "σ_o kN·m", -1);
     canvas_row(&c, 0, row, sizeof row);
-    assert_string_equal(row, "s_o kN*m  ");
+    assert_string_equal(row, "sigma_o kN*m  ");
     canvas_free(&c);
     assert_int_equal(canvas_ascii_fallback(0x2502), '|');
     assert_int_equal(canvas_ascii_fallback(0x4E00), '?');

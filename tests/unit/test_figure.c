@@ -233,7 +233,7 @@ static void test_render_figure(void **state)
     assert_true(canvas_init(&c, 60, 18, false));
     render_figure(&c, &f);
     assert_true(canvas_all_ascii(&c));
-    assert_true(canvas_contains(&c, "slip ratio s_o"));
+    assert_true(canvas_contains(&c, "slip ratio sigma_o"));
     assert_true(canvas_contains(&c, "kN*m"));
     canvas_free(&c);
 

@@ -1,5 +1,6 @@
 /* canvas.c — braille/ASCII drawing surface (canvas.h). */
 #include "canvas.h"
+#include "textw.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -152,7 +153,7 @@ static uint32_t utf8_next(const char **s)
     return cp;
 }
 
-int canvas_text_width(const char *utf8)
+static int code_points(const char *utf8)
 {
     int n = 0;
     while (utf8 && *utf8) {
@@ -198,8 +199,23 @@ char canvas_ascii_fallback(uint32_t cp)
     }
 }
 
+int canvas_text_width(bool utf8_canvas, const char *utf8)
+{
+    if (!utf8)
+        return 0;
+    if (utf8_canvas)
+        return code_points(utf8);
+    char ascii[1024];
+    return (int)strlen(textw_render(utf8, false, ascii, sizeof ascii));
+}
+
 int canvas_text(canvas *c, int col, int row, const char *utf8, int color)
 {
+    /* text in ASCII takes the spelling of every other text ("sigma_o",
+     * "kN*m"); single glyphs (canvas_put) keep their one-cell fallback */
+    char ascii[1024];
+    if (utf8 && !c->utf8)
+        utf8 = textw_render(utf8, false, ascii, sizeof ascii);
     int used = 0;
     while (utf8 && *utf8) {
         uint32_t cp = utf8_next(&utf8);

@@ -57,8 +57,10 @@ void canvas_put(canvas *c, int col, int row, uint32_t cp, int color);
  * (σ -> s, · -> *, Greek -> Latin, others -> '?'). Returns the cells used. */
 int canvas_text(canvas *c, int col, int row, const char *utf8, int color);
 
-/* Number of display cells a UTF-8 string needs (one per code point). */
-int canvas_text_width(const char *utf8);
+/* Number of cells canvas_text needs for a UTF-8 string on a canvas that
+ * is (utf8_canvas) or is not UTF-8: one per code point, or the length of
+ * its ASCII spelling (textw.h: "sigma_o", "kN*m"). */
+int canvas_text_width(bool utf8_canvas, const char *utf8);
 
 /* The cell as a NUL-terminated UTF-8 string (at most 4 bytes + NUL) and
  * its colour index. A blank cell gives " ". */

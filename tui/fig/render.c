@@ -174,20 +174,20 @@ static size_t legend_items(const figure *fig, bool compact, bool current_only, b
 }
 
 /* Full legends put a blank between the marks and the text. */
-static int item_width(const legend_item *e, bool spaced)
+static int item_width(const legend_item *e, bool spaced, bool utf8)
 {
     int g = (e->glyph[0] ? 1 : 0) + (e->glyph[1] ? 1 : 0);
-    return g + (g && spaced ? 1 : 0) + canvas_text_width(e->text);
+    return g + (g && spaced ? 1 : 0) + canvas_text_width(utf8, e->text);
 }
 
 /* Lay the items out in rows of width w from row0, two blanks apart; draw
  * only rows below max_rows (when cv != NULL). Returns the rows needed. */
-static int legend_layout(canvas *cv, const legend_item *it, size_t n, bool spaced, int row0, int w,
+static int legend_layout(canvas *cv, bool utf8, const legend_item *it, size_t n, bool spaced, int row0, int w,
                          int max_rows)
 {
     int row = 0, col = 0;
     for (size_t k = 0; k < n; k++) {
-        int need = item_width(&it[k], spaced);
+        int need = item_width(&it[k], spaced, utf8);
         if (col > 0 && col + 2 + need > w) {
             row++;
             col = 0;
@@ -325,7 +325,7 @@ static void draw_curve_marks(canvas *cv, const plot_frame *f, const figure_serie
  * right of it, else left of it. */
 static void draw_point_label(canvas *cv, const plot_frame *f, int col, int row, const char *label)
 {
-    int n = canvas_text_width(label);
+    int n = canvas_text_width(cv->utf8, label);
     if (n == 0)
         return;
     for (int side = 0; side < 2; side++) {
@@ -356,11 +356,11 @@ void render_figure(canvas *cv, const figure *fig)
     legend_item items[LEGEND_MAX];
     bool compact = false;
     size_t nitems = legend_items(fig, false, current_only, utf8, items);
-    int legend_rows = legend_layout(NULL, items, nitems, true, 0, W, 0);
+    int legend_rows = legend_layout(NULL, cv->utf8, items, nitems, true, 0, W, 0);
     if (small || legend_rows > 2 || H - top - 3 - legend_rows < 4) {
         compact = true;
         nitems = legend_items(fig, true, current_only, utf8, items);
-        legend_rows = legend_layout(NULL, items, nitems, false, 0, W, 0);
+        legend_rows = legend_layout(NULL, cv->utf8, items, nitems, false, 0, W, 0);
     }
     while (legend_rows > 0 && H - top - 3 - legend_rows < 4)
         legend_rows--;
@@ -382,7 +382,7 @@ void render_figure(canvas *cv, const figure *fig)
                  fig->title);
         label_unit(fig->y_label, unit, sizeof unit);
         snprintf(line, sizeof line, "%s (%s)", head, unit);
-        if (!unit[0] || canvas_text_width(line) > W)
+        if (!unit[0] || canvas_text_width(cv->utf8, line) > W)
             snprintf(line, sizeof line, "%s", head);
         canvas_text(cv, 0, 0, line, RENDER_COL_TITLE);
     }
@@ -437,7 +437,7 @@ void render_figure(canvas *cv, const figure *fig)
         canvas_put(cv, col, ay, 0x252C, RENDER_COL_AXIS);
         canvas_text(cv, start, ay + 1, buf, -1);
     }
-    int xl = canvas_text_width(fig->x_label);
+    int xl = canvas_text_width(cv->utf8, fig->x_label);
     canvas_text(cv, ax + 1 + (pw - xl > 0 ? (pw - xl) / 2 : 0), ay + 2, fig->x_label, -1);
 
     /* operating point guide: a dotted vertical line under the markers */
@@ -509,7 +509,7 @@ void render_figure(canvas *cv, const figure *fig)
     }
 
     if (legend_rows > 0)
-        legend_layout(cv, items, nitems, !compact, ay + 3, W, legend_rows);
+        legend_layout(cv, cv->utf8, items, nitems, !compact, ay + 3, W, legend_rows);
 }
 
 /* ---- top view ----------------------------------------------------------- */
@@ -606,10 +606,10 @@ static void shade_patches(canvas *cv, const view_map *m, const topview *tv, topv
 }
 
 /* The first of the texts that fits in w cells. */
-static const char *first_fitting(const char *const *texts, size_t n, int w)
+static const char *first_fitting(const char *const *texts, size_t n, int w, bool utf8)
 {
     for (size_t k = 0; k < n; k++)
-        if (canvas_text_width(texts[k]) <= w)
+        if (canvas_text_width(utf8, texts[k]) <= w)
             return texts[k];
     return texts[n - 1];
 }
@@ -634,7 +634,7 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r, topvie
         strncat(titles[0], ": ground pressure p(x, y)", sizeof titles[0] - strlen(titles[0]) - 1);
     }
     const char *tp[3] = { titles[0], titles[1], titles[2] };
-    canvas_text(cv, 0, 0, first_fitting(tp, 3, W), RENDER_COL_TITLE);
+    canvas_text(cv, 0, 0, first_fitting(tp, 3, W, cv->utf8), RENDER_COL_TITLE);
     int legend_rows = H >= 9 ? 2 : 1;
     int top = 1, h = H - top - legend_rows;
     if (h < 4 || W < 24) {
@@ -679,7 +679,7 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r, topvie
         canvas_put(cv, oc + (right ? -1 : 1), orow, 'O', RENDER_COL_TITLE);
     } else if (!straight) {
         snprintf(buf, sizeof buf, right ? "O %.3g m →" : "← O %.3g m", Rs);
-        int len = canvas_text_width(buf);
+        int len = canvas_text_width(cv->utf8, buf);
         canvas_text(cv, right ? W - len : 0, cr, buf, RENDER_COL_TITLE);
     }
 
@@ -714,7 +714,7 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r, topvie
     snprintf(l2[1], sizeof l2[1], "C centre  O turning centre  %s heading", cv->utf8 ? "↑" : "^");
     snprintf(l2[2], sizeof l2[2], "C centre  O turn  %s heading", cv->utf8 ? "↑" : "^");
     const char *p1[3] = { l1[0], l1[1], l1[2] }, *p2[3] = { l2[0], l2[1], l2[2] };
-    canvas_text(cv, 0, lr, first_fitting(p1, 3, W), -1);
+    canvas_text(cv, 0, lr, first_fitting(p1, 3, W, cv->utf8), -1);
     if (legend_rows > 1)
-        canvas_text(cv, 0, lr + 1, first_fitting(p2, 3, W), -1);
+        canvas_text(cv, 0, lr + 1, first_fitting(p2, 3, W, cv->utf8), -1);
 }

@@ -94,7 +94,7 @@ void tornado_render(canvas *cv, const tornado *t)
     const int mid = label_w + 1 + bar_w / 2;
     char head[96];
     snprintf(head, sizeof head, "-10 %% | +10 %% (%s)", t->unit[0] ? t->unit : "ratio");
-    canvas_text(cv, mid - canvas_text_width(head) / 2 > label_w ? mid - canvas_text_width(head) / 2 : label_w, 1,
+    canvas_text(cv, mid - canvas_text_width(cv->utf8, head) / 2 > label_w ? mid - canvas_text_width(cv->utf8, head) / 2 : label_w, 1,
                 head, RENDER_COL_AXIS);
     size_t shown = 0;
     for (size_t i = 0; i < t->nrows && (int)shown < rows_avail; i++, shown++) {
@@ -103,7 +103,7 @@ void tornado_render(canvas *cv, const tornado *t)
         char lab[64];
         snprintf(lab, sizeof lab, "%s", r->label);
         canvas_text(cv, 0, y, lab, -1);
-        for (int x = canvas_text_width(lab); x < label_w; x++)
+        for (int x = canvas_text_width(cv->utf8, lab); x < label_w; x++)
             canvas_put(cv, x, y, ' ', -1);
         canvas_put(cv, mid, y, 0x2502, RENDER_COL_AXIS);   /* the zero line */
         char txt[96];
