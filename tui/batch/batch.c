@@ -164,7 +164,7 @@ int batch_sweep_parse(const char *arg, batch_sweep *sw, char *err, size_t errlen
     sw->stop = v[1];
     sw->step = v[2];
     double span = v[1] - v[0];
-    if (span == 0.0) {
+    if (span == 0.0 && v[2] != 0.0) {   /* one point; a zero step is refused even then */
         sw->count = 1;
         return 0;
     }

@@ -354,7 +354,9 @@ void cli_print_usage(FILE *out)
 "\n"
 "KEY is section.key as in preset files (vehicle.mass, soil.cohesion, turn.slip_outer,\n"
 "model.shear_law, ...); trackturn(1) lists them all. Exit status: 0 ok, 64 usage,\n"
-"65 bad data (also: some sweep points invalid), 66 missing input, 69 PNG without\n"
-"gnuplot, 70 internal error, 73 cannot create the output.\n",
+"65 bad data (also: some sweep points invalid, no steady turn), 66 missing input,\n"
+"69 PNG without gnuplot or no usable terminal, 70 internal error, 71 out of memory,\n"
+"73 cannot write the output, 74 standard output failed, 130 stopped by Ctrl-C,\n"
+"SIGTERM or SIGHUP (batch: what was done is written).\n",
         out);
 }
