@@ -7,6 +7,7 @@
 #define _GNU_SOURCE /* strtod_l */
 #include "units.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <locale.h>
 #include <math.h>
@@ -212,6 +213,16 @@ tt_status tt_units_parse(tt_quantity q, const char *text, double *value_si, char
     while (is_blank(*unit))
         unit++;
     double factor = 1.0; /* no unit: the value is in SI */
+    /* two spellings that read as a number and a strange unit: say what they are */
+    if ((unit[0] == 'x' || unit[0] == 'X') && span >= 1 && copy[span - 1] == '0' &&
+        (span == 1 || !is_digit(copy[span - 2])) && isxdigit((unsigned char)unit[1])) {
+        tt_errorf(err, errlen, "'%s' is hexadecimal; write the value in decimal", copy);
+        return TT_ERR_PARSE;
+    }
+    if (unit[0] == ',' && is_digit(unit[1])) {
+        tt_errorf(err, errlen, "'%s': write the decimal separator as a point ('.'), not a comma", copy);
+        return TT_ERR_PARSE;
+    }
     if (unit[0] && tt_units_factor(q, unit, &factor) != TT_OK) {
         unit_list(q, units, sizeof units);
         char what[64];

@@ -1570,6 +1570,7 @@ static void test_messages(void)
     WAIT(s, "F1Help");
     scr_send(s, ":load /no/such/folder/with/a/rather/long/name/for/the/status/line/preset.ini" KEY_S_ENTER);
     WAIT(s, "… M shows all");
+    CHECK(!scr_has_text(s, "… …"), "the cut is marked twice");
     CHECK(!scr_has_text(s, "No such file"), "the end of the message fits after all");
     scr_send(s, "M");
     WAIT(s, "Recent messages");

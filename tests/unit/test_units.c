@@ -92,6 +92,12 @@ static void test_rejections(void **state)
     expect_error(TT_Q_PRESSURE, "12 kpa", TT_ERR_UNIT, "unknown unit 'kpa' for a pressure; use Pa, kPa, MPa, bar or psi");
     expect_error(TT_Q_LENGTH, "3 kg", TT_ERR_UNIT, "unknown unit 'kg' for a length; use m, mm, cm, km, in or ft");
     expect_error(TT_Q_RATIO, "0.4 m", TT_ERR_UNIT, "unknown unit 'm' for a ratio; use no unit or %");
+    /* a hexadecimal number and a decimal comma are named, not read as units */
+    expect_error(TT_Q_MASS, "0x10", TT_ERR_PARSE, "'0x10' is hexadecimal; write the value in decimal");
+    expect_error(TT_Q_MASS, "-0X1f kg", TT_ERR_PARSE, "'-0X1f kg' is hexadecimal; write the value in decimal");
+    expect_error(TT_Q_LENGTH, "1,5 m", TT_ERR_PARSE,
+                 "'1,5 m': write the decimal separator as a point ('.'), not a comma");
+    expect_error(TT_Q_LENGTH, "10x", TT_ERR_UNIT, "unknown unit 'x' for a length; use m, mm, cm, km, in or ft");
     expect_error(TT_Q_PRESSURE, "", TT_ERR_PARSE,
                  "empty value; expected a number with an optional unit (Pa, kPa, MPa, bar or psi)");
     expect_error(TT_Q_PRESSURE, "   ", TT_ERR_PARSE,
@@ -100,7 +106,6 @@ static void test_rejections(void **state)
     expect_error(TT_Q_LENGTH, "-inf m", TT_ERR_PARSE, "'-inf m' is not a finite number");
     expect_error(TT_Q_LENGTH, "infinity", TT_ERR_PARSE, "'infinity' is not a finite number");
     expect_error(TT_Q_LENGTH, "abc", TT_ERR_PARSE, "'abc' is not a number");
-    expect_error(TT_Q_LENGTH, "0x10", TT_ERR_UNIT, "unknown unit 'x10' for a length; use m, mm, cm, km, in or ft");
     expect_error(TT_Q_LENGTH, "1.5 m m", TT_ERR_UNIT, "unknown unit 'm m' for a length; use m, mm, cm, km, in or ft");
     expect_error(TT_Q_LENGTH, "1e999", TT_ERR_RANGE, "'1e999' is too large to be a number here");
     expect_error(TT_Q_MASS, "1e308 t", TT_ERR_RANGE, "'1e308 t' is too large to be a number here");
@@ -120,7 +125,8 @@ static void test_c_locale_always(void **state)
     snprintf(probe, sizeof probe, "%.1f", 1.5);
     assert_string_equal(probe, "1,5"); /* the locale is really active */
     assert_double_equal(parse_ok(TT_Q_PRESSURE, "4.14 kPa"), 4140, 1e-9);
-    expect_error(TT_Q_PRESSURE, "4,14 kPa", TT_ERR_UNIT, "unknown unit ',14 kPa' for a pressure; use Pa, kPa, MPa, bar or psi");
+    expect_error(TT_Q_PRESSURE, "4,14 kPa", TT_ERR_PARSE,
+                 "'4,14 kPa': write the decimal separator as a point ('.'), not a comma");
     char buf[64];
     tt_units_format(buf, sizeof buf, TT_Q_PRESSURE, 4140, "kPa", 4);
     assert_string_equal(buf, "4.14 kPa");

@@ -297,8 +297,9 @@ void ui_paint_status(WINDOW *w, const app_state *a)
         ui_set(w, A_NORMAL);
         return;
     }
-    /* a message that does not fit says where the rest is (:messages) */
-    const char *more = a->caps.utf8 ? "… M shows all" : "... M shows all";
+    /* a message that does not fit says where the rest is (:messages);
+     * ui_put ends the cut text in its own "…", so the note needs none */
+    const char *more = "M shows all";
     int mw = textw_width(more);
     ui_put(w, 0, 0, a->status, wd - mw - 1, a->caps.utf8);
     ui_set(w, A_BOLD);

@@ -428,7 +428,9 @@ static void paint_imposed(res_ctx *c)
     paper_rows(c, r);
     uncertainty_rows(c);
     sinkage_row(c);
-    line(c, ui_attr(UI_ATTR_EXT), c->wide ? "Extensions — not in the paper:" : "Extensions (not in paper):");
+    /* a heading only with a row under it: an empty section reads as "none" */
+    if (c->y + 1 < c->height)
+        line(c, ui_attr(UI_ATTR_EXT), c->wide ? "Extensions — not in the paper:" : "Extensions (not in paper):");
     load_rows(c);
     row2(c, "F_y", "kN", r->outer.Fy / 1e3, r->inner.Fy / 1e3, BO(Fy, 1e3), BI(Fy, 1e3),
          "shear thrust (+) / braking (-)", "E5");
