@@ -444,9 +444,10 @@ void tt_fieldcheck_predict_with(const tt_fieldcheck_data *d, const tt_scenario *
             nq++;
         }
     }
-    sum->mape_outer = sum->n_outer ? 100.0 * so / (double)sum->n_outer : 0.0;
-    sum->mape_inner = sum->n_inner ? 100.0 * si / (double)sum->n_inner : 0.0;
-    sum->rms = nq ? sqrt(sq / (double)nq) : 0.0;
+    /* no run compared: NaN, since a 0 would read as a perfect prediction */
+    sum->mape_outer = sum->n_outer ? 100.0 * so / (double)sum->n_outer : NAN;
+    sum->mape_inner = sum->n_inner ? 100.0 * si / (double)sum->n_inner : NAN;
+    sum->rms = nq ? sqrt(sq / (double)nq) : NAN;
 }
 
 /* ---- the predicted 90 % band ------------------------------------------------------ */
@@ -619,12 +620,28 @@ static double dphys_dtheta(int which, double theta)
 }
 
 static const char *const FIT_NAMES[3] = {"K", "c", "phi"};
+static const char *const FIT_KEYS[3] = {"soil.shear_modulus", "soil.cohesion", "soil.friction_angle"};
+
+/* Whether a fitted value sits on the edge of what apply_theta can reach:
+ * there the residuals no longer change with the parameter, so its
+ * "standard error" is an artefact (zero), not a measure of certainty. */
+static int bound_side(int which, double v)
+{
+    if (which == 2)
+        return v < 1e-4 * PHI_MAX ? -1 : (v > (1.0 - 1e-4) * PHI_MAX ? 1 : 0);
+    const tt_param *p = tt_param_find(FIT_KEYS[which]);
+    if (!p)
+        return 0;
+    const double span = p->max - p->min, lo = p->min + 1e-9 * span, hi = p->max - 1e-9 * span;
+    return v <= lo * (1.0 + 1e-6) + 1e-300 ? -1 : (v >= hi * (1.0 - 1e-6) ? 1 : 0);
+}
 
 static void judge(tt_fieldcheck_calibration *cal, const fit_ctx *c, const gsl_matrix *cov)
 {
     char *w = cal->warning;
     const size_t wl = sizeof cal->warning;
     size_t used = 0;
+    bool bounded = false;
     cal->determined = true;
     w[0] = '\0';
 #define ADD(...) do { if (used < wl) used += (size_t)snprintf(w + used, wl - used, __VA_ARGS__); } while (0)
@@ -635,18 +652,41 @@ static void judge(tt_fieldcheck_calibration *cal, const fit_ctx *c, const gsl_ma
     }
     if (!(cal->rcond > 1e-7)) {
         cal->determined = false;
-        ADD("the Jacobian is nearly singular (reciprocal condition %.1e): these runs barely "
-            "depend on some fitted parameter. ", cal->rcond);
+        if (isfinite(cal->rcond))
+            ADD("the Jacobian is nearly singular (reciprocal condition %.1e): these runs barely "
+                "depend on some fitted parameter. ", cal->rcond);
+        else
+            ADD("the Jacobian is singular: these runs do not depend on some fitted parameter. ");
     }
     for (size_t k = 0; k < c->np; k++) {
         const int which = c->index[k];
         const double v = cal->value[which], se = cal->std_error[which];
+        const int side = bound_side(which, v);
+        if (side != 0) {
+            cal->determined = false;
+            cal->at_bound[which] = true;
+            cal->std_error[which] = NAN;
+            ADD("%s ran to the %s end of its range: not determined. ", FIT_NAMES[which],
+                side < 0 ? "lower" : "upper");
+            bounded = true;
+            continue;
+        }
+        if (!(se > 0.0)) {
+            cal->determined = false;
+            cal->std_error[which] = NAN;
+            ADD("%s does not change the predicted torques of these runs: it is not determined. ",
+                FIT_NAMES[which]);
+            continue;
+        }
         if (!(se <= 0.5 * fabs(v))) {
             cal->determined = false;
             ADD("%s is not determined (standard error %.0f %% of the value). ", FIT_NAMES[which],
                 isfinite(se) ? 100.0 * se / fabs(v) : INFINITY);
         }
     }
+    if (bounded)
+        ADD("A value at the end of its range means the model cannot match these runs through it; "
+            "check the runs' mode, slips and sinkage, or fit another parameter. ");
     if ((cal->params & TT_FIELDCHECK_FIT_C) && (cal->params & TT_FIELDCHECK_FIT_PHI) && cov) {
         if (fabs(cal->correlation_c_phi) > 0.98) {
             cal->determined = false;

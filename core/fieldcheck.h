@@ -85,9 +85,9 @@ typedef struct {
 } tt_fieldcheck_prediction;
 
 typedef struct {
-    double mape_outer, mape_inner;   /* mean |pred - meas|/meas * 100, % */
+    double mape_outer, mape_inner;   /* mean |pred - meas|/meas * 100, %; NaN for no run */
     size_t n_outer, n_inner;         /* runs that entered each mean */
-    double rms;                      /* root mean square of pred - meas over all torques, N*m */
+    double rms;                      /* root mean square of pred - meas over all torques, N*m; NaN for none */
     size_t failed;                   /* runs that could not be computed */
 } tt_fieldcheck_summary;
 
@@ -136,13 +136,14 @@ typedef struct {
     unsigned params;          /* TT_FIELDCHECK_FIT_* that were fitted */
     size_t nparams, nresiduals;
     /* index 0 = K (m), 1 = c (Pa), 2 = phi (rad); only fitted ones meaningful */
-    double initial[3], value[3], std_error[3];
+    double initial[3], value[3], std_error[3]; /* std_error NaN: not determined (at a bound) */
+    bool at_bound[3];         /* the fit ran to the edge of the allowed range */
     double rms_before, rms_after;    /* N*m */
     double rcond;             /* reciprocal condition number of the Jacobian at the fit */
     double correlation_c_phi; /* when both fitted */
     size_t iterations;
     bool determined;          /* false: see warning */
-    char warning[320];        /* why the data cannot determine the parameters */
+    char warning[1024];       /* why the data cannot determine the parameters */
 } tt_fieldcheck_calibration;
 
 /* Least-squares fit (gsl_multifit_nlinear, trust region) of the chosen

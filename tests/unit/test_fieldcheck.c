@@ -255,6 +255,35 @@ static void test_calibration_warns_when_undetermined(void **state)
     tt_fieldcheck_free(&d);
 }
 
+/* Torques the model cannot reach by K (they fall as the slip rises, where
+ * every K gives rising ones): K runs to the end of its range, and the fit
+ * must say so rather than report a vanishing standard error. */
+static void test_calibration_at_a_bound(void **state)
+{
+    (void)state;
+    tt_fieldcheck_data d;
+    char err[512];
+    assert_int_equal(parse("run,mode,slip_outer,inner_ground_speed,sinkage,T_outer,T_inner\n"
+                           "R1,brake,0.45,0.05,8 cm,600,600\n"
+                           "R2,brake,0.30,0.05,8 cm,640,620\n"
+                           "R3,brake,0.6,0.05,8 cm,560,570\n", &d, err, sizeof err), TT_OK);
+    tt_scenario base;
+    tt_scenario_default(&base);
+    tt_fieldcheck_calibration cal;
+    assert_int_equal(tt_fieldcheck_calibrate(&d, &base, TT_FIELDCHECK_FIT_K, &cal, NULL, err, sizeof err), TT_OK);
+    printf("    K %.3g m, warning: %s\n", cal.value[0], cal.warning);
+    assert_true(cal.at_bound[0]);
+    assert_false(cal.determined);
+    assert_true(isnan(cal.std_error[0]));
+    assert_non_null(strstr(cal.warning, "K ran to the lower end of its range: not determined."));
+    /* c alone can match them, inside its range: no warning */
+    assert_int_equal(tt_fieldcheck_calibrate(&d, &base, TT_FIELDCHECK_FIT_C, &cal, NULL, err, sizeof err), TT_OK);
+    assert_false(cal.at_bound[1]);
+    assert_true(cal.determined);
+    assert_true(cal.std_error[1] > 0.0 && cal.std_error[1] < 0.1 * cal.value[1]);
+    tt_fieldcheck_free(&d);
+}
+
 static int report(const char *path, const char *format, char *out, size_t outlen, char *errs,
                   size_t errlen)
 {
@@ -358,6 +387,7 @@ int main(void)
         cmocka_unit_test(test_mape_exact),
         cmocka_unit_test(test_calibration_recovers_truth),
         cmocka_unit_test(test_calibration_warns_when_undetermined),
+        cmocka_unit_test(test_calibration_at_a_bound),
         cmocka_unit_test(test_band_inside_outside),
         cmocka_unit_test(test_report_exit_codes),
     };

@@ -135,6 +135,15 @@ static void text_plot(FILE *out, const tt_fieldcheck_data *d, const tt_fieldchec
 
 /* ---- table -------------------------------------------------------------- */
 
+/* "4.30 % (1 run)", or "no runs" where none was compared */
+static void put_mape(FILE *out, double mape, size_t n)
+{
+    if (n == 0 || !isfinite(mape))
+        fputs("no runs", out);
+    else
+        fprintf(out, "%.2f %% (%zu run%s)", mape, n, n == 1 ? "" : "s");
+}
+
 static void print_pct(FILE *out, bool has, double rel)
 {
     if (has)
@@ -164,14 +173,29 @@ static void table_calibration(FILE *out, const fit_report *f)
     for (int k = 0; k < 3; k++) {
         if (!(f->params & (1u << k)))
             continue;
-        fprintf(out, "  %-3s = %.4g %s ± %.2g %s   (start %.4g %s)\n", names[k],
-                f->cal.value[k] * scale[k], units[k], f->cal.std_error[k] * scale[k], units[k],
+        /* a value without a standard error (at a bound, or one that does not
+         * act) prints none: "± 0" would read as perfectly determined */
+        char se[64];
+        if (f->cal.at_bound[k])
+            snprintf(se, sizeof se, "at the bound of its range, not determined");
+        else if (!isfinite(f->cal.std_error[k]))
+            snprintf(se, sizeof se, "not determined");
+        else
+            snprintf(se, sizeof se, "± %.2g %s", f->cal.std_error[k] * scale[k], units[k]);
+        fprintf(out, "  %-3s = %.4g %s %s   (start %.4g %s)\n", names[k], f->cal.value[k] * scale[k], units[k], se,
                 f->cal.initial[k] * scale[k], units[k]);
     }
-    fprintf(out, "  rms torque residual %.4g N*m -> %.4g N*m; MAPE outer %.2f %%, inner %.2f %% after the fit\n",
-            f->cal.rms_before, f->cal.rms_after, f->after.mape_outer, f->after.mape_inner);
-    fprintf(out, "  %zu torques, %zu parameters, %zu iterations, reciprocal condition %.2g\n",
-            f->cal.nresiduals, f->cal.nparams, f->cal.iterations, f->cal.rcond);
+    fprintf(out, "  rms torque residual %.4g N*m -> %.4g N*m; MAPE outer ", f->cal.rms_before, f->cal.rms_after);
+    put_mape(out, f->after.mape_outer, f->after.n_outer);
+    fputs(", inner ", out);
+    put_mape(out, f->after.mape_inner, f->after.n_inner);
+    fputs(" after the fit\n", out);
+    if (isfinite(f->cal.rcond))
+        fprintf(out, "  %zu torques, %zu parameter%s, %zu iterations, reciprocal condition %.2g\n",
+                f->cal.nresiduals, f->cal.nparams, f->cal.nparams == 1 ? "" : "s", f->cal.iterations, f->cal.rcond);
+    else
+        fprintf(out, "  %zu torques, %zu parameter%s, %zu iterations, reciprocal condition not computable\n",
+                f->cal.nresiduals, f->cal.nparams, f->cal.nparams == 1 ? "" : "s", f->cal.iterations);
     if (!f->cal.determined)
         fprintf(out, "  WARNING: the data cannot determine this fit: %s\n", f->cal.warning);
 }
@@ -231,8 +255,12 @@ static void table_bands(FILE *out, const tt_fieldcheck_data *d, const tt_fieldch
     put_fraction(out, bands->sum.inside_outer, bands->sum.n_outer);
     fputs(", inner ", out);
     put_fraction(out, bands->sum.inside_inner, bands->sum.n_inner);
-    fprintf(out, "\n(beside MAPE outer %.2f %%, inner %.2f %%: runs outside the band differ from the model by more\n"
-                 "than these spreads of the inputs explain)\n", sum->mape_outer, sum->mape_inner);
+    fputs("\n(beside MAPE outer ", out);
+    put_mape(out, sum->mape_outer, sum->n_outer);
+    fputs(", inner ", out);
+    put_mape(out, sum->mape_inner, sum->n_inner);
+    fputs(": runs outside the band differ from the model by more\n"
+          "than these spreads of the inputs explain)\n", out);
 }
 
 static void write_table(FILE *out, const char *path, const tt_fieldcheck_data *d, const tt_scenario *base,
@@ -266,9 +294,14 @@ static void write_table(FILE *out, const char *path, const tt_fieldcheck_data *d
         print_pct(out, r->has_T_inner, pred[i].rel_inner);
         fputc('\n', out);
     }
-    fprintf(out, "\nMean absolute percentage error: outer %.2f %% (%zu runs), inner %.2f %% (%zu runs); "
-                 "rms %.4g N*m\n(%s)\n",
-            sum->mape_outer, sum->n_outer, sum->mape_inner, sum->n_inner, sum->rms, PAPER_NOTE);
+    fputs("\nMean absolute percentage error: outer ", out);
+    put_mape(out, sum->mape_outer, sum->n_outer);
+    fputs(", inner ", out);
+    put_mape(out, sum->mape_inner, sum->n_inner);
+    if (isfinite(sum->rms))
+        fprintf(out, "; rms %.4g N*m\n(%s)\n", sum->rms, PAPER_NOTE);
+    else
+        fprintf(out, "; no measured torque was compared\n(%s)\n", PAPER_NOTE);
     if (sum->failed)
         fprintf(out, "%zu runs could not be computed (see above).\n", sum->failed);
     if (bands->band)
@@ -430,7 +463,8 @@ static void write_json(FILE *out, const char *path, const tt_fieldcheck_data *d,
                 json_num(out, true, f->cal.std_error[j]);
                 fputs(", \"initial\": ", out);
                 json_num(out, true, f->cal.initial[j]);
-                fprintf(out, ", \"unit\": \"%s\"}", units[j]);
+                fprintf(out, ", \"at_bound\": %s, \"unit\": \"%s\"}", f->cal.at_bound[j] ? "true" : "false",
+                        units[j]);
                 first = false;
             }
             const char *keys[5] = { "rms_before", "rms_after", "mape_outer_after", "mape_inner_after", "rcond" };
@@ -530,7 +564,7 @@ int fieldcheck_report_data(const tt_fieldcheck_data *dp, const char *csv_path, c
     int rc = EX_OK;
     for (size_t i = 0; i < d.nruns; i++)
         if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY) {
-            fprintf(err_stream, "%s:%s\n", csv_path,
+            fprintf(err_stream, "trackturn: %s:%s\n", csv_path,
                     strncmp(pred[i].message, "line ", 5) == 0 ? pred[i].message + 5 : pred[i].message);
             rc = EX_DATAERR;
         }
