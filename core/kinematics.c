@@ -52,7 +52,13 @@ tt_status tt_kinematics_solve(const tt_scenario *s, tt_kinematics_state *k,
     case TT_MODE_GENERAL:
         omega_i = t->sprocket_speed_inner;
         sigma_i = t->skid_inner;
-        if (omega_i >= 0.0)
+        if (omega_i == 0.0) {
+            /* An inner sprocket at rest is a locked track: V_i = U_i/(1 - sigma_i)
+             * = 0 whatever the skid, and the skid of a locked track is 1, as
+             * in the brake turn (13); the input skid cannot act. */
+            sigma_i = 1.0;
+            V_i = 0.0;
+        } else if (omega_i > 0.0)
             V_i = r * omega_i / (1.0 - sigma_i); /* (13) skid: V_i = U_i/(1 - sigma_i) */
         else
             V_i = r * omega_i * (1.0 - sigma_i); /* reverse drive: slip */

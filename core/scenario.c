@@ -582,6 +582,9 @@ const char *tt_param_inactive_reason(const tt_scenario *s, const tt_param *p)
     if (o == OFF(turn.skid_inner) && t->mode != TT_MODE_GENERAL)
         return "only a general turn has an inner skid of its own (brake: locked, 1; pivot: = outer slip; "
                "straight: none)";
+    if (o == OFF(turn.skid_inner) && t->sprocket_speed_inner == 0.0)
+        return "the inner sprocket is at rest (turn.sprocket_speed_inner = 0): the inner track is locked, "
+               "skid 1 and ground speed 0, as in a brake turn";
     if (o == OFF(turn.sprocket_speed_inner) && t->mode != TT_MODE_GENERAL)
         return "only a general turn has an inner sprocket speed of its own (brake: 0; pivot: -omega_o; "
                "straight: omega_o)";

@@ -107,6 +107,8 @@ static const base_case BASES[] = {
     { "pivot", { { "turn.mode", "pivot" } } },
     { "general", { { "turn.mode", "general" }, { "turn.sprocket_speed_inner", "2" } } },
     { "general reverse", { { "turn.mode", "general" }, { "turn.sprocket_speed_inner", "-1" } } },
+    { "general, inner at rest", { { "turn.mode", "general" }, { "turn.sprocket_speed_inner", "0" },
+                                  { "model.sinkage_source", "bekker" }, { "soil.sinkage_exponent_slip", "0.3" } } },
     { "straight", { { "turn.mode", "straight" }, { "turn.slip_outer", "0.2" } } },
     { "right turn, inner sinkage", { { "turn.direction", "right" }, { "turn.sinkage_inner", "5 cm" } } },
     { "coulomb, no sinkage", { { "model.shear_law", "coulomb" }, { "turn.sinkage", "0" } } },
