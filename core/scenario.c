@@ -68,8 +68,7 @@ void tt_scenario_default(tt_scenario *s)
 static const char *const MODE_CHOICES[] = { "brake", "pivot", "general", "straight", NULL };
 static const char *const DIR_CHOICES[] = { "left", "right", NULL };
 static const char *const BRAKE_BY_CHOICES[] = { "speed", "radius", NULL };
-static const char *const LAW_CHOICES[] = { "janosi-hanamoto", "wong", "coulomb", "kitano-jyozaki",
-                                           "crosheck", NULL };
+static const char *const LAW_CHOICES[] = { "janosi-hanamoto", "wong", "coulomb", "kitano-jyozaki", NULL };
 static const char *const KIN_CHOICES[] = { "imposed", "predicted", NULL };
 static const char *const SINKAGE_CHOICES[] = { "given", "bekker", NULL };
 static const char *const PRESSURE_CHOICES[] = { "uniform", "linear", "wheels", NULL };
@@ -474,6 +473,13 @@ tt_status tt_param_parse(const tt_param *p, const char *text, double *value, cha
             return TT_OK;
         }
     }
+    /* the paper's fifth law is named there but its form is not: say why it
+     * is not offered, rather than "not a choice" (docs/model.md §3) */
+    if (p->offset == OFF(model.shear_law) && strcasecmp(word, "crosheck") == 0) {
+        tt_errorf(err, errlen, "%s = %s: the paper's Crosheck form (eqs 2-4) is not recoverable from the "
+                  "available text, so it is not offered; allowed %s", p->key, word, range);
+        return TT_ERR_PARSE;
+    }
     tt_errorf(err, errlen, "%s = %s: not a choice; allowed %s", p->key, word, range);
     return TT_ERR_PARSE;
 }
@@ -751,14 +757,6 @@ size_t tt_scenario_validate(const tt_scenario *s, tt_issue *issues, size_t max_i
         shown_value(tt_param_find("vehicle.tread"), s->vehicle.tread, B, sizeof B);
         add_issue(&l, pb, s->vehicle.track_width,
                   "vehicle.track_width = %s: the tracks overlap; allowed b < B (vehicle.tread = %s)", b, B);
-        fields_ok = false;
-    }
-
-    const tt_param *plaw = tt_param_find("model.shear_law");
-    if (s->model.shear_law == TT_LAW_CROSHECK) {
-        add_issue(&l, plaw, (double)s->model.shear_law,
-                  "model.shear_law = crosheck: the paper's Crosheck form (eqs 2-4) is not recoverable from "
-                  "the available text; allowed janosi-hanamoto, wong, coulomb, kitano-jyozaki");
         fields_ok = false;
     }
 

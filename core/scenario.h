@@ -21,7 +21,6 @@ typedef enum {
     TT_LAW_WONG_MU,          /* (5)  tau = p mu (1 - e^(-j/K)) */
     TT_LAW_COULOMB,          /* rigid-plastic, K -> 0: tau = p mu */
     TT_LAW_KITANO_JYOZAKI,   /* (1)  hard ground, anisotropic Coulomb */
-    TT_LAW_CROSHECK,         /* (2)-(4) form not recovered: always refused by validation */
     TT_LAW_COUNT
 } tt_shear_law;
 /* imposed = the paper's (slip and skid are inputs); predicted = extension E4. */

@@ -346,7 +346,7 @@ static void other_laws_and_crosheck(void **state)
     tt_result small_k;
     assert_int_equal(tt_evaluate(&s, &small_k), TT_OK);
     assert_true(rel(small_k.outer.MT, coulomb.outer.MT) < 2e-3);
-    s.model.shear_law = TT_LAW_CROSHECK;
+    s.model.shear_law = TT_LAW_COUNT;   /* not a law: refused, not guessed */
     tt_result r;
     assert_int_equal(tt_evaluate(&s, &r), TT_ERR_INVALID);
 }

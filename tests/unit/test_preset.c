@@ -171,7 +171,8 @@ static void test_error_classes(void **state)
     expect_one_error("[scenario]\nformat = 2\n", "t.ini:2: format = 2: unsupported; allowed format = 1");
     expect_one_error("[model]\nshear_law = crosheck\n",
                      "t.ini:2: model.shear_law = crosheck: the paper's Crosheck form (eqs 2-4) is not recoverable "
-                     "from the available text; allowed janosi-hanamoto, wong, coulomb, kitano-jyozaki");
+                     "from the available text, so it is not offered; allowed one of janosi-hanamoto, wong, coulomb, "
+                     "kitano-jyozaki");
     /* a cross-field error on a key the file did not set */
     expect_one_error("[vehicle]\ntrack_width = 1.4 m\n",
                      "t.ini:2: vehicle.track_width = 1.4 m: the tracks overlap; allowed b < B (vehicle.tread = 1.35 m)");

@@ -156,12 +156,13 @@ static void test_cross_field(void **state)
                         "vehicle.track_width = 1.35 m: the tracks overlap; allowed b < B (vehicle.tread = 1.35 m)");
     assert_ptr_equal(is[0].param, tt_param_find("vehicle.track_width"));
 
-    tt_scenario_default(&s);
-    s.model.shear_law = TT_LAW_CROSHECK;
-    assert_int_equal(issues_of(&s, is), 1);
-    assert_string_equal(is[0].message,
-                        "model.shear_law = crosheck: the paper's Crosheck form (eqs 2-4) is not recoverable from the "
-                        "available text; allowed janosi-hanamoto, wong, coulomb, kitano-jyozaki");
+    /* the paper's Crosheck law is named but not offered: the parser says why */
+    char why[256];
+    assert_int_equal(tt_param_parse(tt_param_find("model.shear_law"), "Crosheck", NULL, why, sizeof why),
+                     TT_ERR_PARSE);
+    assert_string_equal(why, "model.shear_law = Crosheck: the paper's Crosheck form (eqs 2-4) is not recoverable "
+                             "from the available text, so it is not offered; allowed one of janosi-hanamoto, wong, "
+                             "coulomb, kitano-jyozaki");
 
     tt_scenario_default(&s);
     s.turn.brake_by = TT_BRAKE_BY_RADIUS;
@@ -194,7 +195,7 @@ static void test_cross_field(void **state)
     tt_scenario_default(&s);
     s.soil.cohesion = -1;
     s.vehicle.mass = -5;
-    s.model.shear_law = TT_LAW_CROSHECK;
+    s.vehicle.track_width = 1.35;
     assert_int_equal(tt_scenario_validate(&s, is, 1), 3);
     assert_int_equal(tt_scenario_validate(&s, NULL, 0), 3);
 }
