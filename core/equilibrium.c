@@ -114,7 +114,8 @@ typedef struct {
     const tt_scenario *s;
     double U_o, U_i;        /* belt speeds (14)-(15), left-turn frame */
     double U_ref;           /* |U_o|: speed scale */
-    double W_j, p;          /* normal load and pressure per track */
+    double p;               /* the paper's mean pressure W/(2 b L): the force scale */
+    tt_tip tipped;          /* the last trial point whose loads were impossible, and why */
     double cap;             /* shear capacity tau_max b L of one track: force scale */
     double tol;             /* patch tolerance */
     double user_tol;        /* model.tolerance: what the reported integrals must meet */
@@ -126,6 +127,8 @@ typedef struct {
     gsl_matrix *frozen;     /* Jacobian kept from the search for the polish */
     double fd_step;         /* finite-difference step of balances_df, scaled unknowns */
     bool derivs;            /* ask the patch integrals for their derivatives (the Jacobian) */
+    bool loads_move;        /* the loads follow the kinematics (load transfer from a CG
+                               height): the integrals' derivatives miss that, so none */
     bool straight;          /* equal belt speeds: straight running */
     bool pivot;             /* pivot turn: the inner track is driven in reverse at -U_o */
     /* the last evaluation: GSL asks for f at a point whose Jacobian it then
@@ -186,14 +189,14 @@ static double slip_magnitude(double slip)
     return (a <= 1.0) ? a : 1.0;
 }
 
-static tt_status track_terms(eq_ctx *c, bool inner, double U, double V, double w,
-                             double s0, double slip, tt_patch_input *in, tt_patch_result *pr,
+static tt_status track_terms(eq_ctx *c, const tt_track_state *ts, bool inner, double U, double V,
+                             double w, double s0, double slip, tt_patch_input *in, tt_patch_result *pr,
                              double *Fp, double *R)
 {
     const tt_scenario *s = c->s;
     const double sl = slip_magnitude(slip);
     double z0 = 0.0;
-    tt_status st = tt_track_sinkage(s, inner, sl, &z0);
+    tt_status st = tt_track_sinkage(s, ts, inner, sl, &z0);
     if (st != TT_OK) {
         c->sinkage_failed = true;    /* the scenario, not the search: said at the end */
         return st;
@@ -202,27 +205,30 @@ static tt_status track_terms(eq_ctx *c, bool inner, double U, double V, double w
     *R = 0.0;
     if (s->model.motion_resistance)       /* E1: compaction (E2) + running gear */
         *R = tt_bekker_compaction_resistance(&s->soil, s->vehicle.track_width, z0, sl)
-           + s->model.running_gear_coefficient * c->W_j;
+           + s->model.running_gear_coefficient * ts->load;
 
     if (!pr)                          /* the caller has the patch integrals already */
         return TT_OK;
-    tt_track_patch_input(s, U, V, sl, w, s0, in);
+    tt_track_patch_input(s, ts, U, V, sl, w, s0, in);
     in->tolerance = c->tol;
     in->budget = c->budget;
     in->max_evaluations = c->patch_cap;
-    in->derivatives = c->derivs;
+    in->derivatives = c->derivs && !c->loads_move;
     return tt_patch_integrate(in, pr);
 }
 
 /* The inner patch is the outer one turned 180 degrees about O when the
  * inner track runs exactly backwards (U_i = -U_o, V_i = -V_o, the same
- * slip) about a turning centre level with the track centres (s0 = 0): its
- * integrals are the outer ones with the forces reversed (the moments keep
- * their sign). model.c uses the same identity in the paper's mode. */
+ * slip) about a turning centre level with the track centres (s0 = 0) and
+ * carries the same load, its pressure the outer's mirrored fore and aft:
+ * its integrals are the outer ones with the forces reversed (the moments
+ * keep their sign). model.c uses the same identity in the paper's mode. */
 static bool inner_is_reflection(const eq_ctx *c, double V_o, double V_i, double s0,
-                                const eq_terms *t)
+                                const eq_terms *t, const tt_track_state *o,
+                                const tt_track_state *i)
 {
-    return s0 == 0.0 && c->U_i == -c->U_o && V_i == -V_o && t->slip_i == t->slip_o;
+    return s0 == 0.0 && c->U_i == -c->U_o && V_i == -V_o && t->slip_i == t->slip_o &&
+           o->load == i->load && tt_pressure_is_mirror(&o->profile, &i->profile);
 }
 
 /* The balances (E4.1)-(E4.3) at (V_o, V_i, s0) from the patch integrals
@@ -235,7 +241,7 @@ static void assemble(const eq_ctx *c, double V_o, double V_i, double s0, const t
     const double B = s->vehicle.tread, L = s->vehicle.track_length;
     const double w = (V_o - V_i) / B;              /* (17) */
     const double wRs = 0.5 * (V_o + V_i);          /* w R_s from (16), no division */
-    const double m = s->vehicle.mass;
+    const double m = s->vehicle.mass, d = s->vehicle.cg_offset;
 
     /* signed moment of the lateral forces about each track centre:
      * patch.c reports M_T = sg(w) * integral(y tau_x) >= 0 */
@@ -250,9 +256,12 @@ static void assemble(const eq_ctx *c, double V_o, double V_i, double s0, const t
     const double Fb = -2.0 * a * (Fp_o + Fp_i) * sgb;
     const double Md = (Fp_o + Fp_i) * (0.25 * L * L - a * a) * sgb;
 
+    /* the d'Alembert force m w^2 (CG - O) = m w^2 (R_s, d - s0) at the CG,
+     * which lies d ahead of C: a moment -d Cx about C */
     const double cf = s->model.centrifugal ? 1.0 : 0.0;
     const double Cx = cf * m * w * wRs;            /* m w^2 R_s, outwards */
-    const double Cy = -cf * m * w * w * s0;        /* longitudinal part of m w^2 (C - O) */
+    const double Cy = -cf * m * w * w * (s0 - d);  /* its fore-aft part */
+    const double Mc = (d != 0.0) ? -d * Cx : 0.0;
     const double Ro = R_o * resistance_sign(c, false, V_o), Ri = R_i * resistance_sign(c, true, V_i);
 
     t->f[0] = po->Fx + pi->Fx + Fb + Cx;                                      /* (E4.1) */
@@ -264,6 +273,10 @@ static void assemble(const eq_ctx *c, double V_o, double V_i, double s0, const t
             - hB * Ro + hB * Ri;                                              /* (E4.3) */
     t->mag[2] = hB * (fabs(po->Fy) + fabs(pi->Fy)) + fabs(po->Mlong) + fabs(pi->Mlong)
               + fabs(Mx_o) + fabs(Mx_i) + fabs(Md) + hB * (fabs(Ro) + fabs(Ri));
+    if (Mc != 0.0) {
+        t->f[2] += Mc;
+        t->mag[2] += fabs(Mc);
+    }
 }
 
 /* The inner patch as the point reflection of the outer one: the forces
@@ -284,6 +297,32 @@ static void reflect_patch(const tt_patch_result *po, tt_patch_result *pi)
     }
 }
 
+/* The two tracks' loads and states at a trial point: the loads follow the
+ * trial kinematics, so solving for the speeds and s0 solves for the load
+ * transfer with them. False (t says so) where the vehicle tips. */
+static bool trial_states(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t,
+                         tt_track_state *so, tt_track_state *si)
+{
+    const tt_scenario *s = c->s;
+    const double w = (V_o - V_i) / s->vehicle.tread, wRs = 0.5 * (V_o + V_i);
+    tt_loads loads;
+    t->status = tt_track_loads(s, w, wRs, s0, &loads);
+    if (t->status == TT_OK)
+        t->status = tt_track_state_of(s, &loads, false, so);
+    if (t->status == TT_OK)
+        t->status = tt_track_state_of(s, &loads, true, si);
+    if (t->status == TT_OK)
+        return true;
+    /* the vehicle tips at this trial point: no balance to evaluate */
+    c->tipped = loads.tip != TT_TIP_NONE ? loads.tip : TT_TIP_PITCH;
+    t->status = TT_ERR_NO_SOLUTION;
+    for (int k = 0; k < 3; k++) {
+        t->f[k] = NAN;
+        t->mag[k] = 1.0;
+    }
+    return false;
+}
+
 /* Evaluate the balances (E4.1)-(E4.3) at (V_o, V_i, s0) with the patch
  * integrals at tolerance c->tol (and their derivatives if c->derivs). */
 static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
@@ -296,27 +335,32 @@ static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *
 
     t->slip_o = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;   /* (12) */
     t->slip_i = inner_slip(s->turn.mode, c->U_i, V_i);
-    memset(&t->in_o, 0, sizeof t->in_o);
-    t->status = track_terms(c, false, c->U_o, V_o, w, s0, t->slip_o, &t->in_o, &po, &Fp_o, &R_o);
-    tt_status st;
-    memset(&t->in_i, 0, sizeof t->in_i);
-    t->reflected = inner_is_reflection(c, V_o, V_i, s0, t);
-    if (t->reflected) {
-        st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, NULL, NULL, &Fp_i, &R_i);
-        reflect_patch(&po, &pi);     /* half the cost of a symmetric pivot point */
-    } else {
-        st = track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, &t->in_i, &pi, &Fp_i, &R_i);
-    }
-    t->po = po;
-    t->pi = pi;
     t->V_o = V_o;
     t->V_i = V_i;
     t->s0 = s0;
+    t->reflected = false;
+    memset(&t->po, 0, sizeof t->po);
+    memset(&t->pi, 0, sizeof t->pi);
+    tt_track_state so, si;
+    if (!trial_states(c, V_o, V_i, s0, t, &so, &si))
+        return;
+    memset(&t->in_o, 0, sizeof t->in_o);
+    t->status = track_terms(c, &so, false, c->U_o, V_o, w, s0, t->slip_o, &t->in_o, &po, &Fp_o, &R_o);
+    tt_status st;
+    memset(&t->in_i, 0, sizeof t->in_i);
+    t->reflected = inner_is_reflection(c, V_o, V_i, s0, t, &so, &si);
+    if (t->reflected) {
+        st = track_terms(c, &si, true, c->U_i, V_i, w, s0, t->slip_i, NULL, NULL, &Fp_i, &R_i);
+        reflect_patch(&po, &pi);     /* half the cost of a symmetric pivot point */
+    } else {
+        st = track_terms(c, &si, true, c->U_i, V_i, w, s0, t->slip_i, &t->in_i, &pi, &Fp_i, &R_i);
+    }
+    t->po = po;
+    t->pi = pi;
     if (st != TT_OK && (t->status == TT_OK || t->status == TT_ERR_ACCURACY))
         t->status = st;
     c->evaluations += po.evaluations + pi.evaluations;
     assemble(c, V_o, V_i, s0, &po, &pi, Fp_o, Fp_i, R_o, R_i, t);
-
 }
 
 /* One track's patch integrals at (v, w, s0) to first order: the values p0
@@ -325,9 +369,9 @@ static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *
  * estimates times the step) joins the values' error estimates; *change
  * gets the largest share it adds to one of them. A strength that depends
  * on the slip (the Kitano-Jyozaki law) scales its integrals. */
-static void linear_patch(const eq_ctx *c, const tt_patch_input *in0, const tt_patch_result *p0,
-                         const tt_patch_result *pd, double U, double v, double w, double s0,
-                         double slip, tt_patch_result *p, double *change)
+static void linear_patch(const eq_ctx *c, const tt_track_state *ts, const tt_patch_input *in0,
+                         const tt_patch_result *p0, const tt_patch_result *pd, double U, double v,
+                         double w, double s0, double slip, tt_patch_result *p, double *change)
 {
     const double d[TT_PATCH_NDIR] = {v - in0->ground_speed, w - in0->yaw_rate, s0 - in0->offset};
     double dFx = 0.0, dFy = 0.0, dMT = 0.0, dMl = 0.0, eFx = 0.0, eFy = 0.0, eMT = 0.0, eMl = 0.0;
@@ -357,7 +401,7 @@ static void linear_patch(const eq_ctx *c, const tt_patch_input *in0, const tt_pa
     p->rel_error = p0->rel_error * (1.0 + *change);     /* an upper bound of the new ratio */
     if (c->s->model.shear_law == TT_LAW_KITANO_JYOZAKI && in0->tau_max_long != 0.0) {
         tt_patch_input in;
-        tt_track_patch_input(c->s, U, v, slip_magnitude(slip), w, s0, &in);
+        tt_track_patch_input(c->s, ts, U, v, slip_magnitude(slip), w, s0, &in);
         const double q = in.tau_max_long / in0->tau_max_long;
         p->Fy *= q;
         p->Mlong *= q;
@@ -372,7 +416,8 @@ static void linear_patch(const eq_ctx *c, const tt_patch_input *in0, const tt_pa
  * integral. t gets the linearised patch results with their inputs, as an
  * evaluation would, and *change the largest change of an integral over its
  * error estimate (see linear_patch). False if a sinkage cannot be
- * computed. */
+ * computed, the vehicle tips there, or the loads move with the kinematics
+ * (the patch integrals' derivatives do not follow the pressure). */
 static bool balances_linear(eq_ctx *c, const eq_terms *t0, const eq_terms *td, double V_o,
                             double V_i, double s0, eq_terms *t, double *change)
 {
@@ -383,8 +428,11 @@ static bool balances_linear(eq_ctx *c, const eq_terms *t0, const eq_terms *td, d
     t->status = t0->status;
     t->slip_o = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;
     t->slip_i = inner_slip(s->turn.mode, c->U_i, V_i);
-    if (track_terms(c, false, c->U_o, V_o, w, s0, t->slip_o, NULL, NULL, &Fp_o, &R_o) != TT_OK ||
-        track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, NULL, NULL, &Fp_i, &R_i) != TT_OK)
+    tt_track_state so, si;
+    if (c->loads_move || !trial_states(c, V_o, V_i, s0, t, &so, &si))
+        return false;
+    if (track_terms(c, &so, false, c->U_o, V_o, w, s0, t->slip_o, NULL, NULL, &Fp_o, &R_o) != TT_OK ||
+        track_terms(c, &si, true, c->U_i, V_i, w, s0, t->slip_i, NULL, NULL, &Fp_i, &R_i) != TT_OK)
         return false;
     /* a patch in closed form (no evaluations) is simply computed again */
     const double tol = c->tol;
@@ -393,11 +441,11 @@ static bool balances_linear(eq_ctx *c, const eq_terms *t0, const eq_terms *td, d
     ch_o = ch_i = 0.0;
     if (t0->po.evaluations == 0) {
         c->tol = t0->in_o.tolerance;
-        track_terms(c, false, c->U_o, V_o, w, s0, t->slip_o, &t->in_o, &t->po, &Fp_o, &R_o);
+        track_terms(c, &so, false, c->U_o, V_o, w, s0, t->slip_o, &t->in_o, &t->po, &Fp_o, &R_o);
     } else {
-        linear_patch(c, &t0->in_o, &t0->po, &td->po, c->U_o, V_o, w, s0, t->slip_o, &t->po, &ch_o);
+        linear_patch(c, &so, &t0->in_o, &t0->po, &td->po, c->U_o, V_o, w, s0, t->slip_o, &t->po, &ch_o);
         /* the inputs the linearised integrals belong to (the model reuses them) */
-        tt_track_patch_input(s, c->U_o, V_o, slip_magnitude(t->slip_o), w, s0, &t->in_o);
+        tt_track_patch_input(s, &so, c->U_o, V_o, slip_magnitude(t->slip_o), w, s0, &t->in_o);
         t->in_o.tolerance = t0->in_o.tolerance;
     }
     t->reflected = t0->reflected;
@@ -406,13 +454,13 @@ static bool balances_linear(eq_ctx *c, const eq_terms *t0, const eq_terms *td, d
         tt_patch_input in_i = t0->in_o;
         in_i.ground_speed = -t0->in_o.ground_speed;
         in_i.offset = -t0->in_o.offset;
-        linear_patch(c, &in_i, &t0->pi, &td->pi, c->U_i, V_i, w, s0, t->slip_i, &t->pi, &ch_i);
+        linear_patch(c, &si, &in_i, &t0->pi, &td->pi, c->U_i, V_i, w, s0, t->slip_i, &t->pi, &ch_i);
     } else if (t0->pi.evaluations == 0) {
         c->tol = t0->in_i.tolerance;
-        track_terms(c, true, c->U_i, V_i, w, s0, t->slip_i, &t->in_i, &t->pi, &Fp_i, &R_i);
+        track_terms(c, &si, true, c->U_i, V_i, w, s0, t->slip_i, &t->in_i, &t->pi, &Fp_i, &R_i);
     } else {
-        linear_patch(c, &t0->in_i, &t0->pi, &td->pi, c->U_i, V_i, w, s0, t->slip_i, &t->pi, &ch_i);
-        tt_track_patch_input(s, c->U_i, V_i, slip_magnitude(t->slip_i), w, s0, &t->in_i);
+        linear_patch(c, &si, &t0->in_i, &t0->pi, &td->pi, c->U_i, V_i, w, s0, t->slip_i, &t->pi, &ch_i);
+        tt_track_patch_input(s, &si, c->U_i, V_i, slip_magnitude(t->slip_i), w, s0, &t->in_i);
         t->in_i.tolerance = t0->in_i.tolerance;
     }
     c->tol = tol;
@@ -462,6 +510,8 @@ static double relative_residual(const eq_ctx *c, const eq_terms *t)
 {
     const double hB = 0.5 * c->s->vehicle.tread;
     const double floor_[3] = {1e-3 * c->cap, 1e-3 * c->cap, 1e-3 * c->cap * hB};
+    if (t->status != TT_OK && t->status != TT_ERR_ACCURACY)
+        return INFINITY;                /* not evaluated (the vehicle tips there) */
     double worst = 0.0;
     for (int k = 0; k < 3; k++)
         worst = fmax(worst, fabs(t->f[k]) / fmax(t->mag[k], floor_[k]));
@@ -624,6 +674,15 @@ static bool solve_from(eq_ctx *c, const gsl_multiroot_fdfsolver_type *type, doub
     out[0] = c->U_ref * gsl_vector_get(solver->x, 0);
     out[1] = c->U_ref * gsl_vector_get(solver->x, 1);
     out[2] = c->s->vehicle.track_length * gsl_vector_get(solver->x, 2);
+    if (ok) {
+        /* GSL's set does not always pass on a failed evaluation (a start
+         * where the vehicle tips leaves f at zero, "converged"): the root
+         * must be a point the balances can be evaluated at (the last
+         * evaluation, remembered: no extra integral) */
+        eq_terms t;
+        balances(c, out[0], out[1], out[2], &t);
+        ok = usable(t.status);
+    }
 done:
     gsl_multiroot_fdfsolver_free(solver);
     gsl_vector_free(x);
@@ -1176,8 +1235,11 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
     }
     if (!(c.U_o >= c.U_i))
         return no_solution(err, errlen, "the inner sprocket turns faster than the outer one");
-    c.W_j = tt_track_load(s);                           /* no load transfer (paper) */
-    c.p = tt_track_pressure(s);
+    tt_track_state even;
+    tt_track_state_paper(s, &even);
+    c.p = even.pressure;                               /* scales only: W/2 uniform */
+    /* a CG height moves load with the centrifugal force (docs/model.md §12) */
+    c.loads_move = s->vehicle.cg_height != 0.0 && tt_track_centrifugal(s);
     double tl, tlong;
     tt_shear_strength(s, c.p, 1.0, &tl, &tlong);
     c.cap = fmax(tl, tlong) * s->vehicle.track_width * s->vehicle.track_length;
@@ -1268,6 +1330,12 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
     }
     if (!found) {
         eq->evaluations = budget->used - used_before;
+        if (!why && c.tipped == TT_TIP_ROLL)
+            why = "no steady turn satisfies the force and moment balances; the search met turns in "
+                  "which the centrifugal force lifts the inner track (vehicle.cg_height)";
+        if (!why && c.tipped == TT_TIP_PITCH)
+            why = "no steady turn satisfies the force and moment balances; the search met turns in "
+                  "which the load leaves a track end (vehicle.cg_offset, vehicle.cg_height)";
         return no_solution(err, errlen, why ? why
                            : "no steady turn satisfies the force and moment balances "
                              "(the soil cannot give the thrust this turn needs)");

@@ -27,6 +27,15 @@
 
 enum { COL_RUN = -1, COL_T_OUTER = -2, COL_T_INNER = -3 };
 
+tt_status tt_fieldcheck_torque_check(const char *name, double T, char *err, size_t errlen)
+{
+    if (isfinite(T) && fabs(T) >= TT_FIELDCHECK_T_MIN && fabs(T) <= TT_FIELDCHECK_T_MAX)
+        return TT_OK;
+    tt_errorf(err, errlen, "%s = %.6g N·m: out of range; allowed %g N·m ≤ |T| ≤ %g N·m (a measured "
+              "magnitude; 0 gives no percentage error)", name, T, TT_FIELDCHECK_T_MIN, TT_FIELDCHECK_T_MAX);
+    return TT_ERR_RANGE;
+}
+
 typedef struct {
     int kind[TT_FIELDCHECK_MAX_COLUMNS * 2];   /* parameter index >= 0, or COL_* */
     size_t n;
@@ -211,10 +220,9 @@ static tt_status parse_run(char *line, int lineno, tt_fieldcheck_data *d, const 
             if (st != TT_OK)
                 return fail(err, errlen, st, lineno, "%s: %s",
                             h->kind[i] == COL_T_OUTER ? "T_outer" : "T_inner", why);
-            if (!(fabs(T) > 0.0))
-                return fail(err, errlen, TT_ERR_RANGE, lineno,
-                            "%s: a measured torque must not be 0 (percentage errors need it)",
-                            h->kind[i] == COL_T_OUTER ? "T_outer" : "T_inner");
+            if (tt_fieldcheck_torque_check(h->kind[i] == COL_T_OUTER ? "T_outer" : "T_inner", T, why, sizeof why)
+                != TT_OK)
+                return fail(err, errlen, TT_ERR_RANGE, lineno, "%s", why);
             if (h->kind[i] == COL_T_OUTER) {
                 run->T_outer = fabs(T);
                 run->has_T_outer = true;
@@ -237,6 +245,11 @@ static tt_status parse_run(char *line, int lineno, tt_fieldcheck_data *d, const 
     }
     if (!run->has_T_outer && !run->has_T_inner)
         return fail(err, errlen, TT_ERR_FORMAT, lineno, "no measured torque (T_outer or T_inner)");
+    for (size_t c = 0; c < d->ncolumns; c++)
+        if (run->given[c] && !strcmp(d->param[c]->key, "turn.mode") && (int)run->value[c] == TT_MODE_STRAIGHT)
+            return fail(err, errlen, TT_ERR_RANGE, lineno,
+                        "mode = straight: a field-check run is a turn (brake, pivot or general); straight "
+                        "running has no turning torque to compare");
     for (size_t c = 0; c < d->ncolumns; c++) {
         const char *k = d->param[c]->key;
         if (!run->given[c] && (!strcmp(k, "turn.mode") || !strcmp(k, "turn.slip_outer")
@@ -431,15 +444,16 @@ void tt_fieldcheck_predict_with(const tt_fieldcheck_data *d, const tt_scenario *
             nq++;
         }
     }
-    sum->mape_outer = sum->n_outer ? 100.0 * so / (double)sum->n_outer : 0.0;
-    sum->mape_inner = sum->n_inner ? 100.0 * si / (double)sum->n_inner : 0.0;
-    sum->rms = nq ? sqrt(sq / (double)nq) : 0.0;
+    /* no run compared: NaN, since a 0 would read as a perfect prediction */
+    sum->mape_outer = sum->n_outer ? 100.0 * so / (double)sum->n_outer : NAN;
+    sum->mape_inner = sum->n_inner ? 100.0 * si / (double)sum->n_inner : NAN;
+    sum->rms = nq ? sqrt(sq / (double)nq) : NAN;
 }
 
 /* ---- the predicted 90 % band ------------------------------------------------------ */
 
 tt_status tt_fieldcheck_bands(const tt_fieldcheck_data *d, const tt_scenario *base, const tt_spread_set *spreads,
-                              size_t samples, uint64_t seed, tt_fieldcheck_band *band,
+                              size_t samples, uint64_t seed, tt_budget *budget, tt_fieldcheck_band *band,
                               tt_fieldcheck_band_summary *sum, char *err, size_t errlen)
 {
     memset(sum, 0, sizeof *sum);
@@ -467,7 +481,15 @@ tt_status tt_fieldcheck_bands(const tt_fieldcheck_data *d, const tt_scenario *ba
         }
         if (b->status != TT_OK)
             continue;
-        tt_uncertainty_finish(run);
+        /* in steps, so that the budget's cancel callback is heard */
+        while (run->done < run->samples && (!budget || tt_budget_poll(budget)))
+            tt_uncertainty_step(run, 16);
+        if (run->done < run->samples) {
+            tt_uncertainty_end(run);
+            result = TT_ERR_CANCELLED;
+            snprintf(err, errlen, "%s", tt_strerror(result));
+            break;
+        }
         if (tt_uncertainty_summarise(run, NULL, us) != TT_OK) {
             tt_uncertainty_end(run);
             result = TT_ERR_NO_MEMORY;
@@ -598,12 +620,28 @@ static double dphys_dtheta(int which, double theta)
 }
 
 static const char *const FIT_NAMES[3] = {"K", "c", "phi"};
+static const char *const FIT_KEYS[3] = {"soil.shear_modulus", "soil.cohesion", "soil.friction_angle"};
+
+/* Whether a fitted value sits on the edge of what apply_theta can reach:
+ * there the residuals no longer change with the parameter, so its
+ * "standard error" is an artefact (zero), not a measure of certainty. */
+static int bound_side(int which, double v)
+{
+    if (which == 2)
+        return v < 1e-4 * PHI_MAX ? -1 : (v > (1.0 - 1e-4) * PHI_MAX ? 1 : 0);
+    const tt_param *p = tt_param_find(FIT_KEYS[which]);
+    if (!p)
+        return 0;
+    const double span = p->max - p->min, lo = p->min + 1e-9 * span, hi = p->max - 1e-9 * span;
+    return v <= lo * (1.0 + 1e-6) + 1e-300 ? -1 : (v >= hi * (1.0 - 1e-6) ? 1 : 0);
+}
 
 static void judge(tt_fieldcheck_calibration *cal, const fit_ctx *c, const gsl_matrix *cov)
 {
     char *w = cal->warning;
     const size_t wl = sizeof cal->warning;
     size_t used = 0;
+    bool bounded = false;
     cal->determined = true;
     w[0] = '\0';
 #define ADD(...) do { if (used < wl) used += (size_t)snprintf(w + used, wl - used, __VA_ARGS__); } while (0)
@@ -614,18 +652,41 @@ static void judge(tt_fieldcheck_calibration *cal, const fit_ctx *c, const gsl_ma
     }
     if (!(cal->rcond > 1e-7)) {
         cal->determined = false;
-        ADD("the Jacobian is nearly singular (reciprocal condition %.1e): these runs barely "
-            "depend on some fitted parameter. ", cal->rcond);
+        if (isfinite(cal->rcond))
+            ADD("the Jacobian is nearly singular (reciprocal condition %.1e): these runs barely "
+                "depend on some fitted parameter. ", cal->rcond);
+        else
+            ADD("the Jacobian is singular: these runs do not depend on some fitted parameter. ");
     }
     for (size_t k = 0; k < c->np; k++) {
         const int which = c->index[k];
         const double v = cal->value[which], se = cal->std_error[which];
+        const int side = bound_side(which, v);
+        if (side != 0) {
+            cal->determined = false;
+            cal->at_bound[which] = true;
+            cal->std_error[which] = NAN;
+            ADD("%s ran to the %s end of its range: not determined. ", FIT_NAMES[which],
+                side < 0 ? "lower" : "upper");
+            bounded = true;
+            continue;
+        }
+        if (!(se > 0.0)) {
+            cal->determined = false;
+            cal->std_error[which] = NAN;
+            ADD("%s does not change the predicted torques of these runs: it is not determined. ",
+                FIT_NAMES[which]);
+            continue;
+        }
         if (!(se <= 0.5 * fabs(v))) {
             cal->determined = false;
             ADD("%s is not determined (standard error %.0f %% of the value). ", FIT_NAMES[which],
                 isfinite(se) ? 100.0 * se / fabs(v) : INFINITY);
         }
     }
+    if (bounded)
+        ADD("A value at the end of its range means the model cannot match these runs through it; "
+            "check the runs' mode, slips and sinkage, or fit another parameter. ");
     if ((cal->params & TT_FIELDCHECK_FIT_C) && (cal->params & TT_FIELDCHECK_FIT_PHI) && cov) {
         if (fabs(cal->correlation_c_phi) > 0.98) {
             cal->determined = false;

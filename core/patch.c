@@ -52,7 +52,7 @@
 #define NCOMP 4            /* Fx, Fy, y*tau_x, x*tau_y */
 #define NDIR 3             /* derivative directions: v, omega, s0 */
 #define NDER (NDIR * NCOMP)
-#define MAX_BREAKS 24
+#define MAX_BREAKS (24 + TT_PRESSURE_MAX_CUTS)
 #define NEAR 0.25        /* a singular point this close outside the patch (relative) still shapes it */
 #define DEFAULT_MAX_EVALS 4000000u
 #define TWO_PI 6.283185307179586
@@ -71,8 +71,21 @@ typedef struct {
     bool gradual, locked;
     bool rest;                    /* the cubature integrates -e^(-j/K) only: the fully
                                      mobilised part is in closed form */
-    double y_edge;                /* leading edge (L/2 when U > 0) */
+    double y_edge;                /* leading edge: the front of the contact (L/2 when U > 0) */
+    double ylo, yhi;              /* the contact (the patch unless an end is lifted) */
+    bool varying;                 /* the pressure, hence the strength, varies along the track */
+    tt_pressure pressure;         /* in the input's coordinates: shape at pflip * y */
+    double pflip, tau_c;          /* +-1; the strength's pressure-free part */
 } canon;
+
+/* The strengths at y of a track whose pressure varies along it: the
+ * pressure-free part (cohesion) plus the rest in proportion to p(y). */
+static void strength_at(const canon *c, double y, double *tau_lat, double *tau_long)
+{
+    const double shape = tt_pressure_shape(&c->pressure, c->pflip * y);
+    *tau_lat = c->tau_c + (c->tau_lat - c->tau_c) * shape;
+    *tau_long = c->tau_c + (c->tau_long - c->tau_c) * shape;
+}
 
 /* The integrand at (x, y) for a prepared line y = const (see shear.h). */
 static void integrand_on_line(const canon *c, const tt_shear_line *line, double x, double y,
@@ -99,9 +112,12 @@ static void integrand_on_line(const canon *c, const tt_shear_line *line, double 
         else
             mob = jk < 0.5 ? -expm1(-jk) : 1.0 - exp(-jk);
     }
+    double tau_lat = c->tau_lat, tau_long = c->tau_long;
+    if (c->varying)
+        strength_at(c, y, &tau_lat, &tau_long);
     const double inv = 1.0 / sqrt(vs2);
-    const double tx = c->tau_lat * mob * (-vsx) * inv;    /* tau cos(delta), (10) */
-    const double ty = c->tau_long * mob * (-vsy) * inv;   /* tau sin(delta) */
+    const double tx = tau_lat * mob * (-vsx) * inv;       /* tau cos(delta), (10) */
+    const double ty = tau_long * mob * (-vsy) * inv;      /* tau sin(delta) */
     f[0] = tx;
     f[1] = ty;
     f[2] = y * tx;
@@ -131,10 +147,13 @@ static void integrand_d_on_line(const canon *c, const tt_shear_line *line, doubl
         e = exp(-jk);
         mob = c->rest ? -e : (jk < 0.5 ? -expm1(-jk) : 1.0 - e);
     }
+    double tau_lat = c->tau_lat, tau_long = c->tau_long;   /* (they do not move with v, omega, s0) */
+    if (c->varying)
+        strength_at(c, y, &tau_lat, &tau_long);
     const double inv = 1.0 / sqrt(vs2);
     const double ex = -vsx * inv, ey = -vsy * inv;  /* unit vector opposite V_s */
-    const double tx = c->tau_lat * mob * ex;
-    const double ty = c->tau_long * mob * ey;
+    const double tx = tau_lat * mob * ex;
+    const double ty = tau_long * mob * ey;
     f[0] = tx;
     f[1] = ty;
     f[2] = y * tx;
@@ -145,8 +164,8 @@ static void integrand_d_on_line(const canon *c, const tt_shear_line *line, doubl
      * forms of mob */
     const double q[NDIR] = {ex * inv, (ey * yr + ex * x) * inv, -ey * c->omega * inv};
     const double eK = e / c->K;
-    const double ax = c->tau_lat * ex * eK, bx = c->tau_lat * mob * ey;
-    const double ay = c->tau_long * ey * eK, by = -c->tau_long * mob * ex;
+    const double ax = tau_lat * ex * eK, bx = tau_lat * mob * ey;
+    const double ay = tau_long * ey * eK, by = -tau_long * mob * ex;
     for (int k = 0; k < NDIR; k++) {
         const double dtx = ax * dj[k] + bx * q[k];
         const double dty = ay * dj[k] + by * q[k];
@@ -198,7 +217,19 @@ static void canonicalise(const tt_patch_input *in, canon *c, double *flip)
     c->gradual = tt_shear_is_gradual(in->shear_law) && in->shear_modulus > 0.0;
     c->locked = (c->U == 0.0);   /* theta -> infinity: fully mobilised ((6)-(7)) */
     c->rest = false;
-    c->y_edge = 0.5 * in->length;
+    c->varying = !tt_pressure_is_uniform(&in->pressure);
+    c->pressure = in->pressure;
+    c->pflip = *flip;
+    c->tau_c = in->tau_cohesion;
+    c->ylo = -0.5 * in->length;
+    c->yhi = 0.5 * in->length;
+    if (c->varying) {
+        /* a lifted end is no contact at all; the belt meets the ground,
+         * and starts to shear, at the front of the contact */
+        c->ylo = reverse ? -in->pressure.hi : in->pressure.lo;
+        c->yhi = reverse ? -in->pressure.lo : in->pressure.hi;
+    }
+    c->y_edge = c->yhi;
 }
 
 void tt_patch_stress(const tt_patch_input *in, double x, double y, double *tau_x, double *tau_y)
@@ -206,6 +237,10 @@ void tt_patch_stress(const tt_patch_input *in, double x, double y, double *tau_x
     canon c;
     double flip, f[NCOMP];
     canonicalise(in, &c, &flip);
+    if (flip * y < c.ylo || flip * y > c.yhi) {      /* lifted off: no contact */
+        *tau_x = *tau_y = 0.0;
+        return;
+    }
     integrand(&c, flip * x, flip * y, f, NULL);
     *tau_x = flip * f[0];
     *tau_y = flip * f[1];
@@ -784,13 +819,21 @@ typedef struct {
 /* The cuts and singular points of the patch (see the top of this file). */
 static void build_partition(const canon *c, double tol, partition *pt)
 {
-    const double hb = 0.5 * c->b, hl = 0.5 * c->L;
+    const double hb = 0.5 * c->b;
     breaks *bx = &pt->bx, *by = &pt->by;
     bx->n = by->n = 0;
     add_break(bx, -hb, 0);
     add_break(bx, hb, 0);
-    add_break(by, -hl, 0);
-    add_break(by, hl, 0);
+    add_break(by, c->ylo, 0);
+    add_break(by, c->yhi, 0);
+    if (c->varying) {
+        /* the pressure's lift-off line and wheel peaks and troughs: no
+         * cell spans a kink or a period of the pressure */
+        double cuts[TT_PRESSURE_MAX_CUTS];
+        const int ncuts = tt_pressure_cuts(&c->pressure, cuts, TT_PRESSURE_MAX_CUTS);
+        for (int k = 0; k < ncuts; k++)
+            add_break(by, c->pflip * cuts[k], 0);
+    }
 
     point sing[3];
     int nsing = 0;
@@ -808,7 +851,8 @@ static void build_partition(const canon *c, double tol, partition *pt)
             }
             /* the remainder peaks where j is least behind the layer: at the
              * cone, or (the cone outside) where the patch comes closest */
-            const bool cone_inside = nsing == 2 && fabs(sing[1].x) <= hb && fabs(sing[1].y) <= hl;
+            const bool cone_inside = nsing == 2 && fabs(sing[1].x) <= hb && sing[1].y >= c->ylo &&
+                                     sing[1].y <= c->yhi;
             point q;
             if (c->rest && !cone_inside && rear_peak(c, tol, &q)) {
                 sing[1] = q;
@@ -827,7 +871,7 @@ static void build_partition(const canon *c, double tol, partition *pt)
     for (int q = 0; q < nsing; q++) {
         if (!isfinite(sing[q].x) || !isfinite(sing[q].y))
             continue;
-        const double px = fmin(fmax(sing[q].x, -hb), hb), py = fmin(fmax(sing[q].y, -hl), hl);
+        const double px = fmin(fmax(sing[q].x, -hb), hb), py = fmin(fmax(sing[q].y, c->ylo), c->yhi);
         const double dx = (sing[q].x - px) / c->b, dy = (sing[q].y - py) / c->L;
         const bool near = dx * dx + dy * dy <= NEAR * NEAR;
         if (!near && !(c->rest && sing[q].kind == SING_CONE))
@@ -859,7 +903,7 @@ static void build_partition(const canon *c, double tol, partition *pt)
         const double keep_off = (c->rest ? 0.25 : 0.75) * c->b;
         if (vmax > 0.0) {
             double w = c->K * c->U / vmax;
-            for (int k = 0; k < 12 && w < c->L; k++, w *= 3.0) {
+            for (int k = 0; k < 12 && w < c->yhi - c->ylo; k++, w *= 3.0) {
                 const double yb = c->y_edge - w;
                 bool near_singular = false;
                 for (int q = 0; q < nsing; q++)
@@ -879,8 +923,9 @@ static void build_partition(const canon *c, double tol, partition *pt)
         const double turns = fabs(c->omega) * c->L / (c->U * TWO_PI);
         const int ns = (int)fmin(NS_MAX, fmax(64.0, 32.0 * turns));
         double J[NS_MAX], Y[NS_MAX];
+        const double span = c->yhi - c->ylo;
         for (int i = 0; i < ns; i++) {
-            Y[i] = -hl + c->L * i / (ns - 1);
+            Y[i] = c->ylo + span * i / (ns - 1);
             J[i] = line_minimum_j(c, Y[i], NULL);
         }
         for (int i = 1; i + 1 < ns && by->n + 3 <= MAX_BREAKS - 4; i++) {
@@ -893,12 +938,12 @@ static void build_partition(const canon *c, double tol, partition *pt)
             const double slope = fmax(fabs(J[i + 1] - Jk) / (Y[i + 1] - yk + 1e-300),
                                       fabs(J[i - 1] - Jk) / (yk - Y[i - 1] + 1e-300));
             add_break(by, yk, 0.0);
-            const double reach = 2.0 * c->L / (ns - 1);
+            const double reach = 2.0 * span / (ns - 1);
             for (double d = c->K / fmax(slope, 1e-300); d < reach && by->n + 2 <= MAX_BREAKS - 4;
                  d *= 3.0) {
-                if (yk - d > -hl)
+                if (yk - d > c->ylo)
                     add_break(by, yk - d, 0.0);
-                if (yk + d < hl)
+                if (yk + d < c->yhi)
                     add_break(by, yk + d, 0.0);
             }
         }
@@ -935,7 +980,9 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     double (*want_d)[NCOMP] = in->derivatives ? dval : NULL;
     memset(base_d, 0, sizeof base_d);
 
-    if ((!c.gradual || c.locked) && c.omega != 0.0) {
+    /* (a pressure varying along the track breaks the constant magnitude:
+     * the cubature below) */
+    if ((!c.gradual || c.locked) && c.omega != 0.0 && !c.varying) {
         double val[NCOMP], err[NCOMP], rel;
         if (closed_form(&c, tol, val, err, &rel, want_d)) {
             store(&c, flip, val, err, rel, 0, want_d, out);
@@ -945,7 +992,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     /* the fully mobilised part in closed form, the rest by cubature, where
      * the ground path turns less than once over the patch */
     double base_val[NCOMP] = {0, 0, 0, 0}, base_err[NCOMP] = {0, 0, 0, 0};
-    if (c.gradual && !c.locked && c.omega != 0.0 && fabs(c.omega) * c.L / c.U < TWO_PI) {
+    if (c.gradual && !c.locked && c.omega != 0.0 && !c.varying &&
+        fabs(c.omega) * c.L / c.U < TWO_PI) {
         double rel;
         if (closed_form(&c, 0.1 * tol, base_val, base_err, &rel, want_d ? base_d : NULL))
             c.rest = true;

@@ -52,8 +52,8 @@ tt_status tt_sensitivity_prepare(const tt_scenario *s, const tt_result *near, tt
         const tt_param *p = &t[i];
         row->param = p;
         row->value = tt_param_get(s, p);
-        if (p->quantity == TT_Q_CHOICE || (p->flags & (TT_PARAM_BOOL | TT_PARAM_INT)))
-            row->state = TT_SENSITIVITY_CHOICE;
+        if (p->quantity == TT_Q_CHOICE || (p->flags & (TT_PARAM_BOOL | TT_PARAM_INT | TT_PARAM_WHOLE)))
+            row->state = TT_SENSITIVITY_CHOICE;    /* (a count, like vehicle.road_wheels, has no derivative) */
         else if (strcmp(p->key, "model.tolerance") == 0)
             row->state = TT_SENSITIVITY_NUMERICAL;
         else if (!tt_param_is_active(s, p))

@@ -269,9 +269,12 @@ static void test_plot_cycle(void)
     scr_session *s = start(24, 80, NULL);
     CHECK(s, "cannot start");
     WAIT(s, "F1Help");
-    /* the five views in order; the first one is shown at start-up */
-    const char *titles[] = { "resistance M vs slip", "vs sinkage", "Sprocket torque", "Top view", "Sensitivity of" };
-    enum { NV = 5 };
+    /* the six views in order (the two top views told apart by their
+     * legends: shear stress, ground pressure); the first one is shown at
+     * start-up */
+    const char *titles[] = { "resistance M vs slip", "vs sinkage", "Sprocket torque", "|τ_x|", "p/p_max",
+                             "Sensitivity of" };
+    enum { NV = 6 };
     int first = -1;
     double end = scr_now_ms() + SCR_TIMEOUT_MS;
     while (first < 0 && scr_now_ms() < end) {
@@ -290,9 +293,9 @@ static void test_plot_cycle(void)
     WAIT(s, titles[(first + NV - 1) % NV]);
     /* the top view: both patches shaded, the turning centre O marked
      * (the default's R_s = 0.81 m puts O inside the locked inner track) */
-    for (int i = 0; i < NV && !scr_has_text(s, "Top view"); i++) {
+    for (int i = 0; i < NV && !scr_has_text(s, titles[3]); i++) {
         scr_send(s, "p");
-        scr_wait_text(s, "Top view", 2000);
+        scr_wait_text(s, titles[3], 2000);
     }
     CHECK(scr_has_text(s, "Top view"), "no top view in the cycle");
     WAIT(s, "inner");
@@ -300,10 +303,12 @@ static void test_plot_cycle(void)
     WAIT(s, "+O");
     WAIT(s, "████");                        /* the locked inner track: fully mobilised */
     WAIT(s, "τ_x");
-    /* after the top view the sensitivity view, then the slip plot with the
-     * operating point marked */
+    /* then the ground pressure: the paper's uniform W/(2 b L); then the
+     * sensitivity view, then the slip plot with the operating point marked */
     scr_send(s, "p");
-    WAIT(s, titles[4]);
+    WAIT(s, "p_max 24.7 kPa");
+    scr_send(s, "p");
+    WAIT(s, titles[5]);
     scr_send(s, "p");
     WAIT(s, titles[0]);
     CHECK(scr_wait_text(s, "╋", SCR_TIMEOUT_MS), "no operating-point marker");
@@ -528,7 +533,7 @@ static void test_ascii_fallback(void)
     cur_session = s;
     CHECK(s, "cannot start in the C locale");
     WAIT(s, "F1Help");
-    WAIT(s, "slip ratio s_o");
+    WAIT(s, "slip ratio sigma_o");
     CHECK(!screen_has_braille(s), "braille on an ASCII terminal");
     quit_without_saving(s);
     scr_close(s);
@@ -1565,6 +1570,7 @@ static void test_messages(void)
     WAIT(s, "F1Help");
     scr_send(s, ":load /no/such/folder/with/a/rather/long/name/for/the/status/line/preset.ini" KEY_S_ENTER);
     WAIT(s, "… M shows all");
+    CHECK(!scr_has_text(s, "… …"), "the cut is marked twice");
     CHECK(!scr_has_text(s, "No such file"), "the end of the message fits after all");
     scr_send(s, "M");
     WAIT(s, "Recent messages");
@@ -1719,6 +1725,80 @@ static void test_measured_runs_not_lost(void)
     int st = -1;
     CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st) && st == 0, "q after saving the runs: status %d", st);
     scr_close(s);
+}
+
+/* A session that ends on a signal (the terminal closed: SIGHUP) cannot ask:
+ * the entered runs and the unsaved changes are kept, and the next session
+ * takes the runs back and says where the changes are. */
+static void test_signal_keeps_work(void)
+{
+    char home[256];
+    CHECK(scr_home_new(home, sizeof home), "cannot make a throwaway home");
+    scr_session *s = scr_open(binary, NULL, 24, 80, NULL, home);
+    cur_session = s;
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, ":measure T_o=560 T_i=550" KEY_S_ENTER);
+    WAIT(s, "run 1:");
+    scr_send(s, ":set soil.cohesion=7kPa" KEY_S_ENTER);
+    WAIT(s, "[modified]");
+    kill(scr_pid(s), SIGHUP);
+    int st = -1;
+    CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st) && st == 128 + SIGHUP, "SIGHUP: exit status %d", st);
+    scr_close(s);
+    char kept[600];
+    snprintf(kept, sizeof kept, "%s/.local/state/trackturn/recovered.ini", home);
+    CHECK(file_has(kept, "cohesion = 7 kPa"), "the unsaved change was not kept in %s", kept);
+    s = scr_open(binary, NULL, 24, 80, NULL, home);
+    cur_session = s;
+    CHECK(s, "cannot start again");
+    WAIT(s, "1 measured run kept");
+    scr_send(s, ":messages" KEY_S_ENTER);
+    WAIT(s, "recovered.ini.seen");
+    scr_send(s, KEY_S_ESC);
+    scr_send(s, ":measure list" KEY_S_ENTER);
+    WAIT(s, "560");
+    scr_send(s, KEY_S_ESC);
+    scr_send(s, "q");                       /* the runs are unsaved work again */
+    WAIT(s, "Quit and lose them?");
+    scr_send(s, "y");
+    CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st) && st == 0, "quit: status %d", st);
+    scr_close(s);
+    /* let go: nothing is taken back by a third session */
+    s = scr_open(binary, NULL, 24, 80, NULL, home);
+    cur_session = s;
+    CHECK(s, "cannot start a third time");
+    WAIT(s, "F1Help");
+    CHECK(!scr_has_text(s, "measured run kept"), "runs the user let go came back");
+    quit_without_saving(s);
+    scr_close(s);
+    scr_home_remove(home);
+}
+
+/* Undoing a load brings the old preset back as it was: a preset with
+ * spreads is not "[modified]" after it (its spreads are compared too). */
+static void test_undo_load_not_modified(void)
+{
+    char home[256], path[512];
+    CHECK(scr_home_new(home, sizeof home), "cannot make a throwaway home");
+    snprintf(path, sizeof path, "%s/unc.ini", home);
+    write_file(path, "[soil]\ncohesion = 5 kPa\n[uncertainty]\nsoil.cohesion = 0.5 kPa\n");
+    const char *args[] = { path, NULL };
+    scr_session *s = scr_open(binary, args, 24, 80, NULL, home);
+    cur_session = s;
+    CHECK(s, "cannot start");
+    WAIT(s, "preset: unc");
+    scr_send(s, ":load paddy-28-pivot" KEY_S_ENTER);
+    WAIT(s, "preset: paddy-28-pivot");
+    scr_send(s, "u");
+    WAIT(s, "preset: unc");
+    scr_pump(s, 100);
+    CHECK(!scr_has_text(s, "[modified]"), "undoing the load left the preset [modified]");
+    scr_send(s, "q");
+    int st = -1;
+    CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st) && st == 0, "q asked or failed: status %d", st);
+    scr_close(s);
+    scr_home_remove(home);
 }
 
 /* The exit status of `trackturn --batch ARG` (no terminal), for comparison. */
@@ -1919,6 +1999,8 @@ int main(int argc, char **argv)
         { "save_conflicts", test_save_conflicts },
         { "measured_runs_not_lost", test_measured_runs_not_lost },
         { "startup_exit_codes", test_startup_exit_codes },
+        { "signal_keeps_work", test_signal_keeps_work },
+        { "undo_load_not_modified", test_undo_load_not_modified },
         { "inactive_field_says_why", test_inactive_field_says_why },
         { "dumb_terminal_refused", test_dumb_terminal_refused },
         { "batch_interrupt_keeps_work", test_batch_interrupt_keeps_work },

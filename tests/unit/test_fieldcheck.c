@@ -83,7 +83,17 @@ static void test_parse_errors(void **state)
     expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08\n", TT_ERR_FORMAT,
                  "line 2: 3 fields where the header has 4");
     expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,abc\n", TT_ERR_PARSE, "line 2: T_outer");
-    expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,0\n", TT_ERR_RANGE, "must not be 0");
+    expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,0\n", TT_ERR_RANGE,
+                 "line 2: T_outer = 0 N·m: out of range; allowed 0.001 N·m ≤ |T| ≤ 1e+09 N·m (a measured magnitude; "
+                 "0 gives no percentage error)");
+    /* no torque so large that the errors overflow (the JSON had "rms": inf), none so small that
+     * the error in % has 300 digits */
+    expect_error("mode,slip_outer,sinkage,T_outer\nstraight,0.3,0.08,500\n", TT_ERR_RANGE,
+                 "line 2: mode = straight: a field-check run is a turn (brake, pivot or general)");
+    expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,1e308\n", TT_ERR_RANGE,
+                 "line 2: T_outer = 1e+308 N·m: out of range");
+    expect_error("mode,slip_outer,sinkage,T_inner\nbrake,0.3,0.08,1e-300\n", TT_ERR_RANGE,
+                 "line 2: T_inner = 1e-300 N·m: out of range");
     expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,0.08,\n", TT_ERR_FORMAT, "no measured torque");
     expect_error("mode,slip_outer,sinkage,T_outer\n,0.3,0.08,500\n", TT_ERR_FORMAT, "mode is empty");
     expect_error("mode,slip_outer,sinkage,T_outer\nsideways,0.3,0.08,500\n", TT_ERR_PARSE, "line 2:");
@@ -245,6 +255,35 @@ static void test_calibration_warns_when_undetermined(void **state)
     tt_fieldcheck_free(&d);
 }
 
+/* Torques the model cannot reach by K (they fall as the slip rises, where
+ * every K gives rising ones): K runs to the end of its range, and the fit
+ * must say so rather than report a vanishing standard error. */
+static void test_calibration_at_a_bound(void **state)
+{
+    (void)state;
+    tt_fieldcheck_data d;
+    char err[512];
+    assert_int_equal(parse("run,mode,slip_outer,inner_ground_speed,sinkage,T_outer,T_inner\n"
+                           "R1,brake,0.45,0.05,8 cm,600,600\n"
+                           "R2,brake,0.30,0.05,8 cm,640,620\n"
+                           "R3,brake,0.6,0.05,8 cm,560,570\n", &d, err, sizeof err), TT_OK);
+    tt_scenario base;
+    tt_scenario_default(&base);
+    tt_fieldcheck_calibration cal;
+    assert_int_equal(tt_fieldcheck_calibrate(&d, &base, TT_FIELDCHECK_FIT_K, &cal, NULL, err, sizeof err), TT_OK);
+    printf("    K %.3g m, warning: %s\n", cal.value[0], cal.warning);
+    assert_true(cal.at_bound[0]);
+    assert_false(cal.determined);
+    assert_true(isnan(cal.std_error[0]));
+    assert_non_null(strstr(cal.warning, "K ran to the lower end of its range: not determined."));
+    /* c alone can match them, inside its range: no warning */
+    assert_int_equal(tt_fieldcheck_calibrate(&d, &base, TT_FIELDCHECK_FIT_C, &cal, NULL, err, sizeof err), TT_OK);
+    assert_false(cal.at_bound[1]);
+    assert_true(cal.determined);
+    assert_true(cal.std_error[1] > 0.0 && cal.std_error[1] < 0.1 * cal.value[1]);
+    tt_fieldcheck_free(&d);
+}
+
 static int report(const char *path, const char *format, char *out, size_t outlen, char *errs,
                   size_t errlen)
 {
@@ -253,7 +292,7 @@ static int report(const char *path, const char *format, char *out, size_t outlen
     assert_non_null(e);
     tt_scenario base;
     tt_scenario_default(&base);
-    int rc = fieldcheck_report_run(path, &base, NULL, format, o, e);
+    int rc = fieldcheck_report_run(path, &base, NULL, format, NULL, o, e);
     fclose(o);
     fclose(e);
     return rc;
@@ -279,7 +318,7 @@ static void test_band_inside_outside(void **state)
         tt_fieldcheck_predict(&d, &base, pred, &sum);
         tt_fieldcheck_band band[6];
         tt_fieldcheck_band_summary bs;
-        assert_int_equal(tt_fieldcheck_bands(&d, &base, &sp, 200, 5, band, &bs, err, sizeof err), TT_OK);
+        assert_int_equal(tt_fieldcheck_bands(&d, &base, &sp, 200, 5, NULL, band, &bs, err, sizeof err), TT_OK);
         assert_int_equal(bs.n_outer, 6);
         assert_int_equal(bs.n_inner, 6);
         assert_int_equal(bs.inside_outer, off ? 0 : 6);
@@ -301,7 +340,7 @@ static void test_band_inside_outside(void **state)
     assert_int_equal(parse(csv, &d, err, sizeof err), TT_OK);
     tt_fieldcheck_band band[6];
     tt_fieldcheck_band_summary bs;
-    assert_int_equal(tt_fieldcheck_bands(&d, &base, &sp, 200, 5, band, &bs, err, sizeof err), TT_ERR_RANGE);
+    assert_int_equal(tt_fieldcheck_bands(&d, &base, &sp, 200, 5, NULL, band, &bs, err, sizeof err), TT_ERR_RANGE);
     assert_string_equal(err, "soil.cohesion: spread -0.001 kPa out of range; allowed 0 ≤ sd ≤ 1000 kPa (the width "
                              "of its range)");
     tt_fieldcheck_free(&d);
@@ -348,6 +387,7 @@ int main(void)
         cmocka_unit_test(test_mape_exact),
         cmocka_unit_test(test_calibration_recovers_truth),
         cmocka_unit_test(test_calibration_warns_when_undetermined),
+        cmocka_unit_test(test_calibration_at_a_bound),
         cmocka_unit_test(test_band_inside_outside),
         cmocka_unit_test(test_report_exit_codes),
     };

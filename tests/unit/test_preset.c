@@ -171,7 +171,8 @@ static void test_error_classes(void **state)
     expect_one_error("[scenario]\nformat = 2\n", "t.ini:2: format = 2: unsupported; allowed format = 1");
     expect_one_error("[model]\nshear_law = crosheck\n",
                      "t.ini:2: model.shear_law = crosheck: the paper's Crosheck form (eqs 2-4) is not recoverable "
-                     "from the available text; allowed janosi-hanamoto, wong, coulomb, kitano-jyozaki");
+                     "from the available text, so it is not offered; allowed one of janosi-hanamoto, wong, coulomb, "
+                     "kitano-jyozaki");
     /* a cross-field error on a key the file did not set */
     expect_one_error("[vehicle]\ntrack_width = 1.4 m\n",
                      "t.ini:2: vehicle.track_width = 1.4 m: the tracks overlap; allowed b < B (vehicle.tread = 1.35 m)");
@@ -238,7 +239,8 @@ static void test_crlf_bom_tabs_defaults(void **state)
     assert_true(p.scenario.soil.cohesion == def.soil.cohesion);
     char buf[600];
     tt_preset_defaulted_text(&p, buf, sizeof buf);
-    assert_string_equal(buf, "vehicle.track_length, vehicle.track_width, vehicle.sprocket_radius, soil.cohesion, "
+    assert_string_equal(buf, "vehicle.track_length, vehicle.track_width, vehicle.sprocket_radius, "
+                             "vehicle.cg_height, soil.cohesion, "
                              "soil.shear_modulus, soil.unit_weight, turn.mode, turn.direction, turn.brake_by, "
                              "turn.sprocket_speed_outer, turn.inner_ground_speed, turn.sinkage, model.shear_law, "
                              "model.tolerance, model.kinematics, model.sinkage_source, model.motion_resistance");

@@ -2,10 +2,14 @@
 #include "actions.h"
 
 #include <ctype.h>
+#include <dirent.h>
+#include <errno.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "batch_write.h"
@@ -24,6 +28,7 @@ static void doc_get(const app_state *a, history_doc *d)
     d->preset_shipped = a->preset_shipped;
     d->preset_shadows = a->preset_shadows;
     d->meta = a->meta;
+    d->ref_spreads = a->ref_spreads;
 }
 
 static void doc_put(app_state *a, const history_doc *d)
@@ -35,6 +40,7 @@ static void doc_put(app_state *a, const history_doc *d)
     a->preset_shipped = d->preset_shipped;
     a->preset_shadows = d->preset_shadows;
     a->meta = d->meta;
+    a->ref_spreads = d->ref_spreads;
     state_set_scenario(a, &d->cur);
 }
 
@@ -469,6 +475,19 @@ static app_reaction write_as(app_state *a, const char *path, const tt_file_stamp
 {
     char err[1024];
     tt_preset_meta meta = a->meta;
+    if (a->preset_shipped && state_modified(a)) {
+        /* a changed copy must not pass for the shipped preset's source */
+        char line[512];
+        snprintf(line, sizeof line, "changed from the shipped preset %.60s; that one's source: %s", a->preset_name,
+                 meta.source);
+        size_t n = strlen(line);
+        if (n >= sizeof meta.source) {   /* cut to the field's size, on a character boundary */
+            n = sizeof meta.source - 1;
+            while (n > 0 && ((unsigned char)line[n] & 0xC0) == 0x80) n--;
+        }
+        memcpy(meta.source, line, n);
+        meta.source[n] = '\0';
+    }
     const char *base = strrchr(path, '/');
     base = base ? base + 1 : path;
     size_t n = strlen(base);
@@ -544,22 +563,109 @@ app_reaction actions_save_as(app_state *a, const char *ref)
     return save_as_checked(a, path);
 }
 
+void actions_runs_changed(app_state *a)
+{
+    if (!a->runs_journal[0]) return;
+    if (!a->runs_unsaved || a->measured.n == 0) {
+        unlink(a->runs_journal);
+        return;
+    }
+    char err[600];
+    if (measure_save(&a->measured, a->runs_journal, NULL, err, sizeof err) != TT_OK)
+        state_message(a, true, "the entered runs could not be kept in %s: %s (:measure save FILE writes them)",
+                      a->runs_journal, err);
+}
+
+/* runs-PID.csv of a session that is no longer running */
+static bool journal_of_ended_session(const char *name, pid_t self)
+{
+    unsigned long pid = 0;
+    char tail[8] = "";
+    if (sscanf(name, "runs-%lu%7s", &pid, tail) != 2 || strcmp(tail, ".csv") != 0 || pid == 0) return false;
+    if ((pid_t)pid == self) return false;
+    return kill((pid_t)pid, 0) != 0 && errno == ESRCH;
+}
+
+void actions_recover(app_state *a)
+{
+    char name[64];
+    snprintf(name, sizeof name, "runs-%ld.csv", (long)getpid());
+    if (paths_state_file(name, a->runs_journal, sizeof a->runs_journal) != TT_OK) a->runs_journal[0] = '\0';
+    char dir[PATH_MAX];
+    snprintf(dir, sizeof dir, "%s", a->runs_journal);
+    char *slash = strrchr(dir, '/');
+    if (!a->runs_journal[0] || !slash) return;
+    *slash = '\0';
+    size_t before = a->measured.n, sessions = 0;
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    while (d && (e = readdir(d)) != NULL) {
+        if (!journal_of_ended_session(e->d_name, getpid())) continue;
+        char path[PATH_MAX], err[600];
+        if ((size_t)snprintf(path, sizeof path, "%s/%s", dir, e->d_name) >= sizeof path) continue;
+        if (measure_load(&a->measured, path, err, sizeof err) == TT_OK) {
+            unlink(path);      /* they are this session's now (and its journal's) */
+            sessions++;
+        }
+    }
+    if (d) closedir(d);
+    char kept[PATH_MAX];
+    bool recovered = paths_state_file("recovered.ini", kept, sizeof kept) == TT_OK && access(kept, F_OK) == 0;
+    char runs[200] = "", changes[PATH_MAX + 120] = "";
+    if (a->measured.n > before) {
+        a->runs_unsaved = true;
+        actions_runs_changed(a);
+        snprintf(runs, sizeof runs, "%zu measured run%s kept from %zu earlier session%s that ended unsaved "
+                 "(:measure list, :measure save FILE)", a->measured.n - before, a->measured.n - before == 1 ? "" : "s",
+                 sessions, sessions == 1 ? "" : "s");
+    }
+    if (recovered) {
+        /* said once: the file stays, under a name that is not announced again */
+        char seen[PATH_MAX + 8];
+        snprintf(seen, sizeof seen, "%s.seen", kept);
+        if (rename(kept, seen) == 0)
+            snprintf(changes, sizeof changes, "the unsaved changes of a session that ended on a signal: :load %s",
+                     seen);
+    }
+    if (runs[0] || changes[0])
+        state_message(a, false, "%s%s%s", runs, runs[0] && changes[0] ? "; " : "", changes);
+}
+
+const char *actions_keep_on_signal(app_state *a, char *path, size_t len)
+{
+    path[0] = '\0';
+    if (!state_modified(a) || paths_state_file("recovered.ini", path, len) != TT_OK) {
+        path[0] = '\0';
+        return path;
+    }
+    char err[600];
+    tt_preset_meta meta = a->meta;
+    snprintf(meta.description, sizeof meta.description, "unsaved changes of %.100s, kept when the session "
+             "ended on a signal", a->preset_name);
+    if (tt_preset_save_as(path, &a->cur, &meta, NULL, err, sizeof err) != TT_OK) path[0] = '\0';
+    return path;
+}
+
 app_reaction actions_save_runs(app_state *a, const char *path, bool replace)
 {
     tt_file_stamp now;
     tt_file_stamp_of(path, &now);
-    if (now.exists && !replace) {
+    struct stat sb;
+    const bool regular = stat(path, &sb) == 0 && S_ISREG(sb.st_mode);   /* only a file is "replaced" */
+    if (now.exists && regular && !replace) {
         snprintf(a->ask.path, sizeof a->ask.path, "%s", path);
         a->ask.stamp = now;
         return ask(a, APP_ASK_REPLACE_RUNS, "yn", "(y/n)", "%s exists. Replace it with the %zu entered run%s?", path,
                    a->measured.n, a->measured.n == 1 ? "" : "s");
     }
     char err[1024];
-    if (measure_save(&a->measured, path, replace ? &a->ask.stamp : &now, err, sizeof err) != TT_OK) {
+    const tt_file_stamp *expect = replace ? &a->ask.stamp : now.exists && !regular ? NULL : &now;   /* a device: as it is */
+    if (measure_save(&a->measured, path, expect, err, sizeof err) != TT_OK) {
         state_message(a, true, ":measure save: %s", err);
         return APP_REACT_NONE;
     }
     a->runs_unsaved = false;
+    actions_runs_changed(a);
     state_message(a, false, "wrote %zu run%s to %s (field-check CSV; :fieldcheck %s checks them)", a->measured.n,
                   a->measured.n == 1 ? "" : "s", path, path);
     return APP_REACT_NONE;
@@ -598,7 +704,11 @@ app_reaction actions_answer(app_state *a, int key)
         a->quit_after_save = true;   /* saved() quits once the save is done, however it goes */
         return actions_save(a);
     case APP_ASK_QUIT_RUNS:
-        if (k == 'y') return APP_REACT_QUIT;
+        if (k == 'y') {
+            a->runs_unsaved = false;   /* the user let them go: no journal to take back */
+            actions_runs_changed(a);
+            return APP_REACT_QUIT;
+        }
         state_message(a, false, "quit cancelled; :measure save FILE writes the runs");
         return APP_REACT_NONE;
     case APP_ASK_LOAD:

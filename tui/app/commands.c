@@ -44,7 +44,7 @@ static const commands_entry commands_list[] = {
     { "save",   "save",            "save to the preset file (asks for a name if none)", cmd_save },
     { "saveas", "saveas NAME|PATH", "save as a new preset (your folder, or PATH)", cmd_saveas },
     { "mode",   "mode [MODE]",     "brake, pivot, general, straight (none: next)", cmd_mode },
-    { "plot",   "plot [KIND]",     "slip, sinkage, torque, top, sensitivity (none: next)", cmd_plot },
+    { "plot",   "plot [KIND]",     "slip, sinkage, torque, top, pressure, sensitivity (none: next)", cmd_plot },
     { "plot",   "plot Z0=LIST",    "slip plot's sinkages: Z0=5cm,10cm,15cm (at most 5)", cmd_plot },
     { "plot",   "plot Z0=FROM:TO", "sinkage plot's range: :plot sinkage Z0=0cm:20cm", cmd_plot },
     { "plot",   "plot sigma=FROM:TO", "slip range: sigma=0.1:0.8; Z0=default etc. go back", cmd_plot },
@@ -191,15 +191,28 @@ bool commands_bare_number_note(const tt_param *p, const char *value, char *buf, 
     return true;
 }
 
+/* A file argument with ~ and ~user expanded, as a shell would; false
+ * (with the reason on the status line) when it cannot be. */
+static bool file_arg(app_state *a, const char *cmd, const char *args, char *out, size_t len)
+{
+    char err[512];
+    if (paths_expand_user(args, out, len, err, sizeof err) == TT_OK) return true;
+    state_message(a, true, ":%s %s", cmd, err);
+    return false;
+}
+
 static app_reaction cmd_load(app_state *a, char *args)
 {
     if (args[0] == '\0') return actions_open_load_list(a);
-    return actions_request_load(a, args);
+    char path[PATH_MAX];
+    return file_arg(a, "load", args, path, sizeof path) ? actions_request_load(a, path) : APP_REACT_NONE;
 }
 
 static app_reaction cmd_save(app_state *a, char *args)
 {
-    if (args[0] != '\0') return actions_save_as(a, args);
+    char path[PATH_MAX];
+    if (args[0] != '\0')
+        return file_arg(a, "save", args, path, sizeof path) ? actions_save_as(a, path) : APP_REACT_NONE;
     return actions_save(a);
 }
 
@@ -209,7 +222,8 @@ static app_reaction cmd_saveas(app_state *a, char *args)
         state_message(a, true, ":saveas needs a preset name or a path, e.g. :saveas my-field-run");
         return APP_REACT_NONE;
     }
-    return actions_save_as(a, args);
+    char path[PATH_MAX];
+    return file_arg(a, "saveas", args, path, sizeof path) ? actions_save_as(a, path) : APP_REACT_NONE;
 }
 
 static app_reaction cmd_mode(app_state *a, char *args)
@@ -230,8 +244,8 @@ static app_reaction cmd_plot(app_state *a, char *args)
 {
     if (args[0] == '\0') return actions_plot_step(a, 1);
     app_view v;
-    if (state_view_parse(args, &v) && v == APP_VIEW_SENSITIVITY)
-        return actions_plot_show(a, v);        /* the tornado: a view, not a figure with options */
+    if (state_view_parse(args, &v) && (v == APP_VIEW_SENSITIVITY || v == APP_VIEW_PRESSURE))
+        return actions_plot_show(a, v);        /* the tornado, the pressure: views, not figures with options */
     return actions_plot_spec(a, args);
 }
 
@@ -245,6 +259,11 @@ static app_reaction cmd_export(app_state *a, char *args)
     if (a->view == APP_VIEW_SENSITIVITY) {
         state_message(a, true, ":export: the sensitivity view is not a figure to export; --sensitivity "
                       "in batch mode writes its table (CSV, JSON)");
+        return APP_REACT_NONE;
+    }
+    if (a->view == APP_VIEW_PRESSURE) {
+        state_message(a, true, ":export: the pressure view is drawn on the terminal only; the top view of "
+                      "the shear stress (:plot top) exports");
         return APP_REACT_NONE;
     }
     char path[PATH_MAX], err[1024] = "";
@@ -344,6 +363,7 @@ static app_reaction cmd_measure(app_state *a, char *args)
         size_t n = a->measured.n;
         measure_clear(&a->measured);
         a->runs_unsaved = false;
+        actions_runs_changed(a);
         state_message(a, false, ":measure: %zu entered run%s forgotten", n, n == 1 ? "" : "s");
         return APP_REACT_NONE;
     }
@@ -357,7 +377,9 @@ static app_reaction cmd_measure(app_state *a, char *args)
             state_message(a, true, ":measure save: no runs entered yet; add one with :measure T_o=... T_i=...");
             return APP_REACT_NONE;
         }
-        return actions_save_runs(a, file, false);
+        char path[PATH_MAX];
+        return file_arg(a, "measure save", file, path, sizeof path) ? actions_save_runs(a, path, false)
+                                                                     : APP_REACT_NONE;
     }
     if (strcmp(args, "list") == 0 || args[0] == '\0') {
         if (a->measured.n == 0) {
@@ -391,10 +413,12 @@ static app_reaction cmd_measure(app_state *a, char *args)
     }
     if (!measure_add(&a->measured, &r)) { state_message(a, true, ":measure: out of memory"); return APP_REACT_NONE; }
     a->runs_unsaved = true;
+    actions_runs_changed(a);   /* kept in the journal until saved */
     char d[256];
     measure_describe(&r, d, sizeof d);
-    state_message(a, false, "run %zu: %s%s%s", a->measured.n, d,
+    state_message(a, false, "run %zu: %s%s%s%s", a->measured.n, d,
                 r.bare_number ? " (no unit: N·m)" : "",
+                r.negative ? " (a negative torque: its magnitude is used)" : "",
                 a->result.predicted ? "; slips are the predicted ones (E4)" : "");
     return APP_REACT_NONE;
 }
@@ -405,10 +429,11 @@ static app_reaction cmd_fieldcheck(app_state *a, char *args)
     tt_fieldcheck_data d;
     char err[512];
     const char *label = args;
-    char own[64];
+    char own[64], path[PATH_MAX];
     tt_status st;
     if (args[0]) {
-        st = tt_fieldcheck_load(args, &d, err, sizeof err);
+        if (!file_arg(a, "fieldcheck", args, path, sizeof path)) return APP_REACT_NONE;
+        st = tt_fieldcheck_load(path, &d, err, sizeof err);
     } else {
         if (a->measured.n == 0) {
             state_message(a, true, ":fieldcheck needs a CSV file (docs/extensions.md), or runs entered "
@@ -444,7 +469,18 @@ static app_reaction cmd_fieldcheck(app_state *a, char *args)
     /* with spreads: each run's predicted 90 % band, 1000 samples per run
      * (imposed kinematics, ~20 ms per 1000 samples and run) */
     const fieldcheck_bands bands = { &a->meta.spreads, ANALYSIS_SAMPLES, ANALYSIS_SEED };
-    int rc = fieldcheck_report_data(&d, label, &base, &bands, "table", out, es);
+    tt_budget budget;   /* a key or a signal waiting stops it (the calibrations take seconds) */
+    tt_budget_init(&budget, TT_BUDGET_UNLIMITED, a->cancel, a->cancel_ctx);
+    int rc = fieldcheck_report_data(&d, label, &base, &bands, "table", &budget, out, es);
+    if (rc == FIELDCHECK_REPORT_INTERRUPTED) {
+        fclose(out);
+        fclose(es);
+        free(text);
+        free(errs);
+        tt_fieldcheck_free(&d);
+        state_message(a, false, ":fieldcheck interrupted by a key; :fieldcheck runs it again");
+        return APP_REACT_NONE;
+    }
     /* the predicted-against-measured figure with the 1:1 line ('p' in the report) */
     tt_fieldcheck_prediction *pred = calloc(d.nruns ? d.nruns : 1, sizeof *pred);
     bool fig_ok = false;

@@ -9,6 +9,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "batch_write.h"
 #include "outfile.h"
 #include "units.h"
 
@@ -46,7 +47,7 @@ static const char *next_assignment(const char *s, const char *line)
 tt_status measure_parse_torques(const char *args, measure_run *r, char *err, size_t errlen)
 {
     r->has_T_outer = r->has_T_inner = false;
-    r->bare_number = false;
+    r->bare_number = r->negative = false;
     const char *p = skip_blanks(args);
     if (!*p) {
         snprintf(err, errlen, "give the measured torques, e.g. :measure T_o=1.2kN*m T_i=480N*m");
@@ -85,13 +86,16 @@ tt_status measure_parse_torques(const char *args, measure_run *r, char *err, siz
             snprintf(err, errlen, "%s = '%s': %s", which ? "T_i" : "T_o", val, why);
             return TT_ERR_UNIT;
         }
-        if (!(fabs(v) > 0.0) || !isfinite(v)) {
-            snprintf(err, errlen, "%s = '%s': a measured torque must be non-zero", which ? "T_i" : "T_o", val);
+        if (tt_fieldcheck_torque_check(which ? "T_i" : "T_o", v, err, errlen) != TT_OK)
             return TT_ERR_RANGE;
+        if (which == 0 ? r->has_T_outer : r->has_T_inner) {
+            snprintf(err, errlen, "%s given twice; give each measured torque once", which ? "T_i" : "T_o");
+            return TT_ERR_PARSE;
         }
         char *end;
         strtod(val, &end);
         if (*skip_blanks(end) == '\0') r->bare_number = true;
+        if (v < 0) r->negative = true;   /* its magnitude is used: the status line says so */
         if (which == 0) { r->T_outer = fabs(v); r->has_T_outer = true; }
         else { r->T_inner = fabs(v); r->has_T_inner = true; }
         p = ve;
@@ -160,8 +164,9 @@ static void sb_add(sbuf *b, const char *fmt, ...)
 
 static void sb_num(sbuf *b, bool has, double v)
 {
-    if (has && isfinite(v)) sb_add(b, ",%.17g", v);
-    else sb_add(b, ",");
+    char num[40] = "";
+    if (has) batch_format_number(num, sizeof num, v);   /* shortest exact text; "" when not finite */
+    sb_add(b, ",%s", num);
 }
 
 char *measure_csv(const measure_list *l, size_t *len)
@@ -203,4 +208,38 @@ tt_status measure_save(const measure_list *l, const char *path, const tt_file_st
     tt_status st = tt_outfile_write(path, text, len, expect, err, errlen);
     free(text);
     return st;
+}
+
+tt_status measure_load(measure_list *l, const char *path, char *err, size_t errlen)
+{
+    tt_fieldcheck_data d;
+    tt_status st = tt_fieldcheck_load(path, &d, err, errlen);
+    if (st != TT_OK) return st;
+    for (size_t i = 0; i < d.nruns; i++) {
+        const tt_fieldcheck_run *fr = &d.runs[i];
+        measure_run r = { .mode = TT_MODE_BRAKE, .skid_inner = NAN, .inner_ground_speed = NAN };
+        for (size_t c = 0; c < d.ncolumns; c++) {
+            if (!fr->given[c]) continue;
+            const char *k = d.param[c]->key;
+            const double v = fr->value[c];
+            if (!strcmp(k, "turn.mode")) r.mode = (int)v;
+            else if (!strcmp(k, "turn.slip_outer")) r.slip_outer = v;
+            else if (!strcmp(k, "turn.skid_inner")) r.skid_inner = v;
+            else if (!strcmp(k, "turn.inner_ground_speed")) r.inner_ground_speed = v;
+            else if (!strcmp(k, "turn.sinkage")) r.sinkage = v;
+            else if (!strcmp(k, "turn.sinkage_inner")) { r.sinkage_inner = v; r.sinkage_inner_given = true; }
+        }
+        if (!r.sinkage_inner_given) r.sinkage_inner = r.sinkage;
+        r.T_outer = fr->T_outer;
+        r.T_inner = fr->T_inner;
+        r.has_T_outer = fr->has_T_outer;
+        r.has_T_inner = fr->has_T_inner;
+        if (!measure_add(l, &r)) {
+            tt_fieldcheck_free(&d);
+            snprintf(err, errlen, "out of memory");
+            return TT_ERR_NO_MEMORY;
+        }
+    }
+    tt_fieldcheck_free(&d);
+    return TT_OK;
 }

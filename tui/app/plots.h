@@ -8,6 +8,7 @@
 #include <curses.h>
 #include "figure.h"
 #include "model.h"
+#include "render.h"
 #include "tornado.h"
 
 typedef struct {
@@ -23,8 +24,9 @@ short plots_init_colors(short first_pair);
 void plots_draw_figure(WINDOW *win, const figure *fig, const plots_style *style);
 
 /* Top view of both tracks and the turning centre with the lateral
- * shear-stress field shaded over each contact patch. */
-void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, const plots_style *style);
+ * shear stress or the ground pressure shaded over each contact patch. */
+void plots_draw_topview(WINDOW *win, const tt_scenario *s, const tt_result *r, topview_field field,
+                        const plots_style *style);
 
 /* The sensitivity view's tornado chart (tornado.h). */
 void plots_draw_tornado(WINDOW *win, const tornado *t, const plots_style *style);

@@ -167,7 +167,7 @@ static size_t full_points(const app_state *a)
 void state_update_figure(app_state *a, bool coarse)
 {
     state_evaluate(a);
-    if (a->view == APP_VIEW_TOPVIEW || a->view == APP_VIEW_SENSITIVITY || a->lay.too_small) return;
+    if (state_view_is_top(a->view) || a->view == APP_VIEW_SENSITIVITY || a->lay.too_small) return;
     size_t full = full_points(a);
     bool same = a->fig_generation == a->generation && a->fig_view == (int)a->view;
     if (same && a->fig_points == full) return;
@@ -201,7 +201,7 @@ void state_update_figure(app_state *a, bool coarse)
 
 bool state_figure_needs_refine(const app_state *a)
 {
-    return a->view != APP_VIEW_TOPVIEW && a->view != APP_VIEW_SENSITIVITY && !a->lay.too_small &&
+    return !state_view_is_top(a->view) && a->view != APP_VIEW_SENSITIVITY && !a->lay.too_small &&
            a->fig_view == (int)a->view &&
            a->fig_generation == a->generation && a->fig_points != full_points(a);
 }
@@ -297,7 +297,8 @@ void state_update_field(app_state *a)
     if (!f->pred_ok) snprintf(f->why, sizeof f->why, "%s", pred.message);
 }
 
-static const char *const view_names[APP_VIEW_COUNT] = { "slip", "sinkage", "torque", "top", "sensitivity" };
+static const char *const view_names[APP_VIEW_COUNT] = { "slip", "sinkage", "torque", "top", "pressure",
+                                                        "sensitivity" };
 
 
 const char *state_view_name(app_view view)

@@ -132,7 +132,7 @@ static const track_field track_fields[] = {
     TF(ground_speed,      "m/s", "paper (12)-(13)"),
     TF(slip,              "",    "paper input (12)-(13)"),
     TF(normal_load,       "N",   "paper (W/2 per track)"),
-    TF(pressure,          "Pa",  "paper (11)"),
+    TF(pressure,          "Pa",  "paper (11), mean W_j/(b L)"),
     TF(sinkage,           "m",   "paper input Z_0"),
     TF(MT,                "N*m", "paper (9)"),
     TF(Fp,                "N/m", "paper (18)"),
@@ -164,6 +164,8 @@ static double track_value(const tt_track_result *t, const track_field *f)
 static const char *track_source(const batch_job *job, const track_field *f)
 {
     const tt_model_options *m = &job->base.model;
+    if (batch_loads_in_play(job) && (!strcmp(f->name, "normal_load") || !strcmp(f->name, "pressure")))
+        return "extension: load transfer (docs/model.md §12)";
     if (m->kinematics == TT_KIN_PREDICTED &&
         (!strcmp(f->name, "slip") || !strcmp(f->name, "ground_speed")))
         return "extension E4 (predicted from the equilibrium)";
@@ -179,6 +181,26 @@ static const char *track_source(const batch_job *job, const track_field *f)
 static const char *kinematics_source(const batch_job *job, const char *paper)
 {
     return job->base.model.kinematics == TT_KIN_PREDICTED ? "extension E4 (predicted from the equilibrium)" : paper;
+}
+
+bool batch_loads_in_play(const batch_job *job)
+{
+    if (tt_track_loads_in_play(&job->base))
+        return true;
+    for (size_t k = 0; k < job->nsweeps; k++) {
+        const char *key = job->sweeps[k].param->key;
+        if (!strcmp(key, "vehicle.cg_height") || !strcmp(key, "vehicle.cg_offset") ||
+            !strcmp(key, "vehicle.road_wheels") || !strcmp(key, "model.pressure"))
+            return true;
+    }
+    return false;
+}
+
+/* The word of a point's pressure model ("uniform", "linear", "wheels"). */
+static void pressure_word(const tt_scenario *s, char *buf, size_t len)
+{
+    const tt_param *p = tt_param_find("model.pressure");
+    tt_param_format_number(p, tt_param_get(s, p), buf, len);
 }
 
 /* ---- CSV ------------------------------------------------------------------------ */
@@ -230,6 +252,8 @@ static void csv_begin(batch_writer *w)
         for (size_t c = 0; c < NBASE_COLUMNS; c++) fprintf(w->out, ",base_%s", csv_columns[c]);
         for (size_t c = 0; c < NBASE_COLUMNS; c++) fprintf(w->out, ",delta_%s", csv_columns[c]);
     }
+    if (w->loads)
+        fputs(",W_outer,W_inner,load_centre,pressure_model", w->out);
     fputs(",status\n", w->out);
 }
 
@@ -257,8 +281,16 @@ static void csv_point(batch_writer *w, const batch_point *pt)
             fputc(',', f);
             batch_put_number(f, result_column(r, c) - result_column(base, c));
         }
+        if (w->loads) {
+            char word[32];
+            pressure_word(&pt->scenario, word, sizeof word);
+            fputc(',', f); batch_put_number(f, r->outer.normal_load);
+            fputc(',', f); batch_put_number(f, r->inner.normal_load);
+            fputc(',', f); batch_put_number(f, r->loads.centre);
+            fprintf(f, ",%s", word);
+        }
     } else {
-        for (size_t c = 1; c < ncols + (base ? 2 * NBASE_COLUMNS : 0); c++)
+        for (size_t c = 1; c < ncols + (base ? 2 * NBASE_COLUMNS : 0) + (w->loads ? 4 : 0); c++)
             fputc(',', f);
     }
     fprintf(f, ",%s\n", point_status_word(pt));
@@ -396,6 +428,11 @@ static void json_fields(batch_writer *w)
         json_field(f, "offset_s0", "m", "extension E4", false);
         json_field(f, "residual", "", "extension E4 (numerics)", false);
     }
+    const char *load_source = w->loads ? "extension: load transfer (docs/model.md §12)" : "paper (W/2 per track)";
+    json_field(f, "W_outer", "N", load_source, false);
+    json_field(f, "W_inner", "N", load_source, false);
+    json_field(f, "load_centre", "m", w->loads ? load_source : "paper (uniform pressure)", false);
+    json_field(f, "pressure_model", "", w->loads ? load_source : "paper (uniform pressure)", false);
     for (int side = 0; side < 2; side++) {
         for (size_t i = 0; i < NTRACK_FIELDS; i++) {
             char name[64];
@@ -510,6 +547,12 @@ static void json_point(batch_writer *w, const batch_point *pt)
         fputs(", \"base_yaw_rate\": ", f);              batch_json_number(f, base->yaw_rate);
         fputs(", \"delta_yaw_rate\": ", f);             batch_json_number(f, r->yaw_rate - base->yaw_rate);
     }
+    char word[32];
+    pressure_word(&pt->scenario, word, sizeof word);
+    fputs(",\n      \"W_outer\": ", f);  batch_json_number(f, r->outer.normal_load);
+    fputs(", \"W_inner\": ", f);         batch_json_number(f, r->inner.normal_load);
+    fputs(", \"load_centre\": ", f);     batch_json_number(f, r->loads.centre);
+    fputs(", \"pressure_model\": ", f);  json_string(f, word);
     fputs(",\n      \"outer\": ", f);
     json_track(f, &r->outer, base ? &base->outer : NULL);
     fputs(",\n      \"inner\": ", f);
@@ -638,6 +681,28 @@ static void table_row1(const batch_writer *w, const char *sym, const char *what,
     fputc('\n', f);
 }
 
+/* The load transfer and the pressure along the tracks (docs/model.md §12). */
+static void table_loads(const batch_writer *w, const batch_point *pt)
+{
+    const tt_result *r = &pt->result;
+    const tt_pressure *po = &r->outer.state.profile, *pi = &r->inner.state.profile;
+    char v[64], word[32], line[256];
+    table_row2(w, "p_pk", "peak ground pressure", "kPa", r->outer.pressure * tt_pressure_peak(po),
+               r->inner.pressure * tt_pressure_peak(pi), 1e3, NULL);
+    table_row2(w, "l_c", "contact length (an end lifted)", "m", po->hi - po->lo, pi->hi - pi->lo, 1.0, NULL);
+    human(v, sizeof v, r->loads.centre, 0.01);
+    table_row1(w, "e", "load resultant ahead of centre", "cm", v, r->loads.centre, NULL);
+    human(v, sizeof v, r->loads.lateral_accel, 1.0);
+    table_row1(w, "a_y", "centrifugal acceleration at CG", "m/s²", v, r->loads.lateral_accel, NULL);
+    pressure_word(&pt->scenario, word, sizeof word);
+    int n = snprintf(line, sizeof line, "  pressure along the tracks: %s", word);
+    if (pt->scenario.model.pressure == TT_PRESSURE_WHEELS && n > 0 && (size_t)n < sizeof line)
+        snprintf(line + n, sizeof line - (size_t)n, ", peaks under %g road wheels per track",
+                 pt->scenario.vehicle.road_wheels);
+    put_padded(w, line, 0, false);
+    put_padded(w, " (docs/model.md §12)\n", 0, false);
+}
+
 /* The baseline's two values of a track field, for the change columns. */
 #define BASE2(field) (base ? (const double[2]){ base->outer.field, base->inner.field } : NULL)
 #define BASE1(field) (base ? &base->field : NULL)
@@ -674,6 +739,8 @@ static void table_single(batch_writer *w, const batch_point *pt)
                r->inner.slip, 1.0, BASE2(slip));
     table_row2(w, "Z_0", m->sinkage_source == TT_SINKAGE_BEKKER ? "sinkage (E2, Bekker)" : "sinkage (input)",
                "cm", r->outer.sinkage, r->inner.sinkage, 0.01, BASE2(sinkage));
+    table_row2(w, "W", w->loads ? "normal load (load transfer, ext.)" : "normal load (W/2)", "kN",
+               r->outer.normal_load, r->inner.normal_load, KN, BASE2(normal_load));
     if (r->straight)
         snprintf(v, sizeof v, "straight");
     else
@@ -693,6 +760,8 @@ static void table_single(batch_writer *w, const batch_point *pt)
     table_row2(w, "T/r", "force the torque implies", "kN", r->outer.force_from_torque,
                r->inner.force_from_torque, KN, BASE2(force_from_torque));
     table_row2(w, "gap", "|F_y| - T/r, consistency (E5)", "kN", r->outer.gap, r->inner.gap, KN, BASE2(gap));
+    if (w->loads)
+        table_loads(w, pt);
     if (m->motion_resistance) {
         table_row2(w, "R", "motion resistance (E1)", "kN", r->outer.motion_resistance,
                    r->inner.motion_resistance, KN, BASE2(motion_resistance));
@@ -734,6 +803,10 @@ static size_t sweep_columns(const batch_writer *w, sweep_col *c)
         c[n++] = (sweep_col){ "T_eq_o", "kN·m", KNM };
         c[n++] = (sweep_col){ "T_eq_i", "kN·m", KNM };
     }
+    if (w->loads) {
+        c[n++] = (sweep_col){ "W_o", "kN", KN };
+        c[n++] = (sweep_col){ "W_i", "kN", KN };
+    }
     if (w->job->has_baseline) {   /* the change of the torques against the baseline */
         c[n++] = (sweep_col){ "T_o chg", "%", 0.0 };
         c[n++] = (sweep_col){ "T_i chg", "%", 0.0 };
@@ -742,11 +815,12 @@ static size_t sweep_columns(const batch_writer *w, sweep_col *c)
 }
 
 #define SWEEP_W 12
+#define SWEEP_MAX_COLS 14
 
 static void table_sweep_begin(batch_writer *w)
 {
     FILE *f = w->out;
-    sweep_col c[12];
+    sweep_col c[SWEEP_MAX_COLS];
     size_t nc = sweep_columns(w, c);
     fputc('\n', f);
     for (int line = 0; line < 2; line++) {
@@ -776,15 +850,19 @@ static void table_sweep_point(batch_writer *w, const batch_point *pt)
         return;
     }
     const tt_result *r = &pt->result;
-    sweep_col c[12];
+    sweep_col c[SWEEP_MAX_COLS];
     size_t nc = sweep_columns(w, c);
-    double v[12] = { r->turning_radius, r->outer.M, r->inner.M, r->outer.T, r->inner.T, r->outer.gap };
+    double v[SWEEP_MAX_COLS] = { r->turning_radius, r->outer.M, r->inner.M, r->outer.T, r->inner.T, r->outer.gap };
     size_t k = 6;
     if (w->predicted) {
         v[k++] = r->outer.slip;
         v[k++] = r->inner.slip;
         v[k++] = r->outer.torque_from_shear;
         v[k++] = r->inner.torque_from_shear;
+    }
+    if (w->loads) {
+        v[k++] = r->outer.normal_load;
+        v[k++] = r->inner.normal_load;
     }
     for (size_t i = 0; i < nc; i++) {
         char num[32];
@@ -809,6 +887,8 @@ static void table_sweep_end(batch_writer *w)
     if (w->predicted)
         fputs(";\nσ_o, σ_i predicted from the equilibrium, T_eq = r·|F_y| the equilibrium torques:\n"
               "extension E4", w->out);
+    if (w->loads)
+        fputs(";\nW_o, W_i the normal loads with load transfer: extension (docs/model.md §12)", w->out);
     if (w->job->has_baseline)
         fprintf(w->out, ";\nT_o chg, T_i chg: change of the torques against the baseline %s, in %% of its value",
                 w->job->baseline_name);

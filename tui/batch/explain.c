@@ -234,15 +234,26 @@ static ex_track track_of(const ex_ctx *c, bool inner)
     return (ex_track){ inner, inner ? "inner" : "outer", inner ? "i" : "o", inner ? &c->r->inner : &c->r->outer };
 }
 
-static void load_and_pressure(ex_ctx *c)
+/* The track's load and mean pressure: the paper's W/2, or with load
+ * transfer (docs/model.md §12) the track's own share. */
+static void load_and_pressure(ex_ctx *c, const ex_track *k)
 {
     const tt_vehicle *v = &c->s->vehicle;
-    const double W = tt_track_load(c->s), p = tt_track_pressure(c->s);
+    const double W = k->tr->normal_load, p = k->tr->pressure;
     input(c, "m", v->mass, 1, "kg", "vehicle.mass");
     input(c, "b", v->track_width, 1, "m", "vehicle.track_width");
     input(c, "L", v->track_length, 1, "m", "vehicle.track_length");
-    STEP(c, "W_j", W, "", "W_j = m g/2 = %s kg · 9.80665 m/s²/2 = %s N  (no load transfer)", vin(c, v->mass),
-         v4(c, W));
+    if (!tt_track_loads_in_play(c->s)) {
+        STEP(c, "W_j", W, "", "W_j = m g/2 = %s kg · 9.80665 m/s²/2 = %s N  (no load transfer)", vin(c, v->mass),
+             v4(c, W));
+    } else {
+        input(c, "h", v->cg_height, 1, "m", "vehicle.cg_height");
+        STEP(c, "W_j", W, "", "W_%s = m g/2 %s m a_y h/B = %s N  (a_y = |ω_s| V_c = %s m/s², docs/model.md §12)",
+             k->j, k->inner ? "−" : "+", v4(c, W), v4(c, c->r->loads.lateral_accel));
+        if (!tt_pressure_is_uniform(&k->tr->state.profile))
+            TEXT(c, "  %-10sp varies along the track, p(y) = p·shape(y), resultant %s cm ahead (§12);"
+                    " τ_max below is at the mean p", "", v4(c, 100 * c->r->loads.centre));
+    }
     STEP(c, "p", p, "(11)", "p = W_j/(b L) = %s N / (%s m · %s m) = %s kPa", v4(c, W), vin(c, v->track_width),
          vin(c, v->track_length), v4(c, p / 1e3));
 }
@@ -251,7 +262,7 @@ static void load_and_pressure(ex_ctx *c)
 static void strength(ex_ctx *c, const ex_track *k, double *tau_lat, double *tau_long)
 {
     const tt_scenario *s = c->s;
-    const double p = tt_track_pressure(s);
+    const double p = k->tr->pressure;
     tt_shear_strength(s, p, k->tr->slip, tau_lat, tau_long);
     switch (s->model.shear_law) {
     case TT_LAW_WONG_MU:
@@ -376,7 +387,7 @@ static void integral_page(ex_ctx *c, bool inner, ex_integral which)
     TEXT(c, "     V_s = (−ω_s (y − s_0), ω_s X − U), ω_s X = V + ω_s x");
     blank(c);
     HEAD(c, "Load and shear strength");
-    load_and_pressure(c);
+    load_and_pressure(c, &k);
     double tl = 0, tg = 0;
     strength(c, &k, &tl, &tg);
     blank(c);
@@ -455,7 +466,7 @@ static void sinkage(ex_ctx *c, const ex_track *k)
         return;
     }
     const tt_soil *so = &s->soil;
-    const double p = tt_track_pressure(s), b = s->vehicle.track_width;
+    const double p = k->tr->state.contact_pressure, b = s->vehicle.track_width;
     const double kk = so->k_c / b + so->k_phi;
     double sl = fabs(k->tr->slip);
     if (!(sl <= 1.0)) sl = 1.0;
@@ -463,7 +474,11 @@ static void sinkage(ex_ctx *c, const ex_track *k)
     TEXT(c, "  %-10sZ_0 from Bekker's p = (k_c/b + k_φ) Z_0^n (E2), at the mean pressure p:", "");
     input(c, "k_c", so->k_c, 1e3, "kN/m^(n+1)", "soil.k_c");
     input(c, "k_φ", so->k_phi, 1e3, "kN/m^(n+2)", "soil.k_phi");
-    STEP(c, "p", p, "(11)", "p = m g/2/(b L) = %s kPa", v4(c, p / 1e3));
+    if (tt_track_loads_in_play(s))
+        STEP(c, "p", p, "(11)", "p = W_%s/(b l_c) = %s kPa  (the track's load over its contact, §12)", k->j,
+             v4(c, p / 1e3));
+    else
+        STEP(c, "p", p, "(11)", "p = m g/2/(b L) = %s kPa", v4(c, p / 1e3));
     STEP(c, "k_bekker", kk, "E2", "k_c/b + k_φ = %s/%s + %s = %s kN/m^(n+2)", vin(c, so->k_c / 1e3), vin(c, b),
          vin(c, so->k_phi / 1e3), v4(c, kk / 1e3));
     if (so->sinkage_exponent_slip != 0.0)
@@ -501,6 +516,11 @@ static void bulldozing(ex_ctx *c, const ex_track *k)
     STEP(c, "F_p.c", fc, "", "2 c Z_0 √(N_φ) = 2 · %s kPa · %s m · √(%s) = %s N/m", vin(c, so->cohesion / 1e3), vin(c, z),
          v4(c, nphi), v4(c, fc));
     STEP(c, "F_p", k->tr->Fp, "(18)", "F_p = %s N/m + %s N/m = %s N/m", v4(c, fg), v4(c, fc), v4(c, k->tr->Fp));
+    if (c->r->straight) {
+        STEP(c, "M_d", k->tr->Md, "(19)", "M_d = %s N·m  (straight running does not turn: the side faces push "
+             "no soil sideways)", v4(c, k->tr->Md));
+        return;
+    }
     STEP(c, "M_d", k->tr->Md, "(19)", "M_d = F_p L²/4 = %s N/m · (%s m)²/4 = %s N·m", v4(c, k->tr->Fp), vin(c, L),
          v4(c, k->tr->Md));
     TEXT(c, "  %-10swith s_0 = 0 the front half of each side face pushes towards O and the rear", "");
@@ -626,7 +646,7 @@ static void rel_track(ex_ctx *c, const ex_track *k)
 {
     const tt_patch_result *p = &k->tr->patch;
     double tl = 0, tg = 0;
-    tt_shear_strength(c->s, tt_track_pressure(c->s), k->tr->slip, &tl, &tg);
+    tt_shear_strength(c->s, k->tr->pressure, k->tr->slip, &tl, &tg);
     const double tmax = fmax(fabs(tl), fabs(tg));
     const double F = (tmax > 0 ? tmax : 1.0) * c->s->vehicle.track_width * c->s->vehicle.track_length;
     const double FL = F * c->s->vehicle.track_length / 4;

@@ -135,6 +135,15 @@ static void text_plot(FILE *out, const tt_fieldcheck_data *d, const tt_fieldchec
 
 /* ---- table -------------------------------------------------------------- */
 
+/* "4.30 % (1 run)", or "no runs" where none was compared */
+static void put_mape(FILE *out, double mape, size_t n)
+{
+    if (n == 0 || !isfinite(mape))
+        fputs("no runs", out);
+    else
+        fprintf(out, "%.2f %% (%zu run%s)", mape, n, n == 1 ? "" : "s");
+}
+
 static void print_pct(FILE *out, bool has, double rel)
 {
     if (has)
@@ -164,14 +173,29 @@ static void table_calibration(FILE *out, const fit_report *f)
     for (int k = 0; k < 3; k++) {
         if (!(f->params & (1u << k)))
             continue;
-        fprintf(out, "  %-3s = %.4g %s ± %.2g %s   (start %.4g %s)\n", names[k],
-                f->cal.value[k] * scale[k], units[k], f->cal.std_error[k] * scale[k], units[k],
+        /* a value without a standard error (at a bound, or one that does not
+         * act) prints none: "± 0" would read as perfectly determined */
+        char se[64];
+        if (f->cal.at_bound[k])
+            snprintf(se, sizeof se, "at the bound of its range, not determined");
+        else if (!isfinite(f->cal.std_error[k]))
+            snprintf(se, sizeof se, "not determined");
+        else
+            snprintf(se, sizeof se, "± %.2g %s", f->cal.std_error[k] * scale[k], units[k]);
+        fprintf(out, "  %-3s = %.4g %s %s   (start %.4g %s)\n", names[k], f->cal.value[k] * scale[k], units[k], se,
                 f->cal.initial[k] * scale[k], units[k]);
     }
-    fprintf(out, "  rms torque residual %.4g N*m -> %.4g N*m; MAPE outer %.2f %%, inner %.2f %% after the fit\n",
-            f->cal.rms_before, f->cal.rms_after, f->after.mape_outer, f->after.mape_inner);
-    fprintf(out, "  %zu torques, %zu parameters, %zu iterations, reciprocal condition %.2g\n",
-            f->cal.nresiduals, f->cal.nparams, f->cal.iterations, f->cal.rcond);
+    fprintf(out, "  rms torque residual %.4g N*m -> %.4g N*m; MAPE outer ", f->cal.rms_before, f->cal.rms_after);
+    put_mape(out, f->after.mape_outer, f->after.n_outer);
+    fputs(", inner ", out);
+    put_mape(out, f->after.mape_inner, f->after.n_inner);
+    fputs(" after the fit\n", out);
+    if (isfinite(f->cal.rcond))
+        fprintf(out, "  %zu torques, %zu parameter%s, %zu iterations, reciprocal condition %.2g\n",
+                f->cal.nresiduals, f->cal.nparams, f->cal.nparams == 1 ? "" : "s", f->cal.iterations, f->cal.rcond);
+    else
+        fprintf(out, "  %zu torques, %zu parameter%s, %zu iterations, reciprocal condition not computable\n",
+                f->cal.nresiduals, f->cal.nparams, f->cal.nparams == 1 ? "" : "s", f->cal.iterations);
     if (!f->cal.determined)
         fprintf(out, "  WARNING: the data cannot determine this fit: %s\n", f->cal.warning);
 }
@@ -231,8 +255,12 @@ static void table_bands(FILE *out, const tt_fieldcheck_data *d, const tt_fieldch
     put_fraction(out, bands->sum.inside_outer, bands->sum.n_outer);
     fputs(", inner ", out);
     put_fraction(out, bands->sum.inside_inner, bands->sum.n_inner);
-    fprintf(out, "\n(beside MAPE outer %.2f %%, inner %.2f %%: runs outside the band differ from the model by more\n"
-                 "than these spreads of the inputs explain)\n", sum->mape_outer, sum->mape_inner);
+    fputs("\n(beside MAPE outer ", out);
+    put_mape(out, sum->mape_outer, sum->n_outer);
+    fputs(", inner ", out);
+    put_mape(out, sum->mape_inner, sum->n_inner);
+    fputs(": runs outside the band differ from the model by more\n"
+          "than these spreads of the inputs explain)\n", out);
 }
 
 static void write_table(FILE *out, const char *path, const tt_fieldcheck_data *d, const tt_scenario *base,
@@ -266,9 +294,14 @@ static void write_table(FILE *out, const char *path, const tt_fieldcheck_data *d
         print_pct(out, r->has_T_inner, pred[i].rel_inner);
         fputc('\n', out);
     }
-    fprintf(out, "\nMean absolute percentage error: outer %.2f %% (%zu runs), inner %.2f %% (%zu runs); "
-                 "rms %.4g N*m\n(%s)\n",
-            sum->mape_outer, sum->n_outer, sum->mape_inner, sum->n_inner, sum->rms, PAPER_NOTE);
+    fputs("\nMean absolute percentage error: outer ", out);
+    put_mape(out, sum->mape_outer, sum->n_outer);
+    fputs(", inner ", out);
+    put_mape(out, sum->mape_inner, sum->n_inner);
+    if (isfinite(sum->rms))
+        fprintf(out, "; rms %.4g N*m\n(%s)\n", sum->rms, PAPER_NOTE);
+    else
+        fprintf(out, "; no measured torque was compared\n(%s)\n", PAPER_NOTE);
     if (sum->failed)
         fprintf(out, "%zu runs could not be computed (see above).\n", sum->failed);
     if (bands->band)
@@ -280,12 +313,12 @@ static void write_table(FILE *out, const char *path, const tt_fieldcheck_data *d
 
 /* ---- csv ---------------------------------------------------------------- */
 
+/* As the results CSV: the shortest text that reads back exactly. */
 static void csv_num(FILE *out, bool has, double v)
 {
+    fputc(',', out);
     if (has)
-        fprintf(out, ",%.17g", v);
-    else
-        fputs(",", out);
+        batch_put_number(out, v);
 }
 
 static void write_csv(FILE *out, const tt_fieldcheck_data *d, const tt_scenario *base,
@@ -300,10 +333,12 @@ static void write_csv(FILE *out, const tt_fieldcheck_data *d, const tt_scenario 
         const tt_fieldcheck_run *r = &d->runs[i];
         const bool ok = pred[i].status == TT_OK || pred[i].status == TT_ERR_ACCURACY;
         batch_csv_text(out, r->label);
-        fprintf(out, ",%d,%s", r->line, mode_name((int)run_value(d, i, base, "turn.mode")));
+        const int mode = (int)run_value(d, i, base, "turn.mode");
+        fprintf(out, ",%d,%s", r->line, mode_name(mode));
         csv_num(out, true, run_value(d, i, base, "turn.slip_outer"));
-        csv_num(out, true, run_value(d, i, base, "turn.skid_inner"));
-        csv_num(out, true, run_value(d, i, base, "turn.inner_ground_speed"));
+        /* as the table: a value that does not act in the run's turn stays empty */
+        csv_num(out, mode == TT_MODE_GENERAL, run_value(d, i, base, "turn.skid_inner"));
+        csv_num(out, mode == TT_MODE_BRAKE, run_value(d, i, base, "turn.inner_ground_speed"));
         csv_num(out, true, run_value(d, i, base, "turn.sinkage"));
         csv_num(out, r->has_T_outer, r->T_outer);
         csv_num(out, ok, pred[i].T_outer);
@@ -335,8 +370,8 @@ static void write_csv(FILE *out, const tt_fieldcheck_data *d, const tt_scenario 
 
 static void json_num(FILE *out, bool has, double v)
 {
-    if (has && isfinite(v))
-        fprintf(out, "%.17g", v);
+    if (has)
+        batch_json_number(out, v);   /* null when not finite */
     else
         fputs("null", out);
 }
@@ -393,10 +428,14 @@ static void write_json(FILE *out, const char *path, const tt_fieldcheck_data *d,
         }
         fprintf(out, "}%s\n", i + 1 < d->nruns ? "," : "");
     }
-    fprintf(out, "    ],\n    \"mape_outer\": %.17g,\n    \"mape_inner\": %.17g,\n"
-                 "    \"runs_outer\": %zu,\n    \"runs_inner\": %zu,\n    \"rms\": %.17g,\n"
-                 "    \"failed\": %zu,\n",
-            sum->mape_outer, sum->mape_inner, sum->n_outer, sum->n_inner, sum->rms, sum->failed);
+    /* every number through json_num: a non-finite one is null, never "inf" (invalid JSON) */
+    fputs("    ],\n    \"mape_outer\": ", out);
+    json_num(out, true, sum->mape_outer);
+    fputs(",\n    \"mape_inner\": ", out);
+    json_num(out, true, sum->mape_inner);
+    fprintf(out, ",\n    \"runs_outer\": %zu,\n    \"runs_inner\": %zu,\n    \"rms\": ", sum->n_outer, sum->n_inner);
+    json_num(out, true, sum->rms);
+    fprintf(out, ",\n    \"failed\": %zu,\n", sum->failed);
     if (bands->band)
         fprintf(out, "    \"band\": {\"samples\": %zu, \"seed\": %llu, \"runs_outer\": %zu, \"inside_outer\": %zu, "
                      "\"runs_inner\": %zu, \"inside_inner\": %zu},\n",
@@ -418,16 +457,25 @@ static void write_json(FILE *out, const char *path, const tt_fieldcheck_data *d,
             for (int j = 0; j < 3; j++) {
                 if (!(f->params & (1u << j)))
                     continue;
-                fprintf(out, "%s\"%s\": {\"value\": %.17g, \"std_error\": ", first ? "" : ", ",
-                        names[j], f->cal.value[j]);
+                fprintf(out, "%s\"%s\": {\"value\": ", first ? "" : ", ", names[j]);
+                json_num(out, true, f->cal.value[j]);
+                fputs(", \"std_error\": ", out);
                 json_num(out, true, f->cal.std_error[j]);
-                fprintf(out, ", \"initial\": %.17g, \"unit\": \"%s\"}", f->cal.initial[j], units[j]);
+                fputs(", \"initial\": ", out);
+                json_num(out, true, f->cal.initial[j]);
+                fprintf(out, ", \"at_bound\": %s, \"unit\": \"%s\"}", f->cal.at_bound[j] ? "true" : "false",
+                        units[j]);
                 first = false;
             }
-            fprintf(out, "}, \"rms_before\": %.17g, \"rms_after\": %.17g, \"mape_outer_after\": %.17g, "
-                         "\"mape_inner_after\": %.17g, \"rcond\": %.17g, \"determined\": %s, \"warning\": ",
-                    f->cal.rms_before, f->cal.rms_after, f->after.mape_outer, f->after.mape_inner,
-                    f->cal.rcond, f->cal.determined ? "true" : "false");
+            const char *keys[5] = { "rms_before", "rms_after", "mape_outer_after", "mape_inner_after", "rcond" };
+            const double vals[5] = { f->cal.rms_before, f->cal.rms_after, f->after.mape_outer, f->after.mape_inner,
+                                     f->cal.rcond };
+            fputc('}', out);
+            for (int j = 0; j < 5; j++) {
+                fprintf(out, ", \"%s\": ", keys[j]);
+                json_num(out, true, vals[j]);
+            }
+            fprintf(out, ", \"determined\": %s, \"warning\": ", f->cal.determined ? "true" : "false");
             json_string(out, f->cal.warning);
         }
         fprintf(out, "}%s\n", k + 1 < nfits ? "," : "");
@@ -439,7 +487,7 @@ static void write_json(FILE *out, const char *path, const tt_fieldcheck_data *d,
 /* ---- driver ------------------------------------------------------------- */
 
 int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const fieldcheck_bands *bands,
-                          const char *format, FILE *out, FILE *err_stream)
+                          const char *format, tt_budget *budget, FILE *out, FILE *err_stream)
 {
     const char *fmt = format ? format : "table";
     if (strcmp(fmt, "table") && strcmp(fmt, "csv") && strcmp(fmt, "json")) {
@@ -453,13 +501,51 @@ int fieldcheck_report_run(const char *csv_path, const tt_scenario *base, const f
         fprintf(err_stream, "trackturn: %s\n", err);
         return exits_of_status(st, EXITS_READING);
     }
-    int rc = fieldcheck_report_data(&d, csv_path, base, bands, fmt, out, err_stream);
+    int rc = fieldcheck_report_data(&d, csv_path, base, bands, fmt, budget, out, err_stream);
     tt_fieldcheck_free(&d);
     return rc;
 }
 
+/* A run's kinematics that the file leaves to the preset: said once per
+ * key, so that a general run without its inner skid does not silently
+ * take the preset's. */
+static void note_preset_values(const tt_fieldcheck_data *d, const char *csv_path, const tt_scenario *base,
+                               FILE *err_stream)
+{
+    static const struct { const char *key; int mode; } needs[] = {
+        { "turn.skid_inner", TT_MODE_GENERAL }, { "turn.sprocket_speed_inner", TT_MODE_GENERAL },
+        { "turn.inner_ground_speed", TT_MODE_BRAKE },
+    };
+    for (size_t k = 0; k < sizeof needs / sizeof needs[0]; k++) {
+        size_t runs = 0;
+        for (size_t i = 0; i < d->nruns; i++) {
+            if ((int)run_value(d, i, base, "turn.mode") != needs[k].mode) continue;
+            bool given = false;
+            for (size_t c = 0; c < d->ncolumns; c++)
+                given |= d->runs[i].given[c] && !strcmp(d->param[c]->key, needs[k].key);
+            runs += !given;
+        }
+        if (runs == 0) continue;
+        const tt_param *p = tt_param_find(needs[k].key);
+        char shown[96];
+        tt_param_format(p, base, shown, sizeof shown);
+        fprintf(err_stream, "trackturn: %s: note: %zu %s run%s without %s take%s the preset's %s\n", csv_path,
+                runs, needs[k].mode == TT_MODE_GENERAL ? "general" : "brake", runs == 1 ? "" : "s", needs[k].key,
+                runs == 1 ? "s" : "", shown);
+    }
+}
+
+static bool interrupted(const tt_budget *budget, FILE *err_stream)
+{
+    if (!budget || budget->stop != TT_ERR_CANCELLED)
+        return false;
+    fprintf(err_stream, "trackturn: field check interrupted; nothing written\n");
+    return true;
+}
+
 int fieldcheck_report_data(const tt_fieldcheck_data *dp, const char *csv_path, const tt_scenario *base,
-                           const fieldcheck_bands *bands, const char *format, FILE *out, FILE *err_stream)
+                           const fieldcheck_bands *bands, const char *format, tt_budget *budget, FILE *out,
+                           FILE *err_stream)
 {
     const char *fmt = format ? format : "table";
     const tt_fieldcheck_data d = *dp;
@@ -468,12 +554,17 @@ int fieldcheck_report_data(const tt_fieldcheck_data *dp, const char *csv_path, c
         fprintf(err_stream, "trackturn: out of memory\n");
         return EX_SOFTWARE;
     }
+    note_preset_values(&d, csv_path, base, err_stream);
     tt_fieldcheck_summary sum;
-    tt_fieldcheck_predict(&d, base, pred, &sum);
+    tt_fieldcheck_predict_with(&d, base, budget, pred, &sum);
+    if (interrupted(budget, err_stream)) {
+        free(pred);
+        return FIELDCHECK_REPORT_INTERRUPTED;
+    }
     int rc = EX_OK;
     for (size_t i = 0; i < d.nruns; i++)
         if (pred[i].status != TT_OK && pred[i].status != TT_ERR_ACCURACY) {
-            fprintf(err_stream, "%s:%s\n", csv_path,
+            fprintf(err_stream, "trackturn: %s:%s\n", csv_path,
                     strncmp(pred[i].message, "line ", 5) == 0 ? pred[i].message + 5 : pred[i].message);
             rc = EX_DATAERR;
         }
@@ -487,14 +578,22 @@ int fieldcheck_report_data(const tt_fieldcheck_data *dp, const char *csv_path, c
     const size_t nfits = rc == EX_OK ? 3 : 0;
     for (size_t k = 0; k < nfits; k++) {
         tt_scenario fitted;
-        fits[k].status = tt_fieldcheck_calibrate(&d, base, fits[k].params, &fits[k].cal, &fitted,
-                                         fits[k].err, sizeof fits[k].err);
+        tt_budget fit;   /* the fit's own allowance, stopped with the report's */
+        tt_budget_init(&fit, TT_BUDGET_FIT, budget ? budget->cancel : NULL, budget ? budget->cancel_ctx : NULL);
+        fits[k].status = tt_fieldcheck_calibrate_with(&d, base, fits[k].params, &fit, &fits[k].cal, &fitted,
+                                                      fits[k].err, sizeof fits[k].err);
+        if (fit.stop == TT_ERR_CANCELLED && budget)
+            budget->stop = TT_ERR_CANCELLED;
         if (fits[k].status == TT_OK) {
             tt_fieldcheck_prediction *after = calloc(d.nruns, sizeof *after);
             if (after) {
-                tt_fieldcheck_predict(&d, &fitted, after, &fits[k].after);
+                tt_fieldcheck_predict_with(&d, &fitted, budget, after, &fits[k].after);
                 free(after);
             }
+        }
+        if (interrupted(budget, err_stream)) {
+            free(pred);
+            return FIELDCHECK_REPORT_INTERRUPTED;
         }
     }
     band_report br = { .req = bands };
@@ -502,8 +601,14 @@ int fieldcheck_report_data(const tt_fieldcheck_data *dp, const char *csv_path, c
         br.band = calloc(d.nruns ? d.nruns : 1, sizeof *br.band);
         char why[400];
         const tt_status bs = br.band ? tt_fieldcheck_bands(&d, base, bands->spreads, bands->samples, bands->seed,
-                                                           br.band, &br.sum, why, sizeof why)
+                                                           budget, br.band, &br.sum, why, sizeof why)
                                      : TT_ERR_NO_MEMORY;
+        if (bs == TT_ERR_CANCELLED) {
+            fprintf(err_stream, "trackturn: field check interrupted; nothing written\n");
+            free(br.band);
+            free(pred);
+            return FIELDCHECK_REPORT_INTERRUPTED;
+        }
         if (bs != TT_OK) {
             fprintf(err_stream, "trackturn: the predicted band: %s\n", br.band ? why : "out of memory");
             free(br.band);

@@ -9,6 +9,7 @@
 #include "canvas.h"
 #include "figure.h"
 #include "model.h"
+#include "topview.h"
 
 /* Colour indices of the canvas cells: 0 .. FIGURE_STYLE_COUNT - 1 are
  * the series styles (figure.h FIGURE_STYLE), then fixed roles. A front end
@@ -32,8 +33,9 @@ uint32_t render_marker_glyph(bool utf8);
 /* Draw a precomputed figure filling the whole canvas. */
 void render_figure(canvas *cv, const figure *fig);
 
-/* Top view of both tracks and the turning centre with the lateral
- * shear-stress field shaded over each contact patch. */
-void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r);
+/* Top view of both tracks and the turning centre with a field shaded
+ * over each contact patch (topview.h: the shear stress or the ground
+ * pressure); a lifted end of a track is left blank. */
+void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r, topview_field field);
 
 #endif
