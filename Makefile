@@ -230,10 +230,12 @@ completion-test: $(B)/trackturn | $(B)/.test-deps
 install-test: $(B)/trackturn
 	@MAKE="$(MAKE)" tests/install/run.sh $(B)
 
-# the project's own test build: warnings are errors here
+# the project's own test build: warnings are errors here (the benchmark is
+# built, not run: timings never fail a test)
 test: $(B)/.test-deps
 	@{ $(MAKE) --no-print-directory -k WERROR=-Werror \
-	     unit-test asan-test valgrind-test golden-test screen-test completion-test install-test; \
+	     unit-test asan-test valgrind-test golden-test screen-test completion-test install-test \
+	     $(B)/bench; \
 	   echo $$? > $(B)/test-rc; } 2>&1 | tee $(B)/test-log; \
 	  sh tests/summarise.sh $(B)/test-log "$$(cat $(B)/test-rc)"
 

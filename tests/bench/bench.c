@@ -124,10 +124,12 @@ static double crude_comparison(void)
             tt_kinematics_state ks;
             tt_kinematics_solve(&c, &ks, NULL, 0);
             const tt_track_kinematics *tk[2] = {&ks.outer, &ks.inner};
+            tt_track_state paper;           /* the default: W/2, uniform */
+            tt_track_state_paper(&c, &paper);
             for (int t = 0; t < 2; t++) {
                 tt_patch_input in;
                 double Fy;
-                tt_track_patch_input(&c, tk[t]->belt_speed, tk[t]->ground_speed, tk[t]->slip,
+                tt_track_patch_input(&c, &paper, tk[t]->belt_speed, tk[t]->ground_speed, tk[t]->slip,
                                      ks.yaw_rate, 0.0, &in);
                 crude_patch(&in, &crude_MT[i][t], &Fy);
             }
@@ -306,10 +308,12 @@ __attribute__((noinline)) size_t workload(const char *name, const char *arg)
             tt_kinematics_state ks;
             tt_kinematics_solve(&s, &ks, NULL, 0);
             const tt_track_kinematics *tk[2] = {&ks.outer, &ks.inner};
+            tt_track_state paper;           /* the default: W/2, uniform */
+            tt_track_state_paper(&s, &paper);
             for (int t = 0; t < 2; t++) {
                 tt_patch_input in;
                 double MT, Fy;
-                tt_track_patch_input(&s, tk[t]->belt_speed, tk[t]->ground_speed, tk[t]->slip,
+                tt_track_patch_input(&s, &paper, tk[t]->belt_speed, tk[t]->ground_speed, tk[t]->slip,
                                      ks.yaw_rate, 0.0, &in);
                 crude_patch(&in, &MT, &Fy);
                 evals += CRUDE_X * CRUDE_Y;

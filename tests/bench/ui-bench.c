@@ -149,7 +149,7 @@ static int bench_size(const char *binary, int rows, int cols, int keys, bench_sc
     printf("ui-bench %3dx%-3d %-16s %d keys: app key_ms median %.2f max %.2f (%zu lines)   "
            "seen median %.2f max %.2f ms (%zu)  %s\n",
            cols, rows, what[screen], keys, amed, amax, nmine, smed, smax, nseen,
-           nmine == 0 ? "NO TIMING LINES" : amax <= 16.0 ? "<= 16 ms: ok" : "over 16 ms");
+           nmine == 0 ? "NO TIMING LINES" : amax <= 16.0 ? "app max <= 16 ms: ok" : "app max over 16 ms");
     free(seen);
     scr_home_remove(home);
     return 0;
