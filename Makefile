@@ -3,9 +3,10 @@
 #   make            build build/trackturn (installs missing Debian packages first)
 #   make run        build and start on the built-in default scenario
 #   make test       unit tests (plain, ASan+UBSan, valgrind), golden batch tests, screen
-#                   tests, the bash completion, install and uninstall
+#                   tests, the bash completion, install and uninstall, the layer rule
+#                   (no call cycle between object files); builds the benchmark
 #   make bench      model and UI timings
-#   make fuzz       bounded libFuzzer runs of the preset parser and the model (clang)
+#   make fuzz       bounded libFuzzer runs of the parsers (preset, field-check CSV, units, --set) and the model (clang)
 #   make install    PREFIX=/usr/local DESTDIR=   (make uninstall removes it again)
 #   make deb        a Debian package in build/deb (dpkg-buildpackage, lintian)
 #   make clean
@@ -109,7 +110,7 @@ $(B)/tui/fig/%.o $(A)/tui/fig/%.o: LAYER = fig
 $(B)/tui/batch/%.o $(A)/tui/batch/%.o: LAYER = batch
 $(B)/tui/app/%.o $(A)/tui/app/%.o $(B)/tui/main.o: LAYER = app
 
-.PHONY: all run test unit-test asan-test valgrind-test golden-test screen-test completion-test \
+.PHONY: all run test unit-test asan-test valgrind-test golden-test screen-test completion-test layers-test \
         install-test bench fuzz install uninstall deb clean deps test-deps FORCE
 .DELETE_ON_ERROR:
 
@@ -227,6 +228,10 @@ screen-test: $(B)/trackturn $(B)/screen-test
 completion-test: $(B)/trackturn | $(B)/.test-deps
 	@tests/completion/run.sh $(B)/trackturn
 
+# the layer rule (docs/architecture.md): no call cycle between object files
+layers-test: $(B)/trackturn
+	@tests/layers/run.sh $(B)
+
 install-test: $(B)/trackturn
 	@MAKE="$(MAKE)" tests/install/run.sh $(B)
 
@@ -235,7 +240,7 @@ install-test: $(B)/trackturn
 test: $(B)/.test-deps
 	@{ $(MAKE) --no-print-directory -k WERROR=-Werror \
 	     unit-test asan-test valgrind-test golden-test screen-test completion-test install-test \
-	     $(B)/bench; \
+	     layers-test $(B)/bench; \
 	   echo $$? > $(B)/test-rc; } 2>&1 | tee $(B)/test-log; \
 	  sh tests/summarise.sh $(B)/test-log "$$(cat $(B)/test-rc)"
 
