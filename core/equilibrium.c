@@ -408,6 +408,25 @@ static void linear_patch(const eq_ctx *c, const tt_track_state *ts, const tt_pat
     }
 }
 
+/* One track's patch integrals near the point (in0, p0) for balances_linear:
+ * to first order with pd's derivatives, and the inputs they belong to (the
+ * model reuses them); a patch in closed form (no evaluations) is simply
+ * computed again, at p0's tolerance. */
+static void linear_track(eq_ctx *c, const tt_track_state *ts, bool inner, double U, double V, double w,
+                         double s0, double slip, const tt_patch_input *in0, const tt_patch_result *p0,
+                         const tt_patch_result *pd, tt_patch_input *in, tt_patch_result *p, double *Fp,
+                         double *R, double *change)
+{
+    if (p0->evaluations == 0) {
+        c->tol = in0->tolerance;
+        track_terms(c, ts, inner, U, V, w, s0, slip, in, p, Fp, R);
+        return;
+    }
+    linear_patch(c, ts, in0, p0, pd, U, V, w, s0, slip, p, change);
+    tt_track_patch_input(c->s, ts, U, V, slip_magnitude(slip), w, s0, in);
+    in->tolerance = in0->tolerance;
+}
+
 /* The balances at (V_o, V_i, s0) near the point of t0: the patch integrals
  * to first order from t0's values and td's derivatives (td = t0, or a
  * nearby evaluation with derivatives; both of the same form, reflected or
@@ -434,20 +453,12 @@ static bool balances_linear(eq_ctx *c, const eq_terms *t0, const eq_terms *td, d
     if (track_terms(c, &so, false, c->U_o, V_o, w, s0, t->slip_o, NULL, NULL, &Fp_o, &R_o) != TT_OK ||
         track_terms(c, &si, true, c->U_i, V_i, w, s0, t->slip_i, NULL, NULL, &Fp_i, &R_i) != TT_OK)
         return false;
-    /* a patch in closed form (no evaluations) is simply computed again */
     const double tol = c->tol;
     const bool derivs = c->derivs;
     c->derivs = false;
     ch_o = ch_i = 0.0;
-    if (t0->po.evaluations == 0) {
-        c->tol = t0->in_o.tolerance;
-        track_terms(c, &so, false, c->U_o, V_o, w, s0, t->slip_o, &t->in_o, &t->po, &Fp_o, &R_o);
-    } else {
-        linear_patch(c, &so, &t0->in_o, &t0->po, &td->po, c->U_o, V_o, w, s0, t->slip_o, &t->po, &ch_o);
-        /* the inputs the linearised integrals belong to (the model reuses them) */
-        tt_track_patch_input(s, &so, c->U_o, V_o, slip_magnitude(t->slip_o), w, s0, &t->in_o);
-        t->in_o.tolerance = t0->in_o.tolerance;
-    }
+    linear_track(c, &so, false, c->U_o, V_o, w, s0, t->slip_o, &t0->in_o, &t0->po, &td->po, &t->in_o,
+                 &t->po, &Fp_o, &R_o, &ch_o);
     t->reflected = t0->reflected;
     if (t0->reflected) {
         /* the inner input is the outer's reflection: (-v, w, -s0) */
@@ -455,13 +466,9 @@ static bool balances_linear(eq_ctx *c, const eq_terms *t0, const eq_terms *td, d
         in_i.ground_speed = -t0->in_o.ground_speed;
         in_i.offset = -t0->in_o.offset;
         linear_patch(c, &si, &in_i, &t0->pi, &td->pi, c->U_i, V_i, w, s0, t->slip_i, &t->pi, &ch_i);
-    } else if (t0->pi.evaluations == 0) {
-        c->tol = t0->in_i.tolerance;
-        track_terms(c, &si, true, c->U_i, V_i, w, s0, t->slip_i, &t->in_i, &t->pi, &Fp_i, &R_i);
     } else {
-        linear_patch(c, &si, &t0->in_i, &t0->pi, &td->pi, c->U_i, V_i, w, s0, t->slip_i, &t->pi, &ch_i);
-        tt_track_patch_input(s, &si, c->U_i, V_i, slip_magnitude(t->slip_i), w, s0, &t->in_i);
-        t->in_i.tolerance = t0->in_i.tolerance;
+        linear_track(c, &si, true, c->U_i, V_i, w, s0, t->slip_i, &t0->in_i, &t0->pi, &td->pi, &t->in_i,
+                     &t->pi, &Fp_i, &R_i, &ch_i);
     }
     c->tol = tol;
     c->derivs = derivs;
