@@ -1577,6 +1577,26 @@ static void test_messages(void)
     WAIT(s, "No such file");   /* the end of the message, cut on the status line */
     scr_send(s, KEY_S_ESC);
     WAIT_GONE(s, "Recent messages");
+    /* many messages later, M still opens at the newest one (the list is "newest last") */
+    for (int k = 0; k < 40; k++) {
+        char cmd[64];
+        snprintf(cmd, sizeof cmd, ":set vehicle.mass=%dkg" KEY_S_ENTER, 3000 + k);
+        scr_send(s, cmd);
+    }
+    WAIT(s, "vehicle.mass = 3039 kg");
+    scr_send(s, ":load /no/such/folder/with/a/rather/long/name/for/the/status/line/newest.ini" KEY_S_ENTER);
+    WAIT(s, "(y/n)");   /* the changes would be lost: asked first */
+    scr_send(s, "y");
+    WAIT(s, "… M shows all");
+    scr_send(s, "M");
+    WAIT(s, "Recent messages");
+    WAIT(s, "such file or directory");   /* the end of the newest message */
+    CHECK(!scr_has_text(s, "preset.ini"), "the list opened at the oldest messages");
+    scr_send(s, "k");   /* and scrolls back from there */
+    scr_send(s, "g");
+    WAIT(s, "preset.ini");
+    scr_send(s, KEY_S_ESC);
+    WAIT_GONE(s, "Recent messages");
     quit_without_saving(s);
     scr_close(s);
 }

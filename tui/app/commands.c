@@ -650,6 +650,8 @@ static app_reaction cmd_messages(app_state *a, char *args)
     char title[96];
     snprintf(title, sizeof title, "Recent messages, newest last (%zu of the last 64)", a->msg_count);
     state_show_report(a, APP_REPORT_TEXT, title, text, len);
+    /* opened at the newest: the message a cut status line pointed to ("M shows all") */
+    a->report_top = 1 << 20;   /* as G: the painter stops at the last page */
     return APP_REACT_NONE;
 }
 
