@@ -504,6 +504,32 @@ static void test_fieldcheck_overlay(void)
     scr_close(s);
 }
 
+/* A long :fieldcheck FILE shows on the status line what runs and for how
+ * long; a key stops it, and the hint repeats the command with its file (a
+ * bare :fieldcheck checks the runs entered with :measure instead). */
+static void test_fieldcheck_interrupted(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    char path[600];
+    snprintf(path, sizeof path, "%s/many-runs.csv", scr_home(s));
+    FILE *f = fopen(path, "w");
+    CHECK(f, "cannot write %s", path);
+    fprintf(f, "run,mode,slip_outer,inner_ground_speed,sinkage,T_outer,T_inner\n");
+    for (int k = 0; k < 2000; k++)   /* ~10 s of field check and calibrations */
+        fprintf(f, "R%d,brake,%.3f,0.05,8 cm,%d,%d\n", k, 0.2 + 0.5 * (k % 97) / 97.0, 500 + k % 83, 520 + k % 71);
+    fclose(f);
+    scr_send(s, ":fieldcheck ~/many-runs.csv" KEY_S_ENTER);   /* the file as typed, ~ and all */
+    WAIT(s, ":fieldcheck ~/many-runs.csv: 2000 runs — ");
+    WAIT(s, " s; any key stops it");
+    scr_send(s, KEY_S_ESC);
+    WAIT(s, ":fieldcheck interrupted by a key; :fieldcheck ~/many-runs.csv runs it again");
+    CHECK(!scr_has_text(s, "MAPE"), "the report was shown after all");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
 static bool screen_has_braille(scr_session *s)
 {
     char row[4096];
@@ -1999,6 +2025,7 @@ int main(int argc, char **argv)
         { "ascii_fallback", test_ascii_fallback },
         { "predicted_mode", test_predicted_mode },
         { "fieldcheck_overlay", test_fieldcheck_overlay },
+        { "fieldcheck_interrupted", test_fieldcheck_interrupted },
         { "sensitivity_view", test_sensitivity_view },
         { "uncertainty_panel", test_uncertainty_panel },
         { "fieldcheck_band", test_fieldcheck_band },

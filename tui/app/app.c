@@ -240,25 +240,42 @@ static void begin_line(app_state *a)
 
 /* ---- run ------------------------------------------------------------------------ */
 
-/* The cancel callback of every solve (state.h): a signal or a key waiting
- * stops it, so q, Ctrl-C and SIGTERM are answered at once however slow the
- * point. Keys are looked at no more than every 10 ms of work. */
-static bool cancel_on_input(void *ctx)
-{
-    struct timespec *last = ctx, now;
-    if (term_signal_pending()) return true;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    if ((double)(now.tv_sec - last->tv_sec) * 1e3 + (double)(now.tv_nsec - last->tv_nsec) / 1e6 < 10.0)
-        return false;
-    *last = now;
-    return ui_key_waiting();
-}
-
 static double elapsed_ms(const struct timespec *t0)
 {
     struct timespec t1;
     clock_gettime(CLOCK_MONOTONIC, &t1);
     return (double)(t1.tv_sec - t0->tv_sec) * 1e3 + (double)(t1.tv_nsec - t0->tv_nsec) / 1e6;
+}
+
+/* What the cancel callback keeps between its calls. */
+typedef struct {
+    app_state *a;
+    struct timespec last_poll;   /* keys are looked at no more than every 10 ms of work */
+    double busy_shown_s;         /* a->busy_s when the status line last showed it */
+} cancel_ctx;
+
+#define BUSY_AFTER_S 1.0    /* long work says so once it has taken this long */
+
+/* The cancel callback of every solve (state.h): a signal or a key waiting
+ * stops it, so q, Ctrl-C and SIGTERM are answered at once however slow the
+ * point. Long work of a command (a->busy) shows on the status line what it
+ * is and how long it has taken, every quarter of a second. */
+static bool cancel_on_input(void *ctx)
+{
+    cancel_ctx *c = ctx;
+    if (term_signal_pending()) return true;
+    if (elapsed_ms(&c->last_poll) < 10.0) return false;
+    clock_gettime(CLOCK_MONOTONIC, &c->last_poll);
+    app_state *a = c->a;
+    if (a->busy[0]) {
+        a->busy_s = elapsed_ms(&a->busy_since) / 1e3;
+        if (a->busy_s < c->busy_shown_s) c->busy_shown_s = 0.0;   /* new work */
+        if (a->busy_s >= BUSY_AFTER_S && a->busy_s - c->busy_shown_s >= 0.25) {
+            c->busy_shown_s = a->busy_s;
+            ui_paint_busy(a);
+        }
+    }
+    return ui_key_waiting();
 }
 
 int app_run(const char *preset)
@@ -282,9 +299,9 @@ int app_run(const char *preset)
     int rc = term_start(&a->caps);
     if (rc != 0) { state_free(a); free(a); return rc; }
     ui_init(&a->caps);
-    struct timespec last_poll = { 0, 0 };
+    cancel_ctx cancel = { .a = a };
     a->cancel = cancel_on_input;   /* from now on a solve can be interrupted */
-    a->cancel_ctx = &last_poll;
+    a->cancel_ctx = &cancel;
     char hist[PATH_MAX];
     cmdline_init(paths_state_file("history", hist, sizeof hist) == TT_OK ? hist : NULL);
     a->npresets = paths_list_presets(a->presets, APP_MAX_PRESETS);

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "actions.h"
 #include "explain.h"
@@ -471,14 +472,24 @@ static app_reaction cmd_fieldcheck(app_state *a, char *args)
     const fieldcheck_bands bands = { &a->meta.spreads, ANALYSIS_SAMPLES, ANALYSIS_SEED };
     tt_budget budget;   /* a key or a signal waiting stops it (the calibrations take seconds) */
     tt_budget_init(&budget, TT_BUDGET_UNLIMITED, a->cancel, a->cancel_ctx);
+    /* the status line says what runs, and for how long, until it is done */
+    snprintf(a->busy, sizeof a->busy, ":fieldcheck%s%.200s: %zu run%s", args[0] ? " " : "", args, d.nruns,
+             d.nruns == 1 ? "" : "s");
+    clock_gettime(CLOCK_MONOTONIC, &a->busy_since);
+    a->busy_s = 0.0;
     int rc = fieldcheck_report_data(&d, label, &base, &bands, "table", &budget, out, es);
+    a->busy[0] = '\0';
     if (rc == FIELDCHECK_REPORT_INTERRUPTED) {
         fclose(out);
         fclose(es);
         free(text);
         free(errs);
         tt_fieldcheck_free(&d);
-        state_message(a, false, ":fieldcheck interrupted by a key; :fieldcheck runs it again");
+        /* the command that repeats it: a bare :fieldcheck checks the entered runs, not the file */
+        if (args[0])
+            state_message(a, false, ":fieldcheck interrupted by a key; :fieldcheck %s runs it again", args);
+        else
+            state_message(a, false, ":fieldcheck interrupted by a key; :fieldcheck runs it again on the %s", own);
         return APP_REACT_NONE;
     }
     /* the predicted-against-measured figure with the 1:1 line ('p' in the report) */

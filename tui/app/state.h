@@ -13,6 +13,7 @@
 #include <limits.h>
 #include <stdbool.h>
 #include <stddef.h>
+#include <time.h>
 #include "analysis.h"
 #include "explain.h"
 #include "fields.h"
@@ -140,6 +141,9 @@ typedef struct {
 
     tt_cancel_fn cancel;        /* set by the loop: a solve stops when it says so (a key or a */
     void *cancel_ctx;           /* signal waiting), and the results stay stale until redone */
+    char busy[300];             /* long work a command does before the next key (:fieldcheck), */
+    struct timespec busy_since; /* "" when none: the loop's cancel callback shows it on the */
+    double busy_s;              /* status line with the seconds it has taken (busy_s) */
     tt_result result;           /* of cur, valid when result_ok */
     bool result_ok;
     bool eval_pending;          /* cur changed, result not yet recomputed (state_evaluate) */

@@ -4,6 +4,7 @@
  * cmdline.c draws the line editor). */
 #include "ui.h"
 
+#include <stdio.h>
 #include <string.h>
 
 #include "cmdline.h"
@@ -271,9 +272,27 @@ void ui_paint_hint(WINDOW *w, const app_state *a)
     ui_set(w, A_NORMAL);
 }
 
+void ui_paint_busy(const app_state *a)
+{
+    if (!w_status) return;
+    ui_paint_status(w_status, a);
+    curs_set(0);
+    wnoutrefresh(w_status);
+    doupdate();
+}
+
 void ui_paint_status(WINDOW *w, const app_state *a)
 {
     int wd = getmaxx(w);
+    if (a->busy[0]) {
+        /* the work cut to what is left of the line, the time and the way out whole */
+        char t[80];
+        snprintf(t, sizeof t, " — %d s; any key stops it", (int)a->busy_s);
+        werase(w);
+        int x = ui_put(w, 0, 0, a->busy, wd - textw_width(t), a->caps.utf8);
+        ui_put(w, 0, x, t, wd - x, a->caps.utf8);
+        return;
+    }
     if (a->mode == APP_MODE_EDIT || a->mode == APP_MODE_COMMAND || a->mode == APP_MODE_SAVEAS) {
         cmdline_draw(w, a->caps.utf8);
         return;

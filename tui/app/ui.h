@@ -16,6 +16,9 @@ void ui_rebuild(app_state *a);
 void ui_destroy(void);
 /* Paint everything and doupdate. */
 void ui_paint(app_state *a);
+/* Paint the status line alone, showing a->busy, and doupdate: the
+ * progress of long work, between two looks at the keyboard. */
+void ui_paint_busy(const app_state *a);
 /* The window keys are read from (keypad on). */
 WINDOW *ui_input_window(void);
 /* The next key, waiting at most timeout_ms (ERR when none came). */
