@@ -115,6 +115,46 @@ static bool file_exists(const char *path)
     return stat(path, &st) == 0;
 }
 
+/* The rows from `from` to the status line (the row above the key bar)
+ * as one text, as a question wrapped over them reads: trailing blanks
+ * dropped, a row that fills the width run on into the next (a word cut
+ * there), the others joined by one blank. */
+static void rows_joined(scr_session *s, int from, char *buf, size_t len)
+{
+    size_t n = 0;
+    buf[0] = '\0';
+    bool run_on = true;
+    for (int r = from < 0 ? 0 : from; r <= scr_rows(s) - 2; r++) {
+        char row[4096];
+        scr_row(s, r, row, sizeof row);
+        size_t k = strlen(row);
+        while (k > 0 && row[k - 1] == ' ') k--;
+        row[k] = '\0';
+        int cols = 0;
+        for (size_t i = 0; i < k; i++) cols += ((unsigned char)row[i] & 0xC0) != 0x80;
+        if (n > 0 && !run_on && n + 1 < len) buf[n++] = ' ';
+        n += (size_t)snprintf(buf + n, n < len ? len - n : 0, "%s", row);
+        if (n >= len) { buf[len - 1] = '\0'; return; }
+        run_on = cols >= scr_cols(s);
+    }
+}
+
+/* Wait until the question text shows whole, wrapped over the rows above
+ * the key bar if need be (the last `rows` of them). */
+static bool wait_question(scr_session *s, const char *text, int rows)
+{
+    static char joined[32 * 1024];
+    double end = scr_now_ms() + SCR_TIMEOUT_MS;
+    do {
+        rows_joined(s, scr_rows(s) - 1 - rows, joined, sizeof joined);
+        if (strstr(joined, text)) return true;
+        scr_pump(s, 30);
+    } while (scr_now_ms() < end);
+    return false;
+}
+#define WAIT_QUESTION(s, text, rows) \
+    CHECK(wait_question((s), (text), (rows)), "the question \"%s\" is not shown whole", (text))
+
 static void quit_without_saving(scr_session *s)
 {
     scr_send(s, "q");
@@ -344,7 +384,7 @@ static void save_and_reload_in(const char *home)
     WAIT(s, "[modified]");
     scr_send(s, ":load screentest" KEY_S_ENTER);
     /* loading over unsaved changes asks first; 'y' loads */
-    WAIT(s, "anyway? (y/n)");
+    WAIT(s, "and lose your unsaved changes? (y/n)");
     scr_send(s, "y");
     WAIT_GONE(s, "[modified]");
     WAIT(s, "preset: screentest");
@@ -400,12 +440,12 @@ static void test_quit_question(void)
     scr_send(s, "+");
     WAIT(s, "[modified]");
     scr_send(s, "q");
-    WAIT(s, "Unsaved changes. Save before quitting? (y/n/c)");
+    WAIT(s, "Save your changes before quitting? (y/n/c) — the scenario has unsaved changes");
     scr_send(s, "c");                       /* cancel: back to work */
-    WAIT_GONE(s, "Save before quitting?");
+    WAIT_GONE(s, "Save your changes before quitting?");
     WAIT(s, "[modified]");                  /* cancel keeps the change */
     scr_send(s, KEY_S_F10);
-    WAIT(s, "Save before quitting?");
+    WAIT(s, "Save your changes before quitting?");
     scr_send(s, "n");
     int st = -1;
     CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st), "did not exit after 'n'");
@@ -1477,7 +1517,7 @@ static void test_undo_redo(void)
     st[n + 1] = pr.scenario; n++;
     snprintf(cmd, sizeof cmd, ":load %s" KEY_S_ENTER, teach);
     scr_send(s, cmd);
-    WAIT(s, "anyway? (y/n)");
+    WAIT(s, "and lose your unsaved changes? (y/n)");
     scr_send(s, "y");
     WAIT(s, "preset: teaching");
     snprintf(cmd, sizeof cmd, ":load %s" KEY_S_ENTER, bad);
@@ -1674,8 +1714,8 @@ static void test_shipped_preset_not_shadowed_silently(void)
     scr_send(s, KEY_S_ESC);
     WAIT(s, "save cancelled");
     scr_send(s, ":saveas paddy-38-brake" KEY_S_ENTER);
-    WAIT(s, "your file will shadow it");
-    WAIT(s, "(y/n)");
+    WAIT_QUESTION(s, "Save as paddy-38-brake, the name of a shipped preset? (y/n) — your file will shadow it "
+                  "(shipped:paddy-38-brake still loads the shipped one)", 2);
     char user[512];
     snprintf(user, sizeof user, "%s/.local/share/trackturn/presets/paddy-38-brake.ini", scr_home(s));
     CHECK(!file_exists(user), "written before the answer");
@@ -1713,15 +1753,16 @@ static void test_save_conflicts(void)
     WAIT(s, "[modified]");
     write_file(path, "[soil]\ncohesion = 9 kPa ; edited by a colleague\n");
     scr_send(s, KEY_S_F2);
-    WAIT(s, "changed on disk since it was loaded");
-    WAIT(s, "(o)verwrite, (r)eload, (s)ave as, (c)ancel?");
+    WAIT(s, "Overwrite the newer file on disk? (o)verwrite, (r)eload, (s)ave as, (c)ancel —");
+    WAIT(s, "changed since it was loaded");
     scr_send(s, "c");
     WAIT(s, "not saved");
+    WAIT_GONE(s, "(o)verwrite");
     CHECK(file_has(path, "9 kPa ; edited by a colleague"), "the colleague's edit was touched");
     scr_send(s, KEY_S_F2);
     WAIT(s, "(o)verwrite");
     scr_send(s, "o");
-    WAIT(s, "saved");
+    WAIT(s, "saved /");
     CHECK(file_has(path, "cohesion = 7 kPa ; edited by a colleague"), "overwrite did not write our value "
           "into their file");
     /* :saveas onto a file that is not a preset: refused, no question */
@@ -1736,7 +1777,7 @@ static void test_save_conflicts(void)
     write_file(other, "[vehicle]\nmass = 3 t\n");
     snprintf(cmd, sizeof cmd, ":saveas %s" KEY_S_ENTER, other);
     scr_send(s, cmd);
-    WAIT(s, "Replace it?");
+    WAIT(s, "Replace the preset that is there? (y/n) — ");
     scr_send(s, "n");
     WAIT(s, "not saved");
     CHECK(file_has(other, "mass = 3 t"), "other.ini replaced after 'n'");
@@ -1744,6 +1785,82 @@ static void test_save_conflicts(void)
     scr_send(s, ":load default" KEY_S_ENTER);
     WAIT(s, "preset: default");
     WAIT(s, "loaded the built-in default scenario");
+    quit_without_saving(s);
+    scr_close(s);
+    scr_home_remove(home);
+}
+
+/* A question longer than the status line shows whole at 80x24, question
+ * first and the file named once, over as many rows as it needs; the
+ * panels under it come back after the answer, and the message list keeps
+ * the question and the answer given. */
+static void test_question_shown_whole(void)
+{
+    char home[256];
+    CHECK(scr_home_new(home, sizeof home), "cannot make a throwaway home");
+    char dir[512], path[600];
+    snprintf(dir, sizeof dir, "%s/a-rather-long-folder-name-for-presets", home);
+    mkdir(dir, 0700);
+    snprintf(dir + strlen(dir), sizeof dir - strlen(dir), "/and-one-more-level-of-folders-below-it");
+    mkdir(dir, 0700);
+    snprintf(path, sizeof path, "%s/mine.ini", dir);
+    write_file(path, "[soil]\ncohesion = 6 kPa ; measured in May\n");
+    const char *args[] = { path, NULL };
+    scr_session *s = scr_open(binary, args, 24, 80, NULL, home);
+    cur_session = s;
+    CHECK(s, "cannot start");
+    WAIT(s, "preset: mine");
+    scr_send(s, ":set soil.cohesion=7kPa" KEY_S_ENTER);
+    WAIT(s, "[modified]");
+    FILE *f = fopen(path, "a");   /* someone breaks the file meanwhile */
+    CHECK(f, "cannot append to %s", path);
+    fputs("[soil\n", f);
+    fclose(f);
+    scr_send(s, KEY_S_F2);
+    WAIT(s, "(o)verwrite");
+    scr_send(s, "o");
+    char want[2048];
+    snprintf(want, sizeof want, "Write it anew without its comments? (y/n) — the comments and layout of %s cannot be "
+             "kept: line 3: section header without ']'", path);
+    WAIT_QUESTION(s, want, 6);
+    static char joined[32 * 1024];
+    rows_joined(s, 0, joined, sizeof joined);
+    CHECK(strstr(strstr(joined, path) + 1, path) == NULL, "the file is named twice");
+    CHECK(file_has(path, "measured in May"), "written before the answer");
+    scr_send(s, "y");
+    WAIT(s, "saved /");
+    CHECK(file_has(path, "cohesion = 7 kPa") && !file_has(path, "measured in May"), "not written anew");
+    WAIT(s, "Z0 = 8 cm");   /* the plot's legend, under the question, is back */
+    scr_send(s, "M");
+    WAIT(s, "Recent messages");
+    WAIT(s, "Write it anew without its comments? (y/n) — the comments");
+    WAIT(s, "answered y (yes) to: Write it anew without its comments?");
+    WAIT(s, "answered o (overwrite) to: Overwrite the newer file on disk?");
+    scr_send(s, KEY_S_ESC);
+    WAIT_GONE(s, "Recent messages");
+    /* :measure save over a file: asked, the file named after the question */
+    scr_send(s, ":measure T_o=500 T_i=480" KEY_S_ENTER);
+    WAIT(s, "run 1:");
+    char runs[700], cmd[800];
+    snprintf(runs, sizeof runs, "%s/runs.csv", dir);
+    write_file(runs, "old\n");
+    snprintf(cmd, sizeof cmd, ":measure save %s" KEY_S_ENTER, runs);
+    scr_send(s, cmd);
+    snprintf(want, sizeof want, "Replace the file with the 1 entered run? (y/n) — %s exists", runs);
+    WAIT_QUESTION(s, want, 3);
+    scr_send(s, KEY_S_ESC);   /* the safe answer */
+    WAIT(s, "runs not written");
+    CHECK(file_has(runs, "old"), "runs.csv replaced after Esc");
+    scr_send(s, ":measure clear" KEY_S_ENTER);
+    WAIT(s, "forgotten");
+    scr_send(s, ":load default" KEY_S_ENTER);   /* nothing unsaved now: no question */
+    WAIT(s, "preset: default");
+    scr_send(s, ":set soil.cohesion=8kPa" KEY_S_ENTER);
+    WAIT(s, "[modified]");
+    scr_send(s, ":load paddy-38-brake" KEY_S_ENTER);
+    WAIT(s, "Load paddy-38-brake and lose your unsaved changes? (y/n)");
+    scr_send(s, "n");
+    WAIT(s, "load cancelled");
     quit_without_saving(s);
     scr_close(s);
     scr_home_remove(home);
@@ -1758,8 +1875,7 @@ static void test_measured_runs_not_lost(void)
     scr_send(s, ":measure T_o=500 T_i=480" KEY_S_ENTER);
     WAIT(s, "run 1:");
     scr_send(s, "q");
-    WAIT(s, "not saved");
-    WAIT(s, "Quit and lose them?");
+    WAIT_QUESTION(s, "Quit and lose the 1 measured run? (y/n) — not saved yet; :measure save FILE keeps them", 2);
     scr_send(s, "n");
     WAIT(s, "quit cancelled");
     char cmd[600], path[512];
@@ -1806,7 +1922,7 @@ static void test_signal_keeps_work(void)
     WAIT(s, "560");
     scr_send(s, KEY_S_ESC);
     scr_send(s, "q");                       /* the runs are unsaved work again */
-    WAIT(s, "Quit and lose them?");
+    WAIT(s, "Quit and lose the 1 measured run?");
     scr_send(s, "y");
     CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st) && st == 0, "quit: status %d", st);
     scr_close(s);
@@ -2045,6 +2161,7 @@ int main(int argc, char **argv)
         { "shipped_preset_not_shadowed_silently", test_shipped_preset_not_shadowed_silently },
         { "save_conflicts", test_save_conflicts },
         { "measured_runs_not_lost", test_measured_runs_not_lost },
+        { "question_shown_whole", test_question_shown_whole },
         { "startup_exit_codes", test_startup_exit_codes },
         { "signal_keeps_work", test_signal_keeps_work },
         { "undo_load_not_modified", test_undo_load_not_modified },

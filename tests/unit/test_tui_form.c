@@ -224,6 +224,36 @@ static void test_textw(void **state)
     assert_string_equal(out, "?x");
 }
 
+/* Text from outside the program (a file name) is shown, not obeyed:
+ * controls in caret notation, bytes that are not UTF-8 as \xNN; text
+ * already shown is shown the same again. */
+static void test_textw_shown(void **state)
+{
+    (void)state;
+    char out[128], again[128];
+    assert_string_equal(textw_shown("evil\x1b[2Jname", true, out, sizeof out), "evil^[[2Jname");
+    assert_int_equal(textw_width(out), 13);
+    assert_string_equal(textw_shown("bad\xff" "byte\x7f", true, out, sizeof out), "bad\\xffbyte^?");
+    assert_string_equal(textw_shown("c1\xc2\x9b" "x", true, out, sizeof out), "c1\\xc2\\x9bx");
+    assert_string_equal(textw_shown("\xed\xa0\x80", true, out, sizeof out), "\\xed\\xa0\\x80");   /* a surrogate */
+    assert_string_equal(textw_shown("σ_o\t", false, out, sizeof out), "sigma_o^I");
+    assert_string_equal(textw_shown("σ_o\t", true, out, sizeof out), "σ_o^I");
+    textw_shown("evil\x1b[2J\xff", true, out, sizeof out);
+    assert_string_equal(textw_shown(out, true, again, sizeof again), out);
+}
+
+/* A text wrapped at a width breaks at the last blank that fits; a word
+ * longer than the line is cut there. */
+static void test_textw_line_bytes(void **state)
+{
+    (void)state;
+    assert_int_equal(textw_line_bytes("short", 10), 5);
+    assert_int_equal(textw_line_bytes("Write it anew? (y/n)", 10), strlen("Write it"));
+    assert_int_equal(textw_line_bytes("σσσ σσσ", 5), strlen("σσσ"));
+    assert_int_equal(textw_line_bytes("/a/very/long/path rest", 8), 8);
+    assert_int_equal(textw_line_bytes("  indented words", 6), 6);   /* only leading blanks: cut */
+}
+
 /* Every glyph the program can show has an ASCII spelling for a terminal
  * that is not UTF-8: every string literal of core/ and tui/ is checked
  * (comments are skipped), and the help text as built. */
@@ -416,6 +446,8 @@ int main(void)
         cmocka_unit_test(test_keys_required_bindings),
         cmocka_unit_test(test_keys_table_consistent),
         cmocka_unit_test(test_textw),
+        cmocka_unit_test(test_textw_shown),
+        cmocka_unit_test(test_textw_line_bytes),
         cmocka_unit_test(test_every_glyph_has_ascii),
 
         cmocka_unit_test(test_textw_cut),

@@ -345,18 +345,25 @@ app_reaction actions_load(app_state *a, const char *ref)
     return APP_REACT_RECOMPUTE;
 }
 
-/* Put a question on the status line; one of `answers` answers it (actions_answer). */
-__attribute__((format(printf, 5, 6)))
-static app_reaction ask(app_state *a, app_ask_kind kind, const char *answers, const char *keys, const char *fmt, ...)
+/* Ask a question, question first: one of `answers` answers it
+ * (actions_answer). detail (a format, may give ""): why it is asked. The
+ * question goes into the message list too, as the answer will. */
+__attribute__((format(printf, 6, 7)))
+static app_reaction ask(app_state *a, app_ask_kind kind, const char *answers, const char *keys,
+                        const char *question, const char *detail, ...)
 {
     a->ask.kind = kind;
     snprintf(a->ask.answers, sizeof a->ask.answers, "%s", answers);
     snprintf(a->ask.keys, sizeof a->ask.keys, "%s", keys);
+    snprintf(a->ask.text, sizeof a->ask.text, "%s", question);
     va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(a->ask.text, sizeof a->ask.text, fmt, ap);
+    va_start(ap, detail);
+    vsnprintf(a->ask.detail, sizeof a->ask.detail, detail, ap);
     va_end(ap);
     a->mode = APP_MODE_ASK;
+    char all[sizeof a->messages[0].text];
+    state_question_text(a, all, sizeof all);
+    state_log(a, false, "%s", all);
     return APP_REACT_NONE;
 }
 
@@ -365,7 +372,9 @@ app_reaction actions_request_load(app_state *a, const char *ref)
     if (!state_modified(a)) return actions_load(a, ref);
     snprintf(a->ask.path, sizeof a->ask.path, "%s", ref);
     const char *base = strrchr(ref, '/');
-    return ask(a, APP_ASK_LOAD, "yn", "(y/n)", "Unsaved changes will be lost. Load %s anyway?", base ? base + 1 : ref);
+    char q[sizeof a->ask.text];
+    snprintf(q, sizeof q, "Load %.120s and lose your unsaved changes?", base ? base + 1 : ref);
+    return ask(a, APP_ASK_LOAD, "yn", "(y/n)", q, "%s", "");
 }
 
 app_reaction actions_open_load_list(app_state *a)
@@ -434,6 +443,30 @@ static app_reaction save_failed(app_state *a, const char *what, const char *err)
     return APP_REACT_NONE;
 }
 
+/* Why a save could not keep the file's comments, from the save's message
+ * ("not saved: the comments and layout of PATH cannot be kept (REASON)"),
+ * with the file named once: "PATH:3: text" becomes "line 3: text". */
+static void canonical_reason(const char *err, const char *path, char *out, size_t len)
+{
+    const char *open = strstr(err, "cannot be kept (");
+    const char *why = open ? open + strlen("cannot be kept (") : err;
+    size_t n = strlen(why);
+    if (open && n > 0 && why[n - 1] == ')') n--;
+    const size_t np = strlen(path);
+    if (strncmp(why, path, np) == 0 && why[np] == ':') {
+        why += np + 1;
+        n -= np + 1;
+        while (n > 0 && *why == ' ') { why++; n--; }
+        char *end = NULL;
+        long line = strtol(why, &end, 10);
+        if (end != why && *end == ':') {
+            snprintf(out, len, "line %ld:%.*s", line, (int)(n - (size_t)(end + 1 - why)), end + 1);
+            return;
+        }
+    }
+    snprintf(out, len, "%.*s", (int)n, why);
+}
+
 /* Save over the current file, expecting it as loaded (expect NULL: as it is now). */
 static app_reaction save_current(app_state *a, const tt_file_stamp *expect)
 {
@@ -444,10 +477,15 @@ static app_reaction save_current(app_state *a, const tt_file_stamp *expect)
     snprintf(a->ask.path, sizeof a->ask.path, "%s", a->preset_path);
     tt_file_stamp_of(a->preset_path, &a->ask.stamp);
     if (st == TT_ERR_CONFLICT)
-        return ask(a, APP_ASK_CONFLICT, "orsc", "(o)verwrite, (r)eload, (s)ave as, (c)ancel?",
-                   "%s changed on disk since it was loaded (another editor, or a second trackturn).", a->preset_path);
-    if (st == TT_ERR_FORMAT)
-        return ask(a, APP_ASK_CANONICAL, "yn", "(y/n)", "%s. Write it anew without its comments?", err);
+        return ask(a, APP_ASK_CONFLICT, "orsc", "(o)verwrite, (r)eload, (s)ave as, (c)ancel",
+                   "Overwrite the newer file on disk?", "%s changed since it was loaded (another editor, or a "
+                   "second trackturn)", a->preset_path);
+    if (st == TT_ERR_FORMAT) {
+        char why[sizeof err];
+        canonical_reason(err, a->preset_path, why, sizeof why);
+        return ask(a, APP_ASK_CANONICAL, "yn", "(y/n)", "Write it anew without its comments?",
+                   "the comments and layout of %s cannot be kept: %s", a->preset_path, why);
+    }
     return save_failed(a, "save failed", err);
 }
 
@@ -527,7 +565,7 @@ static app_reaction save_as_checked(app_state *a, const char *path)
     }
     snprintf(a->ask.path, sizeof a->ask.path, "%s", path);
     a->ask.stamp = now;
-    return ask(a, APP_ASK_REPLACE, "yn", "(y/n)", "%s exists. Replace it?", path);
+    return ask(a, APP_ASK_REPLACE, "yn", "(y/n)", "Replace the preset that is there?", "%s exists", path);
 }
 
 app_reaction actions_save_as(app_state *a, const char *ref)
@@ -557,8 +595,10 @@ app_reaction actions_save_as(app_state *a, const char *ref)
     if (!mine.exists && paths_shipped_presets(shipped, sizeof shipped) == TT_OK &&
         (size_t)snprintf(there, sizeof there, "%s/%s.ini", shipped, ref) < sizeof there && access(there, F_OK) == 0) {
         snprintf(a->ask.path, sizeof a->ask.path, "%s", path);
-        return ask(a, APP_ASK_SHADOW, "yn", "(y/n)", "'%s' is a shipped preset: your file will shadow it (%s%s still "
-                   "loads the shipped one). Save as %s?", ref, TT_PRESET_SHIPPED_PREFIX, ref, ref);
+        char q[sizeof a->ask.text];
+        snprintf(q, sizeof q, "Save as %.100s, the name of a shipped preset?", ref);
+        return ask(a, APP_ASK_SHADOW, "yn", "(y/n)", q, "your file will shadow it (%s%s still loads the shipped "
+                   "one)", TT_PRESET_SHIPPED_PREFIX, ref);
     }
     return save_as_checked(a, path);
 }
@@ -655,8 +695,10 @@ app_reaction actions_save_runs(app_state *a, const char *path, bool replace)
     if (now.exists && regular && !replace) {
         snprintf(a->ask.path, sizeof a->ask.path, "%s", path);
         a->ask.stamp = now;
-        return ask(a, APP_ASK_REPLACE_RUNS, "yn", "(y/n)", "%s exists. Replace it with the %zu entered run%s?", path,
-                   a->measured.n, a->measured.n == 1 ? "" : "s");
+        char q[sizeof a->ask.text];
+        snprintf(q, sizeof q, "Replace the file with the %zu entered run%s?", a->measured.n,
+                 a->measured.n == 1 ? "" : "s");
+        return ask(a, APP_ASK_REPLACE_RUNS, "yn", "(y/n)", q, "%s exists", path);
     }
     char err[1024];
     const tt_file_stamp *expect = replace ? &a->ask.stamp : now.exists && !regular ? NULL : &now;   /* a device: as it is */
@@ -677,10 +719,13 @@ static app_reaction ask_quit(app_state *a, bool scenario_dropped)
 {
     a->quit_after_save = false;
     if (!scenario_dropped && state_modified(a))
-        return ask(a, APP_ASK_QUIT, "ync", "(y/n/c)", "Unsaved changes. Save before quitting?");
-    if (a->runs_unsaved && a->measured.n > 0)
-        return ask(a, APP_ASK_QUIT_RUNS, "yn", "(y/n)", "%zu measured run%s not saved (:measure save FILE keeps "
-                   "them). Quit and lose them?", a->measured.n, a->measured.n == 1 ? " is" : "s are");
+        return ask(a, APP_ASK_QUIT, "ync", "(y/n/c)", "Save your changes before quitting?", "%s",
+                   "the scenario has unsaved changes");
+    if (a->runs_unsaved && a->measured.n > 0) {
+        char q[sizeof a->ask.text];
+        snprintf(q, sizeof q, "Quit and lose the %zu measured run%s?", a->measured.n, a->measured.n == 1 ? "" : "s");
+        return ask(a, APP_ASK_QUIT_RUNS, "yn", "(y/n)", q, "%s", "not saved yet; :measure save FILE keeps them");
+    }
     return APP_REACT_QUIT;
 }
 
@@ -695,6 +740,16 @@ app_reaction actions_answer(app_state *a, int key)
     const bool cancel = key == 27 || key == 3;   /* Esc, Ctrl-C: the safe answer */
     if (!cancel && (k <= 0 || k > 127 || !strchr(a->ask.answers, k))) return APP_REACT_NONE;   /* keep asking */
     a->mode = APP_MODE_NORMAL;
+    /* the list keeps what was answered, beside the question */
+    static const char *const words[][2] = { { "y", "yes" }, { "n", "no" }, { "c", "cancel" }, { "o", "overwrite" },
+                                            { "r", "reload" }, { "s", "save as" } };
+    const char *word = "";
+    for (size_t i = 0; i < sizeof words / sizeof words[0] && !cancel; i++)
+        if (words[i][0][0] == k) word = words[i][1];
+    if (cancel)
+        state_log(a, false, "answered %s (cancel) to: %s", key == 27 ? "Esc" : "Ctrl-C", a->ask.text);
+    else
+        state_log(a, false, "answered %c (%s) to: %s", k, word, a->ask.text);
     char path[PATH_MAX];
     snprintf(path, sizeof path, "%s", a->ask.path);
     switch (a->ask.kind) {

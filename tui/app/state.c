@@ -47,6 +47,19 @@ void state_free(app_state *a)
     history_free(&a->hist);
 }
 
+/* Keep text for :messages (a status line cuts long ones); a repeat of the last is kept once. */
+static void keep_message(app_state *a, bool error, const char *text)
+{
+    if (!text[0]) return;
+    size_t last = (a->msg_first + a->msg_count + APP_MESSAGES - 1) % APP_MESSAGES;
+    if (a->msg_count && strcmp(a->messages[last].text, text) == 0) return;
+    size_t i = (a->msg_first + a->msg_count) % APP_MESSAGES;
+    if (a->msg_count == APP_MESSAGES) a->msg_first = (a->msg_first + 1) % APP_MESSAGES;
+    else a->msg_count++;
+    snprintf(a->messages[i].text, sizeof a->messages[i].text, "%s", text);
+    a->messages[i].error = error;
+}
+
 void state_message(app_state *a, bool error, const char *fmt, ...)
 {
     va_list ap;
@@ -54,15 +67,23 @@ void state_message(app_state *a, bool error, const char *fmt, ...)
     vsnprintf(a->status, sizeof a->status, fmt, ap);
     va_end(ap);
     a->status_error = error;
-    if (!a->status[0]) return;
-    /* kept for :messages: a status line cuts long ones */
-    size_t last = (a->msg_first + a->msg_count + APP_MESSAGES - 1) % APP_MESSAGES;
-    if (a->msg_count && strcmp(a->messages[last].text, a->status) == 0) return;
-    size_t i = (a->msg_first + a->msg_count) % APP_MESSAGES;
-    if (a->msg_count == APP_MESSAGES) a->msg_first = (a->msg_first + 1) % APP_MESSAGES;
-    else a->msg_count++;
-    snprintf(a->messages[i].text, sizeof a->messages[i].text, "%s", a->status);
-    a->messages[i].error = error;
+    keep_message(a, error, a->status);
+}
+
+void state_log(app_state *a, bool error, const char *fmt, ...)
+{
+    char text[sizeof a->messages[0].text];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(text, sizeof text, fmt, ap);
+    va_end(ap);
+    keep_message(a, error, text);
+}
+
+void state_question_text(const app_state *a, char *buf, size_t len)
+{
+    const app_question *q = &a->ask;
+    snprintf(buf, len, "%s %s%s%s", q->text, q->keys, q->detail[0] ? " — " : "", q->detail);
 }
 
 bool state_modified(const app_state *a)

@@ -90,7 +90,7 @@ typedef enum {
 /* The status messages kept for :messages (the status line shows the last one). */
 #define APP_MESSAGES 64
 typedef struct {
-    char text[512];
+    char text[1024];
     bool error;
 } app_message;
 
@@ -118,10 +118,15 @@ typedef enum {
     APP_ASK_REPLACE_RUNS /* :measure save: path exists, replace it? (y/n) */
 } app_ask_kind;
 
+/* Shown question first, then its answers, then why it is asked:
+ * "Write it anew without its comments? (y/n) — the comments and layout of
+ * FILE cannot be kept: line 3: ...", wrapped over as many rows as it needs
+ * (ui.c), and kept in the message list with the answer given. */
 typedef struct {
     app_ask_kind kind;
-    char text[600];             /* the question ("Unsaved changes. Save before quitting?") */
-    char keys[64];              /* its answers as shown ("(y/n/c)"), always visible */
+    char text[200];             /* the question ("Save your changes before quitting?") */
+    char keys[64];              /* its answers as shown ("(y/n/c)") */
+    char detail[900];           /* why it is asked, the file it is about ("" when the question says it all) */
     char answers[8];            /* the keys that answer it, e.g. "ync" */
     char path[PATH_MAX];        /* the file it is about */
     tt_file_stamp stamp;        /* that file as it was when the question was asked */
@@ -229,9 +234,15 @@ void state_init(app_state *a);
 /* Free what the state owns (entered runs, the report). */
 void state_free(app_state *a);
 
-/* A message in the status line (error = shown as an error). */
+/* A message in the status line (error = shown as an error), kept in the
+ * message list (:messages). */
 void state_message(app_state *a, bool error, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+/* A message for the list only (a question and its answer): the status line stays. */
+void state_log(app_state *a, bool error, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+/* The question of APP_MODE_ASK as one text: question, answers, " — " detail. */
+void state_question_text(const app_state *a, char *buf, size_t len);
 /* Whether cur differs from the loaded preset (unsaved changes). */
 bool state_modified(const app_state *a);
 

@@ -13,6 +13,8 @@
 #include "ui_parts.h"
 
 static WINDOW *w_title, *w_params, *w_results, *w_plot, *w_hint, *w_status, *w_keybar, *w_full;
+static WINDOW *w_ask;    /* a long question over the rows above the status line (paint_question) */
+static bool covered;     /* w_ask was shown: the windows under it are painted again */
 /* Keys are read from a pad: wgetch on a window would refresh it first and
  * paint it over the panels. */
 static WINDOW *w_input;
@@ -26,7 +28,18 @@ static void del(WINDOW **w)
 void ui_destroy(void)
 {
     del(&w_title); del(&w_params); del(&w_results); del(&w_plot);
-    del(&w_hint); del(&w_status); del(&w_keybar); del(&w_full);
+    del(&w_hint); del(&w_status); del(&w_keybar); del(&w_full); del(&w_ask);
+}
+
+static void touch(WINDOW *w)
+{
+    if (w) touchwin(w);
+}
+
+static void touch_all(void)
+{
+    touch(w_title); touch(w_params); touch(w_results); touch(w_plot);
+    touch(w_hint); touch(w_status); touch(w_keybar); touch(w_full);
 }
 
 static WINDOW *mk(layout_rect r)
@@ -87,13 +100,13 @@ static void out(WINDOW *w)
     if (w) wnoutrefresh(w);
 }
 
-void ui_paint(app_state *a)
+/* One frame into the virtual screen; ui_paint flushes it. */
+static void paint_frame(app_state *a)
 {
     bool editing = a->mode == APP_MODE_EDIT || a->mode == APP_MODE_COMMAND || a->mode == APP_MODE_SAVEAS;
     if (a->lay.too_small || (!w_params && !a->lay.full_plot)) {
         curs_set(0);
         if (w_full) { ui_paint_too_small(w_full, a); out(w_full); }
-        doupdate();
         return;
     }
     if (editing && a->line_return == APP_MODE_REPORT) {
@@ -103,7 +116,6 @@ void ui_paint(app_state *a)
         touchwin(w_status);
         out(w_full); out(w_status);
         curs_set(1);
-        doupdate();
         return;
     }
     if (a->explain_open && !a->lay.full_plot && a->mode != APP_MODE_HELP && a->mode != APP_MODE_LOAD &&
@@ -123,7 +135,6 @@ void ui_paint(app_state *a)
         }
         out(w_status);
         curs_set(editing ? 1 : 0);
-        doupdate();
         return;
     }
     if (a->mode == APP_MODE_HELP || a->mode == APP_MODE_LOAD || a->mode == APP_MODE_REPORT) {
@@ -132,7 +143,6 @@ void ui_paint(app_state *a)
         else if (a->mode == APP_MODE_REPORT) ui_paint_report(w_full, a);
         else ui_paint_presets(w_full, a);
         out(w_full);
-        doupdate();
         return;
     }
     if (a->lay.full_plot) {           /* 'z': the plot and the status line only */
@@ -142,7 +152,6 @@ void ui_paint(app_state *a)
         out(w_plot);
         out(w_status);
         curs_set(editing ? 1 : 0);
-        doupdate();
         return;
     }
     ui_paint_title(w_title, a);
@@ -158,6 +167,54 @@ void ui_paint(app_state *a)
     out(w_title); out(w_params); out(w_results); out(w_plot); out(w_hint); out(w_keybar);
     out(w_status);
     curs_set(editing ? 1 : 0);
+}
+
+/* A question (APP_MODE_ASK) longer than the status line, whole: wrapped
+ * over as many rows as it needs, from the status line up over the hint
+ * rows and, if need be, the panels' last rows, so the question and its
+ * answers are never cut (ui_paint_status shows one that fits). */
+static void paint_question(app_state *a)
+{
+    del(&w_ask);
+    if (a->mode != APP_MODE_ASK) return;
+    char all[sizeof a->messages[0].text], shown[4096];
+    state_question_text(a, all, sizeof all);
+    textw_shown(all, a->caps.utf8, shown, sizeof shown);
+    const int wd = COLS, last = a->lay.too_small || !w_status ? LINES - 1 : a->lay.status.y;
+    if (wd < 1 || last < 0) return;
+    size_t at[64];
+    int n = 0;
+    for (size_t p = 0; shown[p] && n < 64 && n <= last;) {
+        at[n++] = p;
+        p += textw_line_bytes(shown + p, wd);
+        while (shown[p] == ' ') p++;
+    }
+    if (n <= 1 && !a->lay.too_small) return;
+    w_ask = newwin(n, wd, last - n + 1, 0);
+    if (!w_ask) return;
+    leaveok(w_ask, TRUE);
+    ui_set(w_ask, ui_attr(UI_ATTR_ERROR));
+    for (int r = 0; r < n; r++) {
+        size_t end = r + 1 < n ? at[r + 1] : strlen(shown);
+        while (end > at[r] && shown[end - 1] == ' ') end--;
+        char line[4096];
+        snprintf(line, sizeof line, "%.*s", (int)(end - at[r]), shown + at[r]);
+        ui_fill_row(w_ask, r, 0, wd);
+        ui_put(w_ask, r, 0, line, wd, a->caps.utf8);
+    }
+    ui_set(w_ask, A_NORMAL);
+    wnoutrefresh(w_ask);
+    covered = true;
+}
+
+void ui_paint(app_state *a)
+{
+    if (covered) {   /* the rows a question covered are painted again */
+        touch_all();
+        covered = false;
+    }
+    paint_frame(a);
+    paint_question(a);
     doupdate();
 }
 
@@ -235,22 +292,6 @@ void ui_paint_hint(WINDOW *w, const app_state *a)
         ui_put(w, 1, 5, t + n + (t[n] == ' '), wd - 5, a->caps.utf8);
         return;
     }
-    if (a->mode == APP_MODE_ASK && textw_width(a->ask.text) + textw_width(a->ask.keys) + 1 > wd) {
-        /* the whole question, over both rows, cut at a blank */
-        size_t n = textw_prefix_bytes(a->ask.text, wd);
-        if (a->ask.text[n]) {
-            size_t sp = n;
-            while (sp > 0 && a->ask.text[sp] != ' ') sp--;
-            if (sp > 0) n = sp;
-        }
-        char first[sizeof a->ask.text];
-        snprintf(first, sizeof first, "%.*s", (int)n, a->ask.text);
-        ui_set(w, ui_attr(UI_ATTR_ERROR));
-        ui_put(w, 0, 0, first, wd, a->caps.utf8);
-        ui_put(w, 1, 0, a->ask.text + n + (a->ask.text[n] == ' '), wd, a->caps.utf8);
-        ui_set(w, A_NORMAL);
-        return;
-    }
     const tt_param *p = a->mode == APP_MODE_EDIT && a->editing ? a->editing : fields_selected(&a->form);
     if (!p) return;
     char range[160];
@@ -299,18 +340,18 @@ void ui_paint_status(WINDOW *w, const app_state *a)
     }
     werase(w);
     if (a->mode == APP_MODE_ASK) {
-        /* the answers stay visible; a question too long for this line is
-         * shown whole in the hint rows above (ui_paint_hint) */
-        char q[sizeof a->ask.text + sizeof a->ask.keys + 2];
-        snprintf(q, sizeof q, "%s %s", a->ask.text, a->ask.keys);
+        /* a question longer than this line is shown whole over the rows
+         * above it too (paint_question) */
+        char q[sizeof a->messages[0].text];
+        state_question_text(a, q, sizeof q);
         ui_set(w, ui_attr(UI_ATTR_ERROR));
-        ui_put(w, 0, 0, textw_width(q) <= wd ? q : a->ask.keys, wd, a->caps.utf8);
+        ui_put(w, 0, 0, q, wd, a->caps.utf8);
         ui_set(w, A_NORMAL);
         return;
     }
     if (a->status_error) ui_set(w, ui_attr(UI_ATTR_ERROR));
     char shown[1024];
-    textw_render(a->status, a->caps.utf8, shown, sizeof shown);
+    textw_shown(a->status, a->caps.utf8, shown, sizeof shown);
     if (textw_width(shown) <= wd) {
         ui_put(w, 0, 0, a->status, wd, a->caps.utf8);
         ui_set(w, A_NORMAL);

@@ -1,6 +1,7 @@
 /* textw.c — UTF-8 column counting and ASCII transliteration. */
 #include "textw.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -40,7 +41,7 @@ int textw_cut(const char *s, int cols, bool utf8, char *out, size_t outlen)
 {
     if (outlen == 0)
         return 0;
-    textw_render(s, utf8, out, outlen);
+    textw_shown(s, utf8, out, outlen);
     if (cols <= 0) {
         out[0] = '\0';
         return 0;
@@ -134,6 +135,59 @@ char *textw_render(const char *s, bool utf8, char *out, size_t outlen)
     }
     out[o] = '\0';
     return out;
+}
+
+/* Length of the valid UTF-8 sequence at s (1 for ASCII), 0 when it is not one. */
+static size_t utf8_seq(const unsigned char *s)
+{
+    const unsigned char b = s[0];
+    size_t n = b < 0x80 ? 1 : (b & 0xE0) == 0xC0 ? 2 : (b & 0xF0) == 0xE0 ? 3 : (b & 0xF8) == 0xF0 ? 4 : 0;
+    for (size_t i = 1; i < n; i++)
+        if (!is_cont(s[i]))
+            return 0;
+    if (n == 2 && b < 0xC2) return 0;                                        /* overlong */
+    if (n == 3 && ((b == 0xE0 && s[1] < 0xA0) || (b == 0xED && s[1] >= 0xA0))) return 0;   /* overlong, surrogate */
+    if (n == 4 && ((b == 0xF0 && s[1] < 0x90) || b > 0xF4 || (b == 0xF4 && s[1] >= 0x90))) return 0;
+    return n;
+}
+
+char *textw_shown(const char *s, bool utf8, char *out, size_t outlen)
+{
+    if (outlen == 0) return out;
+    /* escaped into a copy first (at most 4 bytes for one), then rendered */
+    char safe[4096];
+    size_t o = 0;
+    const unsigned char *p = (const unsigned char *)s;
+    while (*p && o + 9 < sizeof safe) {
+        const size_t n = utf8_seq(p);
+        if (n == 1 && (*p < 0x20 || *p == 0x7F)) {
+            safe[o++] = '^';
+            safe[o++] = (char)(*p == 0x7F ? '?' : *p + 0x40);
+            p++;
+        } else if (n == 0 || (n == 2 && p[0] == 0xC2 && p[1] < 0xA0)) {   /* not UTF-8; C1 controls */
+            const size_t bytes = n ? 2 : 1;
+            for (size_t k = 0; k < bytes; k++)
+                o += (size_t)snprintf(safe + o, sizeof safe - o, "\\x%02x", p[k]);
+            p += bytes;
+        } else {
+            memcpy(safe + o, p, n);
+            o += n;
+            p += n;
+        }
+    }
+    safe[o] = '\0';
+    return textw_render(safe, utf8, out, outlen);
+}
+
+size_t textw_line_bytes(const char *s, int cols)
+{
+    size_t n = textw_prefix_bytes(s, cols);
+    if (!s[n]) return n;
+    size_t lead = 0, sp = n;
+    while (s[lead] == ' ') lead++;
+    while (sp > lead && s[sp] != ' ') sp--;
+    if (sp > lead) return sp;
+    return n > 0 ? n : textw_prefix_bytes(s, 1);   /* a word longer than the line: cut */
 }
 
 /* Prose lines of a report (no column gaps after the indent) wrapped at

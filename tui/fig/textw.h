@@ -24,11 +24,23 @@ size_t textw_prefix_bytes(const char *s, int cols);
  * true. Always NUL-terminates. Returns out. */
 char *textw_render(const char *s, bool utf8, char *out, size_t outlen);
 
+/* s as a terminal shows it (textw_render), made safe first: a control
+ * character in caret notation ("^[" for escape, "^?" for DEL), a C1
+ * control and a byte that is not UTF-8 as \xNN, so text from outside the
+ * program (a file name) is shown, not obeyed, and measured as shown.
+ * Always NUL-terminates. Returns out. */
+char *textw_shown(const char *s, bool utf8, char *out, size_t outlen);
+
+/* Bytes of the first line when s is wrapped at cols columns: the whole of
+ * s when it fits, else up to the last blank that fits (a word longer than
+ * the line is cut at cols). The caller skips the blanks after it. */
+size_t textw_line_bytes(const char *s, int cols);
+
 /* Offset of the first non-ASCII glyph in s that has no ASCII spelling
  * (strlen(s) when every one has): what textw_render would show as '?'. */
 size_t textw_unknown(const char *s);
 
-/* s rendered for the terminal (textw_render) in at most cols columns:
+/* s shown on the terminal (textw_shown) in at most cols columns:
  * whole when it fits, else cut and ended with "…" ("..." in ASCII), so a
  * cut never passes for the whole text. Returns the columns used. */
 int textw_cut(const char *s, int cols, bool utf8, char *out, size_t outlen);
