@@ -1733,6 +1733,64 @@ static void test_shipped_preset_not_shadowed_silently(void)
     scr_close(s);
 }
 
+/* F3 lists the presets that load: a name with a control character or a
+ * byte that is not UTF-8 is shown escaped in its column, the rows under
+ * it untouched; a folder, a FIFO or a dangling link named *.ini is not
+ * offered. */
+static void test_preset_list_shows_names_escaped(void)
+{
+    char home[256];
+    CHECK(scr_home_new(home, sizeof home), "cannot make a throwaway home");
+    char dir[512], path[700];
+    snprintf(dir, sizeof dir, "%s/.local/share/trackturn/presets", home);
+    const char *const made[] = { ".local", ".local/share", ".local/share/trackturn", ".local/share/trackturn/presets" };
+    for (size_t i = 0; i < sizeof made / sizeof made[0]; i++) {
+        snprintf(path, sizeof path, "%s/%s", home, made[i]);
+        mkdir(path, 0700);
+    }
+    const char *const files[] = { "evil\x1b[2Jname.ini", "bad\xff" "byte.ini", "binp.ini", "fine.ini" };
+    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
+        snprintf(path, sizeof path, "%s/%s", dir, files[i]);
+        write_file(path, "[soil]\ncohesion = 5 kPa\n");
+    }
+    snprintf(path, sizeof path, "%s/fifo.ini", dir);
+    CHECK(mkfifo(path, 0600) == 0, "mkfifo %s", path);
+    snprintf(path, sizeof path, "%s/dirp.ini", dir);
+    CHECK(mkdir(path, 0700) == 0, "mkdir %s", path);
+    snprintf(path, sizeof path, "%s/dangling.ini", dir);
+    CHECK(symlink("/nonexistent/x.ini", path) == 0, "symlink %s", path);
+    scr_session *s = scr_open(binary, NULL, 24, 80, NULL, home);
+    cur_session = s;
+    CHECK(s, "cannot start");
+    WAIT(s, "built-in default");
+    scr_send(s, KEY_S_F3);
+    WAIT(s, "Load a preset");
+    WAIT(s, "j/k move  Enter load");   /* the bar under the list: drawn last */
+    scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
+    int evil = scr_find_row(s, "evil^[[2Jname"), bad = scr_find_row(s, "bad\\xffbyte");
+    int binp = scr_find_row(s, "  binp ");
+    CHECK(evil > 0 && bad > 0 && binp > 0, "rows: evil %d, bad %d, binp %d", evil, bad, binp);
+    char row[4096], want[200];
+    snprintf(want, sizeof want, "  %-32s %-16s ", "evil^[[2Jname", "yours");
+    scr_row(s, evil, row, sizeof row);
+    CHECK(strncmp(row, want, strlen(want)) == 0, "the escaped name is not in its column: '%s'", row);
+    CHECK(strstr(row, "/evil^[[2Jname.ini"), "its file is not shown whole: '%s'", row);
+    snprintf(want, sizeof want, "  %-32s %-16s ", "bad\\xffbyte", "yours");
+    scr_row(s, bad, row, sizeof row);
+    CHECK(strncmp(row, want, strlen(want)) == 0, "the escaped name is not in its column: '%s'", row);
+    for (int r = 2; r < 22; r++) {   /* nothing wrapped onto the next row's first column */
+        scr_row(s, r, row, sizeof row);
+        CHECK(row[0] == ' ', "row %d starts with '%c': '%s'", r, row[0], row);
+    }
+    CHECK(!scr_has_text(s, "fifo") && !scr_has_text(s, "dirp") && !scr_has_text(s, "dangling"),
+          "a FIFO, a folder or a dangling link is offered as a preset");
+    scr_send(s, KEY_S_ESC);
+    WAIT_GONE(s, "Load a preset");
+    quit_without_saving(s);
+    scr_close(s);
+    scr_home_remove(home);
+}
+
 /* Someone else's edit since the load is not overwritten unasked; :saveas
  * asks before replacing a preset and refuses a file that is not one. */
 static void test_save_conflicts(void)
@@ -2160,6 +2218,7 @@ int main(int argc, char **argv)
         { "export_by_extension", test_export_by_extension },
         { "shipped_preset_not_shadowed_silently", test_shipped_preset_not_shadowed_silently },
         { "save_conflicts", test_save_conflicts },
+        { "preset_list_shows_names_escaped", test_preset_list_shows_names_escaped },
         { "measured_runs_not_lost", test_measured_runs_not_lost },
         { "question_shown_whole", test_question_shown_whole },
         { "startup_exit_codes", test_startup_exit_codes },

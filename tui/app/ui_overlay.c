@@ -112,21 +112,28 @@ void ui_paint_presets(WINDOW *w, app_state *a)
         size_t i = a->preset_top + (size_t)row;
         if (i >= a->npresets) break;
         const paths_preset *e = &a->presets[i];
-        char t[PATH_MAX + 200];
+        /* measured as shown: a name or path in caret notation (a control
+         * character in the file name) takes the columns it is shown in */
+        char name[4 * TT_PRESET_NAME_MAX], path[4 * PATH_MAX];
+        const int namew = textw_cut(e->name, 32, a->caps.utf8, name, sizeof name);   /* its file shows whole */
+        textw_shown(e->path, a->caps.utf8, path, sizeof path);
         /* a path too long for its column keeps its end (the file name) and
          * starts with "…", so the files can still be told apart */
         const int room = wd - 2 - 1 - 32 - 1 - 16 - 1;
-        const char *path = e->path;
-        char tail[PATH_MAX + 8];
+        const char *shown = path;
+        char tail[sizeof path + 8];
+        const char *mark = a->caps.utf8 ? "…" : "...";
         if (room > 4 && textw_width(path) > room) {
             const char *p = path;
-            while (*p && textw_width(p) > room - 1) p++;
+            while (*p && textw_width(p) > room - textw_width(mark)) p++;
             while (*p && ((unsigned char)*p & 0xC0) == 0x80) p++;
-            snprintf(tail, sizeof tail, "…%s", p);
-            path = tail;
+            snprintf(tail, sizeof tail, "%s%s", mark, p);
+            shown = tail;
         }
-        snprintf(t, sizeof t, " %-32s %-16s %s", e->name,
-                 e->shipped ? "shipped" : e->shadows ? "yours, shadows" : "yours", path);
+        const int pad = 32 - namew;
+        char t[sizeof name + sizeof tail + 64];
+        snprintf(t, sizeof t, " %s%*s %-16s %s", name, pad > 0 ? pad : 0, "",
+                 e->shipped ? "shipped" : e->shadows ? "yours, shadows" : "yours", shown);
         ui_set(w, i == a->preset_sel ? ui_attr(UI_ATTR_SELECTED) : A_NORMAL);
         ui_fill_row(w, row + 2, 1, wd - 2);
         ui_put(w, row + 2, 1, t, wd - 2, a->caps.utf8);

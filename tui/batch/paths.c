@@ -230,7 +230,8 @@ static int entry_cmp(const void *pa, const void *pb)
     return strcmp(bare_name(a->name), bare_name(b->name));
 }
 
-/* Append dir's *.ini files. A shipped one that a user preset of the same
+/* Append dir's *.ini files that are regular files (a link to one
+ * followed). A shipped one that a user preset of the same
  * name shadows is listed under its own spelling, shipped:NAME, and the
  * user's entry is marked as shadowing it. */
 static size_t scan_dir(const char *dir, bool shipped, paths_preset *out, size_t n, size_t max)
@@ -241,6 +242,11 @@ static size_t scan_dir(const char *dir, bool shipped, paths_preset *out, size_t 
     while ((e = readdir(d)) != NULL && n < max) {
         size_t len = strlen(e->d_name);
         if (len <= 4 || strcmp(e->d_name + len - 4, ".ini") != 0 || e->d_name[0] == '.') continue;
+        char sub[PATH_MAX], full[PATH_MAX];
+        join(sub, sizeof sub, "/", e->d_name);
+        join(full, sizeof full, dir, sub);
+        struct stat st;   /* a folder, a FIFO, a dangling link: not a preset that loads */
+        if (stat(full, &st) != 0 || !S_ISREG(st.st_mode)) continue;
         char name[TT_PRESET_NAME_MAX];
         snprintf(name, sizeof name, "%.*s", (int)(len - 4), e->d_name);
         bool shadowed = false;
@@ -255,9 +261,7 @@ static size_t scan_dir(const char *dir, bool shipped, paths_preset *out, size_t 
         if (strlen(prefix) + strlen(name) >= sizeof p->name) { n--; continue; }   /* too long to name */
         memcpy(p->name, prefix, strlen(prefix));
         memcpy(p->name + strlen(prefix), name, strlen(name) + 1);
-        char sub[PATH_MAX];
-        join(sub, sizeof sub, "/", e->d_name);
-        join(p->path, sizeof p->path, dir, sub);
+        memcpy(p->path, full, sizeof p->path);
         p->shipped = shipped;
     }
     closedir(d);
