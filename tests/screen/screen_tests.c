@@ -620,6 +620,71 @@ static void test_help(void)
 }
 
 
+/* At 80 columns the help wraps its long lines under their description,
+ * nothing cut with "…": the unit rules of :set and :measure read whole. */
+static void test_help_wrapped_at_80(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, KEY_S_F1);
+    WAIT(s, "previous field");
+    enum { MAXL = 400 };
+    static char lines[MAXL][256];
+    int top = 0, last = -1, n = 0;
+    for (int page = 0; page < 40; page++) {
+        scr_wait_quiet(s, 60, SCR_TIMEOUT_MS);
+        char bar[4096];
+        scr_row(s, scr_rows(s) - 1, bar, sizeof bar);
+        CHECK(sscanf(bar, " Help %d/%d", &top, &last) == 2, "no help bar: '%s'", bar);
+        for (int r = 0; r < scr_rows(s) - 1 && top - 1 + r < MAXL; r++) {
+            scr_row(s, r, lines[top - 1 + r], sizeof lines[0]);
+            char *l = lines[top - 1 + r];
+            size_t k = strlen(l);
+            while (k > 0 && l[k - 1] == ' ') k--;
+            CHECK(k < strlen("…") || strncmp(l + k - strlen("…"), "…", strlen("…")) != 0, "help row cut: '%s'", l);
+            if (top - 1 + r + 1 > n) n = top - 1 + r + 1;
+        }
+        if (top == last) break;
+        scr_send(s, " ");
+        char want[64];
+        snprintf(want, sizeof want, " Help %d/", top + scr_rows(s) - 2 > last ? last : top + scr_rows(s) - 2);
+        WAIT(s, want);
+    }
+    CHECK(top == last && n > 100, "did not page to the end (%d of %d, %d rows)", top, last, n);
+    /* a row goes on under its description: join the rows that do */
+    static const char *const whole[] = {
+        "   :set KEY=VALUE     e.g. :set soil.cohesion=12kPa (no unit: SI, not the shown unit)",
+        "   :measure T_o=T T_i=T [E6] add a measured run at the current point (no unit: N·m)",
+        "   :fieldcheck [FILE] [E6] predicted vs measured, MAPE, calibration (no FILE: entered runs)",
+        "   z                  plot in the whole window and back (projector view; other keys still work)",
+    };
+    for (size_t w = 0; w < sizeof whole / sizeof whole[0]; w++) {
+        char head[32];
+        snprintf(head, sizeof head, "%.22s", whole[w]);
+        bool found = false;
+        for (int i = 0; i < n && !found; i++) {
+            if (strncmp(lines[i], head, strlen(head)) != 0) continue;
+            char joined[1024];
+            size_t k = strlen(lines[i]);
+            while (k > 0 && lines[i][k - 1] == ' ') k--;
+            snprintf(joined, sizeof joined, "%.*s", (int)k, lines[i]);
+            for (int j = i + 1; j < n && strncmp(lines[j], "                      ", 22) == 0 && lines[j][22] != ' '; j++) {
+                k = strlen(lines[j]);
+                while (k > 0 && lines[j][k - 1] == ' ') k--;
+                snprintf(joined + strlen(joined), sizeof joined - strlen(joined), " %.*s", (int)(k - 22), lines[j] + 22);
+            }
+            CHECK(strcmp(joined, whole[w]) == 0, "help row reads '%s', not '%s'", joined, whole[w]);
+            found = true;
+        }
+        CHECK(found, "no help row '%s'", head);
+    }
+    scr_send(s, "q");
+    WAIT(s, "F1Help");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
 /* ---- figures at every size: 'z', marks, ticks, the wide layout ----------- */
 
 static bool blank_cell(scr_session *s, int row, int col)
@@ -2196,6 +2261,7 @@ int main(int argc, char **argv)
         { "quit_question", test_quit_question },
         { "command_completion", test_command_completion },
         { "help", test_help },
+        { "help_wrapped_at_80", test_help_wrapped_at_80 },
         { "ascii_fallback", test_ascii_fallback },
         { "predicted_mode", test_predicted_mode },
         { "fieldcheck_overlay", test_fieldcheck_overlay },

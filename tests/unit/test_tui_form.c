@@ -404,6 +404,60 @@ static void test_plot_view_names(void **state)
     assert_false(state_view_parse("field", &v));
 }
 
+/* The words of s, one blank between them. */
+static void words_of(const char *s, char *out, size_t len)
+{
+    size_t o = 0;
+    for (const char *p = s; *p && o + 1 < len; p++)
+        if (*p != ' ' || (o > 0 && out[o - 1] != ' ' && p[1] && p[1] != ' ')) out[o++] = *p;
+    while (o > 0 && out[o - 1] == ' ') o--;
+    out[o] = '\0';
+}
+
+/* Wrapped at a width, every help line fits it as shown, a row goes on at
+ * its hang column, and its words are all there in order. */
+static void test_help_wrapped(void **state)
+{
+    (void)state;
+    static help_text h, w;
+    size_t nc = 0;
+    const commands_entry *cmds = commands_table(&nc);
+    help_build(&h, cmds, nc);
+    const int widths[] = { 78, 60, 200 };
+    for (size_t k = 0; k < sizeof widths / sizeof widths[0]; k++)
+        for (int utf8 = 0; utf8 <= 1; utf8++) {
+            help_wrap(&h, widths[k], utf8, &w);
+            assert_true(w.n >= h.n && w.n < HELP_MAX_LINES);
+            if (widths[k] == 200) assert_int_equal(w.n, h.n);   /* wide: nothing to wrap */
+            size_t j = 0;
+            for (size_t i = 0; i < h.n; i++) {
+                char shown[2 * HELP_LINE_LEN], want[2 * HELP_LINE_LEN], joined[4 * HELP_LINE_LEN] = "", got[4 * HELP_LINE_LEN];
+                textw_render(h.line[i], utf8, shown, sizeof shown);
+                words_of(shown, want, sizeof want);
+                do {
+                    assert_true(j < w.n);
+                    assert_true(textw_width(w.line[j]) <= widths[k]);
+                    if (joined[0]) assert_int_equal(strspn(w.line[j], " "), h.hang[i]);
+                    snprintf(joined + strlen(joined), sizeof joined - strlen(joined), "%s ", w.line[j]);
+                    words_of(joined, got, sizeof got);
+                    j++;
+                } while (strlen(got) < strlen(want));
+                assert_string_equal(got, want);
+            }
+            assert_int_equal(j, w.n);
+        }
+    /* the row of :set, wrapped at 78, goes on under its description */
+    help_wrap(&h, 78, true, &w);
+    bool found = false;
+    for (size_t j = 0; j + 1 < w.n && !found; j++)
+        if (strncmp(w.line[j], "  :set KEY=VALUE ", 17) == 0) {
+            assert_string_equal(w.line[j], "  :set KEY=VALUE     e.g. :set soil.cohesion=12kPa (no unit: SI, not the shown");
+            assert_string_equal(w.line[j + 1], "                     unit)");
+            found = true;
+        }
+    assert_true(found);
+}
+
 static void test_help_lists_every_key(void **state)
 {
     (void)state;
@@ -454,6 +508,7 @@ int main(void)
         cmocka_unit_test(test_labels_fit_80_columns),
         cmocka_unit_test(test_plot_view_names),
         cmocka_unit_test(test_help_lists_every_key),
+        cmocka_unit_test(test_help_wrapped),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -6,17 +6,40 @@
 #include <string.h>
 
 #include "keys.h"
+#include "textw.h"
+
+/* The column the description of a key or command row starts at ("  %-18s "). */
+#define HELP_DESC_COL 21
+
+/* A line; hang < 0: a wrapped line goes on two columns in from its indent. */
+static void help_addv(help_text *h, int heading, int hang, const char *fmt, va_list ap)
+{
+    if (h->n >= HELP_MAX_LINES) return;
+    char *line = h->line[h->n];
+    vsnprintf(line, HELP_LINE_LEN, fmt, ap);
+    if (hang < 0) hang = (int)strspn(line, " ") + 2;
+    h->heading[h->n] = (unsigned char)heading;
+    h->hang[h->n] = (unsigned char)hang;
+    h->n++;
+}
 
 __attribute__((format(printf, 3, 4)))
 static void help_add(help_text *h, int heading, const char *fmt, ...)
 {
-    if (h->n >= HELP_MAX_LINES) return;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(h->line[h->n], HELP_LINE_LEN, fmt, ap);
+    help_addv(h, heading, -1, fmt, ap);
     va_end(ap);
-    h->heading[h->n] = (unsigned char)heading;
-    h->n++;
+}
+
+/* A row of the key or command table: wrapped under its description. */
+__attribute__((format(printf, 2, 3)))
+static void help_row(help_text *h, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    help_addv(h, 0, HELP_DESC_COL, fmt, ap);
+    va_end(ap);
 }
 
 /* The model summary: equations (5)-(22) of the paper as rebuilt in
@@ -68,14 +91,14 @@ void help_build(help_text *h, const commands_entry *cmds, size_t ncmds)
         char names[96];
         keys_names_for((keys_action)a, names, sizeof names);
         if (names[0] == '\0') continue;
-        help_add(h, 0, "  %-18s %s", names, keys_action_help((keys_action)a));
+        help_row(h, "  %-18s %s", names, keys_action_help((keys_action)a));
     }
-    help_add(h, 0, "  %-18s %s", "Esc (editing)", "cancel the edit; the old value stays");
-    help_add(h, 0, "  %-18s %s", "Tab (editing)", "complete choices, keys, presets, files");
+    help_row(h, "  %-18s %s", "Esc (editing)", "cancel the edit; the old value stays");
+    help_row(h, "  %-18s %s", "Tab (editing)", "complete choices, keys, presets, files");
     help_add(h, 0, "%s", "");
     help_add(h, 1, "Commands (type : first)");
     for (size_t i = 0; i < ncmds; i++)
-        help_add(h, 0, "  :%-17s %s", cmds[i].usage, cmds[i].help);
+        help_row(h, "  :%-17s %s", cmds[i].usage, cmds[i].help);
     help_add(h, 0, "%s", "");
     help_add(h, 0, "Values accept units: 4.14 kPa, 13 deg, 2.5 cm, 3.4 t, 56 rpm. In a field,");
     help_add(h, 0, "a bare number is in the unit shown; in :set, as in preset files and batch");
@@ -116,5 +139,27 @@ void help_build(help_text *h, const commands_entry *cmds, size_t ncmds)
         const char *s = help_model[i];
         if (s[0] == '#') help_add(h, 1, "%s", s + 1);
         else help_add(h, 0, "%s", s);
+    }
+}
+
+void help_wrap(const help_text *in, int width, bool utf8, help_text *out)
+{
+    out->n = 0;
+    if (width < 1) width = 1;
+    for (size_t i = 0; i < in->n && out->n < HELP_MAX_LINES; i++) {
+        char shown[HELP_LINE_LEN * 2];   /* "σ" is "sigma" in ASCII: wrapped as shown */
+        const char *p = textw_render(in->line[i], utf8, shown, sizeof shown);
+        int hang = in->hang[i] < width / 2 ? in->hang[i] : 0;
+        int indent = 0;   /* the first part at the line's own indent */
+        do {
+            size_t n = textw_line_bytes(p, width - indent);
+            snprintf(out->line[out->n], HELP_LINE_LEN, "%*s%.*s", indent, "", (int)n, p);
+            out->heading[out->n] = in->heading[i];
+            out->hang[out->n] = (unsigned char)hang;
+            out->n++;
+            p += n;
+            while (*p == ' ') p++;
+            indent = hang;
+        } while (*p && out->n < HELP_MAX_LINES);
     }
 }

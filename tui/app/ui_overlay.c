@@ -62,16 +62,21 @@ void ui_paint_plot(WINDOW *w, app_state *a)
 
 void ui_paint_help(WINDOW *w, app_state *a)
 {
-    static help_text text;   /* large; built once per open */
-    static bool built;
-    if (!built) {
-        size_t n = 0;
-        const commands_entry *cmds = commands_table(&n);
-        help_build(&text, cmds, n);
-        built = true;
-    }
+    static help_text built, text;   /* large; built once, wrapped again when the width changes */
+    static int wrapped_at = -1;
+    static bool wrapped_utf8;
     werase(w);
     int h = getmaxy(w), wd = getmaxx(w);
+    if (wrapped_at < 0) {
+        size_t n = 0;
+        const commands_entry *cmds = commands_table(&n);
+        help_build(&built, cmds, n);
+    }
+    if (wrapped_at != wd - 2 || wrapped_utf8 != a->caps.utf8) {
+        wrapped_at = wd - 2;
+        wrapped_utf8 = a->caps.utf8;
+        help_wrap(&built, wrapped_at, wrapped_utf8, &text);
+    }
     int maxtop = (int)text.n - (h - 1);
     if (maxtop < 0) maxtop = 0;
     if (a->help_top > maxtop) a->help_top = maxtop;
