@@ -1225,7 +1225,8 @@ static bool wait_row_holds(scr_session *s, const char *const *parts)
 
 /* b pins the default brake turn, m makes it a pivot turn: every row
  * shows the pivot value and its change against the brake turn, as the
- * core computes both; at 120 columns the baseline's value too. */
+ * core computes both; from 100 columns the baseline's value too; the E5
+ * gap row is there at every size. */
 static void test_baseline_compare(void)
 {
     tt_scenario brake, pivot;
@@ -1234,8 +1235,11 @@ static void test_baseline_compare(void)
     pivot.turn.mode = TT_MODE_PIVOT;
     tt_result rb, rp;
     CHECK(tt_evaluate(&brake, &rb) == TT_OK && tt_evaluate(&pivot, &rp) == TT_OK, "core evaluation failed");
-    for (int size = 0; size < 2; size++) {
-        scr_session *s = size ? start(40, 120, NULL) : start(24, 80, NULL);
+    static const int sizes[][2] = { { 24, 80 }, { 30, 100 }, { 40, 120 }, { 40, 150 } };
+    for (size_t z = 0; z < sizeof sizes / sizeof sizes[0]; z++) {
+        const int nrows = sizes[z][0], ncols = sizes[z][1];
+        const bool size = ncols >= 100;   /* the baseline's value shown */
+        scr_session *s = start(nrows, ncols, NULL);
         CHECK(s, "cannot start");
         WAIT(s, "F1Help");
         scr_send(s, "b");
@@ -1261,8 +1265,18 @@ static void test_baseline_compare(void)
             const char *narrow[] = { rows[k].label, no, po, ni, pi, NULL };
             const char *wide[] = { rows[k].label, no, bo, po, ni, bi, pi, NULL };
             CHECK(wait_row_holds(s, size ? wide : narrow), "%dx%d: row %s does not show %s %s %s / %s %s %s",
-                  size ? 120 : 80, size ? 40 : 24, rows[k].label, no, size ? bo : "", po, ni, size ? bi : "", pi);
+                  ncols, nrows, rows[k].label, no, size ? bo : "", po, ni, size ? bi : "", pi);
         }
+        char go[32], gi[32], gbo[32], gbi[32];
+        result_text(go, sizeof go, 100 * rp.outer.gap_relative);
+        result_text(gi, sizeof gi, 100 * rp.inner.gap_relative);
+        result_text(gbo, sizeof gbo, 100 * rb.outer.gap_relative);
+        result_text(gbi, sizeof gbi, 100 * rb.inner.gap_relative);
+        const char *gap_narrow[] = { "gap ", "%", go, gi, NULL };
+        const char *gap_wide[] = { "gap ", "%", go, gbo, gi, gbi, NULL };
+        CHECK(wait_row_holds(s, size ? gap_wide : gap_narrow), "%dx%d: the gap row (%s %s / %s %s) is not shown",
+              ncols, nrows, go, size ? gbo : "", gi, size ? gbi : "");
+        CHECK(!scr_has_text(s, "↓"), "%dx%d: a row is marked as not shown", ncols, nrows);
         /* R_s and ω_s: a pivot turn has R_s = 0, -100 % of the brake turn's */
         char yaw[32], yp[32];
         result_text(yaw, sizeof yaw, rp.yaw_rate);
@@ -1275,6 +1289,31 @@ static void test_baseline_compare(void)
         WAIT(s, "cleared");
         WAIT_GONE(s, "Results vs");
         WAIT(s, "Results — paper's model");
+        quit_without_saving(s);
+        scr_close(s);
+    }
+}
+
+/* Rows the results panel has no room for are marked with ↓ at its foot;
+ * a taller window shows them, unmarked. */
+static void test_results_rows_dropped_marked(void)
+{
+    static const int sizes[][2] = { { 24, 80 }, { 60, 80 } };
+    for (size_t z = 0; z < 2; z++) {
+        scr_session *s = start(sizes[z][0], sizes[z][1], NULL);
+        CHECK(s, "cannot start");
+        WAIT(s, "F1Help");
+        scr_send(s, ":set model.kinematics=predicted" KEY_S_ENTER);
+        WAIT(s, "T_eq");
+        scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
+        const bool tall = z == 1;
+        CHECK(scr_has_text(s, "equilibrium residual") == tall, "%dx%d: the residual row %s", sizes[z][1],
+              sizes[z][0], tall ? "is not shown" : "is shown");
+        const int foot = scr_find_row(s, "Turning resistance") - 1;
+        char row[4096];
+        scr_row(s, foot, row, sizeof row);
+        CHECK((strstr(row, "↓") != NULL) == !tall, "%dx%d: the panel's foot '%s' %s", sizes[z][1], sizes[z][0], row,
+              tall ? "is marked" : "is not marked");
         quit_without_saving(s);
         scr_close(s);
     }
@@ -2271,6 +2310,7 @@ int main(int argc, char **argv)
         { "fieldcheck_band", test_fieldcheck_band },
         { "baseline_compare", test_baseline_compare },
         { "baseline_preset", test_baseline_preset },
+        { "results_rows_dropped_marked", test_results_rows_dropped_marked },
         { "explain_page", test_explain_page },
         { "explain_no_turn", test_explain_no_turn },
         { "undo_redo", test_undo_redo },

@@ -120,7 +120,8 @@ void help_build(help_text *h, const commands_entry *cmds, size_t ncmds)
     help_add(h, 0, "  u undoes any change (field, :set, mode, reset, load), Ctrl-R redoes; the");
     help_add(h, 0, "  last 200 are kept. U puts the selected field back to the preset's value.");
     help_add(h, 0, "  A status message too long for its line ends in '…  M shows all': M lists");
-    help_add(h, 0, "  the recent messages whole.");
+    help_add(h, 0, "  the recent messages whole. A ↓ at the foot of the results: more rows than");
+    help_add(h, 0, "  the panel holds; a taller window (40 rows) shows them.");
     help_add(h, 0, "%s", "");
     help_add(h, 1, "Field check (extension E6)");
     help_add(h, 0, "  :measure T_o=560 T_i=0.55kN*m  records the current operating point (mode,");

@@ -33,7 +33,7 @@ void layout_compute(int lines, int cols, bool full_plot, layout *out)
         if (pw > 96) pw = 96;
         out->inline_hints = true;
     } else if (cols >= 100) {
-        pw = 46;
+        pw = 44;   /* the results keep 56 columns: a baseline's value beside each row */
     }
     int rw = cols - pw;
     /* Results need 10 rows; tall terminals get the extension rows too. */

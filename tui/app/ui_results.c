@@ -40,6 +40,8 @@ typedef struct {
     bool wide;       /* room for a description column */
     const tt_result *base;   /* the baseline, or NULL */
     base_cols bcols;
+    bool optional;   /* rows shown only when there is room (tail_rows) */
+    bool dropped;    /* a row that is not optional found no room: marked */
 } res_ctx;
 
 #define BASE_W 7     /* columns of a number in the baseline layouts */
@@ -56,7 +58,12 @@ static void pct(char *b, size_t n, double now, double base)
     else snprintf(b, n, "%+.0e%%", p);
 }
 
-static bool room(const res_ctx *c) { return c->y < c->height; }
+static bool room(res_ctx *c)
+{
+    if (c->y < c->height) return true;
+    if (!c->optional) c->dropped = true;
+    return false;
+}
 
 static void put_right(res_ctx *c, int y, int x, int w, const char *text)
 {
@@ -210,19 +217,36 @@ static void column_header(res_ctx *c)
     c->y++;
 }
 
-/* R_s and ω_s against the baseline: one line when narrow, rows when wide. */
+/* The rows of a short panel (LAYOUT: 10) are all taken by the paper's
+ * rows and E5's F_y and gap: R_s and ω_s get rows of their own only in a
+ * taller one. */
+#define RES_KIN_ROWS_FROM 12
+
+/* R_s and ω_s against the baseline: one line when narrow or short, rows
+ * when wide and tall. */
 static void kinematics_vs_base(res_ctx *c, const tt_result *r)
 {
     const tt_result *b = c->base;
     double rs = r->straight ? NAN : r->turning_radius, brs = b->straight ? NAN : b->turning_radius;
-    if (c->bcols == BASE_COMPACT) {
+    if (c->bcols == BASE_COMPACT || c->height < RES_KIN_ROWS_FROM) {
         if (!room(c)) return;
-        char t[160], v1[48], v2[32], p1[16], p2[16];
+        char t[320], v1[48], v2[32], p1[16], p2[16], b1[48], b2[32];
         radius_text(r, v1, sizeof v1);
         fmt(v2, sizeof v2, r->yaw_rate);
         pct(p1, sizeof p1, rs, brs);
         pct(p2, sizeof p2, r->yaw_rate, b->yaw_rate);
-        snprintf(t, sizeof t, "R_s %s %s  ω_s %s %s", v1, p1, v2, p2);
+        radius_text(b, b1, sizeof b1);
+        fmt(b2, sizeof b2, b->yaw_rate);
+        snprintf(t, sizeof t, "R_s %s (base %s) %s   ω_s %s rad/s (base %s) %s", v1, b1, p1, v2, b2, p2);
+        if (textw_width(t) > c->width - 2) {   /* the baseline's without the units */
+            fmt(v1, sizeof v1, rs);
+            fmt(b1, sizeof b1, brs);
+            snprintf(t, sizeof t, "R_s %s base %s %s  ω_s %s base %s %s", r->straight ? "∞" : v1,
+                     b->straight ? "∞" : b1, p1, v2, b2, p2);
+            radius_text(r, v1, sizeof v1);
+        }
+        if (c->bcols == BASE_COMPACT || textw_width(t) > c->width - 2)   /* no room for the baseline's */
+            snprintf(t, sizeof t, "R_s %s %s  ω_s %s %s", v1, p1, v2, p2);
         if (textw_width(t) > c->width - 2) {   /* no room for the units */
             fmt(v1, sizeof v1, rs);
             snprintf(t, sizeof t, "R_s %s %s  ω_s %s %s", r->straight ? "∞" : v1, p1, v2, p2);
@@ -392,8 +416,10 @@ static void uncertainty_rows(res_ctx *c)
     }
 }
 
+/* Rows a tall panel adds; a short one does without them, unmarked. */
 static void tail_rows(res_ctx *c)
 {
+    c->optional = true;
     const app_state *a = c->a;
     const tt_result *r = &a->result;
     bool pred = r->predicted;
@@ -492,7 +518,7 @@ void ui_paint_results(WINDOW *w, const app_state *a)
 {
     int h = getmaxy(w), wd = getmaxx(w);
     werase(w);
-    res_ctx c = { w, a, wd, h, 0, wd >= 60, NULL, BASE_NONE };
+    res_ctx c = { w, a, wd, h, 0, wd >= 60, NULL, BASE_NONE, false, false };
     bool pred = a->cur.model.kinematics == TT_KIN_PREDICTED;
     const char *title = pred ? (c.wide ? "Results — predicted kinematics (E4) with the paper's (9)–(22)"
                                        : "Results — predicted slips [E4]")
@@ -522,4 +548,9 @@ void ui_paint_results(WINDOW *w, const app_state *a)
     }
     if (a->result.predicted) paint_predicted(&c);
     else paint_imposed(&c);
+    if (c.dropped && h > 0 && wd > 1) {   /* a row did not fit: a taller window shows it */
+        ui_set(w, A_BOLD);
+        ui_put(w, h - 1, wd - 1, "↓", 1, a->caps.utf8);
+        ui_set(w, A_NORMAL);
+    }
 }
