@@ -1294,6 +1294,29 @@ static void test_baseline_compare(void)
     }
 }
 
+/* The mirrored turn against the baseline: the numbers differ in their
+ * last bits, and no change reads "-0.0" (nor a change of 1e-16). */
+static void test_baseline_mirror_no_negative_zero(void)
+{
+    static const int sizes[][2] = { { 24, 80 }, { 40, 120 } };
+    for (size_t z = 0; z < 2; z++) {
+        scr_session *s = start(sizes[z][0], sizes[z][1], NULL);
+        CHECK(s, "cannot start");
+        WAIT(s, "F1Help");
+        scr_send(s, "b");
+        WAIT(s, "baseline pinned");
+        scr_send(s, ":set turn.direction=right" KEY_S_ENTER);
+        WAIT(s, "brake turn, right");
+        scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
+        const char *mt[] = { "M_T ", "+0.0%", "+0.0%", NULL };
+        CHECK(wait_row_holds(s, mt), "%dx%d: M_T does not show +0.0%% twice", sizes[z][1], sizes[z][0]);
+        CHECK(!scr_has_text(s, "-0.0") && !scr_has_text(s, "e-1"), "%dx%d: a change of nothing shown as -0.0 or "
+              "1e-16", sizes[z][1], sizes[z][0]);
+        quit_without_saving(s);
+        scr_close(s);
+    }
+}
+
 /* Rows the results panel has no room for are marked with ↓ at its foot;
  * a taller window shows them, unmarked. */
 static void test_results_rows_dropped_marked(void)
@@ -2311,6 +2334,7 @@ int main(int argc, char **argv)
         { "baseline_compare", test_baseline_compare },
         { "baseline_preset", test_baseline_preset },
         { "results_rows_dropped_marked", test_results_rows_dropped_marked },
+        { "baseline_mirror_no_negative_zero", test_baseline_mirror_no_negative_zero },
         { "explain_page", test_explain_page },
         { "explain_no_turn", test_explain_no_turn },
         { "undo_redo", test_undo_redo },

@@ -502,6 +502,30 @@ static void test_baseline_columns(void **state)
     assert_true(batch_change_percent(-3.0, -2.0) == -50.0);   /* a more negative value: its change is negative */
 }
 
+/* A mirrored turn against the same turn: the numbers differ at most in
+ * their last bits, and no change reads "-0.0 %". */
+static void test_baseline_mirror_no_negative_zero(void **state)
+{
+    (void)state;
+    static batch_job job;
+    default_job(&job, CLI_FORMAT_TABLE);
+    tt_scenario left = job.base;
+    job.base.turn.direction = left.turn.direction == TT_DIR_LEFT ? TT_DIR_RIGHT : TT_DIR_LEFT;
+    assert_true(tt_evaluate(&left, &job.baseline) == TT_OK);
+    job.has_baseline = true;
+    job.baseline_name = "left";
+    int rc;
+    char *text = run_to_string(&job, &rc);
+    assert_int_equal(rc, 0);
+    const char *m = strstr(text, "  M_T  lateral shear moment");
+    assert_non_null(m);
+    const char *eol = strchr(m, '\n');
+    const char *zero = strstr(m, "+0.0 %");
+    assert_true(zero && zero < eol);
+    if (strstr(text, "-0.0 %")) fail_msg("a change of nothing shown as -0.0 %%:\n%s", text);
+    free(text);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -522,6 +546,7 @@ int main(void)
         cmocka_unit_test(test_predicted_outputs),
         cmocka_unit_test(test_no_turn_is_said_plainly),
         cmocka_unit_test(test_baseline_columns),
+        cmocka_unit_test(test_baseline_mirror_no_negative_zero),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

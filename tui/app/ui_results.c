@@ -52,6 +52,7 @@ static int base_track_width(base_cols b) { return b == BASE_FULL ? 4 * BASE_W : 
 static void pct(char *b, size_t n, double now, double base)
 {
     double p = batch_change_percent(now, base);
+    if (fabs(p) < 0.05) p = 0.0;   /* rounds to nothing: "+0.0%", never "-0.0%" */
     if (!isfinite(p)) snprintf(b, n, "n/a");
     else if (fabs(p) < 99.95) snprintf(b, n, "%+.1f%%", p);
     else if (fabs(p) < 9999.5) snprintf(b, n, "%+.0f%%", p);
@@ -85,16 +86,19 @@ static int base_numbers(res_ctx *c, int y, int x, double now, double base, bool 
         put_right(c, y, x, BASE_W, have ? v : "");
         x += BASE_W;
     }
+    /* a change within the last bits of the numbers (a mirrored turn) is none */
+    double d = now - base;
+    if (fabs(d) <= 1e-9 * fmax(fabs(now), fabs(base)) || (percent && fabs(d) < 0.05)) d = 0.0;
     if (c->bcols == BASE_FULL) {
-        if (percent) snprintf(v, sizeof v, "%+.1f", now - base);
-        else fmt(v, sizeof v, now - base);
-        if (have && !percent && now - base > 0) { memmove(v + 1, v, strlen(v) + 1); v[0] = '+'; }
+        if (percent) snprintf(v, sizeof v, "%+.1f", d);
+        else fmt(v, sizeof v, d);
+        if (have && !percent && d > 0) { memmove(v + 1, v, strlen(v) + 1); v[0] = '+'; }
         put_right(c, y, x, BASE_W, have ? v : "");
         x += BASE_W;
     }
     /* a quantity in % changes by percentage points, not by a % of itself */
     if (percent && c->bcols == BASE_FULL) snprintf(v, sizeof v, "pp");
-    else if (percent) snprintf(v, sizeof v, fabs(now - base) < 9.95 ? "%+.1fpp" : "%+.0fpp", now - base);
+    else if (percent) snprintf(v, sizeof v, fabs(d) < 9.95 ? "%+.1fpp" : "%+.0fpp", d);
     else pct(v, sizeof v, now, base);
     put_right(c, y, x, BASE_W, have ? v : "");
     return x + BASE_W;

@@ -101,6 +101,7 @@ double batch_change_percent(double now, double base)
 static void change_text(char *buf, size_t len, double now, double base)
 {
     double pc = batch_change_percent(now, base);
+    if (fabs(pc) < 0.05) pc = 0.0;   /* a change that rounds to nothing is "+0.0 %", never "-0.0 %" */
     if (!isfinite(pc)) snprintf(buf, len, "n/a");
     else if (fabs(pc) < 999.95) snprintf(buf, len, "%+.1f %%", pc);
     else if (fabs(pc) < 999999.5) snprintf(buf, len, "%+.0f %%", pc);   /* at most 9 columns */
