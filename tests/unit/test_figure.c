@@ -281,6 +281,7 @@ static void test_render_topview(void **state)
     assert_true(canvas_contains(&c, "inner"));
     assert_true(canvas_contains(&c, "outer"));
     assert_true(canvas_contains(&c, "+O"));            /* turning centre, on screen at R_s = 0.8 m */
+    assert_true(canvas_contains(&c, "+O turning centre"));   /* the legend names the mark as drawn */
     /* the locked inner track is fully mobilised over most of its patch */
     assert_true(canvas_contains(&c, "█████"));
     canvas_free(&c);
@@ -292,6 +293,7 @@ static void test_render_topview(void **state)
     render_topview(&c, &s, &r, TOPVIEW_SHEAR);
     assert_true(canvas_all_ascii(&c));
     assert_true(canvas_contains(&c, "O+"));
+    assert_true(canvas_contains(&c, "O+ turning centre"));
     assert_true(canvas_contains(&c, "right turn"));
     canvas_free(&c);
 

@@ -710,9 +710,11 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r, topvie
     snprintf(l1[0], sizeof l1[0], "%s |τ_x| from 0 to %s, %s its direction on the track", shade, tau, arrows);
     snprintf(l1[1], sizeof l1[1], "%s |τ_x| 0 to %s  %s direction", shade, tau, arrows);
     snprintf(l1[2], sizeof l1[2], "%s |τ_x| to %s", shade, tau);
-    snprintf(l2[0], sizeof l2[0], "C vehicle centre   O turning centre   %s heading", cv->utf8 ? "↑" : "^");
-    snprintf(l2[1], sizeof l2[1], "C centre  O turning centre  %s heading", cv->utf8 ? "↑" : "^");
-    snprintf(l2[2], sizeof l2[2], "C centre  O turn  %s heading", cv->utf8 ? "↑" : "^");
+    /* the turning centre's mark as drawn: the + at the point, O beside it */
+    const char *om = right ? "O+" : "+O", *up = cv->utf8 ? "↑" : "^";
+    snprintf(l2[0], sizeof l2[0], "C vehicle centre   %s turning centre   %s heading", om, up);
+    snprintf(l2[1], sizeof l2[1], "C centre  %s turning centre  %s heading", om, up);
+    snprintf(l2[2], sizeof l2[2], "C centre  %s turn  %s heading", om, up);
     const char *p1[3] = { l1[0], l1[1], l1[2] }, *p2[3] = { l2[0], l2[1], l2[2] };
     canvas_text(cv, 0, lr, first_fitting(p1, 3, W, cv->utf8), -1);
     if (legend_rows > 1)
