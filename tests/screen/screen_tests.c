@@ -1975,6 +1975,36 @@ static void test_save_conflicts(void)
     scr_home_remove(home);
 }
 
+/* :saveas PATH whose file name has no extension writes PATH.ini (F3 lists
+ * *.ini); a name with an extension is written as given. */
+static void test_saveas_adds_ini(void)
+{
+    char home[256];
+    CHECK(scr_home_new(home, sizeof home), "cannot make a throwaway home");
+    scr_session *s = start(24, 80, home);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    char cmd[700], path[600], want[700];
+    snprintf(path, sizeof path, "%s/field-day", home);
+    snprintf(cmd, sizeof cmd, ":saveas %s" KEY_S_ENTER, path);
+    scr_send(s, cmd);
+    snprintf(want, sizeof want, "saved %s.ini", path);
+    WAIT(s, want);
+    CHECK(!file_exists(path), "%s written without .ini", path);
+    snprintf(want, sizeof want, "%s.ini", path);
+    CHECK(file_exists(want), "%s not written", want);
+    WAIT(s, "preset: field-day");
+    snprintf(path, sizeof path, "%s/day.v2.conf", home);
+    snprintf(cmd, sizeof cmd, ":saveas %s" KEY_S_ENTER, path);
+    scr_send(s, cmd);
+    snprintf(want, sizeof want, "saved %s", path);
+    WAIT(s, want);
+    CHECK(file_exists(path), "%s not written as given", path);
+    quit_without_saving(s);
+    scr_close(s);
+    scr_home_remove(home);
+}
+
 /* A question longer than the status line shows whole at 80x24, question
  * first and the file named once, over as many rows as it needs; the
  * panels under it come back after the answer, and the message list keeps
@@ -2351,6 +2381,7 @@ int main(int argc, char **argv)
         { "preset_list_shows_names_escaped", test_preset_list_shows_names_escaped },
         { "measured_runs_not_lost", test_measured_runs_not_lost },
         { "question_shown_whole", test_question_shown_whole },
+        { "saveas_adds_ini", test_saveas_adds_ini },
         { "startup_exit_codes", test_startup_exit_codes },
         { "signal_keeps_work", test_signal_keeps_work },
         { "undo_load_not_modified", test_undo_load_not_modified },

@@ -572,7 +572,14 @@ app_reaction actions_save_as(app_state *a, const char *ref)
 {
     char path[PATH_MAX], err[512];
     if (tt_preset_is_path(ref)) {
-        snprintf(path, sizeof path, "%s", ref);
+        /* a file name without an extension gets .ini: F3 lists *.ini only */
+        const char *slash = strrchr(ref, '/'), *file = slash ? slash + 1 : ref;
+        const bool bare = file[0] && !strchr(file + 1, '.');
+        if ((size_t)snprintf(path, sizeof path, "%s%s", ref, bare ? ".ini" : "") >= sizeof path) {
+            state_message(a, true, "save as: the path is too long");
+            a->quit_after_save = false;
+            return APP_REACT_NONE;
+        }
         return save_as_checked(a, path);
     }
     if (!name_ok(ref)) {

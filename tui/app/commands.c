@@ -43,7 +43,7 @@ static const commands_entry commands_list[] = {
     { "set",    "set KEY=VALUE",   "e.g. :set soil.cohesion=12kPa (no unit: SI, not the shown unit)", cmd_set },
     { "load",   "load [NAME|PATH]", "load a preset, yours first (no name: the list)", cmd_load },
     { "save",   "save",            "save to the preset file (asks for a name if none)", cmd_save },
-    { "saveas", "saveas NAME|PATH", "save as a new preset (your folder, or PATH)", cmd_saveas },
+    { "saveas", "saveas NAME|PATH", "save as a new preset (your folder, or PATH; a bare file name gets .ini)", cmd_saveas },
     { "mode",   "mode [MODE]",     "brake, pivot, general, straight (none: next)", cmd_mode },
     { "plot",   "plot [KIND]",     "slip, sinkage, torque, top, pressure, sensitivity (none: next)", cmd_plot },
     { "plot",   "plot Z0=LIST",    "slip plot's sinkages: Z0=5cm,10cm,15cm (at most 5)", cmd_plot },
