@@ -601,6 +601,21 @@ static void test_ascii_fallback(void)
     WAIT(s, "F1Help");
     WAIT(s, "slip ratio sigma_o");
     CHECK(!screen_has_braille(s), "braille on an ASCII terminal");
+    /* where M_o (#) and M_i (o) run through the same cells, left of the
+     * operating point (@), both show */
+    WAIT(s, "#M_o  oM_i");
+    scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
+    int legend = scr_find_row(s, "#M_o  oM_i");
+    bool both = false;
+    for (int r = scr_find_row(s, "Turning resistance"); r > 0 && r < legend && !both; r++) {
+        char row[4096];
+        scr_row(s, r, row, sizeof row);
+        char *at = strchr(row + 42, '@');
+        if (!at) continue;
+        *at = '\0';
+        both = strstr(row + 42, "#o#o") != NULL;
+    }
+    CHECK(both, "M_o (#) hidden under M_i (o) left of the operating point in ASCII");
     quit_without_saving(s);
     scr_close(s);
 }

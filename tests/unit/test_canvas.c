@@ -139,6 +139,30 @@ static void test_row_buffer_too_small(void **state)
     canvas_free(&c);
 }
 
+/* ASCII: two curves through the same cells both show, alternately, when
+ * their colours share cells; otherwise the last drawing wins. */
+static void test_ascii_shared_cells(void **state)
+{
+    (void)state;
+    canvas c;
+    char row[64];
+    assert_true(canvas_init(&c, 8, 1, false));
+    canvas_line_mark(&c, 0, 0, 7, 0, 0, '#');
+    canvas_line_mark(&c, 0, 0, 7, 0, 1, 'o');
+    canvas_row(&c, 0, row, sizeof row);
+    assert_string_equal(row, "oooooooo");
+    canvas_free(&c);
+    assert_true(canvas_init(&c, 8, 1, false));
+    c.share_colors = 2;
+    canvas_line_mark(&c, 0, 0, 7, 0, 0, '#');
+    canvas_line_mark(&c, 0, 0, 7, 0, 1, 'o');
+    canvas_line_mark(&c, 0, 0, 3, 0, 1, 'o');   /* the same curve again: its own cells */
+    canvas_line_mark(&c, 5, 0, 5, 0, 5, ':');   /* a colour outside the shared ones: drawn over */
+    canvas_row(&c, 0, row, sizeof row);
+    assert_string_equal(row, "o#o#o:o#");
+    canvas_free(&c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -147,6 +171,7 @@ int main(void)
         cmocka_unit_test(test_line_horizontal_and_diagonal),
         cmocka_unit_test(test_text_layer),
         cmocka_unit_test(test_row_buffer_too_small),
+        cmocka_unit_test(test_ascii_shared_cells),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

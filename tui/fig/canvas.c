@@ -76,10 +76,15 @@ static void dot_mark(canvas *c, int x, int y, int color, uint8_t mark)
         return;
     int col = x / canvas_px_per_col(c), row = y / canvas_px_per_row(c);
     size_t i = (size_t)row * (size_t)c->w + (size_t)col;
-    if (c->utf8)
+    if (c->utf8) {
         c->dots[i] |= braille_bit[y % 4][x % 2];
-    else
+    } else {
+        const int old = c->color[i];
+        const bool shared = old >= 0 && old < c->share_colors && color >= 0 && color < c->share_colors;
+        if (c->dots[i] && shared && old != color && col % 2 != 0)
+            return;   /* the other curve's column */
         c->dots[i] = mark;
+    }
     c->color[i] = clamp_color(color);
 }
 

@@ -24,6 +24,8 @@ typedef struct {
                             cell (1 = the mark of its colour index) */
     uint32_t *text;      /* w*h: code point of the text layer, 0 = none */
     signed char *color;  /* w*h: colour index, -1 = default */
+    int share_colors;    /* ASCII mode: colours 0..share_colors-1 share a cell
+                            (0 after canvas_init: the last drawing wins) */
 } canvas;
 
 /* Allocate a w x h canvas (w, h >= 1). Returns false when out of memory
@@ -39,7 +41,10 @@ int canvas_px_height(const canvas *c);
 int canvas_px_per_col(const canvas *c);
 int canvas_px_per_row(const canvas *c);
 
-/* Set one sub-pixel (x right, y down; outside the canvas is ignored). */
+/* Set one sub-pixel (x right, y down; outside the canvas is ignored). In
+ * ASCII mode a cell that holds the mark of another of the share_colors
+ * keeps it on odd columns, so two curves through the same cells both
+ * show ("#o#o"), as braille shows both dots. */
 void canvas_dot(canvas *c, int x, int y, int color);
 /* Straight line between two sub-pixels, both ends included. */
 void canvas_line(canvas *c, int x0, int y0, int x1, int y1, int color);

@@ -344,6 +344,7 @@ void render_figure(canvas *cv, const figure *fig)
 {
     const int W = cv->w, H = cv->h;
     bool utf8 = cv->utf8;
+    cv->share_colors = FIGURE_STYLE_COUNT;   /* ASCII: curves through the same cells all show */
 
     /* Rows from the top: title, y label (one combined row on small
      * plots); from the bottom: legend, x label, x tick labels, x axis.
