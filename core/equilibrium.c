@@ -25,13 +25,18 @@
  * Scaled unknowns (V/U_ref, s0/L) and scaled balances (forces / shear
  * capacity tau b L, the moment / (capacity B/2)). The patch integrals are
  * the whole cost, and it roughly doubles per digit of their tolerance, so:
- *  - fast path: Newton from a nearby solution (tt_equilibrium_solve_near);
- *    the Jacobian by one-sided differences on 1e-5 integrals (good to
- *    ~1e-4: nearby points share the integrator's cell partition),
- *    Broyden-updated, each step's residual integrated only as accurately as
- *    that step can use, the tight (1e-8) integrals for the last steps,
- *    stopping at a computed relative residual of 4e-9; a pivot turn is
- *    first solved in its point-symmetric form (one unknown, one patch);
+ *  - fast path: Newton from a nearby solution (tt_equilibrium_solve_near,
+ *    or a sweep's secant through its last two points); the Jacobian from
+ *    the patch integrals' derivatives, which come from the same cubature
+ *    pass as the values (patch.h), with the other terms differenced on
+ *    the integrals to first order (no extra integral); each step's
+ *    residual integrated only as accurately as that step can use, the
+ *    tight (1e-8) integrals for the last steps, stopping at a computed
+ *    relative residual of 4e-9; from tight integrals the last step is
+ *    taken to first order when that adds little to their errors, so a
+ *    sweep point costs one cheap evaluation with derivatives and one
+ *    tight one; a pivot turn is first solved in its point-symmetric form
+ *    (one unknown, one patch);
  *  - search, when the fast path fails: from each start a dog-leg on cheap
  *    (1e-5) integrals, a root that clearly is no steady turn set aside,
  *    then the same Newton, else GSL's hybrid (Powell dog-leg) solver at
@@ -76,6 +81,14 @@
 /* A coarse root this far outside what a steady turn allows (scaled
  * unknowns) is not polished: the tight integrals could not bring it back. */
 #define EQ_CLEAR_REJECT 1e-3
+/* A last Newton step from tight integrals may be taken to first order
+ * (docs/extensions.md, E4 numerics), with derivatives from an evaluation
+ * at most EQ_TAYLOR_NEAR away (scaled unknowns: their change over that
+ * distance is second order), if the error it adds to any integral (its
+ * derivatives' error estimates times the step) stays below EQ_TAYLOR_SHARE
+ * of that integral's own estimate. */
+#define EQ_TAYLOR_SHARE 0.25
+#define EQ_TAYLOR_NEAR 1e-3       /* J's derivatives from at most this far (scaled unknowns) */
 
 /* Why a root of the balances is no steady turn (docs/extensions.md, E4). */
 static const char WHY_TURNS_AWAY[] =
@@ -93,6 +106,8 @@ typedef struct {
     tt_status status;
     tt_patch_input in_o, in_i;    /* the patch integrals of this point and their inputs */
     tt_patch_result po, pi;
+    bool reflected;               /* pi is po's point reflection (in_i unset) */
+    double V_o, V_i, s0;          /* the point */
 } eq_terms;
 
 typedef struct {
@@ -103,6 +118,7 @@ typedef struct {
     tt_tip tipped;          /* the last trial point whose loads were impossible, and why */
     double cap;             /* shear capacity tau_max b L of one track: force scale */
     double tol;             /* patch tolerance */
+    double user_tol;        /* model.tolerance: what the reported integrals must meet */
     tt_status patch_status; /* worst patch status seen at the last evaluation */
     size_t evaluations;
     tt_budget *budget;      /* the solve's work allowance (never NULL here) */
@@ -110,12 +126,15 @@ typedef struct {
     bool sinkage_failed;    /* the Bekker sinkage (E2) was not finite at some trial point */
     gsl_matrix *frozen;     /* Jacobian kept from the search for the polish */
     double fd_step;         /* finite-difference step of balances_df, scaled unknowns */
+    bool derivs;            /* ask the patch integrals for their derivatives (the Jacobian) */
+    bool loads_move;        /* the loads follow the kinematics (load transfer from a CG
+                               height): the integrals' derivatives miss that, so none */
     bool straight;          /* equal belt speeds: straight running */
     bool pivot;             /* pivot turn: the inner track is driven in reverse at -U_o */
     /* the last evaluation: GSL asks for f at a point whose Jacobian it then
      * wants (balances_df starts there again), and the polish re-checks its
      * last iterate, so each point would otherwise be integrated twice */
-    struct { bool valid; double V_o, V_i, s0, tol; eq_terms t; } last;
+    struct { bool valid, derivs; double V_o, V_i, s0, tol; eq_terms t; } last;
 } eq_ctx;
 
 
@@ -194,6 +213,7 @@ static tt_status track_terms(eq_ctx *c, const tt_track_state *ts, bool inner, do
     in->tolerance = c->tol;
     in->budget = c->budget;
     in->max_evaluations = c->patch_cap;
+    in->derivatives = c->derivs && !c->loads_move;
     return tt_patch_integrate(in, pr);
 }
 
@@ -211,62 +231,22 @@ static bool inner_is_reflection(const eq_ctx *c, double V_o, double V_i, double 
            o->load == i->load && tt_pressure_is_mirror(&o->profile, &i->profile);
 }
 
-/* Evaluate the balances (E4.1)-(E4.3) at (V_o, V_i, s0) with the patch
- * integrals at tolerance c->tol. */
-static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
+/* The balances (E4.1)-(E4.3) at (V_o, V_i, s0) from the patch integrals
+ * po, pi and each track's bulldozing force and motion resistance. */
+static void assemble(const eq_ctx *c, double V_o, double V_i, double s0, const tt_patch_result *po,
+                     const tt_patch_result *pi, double Fp_o, double Fp_i, double R_o, double R_i,
+                     eq_terms *t)
 {
     const tt_scenario *s = c->s;
     const double B = s->vehicle.tread, L = s->vehicle.track_length;
     const double w = (V_o - V_i) / B;              /* (17) */
     const double wRs = 0.5 * (V_o + V_i);          /* w R_s from (16), no division */
     const double m = s->vehicle.mass, d = s->vehicle.cg_offset;
-    tt_patch_result po = {0}, pi = {0};
-    double Fp_o = 0.0, Fp_i = 0.0, R_o = 0.0, R_i = 0.0;
-
-    t->slip_o = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;   /* (12) */
-    t->slip_i = inner_slip(s->turn.mode, c->U_i, V_i);
-    /* the loads follow the trial kinematics: solving for the speeds and
-     * s0 solves for the load transfer with them */
-    tt_loads loads;
-    tt_track_state so, si;
-    t->status = tt_track_loads(s, w, wRs, s0, &loads);
-    if (t->status == TT_OK)
-        t->status = tt_track_state_of(s, &loads, false, &so);
-    if (t->status == TT_OK)
-        t->status = tt_track_state_of(s, &loads, true, &si);
-    if (t->status != TT_OK) {
-        /* the vehicle tips at this trial point: no balance to evaluate */
-        c->tipped = loads.tip != TT_TIP_NONE ? loads.tip : TT_TIP_PITCH;
-        t->status = TT_ERR_NO_SOLUTION;
-        for (int k = 0; k < 3; k++) {
-            t->f[k] = NAN;
-            t->mag[k] = 1.0;
-        }
-        return;
-    }
-    memset(&t->in_o, 0, sizeof t->in_o);
-    t->status = track_terms(c, &so, false, c->U_o, V_o, w, s0, t->slip_o, &t->in_o, &po, &Fp_o, &R_o);
-    tt_status st;
-    memset(&t->in_i, 0, sizeof t->in_i);
-    if (inner_is_reflection(c, V_o, V_i, s0, t, &so, &si)) {
-        st = track_terms(c, &si, true, c->U_i, V_i, w, s0, t->slip_i, NULL, NULL, &Fp_i, &R_i);
-        pi = po;                     /* half the cost of a symmetric pivot point */
-        pi.Fx = -po.Fx;
-        pi.Fy = -po.Fy;
-        pi.evaluations = 0;
-    } else {
-        st = track_terms(c, &si, true, c->U_i, V_i, w, s0, t->slip_i, &t->in_i, &pi, &Fp_i, &R_i);
-    }
-    t->po = po;
-    t->pi = pi;
-    if (st != TT_OK && (t->status == TT_OK || t->status == TT_ERR_ACCURACY))
-        t->status = st;
-    c->evaluations += po.evaluations + pi.evaluations;
 
     /* signed moment of the lateral forces about each track centre:
      * patch.c reports M_T = sg(w) * integral(y tau_x) >= 0 */
     const double sgw = (w < 0.0) ? -1.0 : 1.0;
-    const double Mx_o = sgw * po.MT, Mx_i = sgw * pi.MT;
+    const double Mx_o = sgw * po->MT, Mx_i = sgw * pi->MT;
 
     /* bulldozing (18) with the sliding direction changing at y = s0; the
      * passive pressure is rigid-plastic, so it acts in full against any
@@ -284,14 +264,14 @@ static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *
     const double Mc = (d != 0.0) ? -d * Cx : 0.0;
     const double Ro = R_o * resistance_sign(c, false, V_o), Ri = R_i * resistance_sign(c, true, V_i);
 
-    t->f[0] = po.Fx + pi.Fx + Fb + Cx;                                        /* (E4.1) */
-    t->mag[0] = fabs(po.Fx) + fabs(pi.Fx) + fabs(Fb) + fabs(Cx);
-    t->f[1] = po.Fy + pi.Fy - Ro - Ri + Cy;                                   /* (E4.2) */
-    t->mag[1] = fabs(po.Fy) + fabs(pi.Fy) + fabs(Ro) + fabs(Ri) + fabs(Cy);
+    t->f[0] = po->Fx + pi->Fx + Fb + Cx;                                      /* (E4.1) */
+    t->mag[0] = fabs(po->Fx) + fabs(pi->Fx) + fabs(Fb) + fabs(Cx);
+    t->f[1] = po->Fy + pi->Fy - Ro - Ri + Cy;                                 /* (E4.2) */
+    t->mag[1] = fabs(po->Fy) + fabs(pi->Fy) + fabs(Ro) + fabs(Ri) + fabs(Cy);
     const double hB = 0.5 * B;
-    t->f[2] = hB * (po.Fy - pi.Fy) + po.Mlong + pi.Mlong - Mx_o - Mx_i - Md
+    t->f[2] = hB * (po->Fy - pi->Fy) + po->Mlong + pi->Mlong - Mx_o - Mx_i - Md
             - hB * Ro + hB * Ri;                                              /* (E4.3) */
-    t->mag[2] = hB * (fabs(po.Fy) + fabs(pi.Fy)) + fabs(po.Mlong) + fabs(pi.Mlong)
+    t->mag[2] = hB * (fabs(po->Fy) + fabs(pi->Fy)) + fabs(po->Mlong) + fabs(pi->Mlong)
               + fabs(Mx_o) + fabs(Mx_i) + fabs(Md) + hB * (fabs(Ro) + fabs(Ri));
     if (Mc != 0.0) {
         t->f[2] += Mc;
@@ -299,12 +279,218 @@ static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *
     }
 }
 
+/* The inner patch as the point reflection of the outer one: the forces
+ * reversed, the moments kept; as functions of (v, omega, s0) the inner's
+ * are the outer's at (-v, omega, -s0), which turns the derivatives. */
+static void reflect_patch(const tt_patch_result *po, tt_patch_result *pi)
+{
+    *pi = *po;
+    pi->Fx = -po->Fx;
+    pi->Fy = -po->Fy;
+    pi->evaluations = 0;
+    static const double odd[TT_PATCH_NDIR] = {-1.0, 1.0, -1.0};   /* v, omega, s0 */
+    for (int k = 0; k < TT_PATCH_NDIR; k++) {
+        pi->dFx[k] = -odd[k] * po->dFx[k];
+        pi->dFy[k] = -odd[k] * po->dFy[k];
+        pi->dMT[k] = odd[k] * po->dMT[k];
+        pi->dMlong[k] = odd[k] * po->dMlong[k];
+    }
+}
+
+/* The two tracks' loads and states at a trial point: the loads follow the
+ * trial kinematics, so solving for the speeds and s0 solves for the load
+ * transfer with them. False (t says so) where the vehicle tips. */
+static bool trial_states(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t,
+                         tt_track_state *so, tt_track_state *si)
+{
+    const tt_scenario *s = c->s;
+    const double w = (V_o - V_i) / s->vehicle.tread, wRs = 0.5 * (V_o + V_i);
+    tt_loads loads;
+    t->status = tt_track_loads(s, w, wRs, s0, &loads);
+    if (t->status == TT_OK)
+        t->status = tt_track_state_of(s, &loads, false, so);
+    if (t->status == TT_OK)
+        t->status = tt_track_state_of(s, &loads, true, si);
+    if (t->status == TT_OK)
+        return true;
+    /* the vehicle tips at this trial point: no balance to evaluate */
+    c->tipped = loads.tip != TT_TIP_NONE ? loads.tip : TT_TIP_PITCH;
+    t->status = TT_ERR_NO_SOLUTION;
+    for (int k = 0; k < 3; k++) {
+        t->f[k] = NAN;
+        t->mag[k] = 1.0;
+    }
+    return false;
+}
+
+/* Evaluate the balances (E4.1)-(E4.3) at (V_o, V_i, s0) with the patch
+ * integrals at tolerance c->tol (and their derivatives if c->derivs). */
+static void balances_at(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
+{
+    const tt_scenario *s = c->s;
+    const double B = s->vehicle.tread;
+    const double w = (V_o - V_i) / B;              /* (17) */
+    tt_patch_result po = {0}, pi = {0};
+    double Fp_o = 0.0, Fp_i = 0.0, R_o = 0.0, R_i = 0.0;
+
+    t->slip_o = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;   /* (12) */
+    t->slip_i = inner_slip(s->turn.mode, c->U_i, V_i);
+    t->V_o = V_o;
+    t->V_i = V_i;
+    t->s0 = s0;
+    t->reflected = false;
+    memset(&t->po, 0, sizeof t->po);
+    memset(&t->pi, 0, sizeof t->pi);
+    tt_track_state so, si;
+    if (!trial_states(c, V_o, V_i, s0, t, &so, &si))
+        return;
+    memset(&t->in_o, 0, sizeof t->in_o);
+    t->status = track_terms(c, &so, false, c->U_o, V_o, w, s0, t->slip_o, &t->in_o, &po, &Fp_o, &R_o);
+    tt_status st;
+    memset(&t->in_i, 0, sizeof t->in_i);
+    t->reflected = inner_is_reflection(c, V_o, V_i, s0, t, &so, &si);
+    if (t->reflected) {
+        st = track_terms(c, &si, true, c->U_i, V_i, w, s0, t->slip_i, NULL, NULL, &Fp_i, &R_i);
+        reflect_patch(&po, &pi);     /* half the cost of a symmetric pivot point */
+    } else {
+        st = track_terms(c, &si, true, c->U_i, V_i, w, s0, t->slip_i, &t->in_i, &pi, &Fp_i, &R_i);
+    }
+    t->po = po;
+    t->pi = pi;
+    if (st != TT_OK && (t->status == TT_OK || t->status == TT_ERR_ACCURACY))
+        t->status = st;
+    c->evaluations += po.evaluations + pi.evaluations;
+    assemble(c, V_o, V_i, s0, &po, &pi, Fp_o, Fp_i, R_o, R_i, t);
+}
+
+/* One track's patch integrals at (v, w, s0) to first order: the values p0
+ * of the point in0 plus the derivatives of pd (p0's own, or those of an
+ * evaluation nearby) times the step, whose error (the derivatives' error
+ * estimates times the step) joins the values' error estimates; *change
+ * gets the largest share it adds to one of them. A strength that depends
+ * on the slip (the Kitano-Jyozaki law) scales its integrals. */
+static void linear_patch(const eq_ctx *c, const tt_track_state *ts, const tt_patch_input *in0,
+                         const tt_patch_result *p0, const tt_patch_result *pd, double U, double v,
+                         double w, double s0, double slip, tt_patch_result *p, double *change)
+{
+    const double d[TT_PATCH_NDIR] = {v - in0->ground_speed, w - in0->yaw_rate, s0 - in0->offset};
+    double dFx = 0.0, dFy = 0.0, dMT = 0.0, dMl = 0.0, eFx = 0.0, eFy = 0.0, eMT = 0.0, eMl = 0.0;
+    for (int k = 0; k < TT_PATCH_NDIR; k++) {
+        dFx += pd->dFx[k] * d[k];
+        dFy += pd->dFy[k] * d[k];
+        dMT += pd->dMT[k] * d[k];
+        dMl += pd->dMlong[k] * d[k];
+        eFx += pd->err_dFx[k] * fabs(d[k]);
+        eFy += pd->err_dFy[k] * fabs(d[k]);
+        eMT += pd->err_dMT[k] * fabs(d[k]);
+        eMl += pd->err_dMlong[k] * fabs(d[k]);
+    }
+    *p = *p0;
+    p->Fx += dFx;
+    p->Fy += dFy;
+    p->MT += dMT;
+    p->Mlong += dMl;
+    p->err_Fx += eFx;
+    p->err_Fy += eFy;
+    p->err_MT += eMT;
+    p->err_Mlong += eMl;
+    p->evaluations = 0;
+    *change = fmax(fmax(eFx / p0->err_Fx, eFy / p0->err_Fy), fmax(eMT / p0->err_MT, eMl / p0->err_Mlong));
+    if (!isfinite(*change))
+        *change = INFINITY;
+    p->rel_error = p0->rel_error * (1.0 + *change);     /* an upper bound of the new ratio */
+    if (c->s->model.shear_law == TT_LAW_KITANO_JYOZAKI && in0->tau_max_long != 0.0) {
+        tt_patch_input in;
+        tt_track_patch_input(c->s, ts, U, v, slip_magnitude(slip), w, s0, &in);
+        const double q = in.tau_max_long / in0->tau_max_long;
+        p->Fy *= q;
+        p->Mlong *= q;
+    }
+}
+
+/* The balances at (V_o, V_i, s0) near the point of t0: the patch integrals
+ * to first order from t0's values and td's derivatives (td = t0, or a
+ * nearby evaluation with derivatives; both of the same form, reflected or
+ * not), everything else (the bulldozing, the sinkage that may follow the
+ * slip, the resistances, the centrifugal force) computed. Cheap: no
+ * integral. t gets the linearised patch results with their inputs, as an
+ * evaluation would, and *change the largest change of an integral over its
+ * error estimate (see linear_patch). False if a sinkage cannot be
+ * computed, the vehicle tips there, or the loads move with the kinematics
+ * (the patch integrals' derivatives do not follow the pressure). */
+static bool balances_linear(eq_ctx *c, const eq_terms *t0, const eq_terms *td, double V_o,
+                            double V_i, double s0, eq_terms *t, double *change)
+{
+    const tt_scenario *s = c->s;
+    const double w = (V_o - V_i) / s->vehicle.tread;
+    double Fp_o, Fp_i, R_o, R_i, ch_o, ch_i;
+    memset(t, 0, sizeof *t);
+    t->status = t0->status;
+    t->slip_o = c->U_o != 0.0 ? 1.0 - V_o / c->U_o : 0.0;
+    t->slip_i = inner_slip(s->turn.mode, c->U_i, V_i);
+    tt_track_state so, si;
+    if (c->loads_move || !trial_states(c, V_o, V_i, s0, t, &so, &si))
+        return false;
+    if (track_terms(c, &so, false, c->U_o, V_o, w, s0, t->slip_o, NULL, NULL, &Fp_o, &R_o) != TT_OK ||
+        track_terms(c, &si, true, c->U_i, V_i, w, s0, t->slip_i, NULL, NULL, &Fp_i, &R_i) != TT_OK)
+        return false;
+    /* a patch in closed form (no evaluations) is simply computed again */
+    const double tol = c->tol;
+    const bool derivs = c->derivs;
+    c->derivs = false;
+    ch_o = ch_i = 0.0;
+    if (t0->po.evaluations == 0) {
+        c->tol = t0->in_o.tolerance;
+        track_terms(c, &so, false, c->U_o, V_o, w, s0, t->slip_o, &t->in_o, &t->po, &Fp_o, &R_o);
+    } else {
+        linear_patch(c, &so, &t0->in_o, &t0->po, &td->po, c->U_o, V_o, w, s0, t->slip_o, &t->po, &ch_o);
+        /* the inputs the linearised integrals belong to (the model reuses them) */
+        tt_track_patch_input(s, &so, c->U_o, V_o, slip_magnitude(t->slip_o), w, s0, &t->in_o);
+        t->in_o.tolerance = t0->in_o.tolerance;
+    }
+    t->reflected = t0->reflected;
+    if (t0->reflected) {
+        /* the inner input is the outer's reflection: (-v, w, -s0) */
+        tt_patch_input in_i = t0->in_o;
+        in_i.ground_speed = -t0->in_o.ground_speed;
+        in_i.offset = -t0->in_o.offset;
+        linear_patch(c, &si, &in_i, &t0->pi, &td->pi, c->U_i, V_i, w, s0, t->slip_i, &t->pi, &ch_i);
+    } else if (t0->pi.evaluations == 0) {
+        c->tol = t0->in_i.tolerance;
+        track_terms(c, &si, true, c->U_i, V_i, w, s0, t->slip_i, &t->in_i, &t->pi, &Fp_i, &R_i);
+    } else {
+        linear_patch(c, &si, &t0->in_i, &t0->pi, &td->pi, c->U_i, V_i, w, s0, t->slip_i, &t->pi, &ch_i);
+        tt_track_patch_input(s, &si, c->U_i, V_i, slip_magnitude(t->slip_i), w, s0, &t->in_i);
+        t->in_i.tolerance = t0->in_i.tolerance;
+    }
+    c->tol = tol;
+    c->derivs = derivs;
+    *change = fmax(ch_o, ch_i);
+    t->V_o = V_o;
+    t->V_i = V_i;
+    t->s0 = s0;
+    assemble(c, V_o, V_i, s0, &t->po, &t->pi, Fp_o, Fp_i, R_o, R_i, t);
+    return true;
+}
+
+/* The last point's balances at c->tol (with derivatives if c->derivs). */
+static void remember(eq_ctx *c, double V_o, double V_i, double s0, const eq_terms *t)
+{
+    c->last.valid = true;
+    c->last.V_o = V_o;
+    c->last.V_i = V_i;
+    c->last.s0 = s0;
+    c->last.tol = c->tol;
+    c->last.derivs = c->derivs;
+    c->last.t = *t;
+}
+
 /* balances_at, remembering the last point: the same point at the same
  * tolerance gives the same integrals, so it is not integrated again. */
 static void balances(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
 {
     if (c->last.valid && c->last.V_o == V_o && c->last.V_i == V_i && c->last.s0 == s0 &&
-        c->last.tol == c->tol) {
+        c->last.tol == c->tol && (c->last.derivs || !c->derivs)) {
         *t = c->last.t;
         return;
     }
@@ -314,12 +500,7 @@ static void balances(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
         return;
     }
     balances_at(c, V_o, V_i, s0, t);
-    c->last.valid = true;
-    c->last.V_o = V_o;
-    c->last.V_i = V_i;
-    c->last.s0 = s0;
-    c->last.tol = c->tol;
-    c->last.t = *t;
+    remember(c, V_o, V_i, s0, t);
 }
 
 /* Relative residual: each balance against the size of its own terms (with
@@ -335,6 +516,60 @@ static double relative_residual(const eq_ctx *c, const eq_terms *t)
     for (int k = 0; k < 3; k++)
         worst = fmax(worst, fabs(t->f[k]) / fmax(t->mag[k], floor_[k]));
     return worst;
+}
+
+#define EQ_LINEAR_STEP 1e-7       /* step of the Jacobian on linearised integrals, scaled unknowns */
+
+/* The unknowns of the fast path: n = 3, the scaled (V_o, V_i, s0); n = 1,
+ * a pivot turn reduced by its point symmetry to V_o/U_o, with V_i = -V_o
+ * and s0 = 0 (the lateral and longitudinal balances then hold exactly and
+ * only the yaw balance is left, at one patch integral per evaluation). */
+static void unpack(const eq_ctx *c, int n, const double *z, double *V_o, double *V_i, double *s0)
+{
+    *V_o = c->U_ref * z[0];
+    *V_i = (n == 1) ? -*V_o : c->U_ref * z[1];
+    *s0 = (n == 1) ? 0.0 : c->s->vehicle.track_length * z[2];
+}
+
+/* The n scaled balances of an evaluated (or linearised) point. */
+static void scaled_balances(const eq_ctx *c, int n, const eq_terms *t, double *F)
+{
+    const double hB = 0.5 * c->s->vehicle.tread;
+    if (n == 1) {
+        F[0] = t->f[2] / (c->cap * hB);
+        return;
+    }
+    F[0] = t->f[0] / c->cap;
+    F[1] = t->f[1] / c->cap;
+    F[2] = t->f[2] / (c->cap * hB);
+}
+
+/* The Jacobian at z from t, the evaluation at z, when its patch integrals
+ * came with derivatives (docs/model.md §8): the balances at z + h e_j with
+ * the integrals to first order and everything else computed
+ * (balances_linear), so no integral beyond the one at z. False without
+ * derivatives (they ran out of memory). */
+static bool analytic_jacobian(eq_ctx *c, int n, const double z[3], const eq_terms *t,
+                              double J[3][3])
+{
+    if (!t->po.has_derivatives || !t->pi.has_derivatives)
+        return false;
+    double F0[3], Fh[3], zh[3];
+    scaled_balances(c, n, t, F0);
+    for (int j = 0; j < n; j++) {
+        double V_o, V_i, s0;
+        eq_terms th;
+        memcpy(zh, z, sizeof zh);
+        zh[j] += EQ_LINEAR_STEP;
+        unpack(c, n, zh, &V_o, &V_i, &s0);
+        double change;
+        if (!balances_linear(c, t, t, V_o, V_i, s0, &th, &change))
+            return false;
+        scaled_balances(c, n, &th, Fh);
+        for (int i = 0; i < n; i++)
+            J[i][j] = (Fh[i] - F0[i]) / EQ_LINEAR_STEP;
+    }
+    return true;
 }
 
 static int balances_f(const gsl_vector *x, void *params, gsl_vector *f)
@@ -355,17 +590,33 @@ static int balances_f(const gsl_vector *x, void *params, gsl_vector *f)
     return GSL_SUCCESS;
 }
 
-/* The Jacobian: forward differences of the scaled balances with an
- * absolute step (the scaled unknowns are O(1), s0/L is often ~0, where a
- * relative step as in gsl_multiroot_fdjacobian would drown in the
- * integrals' noise), or, in the polishing stage, the Jacobian frozen at
- * the end of the search (a chord Newton: each step costs one tight
- * evaluation and gains several digits). */
+/* The Jacobian: from the patch integrals' derivatives at x (an
+ * evaluation of x with them, then balances_linear), or where there are
+ * none, forward differences of the scaled balances with an absolute step
+ * (the scaled unknowns are O(1), s0/L is often ~0, where a relative step as
+ * in gsl_multiroot_fdjacobian would drown in the integrals' noise); in the
+ * polishing stage, the Jacobian frozen at the end of the search (a chord
+ * Newton: each step costs one tight evaluation and gains several digits). */
 static int balances_df(const gsl_vector *x, void *params, gsl_matrix *J)
 {
     eq_ctx *c = params;
     if (c->frozen) {
         gsl_matrix_memcpy(J, c->frozen);
+        return GSL_SUCCESS;
+    }
+    const double L = c->s->vehicle.track_length;
+    const double z[3] = {gsl_vector_get(x, 0), gsl_vector_get(x, 1), gsl_vector_get(x, 2)};
+    eq_terms t;
+    double Ja[3][3];
+    c->derivs = true;
+    balances(c, c->U_ref * z[0], c->U_ref * z[1], L * z[2], &t);
+    c->derivs = false;
+    if (!usable(t.status) || stopped(c))
+        return GSL_EBADFUNC;
+    if (analytic_jacobian(c, 3, z, &t, Ja)) {
+        for (size_t i = 0; i < 3; i++)
+            for (size_t j = 0; j < 3; j++)
+                gsl_matrix_set(J, i, j, Ja[i][j]);
         return GSL_SUCCESS;
     }
     double f0buf[3], f1buf[3], xbuf[3];
@@ -512,19 +763,7 @@ static bool solve_straight(eq_ctx *c, double *V)
 #define EQ_GOAL_STALL 1e-9        /* accepted where the integrals' noise stops Newton */
 #define EQ_SLOW_GAIN 0.1          /* a step that gains less than a digit: fresh Jacobian */
 #define EQ_MAX_REFRESH 4
-#define EQ_BROYDEN_MIN_STEP 30   /* update the Jacobian on steps > this times the tolerance */
 #define EQ_NOISE_MARGIN 100       /* a residual this many tolerances up is above the noise */
-
-/* The unknowns of the fast path: n = 3, the scaled (V_o, V_i, s0); n = 1,
- * a pivot turn reduced by its point symmetry to V_o/U_o, with V_i = -V_o
- * and s0 = 0 (the lateral and longitudinal balances then hold exactly and
- * only the yaw balance is left, at one patch integral per evaluation). */
-static void unpack(const eq_ctx *c, int n, const double *z, double *V_o, double *V_i, double *s0)
-{
-    *V_o = c->U_ref * z[0];
-    *V_i = (n == 1) ? -*V_o : c->U_ref * z[1];
-    *s0 = (n == 1) ? 0.0 : c->s->vehicle.track_length * z[2];
-}
 
 /* The n scaled balances at z with the integrals at tol; false if the point
  * cannot be evaluated (or, for n = 1, the turn is not symmetric after all,
@@ -601,56 +840,103 @@ static bool solve_linear(int n, double A[3][3], double b[3], double x[3])
     return true;
 }
 
-/* The Jacobian at z by one-sided differences, all at the tolerance tol
+/* The Jacobian at z, where t is the evaluation at tolerance tol: from the
+ * derivatives when t has them, else by one-sided differences, all at tol
  * (the base point too: the differences are only smooth between integrals
- * on the same footing). F and t get the base point's balances. */
-static bool fd_jacobian(eq_ctx *c, int n, const double z[3], double tol, double F[3],
-                        eq_terms *t, double J[3][3])
+ * on the same footing; F and t then get the base point anew). */
+static bool jacobian_at(eq_ctx *c, int n, const double z[3], double tol, double F[3],
+                        eq_terms *t, double J[3][3], bool *analytic)
 {
+    *analytic = analytic_jacobian(c, n, z, t, J);
+    if (*analytic)
+        return true;
     double zh[3], Fh[3];
     eq_terms th;
-    if (!fast_eval(c, n, z, tol, F, t))
-        return false;
-    for (int j = 0; j < n; j++) {
+    const bool derivs = c->derivs;
+    c->derivs = false;
+    bool ok = fast_eval(c, n, z, tol, F, t);
+    for (int j = 0; j < n && ok; j++) {
         memcpy(zh, z, sizeof zh);
         zh[j] += EQ_FD_STEP_FAST;
-        if (!fast_eval(c, n, zh, tol, Fh, &th))
-            return false;
-        for (int i = 0; i < n; i++)
+        ok = fast_eval(c, n, zh, tol, Fh, &th);
+        for (int i = 0; i < n && ok; i++)
             J[i][j] = (Fh[i] - F[i]) / EQ_FD_STEP_FAST;
     }
-    return true;
+    c->derivs = derivs;
+    return ok;
 }
 
-/* Newton from z (n unknowns, see unpack) with a finite-difference Jacobian
- * on cheap integrals, updated by Broyden's formula after each step and
- * recomputed when a step gains less than a digit (a start 5-15 % off the
- * root moves the Jacobian enough for that). Steps that make the residual
- * grow are halved. Returns true with z at a point whose relative residual,
- * at the tight integrals, is <= EQ_GOAL_FAST (or <= EQ_GOAL_STALL where the
- * integrals' noise stops the progress); false if Newton does not get
- * there, and the caller searches. */
+/* Newton from z (n unknowns, see unpack). Each evaluation that is not yet
+ * at the tight tolerance brings the Jacobian with it (the patch integrals'
+ * derivatives from the same pass); a tight evaluation does not, since it is
+ * the last one unless its residual is still too large, when the next step
+ * reuses the Jacobian of the evaluation before (a chord step, a few 1e-4
+ * off near the root) or, if that step gains less than a digit, takes a
+ * fresh one. Each step's residual is integrated only as accurately as that
+ * step can use. Steps that make the residual grow are halved. Returns true
+ * with z at a point whose relative residual, at the tight integrals, is
+ * <= EQ_GOAL_FAST (or <= EQ_GOAL_STALL where the integrals' noise stops
+ * the progress); false if Newton does not get there, and the caller
+ * searches. */
 static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned *iterations)
 {
     double F[3], J[3][3];
     eq_terms t;
     double tol = fmax(tight, EQ_TOL_JACOBIAN);
-    if (!fd_jacobian(c, n, z, tol, F, &t, J))
-        return false;
+    bool ok = false;
+    /* the evaluation whose derivatives made J, and where (for a last step
+     * taken to first order) */
+    eq_terms tJ;
+    double zJ[3] = {0.0, 0.0, 0.0};
+    bool analytic = false;
+    c->derivs = true;
+    if (!fast_eval(c, n, z, tol, F, &t) || !jacobian_at(c, n, z, tol, F, &t, J, &analytic))
+        goto done;
+    if (analytic) {
+        tJ = t;
+        memcpy(zJ, z, sizeof zJ);
+    }
     double fnorm = max_abs(n, F);
+    bool j_here = true;             /* J was taken at z */
     unsigned refreshes = 0;
     for (unsigned it = 0; it < EQ_NEWTON_MAX; it++) {
-        if (tol <= tight && relative_residual(c, &t) <= EQ_GOAL_FAST)
-            return true;
+        if (tol <= tight && relative_residual(c, &t) <= EQ_GOAL_FAST) {
+            ok = true;
+            goto done;
+        }
         double A[3][3], b[3], dz[3];
         memcpy(A, J, sizeof A);
         for (int i = 0; i < n; i++)
             b[i] = -F[i];
         if (!solve_linear(n, A, b, dz))
-            return false;
+            goto done;
+        if (tol <= tight && analytic && tJ.reflected == t.reflected) {
+            /* from tight integrals, the step to first order: the point's
+             * integrals are these plus the derivatives times the step, if
+             * that adds little to their errors and J's derivatives are from
+             * close by */
+            double zl[3], V_o, V_i, s0, change, far = 0.0;
+            eq_terms tl;
+            for (int k = 0; k < n; k++) {
+                zl[k] = z[k] + dz[k];
+                far = fmax(far, fabs(z[k] - zJ[k]));
+            }
+            unpack(c, n, zl, &V_o, &V_i, &s0);
+            if (far <= EQ_TAYLOR_NEAR && balances_linear(c, &t, &tJ, V_o, V_i, s0, &tl, &change) &&
+                change <= EQ_TAYLOR_SHARE && relative_residual(c, &tl) <= EQ_GOAL_FAST &&
+                fmax(tl.po.rel_error, tl.pi.rel_error) <= c->user_tol) {
+                *iterations += 1;
+                memcpy(z, zl, (size_t)n * sizeof *z);
+                c->derivs = false;              /* tl has no derivatives of its own */
+                remember(c, V_o, V_i, s0, &tl);
+                ok = true;
+                goto done;
+            }
+        }
         /* the next residual should be ~EQ_CONTRACTION of this one: the
          * integrals need to resolve that, and no more */
         const double next_tol = fmin(fmax(EQ_CONTRACTION * fnorm, tight), EQ_TOL_LOOSEST);
+        c->derivs = next_tol > tight;
         double zn[3], Fn[3];
         eq_terms tn;
         bool better = false;
@@ -660,38 +946,43 @@ static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned 
             better = fast_eval(c, n, zn, next_tol, Fn, &tn) && max_abs(n, Fn) < fnorm;
         }
         *iterations += 1;
-        if (!better)    /* no progress: at the integrals' noise, or lost */
-            return tol <= tight && relative_residual(c, &t) <= EQ_GOAL_STALL;
-        const double gain = max_abs(n, Fn) / fnorm;
-        /* slow progress means a poor Jacobian only while the residual is
-         * well above the noise of the integrals it was measured with */
-        if (gain > EQ_SLOW_GAIN && fnorm > EQ_NOISE_MARGIN * tol && refreshes < EQ_MAX_REFRESH) {
-            /* slow: a fresh Jacobian at the new point (its base point is
-             * integrated at the Jacobian's tolerance; the step goes on
-             * from zn's own residual) */
-            double Fj[3];
-            eq_terms tj;
+        if (!better && !j_here && refreshes < EQ_MAX_REFRESH && !stopped(c)) {
+            /* a chord step that failed: a Jacobian at z, then again */
             refreshes++;
-            if (!fd_jacobian(c, n, zn, fmax(tight, EQ_TOL_JACOBIAN), Fj, &tj, J))
-                return false;
-        } else {
-            /* Broyden's update with the secant of this step, only for
-             * steps well above the integrals' noise, which would otherwise
-             * be divided by a tiny step */
-            double step = 0.0, dd = 0.0;
-            for (int k = 0; k < n; k++) {
-                const double d = zn[k] - z[k];
-                step = fmax(step, fabs(d));
-                dd += d * d;
+            c->derivs = true;
+            if (!fast_eval(c, n, z, tol, F, &t) || !jacobian_at(c, n, z, tol, F, &t, J, &analytic))
+                goto done;
+            if (analytic) {
+                tJ = t;
+                memcpy(zJ, z, sizeof zJ);
             }
-            if (step > EQ_BROYDEN_MIN_STEP * fmax(tol, next_tol)) {
-                for (int i = 0; i < n; i++) {
-                    double r = Fn[i] - F[i];
-                    for (int k = 0; k < n; k++)
-                        r -= J[i][k] * (zn[k] - z[k]);
-                    for (int k = 0; k < n; k++)
-                        J[i][k] += r * (zn[k] - z[k]) / dd;
+            j_here = true;
+            continue;
+        }
+        if (!better) {  /* no progress: at the integrals' noise, or lost */
+            ok = tol <= tight && relative_residual(c, &t) <= EQ_GOAL_STALL;
+            goto done;
+        }
+        const double gain = max_abs(n, Fn) / fnorm;
+        if (tn.po.has_derivatives && analytic_jacobian(c, n, zn, &tn, J)) {
+            j_here = analytic = true;
+            tJ = tn;
+            memcpy(zJ, zn, sizeof zJ);
+        } else {
+            j_here = false;
+            /* slow progress means a poor Jacobian only while the residual is
+             * well above the noise of the integrals it was measured with */
+            if (gain > EQ_SLOW_GAIN && fnorm > EQ_NOISE_MARGIN * tol && refreshes < EQ_MAX_REFRESH) {
+                refreshes++;
+                c->derivs = true;
+                if (!fast_eval(c, n, zn, next_tol, Fn, &tn) ||
+                    !jacobian_at(c, n, zn, next_tol, Fn, &tn, J, &analytic))
+                    goto done;
+                if (analytic) {
+                    tJ = tn;
+                    memcpy(zJ, zn, sizeof zJ);
                 }
+                j_here = true;
             }
         }
         memcpy(z, zn, sizeof zn);
@@ -700,7 +991,10 @@ static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned 
         tol = next_tol;
         fnorm = max_abs(n, F);
     }
-    return tol <= tight && relative_residual(c, &t) <= EQ_GOAL_STALL;
+    ok = tol <= tight && relative_residual(c, &t) <= EQ_GOAL_STALL;
+done:
+    c->derivs = false;
+    return ok;
 }
 
 /* Why a root of the balances found on cheap integrals is clearly no
@@ -944,10 +1238,13 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
     tt_track_state even;
     tt_track_state_paper(s, &even);
     c.p = even.pressure;                               /* scales only: W/2 uniform */
+    /* a CG height moves load with the centrifugal force (docs/model.md §12) */
+    c.loads_move = s->vehicle.cg_height != 0.0 && tt_track_centrifugal(s);
     double tl, tlong;
     tt_shear_strength(s, c.p, 1.0, &tl, &tlong);
     c.cap = fmax(tl, tlong) * s->vehicle.track_width * s->vehicle.track_length;
     const double tight_tol = fmin(EQ_PATCH_TOL, s->model.tolerance > 0 ? s->model.tolerance : EQ_PATCH_TOL);
+    c.user_tol = s->model.tolerance > 0 ? s->model.tolerance : 1e-6;
     c.tol = tight_tol;
     if (!(c.cap > 0.0))
         return no_solution(err, errlen, "the soil has no shear strength");

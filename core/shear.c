@@ -61,6 +61,24 @@ static void sinc_cos_small(double h, double *sinc, double *cosine)
     *cosine = 1.0 - z * cs;
 }
 
+/* d sinc(h)/dh = (cos h - sinc h)/h, which cancels for small h: there
+ * its series sum_k (-1)^k 2k h^(2k-1)/(2k+1)!, k = 1..7 (the first omitted
+ * term is below 1e-17 for |h| <= 1/2). */
+static double dsinc_of(double h, double sinc, double cosine)
+{
+    if (fabs(h) > 0.5)
+        return (cosine - sinc) / h;
+    const double z = h * h;
+    double d = -14.0 / 1307674368000.0;             /* k = 7: -14/15! */
+    d = 12.0 / 6227020800.0 + z * d;                /* 12/13! */
+    d = -10.0 / 39916800.0 + z * d;                 /* -10/11! */
+    d = 8.0 / 362880.0 + z * d;                     /* 8/9! */
+    d = -6.0 / 5040.0 + z * d;                      /* -6/7! */
+    d = 4.0 / 120.0 + z * d;                        /* 4/5! */
+    d = -2.0 / 6.0 + z * d;                         /* -2/3! */
+    return h * d;
+}
+
 void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
                         double yr, double yr_edge)
 {
@@ -74,20 +92,60 @@ void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
         sincos(h, &line->S, &line->C);
         line->sinc = line->S / h;
     }
+    line->h = h;
     line->t = t;
     line->yr = yr;
     line->belt_speed = belt_speed;
-}
-
-double tt_shear_line_displacement(const tt_shear_line *l, double wx)
-{
     /*   j_x = X (cos theta - 1) - y sin theta
      *   j_y = X sin theta + y cos theta - y_e
      * With X = wx/omega, h = theta/2, S = sin h, C = cos h, sinc h = S/h:
      *   X (cos theta - 1) = -2 wx t S^2/theta = -wx t S sinc(h)
      *   X sin theta       = wx t sinc(h) C
-     *   y cos theta - y_e = -U t - 2 y S^2          (y - y_e = -U t)      */
-    const double jx = -wx * l->t * l->S * l->sinc - 2.0 * l->yr * l->S * l->C;
-    const double jy = l->t * (wx * l->sinc * l->C - l->belt_speed) - 2.0 * l->yr * l->S * l->S;
+     *   y cos theta - y_e = -U t - 2 y S^2          (y - y_e = -U t)
+     * so j_x and j_y are affine in wx on a line */
+    const double S = line->S, C = line->C, sn = line->sinc;
+    line->ax = t * S * sn;
+    line->bx = 2.0 * yr * S * C;
+    line->ay = t * sn * C;
+    line->by = belt_speed * t + 2.0 * yr * S * S;
+}
+
+double tt_shear_line_displacement(const tt_shear_line *l, double wx)
+{
+    const double jx = -(wx * l->ax + l->bx);
+    const double jy = wx * l->ay - l->by;
     return sqrt(jx * jx + jy * jy);    /* (8) */
+}
+
+void tt_shear_line_init_d(tt_shear_line *line, double belt_speed, double omega,
+                          double yr, double yr_edge)
+{
+    tt_shear_line_init(line, belt_speed, omega, yr, yr_edge);
+    const double t = line->t, S = line->S, C = line->C, sn = line->sinc;
+    /* per unit omega, h = omega t/2 moves by t/2: dS = C t/2, dC = -S t/2,
+     * d sinc = sinc'(h) t/2 */
+    const double dS = 0.5 * t * C, dC = -0.5 * t * S;
+    const double dsn = 0.5 * t * dsinc_of(line->h, sn, C);
+    line->dax = t * (dS * sn + S * dsn);
+    line->dbx = 2.0 * yr * (dS * C + S * dC);
+    line->day = t * (dsn * C + sn * dC);
+    line->dby = 4.0 * yr * S * dS;
+    line->sx = 2.0 * S * C;             /* d/ds0, where d yr = -1 */
+    line->sy = 2.0 * S * S;
+}
+
+double tt_shear_line_displacement_d(const tt_shear_line *l, double wx, double x, double dj[3])
+{
+    const double jx = -(wx * l->ax + l->bx);
+    const double jy = wx * l->ay - l->by;
+    const double j = sqrt(jx * jx + jy * jy);
+    if (j == 0.0) {
+        dj[0] = dj[1] = dj[2] = 0.0;
+        return 0.0;
+    }
+    const double inv = 1.0 / j;
+    dj[0] = (jy * l->ay - jx * l->ax) * inv;                                    /* d/dv */
+    dj[1] = (jy * (x * l->ay + wx * l->day - l->dby) - jx * (x * l->ax + wx * l->dax + l->dbx)) * inv;
+    dj[2] = (jx * l->sx + jy * l->sy) * inv;                                    /* d/ds0 */
+    return j;
 }

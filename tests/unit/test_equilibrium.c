@@ -434,13 +434,13 @@ static void test_near_matches_cold(void **state)
 static void test_sweep_residuals(void **state)
 {
     (void)state;
-    const int modes[2] = {TT_MODE_BRAKE, TT_MODE_GENERAL};
+    const int modes[3] = {TT_MODE_BRAKE, TT_MODE_PIVOT, TT_MODE_GENERAL};
     static tt_sweep_point pts[21];
-    for (int m = 0; m < 2; m++) {
+    for (int m = 0; m < 3; m++) {
         tt_scenario s = predicted(modes[m]);
         s.model.centrifugal = true;
         assert_int_equal(tt_sweep(&s, tt_param_find("soil.cohesion"), 3000.0, 5000.0, 21, pts), TT_OK);
-        double worst = 0.0, solver = 0.0;
+        double worst = 0.0, solver = 0.0, stated = 0.0;
         for (int k = 0; k < 21; k++) {
             assert_int_equal(pts[k].status, TT_OK);
             tt_scenario sk = s;
@@ -460,9 +460,21 @@ static void test_sweep_residuals(void **state)
             for (int j = 0; j < 3; j++)
                 worst = fmax(worst, res[j]);
             solver = fmax(solver, pts[k].result.residual);
+            /* the point's reported integrals (the last Newton step may have
+             * been taken to first order) within their stated errors */
+            const tt_track_result *tr[2] = {&pts[k].result.outer, &pts[k].result.inner};
+            const tt_track_kinematics *tk[2] = {&eq.kin.outer, &eq.kin.inner};
+            for (int j = 0; j < 2; j++) {
+                tt_patch_result exact;
+                patch_at(&sk, tk[j], eq.kin.yaw_rate, eq.offset_s0, tk[j]->slip, &exact);
+                assert_true(fabs(tr[j]->MT - exact.MT) <= tr[j]->err_MT + 1e-11 * fabs(exact.MT));
+                assert_true(fabs(tr[j]->Fy - exact.Fy) <= tr[j]->err_Fy + 1e-11 * fabs(exact.Fy));
+                assert_true(fabs(tr[j]->Fx - exact.Fx) <= tr[j]->err_Fx + 1e-11 * fabs(exact.Fx) + 1e-9);
+                stated = fmax(stated, tr[j]->patch.rel_error);
+            }
         }
-        printf("    cohesion sweep, mode %d: worst solver residual %.2e, recomputed %.2e\n", modes[m],
-               solver, worst);
+        printf("    cohesion sweep, mode %d: worst solver residual %.2e, recomputed %.2e; integrals "
+               "within their estimates, the worst %.1e relative\n", modes[m], solver, worst, stated);
         assert_true(solver <= 4e-9);
         assert_true(worst <= 1e-8);
     }
@@ -560,8 +572,18 @@ static void test_budget_spent_says_so(void **state)
             tt_budget_init(&b, limits[k], NULL, NULL);
             const tt_status st = tt_evaluate_with(&s, NULL, &b, &r);
             assert_true(b.used <= limits[k]);
-            /* a patch that ran into the budget keeps its value, flagged */
-            assert_true(st == TT_ERR_BUDGET || st == TT_ERR_ACCURACY);
+            /* a patch that ran into the budget keeps its value, flagged;
+             * a budget just short of the full solve's may also steer it
+             * onto a cheaper path (each patch may take a share of the
+             * limit: a capped integral in the cheap search stage is
+             * flagged, not fatal), and then the answer is the same turn */
+            if (st == TT_OK) {
+                assert_true(limits[k] > full.evaluations / 2);
+                assert_true(fabs(r.turning_radius - full.turning_radius) <= 1e-6 * full.turning_radius);
+                assert_true(fabs(r.outer.T - full.outer.T) <= 1e-6 * fabs(full.outer.T));
+            } else {
+                assert_true(st == TT_ERR_BUDGET || st == TT_ERR_ACCURACY);
+            }
             if (st == TT_ERR_BUDGET)
                 assert_non_null(strstr(r.message, "work budget"));
             tt_budget_init(&b2, limits[k], NULL, NULL);
@@ -599,12 +621,12 @@ static void test_cancel_stops_the_work(void **state)
     assert_int_equal(tt_evaluate(&s, &full), TT_OK);
     assert_true(b.used < full.evaluations);
 
-    /* an imposed brake sweep of 101 points (about 0.1 M evaluations),
-     * cancelled at the sixth poll */
+    /* an imposed brake sweep of 101 points (about 45 000 evaluations, a
+     * poll every 8192), cancelled at the third poll */
     s = predicted(TT_MODE_BRAKE);
     s.model.kinematics = TT_KIN_IMPOSED;
     static tt_sweep_point pts[101];
-    calls = 6;
+    calls = 3;
     tt_budget_init(&b, TT_BUDGET_UNLIMITED, cancel_on_call, &calls);
     assert_int_equal(tt_sweep_with(&s, tt_param_find("turn.slip_outer"), 0.05, 0.9, 101, &b, pts),
                      TT_OK);

@@ -246,11 +246,11 @@ static void paper_inputs_are_the_paper(void **state)
     }
 }
 
-/* A linear distribution with a vanishing offset tends to the uniform one:
- * at d = 1e-12 L the outer track's integrals (the same cubature cells)
- * agree to 1e-12. The locked inner track's uniform patch is integrated in
- * closed form and its varying one by cubature (core/patch.c): they agree
- * to the tolerance, inside each other's error estimates. */
+/* A linear distribution with a vanishing offset tends to the uniform one.
+ * A uniform patch takes its fully mobilised part (all of it for the
+ * locked inner track) in closed form and a varying one the cubature of
+ * all of it (core/patch.c): they agree to the tolerance, inside each
+ * other's error estimates. */
 static void linear_tends_to_uniform(void **state)
 {
     (void)state;
@@ -262,8 +262,9 @@ static void linear_tends_to_uniform(void **state)
     s.vehicle.cg_offset = 1.5e-12;
     assert_int_equal(tt_evaluate(&s, &l), TT_OK);
     assert_false(tt_pressure_is_uniform(&l.outer.state.profile));
-    assert_true(fabs(l.outer.MT - u.outer.MT) <= 1e-12 * u.outer.MT);
-    assert_true(fabs(l.outer.Fy - u.outer.Fy) <= 1e-12 * fabs(u.outer.Fy));
+    assert_true(fabs(l.outer.MT - u.outer.MT) <= l.outer.err_MT + u.outer.err_MT);
+    assert_true(fabs(l.outer.Fy - u.outer.Fy) <= l.outer.err_Fy + u.outer.err_Fy);
+    assert_true(fabs(l.outer.MT - u.outer.MT) <= 1e-6 * u.outer.MT);
     assert_true(fabs(l.inner.MT - u.inner.MT) <= l.inner.err_MT + u.inner.err_MT + 1e-12 * u.inner.MT);
     assert_true(fabs(l.inner.MT - u.inner.MT) <= 1e-6 * u.inner.MT);
     assert_true(fabs(l.outer.T - u.outer.T) <= 1e-6 * u.outer.T);
