@@ -115,6 +115,46 @@ static bool file_exists(const char *path)
     return stat(path, &st) == 0;
 }
 
+/* The rows from `from` to the status line (the row above the key bar)
+ * as one text, as a question wrapped over them reads: trailing blanks
+ * dropped, a row that fills the width run on into the next (a word cut
+ * there), the others joined by one blank. */
+static void rows_joined(scr_session *s, int from, char *buf, size_t len)
+{
+    size_t n = 0;
+    buf[0] = '\0';
+    bool run_on = true;
+    for (int r = from < 0 ? 0 : from; r <= scr_rows(s) - 2; r++) {
+        char row[4096];
+        scr_row(s, r, row, sizeof row);
+        size_t k = strlen(row);
+        while (k > 0 && row[k - 1] == ' ') k--;
+        row[k] = '\0';
+        int cols = 0;
+        for (size_t i = 0; i < k; i++) cols += ((unsigned char)row[i] & 0xC0) != 0x80;
+        if (n > 0 && !run_on && n + 1 < len) buf[n++] = ' ';
+        n += (size_t)snprintf(buf + n, n < len ? len - n : 0, "%s", row);
+        if (n >= len) { buf[len - 1] = '\0'; return; }
+        run_on = cols >= scr_cols(s);
+    }
+}
+
+/* Wait until the question text shows whole, wrapped over the rows above
+ * the key bar if need be (the last `rows` of them). */
+static bool wait_question(scr_session *s, const char *text, int rows)
+{
+    static char joined[32 * 1024];
+    double end = scr_now_ms() + SCR_TIMEOUT_MS;
+    do {
+        rows_joined(s, scr_rows(s) - 1 - rows, joined, sizeof joined);
+        if (strstr(joined, text)) return true;
+        scr_pump(s, 30);
+    } while (scr_now_ms() < end);
+    return false;
+}
+#define WAIT_QUESTION(s, text, rows) \
+    CHECK(wait_question((s), (text), (rows)), "the question \"%s\" is not shown whole", (text))
+
 static void quit_without_saving(scr_session *s)
 {
     scr_send(s, "q");
@@ -344,7 +384,7 @@ static void save_and_reload_in(const char *home)
     WAIT(s, "[modified]");
     scr_send(s, ":load screentest" KEY_S_ENTER);
     /* loading over unsaved changes asks first; 'y' loads */
-    WAIT(s, "anyway? (y/n)");
+    WAIT(s, "and lose your unsaved changes? (y/n)");
     scr_send(s, "y");
     WAIT_GONE(s, "[modified]");
     WAIT(s, "preset: screentest");
@@ -400,12 +440,12 @@ static void test_quit_question(void)
     scr_send(s, "+");
     WAIT(s, "[modified]");
     scr_send(s, "q");
-    WAIT(s, "Unsaved changes. Save before quitting? (y/n/c)");
+    WAIT(s, "Save your changes before quitting? (y/n/c) — the scenario has unsaved changes");
     scr_send(s, "c");                       /* cancel: back to work */
-    WAIT_GONE(s, "Save before quitting?");
+    WAIT_GONE(s, "Save your changes before quitting?");
     WAIT(s, "[modified]");                  /* cancel keeps the change */
     scr_send(s, KEY_S_F10);
-    WAIT(s, "Save before quitting?");
+    WAIT(s, "Save your changes before quitting?");
     scr_send(s, "n");
     int st = -1;
     CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st), "did not exit after 'n'");
@@ -504,6 +544,32 @@ static void test_fieldcheck_overlay(void)
     scr_close(s);
 }
 
+/* A long :fieldcheck FILE shows on the status line what runs and for how
+ * long; a key stops it, and the hint repeats the command with its file (a
+ * bare :fieldcheck checks the runs entered with :measure instead). */
+static void test_fieldcheck_interrupted(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    char path[600];
+    snprintf(path, sizeof path, "%s/many-runs.csv", scr_home(s));
+    FILE *f = fopen(path, "w");
+    CHECK(f, "cannot write %s", path);
+    fprintf(f, "run,mode,slip_outer,inner_ground_speed,sinkage,T_outer,T_inner\n");
+    for (int k = 0; k < 2000; k++)   /* ~10 s of field check and calibrations */
+        fprintf(f, "R%d,brake,%.3f,0.05,8 cm,%d,%d\n", k, 0.2 + 0.5 * (k % 97) / 97.0, 500 + k % 83, 520 + k % 71);
+    fclose(f);
+    scr_send(s, ":fieldcheck ~/many-runs.csv" KEY_S_ENTER);   /* the file as typed, ~ and all */
+    WAIT(s, ":fieldcheck ~/many-runs.csv: 2000 runs — ");
+    WAIT(s, " s; any key stops it");
+    scr_send(s, KEY_S_ESC);
+    WAIT(s, ":fieldcheck interrupted by a key; :fieldcheck ~/many-runs.csv runs it again");
+    CHECK(!scr_has_text(s, "MAPE"), "the report was shown after all");
+    quit_without_saving(s);
+    scr_close(s);
+}
+
 static bool screen_has_braille(scr_session *s)
 {
     char row[4096];
@@ -535,6 +601,21 @@ static void test_ascii_fallback(void)
     WAIT(s, "F1Help");
     WAIT(s, "slip ratio sigma_o");
     CHECK(!screen_has_braille(s), "braille on an ASCII terminal");
+    /* where M_o (#) and M_i (o) run through the same cells, left of the
+     * operating point (@), both show */
+    WAIT(s, "#M_o  oM_i");
+    scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
+    int legend = scr_find_row(s, "#M_o  oM_i");
+    bool both = false;
+    for (int r = scr_find_row(s, "Turning resistance"); r > 0 && r < legend && !both; r++) {
+        char row[4096];
+        scr_row(s, r, row, sizeof row);
+        char *at = strchr(row + 42, '@');
+        if (!at) continue;
+        *at = '\0';
+        both = strstr(row + 42, "#o#o") != NULL;
+    }
+    CHECK(both, "M_o (#) hidden under M_i (o) left of the operating point in ASCII");
     quit_without_saving(s);
     scr_close(s);
 }
@@ -553,6 +634,71 @@ static void test_help(void)
     scr_close(s);
 }
 
+
+/* At 80 columns the help wraps its long lines under their description,
+ * nothing cut with "…": the unit rules of :set and :measure read whole. */
+static void test_help_wrapped_at_80(void)
+{
+    scr_session *s = start(24, 80, NULL);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    scr_send(s, KEY_S_F1);
+    WAIT(s, "previous field");
+    enum { MAXL = 400 };
+    static char lines[MAXL][256];
+    int top = 0, last = -1, n = 0;
+    for (int page = 0; page < 40; page++) {
+        scr_wait_quiet(s, 60, SCR_TIMEOUT_MS);
+        char bar[4096];
+        scr_row(s, scr_rows(s) - 1, bar, sizeof bar);
+        CHECK(sscanf(bar, " Help %d/%d", &top, &last) == 2, "no help bar: '%s'", bar);
+        for (int r = 0; r < scr_rows(s) - 1 && top - 1 + r < MAXL; r++) {
+            scr_row(s, r, lines[top - 1 + r], sizeof lines[0]);
+            char *l = lines[top - 1 + r];
+            size_t k = strlen(l);
+            while (k > 0 && l[k - 1] == ' ') k--;
+            CHECK(k < strlen("…") || strncmp(l + k - strlen("…"), "…", strlen("…")) != 0, "help row cut: '%s'", l);
+            if (top - 1 + r + 1 > n) n = top - 1 + r + 1;
+        }
+        if (top == last) break;
+        scr_send(s, " ");
+        char want[64];
+        snprintf(want, sizeof want, " Help %d/", top + scr_rows(s) - 2 > last ? last : top + scr_rows(s) - 2);
+        WAIT(s, want);
+    }
+    CHECK(top == last && n > 100, "did not page to the end (%d of %d, %d rows)", top, last, n);
+    /* a row goes on under its description: join the rows that do */
+    static const char *const whole[] = {
+        "   :set KEY=VALUE     e.g. :set soil.cohesion=12kPa (no unit: SI, not the shown unit)",
+        "   :measure T_o=T T_i=T [E6] add a measured run at the current point (no unit: N·m)",
+        "   :fieldcheck [FILE] [E6] predicted vs measured, MAPE, calibration (no FILE: entered runs)",
+        "   z                  plot in the whole window and back (projector view; other keys still work)",
+    };
+    for (size_t w = 0; w < sizeof whole / sizeof whole[0]; w++) {
+        char head[32];
+        snprintf(head, sizeof head, "%.22s", whole[w]);
+        bool found = false;
+        for (int i = 0; i < n && !found; i++) {
+            if (strncmp(lines[i], head, strlen(head)) != 0) continue;
+            char joined[1024];
+            size_t k = strlen(lines[i]);
+            while (k > 0 && lines[i][k - 1] == ' ') k--;
+            snprintf(joined, sizeof joined, "%.*s", (int)k, lines[i]);
+            for (int j = i + 1; j < n && strncmp(lines[j], "                      ", 22) == 0 && lines[j][22] != ' '; j++) {
+                k = strlen(lines[j]);
+                while (k > 0 && lines[j][k - 1] == ' ') k--;
+                snprintf(joined + strlen(joined), sizeof joined - strlen(joined), " %.*s", (int)(k - 22), lines[j] + 22);
+            }
+            CHECK(strcmp(joined, whole[w]) == 0, "help row reads '%s', not '%s'", joined, whole[w]);
+            found = true;
+        }
+        CHECK(found, "no help row '%s'", head);
+    }
+    scr_send(s, "q");
+    WAIT(s, "F1Help");
+    quit_without_saving(s);
+    scr_close(s);
+}
 
 /* ---- figures at every size: 'z', marks, ticks, the wide layout ----------- */
 
@@ -1094,7 +1240,8 @@ static bool wait_row_holds(scr_session *s, const char *const *parts)
 
 /* b pins the default brake turn, m makes it a pivot turn: every row
  * shows the pivot value and its change against the brake turn, as the
- * core computes both; at 120 columns the baseline's value too. */
+ * core computes both; from 100 columns the baseline's value too; the E5
+ * gap row is there at every size. */
 static void test_baseline_compare(void)
 {
     tt_scenario brake, pivot;
@@ -1103,8 +1250,11 @@ static void test_baseline_compare(void)
     pivot.turn.mode = TT_MODE_PIVOT;
     tt_result rb, rp;
     CHECK(tt_evaluate(&brake, &rb) == TT_OK && tt_evaluate(&pivot, &rp) == TT_OK, "core evaluation failed");
-    for (int size = 0; size < 2; size++) {
-        scr_session *s = size ? start(40, 120, NULL) : start(24, 80, NULL);
+    static const int sizes[][2] = { { 24, 80 }, { 30, 100 }, { 40, 120 }, { 40, 150 } };
+    for (size_t z = 0; z < sizeof sizes / sizeof sizes[0]; z++) {
+        const int nrows = sizes[z][0], ncols = sizes[z][1];
+        const bool size = ncols >= 100;   /* the baseline's value shown */
+        scr_session *s = start(nrows, ncols, NULL);
         CHECK(s, "cannot start");
         WAIT(s, "F1Help");
         scr_send(s, "b");
@@ -1130,8 +1280,18 @@ static void test_baseline_compare(void)
             const char *narrow[] = { rows[k].label, no, po, ni, pi, NULL };
             const char *wide[] = { rows[k].label, no, bo, po, ni, bi, pi, NULL };
             CHECK(wait_row_holds(s, size ? wide : narrow), "%dx%d: row %s does not show %s %s %s / %s %s %s",
-                  size ? 120 : 80, size ? 40 : 24, rows[k].label, no, size ? bo : "", po, ni, size ? bi : "", pi);
+                  ncols, nrows, rows[k].label, no, size ? bo : "", po, ni, size ? bi : "", pi);
         }
+        char go[32], gi[32], gbo[32], gbi[32];
+        result_text(go, sizeof go, 100 * rp.outer.gap_relative);
+        result_text(gi, sizeof gi, 100 * rp.inner.gap_relative);
+        result_text(gbo, sizeof gbo, 100 * rb.outer.gap_relative);
+        result_text(gbi, sizeof gbi, 100 * rb.inner.gap_relative);
+        const char *gap_narrow[] = { "gap ", "%", go, gi, NULL };
+        const char *gap_wide[] = { "gap ", "%", go, gbo, gi, gbi, NULL };
+        CHECK(wait_row_holds(s, size ? gap_wide : gap_narrow), "%dx%d: the gap row (%s %s / %s %s) is not shown",
+              ncols, nrows, go, size ? gbo : "", gi, size ? gbi : "");
+        CHECK(!scr_has_text(s, "↓"), "%dx%d: a row is marked as not shown", ncols, nrows);
         /* R_s and ω_s: a pivot turn has R_s = 0, -100 % of the brake turn's */
         char yaw[32], yp[32];
         result_text(yaw, sizeof yaw, rp.yaw_rate);
@@ -1144,6 +1304,54 @@ static void test_baseline_compare(void)
         WAIT(s, "cleared");
         WAIT_GONE(s, "Results vs");
         WAIT(s, "Results — paper's model");
+        quit_without_saving(s);
+        scr_close(s);
+    }
+}
+
+/* The mirrored turn against the baseline: the numbers differ in their
+ * last bits, and no change reads "-0.0" (nor a change of 1e-16). */
+static void test_baseline_mirror_no_negative_zero(void)
+{
+    static const int sizes[][2] = { { 24, 80 }, { 40, 120 } };
+    for (size_t z = 0; z < 2; z++) {
+        scr_session *s = start(sizes[z][0], sizes[z][1], NULL);
+        CHECK(s, "cannot start");
+        WAIT(s, "F1Help");
+        scr_send(s, "b");
+        WAIT(s, "baseline pinned");
+        scr_send(s, ":set turn.direction=right" KEY_S_ENTER);
+        WAIT(s, "brake turn, right");
+        scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
+        const char *mt[] = { "M_T ", "+0.0%", "+0.0%", NULL };
+        CHECK(wait_row_holds(s, mt), "%dx%d: M_T does not show +0.0%% twice", sizes[z][1], sizes[z][0]);
+        CHECK(!scr_has_text(s, "-0.0") && !scr_has_text(s, "e-1"), "%dx%d: a change of nothing shown as -0.0 or "
+              "1e-16", sizes[z][1], sizes[z][0]);
+        quit_without_saving(s);
+        scr_close(s);
+    }
+}
+
+/* Rows the results panel has no room for are marked with ↓ at its foot;
+ * a taller window shows them, unmarked. */
+static void test_results_rows_dropped_marked(void)
+{
+    static const int sizes[][2] = { { 24, 80 }, { 60, 80 } };
+    for (size_t z = 0; z < 2; z++) {
+        scr_session *s = start(sizes[z][0], sizes[z][1], NULL);
+        CHECK(s, "cannot start");
+        WAIT(s, "F1Help");
+        scr_send(s, ":set model.kinematics=predicted" KEY_S_ENTER);
+        WAIT(s, "T_eq");
+        scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
+        const bool tall = z == 1;
+        CHECK(scr_has_text(s, "equilibrium residual") == tall, "%dx%d: the residual row %s", sizes[z][1],
+              sizes[z][0], tall ? "is not shown" : "is shown");
+        const int foot = scr_find_row(s, "Turning resistance") - 1;
+        char row[4096];
+        scr_row(s, foot, row, sizeof row);
+        CHECK((strstr(row, "↓") != NULL) == !tall, "%dx%d: the panel's foot '%s' %s", sizes[z][1], sizes[z][0], row,
+              tall ? "is marked" : "is not marked");
         quit_without_saving(s);
         scr_close(s);
     }
@@ -1451,7 +1659,7 @@ static void test_undo_redo(void)
     st[n + 1] = pr.scenario; n++;
     snprintf(cmd, sizeof cmd, ":load %s" KEY_S_ENTER, teach);
     scr_send(s, cmd);
-    WAIT(s, "anyway? (y/n)");
+    WAIT(s, "and lose your unsaved changes? (y/n)");
     scr_send(s, "y");
     WAIT(s, "preset: teaching");
     snprintf(cmd, sizeof cmd, ":load %s" KEY_S_ENTER, bad);
@@ -1577,6 +1785,26 @@ static void test_messages(void)
     WAIT(s, "No such file");   /* the end of the message, cut on the status line */
     scr_send(s, KEY_S_ESC);
     WAIT_GONE(s, "Recent messages");
+    /* many messages later, M still opens at the newest one (the list is "newest last") */
+    for (int k = 0; k < 40; k++) {
+        char cmd[64];
+        snprintf(cmd, sizeof cmd, ":set vehicle.mass=%dkg" KEY_S_ENTER, 3000 + k);
+        scr_send(s, cmd);
+    }
+    WAIT(s, "vehicle.mass = 3039 kg");
+    scr_send(s, ":load /no/such/folder/with/a/rather/long/name/for/the/status/line/newest.ini" KEY_S_ENTER);
+    WAIT(s, "(y/n)");   /* the changes would be lost: asked first */
+    scr_send(s, "y");
+    WAIT(s, "… M shows all");
+    scr_send(s, "M");
+    WAIT(s, "Recent messages");
+    WAIT(s, "such file or directory");   /* the end of the newest message */
+    CHECK(!scr_has_text(s, "preset.ini"), "the list opened at the oldest messages");
+    scr_send(s, "k");   /* and scrolls back from there */
+    scr_send(s, "g");
+    WAIT(s, "preset.ini");
+    scr_send(s, KEY_S_ESC);
+    WAIT_GONE(s, "Recent messages");
     quit_without_saving(s);
     scr_close(s);
 }
@@ -1628,8 +1856,8 @@ static void test_shipped_preset_not_shadowed_silently(void)
     scr_send(s, KEY_S_ESC);
     WAIT(s, "save cancelled");
     scr_send(s, ":saveas paddy-38-brake" KEY_S_ENTER);
-    WAIT(s, "your file will shadow it");
-    WAIT(s, "(y/n)");
+    WAIT_QUESTION(s, "Save as paddy-38-brake, the name of a shipped preset? (y/n) — your file will shadow it "
+                  "(shipped:paddy-38-brake still loads the shipped one)", 2);
     char user[512];
     snprintf(user, sizeof user, "%s/.local/share/trackturn/presets/paddy-38-brake.ini", scr_home(s));
     CHECK(!file_exists(user), "written before the answer");
@@ -1645,6 +1873,64 @@ static void test_shipped_preset_not_shadowed_silently(void)
     WAIT_GONE(s, "(yours, shadows shipped)");
     quit_without_saving(s);
     scr_close(s);
+}
+
+/* F3 lists the presets that load: a name with a control character or a
+ * byte that is not UTF-8 is shown escaped in its column, the rows under
+ * it untouched; a folder, a FIFO or a dangling link named *.ini is not
+ * offered. */
+static void test_preset_list_shows_names_escaped(void)
+{
+    char home[256];
+    CHECK(scr_home_new(home, sizeof home), "cannot make a throwaway home");
+    char dir[512], path[700];
+    snprintf(dir, sizeof dir, "%s/.local/share/trackturn/presets", home);
+    const char *const made[] = { ".local", ".local/share", ".local/share/trackturn", ".local/share/trackturn/presets" };
+    for (size_t i = 0; i < sizeof made / sizeof made[0]; i++) {
+        snprintf(path, sizeof path, "%s/%s", home, made[i]);
+        mkdir(path, 0700);
+    }
+    const char *const files[] = { "evil\x1b[2Jname.ini", "bad\xff" "byte.ini", "binp.ini", "fine.ini" };
+    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
+        snprintf(path, sizeof path, "%s/%s", dir, files[i]);
+        write_file(path, "[soil]\ncohesion = 5 kPa\n");
+    }
+    snprintf(path, sizeof path, "%s/fifo.ini", dir);
+    CHECK(mkfifo(path, 0600) == 0, "mkfifo %s", path);
+    snprintf(path, sizeof path, "%s/dirp.ini", dir);
+    CHECK(mkdir(path, 0700) == 0, "mkdir %s", path);
+    snprintf(path, sizeof path, "%s/dangling.ini", dir);
+    CHECK(symlink("/nonexistent/x.ini", path) == 0, "symlink %s", path);
+    scr_session *s = scr_open(binary, NULL, 24, 80, NULL, home);
+    cur_session = s;
+    CHECK(s, "cannot start");
+    WAIT(s, "built-in default");
+    scr_send(s, KEY_S_F3);
+    WAIT(s, "Load a preset");
+    WAIT(s, "j/k move  Enter load");   /* the bar under the list: drawn last */
+    scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
+    int evil = scr_find_row(s, "evil^[[2Jname"), bad = scr_find_row(s, "bad\\xffbyte");
+    int binp = scr_find_row(s, "  binp ");
+    CHECK(evil > 0 && bad > 0 && binp > 0, "rows: evil %d, bad %d, binp %d", evil, bad, binp);
+    char row[4096], want[200];
+    snprintf(want, sizeof want, "  %-32s %-16s ", "evil^[[2Jname", "yours");
+    scr_row(s, evil, row, sizeof row);
+    CHECK(strncmp(row, want, strlen(want)) == 0, "the escaped name is not in its column: '%s'", row);
+    CHECK(strstr(row, "/evil^[[2Jname.ini"), "its file is not shown whole: '%s'", row);
+    snprintf(want, sizeof want, "  %-32s %-16s ", "bad\\xffbyte", "yours");
+    scr_row(s, bad, row, sizeof row);
+    CHECK(strncmp(row, want, strlen(want)) == 0, "the escaped name is not in its column: '%s'", row);
+    for (int r = 2; r < 22; r++) {   /* nothing wrapped onto the next row's first column */
+        scr_row(s, r, row, sizeof row);
+        CHECK(row[0] == ' ', "row %d starts with '%c': '%s'", r, row[0], row);
+    }
+    CHECK(!scr_has_text(s, "fifo") && !scr_has_text(s, "dirp") && !scr_has_text(s, "dangling"),
+          "a FIFO, a folder or a dangling link is offered as a preset");
+    scr_send(s, KEY_S_ESC);
+    WAIT_GONE(s, "Load a preset");
+    quit_without_saving(s);
+    scr_close(s);
+    scr_home_remove(home);
 }
 
 /* Someone else's edit since the load is not overwritten unasked; :saveas
@@ -1667,15 +1953,16 @@ static void test_save_conflicts(void)
     WAIT(s, "[modified]");
     write_file(path, "[soil]\ncohesion = 9 kPa ; edited by a colleague\n");
     scr_send(s, KEY_S_F2);
-    WAIT(s, "changed on disk since it was loaded");
-    WAIT(s, "(o)verwrite, (r)eload, (s)ave as, (c)ancel?");
+    WAIT(s, "Overwrite the newer file on disk? (o)verwrite, (r)eload, (s)ave as, (c)ancel —");
+    WAIT(s, "changed since it was loaded");
     scr_send(s, "c");
     WAIT(s, "not saved");
+    WAIT_GONE(s, "(o)verwrite");
     CHECK(file_has(path, "9 kPa ; edited by a colleague"), "the colleague's edit was touched");
     scr_send(s, KEY_S_F2);
     WAIT(s, "(o)verwrite");
     scr_send(s, "o");
-    WAIT(s, "saved");
+    WAIT(s, "saved /");
     CHECK(file_has(path, "cohesion = 7 kPa ; edited by a colleague"), "overwrite did not write our value "
           "into their file");
     /* :saveas onto a file that is not a preset: refused, no question */
@@ -1690,7 +1977,7 @@ static void test_save_conflicts(void)
     write_file(other, "[vehicle]\nmass = 3 t\n");
     snprintf(cmd, sizeof cmd, ":saveas %s" KEY_S_ENTER, other);
     scr_send(s, cmd);
-    WAIT(s, "Replace it?");
+    WAIT(s, "Replace the preset that is there? (y/n) — ");
     scr_send(s, "n");
     WAIT(s, "not saved");
     CHECK(file_has(other, "mass = 3 t"), "other.ini replaced after 'n'");
@@ -1698,6 +1985,112 @@ static void test_save_conflicts(void)
     scr_send(s, ":load default" KEY_S_ENTER);
     WAIT(s, "preset: default");
     WAIT(s, "loaded the built-in default scenario");
+    quit_without_saving(s);
+    scr_close(s);
+    scr_home_remove(home);
+}
+
+/* :saveas PATH whose file name has no extension writes PATH.ini (F3 lists
+ * *.ini); a name with an extension is written as given. */
+static void test_saveas_adds_ini(void)
+{
+    char home[256];
+    CHECK(scr_home_new(home, sizeof home), "cannot make a throwaway home");
+    scr_session *s = start(24, 80, home);
+    CHECK(s, "cannot start");
+    WAIT(s, "F1Help");
+    char cmd[700], path[600], want[700];
+    snprintf(path, sizeof path, "%s/field-day", home);
+    snprintf(cmd, sizeof cmd, ":saveas %s" KEY_S_ENTER, path);
+    scr_send(s, cmd);
+    snprintf(want, sizeof want, "saved %s.ini", path);
+    WAIT(s, want);
+    CHECK(!file_exists(path), "%s written without .ini", path);
+    snprintf(want, sizeof want, "%s.ini", path);
+    CHECK(file_exists(want), "%s not written", want);
+    WAIT(s, "preset: field-day");
+    snprintf(path, sizeof path, "%s/day.v2.conf", home);
+    snprintf(cmd, sizeof cmd, ":saveas %s" KEY_S_ENTER, path);
+    scr_send(s, cmd);
+    snprintf(want, sizeof want, "saved %s", path);
+    WAIT(s, want);
+    CHECK(file_exists(path), "%s not written as given", path);
+    quit_without_saving(s);
+    scr_close(s);
+    scr_home_remove(home);
+}
+
+/* A question longer than the status line shows whole at 80x24, question
+ * first and the file named once, over as many rows as it needs; the
+ * panels under it come back after the answer, and the message list keeps
+ * the question and the answer given. */
+static void test_question_shown_whole(void)
+{
+    char home[256];
+    CHECK(scr_home_new(home, sizeof home), "cannot make a throwaway home");
+    char dir[512], path[600];
+    snprintf(dir, sizeof dir, "%s/a-rather-long-folder-name-for-presets", home);
+    mkdir(dir, 0700);
+    snprintf(dir + strlen(dir), sizeof dir - strlen(dir), "/and-one-more-level-of-folders-below-it");
+    mkdir(dir, 0700);
+    snprintf(path, sizeof path, "%s/mine.ini", dir);
+    write_file(path, "[soil]\ncohesion = 6 kPa ; measured in May\n");
+    const char *args[] = { path, NULL };
+    scr_session *s = scr_open(binary, args, 24, 80, NULL, home);
+    cur_session = s;
+    CHECK(s, "cannot start");
+    WAIT(s, "preset: mine");
+    scr_send(s, ":set soil.cohesion=7kPa" KEY_S_ENTER);
+    WAIT(s, "[modified]");
+    FILE *f = fopen(path, "a");   /* someone breaks the file meanwhile */
+    CHECK(f, "cannot append to %s", path);
+    fputs("[soil\n", f);
+    fclose(f);
+    scr_send(s, KEY_S_F2);
+    WAIT(s, "(o)verwrite");
+    scr_send(s, "o");
+    char want[2048];
+    snprintf(want, sizeof want, "Write it anew without its comments? (y/n) — the comments and layout of %s cannot be "
+             "kept: line 3: section header without ']'", path);
+    WAIT_QUESTION(s, want, 6);
+    static char joined[32 * 1024];
+    rows_joined(s, 0, joined, sizeof joined);
+    CHECK(strstr(strstr(joined, path) + 1, path) == NULL, "the file is named twice");
+    CHECK(file_has(path, "measured in May"), "written before the answer");
+    scr_send(s, "y");
+    WAIT(s, "saved /");
+    CHECK(file_has(path, "cohesion = 7 kPa") && !file_has(path, "measured in May"), "not written anew");
+    WAIT(s, "Z0 = 8 cm");   /* the plot's legend, under the question, is back */
+    scr_send(s, "M");
+    WAIT(s, "Recent messages");
+    WAIT(s, "Write it anew without its comments? (y/n) — the comments");
+    WAIT(s, "answered y (yes) to: Write it anew without its comments?");
+    WAIT(s, "answered o (overwrite) to: Overwrite the newer file on disk?");
+    scr_send(s, KEY_S_ESC);
+    WAIT_GONE(s, "Recent messages");
+    /* :measure save over a file: asked, the file named after the question */
+    scr_send(s, ":measure T_o=500 T_i=480" KEY_S_ENTER);
+    WAIT(s, "run 1:");
+    char runs[700], cmd[800];
+    snprintf(runs, sizeof runs, "%s/runs.csv", dir);
+    write_file(runs, "old\n");
+    snprintf(cmd, sizeof cmd, ":measure save %s" KEY_S_ENTER, runs);
+    scr_send(s, cmd);
+    snprintf(want, sizeof want, "Replace the file with the 1 entered run? (y/n) — %s exists", runs);
+    WAIT_QUESTION(s, want, 3);
+    scr_send(s, KEY_S_ESC);   /* the safe answer */
+    WAIT(s, "runs not written");
+    CHECK(file_has(runs, "old"), "runs.csv replaced after Esc");
+    scr_send(s, ":measure clear" KEY_S_ENTER);
+    WAIT(s, "forgotten");
+    scr_send(s, ":load default" KEY_S_ENTER);   /* nothing unsaved now: no question */
+    WAIT(s, "preset: default");
+    scr_send(s, ":set soil.cohesion=8kPa" KEY_S_ENTER);
+    WAIT(s, "[modified]");
+    scr_send(s, ":load paddy-38-brake" KEY_S_ENTER);
+    WAIT(s, "Load paddy-38-brake and lose your unsaved changes? (y/n)");
+    scr_send(s, "n");
+    WAIT(s, "load cancelled");
     quit_without_saving(s);
     scr_close(s);
     scr_home_remove(home);
@@ -1712,8 +2105,7 @@ static void test_measured_runs_not_lost(void)
     scr_send(s, ":measure T_o=500 T_i=480" KEY_S_ENTER);
     WAIT(s, "run 1:");
     scr_send(s, "q");
-    WAIT(s, "not saved");
-    WAIT(s, "Quit and lose them?");
+    WAIT_QUESTION(s, "Quit and lose the 1 measured run? (y/n) — not saved yet; :measure save FILE keeps them", 2);
     scr_send(s, "n");
     WAIT(s, "quit cancelled");
     char cmd[600], path[512];
@@ -1760,7 +2152,7 @@ static void test_signal_keeps_work(void)
     WAIT(s, "560");
     scr_send(s, KEY_S_ESC);
     scr_send(s, "q");                       /* the runs are unsaved work again */
-    WAIT(s, "Quit and lose them?");
+    WAIT(s, "Quit and lose the 1 measured run?");
     scr_send(s, "y");
     CHECK(scr_wait_exit(s, SCR_TIMEOUT_MS, &st) && st == 0, "quit: status %d", st);
     scr_close(s);
@@ -1976,14 +2368,18 @@ int main(int argc, char **argv)
         { "quit_question", test_quit_question },
         { "command_completion", test_command_completion },
         { "help", test_help },
+        { "help_wrapped_at_80", test_help_wrapped_at_80 },
         { "ascii_fallback", test_ascii_fallback },
         { "predicted_mode", test_predicted_mode },
         { "fieldcheck_overlay", test_fieldcheck_overlay },
+        { "fieldcheck_interrupted", test_fieldcheck_interrupted },
         { "sensitivity_view", test_sensitivity_view },
         { "uncertainty_panel", test_uncertainty_panel },
         { "fieldcheck_band", test_fieldcheck_band },
         { "baseline_compare", test_baseline_compare },
         { "baseline_preset", test_baseline_preset },
+        { "results_rows_dropped_marked", test_results_rows_dropped_marked },
+        { "baseline_mirror_no_negative_zero", test_baseline_mirror_no_negative_zero },
         { "explain_page", test_explain_page },
         { "explain_no_turn", test_explain_no_turn },
         { "undo_redo", test_undo_redo },
@@ -1997,7 +2393,10 @@ int main(int argc, char **argv)
         { "export_by_extension", test_export_by_extension },
         { "shipped_preset_not_shadowed_silently", test_shipped_preset_not_shadowed_silently },
         { "save_conflicts", test_save_conflicts },
+        { "preset_list_shows_names_escaped", test_preset_list_shows_names_escaped },
         { "measured_runs_not_lost", test_measured_runs_not_lost },
+        { "question_shown_whole", test_question_shown_whole },
+        { "saveas_adds_ini", test_saveas_adds_ini },
         { "startup_exit_codes", test_startup_exit_codes },
         { "signal_keeps_work", test_signal_keeps_work },
         { "undo_load_not_modified", test_undo_load_not_modified },

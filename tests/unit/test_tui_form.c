@@ -224,6 +224,36 @@ static void test_textw(void **state)
     assert_string_equal(out, "?x");
 }
 
+/* Text from outside the program (a file name) is shown, not obeyed:
+ * controls in caret notation, bytes that are not UTF-8 as \xNN; text
+ * already shown is shown the same again. */
+static void test_textw_shown(void **state)
+{
+    (void)state;
+    char out[128], again[128];
+    assert_string_equal(textw_shown("evil\x1b[2Jname", true, out, sizeof out), "evil^[[2Jname");
+    assert_int_equal(textw_width(out), 13);
+    assert_string_equal(textw_shown("bad\xff" "byte\x7f", true, out, sizeof out), "bad\\xffbyte^?");
+    assert_string_equal(textw_shown("c1\xc2\x9b" "x", true, out, sizeof out), "c1\\xc2\\x9bx");
+    assert_string_equal(textw_shown("\xed\xa0\x80", true, out, sizeof out), "\\xed\\xa0\\x80");   /* a surrogate */
+    assert_string_equal(textw_shown("σ_o\t", false, out, sizeof out), "sigma_o^I");
+    assert_string_equal(textw_shown("σ_o\t", true, out, sizeof out), "σ_o^I");
+    textw_shown("evil\x1b[2J\xff", true, out, sizeof out);
+    assert_string_equal(textw_shown(out, true, again, sizeof again), out);
+}
+
+/* A text wrapped at a width breaks at the last blank that fits; a word
+ * longer than the line is cut there. */
+static void test_textw_line_bytes(void **state)
+{
+    (void)state;
+    assert_int_equal(textw_line_bytes("short", 10), 5);
+    assert_int_equal(textw_line_bytes("Write it anew? (y/n)", 10), strlen("Write it"));
+    assert_int_equal(textw_line_bytes("σσσ σσσ", 5), strlen("σσσ"));
+    assert_int_equal(textw_line_bytes("/a/very/long/path rest", 8), 8);
+    assert_int_equal(textw_line_bytes("  indented words", 6), 6);   /* only leading blanks: cut */
+}
+
 /* Every glyph the program can show has an ASCII spelling for a terminal
  * that is not UTF-8: every string literal of core/ and tui/ is checked
  * (comments are skipped), and the help text as built. */
@@ -374,6 +404,60 @@ static void test_plot_view_names(void **state)
     assert_false(state_view_parse("field", &v));
 }
 
+/* The words of s, one blank between them. */
+static void words_of(const char *s, char *out, size_t len)
+{
+    size_t o = 0;
+    for (const char *p = s; *p && o + 1 < len; p++)
+        if (*p != ' ' || (o > 0 && out[o - 1] != ' ' && p[1] && p[1] != ' ')) out[o++] = *p;
+    while (o > 0 && out[o - 1] == ' ') o--;
+    out[o] = '\0';
+}
+
+/* Wrapped at a width, every help line fits it as shown, a row goes on at
+ * its hang column, and its words are all there in order. */
+static void test_help_wrapped(void **state)
+{
+    (void)state;
+    static help_text h, w;
+    size_t nc = 0;
+    const commands_entry *cmds = commands_table(&nc);
+    help_build(&h, cmds, nc);
+    const int widths[] = { 78, 60, 200 };
+    for (size_t k = 0; k < sizeof widths / sizeof widths[0]; k++)
+        for (int utf8 = 0; utf8 <= 1; utf8++) {
+            help_wrap(&h, widths[k], utf8, &w);
+            assert_true(w.n >= h.n && w.n < HELP_MAX_LINES);
+            if (widths[k] == 200) assert_int_equal(w.n, h.n);   /* wide: nothing to wrap */
+            size_t j = 0;
+            for (size_t i = 0; i < h.n; i++) {
+                char shown[2 * HELP_LINE_LEN], want[2 * HELP_LINE_LEN], joined[4 * HELP_LINE_LEN] = "", got[4 * HELP_LINE_LEN];
+                textw_render(h.line[i], utf8, shown, sizeof shown);
+                words_of(shown, want, sizeof want);
+                do {
+                    assert_true(j < w.n);
+                    assert_true(textw_width(w.line[j]) <= widths[k]);
+                    if (joined[0]) assert_int_equal(strspn(w.line[j], " "), h.hang[i]);
+                    snprintf(joined + strlen(joined), sizeof joined - strlen(joined), "%s ", w.line[j]);
+                    words_of(joined, got, sizeof got);
+                    j++;
+                } while (strlen(got) < strlen(want));
+                assert_string_equal(got, want);
+            }
+            assert_int_equal(j, w.n);
+        }
+    /* the row of :set, wrapped at 78, goes on under its description */
+    help_wrap(&h, 78, true, &w);
+    bool found = false;
+    for (size_t j = 0; j + 1 < w.n && !found; j++)
+        if (strncmp(w.line[j], "  :set KEY=VALUE ", 17) == 0) {
+            assert_string_equal(w.line[j], "  :set KEY=VALUE     e.g. :set soil.cohesion=12kPa (no unit: SI, not the shown");
+            assert_string_equal(w.line[j + 1], "                     unit)");
+            found = true;
+        }
+    assert_true(found);
+}
+
 static void test_help_lists_every_key(void **state)
 {
     (void)state;
@@ -416,12 +500,15 @@ int main(void)
         cmocka_unit_test(test_keys_required_bindings),
         cmocka_unit_test(test_keys_table_consistent),
         cmocka_unit_test(test_textw),
+        cmocka_unit_test(test_textw_shown),
+        cmocka_unit_test(test_textw_line_bytes),
         cmocka_unit_test(test_every_glyph_has_ascii),
 
         cmocka_unit_test(test_textw_cut),
         cmocka_unit_test(test_labels_fit_80_columns),
         cmocka_unit_test(test_plot_view_names),
         cmocka_unit_test(test_help_lists_every_key),
+        cmocka_unit_test(test_help_wrapped),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -62,16 +62,21 @@ void ui_paint_plot(WINDOW *w, app_state *a)
 
 void ui_paint_help(WINDOW *w, app_state *a)
 {
-    static help_text text;   /* large; built once per open */
-    static bool built;
-    if (!built) {
-        size_t n = 0;
-        const commands_entry *cmds = commands_table(&n);
-        help_build(&text, cmds, n);
-        built = true;
-    }
+    static help_text built, text;   /* large; built once, wrapped again when the width changes */
+    static int wrapped_at = -1;
+    static bool wrapped_utf8;
     werase(w);
     int h = getmaxy(w), wd = getmaxx(w);
+    if (wrapped_at < 0) {
+        size_t n = 0;
+        const commands_entry *cmds = commands_table(&n);
+        help_build(&built, cmds, n);
+    }
+    if (wrapped_at != wd - 2 || wrapped_utf8 != a->caps.utf8) {
+        wrapped_at = wd - 2;
+        wrapped_utf8 = a->caps.utf8;
+        help_wrap(&built, wrapped_at, wrapped_utf8, &text);
+    }
     int maxtop = (int)text.n - (h - 1);
     if (maxtop < 0) maxtop = 0;
     if (a->help_top > maxtop) a->help_top = maxtop;
@@ -112,21 +117,28 @@ void ui_paint_presets(WINDOW *w, app_state *a)
         size_t i = a->preset_top + (size_t)row;
         if (i >= a->npresets) break;
         const paths_preset *e = &a->presets[i];
-        char t[PATH_MAX + 200];
+        /* measured as shown: a name or path in caret notation (a control
+         * character in the file name) takes the columns it is shown in */
+        char name[4 * TT_PRESET_NAME_MAX], path[4 * PATH_MAX];
+        const int namew = textw_cut(e->name, 32, a->caps.utf8, name, sizeof name);   /* its file shows whole */
+        textw_shown(e->path, a->caps.utf8, path, sizeof path);
         /* a path too long for its column keeps its end (the file name) and
          * starts with "…", so the files can still be told apart */
         const int room = wd - 2 - 1 - 32 - 1 - 16 - 1;
-        const char *path = e->path;
-        char tail[PATH_MAX + 8];
+        const char *shown = path;
+        char tail[sizeof path + 8];
+        const char *mark = a->caps.utf8 ? "…" : "...";
         if (room > 4 && textw_width(path) > room) {
             const char *p = path;
-            while (*p && textw_width(p) > room - 1) p++;
+            while (*p && textw_width(p) > room - textw_width(mark)) p++;
             while (*p && ((unsigned char)*p & 0xC0) == 0x80) p++;
-            snprintf(tail, sizeof tail, "…%s", p);
-            path = tail;
+            snprintf(tail, sizeof tail, "%s%s", mark, p);
+            shown = tail;
         }
-        snprintf(t, sizeof t, " %-32s %-16s %s", e->name,
-                 e->shipped ? "shipped" : e->shadows ? "yours, shadows" : "yours", path);
+        const int pad = 32 - namew;
+        char t[sizeof name + sizeof tail + 64];
+        snprintf(t, sizeof t, " %s%*s %-16s %s", name, pad > 0 ? pad : 0, "",
+                 e->shipped ? "shipped" : e->shadows ? "yours, shadows" : "yours", shown);
         ui_set(w, i == a->preset_sel ? ui_attr(UI_ATTR_SELECTED) : A_NORMAL);
         ui_fill_row(w, row + 2, 1, wd - 2);
         ui_put(w, row + 2, 1, t, wd - 2, a->caps.utf8);
