@@ -352,3 +352,88 @@ int tt_units_format_roundtrip(char *buf, size_t len, tt_quantity q, double v, co
     }
     return tt_units_format_exact(buf, len, q, v);
 }
+
+/* ---- a number written without its unit ------------------------------------ */
+
+bool tt_units_written(const char *text, char *unit, size_t len)
+{
+    if (len)
+        unit[0] = '\0';
+    if (!text)
+        return false;
+    while (is_blank(*text))
+        text++;
+    const size_t span = number_span(text);
+    if (span == 0)
+        return false;
+    const char *u = text + span;
+    while (is_blank(*u))
+        u++;
+    size_t n = strlen(u);
+    while (n > 0 && is_blank(u[n - 1]))
+        n--;
+    if (len)
+        snprintf(unit, len, "%.*s", (int)n, u);
+    return true;
+}
+
+/* Long names of the display units, for the note on a bare number. */
+static const char *unit_long_name(const char *unit)
+{
+    static const struct { const char *u, *name; } names[] = {
+        { "kPa", "kilopascal" }, { "MPa", "megapascal" }, { "cm", "centimetres" },
+        { "mm", "millimetres" }, { "deg", "degrees" }, { "t", "tonnes" }, { "rpm", "rpm" },
+        { "kN/m3", "kilonewton per cubic metre" }, { "km/h", "km/h" }, { "kN", "kilonewton" },
+        { "kN/m^(n+1)", "kN/m^(n+1)" }, { "kN/m^(n+2)", "kN/m^(n+2)" },
+    };
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (strcmp(names[i].u, unit) == 0)
+            return names[i].name;
+    return unit;
+}
+
+bool tt_units_no_unit_hint(tt_quantity q, const char *unit, const char *typed, char *buf, size_t len)
+{
+    if (len)
+        buf[0] = '\0';
+    if (q == TT_Q_CHOICE || !unit || !unit[0])
+        return false;
+    double f = 0.0;
+    if (strcmp(unit, tt_units_si_name(q)) == 0 || (tt_units_factor(q, unit, &f) == TT_OK && f == 1.0))
+        return false;   /* the shown unit is SI: a bare number means what it shows */
+    /* the unit to type: the shown one if the parser takes it, else its short form */
+    char to_type[32];
+    snprintf(to_type, sizeof to_type, "%s", unit);
+    if (tt_units_factor(q, to_type, &f) != TT_OK) {
+        char *slash = strchr(to_type, '/');
+        if (slash)
+            *slash = '\0';
+    }
+    const char *longname = unit_long_name(unit);
+    const bool same = strcmp(longname, unit) == 0;
+    snprintf(buf, len, "no unit given: read as SI; type %s%s%s%s", typed ? typed : "", to_type,
+             same ? "" : " for ", same ? "" : longname);
+    return true;
+}
+
+bool tt_units_bare_number_note(tt_quantity q, const char *unit, const char *text, char *buf, size_t len)
+{
+    if (len)
+        buf[0] = '\0';
+    char written[64];
+    double v;
+    if (!tt_units_written(text, written, sizeof written) || written[0] ||
+        tt_units_parse(q, text, &v, NULL, 0) != TT_OK || v == 0.0)
+        return false;   /* (every unit here is a factor: 0 is 0 in all of them) */
+    while (is_blank(*text))
+        text++;
+    char typed[64];
+    snprintf(typed, sizeof typed, "%.*s", (int)number_span(text), text);
+    char hint[160];
+    if (!tt_units_no_unit_hint(q, unit, typed, hint, sizeof hint))
+        return false;
+    char shown[64];
+    tt_units_format(shown, sizeof shown, q, v, NULL, 6);
+    snprintf(buf, len, "%s (%s)", shown, hint);
+    return true;
+}

@@ -7,6 +7,7 @@
 #ifndef TT_UNITS_H
 #define TT_UNITS_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include "status.h"
 
@@ -66,5 +67,28 @@ int tt_units_list(tt_quantity q, char *buf, size_t len);
  * display unit cannot represent v exactly. For files that must round-trip
  * but stay readable ("4.14 kPa" rather than "4140 Pa"). */
 int tt_units_format_roundtrip(char *buf, size_t len, tt_quantity q, double v, const char *unit);
+
+/* ---- a number written without its unit ------------------------------------
+ * A bare number is SI everywhere (":set", --set, --sweep, --uncertain,
+ * presets, field-check CSV); where the value is shown in another unit the
+ * front ends say how they read it, in these words. */
+
+/* The unit written after the number of "number [unit]" text, without the
+ * blanks around it, into unit ("" when there is none). false when text
+ * does not start with a plain number (then unit is ""). */
+bool tt_units_written(const char *text, char *unit, size_t len);
+
+/* How a number typed without a unit was read, for a quantity q shown in
+ * `unit`: "no unit given: read as SI; type 4.14kPa for kilopascal", with
+ * `typed` (the number as written: "4.14", or "2:8:1" for a sweep) before
+ * the unit to type. false (buf "") when `unit` is empty or SI itself:
+ * then a bare number means what it shows and nothing needs saying. */
+bool tt_units_no_unit_hint(tt_quantity q, const char *unit, const char *typed, char *buf, size_t len);
+
+/* The note for a value typed as a bare number: "4.14 Pa (no unit given:
+ * read as SI; type 4.14kPa for kilopascal)". false (buf "") when text
+ * carries a unit, is not a plain number, is 0 (the same in every unit), or
+ * tt_units_no_unit_hint has nothing to say. */
+bool tt_units_bare_number_note(tt_quantity q, const char *unit, const char *text, char *buf, size_t len);
 
 #endif

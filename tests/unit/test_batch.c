@@ -198,6 +198,78 @@ static void test_sweep_errors(void **state)
     assert_non_null(strstr(err, "200 cm"));     /* the allowed range */
 }
 
+/* The unit written once applies to the parts written without one ("2 to
+ * 8 kPa in steps of 2 kPa"), and the user is told; two different units
+ * leave a bare part SI, also told; a STEP past STOP leaves one point, told. */
+static void test_sweep_unit_written_once(void **state)
+{
+    (void)state;
+    batch_sweep sw;
+    char err[512];
+    assert_int_equal(batch_sweep_parse("soil.cohesion=2:8:2kPa", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 4);
+    assert_true(sw.start == 2000.0 && sw.stop == 8000.0 && sw.step == 2000.0);
+    assert_int_equal(sw.nnotes, 1);
+    assert_string_equal(sw.note[0], "--sweep soil.cohesion=2:8:2kPa: note: START and STOP have no unit: read in "
+                        "kPa, the unit of STEP (2 kPa to 8 kPa in steps of 2 kPa)");
+    assert_int_equal(batch_sweep_parse("soil.cohesion=2kPa:8kPa:2", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 4);
+    assert_true(sw.step == 2000.0);
+    assert_non_null(strstr(sw.note[0], "STEP has no unit: read in kPa, the unit of START and STOP"));
+    assert_int_equal(batch_sweep_parse("turn.sinkage=4cm:12:2", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 5);
+    assert_true(batch_sweep_value(&sw, 4) == 0.12);
+    /* every part with its unit, or a ratio without any: nothing to say */
+    assert_int_equal(batch_sweep_parse("turn.sinkage=4cm:12cm:2cm", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.nnotes, 0);
+    assert_int_equal(batch_sweep_parse("turn.slip_outer=0.1:0.9:0.2", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.nnotes, 0);
+    /* no unit at all: SI, and said in the calculator's words */
+    assert_int_equal(batch_sweep_parse("soil.cohesion=2:8:1", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 7);
+    assert_true(sw.start == 2.0);
+    assert_int_equal(sw.nnotes, 1);
+    assert_string_equal(sw.note[0], "--sweep soil.cohesion=2:8:1: note: 2 Pa to 8 Pa in steps of 1 Pa (no unit "
+                        "given: read as SI; type 2:8:1kPa for kilopascal)");
+    /* two different units: the bare part stays SI, said even when the sweep is refused */
+    assert_int_equal(batch_sweep_parse("soil.cohesion=2kPa:8MPa:2", &sw, err, sizeof err), EX_USAGE);
+    assert_int_equal(sw.nnotes, 1);
+    assert_string_equal(sw.note[0], "--sweep soil.cohesion=2kPa:8MPa:2: note: STEP 2 Pa (no unit given: read as "
+                        "SI; type 2kPa for kilopascal)");
+    assert_int_equal(batch_sweep_parse("soil.cohesion=2kPa:1MPa:500", &sw, err, sizeof err), 0);
+    assert_true(sw.step == 500.0);
+    /* a STEP beyond STOP: one point, START, and a note (not a refusal) */
+    assert_int_equal(batch_sweep_parse("soil.cohesion=2kPa:3kPa:5kPa", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 1);
+    assert_int_equal(sw.nnotes, 1);
+    assert_string_equal(sw.note[0], "--sweep soil.cohesion=2kPa:3kPa:5kPa: note: STEP 5 kPa is larger than STOP - "
+                        "START (1 kPa): the sweep has one point, START = 2 kPa");
+    /* START == STOP is one point by request: nothing to say */
+    assert_int_equal(batch_sweep_parse("soil.cohesion=2kPa:2kPa:5kPa", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 1);
+    assert_int_equal(sw.nnotes, 0);
+}
+
+/* --set and --uncertain with a bare number for a key shown in another unit
+ * say how it was read, as the calculator's :set does. */
+static void test_set_bare_number_note(void **state)
+{
+    (void)state;
+    char note[512];
+    assert_true(batch_unit_note("--set", "soil.cohesion=4", note, sizeof note));
+    assert_string_equal(note, "--set soil.cohesion=4: note: 4 Pa (no unit given: read as SI; type 4kPa for kilopascal)");
+    assert_false(batch_unit_note("--set", "soil.cohesion=4kPa", note, sizeof note));
+    assert_false(batch_unit_note("--set", "vehicle.mass=3400", note, sizeof note));
+    assert_false(batch_unit_note("--set", "turn.mode=pivot", note, sizeof note));
+    assert_false(batch_unit_note("--set", "no.such=4", note, sizeof note));
+    assert_true(batch_unit_note("--uncertain", "soil.cohesion=0.8,uniform", note, sizeof note));
+    assert_string_equal(note, "--uncertain soil.cohesion=0.8,uniform: note: 0.8 Pa (no unit given: read as SI; "
+                        "type 0.8kPa for kilopascal)");
+    assert_false(batch_unit_note("--uncertain", "soil.cohesion=0.8kPa, uniform", note, sizeof note));
+    assert_true(batch_unit_note("--set", "soil.friction_angle=13", note, sizeof note));
+    assert_non_null(strstr(note, "13 rad (no unit given: read as SI; type 13deg for degrees)"));
+}
+
 /* ---- numbers ------------------------------------------------------------------ */
 
 static void test_number_round_trip(void **state)
@@ -512,6 +584,8 @@ int main(void)
         cmocka_unit_test(test_set_errors),
         cmocka_unit_test(test_sweep_values_are_clean_decimals),
         cmocka_unit_test(test_sweep_errors),
+        cmocka_unit_test(test_sweep_unit_written_once),
+        cmocka_unit_test(test_set_bare_number_note),
         cmocka_unit_test(test_number_round_trip),
         cmocka_unit_test(test_csv_single_point_matches_core),
         cmocka_unit_test(test_csv_grid_row_major_and_invalid_points),

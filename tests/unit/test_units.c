@@ -185,6 +185,46 @@ static void test_round_trip(void **state)
     assert_string_equal(buf, "4.14 kPa");
 }
 
+/* A bare number is SI; where the shown unit is another, the note says how
+ * it was read (the calculator's :set, batch --set, --sweep, --uncertain,
+ * presets and field-check CSV all use these words). */
+static void test_bare_number_note(void **state)
+{
+    (void)state;
+    char note[256], unit[32];
+    assert_true(tt_units_bare_number_note(TT_Q_PRESSURE, "kPa", "4.14", note, sizeof note));
+    assert_string_equal(note, "4.14 Pa (no unit given: read as SI; type 4.14kPa for kilopascal)");
+    assert_true(tt_units_bare_number_note(TT_Q_LENGTH, "cm", " 1.5 ", note, sizeof note));
+    assert_string_equal(note, "1.5 m (no unit given: read as SI; type 1.5cm for centimetres)");
+    assert_true(tt_units_bare_number_note(TT_Q_ANGLE, "deg", "13", note, sizeof note));
+    assert_string_equal(note, "13 rad (no unit given: read as SI; type 13deg for degrees)");
+    /* a unit given, a unit that is SI, a ratio, a choice, not a number: nothing to say */
+    assert_false(tt_units_bare_number_note(TT_Q_PRESSURE, "kPa", "4.14kPa", note, sizeof note));
+    assert_false(tt_units_bare_number_note(TT_Q_PRESSURE, "kPa", " 4.14 Pa ", note, sizeof note));
+    assert_false(tt_units_bare_number_note(TT_Q_MASS, "kg", "3400", note, sizeof note));
+    assert_false(tt_units_bare_number_note(TT_Q_MOMENT, "N·m", "560", note, sizeof note));
+    assert_false(tt_units_bare_number_note(TT_Q_RATIO, "", "0.45", note, sizeof note));
+    assert_false(tt_units_bare_number_note(TT_Q_CHOICE, "", "pivot", note, sizeof note));
+    assert_false(tt_units_bare_number_note(TT_Q_PRESSURE, "kPa", "inf", note, sizeof note));
+    assert_false(tt_units_bare_number_note(TT_Q_PRESSURE, "kPa", "-0.0", note, sizeof note));   /* 0 is 0 */
+    assert_string_equal(note, "");
+    /* the hint alone, with what to type before the unit */
+    assert_true(tt_units_no_unit_hint(TT_Q_PRESSURE, "kPa", "2:8:1", note, sizeof note));
+    assert_string_equal(note, "no unit given: read as SI; type 2:8:1kPa for kilopascal");
+    assert_true(tt_units_no_unit_hint(TT_Q_KC, "kN/m^(n+1)", "13", note, sizeof note));
+    assert_string_equal(note, "no unit given: read as SI; type 13kN/m^(n+1)");
+    assert_false(tt_units_no_unit_hint(TT_Q_SPEED, "m/s", "1", note, sizeof note));
+    /* the unit as written */
+    assert_true(tt_units_written("2kPa", unit, sizeof unit));
+    assert_string_equal(unit, "kPa");
+    assert_true(tt_units_written(" 8 cm ", unit, sizeof unit));
+    assert_string_equal(unit, "cm");
+    assert_true(tt_units_written("-1e-3", unit, sizeof unit));
+    assert_string_equal(unit, "");
+    assert_false(tt_units_written("kPa", unit, sizeof unit));
+    assert_false(tt_units_written("", unit, sizeof unit));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -193,6 +233,7 @@ int main(void)
         cmocka_unit_test(test_c_locale_always),
         cmocka_unit_test(test_format),
         cmocka_unit_test(test_round_trip),
+        cmocka_unit_test(test_bare_number_note),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -16,6 +16,14 @@
 #include "batch_write.h"
 #include "study.h"
 
+/* "4.14 kPa", "0.45": v (SI) in p's display unit. */
+static void value_text(const tt_param *p, double v, char *buf, size_t len)
+{
+    char num[64];
+    tt_param_format_number(p, v, num, sizeof num);
+    snprintf(buf, len, "%s%s%s", num, p->unit && *p->unit ? " " : "", p->unit ? p->unit : "");
+}
+
 /* ---- --set --------------------------------------------------------------- */
 
 /* Row of p in the key table (for job->set_by_user). */
@@ -68,6 +76,27 @@ int batch_apply_set(batch_job *job, const char *assignment, char *err, size_t er
     return 0;
 }
 
+bool batch_unit_note(const char *option, const char *assignment, char *buf, size_t len)
+{
+    char key[96], value[128];
+    const char *v;
+    if (len)
+        buf[0] = '\0';
+    if (!split_assignment(assignment, key, sizeof key, &v))
+        return false;
+    const tt_param *p = tt_param_find(key);
+    if (!p)
+        return false;
+    /* --uncertain's ",uniform" is not part of the number */
+    const char *comma = strcmp(option, "--uncertain") == 0 ? strrchr(v, ',') : NULL;
+    snprintf(value, sizeof value, "%.*s", (int)(comma ? (size_t)(comma - v) : strlen(v)), v);
+    char note[320];
+    if (!tt_units_bare_number_note(p->quantity, p->unit, value, note, sizeof note))
+        return false;
+    snprintf(buf, len, "%s %s: note: %s", option, assignment, note);
+    return true;
+}
+
 /* ---- --uncertain ---------------------------------------------------------- */
 
 int batch_apply_uncertain(batch_job *job, const char *assignment, char *err, size_t errlen)
@@ -112,6 +141,54 @@ double batch_sweep_value(const batch_sweep *sw, size_t i)
     return v;
 }
 
+static const char *const sweep_part_names[3] = { "START", "STOP", "STEP" };
+
+/* Say how the parts written without a unit were read (sw->note): in
+ * `unit`, the one written on the others (NULL: none or several were
+ * written, so SI). A bare 0 is 0 in every unit and is not mentioned. */
+static void sweep_unit_notes(batch_sweep *sw, const char *arg, char parts[3][64], const bool bare[3], const char *unit,
+                             const double v[3])
+{
+    const tt_param *p = sw->param;
+    bool said[3], any = false;
+    for (int k = 0; k < 3; k++)
+        any |= said[k] = bare[k] && v[k] != 0.0;
+    if (!any)
+        return;
+    if (unit) {
+        char which[40] = "", given[40] = "", shown[3][80];
+        for (int k = 0; k < 3; k++) {
+            value_text(p, v[k], shown[k], sizeof shown[k]);
+            if (bare[k] && !said[k])
+                continue;
+            char *to = said[k] ? which : given;
+            size_t used = strlen(to);
+            snprintf(to + used, sizeof which - used, "%s%s", used ? " and " : "", sweep_part_names[k]);
+        }
+        snprintf(sw->note[sw->nnotes++], sizeof sw->note[0], "--sweep %s: note: %s %s no unit: read in %s, the unit "
+                 "of %s (%s to %s in steps of %s)", arg, which, strstr(which, " and ") ? "have" : "has", unit, given,
+                 shown[0], shown[1], shown[2]);
+        return;
+    }
+    char hint[320];
+    if (bare[0] && bare[1] && bare[2]) {   /* one note for the three, with the spelling that reads as meant */
+        char typed[200];
+        snprintf(typed, sizeof typed, "%s:%s:%s", parts[0], parts[1], parts[2]);
+        if (!tt_units_no_unit_hint(p->quantity, p->unit, typed, hint, sizeof hint))
+            return;
+        char si[3][64];
+        for (int k = 0; k < 3; k++)
+            tt_units_format(si[k], sizeof si[k], p->quantity, v[k], NULL, 6);
+        snprintf(sw->note[sw->nnotes++], sizeof sw->note[0], "--sweep %s: note: %s to %s in steps of %s (%s)", arg,
+                 si[0], si[1], si[2], hint);
+        return;
+    }
+    for (int k = 0; k < 3; k++)   /* next to two different units: each bare part on its own */
+        if (said[k] && tt_units_bare_number_note(p->quantity, p->unit, parts[k], hint, sizeof hint))
+            snprintf(sw->note[sw->nnotes++], sizeof sw->note[0], "--sweep %s: note: %s %s", arg, sweep_part_names[k],
+                     hint);
+}
+
 int batch_sweep_parse(const char *arg, batch_sweep *sw, char *err, size_t errlen)
 {
     static const char form[] = "expected KEY=START:STOP:STEP, e.g. --sweep turn.slip_outer=0.05:0.95:0.05";
@@ -147,11 +224,26 @@ int batch_sweep_parse(const char *arg, batch_sweep *sw, char *err, size_t errlen
         parts[k][n] = '\0';
         at += n + 1;
     }
-    static const char *const names[3] = { "START", "STOP", "STEP" };
+    const char *const *names = sweep_part_names;
+    /* "2:8:2kPa" reads as one writes "2 to 8 kPa in steps of 2 kPa": the
+     * parts without a unit take the one unit written on the others. With
+     * two different units written, a bare part stays SI (and is said). */
+    char written[3][64];
+    const char *unit = "";
+    bool bare[3], mixed = false;
+    for (int k = 0; k < 3; k++) {
+        bare[k] = tt_units_written(parts[k], written[k], sizeof written[k]) && !written[k][0];
+        if (written[k][0] && !unit[0])
+            unit = written[k];
+        else if (written[k][0] && strcmp(written[k], unit) != 0)
+            mixed = true;
+    }
+    const bool infer = unit[0] && !mixed && (bare[0] || bare[1] || bare[2]);
     double v[3];
     for (int k = 0; k < 3; k++) {
-        char why[256];
-        if (tt_units_parse(p->quantity, parts[k], &v[k], why, sizeof why) != TT_OK) {
+        char text[2 * 64 + 8], why[256];
+        snprintf(text, sizeof text, "%.63s%.63s", parts[k], infer && bare[k] ? unit : "");
+        if (tt_units_parse(p->quantity, text, &v[k], why, sizeof why) != TT_OK) {
             char allowed[160];
             tt_param_range_text(p, allowed, sizeof allowed);
             snprintf(err, errlen, "--sweep %s: %s '%s' of %s: %s; allowed %s", arg, names[k], parts[k], key, why,
@@ -163,6 +255,7 @@ int batch_sweep_parse(const char *arg, batch_sweep *sw, char *err, size_t errlen
     sw->start = v[0];
     sw->stop = v[1];
     sw->step = v[2];
+    sweep_unit_notes(sw, arg, parts, bare, infer ? unit : NULL, v);
     double span = v[1] - v[0];
     if (span == 0.0 && v[2] != 0.0) {   /* one point; a zero step is refused even then */
         sw->count = 1;
@@ -180,6 +273,14 @@ int batch_sweep_parse(const char *arg, batch_sweep *sw, char *err, size_t errlen
         return EX_USAGE;
     }
     sw->count = (size_t)n;
+    if (sw->count == 1 && sw->nnotes < BATCH_SWEEP_NOTES) {
+        char gap[80], shown[3][80];
+        value_text(p, fabs(span), gap, sizeof gap);
+        for (int k = 0; k < 3; k++)
+            value_text(p, v[k], shown[k], sizeof shown[k]);
+        snprintf(sw->note[sw->nnotes++], sizeof sw->note[0], "--sweep %s: note: STEP %s is larger than STOP - START "
+                 "(%s): the sweep has one point, START = %s", arg, shown[2], gap, shown[0]);
+    }
     return 0;
 }
 
@@ -248,10 +349,9 @@ static void describe_point(const batch_job *job, const batch_point *pt, char *bu
     int used = snprintf(buf, len, "point %zu", pt->index + 1);
     for (size_t k = 0; k < job->nsweeps && used >= 0 && (size_t)used < len; k++) {
         const tt_param *p = job->sweeps[k].param;
-        char num[64];
-        tt_param_format_number(p, pt->swept[k], num, sizeof num);
-        used += snprintf(buf + used, len - (size_t)used, "%s%s = %s%s%s", k ? ", " : " (", p->key, num,
-                         p->unit && *p->unit ? " " : "", p->unit ? p->unit : "");
+        char shown[80];
+        value_text(p, pt->swept[k], shown, sizeof shown);
+        used += snprintf(buf + used, len - (size_t)used, "%s%s = %s", k ? ", " : " (", p->key, shown);
     }
     if (job->nsweeps > 0 && used >= 0 && (size_t)used < len)
         snprintf(buf + used, len - (size_t)used, ")");

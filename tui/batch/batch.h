@@ -22,14 +22,24 @@
 #define BATCH_MAX_POINTS 100000   /* a grid larger than this is refused */
 #define BATCH_MAX_KEYS   64       /* >= rows of the key table */
 
+#define BATCH_SWEEP_NOTES 4
+
 /* One --sweep KEY=START:STOP:STEP, in SI. */
 typedef struct {
     const tt_param *param;
     double start, stop, step;
     size_t count;             /* points, both ends included when on the step */
+    /* what the user is told on stderr: how parts without a unit were read,
+     * a STEP so large that only START is left ("--sweep ...: note: ...") */
+    char note[BATCH_SWEEP_NOTES][640];
+    size_t nnotes;
 } batch_sweep;
 
 /* Parse "KEY=START:STOP:STEP" (values with units, "turn.sinkage=4cm:12cm:2cm").
+ * The parts without a unit take the one unit written on the others
+ * ("2:8:2kPa" is 2 kPa to 8 kPa in steps of 2 kPa); with no unit, or two
+ * different ones, a bare part is SI. Both are said in sw->note, and so is
+ * a STEP larger than STOP - START (one point, START).
  * Returns 0, EX_USAGE for bad syntax, an unknown or non-numeric key, a zero
  * step or one pointing away from STOP, or too many points; EX_DATAERR when a
  * value does not parse (bad number or unit). err names key, value and unit. */
@@ -71,6 +81,12 @@ typedef struct {
  * unknown key) or EX_DATAERR (bad value, unit, range, a choice) with the
  * message in err. */
 int batch_apply_uncertain(batch_job *job, const char *assignment, char *err, size_t errlen);
+
+/* When the value of "KEY=VALUE" (option "--set"; "--uncertain" with its
+ * ",uniform" left out) is a bare number for a key shown in a unit that is
+ * not SI: "--set soil.cohesion=4: note: 4 Pa (no unit given: read as SI;
+ * type 4kPa for kilopascal)" into buf. false when nothing needs saying. */
+bool batch_unit_note(const char *option, const char *assignment, char *buf, size_t len);
 
 /* Apply one "KEY=VALUE" to job->base. 0, EX_USAGE (no '=', unknown key) or
  * EX_DATAERR (bad value, unit or range) with the message in err. */

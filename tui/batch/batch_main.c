@@ -445,6 +445,8 @@ static int run(const cli_options *o)
             say(err);
             return rc;
         }
+        if (batch_unit_note("--set", o->sets[i], err, sizeof err))
+            say(err);
     }
     for (size_t i = 0; i < o->nuncertain; i++) {
         int rc = batch_apply_uncertain(&job, o->uncertain[i], err, sizeof err);
@@ -452,6 +454,8 @@ static int run(const cli_options *o)
             say(err);
             return rc;
         }
+        if (batch_unit_note("--uncertain", o->uncertain[i], err, sizeof err))
+            say(err);
     }
     job.samples = o->samples;
     job.seed = o->seed;
@@ -462,6 +466,8 @@ static int run(const cli_options *o)
                 "this %s shows the values without them\n", lp.path, o->plot ? "plot" : "sweep");
     for (size_t k = 0; k < o->nsweeps; k++) {
         int rc = batch_sweep_parse(o->sweeps[k], &job.sweeps[k], err, sizeof err);
+        for (size_t i = 0; i < job.sweeps[k].nnotes; i++)   /* also before a refusal: how it was read */
+            say(job.sweeps[k].note[i]);
         if (rc != 0) {
             say(err);
             return rc;
