@@ -119,6 +119,14 @@ echo old > "$tmp/keep.csv"
 "$bin" --batch --format csv --set soil.cohesion=-1kPa -o "$tmp/keep.csv" 2> /dev/null
 if [ $? = 65 ] && [ "$(cat "$tmp/keep.csv")" = old ] && [ -z "$(ls "$tmp" | grep 'keep.csv.tmp')" ]; then pass; else fail "failed run touched -o FILE"; fi
 
+# A word after --sensitivity that is neither a result nor a preset: the
+# preset's message (its folders vary, so not a golden case), then what the
+# results are.
+"$bin" --batch --sensitivity torque > /dev/null 2> "$tmp/err"
+if [ $? = 66 ] && grep -q "^trackturn: preset 'torque' not found (looked in " "$tmp/err" &&
+   grep -q "^trackturn: --sensitivity torque: read as the preset, since it is no result either (--sensitivity ranks turning_radius, yaw_rate," "$tmp/err"
+then pass; else fail "--sensitivity torque: neither a result nor a preset"; cat "$tmp/err"; fi
+
 # Figures: well-formed SVG with axes, legend and the operating point.
 if have xmllint "SVG figures"; then
 for kind in slip sinkage torque; do

@@ -116,6 +116,50 @@ static void test_cli_errors(void **state)
     assert_int_equal(o.plot_kind, FIGURE_FIELD);
 }
 
+/* The word after "--sensitivity ": a result (any case), a result column it
+ * does not rank (refused as such, never a preset), a misspelt result
+ * (refused), or else the PRESET. */
+static void test_cli_sensitivity_word(void **state)
+{
+    (void)state;
+    cli_options o;
+    char err[600];
+    const char *a1[] = { "trackturn", "--sensitivity", "t_OUTER", NULL };
+    assert_int_equal(cli_parse(3, (char **)a1, &o, err, sizeof err), 0);
+    assert_string_equal(o.sensitivity_result, "T_outer");
+    assert_null(o.preset);
+    static const char *const unranked[] = { "gap_inner", "Fx_inner", "rel_error", "Fy_outer", "T_eq_outer",
+                                            "base_T_outer", "delta_M_inner", "W_outer" };
+    for (size_t i = 0; i < sizeof unranked / sizeof unranked[0]; i++) {
+        const char *a[] = { "trackturn", "--sensitivity", unranked[i], NULL };
+        assert_int_equal(cli_parse(3, (char **)a, &o, err, sizeof err), EX_USAGE);
+        assert_non_null(strstr(err, "a result that --sensitivity does not rank; allowed turning_radius, yaw_rate"));
+        assert_null(strstr(err, "preset"));
+    }
+    const char *a2[] = { "trackturn", "--sensitivity", "T_outre", NULL };
+    assert_int_equal(cli_parse(3, (char **)a2, &o, err, sizeof err), EX_USAGE);
+    assert_non_null(strstr(err, "--sensitivity 'T_outre': unknown result; allowed"));
+    const char *a3[] = { "trackturn", "paddy-38-brake", "--sensitivity", "gap_inner", NULL };
+    assert_int_equal(cli_parse(4, (char **)a3, &o, err, sizeof err), EX_USAGE);
+    assert_non_null(strstr(err, "does not rank"));
+    /* a preset's name, a path, an option: not the result */
+    const char *a4[] = { "trackturn", "--sensitivity", "paddy-38-brake", NULL };
+    assert_int_equal(cli_parse(3, (char **)a4, &o, err, sizeof err), 0);
+    assert_null(o.sensitivity_result);
+    assert_string_equal(o.preset, "paddy-38-brake");
+    assert_true(o.sensitivity_next == o.preset);
+    const char *a5[] = { "trackturn", "--sensitivity", "T_outer.ini", NULL };
+    assert_int_equal(cli_parse(3, (char **)a5, &o, err, sizeof err), 0);
+    assert_string_equal(o.preset, "T_outer.ini");
+    const char *a6[] = { "trackturn", "--sensitivity", "--format", "csv", NULL };
+    assert_int_equal(cli_parse(4, (char **)a6, &o, err, sizeof err), 0);
+    assert_null(o.sensitivity_result);
+    assert_null(o.preset);
+    const char *a7[] = { "trackturn", "--sensitivity=gap_outer", NULL };
+    assert_int_equal(cli_parse(2, (char **)a7, &o, err, sizeof err), EX_USAGE);
+    assert_non_null(strstr(err, "does not rank"));
+}
+
 /* ---- --set and --sweep -------------------------------------------------------- */
 
 static void test_set_with_units(void **state)
@@ -580,6 +624,7 @@ int main(void)
         cmocka_unit_test(test_cli_batch_options),
         cmocka_unit_test(test_cli_plain_preset_is_not_batch),
         cmocka_unit_test(test_cli_errors),
+        cmocka_unit_test(test_cli_sensitivity_word),
         cmocka_unit_test(test_set_with_units),
         cmocka_unit_test(test_set_errors),
         cmocka_unit_test(test_sweep_values_are_clean_decimals),

@@ -428,6 +428,12 @@ static int run(const cli_options *o)
 
     if (o->preset) {
         int rc = load_preset(o->preset, &lp);
+        if (rc != 0 && o->sensitivity_next && o->preset == o->sensitivity_next && !tt_preset_is_path(o->preset)) {
+            char names[400];   /* meant as a result? say what the results are */
+            cli_sensitivity_results(names, sizeof names);
+            fprintf(msg, "trackturn: --sensitivity %s: read as the preset, since it is no result either "
+                    "(--sensitivity ranks %s)\n", o->preset, names);
+        }
         if (rc != 0)
             return rc;
         job.base = lp.preset.scenario;

@@ -7,8 +7,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sysexits.h>
 
+#include "batch_write.h"
 #include "output.h"
 #include "uncertainty.h"
 
@@ -65,30 +67,83 @@ static bool parse_count(const char *text, uint64_t *v)
     return true;
 }
 
-/* "--sensitivity 'x': unknown result; allowed turning_radius, ..." */
-/* Whether a word after --sensitivity is meant as a result: it has the
- * shape of one (T_outer, Md_inner, turning_radius, ...) and cannot be a
- * preset path. A preset named like that is still reached as ./NAME.ini. */
+/* The result --sensitivity ranks that `name` names, in any letter case
+ * (as --explain takes them); TT_OUT_COUNT when none. */
+static tt_output ranked_result(const char *name)
+{
+    for (int k = 0; k < TT_OUT_COUNT; k++)
+        if (strcasecmp(name, tt_output_get((tt_output)k)->name) == 0)
+            return (tt_output)k;
+    return TT_OUT_COUNT;
+}
+
+/* Whether w, after a base_ or delta_, is the name of a results column of
+ * CSV output in any letter case (gap_inner, Fx_outer, rel_error, T_eq_inner:
+ * results, though not all of them ranked). */
+static bool is_result_column(const char *w)
+{
+    if (strncasecmp(w, "base_", 5) == 0) w += 5;
+    else if (strncasecmp(w, "delta_", 6) == 0) w += 6;
+    size_t n;
+    const char *const *cols = batch_result_columns(&n);
+    for (size_t i = 0; i < n; i++)
+        if (strcasecmp(w, cols[i]) == 0)
+            return true;
+    return strcasecmp(w, "W_outer") == 0 || strcasecmp(w, "W_inner") == 0;
+}
+
+/* The rule for the word after "--sensitivity " (cli.h): a RESULT when it
+ * is not a path (no '/', no ".ini") and names a result column or starts
+ * like one: the stem of a column up to its first '_' (T_, MT_, Md_, M_,
+ * Fx_, Fy_, gap_, turning_, yaw_, rel_, slip_, skid_, offset_) or base_,
+ * delta_, W_, any case. So a misspelt result (T_outre) is refused as a
+ * result, never looked up as a preset; a preset whose name starts so is
+ * reached as ./NAME.ini. */
 static bool looks_like_result(const char *w)
 {
-    static const char *const starts[] = { "T_", "M_", "MT_", "Md_", "turning", "yaw", "slip", "skid", "offset" };
-    if (strchr(w, '/') || strstr(w, ".ini"))
+    const size_t len = strlen(w);
+    if (strchr(w, '/') || (len >= 4 && strcmp(w + len - 4, ".ini") == 0))
         return false;
-    for (size_t i = 0; i < sizeof starts / sizeof starts[0]; i++)
-        if (strncmp(w, starts[i], strlen(starts[i])) == 0)
+    if (is_result_column(w))
+        return true;
+    static const char *const more[] = { "base_", "delta_", "W_" };
+    for (size_t i = 0; i < sizeof more / sizeof more[0]; i++)
+        if (strncasecmp(w, more[i], strlen(more[i])) == 0)
             return true;
+    size_t n;
+    const char *const *cols = batch_result_columns(&n);
+    for (size_t i = 0; i < n; i++) {
+        const char *us = strchr(cols[i], '_');
+        if (us && strncasecmp(w, cols[i], (size_t)(us - cols[i]) + 1) == 0)
+            return true;
+    }
     return false;
 }
 
+/* "turning_radius, yaw_rate, MT_outer, ..." */
+static void ranked_names(char *names, size_t len)
+{
+    size_t used = 0;
+    names[0] = '\0';
+    for (int k = 0; k < TT_OUT_COUNT && used < len; k++)
+        used += (size_t)snprintf(names + used, len - used, "%s%s", k ? ", " : "", tt_output_get((tt_output)k)->name);
+}
+
+/* "--sensitivity 'x': unknown result; allowed turning_radius, ...", or for
+ * a result it does not rank (gap_inner): "a result that --sensitivity does
+ * not rank; allowed ..." */
 static int unknown_result(const char *name, char *err, size_t errlen)
 {
-    char names[400] = "";
-    size_t used = 0;
-    for (int k = 0; k < TT_OUT_COUNT && used < sizeof names; k++)
-        used += (size_t)snprintf(names + used, sizeof names - used, "%s%s", k ? ", " : "",
-                                 tt_output_get((tt_output)k)->name);
-    tt_errorf(err, errlen, "--sensitivity '%s': unknown result; allowed %s", name, names);
+    char names[400];
+    ranked_names(names, sizeof names);
+    tt_errorf(err, errlen, "--sensitivity '%s': %s; allowed %s", name,
+              is_result_column(name) ? "a result that --sensitivity does not rank" : "unknown result", names);
     return EX_USAGE;
+}
+
+void cli_sensitivity_results(char *buf, size_t len)
+{
+    ranked_names(buf, len);
 }
 
 int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
@@ -204,12 +259,20 @@ int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen)
             o->sensitivity = true;
             o->sensitivity_result = optarg;
             /* "--sensitivity T_outer" as well as "--sensitivity=T_outer": a
-             * following word that names a result is its argument */
-            if (!optarg && optind < argc && (tt_output_find(argv[optind]) != TT_OUT_COUNT ||
-                                             looks_like_result(argv[optind])))
-                o->sensitivity_result = argv[optind++];   /* a misspelt result is refused, not taken as a preset */
-            if (o->sensitivity_result && tt_output_find(o->sensitivity_result) == TT_OUT_COUNT)
-                return unknown_result(o->sensitivity_result, err, errlen);
+             * following word that names a result or looks like one is its
+             * argument (looks_like_result); any other word is the PRESET */
+            if (!optarg && optind < argc && argv[optind][0] != '-') {
+                if (looks_like_result(argv[optind]))
+                    o->sensitivity_result = argv[optind++];   /* a misspelt result is refused, not taken as a preset */
+                else
+                    o->sensitivity_next = argv[optind];
+            }
+            if (o->sensitivity_result) {
+                const tt_output k = ranked_result(o->sensitivity_result);
+                if (k == TT_OUT_COUNT)
+                    return unknown_result(o->sensitivity_result, err, errlen);
+                o->sensitivity_result = tt_output_get(k)->name;
+            }
             batch_only = true;
             break;
         case OPT_EXPLAIN:
@@ -339,7 +402,10 @@ void cli_print_usage(FILE *out)
 "                            by gnuplot), .csv or .json (the results, then the curves)\n"
 "      --field-check FILE    compare measured runs (CSV) with the model\n"
 "      --sensitivity [RESULT] elasticities (dy/y)/(dx/x) and derivatives of the results\n"
-"                            (or of RESULT, e.g. T_outer) for every input that acts\n"
+"                            (or of RESULT, e.g. T_outer) for every input that acts;\n"
+"                            the word after it is RESULT when it names a CSV result\n"
+"                            column or starts like one (T_, MT_, gap_, turning_, ...;\n"
+"                            any case), else PRESET (a path: ./T_x.ini)\n"
 "      --uncertain KEY=SD    a standard deviation of an input, with a unit\n"
 "                            (--uncertain soil.cohesion=0.5kPa; ',uniform' for a uniform\n"
 "                            spread): Monte Carlo mean, sd and 90 % band of every result,\n"

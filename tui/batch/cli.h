@@ -39,7 +39,12 @@ typedef struct {
     size_t samples;          /* --samples N (checked: 1 ..) */
     uint64_t seed;           /* --seed S */
     bool sensitivity;        /* --sensitivity [RESULT] */
-    const char *sensitivity_result;   /* RESULT or NULL (all) */
+    /* RESULT as the result is named (T_outer for t_OUTER), or NULL (all).
+     * The word after "--sensitivity " is RESULT when it is not a path and
+     * names a results column or starts like one (T_, MT_, gap_, turning_,
+     * ...: cli.c looks_like_result), else it is the PRESET. */
+    const char *sensitivity_result;
+    const char *sensitivity_next;     /* the word after "--sensitivity " taken as the PRESET, or NULL */
     const char *explain;     /* --explain RESULT: the derivation of one result (explain.h) */
     const char *baseline;    /* --baseline PRESET: every point compared with that preset's results */
 } cli_options;
@@ -50,6 +55,9 @@ bool cli_format_parse(const char *name, cli_format *f);
 /* Parse argv. Returns 0, or EX_USAGE with a one-line reason in err
  * (the caller adds "try trackturn --help"). */
 int cli_parse(int argc, char **argv, cli_options *o, char *err, size_t errlen);
+
+/* The results --sensitivity ranks: "turning_radius, yaw_rate, MT_outer, ...". */
+void cli_sensitivity_results(char *buf, size_t len);
 
 /* The --help text. */
 void cli_print_usage(FILE *out);
