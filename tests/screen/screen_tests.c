@@ -1877,7 +1877,8 @@ static void test_dumb_terminal_refused(void)
 }
 
 /* A long batch run stops on SIGINT with what was done written: the file
- * is complete (every line whole), the exit status 130, no temporary left. */
+ * is complete (every line whole), ends with a line that says it holds only
+ * those points, the exit status 130, no temporary left. */
 static void test_batch_interrupt_keeps_work(void)
 {
     char home[256];
@@ -1903,18 +1904,26 @@ static void test_batch_interrupt_keeps_work(void)
           WIFEXITED(st) ? WEXITSTATUS(st) : -1, WIFSIGNALED(st) ? WTERMSIG(st) : 0);
     FILE *f = fopen(out, "r");
     CHECK(f, "%s not written", out);
-    char line[8192];
-    size_t rows = 0, commas0 = 0;
+    char line[8192], last[8192] = "";
+    size_t rows = 0, commas0 = 0, marked = 0;
     bool whole = true;
     while (fgets(line, sizeof line, f)) {
-        size_t c = 0;
-        for (char *p = line; *p; p++) c += *p == ',';
-        if (rows == 0) commas0 = c;
-        else if (c != commas0 || line[strlen(line) - 1] != '\n') whole = false;
-        rows++;
+        if (last[0]) {   /* the line before: a row of the table */
+            size_t c = 0;
+            for (char *p = last; *p; p++) c += *p == ',';
+            if (rows == 0) commas0 = c;
+            else if (c != commas0 || last[strlen(last) - 1] != '\n') whole = false;
+            rows++;
+        }
+        snprintf(last, sizeof last, "%s", line);
     }
     fclose(f);
     CHECK(rows > 1 && whole, "%zu rows, every one whole: %d", rows, whole);
+    size_t planned = 0;
+    CHECK(sscanf(last, "# interrupted after %zu of %zu points: this file holds only those\n", &marked, &planned) == 2,
+          "the file's last line does not say it is partial: '%s'", last);
+    CHECK(marked == rows - 1 && planned == 296 * 317, "the last line says %zu of %zu points; the file holds %zu",
+          marked, planned, rows - 1);
     CHECK(file_has(errf, "trackturn: interrupted after"), "no word of the interruption on stderr");
     CHECK(file_has(errf, "the output holds those"), "stderr does not say what the file holds");
     DIR *d = opendir(home);

@@ -1,6 +1,7 @@
 /* test_batch.c — batch mode: command line, --set and --sweep parsing,
  * number formatting, and the CSV/JSON/table writers checked against the
  * core's own numbers. */
+#define _GNU_SOURCE   /* fopencookie: an output stream that raises the stop flag */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -618,6 +619,122 @@ static void test_baseline_columns(void **state)
     assert_true(batch_change_percent(-3.0, -2.0) == -50.0);   /* a more negative value: its change is negative */
 }
 
+/* ---- an interrupted run: the file says it is partial ------------------------- */
+
+/* An output stream that raises the stop flag (as the signal handler does)
+ * once `marker` has been written `after` times: the run then stops before
+ * its next point, at a point known in advance. */
+typedef struct {
+    char *text;
+    size_t len;
+    const char *marker;
+    int after;
+    volatile sig_atomic_t *stop;
+} stop_sink;
+
+static ssize_t stop_sink_write(void *cookie, const char *buf, size_t n)
+{
+    stop_sink *s = cookie;
+    char *t = realloc(s->text, s->len + n + 1);
+    assert_non_null(t);
+    memcpy(t + s->len, buf, n);
+    s->len += n;
+    t[s->len] = '\0';
+    s->text = t;
+    int seen = 0;
+    for (const char *p = t; (p = strstr(p, s->marker)) != NULL; p++)
+        seen++;
+    if (seen >= s->after)
+        *s->stop = 1;
+    return (ssize_t)n;
+}
+
+/* Run the job with `job.stop` raised after `after` markers; the text written. */
+static char *run_stopped(batch_job *job, const char *marker, int after, int *rc)
+{
+    static volatile sig_atomic_t stop;
+    stop = 0;
+    job->stop = &stop;
+    stop_sink s = { .marker = marker, .after = after, .stop = &stop };
+    FILE *out = fopencookie(&s, "w", (cookie_io_functions_t){ .write = stop_sink_write });
+    FILE *err = fopen("/dev/null", "w");
+    assert_non_null(out);
+    assert_non_null(err);
+    setvbuf(out, NULL, _IONBF, 0);
+    *rc = batch_run(job, out, err);
+    fclose(out);
+    fclose(err);
+    job->stop = NULL;
+    return s.text;
+}
+
+static void test_interrupted_file_says_partial(void **state)
+{
+    (void)state;
+    batch_job job;
+    char err[512];
+    default_job(&job, CLI_FORMAT_CSV);
+    assert_int_equal(batch_sweep_parse("turn.slip_outer=0.1:0.9:0.2", &job.sweeps[0], err, sizeof err), 0);
+    job.nsweeps = 1;
+    int rc;
+    /* CSV: the two rows done, then one comment line, the last */
+    char *text = run_stopped(&job, ",ok\n", 2, &rc);
+    assert_int_equal(rc, BATCH_INTERRUPTED);
+    const char *tail = "\n# interrupted after 2 of 5 points: this file holds only those\n";
+    assert_true(strlen(text) > strlen(tail));
+    assert_string_equal(text + strlen(text) - strlen(tail), tail);
+    int lines = 0;
+    for (const char *p = text; *p; p++)
+        lines += *p == '\n';
+    assert_int_equal(lines, 1 + 2 + 1);   /* header, 2 points, the comment */
+    free(text);
+
+    /* a run not stopped has no such line */
+    int rc0;
+    text = run_to_string(&job, &rc0);
+    assert_int_equal(rc0, 0);
+    assert_null(strstr(text, "interrupted"));
+    free(text);
+
+    /* table: the same words after the notes */
+    job.format = CLI_FORMAT_TABLE;
+    text = run_stopped(&job, "\n0.3 ", 1, &rc);
+    assert_int_equal(rc, BATCH_INTERRUPTED);
+    assert_string_equal(text + strlen(text) - strlen(tail), tail);
+    assert_null(strstr(text, "\n0.5 "));
+    free(text);
+
+    /* JSON: still one well-formed object, with a note and "interrupted" */
+    job.format = CLI_FORMAT_JSON;
+    text = run_stopped(&job, "\"reached\": ", 2, &rc);
+    assert_int_equal(rc, BATCH_INTERRUPTED);
+    const char *jtail = "  \"notes\": [\n    \"interrupted after 2 of 5 points: this file holds only those\"],\n"
+                        "  \"interrupted\": {\"done\": 2, \"planned\": 5}\n}\n";
+    assert_true(strlen(text) > strlen(jtail));
+    assert_string_equal(text + strlen(text) - strlen(jtail), jtail);
+    int points = 0;
+    for (const char *p = text; (p = strstr(p, "\"reached\": ")) != NULL; p++)
+        points++;
+    assert_int_equal(points, 2);
+    int braces = 0, brackets = 0;
+    bool in_string = false;
+    for (const char *p = text; *p; p++) {
+        if (*p == '"' && p[-1] != '\\') in_string = !in_string;
+        if (in_string) continue;
+        braces += (*p == '{') - (*p == '}');
+        brackets += (*p == '[') - (*p == ']');
+        assert_true(braces >= 0 && brackets >= 0);
+    }
+    assert_int_equal(braces, 0);
+    assert_int_equal(brackets, 0);
+    free(text);
+
+    /* not stopped: "interrupted": null, the notes empty */
+    text = run_to_string(&job, &rc0);
+    assert_non_null(strstr(text, "  \"notes\": [],\n  \"interrupted\": null\n}\n"));
+    free(text);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -641,6 +758,7 @@ int main(void)
         cmocka_unit_test(test_predicted_outputs),
         cmocka_unit_test(test_no_turn_is_said_plainly),
         cmocka_unit_test(test_baseline_columns),
+        cmocka_unit_test(test_interrupted_file_says_partial),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

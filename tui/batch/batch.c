@@ -524,6 +524,8 @@ int batch_run(const batch_job *job, FILE *out, FILE *err)
     progress_end(&prog);
     const bool interrupted = pt && done < total && job->stop && *job->stop;
     free(pt);
+    w.interrupted = interrupted;
+    w.planned = total;
     batch_write_end(&w);
     if (interrupted) {
         fprintf(err, "trackturn: interrupted after %zu of %zu points; the output holds those %zu\n", done, total,

@@ -355,14 +355,6 @@ static void json_inputs(batch_writer *w)
                 i + 1 < n ? "," : "");
     }
     fputs("  ],\n", f);
-    /* the inputs the user gave that do not act (as on stderr) */
-    fputs("  \"notes\": [", f);
-    char note[600];
-    for (size_t i = 0; batch_input_note(w->job, i, note, sizeof note); i++) {
-        fputs(i ? ",\n    " : "\n    ", f);
-        json_string(f, note);
-    }
-    fputs("],\n", f);
 }
 
 static void json_field(FILE *f, const char *name, const char *unit, const char *source, bool last)
@@ -564,9 +556,37 @@ static void json_point(batch_writer *w, const batch_point *pt)
     fprintf(f, ", \"reached\": %s}}", pt->status == TT_OK ? "true" : "false");
 }
 
+/* After the points, since the last note may be known only then: the
+ * inputs the user gave that do not act (as on stderr), and whether the
+ * run was interrupted. */
 static void json_end(batch_writer *w)
 {
-    fputs(w->written ? "\n  ]\n}\n" : "]\n}\n", w->out);
+    FILE *f = w->out;
+    fputs(w->written ? "\n  ],\n" : "],\n", f);
+    fputs("  \"notes\": [", f);
+    char note[600];
+    size_t i = 0;
+    for (; batch_input_note(w->job, i, note, sizeof note); i++) {
+        fputs(i ? ",\n    " : "\n    ", f);
+        json_string(f, note);
+    }
+    if (w->interrupted) {
+        char done[64];
+        snprintf(done, sizeof done, "%zu of %zu points", w->written, w->planned);
+        batch_interrupted_text(done, note, sizeof note);
+        fputs(i ? ",\n    " : "\n    ", f);
+        json_string(f, note);
+    }
+    fputs("],\n  \"interrupted\": ", f);
+    if (w->interrupted)
+        fprintf(f, "{\"done\": %zu, \"planned\": %zu}\n}\n", w->written, w->planned);
+    else
+        fputs("null\n}\n", f);
+}
+
+void batch_interrupted_text(const char *done, char *buf, size_t len)
+{
+    snprintf(buf, len, "interrupted after %s: this file holds only those", done);
 }
 
 /* ---- table: one point ---------------------------------------------------------- */
@@ -941,9 +961,15 @@ void batch_write_end(batch_writer *w)
         break;
     case CLI_FORMAT_JSON:
         json_end(w);
-        break;
+        return;
     default:
         if (w->job->nsweeps > 0)
             table_sweep_end(w);
+    }
+    if (w->interrupted) {   /* CSV and table: a last comment line (docs/trackturn.1) */
+        char done[64], note[200];
+        snprintf(done, sizeof done, "%zu of %zu points", w->written, w->planned);
+        batch_interrupted_text(done, note, sizeof note);
+        fprintf(w->out, "# %s\n", note);
     }
 }

@@ -37,12 +37,22 @@ typedef struct {
                            (batch_loads_in_play) */
     size_t written;     /* points written so far */
     bool ascii;         /* table text in its ASCII spelling (a terminal that is not UTF-8) */
+    /* set before batch_write_end when a signal stopped the run: the file
+     * says it holds `written` of `planned` points (CSV and table: a last
+     * line "# interrupted after ..."; JSON: "interrupted" and a note) */
+    bool interrupted;
+    size_t planned;
 } batch_writer;
 
 /* Whether the job moves load off the paper's W/2 uniform: a CG height or
  * offset, a pressure model other than uniform, or a sweep over one of
  * them (docs/model.md §12). */
 bool batch_loads_in_play(const batch_job *job);
+
+/* "interrupted after 3 of 10 points: this file holds only those" (done:
+ * "3 of 10 points"): the words a partial file ends with (CSV and table
+ * after "# ", JSON in its notes). */
+void batch_interrupted_text(const char *done, char *buf, size_t len);
 
 void batch_write_begin(batch_writer *w);
 void batch_write_point(batch_writer *w, const batch_point *pt);
