@@ -116,6 +116,10 @@ bool tt_preset_is_path(const char *ref);
  * the same name shadows it. */
 #define TT_PRESET_SHIPPED_PREFIX "shipped:"
 
+/* The name that means the built-in default scenario (tt_scenario_default)
+ * wherever a preset name is taken, before any file of that name. */
+#define TT_PRESET_DEFAULT "default"
+
 /* Resolve a name (or path) to a readable file: user_dir/NAME.ini first,
  * then shipped_dir/NAME.ini (either dir may be NULL); "shipped:NAME" looks
  * in shipped_dir only. A path is used as it is. TT_ERR_IO with a message

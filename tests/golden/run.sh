@@ -189,6 +189,17 @@ if "$bin" --batch --plot torque -o "$tmp/t.json" 2> "$tmp/err" && grep -q '^{"re
    grep -q '"coincides_with": "T_o outer"' "$tmp/t.json" && tail -1 "$tmp/t.json" | grep -q '^}$'; then pass
 else fail "--plot torque -o t.json"; cat "$tmp/err"; fi
 
+# The preset name "default" is the built-in scenario, as with no preset,
+# even when a preset file of that name exists (said on stderr).
+mkdir -p "$XDG_DATA_HOME/trackturn/presets"
+printf '[soil]\ncohesion = 9kPa\n' > "$XDG_DATA_HOME/trackturn/presets/default.ini"
+"$bin" --batch > "$tmp/d1" 2> "$tmp/d1.err"
+"$bin" --batch default > "$tmp/d2" 2> "$tmp/d2.err"
+if [ $? = 0 ] && cmp -s "$tmp/d1" "$tmp/d2" && [ ! -s "$tmp/d1.err" ] &&
+   [ "$(cat "$tmp/d2.err")" = "trackturn: note: 'default' is the built-in scenario; the preset file $XDG_DATA_HOME/trackturn/presets/default.ini is loaded by its path" ]; then pass
+else fail "--batch default is not the built-in scenario"; cat "$tmp/d2.err"; fi
+rm -f "$XDG_DATA_HOME/trackturn/presets/default.ini"
+
 # PNG: through gnuplot when installed; a clear error when not.
 TRACKTURN_GNUPLOT=/nonexistent/gnuplot "$bin" --batch --plot slip -o "$tmp/x.png" 2> "$tmp/err"
 if [ $? = 69 ] && grep -q 'needs gnuplot' "$tmp/err" && [ ! -e "$tmp/x.png" ]; then pass; else fail "PNG without gnuplot"; cat "$tmp/err"; fi

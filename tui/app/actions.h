@@ -38,7 +38,7 @@ app_reaction actions_plot_spec(app_state *a, const char *spec);
 app_reaction actions_full_plot(app_state *a);
 
 /* The name that loads the built-in scenario (the title calls it so). */
-#define APP_DEFAULT_PRESET "default"
+#define APP_DEFAULT_PRESET TT_PRESET_DEFAULT
 
 /* Load a preset by name or path into the state, without a message or a
  * recompute (also before the screen starts). A status other than TT_OK

@@ -33,6 +33,9 @@
  * so a slide shows smooth curves. */
 #define EXPORT_POINTS FIGURE_MAX_POINTS
 
+/* The title of the built-in scenario (no preset, or the name "default"). */
+#define BATCH_DEFAULT_SCENARIO_NAME "built-in default scenario (4LZ-4.0-class combine, brake turn, wet paddy clay loam)"
+
 /* Messages for the user: stderr through textout, so that a file name or
  * a value with escape sequences in it is shown, not obeyed. */
 static FILE *msg;
@@ -49,11 +52,21 @@ typedef struct {
     char path[PATH_MAX];
 } loaded_preset;
 
-/* Load the preset named ref into lp. Returns 0, EX_NOINPUT (cannot be
- * found or read) or EX_DATAERR (found but not valid). */
+/* Load the preset named ref into lp ("default": the built-in scenario, as
+ * the calculator's :load takes it; lp->path is then empty). Returns 0,
+ * EX_NOINPUT (cannot be found or read) or EX_DATAERR (found but not valid). */
 static int load_preset(const char *ref, loaded_preset *lp)
 {
     char err[600];
+    if (strcmp(ref, TT_PRESET_DEFAULT) == 0) {
+        memset(lp, 0, sizeof *lp);
+        tt_scenario_default(&lp->preset.scenario);
+        char file[PATH_MAX];
+        if (paths_resolve_preset(ref, file, sizeof file, err, sizeof err) == TT_OK)
+            fprintf(msg, "trackturn: note: '%s' is the built-in scenario; the preset file %s is loaded by its path\n",
+                    ref, file);
+        return 0;
+    }
     if (paths_resolve_preset(ref, lp->path, sizeof lp->path, err, sizeof err) != TT_OK) {
         say(err);
         return exits_of_status(TT_ERR_IO, EXITS_READING);
@@ -218,7 +231,7 @@ static int load_baseline(const char *ref, batch_job *job)
                 job->baseline.max_relative_error);
     job->has_baseline = true;
     job->baseline_name = lp.preset.meta.name[0] ? lp.preset.meta.name : ref;
-    job->baseline_origin = lp.path;
+    job->baseline_origin = lp.path[0] ? lp.path : NULL;
     return 0;
 }
 
@@ -437,13 +450,15 @@ static int run(const cli_options *o)
         if (rc != 0)
             return rc;
         job.base = lp.preset.scenario;
-        job.scenario_name = lp.preset.meta.name[0] ? lp.preset.meta.name : o->preset;
-        job.scenario_origin = lp.path;
+        job.scenario_name = lp.preset.meta.name[0] ? lp.preset.meta.name
+                            : lp.path[0]           ? o->preset
+                                                   : BATCH_DEFAULT_SCENARIO_NAME;
+        job.scenario_origin = lp.path[0] ? lp.path : NULL;
         job.scenario_source = lp.preset.meta.source;
         job.spreads = lp.preset.meta.spreads;
     } else {
         tt_scenario_default(&job.base);
-        job.scenario_name = "built-in default scenario (4LZ-4.0-class combine, brake turn, wet paddy clay loam)";
+        job.scenario_name = BATCH_DEFAULT_SCENARIO_NAME;
     }
     for (size_t i = 0; i < o->nsets; i++) {
         int rc = batch_apply_set(&job, o->sets[i], err, sizeof err);
