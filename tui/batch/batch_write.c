@@ -97,11 +97,13 @@ double batch_change_percent(double now, double base)
     return 100.0 * (now - base) / fabs(base);
 }
 
-/* "+54.0 %", "n/a" where the baseline value is 0 */
+/* "+54.0 %", "n/a" where the baseline value is 0; a change that rounds to
+ * nothing is "0.0 %", never "-0.0 %" (a mirror turn differs in the last bit) */
 static void change_text(char *buf, size_t len, double now, double base)
 {
     double pc = batch_change_percent(now, base);
     if (!isfinite(pc)) snprintf(buf, len, "n/a");
+    else if (fabs(pc) < 0.05) snprintf(buf, len, "0.0 %%");
     else if (fabs(pc) < 999.95) snprintf(buf, len, "%+.1f %%", pc);
     else if (fabs(pc) < 999999.5) snprintf(buf, len, "%+.0f %%", pc);   /* at most 9 columns */
     else snprintf(buf, len, "%+.0e %%", pc);
