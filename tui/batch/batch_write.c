@@ -757,7 +757,7 @@ static void table_single(batch_writer *w, const batch_point *pt)
                    r->inner.torque_from_shear, KNM, BASE2(torque_from_shear));
     table_row2e(w, "F_x", "lateral shear force (9)", "kN", r->outer.Fx, r->inner.Fx, KN,
                 r->outer.err_Fx, r->inner.err_Fx, BASE2(Fx), BASE2(err_Fx));
-    table_row2(w, "σ", pred ? "slip / skid (E4, predicted)" : "slip / skid (input)", "", r->outer.slip,
+    table_row2(w, "σ", pred ? "slip / skid (E4, predicted)" : "slip / skid used", "", r->outer.slip,
                r->inner.slip, 1.0, BASE2(slip));
     table_row2(w, "Z_0", m->sinkage_source == TT_SINKAGE_BEKKER ? "sinkage (E2, Bekker)" : "sinkage (input)",
                "cm", r->outer.sinkage, r->inner.sinkage, 0.01, BASE2(sinkage));
