@@ -410,7 +410,7 @@ static void test_every_page_recomputed(void **state)
         compute(&t);
         for (size_t i = 0; i < nn; i++) {
             char err[600];
-            st = explain_build(&t.s, &t.r, names[i], &pg, err, sizeof err);
+            st = explain_build(&t.s, &t.r, names[i], "--explain", &pg, err, sizeof err);
             bool e4 = i >= nn - 5;
             if (e4 && !t.r.predicted) {
                 assert_int_equal(st, TT_ERR_UNSUPPORTED);
@@ -447,7 +447,7 @@ static void test_default_text(void **state)
     tt_scenario_default(&s);
     assert_int_equal(tt_evaluate(&s, &r), TT_OK);
     char err[256];
-    assert_int_equal(explain_build(&s, &r, "Md_outer", &pg, err, sizeof err), TT_OK);
+    assert_int_equal(explain_build(&s, &r, "Md_outer", "--explain", &pg, err, sizeof err), TT_OK);
     size_t len;
     char *text = explain_text(&pg, &len);
     assert_non_null(text);
@@ -455,7 +455,7 @@ static void test_default_text(void **state)
     assert_non_null(strstr(text, "½ γ_s Z_0² N_φ = ½ · 17.71 kN/m³ · (0.08 m)² · 1.580 = "));
     assert_non_null(strstr(text, "M_d = F_p L²/4 = 922.3 N/m · (1.5 m)²/4 = 518.8 N·m"));
     free(text);
-    assert_int_equal(explain_build(&s, &r, "mt_OUTER", &pg, err, sizeof err), TT_OK);   /* any case */
+    assert_int_equal(explain_build(&s, &r, "mt_OUTER", "--explain", &pg, err, sizeof err), TT_OK);   /* any case */
     assert_string_equal(pg.name, "MT_outer");
     text = explain_text(&pg, &len);
     assert_non_null(strstr(text, "τ_max = c + p tan φ = 4.14 kPa + 24.70 kPa · tan 13° = 9.842 kPa"));
@@ -468,7 +468,7 @@ static void test_default_text(void **state)
     assert_non_null(strstr(text, work));
     free(text);
     /* the inner track of the default turn has the pole inside its patch */
-    assert_int_equal(explain_build(&s, &r, "MT_inner", &pg, err, sizeof err), TT_OK);
+    assert_int_equal(explain_build(&s, &r, "MT_inner", "--explain", &pg, err, sizeof err), TT_OK);
     text = explain_text(&pg, &len);
     assert_non_null(strstr(text, "inside the patch"));
     assert_non_null(strstr(text, "locked sprocket"));
@@ -484,7 +484,7 @@ static void test_no_result_and_errors(void **state)
     tt_scenario_default(&s);
     char err[600];
     /* an unknown name lists the names */
-    assert_int_equal(explain_build(&s, NULL, "MT_middle", &pg, err, sizeof err), TT_ERR_UNKNOWN_KEY);
+    assert_int_equal(explain_build(&s, NULL, "MT_middle", "--explain", &pg, err, sizeof err), TT_ERR_UNKNOWN_KEY);
     assert_non_null(strstr(err, "MT_middle"));
     assert_non_null(strstr(err, "turning_radius"));
     assert_non_null(strstr(err, "T_eq_inner"));
@@ -492,7 +492,7 @@ static void test_no_result_and_errors(void **state)
     assert_string_equal(explain_find("t_outer"), "T_outer");
     /* an invalid scenario: the page says why */
     s.soil.cohesion = -1;
-    assert_int_equal(explain_build(&s, NULL, "T_outer", &pg, err, sizeof err), TT_OK);
+    assert_int_equal(explain_build(&s, NULL, "T_outer", "--explain", &pg, err, sizeof err), TT_OK);
     char *text = explain_text(&pg, NULL);
     assert_non_null(strstr(text, "No results"));
     assert_non_null(strstr(text, "soil.cohesion"));
@@ -504,7 +504,7 @@ static void test_no_result_and_errors(void **state)
     s.model.running_gear_coefficient = 0.9;
     tt_result r;
     assert_int_equal(tt_evaluate(&s, &r), TT_ERR_NO_SOLUTION);
-    assert_int_equal(explain_build(&s, &r, "MT_outer", &pg, err, sizeof err), TT_OK);
+    assert_int_equal(explain_build(&s, &r, "MT_outer", "--explain", &pg, err, sizeof err), TT_OK);
     text = explain_text(&pg, NULL);
     assert_non_null(strstr(text, "cannot turn here"));
     assert_non_null(strstr(text, r.message));
@@ -525,11 +525,45 @@ static void test_names_are_columns(void **state)
     }
 }
 
+/* A step taken from another page names that page's command in the front
+ * end that shows it: --explain in batch, :explain in the calculator. */
+static void test_cross_reference_names_the_command(void **state)
+{
+    (void)state;
+    static explain_page pg;
+    tt_scenario s;
+    tt_result r;
+    tt_scenario_default(&s);
+    assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+    char err[256];
+    static const struct { const char *page, *see; } refs[] = {
+        { "gap_outer", "Fy_outer" }, { "gap_inner", "T_inner" }, { "M_outer", "MT_outer" }, { "M_inner", "Md_inner" },
+    };
+    for (size_t i = 0; i < sizeof refs / sizeof refs[0]; i++) {
+        for (int front = 0; front < 2; front++) {
+            const char *cmd = front ? ":explain" : "--explain", *other = front ? "--explain" : ":explain";
+            assert_int_equal(explain_build(&s, &r, refs[i].page, cmd, &pg, err, sizeof err), TT_OK);
+            size_t len;
+            char *text = explain_text(&pg, &len);
+            assert_non_null(text);
+            char want[64], not[64];
+            snprintf(want, sizeof want, "  (%s %s)\n", cmd, refs[i].see);
+            snprintf(not, sizeof not, "(%s ", other);
+            assert_non_null(strstr(text, want));
+            assert_true(front || strstr(text, not) == NULL);   /* ":explain" is no part of "--explain" */
+            if (front)
+                assert_null(strstr(text, "--explain"));
+            free(text);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_names_are_columns),
         cmocka_unit_test(test_default_text),
+        cmocka_unit_test(test_cross_reference_names_the_command),
         cmocka_unit_test(test_no_result_and_errors),
         cmocka_unit_test(test_every_page_recomputed),
     };

@@ -112,7 +112,7 @@ static void test_explain_ascii(void **state)
     const char *const *names = explain_names(&n);
     for (size_t i = 0; i < n; i++) {
         char err[600];
-        if (explain_build(&s, &r, names[i], &pg, err, sizeof err) != TT_OK) continue;   /* E4 ones */
+        if (explain_build(&s, &r, names[i], ":explain", &pg, err, sizeof err) != TT_OK) continue;   /* E4 ones */
         for (size_t k = 0; k < pg.n; k++) {
             char out[1024];
             textw_render(pg.line[k].text, false, out, sizeof out);
@@ -120,14 +120,14 @@ static void test_explain_ascii(void **state)
                 if (*p >= 0x80) fail_msg("%s: non-ASCII byte in '%s'", names[i], out);
         }
     }
-    assert_int_equal(explain_build(&s, &r, "Md_outer", &pg, NULL, 0), TT_OK);
+    assert_int_equal(explain_build(&s, &r, "Md_outer", ":explain", &pg, NULL, 0), TT_OK);
     char *text = explain_text(&pg, NULL), out[8192];
     textw_render(text, false, out, sizeof out);
     free(text);
     assert_non_null(strstr(out, "N_phi = tan^2(45deg + phi/2) = tan^2(51.5deg) = 1.580"));
     assert_non_null(strstr(out, "2 c Z_0 sqrt(N_phi) = 2 * 4.14 kPa * 0.08 m * sqrt(1.580)"));
     assert_non_null(strstr(out, "M_d = F_p L^2/4 = 922.3 N/m * (1.5 m)^2/4 = 518.8 N*m"));
-    assert_int_equal(explain_build(&s, &r, "MT_outer", &pg, NULL, 0), TT_OK);
+    assert_int_equal(explain_build(&s, &r, "MT_outer", ":explain", &pg, NULL, 0), TT_OK);
     text = explain_text(&pg, NULL);
     textw_render(text, false, out, sizeof out);
     free(text);

@@ -920,7 +920,7 @@ app_reaction actions_explain(app_state *a, const char *name)
         if (!known) {
             char err[600];
             explain_page probe;
-            explain_build(&a->cur, NULL, name, &probe, err, sizeof err);
+            explain_build(&a->cur, NULL, name, ":explain", &probe, err, sizeof err);
             state_message(a, true, ":explain: %s", err);
             return APP_REACT_NONE;
         }

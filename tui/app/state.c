@@ -227,7 +227,8 @@ void state_update_explain(app_state *a)
     char err[600];
     /* without results the page says why (explain_build reads the reason) */
     const bool have = a->result_ok || tt_scenario_validate(&a->cur, NULL, 0) == 0;   /* evaluated */
-    if (explain_build(&a->cur, have ? &a->result : NULL, a->explain_name, a->explain, err, sizeof err) != TT_OK) {
+    if (explain_build(&a->cur, have ? &a->result : NULL, a->explain_name, ":explain", a->explain, err,
+                      sizeof err) != TT_OK) {
         /* a result this scenario does not have (E4's with imposed kinematics): the page says so */
         explain_page *pg = a->explain;
         snprintf(pg->title, sizeof pg->title, "%s", a->explain_name);

@@ -264,7 +264,7 @@ static int run_explain(const cli_options *o, const batch_job *job)
     char err[1024];
     if (!explain_find(o->explain)) {
         explain_page probe;
-        explain_build(&job->base, NULL, o->explain, &probe, err, sizeof err);
+        explain_build(&job->base, NULL, o->explain, "--explain", &probe, err, sizeof err);
         fprintf(msg, "trackturn: --explain: %s\n", err);
         return EX_USAGE;
     }
@@ -286,7 +286,7 @@ static int run_explain(const cli_options *o, const batch_job *job)
         say("out of memory");
         return EX_OSERR;
     }
-    st = explain_build(&job->base, &r, o->explain, pg, err, sizeof err);
+    st = explain_build(&job->base, &r, o->explain, "--explain", pg, err, sizeof err);
     if (st != TT_OK) {
         fprintf(msg, "trackturn: --explain: %s\n", err);
         free(pg);

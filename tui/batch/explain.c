@@ -28,6 +28,7 @@ typedef struct {
     explain_page *pg;
     const tt_scenario *s;
     const tt_result *r;
+    const char *command;   /* what opens another result's page: ":explain" or "--explain" */
     char num[EX_NUMBERS][EX_NUMBER_LEN];   /* ring of formatted numbers for one line */
     unsigned next;
 } ex_ctx;
@@ -557,8 +558,8 @@ static void page_resultant(ex_ctx *c, bool inner)
     const ex_track k = track_of(c, inner);
     TEXT(c, "(20)  M = M_T + M_d: the %s track's turning resistance", k.word);
     blank(c);
-    STEP(c, "M_T", k.tr->MT, "(9)", "M_T = %s N·m  (:explain MT_%s)", v4(c, k.tr->MT), k.word);
-    STEP(c, "M_d", k.tr->Md, "(19)", "M_d = %s N·m  (:explain Md_%s)", v4(c, k.tr->Md), k.word);
+    STEP(c, "M_T", k.tr->MT, "(9)", "M_T = %s N·m  (%s MT_%s)", v4(c, k.tr->MT), c->command, k.word);
+    STEP(c, "M_d", k.tr->Md, "(19)", "M_d = %s N·m  (%s Md_%s)", v4(c, k.tr->Md), c->command, k.word);
     STEP(c, "M", k.tr->M, "(20)", "M_%s = M_T + M_d = %s N·m + %s N·m = %s N·m", k.j, v4(c, k.tr->MT), v4(c, k.tr->Md),
          v4(c, k.tr->M));
 }
@@ -630,8 +631,8 @@ static void page_gap(ex_ctx *c, bool inner)
     TEXT(c, "E5  gap = |F_y| − T/r: how far the imposed slips are from a steady turn");
     TEXT(c, "    (the shear thrust the slips give, against the force the moment balance needs)");
     blank(c);
-    STEP(c, "F_y", k.tr->Fy, "E5", "F_y = %s N  (:explain Fy_%s)", v4(c, k.tr->Fy), k.word);
-    STEP(c, "T", k.tr->T, "(21)-(22)", "T_%s = %s N·m  (:explain T_%s)", k.j, v4(c, k.tr->T), k.word);
+    STEP(c, "F_y", k.tr->Fy, "E5", "F_y = %s N  (%s Fy_%s)", v4(c, k.tr->Fy), c->command, k.word);
+    STEP(c, "T", k.tr->T, "(21)-(22)", "T_%s = %s N·m  (%s T_%s)", k.j, v4(c, k.tr->T), c->command, k.word);
     STEP(c, "T/r", k.tr->force_from_torque, "", "T/r = %s N·m / %s m = %s N", v4(c, k.tr->T), vin(c, rr),
          v4(c, k.tr->force_from_torque));
     STEP(c, "gap", k.tr->gap, "E5", "gap = |F_y| − T/r = %s N − %s N = %s N", v4(c, fabs(k.tr->Fy)),
@@ -696,7 +697,7 @@ static void page_e4(ex_ctx *c, const char *name)
         blank(c);
         kinematics(c);
         blank(c);
-        STEP(c, "F_y", k.tr->Fy, "E5", "F_y = %s N  (:explain Fy_%s)", v4(c, k.tr->Fy), k.word);
+        STEP(c, "F_y", k.tr->Fy, "E5", "F_y = %s N  (%s Fy_%s)", v4(c, k.tr->Fy), c->command, k.word);
         STEP(c, "T_eq", k.tr->torque_from_shear, "E4", "T_eq = r |F_y| = %s m · %s N = %s N·m", vin(c, rr),
              v4(c, fabs(k.tr->Fy)), v4(c, k.tr->torque_from_shear));
         return;
@@ -791,8 +792,8 @@ static void page_no_result(ex_ctx *c)
     if (n > 6) TEXT(c, "  and %zu more problems", n - 6);
 }
 
-tt_status explain_build(const tt_scenario *s, const tt_result *r, const char *name, explain_page *pg,
-                        char *err, size_t errlen)
+tt_status explain_build(const tt_scenario *s, const tt_result *r, const char *name, const char *command,
+                        explain_page *pg, char *err, size_t errlen)
 {
     const ex_entry *e = name ? entry(name) : NULL;
     if (!e) {
@@ -809,6 +810,7 @@ tt_status explain_build(const tt_scenario *s, const tt_result *r, const char *na
     c->pg = pg;
     c->s = s;
     c->r = r;
+    c->command = command;
     pg->n = 0;
     snprintf(pg->name, sizeof pg->name, "%s", e->name);
     snprintf(pg->title, sizeof pg->title, "%s — %s", e->name, e->what);

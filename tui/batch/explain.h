@@ -56,9 +56,12 @@ const char *explain_find(const char *name);
  * nothing to derive (validation's first problems, or why no steady turn
  * exists). TT_ERR_UNKNOWN_KEY with the names in err for an unknown name;
  * TT_ERR_UNSUPPORTED when the result does not exist for this scenario
- * (the E4 columns with imposed kinematics): err says why. */
-tt_status explain_build(const tt_scenario *s, const tt_result *r, const char *name, explain_page *pg,
-                        char *err, size_t errlen);
+ * (the E4 columns with imposed kinematics): err says why. command is
+ * what opens another result's page in the front end that shows this one
+ * (":explain" in the calculator, "--explain" in batch): a step that comes
+ * from another page names it so, "(--explain Fy_outer)". */
+tt_status explain_build(const tt_scenario *s, const tt_result *r, const char *name, const char *command,
+                        explain_page *pg, char *err, size_t errlen);
 
 /* The page as text: the title, then every line, each ending in '\n'.
  * malloc'ed (NULL when out of memory); *len its length. */
