@@ -299,8 +299,10 @@ tt_status tt_fieldcheck_parse(const char *text, size_t len, tt_fieldcheck_data *
         memcpy(line, text + pos, n);
         line[n] = '\0';
         pos = end + 1;
-        if (memchr(line, '\0', n)) {
-            st = fail(err, errlen, TT_ERR_FORMAT, lineno, "NUL byte in the text");
+        const char *nul = memchr(line, '\0', n);
+        if (nul) {   /* a binary file, most likely: where, as for any other byte refused */
+            st = fail(err, errlen, TT_ERR_FORMAT, lineno, "NUL byte (byte 0x00 at column %zu); the file must be UTF-8 text",
+                      (size_t)(nul - line) + 1);
             break;
         }
         const size_t keep = n > 0 && line[n - 1] == '\r' ? n - 1 : n;   /* CRLF files */

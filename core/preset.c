@@ -262,8 +262,9 @@ static char *read_line(char *str, int num, void *stream)
         n -= 3;
     }
     strcpy(str, "\n"); /* what inih sees of a refused or empty line */
-    if (memchr(s, '\0', n)) {
-        add_error(c, c->lineno, "NUL byte in the line; a preset is a text file");
+    const char *nul = memchr(s, '\0', n);
+    if (nul) {
+        add_error(c, c->lineno, "NUL byte (byte 0x00 at column %zu); a preset is UTF-8 text", (size_t)(nul - s) + 1);
         return str;
     }
     const char *why;

@@ -70,6 +70,13 @@ static void test_parse_errors(void **state)
                  "line 2: control character (byte 0x1B at column 1); the file must be UTF-8 text");
     expect_error("run,mode,slip_outer,sinkage,T_outer\nn\xf6rdlich,brake,0.4,0.08,500\n", TT_ERR_FORMAT,
                  "line 2: invalid UTF-8 (byte 0xF6 at column 2); the file must be UTF-8 text");
+    /* a binary file: the NUL byte is named with its column, like any other byte refused */
+    const char nul[] = "run,mode,slip_outer,sinkage,T_outer\nR1,brake,0\0.4,0.08,500\n";
+    tt_fieldcheck_data d;
+    char err[512];
+    assert_int_equal(tt_fieldcheck_parse(nul, sizeof nul - 1, &d, err, sizeof err), TT_ERR_FORMAT);
+    assert_string_equal(err, "line 2: NUL byte (byte 0x00 at column 11); the file must be UTF-8 text");
+    assert_null(d.runs);
     expect_error("# only a comment\n", TT_ERR_FORMAT, "no header");
     expect_error("mode,slip_outer,sinkage,T_outer\n", TT_ERR_FORMAT, "no runs");
     expect_error("mode,slip_outr,sinkage,T_outer\nbrake,0.3,0.08,500\n", TT_ERR_UNKNOWN_KEY,

@@ -195,7 +195,7 @@ static void test_error_classes(void **state)
     free(big);
     const char nul[] = "[vehicle]\nmass = 3\0 t\n";
     assert_int_equal(tt_preset_parse(nul, sizeof nul - 1, "n.ini", &p, &e), TT_ERR_FORMAT);
-    assert_string_equal(e.message[0], "n.ini:2: NUL byte in the line; a preset is a text file");
+    assert_string_equal(e.message[0], "n.ini:2: NUL byte (byte 0x00 at column 9); a preset is UTF-8 text");
     /* terminal escapes and bytes that are not UTF-8 never get in (they would
      * retitle the terminal in the batch table and break the JSON) */
     assert_int_equal(parse("[scenario]\nname = \x1b]0;owned\x07\n", &p, &e), TT_ERR_FORMAT);
