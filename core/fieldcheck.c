@@ -179,6 +179,15 @@ static tt_status parse_header(char *line, int lineno, tt_fieldcheck_data *d, hea
     return TT_OK;
 }
 
+/* Count a value read in a way the user is told about; keep the first. */
+static void remember(tt_fieldcheck_reading *r, int lineno, const char *text)
+{
+    if (r->count++ == 0) {
+        r->line = lineno;
+        snprintf(r->text, sizeof r->text, "%s", text);
+    }
+}
+
 static tt_status parse_run(char *line, int lineno, tt_fieldcheck_data *d, const header_map *h, char *err,
                            size_t errlen)
 {
@@ -223,6 +232,8 @@ static tt_status parse_run(char *line, int lineno, tt_fieldcheck_data *d, const 
             if (tt_fieldcheck_torque_check(h->kind[i] == COL_T_OUTER ? "T_outer" : "T_inner", T, why, sizeof why)
                 != TT_OK)
                 return fail(err, errlen, TT_ERR_RANGE, lineno, "%s", why);
+            if (T < 0.0)
+                remember(&d->negative[h->kind[i] == COL_T_OUTER ? 0 : 1], lineno, f);
             if (h->kind[i] == COL_T_OUTER) {
                 run->T_outer = fabs(T);
                 run->has_T_outer = true;
@@ -238,8 +249,17 @@ static tt_status parse_run(char *line, int lineno, tt_fieldcheck_data *d, const 
         tt_status st = tt_param_parse(p, f, &v, why, sizeof why);
         if (st == TT_OK)
             st = tt_param_check(p, v, why, sizeof why);
-        if (st != TT_OK)
+        char note[320];
+        const bool bare = p->quantity != TT_Q_CHOICE && tt_units_bare_number_note(p->quantity, p->unit, f, note,
+                                                                                 sizeof note);
+        if (st != TT_OK) {   /* "turn.sinkage = 800 cm: out of range" is clear only with how 8 was read */
+            char hint[200];
+            if (bare && tt_units_no_unit_hint(p->quantity, p->unit, f, hint, sizeof hint))
+                return fail(err, errlen, st, lineno, "%s (%s)", why, hint);
             return fail(err, errlen, st, lineno, "%s", why);
+        }
+        if (bare)
+            remember(&d->bare[c], lineno, f);
         run->value[c] = v;
         run->given[c] = true;
     }
@@ -266,6 +286,39 @@ void tt_fieldcheck_free(tt_fieldcheck_data *d)
         return;
     free(d->runs);
     memset(d, 0, sizeof *d);
+}
+
+bool tt_fieldcheck_note(const tt_fieldcheck_data *d, size_t i, char *buf, size_t len)
+{
+    if (len)
+        buf[0] = '\0';
+    for (size_t c = 0; c < d->ncolumns + 2; c++) {
+        const bool torque = c >= d->ncolumns;
+        const tt_fieldcheck_reading *r = torque ? &d->negative[c - d->ncolumns] : &d->bare[c];
+        if (r->count == 0 || i-- > 0)
+            continue;
+        const char *name = torque ? (c == d->ncolumns ? "T_outer" : "T_inner") : d->param[c]->key;
+        char how[400] = "";
+        if (torque) {
+            double T = 0.0;
+            tt_units_parse(TT_Q_MOMENT, r->text, &T, NULL, 0);
+            char shown[64];
+            tt_units_format(shown, sizeof shown, TT_Q_MOMENT, fabs(T), NULL, 6);
+            snprintf(how, sizeof how, "is negative: its magnitude %s is used (the sign only says drive or brake)",
+                     shown);
+        } else {
+            char note[320];
+            tt_units_bare_number_note(d->param[c]->quantity, d->param[c]->unit, r->text, note, sizeof note);
+            snprintf(how, sizeof how, "is %s", note);
+        }
+        char more[96] = "";
+        if (r->count > 1)
+            snprintf(more, sizeof more, "; so %s %zu more value%s of the column", r->count == 2 ? "is" : "are",
+                     r->count - 1, r->count == 2 ? "" : "s");
+        snprintf(buf, len, "%s = %s (line %d) %s%s", name, r->text, r->line, how, more);
+        return true;
+    }
+    return false;
 }
 
 tt_status tt_fieldcheck_parse(const char *text, size_t len, tt_fieldcheck_data *d, char *err, size_t errlen)

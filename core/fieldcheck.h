@@ -54,12 +54,31 @@ typedef struct {
     bool has_T_outer, has_T_inner;
 } tt_fieldcheck_run;
 
+/* How the file's values were read where that is not what they show:
+ * numbers without a unit (SI) in a column shown in another unit, and
+ * negative torques (their magnitude is used). The first of each column
+ * is kept, with the count. */
+typedef struct {
+    size_t count;            /* values of the column read so */
+    int line;                /* the first one's line */
+    char text[64];           /* as written there */
+} tt_fieldcheck_reading;
+
 typedef struct {
     size_t ncolumns;                        /* parameter columns */
     const tt_param *param[TT_FIELDCHECK_MAX_COLUMNS];
     tt_fieldcheck_run *runs;
     size_t nruns, cap;
+    tt_fieldcheck_reading bare[TT_FIELDCHECK_MAX_COLUMNS];   /* per parameter column */
+    tt_fieldcheck_reading negative[2];                       /* T_outer, T_inner */
 } tt_fieldcheck_data;
+
+/* The i-th note on how the file was read (i = 0, 1, ... until false):
+ * "turn.sinkage = 1.5 (line 2) is 1.5 m (no unit given: read as SI; type
+ * 1.5cm for centimetre); so are 2 more values of the column", "T_outer =
+ * -560 (line 4) is negative: its magnitude 560 N·m is used (the sign only
+ * says drive or brake); so are ...". */
+bool tt_fieldcheck_note(const tt_fieldcheck_data *d, size_t i, char *buf, size_t len);
 
 /* Parse CSV text. On error: TT_ERR_FORMAT / TT_ERR_PARSE / TT_ERR_UNIT /
  * TT_ERR_RANGE / TT_ERR_UNKNOWN_KEY with "line N: message" in err, and

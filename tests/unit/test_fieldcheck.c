@@ -385,12 +385,51 @@ static void test_report_exit_codes(void **state)
     remove(path);
 }
 
+/* How the values were read is said: a bare number in a column shown in
+ * another unit is SI, a negative torque counts by its magnitude. */
+static void test_reading_notes(void **state)
+{
+    (void)state;
+    tt_fieldcheck_data d;
+    char err[512], note[600];
+    assert_int_equal(parse("run,mode,slip_outer,inner_ground_speed,sinkage,T_outer,T_inner\n"
+                           "R1,brake,0.45,0.05,1.5,560,550\n"
+                           "R2,brake,0.45,0.05,0.08,-560,550\n"
+                           "R3,brake,0.45,0.05,8cm,-540,-550 N*m\n"
+                           "R4,brake,0.45,0.05,0.07,-1kN*m,550\n", &d, err, sizeof err), TT_OK);
+    /* the magnitudes, as before */
+    assert_true(d.runs[1].T_outer == 560.0 && d.runs[2].T_inner == 550.0 && d.runs[3].T_outer == 1000.0);
+    assert_true(d.runs[0].value[3] == 1.5);   /* sinkage: SI, 1.5 m */
+    assert_true(tt_fieldcheck_note(&d, 0, note, sizeof note));
+    assert_string_equal(note, "turn.sinkage = 1.5 (line 2) is 1.5 m (no unit given: read as SI; type 1.5cm for "
+                              "centimetres); so are 2 more values of the column");
+    assert_true(tt_fieldcheck_note(&d, 1, note, sizeof note));
+    assert_string_equal(note, "T_outer = -560 (line 3) is negative: its magnitude 560 N*m is used (the sign only "
+                              "says drive or brake); so are 2 more values of the column");
+    assert_true(tt_fieldcheck_note(&d, 2, note, sizeof note));
+    assert_string_equal(note, "T_inner = -550 N*m (line 4) is negative: its magnitude 550 N*m is used (the sign "
+                              "only says drive or brake)");
+    assert_false(tt_fieldcheck_note(&d, 3, note, sizeof note));
+    assert_string_equal(note, "");
+    tt_fieldcheck_free(&d);
+    /* units given, or 0 (the same in every unit), or a ratio: nothing to say */
+    assert_int_equal(parse("mode,slip_outer,sinkage,T_outer,inner_ground_speed\nbrake,0.3,8 cm,500,0\n", &d, err,
+                           sizeof err), TT_OK);
+    assert_false(tt_fieldcheck_note(&d, 0, note, sizeof note));
+    tt_fieldcheck_free(&d);
+    /* a bare number out of range: the refusal says how it was read */
+    expect_error("mode,slip_outer,sinkage,T_outer\nbrake,0.3,8,500\n", TT_ERR_RANGE,
+                 "line 2: turn.sinkage = 800 cm: out of range; allowed 0 ≤ Z_0 ≤ 200 cm (no unit given: read as SI; "
+                 "type 8cm for centimetres)");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_example_file),
         cmocka_unit_test(test_parse_errors),
         cmocka_unit_test(test_parse_tolerant),
+        cmocka_unit_test(test_reading_notes),
         cmocka_unit_test(test_mape_exact),
         cmocka_unit_test(test_calibration_recovers_truth),
         cmocka_unit_test(test_calibration_warns_when_undetermined),

@@ -268,19 +268,24 @@ static void write_table(FILE *out, const char *path, const tt_fieldcheck_data *d
                         const fit_report *fits, size_t nfits, const band_report *bands)
 {
     fprintf(out, "Field check (extension E6): %s, %zu runs\n%s.\n\n", path, d->nruns, MODEL_NOTE);
-    fprintf(out, "%-10s %-7s %6s %9s %7s %9s %9s %7s %9s %9s %7s\n", "run", "mode", "sigma_o",
-            "V_i|s_i", "Z_0", "T_o meas", "T_o pred", "err %", "T_i meas", "T_i pred", "err %");
-    fprintf(out, "%-10s %-7s %6s %9s %7s %9s %9s %7s %9s %9s %7s\n", "", "", "", "m/s|-", "cm",
+    /* the inner track's kinematics, each in its own column: V_i of a brake
+     * run, s_i of a general run, and of a pivot run (there s_i = sigma_o) */
+    fprintf(out, "%-10s %-7s %6s %6s %6s %7s %9s %9s %7s %9s %9s %7s\n", "run", "mode", "sigma_o",
+            "V_i", "s_i", "Z_0", "T_o meas", "T_o pred", "err %", "T_i meas", "T_i pred", "err %");
+    fprintf(out, "%-10s %-7s %6s %6s %6s %7s %9s %9s %7s %9s %9s %7s\n", "", "", "", "m/s", "", "cm",
             "N*m", "N*m", "", "N*m", "N*m", "");
+    bool pivot = false;
     for (size_t i = 0; i < d->nruns; i++) {
         const tt_fieldcheck_run *r = &d->runs[i];
         const int mode = (int)run_value(d, i, base, "turn.mode");
-        const double second = mode == TT_MODE_GENERAL ? run_value(d, i, base, "turn.skid_inner")
-                            : mode == TT_MODE_PIVOT ? run_value(d, i, base, "turn.slip_outer")
-                            : run_value(d, i, base, "turn.inner_ground_speed");
-        fprintf(out, "%-10.10s %-7s %6.3f %9.3f %7.2f", r->label, mode_name(mode),
-                run_value(d, i, base, "turn.slip_outer"), second,
-                100.0 * run_value(d, i, base, "turn.sinkage"));
+        const double slip = run_value(d, i, base, "turn.slip_outer");
+        pivot |= mode == TT_MODE_PIVOT;
+        fprintf(out, "%-10.10s %-7s %6.3f", r->label, mode_name(mode), slip);
+        if (mode == TT_MODE_BRAKE)
+            fprintf(out, " %6.3f %6s", run_value(d, i, base, "turn.inner_ground_speed"), "");
+        else
+            fprintf(out, " %6s %6.3f", "", mode == TT_MODE_GENERAL ? run_value(d, i, base, "turn.skid_inner") : slip);
+        fprintf(out, " %7.2f", 100.0 * run_value(d, i, base, "turn.sinkage"));
         const bool ok = pred[i].status == TT_OK || pred[i].status == TT_ERR_ACCURACY;
         if (!ok) {
             fprintf(out, "  not computed: %s\n", pred[i].message);
@@ -294,6 +299,8 @@ static void write_table(FILE *out, const char *path, const tt_fieldcheck_data *d
         print_pct(out, r->has_T_inner, pred[i].rel_inner);
         fputc('\n', out);
     }
+    if (pivot)
+        fputs("(s_i of a pivot run is its sigma_o: the tracks run at equal and opposite speeds)\n", out);
     fputs("\nMean absolute percentage error: outer ", out);
     put_mape(out, sum->mape_outer, sum->n_outer);
     fputs(", inner ", out);
@@ -554,6 +561,9 @@ int fieldcheck_report_data(const tt_fieldcheck_data *dp, const char *csv_path, c
         fprintf(err_stream, "trackturn: out of memory\n");
         return EX_SOFTWARE;
     }
+    char note[600];
+    for (size_t i = 0; tt_fieldcheck_note(&d, i, note, sizeof note); i++)   /* how its values were read */
+        fprintf(err_stream, "trackturn: %s: note: %s\n", csv_path, note);
     note_preset_values(&d, csv_path, base, err_stream);
     tt_fieldcheck_summary sum;
     tt_fieldcheck_predict_with(&d, base, budget, pred, &sum);
