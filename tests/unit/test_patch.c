@@ -285,6 +285,88 @@ static void closed_form_matches_reference(void **state)
     }
 }
 
+/* The derivatives with respect to the ground speed, the yaw rate and the
+ * offset come from the same cubature as the values (docs/model.md §8):
+ * against central differences of tight integrals, over the closed form
+ * (a locked belt, the Coulomb law), the closed form plus the cubature of
+ * e^(-j/K) (driven belts turning less than once), the whole integrand
+ * (a belt whose ground path turns many times), a reverse-driven track, an
+ * offset turning centre and a right turn. A wrong term is off by a
+ * quantity of the order of the integral itself; the differences of
+ * 1e-10 integrals over a step of 1e-5 are good to about 1e-5 of it. */
+static void derivatives_match_differences(void **state)
+{
+    (void)state;
+    static const struct { const char *what; double U, v, w, s0; int law; } cases[] = {
+        {"brake outer, slip 0.45", 1.0, 0.55, 0.37, 0.0, TT_LAW_JANOSI_HANAMOTO},
+        {"brake outer, slip 0.15, V_s = 0 near", 1.0, 0.85, 0.5926, 0.0, TT_LAW_JANOSI_HANAMOTO},
+        {"pivot outer, cone inside, offset", 1.0, 0.7, 1.037, -0.03, TT_LAW_JANOSI_HANAMOTO},
+        {"pivot inner, reverse-driven", -1.0, -0.7, 1.037, 0.0, TT_LAW_JANOSI_HANAMOTO},
+        {"right turn, offset", 1.0, 0.55, -0.37, 0.04, TT_LAW_JANOSI_HANAMOTO},
+        {"many turns of the ground path", 0.0257, 0.0452, 0.5156, 0.0, TT_LAW_JANOSI_HANAMOTO},
+        {"locked belt, offset, right turn", 0.0, 0.05, -0.4, 0.1, TT_LAW_JANOSI_HANAMOTO},
+        {"Coulomb, offset", 1.0, 0.55, 0.37, 0.05, TT_LAW_COULOMB},
+    };
+    const double h = 1e-5;
+    for (size_t n = 0; n < sizeof cases / sizeof cases[0]; n++) {
+        tt_patch_input in = {.length = 1.5, .width = 0.45, .belt_speed = cases[n].U,
+                             .ground_speed = cases[n].v, .yaw_rate = cases[n].w,
+                             .offset = cases[n].s0, .shear_law = cases[n].law, .tau_max = 9800,
+                             .tau_max_long = 9800, .shear_modulus = 0.025, .tolerance = 1e-10,
+                             .derivatives = true};
+        tt_patch_result r;
+        assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+        assert_true(r.has_derivatives);
+        const double F = 9800 * 0.45 * 1.5, scale[4] = {F, F, F * 1.5, F * 1.5};
+        double worst = 0.0;
+        for (int k = 0; k < TT_PATCH_NDIR; k++) {
+            tt_patch_input a = in, b = in;
+            a.derivatives = b.derivatives = false;
+            double *pa[3] = {&a.ground_speed, &a.yaw_rate, &a.offset};
+            double *pb[3] = {&b.ground_speed, &b.yaw_rate, &b.offset};
+            *pa[k] += h;
+            *pb[k] -= h;
+            tt_patch_result ra, rb;
+            assert_int_equal(tt_patch_integrate(&a, &ra), TT_OK);
+            assert_int_equal(tt_patch_integrate(&b, &rb), TT_OK);
+            const double fd[4] = {(ra.Fx - rb.Fx) / (2 * h), (ra.Fy - rb.Fy) / (2 * h),
+                                  (ra.MT - rb.MT) / (2 * h), (ra.Mlong - rb.Mlong) / (2 * h)};
+            const double an[4] = {r.dFx[k], r.dFy[k], r.dMT[k], r.dMlong[k]};
+            for (int i = 0; i < 4; i++) {
+                assert_true(isfinite(an[i]));
+                worst = fmax(worst, fabs(an[i] - fd[i]) / scale[i]);
+            }
+        }
+        /* at a loose tolerance, the derivatives' error estimates bound
+         * their error (against the tight ones, far more accurate) */
+        tt_patch_input loose = in;
+        loose.tolerance = 1e-5;
+        tt_patch_result rl;
+        assert_int_equal(tt_patch_integrate(&loose, &rl), TT_OK);
+        double ratio = 0.0;
+        for (int k = 0; k < TT_PATCH_NDIR; k++) {
+            const double got[4] = {rl.dFx[k], rl.dFy[k], rl.dMT[k], rl.dMlong[k]};
+            const double est[4] = {rl.err_dFx[k], rl.err_dFy[k], rl.err_dMT[k], rl.err_dMlong[k]};
+            const double ref[4] = {r.dFx[k], r.dFy[k], r.dMT[k], r.dMlong[k]};
+            for (int i = 0; i < 4; i++) {
+                const double e = fmax(fabs(got[i] - ref[i]) - 1e-7 * scale[i], 0.0);
+                ratio = fmax(ratio, e / fmax(est[i], 1e-300));
+            }
+        }
+        printf("    %-38s %6zu evaluations, |derivative - difference| <= %.1e of the scale; at 1e-5 "
+               "true/estimated derivative error %.3f\n", cases[n].what, r.evaluations, worst, ratio);
+        assert_true(worst <= 1e-5);
+        assert_true(ratio <= 1.0);
+    }
+    /* without asking, none */
+    tt_patch_input in = {.length = 1.5, .width = 0.45, .belt_speed = 1.0, .ground_speed = 0.55,
+                         .yaw_rate = 0.37, .shear_law = TT_LAW_JANOSI_HANAMOTO, .tau_max = 9800,
+                         .tau_max_long = 9800, .shear_modulus = 0.025, .tolerance = 1e-6};
+    tt_patch_result r;
+    assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+    assert_false(r.has_derivatives);
+}
+
 /* ---- a pressure varying along the track (docs/model.md §12) ---------------- */
 
 static tt_pressure profile(int model, int wheels, double L, double e)
@@ -401,8 +483,13 @@ static void linear_pressure_tends_to_uniform(void **state)
     in.pressure = profile(TT_PRESSURE_LINEAR, 0, 1.5, 1.5e-12);
     assert_false(tt_pressure_is_uniform(&in.pressure));
     assert_int_equal(tt_patch_integrate(&in, &l), TT_OK);
-    assert_true(fabs(l.MT - u.MT) <= 1e-12 * u.MT);
-    assert_true(fabs(l.Fy - u.Fy) <= 1e-12 * fabs(u.Fy));
+    /* the uniform patch takes the fully mobilised part in closed form
+     * (docs/model.md §8), the varying one the cubature of all of it: they
+     * agree inside each other's error estimates, and to the tolerance */
+    assert_true(fabs(l.MT - u.MT) <= l.err_MT + u.err_MT);
+    assert_true(fabs(l.Fy - u.Fy) <= l.err_Fy + u.err_Fy);
+    assert_true(fabs(l.MT - u.MT) <= 1e-6 * u.MT);
+    assert_true(fabs(l.Fy - u.Fy) <= 1e-6 * fabs(u.Fy));
     /* and e = 0 is the uniform profile itself */
     in.pressure = profile(TT_PRESSURE_LINEAR, 0, 1.5, 0.0);
     assert_true(tt_pressure_is_uniform(&in.pressure));
@@ -486,6 +573,7 @@ int main(void)
         cmocka_unit_test(tighter_tolerance_is_honoured),
         cmocka_unit_test(fast_path_matches_reference),
         cmocka_unit_test(closed_form_matches_reference),
+        cmocka_unit_test(derivatives_match_differences),
         cmocka_unit_test(coulomb_thrust_is_mu_times_load),
         cmocka_unit_test(janosi_thrust_under_linear_pressure),
         cmocka_unit_test(coulomb_moment_of_linear_friction),
