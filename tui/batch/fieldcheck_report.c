@@ -300,7 +300,7 @@ static void write_table(FILE *out, const char *path, const tt_fieldcheck_data *d
         fputc('\n', out);
     }
     if (pivot)
-        fputs("(s_i of a pivot run is its sigma_o: the tracks run at equal and opposite speeds)\n", out);
+        fputs("(a pivot run's s_i is its sigma_o: its tracks run at opposite speeds)\n", out);
     fputs("\nMean absolute percentage error: outer ", out);
     put_mape(out, sum->mape_outer, sum->n_outer);
     fputs(", inner ", out);
