@@ -119,6 +119,14 @@ echo old > "$tmp/keep.csv"
 "$bin" --batch --format csv --set soil.cohesion=-1kPa -o "$tmp/keep.csv" 2> /dev/null
 if [ $? = 65 ] && [ "$(cat "$tmp/keep.csv")" = old ] && [ -z "$(ls "$tmp" | grep 'keep.csv.tmp')" ]; then pass; else fail "failed run touched -o FILE"; fi
 
+# A word after --sensitivity that is neither a result nor a preset: the
+# preset's message (its folders vary, so not a golden case), then what the
+# results are.
+"$bin" --batch --sensitivity torque > /dev/null 2> "$tmp/err"
+if [ $? = 66 ] && grep -q "^trackturn: preset 'torque' not found (looked in " "$tmp/err" &&
+   grep -q "^trackturn: --sensitivity torque: read as the preset, since it is no result either (--sensitivity ranks turning_radius, yaw_rate," "$tmp/err"
+then pass; else fail "--sensitivity torque: neither a result nor a preset"; cat "$tmp/err"; fi
+
 # Figures: well-formed SVG with axes, legend and the operating point.
 if have xmllint "SVG figures"; then
 for kind in slip sinkage torque; do
@@ -180,6 +188,17 @@ else fail "--plot top -o top.svg"; cat "$tmp/err"; fi
 if "$bin" --batch --plot torque -o "$tmp/t.json" 2> "$tmp/err" && grep -q '^{"results": {' "$tmp/t.json" &&
    grep -q '"coincides_with": "T_o outer"' "$tmp/t.json" && tail -1 "$tmp/t.json" | grep -q '^}$'; then pass
 else fail "--plot torque -o t.json"; cat "$tmp/err"; fi
+
+# The preset name "default" is the built-in scenario, as with no preset,
+# even when a preset file of that name exists (said on stderr).
+mkdir -p "$XDG_DATA_HOME/trackturn/presets"
+printf '[soil]\ncohesion = 9kPa\n' > "$XDG_DATA_HOME/trackturn/presets/default.ini"
+"$bin" --batch > "$tmp/d1" 2> "$tmp/d1.err"
+"$bin" --batch default > "$tmp/d2" 2> "$tmp/d2.err"
+if [ $? = 0 ] && cmp -s "$tmp/d1" "$tmp/d2" && [ ! -s "$tmp/d1.err" ] &&
+   [ "$(cat "$tmp/d2.err")" = "trackturn: note: 'default' is the built-in scenario; the preset file $XDG_DATA_HOME/trackturn/presets/default.ini is loaded by its path" ]; then pass
+else fail "--batch default is not the built-in scenario"; cat "$tmp/d2.err"; fi
+rm -f "$XDG_DATA_HOME/trackturn/presets/default.ini"
 
 # PNG: through gnuplot when installed; a clear error when not.
 TRACKTURN_GNUPLOT=/nonexistent/gnuplot "$bin" --batch --plot slip -o "$tmp/x.png" 2> "$tmp/err"

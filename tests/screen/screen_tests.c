@@ -1203,9 +1203,10 @@ static void test_fieldcheck_band(void)
 /* The results panel's change in % (ui_results.c pct) against a baseline. */
 static void pct_text(char *b, size_t n, double now, double base)
 {
-    if (base == 0.0) { snprintf(b, n, now == 0.0 ? "+0.0%%" : "n/a"); return; }
+    if (base == 0.0) { snprintf(b, n, now == 0.0 ? "0.0%%" : "n/a"); return; }
     double p = 100.0 * (now - base) / fabs(base);
-    if (fabs(p) < 99.95) snprintf(b, n, "%+.1f%%", p);
+    if (fabs(p) < 0.05) snprintf(b, n, "0.0%%");          /* no sign on nothing */
+    else if (fabs(p) < 99.95) snprintf(b, n, "%+.1f%%", p);
     else if (fabs(p) < 9999.5) snprintf(b, n, "%+.0f%%", p);
     else snprintf(b, n, "%+.0e%%", p);
 }
@@ -1323,10 +1324,10 @@ static void test_baseline_mirror_no_negative_zero(void)
         scr_send(s, ":set turn.direction=right" KEY_S_ENTER);
         WAIT(s, "brake turn, right");
         scr_wait_quiet(s, 100, SCR_TIMEOUT_MS);
-        const char *mt[] = { "M_T ", "+0.0%", "+0.0%", NULL };
-        CHECK(wait_row_holds(s, mt), "%dx%d: M_T does not show +0.0%% twice", sizes[z][1], sizes[z][0]);
-        CHECK(!scr_has_text(s, "-0.0") && !scr_has_text(s, "e-1"), "%dx%d: a change of nothing shown as -0.0 or "
-              "1e-16", sizes[z][1], sizes[z][0]);
+        const char *mt[] = { "M_T ", " 0.0%", " 0.0%", NULL };
+        CHECK(wait_row_holds(s, mt), "%dx%d: M_T does not show 0.0%% twice", sizes[z][1], sizes[z][0]);
+        CHECK(!scr_has_text(s, "-0.0") && !scr_has_text(s, "+0.0") && !scr_has_text(s, "e-1"),
+              "%dx%d: a change of nothing shown with a sign or as 1e-16", sizes[z][1], sizes[z][0]);
         quit_without_saving(s);
         scr_close(s);
     }
@@ -2269,7 +2270,8 @@ static void test_dumb_terminal_refused(void)
 }
 
 /* A long batch run stops on SIGINT with what was done written: the file
- * is complete (every line whole), the exit status 130, no temporary left. */
+ * is complete (every line whole), ends with a line that says it holds only
+ * those points, the exit status 130, no temporary left. */
 static void test_batch_interrupt_keeps_work(void)
 {
     char home[256];
@@ -2295,18 +2297,26 @@ static void test_batch_interrupt_keeps_work(void)
           WIFEXITED(st) ? WEXITSTATUS(st) : -1, WIFSIGNALED(st) ? WTERMSIG(st) : 0);
     FILE *f = fopen(out, "r");
     CHECK(f, "%s not written", out);
-    char line[8192];
-    size_t rows = 0, commas0 = 0;
+    char line[8192], last[8192] = "";
+    size_t rows = 0, commas0 = 0, marked = 0;
     bool whole = true;
     while (fgets(line, sizeof line, f)) {
-        size_t c = 0;
-        for (char *p = line; *p; p++) c += *p == ',';
-        if (rows == 0) commas0 = c;
-        else if (c != commas0 || line[strlen(line) - 1] != '\n') whole = false;
-        rows++;
+        if (last[0]) {   /* the line before: a row of the table */
+            size_t c = 0;
+            for (char *p = last; *p; p++) c += *p == ',';
+            if (rows == 0) commas0 = c;
+            else if (c != commas0 || last[strlen(last) - 1] != '\n') whole = false;
+            rows++;
+        }
+        snprintf(last, sizeof last, "%s", line);
     }
     fclose(f);
     CHECK(rows > 1 && whole, "%zu rows, every one whole: %d", rows, whole);
+    size_t planned = 0;
+    CHECK(sscanf(last, "# interrupted after %zu of %zu points: this file holds only those\n", &marked, &planned) == 2,
+          "the file's last line does not say it is partial: '%s'", last);
+    CHECK(marked == rows - 1 && planned == 296 * 317, "the last line says %zu of %zu points; the file holds %zu",
+          marked, planned, rows - 1);
     CHECK(file_has(errf, "trackturn: interrupted after"), "no word of the interruption on stderr");
     CHECK(file_has(errf, "the output holds those"), "stderr does not say what the file holds");
     DIR *d = opendir(home);

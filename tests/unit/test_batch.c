@@ -1,6 +1,7 @@
 /* test_batch.c — batch mode: command line, --set and --sweep parsing,
  * number formatting, and the CSV/JSON/table writers checked against the
  * core's own numbers. */
+#define _GNU_SOURCE   /* fopencookie: an output stream that raises the stop flag */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -116,6 +117,50 @@ static void test_cli_errors(void **state)
     assert_int_equal(o.plot_kind, FIGURE_FIELD);
 }
 
+/* The word after "--sensitivity ": a result (any case), a result column it
+ * does not rank (refused as such, never a preset), a misspelt result
+ * (refused), or else the PRESET. */
+static void test_cli_sensitivity_word(void **state)
+{
+    (void)state;
+    cli_options o;
+    char err[600];
+    const char *a1[] = { "trackturn", "--sensitivity", "t_OUTER", NULL };
+    assert_int_equal(cli_parse(3, (char **)a1, &o, err, sizeof err), 0);
+    assert_string_equal(o.sensitivity_result, "T_outer");
+    assert_null(o.preset);
+    static const char *const unranked[] = { "gap_inner", "Fx_inner", "rel_error", "Fy_outer", "T_eq_outer",
+                                            "base_T_outer", "delta_M_inner", "W_outer" };
+    for (size_t i = 0; i < sizeof unranked / sizeof unranked[0]; i++) {
+        const char *a[] = { "trackturn", "--sensitivity", unranked[i], NULL };
+        assert_int_equal(cli_parse(3, (char **)a, &o, err, sizeof err), EX_USAGE);
+        assert_non_null(strstr(err, "a result that --sensitivity does not rank; allowed turning_radius, yaw_rate"));
+        assert_null(strstr(err, "preset"));
+    }
+    const char *a2[] = { "trackturn", "--sensitivity", "T_outre", NULL };
+    assert_int_equal(cli_parse(3, (char **)a2, &o, err, sizeof err), EX_USAGE);
+    assert_non_null(strstr(err, "--sensitivity 'T_outre': unknown result; allowed"));
+    const char *a3[] = { "trackturn", "paddy-38-brake", "--sensitivity", "gap_inner", NULL };
+    assert_int_equal(cli_parse(4, (char **)a3, &o, err, sizeof err), EX_USAGE);
+    assert_non_null(strstr(err, "does not rank"));
+    /* a preset's name, a path, an option: not the result */
+    const char *a4[] = { "trackturn", "--sensitivity", "paddy-38-brake", NULL };
+    assert_int_equal(cli_parse(3, (char **)a4, &o, err, sizeof err), 0);
+    assert_null(o.sensitivity_result);
+    assert_string_equal(o.preset, "paddy-38-brake");
+    assert_true(o.sensitivity_next == o.preset);
+    const char *a5[] = { "trackturn", "--sensitivity", "T_outer.ini", NULL };
+    assert_int_equal(cli_parse(3, (char **)a5, &o, err, sizeof err), 0);
+    assert_string_equal(o.preset, "T_outer.ini");
+    const char *a6[] = { "trackturn", "--sensitivity", "--format", "csv", NULL };
+    assert_int_equal(cli_parse(4, (char **)a6, &o, err, sizeof err), 0);
+    assert_null(o.sensitivity_result);
+    assert_null(o.preset);
+    const char *a7[] = { "trackturn", "--sensitivity=gap_outer", NULL };
+    assert_int_equal(cli_parse(2, (char **)a7, &o, err, sizeof err), EX_USAGE);
+    assert_non_null(strstr(err, "does not rank"));
+}
+
 /* ---- --set and --sweep -------------------------------------------------------- */
 
 static void test_set_with_units(void **state)
@@ -196,6 +241,78 @@ static void test_sweep_errors(void **state)
     assert_int_equal(batch_sweep_parse("turn.sinkage=4cm:12furlong:2cm", &sw, err, sizeof err), EX_DATAERR);
     assert_non_null(strstr(err, "furlong"));
     assert_non_null(strstr(err, "200 cm"));     /* the allowed range */
+}
+
+/* The unit written once applies to the parts written without one ("2 to
+ * 8 kPa in steps of 2 kPa"), and the user is told; two different units
+ * leave a bare part SI, also told; a STEP past STOP leaves one point, told. */
+static void test_sweep_unit_written_once(void **state)
+{
+    (void)state;
+    batch_sweep sw;
+    char err[512];
+    assert_int_equal(batch_sweep_parse("soil.cohesion=2:8:2kPa", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 4);
+    assert_true(sw.start == 2000.0 && sw.stop == 8000.0 && sw.step == 2000.0);
+    assert_int_equal(sw.nnotes, 1);
+    assert_string_equal(sw.note[0], "--sweep soil.cohesion=2:8:2kPa: note: START and STOP have no unit: read in "
+                        "kPa, the unit of STEP (2 kPa to 8 kPa in steps of 2 kPa)");
+    assert_int_equal(batch_sweep_parse("soil.cohesion=2kPa:8kPa:2", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 4);
+    assert_true(sw.step == 2000.0);
+    assert_non_null(strstr(sw.note[0], "STEP has no unit: read in kPa, the unit of START and STOP"));
+    assert_int_equal(batch_sweep_parse("turn.sinkage=4cm:12:2", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 5);
+    assert_true(batch_sweep_value(&sw, 4) == 0.12);
+    /* every part with its unit, or a ratio without any: nothing to say */
+    assert_int_equal(batch_sweep_parse("turn.sinkage=4cm:12cm:2cm", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.nnotes, 0);
+    assert_int_equal(batch_sweep_parse("turn.slip_outer=0.1:0.9:0.2", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.nnotes, 0);
+    /* no unit at all: SI, and said in the calculator's words */
+    assert_int_equal(batch_sweep_parse("soil.cohesion=2:8:1", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 7);
+    assert_true(sw.start == 2.0);
+    assert_int_equal(sw.nnotes, 1);
+    assert_string_equal(sw.note[0], "--sweep soil.cohesion=2:8:1: note: 2 Pa to 8 Pa in steps of 1 Pa (no unit "
+                        "given: read as SI; type 2:8:1kPa for kilopascal)");
+    /* two different units: the bare part stays SI, said even when the sweep is refused */
+    assert_int_equal(batch_sweep_parse("soil.cohesion=2kPa:8MPa:2", &sw, err, sizeof err), EX_USAGE);
+    assert_int_equal(sw.nnotes, 1);
+    assert_string_equal(sw.note[0], "--sweep soil.cohesion=2kPa:8MPa:2: note: STEP 2 Pa (no unit given: read as "
+                        "SI; type 2kPa for kilopascal)");
+    assert_int_equal(batch_sweep_parse("soil.cohesion=2kPa:1MPa:500", &sw, err, sizeof err), 0);
+    assert_true(sw.step == 500.0);
+    /* a STEP beyond STOP: one point, START, and a note (not a refusal) */
+    assert_int_equal(batch_sweep_parse("soil.cohesion=2kPa:3kPa:5kPa", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 1);
+    assert_int_equal(sw.nnotes, 1);
+    assert_string_equal(sw.note[0], "--sweep soil.cohesion=2kPa:3kPa:5kPa: note: STEP 5 kPa is larger than STOP - "
+                        "START (1 kPa): the sweep has one point, START = 2 kPa");
+    /* START == STOP is one point by request: nothing to say */
+    assert_int_equal(batch_sweep_parse("soil.cohesion=2kPa:2kPa:5kPa", &sw, err, sizeof err), 0);
+    assert_int_equal(sw.count, 1);
+    assert_int_equal(sw.nnotes, 0);
+}
+
+/* --set and --uncertain with a bare number for a key shown in another unit
+ * say how it was read, as the calculator's :set does. */
+static void test_set_bare_number_note(void **state)
+{
+    (void)state;
+    char note[512];
+    assert_true(batch_unit_note("--set", "soil.cohesion=4", note, sizeof note));
+    assert_string_equal(note, "--set soil.cohesion=4: note: 4 Pa (no unit given: read as SI; type 4kPa for kilopascal)");
+    assert_false(batch_unit_note("--set", "soil.cohesion=4kPa", note, sizeof note));
+    assert_false(batch_unit_note("--set", "vehicle.mass=3400", note, sizeof note));
+    assert_false(batch_unit_note("--set", "turn.mode=pivot", note, sizeof note));
+    assert_false(batch_unit_note("--set", "no.such=4", note, sizeof note));
+    assert_true(batch_unit_note("--uncertain", "soil.cohesion=0.8,uniform", note, sizeof note));
+    assert_string_equal(note, "--uncertain soil.cohesion=0.8,uniform: note: 0.8 Pa (no unit given: read as SI; "
+                        "type 0.8kPa for kilopascal)");
+    assert_false(batch_unit_note("--uncertain", "soil.cohesion=0.8kPa, uniform", note, sizeof note));
+    assert_true(batch_unit_note("--set", "soil.friction_angle=13", note, sizeof note));
+    assert_non_null(strstr(note, "13 rad (no unit given: read as SI; type 13deg for degrees)"));
 }
 
 /* ---- numbers ------------------------------------------------------------------ */
@@ -520,9 +637,126 @@ static void test_baseline_mirror_no_negative_zero(void **state)
     const char *m = strstr(text, "  M_T  lateral shear moment");
     assert_non_null(m);
     const char *eol = strchr(m, '\n');
-    const char *zero = strstr(m, "+0.0 %");
+    const char *zero = strstr(m, " 0.0 %");     /* no sign on nothing */
     assert_true(zero && zero < eol);
+    if (strstr(text, "+0.0 %")) fail_msg("a change of nothing shown as +0.0 %%:\n%s", text);
     if (strstr(text, "-0.0 %")) fail_msg("a change of nothing shown as -0.0 %%:\n%s", text);
+    free(text);
+}
+
+/* ---- an interrupted run: the file says it is partial ------------------------- */
+
+/* An output stream that raises the stop flag (as the signal handler does)
+ * once `marker` has been written `after` times: the run then stops before
+ * its next point, at a point known in advance. */
+typedef struct {
+    char *text;
+    size_t len;
+    const char *marker;
+    int after;
+    volatile sig_atomic_t *stop;
+} stop_sink;
+
+static ssize_t stop_sink_write(void *cookie, const char *buf, size_t n)
+{
+    stop_sink *s = cookie;
+    char *t = realloc(s->text, s->len + n + 1);
+    assert_non_null(t);
+    memcpy(t + s->len, buf, n);
+    s->len += n;
+    t[s->len] = '\0';
+    s->text = t;
+    int seen = 0;
+    for (const char *p = t; (p = strstr(p, s->marker)) != NULL; p++)
+        seen++;
+    if (seen >= s->after)
+        *s->stop = 1;
+    return (ssize_t)n;
+}
+
+/* Run the job with `job.stop` raised after `after` markers; the text written. */
+static char *run_stopped(batch_job *job, const char *marker, int after, int *rc)
+{
+    static volatile sig_atomic_t stop;
+    stop = 0;
+    job->stop = &stop;
+    stop_sink s = { .marker = marker, .after = after, .stop = &stop };
+    FILE *out = fopencookie(&s, "w", (cookie_io_functions_t){ .write = stop_sink_write });
+    FILE *err = fopen("/dev/null", "w");
+    assert_non_null(out);
+    assert_non_null(err);
+    setvbuf(out, NULL, _IONBF, 0);
+    *rc = batch_run(job, out, err);
+    fclose(out);
+    fclose(err);
+    job->stop = NULL;
+    return s.text;
+}
+
+static void test_interrupted_file_says_partial(void **state)
+{
+    (void)state;
+    batch_job job;
+    char err[512];
+    default_job(&job, CLI_FORMAT_CSV);
+    assert_int_equal(batch_sweep_parse("turn.slip_outer=0.1:0.9:0.2", &job.sweeps[0], err, sizeof err), 0);
+    job.nsweeps = 1;
+    int rc;
+    /* CSV: the two rows done, then one comment line, the last */
+    char *text = run_stopped(&job, ",ok\n", 2, &rc);
+    assert_int_equal(rc, BATCH_INTERRUPTED);
+    const char *tail = "\n# interrupted after 2 of 5 points: this file holds only those\n";
+    assert_true(strlen(text) > strlen(tail));
+    assert_string_equal(text + strlen(text) - strlen(tail), tail);
+    int lines = 0;
+    for (const char *p = text; *p; p++)
+        lines += *p == '\n';
+    assert_int_equal(lines, 1 + 2 + 1);   /* header, 2 points, the comment */
+    free(text);
+
+    /* a run not stopped has no such line */
+    int rc0;
+    text = run_to_string(&job, &rc0);
+    assert_int_equal(rc0, 0);
+    assert_null(strstr(text, "interrupted"));
+    free(text);
+
+    /* table: the same words after the notes */
+    job.format = CLI_FORMAT_TABLE;
+    text = run_stopped(&job, "\n0.3 ", 1, &rc);
+    assert_int_equal(rc, BATCH_INTERRUPTED);
+    assert_string_equal(text + strlen(text) - strlen(tail), tail);
+    assert_null(strstr(text, "\n0.5 "));
+    free(text);
+
+    /* JSON: still one well-formed object, with a note and "interrupted" */
+    job.format = CLI_FORMAT_JSON;
+    text = run_stopped(&job, "\"reached\": ", 2, &rc);
+    assert_int_equal(rc, BATCH_INTERRUPTED);
+    const char *jtail = "  \"notes\": [\n    \"interrupted after 2 of 5 points: this file holds only those\"],\n"
+                        "  \"interrupted\": {\"done\": 2, \"planned\": 5}\n}\n";
+    assert_true(strlen(text) > strlen(jtail));
+    assert_string_equal(text + strlen(text) - strlen(jtail), jtail);
+    int points = 0;
+    for (const char *p = text; (p = strstr(p, "\"reached\": ")) != NULL; p++)
+        points++;
+    assert_int_equal(points, 2);
+    int braces = 0, brackets = 0;
+    bool in_string = false;
+    for (const char *p = text; *p; p++) {
+        if (*p == '"' && p[-1] != '\\') in_string = !in_string;
+        if (in_string) continue;
+        braces += (*p == '{') - (*p == '}');
+        brackets += (*p == '[') - (*p == ']');
+        assert_true(braces >= 0 && brackets >= 0);
+    }
+    assert_int_equal(braces, 0);
+    assert_int_equal(brackets, 0);
+    free(text);
+
+    /* not stopped: "interrupted": null, the notes empty */
+    text = run_to_string(&job, &rc0);
+    assert_non_null(strstr(text, "  \"notes\": [],\n  \"interrupted\": null\n}\n"));
     free(text);
 }
 
@@ -532,10 +766,13 @@ int main(void)
         cmocka_unit_test(test_cli_batch_options),
         cmocka_unit_test(test_cli_plain_preset_is_not_batch),
         cmocka_unit_test(test_cli_errors),
+        cmocka_unit_test(test_cli_sensitivity_word),
         cmocka_unit_test(test_set_with_units),
         cmocka_unit_test(test_set_errors),
         cmocka_unit_test(test_sweep_values_are_clean_decimals),
         cmocka_unit_test(test_sweep_errors),
+        cmocka_unit_test(test_sweep_unit_written_once),
+        cmocka_unit_test(test_set_bare_number_note),
         cmocka_unit_test(test_number_round_trip),
         cmocka_unit_test(test_csv_single_point_matches_core),
         cmocka_unit_test(test_csv_grid_row_major_and_invalid_points),
@@ -547,6 +784,7 @@ int main(void)
         cmocka_unit_test(test_no_turn_is_said_plainly),
         cmocka_unit_test(test_baseline_columns),
         cmocka_unit_test(test_baseline_mirror_no_negative_zero),
+        cmocka_unit_test(test_interrupted_file_says_partial),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

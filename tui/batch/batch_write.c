@@ -97,12 +97,13 @@ double batch_change_percent(double now, double base)
     return 100.0 * (now - base) / fabs(base);
 }
 
-/* "+54.0 %", "n/a" where the baseline value is 0 */
+/* "+54.0 %", "n/a" where the baseline value is 0; a change that rounds to
+ * nothing is "0.0 %", never "-0.0 %" (a mirror turn differs in the last bit) */
 static void change_text(char *buf, size_t len, double now, double base)
 {
     double pc = batch_change_percent(now, base);
-    if (fabs(pc) < 0.05) pc = 0.0;   /* a change that rounds to nothing is "+0.0 %", never "-0.0 %" */
     if (!isfinite(pc)) snprintf(buf, len, "n/a");
+    else if (fabs(pc) < 0.05) snprintf(buf, len, "0.0 %%");
     else if (fabs(pc) < 999.95) snprintf(buf, len, "%+.1f %%", pc);
     else if (fabs(pc) < 999999.5) snprintf(buf, len, "%+.0f %%", pc);   /* at most 9 columns */
     else snprintf(buf, len, "%+.0e %%", pc);
@@ -356,14 +357,6 @@ static void json_inputs(batch_writer *w)
                 i + 1 < n ? "," : "");
     }
     fputs("  ],\n", f);
-    /* the inputs the user gave that do not act (as on stderr) */
-    fputs("  \"notes\": [", f);
-    char note[600];
-    for (size_t i = 0; batch_input_note(w->job, i, note, sizeof note); i++) {
-        fputs(i ? ",\n    " : "\n    ", f);
-        json_string(f, note);
-    }
-    fputs("],\n", f);
 }
 
 static void json_field(FILE *f, const char *name, const char *unit, const char *source, bool last)
@@ -565,9 +558,37 @@ static void json_point(batch_writer *w, const batch_point *pt)
     fprintf(f, ", \"reached\": %s}}", pt->status == TT_OK ? "true" : "false");
 }
 
+/* After the points, since the last note may be known only then: the
+ * inputs the user gave that do not act (as on stderr), and whether the
+ * run was interrupted. */
 static void json_end(batch_writer *w)
 {
-    fputs(w->written ? "\n  ]\n}\n" : "]\n}\n", w->out);
+    FILE *f = w->out;
+    fputs(w->written ? "\n  ],\n" : "],\n", f);
+    fputs("  \"notes\": [", f);
+    char note[600];
+    size_t i = 0;
+    for (; batch_input_note(w->job, i, note, sizeof note); i++) {
+        fputs(i ? ",\n    " : "\n    ", f);
+        json_string(f, note);
+    }
+    if (w->interrupted) {
+        char done[64];
+        snprintf(done, sizeof done, "%zu of %zu points", w->written, w->planned);
+        batch_interrupted_text(done, note, sizeof note);
+        fputs(i ? ",\n    " : "\n    ", f);
+        json_string(f, note);
+    }
+    fputs("],\n  \"interrupted\": ", f);
+    if (w->interrupted)
+        fprintf(f, "{\"done\": %zu, \"planned\": %zu}\n}\n", w->written, w->planned);
+    else
+        fputs("null\n}\n", f);
+}
+
+void batch_interrupted_text(const char *done, char *buf, size_t len)
+{
+    snprintf(buf, len, "interrupted after %s: this file holds only those", done);
 }
 
 /* ---- table: one point ---------------------------------------------------------- */
@@ -736,7 +757,7 @@ static void table_single(batch_writer *w, const batch_point *pt)
                    r->inner.torque_from_shear, KNM, BASE2(torque_from_shear));
     table_row2e(w, "F_x", "lateral shear force (9)", "kN", r->outer.Fx, r->inner.Fx, KN,
                 r->outer.err_Fx, r->inner.err_Fx, BASE2(Fx), BASE2(err_Fx));
-    table_row2(w, "σ", pred ? "slip / skid (E4, predicted)" : "slip / skid (input)", "", r->outer.slip,
+    table_row2(w, "σ", pred ? "slip / skid (E4, predicted)" : "slip / skid used", "", r->outer.slip,
                r->inner.slip, 1.0, BASE2(slip));
     table_row2(w, "Z_0", m->sinkage_source == TT_SINKAGE_BEKKER ? "sinkage (E2, Bekker)" : "sinkage (input)",
                "cm", r->outer.sinkage, r->inner.sinkage, 0.01, BASE2(sinkage));
@@ -942,9 +963,15 @@ void batch_write_end(batch_writer *w)
         break;
     case CLI_FORMAT_JSON:
         json_end(w);
-        break;
+        return;
     default:
         if (w->job->nsweeps > 0)
             table_sweep_end(w);
+    }
+    if (w->interrupted) {   /* CSV and table: a last comment line (docs/trackturn.1) */
+        char done[64], note[200];
+        snprintf(done, sizeof done, "%zu of %zu points", w->written, w->planned);
+        batch_interrupted_text(done, note, sizeof note);
+        fprintf(w->out, "# %s\n", note);
     }
 }
