@@ -220,6 +220,7 @@ typedef struct {
     tt_preset_meta meta;
     bool given[TT_PRESET_MAX_KEYS];
     int line[TT_PRESET_MAX_KEYS];
+    bool bare[TT_PRESET_MAX_KEYS];
     int spread_line[TT_PRESET_MAX_KEYS];
     int meta_line[META_COUNT];
     tt_preset_errors errors;
@@ -405,9 +406,21 @@ static void param_value(parse_ctx *c, const char *section, const char *name, con
     }
     char err[300];
     double v;
-    if (tt_param_parse(p, value, &v, err, sizeof err) != TT_OK ||
-        tt_param_check(p, v, err, sizeof err) != TT_OK) {
+    if (tt_param_parse(p, value, &v, err, sizeof err) != TT_OK) {
         add_error(c, c->lineno, "%s", err);
+        return;
+    }
+    /* a bare number where the key is shown in kPa, cm, ... is SI: said on
+     * loading, and with a range error, where it explains the error */
+    char note[200];
+    c->bare[row] = p->quantity != TT_Q_CHOICE && tt_units_bare_number_note(p->quantity, p->unit, value, note,
+                                                                           sizeof note);
+    if (tt_param_check(p, v, err, sizeof err) != TT_OK) {
+        char hint[200];
+        if (c->bare[row] && tt_units_no_unit_hint(p->quantity, p->unit, value, hint, sizeof hint))
+            add_error(c, c->lineno, "%s (%s)", err, hint);
+        else
+            add_error(c, c->lineno, "%s", err);
         return;
     }
     tt_param_set(&c->work, p, v);
@@ -522,6 +535,7 @@ tt_status tt_preset_parse(const char *data, size_t len, const char *origin, tt_p
             out->meta = c->meta;
             memcpy(out->given, c->given, sizeof out->given);
             memcpy(out->line, c->line, sizeof out->line);
+            memcpy(out->bare, c->bare, sizeof out->bare);
         }
     }
     free(c);
@@ -548,6 +562,26 @@ tt_status tt_preset_load(const char *path, tt_preset *out, tt_preset_errors *err
     st = tt_preset_parse(data, len, path, out, errors);
     free(data);
     return st;
+}
+
+bool tt_preset_bare_note(const tt_preset *p, size_t i, char *buf, size_t len)
+{
+    size_t n;
+    const tt_param *t = tt_param_table(&n);
+    for (size_t k = 0; k < n && k < TT_PRESET_MAX_KEYS; k++) {
+        if (!p->bare[k] || i-- > 0)
+            continue;
+        /* the number as it was written: the value, read as SI, in its
+         * shortest form */
+        char typed[40], note[200];
+        snprintf(typed, sizeof typed, "%.15g", tt_param_get(&p->scenario, &t[k]));
+        tt_units_bare_number_note(t[k].quantity, t[k].unit, typed, note, sizeof note);
+        snprintf(buf, len, "%s = %s (line %d) is %s", t[k].key, typed, p->line[k], note);
+        return true;
+    }
+    if (len)
+        buf[0] = '\0';
+    return false;
 }
 
 size_t tt_preset_defaulted(const tt_preset *p, const tt_param **keys, size_t max)

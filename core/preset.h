@@ -48,6 +48,8 @@ typedef struct {
     tt_preset_meta meta;
     bool given[TT_PRESET_MAX_KEYS]; /* per key-table row: set by the file */
     int line[TT_PRESET_MAX_KEYS];   /* its line number (0 = not in the file) */
+    bool bare[TT_PRESET_MAX_KEYS];  /* a number without a unit where the key is shown in
+                                       another unit than SI (read as SI: see tt_preset_bare_note) */
 } tt_preset;
 
 typedef struct {
@@ -74,6 +76,12 @@ tt_status tt_preset_load(const char *path, tt_preset *out, tt_preset_errors *err
 size_t tt_preset_defaulted(const tt_preset *p, const tt_param **keys, size_t max);
 /* The same as text: "vehicle.mass, soil.k_c" ("" when none). */
 int tt_preset_defaulted_text(const tt_preset *p, char *buf, size_t len);
+
+/* The i-th (0, 1, ...) value the file gave as a bare number where the key
+ * is shown in another unit, which is read as SI:
+ * "soil.cohesion = 5 (line 12) is 5 Pa (no unit given: read as SI; type
+ * 5kPa for kilopascal)". False when there is no i-th. */
+bool tt_preset_bare_note(const tt_preset *p, size_t i, char *buf, size_t len);
 
 /* Whether two scenarios agree exactly in every key (and sinkage_inner_given). */
 bool tt_preset_same_scenario(const tt_scenario *a, const tt_scenario *b);

@@ -143,6 +143,32 @@ static void expect_one_error(const char *text, const char *message)
     assert_memory_equal(&p, &before, sizeof p); /* nothing applied */
 }
 
+/* A number without a unit where the key is shown in kPa, cm, ... is read
+ * as SI, and said: on loading (each such key once, with its line) and in a
+ * range error, which it explains. A 0, a unit given, or a key shown in SI
+ * (kg, m) is no news. */
+static void test_bare_numbers_said(void **state)
+{
+    (void)state;
+    tt_preset p;
+    tt_preset_errors e;
+    char note[400];
+    assert_int_equal(parse("[soil]\ncohesion = 5\nfriction_angle = 13 deg\n[turn]\nsinkage = 0.08\n"
+                           "inner_ground_speed = 0\n[vehicle]\nmass = 3400\n", &p, &e), TT_OK);
+    assert_true(tt_preset_bare_note(&p, 0, note, sizeof note));
+    assert_string_equal(note, "soil.cohesion = 5 (line 2) is 5 Pa (no unit given: read as SI; type 5kPa for "
+                              "kilopascal)");
+    assert_true(tt_preset_bare_note(&p, 1, note, sizeof note));
+    assert_string_equal(note, "turn.sinkage = 0.08 (line 5) is 0.08 m (no unit given: read as SI; type 0.08cm for "
+                              "centimetres)");
+    assert_false(tt_preset_bare_note(&p, 2, note, sizeof note));
+    assert_string_equal(note, "");
+    assert_int_equal(parse("[soil]\ncohesion = 5 kPa\n", &p, &e), TT_OK);
+    assert_false(tt_preset_bare_note(&p, 0, note, sizeof note));
+    expect_one_error("[turn]\nsinkage = 8\n", "t.ini:2: turn.sinkage = 800 cm: out of range; allowed 0 ≤ Z_0 ≤ "
+                                                "200 cm (no unit given: read as SI; type 8cm for centimetres)");
+}
+
 static void test_error_classes(void **state)
 {
     (void)state;
@@ -556,6 +582,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_round_trip_exact),
         cmocka_unit_test(test_error_classes),
+        cmocka_unit_test(test_bare_numbers_said),
         cmocka_unit_test(test_crlf_bom_tabs_defaults),
         cmocka_unit_test(test_patch_keeps_comments),
         cmocka_unit_test(test_patch_never_drops_comments),

@@ -311,6 +311,11 @@ tt_status actions_load_into(app_state *a, const char *ref, char *err, size_t err
         size_t used = strlen(err);
         snprintf(err + used, errlen - used, "%sbuilt-in defaults used for: %s", used ? "; " : "", defaulted);
     }
+    char note[400];
+    for (size_t i = 0; tt_preset_bare_note(pr, i, note, sizeof note); i++) {
+        size_t used = strlen(err);
+        snprintf(err + used, errlen - used, "%s%s", used ? "; " : "", note);
+    }
     free(pr); free(errs);
     return TT_OK;
 }

@@ -83,6 +83,9 @@ static int load_preset(const char *ref, loaded_preset *lp)
         if (tt_preset_defaulted_text(&lp->preset, defaulted, sizeof defaulted) > 0 && defaulted[0])
             fprintf(msg, "trackturn: %s: not in the file, built-in default used for: %s\n",
                     lp->path, defaulted);
+        char note[400];
+        for (size_t i = 0; tt_preset_bare_note(&lp->preset, i, note, sizeof note); i++)
+            fprintf(msg, "trackturn: %s: %s\n", lp->path, note);
         return 0;
     }
     size_t kept = errors.count < TT_PRESET_MAX_ERRORS ? errors.count : TT_PRESET_MAX_ERRORS;
