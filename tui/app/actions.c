@@ -307,14 +307,15 @@ tt_status actions_load_into(app_state *a, const char *ref, char *err, size_t err
     if (a->preset_shadows)
         snprintf(err, errlen, "a user preset that shadows the shipped one (%s%s loads that)",
                  TT_PRESET_SHIPPED_PREFIX, a->preset_name);
-    if (defaulted[0]) {
-        size_t used = strlen(err);
-        snprintf(err + used, errlen - used, "%sbuilt-in defaults used for: %s", used ? "; " : "", defaulted);
-    }
+    /* a number read in another unit than it looks matters more than a default */
     char note[400];
     for (size_t i = 0; tt_preset_bare_note(pr, i, note, sizeof note); i++) {
         size_t used = strlen(err);
         snprintf(err + used, errlen - used, "%s%s", used ? "; " : "", note);
+    }
+    if (defaulted[0]) {
+        size_t used = strlen(err);
+        snprintf(err + used, errlen - used, "%sbuilt-in defaults used for: %s", used ? "; " : "", defaulted);
     }
     free(pr); free(errs);
     return TT_OK;
