@@ -760,6 +760,44 @@ static void test_interrupted_file_says_partial(void **state)
     free(text);
 }
 
+/* A study (sensitivity and uncertainty) that a signal stops says so in its
+ * file too: stopped before its first sample, each format ends with what
+ * was done; the JSON stays one object. */
+static void test_interrupted_study_says_partial(void **state)
+{
+    (void)state;
+    static const cli_format formats[] = {CLI_FORMAT_CSV, CLI_FORMAT_TABLE, CLI_FORMAT_JSON};
+    for (size_t k = 0; k < 3; k++) {
+        static batch_job job;
+        default_job(&job, formats[k]);
+        job.sensitivity = true;
+        job.sensitivity_result = TT_OUT_COUNT;
+        job.samples = 1000;
+        job.seed = 1;
+        char err[300];
+        assert_int_equal(batch_apply_uncertain(&job, "soil.cohesion=0.5kPa", err, sizeof err), 0);
+        static volatile sig_atomic_t stop;
+        stop = 1;
+        job.stop = &stop;
+        int rc;
+        char *text = run_to_string(&job, &rc);
+        assert_int_equal(rc, BATCH_INTERRUPTED);
+        const char *note = strstr(text, "interrupted after 0 of 1000 samples and 0 of ");
+        assert_non_null(note);
+        assert_non_null(strstr(note, " sensitivity rows: this file holds only those"));
+        if (formats[k] == CLI_FORMAT_JSON) {
+            assert_non_null(strstr(text, "  \"interrupted\": \"interrupted after 0 of 1000 samples"));
+            assert_true(text[strlen(text) - 2] == '}');
+        } else {
+            /* the last line */
+            assert_true(note > text + 2 && note[-2] == '#' && note[-3] == '\n');
+            assert_non_null(strchr(note, '\n'));
+            assert_true(strchr(note, '\n')[1] == '\0');
+        }
+        free(text);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -785,6 +823,7 @@ int main(void)
         cmocka_unit_test(test_baseline_columns),
         cmocka_unit_test(test_baseline_mirror_no_negative_zero),
         cmocka_unit_test(test_interrupted_file_says_partial),
+        cmocka_unit_test(test_interrupted_study_says_partial),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -541,6 +541,27 @@ static void json_uncertainty(study *st)
     fputs("\n    ]}", f);
 }
 
+/* What an interrupted run did, for its file's last words: "345 of 1000
+ * samples and 3 of 14 sensitivity rows" (the rows that act). */
+static void done_text(const study *st, char *buf, size_t len)
+{
+    size_t rows = 0, done = 0;
+    for (size_t i = 0; st->job->sensitivity && i < st->sens->count; i++) {
+        const int state = st->sens->row[i].state;
+        if (state == TT_SENSITIVITY_INACTIVE || state == TT_SENSITIVITY_CHOICE || state == TT_SENSITIVITY_NUMERICAL)
+            continue;
+        rows++;
+        done += state != TT_SENSITIVITY_PENDING;
+    }
+    char samples[80] = "";
+    if (st->run)
+        snprintf(samples, sizeof samples, "%zu of %zu samples", st->run->done, st->run->samples);
+    if (st->job->sensitivity)
+        snprintf(buf, len, "%s%s%zu of %zu sensitivity rows", samples, samples[0] ? " and " : "", done, rows);
+    else
+        snprintf(buf, len, "%s", samples);
+}
+
 static void write_json(study *st)
 {
     FILE *f = st->out;
@@ -554,13 +575,23 @@ static void write_json(study *st)
     fputs("},\n", f);
     if (job->sensitivity) {
         json_sensitivity(st);
-        fputs(st->run ? ",\n" : "\n", f);
+        fputs(",\n", f);
     }
     if (st->run) {
         json_uncertainty(st);
-        fputc('\n', f);
+        fputs(",\n", f);
     }
-    fputs("}\n", f);
+    /* a run that a signal stopped says so in the file (docs/trackturn.1) */
+    fputs("  \"interrupted\": ", f);
+    if (st->interrupted) {
+        char done[160], note[300];
+        done_text(st, done, sizeof done);
+        batch_interrupted_text(done, note, sizeof note);
+        json_string(f, note);
+    } else {
+        fputs("null", f);
+    }
+    fputs("\n}\n", f);
 }
 
 /* ---- the run ---------------------------------------------------------------------------- */
@@ -690,6 +721,12 @@ int study_run(const batch_job *job, FILE *out, FILE *err)
         case CLI_FORMAT_CSV:  write_csv(&st); break;
         case CLI_FORMAT_JSON: write_json(&st); break;
         default:              write_table(&st); break;
+        }
+        if (st.interrupted && job->format != CLI_FORMAT_JSON) {   /* CSV and table: a last comment line */
+            char done[160], note[300];
+            done_text(&st, done, sizeof done);
+            batch_interrupted_text(done, note, sizeof note);
+            fprintf(out, "# %s\n", note);
         }
         if (c_locale) {
             uselocale(previous);
