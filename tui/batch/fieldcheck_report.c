@@ -393,7 +393,14 @@ static void write_json(FILE *out, const char *path, const tt_fieldcheck_data *d,
     json_string(out, MODEL_NOTE);
     fputs(",\n    \"extension\": \"E6\",\n    \"units\": {\"torque\": \"N*m\", \"sinkage\": \"m\", "
           "\"inner_ground_speed\": \"m/s\", \"error\": \"fraction\", \"mape\": \"%\"},\n"
-          "    \"runs\": [\n", out);
+          "    \"notes\": [", out);
+    /* how the file's values were read (as on stderr): a bare number, a negative torque */
+    char note[600];
+    for (size_t i = 0; tt_fieldcheck_note(d, i, note, sizeof note); i++) {
+        fputs(i ? ",\n      " : "\n      ", out);
+        json_string(out, note);
+    }
+    fputs("],\n    \"runs\": [\n", out);
     for (size_t i = 0; i < d->nruns; i++) {
         const tt_fieldcheck_run *r = &d->runs[i];
         const bool ok = pred[i].status == TT_OK || pred[i].status == TT_ERR_ACCURACY;
