@@ -10,6 +10,7 @@
 #include <dirent.h>
 
 #include <curses.h>
+#include <locale.h>
 #include <string.h>
 
 #include "fields.h"
@@ -252,6 +253,29 @@ static void test_textw_line_bytes(void **state)
     assert_int_equal(textw_line_bytes("σσσ σσσ", 5), strlen("σσσ"));
     assert_int_equal(textw_line_bytes("/a/very/long/path rest", 8), 8);
     assert_int_equal(textw_line_bytes("  indented words", 6), 6);   /* only leading blanks: cut */
+}
+
+/* Columns as the terminal counts them in a UTF-8 locale (wcwidth, as
+ * curses does): a CJK character takes two, a combining mark none; in the
+ * C locale every character counts one (they are shown escaped there). A
+ * line with no room for one wide character still advances by it. */
+static void test_textw_wide_characters(void **state)
+{
+    (void)state;
+    if (!setlocale(LC_CTYPE, "C.UTF-8"))
+        skip();
+    assert_int_equal(textw_width("田んぼ"), 6);
+    assert_int_equal(textw_width("e\xcc\x81t\xc3\xa9"), 3);        /* e + combining acute, t, é */
+    assert_int_equal(textw_width_n("田んぼ", strlen("田")), 2);
+    assert_int_equal(textw_prefix_bytes("田んぼ", 3), strlen("田"));  /* the second would need 4 */
+    assert_int_equal(textw_prefix_bytes("田んぼ", 4), strlen("田ん"));
+    assert_int_equal(textw_line_bytes("田んぼ", 1), strlen("田"));
+    assert_int_equal(textw_width("σ_o kN·m …"), 10);
+    char out[64];
+    assert_int_equal(textw_cut("田んぼ.ini", 5, true, out, sizeof out), 5);
+    assert_string_equal(out, "田ん…");
+    setlocale(LC_CTYPE, "C");
+    assert_int_equal(textw_width("田んぼ"), 3);
 }
 
 /* Every glyph the program can show has an ASCII spelling for a terminal
@@ -502,6 +526,7 @@ int main(void)
         cmocka_unit_test(test_textw),
         cmocka_unit_test(test_textw_shown),
         cmocka_unit_test(test_textw_line_bytes),
+        cmocka_unit_test(test_textw_wide_characters),
         cmocka_unit_test(test_every_glyph_has_ascii),
 
         cmocka_unit_test(test_textw_cut),

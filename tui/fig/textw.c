@@ -4,35 +4,70 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <wchar.h>
 
 static bool is_cont(unsigned char c) { return (c & 0xC0u) == 0x80u; }
+
+/* Length of the valid UTF-8 sequence at s (1 for ASCII), 0 when it is not one. */
+static size_t utf8_seq(const unsigned char *s)
+{
+    const unsigned char b = s[0];
+    size_t n = b < 0x80 ? 1 : (b & 0xE0) == 0xC0 ? 2 : (b & 0xF0) == 0xE0 ? 3 : (b & 0xF8) == 0xF0 ? 4 : 0;
+    for (size_t i = 1; i < n; i++)
+        if (!is_cont(s[i]))
+            return 0;
+    if (n == 2 && b < 0xC2) return 0;                                        /* overlong */
+    if (n == 3 && ((b == 0xE0 && s[1] < 0xA0) || (b == 0xED && s[1] >= 0xA0))) return 0;   /* overlong, surrogate */
+    if (n == 4 && ((b == 0xF0 && s[1] < 0x90) || b > 0xF4 || (b == 0xF4 && s[1] >= 0x90))) return 0;
+    return n;
+}
+
+/* The columns of the character at p as the terminal shows it (wcwidth in
+ * the program's locale, as curses counts; 1 where that is unknown: an
+ * ASCII byte, a byte that is no UTF-8, or a locale that is not UTF-8) and
+ * its bytes in *len. A wide (CJK) character takes 2, a combining mark 0. */
+static int glyph(const unsigned char *p, size_t *len)
+{
+    const size_t n = utf8_seq(p);
+    if (n <= 1) {
+        *len = 1;
+        return 1;
+    }
+    unsigned cp = p[0] & (0x7Fu >> n);
+    for (size_t i = 1; i < n; i++)
+        cp = (cp << 6) | (p[i] & 0x3Fu);
+    *len = n;
+    const int w = wcwidth((wchar_t)cp);
+    return w < 0 ? 1 : w;
+}
 
 int textw_width(const char *s)
 {
     int w = 0;
-    for (const unsigned char *p = (const unsigned char *)s; *p; p++)
-        if (!is_cont(*p)) w++;
+    size_t len;
+    for (const unsigned char *p = (const unsigned char *)s; *p; p += len)
+        w += glyph(p, &len);
     return w;
 }
 
 int textw_width_n(const char *s, size_t n)
 {
     int w = 0;
-    for (size_t i = 0; i < n && s[i]; i++)
-        if (!is_cont((unsigned char)s[i])) w++;
+    size_t len;
+    for (size_t i = 0; i < n && s[i]; i += len)
+        w += glyph((const unsigned char *)s + i, &len);
     return w;
 }
 
 size_t textw_prefix_bytes(const char *s, int cols)
 {
-    size_t i = 0;
+    size_t i = 0, len;
     int w = 0;
     while (s[i]) {
-        if (!is_cont((unsigned char)s[i])) {
-            if (w == cols) break;
-            w++;
-        }
-        i++;
+        const int g = glyph((const unsigned char *)s + i, &len);
+        if (w + g > cols) break;
+        w += g;
+        i += len;
     }
     return i;
 }
@@ -137,20 +172,6 @@ char *textw_render(const char *s, bool utf8, char *out, size_t outlen)
     return out;
 }
 
-/* Length of the valid UTF-8 sequence at s (1 for ASCII), 0 when it is not one. */
-static size_t utf8_seq(const unsigned char *s)
-{
-    const unsigned char b = s[0];
-    size_t n = b < 0x80 ? 1 : (b & 0xE0) == 0xC0 ? 2 : (b & 0xF0) == 0xE0 ? 3 : (b & 0xF8) == 0xF0 ? 4 : 0;
-    for (size_t i = 1; i < n; i++)
-        if (!is_cont(s[i]))
-            return 0;
-    if (n == 2 && b < 0xC2) return 0;                                        /* overlong */
-    if (n == 3 && ((b == 0xE0 && s[1] < 0xA0) || (b == 0xED && s[1] >= 0xA0))) return 0;   /* overlong, surrogate */
-    if (n == 4 && ((b == 0xF0 && s[1] < 0x90) || b > 0xF4 || (b == 0xF4 && s[1] >= 0x90))) return 0;
-    return n;
-}
-
 char *textw_shown(const char *s, bool utf8, char *out, size_t outlen)
 {
     if (outlen == 0) return out;
@@ -187,7 +208,10 @@ size_t textw_line_bytes(const char *s, int cols)
     while (s[lead] == ' ') lead++;
     while (sp > lead && s[sp] != ' ') sp--;
     if (sp > lead) return sp;
-    return n > 0 ? n : textw_prefix_bytes(s, 1);   /* a word longer than the line: cut */
+    if (n > 0) return n;                        /* a word longer than the line: cut */
+    size_t len;
+    glyph((const unsigned char *)s, &len);      /* no room even for one (wide) character: it alone */
+    return len;
 }
 
 /* Prose lines of a report (no column gaps after the indent) wrapped at
