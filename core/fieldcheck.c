@@ -247,17 +247,13 @@ static tt_status parse_run(char *line, int lineno, tt_fieldcheck_data *d, const 
         const tt_param *p = d->param[c];
         double v = 0.0;
         tt_status st = tt_param_parse(p, f, &v, why, sizeof why);
-        if (st == TT_OK)
-            st = tt_param_check(p, v, why, sizeof why);
+        if (st == TT_OK)   /* "turn.sinkage = 800 cm: out of range" is clear only with how 8 was read */
+            st = tt_param_check_typed(p, f, v, why, sizeof why);
         char note[320];
         const bool bare = p->quantity != TT_Q_CHOICE && tt_units_bare_number_note(p->quantity, p->unit, f, note,
                                                                                  sizeof note);
-        if (st != TT_OK) {   /* "turn.sinkage = 800 cm: out of range" is clear only with how 8 was read */
-            char hint[200];
-            if (bare && tt_units_no_unit_hint(p->quantity, p->unit, f, hint, sizeof hint))
-                return fail(err, errlen, st, lineno, "%s (%s)", why, hint);
+        if (st != TT_OK)
             return fail(err, errlen, st, lineno, "%s", why);
-        }
         if (bare)
             remember(&d->bare[c], lineno, f);
         run->value[c] = v;

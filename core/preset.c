@@ -415,12 +415,8 @@ static void param_value(parse_ctx *c, const char *section, const char *name, con
     char note[200];
     c->bare[row] = p->quantity != TT_Q_CHOICE && tt_units_bare_number_note(p->quantity, p->unit, value, note,
                                                                            sizeof note);
-    if (tt_param_check(p, v, err, sizeof err) != TT_OK) {
-        char hint[200];
-        if (c->bare[row] && tt_units_no_unit_hint(p->quantity, p->unit, value, hint, sizeof hint))
-            add_error(c, c->lineno, "%s (%s)", err, hint);
-        else
-            add_error(c, c->lineno, "%s", err);
+    if (tt_param_check_typed(p, value, v, err, sizeof err) != TT_OK) {
+        add_error(c, c->lineno, "%s", err);
         return;
     }
     tt_param_set(&c->work, p, v);

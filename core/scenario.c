@@ -484,13 +484,32 @@ tt_status tt_param_parse(const tt_param *p, const char *text, double *value, cha
     return TT_ERR_PARSE;
 }
 
+tt_status tt_param_check_typed(const tt_param *p, const char *text, double value, char *err, size_t errlen)
+{
+    const tt_status st = tt_param_check(p, value, err, errlen);
+    char note[200], hint[200], typed[64];
+    if (st == TT_OK || !err || !text || p->quantity == TT_Q_CHOICE ||
+        !tt_units_bare_number_note(p->quantity, p->unit, text, note, sizeof note))
+        return st;
+    while (*text == ' ' || *text == '\t')
+        text++;
+    snprintf(typed, sizeof typed, "%s", text);
+    for (size_t n = strlen(typed); n > 0 && (typed[n - 1] == ' ' || typed[n - 1] == '\t'); n--)
+        typed[n - 1] = '\0';
+    if (tt_units_no_unit_hint(p->quantity, p->unit, typed, hint, sizeof hint)) {
+        const size_t used = strlen(err);
+        snprintf(err + used, errlen - used, " (%s)", hint);
+    }
+    return st;
+}
+
 tt_status tt_param_assign(tt_scenario *s, const tt_param *p, const char *text, char *err, size_t errlen)
 {
     double v;
     tt_status st = tt_param_parse(p, text, &v, err, errlen);
     if (st != TT_OK)
         return st;
-    st = tt_param_check(p, v, err, errlen);
+    st = tt_param_check_typed(p, text, v, err, errlen);
     if (st != TT_OK)
         return st;
     tt_param_set(s, p, v);

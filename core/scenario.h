@@ -134,6 +134,11 @@ void tt_param_set(tt_scenario *s, const tt_param *p, double value);
 /* Range check of one value; TT_ERR_RANGE with a message naming key, value,
  * unit and the allowed range. */
 tt_status tt_param_check(const tt_param *p, double value, char *err, size_t errlen);
+/* tt_param_check of the value parsed from `text`: a range error of a bare
+ * number where the key is shown in another unit also says how it was read
+ * ("turn.sinkage = 800 cm: out of range; allowed ... (no unit given: read
+ * as SI; type 8cm for centimetres)"). */
+tt_status tt_param_check_typed(const tt_param *p, const char *text, double value, char *err, size_t errlen);
 /* Parse text for this parameter: "number [unit]" or a choice word. */
 tt_status tt_param_parse(const tt_param *p, const char *text, double *value,
                          char *err, size_t errlen);

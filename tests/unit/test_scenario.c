@@ -297,9 +297,31 @@ static void test_texts_cite_only_what_users_have(void **state)
     }
 }
 
+/* A bare number refused for its range says how it was read; one with a
+ * unit, a choice or an SI-shown key does not. */
+static void test_range_error_of_a_bare_number(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    char why[400];
+    assert_int_equal(tt_param_assign(&s, tt_param_find("turn.sinkage"), "8", why, sizeof why), TT_ERR_RANGE);
+    assert_string_equal(why, "turn.sinkage = 800 cm: out of range; allowed 0 ≤ Z_0 ≤ 200 cm (no unit given: read "
+                             "as SI; type 8cm for centimetres)");
+    assert_int_equal(tt_param_assign(&s, tt_param_find("turn.sinkage"), " 800 cm ", why, sizeof why), TT_ERR_RANGE);
+    assert_string_equal(why, "turn.sinkage = 800 cm: out of range; allowed 0 ≤ Z_0 ≤ 200 cm");
+    assert_int_equal(tt_param_assign(&s, tt_param_find("vehicle.mass"), "-3", why, sizeof why), TT_ERR_RANGE);
+    assert_null(strstr(why, "no unit given"));   /* kg is SI: a bare number means what it shows */
+    assert_int_equal(tt_param_check_typed(tt_param_find("soil.friction_angle"), "14 ", 14.0, why, sizeof why),
+                     TT_ERR_RANGE);
+    assert_non_null(strstr(why, ": out of range; allowed 0 ≤ φ < 60 deg (no unit given: read as SI; type 14deg "
+                                "for degrees)"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_range_error_of_a_bare_number),
         cmocka_unit_test(test_default_values_and_valid),
         cmocka_unit_test(test_table_keys),
         cmocka_unit_test(test_exact_messages),
