@@ -1115,10 +1115,30 @@ bool tt_preset_is_path(const char *ref)
     return strchr(ref, '/') != NULL || (n >= 4 && strcmp(ref + n - 4, ".ini") == 0);
 }
 
-static bool is_readable_file(const char *path)
+/* Why path cannot be read as a preset ("" when it can; NULL when there is
+ * nothing there at all). */
+static const char *unusable_file(const char *path)
 {
     struct stat sb;
-    return stat(path, &sb) == 0 && S_ISREG(sb.st_mode) && access(path, R_OK) == 0;
+    if (stat(path, &sb) != 0) {
+        struct stat lb;
+        if (lstat(path, &lb) == 0 && S_ISLNK(lb.st_mode))
+            return "a symbolic link to nothing";
+        return errno == ENOENT || errno == ENOTDIR ? NULL : strerror(errno);
+    }
+    if (S_ISDIR(sb.st_mode)) return "a folder, not a file";
+    if (S_ISFIFO(sb.st_mode)) return "a FIFO (named pipe), not a regular file";
+    if (S_ISCHR(sb.st_mode) || S_ISBLK(sb.st_mode)) return "a device, not a regular file";
+    if (S_ISSOCK(sb.st_mode)) return "a socket, not a regular file";
+    if (!S_ISREG(sb.st_mode)) return "not a regular file";
+    if (access(path, R_OK) != 0) return strerror(errno);
+    return "";
+}
+
+static bool is_readable_file(const char *path)
+{
+    const char *why = unusable_file(path);
+    return why && !why[0];
 }
 
 tt_status tt_preset_resolve(const char *ref, const char *user_dir, const char *shipped_dir, char *path,
@@ -1129,8 +1149,9 @@ tt_status tt_preset_resolve(const char *ref, const char *user_dir, const char *s
         return TT_ERR_IO;
     }
     if (tt_preset_is_path(ref)) {
-        if (!is_readable_file(ref)) {
-            snprintf(err, errlen, "%s: %s", ref, access(ref, F_OK) == 0 ? "not a readable file" : strerror(ENOENT));
+        const char *why = unusable_file(ref);
+        if (!why || why[0]) {
+            snprintf(err, errlen, "%s: %s", ref, why ? why : strerror(ENOENT));
             return TT_ERR_IO;
         }
         snprintf(path, pathlen, "%s", ref);
@@ -1144,6 +1165,7 @@ tt_status tt_preset_resolve(const char *ref, const char *user_dir, const char *s
         return TT_ERR_IO;
     }
     const char *dirs[2] = { shipped_only ? NULL : user_dir, shipped_dir };
+    char odd[4096 + 80] = "";      /* a file of that name that cannot be a preset: said, not "not found" */
     for (int i = 0; i < 2; i++) {
         if (!dirs[i] || !dirs[i][0])
             continue;
@@ -1151,10 +1173,17 @@ tt_status tt_preset_resolve(const char *ref, const char *user_dir, const char *s
         int w = snprintf(candidate, sizeof candidate, "%s/%s.ini", dirs[i], name);
         if (w < 0 || (size_t)w >= sizeof candidate || (size_t)w >= pathlen)
             continue;
-        if (is_readable_file(candidate)) {
+        const char *why = unusable_file(candidate);
+        if (why && !why[0]) {
             snprintf(path, pathlen, "%s", candidate);
             return TT_OK;
         }
+        if (why && !odd[0])
+            snprintf(odd, sizeof odd, "%s is %s", candidate, why);
+    }
+    if (odd[0]) {
+        snprintf(err, errlen, "preset '%s': %s", ref, odd);
+        return TT_ERR_IO;
     }
     if (shipped_only)
         snprintf(err, errlen, "no shipped preset '%s' (looked in %s)", name,

@@ -535,6 +535,27 @@ static void test_resolve(void **state)
     assert_false(tt_preset_is_path("paddy"));
     assert_int_equal(tt_preset_resolve(p1, NULL, NULL, path, sizeof path, err, sizeof err), TT_OK);
     assert_string_equal(path, p1);
+    /* a file of that name that cannot be a preset is named as what it is, not "not found" */
+    static const struct { const char *name, *what; } odd[] = {
+        { "fifo", "a FIFO (named pipe), not a regular file" }, { "adir", "a folder, not a file" },
+        { "dangling", "a symbolic link to nothing" } };
+    char f[400];
+    snprintf(f, sizeof f, "%s/fifo.ini", user);
+    assert_int_equal(mkfifo(f, 0600), 0);
+    snprintf(f, sizeof f, "%s/adir.ini", user);
+    assert_int_equal(mkdir(f, 0700), 0);
+    snprintf(f, sizeof f, "%s/dangling.ini", user);
+    assert_int_equal(symlink("/nonexistent/x.ini", f), 0);
+    for (size_t k = 0; k < 3; k++) {
+        assert_int_equal(tt_preset_resolve(odd[k].name, user, shipped, path, sizeof path, err, sizeof err), TT_ERR_IO);
+        snprintf(want, sizeof want, "preset '%s': %s/%s.ini is %s", odd[k].name, user, odd[k].name, odd[k].what);
+        assert_string_equal(err, want);
+        snprintf(f, sizeof f, "%s/%s.ini", user, odd[k].name);
+        assert_int_equal(tt_preset_resolve(f, NULL, NULL, path, sizeof path, err, sizeof err), TT_ERR_IO);
+        snprintf(want, sizeof want, "%s: %s", f, odd[k].what);
+        assert_string_equal(err, want);
+        assert_int_equal(k == 1 ? rmdir(f) : unlink(f), 0);
+    }
 }
 
 /* Every shipped preset loads, validates, names a source and evaluates to finite numbers. */
