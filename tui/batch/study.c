@@ -691,9 +691,9 @@ static int compute(study *st)
         return EX_OSERR;
     }
     if (st->interrupted) {
-        fprintf(e, "trackturn: interrupted: %zu of %zu samples%s; the output holds what was done\n",
-                st->run ? st->run->done : 0, st->run ? st->run->samples : 0,
-                job->sensitivity ? " and part of the sensitivity table" : "");
+        char done[160];
+        done_text(st, done, sizeof done);
+        fprintf(e, "trackturn: interrupted after %s; the output holds those\n", done);
         return BATCH_INTERRUPTED;
     }
     return 0;
