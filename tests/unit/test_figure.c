@@ -443,6 +443,21 @@ static void test_predicted_figures(void **state)
             }
             /* the markers sit inside the curves' data range */
             assert_true(f.marker_x[0] >= f.x_min && f.marker_x[0] <= f.x_max);
+            /* the imposed curves are the comparison, drawn on a very small
+             * plot too (the 80x24 layout), the E4 ones first in its legend */
+            for (size_t q = 0; q + 2 < f.nseries; q++)
+                assert_true(f.series[q].comparison == (FIGURE_STYLE_TRACK(f.series[q].style) != 2));
+            if (k != FIGURE_SINKAGE) {
+                canvas c;
+                assert_true(canvas_init(&c, 38, 9, true));
+                render_figure(&c, &f);
+                assert_true(canvas_contains(&c, "▲") && canvas_contains(&c, "△"));
+                char row[512];
+                canvas_row(&c, c.h - 1, row, sizeof row);
+                assert_non_null(strstr(row, "predicted (E4)"));
+                assert_null(strstr(row, "imposed"));
+                canvas_free(&c);
+            }
         }
     }
 

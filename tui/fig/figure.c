@@ -364,6 +364,7 @@ static void imposed_as_comparison(figure *f, size_t first, size_t count)
         if (FIGURE_STYLE_TRACK(ser->style) == 2)
             continue;                       /* M_d: the same in both */
         ser->style = FIGURE_STYLE(FIGURE_STYLE_TRACK(ser->style), 1);
+        ser->comparison = true;
         const size_t len = strlen(ser->label);
         snprintf(ser->label + len, sizeof ser->label - len, ", imposed");
     }

@@ -67,6 +67,8 @@ typedef struct {
     bool coincident;           /* the same curve as series[same_as], an earlier one: */
     size_t same_as;            /* the legend says so instead of hiding one */
     bool band;                 /* an edge of a 90 % band: dotted, drawn on small plots too */
+    bool comparison;           /* the paper's model beside the predicted (E4) curves, at the
+                                  current depth: dashed, drawn on small plots too */
     size_t n;
     double x[FIGURE_MAX_POINTS];
     double y[FIGURE_MAX_POINTS];

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "axis.h"
+#include "textw.h"
 #include "topview.h"
 
 /* ---- marks --------------------------------------------------------------- */
@@ -85,10 +86,11 @@ static void label_compact(const char *label, bool with_condition, char *out, siz
         snprintf(out, len, "%s", head);
 }
 
-/* Small plots draw the current depth only, and the 90 % band around it. */
+/* Small plots draw the current depth only, the 90 % band around it, and
+ * in predicted mode the paper's curves there beside the E4 ones. */
 static bool drawn(const figure_series *ser, bool current_only)
 {
-    return !current_only || FIGURE_STYLE_VARIANT(ser->style) == 0 || ser->band;
+    return !current_only || FIGURE_STYLE_VARIANT(ser->style) == 0 || ser->band || ser->comparison;
 }
 
 /* Full legend: one item per series, "■M_o, Z0 = 8 cm". Compact (small
@@ -113,8 +115,13 @@ static size_t legend_items(const figure *fig, bool compact, bool current_only, b
             one_cond = false;
     }
     bool cond_once = compact && one_cond && cond && *cond;
-    for (size_t k = 0; k < fig->nseries && n < LEGEND_MAX; k++) {
+    /* the paper's comparison curves (predicted mode) after the E4 ones: a
+     * legend cut to its rows keeps the main curves */
+    for (size_t pass = 0; pass < 2 * fig->nseries && n < LEGEND_MAX; pass++) {
+        const size_t k = pass % fig->nseries;
         const figure_series *ser = &fig->series[k];
+        if (ser->comparison != (pass >= fig->nseries))
+            continue;
         if (!drawn(ser, current_only) || ser->coincident || !ser->label[0])
             continue;   /* not listed: a band's upper edge has no label of its own */
         legend_item *e = &it[n++];
@@ -201,7 +208,9 @@ static int legend_layout(canvas *cv, bool utf8, const legend_item *it, size_t n,
                     canvas_put(cv, c++, row0 + row, it[k].glyph[g], it[k].color[g]);
             if (spaced && it[k].glyph[0])
                 c++;
-            canvas_text(cv, c, row0 + row, it[k].text, -1);
+            char cut[sizeof it[k].text + 8];   /* an item wider than the plot ends in … */
+            textw_cut(it[k].text, w - c, utf8, cut, sizeof cut);
+            canvas_text(cv, c, row0 + row, cut, -1);
         }
         col += need;
     }
