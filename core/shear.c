@@ -110,13 +110,6 @@ void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
     line->by = belt_speed * t + 2.0 * yr * S * S;
 }
 
-double tt_shear_line_displacement(const tt_shear_line *l, double wx)
-{
-    const double jx = -(wx * l->ax + l->bx);
-    const double jy = wx * l->ay - l->by;
-    return sqrt(jx * jx + jy * jy);    /* (8) */
-}
-
 void tt_shear_line_init_d(tt_shear_line *line, double belt_speed, double omega,
                           double yr, double yr_edge)
 {

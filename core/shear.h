@@ -3,6 +3,7 @@
 #ifndef TT_SHEAR_H
 #define TT_SHEAR_H
 
+#include <math.h>
 #include <stdbool.h>
 #include "scenario.h"
 
@@ -46,7 +47,13 @@ typedef struct {
 
 void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
                         double yr, double yr_edge);
-double tt_shear_line_displacement(const tt_shear_line *line, double wx);
+/* (inline: the integrand's hot path calls it at every point) */
+static inline double tt_shear_line_displacement(const tt_shear_line *l, double wx)
+{
+    const double jx = -(wx * l->ax + l->bx);
+    const double jy = wx * l->ay - l->by;
+    return sqrt(jx * jx + jy * jy);    /* (8) */
+}
 
 /* tt_shear_line_init, prepared for tt_shear_line_displacement_d too. */
 void tt_shear_line_init_d(tt_shear_line *line, double belt_speed, double omega,
