@@ -254,7 +254,26 @@ void tt_patch_stress(const tt_patch_input *in, double x, double y, double *tau_x
 typedef struct {
     bool duffy;
     double px, py, ax, ay, dx, dy, jac;
+    double kappa, ca;             /* radial_map of a remainder peak (kappa 0: none) */
 } cell_map;
+
+/* The radial map of a Duffy triangle whose apex is a peak of the
+ * remainder e^(-j/K), which falls along each ray about as e^(-kappa u):
+ * the integrand is then u e^(-kappa u) times a smooth function, which
+ * bisection towards u = 0 resolves only level by level. The map
+ *   x = kappa u = z + ln(1 + z/2),   z = -ln(1 - w (1 - e^(-A)))
+ * (A such that x = kappa at w = 1) has du/dw = e^z (1 - e^(-A))
+ * (1 + 1/(2 + z))/kappa, so u e^(-kappa u) du is a bounded multiple of
+ * dw, linear at the apex and flat towards the side: no exponential is
+ * left where the ray falls as assumed (see ray_decay). Returns u and
+ * u du/dw for the parameter w in [0, 1]. */
+static double radial_map(double kappa, double ca, double w, double *u_dudw)
+{
+    const double z = -log1p(-w * ca);     /* ca = 1 - e^(-A) */
+    const double u = (z + log1p(0.5 * z)) / kappa;
+    *u_dudw = u * ca / (kappa * (1.0 - w * ca)) * (1.0 + 1.0 / (2.0 + z));
+    return u;
+}
 
 typedef struct {
     double c[2], h[2];            /* parameter-space box: centre, half widths */
@@ -324,12 +343,25 @@ static void eval_points(integrator *it, const cell_map *m, const double u[GM_POI
     tt_shear_line ln[7];
     const tt_shear_line *lp[7] = {NULL};
     bool ready[7] = {false};
+    /* the Duffy parameter u and the weight u du/dw of each point (w is
+     * the box's first coordinate): 7 distinct values, u_line */
+    double um[7], wm[7];
+    bool mapped[7] = {false};
     for (int q = 0; q < GM_POINTS; q++) {
-        double x = u[q], y = s[q];
+        double x = u[q], y = s[q], uq = u[q], wq = u[q];
         if (m->duffy) {
+            if (m->kappa > 0.0) {
+                const int l = u_line[q];
+                if (!mapped[l]) {
+                    um[l] = radial_map(m->kappa, m->ca, u[q], &wm[l]);
+                    mapped[l] = true;
+                }
+                uq = um[l];
+                wq = wm[l];
+            }
             /* (x, y) = P + u (A - P) + u s (B - A) */
-            x = m->px + u[q] * (m->ax + s[q] * m->dx);
-            y = m->py + u[q] * (m->ay + s[q] * m->dy);
+            x = m->px + uq * (m->ax + s[q] * m->dx);
+            y = m->py + uq * (m->ay + s[q] * m->dy);
         }
         double *dq = df ? df[q] : NULL;
         if (shared) {
@@ -346,7 +378,7 @@ static void eval_points(integrator *it, const cell_map *m, const double u[GM_POI
             integrand(c, x, y, f[q], dq);
         }
         if (m->duffy) {
-            const double w = u[q] * m->jac;        /* dA = u |det| du ds */
+            const double w = wq * m->jac;          /* dA = u |det| du ds */
             for (int k = 0; k < NCOMP; k++)
                 f[q][k] *= w;
             if (dq)
@@ -966,6 +998,48 @@ static void build_partition(const canon *c, double tol, partition *pt)
     pt->nsing = nsing;
 }
 
+/* The shear displacement j at (x, y). */
+static double displacement_at(const canon *c, double x, double y)
+{
+    tt_shear_line line;
+    tt_shear_line_init(&line, c->U, c->omega, y - c->s0, c->y_edge - c->s0);
+    return tt_shear_line_displacement(&line, c->v + c->omega * x);
+}
+
+/* The radial map of a Duffy triangle of the remainder (radial_map): kappa
+ * is half the least fall of j/K from the apex to the far side (over the
+ * side's samples), so that after the map the integrand still falls, as
+ * e^(-kappa u), to about zero at the side; a map as steep as the fall
+ * (or steeper, where a ray falls slower than sampled) leaves a kink at
+ * w = 1 that the embedded error estimate misjudges (measured:
+ * docs/model.md §10). No map below kappa = 2, where bisection is cheap. */
+#define RAY_SAMPLES 5
+#define RAY_MARGIN 0.5
+#define RAY_KAPPA_MIN 2.0
+#define RAY_KAPPA_MAX 60.0
+static void ray_decay(const canon *c, cell_map *m)
+{
+    const double jp = displacement_at(c, m->px, m->py);
+    double jmin = INFINITY;
+    for (int k = 0; k < RAY_SAMPLES; k++) {
+        const double s = (double)k / (RAY_SAMPLES - 1);
+        jmin = fmin(jmin, displacement_at(c, m->px + m->ax + s * m->dx, m->py + m->ay + s * m->dy));
+    }
+    const double kappa = fmin(RAY_MARGIN * (jmin - jp) / c->K, RAY_KAPPA_MAX);
+    if (!(kappa >= RAY_KAPPA_MIN))
+        return;
+    /* A + ln(1 + A/2) = kappa, by Newton from A = kappa (above the root) */
+    double A = kappa;
+    for (int k = 0; k < 30; k++) {
+        const double dA = (A + log1p(0.5 * A) - kappa) / (1.0 + 1.0 / (2.0 + A));
+        A -= dA;
+        if (!(fabs(dA) > 1e-15 * A))
+            break;
+    }
+    m->kappa = kappa;
+    m->ca = -expm1(-A);
+}
+
 /* ---- the driver ------------------------------------------------------------- */
 
 tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
@@ -1061,6 +1135,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
                 m.jac = fabs(m.ax * m.dy - m.ay * m.dx);
                 if (m.jac <= 1e-12 * cell_area)
                     continue;                   /* P on this side: no triangle */
+                if (c.rest)
+                    ray_decay(&c, &m);
                 maps[nmaps] = m;
                 first[nmaps] = (region){.c = {0.5, 0.5}, .h = {0.5, 0.5}, .map = nmaps,
                                         .slot = new_slot(&it)};
