@@ -1012,10 +1012,10 @@ static double displacement_at(const canon *c, double x, double y)
  * e^(-kappa u), to about zero at the side; a map as steep as the fall
  * (or steeper, where a ray falls slower than sampled) leaves a kink at
  * w = 1 that the embedded error estimate misjudges (measured:
- * docs/model.md §10). No map below kappa = 2, where bisection is cheap. */
+ * docs/model.md §10). No map below kappa = 1. */
 #define RAY_SAMPLES 5
 #define RAY_MARGIN 0.5
-#define RAY_KAPPA_MIN 2.0
+#define RAY_KAPPA_MIN 1.0
 #define RAY_KAPPA_MAX 60.0
 static void ray_decay(const canon *c, cell_map *m)
 {
