@@ -700,6 +700,13 @@ static void judge(tt_fieldcheck_calibration *cal, const fit_ctx *c, const gsl_ma
         cal->determined = false;
         ADD("only %zu measured torques for %zu parameters: the fit has no redundancy and its "
             "errors are unknown. ", cal->nresiduals, cal->nparams);
+    } else if (cal->nresiduals < cal->nparams + 3) {
+        /* the residual variance from one or two residuals: its ± is itself
+         * uncertain by a factor of several */
+        const size_t dof = cal->nresiduals - cal->nparams;
+        ADD("only %zu measured torques for %zu parameter%s (%zu degree%s of freedom): the ± rests on so few "
+            "residuals that it says little. ", cal->nresiduals, cal->nparams, cal->nparams == 1 ? "" : "s", dof,
+            dof == 1 ? "" : "s");
     }
     if (!(cal->rcond > 1e-7)) {
         cal->determined = false;

@@ -162,7 +162,8 @@ typedef struct {
     double correlation_c_phi; /* when both fitted */
     size_t iterations;
     bool determined;          /* false: see warning */
-    char warning[1024];       /* why the data cannot determine the parameters */
+    char warning[1024];       /* why the data cannot determine the parameters, or (determined)
+                                 what limits the fit's stated errors */
 } tt_fieldcheck_calibration;
 
 /* Least-squares fit (gsl_multifit_nlinear, trust region) of the chosen

@@ -260,6 +260,20 @@ static void test_calibration_warns_when_undetermined(void **state)
                      TT_ERR_INVALID);
     assert_non_null(strstr(err, "cannot determine"));
     tt_fieldcheck_free(&d);
+
+    /* one run, two torques, one parameter: a fit, with a note that its ±
+     * rests on one residual; the example's twenty torques need none */
+    assert_int_equal(parse("mode,slip_outer,sinkage,T_outer,T_inner\nbrake,0.45,0.08,560,540\n", &d, err, sizeof err),
+                     TT_OK);
+    assert_int_equal(tt_fieldcheck_calibrate(&d, &base, TT_FIELDCHECK_FIT_C, &cal, NULL, err, sizeof err), TT_OK);
+    assert_true(cal.determined);
+    assert_string_equal(cal.warning, "only 2 measured torques for 1 parameter (1 degree of freedom): the ± rests on so "
+                                     "few residuals that it says little.");
+    tt_fieldcheck_free(&d);
+    assert_int_equal(tt_fieldcheck_load(EXAMPLE, &d, err, sizeof err), TT_OK);
+    assert_int_equal(tt_fieldcheck_calibrate(&d, &base, TT_FIELDCHECK_FIT_C, &cal, NULL, err, sizeof err), TT_OK);
+    assert_null(strstr(cal.warning, "degree"));
+    tt_fieldcheck_free(&d);
 }
 
 /* Torques the model cannot reach by K (they fall as the slip rises, where

@@ -198,6 +198,8 @@ static void table_calibration(FILE *out, const fit_report *f)
                 f->cal.nresiduals, f->cal.nparams, f->cal.nparams == 1 ? "" : "s", f->cal.iterations);
     if (!f->cal.determined)
         fprintf(out, "  WARNING: the data cannot determine this fit: %s\n", f->cal.warning);
+    else if (f->cal.warning[0])
+        fprintf(out, "  note: %s\n", f->cal.warning);
 }
 
 static void print_band(FILE *out, bool has, const tt_fieldcheck_band *b, double q05, double q95, bool inside)
@@ -267,7 +269,8 @@ static void write_table(FILE *out, const char *path, const tt_fieldcheck_data *d
                         const tt_fieldcheck_prediction *pred, const tt_fieldcheck_summary *sum,
                         const fit_report *fits, size_t nfits, const band_report *bands)
 {
-    fprintf(out, "Field check (extension E6): %s, %zu runs\n%s.\n\n", path, d->nruns, MODEL_NOTE);
+    fprintf(out, "Field check (extension E6): %s, %zu run%s\n%s.\n\n", path, d->nruns, d->nruns == 1 ? "" : "s",
+            MODEL_NOTE);
     /* the inner track's kinematics, each in its own column: V_i of a brake
      * run, s_i of a general run, and of a pivot run (there s_i = sigma_o) */
     fprintf(out, "%-10s %-7s %6s %6s %6s %7s %9s %9s %7s %9s %9s %7s\n", "run", "mode", "sigma_o",
@@ -310,7 +313,7 @@ static void write_table(FILE *out, const char *path, const tt_fieldcheck_data *d
     else
         fprintf(out, "; no measured torque was compared\n(%s)\n", PAPER_NOTE);
     if (sum->failed)
-        fprintf(out, "%zu runs could not be computed (see above).\n", sum->failed);
+        fprintf(out, "%zu run%s could not be computed (see above).\n", sum->failed, sum->failed == 1 ? "" : "s");
     if (bands->band)
         table_bands(out, d, pred, sum, bands);
     text_plot(out, d, pred);
