@@ -99,6 +99,7 @@ static void test_bare_number_note(void **state)
     assert_string_equal(note, "4.14 Pa (no unit given: read as SI; type 4.14kPa for kilopascal)");
     assert_false(commands_bare_number_note(c, "4.14kPa", note, sizeof note));
     assert_false(commands_bare_number_note(c, " 4.14 kPa ", note, sizeof note));
+    assert_false(commands_bare_number_note(c, "0", note, sizeof note));   /* 0 is 0 in every unit */
     /* SI display units and ratios need no note */
     assert_false(commands_bare_number_note(tt_param_find("vehicle.mass"), "3400", note, sizeof note));
     assert_false(commands_bare_number_note(tt_param_find("turn.slip_outer"), "0.4", note, sizeof note));

@@ -145,51 +145,10 @@ static app_reaction cmd_set(app_state *a, char *args)
     return r;
 }
 
-/* Long names of the display units, for the bare-number note. */
-static const char *unit_long_name(const char *unit)
-{
-    static const struct { const char *u, *name; } names[] = {
-        { "kPa", "kilopascal" }, { "MPa", "megapascal" }, { "cm", "centimetres" },
-        { "mm", "millimetres" }, { "deg", "degrees" }, { "t", "tonnes" }, { "rpm", "rpm" },
-        { "kN/m3", "kilonewton per cubic metre" }, { "km/h", "km/h" }, { "kN", "kilonewton" },
-        { "kN/m^(n+1)", "kN/m^(n+1)" }, { "kN/m^(n+2)", "kN/m^(n+2)" },
-    };
-    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
-        if (strcmp(names[i].u, unit) == 0) return names[i].name;
-    return unit;
-}
-
 bool commands_bare_number_note(const tt_param *p, const char *value, char *buf, size_t len)
 {
-    if (p->quantity == TT_Q_CHOICE || !p->unit || !p->unit[0]) return false;
-    const char *si = tt_units_si_name(p->quantity);
-    double f = 0;
-    if (strcmp(p->unit, si) == 0 || (tt_units_factor(p->quantity, p->unit, &f) == TT_OK && f == 1.0))
-        return false;   /* the shown unit is SI: nothing to explain */
-    char *end;
-    while (isspace((unsigned char)*value)) value++;
-    double v = strtod(value, &end);
-    if (end == value) return false;
-    while (isspace((unsigned char)*end)) end++;
-    if (*end) return false;   /* a unit was given */
-    /* the unit to type: the shown one if the parser takes it, else its short form */
-    char typed[32];
-    snprintf(typed, sizeof typed, "%s", p->unit);
-    if (tt_units_factor(p->quantity, typed, &f) != TT_OK) {
-        char *slash = strchr(typed, '/');
-        if (slash) *slash = '\0';
-    }
-    char num[48];
-    snprintf(num, sizeof num, "%.*s", (int)(end - value), value);
-    size_t nn = strlen(num);
-    while (nn > 0 && isspace((unsigned char)num[nn - 1])) num[--nn] = '\0';
-    char si_text[64];
-    tt_units_format(si_text, sizeof si_text, p->quantity, v, NULL, 6);
-    const char *longname = unit_long_name(p->unit);
-    bool same = strcmp(longname, p->unit) == 0;
-    snprintf(buf, len, "%s (no unit given: read as SI; type %s%s%s%s)", si_text, num, typed,
-             same ? "" : " for ", same ? "" : longname);
-    return true;
+    /* the one note of core/units.c, as --set, presets and field-check files give it */
+    return p->quantity != TT_Q_CHOICE && tt_units_bare_number_note(p->quantity, p->unit, value, buf, len);
 }
 
 /* A file argument with ~ and ~user expanded, as a shell would; false
