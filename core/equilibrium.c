@@ -873,6 +873,22 @@ static bool jacobian_at(eq_ctx *c, int n, const double z[3], double tol, double 
     return ok;
 }
 
+/* An evaluation at z with its derivatives and the Jacobian from them (or
+ * by differences); when from the derivatives, tJ and zJ remember the
+ * evaluation and where, for a last step to first order. */
+static bool fresh_jacobian(eq_ctx *c, int n, const double z[3], double tol, double F[3], eq_terms *t,
+                           double J[3][3], bool *analytic, eq_terms *tJ, double zJ[3])
+{
+    c->derivs = true;
+    if (!fast_eval(c, n, z, tol, F, t) || !jacobian_at(c, n, z, tol, F, t, J, analytic))
+        return false;
+    if (*analytic) {
+        *tJ = *t;
+        memcpy(zJ, z, 3 * sizeof *zJ);
+    }
+    return true;
+}
+
 /* Newton from z (n unknowns, see unpack). Each evaluation that is not yet
  * at the tight tolerance brings the Jacobian with it (the patch integrals'
  * derivatives from the same pass); a tight evaluation does not, since it is
@@ -896,13 +912,8 @@ static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned 
     eq_terms tJ;
     double zJ[3] = {0.0, 0.0, 0.0};
     bool analytic = false;
-    c->derivs = true;
-    if (!fast_eval(c, n, z, tol, F, &t) || !jacobian_at(c, n, z, tol, F, &t, J, &analytic))
+    if (!fresh_jacobian(c, n, z, tol, F, &t, J, &analytic, &tJ, zJ))
         goto done;
-    if (analytic) {
-        tJ = t;
-        memcpy(zJ, z, sizeof zJ);
-    }
     double fnorm = max_abs(n, F);
     bool j_here = true;             /* J was taken at z */
     unsigned refreshes = 0;
@@ -956,13 +967,8 @@ static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned 
         if (!better && !j_here && refreshes < EQ_MAX_REFRESH && !stopped(c)) {
             /* a chord step that failed: a Jacobian at z, then again */
             refreshes++;
-            c->derivs = true;
-            if (!fast_eval(c, n, z, tol, F, &t) || !jacobian_at(c, n, z, tol, F, &t, J, &analytic))
+            if (!fresh_jacobian(c, n, z, tol, F, &t, J, &analytic, &tJ, zJ))
                 goto done;
-            if (analytic) {
-                tJ = t;
-                memcpy(zJ, z, sizeof zJ);
-            }
             j_here = true;
             continue;
         }
@@ -981,14 +987,8 @@ static bool newton_refine(eq_ctx *c, int n, double z[3], double tight, unsigned 
              * well above the noise of the integrals it was measured with */
             if (gain > EQ_SLOW_GAIN && fnorm > EQ_NOISE_MARGIN * tol && refreshes < EQ_MAX_REFRESH) {
                 refreshes++;
-                c->derivs = true;
-                if (!fast_eval(c, n, zn, next_tol, Fn, &tn) ||
-                    !jacobian_at(c, n, zn, next_tol, Fn, &tn, J, &analytic))
+                if (!fresh_jacobian(c, n, zn, next_tol, Fn, &tn, J, &analytic, &tJ, zJ))
                     goto done;
-                if (analytic) {
-                    tJ = tn;
-                    memcpy(zJ, zn, sizeof zJ);
-                }
                 j_here = true;
             }
         }
