@@ -42,6 +42,19 @@ static void help_row(help_text *h, const char *fmt, ...)
     va_end(ap);
 }
 
+/* A key or command and what it does; a name wider than its column puts
+ * the description on the next line, under the others, not run into it. */
+static void help_key_row(help_text *h, const char *name, const char *what)
+{
+    const int w = textw_width(name);     /* columns, not bytes: "↑/↓" is 3 */
+    if (w > 18) {
+        help_row(h, "  %s", name);
+        help_row(h, "  %-18s %s", "", what);
+    } else {
+        help_row(h, "  %s%*s %s", name, 18 - w, "", what);
+    }
+}
+
 /* The model summary: equations (5)-(22) of the paper as rebuilt in
  * docs/model.md, and the extensions, each marked. */
 static const char *const help_model[] = {
@@ -91,14 +104,17 @@ void help_build(help_text *h, const commands_entry *cmds, size_t ncmds)
         char names[96];
         keys_names_for((keys_action)a, names, sizeof names);
         if (names[0] == '\0') continue;
-        help_row(h, "  %-18s %s", names, keys_action_help((keys_action)a));
+        help_key_row(h, names, keys_action_help((keys_action)a));
     }
     help_row(h, "  %-18s %s", "Esc (editing)", "cancel the edit; the old value stays");
     help_row(h, "  %-18s %s", "Tab (editing)", "complete choices, keys, presets, files");
     help_add(h, 0, "%s", "");
     help_add(h, 1, "Commands (type : first)");
-    for (size_t i = 0; i < ncmds; i++)
-        help_row(h, "  :%-17s %s", cmds[i].usage, cmds[i].help);
+    for (size_t i = 0; i < ncmds; i++) {
+        char usage[96];
+        snprintf(usage, sizeof usage, ":%s", cmds[i].usage);
+        help_key_row(h, usage, cmds[i].help);
+    }
     help_add(h, 0, "%s", "");
     help_add(h, 0, "Values accept units: 4.14 kPa, 13 deg, 2.5 cm, 3.4 t, 56 rpm. In a field,");
     help_add(h, 0, "a bare number is in the unit shown; in :set, as in preset files and batch");
