@@ -726,6 +726,44 @@ static void test_coincident_curves_legend(void **state)
     canvas_free(&c);
 }
 
+/* The user's own depths: each curve is computed at the depth its label
+ * names, the first one too (it is not the current depth), against an
+ * independent evaluation of the scenario at that depth and slip. */
+static void test_user_depths_are_their_own(void **state)
+{
+    (void)state;
+    static const double lists[][3] = { { 0.05, 0.10, 0.15 }, { 0.10, 0.05, 0 }, { 0.12, 0.04, 0 } };
+    static const size_t counts[] = { 3, 2, 2 };
+    for (size_t l = 0; l < 3; l++) {
+        tt_scenario s;
+        tt_scenario_default(&s);
+        figure_options o = { 0 };
+        o.ndepths = counts[l];
+        for (size_t k = 0; k < counts[l]; k++)
+            o.depth[k] = lists[l][k];
+        static figure f;
+        tt_result cur;
+        assert_int_equal(tt_evaluate(&s, &cur), TT_OK);
+        assert_int_equal(figure_build_with(FIGURE_SLIP, &s, &cur, &o, 21, &f), TT_OK);
+        assert_int_equal(f.nseries, 2 * counts[l]);
+        for (size_t d = 0; d < counts[l]; d++) {
+            const figure_series *so = &f.series[2 * d], *si = &f.series[2 * d + 1];
+            const size_t i = 8;                          /* some slip of the sweep */
+            assert_true(so->valid[i]);
+            tt_scenario at = s;
+            at.turn.slip_outer = so->x[i];
+            at.turn.sinkage = lists[l][d];
+            tt_result r;
+            assert_int_equal(tt_evaluate(&at, &r), TT_OK);
+            assert_close(so->y[i], r.outer.M * 1e-3, 1e-6 * fabs(r.outer.M * 1e-3));
+            assert_close(si->y[i], r.inner.M * 1e-3, 1e-6 * fabs(r.inner.M * 1e-3));
+            char want[32];
+            snprintf(want, sizeof want, "Z0 = %.3g cm", lists[l][d] * 100.0);
+            assert_non_null(strstr(so->label, want));
+        }
+    }
+}
+
 static void spec_error(const char *spec, const char *message)
 {
     figure_kind k = FIGURE_SLIP;
@@ -901,6 +939,7 @@ int main(void)
         cmocka_unit_test(test_fieldcheck_figure),
         cmocka_unit_test(test_legend_glyph_is_curve_glyph),
         cmocka_unit_test(test_coincident_curves_legend),
+        cmocka_unit_test(test_user_depths_are_their_own),
         cmocka_unit_test(test_plot_spec_parse),
         cmocka_unit_test(test_user_options_in_figure),
     };

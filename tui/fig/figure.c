@@ -444,7 +444,9 @@ static tt_status build_slip_like(figure_kind kind, const tt_scenario *s, const o
                 continue;
             const tt_result *r = &pts[i].result;
             tt_result other;
-            if (d > 0) {
+            /* the sweep is at the current depth; any other, the first of
+             * the user's list too, from the same integrals at its own */
+            if (fabs(depth[d] - z0) > 1e-12 * fmax(1.0, z0)) {
                 tt_scenario sd = *s;
                 tt_param_set(&sd, ps, pts[i].value);
                 set_sinkage(&sd, depth[d], z0);
