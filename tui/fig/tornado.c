@@ -54,7 +54,7 @@ void tornado_build(tornado *t, const tt_sensitivity *sens, const double (*minus)
     if (t->ndone < t->nrows)
         used = snprintf(t->note, sizeof t->note, "computing: %zu of %zu inputs; ", t->ndone, t->nrows);
     snprintf(t->note + used, sizeof t->note - (size_t)used,
-             "%zu inputs do not act here; e = (dy/y)/(dx/x), bars: the change at -10 %% | +10 %%", inactive);
+             "%zu inputs do not act here; e = (dy/y)/(dx/x)", inactive);
 }
 
 /* "+0.0284" with 3 significant digits, or "–" */
@@ -92,10 +92,17 @@ void tornado_render(canvas *cv, const tornado *t)
             scale = fmax(scale, fabs(t->row[i].plus));
     }
     const int mid = label_w + 1 + bar_w / 2;
-    char head[96];
-    snprintf(head, sizeof head, "-10 %% | +10 %% (%s)", t->unit[0] ? t->unit : "ratio");
-    canvas_text(cv, mid - canvas_text_width(cv->utf8, head) / 2 > label_w ? mid - canvas_text_width(cv->utf8, head) / 2 : label_w, 1,
-                head, RENDER_COL_AXIS);
+    /* a bar's side is the sign of the result's change, not of the input's
+     * (a wider tread, +10 %, lowers the torque: its █ bar points left), so
+     * the header says which bar is which input change, and the sides */
+    char head[160];
+    const char *unit = t->unit[0] ? t->unit : "ratio";
+    snprintf(head, sizeof head, "▓ input -10 %%  █ input +10 %%: the result lower | higher (%s)", unit);
+    if (canvas_text_width(cv->utf8, head) > W - label_w)
+        snprintf(head, sizeof head, "▓ -10 %% █ +10 %%: lower | higher (%s)", unit);
+    if (canvas_text_width(cv->utf8, head) > W - label_w)
+        snprintf(head, sizeof head, "▓ input -10 %%  █ +10 %%");
+    canvas_text(cv, label_w, 1, head, RENDER_COL_AXIS);
     size_t shown = 0;
     for (size_t i = 0; i < t->nrows && (int)shown < rows_avail; i++, shown++) {
         const tornado_row *r = &t->row[i];
@@ -123,7 +130,7 @@ void tornado_render(canvas *cv, const tornado *t)
                 const int dir = ends[e] > 0 ? 1 : -1;
                 const int col = ends[e] > 0 ? RENDER_COL_POS : RENDER_COL_NEG;
                 for (int k = 1; k <= len; k++)
-                    canvas_put(cv, mid + dir * k, y, cv->utf8 ? (e ? 0x2588 : 0x2593) : (e ? '#' : '='), col);
+                    canvas_put(cv, mid + dir * k, y, cv->utf8 ? (e ? 0x2588 : 0x2593) : (e ? '@' : '#'), col);
             }
             char a[24], b[24], el[24];
             fmt_change(a, sizeof a, r->minus);
