@@ -280,6 +280,7 @@ typedef struct {
     int map;                      /* index into the cell maps */
     int axis;                     /* axis to split next */
     int slot;                     /* its derivatives in the integrator's store (or -1) */
+    double chg[NCOMP];            /* its share of its parent's change at the split (0: none) */
     double val[NCOMP], err[NCOMP];
     double key;                   /* weighted worst error (heap order) */
 } region;
@@ -475,10 +476,17 @@ static void genz_malik(integrator *it, region *r)
  * |R7(parent) - R7(children)| measures the parent's degree-7 error, which
  * bounds the children's once the rule converges. Use it when it is
  * smaller (shared in proportion to the children's own estimates), but
- * never claim more than SHARPEN_LIMIT times better than the embedded rule.
- * The randomised comparison with the independent reference (tests) checks
- * that the estimate stays above the true error. */
+ * never claim more than SHARPEN_LIMIT times better than the embedded rule
+ * — or SHARPEN_TRUSTED times where the ratio of successive changes shows
+ * the convergence: the parent's own share of its parent's change was at
+ * least 1/RHO_MAX times this change. Only for the remainder (c->rest),
+ * whose boxes converge regularly; where the whole integrand is integrated
+ * (paths that turn more than once) the trust let an estimate miss
+ * (docs/model.md §10). The randomised comparison with the independent
+ * reference (tests) checks that the estimate stays above the true error. */
 #define SHARPEN_LIMIT 4.0
+#define SHARPEN_TRUSTED 16.0
+#define RHO_MAX 0.125
 
 static void sharpen_error(const integrator *it, const region *parent, region *a, region *b)
 {
@@ -486,9 +494,14 @@ static void sharpen_error(const integrator *it, const region *parent, region *a,
     for (int k = 0; k < NCOMP; k++) {
         const double change = fabs(parent->val[k] - (a->val[k] + b->val[k]));
         const double sum = a->err[k] + b->err[k];
+        const double lim = it->c->rest && parent->chg[k] > 0.0 && change <= RHO_MAX * parent->chg[k]
+                               ? SHARPEN_TRUSTED : SHARPEN_LIMIT;
+        a->chg[k] = b->chg[k] = 0.0;
         if (sum > 0.0 && change < sum) {
-            const double ea = fmax(change * a->err[k] / sum, a->err[k] / SHARPEN_LIMIT);
-            const double eb = fmax(change * b->err[k] / sum, b->err[k] / SHARPEN_LIMIT);
+            a->chg[k] = change * a->err[k] / sum;
+            b->chg[k] = change * b->err[k] / sum;
+            const double ea = fmax(a->chg[k], a->err[k] / lim);
+            const double eb = fmax(b->chg[k], b->err[k] / lim);
             a->err[k] = ea;
             b->err[k] = eb;
         }
