@@ -130,6 +130,26 @@ static tt_status open_in_place(tt_outfile *of, char *err, size_t errlen)
     return of->fp ? TT_OK : open_fail(of, err, errlen, TT_ERR_NO_MEMORY, "out of memory");
 }
 
+/* A device or FIFO (of->target): never replaced, written into like a
+ * shell's '>' would. A FIFO nobody reads fails at once (ENXIO) instead of
+ * blocking. */
+static tt_status open_stream(tt_outfile *of, char *err, size_t errlen)
+{
+    int fd = open(of->target, O_WRONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0)
+        return open_fail(of, err, errlen, TT_ERR_IO,
+                         errno == ENXIO ? "it is a FIFO that no process is reading" : strerror(errno));
+    int fl = fcntl(fd, F_GETFL);
+    if (fl < 0 || fcntl(fd, F_SETFL, fl & ~O_NONBLOCK) != 0 || !(of->fp = fdopen(fd, "w"))) {
+        int e = errno;
+        close(fd);
+        return open_fail(of, err, errlen, TT_ERR_IO, strerror(e));
+    }
+    of->replaces = true;
+    of->how = TT_OUT_STREAM;
+    return TT_OK;
+}
+
 tt_status tt_outfile_open(tt_outfile *of, const char *path, const tt_file_stamp *expect, char *err,
                           size_t errlen)
 {
@@ -144,6 +164,13 @@ tt_status tt_outfile_open(tt_outfile *of, const char *path, const tt_file_stamp 
         of->check_stamp = true;
         of->stamp = *expect;
     }
+    /* a device or pipe is opened by the name given: /dev/stdout into a pipe
+     * is a link to "pipe:[N]", which only the kernel can follow */
+    struct stat given;
+    if (stat(path, &given) == 0 && (S_ISCHR(given.st_mode) || S_ISBLK(given.st_mode) || S_ISFIFO(given.st_mode))) {
+        snprintf(of->target, sizeof of->target, "%s", path);
+        return open_stream(of, err, errlen);
+    }
     if (!follow_links(path, of->target, sizeof of->target))
         return open_fail(of, err, errlen, TT_ERR_IO, strerror(errno));
 
@@ -155,22 +182,8 @@ tt_status tt_outfile_open(tt_outfile *of, const char *path, const tt_file_stamp 
     if (of->replaces) {
         if (S_ISDIR(sb.st_mode))
             return open_fail(of, err, errlen, TT_ERR_IO, "it is a directory");
-        if (S_ISCHR(sb.st_mode) || S_ISBLK(sb.st_mode) || S_ISFIFO(sb.st_mode)) {
-            /* never replaced: written into like a shell's '>' would. A FIFO
-             * nobody reads fails at once (ENXIO) instead of blocking. */
-            int fd = open(of->target, O_WRONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
-            if (fd < 0)
-                return open_fail(of, err, errlen, TT_ERR_IO,
-                                 errno == ENXIO ? "it is a FIFO that no process is reading" : strerror(errno));
-            int fl = fcntl(fd, F_GETFL);
-            if (fl < 0 || fcntl(fd, F_SETFL, fl & ~O_NONBLOCK) != 0 || !(of->fp = fdopen(fd, "w"))) {
-                int e = errno;
-                close(fd);
-                return open_fail(of, err, errlen, TT_ERR_IO, strerror(e));
-            }
-            of->how = TT_OUT_STREAM;
-            return TT_OK;
-        }
+        if (S_ISCHR(sb.st_mode) || S_ISBLK(sb.st_mode) || S_ISFIFO(sb.st_mode))
+            return open_stream(of, err, errlen);
         if (!S_ISREG(sb.st_mode))
             return open_fail(of, err, errlen, TT_ERR_IO, "it is not a regular file");
         /* a rename would break the other links, or give the file to us */

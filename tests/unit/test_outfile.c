@@ -222,6 +222,19 @@ static void test_devices_and_fifos(void **state)
     close(fds[0]);
     assert_int_equal(lstat(fifo, &sb), 0);
     assert_true(S_ISFIFO(sb.st_mode));
+    /* /dev/fd/N of a pipe, as `-o /dev/stdout | cat` gives: a link to
+     * "pipe:[N]" that only the kernel can follow; written like a shell's '>' */
+    int p2[2];
+    assert_int_equal(pipe(p2), 0);
+    char devfd[64];
+    snprintf(devfd, sizeof devfd, "/dev/fd/%d", p2[1]);
+    assert_int_equal(write_text(devfd, "piped\n", NULL, err, sizeof err), TT_OK);
+    close(p2[1]);
+    n = read(p2[0], got, sizeof got - 1);
+    assert_true(n > 0);
+    got[n] = '\0';
+    assert_string_equal(got, "piped\n");
+    close(p2[0]);
     no_temporaries();
 }
 
