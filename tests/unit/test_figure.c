@@ -309,7 +309,7 @@ static void test_render_topview(void **state)
 static int count_glyph(const canvas *c, uint32_t cp)
 {
     int n = 0;
-    for (int i = c->w; i < c->w * (c->h - 2); i++)
+    for (int i = c->w; i < c->w * (c->h - 3); i++)   /* not the title, nor the legend (2-3 rows) */
         n += c->text[i] == cp;
     return n;
 }
@@ -330,8 +330,16 @@ static void test_render_pressure_view(void **state)
     assert_true(canvas_contains(&c, "ground pressure p(x, y)"));
     assert_true(canvas_contains(&c, "p_max 24.7 kPa"));
     assert_true(canvas_contains(&c, "uniform, W/(2 b L) on each track (the paper)"));
+    assert_true(canvas_contains(&c, "C vehicle centre   +O turning centre   ↑ heading"));
     const int full = count_glyph(&c, 0x2588);
     assert_true(full > 20 && count_glyph(&c, 0x2591) == 0 && count_glyph(&c, 0x2593) == 0);
+    canvas_free(&c);
+    /* a narrow panel's short title still says which top view it is */
+    assert_true(canvas_init(&c, 38, 10, true));
+    render_topview(&c, &s, &r, TOPVIEW_PRESSURE);
+    char row0[256];
+    canvas_row(&c, 0, row0, sizeof row0);
+    assert_non_null(strstr(row0, "Pressure"));
     canvas_free(&c);
 
     s.model.pressure = TT_PRESSURE_LINEAR;

@@ -642,10 +642,21 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r, topvie
     if (field == TOPVIEW_PRESSURE) {
         topview_title(&tv, TOPVIEW_TITLE_RADIUS, titles[0], sizeof titles[0]);
         strncat(titles[0], ": ground pressure p(x, y)", sizeof titles[0] - strlen(titles[0]) - 1);
+        /* the shorter titles name the view too: not the same as the shear's */
+        for (int k = 1; k < 3; k++)
+            if (strncmp(titles[k], "Top view", 8) == 0) {
+                char rest[sizeof titles[k] - 8];   /* "Pressure" is as long as "Top view" */
+                snprintf(rest, sizeof rest, "%s", titles[k] + 8);
+                snprintf(titles[k], sizeof titles[k], "Pressure%s", rest);
+            }
     }
     const char *tp[3] = { titles[0], titles[1], titles[2] };
     canvas_text(cv, 0, 0, first_fitting(tp, 3, W, cv->utf8), RENDER_COL_TITLE);
+    /* the pressure view has a row more when there is room: its model, and
+     * the marks C, O and the heading that the shear view's second row has */
     int legend_rows = H >= 9 ? 2 : 1;
+    if (field == TOPVIEW_PRESSURE && H >= 16)
+        legend_rows = 3;
     int top = 1, h = H - top - legend_rows;
     if (h < 4 || W < 24) {
         canvas_text(cv, 0, 1, "(enlarge for the top view)", -1);
@@ -693,8 +704,15 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r, topvie
         canvas_text(cv, right ? W - len : 0, cr, buf, RENDER_COL_TITLE);
     }
 
-    /* legend: the shades in kPa, the arrows, the labels */
+    /* legend: the shades in kPa, the arrows, the labels; the turning
+     * centre's mark as drawn: the + at the point, O beside it */
     int lr = top + h;
+    const char *om = right ? "O+" : "+O", *up = cv->utf8 ? "↑" : "^";
+    char l2[3][128];
+    snprintf(l2[0], sizeof l2[0], "C vehicle centre   %s turning centre   %s heading", om, up);
+    snprintf(l2[1], sizeof l2[1], "C centre  %s turning centre  %s heading", om, up);
+    snprintf(l2[2], sizeof l2[2], "C centre  %s turn  %s heading", om, up);
+    const char *p2[3] = { l2[0], l2[1], l2[2] };
     if (field == TOPVIEW_PRESSURE) {
         /* the scale, and where the pressure comes from */
         const tt_pressure *po = &r->outer.state.profile;
@@ -710,22 +728,19 @@ void render_topview(canvas *cv, const tt_scenario *s, const tt_result *r, topvie
                          r->outer.normal_load / 1e3, r->inner.normal_load / 1e3, 100 * r->loads.centre);
             canvas_text(cv, 0, lr + 1, buf, -1);
         }
+        if (legend_rows > 2)
+            canvas_text(cv, 0, lr + 2, first_fitting(p2, 3, W, cv->utf8), -1);
         return;
     }
     char tau[64];
     topview_tau_max_text(&tv, tau, sizeof tau);
     const char *shade = cv->utf8 ? "░▒▓█" : ".:#@";
     const char *arrows = cv->utf8 ? "→←" : "><";
-    char l1[3][192], l2[3][128];
+    char l1[3][192];
     snprintf(l1[0], sizeof l1[0], "%s |τ_x| from 0 to %s, %s its direction on the track", shade, tau, arrows);
     snprintf(l1[1], sizeof l1[1], "%s |τ_x| 0 to %s  %s direction", shade, tau, arrows);
     snprintf(l1[2], sizeof l1[2], "%s |τ_x| to %s", shade, tau);
-    /* the turning centre's mark as drawn: the + at the point, O beside it */
-    const char *om = right ? "O+" : "+O", *up = cv->utf8 ? "↑" : "^";
-    snprintf(l2[0], sizeof l2[0], "C vehicle centre   %s turning centre   %s heading", om, up);
-    snprintf(l2[1], sizeof l2[1], "C centre  %s turning centre  %s heading", om, up);
-    snprintf(l2[2], sizeof l2[2], "C centre  %s turn  %s heading", om, up);
-    const char *p1[3] = { l1[0], l1[1], l1[2] }, *p2[3] = { l2[0], l2[1], l2[2] };
+    const char *p1[3] = { l1[0], l1[1], l1[2] };
     canvas_text(cv, 0, lr, first_fitting(p1, 3, W, cv->utf8), -1);
     if (legend_rows > 1)
         canvas_text(cv, 0, lr + 1, first_fitting(p2, 3, W, cv->utf8), -1);
