@@ -41,8 +41,9 @@ static size_t layout_rows(const explain_page *pg, const char *const *texts, int 
         size_t len = strlen(t), at = 0;
         size_t lead = 0;
         while (t[lead] == ' ') lead++;
-        /* continuation indent: after the equation-number column of a step */
-        int cont = pg->line[i].kind == EXPLAIN_HEADING ? 2 : (int)lead + (lead >= 2 && t[lead] == '(' ? 12 : 2);
+        /* continuation indent: after the equation-number column of a step
+         * ("  (18)      N_phi = ..."), else two in from the line's own text */
+        int cont = pg->line[i].kind == EXPLAIN_HEADING ? 2 : (int)lead + (lead == 2 && t[lead] == '(' ? 12 : 2);
         if (cont > width / 2) cont = 2;
         bool first = true;
         do {
