@@ -106,10 +106,14 @@ static tt_status finish(const tt_scenario *s, tt_result *r)
     const double turning_force = (r->outer.M + r->inner.M) / v->tread;
     const double R_o = r->outer.motion_resistance, R_i = r->inner.motion_resistance;
     r->outer.force_from_torque = turning_force + R_o;
-    if (s->turn.mode == TT_MODE_BRAKE)
-        r->inner.force_from_torque = turning_force - R_i;     /* braking torque */
+    /* the inner track's force points backwards: it brakes a track that
+     * moves forward (brake turn, a general turn with omega_i >= 0), whose
+     * resistance helps to brake it, and drives one that moves backwards
+     * (pivot, omega_i < 0), whose resistance it has to overcome too */
+    if (r->inner.ground_speed >= 0.0)
+        r->inner.force_from_torque = turning_force - R_i;
     else
-        r->inner.force_from_torque = turning_force + R_i;     /* reverse drive (pivot) */
+        r->inner.force_from_torque = turning_force + R_i;
     if (s->turn.mode == TT_MODE_STRAIGHT) {
         /* no turning moment: each track only overcomes its own resistance */
         r->outer.force_from_torque = R_o;
@@ -129,9 +133,11 @@ static tt_status finish(const tt_scenario *s, tt_result *r)
     }
     const double omega_i = v->sprocket_radius > 0 ? r->inner.belt_speed / v->sprocket_radius : 0;
     const double omega_o = v->sprocket_radius > 0 ? r->outer.belt_speed / v->sprocket_radius : 0;
-    /* E1 steering power; the inner torque acts against the inner sprocket's
-     * rotation in a brake turn (it brakes) and with it in a pivot turn */
-    r->steering_power = r->outer.T * omega_o + r->inner.T * fabs(omega_i);
+    /* E1 steering power: what the sprockets deliver to the tracks. The
+     * inner torque points backwards (above), so its power is -T_i omega_i:
+     * supplied when it drives a reversed track (pivot), taken back when it
+     * brakes a forward one (a general turn; 0 for a locked track) */
+    r->steering_power = r->outer.T * omega_o - r->inner.T * omega_i;
     return TT_OK;
 }
 

@@ -386,9 +386,54 @@ static void status_strings(void **state)
     }
 }
 
+/* E1: the inner track's force points backwards, so the resistance lowers
+ * the torque of a forward-moving inner track (brake turn, general turn
+ * with omega_i > 0: braked) and raises it for a reversed one (pivot,
+ * omega_i < 0: driven); the steering power is T_o w_o - T_i w_i. Checked
+ * against the formula and, independently, against the equilibrium (E4),
+ * whose torque r |F_y| the paper-style torque follows within the wide
+ * track's longitudinal-moment effect in every mode (a general turn with
+ * the pivot form was off by 2.5x). */
+static void e1_inner_torque_follows_the_inner_track(void **state)
+{
+    (void)state;
+    static const struct { int mode; double w_i; } cases[] = {
+        { TT_MODE_BRAKE, 0.0 }, { TT_MODE_GENERAL, 2.0 }, { TT_MODE_GENERAL, -2.0 }, { TT_MODE_PIVOT, 0.0 } };
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        tt_scenario s;
+        tt_scenario_default(&s);
+        s.turn.mode = cases[k].mode;
+        s.turn.sprocket_speed_inner = cases[k].w_i;
+        s.model.motion_resistance = true;
+        s.model.running_gear_coefficient = 0.05;
+        s.turn.sinkage = 0.02;
+        tt_result r;
+        assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+        const double rr = s.vehicle.sprocket_radius, B = s.vehicle.tread;
+        const double force = (r.outer.M + r.inner.M) / B, R_i = r.inner.motion_resistance;
+        assert_true(R_i > 0.0);
+        const bool forward = r.inner.ground_speed >= 0.0;
+        assert_true(forward == (cases[k].mode == TT_MODE_BRAKE || cases[k].w_i > 0.0));
+        const double want = rr * (forward ? force - R_i : force + R_i);
+        assert_true(rel(r.inner.T, want) < 1e-12);
+        const double w_o = r.outer.belt_speed / rr, w_i = r.inner.belt_speed / rr;
+        assert_true(fabs(r.steering_power - (r.outer.T * w_o - r.inner.T * w_i)) <= 1e-9 * fabs(r.outer.T * w_o));
+        if (cases[k].mode == TT_MODE_GENERAL && cases[k].w_i > 0.0)   /* braked: it gives power back; */
+            assert_true((r.inner.T > 0.0) == (r.steering_power < r.outer.T * w_o));   /* T_i < 0 drives */
+
+        s.model.kinematics = TT_KIN_PREDICTED;
+        tt_result p;
+        assert_int_equal(tt_evaluate(&s, &p), TT_OK);
+        const double ratio = p.inner.T / p.inner.torque_from_shear;
+        print_message("    mode %d, w_i %+.0f: T_i / T_eq,i = %.3f\n", cases[k].mode, cases[k].w_i, ratio);
+        assert_true(ratio > 0.8 && ratio < 1.1);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(e1_inner_torque_follows_the_inner_track),
         cmocka_unit_test(default_scenario_numbers),
         cmocka_unit_test(pivot_inner_track_integrated_agrees),
         cmocka_unit_test(brake_turn_trends_fig8),

@@ -613,15 +613,22 @@ static void page_torque(ex_ctx *c, bool inner)
              v4(c, force), v4(c, k.tr->T));
         TEXT(c, "  %-10swithout motion resistance the paper's model has T_o = T_i;", "");
         TEXT(c, "  %-10sT_i %s", "", s->turn.mode == TT_MODE_BRAKE ? "brakes the locked inner sprocket"
-                                                                   : "drives the inner track backwards");
+                                     : r->inner.ground_speed >= 0.0 ? "brakes the inner sprocket (the inner track "
+                                                                      "skids forward)"
+                                                                    : "drives the inner track backwards");
         return;
     }
     motion_resistance(c, &k);
-    const bool minus = inner && s->turn.mode == TT_MODE_BRAKE;
+    /* the inner track's force points backwards: braking a track that moves
+     * forward, which its resistance helps; driving one that moves back */
+    const bool minus = inner && r->inner.ground_speed >= 0.0;
     STEP(c, "T", k.tr->T, "E1", "T_%s = r ((M_o + M_i)/B %s R_%s) = %s m · (%s N %s %s N) = %s N·m", k.j, minus ? "−" : "+",
          k.j, vin(c, rr), v4(c, force), minus ? "−" : "+", v4(c, k.tr->motion_resistance), v4(c, k.tr->T));
     TEXT(c, "  %-10sE1 (docs/extensions.md): %s", "", minus ? "the resistance helps to brake the inner track"
                                                             : "the track also overcomes its motion resistance");
+    if (minus && k.tr->T < 0.0)
+        TEXT(c, "  %-10sT_i < 0: the resistance is more than the turn needs to brake the inner track, so its "
+                "sprocket drives it forward", "");
 }
 
 static void page_gap(ex_ctx *c, bool inner)
