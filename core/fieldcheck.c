@@ -696,10 +696,12 @@ static void judge(tt_fieldcheck_calibration *cal, const fit_ctx *c, const gsl_ma
     cal->determined = true;
     w[0] = '\0';
 #define ADD(...) do { if (used < wl) used += (size_t)snprintf(w + used, wl - used, __VA_ARGS__); } while (0)
-    if (cal->nresiduals <= cal->nparams) {
+    const bool no_residual = cal->nresiduals <= cal->nparams;
+    if (no_residual) {
         cal->determined = false;
-        ADD("only %zu measured torques for %zu parameters: the fit has no redundancy and its "
-            "errors are unknown. ", cal->nresiduals, cal->nparams);
+        ADD("only %zu measured torque%s for %zu parameter%s: the fit has no redundancy and its "
+            "errors are unknown. ", cal->nresiduals, cal->nresiduals == 1 ? "" : "s", cal->nparams,
+            cal->nparams == 1 ? "" : "s");
     } else if (cal->nresiduals < cal->nparams + 3) {
         /* the residual variance from one or two residuals: its ± is itself
          * uncertain by a factor of several */
@@ -732,13 +734,15 @@ static void judge(tt_fieldcheck_calibration *cal, const fit_ctx *c, const gsl_ma
         if (!(se > 0.0)) {
             cal->determined = false;
             cal->std_error[which] = NAN;
-            ADD("%s does not change the predicted torques of these runs: it is not determined. ",
-                FIT_NAMES[which]);
+            /* without a residual the error is unknown (said above), not zero */
+            if (!no_residual)
+                ADD("%s does not change the predicted torques of these runs: it is not determined. ",
+                    FIT_NAMES[which]);
             continue;
         }
         if (!(se <= 0.5 * fabs(v))) {
             cal->determined = false;
-            ADD("%s is not determined (standard error %.0f %% of the value). ", FIT_NAMES[which],
+            ADD("%s is not determined (standard error %.3g %% of the value, more than half). ", FIT_NAMES[which],
                 isfinite(se) ? 100.0 * se / fabs(v) : INFINITY);
         }
     }

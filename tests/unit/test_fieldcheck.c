@@ -274,6 +274,15 @@ static void test_calibration_warns_when_undetermined(void **state)
     assert_int_equal(tt_fieldcheck_calibrate(&d, &base, TT_FIELDCHECK_FIT_C, &cal, NULL, err, sizeof err), TT_OK);
     assert_null(strstr(cal.warning, "degree"));
     tt_fieldcheck_free(&d);
+
+    /* one torque, one parameter: no residual, so the error is unknown; c
+     * does change the torque, and the reason given must not say it does not */
+    assert_int_equal(parse("mode,slip_outer,sinkage,T_outer\nbrake,0.45,0.08,560\n", &d, err, sizeof err), TT_OK);
+    assert_int_equal(tt_fieldcheck_calibrate(&d, &base, TT_FIELDCHECK_FIT_C, &cal, NULL, err, sizeof err), TT_OK);
+    assert_false(cal.determined);
+    assert_string_equal(cal.warning, "only 1 measured torque for 1 parameter: the fit has no redundancy and its errors "
+                                     "are unknown.");
+    tt_fieldcheck_free(&d);
 }
 
 /* Torques the model cannot reach by K (they fall as the slip rises, where
