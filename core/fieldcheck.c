@@ -555,8 +555,8 @@ tt_status tt_fieldcheck_bands(const tt_fieldcheck_data *d, const tt_scenario *ba
         b->q05_inner = us->stat[TT_OUT_T_INNER].q05;
         b->q95_inner = us->stat[TT_OUT_T_INNER].q95;
         const tt_fieldcheck_run *r = &d->runs[i];
-        if (b->n == 0)
-            continue;
+        if (b->n < 2)
+            continue;              /* a band needs two values at least: no verdict */
         if (r->has_T_outer) {
             b->inside_outer = fabs(r->T_outer) >= b->q05_outer && fabs(r->T_outer) <= b->q95_outer;
             sum->n_outer++;

@@ -298,11 +298,15 @@ tt_status tt_uncertainty_summarise(const tt_uncertainty_run *run, const tt_sensi
             double ss = 0.0;
             for (size_t i = 0; i < n; i++)
                 ss += (v[i] - st->mean) * (v[i] - st->mean);
-            st->sd = n > 1 ? sqrt(ss / (double)(n - 1)) : 0.0;
-            st->se_mean = st->sd / sqrt((double)n);
-            qsort(v, n, sizeof *v, cmp_double);
-            st->q05 = tt_uncertainty_quantile(v, n, 0.05);
-            st->q95 = tt_uncertainty_quantile(v, n, 0.95);
+            /* one value has a mean but no spread: its sd and quantiles are
+             * unknown (NaN, shown as such), not 0 */
+            if (n > 1) {
+                st->sd = sqrt(ss / (double)(n - 1));
+                st->se_mean = st->sd / sqrt((double)n);
+                qsort(v, n, sizeof *v, cmp_double);
+                st->q05 = tt_uncertainty_quantile(v, n, 0.05);
+                st->q95 = tt_uncertainty_quantile(v, n, 0.95);
+            }
         }
         linearise(run, sens, k, st);
     }

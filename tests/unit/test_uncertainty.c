@@ -453,9 +453,33 @@ static void quantile_type_7(void **state)
     assert_true(isnan(tt_uncertainty_quantile(v, 0, 0.5)));
 }
 
+/* One sample has a mean but no spread: sd, standard error and quantiles
+ * are unknown (NaN), never a confident 0; two samples have them. */
+static void one_sample_has_no_spread(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    tt_spread_set set;
+    const char *const spec[] = { "soil.cohesion", "0.8 kPa", NULL };
+    spreads_of(&set, spec);
+    run_all(&s, &set, 1, 1);
+    const tt_uncertainty_stat *t = &U.stat[TT_OUT_T_OUTER];
+    assert_int_equal(t->n, 1);
+    assert_true(isfinite(t->mean));
+    assert_true(isnan(t->sd) && isnan(t->se_mean) && isnan(t->q05) && isnan(t->q95));
+    assert_true(t->sd_lin > 0.0);                       /* the linearised estimate stands */
+    tt_uncertainty_end(&R);
+    run_all(&s, &set, 2, 1);
+    t = &U.stat[TT_OUT_T_OUTER];
+    assert_true(t->sd > 0.0 && t->q05 < t->q95);
+    tt_uncertainty_end(&R);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(one_sample_has_no_spread),
         cmocka_unit_test(splitmix64_published_values),
         cmocka_unit_test(xoshiro_against_independent_implementation),
         cmocka_unit_test(logarithm_within_two_ulp),

@@ -204,7 +204,7 @@ static void table_calibration(FILE *out, const fit_report *f)
 
 static void print_band(FILE *out, bool has, const tt_fieldcheck_band *b, double q05, double q95, bool inside)
 {
-    if (b->n == 0) {
+    if (b->n < 2) {            /* no band from fewer than two values */
         fprintf(out, " %9s %9s %4s", "-", "-", "");
         return;
     }
@@ -263,6 +263,15 @@ static void table_bands(FILE *out, const tt_fieldcheck_data *d, const tt_fieldch
     put_mape(out, sum->mape_inner, sum->n_inner);
     fputs(": runs outside the band differ from the model by more\n"
           "than these spreads of the inputs explain)\n", out);
+    /* the 5 % and 95 % of a small sample lie inside the true ones on
+     * average: at 20 samples such a band holds about 81 % of the model's
+     * spread, at 200 89 % (order statistics) */
+    if (bands->req->samples < 2)
+        fputs("note: one sample has no spread: no band and no verdict; use --samples 1000\n", out);
+    else if (bands->req->samples < 200)
+        fprintf(out, "note: with %zu samples the band is narrower than 90 %% on average (about 81 %% at 20, "
+                     "89 %% at 200): more runs fall outside than the spreads explain; use --samples 1000\n",
+                bands->req->samples);
 }
 
 static void write_table(FILE *out, const char *path, const tt_fieldcheck_data *d, const tt_scenario *base,
@@ -363,7 +372,7 @@ static void write_csv(FILE *out, const tt_fieldcheck_data *d, const tt_scenario 
         batch_csv_text(out, ok ? "ok" : pred[i].message);
         if (bands->band) {
             const tt_fieldcheck_band *b = &bands->band[i];
-            const bool has = ok && b->status == TT_OK && b->n > 0;
+            const bool has = ok && b->status == TT_OK && b->n > 1;   /* a band needs two values */
             csv_num(out, has, b->q05_outer);
             csv_num(out, has, b->q95_outer);
             fprintf(out, ",%s", has && r->has_T_outer ? (b->inside_outer ? "yes" : "no") : "");
@@ -430,7 +439,7 @@ static void write_json(FILE *out, const char *path, const tt_fieldcheck_data *d,
         json_string(out, ok ? "ok" : pred[i].message);
         if (bands->band) {
             const tt_fieldcheck_band *b = &bands->band[i];
-            const bool has = ok && b->status == TT_OK && b->n > 0;
+            const bool has = ok && b->status == TT_OK && b->n > 1;   /* a band needs two values */
             fputs(", \"band\": {\"T_outer_q05\": ", out);
             json_num(out, has, b->q05_outer);
             fputs(", \"T_outer_q95\": ", out);
