@@ -619,7 +619,8 @@ static void report(study *st)
     if (bad)
         fprintf(e,
                 "trackturn: uncertainty: %zu of %zu samples have no result (%zu invalid scenarios, %zu without "
-                "a steady turn, %zu failed); the statistics use the other %zu\n",
+                "a steady turn, %zu failed); the statistics use the other %zu (so they describe the inputs' "
+                "spread where it has a result; the linear estimate covers all of it)\n",
                 bad, st->sum->done, c[TT_UNCERTAINTY_SAMPLE_INVALID], c[TT_UNCERTAINTY_SAMPLE_NO_TURN],
                 c[TT_UNCERTAINTY_SAMPLE_FAILED], st->sum->done - bad);
     if (c[TT_UNCERTAINTY_SAMPLE_ACCURACY])
