@@ -1542,6 +1542,10 @@ static void test_explain_page(void)
     snprintf(want, sizeof want, "N_phi = tan^2(45deg + phi/2) = tan^2(%.4gdeg) = %s", 45 + 90 * so->friction_angle / M_PI, v1);
     WAIT(s, want);
     WAIT(s, "2 c Z_0 sqrt(N_phi) = 2 * ");
+    /* the prose written over two lines is one paragraph at 80 columns: no
+     * orphan "and the rear" row (j scrolls down to it) */
+    scr_send(s, "jjjjjjjjjj");
+    WAIT(s, "and the rear half away from it");
     scr_send(s, "q");   /* q closes the page, as it closes help; a second q quits */
     WAIT_GONE(s, "Explain Md_outer");
     quit_without_saving(s);

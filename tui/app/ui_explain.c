@@ -31,6 +31,42 @@ static const char *drawn(const explain_page *pg, size_t i, bool utf8)
     return textw_render(pg->line[i].text, false, ex_drawn[i], sizeof ex_drawn[i]);
 }
 
+/* A paragraph of prose the page writes over several lines under its text
+ * column ("with s_0 = 0 the front half ... and the rear" / "half away from
+ * it, ..."): where one of its lines does not fit, it is joined into its
+ * first line (texts[i]) and wrapped as one, the others absorbed (NULL), so
+ * a narrow window shows no orphan words. Lines that fit stay as written. */
+static char ex_joined[EXPLAIN_MAX_LINES][4 * EXPLAIN_DRAWN_MAX];
+
+static size_t lead_of(const char *t) { return strspn(t, " "); }
+
+static void join_paragraphs(const explain_page *pg, const char **texts, int width)
+{
+    for (size_t i = 0; i < pg->n; i++) {
+        if (!texts[i] || pg->line[i].kind != EXPLAIN_TEXT || lead_of(texts[i]) < 4 || !texts[i][lead_of(texts[i])])
+            continue;
+        const size_t lead = lead_of(texts[i]);
+        size_t j = i + 1;
+        bool cut = textw_width(texts[i]) > width;
+        while (j < pg->n && pg->line[j].kind == EXPLAIN_TEXT && lead_of(texts[j]) == lead && texts[j][lead] &&
+               texts[j][lead] != '(') {
+            cut = cut || textw_width(texts[j]) > width;
+            j++;
+        }
+        if (j == i + 1 || !cut)
+            continue;
+        char *out = ex_joined[i];
+        size_t used = (size_t)snprintf(out, sizeof ex_joined[i], "%s", texts[i]);
+        for (size_t k = i + 1; k < j; k++) {
+            if (used < sizeof ex_joined[i])
+                used += (size_t)snprintf(out + used, sizeof ex_joined[i] - used, " %s", texts[k] + lead);
+            texts[k] = NULL;
+        }
+        texts[i] = out;
+        i = j - 1;
+    }
+}
+
 /* Cut every line into rows of at most `width` columns, at blanks where
  * possible; continuation rows start under the line's own text. */
 static size_t layout_rows(const explain_page *pg, const char *const *texts, int width, ex_row *rows, size_t max)
@@ -38,6 +74,8 @@ static size_t layout_rows(const explain_page *pg, const char *const *texts, int 
     size_t n = 0;
     for (size_t i = 0; i < pg->n && n < max; i++) {
         const char *t = texts[i];
+        if (!t)
+            continue;                 /* joined into the line above */
         size_t len = strlen(t), at = 0;
         size_t lead = 0;
         while (t[lead] == ' ') lead++;
@@ -113,6 +151,7 @@ void ui_paint_explain(WINDOW *w, app_state *a)
     static ex_row rows[EXPLAIN_ROWS];
     const char *texts[EXPLAIN_MAX_LINES];
     for (size_t i = 0; i < pg->n; i++) texts[i] = drawn(pg, i, a->caps.utf8);
+    join_paragraphs(pg, texts, wd - 4);
     size_t n = layout_rows(pg, texts, wd - 4, rows, EXPLAIN_ROWS);
     int body = h - 1;
     int maxtop = (int)n - body;
