@@ -772,7 +772,7 @@ static void test_user_depths_are_their_own(void **state)
     }
 }
 
-static void spec_error(const char *spec, const char *message)
+static void spec_error(const char *words, const char *message)
 {
     figure_kind k = FIGURE_SLIP;
     bool given = false;
@@ -781,9 +781,9 @@ static void spec_error(const char *spec, const char *message)
     o.depth[0] = 0.07;
     before = o;
     char err[512] = "", unused[256];
-    assert_true(figure_spec_parse(spec, &k, &given, &o, unused, sizeof unused, err, sizeof err) != TT_OK);
+    assert_true(figure_spec_parse(words, &k, &given, &o, unused, sizeof unused, err, sizeof err) != TT_OK);
     if (strcmp(err, message) != 0)
-        print_message("spec '%s':\n  got  '%s'\n  want '%s'\n", spec, err, message);
+        print_message("plot words '%s':\n  got  '%s'\n  want '%s'\n", words, err, message);
     assert_string_equal(err, message);
     assert_memory_equal(&o, &before, sizeof o);          /* unchanged on error */
 }

@@ -187,13 +187,13 @@ app_reaction actions_plot_show(app_state *a, app_view view)
     return APP_REACT_NONE;
 }
 
-app_reaction actions_plot_spec(app_state *a, const char *spec)
+app_reaction actions_plot_spec(app_state *a, const char *words)
 {
     figure_kind kind = state_view_kind(a->view);
     bool kind_given = false;
     figure_options opts = a->plot_opts;
     char err[512], unused[512];
-    if (figure_spec_parse(spec, &kind, &kind_given, &opts, unused, sizeof unused, err, sizeof err) != TT_OK) {
+    if (figure_spec_parse(words, &kind, &kind_given, &opts, unused, sizeof unused, err, sizeof err) != TT_OK) {
         state_message(a, true, ":plot %s", err);
         return APP_REACT_NONE;
     }

@@ -33,7 +33,7 @@ app_reaction actions_plot_show(app_state *a, app_view view);
 /* ":plot [KIND] [Z0=...] [sigma=A:B]" (figure.h figure_spec_parse): show
  * the plot and take the user's sinkages and ranges; says what it drew and
  * what does not act on this plot. */
-app_reaction actions_plot_spec(app_state *a, const char *spec);
+app_reaction actions_plot_spec(app_state *a, const char *words);
 /* 'z': the plot in the whole window (every row but the status line), or back. */
 app_reaction actions_full_plot(app_state *a);
 

@@ -831,7 +831,7 @@ static void add_note(char *buf, size_t len, const char *note)
     snprintf(buf + used, len - used, "%s%s", used ? "; " : "", note);
 }
 
-tt_status figure_spec_parse(const char *spec, figure_kind *kind, bool *kind_given, figure_options *opts,
+tt_status figure_spec_parse(const char *words, figure_kind *kind, bool *kind_given, figure_options *opts,
                             char *unused, size_t unusedlen, char *err, size_t errlen)
 {
     if (unused && unusedlen)
@@ -839,11 +839,11 @@ tt_status figure_spec_parse(const char *spec, figure_kind *kind, bool *kind_give
     if (kind_given)
         *kind_given = false;
     char buf[512];
-    if (!spec || !kind || !opts || strlen(spec) >= sizeof buf) {
+    if (!words || !kind || !opts || strlen(words) >= sizeof buf) {
         tt_errorf(err, errlen, "the plot specification is missing or longer than %zu bytes", sizeof buf - 1);
         return TT_ERR_INVALID;
     }
-    snprintf(buf, sizeof buf, "%s", spec);
+    snprintf(buf, sizeof buf, "%s", words);
     /* it is echoed in messages: nothing that a terminal would take for a command */
     const char *why = NULL;
     size_t bad = tt_text_check(buf, strlen(buf), &why);

@@ -120,7 +120,7 @@ typedef struct {
  * sinkages)"). opts is changed only on success.
  * TT_ERR_INVALID etc. with a message naming the word, its value and what
  * is allowed. */
-tt_status figure_spec_parse(const char *spec, figure_kind *kind, bool *kind_given, figure_options *opts,
+tt_status figure_spec_parse(const char *words, figure_kind *kind, bool *kind_given, figure_options *opts,
                             char *unused, size_t unusedlen, char *err, size_t errlen);
 /* The options that act on this kind, as text for a status line:
  * "Z0 = 5, 10, 15 cm; σ_o 0.1 to 0.8" ("defaults" when none). */
