@@ -438,10 +438,8 @@ static void json_fields(batch_writer *w)
     fputs("  ],\n", f);
 }
 
-static void json_begin(batch_writer *w)
+void batch_json_head(FILE *f, const batch_job *job)
 {
-    FILE *f = w->out;
-    const batch_job *job = w->job;
     fputs("{\n  \"program\": \"trackturn\",\n  \"version\": ", f);
     json_string(f, TT_VERSION);
     fputs(",\n  \"scenario\": {\"name\": ", f);
@@ -451,6 +449,13 @@ static void json_begin(batch_writer *w)
     fputs(", \"source\": ", f);
     if (job->scenario_source && *job->scenario_source) json_string(f, job->scenario_source); else fputs("null", f);
     fputs("},\n", f);
+}
+
+static void json_begin(batch_writer *w)
+{
+    FILE *f = w->out;
+    const batch_job *job = w->job;
+    batch_json_head(f, job);
     if (job->has_baseline) {
         fputs("  \"baseline\": {\"name\": ", f);
         json_string(f, job->baseline_name ? job->baseline_name : "");

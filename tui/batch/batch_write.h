@@ -54,6 +54,10 @@ bool batch_loads_in_play(const batch_job *job);
  * after "# ", JSON in its notes). */
 void batch_interrupted_text(const char *done, char *buf, size_t len);
 
+/* The opening of every JSON document of a job: "{", program, version and
+ * the scenario (name, file, source), up to and with the "},\n" after it. */
+void batch_json_head(FILE *f, const batch_job *job);
+
 void batch_write_begin(batch_writer *w);
 void batch_write_point(batch_writer *w, const batch_point *pt);
 void batch_write_end(batch_writer *w);

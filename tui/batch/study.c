@@ -566,13 +566,7 @@ static void write_json(study *st)
 {
     FILE *f = st->out;
     const batch_job *job = st->job;
-    fputs("{\n  \"program\": \"trackturn\",\n  \"version\": ", f);
-    json_string(f, TT_VERSION);
-    fputs(",\n  \"scenario\": {\"name\": ", f);
-    json_string(f, job->scenario_name ? job->scenario_name : "built-in default");
-    fputs(", \"file\": ", f);
-    if (job->scenario_origin) json_string(f, job->scenario_origin); else fputs("null", f);
-    fputs("},\n", f);
+    batch_json_head(f, job);
     if (job->sensitivity) {
         json_sensitivity(st);
         fputs(",\n", f);
