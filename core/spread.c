@@ -2,23 +2,12 @@
 #include "spread.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 #include <strings.h>
 
 static const char *const KIND_NAMES[TT_SPREAD_KIND_COUNT] = { "normal", "uniform" };
 
-__attribute__((format(printf, 3, 4)))
-static void put_err(char *err, size_t errlen, const char *fmt, ...)
-{
-    if (!err || !errlen)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
 
 const char *tt_spread_kind_name(tt_spread_kind kind)
 {
@@ -48,19 +37,19 @@ size_t tt_spread_row(const tt_param *p)
 bool tt_spread_allowed(const tt_param *p, char *err, size_t errlen)
 {
     if (p->quantity == TT_Q_CHOICE || (p->flags & (TT_PARAM_BOOL | TT_PARAM_INT))) {
-        put_err(err, errlen, "%s: a choice has no spread; spreads are for numeric inputs", p->key);
+        tt_errorf(err, errlen, "%s: a choice has no spread; spreads are for numeric inputs", p->key);
         return false;
     }
     if (strcmp(p->key, "model.tolerance") == 0) {
-        put_err(err, errlen, "%s: a numerical setting, not an uncertain input", p->key);
+        tt_errorf(err, errlen, "%s: a numerical setting, not an uncertain input", p->key);
         return false;
     }
     if (p->flags & TT_PARAM_WHOLE) {
-        put_err(err, errlen, "%s: a count takes whole values only; spreads are for continuous inputs", p->key);
+        tt_errorf(err, errlen, "%s: a count takes whole values only; spreads are for continuous inputs", p->key);
         return false;
     }
     if (tt_spread_row(p) >= TT_SPREAD_MAX_KEYS) {
-        put_err(err, errlen, "%s: internal: key table larger than TT_SPREAD_MAX_KEYS", p->key);
+        tt_errorf(err, errlen, "%s: internal: key table larger than TT_SPREAD_MAX_KEYS", p->key);
         return false;
     }
     return true;
@@ -81,7 +70,7 @@ tt_status tt_spread_check(const tt_param *p, double sd, char *err, size_t errlen
         char v[64], w[64];
         shown(p, sd, v, sizeof v);
         shown(p, width, w, sizeof w);
-        put_err(err, errlen, "%s: spread %s out of range; allowed 0 ≤ sd ≤ %s (the width of its range)", p->key,
+        tt_errorf(err, errlen, "%s: spread %s out of range; allowed 0 ≤ sd ≤ %s (the width of its range)", p->key,
                 isfinite(sd) ? v : "(not a number)", w);
         return TT_ERR_RANGE;
     }
@@ -100,7 +89,7 @@ tt_status tt_spread_parse(const tt_param *p, const char *text, double *sd, tt_sp
     const char *comma = strrchr(text, ',');
     size_t n = comma ? (size_t)(comma - text) : strlen(text);
     if (n >= sizeof number) {
-        put_err(err, errlen, "%s: spread too long", p->key);
+        tt_errorf(err, errlen, "%s: spread too long", p->key);
         return TT_ERR_PARSE;
     }
     memcpy(number, text, n);
@@ -124,7 +113,7 @@ tt_status tt_spread_parse(const tt_param *p, const char *text, double *sd, tt_sp
                 }
         }
         if (!known) {
-            put_err(err, errlen, "%s: unknown distribution '%.*s'; allowed normal (default), uniform", p->key,
+            tt_errorf(err, errlen, "%s: unknown distribution '%.*s'; allowed normal (default), uniform", p->key,
                     (int)(wl < 40 ? wl : 40), w);
             return TT_ERR_PARSE;
         }
@@ -134,7 +123,7 @@ tt_status tt_spread_parse(const tt_param *p, const char *text, double *sd, tt_sp
     tt_status st = tt_param_parse(p, number, &v, why, sizeof why);
     if (st != TT_OK) {
         /* tt_param_parse names the key already: "soil.cohesion: unknown unit ..." */
-        put_err(err, errlen, "%s (spread)", why);
+        tt_errorf(err, errlen, "%s (spread)", why);
         return st;
     }
     st = tt_spread_check(p, v, err, errlen);

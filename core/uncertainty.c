@@ -2,7 +2,6 @@
 #include "uncertainty.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,16 +10,6 @@
 
 #define SQRT3 1.73205080756887729353
 
-__attribute__((format(printf, 3, 4)))
-static void put_err(char *err, size_t errlen, const char *fmt, ...)
-{
-    if (!err || !errlen)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
 
 /* ---- the inputs' distributions ------------------------------------------------ */
 
@@ -118,7 +107,7 @@ tt_status tt_uncertainty_begin(tt_uncertainty_run *run, const tt_scenario *s, co
 {
     memset(run, 0, sizeof *run);
     if (samples < 1 || samples > TT_UNCERTAINTY_MAX_SAMPLES) {
-        put_err(err, errlen, "samples = %zu: out of range; allowed 1 ≤ N ≤ %d", samples,
+        tt_errorf(err, errlen, "samples = %zu: out of range; allowed 1 ≤ N ≤ %d", samples,
                 TT_UNCERTAINTY_MAX_SAMPLES);
         return TT_ERR_RANGE;
     }
@@ -137,14 +126,14 @@ tt_status tt_uncertainty_begin(tt_uncertainty_run *run, const tt_scenario *s, co
     run->samples = samples;
     run->nominal_status = tt_evaluate(s, &run->nominal);
     if (run->nominal_status != TT_OK && run->nominal_status != TT_ERR_ACCURACY) {
-        put_err(err, errlen, "the point itself: %s", tt_strerror(run->nominal_status));
+        tt_errorf(err, errlen, "the point itself: %s", tt_strerror(run->nominal_status));
         return run->nominal_status;
     }
     run->values = malloc(samples * TT_OUT_COUNT * sizeof *run->values);
     run->outcome = calloc(samples, sizeof *run->outcome);
     if (!run->values || !run->outcome) {
         tt_uncertainty_end(run);
-        put_err(err, errlen, "%s", tt_strerror(TT_ERR_NO_MEMORY));
+        tt_errorf(err, errlen, "%s", tt_strerror(TT_ERR_NO_MEMORY));
         return TT_ERR_NO_MEMORY;
     }
     return TT_OK;
