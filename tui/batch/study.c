@@ -106,6 +106,23 @@ static int cmp_ranked(const void *a, const void *b)
     return (x->row > y->row) - (x->row < y->row);   /* key-table order among equals */
 }
 
+/* A table row's input and value; false (the row ended with why) when the
+ * input had no valid point near its value. */
+static bool row_head(const study *st, const tt_sensitivity_row *r)
+{
+    FILE *f = st->out;
+    char shown[64];
+    tt_param_format(r->param, &st->sens->scenario, shown, sizeof shown);
+    fputs("  ", f);
+    batch_put_padded(f, r->param->key, 28, false, st->job->ascii);
+    batch_put_padded(f, shown, 12, true, st->job->ascii);
+    if (r->state != TT_SENSITIVITY_OK) {
+        fputs("   no valid point near this value\n", f);
+        return false;
+    }
+    return true;
+}
+
 static void table_sensitivity_one(study *st, tt_output k)
 {
     FILE *f = st->out;
@@ -139,15 +156,8 @@ static void table_sensitivity_one(study *st, tt_output k)
     qsort(rows, n, sizeof rows[0], cmp_ranked);
     for (size_t j = 0; j < n; j++) {
         const tt_sensitivity_row *r = rows[j].row;
-        char shown[64];
-        tt_param_format(r->param, &sens->scenario, shown, sizeof shown);
-        fputs("  ", f);
-        batch_put_padded(f, r->param->key, 28, false, st->job->ascii);
-        batch_put_padded(f, shown, 12, true, st->job->ascii);
-        if (r->state != TT_SENSITIVITY_OK) {
-            fputs("   no valid point near this value\n", f);
+        if (!row_head(st, r))
             continue;
-        }
         table_number(f, r->out[k].elasticity, true, 4, 14, st->job->ascii);
         table_number(f, r->out[k].elasticity_error, false, 2, 11, st->job->ascii);
         /* the derivative per display unit of the input */
@@ -182,15 +192,8 @@ static void table_sensitivity_all(study *st)
         const tt_sensitivity_row *r = &sens->row[i];
         if (r->state != TT_SENSITIVITY_OK && r->state != TT_SENSITIVITY_FAILED)
             continue;
-        char shown[64];
-        tt_param_format(r->param, &sens->scenario, shown, sizeof shown);
-        fputs("  ", f);
-        batch_put_padded(f, r->param->key, 28, false, st->job->ascii);
-        batch_put_padded(f, shown, 12, true, st->job->ascii);
-        if (r->state != TT_SENSITIVITY_OK) {
-            fputs("   no valid point near this value\n", f);
+        if (!row_head(st, r))
             continue;
-        }
         for (int k = 0; k < TT_OUT_COUNT; k++)
             if (st->selected[k])
                 table_number(f, r->out[k].elasticity, true, 3, 8, st->job->ascii);
