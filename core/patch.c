@@ -87,9 +87,11 @@ static void strength_at(const canon *c, double y, double *tau_lat, double *tau_l
     *tau_long = c->tau_c + (c->tau_long - c->tau_c) * shape;
 }
 
-/* The integrand at (x, y) for a prepared line y = const (see shear.h). */
-static void integrand_on_line(const canon *c, const tt_shear_line *line, double x, double y,
-                              double f[NCOMP])
+/* The integrand at (x, y) for a prepared line y = const (see shear.h).
+ * Inlined into the rule's loop over its points (gcc would call it: a
+ * twentieth of the cost of a point goes to the call). */
+__attribute__((always_inline)) static inline void integrand_on_line(const canon *c, const tt_shear_line *line, double x, double y,
+                                     double f[NCOMP])
 {
     const double wx = c->v + c->omega * x;          /* omega*X: ground speed of the belt line */
     const double yr = y - c->s0;
@@ -320,73 +322,82 @@ static int new_slot(integrator *it)
 /* The 17 Genz-Malik points of a box in its parameter space (u, s), in the
  * order the rule combines them: centre, the two axes at +-l2 and +-l4,
  * the four corners at l4, the four corners at l5. */
-enum { GM_POINTS = 17 };
+enum { GM_POINTS = 17, GM_LINES = 7 };
 
 /* Which of the 7 distinct values of u (resp. s) each point has, in the
  * point order above: 0 centre, 1-2 at +-l2, 3-4 at +-l4, 5-6 at +-l5. */
 static const int u_line[GM_POINTS] = {0, 1, 2, 3, 4, 0, 0, 0, 0, 4, 4, 3, 3, 6, 6, 5, 5};
 static const int s_line[GM_POINTS] = {0, 0, 0, 0, 0, 1, 2, 3, 4, 4, 3, 4, 3, 6, 5, 6, 5};
+/* The points line by line (u = const, resp. s = const): line l holds
+ * by_u[u_start[l]] .. by_u[u_start[l + 1] - 1]. */
+static const int by_u[GM_POINTS] = {0, 5, 6, 7, 8, 1, 2, 3, 11, 12, 4, 9, 10, 15, 16, 13, 14};
+static const int u_start[GM_LINES + 1] = {0, 5, 6, 7, 10, 13, 15, 17};
+static const int by_s[GM_POINTS] = {0, 1, 2, 3, 4, 5, 6, 7, 10, 12, 8, 9, 11, 14, 16, 13, 15};
+static const int s_start[GM_LINES + 1] = {0, 5, 6, 7, 10, 13, 15, 17};
+static const int by_point[GM_POINTS] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
+static const int point_start[GM_POINTS + 1] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17};
 
-/* Evaluate the integrand at the 17 points of one box (and, with df, its
- * derivatives). Points on one line y = const share its shear geometry
- * (contact time, hull rotation: a sincos and a division, about a third of
- * the cost of a point). In a plain box the 17 points lie on 7 lines
- * s = const, and so they do in a Duffy triangle over a horizontal side
- * (B - A along x, so y = P_y + u A_y depends on u alone: 7 lines u = const);
- * a triangle over a vertical side has 17 distinct lines. The values are
- * the same as point by point. */
-static void eval_points(integrator *it, const cell_map *m, const double u[GM_POINTS],
-                        const double s[GM_POINTS], double f[GM_POINTS][NCOMP],
+/* Evaluate the integrand at the 17 points of one box, whose 7 distinct
+ * parameters u and s are u7 and s7 (and, with df, its derivatives).
+ * Points on one line y = const share its shear geometry (contact time,
+ * hull rotation: about a third of the cost of a point). In a plain box
+ * the 17 points lie on 7 lines s = const, and so they do in a Duffy
+ * triangle over a horizontal side (B - A along x, so y = P_y + u A_y
+ * depends on u alone: 7 lines u = const); a triangle over a vertical side
+ * has 17 distinct lines. The values are the same as point by point. */
+static void eval_points(integrator *it, const cell_map *m, const double u7[GM_LINES],
+                        const double s7[GM_LINES], double f[GM_POINTS][NCOMP],
                         double (*df)[NDER])
 {
     const canon *c = it->c;
-    const int *shared = !m->duffy ? s_line : (m->dy == 0.0 ? u_line : NULL);
-    tt_shear_line ln[7];
-    const tt_shear_line *lp[7] = {NULL};
-    bool ready[7] = {false};
-    /* the Duffy parameter u and the weight u du/dw of each point (w is
-     * the box's first coordinate): 7 distinct values, u_line */
-    double um[7], wm[7];
-    bool mapped[7] = {false};
-    for (int q = 0; q < GM_POINTS; q++) {
-        double x = u[q], y = s[q], uq = u[q], wq = u[q];
-        if (m->duffy) {
-            if (m->kappa > 0.0) {
-                const int l = u_line[q];
-                if (!mapped[l]) {
-                    um[l] = radial_map(m->kappa, m->ca, u[q], &wm[l]);
-                    mapped[l] = true;
-                }
-                uq = um[l];
-                wq = wm[l];
-            }
-            /* (x, y) = P + u (A - P) + u s (B - A) */
-            x = m->px + uq * (m->ax + s[q] * m->dx);
-            y = m->py + uq * (m->ay + s[q] * m->dy);
+    double x[GM_POINTS], y[GM_POINTS];
+    double wt[GM_LINES];          /* the Duffy weight u du/dw |det| of each u */
+    if (!m->duffy) {
+        for (int q = 0; q < GM_POINTS; q++) {
+            x[q] = u7[u_line[q]];
+            y[q] = s7[s_line[q]];
         }
-        double *dq = df ? df[q] : NULL;
-        if (shared) {
-            const int l = shared[q];
-            if (!ready[l]) {
-                lp[l] = prepare_line(c, y, dq != NULL, &ln[l]);
-                ready[l] = true;
-            }
-            if (dq)
-                integrand_d_on_line(c, lp[l], x, y, f[q], dq);
-            else
-                integrand_on_line(c, lp[l], x, y, f[q]);
-        } else {
-            integrand(c, x, y, f[q], dq);
+    } else {
+        /* the Duffy parameter u and the weight u du/dw of each u (w is
+         * the box's first coordinate) */
+        double um[GM_LINES];
+        for (int l = 0; l < GM_LINES; l++) {
+            double wq = u7[l];
+            um[l] = m->kappa > 0.0 ? radial_map(m->kappa, m->ca, u7[l], &wq) : u7[l];
+            wt[l] = wq * m->jac;                   /* dA = u |det| du ds */
         }
-        if (m->duffy) {
-            const double w = wq * m->jac;          /* dA = u |det| du ds */
-            for (int k = 0; k < NCOMP; k++)
-                f[q][k] *= w;
-            if (dq)
-                for (int k = 0; k < NDER; k++)
-                    dq[k] *= w;
+        /* (x, y) = P + u (A - P) + u s (B - A) */
+        for (int q = 0; q < GM_POINTS; q++) {
+            const double uq = um[u_line[q]], sq = s7[s_line[q]];
+            x[q] = m->px + uq * (m->ax + sq * m->dx);
+            y[q] = m->py + uq * (m->ay + sq * m->dy);
         }
     }
+    /* line by line: one line per point in a triangle over a vertical side */
+    const bool own_lines = m->duffy && m->dy != 0.0;
+    const int *order = !m->duffy ? by_s : (own_lines ? by_point : by_u);
+    const int *start = !m->duffy ? s_start : (own_lines ? point_start : u_start);
+    const int nlines = own_lines ? GM_POINTS : GM_LINES;
+    tt_shear_line ln;
+    for (int l = 0; l < nlines; l++) {
+        const tt_shear_line *lp = prepare_line(c, y[order[start[l]]], df != NULL, &ln);
+        for (int i = start[l]; i < start[l + 1]; i++) {
+            const int q = order[i];
+            if (df)
+                integrand_d_on_line(c, lp, x[q], y[q], f[q], df[q]);
+            else
+                integrand_on_line(c, lp, x[q], y[q], f[q]);
+        }
+    }
+    if (m->duffy)
+        for (int q = 0; q < GM_POINTS; q++) {
+            const double w = wt[u_line[q]];
+            for (int k = 0; k < NCOMP; k++)
+                f[q][k] *= w;
+            if (df)
+                for (int k = 0; k < NDER; k++)
+                    df[q][k] *= w;
+        }
 }
 
 /* Genz-Malik degree-7 rule with embedded degree-5 rule, 2-D (Genz & Malik
@@ -408,21 +419,14 @@ static void genz_malik(integrator *it, region *r)
     static const double e4 = 25.0 / 729.0;
     const cell_map *m = &it->maps[r->map];
     const double cx = r->c[0], cy = r->c[1], hx = r->h[0], hy = r->h[1];
-    const double u[GM_POINTS] = {
-        cx,
-        cx + hx * l2, cx - hx * l2, cx + hx * l4, cx - hx * l4,      /* axis 0 */
-        cx, cx, cx, cx,                                              /* axis 1 */
-        cx - hx * l4, cx - hx * l4, cx + hx * l4, cx + hx * l4,      /* corners l4 */
-        cx - hx * l5, cx - hx * l5, cx + hx * l5, cx + hx * l5};     /* corners l5 */
-    const double s[GM_POINTS] = {
-        cy,
-        cy, cy, cy, cy,
-        cy + hy * l2, cy - hy * l2, cy + hy * l4, cy - hy * l4,
-        cy - hy * l4, cy + hy * l4, cy - hy * l4, cy + hy * l4,
-        cy - hy * l5, cy + hy * l5, cy - hy * l5, cy + hy * l5};
+    /* the distinct coordinates, in the order of u_line and s_line */
+    const double u7[GM_LINES] = {cx, cx + hx * l2, cx - hx * l2, cx + hx * l4, cx - hx * l4,
+                                 cx + hx * l5, cx - hx * l5};
+    const double s7[GM_LINES] = {cy, cy + hy * l2, cy - hy * l2, cy + hy * l4, cy - hy * l4,
+                                 cy + hy * l5, cy - hy * l5};
     double f[GM_POINTS][NCOMP], df[GM_POINTS][NDER];
     const bool derivs = r->slot >= 0 && it->dstore;
-    eval_points(it, m, u, s, f, derivs ? df : NULL);
+    eval_points(it, m, u7, s7, f, derivs ? df : NULL);
     double f0[NCOMP], s2[2][NCOMP], s3[2][NCOMP], s4[NCOMP], s5[NCOMP];
     for (int k = 0; k < NCOMP; k++) {
         f0[k] = f[0][k];

@@ -1,5 +1,5 @@
 /* shear.c — shear laws (1), (5), (11) and shear displacement (6)-(8). */
-#define _GNU_SOURCE 1   /* sincos(): one call for both, on the hot path */
+#define _GNU_SOURCE 1   /* sincos(): one call for both */
 #include "shear.h"
 
 #include <math.h>
@@ -30,37 +30,6 @@ bool tt_shear_is_gradual(int shear_law)
     return shear_law == TT_LAW_JANOSI_HANAMOTO || shear_law == TT_LAW_WONG_MU;
 }
 
-/* sinc h = sin(h)/h and cos h by their Taylor series, for |h| <= 1: the
- * first omitted terms, h^18/19! and h^20/20!, are below 1e-17, and the
- * Horner sums in h^2 (all terms of one sign pattern, falling by at least
- * 1/6 per step) round to within a few units in the last place. About a
- * third of the instructions of sincos plus the division of sinc. */
-static void sinc_cos_small(double h, double *sinc, double *cosine)
-{
-    const double z = h * h;
-    /* sinc: sum_k (-1)^k z^k/(2k+1)!, k = 0..8 */
-    double sn = 1.0 / 355687428096000.0;            /* 1/17! */
-    sn = 1.0 / 1307674368000.0 - z * sn;            /* 1/15! */
-    sn = 1.0 / 6227020800.0 - z * sn;               /* 1/13! */
-    sn = 1.0 / 39916800.0 - z * sn;                 /* 1/11! */
-    sn = 1.0 / 362880.0 - z * sn;                   /* 1/9! */
-    sn = 1.0 / 5040.0 - z * sn;                     /* 1/7! */
-    sn = 1.0 / 120.0 - z * sn;                      /* 1/5! */
-    sn = 1.0 / 6.0 - z * sn;                        /* 1/3! */
-    *sinc = 1.0 - z * sn;
-    /* cos: sum_k (-1)^k z^k/(2k)!, k = 0..9 */
-    double cs = 1.0 / 6402373705728000.0;           /* 1/18! */
-    cs = 1.0 / 20922789888000.0 - z * cs;           /* 1/16! */
-    cs = 1.0 / 87178291200.0 - z * cs;              /* 1/14! */
-    cs = 1.0 / 479001600.0 - z * cs;                /* 1/12! */
-    cs = 1.0 / 3628800.0 - z * cs;                  /* 1/10! */
-    cs = 1.0 / 40320.0 - z * cs;                    /* 1/8! */
-    cs = 1.0 / 720.0 - z * cs;                      /* 1/6! */
-    cs = 1.0 / 24.0 - z * cs;                       /* 1/4! */
-    cs = 0.5 - z * cs;                              /* 1/2! */
-    *cosine = 1.0 - z * cs;
-}
-
 /* d sinc(h)/dh = (cos h - sinc h)/h, which cancels for small h: there
  * its series sum_k (-1)^k 2k h^(2k-1)/(2k+1)!, k = 1..7 (the first omitted
  * term is below 1e-17 for |h| <= 1/2). */
@@ -79,35 +48,10 @@ static double dsinc_of(double h, double sinc, double cosine)
     return h * d;
 }
 
-void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
-                        double yr, double yr_edge)
+void tt_shear_sincos_wide(double h, double *S, double *C, double *sinc)
 {
-    /* (6)-(7): in contact for t = (y_e - y)/U, the hull turned theta = omega t. */
-    const double t = (yr_edge - yr) / belt_speed;
-    const double h = 0.5 * omega * t;
-    if (fabs(h) <= 1.0) {               /* the usual case, and the hot path */
-        sinc_cos_small(h, &line->sinc, &line->C);
-        line->S = h * line->sinc;
-    } else {
-        sincos(h, &line->S, &line->C);
-        line->sinc = line->S / h;
-    }
-    line->h = h;
-    line->t = t;
-    line->yr = yr;
-    line->belt_speed = belt_speed;
-    /*   j_x = X (cos theta - 1) - y sin theta
-     *   j_y = X sin theta + y cos theta - y_e
-     * With X = wx/omega, h = theta/2, S = sin h, C = cos h, sinc h = S/h:
-     *   X (cos theta - 1) = -2 wx t S^2/theta = -wx t S sinc(h)
-     *   X sin theta       = wx t sinc(h) C
-     *   y cos theta - y_e = -U t - 2 y S^2          (y - y_e = -U t)
-     * so j_x and j_y are affine in wx on a line */
-    const double S = line->S, C = line->C, sn = line->sinc;
-    line->ax = t * S * sn;
-    line->bx = 2.0 * yr * S * C;
-    line->ay = t * sn * C;
-    line->by = belt_speed * t + 2.0 * yr * S * S;
+    sincos(h, S, C);
+    *sinc = *S / h;
 }
 
 void tt_shear_line_init_d(tt_shear_line *line, double belt_speed, double omega,

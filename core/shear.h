@@ -45,8 +45,74 @@ typedef struct {
     double dax, dbx, day, dby, sx, sy;
 } tt_shear_line;
 
-void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
-                        double yr, double yr_edge);
+/* sinc h = sin(h)/h and cos h by their Taylor series, for |h| <= 1: the
+ * first omitted terms, h^18/19! and h^20/20!, are below 1e-17, and the
+ * Horner sums in h^2 (all terms of one sign pattern, falling by at least
+ * 1/6 per step) round to within a few units in the last place. About a
+ * third of the instructions of sincos plus the division of sinc. */
+static inline void tt_shear_sinc_cos_small(double h, double *sinc, double *cosine)
+{
+    const double z = h * h;
+    /* sinc: sum_k (-1)^k z^k/(2k+1)!, k = 0..8 */
+    double sn = 1.0 / 355687428096000.0;            /* 1/17! */
+    sn = 1.0 / 1307674368000.0 - z * sn;            /* 1/15! */
+    sn = 1.0 / 6227020800.0 - z * sn;               /* 1/13! */
+    sn = 1.0 / 39916800.0 - z * sn;                 /* 1/11! */
+    sn = 1.0 / 362880.0 - z * sn;                   /* 1/9! */
+    sn = 1.0 / 5040.0 - z * sn;                     /* 1/7! */
+    sn = 1.0 / 120.0 - z * sn;                      /* 1/5! */
+    sn = 1.0 / 6.0 - z * sn;                        /* 1/3! */
+    *sinc = 1.0 - z * sn;
+    /* cos: sum_k (-1)^k z^k/(2k)!, k = 0..9 */
+    double cs = 1.0 / 6402373705728000.0;           /* 1/18! */
+    cs = 1.0 / 20922789888000.0 - z * cs;           /* 1/16! */
+    cs = 1.0 / 87178291200.0 - z * cs;              /* 1/14! */
+    cs = 1.0 / 479001600.0 - z * cs;                /* 1/12! */
+    cs = 1.0 / 3628800.0 - z * cs;                  /* 1/10! */
+    cs = 1.0 / 40320.0 - z * cs;                    /* 1/8! */
+    cs = 1.0 / 720.0 - z * cs;                      /* 1/6! */
+    cs = 1.0 / 24.0 - z * cs;                       /* 1/4! */
+    cs = 0.5 - z * cs;                              /* 1/2! */
+    *cosine = 1.0 - z * cs;
+}
+
+/* sin h, cos h and sinc h for |h| > 1 (sincos and a division). */
+void tt_shear_sincos_wide(double h, double *S, double *C, double *sinc);
+
+/* (inline: the cubature prepares a line for every few points) */
+static inline void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
+                                      double yr, double yr_edge)
+{
+    /* (6)-(7): in contact for t = (y_e - y)/U, the hull turned theta = omega t. */
+    const double t = (yr_edge - yr) / belt_speed;
+    const double h = 0.5 * omega * t;
+    double S, C, sn;
+    if (fabs(h) <= 1.0) {               /* the usual case, and the hot path */
+        tt_shear_sinc_cos_small(h, &sn, &C);
+        S = h * sn;
+    } else {
+        tt_shear_sincos_wide(h, &S, &C, &sn);
+    }
+    line->S = S;
+    line->C = C;
+    line->sinc = sn;
+    line->h = h;
+    line->t = t;
+    line->yr = yr;
+    line->belt_speed = belt_speed;
+    /*   j_x = X (cos theta - 1) - y sin theta
+     *   j_y = X sin theta + y cos theta - y_e
+     * With X = wx/omega, h = theta/2, S = sin h, C = cos h, sinc h = S/h:
+     *   X (cos theta - 1) = -2 wx t S^2/theta = -wx t S sinc(h)
+     *   X sin theta       = wx t sinc(h) C
+     *   y cos theta - y_e = -U t - 2 y S^2          (y - y_e = -U t)
+     * so j_x and j_y are affine in wx on a line */
+    line->ax = t * S * sn;
+    line->bx = 2.0 * yr * S * C;
+    line->ay = t * sn * C;
+    line->by = belt_speed * t + 2.0 * yr * S * S;
+}
+
 /* (inline: the integrand's hot path calls it at every point) */
 static inline double tt_shear_line_displacement(const tt_shear_line *l, double wx)
 {
