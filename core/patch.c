@@ -250,6 +250,13 @@ void tt_patch_stress(const tt_patch_input *in, double x, double y, double *tau_x
 
 /* ---- regions ---------------------------------------------------------------- */
 
+/* fmax(a, b) (the other one where one is NaN), inline: gcc calls libm's
+ * fmax, which the refinement loop would call for every box */
+static inline double larger(double a, double b)
+{
+    return a > b || isnan(b) ? a : b;
+}
+
 /* A cell of the partition: either a plain rectangle, or a triangle with
  * its singular vertex P Duffy-mapped from the unit square:
  *   (x, y) = P + u (A - P) + u s (B - A),  dA = u |det(A-P, B-A)| du ds. */
@@ -291,6 +298,7 @@ typedef struct {
     const canon *c;
     const cell_map *maps;
     double scale[NCOMP];          /* natural magnitudes, to weigh errors */
+    double inv_scale[NCOMP];      /* their reciprocals (the boxes' keys and axes multiply) */
     size_t evals;
     /* derivatives (NULL when not asked for): per region slot, the NDER
      * derivatives and their NDER error estimates; a split reuses the
@@ -447,7 +455,7 @@ static void genz_malik(integrator *it, region *r)
         const double r5 = e1 * f0[k] + e2 * t2 + e3 * t3 + e4 * s4[k];
         r->val[k] = vol * r7;
         r->err[k] = vol * fabs(r7 - r5);
-        const double wk = r->err[k] / it->scale[k];
+        const double wk = r->err[k] * it->inv_scale[k];
         if (wk > worst) worst = wk;
     }
     r->key = worst;
@@ -471,7 +479,7 @@ static void genz_malik(integrator *it, region *r)
     double d[2] = {0, 0};
     for (int ax = 0; ax < 2; ax++)
         for (int k = 0; k < NCOMP; k++)
-            d[ax] += fabs(s2[ax][k] - 2 * f0[k] - ratio * (s3[ax][k] - 2 * f0[k])) / it->scale[k];
+            d[ax] += fabs(s2[ax][k] - 2 * f0[k] - ratio * (s3[ax][k] - 2 * f0[k])) * it->inv_scale[k];
     r->axis = (d[1] > d[0]) ? 1 : 0;
 }
 
@@ -504,13 +512,13 @@ static void sharpen_error(const integrator *it, const region *parent, region *a,
         if (sum > 0.0 && change < sum) {
             a->chg[k] = change * a->err[k] / sum;
             b->chg[k] = change * b->err[k] / sum;
-            const double ea = fmax(a->chg[k], a->err[k] / lim);
-            const double eb = fmax(b->chg[k], b->err[k] / lim);
+            const double ea = larger(a->chg[k], a->err[k] / lim);
+            const double eb = larger(b->chg[k], b->err[k] / lim);
             a->err[k] = ea;
             b->err[k] = eb;
         }
-        worst_a = fmax(worst_a, a->err[k] / it->scale[k]);
-        worst_b = fmax(worst_b, b->err[k] / it->scale[k]);
+        worst_a = larger(worst_a, a->err[k] * it->inv_scale[k]);
+        worst_b = larger(worst_b, b->err[k] * it->inv_scale[k]);
     }
     a->key = worst_a;
     b->key = worst_b;
@@ -640,7 +648,7 @@ static double relative_error(const double val[NCOMP], const double err[NCOMP],
 {
     double rel = 0.0;
     for (int k = 0; k < NCOMP; k++)
-        rel = fmax(rel, err[k] / fmax(fabs(val[k]), floor_fraction[k] * scale[k]));
+        rel = larger(rel, err[k] / larger(fabs(val[k]), floor_fraction[k] * scale[k]));
     return rel;
 }
 
@@ -1112,6 +1120,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         return TT_ERR_NO_MEMORY;
     integrator it = {.c = &c, .maps = maps, .evals = 0};
     natural_scales(&c, it.scale);
+    for (int k = 0; k < NCOMP; k++)
+        it.inv_scale[k] = 1.0 / it.scale[k];
     if (want_d) {
         it.dcap = 2 * nmax + 64;
         it.dstore = malloc(it.dcap * sizeof *it.dstore);   /* NULL: no derivatives after all */
