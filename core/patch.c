@@ -524,57 +524,91 @@ static void sharpen_error(const integrator *it, const region *parent, region *a,
     b->key = worst_b;
 }
 
-/* ---- a max-heap of regions by key ------------------------------------------- */
+/* ---- the regions, and a max-heap of them by key ------------------------------ */
+
+/* The regions live in one array (a split overwrites the parent with one
+ * child and appends the other); the heap orders (key, index) pairs, so
+ * that its sifting moves 16 bytes, not a region. */
+typedef struct {
+    double key;
+    size_t at;                    /* index into the regions */
+} heap_node;
 
 typedef struct {
-    region *r;
+    heap_node *node;
     size_t n, cap;
+    region *reg;
+    size_t nreg, capreg;
 } heap;
 
-static bool heap_push(heap *h, const region *r)
+/* A new region at the end of the array (its index), or SIZE_MAX without
+ * memory. Pointers into the array do not survive it. */
+static size_t new_region(heap *h)
+{
+    if (h->nreg == h->capreg) {
+        const size_t cap = h->capreg ? 2 * h->capreg : 256;
+        region *p = realloc(h->reg, cap * sizeof *p);
+        if (!p)
+            return SIZE_MAX;
+        h->reg = p;
+        h->capreg = cap;
+    }
+    return h->nreg++;
+}
+
+static bool heap_push(heap *h, size_t at)
 {
     if (h->n == h->cap) {
         const size_t cap = h->cap ? 2 * h->cap : 256;
-        region *p = realloc(h->r, cap * sizeof *p);
+        heap_node *p = realloc(h->node, cap * sizeof *p);
         if (!p)
             return false;
-        h->r = p;
+        h->node = p;
         h->cap = cap;
     }
+    const heap_node nd = {h->reg[at].key, at};
     size_t i = h->n++;
     while (i > 0) {
         const size_t parent = (i - 1) / 2;
-        if (h->r[parent].key >= r->key)
+        if (h->node[parent].key >= nd.key)
             break;
-        h->r[i] = h->r[parent];
+        h->node[i] = h->node[parent];
         i = parent;
     }
-    h->r[i] = *r;
+    h->node[i] = nd;
     return true;
 }
 
-static region heap_pop(heap *h)
+/* The index of the region with the largest key, taken off the heap. */
+static size_t heap_pop(heap *h)
 {
-    region top = h->r[0];
-    const region last = h->r[--h->n];
+    const size_t top = h->node[0].at;
+    const heap_node last = h->node[--h->n];
     size_t i = 0;
     for (;;) {
         size_t child = 2 * i + 1;
         if (child >= h->n)
             break;
-        if (child + 1 < h->n && h->r[child + 1].key > h->r[child].key)
+        if (child + 1 < h->n && h->node[child + 1].key > h->node[child].key)
             child++;
-        if (last.key >= h->r[child].key)
+        if (last.key >= h->node[child].key)
             break;
-        h->r[i] = h->r[child];
+        h->node[i] = h->node[child];
         i = child;
     }
     if (h->n > 0)
-        h->r[i] = last;
+        h->node[i] = last;
     return top;
 }
 
-/* The totals: the closed-form part (zero unless c->rest) plus every region. */
+static void heap_free(heap *h)
+{
+    free(h->node);
+    free(h->reg);
+}
+
+/* The totals: the closed-form part (zero unless c->rest) plus every region
+ * (in the heap's order, which decides the rounding of the sums). */
 static void sum_regions(const heap *h, const double base_val[NCOMP], const double base_err[NCOMP],
                         double val[NCOMP], double err[NCOMP])
 {
@@ -582,11 +616,13 @@ static void sum_regions(const heap *h, const double base_val[NCOMP], const doubl
         val[k] = base_val[k];
         err[k] = base_err[k];
     }
-    for (size_t i = 0; i < h->n; i++)
+    for (size_t i = 0; i < h->n; i++) {
+        const region *r = &h->reg[h->node[i].at];
         for (int k = 0; k < NCOMP; k++) {
-            val[k] += h->r[i].val[k];
-            err[k] += h->r[i].err[k];
+            val[k] += r->val[k];
+            err[k] += r->err[k];
         }
+    }
 }
 
 /* ---- the partition ---------------------------------------------------------- */
@@ -1129,9 +1165,11 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     /* The cells' first regions, all evaluated before any refinement: a
      * budget that cannot pay for them gets nothing done (TT_ERR_BUDGET),
      * so a solve never spends more than its budget. */
-    region *first = malloc(sizeof *first * nmax);
-    if (!first)
+    h.reg = malloc(sizeof *h.reg * nmax);
+    if (!h.reg)
         goto nomem;
+    h.capreg = nmax;
+    region *first = h.reg;
     for (int i = 0; i < ncx; i++)
         for (int j = 0; j < ncy; j++) {
             const double x0 = bx->v[i], x1 = bx->v[i + 1], y0 = by->v[j], y1 = by->v[j + 1];
@@ -1174,21 +1212,19 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     tt_budget *budget = in->budget;
     const size_t left = budget ? tt_budget_left(budget) : SIZE_MAX;
     if ((size_t)nmaps * GM_POINTS > left) {
-        free(first);
+        heap_free(&h);
         free(maps);
         free(it.dstore);
         if (budget)
             tt_budget_exhaust(budget);
         return budget && budget->stop == TT_ERR_CANCELLED ? TT_ERR_CANCELLED : TT_ERR_BUDGET;
     }
+    h.nreg = (size_t)nmaps;
     for (int k = 0; k < nmaps; k++) {
         genz_malik(&it, &first[k]);
-        if (!heap_push(&h, &first[k])) {
-            free(first);
+        if (!heap_push(&h, (size_t)k))
             goto nomem;
-        }
     }
-    free(first);
 
     const size_t own_cap = in->max_evaluations ? in->max_evaluations : DEFAULT_MAX_EVALS;
     const size_t cap = own_cap < left ? own_cap : left;
@@ -1216,24 +1252,29 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
             recorded = it.evals;
             continue;
         }
-        const region parent = heap_pop(&h);
-        region r = parent, r2 = parent;
-        const int a = r.axis;
-        r.h[a] *= 0.5;
-        r2.h[a] *= 0.5;
-        r.c[a] -= r.h[a];
-        r2.c[a] += r2.h[a];
+        /* the first child takes the parent's place, the second a new one */
+        const size_t at = heap_pop(&h), at2 = new_region(&h);
+        if (at2 == SIZE_MAX)
+            goto nomem;
+        const region parent = h.reg[at];
+        region *r = &h.reg[at], *r2 = &h.reg[at2];
+        *r2 = parent;
+        const int a = parent.axis;
+        r->h[a] *= 0.5;
+        r2->h[a] *= 0.5;
+        r->c[a] -= r->h[a];
+        r2->c[a] += r2->h[a];
         /* the parent's slot serves the first child (derivatives are
          * summed at the end) */
         if (parent.slot >= 0)
-            r2.slot = new_slot(&it);
-        genz_malik(&it, &r);
-        genz_malik(&it, &r2);
-        sharpen_error(&it, &parent, &r, &r2);
-        if (!heap_push(&h, &r) || !heap_push(&h, &r2)) goto nomem;
+            r2->slot = new_slot(&it);
+        genz_malik(&it, r);
+        genz_malik(&it, r2);
+        sharpen_error(&it, &parent, r, r2);
+        if (!heap_push(&h, at) || !heap_push(&h, at2)) goto nomem;
         for (int k = 0; k < NCOMP; k++) {
-            val[k] += r.val[k] + r2.val[k] - parent.val[k];
-            err[k] += r.err[k] + r2.err[k] - parent.err[k];
+            val[k] += r->val[k] + r2->val[k] - parent.val[k];
+            err[k] += r->err[k] + r2->err[k] - parent.err[k];
         }
         fresh = false;
     }
@@ -1248,17 +1289,19 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     memset(derr, 0, sizeof derr);
     if (want_d && it.dstore) {
         memcpy(dval, base_d, sizeof dval);
-        for (size_t i = 0; i < h.n; i++)
-            if (h.r[i].slot >= 0)
+        for (size_t i = 0; i < h.n; i++) {
+            const int slot = h.reg[h.node[i].at].slot;
+            if (slot >= 0)
                 for (int k = 0; k < NDIR; k++)
                     for (int q = 0; q < NCOMP; q++) {
-                        dval[k][q] += it.dstore[h.r[i].slot][k * NCOMP + q];
-                        derr[k][q] += it.dstore[h.r[i].slot][NDER + k * NCOMP + q];
+                        dval[k][q] += it.dstore[slot][k * NCOMP + q];
+                        derr[k][q] += it.dstore[slot][NDER + k * NCOMP + q];
                     }
+        }
         have_d = true;
     }
     const size_t nregions = h.n;
-    free(h.r);
+    heap_free(&h);
     free(maps);
     free(it.dstore);
 
@@ -1278,7 +1321,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     return converged ? TT_OK : TT_ERR_ACCURACY;
 
 nomem:
-    free(h.r);
+    heap_free(&h);
     free(maps);
     free(it.dstore);
     return TT_ERR_NO_MEMORY;
