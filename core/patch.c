@@ -68,6 +68,7 @@
 typedef struct {
     double U, v, omega, s0, L, b;
     double tau_lat, tau_long, K;
+    tt_shear_belt belt;           /* for the lines y = const (shear.h); U > 0 */
     bool gradual, locked;
     bool rest;                    /* the cubature integrates -e^(-j/K) only: the fully
                                      mobilised part is in closed form */
@@ -186,9 +187,9 @@ static const tt_shear_line *prepare_line(const canon *c, double y, bool derivs, 
     if (!c->gradual || c->locked)
         return NULL;
     if (derivs)
-        tt_shear_line_init_d(line, c->U, c->omega, y - c->s0, c->y_edge - c->s0);
+        tt_shear_line_init_d(line, &c->belt, y - c->s0);
     else
-        tt_shear_line_init(line, c->U, c->omega, y - c->s0, c->y_edge - c->s0);
+        tt_shear_line_init(line, &c->belt, y - c->s0);
     return line;
 }
 
@@ -232,6 +233,7 @@ static void canonicalise(const tt_patch_input *in, canon *c, double *flip)
         c->yhi = reverse ? -in->pressure.lo : in->pressure.hi;
     }
     c->y_edge = c->yhi;
+    tt_shear_belt_init(&c->belt, c->U, c->omega, c->y_edge - c->s0);
 }
 
 void tt_patch_stress(const tt_patch_input *in, double x, double y, double *tau_x, double *tau_y)
@@ -835,7 +837,7 @@ static bool closed_form(const canon *c, double tol, double val[NCOMP], double er
 static double line_minimum_j(const canon *c, double y, double *x_at)
 {
     tt_shear_line line;
-    tt_shear_line_init(&line, c->U, c->omega, y - c->s0, c->y_edge - c->s0);
+    tt_shear_line_init(&line, &c->belt, y - c->s0);
     const double hb = 0.5 * c->b, h = 0.5 * c->omega * line.t;
     double xm = (line.S == 0.0) ? (line.C * c->omega > 0.0 ? hb : -hb)   /* X_m at infinity */
                                 : (c->U * h * line.C / line.S - c->v) / c->omega;
@@ -971,7 +973,7 @@ static void build_partition(const canon *c, double tol, partition *pt)
             continue;
         if (c->rest && sing[q].kind == SING_DIRECTION) {
             tt_shear_line line;
-            tt_shear_line_init(&line, c->U, c->omega, py - c->s0, c->y_edge - c->s0);
+            tt_shear_line_init(&line, &c->belt, py - c->s0);
             const double jk = tt_shear_line_displacement(&line, c->v + c->omega * px) / c->K;
             if (exp(-jk) < REST_NEGLIGIBLE * tol)
                 continue;
@@ -1063,7 +1065,7 @@ static void build_partition(const canon *c, double tol, partition *pt)
 static double displacement_at(const canon *c, double x, double y)
 {
     tt_shear_line line;
-    tt_shear_line_init(&line, c->U, c->omega, y - c->s0, c->y_edge - c->s0);
+    tt_shear_line_init(&line, &c->belt, y - c->s0);
     return tt_shear_line_displacement(&line, c->v + c->omega * x);
 }
 

@@ -54,10 +54,9 @@ void tt_shear_sincos_wide(double h, double *S, double *C, double *sinc)
     *sinc = *S / h;
 }
 
-void tt_shear_line_init_d(tt_shear_line *line, double belt_speed, double omega,
-                          double yr, double yr_edge)
+void tt_shear_line_init_d(tt_shear_line *line, const tt_shear_belt *belt, double yr)
 {
-    tt_shear_line_init(line, belt_speed, omega, yr, yr_edge);
+    tt_shear_line_init(line, belt, yr);
     const double t = line->t, S = line->S, C = line->C, sn = line->sinc;
     /* per unit omega, h = omega t/2 moves by t/2: dS = C t/2, dC = -S t/2,
      * d sinc = sinc'(h) t/2 */

@@ -79,13 +79,25 @@ static inline void tt_shear_sinc_cos_small(double h, double *sinc, double *cosin
 /* sin h, cos h and sinc h for |h| > 1 (sincos and a division). */
 void tt_shear_sincos_wide(double h, double *S, double *C, double *sinc);
 
+/* What a patch's lines share: the belt speed U != 0, the yaw rate omega
+ * and the leading edge yr_edge (sign(U)*L/2 - s0). */
+typedef struct {
+    double U, omega, yr_edge;
+} tt_shear_belt;
+
+static inline void tt_shear_belt_init(tt_shear_belt *belt, double belt_speed, double omega,
+                                      double yr_edge)
+{
+    *belt = (tt_shear_belt){belt_speed, omega, yr_edge};
+}
+
 /* (inline: the cubature prepares a line for every few points) */
-static inline void tt_shear_line_init(tt_shear_line *line, double belt_speed, double omega,
-                                      double yr, double yr_edge)
+static inline void tt_shear_line_init(tt_shear_line *line, const tt_shear_belt *belt, double yr)
 {
     /* (6)-(7): in contact for t = (y_e - y)/U, the hull turned theta = omega t. */
-    const double t = (yr_edge - yr) / belt_speed;
-    const double h = 0.5 * omega * t;
+    const double belt_speed = belt->U;
+    const double t = (belt->yr_edge - yr) / belt_speed;
+    const double h = 0.5 * belt->omega * t;
     double S, C, sn;
     if (fabs(h) <= 1.0) {               /* the usual case, and the hot path */
         tt_shear_sinc_cos_small(h, &sn, &C);
@@ -122,8 +134,7 @@ static inline double tt_shear_line_displacement(const tt_shear_line *l, double w
 }
 
 /* tt_shear_line_init, prepared for tt_shear_line_displacement_d too. */
-void tt_shear_line_init_d(tt_shear_line *line, double belt_speed, double omega,
-                          double yr, double yr_edge);
+void tt_shear_line_init_d(tt_shear_line *line, const tt_shear_belt *belt, double yr);
 
 /* The same j, and its derivatives dj[0..2] with respect to the ground
  * speed v of the track centre line, the yaw rate omega and the fore-aft
