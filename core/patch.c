@@ -68,6 +68,7 @@
 typedef struct {
     double U, v, omega, s0, L, b;
     double tau_lat, tau_long, K;
+    double inv_K;                 /* 1/K: the integrand multiplies (a division costs ~15 cycles) */
     tt_shear_belt belt;           /* for the lines y = const (shear.h); U > 0 */
     bool gradual, locked;
     bool rest;                    /* the cubature integrates -e^(-j/K) only: the fully
@@ -109,7 +110,7 @@ __attribute__((always_inline)) static inline void integrand_on_line(const canon 
          * cancel (j < K/2: 1 - e^(-1/2) loses under one bit), since exp is
          * about half the cost and most of the patch is well mobilised. The
          * remainder (c->rest) is -e^(-j/K). */
-        const double jk = tt_shear_line_displacement(line, wx) / c->K;
+        const double jk = tt_shear_line_displacement(line, wx) * c->inv_K;
         if (c->rest)
             mob = -exp(-jk);
         else
@@ -146,7 +147,7 @@ static void integrand_d_on_line(const canon *c, const tt_shear_line *line, doubl
     double mob = 1.0, e = 0.0;
     double dj[NDIR] = {0.0, 0.0, 0.0};
     if (line) {
-        const double jk = tt_shear_line_displacement_d(line, wx, x, dj) / c->K;
+        const double jk = tt_shear_line_displacement_d(line, wx, x, dj) * c->inv_K;
         e = exp(-jk);
         mob = c->rest ? -e : (jk < 0.5 ? -expm1(-jk) : 1.0 - e);
     }
@@ -166,7 +167,7 @@ static void integrand_d_on_line(const canon *c, const tt_shear_line *line, doubl
      * de = (e_y, -e_x) (p . dV_s)/|V_s|; d mob = e^(-j/K) dj/K in both
      * forms of mob */
     const double q[NDIR] = {ex * inv, (ey * yr + ex * x) * inv, -ey * c->omega * inv};
-    const double eK = e / c->K;
+    const double eK = e * c->inv_K;
     const double ax = tau_lat * ex * eK, bx = tau_lat * mob * ey;
     const double ay = tau_long * ey * eK, by = -tau_long * mob * ex;
     for (int k = 0; k < NDIR; k++) {
@@ -217,6 +218,7 @@ static void canonicalise(const tt_patch_input *in, canon *c, double *flip)
     c->tau_lat = in->tau_max;
     c->tau_long = in->tau_max_long;
     c->K = in->shear_modulus;
+    c->inv_K = in->shear_modulus > 0.0 ? 1.0 / in->shear_modulus : 0.0;
     c->gradual = tt_shear_is_gradual(in->shear_law) && in->shear_modulus > 0.0;
     c->locked = (c->U == 0.0);   /* theta -> infinity: fully mobilised ((6)-(7)) */
     c->rest = false;

@@ -79,16 +79,18 @@ static inline void tt_shear_sinc_cos_small(double h, double *sinc, double *cosin
 /* sin h, cos h and sinc h for |h| > 1 (sincos and a division). */
 void tt_shear_sincos_wide(double h, double *S, double *C, double *sinc);
 
-/* What a patch's lines share: the belt speed U != 0, the yaw rate omega
- * and the leading edge yr_edge (sign(U)*L/2 - s0). */
+/* What a patch's lines share: the belt speed U != 0, its reciprocal (a
+ * line multiplies: a division costs as much as the rest of the contact
+ * time and angle), the yaw rate omega and the leading edge yr_edge
+ * (sign(U)*L/2 - s0). */
 typedef struct {
-    double U, omega, yr_edge;
+    double U, inv_U, omega, yr_edge;
 } tt_shear_belt;
 
 static inline void tt_shear_belt_init(tt_shear_belt *belt, double belt_speed, double omega,
                                       double yr_edge)
 {
-    *belt = (tt_shear_belt){belt_speed, omega, yr_edge};
+    *belt = (tt_shear_belt){belt_speed, belt_speed != 0.0 ? 1.0 / belt_speed : 0.0, omega, yr_edge};
 }
 
 /* (inline: the cubature prepares a line for every few points) */
@@ -96,7 +98,7 @@ static inline void tt_shear_line_init(tt_shear_line *line, const tt_shear_belt *
 {
     /* (6)-(7): in contact for t = (y_e - y)/U, the hull turned theta = omega t. */
     const double belt_speed = belt->U;
-    const double t = (belt->yr_edge - yr) / belt_speed;
+    const double t = (belt->yr_edge - yr) * belt->inv_U;
     const double h = 0.5 * belt->omega * t;
     double S, C, sn;
     if (fabs(h) <= 1.0) {               /* the usual case, and the hot path */
