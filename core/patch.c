@@ -298,6 +298,11 @@ typedef struct {
     double key;                   /* weighted worst error (heap order) */
 } region;
 
+/* The 17 Genz-Malik points of a box in its parameter space (u, s), in the
+ * order the rule combines them: centre, the two axes at +-l2 and +-l4,
+ * the four corners at l4, the four corners at l5. */
+enum { GM_POINTS = 17, GM_LINES = 7 };
+
 typedef struct {
     const canon *c;
     const cell_map *maps;
@@ -309,6 +314,10 @@ typedef struct {
      * parent's slot for one child */
     double (*dstore)[2 * NDER];
     size_t dcount, dcap;
+    /* the radial map of the last mapped box: its map, parameters w, and
+     * their u and u du/dw */
+    const cell_map *map_of;
+    double map_w[GM_LINES], map_u[GM_LINES], map_dudw[GM_LINES];
 } integrator;
 
 /* A slot for a new region's derivatives; -1 if none are kept or there is
@@ -330,11 +339,6 @@ static int new_slot(integrator *it)
     }
     return (int)it->dcount++;
 }
-
-/* The 17 Genz-Malik points of a box in its parameter space (u, s), in the
- * order the rule combines them: centre, the two axes at +-l2 and +-l4,
- * the four corners at l4, the four corners at l5. */
-enum { GM_POINTS = 17, GM_LINES = 7 };
 
 /* Which of the 7 distinct values of u (resp. s) each point has, in the
  * point order above: 0 centre, 1-2 at +-l2, 3-4 at +-l4, 5-6 at +-l5. */
@@ -373,10 +377,28 @@ static void eval_points(integrator *it, const cell_map *m, const double u7[GM_LI
         /* the Duffy parameter u and the weight u du/dw of each u (w is
          * the box's first coordinate) */
         double um[GM_LINES];
-        for (int l = 0; l < GM_LINES; l++) {
-            double wq = u7[l];
-            um[l] = m->kappa > 0.0 ? radial_map(m->kappa, m->ca, u7[l], &wq) : u7[l];
-            wt[l] = wq * m->jac;                   /* dA = u |det| du ds */
+        if (m->kappa > 0.0) {
+            /* the two children of a split along s have the same u: the
+             * radial map (two log1p a value) is done once for both */
+            bool same = it->map_of == m;
+            for (int l = 0; l < GM_LINES && same; l++)
+                same = it->map_w[l] == u7[l];
+            if (!same) {
+                for (int l = 0; l < GM_LINES; l++) {
+                    it->map_w[l] = u7[l];
+                    it->map_u[l] = radial_map(m->kappa, m->ca, u7[l], &it->map_dudw[l]);
+                }
+                it->map_of = m;
+            }
+            for (int l = 0; l < GM_LINES; l++) {
+                um[l] = it->map_u[l];
+                wt[l] = it->map_dudw[l] * m->jac;  /* dA = u |det| du ds */
+            }
+        } else {
+            for (int l = 0; l < GM_LINES; l++) {
+                um[l] = u7[l];
+                wt[l] = u7[l] * m->jac;
+            }
         }
         /* (x, y) = P + u (A - P) + u s (B - A) */
         for (int q = 0; q < GM_POINTS; q++) {
