@@ -413,14 +413,21 @@ static void eval_points(integrator *it, const cell_map *m, const double u7[GM_LI
     const int *start = !m->duffy ? s_start : (own_lines ? point_start : u_start);
     const int nlines = own_lines ? GM_POINTS : GM_LINES;
     tt_shear_line ln;
-    for (int l = 0; l < nlines; l++) {
-        const tt_shear_line *lp = prepare_line(c, y[order[start[l]]], df != NULL, &ln);
-        for (int i = start[l]; i < start[l + 1]; i++) {
-            const int q = order[i];
-            if (df)
+    if (df) {
+        for (int l = 0; l < nlines; l++) {
+            const tt_shear_line *lp = prepare_line(c, y[order[start[l]]], true, &ln);
+            for (int i = start[l]; i < start[l + 1]; i++) {
+                const int q = order[i];
                 integrand_d_on_line(c, lp, x[q], y[q], f[q], df[q]);
-            else
+            }
+        }
+    } else {
+        for (int l = 0; l < nlines; l++) {
+            const tt_shear_line *lp = prepare_line(c, y[order[start[l]]], false, &ln);
+            for (int i = start[l]; i < start[l + 1]; i++) {
+                const int q = order[i];
                 integrand_on_line(c, lp, x[q], y[q], f[q]);
+            }
         }
     }
     if (m->duffy)
