@@ -89,11 +89,15 @@ static void strength_at(const canon *c, double y, double *tau_lat, double *tau_l
     *tau_long = c->tau_c + (c->tau_long - c->tau_c) * shape;
 }
 
-/* The integrand at (x, y) for a prepared line y = const (see shear.h).
- * Inlined into the rule's loop over its points (gcc would call it: a
- * twentieth of the cost of a point goes to the call). */
-__attribute__((always_inline)) static inline void integrand_on_line(const canon *c, const tt_shear_line *line, double x, double y,
-                                     double f[NCOMP])
+/* The integrand at (x, y) for a prepared line y = const (see shear.h):
+ * with rest, the remainder -tau e^(-j/K) times the direction only (c->rest:
+ * the fully mobilised part is in closed form; then line != NULL and the
+ * pressure uniform). Inlined into the rule's loop over its points with
+ * rest a constant (gcc would call it, and test rest, the line and the
+ * pressure at every point: together 8 % of the instructions of a point). */
+__attribute__((always_inline)) static inline void
+integrand_on_line(const canon *c, const tt_shear_line *line, double x, double y, double f[NCOMP],
+                  bool rest)
 {
     const double wx = c->v + c->omega * x;          /* omega*X: ground speed of the belt line */
     const double yr = y - c->s0;
@@ -105,19 +109,19 @@ __attribute__((always_inline)) static inline void integrand_on_line(const canon 
         return;
     }
     double mob = 1.0;                               /* rigid-plastic, or locked track */
-    if (line) {
+    if (rest || line) {
         /* (5)/(11): 1 - e^(-j/K); expm1 only where the difference would
          * cancel (j < K/2: 1 - e^(-1/2) loses under one bit), since exp is
          * about half the cost and most of the patch is well mobilised. The
          * remainder (c->rest) is -e^(-j/K). */
         const double jk = tt_shear_line_displacement(line, wx) * c->inv_K;
-        if (c->rest)
+        if (rest)
             mob = -exp(-jk);
         else
             mob = jk < 0.5 ? -expm1(-jk) : 1.0 - exp(-jk);
     }
     double tau_lat = c->tau_lat, tau_long = c->tau_long;
-    if (c->varying)
+    if (!rest && c->varying)
         strength_at(c, y, &tau_lat, &tau_long);
     const double inv = 1.0 / sqrt(vs2);
     const double tx = tau_lat * mob * (-vsx) * inv;       /* tau cos(delta), (10) */
@@ -194,7 +198,7 @@ static const tt_shear_line *prepare_line(const canon *c, double y, bool derivs, 
     return line;
 }
 
-/* The integrand at one point (with df, and its derivatives). */
+/* The whole integrand at one point (with df, and its derivatives). */
 static void integrand(const canon *c, double x, double y, double f[NCOMP], double *df)
 {
     tt_shear_line line;
@@ -202,7 +206,7 @@ static void integrand(const canon *c, double x, double y, double f[NCOMP], doubl
     if (df)
         integrand_d_on_line(c, lp, x, y, f, df);
     else
-        integrand_on_line(c, lp, x, y, f);
+        integrand_on_line(c, lp, x, y, f, false);
 }
 
 static void canonicalise(const tt_patch_input *in, canon *c, double *flip)
@@ -422,11 +426,15 @@ static void eval_points(integrator *it, const cell_map *m, const double u7[GM_LI
             }
         }
     } else {
+        const bool rest = c->rest;
         for (int l = 0; l < nlines; l++) {
             const tt_shear_line *lp = prepare_line(c, y[order[start[l]]], false, &ln);
             for (int i = start[l]; i < start[l + 1]; i++) {
                 const int q = order[i];
-                integrand_on_line(c, lp, x[q], y[q], f[q]);
+                if (rest)                       /* (a constant: two loops, one test) */
+                    integrand_on_line(c, lp, x[q], y[q], f[q], true);
+                else
+                    integrand_on_line(c, lp, x[q], y[q], f[q], false);
             }
         }
     }
