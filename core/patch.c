@@ -94,7 +94,7 @@ static void strength_at(const canon *c, double y, double *tau_lat, double *tau_l
  * the fully mobilised part is in closed form; then line != NULL and the
  * pressure uniform). Inlined into the rule's loop over its points with
  * rest a constant (gcc would call it, and test rest, the line and the
- * pressure at every point: together 8 % of the instructions of a point). */
+ * pressure at every point: together 7 % of the instructions of a point). */
 __attribute__((always_inline)) static inline void
 integrand_on_line(const canon *c, const tt_shear_line *line, double x, double y, double f[NCOMP],
                   bool rest)
