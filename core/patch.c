@@ -569,7 +569,8 @@ static void sharpen_error(const integrator *it, const region *parent, region *a,
 
 /* The regions live in one array (a split overwrites the parent with one
  * child and appends the other); the heap orders (key, index) pairs, so
- * that its sifting moves 16 bytes, not a region. */
+ * that its sifting moves 16 bytes, not a region. Every region is on the
+ * heap at most once, so the heap never needs more room than the regions. */
 typedef struct {
     double key;
     size_t at;                    /* index into the regions */
@@ -577,36 +578,37 @@ typedef struct {
 
 typedef struct {
     heap_node *node;
-    size_t n, cap;
+    size_t n;
     region *reg;
-    size_t nreg, capreg;
+    size_t nreg, cap;             /* regions, and room for them and for as many nodes */
 } heap;
+
+/* Room for cap regions and nodes; false without memory. */
+static bool heap_reserve(heap *h, size_t cap)
+{
+    region *r = realloc(h->reg, cap * sizeof *r);
+    if (!r)
+        return false;
+    h->reg = r;
+    heap_node *nd = realloc(h->node, cap * sizeof *nd);
+    if (!nd)
+        return false;
+    h->node = nd;
+    h->cap = cap;
+    return true;
+}
 
 /* A new region at the end of the array (its index), or SIZE_MAX without
  * memory. Pointers into the array do not survive it. */
 static size_t new_region(heap *h)
 {
-    if (h->nreg == h->capreg) {
-        const size_t cap = h->capreg ? 2 * h->capreg : 256;
-        region *p = realloc(h->reg, cap * sizeof *p);
-        if (!p)
-            return SIZE_MAX;
-        h->reg = p;
-        h->capreg = cap;
-    }
+    if (h->nreg == h->cap && !heap_reserve(h, 2 * h->cap))
+        return SIZE_MAX;
     return h->nreg++;
 }
 
-static bool heap_push(heap *h, size_t at)
+static void heap_push(heap *h, size_t at)
 {
-    if (h->n == h->cap) {
-        const size_t cap = h->cap ? 2 * h->cap : 256;
-        heap_node *p = realloc(h->node, cap * sizeof *p);
-        if (!p)
-            return false;
-        h->node = p;
-        h->cap = cap;
-    }
     const heap_node nd = {h->reg[at].key, at};
     size_t i = h->n++;
     while (i > 0) {
@@ -617,7 +619,6 @@ static bool heap_push(heap *h, size_t at)
         i = parent;
     }
     h->node[i] = nd;
-    return true;
 }
 
 /* The index of the region with the largest key, taken off the heap. */
@@ -1206,10 +1207,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     /* The cells' first regions, all evaluated before any refinement: a
      * budget that cannot pay for them gets nothing done (TT_ERR_BUDGET),
      * so a solve never spends more than its budget. */
-    h.reg = malloc(sizeof *h.reg * nmax);
-    if (!h.reg)
+    if (!heap_reserve(&h, nmax))
         goto nomem;
-    h.capreg = nmax;
     region *first = h.reg;
     for (int i = 0; i < ncx; i++)
         for (int j = 0; j < ncy; j++) {
@@ -1263,8 +1262,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     h.nreg = (size_t)nmaps;
     for (int k = 0; k < nmaps; k++) {
         genz_malik(&it, &first[k]);
-        if (!heap_push(&h, (size_t)k))
-            goto nomem;
+        heap_push(&h, (size_t)k);
     }
 
     const size_t own_cap = in->max_evaluations ? in->max_evaluations : DEFAULT_MAX_EVALS;
@@ -1312,7 +1310,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         genz_malik(&it, r);
         genz_malik(&it, r2);
         sharpen_error(&it, &parent, r, r2);
-        if (!heap_push(&h, at) || !heap_push(&h, at2)) goto nomem;
+        heap_push(&h, at);
+        heap_push(&h, at2);
         for (int k = 0; k < NCOMP; k++) {
             val[k] += r->val[k] + r2->val[k] - parent.val[k];
             err[k] += r->err[k] + r2->err[k] - parent.err[k];
