@@ -77,6 +77,7 @@
 #define EQ_POLISH_ITER 4          /* chord-Newton steps of the polish */
 #define EQ_SIGN_EPS 1e-3          /* smoothing of sg(V), relative to U_ref */
 #define EQ_STRAIGHT_ITER 200      /* Brent steps of straight running */
+#define EQ_TOL_LOOSEST 1e-5      /* loosest integrals of a Newton step's residual */
 #define EQ_PATCH_SHARE 8          /* one patch integral may take 1/8 of the budget */
 /* A coarse root this far outside what a steady turn allows (scaled
  * unknowns) is not polished: the tight integrals could not bring it back. */
@@ -131,6 +132,12 @@ typedef struct {
                                height): the integrals' derivatives miss that, so none */
     bool straight;          /* equal belt speeds: straight running */
     bool pivot;             /* pivot turn: the inner track is driven in reverse at -U_o */
+    double tight;           /* the tight patch tolerance */
+    tt_equilibrium_memory memory;   /* where the tight and the cheap integrals of each track
+                                       start from and leave their final boxes (entries NULL:
+                                       none) */
+    bool differencing;      /* a Jacobian by differences: its integrals all from the cells'
+                               own first boxes, so that they share one partition */
     /* the last evaluation: GSL asks for f at a point whose Jacobian it then
      * wants (balances_df starts there again), and the polish re-checks its
      * last iterate, so each point would otherwise be integrated twice */
@@ -214,7 +221,14 @@ static tt_status track_terms(eq_ctx *c, const tt_track_state *ts, bool inner, do
     in->budget = c->budget;
     in->max_evaluations = c->patch_cap;
     in->derivatives = c->derivs && !c->loads_move;
-    return tt_patch_integrate(in, pr);
+    /* the tight and the cheapest integrals from the last ones' boxes (those
+     * of the previous point of a sweep, or of this solve) */
+    in->reuse = c->differencing ? NULL
+              : c->tol <= c->tight ? c->memory.tight[inner]
+              : c->tol == EQ_TOL_LOOSEST ? c->memory.cheap[inner] : NULL;
+    const tt_status st_p = tt_patch_integrate(in, pr);
+    in->reuse = NULL;
+    return st_p;
 }
 
 /* The inner patch is the outer one turned 180 degrees about O when the
@@ -492,6 +506,17 @@ static void remember(eq_ctx *c, double V_o, double V_i, double s0, const eq_term
     c->last.t = *t;
 }
 
+/* A Jacobian by differences follows: its integrals all start from the
+ * cells' own first boxes (the base point's too, if it may have started from
+ * kept ones), so that they share one partition and differ smoothly. */
+static void start_differencing(eq_ctx *c)
+{
+    c->differencing = true;
+    for (int k = 0; k < 2; k++)
+        if (c->memory.tight[k] || c->memory.cheap[k])
+            c->last.valid = false;
+}
+
 /* balances_at, remembering the last point: the same point at the same
  * tolerance gives the same integrals, so it is not integrated again. */
 static void balances(eq_ctx *c, double V_o, double V_i, double s0, eq_terms *t)
@@ -629,6 +654,7 @@ static int balances_df(const gsl_vector *x, void *params, gsl_matrix *J)
     double f0buf[3], f1buf[3], xbuf[3];
     gsl_vector_view f0 = gsl_vector_view_array(f0buf, 3), f1 = gsl_vector_view_array(f1buf, 3);
     gsl_vector_view xh = gsl_vector_view_array(xbuf, 3);
+    start_differencing(c);
     int st = balances_f(x, c, &f0.vector);
     for (size_t j = 0; j < 3 && st == GSL_SUCCESS; j++) {
         gsl_vector_memcpy(&xh.vector, x);
@@ -637,6 +663,7 @@ static int balances_df(const gsl_vector *x, void *params, gsl_matrix *J)
         for (size_t i = 0; i < 3 && st == GSL_SUCCESS; i++)
             gsl_matrix_set(J, i, j, (f1buf[i] - f0buf[i]) / c->fd_step);
     }
+    c->differencing = false;
     return st;
 }
 
@@ -766,7 +793,6 @@ static bool solve_straight(eq_ctx *c, double *V)
 #define EQ_GOAL_FAST 4e-9         /* relative residual at which Newton stops */
 #define EQ_NEWTON_MAX 12
 #define EQ_CONTRACTION 1e-3       /* expected residual reduction of one Newton step */
-#define EQ_TOL_LOOSEST 1e-5      /* loosest integrals of a Newton step's residual */
 #define EQ_GOAL_STALL 1e-9        /* accepted where the integrals' noise stops Newton */
 #define EQ_SLOW_GAIN 0.1          /* a step that gains less than a digit: fresh Jacobian */
 #define EQ_MAX_REFRESH 4
@@ -861,6 +887,7 @@ static bool jacobian_at(eq_ctx *c, int n, const double z[3], double tol, double 
     eq_terms th;
     const bool derivs = c->derivs;
     c->derivs = false;
+    start_differencing(c);
     bool ok = fast_eval(c, n, z, tol, F, t);
     for (int j = 0; j < n && ok; j++) {
         memcpy(zh, z, sizeof zh);
@@ -869,6 +896,7 @@ static bool jacobian_at(eq_ctx *c, int n, const double z[3], double tol, double 
         for (int i = 0; i < n && ok; i++)
             J[i][j] = (Fh[i] - F[i]) / EQ_FD_STEP_FAST;
     }
+    c->differencing = false;
     c->derivs = derivs;
     return ok;
 }
@@ -1203,6 +1231,33 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
                                     tt_budget *budget, tt_equilibrium *eq, char *err,
                                     size_t errlen)
 {
+    return tt_equilibrium_solve_reusing(s, guess, budget, NULL, eq, err, errlen);
+}
+
+bool tt_equilibrium_memory_init(tt_equilibrium_memory *m)
+{
+    bool ok = true;
+    for (int k = 0; k < 2; k++) {
+        m->tight[k] = tt_patch_boxes_new();
+        m->cheap[k] = tt_patch_boxes_new();
+        ok = ok && m->tight[k] && m->cheap[k];
+    }
+    return ok;
+}
+
+void tt_equilibrium_memory_free(tt_equilibrium_memory *m)
+{
+    for (int k = 0; k < 2; k++) {
+        tt_patch_boxes_free(m->tight[k]);
+        tt_patch_boxes_free(m->cheap[k]);
+        m->tight[k] = m->cheap[k] = NULL;
+    }
+}
+
+tt_status tt_equilibrium_solve_reusing(const tt_scenario *s, const tt_equilibrium *guess,
+                                       tt_budget *budget, tt_equilibrium_memory *memory,
+                                       tt_equilibrium *eq, char *err, size_t errlen)
+{
     if (!s || !eq)
         return TT_ERR_INVALID;
     memset(eq, 0, sizeof *eq);
@@ -1252,7 +1307,9 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
     c.cap = fmax(tl, tlong) * s->vehicle.track_width * s->vehicle.track_length;
     const double tight_tol = fmin(EQ_PATCH_TOL, s->model.tolerance > 0 ? s->model.tolerance : EQ_PATCH_TOL);
     c.user_tol = s->model.tolerance > 0 ? s->model.tolerance : 1e-6;
-    c.tol = tight_tol;
+    c.tol = c.tight = tight_tol;
+    if (memory)
+        c.memory = *memory;
     if (!(c.cap > 0.0))
         return no_solution(err, errlen, "the soil has no shear strength");
 

@@ -48,4 +48,25 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
                                     tt_budget *budget, tt_equilibrium *eq, char *err,
                                     size_t errlen);
 
+/* What a solve leaves for the next one nearby (the next point of a
+ * sweep): per track (0 outer, 1 inner) the final boxes of its tight patch
+ * integrals and of its cheap ones (those of a Newton step's Jacobian), from
+ * which the next solve's integrals at those tolerances start (tt_patch_boxes,
+ * patch.h). Any entry may be NULL. */
+typedef struct {
+    tt_patch_boxes *tight[2], *cheap[2];
+} tt_equilibrium_memory;
+
+/* All four boxes, empty (false: no memory; the entries that could not be
+ * had are NULL, and the memory still works without them). */
+bool tt_equilibrium_memory_init(tt_equilibrium_memory *m);
+void tt_equilibrium_memory_free(tt_equilibrium_memory *m);
+
+/* tt_equilibrium_solve_with, the patch integrals starting from the boxes
+ * in memory (may be NULL) where they fit, and leaving theirs there. The
+ * answer is the same to within the integrals' tolerance. */
+tt_status tt_equilibrium_solve_reusing(const tt_scenario *s, const tt_equilibrium *guess,
+                                       tt_budget *budget, tt_equilibrium_memory *memory,
+                                       tt_equilibrium *eq, char *err, size_t errlen);
+
 #endif

@@ -154,6 +154,12 @@ tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_r
 tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_budget *budget,
                            tt_result *r)
 {
+    return tt_evaluate_reusing(s, previous, budget, NULL, r);
+}
+
+tt_status tt_evaluate_reusing(const tt_scenario *s, const tt_result *previous, tt_budget *budget,
+                              tt_equilibrium_memory *memory, tt_result *r)
+{
     /* the guess is read before r is cleared: previous may be r itself */
     tt_equilibrium guess;
     const bool have_guess = previous && previous->predicted && previous->status == TT_OK;
@@ -179,8 +185,8 @@ tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_b
     tt_status eq_status = TT_OK;
     tt_equilibrium eq = {0};
     if (s->model.kinematics == TT_KIN_PREDICTED) {          /* E4 */
-        const tt_status st = tt_equilibrium_solve_with(s, have_guess ? &guess : NULL, budget, &eq,
-                                                       r->message, sizeof r->message);
+        const tt_status st = tt_equilibrium_solve_reusing(s, have_guess ? &guess : NULL, budget,
+                                                          memory, &eq, r->message, sizeof r->message);
         r->evaluations = budget->used - used_before;
         if (st != TT_OK && st != TT_ERR_ACCURACY) {
             if (st == TT_ERR_NO_SOLUTION && !r->message[0])

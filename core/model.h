@@ -10,6 +10,7 @@
 #include "status.h"
 #include "scenario.h"
 #include "kinematics.h"
+#include "equilibrium.h"
 #include "patch.h"
 #include "track.h"
 
@@ -93,6 +94,12 @@ tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_r
  * equilibrium could not be found within the budget. */
 tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_budget *budget,
                            tt_result *r);
+
+/* Same; with predicted kinematics (E4) the equilibrium's patch integrals
+ * start from the final boxes that the last point nearby left in memory (may
+ * be NULL) and leave theirs there (tt_equilibrium_solve_reusing). */
+tt_status tt_evaluate_reusing(const tt_scenario *s, const tt_result *previous, tt_budget *budget,
+                              tt_equilibrium_memory *memory, tt_result *r);
 
 /* Same, reusing the patch integrals of `previous` (same scenario except the
  * sinkage): M_T, F_x, F_y do not depend on Z_0 (docs/model.md §4). */

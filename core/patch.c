@@ -282,6 +282,8 @@ typedef struct {
     int slot;                     /* its derivatives in the integrator's store (or -1) */
     double chg[NCOMP];            /* its share of its parent's change at the split (0: none) */
     double val[NCOMP], err[NCOMP];
+    double emb[NCOMP];            /* the embedded difference R7 - R5 (signed), for a later
+                                     integral started from this box (tt_patch_boxes) */
     double key;                   /* weighted worst error (heap order) */
 } region;
 
@@ -443,6 +445,7 @@ static void genz_malik(integrator *it, region *r)
         const double r5 = e1 * f0[k] + e2 * t2 + e3 * t3 + e4 * s4[k];
         r->val[k] = vol * r7;
         r->err[k] = vol * fabs(r7 - r5);
+        r->emb[k] = vol * (r7 - r5);
         const double wk = r->err[k] / it->scale[k];
         if (wk > worst) worst = wk;
     }
@@ -1053,6 +1056,161 @@ static void ray_decay(const canon *c, cell_map *m)
     m->ca = -expm1(-A);
 }
 
+/* ---- the final boxes, kept for a later integral nearby ---------------------- */
+
+/* A box of a cell in the cell's own coordinates (t in [-1, 1] across the
+ * cell's first box, w its half width there), with what the rule said of it
+ * at the point where it was last evaluated: its signed embedded difference
+ * and its error estimate (docs/model.md §8, "a later integral nearby"). */
+typedef struct {
+    int map;
+    double t[2], w[2];
+    double emb[NCOMP], est[NCOMP];
+} kept_box;
+
+struct tt_patch_boxes {
+    kept_box *box;
+    size_t n, cap;                /* n = 0: nothing kept */
+    size_t n_fresh;               /* boxes of the last integral from the cells' first boxes */
+    /* what the boxes belong to: the cells' form, and what scales the estimates */
+    double tol, flip, tau_lat, tau_long;
+    bool rest;
+    int ncx, ncy, nmaps;
+    unsigned char *kind;          /* per cell: bit 0 Duffy, bit 1 radial map */
+    size_t kind_cap;
+};
+
+tt_patch_boxes *tt_patch_boxes_new(void)
+{
+    return calloc(1, sizeof(tt_patch_boxes));
+}
+
+void tt_patch_boxes_free(tt_patch_boxes *b)
+{
+    if (!b)
+        return;
+    free(b->box);
+    free(b->kind);
+    free(b);
+}
+
+static unsigned char cell_kind(const cell_map *m)
+{
+    return (unsigned char)((m->duffy ? 1 : 0) | (m->kappa > 0.0 ? 2 : 0));
+}
+
+/* Kept boxes that have grown by more than this over those of the last
+ * integral that started from the cells' own first boxes are not used: each
+ * start from kept boxes carries their estimates, plus the change's, and
+ * refines a little where they no longer suffice, so the boxes only grow
+ * along a sweep; a fresh start costs less than boxes grown beyond this
+ * (a 101-point predicted sweep: 1.05 to 1.5 measured, docs/model.md §10). */
+#define BOXES_GROWN 1.1
+
+/* Do the kept boxes belong to cells of this form (the same cells in the
+ * same order, at the same tolerance, the same part integrated)? */
+static bool boxes_fit(const tt_patch_boxes *b, const canon *c, double flip, double tol, int ncx,
+                      int ncy, const cell_map *maps, int nmaps)
+{
+    if (!b || b->n == 0 || b->tol != tol || b->flip != flip || b->rest != c->rest ||
+        b->ncx != ncx || b->ncy != ncy || b->nmaps != nmaps)
+        return false;
+    if ((double)b->n > BOXES_GROWN * (double)b->n_fresh)
+        return false;
+    for (int k = 0; k < nmaps; k++)
+        if (b->kind[k] != cell_kind(&maps[k]))
+            return false;
+    return true;
+}
+
+/* The first regions from kept boxes, each evaluated afresh. Its error
+ * estimate: with I, Q the integral and the rule's value and E = I - Q,
+ * for any constant q
+ *     E_now = q E_then + E(f_now - q f_then),
+ * the box the same in its cell's coordinates; |E_then| is bounded by the
+ * estimate kept, and E of the difference is estimated by the embedded rule
+ * on the difference, R7 - R5 now minus q times then (the same 17 points),
+ * taken CHANGE_MARGIN times. q is the ratio of the strengths (the integrand
+ * scales with them), fixed by the inputs, not by the cubature. Never below
+ * 1/SHARPEN_TRUSTED of the embedded estimate (by induction: the kept
+ * estimate is not). The parent's change is not known, so the box's
+ * children are sharpened by at most SHARPEN_LIMIT. */
+#define CHANGE_MARGIN 4.0
+static bool seed_regions(integrator *it, const tt_patch_boxes *b, const region *first, heap *h)
+{
+    const canon *c = it->c;
+    const double ql = b->tau_lat != 0.0 ? c->tau_lat / b->tau_lat : 0.0;
+    const double qg = b->tau_long != 0.0 ? c->tau_long / b->tau_long : 0.0;
+    const double q[NCOMP] = {ql, qg, ql, qg};     /* tau_x, tau_y, y tau_x, x tau_y */
+    for (size_t i = 0; i < b->n; i++) {
+        const kept_box *k = &b->box[i];
+        const region *f = &first[k->map];
+        region r = {.map = k->map, .slot = new_slot(it)};
+        for (int a = 0; a < 2; a++) {
+            r.c[a] = f->c[a] + k->t[a] * f->h[a];
+            r.h[a] = k->w[a] * f->h[a];
+        }
+        genz_malik(it, &r);
+        double worst = 0.0;
+        for (int j = 0; j < NCOMP; j++) {
+            r.err[j] = fabs(q[j]) * k->est[j] + CHANGE_MARGIN * fabs(r.emb[j] - q[j] * k->emb[j]);
+            worst = fmax(worst, r.err[j] / it->scale[j]);
+        }
+        r.key = worst;
+        if (!heap_push(h, &r))
+            return false;
+    }
+    return true;
+}
+
+/* Keep the final boxes (false: no memory, nothing kept). */
+static bool keep_boxes(tt_patch_boxes *b, const canon *c, double flip, double tol, int ncx, int ncy,
+                       const cell_map *maps, int nmaps, const region *first, const heap *h,
+                       bool seeded)
+{
+    if (!seeded)
+        b->n_fresh = h->n;
+    b->n = 0;
+    if (h->n > b->cap) {
+        kept_box *p = realloc(b->box, h->n * sizeof *p);
+        if (!p)
+            return false;
+        b->box = p;
+        b->cap = h->n;
+    }
+    if ((size_t)nmaps > b->kind_cap) {
+        unsigned char *p = realloc(b->kind, (size_t)nmaps);
+        if (!p)
+            return false;
+        b->kind = p;
+        b->kind_cap = (size_t)nmaps;
+    }
+    for (int k = 0; k < nmaps; k++)
+        b->kind[k] = cell_kind(&maps[k]);
+    for (size_t i = 0; i < h->n; i++) {
+        const region *r = &h->r[i];
+        const region *f = &first[r->map];
+        kept_box *k = &b->box[i];
+        k->map = r->map;
+        for (int a = 0; a < 2; a++) {
+            k->t[a] = (r->c[a] - f->c[a]) / f->h[a];
+            k->w[a] = r->h[a] / f->h[a];
+        }
+        memcpy(k->emb, r->emb, sizeof k->emb);
+        memcpy(k->est, r->err, sizeof k->est);
+    }
+    b->tol = tol;
+    b->flip = flip;
+    b->tau_lat = c->tau_lat;
+    b->tau_long = c->tau_long;
+    b->rest = c->rest;
+    b->ncx = ncx;
+    b->ncy = ncy;
+    b->nmaps = nmaps;
+    b->n = h->n;
+    return true;
+}
+
 /* ---- the driver ------------------------------------------------------------- */
 
 tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
@@ -1157,9 +1315,12 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
             }
         }
 
+    /* the final boxes of an integral nearby, where they fit these cells */
+    const bool seeded = boxes_fit(in->reuse, &c, flip, tol, ncx, ncy, maps, nmaps);
+    const size_t nfirst = seeded ? in->reuse->n : (size_t)nmaps;
     tt_budget *budget = in->budget;
     const size_t left = budget ? tt_budget_left(budget) : SIZE_MAX;
-    if ((size_t)nmaps * GM_POINTS > left) {
+    if (nfirst * GM_POINTS > left) {
         free(first);
         free(maps);
         free(it.dstore);
@@ -1167,14 +1328,18 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
             tt_budget_exhaust(budget);
         return budget && budget->stop == TT_ERR_CANCELLED ? TT_ERR_CANCELLED : TT_ERR_BUDGET;
     }
-    for (int k = 0; k < nmaps; k++) {
-        genz_malik(&it, &first[k]);
-        if (!heap_push(&h, &first[k])) {
-            free(first);
+    if (seeded) {
+        if (!seed_regions(&it, in->reuse, first, &h))
             goto nomem;
+    } else {
+        for (int k = 0; k < nmaps; k++) {
+            /* the cells' own first boxes stay in first: keep_boxes measures in them */
+            region r = first[k];
+            genz_malik(&it, &r);
+            if (!heap_push(&h, &r))
+                goto nomem;
         }
     }
-    free(first);
 
     const size_t own_cap = in->max_evaluations ? in->max_evaluations : DEFAULT_MAX_EVALS;
     const size_t cap = own_cap < left ? own_cap : left;
@@ -1244,6 +1409,9 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         have_d = true;
     }
     const size_t nregions = h.n;
+    if (in->reuse && !(converged && keep_boxes(in->reuse, &c, flip, tol, ncx, ncy, maps, nmaps, first, &h, seeded)))
+        in->reuse->n = 0;        /* nothing to start from next time */
+    free(first);
     free(h.r);
     free(maps);
     free(it.dstore);
@@ -1264,6 +1432,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     return converged ? TT_OK : TT_ERR_ACCURACY;
 
 nomem:
+    free(first);
     free(h.r);
     free(maps);
     free(it.dstore);

@@ -17,6 +17,11 @@
 #include "status.h"
 #include "scenario.h"
 
+/* The final boxes of an integral, which a later integral at nearby inputs
+ * may start from instead of the cells' first boxes (docs/model.md §8):
+ * caller-owned, empty when new; tt_patch_integrate reads and rewrites it. */
+typedef struct tt_patch_boxes tt_patch_boxes;
+
 typedef struct {
     double length, width;   /* L, b (m) */
     double belt_speed;      /* U, m/s signed */
@@ -38,6 +43,9 @@ typedef struct {
     tt_budget *budget;      /* NULL, or the solve's budget: the integral spends from it, never
                                beyond it, and polls its cancel callback (budget.h) */
     bool derivatives;       /* also the integrals' derivatives (tt_patch_result.dFx ...) */
+    tt_patch_boxes *reuse;  /* NULL, or boxes to start from where they fit this integral's cells
+                               (same cells, tolerance and form), which then get its final boxes
+                               (emptied if it did not converge) */
 } tt_patch_input;
 
 /* The directions of the derivatives in tt_patch_result: with respect to
@@ -79,6 +87,10 @@ typedef struct {
  * stop field); TT_ERR_BUDGET, nothing computed, if the budget cannot pay
  * for the first partition; TT_ERR_CANCELLED if the cancel callback said so. */
 tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out);
+
+/* Empty boxes (NULL: no memory), and their release (NULL is fine). */
+tt_patch_boxes *tt_patch_boxes_new(void);
+void tt_patch_boxes_free(tt_patch_boxes *b);
 
 /* One evaluation of the integrand at (x, y): out = {tau_x, tau_y, y*tau_x,
  * x*tau_y} (force per area components and their moments). Exposed for the

@@ -42,6 +42,11 @@ tt_status tt_sweep_with(const tt_scenario *base, const tt_param *p, double from,
         budget = &own;
     }
     tt_scenario s = *base;
+    /* the final boxes of the last point's patch integrals (E4), to start the
+     * next point's from (without memory for them, the same answers) */
+    tt_equilibrium_memory memory = {{NULL, NULL}, {NULL, NULL}};
+    if (s.model.kinematics == TT_KIN_PREDICTED)
+        tt_equilibrium_memory_init(&memory);
     const tt_result *patches = NULL;      /* a valid point whose integrals can be reused */
     const tt_result *previous = NULL;     /* the last valid point */
     const tt_result *before = NULL;       /* the valid point just before it, if any */
@@ -63,7 +68,8 @@ tt_status tt_sweep_with(const tt_scenario *base, const tt_param *p, double from,
         if (patches && sinkage_only(p) && s.model.kinematics == TT_KIN_IMPOSED)
             pt->status = tt_evaluate_sinkage_only(&s, patches, &pt->result);
         else        /* the previous points start the equilibrium (E4) of this one */
-            pt->status = tt_evaluate_with(&s, predict(previous, before, &guess), &point, &pt->result);
+            pt->status = tt_evaluate_reusing(&s, predict(previous, before, &guess), &point, &memory,
+                                             &pt->result);
         tt_budget_join(budget, &point);
         before = (pt->status == TT_OK && previous == &out[i - (i > 0)].result) ? previous : NULL;
         if (pt->status == TT_OK)
@@ -73,5 +79,6 @@ tt_status tt_sweep_with(const tt_scenario *base, const tt_param *p, double from,
         if ((pt->status == TT_OK || pt->status == TT_ERR_ACCURACY) && sinkage_only(p) && !patches)
             patches = &pt->result;
     }
+    tt_equilibrium_memory_free(&memory);
     return TT_OK;
 }

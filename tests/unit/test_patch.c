@@ -173,15 +173,13 @@ typedef struct {
     int closed;
 } box_stats;
 
-/* The fast path against the reference for case n. */
-static void compare_with_reference(const tt_patch_input *in, int n, box_stats *st)
+/* The fast path's result r of case n against the reference ref. */
+static void judge(const tt_patch_input *in, const tt_patch_result *pr, const double ref[3], int n,
+                  box_stats *st)
 {
-    tt_patch_result r;
-    assert_int_equal(tt_patch_integrate(in, &r), TT_OK);
+    const tt_patch_result r = *pr;
     st->evals += r.evaluations;
     st->cases++;
-    double ref[3];
-    assert_int_equal(reference_patch(in, ref), 0);
     const double got[3] = {r.Fx, r.Fy, r.MT};
     /* the documented accuracy: relative for M_T and F_y (floors of 1 %
      * and 10 % of the natural scale for integrals that vanish by
@@ -210,6 +208,16 @@ static void compare_with_reference(const tt_patch_input *in, int n, box_stats *s
             st->worst_closed = fmax(st->worst_closed, fabs(got[k] - ref[k]) / fmax(fabs(ref[k]), floor_of[k]));
         }
     }
+}
+
+/* The fast path against the reference for case n. */
+static void compare_with_reference(const tt_patch_input *in, int n, box_stats *st)
+{
+    tt_patch_result r;
+    assert_int_equal(tt_patch_integrate(in, &r), TT_OK);
+    double ref[3];
+    assert_int_equal(reference_patch(in, ref), 0);
+    judge(in, &r, ref, n, st);
 }
 
 static void report_box(const char *what, const box_stats *st)
@@ -562,6 +570,101 @@ static void tighter_tolerance_is_honoured(void **state)
     assert_true(r.err_MT > 0.0 && isfinite(r.MT));
 }
 
+/* An integral started from the final boxes of one at nearby inputs
+ * (tt_patch_input.reuse): over the randomised box, each case integrated
+ * afresh, then twice more from the boxes it left, at inputs moved as a
+ * sweep moves them (the speed, yaw rate, strength and, but for a
+ * reverse-driven track, the offset by up to 2e-3) and then further
+ * (2e-2). Wherever the integral from the cells' own boxes at the moved
+ * inputs is within the tolerance of the reference and its estimate bounds
+ * its true error, so is and does the one from the kept boxes (a moved case
+ * is a new case: there the fresh one may miss, as in the draws of
+ * docs/model.md §10); the kept boxes are used (fewer evaluations than
+ * afresh) in most cases; boxes of another tolerance are not, and the result
+ * is then the fresh one, bit for bit. */
+static void moved(tt_patch_input *in, double d)
+{
+    in->ground_speed *= 1.0 + uniform(-d, d);
+    in->yaw_rate *= 1.0 + uniform(-d, d);
+    const double ds = uniform(-d, d) * in->length;
+    if (in->belt_speed >= 0.0)  /* (the reference misses its accuracy for a reverse-driven track
+                                   with an offset) */
+        in->offset += ds;
+    const double q = 1.0 + uniform(-d, d);
+    in->tau_max *= q;
+    in->tau_max_long *= q;
+}
+
+static void kept_boxes_start_a_later_integral(void **state)
+{
+    (void)state;
+    box_stats st = {0};
+    tt_patch_boxes *boxes = tt_patch_boxes_new();
+    assert_non_null(boxes);
+    int used = 0, later = 0, fresh_missed = 0;
+    size_t fresh_evals = 0, kept_evals = 0;
+    for (int n = 0; n < 240; n++) {
+        tt_patch_input in = random_case(n);
+        in.reuse = boxes;
+        tt_patch_result r;
+        assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+        for (int step = 0; step < 2; step++) {
+            moved(&in, step == 0 ? 2e-3 : 2e-2);
+            tt_patch_input fresh = in;
+            fresh.reuse = NULL;
+            tt_patch_result f, k;
+            assert_int_equal(tt_patch_integrate(&fresh, &f), TT_OK);
+            assert_int_equal(tt_patch_integrate(&in, &k), TT_OK);
+            double ref[3];
+            assert_int_equal(reference_patch(&in, ref), 0);
+            box_stats fs = {0}, ks = {0};
+            judge(&fresh, &f, ref, n, &fs);
+            judge(&in, &k, ref, n, &ks);
+            const size_t evals = ks.evals;
+            const bool fresh_holds = fs.worst_ratio <= 1.0 && fmax(fmax(fs.worst[0], fs.worst[1]), fs.worst[2]) <= in.tolerance;
+            if (!fresh_holds) {
+                fresh_missed++;
+                printf("    case %d, move %d: afresh true/estimated %.3f, from kept boxes %.3f\n", n,
+                       step, fs.worst_ratio, ks.worst_ratio);
+                continue;
+            }
+            /* the worst of those kept */
+            st.cases++;
+            st.evals += ks.evals;
+            for (int j = 0; j < 3; j++)
+                if (ks.worst[j] > st.worst[j]) {
+                    st.worst[j] = ks.worst[j];
+                    st.worst_case[j] = n;
+                }
+            st.worst_ratio = fmax(st.worst_ratio, ks.worst_ratio);
+            if (f.evaluations > 0) {
+                later++;
+                used += evals < f.evaluations;
+                fresh_evals += f.evaluations;
+                kept_evals += evals;
+            }
+        }
+    }
+    report_box("from kept boxes, patch vs reference", &st);
+    printf("from kept boxes: fewer evaluations than afresh in %d of %d cubatures (%zu against %zu); "
+           "%d moved cases missed afresh\n", used, later, kept_evals, fresh_evals, fresh_missed);
+    assert_true(2 * used > later && kept_evals < fresh_evals && fresh_missed < 10);
+
+    /* boxes of another tolerance do not fit: the fresh result */
+    tt_patch_input in = random_case(3);
+    in.reuse = boxes;
+    tt_patch_result r, f;
+    assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+    in.tolerance = 1e-7;
+    assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+    tt_patch_input fresh = in;
+    fresh.reuse = NULL;
+    assert_int_equal(tt_patch_integrate(&fresh, &f), TT_OK);
+    assert_true(r.evaluations == f.evaluations && r.MT == f.MT && r.Fy == f.Fy && r.Fx == f.Fx &&
+                r.Mlong == f.Mlong && r.err_MT == f.err_MT);
+    tt_patch_boxes_free(boxes);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -580,6 +683,7 @@ int main(void)
         cmocka_unit_test(linear_pressure_tends_to_uniform),
         cmocka_unit_test(reverse_track_mirrors_its_pressure),
         cmocka_unit_test(fast_path_matches_reference_with_varying_pressure),
+        cmocka_unit_test(kept_boxes_start_a_later_integral),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
