@@ -1104,8 +1104,8 @@ static unsigned char cell_kind(const cell_map *m)
  * start from kept boxes carries their estimates, plus the change's, and
  * refines a little where they no longer suffice, so the boxes only grow
  * along a sweep; a fresh start costs less than boxes grown beyond this
- * (a 101-point predicted sweep: 1.05 to 1.5 measured, docs/model.md §10). */
-#define BOXES_GROWN 1.1
+ * (101-point predicted sweeps: 1.03 to 1.4 measured, docs/model.md §10). */
+#define BOXES_GROWN 1.15
 
 /* Do the kept boxes belong to cells of this form (the same cells in the
  * same order, at the same tolerance, the same part integrated)? */
