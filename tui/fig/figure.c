@@ -255,14 +255,16 @@ typedef struct {
 } op_point;
 
 /* One point of a figure, from the figure's budget (a child of at most
- * TT_BUDGET_POINT), starting from `near` (may be NULL). */
-static tt_status figure_point(tt_budget *budget, const tt_scenario *s, const tt_result *near, tt_result *r)
+ * TT_BUDGET_POINT), starting from `near` (may be NULL) and, in predicted
+ * mode, from the patch integrals' boxes in memory (may be NULL). */
+static tt_status figure_point(tt_budget *budget, const tt_scenario *s, const tt_result *near,
+                              tt_equilibrium_memory *memory, tt_result *r)
 {
     if (!budget)
-        return tt_evaluate_near(s, near, r);
+        return tt_evaluate_reusing(s, near, NULL, memory, r);
     tt_budget child;
     tt_budget_child(&child, budget, TT_BUDGET_POINT);
-    const tt_status st = tt_evaluate_with(s, near, &child, r);
+    const tt_status st = tt_evaluate_reusing(s, near, &child, memory, r);
     tt_budget_join(budget, &child);
     return st;
 }
@@ -314,16 +316,21 @@ static tt_status predicted_over_sinkage(const tt_scenario *s, const figure_optio
     }
     for (int dir = 1; dir >= -1; dir -= 2) {       /* up from the predicted point, then down */
         const tt_result *previous = at;
+        /* each point's integrals from its neighbour's boxes (none without memory for them) */
+        tt_equilibrium_memory memory;
+        tt_equilibrium_memory_init(&memory);
         for (size_t i = dir > 0 ? mid : mid - 1; i < c->n; i = dir > 0 ? i + 1 : i - 1) {
             if (tt_param_check(pz, c->z[i], NULL, 0) != TT_OK)
                 break;
             tt_scenario sz = *s;
             set_sinkage(&sz, c->z[i], z0);
-            c->ok[i] = point_ok(figure_point(budget, &sz, previous, &c->r[i])) && c->r[i].predicted;
+            c->ok[i] = point_ok(figure_point(budget, &sz, previous, &memory, &c->r[i])) &&
+                       c->r[i].predicted;
             previous = c->ok[i] ? &c->r[i] : NULL;
             if (dir < 0 && i == 0)
                 break;
         }
+        tt_equilibrium_memory_free(&memory);
     }
     return TT_OK;
 }
@@ -507,7 +514,7 @@ static tt_status build_sinkage(const tt_scenario *s, const op_point *op, const f
     tt_scenario base = *s;
     set_sinkage(&base, z0, z0);
     tt_result ref;
-    bool ref_ok = point_ok(figure_point(op->budget, &base, NULL, &ref));
+    bool ref_ok = point_ok(figure_point(op->budget, &base, NULL, NULL, &ref));
     for (size_t i = 0; i < n; i++) {
         double z = n > 1 ? from + (to - from) * (double)i / (double)(n - 1) : from;
         so->x[i] = si->x[i] = sd->x[i] = z * CM;
