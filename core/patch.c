@@ -280,10 +280,9 @@ typedef struct {
     int map;                      /* index into the cell maps */
     int axis;                     /* axis to split next */
     int slot;                     /* its derivatives in the integrator's store (or -1) */
+    int eslot;                    /* its signed R7 - R5 in the integrator's store (or -1) */
     double chg[NCOMP];            /* its share of its parent's change at the split (0: none) */
     double val[NCOMP], err[NCOMP];
-    double emb[NCOMP];            /* the embedded difference R7 - R5 (signed), for a later
-                                     integral started from this box (tt_patch_boxes) */
     double key;                   /* weighted worst error (heap order) */
 } region;
 
@@ -297,6 +296,11 @@ typedef struct {
      * parent's slot for one child */
     double (*dstore)[2 * NDER];
     size_t dcount, dcap;
+    /* when the final boxes are kept (tt_patch_boxes; else NULL): per region
+     * slot, the embedded difference R7 - R5 with its sign, which a later
+     * integral from the box needs; a split reuses the parent's slot */
+    double (*estore)[NCOMP];
+    size_t ecount, ecap;
 } integrator;
 
 /* A slot for a new region's derivatives; -1 if none are kept or there is
@@ -317,6 +321,24 @@ static int new_slot(integrator *it)
         it->dcap = cap;
     }
     return (int)it->dcount++;
+}
+
+/* The same for a region's signed embedded difference (estore). */
+static int new_eslot(integrator *it)
+{
+    if (!it->estore)
+        return -1;
+    if (it->ecount == it->ecap) {
+        double (*p)[NCOMP] = realloc(it->estore, 2 * it->ecap * sizeof *p);
+        if (!p) {
+            free(it->estore);
+            it->estore = NULL;
+            return -1;
+        }
+        it->estore = p;
+        it->ecap *= 2;
+    }
+    return (int)it->ecount++;
 }
 
 /* The 17 Genz-Malik points of a box in its parameter space (u, s), in the
@@ -445,11 +467,16 @@ static void genz_malik(integrator *it, region *r)
         const double r5 = e1 * f0[k] + e2 * t2 + e3 * t3 + e4 * s4[k];
         r->val[k] = vol * r7;
         r->err[k] = vol * fabs(r7 - r5);
-        r->emb[k] = vol * (r7 - r5);
         const double wk = r->err[k] / it->scale[k];
         if (wk > worst) worst = wk;
     }
     r->key = worst;
+    if (r->eslot >= 0 && it->estore)    /* R7 - R5 with its sign, for a later integral (keep_boxes) */
+        for (int k = 0; k < NCOMP; k++) {
+            const double t2 = s2[0][k] + s2[1][k], t3 = s3[0][k] + s3[1][k];
+            it->estore[r->eslot][k] = vol * ((w1 - e1) * f0[k] + (w2 - e2) * t2 + (w3 - e3) * t3 +
+                                             (w4 - e4) * s4[k] + w5 * s5[k]);
+        }
     if (derivs) {
         double *d = it->dstore[r->slot];
         for (int k = 0; k < NDER; k++) {
@@ -1145,15 +1172,18 @@ static bool seed_regions(integrator *it, const tt_patch_boxes *b, const region *
     for (size_t i = 0; i < b->n; i++) {
         const kept_box *k = &b->box[i];
         const region *f = &first[k->map];
-        region r = {.map = k->map, .slot = new_slot(it)};
+        region r = {.map = k->map, .slot = new_slot(it), .eslot = new_eslot(it)};
         for (int a = 0; a < 2; a++) {
             r.c[a] = f->c[a] + k->t[a] * f->h[a];
             r.h[a] = k->w[a] * f->h[a];
         }
         genz_malik(it, &r);
+        if (r.eslot < 0 || !it->estore)
+            return false;               /* no memory for what the box needs */
+        const double *emb = it->estore[r.eslot];
         double worst = 0.0;
         for (int j = 0; j < NCOMP; j++) {
-            r.err[j] = fabs(q[j]) * k->est[j] + CHANGE_MARGIN * fabs(r.emb[j] - q[j] * k->emb[j]);
+            r.err[j] = fabs(q[j]) * k->est[j] + CHANGE_MARGIN * fabs(emb[j] - q[j] * k->emb[j]);
             worst = fmax(worst, r.err[j] / it->scale[j]);
         }
         r.key = worst;
@@ -1164,13 +1194,16 @@ static bool seed_regions(integrator *it, const tt_patch_boxes *b, const region *
 }
 
 /* Keep the final boxes (false: no memory, nothing kept). */
-static bool keep_boxes(tt_patch_boxes *b, const canon *c, double flip, double tol, int ncx, int ncy,
-                       const cell_map *maps, int nmaps, const region *first, const heap *h,
-                       bool seeded)
+static bool keep_boxes(tt_patch_boxes *b, const integrator *it, double flip, double tol, int ncx,
+                       int ncy, int nmaps, const region *first, const heap *h, bool seeded)
 {
+    const canon *c = it->c;
+    const cell_map *maps = it->maps;
+    b->n = 0;
+    if (!it->estore)
+        return false;
     if (!seeded)
         b->n_fresh = h->n;
-    b->n = 0;
     if (h->n > b->cap) {
         kept_box *p = realloc(b->box, h->n * sizeof *p);
         if (!p)
@@ -1196,7 +1229,9 @@ static bool keep_boxes(tt_patch_boxes *b, const canon *c, double flip, double to
             k->t[a] = (r->c[a] - f->c[a]) / f->h[a];
             k->w[a] = r->h[a] / f->h[a];
         }
-        memcpy(k->emb, r->emb, sizeof k->emb);
+        if (r->eslot < 0)
+            return false;
+        memcpy(k->emb, it->estore[r->eslot], sizeof k->emb);
         memcpy(k->est, r->err, sizeof k->est);
     }
     b->tol = tol;
@@ -1270,6 +1305,10 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         it.dcap = 2 * nmax + 64;
         it.dstore = malloc(it.dcap * sizeof *it.dstore);   /* NULL: no derivatives after all */
     }
+    if (in->reuse) {
+        it.ecap = 2 * nmax + 64;
+        it.estore = malloc(it.ecap * sizeof *it.estore);   /* NULL: nothing kept after all */
+    }
     /* The cells' first regions, all evaluated before any refinement: a
      * budget that cannot pay for them gets nothing done (TT_ERR_BUDGET),
      * so a solve never spends more than its budget. */
@@ -1289,7 +1328,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
                 maps[nmaps] = (cell_map){.duffy = false};
                 first[nmaps] = (region){.c = {0.5 * (x0 + x1), 0.5 * (y0 + y1)},
                                         .h = {0.5 * (x1 - x0), 0.5 * (y1 - y0)}, .map = nmaps,
-                                        .slot = new_slot(&it)};
+                                        .slot = new_slot(&it), .eslot = new_eslot(&it)};
                 nmaps++;
                 continue;
             }
@@ -1310,13 +1349,13 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
                     ray_decay(&c, &m);
                 maps[nmaps] = m;
                 first[nmaps] = (region){.c = {0.5, 0.5}, .h = {0.5, 0.5}, .map = nmaps,
-                                        .slot = new_slot(&it)};
+                                        .slot = new_slot(&it), .eslot = new_eslot(&it)};
                 nmaps++;
             }
         }
 
     /* the final boxes of an integral nearby, where they fit these cells */
-    const bool seeded = boxes_fit(in->reuse, &c, flip, tol, ncx, ncy, maps, nmaps);
+    const bool seeded = it.estore && boxes_fit(in->reuse, &c, flip, tol, ncx, ncy, maps, nmaps);
     const size_t nfirst = seeded ? in->reuse->n : (size_t)nmaps;
     tt_budget *budget = in->budget;
     const size_t left = budget ? tt_budget_left(budget) : SIZE_MAX;
@@ -1324,6 +1363,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         free(first);
         free(maps);
         free(it.dstore);
+        free(it.estore);
         if (budget)
             tt_budget_exhaust(budget);
         return budget && budget->stop == TT_ERR_CANCELLED ? TT_ERR_CANCELLED : TT_ERR_BUDGET;
@@ -1333,10 +1373,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
             goto nomem;
     } else {
         for (int k = 0; k < nmaps; k++) {
-            /* the cells' own first boxes stay in first: keep_boxes measures in them */
-            region r = first[k];
-            genz_malik(&it, &r);
-            if (!heap_push(&h, &r))
+            genz_malik(&it, &first[k]);     /* (its box stays: keep_boxes measures in it) */
+            if (!heap_push(&h, &first[k]))
                 goto nomem;
         }
     }
@@ -1378,6 +1416,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
          * summed at the end) */
         if (parent.slot >= 0)
             r2.slot = new_slot(&it);
+        if (parent.eslot >= 0)
+            r2.eslot = new_eslot(&it);
         genz_malik(&it, &r);
         genz_malik(&it, &r2);
         sharpen_error(&it, &parent, &r, &r2);
@@ -1409,12 +1449,13 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         have_d = true;
     }
     const size_t nregions = h.n;
-    if (in->reuse && !(converged && keep_boxes(in->reuse, &c, flip, tol, ncx, ncy, maps, nmaps, first, &h, seeded)))
+    if (in->reuse && !(converged && keep_boxes(in->reuse, &it, flip, tol, ncx, ncy, nmaps, first, &h, seeded)))
         in->reuse->n = 0;        /* nothing to start from next time */
     free(first);
     free(h.r);
     free(maps);
     free(it.dstore);
+    free(it.estore);
 
     store(&c, flip, val, err, rel_error, it.evals, have_d ? dval : NULL, out);
     if (have_d)
@@ -1436,5 +1477,6 @@ nomem:
     free(h.r);
     free(maps);
     free(it.dstore);
+    free(it.estore);
     return TT_ERR_NO_MEMORY;
 }
