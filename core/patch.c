@@ -1449,7 +1449,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         have_d = true;
     }
     const size_t nregions = h.n;
-    if (in->reuse && !(converged && keep_boxes(in->reuse, &it, flip, tol, ncx, ncy, nmaps, first, &h, seeded)))
+    if (in->reuse &&
+        !(converged && keep_boxes(in->reuse, &it, flip, tol, ncx, ncy, nmaps, first, &h, seeded)))
         in->reuse->n = 0;        /* nothing to start from next time */
     free(first);
     free(h.r);
