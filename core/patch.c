@@ -297,6 +297,7 @@ typedef struct {
     int map;                      /* index into the cell maps */
     int axis;                     /* axis to split next */
     int slot;                     /* its derivatives in the integrator's store (or -1) */
+    int eslot;                    /* its signed R7 - R5 in the integrator's store (or -1) */
     double chg[NCOMP];            /* its share of its parent's change at the split (0: none) */
     double val[NCOMP], err[NCOMP];
     double key;                   /* weighted worst error (heap order) */
@@ -322,6 +323,11 @@ typedef struct {
      * their u and u du/dw */
     const cell_map *map_of;
     double map_w[GM_LINES], map_u[GM_LINES], map_dudw[GM_LINES];
+    /* when the final boxes are kept (tt_patch_boxes; else NULL): per region
+     * slot, the embedded difference R7 - R5 with its sign, which a later
+     * integral from the box needs; a split reuses the parent's slot */
+    double (*estore)[NCOMP];
+    size_t ecount, ecap;
 } integrator;
 
 /* A slot for a new region's derivatives; -1 if none are kept or there is
@@ -342,6 +348,24 @@ static int new_slot(integrator *it)
         it->dcap = cap;
     }
     return (int)it->dcount++;
+}
+
+/* The same for a region's signed embedded difference (estore). */
+static int new_eslot(integrator *it)
+{
+    if (!it->estore)
+        return -1;
+    if (it->ecount == it->ecap) {
+        double (*p)[NCOMP] = realloc(it->estore, 2 * it->ecap * sizeof *p);
+        if (!p) {
+            free(it->estore);
+            it->estore = NULL;
+            return -1;
+        }
+        it->estore = p;
+        it->ecap *= 2;
+    }
+    return (int)it->ecount++;
 }
 
 /* Which of the 7 distinct values of u (resp. s) each point has, in the
@@ -489,6 +513,7 @@ static void genz_malik(integrator *it, region *r)
     it->evals += 17;
 
     const double vol = 4.0 * hx * hy;
+    const bool keep = r->eslot >= 0 && it->estore;
     double worst = 0.0;
     for (int k = 0; k < NCOMP; k++) {
         const double t2 = s2[0][k] + s2[1][k], t3 = s3[0][k] + s3[1][k];
@@ -496,6 +521,8 @@ static void genz_malik(integrator *it, region *r)
         const double r5 = e1 * f0[k] + e2 * t2 + e3 * t3 + e4 * s4[k];
         r->val[k] = vol * r7;
         r->err[k] = vol * fabs(r7 - r5);
+        if (keep)                       /* with its sign, for a later integral (keep_boxes) */
+            it->estore[r->eslot][k] = vol * (r7 - r5);
         const double wk = r->err[k] * it->inv_scale[k];
         if (wk > worst) worst = wk;
     }
@@ -1143,6 +1170,172 @@ static void ray_decay(const canon *c, cell_map *m)
     m->ca = -expm1(-A);
 }
 
+/* ---- the final boxes, kept for a later integral nearby ---------------------- */
+
+/* A box of a cell in the cell's own coordinates (t in [-1, 1] across the
+ * cell's first box, w its half width there), with what the rule said of it
+ * at the point where it was last evaluated: its signed embedded difference
+ * and its error estimate (docs/model.md §8, "a later integral nearby"). */
+typedef struct {
+    int map;
+    double t[2], w[2];
+    double emb[NCOMP], est[NCOMP];
+} kept_box;
+
+struct tt_patch_boxes {
+    kept_box *box;
+    size_t n, cap;                /* n = 0: nothing kept */
+    size_t n_fresh;               /* boxes of the last integral from the cells' first boxes */
+    /* what the boxes belong to: the cells' form, and what scales the estimates */
+    double tol, flip, tau_lat, tau_long;
+    bool rest;
+    int ncx, ncy, nmaps;
+    unsigned char *kind;          /* per cell: bit 0 Duffy, bit 1 radial map */
+    size_t kind_cap;
+};
+
+tt_patch_boxes *tt_patch_boxes_new(void)
+{
+    return calloc(1, sizeof(tt_patch_boxes));
+}
+
+void tt_patch_boxes_free(tt_patch_boxes *b)
+{
+    if (!b)
+        return;
+    free(b->box);
+    free(b->kind);
+    free(b);
+}
+
+static unsigned char cell_kind(const cell_map *m)
+{
+    return (unsigned char)((m->duffy ? 1 : 0) | (m->kappa > 0.0 ? 2 : 0));
+}
+
+/* Kept boxes that have grown by more than this over those of the last
+ * integral that started from the cells' own first boxes are not used: each
+ * start from kept boxes carries their estimates, plus the change's, and
+ * refines a little where they no longer suffice, so the boxes only grow
+ * along a sweep; a fresh start costs less than boxes grown beyond this
+ * (101-point predicted sweeps: 1.03 to 1.4 measured, docs/model.md §10). */
+#define BOXES_GROWN 1.15
+
+/* Do the kept boxes belong to cells of this form (the same cells in the
+ * same order, at the same tolerance, the same part integrated)? */
+static bool boxes_fit(const tt_patch_boxes *b, const canon *c, double flip, double tol, int ncx,
+                      int ncy, const cell_map *maps, int nmaps)
+{
+    if (!b || b->n == 0 || b->tol != tol || b->flip != flip || b->rest != c->rest ||
+        b->ncx != ncx || b->ncy != ncy || b->nmaps != nmaps)
+        return false;
+    if ((double)b->n > BOXES_GROWN * (double)b->n_fresh)
+        return false;
+    for (int k = 0; k < nmaps; k++)
+        if (b->kind[k] != cell_kind(&maps[k]))
+            return false;
+    return true;
+}
+
+/* The first regions from kept boxes, each evaluated afresh. Its error
+ * estimate: with I, Q the integral and the rule's value and E = I - Q,
+ * for any constant q
+ *     E_now = q E_then + E(f_now - q f_then),
+ * the box the same in its cell's coordinates; |E_then| is bounded by the
+ * estimate kept, and E of the difference is estimated by the embedded rule
+ * on the difference, R7 - R5 now minus q times then (the same 17 points),
+ * taken CHANGE_MARGIN times. q is the ratio of the strengths (the integrand
+ * scales with them), fixed by the inputs, not by the cubature. Never below
+ * 1/SHARPEN_TRUSTED of the embedded estimate (by induction: the kept
+ * estimate is not). The parent's change is not known, so the box's
+ * children are sharpened by at most SHARPEN_LIMIT. */
+#define CHANGE_MARGIN 4.0
+static bool seed_regions(integrator *it, const tt_patch_boxes *b, const region *first, heap *h)
+{
+    const canon *c = it->c;
+    const double ql = b->tau_lat != 0.0 ? c->tau_lat / b->tau_lat : 0.0;
+    const double qg = b->tau_long != 0.0 ? c->tau_long / b->tau_long : 0.0;
+    const double q[NCOMP] = {ql, qg, ql, qg};     /* tau_x, tau_y, y tau_x, x tau_y */
+    for (size_t i = 0; i < b->n; i++) {
+        const kept_box *k = &b->box[i];
+        const region *f = &first[k->map];
+        region r = {.map = k->map, .slot = new_slot(it), .eslot = new_eslot(it)};
+        for (int a = 0; a < 2; a++) {
+            r.c[a] = f->c[a] + k->t[a] * f->h[a];
+            r.h[a] = k->w[a] * f->h[a];
+        }
+        genz_malik(it, &r);
+        if (r.eslot < 0 || !it->estore)
+            return false;               /* no memory for what the box needs */
+        const double *emb = it->estore[r.eslot];
+        double worst = 0.0;
+        for (int j = 0; j < NCOMP; j++) {
+            r.err[j] = fabs(q[j]) * k->est[j] + CHANGE_MARGIN * fabs(emb[j] - q[j] * k->emb[j]);
+            worst = fmax(worst, r.err[j] * it->inv_scale[j]);
+        }
+        r.key = worst;
+        const size_t at = new_region(h);
+        if (at == SIZE_MAX)
+            return false;
+        h->reg[at] = r;
+        heap_push(h, at);
+    }
+    return true;
+}
+
+/* Keep the final boxes (false: no memory, nothing kept). */
+static bool keep_boxes(tt_patch_boxes *b, const integrator *it, double flip, double tol, int ncx,
+                       int ncy, int nmaps, const region *first, const heap *h, bool seeded)
+{
+    const canon *c = it->c;
+    const cell_map *maps = it->maps;
+    b->n = 0;
+    if (!it->estore)
+        return false;
+    if (!seeded)
+        b->n_fresh = h->n;
+    if (h->n > b->cap) {
+        kept_box *p = realloc(b->box, h->n * sizeof *p);
+        if (!p)
+            return false;
+        b->box = p;
+        b->cap = h->n;
+    }
+    if ((size_t)nmaps > b->kind_cap) {
+        unsigned char *p = realloc(b->kind, (size_t)nmaps);
+        if (!p)
+            return false;
+        b->kind = p;
+        b->kind_cap = (size_t)nmaps;
+    }
+    for (int k = 0; k < nmaps; k++)
+        b->kind[k] = cell_kind(&maps[k]);
+    for (size_t i = 0; i < h->n; i++) {
+        const region *r = &h->reg[h->node[i].at];
+        const region *f = &first[r->map];
+        kept_box *k = &b->box[i];
+        k->map = r->map;
+        for (int a = 0; a < 2; a++) {
+            k->t[a] = (r->c[a] - f->c[a]) / f->h[a];
+            k->w[a] = r->h[a] / f->h[a];
+        }
+        if (r->eslot < 0)
+            return false;
+        memcpy(k->emb, it->estore[r->eslot], sizeof k->emb);
+        memcpy(k->est, r->err, sizeof k->est);
+    }
+    b->tol = tol;
+    b->flip = flip;
+    b->tau_lat = c->tau_lat;
+    b->tau_long = c->tau_long;
+    b->rest = c->rest;
+    b->ncx = ncx;
+    b->ncy = ncy;
+    b->nmaps = nmaps;
+    b->n = h->n;
+    return true;
+}
+
 /* ---- the driver ------------------------------------------------------------- */
 
 tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
@@ -1204,9 +1397,14 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         it.dcap = 2 * nmax + 64;
         it.dstore = malloc(it.dcap * sizeof *it.dstore);   /* NULL: no derivatives after all */
     }
+    if (in->reuse) {
+        it.ecap = 2 * nmax + 64;
+        it.estore = malloc(it.ecap * sizeof *it.estore);   /* NULL: nothing kept after all */
+    }
     /* The cells' first regions, all evaluated before any refinement: a
      * budget that cannot pay for them gets nothing done (TT_ERR_BUDGET),
      * so a solve never spends more than its budget. */
+    region *cell_box = NULL;      /* with in->reuse: the cells' first boxes, kept */
     if (!heap_reserve(&h, nmax))
         goto nomem;
     region *first = h.reg;
@@ -1223,7 +1421,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
                 maps[nmaps] = (cell_map){.duffy = false};
                 first[nmaps] = (region){.c = {0.5 * (x0 + x1), 0.5 * (y0 + y1)},
                                         .h = {0.5 * (x1 - x0), 0.5 * (y1 - y0)}, .map = nmaps,
-                                        .slot = new_slot(&it)};
+                                        .slot = new_slot(&it), .eslot = new_eslot(&it)};
                 nmaps++;
                 continue;
             }
@@ -1244,25 +1442,44 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
                     ray_decay(&c, &m);
                 maps[nmaps] = m;
                 first[nmaps] = (region){.c = {0.5, 0.5}, .h = {0.5, 0.5}, .map = nmaps,
-                                        .slot = new_slot(&it)};
+                                        .slot = new_slot(&it), .eslot = new_eslot(&it)};
                 nmaps++;
             }
         }
 
+    if (in->reuse) {
+        cell_box = malloc((size_t)(nmaps > 0 ? nmaps : 1) * sizeof *cell_box);
+        if (!cell_box)
+            goto nomem;
+        memcpy(cell_box, first, (size_t)nmaps * sizeof *cell_box);
+    }
+    /* the final boxes of an integral nearby, where they fit these cells */
+    const bool seeded = it.estore && boxes_fit(in->reuse, &c, flip, tol, ncx, ncy, maps, nmaps);
+    const size_t nfirst = seeded ? in->reuse->n : (size_t)nmaps;
     tt_budget *budget = in->budget;
     const size_t left = budget ? tt_budget_left(budget) : SIZE_MAX;
-    if ((size_t)nmaps * GM_POINTS > left) {
+    if (nfirst * GM_POINTS > left) {
+        free(cell_box);
         heap_free(&h);
         free(maps);
         free(it.dstore);
+        free(it.estore);
         if (budget)
             tt_budget_exhaust(budget);
         return budget && budget->stop == TT_ERR_CANCELLED ? TT_ERR_CANCELLED : TT_ERR_BUDGET;
     }
-    h.nreg = (size_t)nmaps;
-    for (int k = 0; k < nmaps; k++) {
-        genz_malik(&it, &first[k]);
-        heap_push(&h, (size_t)k);
+    if (seeded) {
+        /* the kept boxes replace the cells' first boxes, which stay known
+         * (cell_box) to place them */
+        h.nreg = 0;
+        if (!seed_regions(&it, in->reuse, cell_box, &h))
+            goto nomem;
+    } else {
+        h.nreg = (size_t)nmaps;
+        for (int k = 0; k < nmaps; k++) {
+            genz_malik(&it, &first[k]);
+            heap_push(&h, (size_t)k);
+        }
     }
 
     const size_t own_cap = in->max_evaluations ? in->max_evaluations : DEFAULT_MAX_EVALS;
@@ -1307,6 +1524,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
          * summed at the end) */
         if (parent.slot >= 0)
             r2->slot = new_slot(&it);
+        if (parent.eslot >= 0)
+            r2->eslot = new_eslot(&it);
         genz_malik(&it, r);
         genz_malik(&it, r2);
         sharpen_error(&it, &parent, r, r2);
@@ -1341,9 +1560,14 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         have_d = true;
     }
     const size_t nregions = h.n;
+    if (in->reuse &&
+        !(converged && keep_boxes(in->reuse, &it, flip, tol, ncx, ncy, nmaps, cell_box, &h, seeded)))
+        in->reuse->n = 0;        /* nothing to start from next time */
+    free(cell_box);
     heap_free(&h);
     free(maps);
     free(it.dstore);
+    free(it.estore);
 
     store(&c, flip, val, err, rel_error, it.evals, have_d ? dval : NULL, out);
     if (have_d)
@@ -1361,8 +1585,10 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     return converged ? TT_OK : TT_ERR_ACCURACY;
 
 nomem:
+    free(cell_box);
     heap_free(&h);
     free(maps);
     free(it.dstore);
+    free(it.estore);
     return TT_ERR_NO_MEMORY;
 }
