@@ -59,6 +59,7 @@
 /* The remainder e^(-j/K) below this fraction of the tolerance is no
  * feature: a singular point or valley where it has died out needs no cell. */
 #define REST_NEGLIGIBLE 1e-2
+#define LAYER_MIDDLE 1.7320508075688772  /* sqrt(3): the geometric middle of a layer strip */
 
 /* ---- integrand ------------------------------------------------------------ */
 
@@ -947,14 +948,22 @@ static void build_partition(const canon *c, double tol, partition *pt)
          * lives in the layer, whose tail must not end up in a large star */
         const double keep_off = (c->rest ? 0.25 : 0.75) * c->b;
         if (vmax > 0.0) {
+            /* The remainder's strip from 9 to 27 times the first depth
+             * (e^(-j/K) falling from about e^-9 to e^-27: the deepest one
+             * that still matters) is also cut at its geometric middle: one
+             * box cannot follow a fall of e^18, and its embedded estimate
+             * misjudged it (docs/model.md §10). */
             double w = c->K * c->U / vmax;
             for (int k = 0; k < 12 && w < c->yhi - c->ylo; k++, w *= 3.0) {
-                const double yb = c->y_edge - w;
-                bool near_singular = false;
-                for (int q = 0; q < nsing; q++)
-                    near_singular = near_singular || fabs(yb - sing[q].y) < keep_off;
-                if (!near_singular)
-                    add_break(by, yb, 0.02 * w);
+                const double depth[2] = {w, LAYER_MIDDLE * w};
+                for (int d = 0; d < (c->rest && k == 2 ? 2 : 1); d++) {
+                    const double yb = c->y_edge - depth[d];
+                    bool near_singular = false;
+                    for (int q = 0; q < nsing; q++)
+                        near_singular = near_singular || fabs(yb - sing[q].y) < keep_off;
+                    if (!near_singular && depth[d] < c->yhi - c->ylo)
+                        add_break(by, yb, 0.02 * w);
+                }
             }
         }
     }
