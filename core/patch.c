@@ -59,6 +59,9 @@
 /* The remainder e^(-j/K) below this fraction of the tolerance is no
  * feature: a singular point or valley where it has died out needs no cell. */
 #define REST_NEGLIGIBLE 1e-2
+/* j below this fraction of K at a cone apex: the j = 0 cone itself */
+#define CONE_J0 1e-3
+#define RIDGE_CUT 0.9           /* of the ridge's line minimum of j behind the cone */
 #define LAYER_MIDDLE 1.7320508075688772  /* sqrt(3): the geometric middle of a layer strip */
 
 /* ---- integrand ------------------------------------------------------------ */
@@ -256,6 +259,15 @@ typedef struct {
     bool duffy;
     double px, py, ax, ay, dx, dy, jac;
     double kappa, ca;             /* radial_map of a remainder peak (kappa 0: none) */
+    /* a triangle of the j = 0 cone (cone_ray_at): the side at nearly equal
+     * angles seen from P, v = tan(phi/2) = va + t dv (h: P's distance from
+     * the side's line, tau_a: A's place on it from the foot, dlen: the
+     * side's length), and along the ray to t the fall G(u) = alpha u +
+     * beta u^2 with alpha = D(t) qa(t), beta = D(t)^2 qb(t), D the ray's
+     * length, qa and qb quartics in t (coefficients from t^0) */
+    bool cone;
+    double h, tau_a, va, dv, dlen;
+    double qa[5], qb[5];
 } cell_map;
 
 /* The radial map of a Duffy triangle whose apex is a peak of the
@@ -273,6 +285,61 @@ static double radial_map(double kappa, double ca, double w, double *u_dudw)
     const double z = -log1p(-w * ca);     /* ca = 1 - e^(-A) */
     const double u = (z + log1p(0.5 * z)) / kappa;
     *u_dudw = u * ca / (kappa * (1.0 - w * ca)) * (1.0 + 1.0 / (2.0 + z));
+    return u;
+}
+
+static double quartic(const double cf[5], double t)
+{
+    return cf[0] + t * (cf[1] + t * (cf[2] + t * (cf[3] + t * cf[4])));
+}
+
+/* One ray of a cone triangle: where it meets the side (s, and ds/dt of
+ * the equal-angle parameter t), and its radial map. */
+typedef struct {
+    double s, ds_dt, alpha, beta, ca;
+} cone_ray;
+
+/* The map of a triangle around the j = 0 cone, a product rule matched to
+ * it: |j| grows linearly from P along every ray, at a rate that varies
+ * with the direction, and, over a long ray, saturates (the ground path's
+ * return to zero is a tent in y). The side is parametrised at equal angles
+ * (t), which removes the 1/(distance^2) peak of a side seen at a grazing
+ * angle; along each ray the radial map of radial_map is taken in
+ * x = G(u), the ray's own fitted fall, instead of kappa u, so that
+ * u e^(-G(u)) du is a bounded multiple of dw on every ray. */
+/* Where the ray at t meets the side's line: tau (from the foot), the
+ * ray's length D and dtau/dt, by the half-angle v = tan(phi/2):
+ * tan(phi) = 2v/(1 - v^2), sec(phi) = (1 + v^2)/(1 - v^2). */
+static double cone_side(const cell_map *m, double t, double *D, double *dtau_dt)
+{
+    const double v = m->va + t * m->dv, v2 = v * v, q = 1.0 / (1.0 - v2);
+    *D = m->h * (1.0 + v2) * q;
+    *dtau_dt = 2.0 * m->h * (1.0 + v2) * q * q * m->dv;
+    return 2.0 * m->h * v * q;
+}
+
+static void cone_ray_at(const cell_map *m, double t, cone_ray *r)
+{
+    double D, dtau;
+    r->s = (cone_side(m, t, &D, &dtau) - m->tau_a) / m->dlen;
+    r->ds_dt = dtau / m->dlen;
+    const double alpha = D * quartic(m->qa, t), beta = D * D * quartic(m->qb, t);
+    /* radial_map's A for x(1) = G(1), to first order; G is rescaled so
+     * that x(w = 1) = G(1) exactly (the ray ends at the side) */
+    const double G1 = alpha + beta, A = G1 - log1p(0.5 * G1);
+    const double sc = (A + log1p(0.5 * A)) / G1;
+    r->alpha = alpha * sc;
+    r->beta = beta * sc;
+    r->ca = -expm1(-A);
+}
+
+/* u and u du/dw at w on the ray: x(w) as in radial_map, u = G^-1(x). */
+static double cone_radial(const cone_ray *r, double w, double *u_dudw)
+{
+    const double z = -log1p(-w * r->ca), x = z + log1p(0.5 * z);
+    const double root = sqrt(r->alpha * r->alpha + 4.0 * r->beta * x);   /* G'(u) */
+    const double u = 2.0 * x / (r->alpha + root);
+    *u_dudw = u * r->ca / (1.0 - w * r->ca) * (1.0 + 1.0 / (2.0 + z)) / root;
     return u;
 }
 
@@ -341,7 +408,7 @@ static void eval_points(integrator *it, const cell_map *m, const double u[GM_POI
                         double (*df)[NDER])
 {
     const canon *c = it->c;
-    const int *shared = !m->duffy ? s_line : (m->dy == 0.0 ? u_line : NULL);
+    const int *shared = !m->duffy ? s_line : (m->dy == 0.0 && !m->cone ? u_line : NULL);
     tt_shear_line ln[7];
     const tt_shear_line *lp[7] = {NULL};
     bool ready[7] = {false};
@@ -349,10 +416,20 @@ static void eval_points(integrator *it, const cell_map *m, const double u[GM_POI
      * the box's first coordinate): 7 distinct values, u_line */
     double um[7], wm[7];
     bool mapped[7] = {false};
+    cone_ray ray[7];              /* a cone triangle's rays: 7 distinct s, s_line */
     for (int q = 0; q < GM_POINTS; q++) {
-        double x = u[q], y = s[q], uq = u[q], wq = u[q];
+        double x = u[q], y = s[q], uq = u[q], wq = u[q], sq = s[q];
         if (m->duffy) {
-            if (m->kappa > 0.0) {
+            if (m->cone) {
+                const int l = s_line[q];
+                if (!mapped[l]) {
+                    cone_ray_at(m, s[q], &ray[l]);
+                    mapped[l] = true;
+                }
+                uq = cone_radial(&ray[l], u[q], &wq);
+                wq *= ray[l].ds_dt;
+                sq = ray[l].s;
+            } else if (m->kappa > 0.0) {
                 const int l = u_line[q];
                 if (!mapped[l]) {
                     um[l] = radial_map(m->kappa, m->ca, u[q], &wm[l]);
@@ -362,8 +439,8 @@ static void eval_points(integrator *it, const cell_map *m, const double u[GM_POI
                 wq = wm[l];
             }
             /* (x, y) = P + u (A - P) + u s (B - A) */
-            x = m->px + uq * (m->ax + s[q] * m->dx);
-            y = m->py + uq * (m->ay + s[q] * m->dy);
+            x = m->px + uq * (m->ax + sq * m->dx);
+            y = m->py + uq * (m->ay + sq * m->dy);
         }
         double *dq = df ? df[q] : NULL;
         if (shared) {
@@ -862,6 +939,8 @@ typedef struct {
     int nsing;
 } partition;
 
+static double displacement_at(const canon *c, double x, double y);
+
 /* The cuts and singular points of the patch (see the top of this file). */
 static void build_partition(const canon *c, double tol, partition *pt)
 {
@@ -1002,6 +1081,38 @@ static void build_partition(const canon *c, double tol, partition *pt)
             }
         }
     }
+    /* The ridge behind the j = 0 cone: where the ground path loops back
+     * to its touchdown point (a pivot turn at low slip), j along the track
+     * is a tent, zero at the cone and at the leading edge, and the
+     * remainder may matter over the whole patch. A star reaching over the
+     * ridge sees rays whose fall stops growing (no cone's map: cone_map);
+     * cut at 9/10 of the ridge's height, so that the star's rays keep
+     * growing and the cell beyond covers the flat top alone. */
+    for (int q = 0; q < nsing; q++) {
+        if (!c->rest || sing[q].kind != SING_CONE || displacement_at(c, sing[q].x, sing[q].y) > CONE_J0 * c->K)
+            continue;
+        enum { NR = 16 };
+        const double y0 = sing[q].y;
+        double jr = 0.0, yr = y0;
+        for (int i = 1; i < NR; i++) {
+            const double y = y0 + (c->yhi - y0) * i / NR, j = line_minimum_j(c, y, NULL);
+            if (j > jr) {
+                jr = j;
+                yr = y;
+            }
+        }
+        if (!(jr > 0.0) || exp(-jr / c->K) < REST_NEGLIGIBLE * tol)
+            continue;
+        double lo = y0, hi = yr;
+        for (int it = 0; it < 16; it++) {
+            const double mid = 0.5 * (lo + hi);
+            if (line_minimum_j(c, mid, NULL) < RIDGE_CUT * jr)
+                lo = mid;
+            else
+                hi = mid;
+        }
+        add_break(by, 0.5 * (lo + hi), 0.0);
+    }
     /* Two singular points never share a cell: cut between them. */
     if (nsing == 2) {
         /* cut across the larger separation, which keeps both cells squarer */
@@ -1039,6 +1150,74 @@ static double displacement_at(const canon *c, double x, double y)
 #define RAY_MARGIN 0.5
 #define RAY_KAPPA_MIN 1.0
 #define RAY_KAPPA_MAX 60.0
+/* The quartic through g[k] at t = k/4, k = 0..4 (Newton's divided
+ * differences, then expanded). */
+static void interpolate_quartic(const double g[RAY_SAMPLES], double cf[RAY_SAMPLES])
+{
+    double dd[RAY_SAMPLES];
+    memcpy(dd, g, sizeof dd);
+    for (int j = 1; j < RAY_SAMPLES; j++)
+        for (int k = RAY_SAMPLES - 1; k >= j; k--)
+            dd[k] = (dd[k] - dd[k - 1]) / ((double)j / (RAY_SAMPLES - 1));
+    for (int e = 0; e < RAY_SAMPLES; e++)
+        cf[e] = 0.0;
+    for (int k = RAY_SAMPLES - 1; k >= 0; k--) {       /* cf = cf (t - t_k) + dd[k] */
+        const double tk = (double)k / (RAY_SAMPLES - 1);
+        for (int e = RAY_SAMPLES - 1; e > 0; e--)
+            cf[e] = cf[e - 1] - tk * cf[e];
+        cf[0] = dd[k] - tk * cf[0];
+    }
+}
+
+/* The map of a triangle of the j = 0 cone itself (cone_ray_at): j and
+ * j at half way along 5 rays at equal angles give alpha and beta of each
+ * ray's fall, RAY_MARGIN of j/K as in ray_decay; their quartics in t
+ * (over D and D^2, which vary smoothly with the angle) carry them to
+ * every ray. False, and no such map, where a fall is not a cone's — not
+ * growing along the whole ray (G' at the side at least a tenth of its
+ * value at P), or too flat or too steep for the radial map. */
+static bool cone_map(const canon *c, cell_map *m)
+{
+    const double dl = hypot(m->dx, m->dy), h = m->jac / dl;
+    const double tau_a = (m->ax * m->dx + m->ay * m->dy) / dl;
+    const double ta = tau_a / h, tb = (tau_a + dl) / h;      /* tan(phi) at A and B */
+    m->h = h;
+    m->tau_a = tau_a;
+    m->va = ta / (1.0 + sqrt(1.0 + ta * ta));
+    m->dv = tb / (1.0 + sqrt(1.0 + tb * tb)) - m->va;
+    m->dlen = dl;
+    double ga[RAY_SAMPLES], gb[RAY_SAMPLES];
+    for (int k = 0; k < RAY_SAMPLES; k++) {
+        const double t = (double)k / (RAY_SAMPLES - 1);
+        double D, dtau;
+        const double S = (cone_side(m, t, &D, &dtau) - tau_a) / dl;
+        const double qx = m->ax + S * m->dx, qy = m->ay + S * m->dy;
+        const double g1 = RAY_MARGIN * displacement_at(c, m->px + qx, m->py + qy) / c->K;
+        const double gh = RAY_MARGIN * displacement_at(c, m->px + 0.5 * qx, m->py + 0.5 * qy) / c->K;
+        const double beta = 2.0 * g1 - 4.0 * gh, alpha = g1 - beta;   /* G(1/2) = gh, G(1) = g1 */
+        if (!(g1 >= 0.25 && alpha > 0.0 && alpha + 2.0 * beta > 0.1 * alpha))
+            return false;
+        ga[k] = alpha / D;
+        gb[k] = beta / (D * D);
+    }
+    interpolate_quartic(ga, m->qa);
+    interpolate_quartic(gb, m->qb);
+    double gmax = 0.0;
+    for (int k = 0; k <= 32; k++) {
+        const double t = k / 32.0;
+        double D, dtau;
+        cone_side(m, t, &D, &dtau);
+        const double alpha = D * quartic(m->qa, t), beta = D * D * quartic(m->qb, t);
+        if (!(alpha > 0.0 && alpha + 2.0 * beta > 0.1 * alpha && alpha + beta >= 0.2))
+            return false;
+        gmax = fmax(gmax, alpha + beta);
+    }
+    if (!(gmax >= RAY_KAPPA_MIN && gmax <= 2.0 * RAY_KAPPA_MAX))
+        return false;
+    m->cone = true;
+    return true;
+}
+
 static void ray_decay(const canon *c, cell_map *m)
 {
     const double jp = displacement_at(c, m->px, m->py);
@@ -1157,7 +1336,9 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
                 m.jac = fabs(m.ax * m.dy - m.ay * m.dx);
                 if (m.jac <= 1e-12 * cell_area)
                     continue;                   /* P on this side: no triangle */
-                if (c.rest)
+                /* the j = 0 cone itself (j = 0 at P; not a stand-in peak) */
+                if (c.rest && !(P.kind == SING_CONE && displacement_at(&c, P.x, P.y) <= CONE_J0 * c.K &&
+                                cone_map(&c, &m)))
                     ray_decay(&c, &m);
                 maps[nmaps] = m;
                 first[nmaps] = (region){.c = {0.5, 0.5}, .h = {0.5, 0.5}, .map = nmaps,
