@@ -61,6 +61,7 @@
 #define REST_NEGLIGIBLE 1e-2
 /* j below this fraction of K at a cone apex: the j = 0 cone itself */
 #define CONE_J0 1e-3
+#define CONE_G_MIN 0.05        /* least fitted fall of a ray (margin included) for the cone map */
 #define RIDGE_CUT 0.9           /* of the ridge's line minimum of j behind the cone */
 #define LAYER_MIDDLE 1.7320508075688772  /* sqrt(3): the geometric middle of a layer strip */
 
@@ -1195,7 +1196,7 @@ static bool cone_map(const canon *c, cell_map *m)
         const double g1 = RAY_MARGIN * displacement_at(c, m->px + qx, m->py + qy) / c->K;
         const double gh = RAY_MARGIN * displacement_at(c, m->px + 0.5 * qx, m->py + 0.5 * qy) / c->K;
         const double beta = 2.0 * g1 - 4.0 * gh, alpha = g1 - beta;   /* G(1/2) = gh, G(1) = g1 */
-        if (!(g1 >= 0.25 && alpha > 0.0 && alpha + 2.0 * beta > 0.1 * alpha))
+        if (!(g1 >= CONE_G_MIN && alpha > 0.0 && alpha + 2.0 * beta > 0.1 * alpha))
             return false;
         ga[k] = alpha / D;
         gb[k] = beta / (D * D);
@@ -1208,7 +1209,7 @@ static bool cone_map(const canon *c, cell_map *m)
         double D, dtau;
         cone_side(m, t, &D, &dtau);
         const double alpha = D * quartic(m->qa, t), beta = D * D * quartic(m->qb, t);
-        if (!(alpha > 0.0 && alpha + 2.0 * beta > 0.1 * alpha && alpha + beta >= 0.2))
+        if (!(alpha > 0.0 && alpha + 2.0 * beta > 0.1 * alpha && alpha + beta >= CONE_G_MIN))
             return false;
         gmax = fmax(gmax, alpha + beta);
     }
