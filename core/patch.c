@@ -59,6 +59,7 @@
 /* The remainder e^(-j/K) below this fraction of the tolerance is no
  * feature: a singular point or valley where it has died out needs no cell. */
 #define REST_NEGLIGIBLE 1e-2
+#define REST_OUTSIDE 1e2        /* the same for a V_s = 0 point outside the patch */
 /* j below this fraction of K at a cone apex: the j = 0 cone itself */
 #define CONE_J0 1e-3
 #define CONE_G_MIN 0.05        /* least fitted fall of a ray (margin included) for the cone map */
@@ -1006,7 +1007,13 @@ static void build_partition(const canon *c, double tol, partition *pt)
             tt_shear_line line;
             tt_shear_line_init(&line, c->U, c->omega, py - c->s0, c->y_edge - c->s0);
             const double jk = tt_shear_line_displacement(&line, c->v + c->omega * px) / c->K;
-            if (exp(-jk) < REST_NEGLIGIBLE * tol)
+            /* outside the patch the jump is not in it: the direction only
+             * varies steeply near the edge, which matters where the
+             * remainder there is well above the tolerance */
+            const bool outside = px != sing[q].x || py != sing[q].y;
+            if (exp(-jk) < (outside ? REST_OUTSIDE : REST_NEGLIGIBLE) * tol)
+                continue;
+            if (getenv("TT_VSDROP") && (px != sing[q].x || py != sing[q].y) && exp(-jk) < atof(getenv("TT_VSDROP")))
                 continue;
         }
         sing[nkeep++] = (point){px, py, sing[q].kind};
