@@ -15,7 +15,8 @@
  * geometric grading behind the leading edge). The cell holding a singular
  * point P is covered by a star of triangles with apex P, each Duffy-mapped
  * from the unit square, which turns the homogeneous singularities into
- * smooth integrands. Every cell is then integrated with the adaptive
+ * smooth integrands (around the j = 0 cone itself, with a map matched to
+ * the cone: cone_map). Every cell is then integrated with the adaptive
  * Genz-Malik 7/5 rule (17 points per 2-D box, the degree-5 rule embedded
  * as error estimate), always subdividing the box with the worst error
  * until all four integrals meet the tolerance.
@@ -1012,8 +1013,6 @@ static void build_partition(const canon *c, double tol, partition *pt)
              * remainder there is well above the tolerance */
             const bool outside = px != sing[q].x || py != sing[q].y;
             if (exp(-jk) < (outside ? REST_OUTSIDE : REST_NEGLIGIBLE) * tol)
-                continue;
-            if (getenv("TT_VSDROP") && (px != sing[q].x || py != sing[q].y) && exp(-jk) < atof(getenv("TT_VSDROP")))
                 continue;
         }
         sing[nkeep++] = (point){px, py, sing[q].kind};
