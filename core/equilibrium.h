@@ -52,7 +52,8 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
  * sweep): per track (0 outer, 1 inner) the final boxes of its tight patch
  * integrals and of its cheap ones (those of a Newton step's Jacobian), from
  * which the next solve's integrals at those tolerances start (tt_patch_boxes,
- * patch.h). Any entry may be NULL. */
+ * patch.h). With imposed kinematics (tt_evaluate_reusing) tight holds the
+ * point's own integrals, at the model's tolerance. Any entry may be NULL. */
 typedef struct {
     tt_patch_boxes *tight[2], *cheap[2];
 } tt_equilibrium_memory;

@@ -41,12 +41,14 @@ static void set_track(const tt_track_kinematics *tk, const tt_track_state *ts, t
 static tt_status integrate_track(const tt_scenario *s, const tt_track_kinematics *tk,
                                  const tt_track_state *ts, double yaw_rate, double offset,
                                  tt_budget *budget, size_t cap, const tt_patch_input *have_in,
-                                 const tt_patch_result *have, tt_track_result *tr)
+                                 const tt_patch_result *have, tt_patch_boxes *reuse,
+                                 tt_track_result *tr)
 {
     set_track(tk, ts, tr);
     tt_patch_input in;
     tt_track_patch_input(s, ts, tk->belt_speed, tk->ground_speed, tk->slip, yaw_rate, offset, &in);
     in.budget = budget;
+    in.reuse = reuse;
     in.max_evaluations = cap;
     tt_status st = TT_OK;
     if (have && same_patch(&in, have_in) && have_in->tolerance <= in.tolerance) {
@@ -224,8 +226,12 @@ tt_status tt_evaluate_reusing(const tt_scenario *s, const tt_result *previous, t
     }
     /* the outer patch may take half of what is left, so the inner one is
      * never starved by it */
+    /* with imposed kinematics the point's own integrals start from the
+     * boxes the last point nearby left (E4 keeps its own in the equilibrium) */
+    const bool keep = memory && s->model.kinematics == TT_KIN_IMPOSED;
     st = integrate_track(s, &k.outer, &so, k.yaw_rate, offset, budget, tt_budget_left(budget) / 2,
-                         &eq.outer_input, eq.patches ? &eq.outer_patch : NULL, &r->outer);
+                         &eq.outer_input, eq.patches ? &eq.outer_patch : NULL,
+                         keep ? memory->tight[0] : NULL, &r->outer);
     tt_status st_inner;
     if (is_point_reflection(&k.outer, &k.inner, &so, &si, offset)) {
         /* pivot turn: the inner patch is the outer one turned 180 deg about
@@ -242,7 +248,8 @@ tt_status tt_evaluate_reusing(const tt_scenario *s, const tt_result *previous, t
         r->inner.evaluations = r->inner.patch.evaluations = 0;   /* none were needed */
     } else {
         st_inner = integrate_track(s, &k.inner, &si, k.yaw_rate, offset, budget, tt_budget_left(budget),
-                                   &eq.inner_input, eq.patches ? &eq.inner_patch : NULL, &r->inner);
+                                   &eq.inner_input, eq.patches ? &eq.inner_patch : NULL,
+                                   keep ? memory->tight[1] : NULL, &r->inner);
     }
     r->evaluations = budget->used - used_before;
     /* a patch cut short by its share of the budget: the point ran out of

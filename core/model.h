@@ -95,9 +95,11 @@ tt_status tt_evaluate_near(const tt_scenario *s, const tt_result *previous, tt_r
 tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_budget *budget,
                            tt_result *r);
 
-/* Same; with predicted kinematics (E4) the equilibrium's patch integrals
- * start from the final boxes that the last point nearby left in memory (may
- * be NULL) and leave theirs there (tt_equilibrium_solve_reusing). */
+/* Same; the patch integrals start from the final boxes that the last point
+ * nearby left in memory (may be NULL) and leave theirs there: with
+ * predicted kinematics (E4) the equilibrium's (tt_equilibrium_solve_reusing),
+ * with imposed ones the point's own (memory->tight). The answer is the same
+ * to within the integrals' tolerance (docs/model.md §8). */
 tt_status tt_evaluate_reusing(const tt_scenario *s, const tt_result *previous, tt_budget *budget,
                               tt_equilibrium_memory *memory, tt_result *r);
 

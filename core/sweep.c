@@ -42,11 +42,11 @@ tt_status tt_sweep_with(const tt_scenario *base, const tt_param *p, double from,
         budget = &own;
     }
     tt_scenario s = *base;
-    /* the final boxes of the last point's patch integrals (E4), to start the
-     * next point's from (without memory for them, the same answers) */
+    /* the final boxes of the last point's patch integrals, to start the
+     * next point's from (without memory for them, the same answers to
+     * within the tolerance) */
     tt_equilibrium_memory memory = {{NULL, NULL}, {NULL, NULL}};
-    if (s.model.kinematics == TT_KIN_PREDICTED)
-        tt_equilibrium_memory_init(&memory);
+    tt_equilibrium_memory_init(&memory);
     const tt_result *patches = NULL;      /* a valid point whose integrals can be reused */
     const tt_result *previous = NULL;     /* the last valid point */
     const tt_result *before = NULL;       /* the valid point just before it, if any */

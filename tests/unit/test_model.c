@@ -328,6 +328,61 @@ static void sinkage_sweep_reuses_patches_exactly(void **state)
     assert_int_equal(tt_sweep(&s, tt_param_find("turn.mode"), 0, 1, 2, pts), TT_ERR_INVALID);
 }
 
+/* An imposed sweep starts each point's patch integrals from the previous
+ * point's final boxes (docs/model.md §8): every point stays within its
+ * stated error of integrals 1e5 times tighter, integrated afresh, and
+ * where the steps are small (here) the sweep needs fewer evaluations than
+ * the same points integrated afresh (at 61 slip steps over 0.05-0.9 it
+ * needs about as many). */
+static void imposed_sweep_from_kept_boxes_within_its_errors(void **state)
+{
+    (void)state;
+    static const struct { int mode; const char *param; double from, to; } sweeps[] = {
+        {TT_MODE_BRAKE, "turn.slip_outer", 0.05, 0.9},
+        {TT_MODE_PIVOT, "turn.slip_outer", 0.05, 0.9},
+        {TT_MODE_GENERAL, "soil.cohesion", 1000.0, 8000.0},
+        {TT_MODE_PIVOT, "vehicle.track_width", 0.3, 0.8},
+    };
+    enum { N = 241, EVERY = 6 };      /* the reference at every sixth point */
+    static tt_sweep_point pts[N];
+    for (size_t k = 0; k < sizeof sweeps / sizeof sweeps[0]; k++) {
+        tt_scenario s;
+        tt_scenario_default(&s);
+        s.turn.mode = sweeps[k].mode;
+        const tt_param *p = tt_param_find(sweeps[k].param);
+        assert_int_equal(tt_sweep(&s, p, sweeps[k].from, sweeps[k].to, N, pts), TT_OK);
+        size_t kept = 0, fresh = 0;
+        int valid = 0;
+        for (size_t i = 0; i < N; i++) {
+            if (pts[i].status != TT_OK)
+                continue;
+            valid++;
+            tt_scenario t = s;
+            tt_param_set(&t, p, pts[i].value);
+            tt_result f, tight;
+            assert_int_equal(tt_evaluate(&t, &f), TT_OK);
+            kept += pts[i].result.evaluations;
+            fresh += f.evaluations;
+            if (i % EVERY != 0)
+                continue;
+            t.model.tolerance = 1e-11;
+            assert_int_equal(tt_evaluate(&t, &tight), TT_OK);
+            const tt_track_result *a[2] = {&pts[i].result.outer, &pts[i].result.inner};
+            const tt_track_result *b[2] = {&tight.outer, &tight.inner};
+            for (int j = 0; j < 2; j++) {
+                assert_true(fabs(a[j]->MT - b[j]->MT) <= a[j]->err_MT + 1e-10 * fabs(b[j]->MT));
+                assert_true(fabs(a[j]->Fy - b[j]->Fy) <= a[j]->err_Fy + 1e-10 * fabs(b[j]->Fy));
+                assert_true(rel(a[j]->MT, b[j]->MT) <= 1e-6);
+            }
+        }
+        assert_true(valid > N / 2);
+        print_message("imposed %s sweep of %s: %zu evaluations from kept boxes, %zu afresh\n",
+                      sweeps[k].mode == TT_MODE_BRAKE ? "brake" : sweeps[k].mode == TT_MODE_PIVOT ? "pivot" : "general",
+                      sweeps[k].param, kept, fresh);
+        assert_true(kept < fresh);
+    }
+}
+
 static void other_laws_and_crosheck(void **state)
 {
     (void)state;
@@ -444,6 +499,7 @@ int main(void)
         cmocka_unit_test(finite_over_randomised_box),
         cmocka_unit_test(two_threads_do_not_interfere),
         cmocka_unit_test(sinkage_sweep_reuses_patches_exactly),
+        cmocka_unit_test(imposed_sweep_from_kept_boxes_within_its_errors),
         cmocka_unit_test(other_laws_and_crosheck),
         cmocka_unit_test(nearby_start_gives_the_same_equilibrium),
         cmocka_unit_test(status_strings),
