@@ -277,6 +277,7 @@ static inline double larger(double a, double b)
  *   (x, y) = P + u (A - P) + u s (B - A),  dA = u |det(A-P, B-A)| du ds. */
 typedef struct {
     bool duffy;
+    int side;                     /* a triangle's side of its cell, 0-3 (kept boxes: cell_kind) */
     double px, py, ax, ay, dx, dy, jac;
     double kappa, ca;             /* radial_map of a remainder peak (kappa 0: none) */
     /* a triangle of the j = 0 cone (cone_ray_at): the side at nearly equal
@@ -1390,7 +1391,8 @@ struct tt_patch_boxes {
     double tol, flip, tau_lat, tau_long;
     bool rest;
     int ncx, ncy, nmaps;
-    unsigned char *kind;          /* per cell: bit 0 Duffy, bit 1 radial map, bit 2 cone map */
+    unsigned char *kind;          /* per cell: bit 0 Duffy, bit 1 radial map, bit 2 cone map,
+                                     bits 3-4 a triangle's side of its cell */
     size_t kind_cap;
 };
 
@@ -1410,7 +1412,8 @@ void tt_patch_boxes_free(tt_patch_boxes *b)
 
 static unsigned char cell_kind(const cell_map *m)
 {
-    return (unsigned char)((m->duffy ? 1 : 0) | (m->kappa > 0.0 ? 2 : 0) | (m->cone ? 4 : 0));
+    return (unsigned char)((m->duffy ? 1 : 0) | (m->kappa > 0.0 ? 2 : 0) | (m->cone ? 4 : 0) |
+                           (m->duffy ? m->side << 3 : 0));
 }
 
 /* Kept boxes that have grown by more than this over those of the last
@@ -1556,6 +1559,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         double val[NCOMP], err[NCOMP], rel;
         if (closed_form(&c, tol, val, err, &rel, want_d)) {
             store(&c, flip, val, err, rel, 0, want_d, out);
+            if (in->reuse)
+                in->reuse->n = 0;       /* no boxes: the next integral starts afresh */
             return TT_OK;
         }
     }
@@ -1632,7 +1637,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
             const double C[5][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}};
             const double cell_area = (x1 - x0) * (y1 - y0);
             for (int t = 0; t < 4; t++) {
-                cell_map m = {.duffy = true, .px = P.x, .py = P.y,
+                cell_map m = {.duffy = true, .side = t, .px = P.x, .py = P.y,
                               .ax = C[t][0] - P.x, .ay = C[t][1] - P.y,
                               .dx = C[t + 1][0] - C[t][0], .dy = C[t + 1][1] - C[t][1]};
                 m.jac = fabs(m.ax * m.dy - m.ay * m.dx);
@@ -1656,36 +1661,45 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         memcpy(cell_box, first, (size_t)nmaps * sizeof *cell_box);
     }
     /* the final boxes of an integral nearby, where they fit these cells */
-    const bool seeded = it.estore && boxes_fit(in->reuse, &c, flip, tol, ncx, ncy, maps, nmaps);
-    const size_t nfirst = seeded ? in->reuse->n : (size_t)nmaps;
     tt_budget *budget = in->budget;
     const size_t left = budget ? tt_budget_left(budget) : SIZE_MAX;
-    if (nfirst * GM_POINTS > left) {
+    const size_t own_cap = in->max_evaluations ? in->max_evaluations : DEFAULT_MAX_EVALS;
+    const size_t cap = own_cap < left ? own_cap : left;
+    if ((size_t)nmaps * GM_POINTS > left) {
         free(cell_box);
         heap_free(&h);
         free(maps);
         free(it.dstore);
         free(it.estore);
+        if (in->reuse)
+            in->reuse->n = 0;           /* (they would not fit the next budget either) */
         if (budget)
             tt_budget_exhaust(budget);
         return budget && budget->stop == TT_ERR_CANCELLED ? TT_ERR_CANCELLED : TT_ERR_BUDGET;
     }
+    /* the final boxes of an integral nearby, where they fit these cells and
+     * the cap can pay for all of them and a split (else the cells' own
+     * first boxes, which any budget that got this far can pay for) */
+    bool seeded = it.estore && boxes_fit(in->reuse, &c, flip, tol, ncx, ncy, maps, nmaps) &&
+                  (in->reuse->n + 2) * GM_POINTS <= cap;
     if (seeded) {
         /* the kept boxes replace the cells' first boxes, which stay known
-         * (cell_box) to place them */
+         * (cell_box) to place them; without memory for them, those */
         h.nreg = 0;
-        if (!seed_regions(&it, in->reuse, cell_box, &h))
-            goto nomem;
-    } else {
+        if (!seed_regions(&it, in->reuse, cell_box, &h)) {
+            seeded = false;
+            h.n = 0;
+            memcpy(h.reg, cell_box, (size_t)nmaps * sizeof *h.reg);
+        }
+    }
+    if (!seeded) {
         h.nreg = (size_t)nmaps;
         for (int k = 0; k < nmaps; k++) {
-            genz_malik(&it, &first[k]);
+            genz_malik(&it, &h.reg[k]);      /* (seed_regions may have moved the array) */
             heap_push(&h, (size_t)k);
         }
     }
 
-    const size_t own_cap = in->max_evaluations ? in->max_evaluations : DEFAULT_MAX_EVALS;
-    const size_t cap = own_cap < left ? own_cap : left;
     double val[NCOMP], err[NCOMP], rel_error = 0.0;
     bool converged = false, cancelled = false;
     size_t recorded = 0;          /* evaluations already spent from the budget */
@@ -1787,6 +1801,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     return converged ? TT_OK : TT_ERR_ACCURACY;
 
 nomem:
+    if (in->reuse)
+        in->reuse->n = 0;
     free(cell_box);
     heap_free(&h);
     free(maps);

@@ -45,7 +45,7 @@ typedef struct {
     bool derivatives;       /* also the integrals' derivatives (tt_patch_result.dFx ...) */
     tt_patch_boxes *reuse;  /* NULL, or boxes to start from where they fit this integral's cells
                                (same cells, tolerance and form), which then get its final boxes
-                               (emptied if it did not converge) */
+                               (emptied if it did not converge or needed no cubature) */
 } tt_patch_input;
 
 /* The directions of the derivatives in tt_patch_result: with respect to

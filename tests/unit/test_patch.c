@@ -595,6 +595,43 @@ static void moved(tt_patch_input *in, double d)
     in->tau_max_long *= q;
 }
 
+/* Kept boxes never take an integral past its cap: where the cap cannot pay
+ * for all of them and a split, the integral starts from the cells' own first
+ * boxes, exactly as without them (the same value and evaluations), and is cut
+ * short with its value (TT_ERR_ACCURACY), not refused. */
+static void kept_boxes_stay_within_the_cap(void **state)
+{
+    (void)state;
+    tt_patch_input in = {.length = 2.5, .width = 0.5, .belt_speed = 1.0, .ground_speed = 0.55,
+                         .yaw_rate = 0.8, .shear_law = TT_LAW_JANOSI_HANAMOTO, .tau_max = 20e3,
+                         .tau_max_long = 20e3, .shear_modulus = 0.025, .tolerance = 1e-8};
+    tt_patch_boxes *boxes = tt_patch_boxes_new();
+    assert_non_null(boxes);
+    tt_patch_result r;
+    for (size_t cap = 153; cap <= 2193; cap += 340) {
+        in.ground_speed = 0.55;
+        in.reuse = boxes;
+        in.max_evaluations = 0;
+        assert_int_equal(tt_patch_integrate(&in, &r), TT_OK);
+        const size_t kept = r.regions;
+        assert_true(kept * 17 > 153);             /* more boxes than the smallest cap can pay */
+        in.ground_speed = 0.55 * 1.001;
+        in.max_evaluations = cap;
+        tt_patch_input fresh = in;
+        fresh.reuse = NULL;
+        tt_patch_result f, k;
+        const tt_status sf = tt_patch_integrate(&fresh, &f);
+        const tt_status sk = tt_patch_integrate(&in, &k);
+        assert_true(k.evaluations <= cap);
+        assert_true(sk == TT_OK || sk == TT_ERR_ACCURACY);
+        if ((kept + 2) * 17 > cap) {              /* the kept boxes do not fit: afresh */
+            assert_int_equal(sk, sf);
+            assert_true(k.MT == f.MT && k.evaluations == f.evaluations);
+        }
+    }
+    tt_patch_boxes_free(boxes);
+}
+
 static void kept_boxes_start_a_later_integral(void **state)
 {
     (void)state;
@@ -684,6 +721,7 @@ int main(void)
         cmocka_unit_test(reverse_track_mirrors_its_pressure),
         cmocka_unit_test(fast_path_matches_reference_with_varying_pressure),
         cmocka_unit_test(kept_boxes_start_a_later_integral),
+        cmocka_unit_test(kept_boxes_stay_within_the_cap),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
