@@ -409,6 +409,11 @@ static void install_signals(void)
     struct sigaction sa, old;
     memset(&sa, 0, sizeof sa);
     sigemptyset(&sa.sa_mask);
+    /* a write blocked on a slow reader (a pipe) goes on after a stop
+     * signal: interrupted (EINTR), stdio would drop what it held, in the
+     * middle of the output; the run stops at its next point and says so
+     * (a second signal stops it at once) */
+    sa.sa_flags = SA_RESTART;
     for (size_t i = 0; i < sizeof stop / sizeof stop[0] + sizeof fatal / sizeof fatal[0]; i++) {
         const bool is_stop = i < sizeof stop / sizeof stop[0];
         const int sig = is_stop ? stop[i] : fatal[i - sizeof stop / sizeof stop[0]];
