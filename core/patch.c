@@ -272,6 +272,12 @@ static inline double larger(double a, double b)
     return a > b || isnan(b) ? a : b;
 }
 
+/* The shape of a cone triangle's map in its unit square (cell_map). */
+typedef struct {
+    double h, tau_a, va, dv, dlen;
+    double qa[5], qb[5];
+} cone_shape;
+
 /* A cell of the partition: either a plain rectangle, or a triangle with
  * its singular vertex P Duffy-mapped from the unit square:
  *   (x, y) = P + u (A - P) + u s (B - A),  dA = u |det(A-P, B-A)| du ds. */
@@ -286,8 +292,7 @@ typedef struct {
      * beta u^2 with alpha = D(t) qa(t), beta = D(t)^2 qb(t), D the ray's
      * length, qa and qb quartics in t (coefficients from t^0) */
     bool cone;
-    double h, tau_a, va, dv, dlen;
-    double qa[5], qb[5];
+    cone_shape shape;
 } cell_map;
 
 /* The radial map of a Duffy triangle whose apex is a peak of the
@@ -330,7 +335,7 @@ typedef struct {
 /* Where the ray at t meets the side's line: tau (from the foot), the
  * ray's length D and dtau/dt, by the half-angle v = tan(phi/2):
  * tan(phi) = 2v/(1 - v^2), sec(phi) = (1 + v^2)/(1 - v^2). */
-static double cone_side(const cell_map *m, double t, double *D, double *dtau_dt)
+static double cone_side(const cone_shape *m, double t, double *D, double *dtau_dt)
 {
     const double v = m->va + t * m->dv, v2 = v * v, q = 1.0 / (1.0 - v2);
     *D = m->h * (1.0 + v2) * q;
@@ -338,7 +343,7 @@ static double cone_side(const cell_map *m, double t, double *D, double *dtau_dt)
     return 2.0 * m->h * v * q;
 }
 
-static void cone_ray_at(const cell_map *m, double t, cone_ray *r)
+static void cone_ray_at(const cone_shape *m, double t, cone_ray *r)
 {
     double D, dtau;
     r->s = (cone_side(m, t, &D, &dtau) - m->tau_a) / m->dlen;
@@ -394,11 +399,21 @@ typedef struct {
      * their u and u du/dw */
     const cell_map *map_of;
     double map_w[GM_LINES], map_u[GM_LINES], map_dudw[GM_LINES];
+    /* the same for the rays of the last cone triangle's box: the two
+     * children of a split along u have the same 7 rays */
+    const cell_map *rays_of;
+    double ray_t[GM_LINES];
+    cone_ray ray[GM_LINES];
     /* when the final boxes are kept (tt_patch_boxes; else NULL): per region
      * slot, the embedded difference R7 - R5 with its sign, which a later
      * integral from the box needs; a split reuses the parent's slot */
     double (*estore)[NCOMP];
     size_t ecount, ecap;
+    /* with estore, where a cell has the cone's map: per region slot, the
+     * box's 17 points in its triangle's unit square (u, s) and their
+     * weights u du/dw ds/dt, which a later integral from the box reuses
+     * (kept_box) */
+    double (*pstore)[GM_POINTS][3];
 } integrator;
 
 /* A slot for a new region's derivatives; -1 if none are kept or there is
@@ -434,6 +449,12 @@ static int new_eslot(integrator *it)
             return -1;
         }
         it->estore = p;
+        if (it->pstore) {
+            double (*pp)[GM_POINTS][3] = realloc(it->pstore, 2 * it->ecap * sizeof *pp);
+            if (!pp)
+                free(it->pstore);
+            it->pstore = pp;            /* NULL: no points kept, computed again */
+        }
         it->ecap *= 2;
     }
     return (int)it->ecount++;
@@ -462,7 +483,7 @@ static const int point_start[GM_POINTS + 1] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10,
  * has 17 distinct lines. The values are the same as point by point. */
 static void eval_points(integrator *it, const cell_map *m, const double u7[GM_LINES],
                         const double s7[GM_LINES], double f[GM_POINTS][NCOMP],
-                        double (*df)[NDER])
+                        double (*df)[NDER], const double (*known)[3], double (*save)[3])
 {
     const canon *c = it->c;
     double x[GM_POINTS], y[GM_POINTS];
@@ -475,17 +496,37 @@ static void eval_points(integrator *it, const cell_map *m, const double u7[GM_LI
         }
     } else if (m->cone) {
         /* the cone's map: each ray (7 distinct s) its own side parameter
-         * and radial map, so every point has its own u and weight */
-        cone_ray ray[GM_LINES];
-        for (int l = 0; l < GM_LINES; l++)
-            cone_ray_at(m, s7[l], &ray[l]);
+         * and radial map, so every point has its own u and weight; a box
+         * kept from an integral nearby knows them (the same map: kept_box) */
+        double pts[GM_POINTS][3];
+        if (!known) {
+            /* the two children of a split along u have the same rays */
+            bool same = it->rays_of == m;
+            for (int l = 0; l < GM_LINES && same; l++)
+                same = it->ray_t[l] == s7[l];
+            if (!same) {
+                for (int l = 0; l < GM_LINES; l++) {
+                    it->ray_t[l] = s7[l];
+                    cone_ray_at(&m->shape, s7[l], &it->ray[l]);
+                }
+                it->rays_of = m;
+            }
+            for (int q = 0; q < GM_POINTS; q++) {
+                const cone_ray *r = &it->ray[s_line[q]];
+                double w;
+                pts[q][0] = cone_radial(r, u7[u_line[q]], &w);
+                pts[q][1] = r->s;
+                pts[q][2] = w * r->ds_dt;
+            }
+            known = (const double (*)[3])pts;
+        }
+        if (save && save != known)
+            memcpy(save, known, sizeof pts);
         for (int q = 0; q < GM_POINTS; q++) {
-            const cone_ray *r = &ray[s_line[q]];
-            double w;
-            const double uq = cone_radial(r, u7[u_line[q]], &w);
-            wp[q] = w * r->ds_dt * m->jac;         /* dA = u |det| du ds */
-            x[q] = m->px + uq * (m->ax + r->s * m->dx);
-            y[q] = m->py + uq * (m->ay + r->s * m->dy);
+            const double uq = known[q][0], sq = known[q][1];
+            wp[q] = known[q][2] * m->jac;          /* dA = u |det| du ds */
+            x[q] = m->px + uq * (m->ax + sq * m->dx);
+            y[q] = m->py + uq * (m->ay + sq * m->dy);
         }
     } else {
         /* the Duffy parameter u and the weight u du/dw of each u (w is
@@ -562,7 +603,7 @@ static void eval_points(integrator *it, const cell_map *m, const double u7[GM_LI
 /* Genz-Malik degree-7 rule with embedded degree-5 rule, 2-D (Genz & Malik
  * 1980; the weights as in Johnson's hcubature). The derivatives, which
  * steer nothing, get the degree-7 sum only. */
-static void genz_malik(integrator *it, region *r)
+static void genz_malik(integrator *it, region *r, const double (*known)[3])
 {
     static const double l2 = 0.35856858280031809199;  /* sqrt(9/70) */
     static const double l4 = 0.94868329805051379960;  /* sqrt(9/10) */
@@ -585,7 +626,9 @@ static void genz_malik(integrator *it, region *r)
                                  cy + hy * l5, cy - hy * l5};
     double f[GM_POINTS][NCOMP], df[GM_POINTS][NDER];
     const bool derivs = r->slot >= 0 && it->dstore;
-    eval_points(it, m, u7, s7, f, derivs ? df : NULL);
+    /* a cone triangle's points, kept with the box (kept_box) */
+    double (*save)[3] = m->cone && r->eslot >= 0 && it->pstore ? it->pstore[r->eslot] : NULL;
+    eval_points(it, m, u7, s7, f, derivs ? df : NULL, known, save);
     double f0[NCOMP], s2[2][NCOMP], s3[2][NCOMP], s4[NCOMP], s5[NCOMP];
     for (int k = 0; k < NCOMP; k++) {
         f0[k] = f[0][k];
@@ -1310,16 +1353,17 @@ static bool cone_map(const canon *c, cell_map *m)
     const double dl = hypot(m->dx, m->dy), h = m->jac / dl;
     const double tau_a = (m->ax * m->dx + m->ay * m->dy) / dl;
     const double ta = tau_a / h, tb = (tau_a + dl) / h;      /* tan(phi) at A and B */
-    m->h = h;
-    m->tau_a = tau_a;
-    m->va = ta / (1.0 + sqrt(1.0 + ta * ta));
-    m->dv = tb / (1.0 + sqrt(1.0 + tb * tb)) - m->va;
-    m->dlen = dl;
+    cone_shape *sh = &m->shape;
+    sh->h = h;
+    sh->tau_a = tau_a;
+    sh->va = ta / (1.0 + sqrt(1.0 + ta * ta));
+    sh->dv = tb / (1.0 + sqrt(1.0 + tb * tb)) - sh->va;
+    sh->dlen = dl;
     double ga[RAY_SAMPLES], gb[RAY_SAMPLES];
     for (int k = 0; k < RAY_SAMPLES; k++) {
         const double t = (double)k / (RAY_SAMPLES - 1);
         double D, dtau;
-        const double S = (cone_side(m, t, &D, &dtau) - tau_a) / dl;
+        const double S = (cone_side(sh, t, &D, &dtau) - tau_a) / dl;
         const double qx = m->ax + S * m->dx, qy = m->ay + S * m->dy;
         const double g1 = RAY_MARGIN * displacement_at(c, m->px + qx, m->py + qy) / c->K;
         const double gh = RAY_MARGIN * displacement_at(c, m->px + 0.5 * qx, m->py + 0.5 * qy) / c->K;
@@ -1329,14 +1373,14 @@ static bool cone_map(const canon *c, cell_map *m)
         ga[k] = alpha / D;
         gb[k] = beta / (D * D);
     }
-    interpolate_quartic(ga, m->qa);
-    interpolate_quartic(gb, m->qb);
+    interpolate_quartic(ga, sh->qa);
+    interpolate_quartic(gb, sh->qb);
     double gmax = 0.0;
     for (int k = 0; k <= 32; k++) {
         const double t = k / 32.0;
         double D, dtau;
-        cone_side(m, t, &D, &dtau);
-        const double alpha = D * quartic(m->qa, t), beta = D * D * quartic(m->qb, t);
+        cone_side(sh, t, &D, &dtau);
+        const double alpha = D * quartic(sh->qa, t), beta = D * D * quartic(sh->qb, t);
         if (!(alpha > 0.0 && alpha + 2.0 * beta > 0.1 * alpha && alpha + beta >= CONE_G_MIN))
             return false;
         gmax = fmax(gmax, alpha + beta);
@@ -1380,6 +1424,14 @@ typedef struct {
     int map;
     double t[2], w[2];
     double emb[NCOMP], est[NCOMP];
+    /* a box of a cone triangle: its points (u, s, weight u du/dw ds/dt).
+     * A later integral keeps the shape of the cone's map (cone_shape) for
+     * as long as it starts from kept boxes, so the points stay the same in
+     * the unit square; the cone's map costs as much as the integrand at
+     * every point (the rays' side parameters and radial maps, three log1p
+     * and expm1 a ray, two log1p and a square root a point) */
+    bool has_points;
+    double pt[GM_POINTS][3];
 } kept_box;
 
 struct tt_patch_boxes {
@@ -1392,6 +1444,7 @@ struct tt_patch_boxes {
     int ncx, ncy, nmaps;
     unsigned char *kind;          /* per cell: bit 0 Duffy, bit 1 radial map, bit 2 cone map */
     size_t kind_cap;
+    cone_shape *cone;             /* per cell: the shape of a cone's map (kept_box) */
 };
 
 tt_patch_boxes *tt_patch_boxes_new(void)
@@ -1405,6 +1458,7 @@ void tt_patch_boxes_free(tt_patch_boxes *b)
         return;
     free(b->box);
     free(b->kind);
+    free(b->cone);
     free(b);
 }
 
@@ -1464,7 +1518,7 @@ static bool seed_regions(integrator *it, const tt_patch_boxes *b, const region *
             r.c[a] = f->c[a] + k->t[a] * f->h[a];
             r.h[a] = k->w[a] * f->h[a];
         }
-        genz_malik(it, &r);
+        genz_malik(it, &r, k->has_points ? (const double (*)[3])k->pt : NULL);
         if (r.eslot < 0 || !it->estore)
             return false;               /* no memory for what the box needs */
         const double *emb = it->estore[r.eslot];
@@ -1506,10 +1560,16 @@ static bool keep_boxes(tt_patch_boxes *b, const integrator *it, double flip, dou
         if (!p)
             return false;
         b->kind = p;
+        cone_shape *q = realloc(b->cone, (size_t)nmaps * sizeof *q);
+        if (!q)
+            return false;
+        b->cone = q;
         b->kind_cap = (size_t)nmaps;
     }
-    for (int k = 0; k < nmaps; k++)
+    for (int k = 0; k < nmaps; k++) {
         b->kind[k] = cell_kind(&maps[k]);
+        b->cone[k] = maps[k].shape;
+    }
     for (size_t i = 0; i < h->n; i++) {
         const region *r = &h->reg[h->node[i].at];
         const region *f = &first[r->map];
@@ -1523,6 +1583,9 @@ static bool keep_boxes(tt_patch_boxes *b, const integrator *it, double flip, dou
             return false;
         memcpy(k->emb, it->estore[r->eslot], sizeof k->emb);
         memcpy(k->est, r->err, sizeof k->est);
+        k->has_points = maps[r->map].cone && it->pstore;
+        if (k->has_points)
+            memcpy(k->pt, it->pstore[r->eslot], sizeof k->pt);
     }
     b->tol = tol;
     b->flip = flip;
@@ -1649,6 +1712,10 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
             }
         }
 
+    /* a cone triangle's boxes keep their points too (kept_box) */
+    for (int k = 0; k < nmaps && it.estore && !it.pstore; k++)
+        if (maps[k].cone)
+            it.pstore = malloc(it.ecap * sizeof *it.pstore);   /* NULL: no points kept */
     if (in->reuse) {
         cell_box = malloc((size_t)(nmaps > 0 ? nmaps : 1) * sizeof *cell_box);
         if (!cell_box)
@@ -1657,6 +1724,12 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     }
     /* the final boxes of an integral nearby, where they fit these cells */
     const bool seeded = it.estore && boxes_fit(in->reuse, &c, flip, tol, ncx, ncy, maps, nmaps);
+    /* a cone triangle keeps the shape of the map its boxes were kept in,
+     * so that their points stay the same in its unit square (kept_box) */
+    if (seeded)
+        for (int k = 0; k < nmaps; k++)
+            if (maps[k].cone)
+                maps[k].shape = in->reuse->cone[k];
     const size_t nfirst = seeded ? in->reuse->n : (size_t)nmaps;
     tt_budget *budget = in->budget;
     const size_t left = budget ? tt_budget_left(budget) : SIZE_MAX;
@@ -1666,6 +1739,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         free(maps);
         free(it.dstore);
         free(it.estore);
+        free(it.pstore);
         if (budget)
             tt_budget_exhaust(budget);
         return budget && budget->stop == TT_ERR_CANCELLED ? TT_ERR_CANCELLED : TT_ERR_BUDGET;
@@ -1679,7 +1753,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     } else {
         h.nreg = (size_t)nmaps;
         for (int k = 0; k < nmaps; k++) {
-            genz_malik(&it, &first[k]);
+            genz_malik(&it, &first[k], NULL);
             heap_push(&h, (size_t)k);
         }
     }
@@ -1728,8 +1802,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
             r2->slot = new_slot(&it);
         if (parent.eslot >= 0)
             r2->eslot = new_eslot(&it);
-        genz_malik(&it, r);
-        genz_malik(&it, r2);
+        genz_malik(&it, r, NULL);
+        genz_malik(&it, r2, NULL);
         sharpen_error(&it, &parent, r, r2);
         heap_push(&h, at);
         heap_push(&h, at2);
@@ -1770,6 +1844,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     free(maps);
     free(it.dstore);
     free(it.estore);
+    free(it.pstore);
 
     store(&c, flip, val, err, rel_error, it.evals, have_d ? dval : NULL, out);
     if (have_d)
@@ -1792,5 +1867,6 @@ nomem:
     free(maps);
     free(it.dstore);
     free(it.estore);
+    free(it.pstore);
     return TT_ERR_NO_MEMORY;
 }
