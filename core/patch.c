@@ -295,6 +295,19 @@ typedef struct {
     cone_shape shape;
 } cell_map;
 
+/* ln(1 + a), a > -1, to an absolute error of about an ulp of 1 (not
+ * relative to a small result, as log1p): enough for the cone's radial map
+ * (cone_radial), whose u is then off by about 1e-16 of the ray's length
+ * at any w, and a box's value by as little of the ray's integral. log
+ * costs a third fewer instructions and time than log1p (glibc's has a
+ * division). radial_map keeps log1p: there it would save 0.3 % of a pivot
+ * point and move E4's slips near zero in the golden outputs by round-off
+ * (docs/model.md §10). */
+static inline double ln_1p(double a)
+{
+    return log(1.0 + a);
+}
+
 /* The radial map of a Duffy triangle whose apex is a peak of the
  * remainder e^(-j/K), which falls along each ray about as e^(-kappa u):
  * the integrand is then u e^(-kappa u) times a smooth function, which
@@ -351,8 +364,8 @@ static void cone_ray_at(const cone_shape *m, double t, cone_ray *r)
     const double alpha = D * quartic(m->qa, t), beta = D * D * quartic(m->qb, t);
     /* radial_map's A for x(1) = G(1), to first order; G is rescaled so
      * that x(w = 1) = G(1) exactly (the ray ends at the side) */
-    const double G1 = alpha + beta, A = G1 - log1p(0.5 * G1);
-    const double sc = (A + log1p(0.5 * A)) / G1;
+    const double G1 = alpha + beta, A = G1 - ln_1p(0.5 * G1);
+    const double sc = (A + ln_1p(0.5 * A)) / G1;
     r->alpha = alpha * sc;
     r->beta = beta * sc;
     r->ca = -expm1(-A);
@@ -361,7 +374,7 @@ static void cone_ray_at(const cone_shape *m, double t, cone_ray *r)
 /* u and u du/dw at w on the ray: x(w) as in radial_map, u = G^-1(x). */
 static double cone_radial(const cone_ray *r, double w, double *u_dudw)
 {
-    const double z = -log1p(-w * r->ca), x = z + log1p(0.5 * z);
+    const double z = -ln_1p(-w * r->ca), x = z + ln_1p(0.5 * z);
     const double root = sqrt(r->alpha * r->alpha + 4.0 * r->beta * x);   /* G'(u) */
     const double u = 2.0 * x / (r->alpha + root);
     *u_dudw = u * r->ca / (1.0 - w * r->ca) * (1.0 + 1.0 / (2.0 + z)) / root;
