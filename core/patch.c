@@ -640,7 +640,7 @@ static void genz_malik(integrator *it, region *r, const double (*known)[3])
     double f[GM_POINTS][NCOMP], df[GM_POINTS][NDER];
     const bool derivs = r->slot >= 0 && it->dstore;
     /* a cone triangle's points, kept with the box (kept_box) */
-    double (*save)[3] = m->cone && r->eslot >= 0 && it->pstore ? it->pstore[r->eslot] : NULL;
+    double (*save)[3] = it->pstore && m->cone && r->eslot >= 0 ? it->pstore[r->eslot] : NULL;
     eval_points(it, m, u7, s7, f, derivs ? df : NULL, known, save);
     double f0[NCOMP], s2[2][NCOMP], s3[2][NCOMP], s4[NCOMP], s5[NCOMP];
     for (int k = 0; k < NCOMP; k++) {
@@ -1581,7 +1581,8 @@ static bool keep_boxes(tt_patch_boxes *b, const integrator *it, double flip, dou
     }
     for (int k = 0; k < nmaps; k++) {
         b->kind[k] = cell_kind(&maps[k]);
-        b->cone[k] = maps[k].shape;
+        if (maps[k].cone)
+            b->cone[k] = maps[k].shape;
     }
     for (size_t i = 0; i < h->n; i++) {
         const region *r = &h->reg[h->node[i].at];
@@ -1596,7 +1597,7 @@ static bool keep_boxes(tt_patch_boxes *b, const integrator *it, double flip, dou
             return false;
         memcpy(k->emb, it->estore[r->eslot], sizeof k->emb);
         memcpy(k->est, r->err, sizeof k->est);
-        k->has_points = maps[r->map].cone && it->pstore;
+        k->has_points = it->pstore && maps[r->map].cone;
         if (k->has_points)
             memcpy(k->pt, it->pstore[r->eslot], sizeof k->pt);
     }
@@ -1684,6 +1685,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     if (!heap_reserve(&h, nmax))
         goto nomem;
     region *first = h.reg;
+    bool any_cone = false;        /* a triangle with the cone's map */
     for (int i = 0; i < ncx; i++)
         for (int j = 0; j < ncy; j++) {
             const double x0 = bx->v[i], x1 = bx->v[i + 1], y0 = by->v[j], y1 = by->v[j + 1];
@@ -1718,6 +1720,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
                 if (c.rest && !(P.kind == SING_CONE && displacement_at(&c, P.x, P.y) <= CONE_J0 * c.K &&
                                 cone_map(&c, &m)))
                     ray_decay(&c, &m);
+                any_cone = any_cone || m.cone;
                 maps[nmaps] = m;
                 first[nmaps] = (region){.c = {0.5, 0.5}, .h = {0.5, 0.5}, .map = nmaps,
                                         .slot = new_slot(&it), .eslot = new_eslot(&it)};
@@ -1726,9 +1729,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
         }
 
     /* a cone triangle's boxes keep their points too (kept_box) */
-    for (int k = 0; k < nmaps && it.estore && !it.pstore; k++)
-        if (maps[k].cone)
-            it.pstore = malloc(it.ecap * sizeof *it.pstore);   /* NULL: no points kept */
+    if (any_cone && it.estore)
+        it.pstore = malloc(it.ecap * sizeof *it.pstore);       /* NULL: no points kept */
     if (in->reuse) {
         cell_box = malloc((size_t)(nmaps > 0 ? nmaps : 1) * sizeof *cell_box);
         if (!cell_box)
@@ -1739,7 +1741,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     const bool seeded = it.estore && boxes_fit(in->reuse, &c, flip, tol, ncx, ncy, maps, nmaps);
     /* a cone triangle keeps the shape of the map its boxes were kept in,
      * so that their points stay the same in its unit square (kept_box) */
-    if (seeded)
+    if (seeded && any_cone)
         for (int k = 0; k < nmaps; k++)
             if (maps[k].cone)
                 maps[k].shape = in->reuse->cone[k];
