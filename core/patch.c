@@ -1440,9 +1440,9 @@ typedef struct {
     /* a box of a cone triangle: its points (u, s, weight u du/dw ds/dt).
      * A later integral keeps the shape of the cone's map (cone_shape) for
      * as long as it starts from kept boxes, so the points stay the same in
-     * the unit square; the cone's map costs as much as the integrand at
-     * every point (the rays' side parameters and radial maps, three log1p
-     * and expm1 a ray, two log1p and a square root a point) */
+     * the unit square; the cone's map costs about half as much as the
+     * integrand at every point (the rays' side parameters and radial maps,
+     * two log and an expm1 a ray, two log and a square root a point) */
     bool has_points;
     double pt[GM_POINTS][3];
 } kept_box;
