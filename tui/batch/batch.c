@@ -291,8 +291,11 @@ bool batch_stop_requested(void *flag)
     return flag && *(const volatile sig_atomic_t *)flag != 0;
 }
 
-/* idx[k] is the index into sweep k. */
-static void eval_point(const batch_job *job, const size_t *idx, batch_point *pt)
+/* idx[k] is the index into sweep k. The point's patch integrals start from
+ * the boxes the last point left in memory (docs/model.md §8), so a row
+ * agrees with the same point computed alone to within its stated errors. */
+static void eval_point(const batch_job *job, const size_t *idx, tt_equilibrium_memory *memory,
+                       batch_point *pt)
 {
     pt->scenario = job->base;
     pt->kind = BATCH_POINT_OK;
@@ -324,7 +327,7 @@ static void eval_point(const batch_job *job, const size_t *idx, batch_point *pt)
     }
     tt_budget budget;   /* a point's budget, cancelled by job->stop */
     tt_budget_init(&budget, TT_BUDGET_POINT, job->stop ? batch_stop_requested : NULL, (void *)job->stop);
-    pt->status = tt_evaluate_with(&pt->scenario, NULL, &budget, &pt->result);
+    pt->status = tt_evaluate_reusing(&pt->scenario, NULL, &budget, memory, &pt->result);
     if (pt->status == TT_OK || pt->status == TT_ERR_ACCURACY || pt->status == TT_ERR_CANCELLED)
         return;
     if (pt->status == TT_ERR_NO_SOLUTION) {   /* the result says why (E4) */
@@ -489,6 +492,8 @@ int batch_run(const batch_job *job, FILE *out, FILE *err)
         rc = EX_OSERR;
     }
     size_t idx[CLI_MAX_SWEEPS] = { 0 };
+    tt_equilibrium_memory memory;     /* without memory for it, each point afresh */
+    tt_equilibrium_memory_init(&memory);
     progress prog;
     progress_start(&prog, job, err, total);
     size_t done = 0;
@@ -503,7 +508,7 @@ int batch_run(const batch_job *job, FILE *out, FILE *err)
         }
         memset(pt, 0, sizeof *pt);
         pt->index = i;
-        eval_point(job, idx, pt);
+        eval_point(job, idx, job->nsweeps > 0 ? &memory : NULL, pt);   /* one point: as alone */
         if (pt->status == TT_ERR_CANCELLED)
             break;                       /* stopped in the middle of it: not written */
         if (pt->kind == BATCH_POINT_NO_TURN && job->nsweeps == 0) {
@@ -522,6 +527,7 @@ int batch_run(const batch_job *job, FILE *out, FILE *err)
         progress_show(&prog, done);
     }
     progress_end(&prog);
+    tt_equilibrium_memory_free(&memory);
     const bool interrupted = pt && done < total && job->stop && *job->stop;
     free(pt);
     w.interrupted = interrupted;
