@@ -227,7 +227,8 @@ static tt_status track_terms(eq_ctx *c, const tt_track_state *ts, bool inner, do
               : c->tol <= c->tight ? c->memory.tight[inner]
               : c->tol == EQ_TOL_LOOSEST ? c->memory.cheap[inner] : NULL;
     const tt_status st_p = tt_patch_integrate(in, pr);
-    in->reuse = NULL;
+    in->reuse = NULL;           /* the inputs are kept with the result (eq->outer_input): they
+                                   must not point into a memory that the caller frees */
     return st_p;
 }
 

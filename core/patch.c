@@ -19,7 +19,10 @@
  * the cone: cone_map). Every cell is then integrated with the adaptive
  * Genz-Malik 7/5 rule (17 points per 2-D box, the degree-5 rule embedded
  * as error estimate), always subdividing the box with the worst error
- * until all four integrals meet the tolerance.
+ * until all four integrals meet the tolerance. An integral nearby (the
+ * next point of a sweep) may start from the final boxes of this one
+ * instead of the cells' first boxes (tt_patch_boxes, "the final boxes,
+ * kept" below).
  *
  * The fully mobilised part in closed form. The stress is
  * tau (1 - e^(-j/K)) times the direction opposite V_s; the part tau times

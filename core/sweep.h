@@ -14,7 +14,10 @@ typedef struct {
 } tt_sweep_point;
 
 /* n points evenly from `from` to `to` (inclusive; n = 1 gives `from`).
- * Points outside the parameter's range are marked TT_ERR_INVALID, not
+ * Each point's patch integrals start from the final boxes of the point
+ * before (docs/model.md §8), so a point agrees with the same point
+ * computed alone (tt_evaluate) to within its stated errors, not bit for
+ * bit. Points outside the parameter's range are marked TT_ERR_INVALID, not
  * computed. Returns TT_ERR_INVALID if p is not numeric, else TT_OK (the
  * per-point status says which points are valid). */
 tt_status tt_sweep(const tt_scenario *base, const tt_param *p, double from, double to,
