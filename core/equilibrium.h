@@ -52,9 +52,8 @@ tt_status tt_equilibrium_solve_with(const tt_scenario *s, const tt_equilibrium *
  * sweep): per track (0 outer, 1 inner) the final boxes of its tight patch
  * integrals and of its cheap ones (the 1e-5 integrals whose derivatives give
  * a Newton step's Jacobian; a Jacobian by differences never starts from
- * kept boxes), from
- * which the next solve's integrals at those tolerances start (tt_patch_boxes,
- * patch.h). With imposed kinematics (tt_evaluate_reusing) tight holds the
+ * kept boxes), from which the next solve's integrals at those tolerances
+ * start (tt_patch_boxes, patch.h). With imposed kinematics (tt_evaluate_reusing) tight holds the
  * point's own integrals, at the model's tolerance. Any entry may be NULL. */
 typedef struct {
     tt_patch_boxes *tight[2], *cheap[2];
