@@ -1124,7 +1124,19 @@ typedef struct {
     int nsing;
 } partition;
 
-static double displacement_at(const canon *c, double x, double y);
+/* The shear displacement j at (x, y). */
+static double displacement_at(const canon *c, double x, double y)
+{
+    tt_shear_line line;
+    tt_shear_line_init(&line, &c->belt, y - c->s0);
+    return tt_shear_line_displacement(&line, c->v + c->omega * x);
+}
+
+/* Is p the j = 0 cone itself (j = 0 there), not a stand-in peak? */
+static bool is_cone_itself(const canon *c, point p)
+{
+    return p.kind == SING_CONE && displacement_at(c, p.x, p.y) <= CONE_J0 * c->K;
+}
 
 /* The cuts and singular points of the patch (see the top of this file). */
 static void build_partition(const canon *c, double tol, partition *pt)
@@ -1278,7 +1290,7 @@ static void build_partition(const canon *c, double tol, partition *pt)
      * cut at 9/10 of the ridge's height, so that the star's rays keep
      * growing and the cell beyond covers the flat top alone. */
     for (int q = 0; q < nsing; q++) {
-        if (!c->rest || sing[q].kind != SING_CONE || displacement_at(c, sing[q].x, sing[q].y) > CONE_J0 * c->K)
+        if (!c->rest || !is_cone_itself(c, sing[q]))
             continue;
         enum { NR = 16 };
         const double y0 = sing[q].y;
@@ -1318,14 +1330,6 @@ static void build_partition(const canon *c, double tol, partition *pt)
     pt->sing[0] = sing[0];
     pt->sing[1] = sing[1];
     pt->nsing = nsing;
-}
-
-/* The shear displacement j at (x, y). */
-static double displacement_at(const canon *c, double x, double y)
-{
-    tt_shear_line line;
-    tt_shear_line_init(&line, &c->belt, y - c->s0);
-    return tt_shear_line_displacement(&line, c->v + c->omega * x);
 }
 
 /* The radial map of a Duffy triangle of the remainder (radial_map): kappa
@@ -1619,6 +1623,72 @@ static bool keep_boxes(tt_patch_boxes *b, const integrator *it, double flip, dou
     return true;
 }
 
+/* The cells of the partition, each a plain rectangle or, around a
+ * singular point, a star of Duffy-mapped triangles (see the top of this
+ * file), with their first regions (maps[k] and first[k]); returns their
+ * number. *any_cone: a triangle has the cone's map. */
+static int make_cells(const canon *c, const partition *pt, integrator *it, cell_map *maps,
+                      region *first, bool *any_cone)
+{
+    const breaks *bx = &pt->bx, *by = &pt->by;
+    const point *sing = pt->sing;
+    const int nsing = pt->nsing, ncx = bx->n - 1, ncy = by->n - 1;
+    int nmaps = 0;
+    *any_cone = false;
+    for (int i = 0; i < ncx; i++)
+        for (int j = 0; j < ncy; j++) {
+            const double x0 = bx->v[i], x1 = bx->v[i + 1], y0 = by->v[j], y1 = by->v[j + 1];
+            if (x1 <= x0 || y1 <= y0)
+                continue;
+            int inside = -1;
+            for (int q = 0; q < nsing; q++)
+                if (sing[q].x >= x0 && sing[q].x <= x1 && sing[q].y >= y0 && sing[q].y <= y1)
+                    inside = q;
+            if (inside < 0) {
+                maps[nmaps] = (cell_map){.duffy = false};
+                first[nmaps] = (region){.c = {0.5 * (x0 + x1), 0.5 * (y0 + y1)},
+                                        .h = {0.5 * (x1 - x0), 0.5 * (y1 - y0)}, .map = nmaps,
+                                        .slot = new_slot(it), .eslot = new_eslot(it)};
+                nmaps++;
+                continue;
+            }
+            /* Star decomposition from the singular point P: triangles
+             * P-C_k-C_{k+1} over the cell's four sides, each Duffy-mapped,
+             * so the singularity sits at u = 0 of every triangle. */
+            const point P = sing[inside];
+            const double C[5][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}};
+            const double cell_area = (x1 - x0) * (y1 - y0);
+            for (int t = 0; t < 4; t++) {
+                cell_map m = {.duffy = true, .side = t, .px = P.x, .py = P.y,
+                              .ax = C[t][0] - P.x, .ay = C[t][1] - P.y,
+                              .dx = C[t + 1][0] - C[t][0], .dy = C[t + 1][1] - C[t][1]};
+                m.jac = fabs(m.ax * m.dy - m.ay * m.dx);
+                if (m.jac <= 1e-12 * cell_area)
+                    continue;                   /* P on this side: no triangle */
+                /* the j = 0 cone itself (j = 0 at P; not a stand-in peak) */
+                if (c->rest && !(is_cone_itself(c, P) && cone_map(c, &m)))
+                    ray_decay(c, &m);
+                *any_cone = *any_cone || m.cone;
+                maps[nmaps] = m;
+                first[nmaps] = (region){.c = {0.5, 0.5}, .h = {0.5, 0.5}, .map = nmaps,
+                                        .slot = new_slot(it), .eslot = new_eslot(it)};
+                nmaps++;
+            }
+        }
+    return nmaps;
+}
+
+/* Everything an integral allocated, freed. */
+static void release(heap *h, cell_map *maps, region *cell_box, integrator *it)
+{
+    free(cell_box);
+    heap_free(h);
+    free(maps);
+    free(it->dstore);
+    free(it->estore);
+    free(it->pstore);
+}
+
 /* ---- the driver ------------------------------------------------------------- */
 
 tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
@@ -1661,12 +1731,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
 
     partition pt;
     build_partition(&c, tol, &pt);
-    const breaks *bx = &pt.bx, *by = &pt.by;
-    const point *sing = pt.sing;
-    const int nsing = pt.nsing;
-
     /* cells -> maps and initial regions */
-    const int ncx = bx->n - 1, ncy = by->n - 1;
+    const int ncx = pt.bx.n - 1, ncy = pt.by.n - 1;
     /* at most four triangles per cell (a star), one map for a plain cell */
     const size_t nmax = (size_t)(4 * (ncx > 0 ? ncx : 1) * (ncy > 0 ? ncy : 1));
     cell_map *maps = malloc(sizeof *maps * nmax);
@@ -1693,48 +1759,8 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     if (!heap_reserve(&h, nmax))
         goto nomem;
     region *first = h.reg;
-    bool any_cone = false;        /* a triangle with the cone's map */
-    for (int i = 0; i < ncx; i++)
-        for (int j = 0; j < ncy; j++) {
-            const double x0 = bx->v[i], x1 = bx->v[i + 1], y0 = by->v[j], y1 = by->v[j + 1];
-            if (x1 <= x0 || y1 <= y0)
-                continue;
-            int inside = -1;
-            for (int q = 0; q < nsing; q++)
-                if (sing[q].x >= x0 && sing[q].x <= x1 && sing[q].y >= y0 && sing[q].y <= y1)
-                    inside = q;
-            if (inside < 0) {
-                maps[nmaps] = (cell_map){.duffy = false};
-                first[nmaps] = (region){.c = {0.5 * (x0 + x1), 0.5 * (y0 + y1)},
-                                        .h = {0.5 * (x1 - x0), 0.5 * (y1 - y0)}, .map = nmaps,
-                                        .slot = new_slot(&it), .eslot = new_eslot(&it)};
-                nmaps++;
-                continue;
-            }
-            /* Star decomposition from the singular point P: triangles
-             * P-C_k-C_{k+1} over the cell's four sides, each Duffy-mapped,
-             * so the singularity sits at u = 0 of every triangle. */
-            const point P = sing[inside];
-            const double C[5][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}};
-            const double cell_area = (x1 - x0) * (y1 - y0);
-            for (int t = 0; t < 4; t++) {
-                cell_map m = {.duffy = true, .side = t, .px = P.x, .py = P.y,
-                              .ax = C[t][0] - P.x, .ay = C[t][1] - P.y,
-                              .dx = C[t + 1][0] - C[t][0], .dy = C[t + 1][1] - C[t][1]};
-                m.jac = fabs(m.ax * m.dy - m.ay * m.dx);
-                if (m.jac <= 1e-12 * cell_area)
-                    continue;                   /* P on this side: no triangle */
-                /* the j = 0 cone itself (j = 0 at P; not a stand-in peak) */
-                if (c.rest && !(P.kind == SING_CONE && displacement_at(&c, P.x, P.y) <= CONE_J0 * c.K &&
-                                cone_map(&c, &m)))
-                    ray_decay(&c, &m);
-                any_cone = any_cone || m.cone;
-                maps[nmaps] = m;
-                first[nmaps] = (region){.c = {0.5, 0.5}, .h = {0.5, 0.5}, .map = nmaps,
-                                        .slot = new_slot(&it), .eslot = new_eslot(&it)};
-                nmaps++;
-            }
-        }
+    bool any_cone;                /* a triangle with the cone's map */
+    nmaps = make_cells(&c, &pt, &it, maps, first, &any_cone);
 
     /* a cone triangle's boxes keep their points too (kept_box) */
     if (any_cone && it.estore)
@@ -1751,12 +1777,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     const size_t own_cap = in->max_evaluations ? in->max_evaluations : DEFAULT_MAX_EVALS;
     const size_t cap = own_cap < left ? own_cap : left;
     if ((size_t)nmaps * GM_POINTS > left) {
-        free(cell_box);
-        heap_free(&h);
-        free(maps);
-        free(it.dstore);
-        free(it.estore);
-        free(it.pstore);
+        release(&h, maps, cell_box, &it);
         if (in->reuse)
             in->reuse->n = 0;           /* (they would not fit the next budget either) */
         if (budget)
@@ -1873,12 +1894,7 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
     if (in->reuse &&
         !(converged && keep_boxes(in->reuse, &it, flip, tol, ncx, ncy, nmaps, cell_box, &h, seeded)))
         in->reuse->n = 0;        /* nothing to start from next time */
-    free(cell_box);
-    heap_free(&h);
-    free(maps);
-    free(it.dstore);
-    free(it.estore);
-    free(it.pstore);
+    release(&h, maps, cell_box, &it);
 
     store(&c, flip, val, err, rel_error, it.evals, have_d ? dval : NULL, out);
     if (have_d)
@@ -1898,11 +1914,6 @@ tt_status tt_patch_integrate(const tt_patch_input *in, tt_patch_result *out)
 nomem:
     if (in->reuse)
         in->reuse->n = 0;
-    free(cell_box);
-    heap_free(&h);
-    free(maps);
-    free(it.dstore);
-    free(it.estore);
-    free(it.pstore);
+    release(&h, maps, cell_box, &it);
     return TT_ERR_NO_MEMORY;
 }
