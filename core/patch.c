@@ -1548,7 +1548,7 @@ static bool seed_regions(integrator *it, const tt_patch_boxes *b, const region *
         double worst = 0.0;
         for (int j = 0; j < NCOMP; j++) {
             r.err[j] = fabs(q[j]) * k->est[j] + CHANGE_MARGIN * fabs(emb[j] - q[j] * k->emb[j]);
-            worst = fmax(worst, r.err[j] * it->inv_scale[j]);
+            worst = larger(worst, r.err[j] * it->inv_scale[j]);
         }
         r.key = worst;
         const size_t at = new_region(h);
