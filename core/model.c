@@ -143,6 +143,14 @@ static tt_status finish(const tt_scenario *s, tt_result *r)
     return TT_OK;
 }
 
+double tt_result_path_turns(const tt_result *r, bool *inner)
+{
+    const double o = r->outer.patch.turns, i = r->inner.patch.turns;
+    if (inner)
+        *inner = i > o;
+    return i > o ? i : o;
+}
+
 tt_status tt_evaluate(const tt_scenario *s, tt_result *r)
 {
     return tt_evaluate_with(s, NULL, NULL, r);

@@ -103,6 +103,12 @@ tt_status tt_evaluate_with(const tt_scenario *s, const tt_result *previous, tt_b
 tt_status tt_evaluate_reusing(const tt_scenario *s, const tt_result *previous, tt_budget *budget,
                               tt_equilibrium_memory *memory, tt_result *r);
 
+/* The larger of the two tracks' numbers of revolutions of a belt element's
+ * ground path over its patch (tt_patch_result.turns; *inner, may be NULL:
+ * it is the inner track's). From TT_PATCH_TURNS_WEAK on, the error
+ * estimate may be too small: front ends say so (docs/model.md §9). */
+double tt_result_path_turns(const tt_result *r, bool *inner);
+
 /* Same, reusing the patch integrals of `previous` (same scenario except the
  * sinkage): M_T, F_x, F_y do not depend on Z_0 (docs/model.md §4). */
 tt_status tt_evaluate_sinkage_only(const tt_scenario *s, const tt_result *previous, tt_result *r);

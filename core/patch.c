@@ -913,6 +913,7 @@ static void store(const canon *c, double flip, const double val[NCOMP], const do
 {
     out->Fx = flip * val[0];
     out->Fy = flip * val[1];
+    out->turns = c->gradual && !c->locked ? fabs(c->omega) * (c->yhi - c->ylo) / (c->U * TWO_PI) : 0.0;
     /* resisting moment reported positive: sign of omega (docs/model.md §1) */
     const double sgn = c->omega < 0 ? -1.0 : 1.0;
     out->MT = sgn * val[2];

@@ -52,6 +52,11 @@ typedef struct {
  * ground_speed, yaw_rate and offset (the other inputs fixed). */
 enum { TT_PATCH_D_SPEED, TT_PATCH_D_YAW, TT_PATCH_D_OFFSET, TT_PATCH_NDIR };
 
+/* A ground path that turns this many times over the patch has valleys of
+ * the shear displacement the partition may not all resolve: measured, the
+ * error estimate then misses the error in some cases (docs/model.md §9). */
+#define TT_PATCH_TURNS_WEAK 2.0
+
 typedef struct {
     double Fx;          /* lateral force on the track, N (9) */
     double Fy;          /* longitudinal force, N: + thrust, - braking */
@@ -64,6 +69,10 @@ typedef struct {
                            M_T, 10 % of tau b L for F_y, 100 % for F_x and Mlong) */
     size_t evaluations; /* integrand evaluations used */
     bool capped;        /* stopped short of the tolerance at max_evaluations or the budget */
+    double turns;       /* revolutions of a belt element's ground path over the contact,
+                           |omega| L/(2 pi |U|) (0 for a locked belt or a rigid-plastic law);
+                           from TT_PATCH_TURNS_WEAK on, the error estimate may be too small
+                           (docs/model.md §9) */
     size_t cells;       /* cells of the first partition (a star of up to four Duffy triangles
                            around a singular point counts each triangle); 0 in closed form */
     size_t regions;     /* boxes at the end of the adaptive refinement; 0 in closed form */

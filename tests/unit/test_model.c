@@ -383,6 +383,31 @@ static void imposed_sweep_from_kept_boxes_within_its_errors(void **state)
     }
 }
 
+/* A nearly still inner belt in a general turn: its ground path turns many
+ * times over the patch (|omega| L/(2 pi |U|)), where the error estimate is
+ * weak (docs/model.md §9); the default general turn is far from it, a
+ * locked belt (brake turn) has no path at all. */
+static void path_turns_flag_a_nearly_still_belt(void **state)
+{
+    (void)state;
+    tt_scenario s;
+    tt_scenario_default(&s);
+    s.turn.mode = TT_MODE_GENERAL;
+    tt_result r;
+    assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+    bool inner;
+    assert_true(tt_result_path_turns(&r, &inner) < TT_PATCH_TURNS_WEAK);
+    s.turn.sprocket_speed_inner = -0.01;
+    assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+    const double U = fabs(r.inner.belt_speed), L = s.vehicle.track_length;
+    const double expect = fabs(r.yaw_rate) * L / (2.0 * M_PI * U);
+    assert_true(rel(tt_result_path_turns(&r, &inner), expect) < 1e-12);
+    assert_true(inner && expect > 50.0);
+    s.turn.mode = TT_MODE_BRAKE;
+    assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+    assert_true(r.inner.patch.turns == 0.0 && !(r.outer.patch.turns >= TT_PATCH_TURNS_WEAK));
+}
+
 static void other_laws_and_crosheck(void **state)
 {
     (void)state;
@@ -500,6 +525,7 @@ int main(void)
         cmocka_unit_test(two_threads_do_not_interfere),
         cmocka_unit_test(sinkage_sweep_reuses_patches_exactly),
         cmocka_unit_test(imposed_sweep_from_kept_boxes_within_its_errors),
+        cmocka_unit_test(path_turns_flag_a_nearly_still_belt),
         cmocka_unit_test(other_laws_and_crosheck),
         cmocka_unit_test(nearby_start_gives_the_same_equilibrium),
         cmocka_unit_test(status_strings),

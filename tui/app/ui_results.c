@@ -440,6 +440,14 @@ static void tail_rows(res_ctx *c)
                  a->cur.model.tolerance, r->status == TT_ERR_ACCURACY ? " NOT REACHED" : "");
         line(c, r->status == TT_ERR_ACCURACY ? ui_attr(UI_ATTR_ERROR) : A_DIM, t);
     }
+    bool inner;
+    const double turns = tt_result_path_turns(r, &inner);
+    if (turns >= TT_PATCH_TURNS_WEAK && room(c)) {   /* a nearly still belt: docs/model.md §9 */
+        char t[128];
+        snprintf(t, sizeof t, "estimate may be low: %s path turns %.1fx (model.md §9)",
+                 inner ? "inner" : "outer", turns);
+        line(c, ui_attr(UI_ATTR_ERROR), t);
+    }
 }
 
 static void paint_imposed(res_ctx *c)

@@ -376,6 +376,12 @@ static void report_point(const batch_job *job, const batch_point *pt, FILE *err)
         fprintf(err, "trackturn: %s: warning: the integrals reached only %.2g relative error "
                 "(model.tolerance = %g)\n", where, pt->result.max_relative_error, pt->scenario.model.tolerance);
     }
+    bool inner;
+    const double turns = tt_result_path_turns(&pt->result, &inner);
+    if (pt->kind == BATCH_POINT_OK && turns >= TT_PATCH_TURNS_WEAK)
+        fprintf(err, "trackturn: %s: warning: the %s belt is nearly still: its ground path turns %.1f "
+                "times over the patch, and there the stated errors may be too small (docs/model.md §9)\n",
+                where, inner ? "inner" : "outer", turns);
 }
 
 /* ---- the run ------------------------------------------------------------- */
