@@ -66,6 +66,12 @@
 #define CONE_G_MIN 0.05        /* least fitted fall of a ray (margin included) for the cone map */
 #define RIDGE_CUT 0.9           /* of the ridge's line minimum of j behind the cone */
 #define LAYER_MIDDLE 1.7320508075688772  /* sqrt(3): the geometric middle of a layer strip */
+/* A remainder peak behind the layer this close to the trailing edge (of
+ * b), with j/K there at most EDGE_RISE above the peak's, is taken on the
+ * edge (rear_peak) */
+#define EDGE_NEAR 0.125
+#define EDGE_RISE 2.0
+#define STAR_REACH 2.0          /* a remainder peak's star cell reaches this far (of b) along y */
 
 /* ---- integrand ------------------------------------------------------------ */
 
@@ -1049,7 +1055,13 @@ static bool rear_peak(const canon *c, double tol, point *p)
         return false;
     double y = valley(c, Y[imin > 0 ? imin - 1 : 0], Y[imin + 1], 12), x;
     double j = line_minimum_j(c, y, &x);
-    if (imin == 0 && J[0] <= j) {
+    /* A peak a few mm off the trailing edge (the cone just outside a rear
+     * corner) would make the triangle of its star over the edge a sliver,
+     * across which e^(-j/K) falls steeply along the edge but barely along
+     * the ray to it (no radial map): one box, and its embedded estimate
+     * missed the error 40-fold (docs/model.md §8). Where the edge is nearly
+     * as high, it is the apex. */
+    if (imin == 0 && (J[0] <= j || (y + hl < EDGE_NEAR * c->b && J[0] - j <= EDGE_RISE * c->K))) {
         y = -hl;
         j = line_minimum_j(c, y, &x);
     }
@@ -1242,6 +1254,28 @@ static void build_partition(const canon *c, double tol, partition *pt)
                 hi = mid;
         }
         add_break(by, 0.5 * (lo + hi), 0.0);
+    }
+    /* A remainder peak's star cell reaches at most 2b along the track
+     * (unless the cut between two singular points ends it first): on a
+     * long track its triangles over the long sides are slivers whose rays
+     * fall very differently, which one kappa per triangle does not follow,
+     * and the rays of the cone's own star saturate (no cone map): the
+     * embedded estimates missed by up to 4x (docs/model.md §8). The plain
+     * cell beyond carries the remainder's smooth tail. Kept off the other
+     * cuts by b/4, as the layer's are kept off the singular points. */
+    for (int q = 0; q < nsing; q++) {
+        if (!c->rest || sing[q].kind != SING_CONE)
+            continue;
+        for (int e = -1; e <= 1; e += 2) {
+            const double yc = sing[q].y + e * STAR_REACH * c->b;
+            /* (the cut between two singular points already ends it there) */
+            bool beyond_other = false;
+            for (int o = 0; o < nsing; o++)
+                beyond_other = beyond_other || (o != q && e * (sing[o].y - sing[q].y) > 0.0 &&
+                                                e * (yc - sing[o].y) >= 0.0);
+            if (!beyond_other && yc > c->ylo + 0.25 * c->b && yc < c->yhi - 0.25 * c->b)
+                add_break(by, yc, 0.25 * c->b);
+        }
     }
     /* Two singular points never share a cell: cut between them. */
     if (nsing == 2) {

@@ -383,6 +383,54 @@ static void imposed_sweep_from_kept_boxes_within_its_errors(void **state)
     }
 }
 
+/* Real scenarios whose stated error did not bound the true one (against
+ * 1e-11 integrals): the cone of a pivot or brake turn just outside a rear
+ * corner of a long track (docs/model.md §8, the remainder peak on the
+ * trailing edge and the star cell no longer than 2b). Before, the outer
+ * M_T of the first was 6543.7971 +- 0.0057 N m against 6543.83988 N m. */
+static void errors_bound_the_error_at_a_rear_corner_cone(void **state)
+{
+    (void)state;
+    static const struct {
+        int mode;
+        double length, slip, K, tol;
+    } cases[] = {
+        {TT_MODE_PIVOT, 3.2, 0.45, 0.025, 1e-6},   /* true/estimated was 7.5 */
+        {TT_MODE_PIVOT, 3.2, 0.45, 0.005, 1e-6},   /* 5.3 */
+        {TT_MODE_PIVOT, 3.2, 0.45, 0.005, 1e-7},   /* 5.3 */
+        {TT_MODE_PIVOT, 2.2, 0.45, 0.010, 1e-5},   /* 4.2 */
+        {TT_MODE_PIVOT, 2.6, 0.45, 0.005, 1e-7},   /* 2.3 (F_x) */
+        {TT_MODE_BRAKE, 4.0, 0.30, 0.025, 1e-6},   /* 1.9 */
+    };
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        tt_scenario s;
+        tt_scenario_default(&s);
+        s.turn.mode = cases[k].mode;
+        tt_param_set(&s, tt_param_find("vehicle.track_length"), cases[k].length);
+        tt_param_set(&s, tt_param_find("turn.slip_outer"), cases[k].slip);
+        tt_param_set(&s, tt_param_find("soil.shear_modulus"), cases[k].K);
+        s.model.tolerance = cases[k].tol;
+        tt_scenario t = s;
+        t.model.tolerance = 1e-11;
+        tt_result r, tight;
+        assert_int_equal(tt_evaluate(&s, &r), TT_OK);
+        assert_int_equal(tt_evaluate(&t, &tight), TT_OK);
+        const tt_track_result *a[2] = {&r.outer, &r.inner}, *b[2] = {&tight.outer, &tight.inner};
+        double worst = 0.0;
+        for (int j = 0; j < 2; j++) {
+            const double got[3] = {a[j]->MT, a[j]->Fx, a[j]->Fy}, ref[3] = {b[j]->MT, b[j]->Fx, b[j]->Fy};
+            const double est[3] = {a[j]->err_MT, a[j]->err_Fx, a[j]->err_Fy};
+            for (int q = 0; q < 3; q++) {
+                const double e = fabs(got[q] - ref[q]);
+                worst = fmax(worst, e / est[q]);
+                assert_true(e <= est[q] + 1e-10 * fabs(ref[q]));
+            }
+        }
+        print_message("L %.1f m, K %.0f mm, tol %.0e: worst true/estimated error %.3f\n",
+                      cases[k].length, 1e3 * cases[k].K, cases[k].tol, worst);
+    }
+}
+
 static void other_laws_and_crosheck(void **state)
 {
     (void)state;
@@ -500,6 +548,7 @@ int main(void)
         cmocka_unit_test(two_threads_do_not_interfere),
         cmocka_unit_test(sinkage_sweep_reuses_patches_exactly),
         cmocka_unit_test(imposed_sweep_from_kept_boxes_within_its_errors),
+        cmocka_unit_test(errors_bound_the_error_at_a_rear_corner_cone),
         cmocka_unit_test(other_laws_and_crosheck),
         cmocka_unit_test(nearby_start_gives_the_same_equilibrium),
         cmocka_unit_test(status_strings),
