@@ -372,6 +372,12 @@ static void report_point(const batch_job *job, const batch_point *pt, FILE *err)
             fprintf(err, "trackturn: %s: and %zu more problems\n", where, pt->nissues - kept);
     } else if (pt->kind == BATCH_POINT_NO_TURN || pt->kind == BATCH_POINT_FAILED) {
         fprintf(err, "trackturn: %s: %s\n", where, pt->message);
+    } else if (pt->status == TT_ERR_ACCURACY && pt->result.message[0]) {
+        /* why, in the model's words (E4: the equilibrium's own integrals fell
+         * short, while the reported ones may look within the tolerance) */
+        fprintf(err, "trackturn: %s: warning: %s (reported integrals: %.3g relative error, "
+                "model.tolerance = %g)\n", where, pt->result.message, pt->result.max_relative_error,
+                pt->scenario.model.tolerance);
     } else if (pt->status == TT_ERR_ACCURACY) {
         fprintf(err, "trackturn: %s: warning: the integrals reached only %.2g relative error "
                 "(model.tolerance = %g)\n", where, pt->result.max_relative_error, pt->scenario.model.tolerance);
