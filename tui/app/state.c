@@ -139,7 +139,15 @@ static void evaluate(app_state *a)
         snprintf(a->result_error, sizeof a->result_error, "out of memory");
         return;
     }
-    tt_status st = tt_evaluate_with(&a->cur, a->result_ok ? &a->result : NULL, &budget, fresh);
+    const bool from_last = a->result_ok;
+    tt_status st = tt_evaluate_with(&a->cur, from_last ? &a->result : NULL, &budget, fresh);
+    if (st == TT_ERR_BUDGET && from_last && a->cur.model.kinematics == TT_KIN_PREDICTED) {
+        /* a start from the last result can spend the budget where a search
+         * from cold finds the turn (a nearly still belt): the answer must
+         * not depend on the way the user came to these inputs */
+        tt_budget_init(&budget, TT_BUDGET_POINT, a->cancel, a->cancel_ctx);
+        st = tt_evaluate_with(&a->cur, NULL, &budget, fresh);
+    }
     if (st == TT_ERR_CANCELLED) {
         free(fresh);
         a->eval_pending = true;
