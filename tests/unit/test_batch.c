@@ -65,6 +65,23 @@ static int parse(cli_options *o, int argc, const char **argv)
 
 /* ---- command line ---------------------------------------------------------- */
 
+/* Balanced braces and brackets outside strings: a cheap well-formedness
+ * check of a JSON document. */
+static void assert_balanced(const char *text)
+{
+    int braces = 0, brackets = 0;
+    bool in_string = false;
+    for (const char *p = text; *p; p++) {
+        if (*p == '"' && (p == text || p[-1] != '\\')) in_string = !in_string;
+        if (in_string) continue;
+        braces += (*p == '{') - (*p == '}');
+        brackets += (*p == '[') - (*p == ']');
+        assert_true(braces >= 0 && brackets >= 0);
+    }
+    assert_int_equal(braces, 0);
+    assert_int_equal(brackets, 0);
+}
+
 static void test_cli_batch_options(void **state)
 {
     (void)state;
@@ -430,18 +447,7 @@ static void test_json_labels_paper_and_extensions(void **state)
     assert_non_null(strstr(text, "{\"name\": \"outer.gap\", \"unit\": \"N\", \"model\": \"extension\""));
     assert_non_null(strstr(text, "{\"key\": \"soil.cohesion\", \"value\": 4140, \"unit\": \"Pa\", \"display\": \"4.14 kPa\""));
     assert_non_null(strstr(text, "\"accuracy\": {\"max_relative_error\": "));
-    /* balanced braces and brackets: a cheap well-formedness check */
-    int braces = 0, brackets = 0;
-    bool in_string = false;
-    for (const char *p = text; *p; p++) {
-        if (*p == '"' && p[-1] != '\\') in_string = !in_string;
-        if (in_string) continue;
-        braces += (*p == '{') - (*p == '}');
-        brackets += (*p == '[') - (*p == ']');
-        assert_true(braces >= 0 && brackets >= 0);
-    }
-    assert_int_equal(braces, 0);
-    assert_int_equal(brackets, 0);
+    assert_balanced(text);
     free(text);
 }
 
@@ -741,17 +747,7 @@ static void test_interrupted_file_says_partial(void **state)
     for (const char *p = text; (p = strstr(p, "\"reached\": ")) != NULL; p++)
         points++;
     assert_int_equal(points, 2);
-    int braces = 0, brackets = 0;
-    bool in_string = false;
-    for (const char *p = text; *p; p++) {
-        if (*p == '"' && p[-1] != '\\') in_string = !in_string;
-        if (in_string) continue;
-        braces += (*p == '{') - (*p == '}');
-        brackets += (*p == '[') - (*p == ']');
-        assert_true(braces >= 0 && brackets >= 0);
-    }
-    assert_int_equal(braces, 0);
-    assert_int_equal(brackets, 0);
+    assert_balanced(text);
     free(text);
 
     /* not stopped: "interrupted": null, the notes empty */
